@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(fenyx VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(FENYX_WERROR "Treat compiler warnings as errors" OFF)
+option(FENYX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FENYX_BUILD_TESTS "Build the test suite" ON)
+
+add_compile_options(-Wall -Wextra)
+if(FENYX_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(FENYX_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# glslang's CMake config needs Threads to be found first.
+find_package(Threads REQUIRED)
+find_package(glslang CONFIG REQUIRED)
+find_package(SPIRV-Tools CONFIG REQUIRED)
+find_package(SPIRV-Tools-opt CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Vulkan REQUIRED)
+find_package(tinyobjloader CONFIG REQUIRED)
+
+add_subdirectory(stdlib)
+add_subdirectory(compiler)
+add_subdirectory(runtime)
+add_subdirectory(cli)
+
+if(FENYX_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

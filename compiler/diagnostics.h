@@ -1,0 +1,45 @@
+// Diagnostics: user errors are values, collected in document order and printed as
+// `FILE: /json/pointer: error: message` (formats-v1 section 5). No exception carries a user error
+// across a module boundary.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace fenyx {
+
+enum class Severity { Error, Warning };
+
+struct Diagnostic {
+  Severity severity = Severity::Error;
+  std::string file;     // the document the pointer refers to, as the user named it
+  std::string pointer;  // RFC 6901 JSON pointer into that document ("" = the whole document)
+  std::string message;  // lower-case, no trailing period
+};
+
+// Formats one diagnostic as the single line the spec prescribes.
+std::string formatDiagnostic(const Diagnostic& d);
+
+class DiagnosticList {
+ public:
+  void error(std::string file, std::string pointer, std::string message);
+  void warning(std::string file, std::string pointer, std::string message);
+  void append(const DiagnosticList& other);
+
+  bool hasErrors() const { return errorCount_ > 0; }
+  size_t errorCount() const { return errorCount_; }
+  const std::vector<Diagnostic>& all() const { return items_; }
+
+  // One line per diagnostic, each ending in '\n'.
+  std::string format() const;
+
+ private:
+  std::vector<Diagnostic> items_;
+  size_t errorCount_ = 0;
+};
+
+// Appends one reference token to a JSON pointer, escaping '~' and '/' (RFC 6901).
+std::string jsonPointerAppend(const std::string& base, const std::string& token);
+std::string jsonPointerAppend(const std::string& base, size_t index);
+
+}  // namespace fenyx

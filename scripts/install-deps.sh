@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package fenyx needs to build, test and benchmark. Run as root.
+set -euo pipefail
+packages=(
+  build-essential cmake git pkg-config ninja-build
+  glslang-dev glslang-tools spirv-tools spirv-cross
+  nlohmann-json3-dev libcli11-dev libstb-dev libtinyobjloader-dev
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
+  libgtest-dev libgmock-dev libbenchmark-dev
+  clang clang-format libclang-rt-14-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

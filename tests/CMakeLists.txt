@@ -1,0 +1,10 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where tests find the example graphs and the tools they compare against.
+set(FENYX_SOURCE_DIR ${PROJECT_SOURCE_DIR})
+
+add_subdirectory(compiler)
+add_subdirectory(scene)
+add_subdirectory(vulkan)
+add_subdirectory(reference)
