@@ -3,3 +3,6 @@
 add_subdirectory(scene)
 add_subdirectory(vulkan)
 add_subdirectory(reference)
+
+add_library(fenyx_runtime INTERFACE)
+target_link_libraries(fenyx_runtime INTERFACE fenyx_scene)

@@ -1,0 +1,34 @@
+// The fenyx subcommands. Each returns the process exit code of formats-v1 section 4.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace fenyx::cli {
+
+struct CompileArgs {
+  std::vector<std::string> graphs;
+  std::string outputDir = ".";
+  std::string scene;
+  unsigned maxLights = 8;
+  unsigned jobs = 1;
+  bool noOptimize = false;
+};
+int runCompile(const CompileArgs& args);
+
+int runCheck(const std::vector<std::string>& graphs);
+
+struct RenderArgs {
+  std::string scene;
+  std::string output = "out.png";
+  std::string via = "glsl";
+  std::string lights = "static";
+  bool validation = false;
+  bool timings = false;
+};
+int runRender(const RenderArgs& args);
+
+// Exit codes.
+inline constexpr int kExitOk = 0, kExitInput = 1, kExitUsage = 2, kExitInternal = 3;
+
+}  // namespace fenyx::cli

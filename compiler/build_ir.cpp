@@ -1,0 +1,286 @@
+#include "build_ir.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <mutex>
+
+namespace fenyx {
+
+using ir::Inst;
+using ir::Op;
+using ir::ValueId;
+
+const GraphTyping& compoundTyping(const OpDef& op) {
+  static std::mutex mutex;
+  static std::map<const OpDef*, GraphTyping> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(&op);
+  if (it != cache.end()) return it->second;
+  DiagnosticList diags;
+  std::optional<GraphTyping> typing = typeCheck(*op.body, diags, &op);
+  if (!typing) {
+    std::fprintf(stderr, "fenyx: internal error: stdlib op '%s' does not type-check:\n%s", op.name.c_str(),
+                 diags.format().c_str());
+    std::abort();
+  }
+  return cache.emplace(&op, std::move(*typing)).first->second;
+}
+
+namespace {
+
+Op primitiveOp(const std::string& name) {
+  static const std::map<std::string, Op> kOps = {
+      {"texcoord", Op::Uv},
+      {"world_position", Op::WorldPosition},
+      {"interpolated_normal", Op::InterpolatedNormal},
+      {"eye_position", Op::EyePosition},
+      {"ambient_light", Op::AmbientLight},
+      {"light_field", Op::LightField},
+      {"negate", Op::Negate},
+      {"abs", Op::Abs},
+      {"saturate", Op::Saturate},
+      {"normalize", Op::Normalize},
+      {"sqrt", Op::Sqrt},
+      {"sin", Op::Sin},
+      {"cos", Op::Cos},
+      {"floor", Op::Floor},
+      {"fract", Op::Fract},
+      {"length", Op::Length},
+      {"add", Op::Add},
+      {"subtract", Op::Subtract},
+      {"multiply", Op::Multiply},
+      {"divide", Op::Divide},
+      {"min", Op::Min},
+      {"max", Op::Max},
+      {"pow", Op::Pow},
+      {"dot", Op::Dot},
+      {"cross", Op::Cross},
+      {"reflect", Op::Reflect},
+      {"step", Op::Step},
+      {"less_equal", Op::LessEqual},
+      {"equal", Op::Equal},
+      {"clamp", Op::Clamp},
+      {"lerp", Op::Lerp},
+      {"smoothstep", Op::Smoothstep},
+      {"select", Op::Select},
+      {"swizzle", Op::Swizzle},
+      {"combine", Op::Combine},
+      {"sample", Op::Sample},
+      {"light_sum", Op::LightSum},
+  };
+  auto it = kOps.find(name);
+  if (it == kOps.end()) {
+    std::fprintf(stderr, "fenyx: internal error: primitive '%s' has no IR op\n", name.c_str());
+    std::abort();
+  }
+  return it->second;
+}
+
+class Builder {
+ public:
+  Builder(const GraphDoc& user, ir::Module& m) : user_(user), m_(m) {}
+
+  // Instantiates `graph` into `block`. `iface` holds the values of a compound's ports (by port
+  // index); `context` names the user node being expanded (-1 at the top level).
+  ValueId instantiate(const GraphDoc& graph, const GraphTyping& typing, const OpDef* compound,
+                      const std::vector<ValueId>& iface, uint32_t block, int userNode, const std::string& path) {
+    const bool inBody = block != 0;
+    std::vector<ValueId> values(graph.nodes.size(), ir::kNone);
+    auto lookup = [&](int i) { return values[i]; };
+    for (int i : typing.order) {
+      // Per-light nodes are built inside the block of each light_sum that reads them.
+      if (!inBody && typing.nodes[i].perLight) continue;
+      values[i] = buildNode(graph, typing, compound, iface, i, lookup, block, userNode, path);
+    }
+    if (!compound) return values[graph.output.node];
+    const std::string& result = compound->result;
+    if (result[0] == '$') {
+      for (size_t p = 0; p < compound->inputs.size(); ++p)
+        if (compound->inputs[p].name == result.substr(1)) return iface[p];
+    }
+    return values[graph.index.at(result)];
+  }
+
+ private:
+  uint32_t origin(int userNode, const std::string& path) {
+    const std::string key = std::to_string(userNode) + "|" + path;
+    auto it = originIds_.find(key);
+    if (it != originIds_.end()) return it->second;
+    ir::Origin o;
+    o.node = userNode;
+    if (userNode >= 0) {
+      o.op = user_.nodes[userNode].op;
+      o.pointer = user_.nodes[userNode].pointer;
+    }
+    o.detail = path;
+    m_.origins.push_back(o);
+    const uint32_t id = uint32_t(m_.origins.size() - 1);
+    originIds_.emplace(key, id);
+    return id;
+  }
+
+  ValueId constant(const ConstValue& c, uint32_t block, uint32_t org) {
+    Inst inst;
+    inst.op = Op::Constant;
+    inst.type = numericType(c.width);
+    inst.value = c.v;
+    inst.origin = org;
+    return m_.emit(inst, block);
+  }
+
+  ValueId convert(ValueId v, Type target, uint32_t block, uint32_t org) {
+    if (m_.insts[v].type == target || !isNumeric(target)) return v;
+    Inst inst;
+    inst.op = Op::Splat;
+    inst.type = target;
+    inst.argc = 1;
+    inst.args[0] = v;
+    inst.origin = org;
+    return m_.emit(inst, block);
+  }
+
+  // The value of an input as written, before conversion.
+  ValueId inputValue(const InputValue& v, const std::vector<ValueId>& iface, const OpDef* compound,
+                     const std::function<ValueId(int)>& lookup, uint32_t block, uint32_t org) {
+    switch (v.kind) {
+      case InputValue::Kind::Constant: return constant(v.constant, block, org);
+      case InputValue::Kind::Node: return lookup(v.node);
+      case InputValue::Kind::Port:
+        for (size_t p = 0; p < compound->inputs.size(); ++p)
+          if (compound->inputs[p].name == v.port) return iface[p];
+    }
+    return ir::kNone;
+  }
+
+  ValueId buildNode(const GraphDoc& graph, const GraphTyping& typing, const OpDef* compound,
+                    const std::vector<ValueId>& iface, int i, const std::function<ValueId(int)>& lookup,
+                    uint32_t block, int userNode, const std::string& path) {
+    const NodeDoc& node = graph.nodes[i];
+    const NodeTyping& t = typing.nodes[i];
+    // At the top level each user node is its own origin; inside a compound the user node being
+    // expanded stays the origin and the path grows.
+    const int owner = compound ? userNode : i;
+    const std::string here = compound ? (path.empty() ? node.id : path + "." + node.id) : std::string();
+    const uint32_t org = origin(owner, here);
+    if (node.op == "parameter") {
+      ir::Parameter p;
+      p.name = node.id;
+      p.type = *node.parameterType;
+      if (node.numberDefault) p.defaultValue = *node.numberDefault;
+      p.defaultValue.width = std::max(1, componentCount(p.type));
+      p.textureDefault = node.textureDefault;
+      p.pointer = node.pointer;
+      m_.parameters.push_back(p);
+      Inst inst;
+      inst.op = p.type == Type::Texture2D ? Op::Texture : Op::Parameter;
+      inst.type = p.type;
+      inst.index = uint32_t(m_.parameters.size() - 1);
+      inst.origin = org;
+      return m_.emit(inst, block);
+    }
+    if (node.op == "constant") return constant(*node.constant, block, org);
+    const OpDef& op = *node.def;
+    // Argument values, converted to what the op reads.
+    std::vector<ValueId> args;
+    auto argFor = [&](const PortTyping& pt, const std::function<ValueId(int)>& look, uint32_t where) {
+      ValueId v;
+      if (pt.value) {
+        v = inputValue(*pt.value, iface, compound, look, where, org);
+      } else if (pt.port->defaultConstant) {
+        v = constant(*pt.port->defaultConstant, where, org);
+      } else {
+        const OpDef* def = NodeLibrary::builtin().find(pt.port->defaultOp);
+        v = expand(*def, {}, where, owner, here.empty() ? pt.port->name : here + "." + pt.port->name);
+      }
+      return convert(v, pt.target, where, org);
+    };
+    if (node.op == "light_sum") {
+      // Build the per-light part of the value, and only that, into a new block.
+      const uint32_t body = uint32_t(m_.blocks.size());
+      m_.blocks.push_back({});
+      std::vector<ValueId> bodyValues(graph.nodes.size(), ir::kNone);
+      std::vector<int> subset;
+      std::vector<char> seen(graph.nodes.size(), 0);
+      std::vector<int> stack;
+      auto push = [&](const InputValue& v) {
+        if (v.kind == InputValue::Kind::Node && typing.nodes[v.node].perLight && !seen[v.node]) {
+          seen[v.node] = 1;
+          stack.push_back(v.node);
+        }
+      };
+      for (const auto& [port, v] : node.inputs) push(v);
+      while (!stack.empty()) {
+        int j = stack.back();
+        stack.pop_back();
+        subset.push_back(j);
+        for (const auto& [port, v] : graph.nodes[j].inputs) push(v);
+      }
+      std::vector<int> position(graph.nodes.size(), 0);
+      for (size_t k = 0; k < typing.order.size(); ++k) position[typing.order[k]] = int(k);
+      std::sort(subset.begin(), subset.end(), [&](int a, int b) { return position[a] < position[b]; });
+      auto bodyLookup = [&](int j) { return bodyValues[j] != ir::kNone ? bodyValues[j] : lookup(j); };
+      for (int j : subset)
+        bodyValues[j] = buildNode(graph, typing, compound, iface, j, bodyLookup, body, userNode, path);
+      const ValueId perLight = argFor(t.ports[0], bodyLookup, body);
+      Inst inst;
+      inst.op = Op::LightSum;
+      inst.type = t.result;
+      inst.argc = 1;
+      inst.args[0] = perLight;
+      inst.index = body;
+      inst.origin = org;
+      const ValueId sum = m_.emit(inst, block);
+      m_.blocks[body].owner = sum;
+      return sum;
+    }
+    for (const PortTyping& pt : t.ports) args.push_back(argFor(pt, lookup, block));
+    if (!op.primitive) return expand(op, args, block, owner, here);
+    Inst inst;
+    inst.op = primitiveOp(op.name);
+    inst.type = t.result;
+    inst.argc = uint8_t(args.size());
+    for (size_t k = 0; k < args.size(); ++k) inst.args[k] = args[k];
+    inst.origin = org;
+    if (inst.op == Op::Swizzle) {
+      inst.index = ir::packSwizzle(node.components);
+      inst.field = uint32_t(node.components.size());
+    } else if (inst.op == Op::LightField) {
+      inst.index = uint32_t(node.lightField);
+    }
+    return m_.emit(inst, block);
+  }
+
+  // Inlines a compound. `args` holds a value for every port, in port order (the type checker
+  // materializes defaults); a default op instance has no ports at all.
+  ValueId expand(const OpDef& op, const std::vector<ValueId>& args, uint32_t block, int userNode,
+                 const std::string& path) {
+    if (args.size() != op.inputs.size()) {
+      std::fprintf(stderr, "fenyx: internal error: '%s' expanded with %zu of %zu ports\n", op.name.c_str(),
+                   args.size(), op.inputs.size());
+      std::abort();
+    }
+    return instantiate(*op.body, compoundTyping(op), &op, args, block, userNode, path);
+  }
+
+  const GraphDoc& user_;
+  ir::Module& m_;
+  std::map<std::string, uint32_t> originIds_;
+};
+
+}  // namespace
+
+ir::Module buildIr(const GraphDoc& graph, const GraphTyping& typing) {
+  ir::Module m;
+  m.name = graph.name;
+  m.file = graph.file;
+  m.blocks.push_back({});
+  Builder builder(graph, m);
+  m.output = builder.instantiate(graph, typing, nullptr, {}, 0, -1, "");
+  m.outputIsSurface = typing.outputType == Type::Surface;
+  return m;
+}
+
+}  // namespace fenyx

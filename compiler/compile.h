@@ -1,0 +1,51 @@
+// The compiler's front door: a graph file in; sources, SPIR-V, layout and diagnostics out.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "diagnostics.h"
+#include "graph_document.h"
+#include "ir.h"
+#include "layout.h"
+#include "type_check.h"
+
+namespace fenyx {
+
+struct CompileOptions {
+  LightConfig lights;     // dynamic (default, 8 lights) or static
+  bool optimize = true;   // IR passes and spirv-opt
+  bool spirv = true;      // compile the sources to SPIR-V (false: sources and layout only)
+};
+
+// A loaded, typed material and its unoptimized IR (the CPU reference interprets that one).
+struct Material {
+  GraphDoc graph;
+  GraphTyping typing;
+  ir::Module module;
+};
+
+std::optional<Material> loadMaterial(const std::string& path, DiagnosticList& diags);
+
+struct CompiledMaterial {
+  std::string name;
+  Layout layout;
+  std::string layoutJson;
+  std::string vertexGlsl, fragmentGlsl, vertexHlsl, fragmentHlsl;
+  std::vector<uint32_t> glslVertexSpirv, glslFragmentSpirv, hlslVertexSpirv, hlslFragmentSpirv;
+  ir::Module optimized;
+};
+
+enum class CompileStatus { Ok = 0, InputError = 1, InternalError = 3 };
+
+struct CompileResult {
+  CompileStatus status = CompileStatus::Ok;
+  DiagnosticList diags;
+  std::optional<CompiledMaterial> output;
+};
+
+CompileResult compileMaterial(const Material& material, const CompileOptions& options);
+CompileResult compileFile(const std::string& path, const CompileOptions& options);
+
+}  // namespace fenyx

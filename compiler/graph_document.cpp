@@ -1,0 +1,451 @@
+#include "graph_document.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "json_dom.h"
+
+namespace fenyx {
+
+namespace {
+
+bool isReservedField(const std::string& key) { return key == "comment" || key == "description"; }
+
+std::string describeNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// Reads a number that must fit a 32-bit float (the shaders compute in float).
+bool readFloat(const JsonValue& v, const std::string& pointer, const std::string& file, double& out,
+               DiagnosticList& diags) {
+  if (!v.isNumber()) {
+    diags.error(file, pointer, "expected a number, got " + std::string(jsonKindName(v.kind)));
+    return false;
+  }
+  if (!std::isfinite(v.number) || std::abs(v.number) > double(FLT_MAX)) {
+    diags.error(file, pointer, "number " + describeNumber(v.number) + " is out of range for float");
+    return false;
+  }
+  out = v.number;
+  return true;
+}
+
+// A number or an array of 2..4 numbers.
+bool readConstant(const JsonValue& v, const std::string& pointer, const std::string& file, ConstValue& out,
+                  DiagnosticList& diags) {
+  if (v.isNumber()) {
+    out.width = 1;
+    return readFloat(v, pointer, file, out.v[0], diags);
+  }
+  if (v.isArray()) {
+    if (v.items.size() < 2 || v.items.size() > 4) {
+      diags.error(file, pointer, "expected an array of 2 to 4 numbers, got " + std::to_string(v.items.size()) +
+                                     (v.items.size() == 1 ? " element" : " elements"));
+      return false;
+    }
+    out.width = int(v.items.size());
+    bool ok = true;
+    for (size_t i = 0; i < v.items.size(); ++i)
+      ok &= readFloat(v.items[i], jsonPointerAppend(pointer, i), file, out.v[i], diags);
+    return ok;
+  }
+  diags.error(file, pointer, "expected a number or an array of 2 to 4 numbers, got " +
+                                 std::string(jsonKindName(v.kind)));
+  return false;
+}
+
+bool readString(const JsonValue& v, const std::string& pointer, const std::string& file, std::string& out,
+                DiagnosticList& diags) {
+  if (!v.isString()) {
+    diags.error(file, pointer, "expected a string, got " + std::string(jsonKindName(v.kind)));
+    return false;
+  }
+  out = v.string;
+  return true;
+}
+
+// The fields an op allows besides op, inputs, comment and description.
+std::vector<std::string> allowedFields(const std::string& op) {
+  if (op == "parameter") return {"type", "default"};
+  if (op == "constant") return {"value", "type"};
+  if (op == "swizzle") return {"components"};
+  if (op == "light_field") return {"field"};
+  return {};
+}
+
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) {
+    if (!out.empty()) out += ", ";
+    out += n;
+  }
+  return out.empty() ? "none" : out;
+}
+
+bool validSwizzle(const std::string& c) {
+  if (c.empty() || c.size() > 4) return false;
+  const std::string xyzw = "xyzw", rgba = "rgba";
+  bool allXyzw = true, allRgba = true;
+  for (char ch : c) {
+    allXyzw &= xyzw.find(ch) != std::string::npos;
+    allRgba &= rgba.find(ch) != std::string::npos;
+  }
+  return allXyzw || allRgba;
+}
+
+bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file, const std::string& directory,
+                   DiagnosticList& diags) {
+  bool ok = true;
+  const JsonValue* type = node.find("type");
+  if (!type) {
+    diags.error(file, doc.pointer, "parameter needs a 'type' (float, float2, float3, float4 or texture2d)");
+    return false;
+  }
+  const std::string typePointer = doc.pointer + "/type";
+  std::string typeText;
+  if (!readString(*type, typePointer, file, typeText, diags)) return false;
+  std::optional<Type> t = parseTypeName(typeText);
+  if (!t || *t == Type::Surface) {
+    diags.error(file, typePointer,
+                "unknown parameter type '" + typeText + "' (expected float, float2, float3, float4 or texture2d)");
+    return false;
+  }
+  doc.parameterType = t;
+  const JsonValue* def = node.find("default");
+  if (!def) return true;
+  const std::string defPointer = doc.pointer + "/default";
+  if (*t == Type::Texture2D) {
+    std::string path;
+    if (!readString(*def, defPointer, file, path, diags)) return false;
+    if (path.empty()) {
+      diags.error(file, defPointer, "the texture path is empty");
+      return false;
+    }
+    std::filesystem::path p(path);
+    doc.textureDefault = p.is_absolute() ? path : (std::filesystem::path(directory) / p).lexically_normal().string();
+    return true;
+  }
+  ConstValue c;
+  if (!readConstant(*def, defPointer, file, c, diags)) return false;
+  const int want = componentCount(*t);
+  if (c.width != 1 && c.width != want) {
+    diags.error(file, defPointer,
+                "expected " + std::to_string(want) + " numbers for " + std::string(typeName(*t)) + ", got " +
+                    std::to_string(c.width));
+    ok = false;
+  }
+  if (c.width == 1)
+    for (int i = 1; i < want; ++i) c.v[i] = c.v[0];
+  c.width = want;
+  doc.numberDefault = c;
+  return ok;
+}
+
+}  // namespace
+
+const InputValue* NodeDoc::input(const std::string& port) const {
+  for (const auto& [name, value] : inputs)
+    if (name == port) return &value;
+  return nullptr;
+}
+
+bool isIdentifier(const std::string& s) {
+  if (s.empty()) return false;
+  auto head = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; };
+  if (!head(s[0])) return false;
+  for (char c : s)
+    if (!head(c) && !(c >= '0' && c <= '9')) return false;
+  return true;
+}
+
+bool readValue(const JsonValue& v, const std::string& pointer, const std::string& file, bool libraryMode,
+               InputValue& out, DiagnosticList& diags) {
+  out.pointer = pointer;
+  if (v.isString()) {
+    const std::string& s = v.string;
+    if (libraryMode && !s.empty() && s[0] == '$') {
+      out.kind = InputValue::Kind::Port;
+      out.port = s.substr(1);
+      return true;
+    }
+    out.kind = InputValue::Kind::Node;
+    out.nodeId = s;
+    return true;
+  }
+  if (v.isNumber() || v.isArray()) {
+    out.kind = InputValue::Kind::Constant;
+    return readConstant(v, pointer, file, out.constant, diags);
+  }
+  diags.error(file, pointer,
+              "expected a number, an array of 2 to 4 numbers or a node reference, got " +
+                  std::string(jsonKindName(v.kind)));
+  return false;
+}
+
+bool resolveReference(GraphDoc& graph, InputValue& value, DiagnosticList& diags) {
+  if (value.kind != InputValue::Kind::Node) return true;
+  std::string id = value.nodeId, output = "out";
+  size_t dot = id.find('.');
+  if (dot != std::string::npos) {
+    output = id.substr(dot + 1);
+    id = id.substr(0, dot);
+  }
+  auto it = graph.index.find(id);
+  if (it == graph.index.end()) {
+    diags.error(graph.file, value.pointer, "unknown node '" + id + "'");
+    return false;
+  }
+  if (output != "out") {
+    diags.error(graph.file, value.pointer, "node '" + id + "' has no output '" + output + "' (outputs: out)");
+    return false;
+  }
+  value.node = it->second;
+  value.nodeId = id;
+  return true;
+}
+
+bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::string& file, bool libraryMode,
+               const NodeLibrary* library, GraphDoc& graph, DiagnosticList& diags) {
+  const size_t errorsBefore = diags.errorCount();
+  if (!nodes.isObject()) {
+    diags.error(file, pointer, "expected an object of nodes, got " + std::string(jsonKindName(nodes.kind)));
+    return false;
+  }
+  graph.nodes.reserve(nodes.members.size());
+  for (const auto& [id, node] : nodes.members) {
+    NodeDoc doc;
+    doc.id = id;
+    doc.pointer = jsonPointerAppend(pointer, id);
+    if (!isIdentifier(id)) {
+      diags.error(file, doc.pointer, "node id '" + id + "' is not an identifier ([A-Za-z_][A-Za-z0-9_]*)");
+      continue;
+    }
+    if (!node.isObject()) {
+      diags.error(file, doc.pointer, "expected a node object, got " + std::string(jsonKindName(node.kind)));
+      continue;
+    }
+    const JsonValue* op = node.find("op");
+    if (!op) {
+      diags.error(file, doc.pointer, "node needs an 'op'");
+      continue;
+    }
+    if (!readString(*op, doc.pointer + "/op", file, doc.op, diags)) continue;
+    const bool special = doc.op == "parameter" || doc.op == "constant";
+    if (!special) {
+      doc.def = library ? library->find(doc.op) : nullptr;
+      if (!doc.def || (doc.def->internal && !libraryMode)) {
+        diags.error(file, doc.pointer + "/op", "unknown op '" + doc.op + "'");
+        continue;
+      }
+    }
+    bool ok = true;
+    const std::vector<std::string> fields = allowedFields(doc.op);
+    for (const auto& [key, value] : node.members) {
+      if (key == "op" || key == "inputs" || isReservedField(key)) continue;
+      if (std::find(fields.begin(), fields.end(), key) != fields.end()) continue;
+      diags.error(file, jsonPointerAppend(doc.pointer, key),
+                  "unknown field '" + key + "' for op '" + doc.op + "'" +
+                      (fields.empty() ? std::string() : " (fields: " + joinNames(fields) + ")"));
+      ok = false;
+    }
+    if (const JsonValue* inputs = node.find("inputs")) {
+      const std::string inputsPointer = doc.pointer + "/inputs";
+      if (!inputs->isObject()) {
+        diags.error(file, inputsPointer, "expected an object of inputs, got " + std::string(jsonKindName(inputs->kind)));
+        ok = false;
+      } else {
+        for (const auto& [port, value] : inputs->members) {
+          const std::string portPointer = jsonPointerAppend(inputsPointer, port);
+          if (!doc.def || !doc.def->port(port)) {
+            std::vector<std::string> names;
+            if (doc.def)
+              for (const PortDef& p : doc.def->inputs) names.push_back(p.name);
+            diags.error(file, portPointer,
+                        "unknown input '" + port + "' for op '" + doc.op + "' (inputs: " + joinNames(names) + ")");
+            ok = false;
+            continue;
+          }
+          InputValue iv;
+          if (readValue(value, portPointer, file, libraryMode, iv, diags))
+            doc.inputs.emplace_back(port, std::move(iv));
+          else
+            ok = false;
+        }
+      }
+    }
+    if (doc.op == "parameter") {
+      ok &= readParameter(node, doc, file, graph.directory, diags);
+    } else if (doc.op == "constant") {
+      const JsonValue* value = node.find("value");
+      if (!value) {
+        diags.error(file, doc.pointer, "constant needs a 'value'");
+        ok = false;
+      } else {
+        ConstValue c;
+        if (readConstant(*value, doc.pointer + "/value", file, c, diags)) {
+          if (const JsonValue* type = node.find("type")) {
+            std::string typeText;
+            std::optional<Type> t;
+            if (readString(*type, doc.pointer + "/type", file, typeText, diags)) t = parseTypeName(typeText);
+            if (!t || !isNumeric(*t)) {
+              diags.error(file, doc.pointer + "/type", "constant type must be float, float2, float3 or float4");
+              ok = false;
+            } else if (c.width != 1 && c.width != componentCount(*t)) {
+              diags.error(file, doc.pointer + "/value",
+                          "expected " + std::to_string(componentCount(*t)) + " numbers for " + typeText + ", got " +
+                              std::to_string(c.width));
+              ok = false;
+            } else {
+              for (int i = c.width; i < componentCount(*t); ++i) c.v[i] = c.v[0];
+              c.width = componentCount(*t);
+            }
+          }
+          doc.constant = c;
+        } else {
+          ok = false;
+        }
+      }
+    } else if (doc.op == "swizzle") {
+      const JsonValue* comps = node.find("components");
+      if (!comps) {
+        diags.error(file, doc.pointer, "swizzle needs 'components' (1 to 4 letters of xyzw or of rgba)");
+        ok = false;
+      } else if (readString(*comps, doc.pointer + "/components", file, doc.components, diags)) {
+        if (!validSwizzle(doc.components)) {
+          diags.error(file, doc.pointer + "/components",
+                      "invalid components '" + doc.components + "' (1 to 4 letters, all of xyzw or all of rgba)");
+          ok = false;
+        }
+      } else {
+        ok = false;
+      }
+    } else if (doc.op == "light_field") {
+      const JsonValue* field = node.find("field");
+      std::string name;
+      if (!field || !readString(*field, doc.pointer + "/field", file, name, diags) || !findLightField(name)) {
+        diags.error(file, doc.pointer + "/field", "light_field needs a known 'field'");
+        ok = false;
+      } else {
+        doc.lightField = *findLightField(name);
+      }
+    }
+    if (!ok) continue;
+    graph.index.emplace(doc.id, int(graph.nodes.size()));
+    graph.nodes.push_back(std::move(doc));
+  }
+  return diags.errorCount() == errorsBefore;
+}
+
+std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& path, DiagnosticList& diags,
+                                   const NodeLibrary& library, const GraphLimits& limits) {
+  const size_t errorsBefore = diags.errorCount();
+  GraphDoc graph;
+  graph.file = path;
+  graph.directory = std::filesystem::path(path).parent_path().string();
+  if (text.size() > limits.maxFileBytes) {
+    diags.error(path, "", "the document is larger than " + std::to_string(limits.maxFileBytes >> 20) + " MiB");
+    return std::nullopt;
+  }
+  JsonParseResult parsed = parseJson(text);
+  if (!parsed.value) {
+    diags.error(path, parsed.pointer, parsed.error);
+    return std::nullopt;
+  }
+  const JsonValue& root = *parsed.value;
+  if (!root.isObject()) {
+    diags.error(path, "", "expected a graph object, got " + std::string(jsonKindName(root.kind)));
+    return std::nullopt;
+  }
+  for (const auto& [key, value] : root.members) {
+    (void)value;
+    if (key != "fenyx" && key != "name" && key != "nodes" && key != "output" && !isReservedField(key))
+      diags.error(path, jsonPointerAppend("", key),
+                  "unknown field '" + key + "' (fields: fenyx, name, nodes, output, comment, description)");
+  }
+  const JsonValue* version = root.find("fenyx");
+  if (!version) {
+    diags.error(path, "", "missing 'fenyx': 1 (the format version)");
+  } else if (!version->isNumber() || !version->isInteger || version->number != 1) {
+    diags.error(path, "/fenyx", "unsupported format version (expected the integer 1)");
+  }
+  if (const JsonValue* name = root.find("name")) {
+    if (readString(*name, "/name", path, graph.name, diags) && !isIdentifier(graph.name))
+      diags.error(path, "/name", "name '" + graph.name + "' is not an identifier ([A-Za-z_][A-Za-z0-9_]*)");
+    else if (graph.name.size() > limits.maxIdentifierLength)
+      diags.error(path, "/name", "name is longer than " + std::to_string(limits.maxIdentifierLength) + " characters");
+  } else {
+    // The file's stem, made an identifier.
+    std::string stem = std::filesystem::path(path).stem().string();
+    for (char& c : stem)
+      if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) c = '_';
+    if (stem.empty() || (stem[0] >= '0' && stem[0] <= '9')) stem = "_" + stem;
+    if (stem.size() > limits.maxIdentifierLength) stem.resize(limits.maxIdentifierLength);
+    graph.name = stem;
+  }
+  const JsonValue* nodes = root.find("nodes");
+  if (!nodes) {
+    diags.error(path, "", "missing 'nodes'");
+  } else if (nodes->isObject() && nodes->members.size() > limits.maxNodes) {
+    diags.error(path, "/nodes",
+                "the graph has " + std::to_string(nodes->members.size()) + " nodes, more than the limit of " +
+                    std::to_string(limits.maxNodes));
+  } else {
+    for (const auto& [id, node] : nodes->isObject() ? nodes->members : decltype(nodes->members){}) {
+      (void)node;
+      if (id.size() > limits.maxIdentifierLength)
+        diags.error(path, jsonPointerAppend("/nodes", id),
+                    "node id is longer than " + std::to_string(limits.maxIdentifierLength) + " characters");
+    }
+    readNodes(*nodes, "/nodes", path, /*libraryMode=*/false, &library, graph, diags);
+  }
+  // References, in document order.
+  for (NodeDoc& node : graph.nodes)
+    for (auto& [port, value] : node.inputs) resolveReference(graph, value, diags);
+  const JsonValue* output = root.find("output");
+  if (!output) {
+    diags.error(path, "", "missing 'output' (a reference to a surface or a float4 node)");
+  } else if (!output->isString()) {
+    diags.error(path, "/output", "expected a node reference, got " + std::string(jsonKindName(output->kind)));
+  } else {
+    graph.output.kind = InputValue::Kind::Node;
+    graph.output.nodeId = output->string;
+    graph.output.pointer = "/output";
+    resolveReference(graph, graph.output, diags);
+  }
+  if (diags.errorCount() != errorsBefore) return std::nullopt;
+  return graph;
+}
+
+std::optional<GraphDoc> loadGraphFile(const std::string& path, DiagnosticList& diags, const NodeLibrary& library,
+                                      const GraphLimits& limits) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    diags.error(path, "", std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
+    return std::nullopt;
+  }
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > limits.maxFileBytes) {
+    diags.error(path, "", "the document is larger than " + std::to_string(limits.maxFileBytes >> 20) + " MiB");
+    return std::nullopt;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    diags.error(path, "", "cannot read the file");
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    diags.error(path, "", "cannot read the file");
+    return std::nullopt;
+  }
+  return parseGraph(text.str(), path, diags, library, limits);
+}
+
+}  // namespace fenyx

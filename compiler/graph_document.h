@@ -1,0 +1,77 @@
+// A material graph as written (formats-v1 section 1): nodes with their inputs and fields, every
+// value with its JSON pointer. Loading checks the document's structure; typing is type_check's.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "diagnostics.h"
+#include "node_library.h"
+#include "types.h"
+
+namespace fenyx {
+
+struct InputValue {
+  enum class Kind { Constant, Node, Port };
+  Kind kind = Kind::Constant;
+  ConstValue constant;   // Constant
+  int node = -1;         // Node: index into GraphDoc::nodes
+  std::string nodeId;    // Node: as written
+  std::string port;      // Port ("$name" inside a compound body)
+  std::string pointer;   // where the value is written
+};
+
+struct NodeDoc {
+  std::string id;
+  std::string op;
+  std::string pointer;  // /nodes/<id>
+  const OpDef* def = nullptr;
+  std::vector<std::pair<std::string, InputValue>> inputs;  // in document order
+  // Fields of particular ops.
+  std::optional<Type> parameterType;     // parameter
+  std::optional<ConstValue> numberDefault;  // parameter (numeric)
+  std::string textureDefault;            // parameter (texture2d): resolved against the graph's folder
+  std::optional<ConstValue> constant;    // constant
+  std::string components;                // swizzle
+  int lightField = -1;                   // light_field
+
+  const InputValue* input(const std::string& port) const;
+};
+
+struct GraphDoc {
+  std::string file;  // as the user named it, for diagnostics
+  std::string directory;
+  std::string name;
+  std::vector<NodeDoc> nodes;  // in document order
+  std::map<std::string, int> index;
+  InputValue output;
+};
+
+struct GraphLimits {
+  size_t maxFileBytes = 64u << 20;
+  size_t maxNodes = 200000;
+  size_t maxIdentifierLength = 256;
+};
+
+bool isIdentifier(const std::string& s);
+
+// Loads and structurally checks a user graph. Returns nullopt when any error was reported.
+std::optional<GraphDoc> loadGraphFile(const std::string& path, DiagnosticList& diags,
+                                      const NodeLibrary& library = NodeLibrary::builtin(),
+                                      const GraphLimits& limits = {});
+std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& path, DiagnosticList& diags,
+                                   const NodeLibrary& library = NodeLibrary::builtin(),
+                                   const GraphLimits& limits = {});
+
+struct JsonValue;
+// The shared node-table reader, also used for compound bodies in the library (library mode allows
+// internal ops and "$port" references).
+bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::string& file, bool libraryMode,
+               const NodeLibrary* library, GraphDoc& graph, DiagnosticList& diags);
+bool readValue(const JsonValue& v, const std::string& pointer, const std::string& file, bool libraryMode,
+               InputValue& out, DiagnosticList& diags);
+bool resolveReference(GraphDoc& graph, InputValue& value, DiagnosticList& diags);
+
+}  // namespace fenyx

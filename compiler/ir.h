@@ -1,0 +1,103 @@
+// The typed IR: a material lowered to primitive ops in SSA form. Values live in one arena;
+// blocks order them. Block 0 is the fragment's main body; each light_sum owns a block that is
+// evaluated once per light (a loop over the dynamic light array, or unrolled for static lights).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "node_library.h"
+#include "types.h"
+
+namespace fenyx::ir {
+
+using ValueId = uint32_t;
+constexpr ValueId kNone = ~0u;
+
+enum class Op : uint8_t {
+  // Leaves.
+  Constant,            // value
+  Parameter,           // index: parameter index
+  Texture,             // index: parameter index (a texture2d parameter)
+  Uv,                  // the interpolated uv0
+  WorldPosition,       // the interpolated world position
+  InterpolatedNormal,  // the interpolated world normal, not renormalized
+  EyePosition,
+  AmbientLight,
+  LightField,    // index: field of the light being summed (inside a light_sum block)
+  LightUniform,  // index: light number, field: field (static lights, after unrolling)
+  // Conversion.
+  Splat,  // a float broadcast to `type`
+  // Componentwise and geometric math.
+  Negate, Abs, Saturate, Normalize, Sqrt, Sin, Cos, Floor, Fract, Length,
+  Add, Subtract, Multiply, Divide, Min, Max, Pow, Dot, Cross, Reflect, Step,
+  LessEqual, Equal,  // float comparisons giving bool
+  Clamp, Lerp, Smoothstep,
+  Select,  // args: bool condition, a (if true), b
+  Swizzle,  // index: the components, 2 bits each; field: their count
+  Combine,  // args concatenated
+  Sample,   // args: texture, uv
+  LightSum, // args[0]: the per-light value in block `index`; the sum over all lights
+  Count_
+};
+
+std::string_view opName(Op op);
+
+struct Inst {
+  Op op = Op::Constant;
+  Type type = Type::Float;
+  uint8_t argc = 0;
+  std::array<ValueId, 4> args{kNone, kNone, kNone, kNone};
+  std::array<double, 4> value{};
+  uint32_t index = 0;
+  uint32_t field = 0;
+  uint32_t origin = 0;  // into Module::origins
+  uint32_t block = 0;
+};
+
+// Where an instruction came from, for comments and for mapping shader errors back to the graph.
+struct Origin {
+  int node = -1;        // the user node's index in document order; -1 for none
+  std::string op;       // the user node's op
+  std::string detail;   // the stdlib-internal node path, e.g. "lightFactor.attenuation"
+  std::string pointer;  // the user node's JSON pointer
+};
+
+struct Block {
+  std::vector<ValueId> insts;
+  ValueId owner = kNone;  // the LightSum that owns this block; kNone for main
+};
+
+struct Parameter {
+  std::string name;
+  Type type = Type::Float;
+  ConstValue defaultValue;     // numeric parameters
+  std::string textureDefault;  // texture parameters: a PNG path, possibly empty
+  std::string pointer;
+};
+
+struct Module {
+  std::string name;
+  std::string file;
+  std::vector<Inst> insts;
+  std::vector<Block> blocks;
+  std::vector<Origin> origins;
+  std::vector<Parameter> parameters;  // in document order
+  ValueId output = kNone;             // a float4
+  bool outputIsSurface = false;
+
+  ValueId emit(Inst inst, uint32_t block);
+  const Inst& at(ValueId v) const { return insts[v]; }
+};
+
+// Swizzle components packed as Inst::index, 2 bits each.
+uint32_t packSwizzle(const std::string& components);
+inline int swizzleComponent(uint32_t packed, int i) { return int((packed >> (2 * i)) & 3u); }
+
+// A textual dump, one instruction per line, for tests and --dump-ir.
+std::string dump(const Module& m);
+
+}  // namespace fenyx::ir

@@ -1,0 +1,23 @@
+// Evaluation of one primitive op on known operand values, in double precision. Constant folding
+// uses it, and so does the CPU reference renderer's interpreter; the GLSL and HLSL printers do not.
+#pragma once
+
+#include <array>
+
+#include "ir.h"
+
+namespace fenyx::ir {
+
+struct Value {
+  std::array<double, 4> v{};
+  bool b = false;  // Bool values
+};
+
+// Evaluates a pure op (everything but leaves, Sample and LightSum) whose operands are `args`
+// (in the instruction's argument order). Returns false for ops that are not pure.
+bool evaluate(const Inst& inst, const Value* args, const Module& m, Value& out);
+
+// Whether `evaluate` can compute this op from its operands alone.
+bool isPure(Op op);
+
+}  // namespace fenyx::ir

@@ -1,0 +1,228 @@
+#include "layout.h"
+
+#include <nlohmann/json.hpp>
+
+namespace fenyx {
+
+namespace {
+
+uint32_t typeSize(const std::string& type) {
+  if (type == "float" || type == "uint") return 4;
+  if (type == "float2") return 8;
+  if (type == "float3") return 12;
+  if (type == "float4") return 16;
+  return 64;  // float4x4
+}
+
+uint32_t alignUp(uint32_t v, uint32_t a) { return (v + a - 1) / a * a; }
+
+// Appends members one after another, each on a 16-byte boundary.
+class BlockBuilder {
+ public:
+  explicit BlockBuilder(UniformBlock& b) : block_(b) {}
+  void add(const std::string& name, const std::string& symbol, const std::string& type, uint32_t arraySize = 0) {
+    BlockMember m;
+    m.name = name;
+    m.symbol = symbol;
+    m.type = type;
+    m.offset = next_;
+    m.arraySize = arraySize;
+    if (arraySize) {
+      m.arrayStride = alignUp(typeSize(type), 16);
+      m.size = m.arrayStride * arraySize;
+    } else {
+      m.size = typeSize(type);
+    }
+    next_ = alignUp(m.offset + m.size, 16);
+    block_.members.push_back(m);
+    block_.size = next_;
+  }
+
+ private:
+  UniformBlock& block_;
+  uint32_t next_ = 0;
+};
+
+}  // namespace
+
+const UniformBlock* Layout::block(const std::string& name) const {
+  for (const UniformBlock& b : blocks)
+    if (b.name == name) return &b;
+  return nullptr;
+}
+
+std::string parameterSymbol(const std::string& name) { return "p_" + name; }
+
+LightFieldSlot lightFieldSlot(uint32_t field) {
+  const std::string name = lightFields()[field].name;
+  if (name == "type") return {"lightParams", ".x"};
+  if (name == "cos_outer") return {"lightParams", ".y"};
+  if (name == "cos_inner") return {"lightParams", ".z"};
+  if (name == "position") return {"lightPosition", ".xyz"};
+  if (name == "direction") return {"lightDirection", ".xyz"};
+  if (name == "diffuse") return {"lightDiffuse", ""};
+  if (name == "specular") return {"lightSpecular", ""};
+  return {"lightAttenuation", ".xyz"};
+}
+
+Layout decideLayout(const ir::Module& m, const LightConfig& lights) {
+  Layout layout;
+  layout.material = m.name;
+  layout.lights = lights;
+  bool usesFrame = false, usesLights = false;
+  std::vector<bool> parameterUsed(m.parameters.size(), false);
+  for (const ir::Inst& inst : m.insts) {
+    switch (inst.op) {
+      case ir::Op::EyePosition:
+      case ir::Op::AmbientLight: usesFrame = true; break;
+      case ir::Op::LightField:
+      case ir::Op::LightUniform:
+      case ir::Op::LightSum: usesLights = true; break;
+      case ir::Op::Parameter:
+      case ir::Op::Texture: parameterUsed[inst.index] = true; break;
+      default: break;
+    }
+  }
+  // set 0, binding 0: per-draw transforms and scene values (vertex; fragment where it reads them).
+  UniformBlock frame;
+  frame.name = kFrameBlock;
+  frame.binding = 0;
+  frame.hlslRegister = 0;
+  frame.vertex = true;
+  frame.fragment = usesFrame;
+  BlockBuilder fb(frame);
+  fb.add("world", "world", "float4x4");
+  fb.add("worldViewProjection", "worldViewProjection", "float4x4");
+  fb.add("normalMatrix", "normalMatrix", "float4x4");
+  fb.add("eyePosition", "eyePosition", "float3");
+  fb.add("ambientLight", "ambientLight", "float4");
+  layout.blocks.push_back(frame);
+  // binding 1: the lights, as parallel float4 arrays (one stride for every field in both languages).
+  const uint32_t count = lights.arraySize();
+  if (count > 0 && usesLights) {
+    UniformBlock lb;
+    lb.name = kLightsBlock;
+    lb.binding = 1;
+    lb.hlslRegister = 1;
+    lb.fragment = true;
+    BlockBuilder b(lb);
+    b.add("lightCount", "lightCount", "uint");
+    for (const char* member : {"lightPosition", "lightDirection", "lightDiffuse", "lightSpecular", "lightAttenuation",
+                               "lightParams"})
+      b.add(member, member, "float4", count);
+    layout.blocks.push_back(lb);
+  }
+  // binding 2: numeric parameters in document order; every parameter is listed even when the
+  // optimizer removed its last use, so the interface does not change with the graph's insides.
+  UniformBlock material;
+  material.name = kMaterialBlock;
+  material.binding = 2;
+  material.hlslRegister = 2;
+  BlockBuilder mb(material);
+  uint32_t textureIndex = 0;
+  for (size_t i = 0; i < m.parameters.size(); ++i) {
+    const ir::Parameter& p = m.parameters[i];
+    if (p.type == Type::Texture2D) {
+      TextureBinding t;
+      t.name = p.name;
+      t.symbol = parameterSymbol(p.name);
+      t.samplerSymbol = t.symbol + "_sampler";
+      t.textureBinding = 3 + 2 * textureIndex;
+      t.samplerBinding = 4 + 2 * textureIndex;
+      t.hlslRegister = textureIndex;
+      t.parameter = uint32_t(i);
+      t.defaultPath = p.textureDefault;
+      t.fragment = parameterUsed[i];
+      layout.textures.push_back(t);
+      ++textureIndex;
+      continue;
+    }
+    mb.add(p.name, parameterSymbol(p.name), std::string(typeName(p.type)));
+    material.fragment |= parameterUsed[i];
+  }
+  if (!material.members.empty()) layout.blocks.push_back(material);
+  return layout;
+}
+
+std::string layoutJson(const Layout& layout, const std::string& name) {
+  using nlohmann::ordered_json;
+  auto stages = [](bool vertex, bool fragment) {
+    ordered_json s = ordered_json::array();
+    if (vertex) s.push_back("vertex");
+    if (fragment) s.push_back("fragment");
+    return s;
+  };
+  ordered_json j;
+  j["fenyx_layout"] = 1;
+  j["material"] = layout.material;
+  if (layout.lights.dynamic) {
+    j["lights"] = {{"mode", "dynamic"}, {"max_lights", layout.lights.maxLights}};
+  } else {
+    ordered_json types = ordered_json::array();
+    for (int t : layout.lights.staticTypes) types.push_back(t == 0 ? "directional" : t == 1 ? "point" : "spot");
+    j["lights"] = {{"mode", "static"}, {"types", types}};
+  }
+  j["stages"] = ordered_json::array(
+      {{{"stage", "vertex"},
+        {"entry_point", "main"},
+        {"glsl", name + ".vert.glsl"},
+        {"hlsl", name + ".vs.hlsl"},
+        {"spirv_glsl", name + ".glsl.vert.spv"},
+        {"spirv_hlsl", name + ".hlsl.vert.spv"}},
+       {{"stage", "fragment"},
+        {"entry_point", "main"},
+        {"glsl", name + ".frag.glsl"},
+        {"hlsl", name + ".ps.hlsl"},
+        {"spirv_glsl", name + ".glsl.frag.spv"},
+        {"spirv_hlsl", name + ".hlsl.frag.spv"}}});
+  j["vertex_inputs"] = ordered_json::array(
+      {{{"name", "position"}, {"location", 0}, {"type", "float3"}, {"semantic", "POSITION"}},
+       {{"name", "normal"}, {"location", 1}, {"type", "float3"}, {"semantic", "NORMAL"}},
+       {{"name", "uv"}, {"location", 2}, {"type", "float2"}, {"semantic", "TEXCOORD0"}}});
+  ordered_json blocks = ordered_json::array();
+  for (const UniformBlock& b : layout.blocks) {
+    ordered_json members = ordered_json::array();
+    for (const BlockMember& m : b.members) {
+      ordered_json mj = {{"name", m.name}, {"symbol", m.symbol}, {"type", m.type}, {"offset", m.offset}, {"size", m.size}};
+      if (m.type == "float4x4") mj["matrix_layout"] = "row_major";
+      if (m.arraySize) {
+        mj["array_size"] = m.arraySize;
+        mj["array_stride"] = m.arrayStride;
+      }
+      members.push_back(mj);
+    }
+    blocks.push_back({{"name", b.name},
+                      {"set", b.set},
+                      {"binding", b.binding},
+                      {"hlsl_register", "b" + std::to_string(b.hlslRegister)},
+                      {"size", b.size},
+                      {"stages", stages(b.vertex, b.fragment)},
+                      {"members", members}});
+  }
+  j["uniform_blocks"] = blocks;
+  ordered_json textures = ordered_json::array(), samplers = ordered_json::array();
+  for (const TextureBinding& t : layout.textures) {
+    ordered_json tj = {{"name", t.name},
+                       {"symbol", t.symbol},
+                       {"set", t.set},
+                       {"binding", t.textureBinding},
+                       {"hlsl_register", "t" + std::to_string(t.hlslRegister)},
+                       {"stages", stages(false, t.fragment)}};
+    if (!t.defaultPath.empty()) tj["default"] = t.defaultPath;
+    textures.push_back(tj);
+    samplers.push_back({{"name", t.name + "_sampler"},
+                        {"symbol", t.samplerSymbol},
+                        {"texture", t.name},
+                        {"set", t.set},
+                        {"binding", t.samplerBinding},
+                        {"hlsl_register", "s" + std::to_string(t.hlslRegister)},
+                        {"stages", stages(false, t.fragment)},
+                        {"filter", "linear"},
+                        {"address_mode", "repeat"}});
+  }
+  j["textures"] = textures;
+  j["samplers"] = samplers;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace fenyx

@@ -1,0 +1,83 @@
+// The binding layout: every resource the shaders declare, decided once here and read by both
+// printers and by the layout.json writer, so the GLSL and HLSL paths cannot disagree. Every member
+// starts on a 16-byte boundary, where std140 and HLSL cbuffer packing agree.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ir.h"
+
+namespace fenyx {
+
+enum class Stage { Vertex, Fragment };
+
+struct BlockMember {
+  std::string name;    // what an engine or a scene calls it (a parameter's name)
+  std::string symbol;  // the identifier in the generated code
+  std::string type;    // float, float2, float3, float4, float4x4, uint
+  uint32_t offset = 0;
+  uint32_t size = 0;
+  uint32_t arraySize = 0;  // 0: not an array
+  uint32_t arrayStride = 0;
+};
+
+struct UniformBlock {
+  std::string name;
+  uint32_t set = 0;
+  uint32_t binding = 0;
+  uint32_t hlslRegister = 0;  // b<N>
+  uint32_t size = 0;
+  std::vector<BlockMember> members;
+  bool vertex = false, fragment = false;  // the stages that declare it
+};
+
+struct TextureBinding {
+  std::string name;  // the parameter's name
+  std::string symbol, samplerSymbol;
+  uint32_t set = 0, textureBinding = 0, samplerBinding = 0;
+  uint32_t hlslRegister = 0;  // t<N> and s<N>
+  uint32_t parameter = 0;     // index into Module::parameters
+  std::string defaultPath;
+  bool fragment = false;
+};
+
+struct LightConfig {
+  bool dynamic = true;
+  uint32_t maxLights = 8;              // dynamic
+  std::vector<int> staticTypes;        // static: the scene's light types (passes::LightTypeCode)
+  uint32_t arraySize() const { return dynamic ? maxLights : uint32_t(staticTypes.size()); }
+};
+
+struct Layout {
+  std::string material;
+  LightConfig lights;
+  std::vector<UniformBlock> blocks;  // frame, lights, material (those that exist)
+  std::vector<TextureBinding> textures;
+
+  const UniformBlock* block(const std::string& name) const;
+};
+
+// Names of the fixed blocks.
+inline constexpr const char* kFrameBlock = "FenyxFrame";
+inline constexpr const char* kLightsBlock = "FenyxLights";
+inline constexpr const char* kMaterialBlock = "FenyxMaterial";
+
+// The symbol of a parameter in generated code: a prefix keeps it clear of every keyword and
+// built-in of both languages.
+std::string parameterSymbol(const std::string& name);
+
+Layout decideLayout(const ir::Module& optimized, const LightConfig& lights);
+
+// The light block member and component that hold a light field (for the printers).
+struct LightFieldSlot {
+  const char* member;
+  const char* swizzle;  // "" for a whole float4
+};
+LightFieldSlot lightFieldSlot(uint32_t field);
+
+// NAME.layout.json (formats-v1 section 3).
+std::string layoutJson(const Layout& layout, const std::string& name);
+
+}  // namespace fenyx

@@ -1,0 +1,216 @@
+#include "node_library.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <set>
+
+#include "graph_document.h"
+#include "json_dom.h"
+
+namespace fenyx {
+
+extern const char kStdlibNodesJson[];
+
+namespace {
+
+constexpr const char* kLibraryFile = "stdlib/nodes.json";
+
+bool parsePortSpec(const std::string& spec, PortDef& port) {
+  std::string s = spec;
+  if (!s.empty() && s.back() == '?') {
+    port.optional = true;
+    s.pop_back();
+  }
+  if (s == "T") {
+    port.kind = PortKind::Generic;
+    return true;
+  }
+  if (s == "N") {
+    port.kind = PortKind::AnyNumeric;
+    return true;
+  }
+  if (s == "bool") {
+    port.kind = PortKind::Concrete;
+    port.type = Type::Bool;
+    return true;
+  }
+  std::optional<Type> t = parseTypeName(s);
+  if (!t) return false;
+  port.kind = PortKind::Concrete;
+  port.type = *t;
+  return true;
+}
+
+bool parseOutputSpec(const std::string& spec, OpDef& op) {
+  if (spec == "T") op.outputRule = OutputRule::Generic;
+  else if (spec == "swizzle") op.outputRule = OutputRule::Swizzle;
+  else if (spec == "concat") op.outputRule = OutputRule::Concat;
+  else if (spec == "light_field") op.outputRule = OutputRule::LightField;
+  else if (spec == "bool") op.outputType = Type::Bool;
+  else if (std::optional<Type> t = parseTypeName(spec)) op.outputType = *t;
+  else return false;
+  return true;
+}
+
+}  // namespace
+
+const PortDef* OpDef::port(const std::string& portName) const {
+  for (const PortDef& p : inputs)
+    if (p.name == portName) return &p;
+  return nullptr;
+}
+
+const std::vector<LightFieldInfo>& lightFields() {
+  static const std::vector<LightFieldInfo> fields = {
+      {"type", Type::Float},         {"position", Type::Float3},  {"direction", Type::Float3},
+      {"diffuse", Type::Float4},     {"specular", Type::Float4},  {"attenuation", Type::Float3},
+      {"cos_outer", Type::Float},    {"cos_inner", Type::Float},
+  };
+  return fields;
+}
+
+std::optional<int> findLightField(const std::string& name) {
+  const auto& fields = lightFields();
+  for (size_t i = 0; i < fields.size(); ++i)
+    if (name == fields[i].name) return int(i);
+  return std::nullopt;
+}
+
+const OpDef* NodeLibrary::find(const std::string& name) const {
+  auto it = ops_.find(name);
+  return it == ops_.end() ? nullptr : it->second.get();
+}
+
+std::vector<std::string> NodeLibrary::publicOpNames() const {
+  std::vector<std::string> names{"constant", "parameter"};
+  for (const auto& [name, op] : ops_)
+    if (!op->internal) names.push_back(name);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::unique_ptr<NodeLibrary> NodeLibrary::fromJson(const std::string& text, std::string& error) {
+  auto lib = std::unique_ptr<NodeLibrary>(new NodeLibrary);
+  JsonParseResult parsed = parseJson(text);
+  if (!parsed.value) {
+    error = parsed.error;
+    return nullptr;
+  }
+  const JsonValue* ops = parsed.value->find("ops");
+  if (!ops || !ops->isObject()) {
+    error = "the library has no 'ops' object";
+    return nullptr;
+  }
+  // Pass 1: signatures, so that bodies may name ops defined after them.
+  for (const auto& [name, def] : ops->members) {
+    auto op = std::make_unique<OpDef>();
+    op->name = name;
+    const JsonValue* primitive = def.find("primitive");
+    op->primitive = primitive && primitive->boolean;
+    const JsonValue* internal = def.find("internal");
+    op->internal = internal && internal->boolean;
+    const JsonValue* perLight = def.find("per_light");
+    op->perLight = perLight && perLight->boolean;
+    const JsonValue* inputs = def.find("inputs");
+    const JsonValue* output = def.find("output");
+    if (!inputs || !inputs->isObject() || !output || !output->isString() || !parseOutputSpec(output->string, *op)) {
+      error = "op '" + name + "' needs 'inputs' and a valid 'output'";
+      return nullptr;
+    }
+    for (const auto& [portName, spec] : inputs->members) {
+      PortDef port;
+      port.name = portName;
+      bool ok = false;
+      if (spec.isString()) {
+        ok = parsePortSpec(spec.string, port);
+      } else if (spec.isObject() && spec.find("type") && spec.find("type")->isString()) {
+        ok = parsePortSpec(spec.find("type")->string, port);
+        if (const JsonValue* d = spec.find("default")) {
+          port.optional = true;
+          DiagnosticList diags;
+          if (d->isObject() && d->find("op") && d->find("op")->isString()) {
+            port.defaultOp = d->find("op")->string;
+          } else {
+            InputValue iv;
+            ok &= readValue(*d, "", kLibraryFile, true, iv, diags) && iv.kind == InputValue::Kind::Constant;
+            port.defaultConstant = iv.constant;
+          }
+        }
+      }
+      if (!ok) {
+        error = "op '" + name + "': bad input '" + portName + "'";
+        return nullptr;
+      }
+      op->inputs.push_back(std::move(port));
+    }
+    lib->ops_.emplace(name, std::move(op));
+  }
+  // Pass 2: compound bodies.
+  for (const auto& [name, def] : ops->members) {
+    OpDef& op = *lib->ops_.at(name);
+    if (op.primitive) continue;
+    const JsonValue* nodes = def.find("nodes");
+    const JsonValue* result = def.find("result");
+    if (!nodes || !result || !result->isString()) {
+      error = "compound '" + name + "' needs 'nodes' and 'result'";
+      return nullptr;
+    }
+    auto body = std::make_shared<GraphDoc>();
+    body->file = kLibraryFile;
+    body->name = name;
+    DiagnosticList diags;
+    readNodes(*nodes, "/ops/" + name + "/nodes", kLibraryFile, true, lib.get(), *body, diags);
+    for (NodeDoc& node : body->nodes)
+      for (auto& [port, value] : node.inputs) {
+        if (value.kind == InputValue::Kind::Port && !op.port(value.port))
+          diags.error(kLibraryFile, value.pointer, "unknown interface input '" + value.port + "'");
+        resolveReference(*body, value, diags);
+      }
+    op.result = result->string;
+    if (op.result.empty() || (op.result[0] == '$' ? !op.port(op.result.substr(1)) : !body->index.count(op.result)))
+      diags.error(kLibraryFile, "/ops/" + name + "/result", "unknown result '" + op.result + "'");
+    if (diags.hasErrors()) {
+      error = diags.format();
+      return nullptr;
+    }
+    op.body = std::move(body);
+  }
+  // Pass 3: an op is per-light when its body reads a per-light op outside any light_sum.
+  std::set<std::string> visiting;
+  std::function<bool(OpDef&)> resolvePerLight = [&](OpDef& op) -> bool {
+    if (op.primitive || op.perLight) return op.perLight;
+    if (!visiting.insert(op.name).second) return false;  // compound cycles are reported by the tests
+    std::vector<char> perLight(op.body->nodes.size(), 0);
+    // Body nodes are few; iterate to a fixed point instead of sorting.
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (size_t i = 0; i < op.body->nodes.size(); ++i) {
+        const NodeDoc& n = op.body->nodes[i];
+        if (perLight[i] || n.op == "light_sum") continue;
+        bool p = n.def && resolvePerLight(const_cast<OpDef&>(*n.def));
+        for (const auto& [port, value] : n.inputs) p |= value.kind == InputValue::Kind::Node && perLight[value.node];
+        if (p) perLight[i] = changed = true;
+      }
+    }
+    op.perLight = op.result[0] != '$' && perLight[op.body->index.at(op.result)];
+    return op.perLight;
+  };
+  for (auto& [name, op] : lib->ops_) resolvePerLight(*op);
+  return lib;
+}
+
+const NodeLibrary& NodeLibrary::builtin() {
+  static const std::unique_ptr<NodeLibrary> library = [] {
+    std::string error;
+    auto lib = fromJson(kStdlibNodesJson, error);
+    if (!lib) {
+      std::fprintf(stderr, "fenyx: internal error: the built-in node library is invalid: %s\n", error.c_str());
+      std::abort();
+    }
+    return lib;
+  }();
+  return *library;
+}
+
+}  // namespace fenyx

@@ -1,0 +1,86 @@
+// The node library: every op a graph may use, read from stdlib/nodes.json (embedded at build
+// time). Primitives are implemented by the backends; compounds are graphs of other ops that the
+// compiler inlines, so the HLSL and GLSL printers and the CPU reference implement primitives only.
+#pragma once
+
+#include <array>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "types.h"
+
+namespace fenyx {
+
+struct GraphDoc;
+
+// How a port's type is constrained.
+enum class PortKind {
+  Generic,     // "T": one numeric type shared by every Generic port of the op; scalars broadcast
+  AnyNumeric,  // "N": any numeric type, independent of the other ports
+  Concrete,    // a fixed type; a float broadcasts into a vector type
+};
+
+struct ConstValue {
+  int width = 1;  // 1..4 components
+  std::array<double, 4> v{};
+};
+
+struct PortDef {
+  std::string name;
+  PortKind kind = PortKind::Concrete;
+  Type type = Type::Float;  // for Concrete
+  bool optional = false;
+  std::optional<ConstValue> defaultConstant;  // compounds: a constant default
+  std::string defaultOp;                      // compounds: an op instantiated as the default
+};
+
+enum class OutputRule {
+  Generic,     // the unified type of the Generic ports
+  Concrete,    // outputType
+  Swizzle,     // as many components as the `components` field names
+  Concat,      // the inputs' components concatenated
+  LightField,  // the type of the `field` it reads
+};
+
+struct OpDef {
+  std::string name;
+  bool primitive = false;
+  bool internal = false;  // only the stdlib may use it
+  bool perLight = false;  // its value differs per light (it must end up inside a light_sum)
+  std::vector<PortDef> inputs;
+  OutputRule outputRule = OutputRule::Concrete;
+  Type outputType = Type::Float;
+  std::shared_ptr<const GraphDoc> body;  // compounds only
+  std::string result;                    // compounds: a node id of body, or "$port"
+
+  const PortDef* port(const std::string& portName) const;
+};
+
+class NodeLibrary {
+ public:
+  // The library built into fenyx. Loaded once; an error in it is an internal error (it aborts).
+  static const NodeLibrary& builtin();
+
+  const OpDef* find(const std::string& name) const;
+  // The ops a user graph may name, sorted by name.
+  std::vector<std::string> publicOpNames() const;
+
+  // Builds a library from a document (tests use this on variations of nodes.json).
+  static std::unique_ptr<NodeLibrary> fromJson(const std::string& text, std::string& error);
+
+ private:
+  std::map<std::string, std::unique_ptr<OpDef>> ops_;
+};
+
+// The light fields that light_field reads, with their types.
+struct LightFieldInfo {
+  const char* name;
+  Type type;
+};
+const std::vector<LightFieldInfo>& lightFields();
+std::optional<int> findLightField(const std::string& name);
+
+}  // namespace fenyx

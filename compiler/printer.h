@@ -1,0 +1,31 @@
+// The GLSL 450 (Vulkan) and HLSL (shader model 5 style) printers: one statement walk over the IR,
+// with a Syntax table per language for spellings. Output is deterministic and independent of node
+// ids: temporaries are numbered in statement order and named after the op or stdlib node; comments
+// name the user node by its position in the document.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ir.h"
+#include "layout.h"
+
+namespace fenyx {
+
+enum class Language { Glsl, Hlsl };
+
+struct PrintedSource {
+  std::string text;
+  // For each line (0-based), the IR origin of the statement on it, or -1. Lets a glslang error
+  // be mapped back to the graph node that produced the failing statement.
+  std::vector<int> lineOrigins;
+};
+
+PrintedSource printVertexStage(const Layout& layout, Language language);
+PrintedSource printFragmentStage(const ir::Module& m, const Layout& layout, Language language);
+
+// A float printed so that it reads back to the same float: the shortest round-trip form,
+// independent of the locale, always with a decimal point or an exponent.
+std::string floatLiteral(double value);
+
+}  // namespace fenyx

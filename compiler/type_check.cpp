@@ -1,0 +1,279 @@
+#include "type_check.h"
+
+#include <algorithm>
+
+namespace fenyx {
+
+namespace {
+
+std::string typeText(Type t) { return std::string(typeName(t)); }
+
+// "from node 'n'" or "(constant)": where a mismatching value comes from.
+std::string source(const GraphDoc& graph, const InputValue& v) {
+  switch (v.kind) {
+    case InputValue::Kind::Node: return " from node '" + graph.nodes[v.node].id + "'";
+    case InputValue::Kind::Port: return " from input '$" + v.port + "'";
+    case InputValue::Kind::Constant: return " (constant)";
+  }
+  return {};
+}
+
+// Kahn's algorithm; on a cycle, reports each distinct cycle once, naming its nodes in order.
+bool topologicalOrder(const GraphDoc& graph, std::vector<int>& order, DiagnosticList& diags) {
+  const size_t n = graph.nodes.size();
+  std::vector<int> pending(n, 0);
+  std::vector<std::vector<int>> readers(n);
+  for (size_t i = 0; i < n; ++i)
+    for (const auto& [port, v] : graph.nodes[i].inputs)
+      if (v.kind == InputValue::Kind::Node) {
+        ++pending[i];
+        readers[v.node].push_back(int(i));
+      }
+  std::vector<int> ready;
+  for (size_t i = n; i-- > 0;)
+    if (pending[i] == 0) ready.push_back(int(i));
+  order.clear();
+  order.reserve(n);
+  while (!ready.empty()) {
+    int i = ready.back();
+    ready.pop_back();
+    order.push_back(i);
+    for (int r : readers[i])
+      if (--pending[r] == 0) ready.push_back(r);
+  }
+  if (order.size() == n) return true;
+  // Every node left has an unordered input. Walk inputs from each such node until a node repeats.
+  std::vector<int> state(n, 0);  // 0 unvisited, 1 on the current walk, 2 done
+  for (size_t start = 0; start < n; ++start) {
+    if (pending[start] == 0 || state[start] != 0) continue;
+    std::vector<int> walk;
+    int cur = int(start);
+    while (state[cur] == 0) {
+      state[cur] = 1;
+      walk.push_back(cur);
+      int next = -1;
+      for (const auto& [port, v] : graph.nodes[cur].inputs)
+        if (v.kind == InputValue::Kind::Node && pending[v.node] > 0) {
+          next = v.node;
+          break;
+        }
+      cur = next;
+      if (cur < 0) break;
+    }
+    if (cur >= 0 && state[cur] == 1) {
+      // The cycle is walk[pos..]; the walk follows inputs, so print it in data-flow order.
+      auto pos = std::find(walk.begin(), walk.end(), cur);
+      std::vector<int> cycle(pos, walk.end());
+      std::reverse(cycle.begin(), cycle.end());
+      // Start the description at the cycle's first node in document order.
+      auto first = std::min_element(cycle.begin(), cycle.end());
+      std::rotate(cycle.begin(), first, cycle.end());
+      std::string text;
+      for (int c : cycle) text += "'" + graph.nodes[c].id + "' -> ";
+      text += "'" + graph.nodes[cycle[0]].id + "'";
+      diags.error(graph.file, graph.nodes[cycle[0]].pointer, "cycle: " + text);
+    }
+    for (int w : walk) state[w] = 2;
+  }
+  return false;
+}
+
+class Checker {
+ public:
+  Checker(const GraphDoc& graph, DiagnosticList& diags, const OpDef* compound)
+      : graph_(graph), diags_(diags), compound_(compound) {}
+
+  NodeTyping check(const NodeDoc& node, const std::vector<NodeTyping>& typed) {
+    NodeTyping t;
+    if (node.op == "parameter") {
+      t.ok = true;
+      t.result = *node.parameterType;
+      return t;
+    }
+    if (node.op == "constant") {
+      t.ok = true;
+      t.result = numericType(node.constant->width);
+      return t;
+    }
+    const OpDef& op = *node.def;
+    bool ok = true, upstreamOk = true;
+    // Connected types, port by port.
+    for (const PortDef& port : op.inputs) {
+      PortTyping pt;
+      pt.port = &port;
+      pt.value = node.input(port.name);
+      if (pt.value) {
+        std::optional<Type> actual = valueType(*pt.value, typed);
+        if (!actual) {
+          upstreamOk = false;
+          continue;
+        }
+        pt.actual = *actual;
+      } else if (!port.optional) {
+        diags_.error(graph_.file, node.pointer, "missing input '" + port.name + "' of op '" + op.name + "'");
+        ok = false;
+        continue;
+      } else if (port.defaultConstant) {
+        pt.actual = numericType(port.defaultConstant->width);
+      } else if (!port.defaultOp.empty()) {
+        pt.actual = port.type;
+      } else {
+        continue;  // an absent optional port (combine)
+      }
+      t.ports.push_back(pt);
+    }
+    if (!upstreamOk || !ok) return t;
+    // The generic type T: the first vector among the generic ports, else float.
+    Type generic = Type::Float;
+    for (const PortTyping& pt : t.ports)
+      if (pt.port->kind == PortKind::Generic && componentCount(pt.actual) > 1) {
+        generic = pt.actual;
+        break;
+      }
+    for (PortTyping& pt : t.ports) {
+      const std::string where = pt.value ? pt.value->pointer : node.pointer;
+      const std::string from = pt.value ? source(graph_, *pt.value) : std::string(" (default)");
+      switch (pt.port->kind) {
+        case PortKind::Generic:
+          if (!isNumeric(pt.actual)) {
+            diags_.error(graph_.file, where, "expected a numeric value, got " + typeText(pt.actual) + from);
+            ok = false;
+          } else if (pt.actual != Type::Float && pt.actual != generic) {
+            diags_.error(graph_.file, where, "expected " + typeText(generic) + ", got " + typeText(pt.actual) + from);
+            ok = false;
+          }
+          pt.target = generic;
+          break;
+        case PortKind::AnyNumeric:
+          if (!isNumeric(pt.actual)) {
+            diags_.error(graph_.file, where, "expected a numeric value, got " + typeText(pt.actual) + from);
+            ok = false;
+          }
+          pt.target = pt.actual;
+          break;
+        case PortKind::Concrete:
+          if (pt.actual != pt.port->type && !(pt.actual == Type::Float && isNumeric(pt.port->type))) {
+            diags_.error(graph_.file, where,
+                         "expected " + typeText(pt.port->type) + ", got " + typeText(pt.actual) + from);
+            ok = false;
+          }
+          pt.target = pt.port->type;
+          break;
+      }
+    }
+    if (!ok) return t;
+    switch (op.outputRule) {
+      case OutputRule::Generic: t.result = generic; break;
+      case OutputRule::Concrete: t.result = op.outputType; break;
+      case OutputRule::LightField: t.result = lightFields()[node.lightField].type; break;
+      case OutputRule::Swizzle: {
+        const int width = componentCount(t.ports[0].actual);
+        for (char c : node.components) {
+          const int index = c == 'x' || c == 'r' ? 0 : c == 'y' || c == 'g' ? 1 : c == 'z' || c == 'b' ? 2 : 3;
+          if (index >= width) {
+            diags_.error(graph_.file, node.pointer + "/components",
+                         std::string("component '") + c + "' is out of range for " + typeText(t.ports[0].actual));
+            return t;
+          }
+        }
+        t.result = numericType(int(node.components.size()));
+        break;
+      }
+      case OutputRule::Concat: {
+        int width = 0;
+        for (const PortTyping& pt : t.ports) width += componentCount(pt.actual);
+        if (t.ports.empty()) {
+          diags_.error(graph_.file, node.pointer, "combine needs at least one of the inputs x, y, z, w");
+          return t;
+        }
+        if (width < 2 || width > 4) {
+          diags_.error(graph_.file, node.pointer,
+                       "combine makes " + std::to_string(width) + " components; it needs 2 to 4");
+          return t;
+        }
+        t.result = numericType(width);
+        break;
+      }
+    }
+    t.ok = true;
+    return t;
+  }
+
+ private:
+  std::optional<Type> valueType(const InputValue& v, const std::vector<NodeTyping>& typed) {
+    switch (v.kind) {
+      case InputValue::Kind::Constant: return numericType(v.constant.width);
+      case InputValue::Kind::Node:
+        if (!typed[v.node].ok) return std::nullopt;
+        return typed[v.node].result;
+      case InputValue::Kind::Port: {
+        const PortDef* p = compound_ ? compound_->port(v.port) : nullptr;
+        if (!p) return std::nullopt;
+        return p->type;
+      }
+    }
+    return std::nullopt;
+  }
+
+  const GraphDoc& graph_;
+  DiagnosticList& diags_;
+  const OpDef* compound_;
+};
+
+}  // namespace
+
+std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diags, const OpDef* compound) {
+  const size_t errorsBefore = diags.errorCount();
+  GraphTyping result;
+  if (!topologicalOrder(graph, result.order, diags)) return std::nullopt;
+  result.nodes.resize(graph.nodes.size());
+  // Type in topological order, but report in document order.
+  std::vector<DiagnosticList> perNode(graph.nodes.size());
+  for (int i : result.order) {
+    Checker checker(graph, perNode[i], compound);
+    result.nodes[i] = checker.check(graph.nodes[i], result.nodes);
+  }
+  for (const DiagnosticList& d : perNode) diags.append(d);
+  // Per-light values: light_sum ends them.
+  for (int i : result.order) {
+    const NodeDoc& n = graph.nodes[i];
+    if (n.op == "light_sum") continue;
+    bool p = n.def && n.def->perLight;
+    for (const auto& [port, v] : n.inputs) p |= v.kind == InputValue::Kind::Node && result.nodes[v.node].perLight;
+    result.nodes[i].perLight = p;
+  }
+  // A per-light value that reaches the output without passing a light_sum is an error, reported at
+  // the per-light ops it comes from.
+  if (graph.output.node >= 0) {
+    std::vector<char> seen(graph.nodes.size(), 0);
+    std::vector<int> stack{graph.output.node};
+    seen[graph.output.node] = 1;
+    while (!stack.empty()) {
+      int i = stack.back();
+      stack.pop_back();
+      const NodeDoc& n = graph.nodes[i];
+      if (n.op == "light_sum" || !result.nodes[i].perLight) continue;
+      for (const auto& [port, v] : n.inputs)
+        if (v.kind == InputValue::Kind::Node && !seen[v.node]) {
+          seen[v.node] = 1;
+          stack.push_back(v.node);
+        }
+    }
+    for (size_t i = 0; i < graph.nodes.size(); ++i) {
+      const NodeDoc& n = graph.nodes[i];
+      if (seen[i] && n.def && n.def->perLight)
+        diags.error(graph.file, n.pointer,
+                    "'" + n.op + "' is a per-light op: it can only be used inside a light_sum");
+    }
+    const NodeTyping& out = result.nodes[graph.output.node];
+    if (out.ok && out.result != Type::Surface && out.result != Type::Float4)
+      diags.error(graph.file, graph.output.pointer,
+                  "expected a surface or a float4, got " + typeText(out.result) + " from node '" +
+                      graph.nodes[graph.output.node].id + "'");
+    result.outputType = out.result;
+  }
+  if (diags.errorCount() != errorsBefore) return std::nullopt;
+  return result;
+}
+
+}  // namespace fenyx

@@ -1,0 +1,38 @@
+#!/usr/bin/env python3
+"""Writes the example textures of graphs/textures/ (RGBA8 PNGs), with the standard library only."""
+import os
+import struct
+import zlib
+
+
+def write_png(path, width, height, pixel):
+    rows = b"".join(b"\x00" + b"".join(bytes(pixel(x, y)) for x in range(width)) for y in range(height))
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+
+    png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0))
+    png += chunk(b"IDAT", zlib.compress(rows, 9)) + chunk(b"IEND", b"")
+    with open(path, "wb") as f:
+        f.write(png)
+
+
+def main():
+    out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "graphs", "textures")
+    os.makedirs(out, exist_ok=True)
+    # 8x8 cells of 8 texels: warm and cool, so orientation and tiling show.
+    write_png(os.path.join(out, "checker.png"), 64, 64,
+              lambda x, y: (230, 140, 40, 255) if ((x // 8) + (y // 8)) % 2 == 0 else (40, 90, 200, 255))
+    # Specular mask: a bright disc in the middle, dull outside.
+    def mask(x, y):
+        d = ((x - 31.5) ** 2 + (y - 31.5) ** 2) ** 0.5
+        v = 255 if d < 20 else 30
+        return (v, v, v, 255)
+    write_png(os.path.join(out, "specular_mask.png"), 64, 64, mask)
+    # A 4x4 texture with distinct texels, for 1:1 texel-to-pixel tests.
+    write_png(os.path.join(out, "texels4.png"), 4, 4,
+              lambda x, y: (x * 60 + 15, y * 60 + 15, (x + y) * 25 + 10, 255))
+
+
+if __name__ == "__main__":
+    main()
