@@ -1,6 +1,7 @@
 // An 8-bit RGBA image, rows top to bottom, as stored in a PNG and as read back from Vulkan.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 

@@ -1,0 +1,132 @@
+#include "image/png.h"
+
+#include <stb/stb_image.h>
+#include <stb/stb_image_write.h>
+
+#include <climits>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <system_error>
+#include <vector>
+
+#include "scene/file_io.h"
+
+namespace fenyx {
+namespace {
+
+constexpr unsigned char kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
+
+struct StbiFree {
+  void operator()(unsigned char* p) const { stbi_image_free(p); }
+};
+
+uint32_t bigEndian32(const unsigned char* p) {
+  return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | uint32_t(p[3]);
+}
+
+std::string stbReason() {
+  const char* reason = stbi_failure_reason();
+  return reason ? std::string(" (") + reason + ")" : std::string();
+}
+
+void appendBytes(void* context, void* data, int size) {
+  auto* out = static_cast<std::vector<unsigned char>*>(context);
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  out->insert(out->end(), bytes, bytes + size);
+}
+
+}  // namespace
+
+bool readPng(const std::string& path, Image& out, std::string& error, uint32_t maxDimension) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) {
+    error = "file not found";
+    return false;
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    error = "not a regular file";
+    return false;
+  }
+  FilePtr file(std::fopen(path.c_str(), "rb"));
+  if (!file) {
+    error = "cannot open file";
+    return false;
+  }
+  // The signature and the IHDR chunk's size fields come first in every PNG. Reading them here
+  // rejects other formats (stb_image would decode JPEG or BMP too) and gives zero or oversized
+  // dimensions a clear message before anything is decoded.
+  unsigned char header[24];
+  const size_t got = std::fread(header, 1, sizeof header, file.get());
+  if (got < sizeof kPngSignature || std::memcmp(header, kPngSignature, sizeof kPngSignature) != 0) {
+    error = "not a png file";
+    return false;
+  }
+  if (got < sizeof header) {
+    error = "corrupt png (the file ends inside its header)";
+    return false;
+  }
+  if (std::memcmp(header + 12, "IHDR", 4) != 0) {
+    error = "corrupt png header (the first chunk is not IHDR)";
+    return false;
+  }
+  const uint32_t headerW = bigEndian32(header + 16), headerH = bigEndian32(header + 20);
+  if (headerW == 0 || headerH == 0) {
+    error = "png has zero size (" + std::to_string(headerW) + "x" + std::to_string(headerH) + ")";
+    return false;
+  }
+  if (headerW > maxDimension || headerH > maxDimension) {
+    error = "png is " + std::to_string(headerW) + "x" + std::to_string(headerH) +
+            ", larger than the maximum dimension " + std::to_string(maxDimension);
+    return false;
+  }
+  std::rewind(file.get());
+  int w = 0, h = 0, channels = 0;
+  if (!stbi_info_from_file(file.get(), &w, &h, &channels) || uint32_t(w) != headerW ||
+      uint32_t(h) != headerH) {
+    error = "corrupt png header" + stbReason();
+    return false;
+  }
+  std::unique_ptr<unsigned char, StbiFree> pixels(stbi_load_from_file(file.get(), &w, &h, &channels, 4));
+  if (!pixels) {
+    error = "corrupt png" + stbReason();
+    return false;
+  }
+  out.width = uint32_t(w);
+  out.height = uint32_t(h);
+  out.rgba.assign(pixels.get(), pixels.get() + size_t(w) * size_t(h) * 4);
+  return true;
+}
+
+bool writePng(const std::string& path, const Image& img, std::string& error) {
+  if (img.width == 0 || img.height == 0) {
+    error = "cannot write an image of zero size";
+    return false;
+  }
+  // stb_image_write takes int sizes and an int row stride.
+  if (img.width > uint32_t(INT_MAX / 4) || img.height > uint32_t(INT_MAX)) {
+    error = "image is too large to write";
+    return false;
+  }
+  if (img.rgba.size() != size_t(img.width) * img.height * 4) {
+    error = "image data has " + std::to_string(img.rgba.size()) + " bytes, expected " +
+            std::to_string(size_t(img.width) * img.height * 4);
+    return false;
+  }
+  std::vector<unsigned char> encoded;
+  if (!stbi_write_png_to_func(appendBytes, &encoded, int(img.width), int(img.height), 4, img.rgba.data(),
+                              int(img.width) * 4)) {
+    error = "png encoding failed";
+    return false;
+  }
+  return writeFileAtomic(path, encoded.data(), encoded.size(), error);
+}
+
+}  // namespace fenyx

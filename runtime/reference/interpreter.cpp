@@ -1,0 +1,124 @@
+#include "reference/interpreter.h"
+
+#include <cmath>
+
+namespace fenyx::reference {
+
+namespace {
+
+ir::Value vec3(const math::Vec3& v) {
+  ir::Value r;
+  r.v = {v[0], v[1], v[2], 0};
+  return r;
+}
+
+ir::Value vec4(const math::Vec4& v) {
+  ir::Value r;
+  r.v = v;
+  return r;
+}
+
+ir::Value scalar(double x) {
+  ir::Value r;
+  r.v[0] = x;
+  return r;
+}
+
+}  // namespace
+
+std::array<double, 4> sampleBilinearRepeat(const Image& image, double u, double v) {
+  const double x = u * image.width - 0.5, y = v * image.height - 0.5;
+  const double fx = std::floor(x), fy = std::floor(y);
+  const double ax = x - fx, ay = y - fy;
+  auto wrap = [](double i, uint32_t n) {
+    const long long m = (long long)(std::fmod(i, double(n)));
+    return uint32_t(m < 0 ? m + n : m) % n;
+  };
+  const uint32_t x0 = wrap(fx, image.width), x1 = wrap(fx + 1, image.width);
+  const uint32_t y0 = wrap(fy, image.height), y1 = wrap(fy + 1, image.height);
+  std::array<double, 4> out{};
+  for (int c = 0; c < 4; ++c) {
+    const double t00 = image.pixel(x0, y0)[c], t10 = image.pixel(x1, y0)[c];
+    const double t01 = image.pixel(x0, y1)[c], t11 = image.pixel(x1, y1)[c];
+    const double top = t00 + (t10 - t00) * ax, bottom = t01 + (t11 - t01) * ax;
+    out[c] = (top + (bottom - top) * ay) / 255.0;
+  }
+  return out;
+}
+
+Interpreter::Interpreter(const ShadingInputs& inputs) : in_(inputs), values_(inputs.module->insts.size()) {}
+
+ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const LightValues* light) const {
+  switch (inst.op) {
+    case ir::Op::Constant: {
+      ir::Value r;
+      r.v = inst.value;
+      r.b = inst.value[0] != 0.0;
+      return r;
+    }
+    case ir::Op::Parameter: {
+      ir::Value r;
+      r.v = in_.parameters[inst.index];
+      return r;
+    }
+    case ir::Op::Texture: return {};
+    case ir::Op::Uv: return ir::Value{{f.uv[0], f.uv[1], 0, 0}, false};
+    case ir::Op::WorldPosition: return vec3(f.worldPosition);
+    case ir::Op::InterpolatedNormal: return vec3(f.worldNormal);
+    case ir::Op::EyePosition: return vec3(in_.eyePosition);
+    case ir::Op::AmbientLight: return vec4(in_.ambientLight);
+    case ir::Op::LightField:
+    case ir::Op::LightUniform: {
+      const LightValues& l = inst.op == ir::Op::LightField ? *light : in_.lights[inst.index];
+      const std::string name = lightFields()[inst.op == ir::Op::LightField ? inst.index : inst.field].name;
+      if (name == "type") return scalar(l.type);
+      if (name == "position") return vec3(l.position);
+      if (name == "direction") return vec3(l.direction);
+      if (name == "diffuse") return vec4(l.diffuse);
+      if (name == "specular") return vec4(l.specular);
+      if (name == "attenuation") return vec3(l.attenuation);
+      if (name == "cos_outer") return scalar(l.cosOuter);
+      return scalar(l.cosInner);
+    }
+    default: return {};
+  }
+}
+
+void Interpreter::runBlock(uint32_t block, const FragmentInputs& f, const LightValues* light) {
+  const ir::Module& m = *in_.module;
+  for (ir::ValueId id : m.blocks[block].insts) {
+    const ir::Inst& inst = m.insts[id];
+    if (inst.op == ir::Op::LightSum) {
+      ir::Value sum;
+      for (const LightValues& l : in_.lights) {
+        runBlock(inst.index, f, &l);
+        const ir::Value& v = values_[inst.args[0]];
+        for (int c = 0; c < 4; ++c) sum.v[c] += v.v[c];
+      }
+      values_[id] = sum;
+      continue;
+    }
+    if (inst.op == ir::Op::Sample) {
+      const ir::Inst& tex = m.insts[inst.args[0]];
+      const ir::Value& uv = values_[inst.args[1]];
+      ir::Value r;
+      r.v = sampleBilinearRepeat(*in_.textures[tex.index], uv.v[0], uv.v[1]);
+      values_[id] = r;
+      continue;
+    }
+    if (!ir::isPure(inst.op)) {
+      values_[id] = leaf(inst, f, light);
+      continue;
+    }
+    ir::Value args[4];
+    for (int a = 0; a < inst.argc; ++a) args[a] = values_[inst.args[a]];
+    ir::evaluate(inst, args, m, values_[id]);
+  }
+}
+
+std::array<double, 4> Interpreter::shade(const FragmentInputs& fragment) {
+  runBlock(0, fragment, nullptr);
+  return values_[in_.module->output].v;
+}
+
+}  // namespace fenyx::reference

@@ -1,0 +1,56 @@
+// The CPU reference's shader: interprets a material's IR for one fragment in double precision.
+// It shares the loader and the IR with the compiler but none of the GLSL/HLSL printing, so a
+// printer bug shows up as a pixel difference. It runs the IR before optimization, light blocks
+// looped over the scene's lights, so the passes are checked by pixels too.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "image/image.h"
+#include "ir.h"
+#include "ir_eval.h"
+#include "math/linalg.h"
+
+namespace fenyx::reference {
+
+// One light as the light_field op reads it (formats-v1 section 2 values; type 0/1/2 as in the IR).
+struct LightValues {
+  double type = 0;
+  math::Vec3 position{}, direction{0, 0, -1}, attenuation{1, 0, 0};
+  math::Vec4 diffuse{1, 1, 1, 1}, specular{1, 1, 1, 1};
+  double cosOuter = 0, cosInner = 1;
+};
+
+struct ShadingInputs {
+  const ir::Module* module = nullptr;
+  std::vector<std::array<double, 4>> parameters;  // by parameter index (numeric ones)
+  std::vector<const Image*> textures;             // by parameter index (texture ones)
+  std::vector<LightValues> lights;
+  math::Vec3 eyePosition{};
+  math::Vec4 ambientLight{0, 0, 0, 1};
+};
+
+struct FragmentInputs {
+  math::Vec3 worldPosition{}, worldNormal{};
+  std::array<double, 2> uv{};
+};
+
+class Interpreter {
+ public:
+  explicit Interpreter(const ShadingInputs& inputs);
+  std::array<double, 4> shade(const FragmentInputs& fragment);
+
+ private:
+  void runBlock(uint32_t block, const FragmentInputs& f, const LightValues* light);
+  ir::Value leaf(const ir::Inst& inst, const FragmentInputs& f, const LightValues* light) const;
+
+  const ShadingInputs& in_;
+  std::vector<ir::Value> values_;
+};
+
+// Bilinear filtering with repeat wrapping at mip level 0, as Vulkan samples with a linear
+// sampler: texel centres at (i + 0.5) / size, RGBA8 unorm read as byte / 255.
+std::array<double, 4> sampleBilinearRepeat(const Image& image, double u, double v);
+
+}  // namespace fenyx::reference

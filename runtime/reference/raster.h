@@ -1,0 +1,58 @@
+// Software triangle rasterizer of the CPU reference renderer. It follows the Vulkan rasterization rules
+// (spec chapter "Rasterization") for a viewport (0, 0, W, H) with depth range [0, 1], no culling, no
+// multisampling and depthClamp off, in double precision, so that its pixels can be compared with lavapipe's.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "image/image.h"
+#include "math/linalg.h"
+
+namespace fenyx::reference {
+
+// A vertex as the vertex shader would output it: clip-space position (Vulkan conventions: NDC y points
+// down, 0 <= z <= w is visible) plus any number of varyings (the same count for all vertices).
+struct RasterVertex {
+  math::Vec4 clip;
+  std::vector<double> varyings;
+};
+
+// The visible fragment of one pixel. `varyings` (perspective-correct) is valid only during the shade call.
+struct Fragment {
+  uint32_t x, y;  // pixel; sampled at its centre (x + 0.5, y + 0.5)
+  double depth;   // framebuffer depth in [0, 1]
+  const double* varyings;
+  size_t varyingCount;
+};
+
+struct RasterTarget {
+  uint32_t width, height;  // each at most kMaxTargetSize
+};
+
+struct RasterStats {
+  size_t trianglesIn = 0;       // index triples read
+  size_t trianglesClipped = 0;  // input triangles cut or dropped by clipping (0 <= z <= w, w > 0, guard band)
+  size_t fragmentsShaded = 0;   // calls of `shade`: one per covered pixel
+};
+
+// Largest width or height accepted; keeps the fixed-point edge functions far from int64 overflow.
+inline constexpr uint32_t kMaxTargetSize = 1u << 16;
+
+// Rasterizes an indexed triangle list. For every pixel, the visible fragment (depth test LESS against a
+// depth buffer cleared to 1.0, so among equal depths the earlier triangle wins) is shaded exactly once by
+// `shade`, which returns rgba in any range; the result is clamped to [0,1] (NaN becomes 0) and stored as
+// 8-bit unorm with round-to-nearest into `color` (which the caller pre-fills with the background). If
+// `coverage` is non-null it receives width*height bytes, 1 where a fragment was written.
+// Triangles with a non-finite clip coordinate are dropped. Pixels are shaded in row-major order.
+// Throws std::invalid_argument if `color` does not match `target`, the target is too large, the index count
+// is not a multiple of 3 or the varying counts differ, and std::out_of_range for an index past the vertices.
+RasterStats rasterize(const std::vector<RasterVertex>& vertices, const std::vector<uint32_t>& indices,
+                      const RasterTarget& target,
+                      const std::function<std::array<double, 4>(const Fragment&)>& shade, Image& color,
+                      std::vector<uint8_t>* coverage = nullptr);
+
+}  // namespace fenyx::reference

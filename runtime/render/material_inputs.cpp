@@ -1,0 +1,92 @@
+#include "render/material_inputs.h"
+
+#include <cfloat>
+#include <cmath>
+
+#include "image/png.h"
+
+namespace fenyx {
+
+namespace {
+
+bool readNumbers(const nlohmann::ordered_json& v, int width, std::array<double, 4>& out, std::string& problem) {
+  auto finite = [](const nlohmann::ordered_json& x) {
+    return x.is_number() && std::isfinite(x.get<double>()) && std::abs(x.get<double>()) <= double(FLT_MAX);
+  };
+  if (finite(v)) {
+    out.fill(v.get<double>());
+    return true;
+  }
+  if (v.is_array() && int(v.size()) == width) {
+    for (int i = 0; i < width; ++i) {
+      if (!finite(v[size_t(i)])) {
+        problem = "element " + std::to_string(i) + " is not a finite number";
+        return false;
+      }
+      out[size_t(i)] = v[size_t(i)].get<double>();
+    }
+    return true;
+  }
+  problem = "expected a number or " + std::to_string(width) + " numbers";
+  return false;
+}
+
+}  // namespace
+
+std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, const Scene& scene,
+                                                    uint32_t maxTextureDimension, DiagnosticList& diags) {
+  const size_t errorsBefore = diags.errorCount();
+  const auto& params = material.module.parameters;
+  MaterialInputs inputs;
+  inputs.numbers.resize(params.size());
+  inputs.textures.resize(params.size());
+  std::vector<std::string> texturePaths(params.size());
+  std::vector<std::pair<std::string, std::string>> textureSource(params.size());  // file, pointer
+  for (size_t i = 0; i < params.size(); ++i) {
+    inputs.numbers[i] = params[i].defaultValue.v;
+    texturePaths[i] = params[i].textureDefault;
+    textureSource[i] = {material.graph.file, params[i].pointer + "/default"};
+  }
+  for (const ParameterOverride& o : scene.parameters) {
+    size_t index = params.size();
+    for (size_t i = 0; i < params.size(); ++i)
+      if (params[i].name == o.name) index = i;
+    if (index == params.size()) {
+      std::string names;
+      for (const auto& p : params) names += (names.empty() ? "" : ", ") + p.name;
+      diags.error(scene.path, o.pointer,
+                  "the material has no parameter '" + o.name + "' (parameters: " + (names.empty() ? "none" : names) +
+                      ")");
+      continue;
+    }
+    const ir::Parameter& p = params[index];
+    if (p.type == Type::Texture2D) {
+      if (!o.value.is_string() || o.resolvedPath.empty()) {
+        diags.error(scene.path, o.pointer, "'" + o.name + "' is a texture2d parameter: expected a PNG path");
+        continue;
+      }
+      texturePaths[index] = o.resolvedPath;
+      textureSource[index] = {scene.path, o.pointer};
+      continue;
+    }
+    std::string problem;
+    if (!readNumbers(o.value, componentCount(p.type), inputs.numbers[index], problem))
+      diags.error(scene.path, o.pointer,
+                  "'" + o.name + "' is a " + std::string(typeName(p.type)) + " parameter: " + problem);
+  }
+  for (size_t i = 0; i < params.size(); ++i) {
+    if (params[i].type != Type::Texture2D) continue;
+    if (texturePaths[i].empty()) {
+      diags.error(material.graph.file, params[i].pointer,
+                  "texture parameter '" + params[i].name + "' has no default and the scene gives no PNG for it");
+      continue;
+    }
+    std::string error;
+    if (!readPng(texturePaths[i], inputs.textures[i], error, maxTextureDimension))
+      diags.error(textureSource[i].first, textureSource[i].second, error);
+  }
+  if (diags.errorCount() != errorsBefore) return std::nullopt;
+  return inputs;
+}
+
+}  // namespace fenyx

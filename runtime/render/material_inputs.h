@@ -1,0 +1,26 @@
+// The values a material's parameters take in a scene: the graph's defaults, overridden by the
+// scene's `parameters`, with textures loaded from PNG. Shared by the Vulkan and the CPU paths.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "compile.h"
+#include "diagnostics.h"
+#include "image/image.h"
+#include "scene/scene.h"
+
+namespace fenyx {
+
+struct MaterialInputs {
+  std::vector<std::array<double, 4>> numbers;  // by parameter index (numeric parameters)
+  std::vector<Image> textures;                 // by parameter index (texture parameters; others empty)
+};
+
+// Reports an unknown parameter name, a value of the wrong shape, a texture parameter without a
+// path, and a missing or corrupt PNG, each at the place in the document that named it.
+std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, const Scene& scene,
+                                                    uint32_t maxTextureDimension, DiagnosticList& diags);
+
+}  // namespace fenyx

@@ -1,0 +1,101 @@
+#include "render/render.h"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "compile.h"
+#include "reference/cpu_renderer.h"
+#include "render/material_inputs.h"
+#include "render/scene_uniforms.h"
+#include "scene/scene.h"
+
+namespace fenyx {
+
+namespace {
+
+constexpr uint32_t kCpuMaxImageDimension = 16384;
+constexpr uint32_t kDynamicLightsDefault = 8;
+
+}  // namespace
+
+Renderer::Renderer() = default;
+Renderer::~Renderer() = default;
+
+vk::Context* Renderer::context(bool validation, std::string& error) {
+  if (!contextTried_) {
+    contextTried_ = true;
+    vk::ContextOptions options;
+    options.validation = validation;
+    context_ = vk::Context::create(options, &contextError_);
+  }
+  error = contextError_;
+  return context_.get();
+}
+
+std::vector<std::string> Renderer::validationMessages() const {
+  return context_ ? context_->validationMessages() : std::vector<std::string>{};
+}
+
+bool Renderer::validationEnabled() const { return context_ && context_->validationEnabled(); }
+
+RenderResult Renderer::render(const std::string& scenePath, const RenderOptions& options) {
+  RenderResult result;
+  auto fail = [&](RenderStatus s) {
+    result.status = s;
+    return std::move(result);
+  };
+  vk::Context* ctx = nullptr;
+  uint32_t maxDimension = kCpuMaxImageDimension;
+  if (options.via != RenderPath::Cpu) {
+    ctx = context(options.validation, result.deviceError);
+    if (!ctx) return fail(RenderStatus::InternalError);
+    maxDimension = ctx->maxImageDimension2D();
+  }
+  SceneLimits limits;
+  limits.maxImageDimension = maxDimension;
+  std::optional<Scene> scene = loadScene(scenePath, result.diags, limits);
+  if (!scene) return fail(RenderStatus::InputError);
+  DiagnosticList materialDiags;
+  std::optional<Material> material = loadMaterial(scene->materialPath, materialDiags);
+  result.diags.append(materialDiags);
+  if (!material) {
+    result.diags.error(scenePath, "/material", "the material '" + scene->materialPath + "' has errors");
+    return fail(RenderStatus::InputError);
+  }
+  std::optional<MaterialInputs> inputs = resolveMaterialInputs(*material, *scene, maxDimension, result.diags);
+  if (!inputs) return fail(RenderStatus::InputError);
+
+  if (options.via == RenderPath::Cpu) {
+    result.image = reference::renderCpu(*scene, *material, *inputs, &result.coverage);
+    return result;
+  }
+  CompileOptions compile;
+  if (options.staticLights) {
+    compile.lights.dynamic = false;
+    for (const Light& l : scene->lights) compile.lights.staticTypes.push_back(lightTypeCode(l.type));
+  } else {
+    compile.lights.maxLights = std::max<uint32_t>(kDynamicLightsDefault, uint32_t(scene->lights.size()));
+  }
+  CompileResult compiled = compileMaterial(*material, compile);
+  result.diags.append(compiled.diags);
+  if (!compiled.output) return fail(RenderStatus::InternalError);
+  const CompiledMaterial& out = *compiled.output;
+  const nlohmann::ordered_json layout = nlohmann::ordered_json::parse(out.layoutJson);
+  vk::DrawRequest request;
+  const bool glsl = options.via == RenderPath::Glsl;
+  request.vertexSpirv = glsl ? &out.glslVertexSpirv : &out.hlslVertexSpirv;
+  request.fragmentSpirv = glsl ? &out.glslFragmentSpirv : &out.hlslFragmentSpirv;
+  request.layout = &layout;
+  request.uniforms = sceneUniforms(out.layout, *scene, *material, *inputs);
+  for (const TextureBinding& t : out.layout.textures) request.textures[t.name] = &inputs->textures[t.parameter];
+  request.mesh = &scene->mesh;
+  request.width = scene->width;
+  request.height = scene->height;
+  for (int c = 0; c < 4; ++c) request.background[size_t(c)] = float(scene->background[size_t(c)]);
+  Image image;
+  if (!ctx->draw(request, &image, &result.deviceError, &result.timings)) return fail(RenderStatus::InternalError);
+  result.image = std::move(image);
+  return result;
+}
+
+}  // namespace fenyx

@@ -1,0 +1,52 @@
+// `fenyx render` as a library: a scene file to an image through the GLSL path, the HLSL path
+// (both on Vulkan/lavapipe with the compiler's SPIR-V and layout) or the CPU reference.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "diagnostics.h"
+#include "image/image.h"
+#include "vulkan/renderer.h"
+
+namespace fenyx {
+
+enum class RenderPath { Glsl, Hlsl, Cpu };
+
+struct RenderOptions {
+  RenderPath via = RenderPath::Glsl;
+  bool staticLights = true;  // shaders specialized to the scene's lights; false: the dynamic array
+  bool validation = false;   // Vulkan validation layer, when installed
+};
+
+enum class RenderStatus { Ok = 0, InputError = 1, InternalError = 3 };
+
+struct RenderResult {
+  RenderStatus status = RenderStatus::Ok;
+  DiagnosticList diags;    // input errors (and compiler bugs, as internal errors)
+  std::string deviceError; // one line, for device failures
+  std::optional<Image> image;
+  std::vector<uint8_t> coverage;  // CPU path: 1 where the mesh covers a pixel
+  vk::Timings timings;
+};
+
+// Keeps one Vulkan context for all the scenes it renders (created on first GPU use).
+class Renderer {
+ public:
+  Renderer();
+  ~Renderer();
+  RenderResult render(const std::string& scenePath, const RenderOptions& options);
+  // The context's validation messages so far (empty without validation).
+  std::vector<std::string> validationMessages() const;
+  bool validationEnabled() const;
+
+ private:
+  vk::Context* context(bool validation, std::string& error);
+  std::unique_ptr<vk::Context> context_;
+  std::string contextError_;
+  bool contextTried_ = false;
+};
+
+}  // namespace fenyx

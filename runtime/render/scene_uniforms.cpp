@@ -1,0 +1,53 @@
+#include "render/scene_uniforms.h"
+
+namespace fenyx {
+
+int lightTypeCode(LightType type) { return type == LightType::Directional ? 0 : type == LightType::Point ? 1 : 2; }
+
+namespace {
+
+std::vector<double> matrix(const math::Mat4& m) { return std::vector<double>(m.m.begin(), m.m.end()); }
+
+}  // namespace
+
+std::map<std::string, std::vector<double>> sceneUniforms(const Layout& layout, const Scene& scene,
+                                                         const Material& material, const MaterialInputs& inputs) {
+  std::map<std::string, std::vector<double>> u;
+  const std::string frame = std::string(kFrameBlock) + ".";
+  u[frame + "world"] = matrix(scene.world);
+  u[frame + "worldViewProjection"] = matrix(scene.viewProjection * scene.world);
+  u[frame + "normalMatrix"] = matrix(scene.normalMatrix);
+  u[frame + "eyePosition"] = {scene.camera.eye[0], scene.camera.eye[1], scene.camera.eye[2]};
+  u[frame + "ambientLight"] = {scene.ambient[0], scene.ambient[1], scene.ambient[2], scene.ambient[3]};
+  if (layout.block(kLightsBlock)) {
+    const std::string lights = std::string(kLightsBlock) + ".";
+    u[lights + "lightCount"] = {double(scene.lights.size())};
+    auto& position = u[lights + "lightPosition"];
+    auto& direction = u[lights + "lightDirection"];
+    auto& diffuse = u[lights + "lightDiffuse"];
+    auto& specular = u[lights + "lightSpecular"];
+    auto& attenuation = u[lights + "lightAttenuation"];
+    auto& params = u[lights + "lightParams"];
+    for (const Light& l : scene.lights) {
+      position.insert(position.end(), {l.position[0], l.position[1], l.position[2], 1});
+      direction.insert(direction.end(), {l.direction[0], l.direction[1], l.direction[2], 0});
+      diffuse.insert(diffuse.end(), l.diffuse.begin(), l.diffuse.end());
+      specular.insert(specular.end(), l.specular.begin(), l.specular.end());
+      attenuation.insert(attenuation.end(), {l.attenuation[0], l.attenuation[1], l.attenuation[2], 0});
+      params.insert(params.end(), {double(lightTypeCode(l.type)), l.cosOuter, l.cosInner, 0});
+    }
+  }
+  if (const UniformBlock* block = layout.block(kMaterialBlock)) {
+    const auto& parameters = material.module.parameters;
+    for (const BlockMember& m : block->members)
+      for (size_t i = 0; i < parameters.size(); ++i)
+        if (parameters[i].name == m.name) {
+          const auto& v = inputs.numbers[i];
+          u[std::string(kMaterialBlock) + "." + m.name] =
+              std::vector<double>(v.begin(), v.begin() + componentCount(parameters[i].type));
+        }
+  }
+  return u;
+}
+
+}  // namespace fenyx

@@ -1,0 +1,21 @@
+// The uniform values of a scene, keyed "Block.member" as the Vulkan renderer takes them: what an
+// engine would write into the buffers that NAME.layout.json describes.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "layout.h"
+#include "render/material_inputs.h"
+#include "scene/scene.h"
+
+namespace fenyx {
+
+std::map<std::string, std::vector<double>> sceneUniforms(const Layout& layout, const Scene& scene,
+                                                         const Material& material, const MaterialInputs& inputs);
+
+// Light type codes, as the compiler's light_field 'type' reads them.
+int lightTypeCode(LightType type);
+
+}  // namespace fenyx

@@ -1,0 +1,122 @@
+#include "scene/file_io.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+namespace fenyx {
+namespace {
+
+// strerror's text, lower-cased so that it reads as part of a diagnostic message.
+std::string errnoText(int err) {
+  std::string s = std::strerror(err);
+  if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z') s[0] = char(s[0] - 'A' + 'a');
+  return s;
+}
+
+bool writeAll(int fd, const void* data, size_t size, int& err) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    ssize_t n = ::write(fd, p, size);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      err = errno;
+      return false;
+    }
+    p += n;
+    size -= size_t(n);
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string describeSize(uint64_t bytes) {
+  constexpr uint64_t kMiB = 1024 * 1024;
+  if (bytes >= kMiB && bytes % kMiB == 0) return std::to_string(bytes / kMiB) + " MiB";
+  return std::to_string(bytes) + " bytes";
+}
+
+bool readFileCapped(const std::string& path, uint64_t maxBytes, std::string& out, std::string& error) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) {
+    error = "file not found";
+    return false;
+  }
+  if (std::filesystem::is_directory(status)) {
+    error = "is a directory, not a file";
+    return false;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = "cannot open file: " + errnoText(errno);
+    return false;
+  }
+  // Read in chunks rather than trusting a size query, so pipes and growing files are capped too.
+  std::string data;
+  char chunk[65536];
+  while (in) {
+    in.read(chunk, sizeof chunk);
+    data.append(chunk, size_t(in.gcount()));
+    if (data.size() > maxBytes) {
+      error = "file is larger than " + describeSize(maxBytes);
+      return false;
+    }
+  }
+  if (in.bad()) {
+    error = "cannot read file";
+    return false;
+  }
+  out = std::move(data);
+  return true;
+}
+
+bool writeFileAtomic(const std::string& path, const void* data, size_t size, std::string& error) {
+  const std::filesystem::path target(path);
+  if (target.filename().empty()) {
+    error = "the output path names a directory";
+    return false;
+  }
+  // The temporary lives next to the target: rename is only atomic within one file system.
+  std::filesystem::path dir = target.parent_path();
+  if (dir.empty()) dir = ".";
+  std::string tmp = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+  int fd = ::mkstemp(tmp.data());
+  if (fd < 0) {
+    error = "cannot create a temporary file in '" + dir.string() + "': " + errnoText(errno);
+    return false;
+  }
+  int err = 0;
+  // mkstemp creates the file 0600; an output image is meant to be shared like any other file.
+  bool ok = ::fchmod(fd, 0644) == 0;
+  if (!ok) err = errno;
+  if (ok) ok = writeAll(fd, data, size, err);
+  // fsync before rename: otherwise a crash can leave the new name pointing at an empty file.
+  if (ok && ::fsync(fd) != 0) {
+    ok = false;
+    err = errno;
+  }
+  if (::close(fd) != 0 && ok) {
+    ok = false;
+    err = errno;
+  }
+  if (ok && ::rename(tmp.c_str(), path.c_str()) != 0) {
+    ok = false;
+    err = errno;
+  }
+  if (!ok) {
+    ::unlink(tmp.c_str());
+    error = "cannot write file: " + errnoText(err);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace fenyx

@@ -1,0 +1,23 @@
+// Whole-file reads with a size cap and atomic whole-file writes, shared by the scene, OBJ and PNG
+// code. Errors are lower-case phrases without the path, so callers can prefix their own context.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace fenyx {
+
+// Reads the whole file into `out`. Fails (leaving `out` untouched) when the file is missing, not a
+// regular file, unreadable, or larger than maxBytes; a cap keeps a stray huge file from exhausting
+// memory before any validation can run.
+bool readFileCapped(const std::string& path, uint64_t maxBytes, std::string& out, std::string& error);
+
+// Writes `size` bytes to `path` through a temporary file in the same directory and a rename, so a
+// reader never sees a partial file and a failure leaves no file behind (formats-v1 section 4).
+bool writeFileAtomic(const std::string& path, const void* data, size_t size, std::string& error);
+
+// "16 MiB", "300 bytes": a size for messages.
+std::string describeSize(uint64_t bytes);
+
+}  // namespace fenyx

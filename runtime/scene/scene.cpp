@@ -1,0 +1,203 @@
+// loadScene / parseScene: the top level of the scene document, its parameters and its mesh; the
+// world, camera and lights have their own files (scene_sections.h).
+#include "scene/scene.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "scene/file_io.h"
+#include "scene/json_read.h"
+#include "scene/meshes.h"
+#include "scene/scene_sections.h"
+
+namespace fenyx {
+namespace {
+
+using json::Json;
+namespace fs = std::filesystem;
+
+// Relative paths are relative to the scene file's directory (formats-v1 section 2).
+std::string resolve(const fs::path& sceneDir, const std::string& relative) {
+  return (sceneDir / relative).lexically_normal().string();
+}
+
+bool isIdentifier(const std::string& s) {
+  auto alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+  auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  if (s.empty() || !alpha(s[0])) return false;
+  return std::all_of(s.begin(), s.end(), [&](char c) { return alpha(c) || digit(c); });
+}
+
+void readVersion(const Json& v, json::Reporter& r) {
+  if (v.is_number_integer() && !(v.is_number_unsigned() && v.get<uint64_t>() == 1))
+    r.error("/fenyx", "unsupported format version " + v.dump() + " (expected 1)");
+  else if (!v.is_number_integer())
+    r.error("/fenyx",
+            "expected the integer 1, got " + (v.is_number() ? v.dump() : std::string(v.type_name())));
+}
+
+std::optional<std::string> readPath(const Json& v, const std::string& pointer, json::Reporter& r) {
+  auto s = json::readString(v, pointer, r);
+  if (s && s->empty()) {
+    r.error(pointer, "expected a path, got an empty string");
+    return std::nullopt;
+  }
+  return s;
+}
+
+// A parameter value: a number, an array of 2 to 4 numbers, or a texture's PNG path. Whether the
+// graph has the parameter, and of which type, is for whoever loads the graph to check.
+void readParameters(const Json& v, const fs::path& dir, std::vector<ParameterOverride>& out,
+                    json::Reporter& r) {
+  if (!v.is_object()) {
+    r.error("/parameters", std::string("expected an object of parameter values, got ") + v.type_name());
+    return;
+  }
+  for (auto it = v.begin(); it != v.end(); ++it) {
+    const std::string& name = it.key();
+    if (name == "comment" || name == "description") continue;  // allowed everywhere, as elsewhere
+    const std::string pointer = jsonPointerAppend("/parameters", name);
+    const Json& value = it.value();
+    ParameterOverride p{name, value, pointer, {}};
+    bool ok = true;
+    if (!isIdentifier(name)) {
+      r.error(pointer, "parameter name " + json::quote(name) + " is not an identifier");
+      ok = false;
+    } else if (value.is_number()) {
+      ok = json::readNumber(value, pointer, r).has_value();
+    } else if (value.is_array()) {
+      ok = value.size() >= 2 && value.size() <= 4;
+      if (ok)
+        ok = json::readNumbers(value, pointer, value.size(), r).has_value();
+      else
+        r.error(pointer, "expected an array of 2 to 4 numbers, got " + std::to_string(value.size()) +
+                             (value.size() == 1 ? " element" : " elements"));
+    } else if (value.is_string()) {
+      auto path = readPath(value, pointer, r);
+      ok = path.has_value();
+      if (path) p.resolvedPath = resolve(dir, *path);
+    } else {
+      r.error(pointer, std::string("expected a number, an array of 2 to 4 numbers or a png path, got ") +
+                           value.type_name());
+      ok = false;
+    }
+    if (ok) out.push_back(std::move(p));
+  }
+}
+
+bool endsWithObj(const std::string& s) {
+  if (s.size() < 4) return false;
+  std::string ext = s.substr(s.size() - 4);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext == ".obj";
+}
+
+void readMesh(const Json& root, const fs::path& dir, Scene& scene, json::Reporter& r) {
+  auto name = json::optionalMember(root, "", "mesh", std::string("plane"), readPath, r);
+  if (!name) return;
+  if (*name == "plane") {
+    scene.mesh = makePlane();
+  } else if (*name == "sphere") {
+    scene.mesh = makeSphere();
+  } else if (*name == "cube") {
+    scene.mesh = makeCube();
+  } else if (endsWithObj(*name)) {
+    const std::string path = resolve(dir, *name);
+    std::string error;
+    if (!loadObj(path, scene.mesh, error)) {
+      r.error("/mesh", "cannot load mesh " + json::quote(*name) + ": " + error);
+      return;
+    }
+    scene.meshName = path;
+    return;
+  } else {
+    r.error("/mesh", "unknown mesh " + json::quote(*name) +
+                         " (expected plane, sphere, cube or a path to a .obj file)");
+    return;
+  }
+  scene.meshName = *name;
+}
+
+void readColorMember(const Json& root, const char* key, math::Vec4& out, json::Reporter& r) {
+  if (auto c = json::optionalMember(root, "", key, out, json::readColor, r)) out = *c;
+}
+
+std::optional<Scene> parse(const std::string& text, const std::string& path, DiagnosticList& diags,
+                           const SceneLimits& limits) {
+  if (std::all_of(text.begin(), text.end(),
+                  [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; })) {
+    diags.error(path, "", "the document is empty");
+    return std::nullopt;
+  }
+  const std::optional<Json> doc = json::parseDocument(text, path, diags);
+  if (!doc) return std::nullopt;
+  const Json& root = *doc;
+  json::Reporter r(root, path);
+  Scene scene;
+  scene.path = path;
+  const fs::path dir = fs::path(path).parent_path();
+
+  if (json::checkObject(root, "",
+                        {"fenyx", "material", "parameters", "mesh", "world", "camera", "ambient", "lights",
+                         "width", "height", "background"},
+                        r)) {
+    if (const Json* v = json::required(root, "", "fenyx", r)) readVersion(*v, r);
+    if (auto m = json::requiredMember(root, "", "material", readPath, r))
+      scene.materialPath = resolve(dir, *m);
+    if (const Json* v = json::member(root, "parameters")) readParameters(*v, dir, scene.parameters, r);
+    readMesh(root, dir, scene, r);
+    if (const Json* v = json::member(root, "world")) {
+      if (auto world = sceneio::readWorld(*v, r)) {
+        scene.world = world->matrix;
+        scene.normalMatrix = world->normalMatrix;
+      }
+    }
+    if (const Json* v = json::required(root, "", "camera", r)) {
+      if (auto camera = sceneio::readCamera(*v, r)) scene.camera = *camera;
+    }
+    readColorMember(root, "ambient", scene.ambient, r);
+    if (const Json* v = json::member(root, "lights")) {
+      if (auto lights = sceneio::readLights(*v, limits.maxLights, r)) scene.lights = std::move(*lights);
+    }
+    auto dimension = [&](const char* key, uint32_t& out) {
+      auto read = [&](const Json& v, const std::string& pointer, json::Reporter& rep) {
+        return json::readPositiveInt(v, pointer, limits.maxImageDimension, key, rep);
+      };
+      if (auto n = json::optionalMember(root, "", key, out, read, r)) out = *n;
+    };
+    dimension("width", scene.width);
+    dimension("height", scene.height);
+    readColorMember(root, "background", scene.background, r);
+  }
+  if (r.errorCount() > 0) {
+    r.flush(diags);
+    return std::nullopt;
+  }
+  scene.view = lookAt(scene.camera.eye, scene.camera.target, scene.camera.up);
+  scene.projection = projectionMatrix(scene.camera, double(scene.width) / double(scene.height));
+  scene.viewProjection = scene.projection * scene.view;
+  return scene;
+}
+
+}  // namespace
+
+std::optional<Scene> parseScene(const std::string& text, const std::string& path, DiagnosticList& diags,
+                                const SceneLimits& limits) {
+  try {
+    return parse(text, path, diags, limits);
+  } catch (const std::exception& e) {  // e.g. out of memory: still a diagnostic, never a crash
+    diags.error(path, "", std::string("internal error while reading the scene: ") + e.what());
+    return std::nullopt;
+  }
+}
+
+std::optional<Scene> loadScene(const std::string& path, DiagnosticList& diags, const SceneLimits& limits) {
+  std::string text, error;
+  if (!readFileCapped(path, kMaxSceneFileBytes, text, error)) {
+    diags.error(path, "", error);
+    return std::nullopt;
+  }
+  return parseScene(text, path, diags, limits);
+}
+
+}  // namespace fenyx

@@ -1,0 +1,74 @@
+// The scene document of formats-v1 section 2: what to render, loaded and fully validated. Every
+// user error becomes one diagnostic `FILE: /json/pointer: error: message`, all of a document's
+// independent errors in document order; a document with any error gives no Scene.
+// Conventions and extensions: README.md in this folder.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "diagnostics.h"
+#include "math/linalg.h"
+#include "scene/camera.h"
+#include "scene/mesh.h"
+
+namespace fenyx {
+
+enum class LightType { Directional, Point, Spot };
+
+struct Light {
+  LightType type = LightType::Directional;
+  math::Vec3 position{0, 0, 0};
+  math::Vec3 direction{0, 0, -1};  // normalized on load
+  math::Vec4 diffuse{1, 1, 1, 1}, specular{1, 1, 1, 1};
+  math::Vec3 attenuation{1, 0, 0};  // constant, linear, quadratic
+  double cosInner = 1, cosOuter = 0;
+  std::string pointer;  // e.g. /lights/2, for the renderer's own diagnostics
+};
+
+struct ParameterOverride {
+  std::string name;
+  nlohmann::ordered_json value;  // a number, an array of 2 to 4 numbers, or a string (a PNG path)
+  std::string pointer;           // e.g. /parameters/kd
+  std::string resolvedPath;      // for a string value: the path resolved relative to the scene file
+};
+
+struct SceneLimits {
+  uint32_t maxImageDimension = 16384;
+  uint32_t maxLights = 64;
+};
+
+struct Scene {
+  std::string path;                           // as given
+  std::string materialPath;                   // resolved relative to the scene file's directory
+  std::vector<ParameterOverride> parameters;  // in document order
+  std::string meshName;                       // "plane" | "sphere" | "cube" | resolved OBJ path
+  Mesh mesh;
+  math::Mat4 world = math::Mat4::identity();
+  math::Mat4 normalMatrix = math::Mat4::identity();  // inverse-transpose of world's upper 3x3
+  Camera camera;
+  // Vulkan clip conventions (camera.h): y down, depth in [0, 1]. viewProjection = projection * view.
+  math::Mat4 view = math::Mat4::identity(), projection = math::Mat4::identity(),
+             viewProjection = math::Mat4::identity();
+  math::Vec4 ambient{0, 0, 0, 1};
+  std::vector<Light> lights;
+  uint32_t width = 256, height = 256;
+  math::Vec4 background{0, 0, 0, 1};
+};
+
+// Scene files larger than this are refused before parsing.
+inline constexpr uint64_t kMaxSceneFileBytes = uint64_t(16) << 20;
+
+// Reads and validates the scene file at `path`. Relative paths inside it (material, mesh, texture
+// parameters) are resolved against the file's directory. An OBJ mesh is loaded; textures are not.
+std::optional<Scene> loadScene(const std::string& path, DiagnosticList& diags,
+                               const SceneLimits& limits = {});
+
+// As loadScene, from text; `path` names the document in diagnostics and anchors relative paths.
+std::optional<Scene> parseScene(const std::string& text, const std::string& path, DiagnosticList& diags,
+                                const SceneLimits& limits = {});
+
+}  // namespace fenyx

@@ -1,0 +1,78 @@
+// "/world": a row-major matrix or translate / rotate_deg / scale (M = T * Rz * Ry * Rx * S).
+#include <cmath>
+
+#include "scene/scene_sections.h"
+#include "scene/transform.h"
+
+namespace fenyx::sceneio {
+namespace {
+
+using json::Json;
+
+// |det| against the product of the row lengths (Hadamard's bound): 1 for orthogonal rows, 0 for
+// dependent ones, and independent of scale, so a tiny but honest scale is not called singular.
+bool invertible3(const math::Mat4& m) {
+  double rows = 1.0;
+  for (int i = 0; i < 3; ++i) rows *= math::length({m.at(i, 0), m.at(i, 1), m.at(i, 2)});
+  const double ratio = std::abs(math::determinant3(m)) / rows;
+  return rows > 0 && std::isfinite(ratio) && ratio >= 1e-12;
+}
+
+std::optional<math::Mat4> readMatrix(const Json& v, const std::string& pointer, json::Reporter& r) {
+  auto xs = json::readNumbers(v, pointer, 16, r);
+  if (!xs) return std::nullopt;
+  math::Mat4 m;
+  for (size_t i = 0; i < 16; ++i) m.m[i] = (*xs)[i];
+  // A projective bottom row would make world positions need a divide that no stage does.
+  if (m.at(3, 0) != 0 || m.at(3, 1) != 0 || m.at(3, 2) != 0 || m.at(3, 3) != 1) {
+    r.error(pointer, "the last row must be [0, 0, 0, 1] (an affine transform)");
+    return std::nullopt;
+  }
+  if (!invertible3(m)) {
+    r.error(pointer, "the matrix is singular, so normals are undefined");
+    return std::nullopt;
+  }
+  return m;
+}
+
+std::optional<math::Mat4> readTrs(const Json& v, json::Reporter& r) {
+  auto t = json::optionalMember(v, "/world", "translate", math::Vec3{0, 0, 0}, json::readVec3, r);
+  auto rot = json::optionalMember(v, "/world", "rotate_deg", math::Vec3{0, 0, 0}, json::readVec3, r);
+  auto s = json::optionalMember(v, "/world", "scale", math::Vec3{1, 1, 1}, json::readVec3, r);
+  if (!t || !rot || !s) return std::nullopt;
+  bool ok = true;
+  for (size_t i = 0; i < 3; ++i)
+    if ((*s)[i] == 0) {
+      r.error(jsonPointerAppend("/world/scale", i), "scale must not be zero (normals would be undefined)");
+      ok = false;
+    }
+  if (!ok) return std::nullopt;
+  const math::Mat4 m = trsMatrix(*t, *rot, *s);
+  if (!invertible3(m)) {
+    r.error("/world/scale", "the transform is singular, so normals are undefined");
+    return std::nullopt;
+  }
+  return m;
+}
+
+}  // namespace
+
+std::optional<World> readWorld(const Json& v, json::Reporter& r) {
+  if (!json::checkObject(v, "/world", {"matrix", "translate", "rotate_deg", "scale"}, r)) return std::nullopt;
+  std::optional<math::Mat4> m;
+  if (const Json* matrix = json::member(v, "matrix")) {
+    const bool mixed =
+        json::member(v, "translate") || json::member(v, "rotate_deg") || json::member(v, "scale");
+    m = readMatrix(*matrix, "/world/matrix", r);
+    if (mixed) {
+      r.error("/world", "'matrix' cannot be combined with translate, rotate_deg or scale");
+      return std::nullopt;
+    }
+  } else {
+    m = readTrs(v, r);
+  }
+  if (!m) return std::nullopt;
+  return World{*m, math::normalMatrix(*m)};
+}
+
+}  // namespace fenyx::sceneio

@@ -1,0 +1,50 @@
+// One frame: the colour/depth target and its readback buffer, the mesh's vertex and index buffers,
+// and the commands that draw into the target and copy it back.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "bindings.h"
+#include "device.h"
+#include "image/image.h"
+#include "pipeline.h"
+#include "resources.h"
+#include "scene/mesh.h"
+
+namespace fenyx::vk {
+
+struct RenderTarget {
+  DeviceImage color, depth;
+  FramebufferHandle framebuffer;
+  HostBuffer readback;  // width * height * 4 bytes, rows top to bottom
+  uint32_t width = 0, height = 0;
+};
+
+bool createRenderTarget(const VulkanDevice& gpu, VkRenderPass renderPass, uint32_t width, uint32_t height,
+                        RenderTarget* out, std::string* error);
+
+// A triangle list whose every index names a vertex; checked before anything is allocated.
+bool checkMesh(const Mesh& mesh, std::string* error);
+
+struct MeshBuffers {
+  HostBuffer vertices, indices;  // empty when the mesh has no triangles
+  uint32_t indexCount = 0;
+};
+
+bool createMeshBuffers(const VulkanDevice& gpu, const Mesh& mesh, MeshBuffers* out, std::string* error);
+
+void recordFrame(VkCommandBuffer cmd, VkRenderPass renderPass, const RenderTarget& target,
+                 const GraphicsPipeline& pipeline, const Bindings& bindings, const MeshBuffers& mesh,
+                 const std::array<float, 4>& background);
+
+// The colour target (TRANSFER_SRC_OPTIMAL after the render pass) into the readback buffer, made
+// visible to the host.
+void recordReadback(VkCommandBuffer cmd, const RenderTarget& target);
+
+void copyReadback(const RenderTarget& target, Image* out);
+
+}  // namespace fenyx::vk

@@ -1,0 +1,67 @@
+// fenyx::vk: a small headless Vulkan renderer on Mesa lavapipe. It draws one mesh with the SPIR-V
+// and the NAME.layout.json the compiler wrote, filling every buffer from the layout alone, and
+// reads the result back as an RGBA8 image. Create one Context per process and reuse it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "image/image.h"
+#include "scene/mesh.h"
+
+namespace fenyx::vk {
+
+struct ContextOptions {
+  bool validation = false;  // enable VK_LAYER_KHRONOS_validation when it is installed
+};
+
+// Wall-clock milliseconds. instanceMs is measured once in Context::create and repeated in every draw.
+struct Timings {
+  double instanceMs = 0;  // instance + device creation
+  double pipelineMs = 0;  // shader modules, descriptor set layout, pipeline layout, graphics pipeline
+  double frameMs = 0;     // record + submit + wait of the render pass
+  double readbackMs = 0;  // copy of the colour target to a buffer + wait + copy into the Image
+};
+
+struct DrawRequest {
+  const std::vector<uint32_t>* vertexSpirv = nullptr;
+  const std::vector<uint32_t>* fragmentSpirv = nullptr;
+  const nlohmann::ordered_json* layout = nullptr;       // a NAME.layout.json document
+  std::map<std::string, std::vector<double>> uniforms;  // "BlockName.memberName" -> values
+  std::map<std::string, const Image*> textures;         // layout "textures"[].name -> image
+  const Mesh* mesh = nullptr;
+  uint32_t width = 256, height = 256;
+  std::array<float, 4> background{0, 0, 0, 1};
+};
+
+class Context {
+ public:
+  // nullptr and a one-line *error when there is no Vulkan or no lavapipe device.
+  static std::unique_ptr<Context> create(const ContextOptions& options, std::string* error);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  uint32_t maxImageDimension2D() const;
+  std::string deviceName() const;
+  bool validationEnabled() const;
+
+  // Renders request into *out (resized to width x height). On failure returns false with a one-line
+  // *error and leaves *out untouched; the Context stays usable unless the device was lost.
+  bool draw(const DrawRequest& request, Image* out, std::string* error, Timings* timings = nullptr);
+
+  // Every warning and error the validation layer reported since create (empty without validation).
+  const std::vector<std::string>& validationMessages() const;
+
+ private:
+  struct Impl;
+  explicit Context(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fenyx::vk

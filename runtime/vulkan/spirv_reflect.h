@@ -1,0 +1,25 @@
+// Just enough SPIR-V reading to check a module against the layout before Vulkan sees it: that the
+// entry point the layout names exists for the stage, and which input locations a vertex shader
+// reads. A missing entry point would otherwise crash some drivers, and an attribute the shader
+// ignores draws a validation performance warning.
+#pragma once
+
+#include <cstdint>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace fenyx::vk {
+
+enum class SpirvStage { Vertex, Fragment };
+
+struct SpirvEntryPoint {
+  std::set<uint32_t> inputLocations;  // Location decorations of the entry point's Input variables
+};
+
+// Finds entry point `name` of the given stage; false with a one-line *error when the module is
+// malformed or lacks it.
+bool reflectEntryPoint(const std::vector<uint32_t>& code, SpirvStage stage, const std::string& name,
+                       SpirvEntryPoint* out, std::string* error);
+
+}  // namespace fenyx::vk
