@@ -41,3 +41,6 @@ if(FENYX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Installation, the CMake package and the build-time material compiler (cmake/).
+include(cmake/FenyxInstall.cmake OPTIONAL)
