@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Renders every example scene of graphs/ through the GLSL path into docs/images/ (the pictures in
+# the README). Run after a build: bash scripts/render-examples.sh [BUILD_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+fenyx=${1:-build}/fenyx
+mkdir -p docs/images
+for scene in graphs/*.scene.json; do
+  name=$(basename "$scene" .scene.json)
+  "$fenyx" render "$scene" -o "docs/images/$name.png" --via glsl
+  echo "docs/images/$name.png"
+done
