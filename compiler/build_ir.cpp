@@ -172,6 +172,7 @@ class Builder {
       if (node.numberDefault) p.defaultValue = *node.numberDefault;
       p.defaultValue.width = std::max(1, componentCount(p.type));
       p.textureDefault = node.textureDefault;
+      p.textureDefaultAsWritten = node.textureDefaultAsWritten;
       p.pointer = node.pointer;
       m_.parameters.push_back(p);
       Inst inst;

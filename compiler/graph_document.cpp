@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "json_dom.h"
@@ -14,6 +17,24 @@ namespace fenyx {
 namespace {
 
 bool isReservedField(const std::string& key) { return key == "comment" || key == "description"; }
+
+// "2", "-0.5", "1e3": a number written as a string (a reference can never look like this).
+bool looksLikeNumber(const std::string& s) {
+  if (s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
+  char* end = nullptr;
+  std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size();
+}
+
+// nlohmann's messages start with "[json.exception.parse_error.101] " or similar; users need none of it.
+std::string withoutExceptionId(std::string message) {
+  const size_t start = message.find("[json.exception.");
+  if (start == std::string::npos) return message;
+  const size_t end = message.find("] ", start);
+  if (end == std::string::npos) return message;
+  message.erase(start, end + 2 - start);
+  return message;
+}
 
 std::string describeNumber(double v) {
   std::ostringstream s;
@@ -104,7 +125,7 @@ bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file,
   bool ok = true;
   const JsonValue* type = node.find("type");
   if (!type) {
-    diags.error(file, doc.pointer, "parameter needs a 'type' (float, float2, float3, float4 or texture2d)");
+    diags.error(file, doc.pointer + "/type", "parameter needs a 'type' (float, float2, float3, float4 or texture2d)");
     return false;
   }
   const std::string typePointer = doc.pointer + "/type";
@@ -128,6 +149,7 @@ bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file,
       return false;
     }
     std::filesystem::path p(path);
+    doc.textureDefaultAsWritten = path;
     doc.textureDefault = p.is_absolute() ? path : (std::filesystem::path(directory) / p).lexically_normal().string();
     return true;
   }
@@ -198,7 +220,12 @@ bool resolveReference(GraphDoc& graph, InputValue& value, DiagnosticList& diags)
   }
   auto it = graph.index.find(id);
   if (it == graph.index.end()) {
-    diags.error(graph.file, value.pointer, "unknown node '" + id + "'");
+    if (looksLikeNumber(value.nodeId))
+      diags.error(graph.file, value.pointer,
+                  "expected a number or a node reference, got the string '" + value.nodeId +
+                      "' (write numbers without quotes)");
+    else
+      diags.error(graph.file, value.pointer, "unknown node '" + id + "'");
     return false;
   }
   if (output != "out") {
@@ -232,7 +259,7 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
     }
     const JsonValue* op = node.find("op");
     if (!op) {
-      diags.error(file, doc.pointer, "node needs an 'op'");
+      diags.error(file, doc.pointer + "/op", "node needs an 'op'");
       continue;
     }
     if (!readString(*op, doc.pointer + "/op", file, doc.op, diags)) continue;
@@ -284,7 +311,7 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
     } else if (doc.op == "constant") {
       const JsonValue* value = node.find("value");
       if (!value) {
-        diags.error(file, doc.pointer, "constant needs a 'value'");
+        diags.error(file, doc.pointer + "/value", "constant needs a 'value'");
         ok = false;
       } else {
         ConstValue c;
@@ -314,7 +341,7 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
     } else if (doc.op == "swizzle") {
       const JsonValue* comps = node.find("components");
       if (!comps) {
-        diags.error(file, doc.pointer, "swizzle needs 'components' (1 to 4 letters of xyzw or of rgba)");
+        diags.error(file, doc.pointer + "/components", "swizzle needs 'components' (1 to 4 letters of xyzw or of rgba)");
         ok = false;
       } else if (readString(*comps, doc.pointer + "/components", file, doc.components, diags)) {
         if (!validSwizzle(doc.components)) {
@@ -354,7 +381,7 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
   }
   JsonParseResult parsed = parseJson(text);
   if (!parsed.value) {
-    diags.error(path, parsed.pointer, parsed.error);
+    diags.error(path, parsed.pointer, withoutExceptionId(parsed.error));
     return std::nullopt;
   }
   const JsonValue& root = *parsed.value;
@@ -370,7 +397,7 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
   }
   const JsonValue* version = root.find("fenyx");
   if (!version) {
-    diags.error(path, "", "missing 'fenyx': 1 (the format version)");
+    diags.error(path, "/fenyx", "missing 'fenyx': 1 (the format version)");
   } else if (!version->isNumber() || !version->isInteger || version->number != 1) {
     diags.error(path, "/fenyx", "unsupported format version (expected the integer 1)");
   }
@@ -389,8 +416,12 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
     graph.name = stem;
   }
   const JsonValue* nodes = root.find("nodes");
+  // Ids the document declares, loaded or not: a reference to a node that has errors of its own is
+  // not reported again as "unknown node"; nor is any reference when there is no node table at all.
+  std::set<std::string> declared;
+  bool nodeTable = false;
   if (!nodes) {
-    diags.error(path, "", "missing 'nodes'");
+    diags.error(path, "/nodes", "missing 'nodes'");
   } else if (nodes->isObject() && nodes->members.size() > limits.maxNodes) {
     diags.error(path, "/nodes",
                 "the graph has " + std::to_string(nodes->members.size()) + " nodes, more than the limit of " +
@@ -403,20 +434,32 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
                     "node id is longer than " + std::to_string(limits.maxIdentifierLength) + " characters");
     }
     readNodes(*nodes, "/nodes", path, /*libraryMode=*/false, &library, graph, diags);
+    if (nodes->isObject()) {
+      nodeTable = true;
+      for (const auto& [id, node] : nodes->members) declared.insert(id);
+    }
   }
+  auto resolve = [&](InputValue& value) {
+    if (!nodeTable) return;
+    if (value.kind == InputValue::Kind::Node) {
+      const std::string id = value.nodeId.substr(0, value.nodeId.find('.'));
+      if (!graph.index.count(id) && declared.count(id)) return;
+    }
+    resolveReference(graph, value, diags);
+  };
   // References, in document order.
   for (NodeDoc& node : graph.nodes)
-    for (auto& [port, value] : node.inputs) resolveReference(graph, value, diags);
+    for (auto& [port, value] : node.inputs) resolve(value);
   const JsonValue* output = root.find("output");
   if (!output) {
-    diags.error(path, "", "missing 'output' (a reference to a surface or a float4 node)");
+    diags.error(path, "/output", "missing 'output' (a reference to a surface or a float4 node)");
   } else if (!output->isString()) {
     diags.error(path, "/output", "expected a node reference, got " + std::string(jsonKindName(output->kind)));
   } else {
     graph.output.kind = InputValue::Kind::Node;
     graph.output.nodeId = output->string;
     graph.output.pointer = "/output";
-    resolveReference(graph, graph.output, diags);
+    resolve(graph.output);
   }
   if (diags.errorCount() != errorsBefore) return std::nullopt;
   return graph;

@@ -33,6 +33,7 @@ struct NodeDoc {
   std::optional<Type> parameterType;     // parameter
   std::optional<ConstValue> numberDefault;  // parameter (numeric)
   std::string textureDefault;            // parameter (texture2d): resolved against the graph's folder
+  std::string textureDefaultAsWritten;   // parameter (texture2d): relative to the graph file
   std::optional<ConstValue> constant;    // constant
   std::string components;                // swizzle
   int lightField = -1;                   // light_field

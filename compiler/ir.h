@@ -75,7 +75,8 @@ struct Parameter {
   std::string name;
   Type type = Type::Float;
   ConstValue defaultValue;     // numeric parameters
-  std::string textureDefault;  // texture parameters: a PNG path, possibly empty
+  std::string textureDefault;           // texture parameters: a PNG path (resolved), possibly empty
+  std::string textureDefaultAsWritten;  // the same path relative to the graph file, as written
   std::string pointer;
 };
 

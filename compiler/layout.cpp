@@ -131,7 +131,7 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights) {
       t.samplerBinding = 4 + 2 * textureIndex;
       t.hlslRegister = textureIndex;
       t.parameter = uint32_t(i);
-      t.defaultPath = p.textureDefault;
+      t.defaultPath = p.textureDefaultAsWritten;  // relative to the graph: the same from any directory
       t.fragment = parameterUsed[i];
       layout.textures.push_back(t);
       ++textureIndex;

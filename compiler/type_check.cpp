@@ -1,6 +1,8 @@
 #include "type_check.h"
 
 #include <algorithm>
+#include <functional>
+#include <queue>
 
 namespace fenyx {
 
@@ -29,17 +31,19 @@ bool topologicalOrder(const GraphDoc& graph, std::vector<int>& order, Diagnostic
         ++pending[i];
         readers[v.node].push_back(int(i));
       }
-  std::vector<int> ready;
-  for (size_t i = n; i-- > 0;)
-    if (pending[i] == 0) ready.push_back(int(i));
+  // Among the nodes that are ready, take the earliest in the document, so generated code follows
+  // the document where the data flow allows.
+  std::priority_queue<int, std::vector<int>, std::greater<int>> ready;
+  for (size_t i = 0; i < n; ++i)
+    if (pending[i] == 0) ready.push(int(i));
   order.clear();
   order.reserve(n);
   while (!ready.empty()) {
-    int i = ready.back();
-    ready.pop_back();
+    int i = ready.top();
+    ready.pop();
     order.push_back(i);
     for (int r : readers[i])
-      if (--pending[r] == 0) ready.push_back(r);
+      if (--pending[r] == 0) ready.push(r);
   }
   if (order.size() == n) return true;
   // Every node left has an unordered input. Walk inputs from each such node until a node repeats.
@@ -110,7 +114,8 @@ class Checker {
         }
         pt.actual = *actual;
       } else if (!port.optional) {
-        diags_.error(graph_.file, node.pointer, "missing input '" + port.name + "' of op '" + op.name + "'");
+        diags_.error(graph_.file, jsonPointerAppend(node.pointer + "/inputs", port.name),
+                     "missing input '" + port.name + "' of op '" + op.name + "'");
         ok = false;
         continue;
       } else if (port.defaultConstant) {
@@ -188,7 +193,8 @@ class Checker {
         }
         if (width < 2 || width > 4) {
           diags_.error(graph_.file, node.pointer,
-                       "combine makes " + std::to_string(width) + " components; it needs 2 to 4");
+                       "combine makes " + std::to_string(width) + (width == 1 ? " component" : " components") +
+                           "; it needs 2 to 4");
           return t;
         }
         t.result = numericType(width);

@@ -44,6 +44,9 @@ ir::Module foldConstants(const ir::Module& m) {
       case ir::Op::Divide:
         if (isSplatOf(out, inst.args[1], 1.0) && same(inst.args[0])) return inst.args[0];
         break;
+      case ir::Op::Negate:  // -(-x) == x
+        if (out.insts[inst.args[0]].op == ir::Op::Negate) return out.insts[inst.args[0]].args[0];
+        break;
       case ir::Op::Normalize:  // normalize(normalize(x)) == normalize(x)
       case ir::Op::Saturate:   // saturate(saturate(x)) == saturate(x)
         if (out.insts[inst.args[0]].op == inst.op) return inst.args[0];

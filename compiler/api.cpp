@@ -1,0 +1,448 @@
+// The public library API (include/fenyx/compiler.h) over the internal compiler (compile.h).
+// Everything here converts: internal diagnostics to public ones, the layout text to public structs,
+// and every exception an internal part might throw into a Status::InternalError value.
+#include "fenyx/compiler.h"
+
+#include <exception>
+#include <new>
+#include <nlohmann/json.hpp>
+
+#include "build_ir.h"
+#include "compile.h"
+#include "diagnostics.h"
+#include "spirv.h"
+
+namespace fenyx::api {
+
+struct Graph::Impl {
+  ::fenyx::Material material;
+  std::vector<Parameter> parameters;
+};
+
+namespace {
+
+constexpr uint32_t kMaxLights = 64;  // the CLI's --max-lights range and the scene's light limit
+
+std::vector<Diagnostic> convert(const ::fenyx::DiagnosticList& list) {
+  std::vector<Diagnostic> out;
+  out.reserve(list.all().size());
+  for (const ::fenyx::Diagnostic& d : list.all())
+    out.push_back({d.severity == ::fenyx::Severity::Error ? Severity::Error : Severity::Warning, d.file, d.pointer,
+                   d.message});
+  return out;
+}
+
+Diagnostic internalError(const std::string& file, const std::string& message) {
+  return {Severity::Error, file, "", "internal compiler error: " + message};
+}
+
+// Runs f, turning anything it throws into an InternalError result.
+template <class Result, class F>
+Result guarded(const std::string& file, F&& f) noexcept {
+  try {
+    return f();
+  } catch (const std::bad_alloc&) {
+    Result r;
+    r.status = Status::InternalError;
+    r.diagnostics.push_back({Severity::Error, file, "", "out of memory"});
+    return r;
+  } catch (const std::exception& e) {
+    Result r;
+    r.status = Status::InternalError;
+    r.diagnostics.push_back(internalError(file, e.what()));
+    return r;
+  } catch (...) {
+    Result r;
+    r.status = Status::InternalError;
+    r.diagnostics.push_back(internalError(file, "unknown exception"));
+    return r;
+  }
+}
+
+ParameterType parameterType(::fenyx::Type t) {
+  switch (t) {
+    case ::fenyx::Type::Float2: return ParameterType::Float2;
+    case ::fenyx::Type::Float3: return ParameterType::Float3;
+    case ::fenyx::Type::Float4: return ParameterType::Float4;
+    case ::fenyx::Type::Texture2D: return ParameterType::Texture2D;
+    default: return ParameterType::Float;
+  }
+}
+
+LoadResult makeLoadResult(std::optional<::fenyx::GraphDoc> doc, ::fenyx::DiagnosticList& diags) {
+  LoadResult result;
+  std::optional<::fenyx::GraphTyping> typing;
+  if (doc) typing = ::fenyx::typeCheck(*doc, diags);
+  if (!doc || !typing) {
+    result.status = Status::InputError;
+    result.diagnostics = convert(diags);
+    return result;
+  }
+  auto impl = std::make_shared<Graph::Impl>();
+  impl->material = ::fenyx::Material{std::move(*doc), std::move(*typing), {}};
+  impl->material.module = ::fenyx::buildIr(impl->material.graph, impl->material.typing);
+  for (const ::fenyx::ir::Parameter& p : impl->material.module.parameters) {
+    Parameter out;
+    out.name = p.name;
+    out.type = parameterType(p.type);
+    if (p.type == ::fenyx::Type::Texture2D) {
+      out.defaultTexture = p.textureDefault;
+    } else {
+      const int n = ::fenyx::componentCount(p.type);
+      for (int i = 0; i < n; ++i) out.defaultValue.push_back(p.defaultValue.v[i]);
+    }
+    impl->parameters.push_back(std::move(out));
+  }
+  result.graph.emplace(std::shared_ptr<const Graph::Impl>(std::move(impl)));
+  result.diagnostics = convert(diags);
+  return result;
+}
+
+std::optional<ValueType> valueType(const std::string& name) {
+  if (name == "float") return ValueType::Float;
+  if (name == "float2") return ValueType::Float2;
+  if (name == "float3") return ValueType::Float3;
+  if (name == "float4") return ValueType::Float4;
+  if (name == "float4x4") return ValueType::Float4x4;
+  if (name == "uint") return ValueType::Uint;
+  return std::nullopt;
+}
+
+// Throws std::runtime_error (caught by parseLayout) with the member that is wrong.
+struct LayoutReader {
+  using Json = nlohmann::json;
+  static const Json& at(const Json& j, const char* key, const std::string& where) {
+    if (!j.is_object() || !j.contains(key)) throw std::runtime_error(where + ": missing '" + key + "'");
+    return j.at(key);
+  }
+  static std::string str(const Json& j, const char* key, const std::string& where) {
+    const Json& v = at(j, key, where);
+    if (!v.is_string()) throw std::runtime_error(where + "/" + key + ": expected a string");
+    return v.get<std::string>();
+  }
+  static uint32_t u32(const Json& j, const char* key, const std::string& where) {
+    const Json& v = at(j, key, where);
+    if (!v.is_number_unsigned() || v.get<uint64_t>() > UINT32_MAX)
+      throw std::runtime_error(where + "/" + key + ": expected an unsigned integer");
+    return v.get<uint32_t>();
+  }
+  static ValueType type(const Json& j, const std::string& where) {
+    const std::string name = str(j, "type", where);
+    std::optional<ValueType> t = valueType(name);
+    if (!t) throw std::runtime_error(where + "/type: unknown type '" + name + "'");
+    return *t;
+  }
+  static void stages(const Json& j, const std::string& where, bool& vertex, bool& fragment) {
+    const Json& s = at(j, "stages", where);
+    if (!s.is_array()) throw std::runtime_error(where + "/stages: expected an array");
+    for (const Json& e : s) {
+      if (e == "vertex") vertex = true;
+      else if (e == "fragment") fragment = true;
+      else throw std::runtime_error(where + "/stages: unknown stage");
+    }
+  }
+
+  static MaterialLayout read(const Json& j) {
+    MaterialLayout out;
+    if (!j.is_object()) throw std::runtime_error("expected a layout object");
+    if (at(j, "fenyx_layout", "") != 1) throw std::runtime_error("/fenyx_layout: unsupported version (expected 1)");
+    out.material = str(j, "material", "");
+    const Json& lights = at(j, "lights", "");
+    if (str(lights, "mode", "/lights") == "dynamic") {
+      out.lights = LightOptions::Dynamic(u32(lights, "max_lights", "/lights"));
+    } else {
+      std::vector<LightType> types;
+      for (const Json& t : at(lights, "types", "/lights")) {
+        if (t == "directional") types.push_back(LightType::Directional);
+        else if (t == "point") types.push_back(LightType::Point);
+        else if (t == "spot") types.push_back(LightType::Spot);
+        else throw std::runtime_error("/lights/types: unknown light type");
+      }
+      out.lights = LightOptions::Static(std::move(types));
+    }
+    for (const Json& s : at(j, "stages", "")) {
+      const std::string stage = str(s, "stage", "/stages");
+      if (stage == "vertex") out.vertexEntryPoint = str(s, "entry_point", "/stages");
+      else if (stage == "fragment") out.fragmentEntryPoint = str(s, "entry_point", "/stages");
+    }
+    for (const Json& v : at(j, "vertex_inputs", "")) {
+      const std::string where = "/vertex_inputs";
+      out.vertexInputs.push_back({str(v, "name", where), u32(v, "location", where), type(v, where),
+                                  v.value("semantic", std::string())});
+    }
+    for (const Json& b : at(j, "uniform_blocks", "")) {
+      UniformBlock block;
+      block.name = str(b, "name", "/uniform_blocks");
+      const std::string where = "/uniform_blocks/" + block.name;
+      block.set = u32(b, "set", where);
+      block.binding = u32(b, "binding", where);
+      block.hlslRegister = b.value("hlsl_register", std::string());
+      block.size = u32(b, "size", where);
+      stages(b, where, block.vertex, block.fragment);
+      for (const Json& m : at(b, "members", where)) {
+        BlockMember member;
+        member.name = str(m, "name", where);
+        const std::string mwhere = where + "/" + member.name;
+        member.symbol = m.value("symbol", member.name);
+        member.type = type(m, mwhere);
+        member.typeName = str(m, "type", mwhere);
+        member.offset = u32(m, "offset", mwhere);
+        member.size = u32(m, "size", mwhere);
+        if (m.contains("array_size")) {
+          member.arraySize = u32(m, "array_size", mwhere);
+          member.arrayStride = u32(m, "array_stride", mwhere);
+        }
+        member.rowMajor = m.value("matrix_layout", std::string()) == "row_major";
+        if (uint64_t(member.offset) + member.size > block.size)
+          throw std::runtime_error(mwhere + ": the member ends past the block's size");
+        block.members.push_back(std::move(member));
+      }
+      out.uniformBlocks.push_back(std::move(block));
+    }
+    for (const Json& t : at(j, "textures", "")) {
+      TextureBinding tex;
+      tex.name = str(t, "name", "/textures");
+      const std::string where = "/textures/" + tex.name;
+      tex.symbol = t.value("symbol", tex.name);
+      tex.set = u32(t, "set", where);
+      tex.binding = u32(t, "binding", where);
+      tex.hlslRegister = t.value("hlsl_register", std::string());
+      bool vertex = false;
+      stages(t, where, vertex, tex.fragment);
+      tex.defaultPath = t.value("default", std::string());
+      out.textures.push_back(std::move(tex));
+    }
+    for (const Json& s : at(j, "samplers", "")) {
+      const std::string where = "/samplers";
+      const std::string texture = str(s, "texture", where);
+      for (TextureBinding& tex : out.textures)
+        if (tex.name == texture) {
+          tex.samplerName = str(s, "name", where);
+          tex.samplerBinding = u32(s, "binding", where);
+          tex.samplerHlslRegister = s.value("hlsl_register", std::string());
+        }
+    }
+    return out;
+  }
+};
+
+std::string spirvBytes(const std::vector<uint32_t>& words) {
+  return std::string(reinterpret_cast<const char*>(words.data()), words.size() * sizeof(uint32_t));
+}
+
+CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
+  const ::fenyx::Material& material = graph.impl().material;
+  const std::string& file = material.graph.file;
+  CompileResult result;
+  auto inputError = [&](const std::string& message) {
+    result.status = Status::InputError;
+    result.diagnostics.push_back({Severity::Error, file, "", message});
+    return result;
+  };
+  if (!options.targets.glsl && !options.targets.hlsl) return inputError("no target selected (glsl, hlsl or both)");
+  if (options.lights.dynamic && (options.lights.maxLights < 1 || options.lights.maxLights > kMaxLights))
+    return inputError("the dynamic light array takes 1 to 64 lights, not " + std::to_string(options.lights.maxLights));
+  if (!options.lights.dynamic && options.lights.staticTypes.size() > kMaxLights)
+    return inputError("at most 64 static lights, got " + std::to_string(options.lights.staticTypes.size()));
+
+  ::fenyx::CompileOptions internal;
+  internal.optimize = options.optimize;
+  internal.lights.dynamic = options.lights.dynamic;
+  internal.lights.maxLights = options.lights.dynamic ? options.lights.maxLights : 8;
+  for (LightType t : options.lights.staticTypes) internal.lights.staticTypes.push_back(int(t));
+  // Both targets: the CLI's own path (SPIR-V of all four stages, vertex stages cached). One target:
+  // sources only, then SPIR-V of that language's two stages here.
+  const bool both = options.targets.glsl && options.targets.hlsl;
+  internal.spirv = options.spirv && both;
+  ::fenyx::CompileResult compiled = ::fenyx::compileMaterial(material, internal);
+  result.diagnostics = convert(compiled.diags);
+  if (compiled.status != ::fenyx::CompileStatus::Ok || !compiled.output) {
+    result.status = compiled.status == ::fenyx::CompileStatus::InputError ? Status::InputError : Status::InternalError;
+    if (result.diagnostics.empty()) result.diagnostics.push_back(internalError(file, "compilation failed"));
+    return result;
+  }
+  ::fenyx::CompiledMaterial& m = *compiled.output;
+  if (options.spirv && !both) {
+    const ::fenyx::Language language = options.targets.glsl ? ::fenyx::Language::Glsl : ::fenyx::Language::Hlsl;
+    const std::string& vertex = options.targets.glsl ? m.vertexGlsl : m.vertexHlsl;
+    const std::string& fragment = options.targets.glsl ? m.fragmentGlsl : m.fragmentHlsl;
+    auto& vertexWords = options.targets.glsl ? m.glslVertexSpirv : m.hlslVertexSpirv;
+    auto& fragmentWords = options.targets.glsl ? m.glslFragmentSpirv : m.hlslFragmentSpirv;
+    for (auto [source, stage, words] : {std::tuple{&vertex, ::fenyx::Stage::Vertex, &vertexWords},
+                                        std::tuple{&fragment, ::fenyx::Stage::Fragment, &fragmentWords}}) {
+      ::fenyx::SpirvResult r = ::fenyx::compileToSpirv(*source, stage, language, options.optimize);
+      if (!r.ok) {
+        result.status = Status::InternalError;
+        result.diagnostics.push_back(internalError(
+            file, std::string("the generated ") + (options.targets.glsl ? "GLSL " : "HLSL ") +
+                      (stage == ::fenyx::Stage::Vertex ? "vertex" : "fragment") + " stage of '" + m.name +
+                      "' does not compile: " + r.log.substr(0, r.log.find('\n'))));
+        return result;
+      }
+      *words = std::move(r.words);
+    }
+  }
+
+  CompiledMaterial out;
+  out.name = m.name;
+  out.layoutJson = m.layoutJson;
+  out.layout = LayoutReader::read(nlohmann::json::parse(m.layoutJson));
+  auto stage = [&](std::string source, std::vector<uint32_t> words, const std::string& entry, const char* sourceSuffix,
+                   const char* spirvSuffix) {
+    return ShaderStage{std::move(source), std::move(words), entry, m.name + sourceSuffix, m.name + spirvSuffix};
+  };
+  if (options.targets.glsl) {
+    out.glsl.vertex = stage(m.vertexGlsl, m.glslVertexSpirv, out.layout.vertexEntryPoint, ".vert.glsl", ".glsl.vert.spv");
+    out.glsl.fragment =
+        stage(m.fragmentGlsl, m.glslFragmentSpirv, out.layout.fragmentEntryPoint, ".frag.glsl", ".glsl.frag.spv");
+  }
+  if (options.targets.hlsl) {
+    out.hlsl.vertex = stage(m.vertexHlsl, m.hlslVertexSpirv, out.layout.vertexEntryPoint, ".vs.hlsl", ".hlsl.vert.spv");
+    out.hlsl.fragment =
+        stage(m.fragmentHlsl, m.hlslFragmentSpirv, out.layout.fragmentEntryPoint, ".ps.hlsl", ".hlsl.frag.spv");
+  }
+  result.material = std::move(out);
+  return result;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+std::string formatDiagnostic(const Diagnostic& d) {
+  ::fenyx::Diagnostic internal;
+  internal.severity = d.severity == Severity::Error ? ::fenyx::Severity::Error : ::fenyx::Severity::Warning;
+  internal.file = d.file;
+  internal.pointer = d.pointer;
+  internal.message = d.message;
+  return ::fenyx::formatDiagnostic(internal);
+}
+
+std::string formatDiagnostics(const std::vector<Diagnostic>& diagnostics) {
+  std::string out;
+  for (const Diagnostic& d : diagnostics) out += formatDiagnostic(d) + "\n";
+  return out;
+}
+
+Graph::Graph(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+const std::string& Graph::name() const { return impl_->material.graph.name; }
+const std::string& Graph::file() const { return impl_->material.graph.file; }
+const std::vector<Parameter>& Graph::parameters() const { return impl_->parameters; }
+
+LoadResult loadGraph(const std::string& path) noexcept {
+  return guarded<LoadResult>(path, [&] {
+    ::fenyx::DiagnosticList diags;
+    std::optional<::fenyx::GraphDoc> doc = ::fenyx::loadGraphFile(path, diags);
+    return makeLoadResult(std::move(doc), diags);
+  });
+}
+
+LoadResult parseGraph(std::string_view json, const std::string& path) noexcept {
+  return guarded<LoadResult>(path, [&] {
+    ::fenyx::DiagnosticList diags;
+    std::optional<::fenyx::GraphDoc> doc = ::fenyx::parseGraph(std::string(json), path, diags);
+    return makeLoadResult(std::move(doc), diags);
+  });
+}
+
+const BlockMember* UniformBlock::member(std::string_view n) const {
+  for (const BlockMember& m : members)
+    if (m.name == n) return &m;
+  return nullptr;
+}
+
+const UniformBlock* MaterialLayout::block(std::string_view n) const {
+  for (const UniformBlock& b : uniformBlocks)
+    if (b.name == n) return &b;
+  return nullptr;
+}
+
+const TextureBinding* MaterialLayout::texture(std::string_view n) const {
+  for (const TextureBinding& t : textures)
+    if (t.name == n) return &t;
+  return nullptr;
+}
+
+std::optional<MaterialLayout> parseLayout(std::string_view json, std::string* error) noexcept {
+  try {
+    nlohmann::json j = nlohmann::json::parse(json.begin(), json.end(), nullptr, /*allow_exceptions=*/false);
+    if (j.is_discarded()) {
+      if (error) *error = "the layout is not valid JSON";
+      return std::nullopt;
+    }
+    return LayoutReader::read(j);
+  } catch (const std::exception& e) {
+    try {
+      if (error) *error = e.what();
+    } catch (...) {
+    }
+    return std::nullopt;
+  } catch (...) {
+    return std::nullopt;
+  }
+}
+
+std::vector<OutputFile> CompiledMaterial::files() const {
+  std::vector<OutputFile> out;
+  for (const ShaderPair* pair : {&glsl, &hlsl}) {
+    for (const ShaderStage* s : {&pair->vertex, &pair->fragment})
+      if (!s->sourceFile.empty()) out.push_back({s->sourceFile, s->source});
+  }
+  for (const ShaderPair* pair : {&glsl, &hlsl}) {
+    for (const ShaderStage* s : {&pair->vertex, &pair->fragment})
+      if (!s->spirvFile.empty() && !s->spirv.empty()) out.push_back({s->spirvFile, spirvBytes(s->spirv)});
+  }
+  out.push_back({name + ".layout.json", layoutJson});
+  return out;
+}
+
+CompileResult compile(const Graph& graph, const CompileOptions& options) noexcept {
+  std::string file;
+  try {
+    file = graph.file();
+  } catch (...) {
+  }
+  return guarded<CompileResult>(file, [&] { return compileGraph(graph, options); });
+}
+
+CompileResult compileFile(const std::string& path, const CompileOptions& options) noexcept {
+  return guarded<CompileResult>(path, [&] {
+    LoadResult loaded = loadGraph(path);
+    if (!loaded.ok()) {
+      CompileResult r;
+      r.status = loaded.status;
+      r.diagnostics = std::move(loaded.diagnostics);
+      return r;
+    }
+    CompileResult r = compile(*loaded.graph, options);
+    r.diagnostics.insert(r.diagnostics.begin(), loaded.diagnostics.begin(), loaded.diagnostics.end());
+    return r;
+  });
+}
+
+CompileResult compileString(std::string_view json, const std::string& path, const CompileOptions& options) noexcept {
+  return guarded<CompileResult>(path, [&] {
+    LoadResult loaded = parseGraph(json, path);
+    if (!loaded.ok()) {
+      CompileResult r;
+      r.status = loaded.status;
+      r.diagnostics = std::move(loaded.diagnostics);
+      return r;
+    }
+    CompileResult r = compile(*loaded.graph, options);
+    r.diagnostics.insert(r.diagnostics.begin(), loaded.diagnostics.begin(), loaded.diagnostics.end());
+    return r;
+  });
+}
+
+const char* version() noexcept { return FENYX_VERSION_STRING; }
+
+std::string glslangVersion() noexcept {
+  try {
+    return ::fenyx::glslangVersion();
+  } catch (...) {
+    return {};
+  }
+}
+
+}  // namespace fenyx::api
