@@ -11,8 +11,9 @@ struct CompileArgs {
   std::string outputDir = ".";
   std::string scene;
   unsigned maxLights = 8;
-  unsigned jobs = 1;
+  unsigned jobs = 0;  // 0: one per hardware thread
   bool noOptimize = false;
+  std::string cacheDir;  // empty: no compile cache
 };
 int runCompile(const CompileArgs& args);
 
@@ -20,7 +21,7 @@ int runCheck(const std::vector<std::string>& graphs);
 
 struct RenderArgs {
   std::string scene;
-  std::string output = "out.png";
+  std::string output;  // default: the scene file's name with .png (x.scene.json -> x.png)
   std::string via = "glsl";
   std::string lights = "static";
   bool validation = false;

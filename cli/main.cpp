@@ -18,7 +18,11 @@ int main(int argc, char** argv) {
   compileCmd->add_option("--scene", compile.scene, "specialize the shaders to this scene's lights")->check(CLI::ExistingFile);
   compileCmd->add_option("--max-lights", compile.maxLights, "size of the dynamic light array (default 8)")
       ->check(CLI::Range(1u, 64u));
-  compileCmd->add_option("-j,--jobs", compile.jobs, "graphs compiled in parallel (default 1)")->check(CLI::Range(1u, 256u));
+  compileCmd->add_option("-j,--jobs", compile.jobs, "threads compiling in parallel (default: one per CPU)")
+      ->check(CLI::Range(1u, 256u));
+  compileCmd->add_option("--cache", compile.cacheDir,
+                         "reuse SPIR-V from this content-addressed cache directory (created when missing; "
+                         "FENYX_CACHE_STATS=1 prints hits and misses)");
   compileCmd->add_flag("--no-optimize", compile.noOptimize, "skip the IR passes and spirv-opt");
 
   std::vector<std::string> checkGraphs;
@@ -28,7 +32,7 @@ int main(int argc, char** argv) {
   RenderArgs render;
   CLI::App* renderCmd = app.add_subcommand("render", "render a scene to a PNG");
   renderCmd->add_option("scene", render.scene, "scene file (JSON)")->required();
-  renderCmd->add_option("-o,--output", render.output, "output PNG (default: out.png)");
+  renderCmd->add_option("-o,--output", render.output, "output PNG (default: the scene's name, x.scene.json -> x.png)");
   renderCmd->add_option("--via", render.via, "glsl (default), hlsl or cpu")->check(CLI::IsMember({"glsl", "hlsl", "cpu"}));
   renderCmd->add_option("--lights", render.lights, "static (default) or dynamic")
       ->check(CLI::IsMember({"static", "dynamic"}));

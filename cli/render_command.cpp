@@ -1,4 +1,6 @@
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 
 #include "commands.h"
 #include "image/png.h"
@@ -17,9 +19,16 @@ int runRender(const RenderArgs& args) {
   if (!r.deviceError.empty()) std::fprintf(stderr, "fenyx: error: %s\n", r.deviceError.c_str());
   for (const std::string& m : renderer.validationMessages()) std::fprintf(stderr, "fenyx: validation: %s\n", m.c_str());
   if (r.status != RenderStatus::Ok) return int(r.status);
+  std::string output = args.output;
+  if (output.empty()) {
+    std::string stem = std::filesystem::path(args.scene).filename().string();
+    for (const char* suffix : {".json", ".scene"})
+      if (stem.size() > std::strlen(suffix) && stem.ends_with(suffix)) stem.resize(stem.size() - std::strlen(suffix));
+    output = stem + ".png";
+  }
   std::string error;
-  if (!writePng(args.output, *r.image, error)) {
-    std::fprintf(stderr, "%s: error: %s\n", args.output.c_str(), error.c_str());
+  if (!writePng(output, *r.image, error)) {
+    std::fprintf(stderr, "%s: error: %s\n", output.c_str(), error.c_str());
     return kExitInput;
   }
   if (args.timings)

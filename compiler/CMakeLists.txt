@@ -1,5 +1,7 @@
 add_library(fenyx_compiler STATIC
+  api.cpp
   build_ir.cpp
+  cache.cpp
   compile.cpp
   diagnostics.cpp
   graph_document.cpp
@@ -20,6 +22,7 @@ add_library(fenyx_compiler STATIC
   passes/unroll_lights.cpp
 )
 target_include_directories(fenyx_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(fenyx_compiler PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(fenyx_compiler
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE fenyx_stdlib glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits

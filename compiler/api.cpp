@@ -287,6 +287,9 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
   out.name = m.name;
   out.layoutJson = m.layoutJson;
   out.layout = LayoutReader::read(nlohmann::json::parse(m.layoutJson));
+  for (TextureBinding& t : out.layout.textures)
+    for (const ::fenyx::ir::Parameter& p : material.module.parameters)
+      if (p.name == t.name) t.resolvedDefaultPath = p.textureDefault;
   auto stage = [&](std::string source, std::vector<uint32_t> words, const std::string& entry, const char* sourceSuffix,
                    const char* spirvSuffix) {
     return ShaderStage{std::move(source), std::move(words), entry, m.name + sourceSuffix, m.name + spirvSuffix};

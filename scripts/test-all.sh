@@ -11,6 +11,9 @@ echo "== build and test (RelWithDebInfo, -Werror)"
 BUILD_DIR=build bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$jobs"
 
+echo "== install to a temporary prefix; build and run examples/engine against the package alone"
+BUILD_DIR=build bash scripts/test-install.sh
+
 if [[ "${FENYX_SKIP_SANITIZERS:-}" != "1" ]]; then
   echo "== build and test (ASan + UBSan)"
   BUILD_DIR=build-asan BUILD_TYPE=Debug bash scripts/build.sh -DFENYX_SANITIZE=ON

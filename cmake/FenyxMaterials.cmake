@@ -1,0 +1,166 @@
+# fenyx_add_materials: compile fenyx material graphs as part of a CMake build.
+#
+#   fenyx_add_materials(TARGET <target>
+#                       GRAPHS <graph.json>...
+#                       [SCENE <scene.json>]        # specialize the shaders to this scene's lights
+#                       [MAX_LIGHTS <n>]            # dynamic light array size (default 8; not with SCENE)
+#                       [NO_OPTIMIZE]               # skip the IR passes and spirv-opt
+#                       [EMBED]                     # generate C++: SPIR-V arrays, entry points, block structs
+#                       [NAMESPACE <ns>]            # of the generated code (default fenyx::materials)
+#                       [OUTPUT_DIRECTORY <dir>])   # default ${CMAKE_CURRENT_BINARY_DIR}/fenyx/<target>
+#
+# For each graph, one build step runs `fenyx compile` into the output directory (NAME.vert.glsl,
+# NAME.frag.glsl, NAME.vs.hlsl, NAME.ps.hlsl, four NAME.*.spv and NAME.layout.json, NAME being the
+# graph's "name" or its file stem) and, with EMBED, `fenyx-embed` writes NAME.h and NAME.cpp there;
+# the .cpp files are added to <target>'s sources, the output directory to its include path, so
+#   #include "NAME.h"
+# works. The step depends on the graph, the scene, every texture the graph names (read from a
+# depfile the step writes) and the tools, so editing one graph or texture reruns that material's
+# step only, and a build with nothing changed runs nothing. Generated C++ is rewritten only when
+# its contents change, so touching a graph recompiles no C++.
+#
+# After the call, <target> has the properties FENYX_MATERIAL_DIRECTORY (the output directory) and
+# FENYX_MATERIALS (the material names), and <target>_FENYX_MATERIAL_DIRECTORY is set in the caller.
+#
+# Requires CMake 3.20 (DEPFILE with the Makefile generators) and a single-configuration or Ninja
+# Multi-Config generator. The tools are the imported targets fenyx::fenyx and fenyx::embed (inside
+# fenyx's own build: FENYX_COMPILER_TOOL, FENYX_EMBED_TOOL and FENYX_HEADERS_TARGET name others).
+
+cmake_policy(PUSH)
+cmake_policy(VERSION 3.20...3.28)
+
+# The name `fenyx compile` gives a graph's outputs: its "name", else its stem made an identifier.
+function(_fenyx_material_name graph out_var)
+  file(READ "${graph}" _text)
+  string(JSON _name ERROR_VARIABLE _error GET "${_text}" name)
+  if(_error OR NOT _name MATCHES "^[A-Za-z_][A-Za-z0-9_]*$")
+    get_filename_component(_name "${graph}" NAME)
+    string(REGEX REPLACE "\\.[^.]*$" "" _name "${_name}")  # the stem: up to the last dot
+    string(MAKE_C_IDENTIFIER "${_name}" _name)
+    if(_name STREQUAL "" OR _name MATCHES "^[0-9]")
+      set(_name "_${_name}")
+    endif()
+  endif()
+  set(${out_var} "${_name}" PARENT_SCOPE)
+endfunction()
+
+function(fenyx_add_materials)
+  cmake_parse_arguments(PARSE_ARGV 0 ARG "EMBED;NO_OPTIMIZE" "TARGET;SCENE;MAX_LIGHTS;NAMESPACE;OUTPUT_DIRECTORY"
+                        "GRAPHS")
+  if(ARG_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "fenyx_add_materials: unknown arguments: ${ARG_UNPARSED_ARGUMENTS}")
+  endif()
+  if(NOT ARG_TARGET)
+    message(FATAL_ERROR "fenyx_add_materials: TARGET is required")
+  endif()
+  if(NOT TARGET "${ARG_TARGET}")
+    message(FATAL_ERROR "fenyx_add_materials: '${ARG_TARGET}' is not a target (create it first)")
+  endif()
+  if(NOT ARG_GRAPHS)
+    message(FATAL_ERROR "fenyx_add_materials: GRAPHS needs at least one graph")
+  endif()
+  if(ARG_SCENE AND DEFINED ARG_MAX_LIGHTS)
+    message(FATAL_ERROR "fenyx_add_materials: SCENE and MAX_LIGHTS exclude each other")
+  endif()
+  if(DEFINED ARG_MAX_LIGHTS AND NOT ARG_MAX_LIGHTS MATCHES "^[1-9][0-9]*$")
+    message(FATAL_ERROR "fenyx_add_materials: MAX_LIGHTS must be a positive integer")
+  endif()
+
+  set(_compiler_tool fenyx::fenyx)
+  set(_embed_tool fenyx::embed)
+  set(_headers_target fenyx::headers)
+  if(FENYX_COMPILER_TOOL)
+    set(_compiler_tool "${FENYX_COMPILER_TOOL}")
+  endif()
+  if(FENYX_EMBED_TOOL)
+    set(_embed_tool "${FENYX_EMBED_TOOL}")
+  endif()
+  if(FENYX_HEADERS_TARGET)
+    set(_headers_target "${FENYX_HEADERS_TARGET}")
+  endif()
+  set(_namespace "fenyx::materials")
+  if(ARG_NAMESPACE)
+    set(_namespace "${ARG_NAMESPACE}")
+  endif()
+
+  set(_out "${CMAKE_CURRENT_BINARY_DIR}/fenyx/${ARG_TARGET}")
+  if(ARG_OUTPUT_DIRECTORY)
+    get_filename_component(_out "${ARG_OUTPUT_DIRECTORY}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_BINARY_DIR}")
+  endif()
+  file(MAKE_DIRECTORY "${_out}")
+
+  set(_options)
+  set(_scene_args)
+  set(_scene_deps)
+  if(ARG_SCENE)
+    get_filename_component(_scene "${ARG_SCENE}" ABSOLUTE)
+    if(NOT EXISTS "${_scene}")
+      message(FATAL_ERROR "fenyx_add_materials: scene '${ARG_SCENE}' does not exist")
+    endif()
+    list(APPEND _options --scene "${_scene}")
+    set(_scene_args --scene "${_scene}")
+    set(_scene_deps "${_scene}")
+  endif()
+  if(DEFINED ARG_MAX_LIGHTS)
+    list(APPEND _options --max-lights "${ARG_MAX_LIGHTS}")
+  endif()
+  if(ARG_NO_OPTIMIZE)
+    list(APPEND _options --no-optimize)
+  endif()
+
+  get_target_property(_names "${ARG_TARGET}" FENYX_MATERIALS)
+  if(NOT _names)
+    set(_names)
+  endif()
+  set(_sources)
+  foreach(_graph_arg IN LISTS ARG_GRAPHS)
+    get_filename_component(_graph "${_graph_arg}" ABSOLUTE)
+    if(NOT EXISTS "${_graph}")
+      message(FATAL_ERROR "fenyx_add_materials: graph '${_graph_arg}' does not exist")
+    endif()
+    _fenyx_material_name("${_graph}" _name)
+    # Two steps must not write the same files: one name per output directory, across all calls.
+    get_property(_claimed GLOBAL PROPERTY _FENYX_MATERIAL_OUTPUTS)
+    if("${_out}/${_name}" IN_LIST _claimed)
+      message(FATAL_ERROR "fenyx_add_materials: a material named '${_name}' is already compiled into ${_out} "
+                          "(give this call another OUTPUT_DIRECTORY)")
+    endif()
+    set_property(GLOBAL APPEND PROPERTY _FENYX_MATERIAL_OUTPUTS "${_out}/${_name}")
+    list(APPEND _names "${_name}")
+
+    set(_base "${_out}/${_name}")
+    set(_outputs
+        "${_base}.layout.json"
+        "${_base}.vert.glsl" "${_base}.frag.glsl" "${_base}.vs.hlsl" "${_base}.ps.hlsl"
+        "${_base}.glsl.vert.spv" "${_base}.glsl.frag.spv" "${_base}.hlsl.vert.spv" "${_base}.hlsl.frag.spv")
+    set(_embed_args)
+    if(ARG_EMBED)
+      list(APPEND _outputs "${_base}.h" "${_base}.cpp")
+      set(_embed_args --header "${_base}.h" --source "${_base}.cpp" --namespace "${_namespace}")
+    endif()
+    # The depfile names the graph, the scene and the graph's textures (from the layout), so a
+    # texture edit reruns this step; the graph's name is checked first, since the outputs carry it.
+    set(_depfile "${_out}/${_name}.d")
+    add_custom_command(
+      OUTPUT ${_outputs}
+      COMMAND "${_embed_tool}" --check-name "${_name}" --graph "${_graph}"
+      COMMAND "${_compiler_tool}" compile "${_graph}" -o "${_out}" ${_options}
+      COMMAND "${_embed_tool}" --layout "${_base}.layout.json" --graph "${_graph}" ${_scene_args}
+              --depfile "${_depfile}" --depfile-target "${_base}.layout.json" ${_embed_args}
+      DEPENDS "${_graph}" ${_scene_deps} "${_compiler_tool}" "${_embed_tool}"
+      DEPFILE "${_depfile}"
+      COMMENT "fenyx: compiling material ${_name} (${_graph_arg})"
+      VERBATIM)
+    list(APPEND _sources ${_outputs})
+  endforeach()
+
+  target_sources("${ARG_TARGET}" PRIVATE ${_sources})
+  if(ARG_EMBED)
+    target_include_directories("${ARG_TARGET}" PRIVATE "${_out}")
+    target_link_libraries("${ARG_TARGET}" PRIVATE "${_headers_target}")
+  endif()
+  set_target_properties("${ARG_TARGET}" PROPERTIES FENYX_MATERIAL_DIRECTORY "${_out}" FENYX_MATERIALS "${_names}")
+  set(${ARG_TARGET}_FENYX_MATERIAL_DIRECTORY "${_out}" PARENT_SCOPE)
+endfunction()
+
+cmake_policy(POP)

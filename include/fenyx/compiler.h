@@ -1,0 +1,255 @@
+// fenyx/compiler.h: the fenyx material compiler as a C++ library.
+//
+// Load a material graph (formats-v1 section 1) from a file or a string, compile it with options
+// (targets, lights, optimization) and get the GLSL and HLSL sources, the SPIR-V words of every
+// stage, the binding layout (parsed, and as the NAME.layout.json text) and the diagnostics: the
+// same bytes `fenyx compile` writes.
+//
+//   #include <fenyx/compiler.h>
+//
+//   fenyx::api::CompileResult r = fenyx::api::compileFile("materials/red.json");
+//   if (!r.ok()) { std::fputs(r.formattedDiagnostics().c_str(), stderr); return 1; }
+//   const fenyx::api::CompiledMaterial& m = *r.material;
+//   upload(m.glsl.vertex.spirv, m.glsl.fragment.spirv);          // std::vector<uint32_t>
+//   const fenyx::api::UniformBlock* b = m.layout.block("FenyxMaterial");
+//   uint32_t offset = b->member("diffuseColor")->offset;          // where to write the value
+//
+// Link `fenyx::compiler` (CMake: find_package(fenyx CONFIG REQUIRED)) or use pkg-config `fenyx`.
+// docs/embedding.md is the guide; this header is the reference.
+//
+// Rules of the API
+// - Errors are values. A wrong input (a missing file, malformed JSON, a type error, a cycle...) is
+//   reported as Status::InputError with one Diagnostic per problem, in document order; a compiler
+//   bug (glslang rejecting generated code) or an exhausted resource as Status::InternalError. No
+//   function of this header throws: every one is noexcept and catches what the implementation
+//   might throw.
+// - Thread safety: every function may be called from any number of threads at once. A Graph is
+//   immutable; one Graph may be compiled concurrently from several threads, with the same or
+//   different options. Results are plain values owned by the caller.
+// - Determinism: the same graph and options give byte-identical sources, SPIR-V and layout text.
+// - The headers need C++17; the libraries are built with C++20.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fenyx/version.h"
+
+namespace fenyx::api {
+
+// ---------------------------------------------------------------------------------------------
+// Diagnostics
+
+enum class Severity { Error, Warning };
+
+struct Diagnostic {
+  Severity severity = Severity::Error;
+  std::string file;     // the document, as the caller named it ("<string>" by default for text)
+  std::string pointer;  // RFC 6901 JSON pointer into it ("" = the whole document)
+  std::string message;  // lower case, no trailing period
+};
+
+// "FILE: /json/pointer: error: message" (formats-v1 section 5; the pointer "" prints as "/").
+std::string formatDiagnostic(const Diagnostic& d);
+// One line per diagnostic, each ending in '\n'.
+std::string formatDiagnostics(const std::vector<Diagnostic>& diagnostics);
+
+// The values match the exit codes of the `fenyx` tool (formats-v1 section 4).
+enum class Status { Ok = 0, InputError = 1, InternalError = 3 };
+
+// ---------------------------------------------------------------------------------------------
+// Loading
+
+enum class ParameterType { Float, Float2, Float3, Float4, Texture2D };
+
+// A material parameter as the graph declares it (a uniform member, or a texture and its sampler).
+struct Parameter {
+  std::string name;
+  ParameterType type = ParameterType::Float;
+  std::vector<double> defaultValue;  // numeric: one value per component (broadcast applied)
+  std::string defaultTexture;        // texture2d: the PNG path resolved against the graph's folder
+};
+
+// A loaded, checked material graph. Cheap to copy (it shares its immutable contents).
+class Graph {
+ public:
+  const std::string& name() const;  // the material's name: NAME of the output files
+  const std::string& file() const;  // as the caller named it
+  const std::vector<Parameter>& parameters() const;  // in document order
+
+  struct Impl;  // internal
+  explicit Graph(std::shared_ptr<const Impl> impl);
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::shared_ptr<const Impl> impl_;
+};
+
+struct LoadResult {
+  Status status = Status::Ok;
+  std::vector<Diagnostic> diagnostics;
+  std::optional<Graph> graph;  // set exactly when status is Ok
+
+  bool ok() const { return status == Status::Ok && graph.has_value(); }
+  std::string formattedDiagnostics() const { return formatDiagnostics(diagnostics); }
+};
+
+// Reads and checks a graph file (structure, references, types, cycles, per-light rules).
+LoadResult loadGraph(const std::string& path) noexcept;
+
+// The same from JSON text. `path` names the document in diagnostics, and its folder resolves
+// relative texture paths (default: "<string>", i.e. the current directory); it is not opened.
+LoadResult parseGraph(std::string_view json, const std::string& path = "<string>") noexcept;
+
+// ---------------------------------------------------------------------------------------------
+// Options
+
+enum class LightType { Directional = 0, Point = 1, Spot = 2 };
+
+struct LightOptions {
+  // Dynamic: the shaders loop over an array of up to maxLights lights of any type (lightCount
+  // says how many are set). Static: they are specialized to exactly `staticTypes`, in that order.
+  bool dynamic = true;
+  uint32_t maxLights = 8;  // dynamic only: 1 to 64
+  std::vector<LightType> staticTypes;
+
+  static LightOptions Dynamic(uint32_t maxLights = 8) { return {true, maxLights, {}}; }
+  static LightOptions Static(std::vector<LightType> types) { return {false, 0, std::move(types)}; }
+};
+
+struct Targets {
+  bool glsl = true;  // GLSL 450 sources and their SPIR-V (glslang's GLSL front end)
+  bool hlsl = true;  // HLSL sources and their SPIR-V (glslang's HLSL front end)
+};
+
+struct CompileOptions {
+  Targets targets;      // at least one; a target left out has empty sources and SPIR-V
+  LightOptions lights;  // default: dynamic, 8 lights (as `fenyx compile` without --scene)
+  bool optimize = true; // IR passes and spirv-opt (`--no-optimize` turns both off)
+  bool spirv = true;    // false: sources and layout only (no glslang, much faster)
+};
+
+// ---------------------------------------------------------------------------------------------
+// The binding layout (NAME.layout.json, formats-v1 section 3). The same for both targets.
+
+enum class ValueType { Float, Float2, Float3, Float4, Float4x4, Uint };
+
+struct BlockMember {
+  std::string name;    // what an engine or a scene calls it (a parameter's name)
+  std::string symbol;  // the identifier in the generated code
+  ValueType type = ValueType::Float;
+  std::string typeName;  // "float", "float2", "float3", "float4", "float4x4", "uint"
+  uint32_t offset = 0;   // bytes from the start of the block
+  uint32_t size = 0;     // bytes (arrays: arraySize * arrayStride)
+  uint32_t arraySize = 0;    // 0: not an array
+  uint32_t arrayStride = 0;  // arrays: bytes from one element to the next (16 for float4)
+  bool rowMajor = false;     // float4x4: true (row r, column c at offset + 16 r + 4 c)
+};
+
+struct UniformBlock {
+  std::string name;  // FenyxFrame (binding 0), FenyxLights (1), FenyxMaterial (2)
+  uint32_t set = 0;
+  uint32_t binding = 0;
+  std::string hlslRegister;  // "b0"...
+  uint32_t size = 0;         // bytes; a multiple of 16
+  bool vertex = false, fragment = false;  // the stages that declare it
+  std::vector<BlockMember> members;       // in offset order
+
+  const BlockMember* member(std::string_view name) const;  // nullptr when there is none
+};
+
+struct TextureBinding {
+  std::string name;    // the parameter's name
+  std::string symbol;  // the identifier in the generated code
+  uint32_t set = 0;
+  uint32_t binding = 0;        // the sampled image (a separate image and sampler, as in HLSL)
+  std::string hlslRegister;    // "t0"...
+  std::string samplerName;     // NAME_sampler
+  uint32_t samplerBinding = 0;
+  std::string samplerHlslRegister;  // "s0"...
+  bool fragment = false;       // false when the optimizer removed every use
+  std::string defaultPath;     // the graph's default PNG as the layout gives it: relative to the
+                               // graph file (as written there), or ""
+  std::string resolvedDefaultPath;  // compile results only: that path joined to the graph's
+                                    // folder, so it opens from the current directory
+};
+
+struct VertexInput {
+  std::string name;  // position, normal, uv
+  uint32_t location = 0;
+  ValueType type = ValueType::Float3;
+  std::string semantic;  // HLSL: POSITION, NORMAL, TEXCOORD0
+};
+
+struct MaterialLayout {
+  std::string material;
+  LightOptions lights;
+  std::string vertexEntryPoint = "main", fragmentEntryPoint = "main";
+  std::vector<VertexInput> vertexInputs;
+  std::vector<UniformBlock> uniformBlocks;
+  std::vector<TextureBinding> textures;
+
+  const UniformBlock* block(std::string_view name) const;      // nullptr when absent
+  const TextureBinding* texture(std::string_view name) const;  // nullptr when absent
+};
+
+// Parses NAME.layout.json text (e.g. a file an asset pipeline shipped). On failure returns nullopt
+// and a one-line *error.
+std::optional<MaterialLayout> parseLayout(std::string_view json, std::string* error) noexcept;
+
+// ---------------------------------------------------------------------------------------------
+// Compiling
+
+struct ShaderStage {
+  std::string source;           // the GLSL or HLSL text (standalone)
+  std::vector<uint32_t> spirv;  // its SPIR-V words (validated; optimized unless !optimize)
+  std::string entryPoint;       // "main"
+  std::string sourceFile;       // what `fenyx compile` names it: NAME.vert.glsl, NAME.ps.hlsl...
+  std::string spirvFile;        // NAME.glsl.vert.spv...
+};
+
+struct ShaderPair {
+  ShaderStage vertex, fragment;
+};
+
+struct OutputFile {
+  std::string name;      // file name, no folder
+  std::string contents;  // bytes (SPIR-V little-endian words)
+};
+
+struct CompiledMaterial {
+  std::string name;
+  MaterialLayout layout;
+  std::string layoutJson;  // NAME.layout.json, byte-identical to what `fenyx compile` writes
+  ShaderPair glsl, hlsl;
+
+  // The files `fenyx compile` would write for the targets compiled, layout last.
+  std::vector<OutputFile> files() const;
+};
+
+struct CompileResult {
+  Status status = Status::Ok;
+  std::vector<Diagnostic> diagnostics;
+  std::optional<CompiledMaterial> material;  // set exactly when status is Ok
+
+  bool ok() const { return status == Status::Ok && material.has_value(); }
+  std::string formattedDiagnostics() const { return formatDiagnostics(diagnostics); }
+};
+
+CompileResult compile(const Graph& graph, const CompileOptions& options = {}) noexcept;
+// loadGraph + compile; the diagnostics of both.
+CompileResult compileFile(const std::string& path, const CompileOptions& options = {}) noexcept;
+// parseGraph + compile.
+CompileResult compileString(std::string_view json, const std::string& path = "<string>",
+                            const CompileOptions& options = {}) noexcept;
+
+// "0.1.0": the library's version (FENYX_VERSION_STRING of the headers it was built with).
+const char* version() noexcept;
+// glslang's version, as `fenyx --version` prints it.
+std::string glslangVersion() noexcept;
+
+}  // namespace fenyx::api

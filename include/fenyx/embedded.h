@@ -1,0 +1,158 @@
+// fenyx/embedded.h: the types of the code that `fenyx_add_materials(... EMBED)` generates.
+//
+// For each material NAME, fenyx-embed writes NAME.h and NAME.cpp into the build tree. NAME.h
+// declares, in namespace fenyx::materials::NAME (or the NAMESPACE given to fenyx_add_materials):
+//
+//   - one struct per uniform block of NAME.layout.json (FenyxFrame, FenyxLights, FenyxMaterial),
+//     its members at exactly the layout's offsets, checked by static_assert(offsetof(...) == ...)
+//     and static_assert(sizeof(...) == size). Fill one with ordinary assignments and copy it into
+//     the GPU buffer as it is:
+//         fenyx::materials::red::FenyxMaterial m;
+//         m.diffuseColor = {0.8f, 0.1f, 0.1f, 1.0f};
+//         std::memcpy(mappedBuffer, &m, sizeof m);
+//     Member types: float -> float, float2/3/4 -> std::array<float, 2/3/4>, float4x4 ->
+//     std::array<float, 16> (row-major: element 4 * row + column), uint -> uint32_t; arrays ->
+//     std::array of elements 16 bytes apart (fenyx::embed::Padded where a type is smaller); gaps
+//     are explicit `_pad_OFFSET` members. Each struct also has static constexpr kName, kSet,
+//     kBinding, kSize and kBlock (a fenyx::embed::Block describing it).
+//   - the SPIR-V of the four stages as uint32_t arrays (glslVertexSpirv, glslFragmentSpirv,
+//     hlslVertexSpirv, hlslFragmentSpirv; std::size() gives the word count), the entry points
+//     (vertexEntryPoint, fragmentEntryPoint), the layout text (layoutJson), the textures
+//     (namespace textures: one fenyx::embed::Texture per texture parameter) and `material`, a
+//     fenyx::embed::Material that ties it all together for generic code.
+//
+// Generated code needs only this header and the C++17 standard library; link nothing.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace fenyx::embed {
+
+enum class Type : std::uint8_t { Float, Float2, Float3, Float4, Float4x4, Uint };
+
+// Values of one element: 1, 2, 3, 4, 16 or 1.
+constexpr std::uint32_t componentCount(Type t) {
+  switch (t) {
+    case Type::Float: return 1;
+    case Type::Float2: return 2;
+    case Type::Float3: return 3;
+    case Type::Float4: return 4;
+    case Type::Float4x4: return 16;
+    case Type::Uint: return 1;
+  }
+  return 1;
+}
+
+// An array element followed by padding up to the array's stride (e.g. a float 16 bytes apart).
+template <class T, std::size_t PadBytes>
+struct Padded {
+  T value{};
+  unsigned char pad_[PadBytes]{};
+
+  Padded() = default;
+  Padded(const T& v) : value(v) {}  // NOLINT: implicit, so that `array[i] = v` reads naturally
+  Padded& operator=(const T& v) {
+    value = v;
+    return *this;
+  }
+  operator T&() { return value; }
+  operator const T&() const { return value; }
+};
+
+struct Member {
+  const char* name;    // the layout's name (a parameter's name for FenyxMaterial)
+  const char* symbol;  // the identifier in the shaders
+  Type type;
+  std::uint32_t offset, size;
+  std::uint32_t arraySize, arrayStride;  // 0, 0: not an array
+  bool rowMajor;                         // float4x4
+};
+
+struct Block {
+  const char* name;
+  std::uint32_t set, binding, size;
+  bool vertex, fragment;  // the stages that read it
+  const Member* members;
+  std::size_t memberCount;
+};
+
+struct Texture {
+  const char* name;          // the parameter's name
+  std::uint32_t set, binding;  // the sampled image
+  std::uint32_t samplerBinding;
+  bool fragment;             // false when the optimizer removed every use
+  const char* defaultPath;   // the graph's default PNG, absolute, as resolved at build time ("" if none)
+};
+
+struct VertexInput {
+  const char* name;  // position, normal, uv
+  std::uint32_t location;
+  Type type;
+  const char* semantic;  // HLSL
+};
+
+struct Spirv {
+  const std::uint32_t* words;
+  std::size_t wordCount;
+  const char* entryPoint;
+};
+
+struct Material {
+  const char* name;
+  Spirv glslVertex, glslFragment, hlslVertex, hlslFragment;
+  const Block* blocks;
+  std::size_t blockCount;
+  const Texture* textures;
+  std::size_t textureCount;
+  const VertexInput* vertexInputs;
+  std::size_t vertexInputCount;
+  const char* layoutJson;  // NAME.layout.json as fenyx compile wrote it
+};
+
+// Reads the members of a block back out of its bytes, keyed "Block.member": the form that
+// fenyx::vk::DrawRequest::uniforms takes, so a struct filled by assignment feeds fenyx's own
+// Vulkan runtime exactly as its bytes would feed a GPU buffer.
+inline std::map<std::string, std::vector<double>> uniformValues(const Block& block, const void* bytes,
+                                                                std::size_t size) {
+  std::map<std::string, std::vector<double>> out;
+  const unsigned char* base = static_cast<const unsigned char*>(bytes);
+  for (std::size_t i = 0; i < block.memberCount; ++i) {
+    const Member& m = block.members[i];
+    const std::uint32_t elements = m.arraySize ? m.arraySize : 1;
+    const std::uint32_t n = componentCount(m.type);
+    std::vector<double>& values = out[std::string(block.name) + "." + m.name];
+    for (std::uint32_t e = 0; e < elements; ++e) {
+      for (std::uint32_t k = 0; k < n; ++k) {
+        std::uint32_t at = m.offset + e * m.arrayStride;
+        if (m.type == Type::Float4x4)
+          at += m.rowMajor ? 16 * (k / 4) + 4 * (k % 4) : 16 * (k % 4) + 4 * (k / 4);
+        else
+          at += 4 * k;
+        if (std::size_t(at) + 4 > size) return out;
+        if (m.type == Type::Uint) {
+          std::uint32_t u;
+          std::memcpy(&u, base + at, 4);
+          values.push_back(double(u));
+        } else {
+          float f;
+          std::memcpy(&f, base + at, 4);
+          values.push_back(double(f));
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// The same for a generated block struct (anything with a static kBlock).
+template <class BlockStruct>
+std::map<std::string, std::vector<double>> uniformValues(const BlockStruct& s) {
+  return uniformValues(BlockStruct::kBlock, &s, sizeof s);
+}
+
+}  // namespace fenyx::embed

@@ -1,0 +1,214 @@
+#!/usr/bin/env python3
+"""Writes schemas/graph.schema.json from the node library (stdlib/nodes.json), so that the schema an
+editor validates and completes graphs with lists exactly the ops, ports and fields the compiler
+accepts. tests/schema checks that the checked-in schema is what this script writes.
+
+usage: python3 schemas/generate_graph_schema.py [--check] [NODES_JSON] [OUT]
+"""
+import json
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+IDENTIFIER = "^[A-Za-z_][A-Za-z0-9_]*$"
+NUMERIC = ["float", "float2", "float3", "float4"]
+WIDTH = {"float": 1, "float2": 2, "float3": 3, "float4": 4}
+
+# Hover help for the ops of formats-v1 section 1 (the library's own comments are added after).
+HELP = {
+    "parameter": "a material uniform named by its id (a texture2d takes a PNG path, relative to the graph file)",
+    "constant": "a constant value",
+    "texcoord": "the mesh's uv0 (float2)",
+    "world_position": "the world-space position (float3)",
+    "world_normal": "the interpolated world-space normal, normalized (float3)",
+    "view_direction": "normalize(eyePosition - worldPos) (float3)",
+    "eye_position": "the camera position (float3)",
+    "ambient_light": "the scene's ambient light (float4)",
+    "add": "a + b", "subtract": "a - b", "multiply": "a * b (componentwise)", "divide": "a / b",
+    "min": "min(a, b)", "max": "max(a, b)", "pow": "pow(a, b)",
+    "negate": "-a", "abs": "abs(a)", "saturate": "clamp(a, 0, 1)", "normalize": "a / length(a)",
+    "sqrt": "sqrt(a)", "sin": "sin(a)", "cos": "cos(a)", "floor": "floor(a)", "fract": "a - floor(a)",
+    "dot": "dot(a, b) (float)", "length": "length(a) (float)", "cross": "cross(a, b) (float3)",
+    "reflect": "reflect(i, n)", "clamp": "clamp(x, low, high)", "lerp": "a + (b - a) * t",
+    "smoothstep": "smoothstep(low, high, x)", "step": "x < edge ? 0 : 1",
+    "swizzle": "1 to 4 components of a, as letters of xyzw or of rgba",
+    "combine": "the inputs present (x, y, z, w), concatenated into 2 to 4 components",
+    "sample": "texture sampled at uv (float4); linear filtering, repeat",
+    "light_sum": "the sum of value over every light of the scene",
+    "to_light": "per light: the unit vector to the light (only inside a light_sum)",
+    "light_diffuse": "per light: its diffuse colour (only inside a light_sum)",
+    "light_specular": "per light: its specular colour (only inside a light_sum)",
+    "light_factor": "per light: spot cone factor times distance attenuation, 1 for a directional light",
+    "phong": "ambient + Lambert diffuse + Phong specular over every light (a surface)",
+    "unlit": "a surface of one colour",
+}
+
+
+def value_schema(port_type):
+    """The JSON a port of this type takes: a constant of the right width (a scalar broadcasts) or a
+    node reference."""
+    ref = {"$ref": "#/definitions/reference"}
+    if port_type in WIDTH:
+        w = WIDTH[port_type]
+        if w == 1:
+            return {"anyOf": [{"type": "number"}, ref]}
+        return {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector%d" % w}, ref]}
+    if port_type == "texture2d":
+        return ref
+    return {"$ref": "#/definitions/value"}  # T, N: any numeric type
+
+
+def port_spec(spec):
+    """(type, required) of a port of nodes.json: "T", "N?", "float3" or {type, default}."""
+    if isinstance(spec, dict):
+        return spec.get("type", "T"), "default" not in spec
+    optional = spec.endswith("?")
+    return spec.rstrip("?"), not optional
+
+
+def op_schema(name, op):
+    inputs, required = {}, []
+    for port, spec in op.get("inputs", {}).items():
+        ptype, req = port_spec(spec)
+        s = dict(value_schema(ptype))
+        s["description"] = "%s input '%s'%s" % (ptype if ptype in WIDTH or ptype == "texture2d" else "numeric",
+                                               port, "" if req else " (optional)")
+        inputs[port] = s
+        if req:
+            required.append(port)
+    props = {"op": {"const": name}, "comment": {}, "description": {}}
+    inputs_schema = {"type": "object", "properties": inputs, "additionalProperties": False}
+    if required:
+        inputs_schema["required"] = required
+    if name == "combine":
+        inputs_schema["minProperties"] = 1
+    props["inputs"] = inputs_schema
+    schema = {"type": "object", "properties": props, "additionalProperties": False}
+    if required:
+        schema["required"] = ["op", "inputs"]
+    if name == "swizzle":
+        props["components"] = {"type": "string", "pattern": "^([xyzw]{1,4}|[rgba]{1,4})$",
+                               "description": "1 to 4 letters, all of xyzw or all of rgba"}
+        schema["required"] = ["op", "inputs", "components"]
+    return schema
+
+
+def parameter_schema():
+    defaults = []
+    for t in NUMERIC:
+        w = WIDTH[t]
+        d = {"type": "number"} if w == 1 else {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector%d" % w}]}
+        defaults.append({"if": {"properties": {"type": {"const": t}}}, "then": {"properties": {"default": d}}})
+    defaults.append({"if": {"properties": {"type": {"const": "texture2d"}}},
+                     "then": {"properties": {"default": {"type": "string", "minLength": 1,
+                                                         "description": "a PNG path, relative to the graph file"}}}})
+    return {
+        "type": "object",
+        "properties": {
+            "op": {"const": "parameter"},
+            "type": {"enum": NUMERIC + ["texture2d"], "description": "the parameter's type"},
+            "default": {"description": "the default value: numbers for a numeric type, a PNG path for texture2d"},
+            "comment": {}, "description": {},
+        },
+        "required": ["op", "type"],
+        "additionalProperties": False,
+        "allOf": defaults,
+    }
+
+
+def constant_schema():
+    return {
+        "type": "object",
+        "properties": {
+            "op": {"const": "constant"},
+            "value": {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector"}]},
+            "type": {"enum": NUMERIC, "description": "optional: the constant's type (a scalar value broadcasts)"},
+            "comment": {}, "description": {},
+        },
+        "required": ["op", "value"],
+        "additionalProperties": False,
+    }
+
+
+def build(nodes):
+    ops = {name: op for name, op in nodes["ops"].items() if not op.get("internal")}
+    names = ["parameter", "constant"] + sorted(ops)
+    definitions = {
+        "identifier": {"type": "string", "pattern": IDENTIFIER},
+        "reference": {"type": "string", "pattern": "^[A-Za-z_][A-Za-z0-9_]*(\\.out)?$",
+                      "description": "a node id ('id') or a node's named output ('id.out')"},
+        "vector": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 4},
+        "vector2": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2},
+        "vector3": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
+        "vector4": {"type": "array", "items": {"type": "number"}, "minItems": 4, "maxItems": 4},
+        "value": {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector"}, {"$ref": "#/definitions/reference"}],
+                  "description": "a number, an array of 2 to 4 numbers, or a node reference"},
+        "op.parameter": parameter_schema(),
+        "op.constant": constant_schema(),
+    }
+    branches = []
+    for name in names:
+        if name in ops:
+            s = op_schema(name, ops[name])
+            definitions["op." + name] = s
+        help_text = HELP.get(name, "")
+        comment = ops.get(name, {}).get("comment")
+        if comment and comment not in help_text:
+            help_text = (help_text + "; " if help_text else "") + comment
+        if help_text:
+            definitions["op." + name]["description"] = help_text
+        branches.append({"if": {"properties": {"op": {"const": name}}, "required": ["op"]},
+                         "then": {"$ref": "#/definitions/op." + name}})
+    definitions["node"] = {
+        "type": "object",
+        "properties": {"op": {"enum": names, "description": "the node's operation"}},
+        "required": ["op"],
+        "allOf": branches,
+    }
+    return {
+        "$schema": "http://json-schema.org/draft-07/schema#",
+        "$id": "urn:fenyx:schema:graph:1",
+        "title": "fenyx material graph",
+        "description": "A fenyx material graph (formats-v1 section 1). Generated from stdlib/nodes.json by "
+                       "schemas/generate_graph_schema.py: do not edit.",
+        "type": "object",
+        "properties": {
+            "fenyx": {"const": 1, "description": "the format version: the integer 1"},
+            "name": {"type": "string", "pattern": IDENTIFIER,
+                     "description": "the material's name (default: the file's stem); names the output files"},
+            "nodes": {"type": "object", "propertyNames": {"pattern": IDENTIFIER},
+                      "additionalProperties": {"$ref": "#/definitions/node"},
+                      "description": "node id -> node"},
+            "output": {"$ref": "#/definitions/reference",
+                       "description": "the result: a surface, or a float4 colour (treated as unlit)"},
+            "comment": {}, "description": {},
+        },
+        "required": ["fenyx", "nodes", "output"],
+        "additionalProperties": False,
+        "definitions": definitions,
+    }
+
+
+def main(argv):
+    check = "--check" in argv
+    args = [a for a in argv if a != "--check"]
+    nodes_path = args[0] if args else os.path.join(ROOT, "stdlib", "nodes.json")
+    out_path = args[1] if len(args) > 1 else os.path.join(HERE, "graph.schema.json")
+    with open(nodes_path) as f:
+        nodes = json.load(f)
+    text = json.dumps(build(nodes), indent=2) + "\n"
+    if check:
+        with open(out_path) as f:
+            if f.read() != text:
+                print("%s is out of date: run python3 schemas/generate_graph_schema.py" % out_path, file=sys.stderr)
+                return 1
+        return 0
+    with open(out_path, "w") as f:
+        f.write(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

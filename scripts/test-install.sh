@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# The installed package, from outside: installs fenyx from BUILD_DIR (default build; built first if
+# it is not) into a temporary prefix, then, against that prefix alone,
+#   1. builds and runs examples/engine (a copy outside the source tree, so no relative path can
+#      reach back into it) with -Werror: two materials compiled at build time with EMBED, rendered
+#      with fenyx::runtime, pixels checked;
+#   2. the rebuild test: a second build does nothing; touching one graph reruns only that
+#      material's step (and compiles no C++, as the generated code is unchanged); touching a
+#      texture reruns only the material that names it; editing a graph recompiles only its C++;
+#   3. builds examples/api with pkg-config (fenyx.pc) alone and runs it.
+# Usage: bash scripts/test-install.sh    (KEEP=1 keeps the temporary folder)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+repo=$(pwd)
+build_dir=${BUILD_DIR:-build}
+werror=OFF
+[[ "${CI:-}" == "true" || "${FENYX_WERROR:-}" == "ON" ]] && werror=ON
+
+start=$(date +%s)
+step() { echo "== test-install: $* ($(($(date +%s) - start)) s)"; }
+fail() { echo "test-install: FAIL: $*" >&2; exit 1; }
+
+if [[ ! -f "$build_dir/build.ninja" ]]; then
+  step "configuring and building $build_dir"
+  BUILD_DIR="$build_dir" bash scripts/build.sh
+else
+  step "bringing what is installed in $build_dir up to date"
+  cmake --build "$build_dir" -j "$(nproc)" --target fenyx fenyx-embed fenyx_runtime
+fi
+
+tmp=$(mktemp -d /tmp/fenyx-install-test.XXXXXX)
+if [[ "${KEEP:-}" != "1" ]]; then trap 'rm -rf "$tmp"' EXIT; else echo "keeping $tmp"; fi
+prefix=$tmp/prefix
+
+step "installing into $prefix"
+cmake --install "$build_dir" --prefix "$prefix" > "$tmp/install.log"
+for f in bin/fenyx bin/fenyx-embed include/fenyx/compiler.h include/fenyx/embedded.h include/fenyx/version.h \
+         include/fenyx/runtime/vulkan/renderer.h include/fenyx/runtime/scene/meshes.h include/fenyx/runtime/image/png.h \
+         include/fenyx/runtime/math/linalg.h lib/libfenyx_compiler.a lib/libfenyx_runtime.a \
+         lib/cmake/fenyx/fenyxConfig.cmake lib/cmake/fenyx/fenyxConfigVersion.cmake lib/cmake/fenyx/FenyxMaterials.cmake \
+         lib/pkgconfig/fenyx.pc share/fenyx/schemas/graph.schema.json share/fenyx/schemas/scene.schema.json \
+         share/doc/fenyx/embedding.md; do
+  [[ -e "$prefix/$f" ]] || fail "the install lacks $f"
+done
+# The package must not point back into the source or build tree.
+if grep -rl -e "$repo" "$prefix/lib/cmake" "$prefix/lib/pkgconfig"; then fail "the package names paths in $repo"; fi
+"$prefix/bin/fenyx" --version
+version=$("$prefix/bin/fenyx" --version | awk '{print $2}')
+grep -q "PACKAGE_VERSION \"$version\"" "$prefix/lib/cmake/fenyx/fenyxConfigVersion.cmake" \
+  || fail "fenyxConfigVersion.cmake does not say $version"
+
+step "configuring examples/engine against the prefix only"
+cp -r examples/engine "$tmp/engine"
+rm -rf "$tmp/engine/build"
+eb=$tmp/engine-build
+cmake -S "$tmp/engine" -B "$eb" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFENYX_WERROR="$werror" \
+  -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF > "$tmp/configure.log" \
+  || { cat "$tmp/configure.log"; fail "configure"; }
+grep -q "fenyx_DIR:PATH=$prefix/lib/cmake/fenyx" "$eb/CMakeCache.txt" || fail "fenyx was not found in $prefix"
+
+step "building examples/engine"
+cmake --build "$eb" -j "$(nproc)"
+step "running examples/engine"
+ctest --test-dir "$eb" --output-on-failure
+
+# --- The rebuild test.
+ninja_out() { ninja -C "$eb" "$@" 2>&1; }
+expect_no_work() {
+  local out
+  out=$(ninja_out -n -d explain)
+  grep -q "ninja: no work to do." <<<"$out" || { echo "$out"; fail "$1: a build with nothing changed still has work"; }
+  echo "ok: $1: nothing to rebuild"
+}
+# Runs a build and checks which materials' steps ran: $1 what changed, $2 the one expected, $3 the other.
+expect_only() {
+  local what=$1 expected=$2 other=$3 cxx=$4 out
+  out=$(ninja_out)
+  echo "$out" | sed 's/^/    /'
+  grep -q "fenyx: compiling material $expected " <<<"$out" || fail "$what: material $expected was not recompiled"
+  if grep -q "fenyx: compiling material $other " <<<"$out"; then fail "$what: material $other was recompiled too"; fi
+  if [[ "$cxx" == "no-c++" ]] && grep -q "Building CXX" <<<"$out"; then fail "$what: C++ was recompiled"; fi
+  if [[ "$cxx" == "c++" ]]; then
+    grep -q "Building CXX object .*$expected.cpp.o" <<<"$out" || fail "$what: $expected.cpp was not recompiled"
+    if grep -q "Building CXX object .*$other.cpp.o" <<<"$out"; then fail "$what: $other.cpp was recompiled"; fi
+  fi
+  echo "ok: $what: only material $expected was rebuilt"
+}
+
+step "rebuild test"
+expect_no_work "second build"
+sleep 1
+touch "$tmp/engine/materials/decal.json"
+echo "   ninja -n -d explain after touching decal.json:"
+ninja_out -n -d explain | grep -v "^ninja: Entering" | sed 's/^/    /' | head -20
+expect_only "touching decal.json" decal lit no-c++
+expect_no_work "after touching decal.json"
+sleep 1
+touch "$tmp/engine/materials/textures/quadrants.png"
+expect_only "touching the texture decal.json names" decal lit no-c++
+expect_no_work "after touching the texture"
+sleep 1
+# A new parameter: FenyxMaterial grows a member, so lit.h and lit.cpp change (and main.cpp, which
+# includes lit.h, recompiles); decal's step and decal.cpp stay as they are.
+sed -i 's/"specularPower": { "op": "parameter", "type": "float", "default": 32 },/&\n    "gloss": { "op": "parameter", "type": "float", "default": 1 },/' \
+  "$tmp/engine/materials/lit.json"
+grep -q '"gloss"' "$tmp/engine/materials/lit.json" || fail "could not edit lit.json"
+expect_only "adding a parameter to lit.json" lit decal c++
+expect_no_work "after editing lit.json"
+step "running examples/engine after the rebuilds"
+ctest --test-dir "$eb" --output-on-failure
+
+# --- pkg-config alone.
+step "building examples/api with pkg-config"
+export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
+pkg-config --exists fenyx || fail "pkg-config does not find fenyx"
+[[ "$(pkg-config --modversion fenyx)" == "$version" ]] || fail "fenyx.pc's version is not $version"
+werror_flag=()
+[[ "$werror" == "ON" ]] && werror_flag=(-Werror)
+pc_flags=$(pkg-config --cflags --libs fenyx)
+echo "   pkg-config --cflags --libs fenyx: $pc_flags"
+# shellcheck disable=SC2086
+c++ -std=c++17 -Wall -Wextra "${werror_flag[@]}" examples/api/compile_graph.cpp -o "$tmp/compile_graph" $pc_flags
+"$tmp/compile_graph" examples/engine/materials/lit.json
+if "$tmp/compile_graph" tests/schema/invalid/graph-wrong-width.json 2> "$tmp/bad.txt"; then
+  fail "compile_graph accepted a malformed graph"
+fi
+grep -q "error: expected float4, got float3" "$tmp/bad.txt" || { cat "$tmp/bad.txt"; fail "compile_graph's diagnostic"; }
+
+step "done"
+echo "test-install: all checks passed"

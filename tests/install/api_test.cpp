@@ -1,0 +1,261 @@
+// The public library API (include/fenyx/compiler.h): loading from files and strings, errors as
+// values, options (targets, lights, optimization), parity with `fenyx compile`, layout parsing and
+// concurrent compiles.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+#include "fenyx/compiler.h"
+
+namespace fs = std::filesystem;
+namespace api = fenyx::api;
+
+namespace {
+
+std::string graphPath(const std::string& name) { return std::string(FENYX_SOURCE_DIR) + "/graphs/" + name; }
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const char* kRedGraph = R"({
+  "fenyx": 1,
+  "name": "red",
+  "nodes": {
+    "kd":      { "op": "parameter", "type": "float4", "default": [0.8, 0.1, 0.1, 1] },
+    "power":   { "op": "parameter", "type": "float",  "default": 32 },
+    "surface": { "op": "phong", "inputs": { "diffuseColor": "kd", "specularPower": "power",
+                                            "specularColor": [1, 1, 1, 1] } }
+  },
+  "output": "surface"
+})";
+
+}  // namespace
+
+TEST(Api, LoadsAGraphFile) {
+  api::LoadResult r = api::loadGraph(graphPath("seed_phong.json"));
+  ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
+  EXPECT_EQ(r.graph->name(), "seed_phong");
+  ASSERT_FALSE(r.graph->parameters().empty());
+  for (const api::Parameter& p : r.graph->parameters()) EXPECT_FALSE(p.name.empty());
+}
+
+TEST(Api, ParsesAGraphString) {
+  api::LoadResult r = api::parseGraph(kRedGraph);
+  ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
+  EXPECT_EQ(r.graph->name(), "red");
+  ASSERT_EQ(r.graph->parameters().size(), 2u);
+  EXPECT_EQ(r.graph->parameters()[0].name, "kd");
+  EXPECT_EQ(r.graph->parameters()[0].type, api::ParameterType::Float4);
+  EXPECT_EQ(r.graph->parameters()[0].defaultValue, (std::vector<double>{0.8, 0.1, 0.1, 1}));
+  EXPECT_EQ(r.graph->parameters()[1].defaultValue, (std::vector<double>{32}));
+}
+
+TEST(Api, UserErrorsAreValues) {
+  api::LoadResult missing = api::loadGraph("/no/such/graph.json");
+  EXPECT_EQ(missing.status, api::Status::InputError);
+  EXPECT_FALSE(missing.graph);
+  ASSERT_EQ(missing.diagnostics.size(), 1u);
+  EXPECT_EQ(missing.diagnostics[0].file, "/no/such/graph.json");
+
+  api::LoadResult malformed = api::parseGraph("{ \"fenyx\": 1, ", "broken.json");
+  EXPECT_EQ(malformed.status, api::Status::InputError);
+  ASSERT_FALSE(malformed.diagnostics.empty());
+  EXPECT_EQ(malformed.diagnostics[0].file, "broken.json");
+
+  // Two independent errors, both reported, in document order, with their JSON pointers.
+  api::CompileResult typed = api::compileString(R"({"fenyx": 1, "nodes": {
+      "n": {"op": "world_normal"}, "uv": {"op": "texcoord"},
+      "s": {"op": "phong", "inputs": {"diffuseColor": "n", "specularPower": "uv"}}}, "output": "s"})",
+                                                "bad.json");
+  EXPECT_EQ(typed.status, api::Status::InputError);
+  EXPECT_FALSE(typed.material);
+  ASSERT_EQ(typed.diagnostics.size(), 2u) << typed.formattedDiagnostics();
+  EXPECT_EQ(typed.diagnostics[0].pointer, "/nodes/s/inputs/diffuseColor");
+  EXPECT_NE(typed.diagnostics[0].message.find("float4"), std::string::npos);
+  EXPECT_NE(typed.diagnostics[0].message.find("float3"), std::string::npos);
+  EXPECT_EQ(api::formatDiagnostic(typed.diagnostics[0]).rfind("bad.json: /nodes/s/inputs/diffuseColor: error: ", 0), 0u);
+
+  api::CompileResult cycle = api::compileString(R"({"fenyx": 1, "nodes": {
+      "a": {"op": "add", "inputs": {"a": "b", "b": 1}}, "b": {"op": "add", "inputs": {"a": "a", "b": 1}},
+      "s": {"op": "unlit", "inputs": {"color": "a"}}}, "output": "s"})");
+  EXPECT_EQ(cycle.status, api::Status::InputError);
+  EXPECT_FALSE(cycle.diagnostics.empty());
+}
+
+TEST(Api, BadOptionsAreInputErrors) {
+  api::LoadResult g = api::parseGraph(kRedGraph);
+  ASSERT_TRUE(g.ok());
+  api::CompileOptions none;
+  none.targets = {false, false};
+  EXPECT_EQ(api::compile(*g.graph, none).status, api::Status::InputError);
+  api::CompileOptions zero;
+  zero.lights = api::LightOptions::Dynamic(0);
+  EXPECT_EQ(api::compile(*g.graph, zero).status, api::Status::InputError);
+  api::CompileOptions many;
+  many.lights = api::LightOptions::Dynamic(65);
+  EXPECT_EQ(api::compile(*g.graph, many).status, api::Status::InputError);
+}
+
+// The library and the tool give the same bytes (the API wraps what `fenyx compile` runs).
+TEST(Api, MatchesTheCli) {
+  const fs::path dir = fs::temp_directory_path() / ("fenyx_api_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const char* name : {"seed_phong.json", "textured.json", "toon.json"}) {
+    const std::string cmd = std::string(FENYX_BINARY) + " compile " + graphPath(name) + " -o " + dir.string();
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    api::CompileResult r = api::compileFile(graphPath(name));
+    ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
+    const std::vector<api::OutputFile> files = r.material->files();
+    EXPECT_EQ(files.size(), 9u);
+    for (const api::OutputFile& f : files) EXPECT_EQ(f.contents, readFile(dir / f.name)) << f.name;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Api, LayoutIsParsed) {
+  api::CompileResult r = api::compileFile(graphPath("textured.json"));
+  ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
+  const api::MaterialLayout& l = r.material->layout;
+  EXPECT_EQ(l.material, "textured");
+  EXPECT_TRUE(l.lights.dynamic);
+  EXPECT_EQ(l.lights.maxLights, 8u);
+  ASSERT_EQ(l.vertexInputs.size(), 3u);
+  EXPECT_EQ(l.vertexInputs[2].name, "uv");
+  const api::UniformBlock* frame = l.block("FenyxFrame");
+  ASSERT_TRUE(frame);
+  EXPECT_EQ(frame->binding, 0u);
+  EXPECT_TRUE(frame->member("world")->rowMajor);
+  EXPECT_EQ(frame->member("eyePosition")->type, api::ValueType::Float3);
+  const api::UniformBlock* lights = l.block("FenyxLights");
+  ASSERT_TRUE(lights);
+  EXPECT_EQ(lights->member("lightDiffuse")->arraySize, 8u);
+  EXPECT_EQ(lights->member("lightDiffuse")->arrayStride, 16u);
+  const api::TextureBinding* albedo = l.texture("albedoMap");
+  ASSERT_TRUE(albedo);
+  EXPECT_EQ(albedo->samplerName, "albedoMap_sampler");
+  EXPECT_NE(albedo->binding, albedo->samplerBinding);
+  EXPECT_EQ(albedo->defaultPath, "textures/checker.png");  // as written in the graph
+  EXPECT_EQ(albedo->resolvedDefaultPath, graphPath("textures/checker.png"));
+  EXPECT_TRUE(fs::exists(albedo->resolvedDefaultPath));
+
+  std::string error;
+  std::optional<api::MaterialLayout> again = api::parseLayout(r.material->layoutJson, &error);
+  ASSERT_TRUE(again) << error;
+  EXPECT_EQ(again->uniformBlocks.size(), l.uniformBlocks.size());
+  EXPECT_FALSE(api::parseLayout("{", &error));
+  EXPECT_FALSE(error.empty());
+  EXPECT_FALSE(api::parseLayout(R"({"fenyx_layout": 1})", &error));
+  EXPECT_NE(error.find("material"), std::string::npos) << error;
+}
+
+TEST(Api, TargetsAndSpirvOptions) {
+  api::LoadResult g = api::loadGraph(graphPath("seed_phong.json"));
+  ASSERT_TRUE(g.ok());
+  api::CompileResult both = api::compile(*g.graph);
+  ASSERT_TRUE(both.ok()) << both.formattedDiagnostics();
+  EXPECT_FALSE(both.material->hlsl.fragment.spirv.empty());
+
+  api::CompileOptions glslOnly;
+  glslOnly.targets = {true, false};
+  api::CompileResult glsl = api::compile(*g.graph, glslOnly);
+  ASSERT_TRUE(glsl.ok()) << glsl.formattedDiagnostics();
+  EXPECT_EQ(glsl.material->glsl.fragment.spirv, both.material->glsl.fragment.spirv);
+  EXPECT_EQ(glsl.material->glsl.vertex.spirv, both.material->glsl.vertex.spirv);
+  EXPECT_TRUE(glsl.material->hlsl.fragment.source.empty());
+  EXPECT_TRUE(glsl.material->hlsl.fragment.spirv.empty());
+  EXPECT_EQ(glsl.material->files().size(), 5u);  // 2 sources, 2 .spv, the layout
+
+  api::CompileOptions hlslOnly;
+  hlslOnly.targets = {false, true};
+  api::CompileResult hlsl = api::compile(*g.graph, hlslOnly);
+  ASSERT_TRUE(hlsl.ok()) << hlsl.formattedDiagnostics();
+  EXPECT_EQ(hlsl.material->hlsl.fragment.spirv, both.material->hlsl.fragment.spirv);
+  EXPECT_EQ(hlsl.material->hlsl.fragment.entryPoint, "main");
+  EXPECT_EQ(hlsl.material->hlsl.fragment.sourceFile, "seed_phong.ps.hlsl");
+
+  api::CompileOptions sourcesOnly;
+  sourcesOnly.spirv = false;
+  api::CompileResult src = api::compile(*g.graph, sourcesOnly);
+  ASSERT_TRUE(src.ok());
+  EXPECT_EQ(src.material->glsl.fragment.source, both.material->glsl.fragment.source);
+  EXPECT_TRUE(src.material->glsl.fragment.spirv.empty());
+
+  api::CompileOptions unoptimized;
+  unoptimized.optimize = false;
+  api::CompileResult u = api::compile(*g.graph, unoptimized);
+  ASSERT_TRUE(u.ok());
+  EXPECT_NE(u.material->glsl.fragment.spirv, both.material->glsl.fragment.spirv);
+}
+
+TEST(Api, StaticAndDynamicLights) {
+  api::LoadResult g = api::parseGraph(kRedGraph);
+  ASSERT_TRUE(g.ok());
+  api::CompileOptions four;
+  four.lights = api::LightOptions::Dynamic(4);
+  api::CompileResult d = api::compile(*g.graph, four);
+  ASSERT_TRUE(d.ok()) << d.formattedDiagnostics();
+  EXPECT_EQ(d.material->layout.block("FenyxLights")->member("lightPosition")->arraySize, 4u);
+
+  api::CompileOptions fixed;
+  fixed.lights = api::LightOptions::Static({api::LightType::Spot, api::LightType::Point});
+  api::CompileResult s = api::compile(*g.graph, fixed);
+  ASSERT_TRUE(s.ok()) << s.formattedDiagnostics();
+  EXPECT_FALSE(s.material->layout.lights.dynamic);
+  EXPECT_EQ(s.material->layout.lights.staticTypes,
+            (std::vector<api::LightType>{api::LightType::Spot, api::LightType::Point}));
+  EXPECT_EQ(s.material->layout.block("FenyxLights")->member("lightPosition")->arraySize, 2u);
+  EXPECT_NE(s.material->layoutJson.find("\"static\""), std::string::npos);
+}
+
+// Several threads compiling at once, one shared Graph and separate ones, give exactly what one
+// thread gives.
+TEST(Api, ConcurrentCompilesAreSafe) {
+  const std::vector<std::string> names = {"seed_phong.json", "textured.json", "toon.json", "procedural.json"};
+  std::vector<api::CompileResult> serial;
+  for (const std::string& n : names) {
+    serial.push_back(api::compileFile(graphPath(n)));
+    ASSERT_TRUE(serial.back().ok()) << serial.back().formattedDiagnostics();
+  }
+  api::LoadResult shared = api::loadGraph(graphPath("seed_phong.json"));
+  ASSERT_TRUE(shared.ok());
+  constexpr int kThreads = 4, kRounds = 2;
+  std::vector<std::vector<api::CompileResult>> results(kThreads);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      for (int round = 0; round < kRounds; ++round) {
+        results[t].push_back(api::compile(*shared.graph));  // the same Graph from every thread
+        results[t].push_back(api::compileFile(graphPath(names[size_t(t + round) % names.size()])));
+      }
+    });
+  for (std::thread& t : threads) t.join();
+  for (int t = 0; t < kThreads; ++t)
+    for (int round = 0; round < kRounds; ++round) {
+      const api::CompileResult& s = results[t][size_t(2 * round)];
+      const api::CompileResult& f = results[t][size_t(2 * round + 1)];
+      ASSERT_TRUE(s.ok() && f.ok());
+      EXPECT_EQ(s.material->files().size(), serial[0].material->files().size());
+      for (size_t i = 0; i < s.material->files().size(); ++i)
+        EXPECT_EQ(s.material->files()[i].contents, serial[0].material->files()[i].contents);
+      const api::CompileResult& expected = serial[size_t(t + round) % names.size()];
+      EXPECT_EQ(f.material->glsl.fragment.spirv, expected.material->glsl.fragment.spirv);
+      EXPECT_EQ(f.material->hlsl.fragment.spirv, expected.material->hlsl.fragment.spirv);
+      EXPECT_EQ(f.material->layoutJson, expected.material->layoutJson);
+    }
+}
+
+TEST(Api, Version) {
+  EXPECT_STREQ(api::version(), FENYX_VERSION_STRING);
+  EXPECT_EQ(FENYX_VERSION, FENYX_VERSION_MAJOR * 10000 + FENYX_VERSION_MINOR * 100 + FENYX_VERSION_PATCH);
+  EXPECT_FALSE(api::glslangVersion().empty());
+}

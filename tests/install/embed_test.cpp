@@ -1,0 +1,112 @@
+// fenyx_add_materials(... EMBED) inside fenyx's own build: the generated structs, SPIR-V arrays and
+// layout text against what the library API compiles from the same graphs. (The static_asserts in
+// the generated headers already checked every member offset when this file compiled.)
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "fenyx/compiler.h"
+#include "procedural.h"
+#include "seed_phong.h"
+#include "textured.h"
+#include "toon.h"
+#include "static_toon/toon.h"
+
+namespace api = fenyx::api;
+namespace m = fenyx_test_materials;
+
+namespace {
+
+std::string graphPath(const std::string& name) { return std::string(FENYX_SOURCE_DIR) + "/graphs/" + name; }
+
+void expectMatches(const fenyx::embed::Material& embedded, const std::string& graph, const api::CompileOptions& options) {
+  SCOPED_TRACE(graph);
+  api::CompileResult r = api::compileFile(graphPath(graph), options);
+  ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
+  const api::CompiledMaterial& c = *r.material;
+  EXPECT_EQ(embedded.name, c.name);
+  EXPECT_EQ(std::string(embedded.layoutJson), c.layoutJson);
+  auto words = [](const fenyx::embed::Spirv& s) { return std::vector<uint32_t>(s.words, s.words + s.wordCount); };
+  EXPECT_EQ(words(embedded.glslVertex), c.glsl.vertex.spirv);
+  EXPECT_EQ(words(embedded.glslFragment), c.glsl.fragment.spirv);
+  EXPECT_EQ(words(embedded.hlslVertex), c.hlsl.vertex.spirv);
+  EXPECT_EQ(words(embedded.hlslFragment), c.hlsl.fragment.spirv);
+  EXPECT_STREQ(embedded.glslFragment.entryPoint, c.layout.fragmentEntryPoint.c_str());
+  ASSERT_EQ(embedded.blockCount, c.layout.uniformBlocks.size());
+  for (size_t b = 0; b < embedded.blockCount; ++b) {
+    const fenyx::embed::Block& eb = embedded.blocks[b];
+    const api::UniformBlock* lb = c.layout.block(eb.name);
+    ASSERT_TRUE(lb) << eb.name;
+    EXPECT_EQ(eb.size, lb->size);
+    EXPECT_EQ(eb.binding, lb->binding);
+    ASSERT_EQ(eb.memberCount, lb->members.size());
+    for (size_t i = 0; i < eb.memberCount; ++i) {
+      EXPECT_EQ(eb.members[i].name, lb->members[i].name);
+      EXPECT_EQ(eb.members[i].offset, lb->members[i].offset);
+      EXPECT_EQ(eb.members[i].size, lb->members[i].size);
+      EXPECT_EQ(eb.members[i].arraySize, lb->members[i].arraySize);
+    }
+  }
+  ASSERT_EQ(embedded.textureCount, c.layout.textures.size());
+  for (size_t t = 0; t < embedded.textureCount; ++t) {
+    EXPECT_EQ(embedded.textures[t].name, c.layout.textures[t].name);
+    EXPECT_EQ(embedded.textures[t].binding, c.layout.textures[t].binding);
+    EXPECT_EQ(embedded.textures[t].samplerBinding, c.layout.textures[t].samplerBinding);
+  }
+}
+
+}  // namespace
+
+TEST(Embed, GeneratedCodeMatchesTheCompiler) {
+  expectMatches(m::seed_phong::material, "seed_phong.json", {});
+  expectMatches(m::textured::material, "textured.json", {});
+  expectMatches(m::toon::material, "toon.json", {});
+  expectMatches(m::procedural::material, "procedural.json", {});
+  api::CompileOptions toonScene;  // graphs/toon.scene.json: a directional and a point light
+  toonScene.lights = api::LightOptions::Static({api::LightType::Directional, api::LightType::Point});
+  expectMatches(fenyx_static::toon::material, "toon.json", toonScene);
+}
+
+TEST(Embed, StructsFillBuffersByAssignment) {
+  m::seed_phong::FenyxMaterial mat;
+  mat.diffuseColor = {0.5f, 0.25f, 0.125f, 1.0f};
+  mat.specularPower = 16.0f;
+  unsigned char buffer[sizeof mat];
+  std::memcpy(buffer, &mat, sizeof mat);  // what an engine does with a mapped uniform buffer
+  const fenyx::embed::Member* diffuse = nullptr;
+  for (size_t i = 0; i < m::seed_phong::FenyxMaterial::kBlock.memberCount; ++i)
+    if (std::strcmp(m::seed_phong::FenyxMaterial_members[i].name, "diffuseColor") == 0)
+      diffuse = &m::seed_phong::FenyxMaterial_members[i];
+  ASSERT_TRUE(diffuse);
+  float read[4];
+  std::memcpy(read, buffer + diffuse->offset, sizeof read);
+  EXPECT_EQ(read[1], 0.25f);
+
+  auto values = fenyx::embed::uniformValues(mat);
+  EXPECT_EQ(values["FenyxMaterial.diffuseColor"], (std::vector<double>{0.5, 0.25, 0.125, 1.0}));
+  EXPECT_EQ(values["FenyxMaterial.specularPower"], (std::vector<double>{16.0}));
+
+  m::seed_phong::FenyxFrame frame;
+  frame.world[3] = 2.0f;  // row 0, column 3: the x translation
+  frame.eyePosition = {0, 0, 5};
+  auto f = fenyx::embed::uniformValues(frame);
+  EXPECT_EQ(f["FenyxFrame.world"][3], 2.0);
+  EXPECT_EQ(f["FenyxFrame.eyePosition"], (std::vector<double>{0, 0, 5}));
+
+  fenyx_static::toon::FenyxLights lights;  // static: arrays of exactly the scene's two lights
+  static_assert(std::tuple_size_v<decltype(lights.lightDiffuse)> == 2);
+  lights.lightCount = 2;
+  lights.lightDiffuse[1] = {1, 0.5f, 0.25f, 1};
+  auto l = fenyx::embed::uniformValues(lights);
+  EXPECT_EQ(l["FenyxLights.lightCount"], (std::vector<double>{2}));
+  EXPECT_EQ(l["FenyxLights.lightDiffuse"][5], 0.5);
+}
+
+TEST(Embed, TexturesAreDescribed) {
+  EXPECT_STREQ(m::textured::textures::albedoMap.name, "albedoMap");
+  EXPECT_NE(std::string(m::textured::textures::albedoMap.defaultPath).find("checker.png"), std::string::npos);
+  EXPECT_EQ(m::textured::textures::albedoMap.defaultPath[0], '/');  // absolute
+  EXPECT_EQ(m::textured::material.textureCount, 2u);
+  EXPECT_EQ(m::seed_phong::material.textureCount, 0u);
+}

@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""The JSON Schemas of schemas/ against the documents fenyx ships: every example graph and scene
+validates, every malformed document in tests/schema/invalid/ does not (and `fenyx check` rejects
+each malformed graph too, so the schema is never stricter than the compiler on them), and
+schemas/graph.schema.json is what schemas/generate_graph_schema.py makes of stdlib/nodes.json.
+
+usage: check_schemas.py --root SOURCE_DIR [--fenyx PATH_TO_FENYX]
+"""
+import argparse
+import glob
+import json
+import os
+import subprocess
+import sys
+
+try:
+    import jsonschema
+except ImportError:
+    print("check_schemas: python3-jsonschema is missing (scripts/install-deps.sh installs it)", file=sys.stderr)
+    sys.exit(1)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--root", required=True)
+    ap.add_argument("--fenyx")
+    args = ap.parse_args()
+    root = os.path.abspath(args.root)
+    passed, failed = 0, []
+
+    def check(ok, what):
+        nonlocal passed
+        if ok:
+            passed += 1
+        else:
+            failed.append(what)
+            print("FAIL: " + what, file=sys.stderr)
+
+    def load(path):
+        with open(path) as f:
+            return json.load(f)
+
+    graph_schema = load(os.path.join(root, "schemas", "graph.schema.json"))
+    scene_schema = load(os.path.join(root, "schemas", "scene.schema.json"))
+    for name, schema in (("graph", graph_schema), ("scene", scene_schema)):
+        try:
+            jsonschema.Draft7Validator.check_schema(schema)
+            check(True, name)
+        except jsonschema.exceptions.SchemaError as e:
+            check(False, "%s.schema.json is not a valid draft-07 schema: %s" % (name, e.message))
+    graph_validator = jsonschema.Draft7Validator(graph_schema)
+    scene_validator = jsonschema.Draft7Validator(scene_schema)
+
+    gen = subprocess.run([sys.executable, os.path.join(root, "schemas", "generate_graph_schema.py"), "--check"],
+                         capture_output=True, text=True)
+    check(gen.returncode == 0, "schemas/graph.schema.json matches stdlib/nodes.json: " + gen.stderr.strip())
+
+    graphs, scenes = [], []
+    for pattern in ("graphs/*.json", "examples/**/*.json"):
+        for path in sorted(glob.glob(os.path.join(root, pattern), recursive=True)):
+            if os.sep + "build" in path[len(root):]:
+                continue
+            if path.endswith(".scene.json"):
+                scenes.append(path)
+            else:
+                doc = load(path)
+                if isinstance(doc, dict) and "nodes" in doc:
+                    graphs.append(path)
+    check(len(graphs) >= 4 and len(scenes) >= 4, "found the example graphs and scenes")
+    for path, validator in [(g, graph_validator) for g in graphs] + [(s, scene_validator) for s in scenes]:
+        errors = sorted(validator.iter_errors(load(path)), key=lambda e: list(e.path))
+        check(not errors, "%s validates%s" % (os.path.relpath(path, root),
+                                             "" if not errors else ": " + "; ".join(e.message for e in errors[:3])))
+
+    invalid = sorted(glob.glob(os.path.join(root, "tests", "schema", "invalid", "*.json")))
+    check(len(invalid) >= 20, "found the malformed documents")
+    for path in invalid:
+        name = os.path.basename(path)
+        validator = graph_validator if name.startswith("graph-") else scene_validator
+        check(not validator.is_valid(load(path)), "%s is rejected by the schema" % name)
+        if args.fenyx and name.startswith("graph-"):
+            r = subprocess.run([args.fenyx, "check", path], capture_output=True, text=True)
+            check(r.returncode == 1, "%s is rejected by fenyx check (exit %d)" % (name, r.returncode))
+
+    print("%d passed, %d failed" % (passed, len(failed)))
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

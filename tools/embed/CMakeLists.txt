@@ -1,0 +1,5 @@
+# fenyx-embed: NAME.layout.json + SPIR-V -> NAME.h / NAME.cpp (see main.cpp). Installed next to fenyx
+# and exported as fenyx::embed for fenyx_add_materials(... EMBED).
+add_executable(fenyx-embed main.cpp)
+target_compile_definitions(fenyx-embed PRIVATE FENYX_VERSION="${PROJECT_VERSION}")
+target_link_libraries(fenyx-embed PRIVATE nlohmann_json::nlohmann_json)

@@ -1,0 +1,539 @@
+// fenyx-embed: turns what `fenyx compile` wrote (NAME.layout.json and the four .spv files) into
+// C++: NAME.h with one struct per uniform block, every member at its layout offset and checked by
+// static_assert, and NAME.cpp with the SPIR-V as uint32_t arrays (types: fenyx/embedded.h). It also
+// writes the depfile of a build step (the graph, the scene and the graph's textures), and checks a
+// graph's material name before the step compiles it. fenyx_add_materials (FenyxMaterials.cmake)
+// runs it; it is not meant to be run by hand, though it can be:
+//
+//   fenyx-embed --check-name NAME --graph GRAPH
+//   fenyx-embed --layout DIR/NAME.layout.json [--graph GRAPH] [--header NAME.h --source NAME.cpp
+//               [--namespace NS]] [--depfile FILE --depfile-target OUTPUT [--scene SCENE]]
+//
+// The layout names textures relative to the graph file, so --graph resolves them (without it, they
+// are taken relative to the layout's folder).
+//
+// Exit codes: 0 success, 1 bad input (a message on stderr), 2 bad command line.
+#include <array>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+struct Failure {
+  std::string message;
+};
+
+[[noreturn]] void fail(const std::string& message) { throw Failure{message}; }
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail("cannot read '" + path.string() + "'");
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (in.bad()) fail("cannot read '" + path.string() + "'");
+  return s.str();
+}
+
+// Writes only when the contents differ, so that an unchanged result keeps its timestamp and
+// nothing that includes or compiles it is rebuilt. Writes to a temporary name, then renames.
+void writeIfChanged(const fs::path& path, const std::string& contents) {
+  std::error_code ec;
+  if (fs::exists(path, ec)) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    if (in && s.str() == contents) return;
+  }
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) fail("cannot write '" + tmp.string() + "'");
+    out << contents;
+    out.close();
+    if (!out) fail("cannot write '" + tmp.string() + "'");
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    fail("cannot write '" + path.string() + "'");
+  }
+}
+
+bool isIdentifier(const std::string& s) {
+  if (s.empty() || (s[0] >= '0' && s[0] <= '9')) return false;
+  for (char c : s)
+    if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  return true;
+}
+
+// The material name `fenyx compile` gives a graph (compiler/graph_document.cpp): its "name", else
+// its file stem made an identifier. Like fenyx_add_materials, a name that is not an identifier
+// (or a document that is not JSON) falls back to the stem: `fenyx compile` then reports the error.
+std::string materialName(const fs::path& graph) {
+  Json j = Json::parse(readFile(graph), nullptr, /*allow_exceptions=*/false);
+  if (j.is_object() && j.contains("name") && j["name"].is_string() && isIdentifier(j["name"].get<std::string>()))
+    return j["name"].get<std::string>();
+  std::string stem = graph.stem().string();
+  for (char& c : stem)
+    if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) c = '_';
+  if (stem.empty() || (stem[0] >= '0' && stem[0] <= '9')) stem = "_" + stem;
+  return stem;
+}
+
+const std::set<std::string>& cppKeywords() {
+  static const std::set<std::string> k = {
+      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
+      "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
+      "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete",
+      "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for",
+      "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
+      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
+      "requires", "return", "short", "signed", "sizeof", "static", "static_assert", "static_cast", "struct",
+      "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
+      "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
+      // macros and names the generated code relies on
+      "offsetof", "std", "NULL", "assert", "errno"};
+  return k;
+}
+
+// A C++ identifier for a layout name: kept as it is unless it is a keyword, reserved (a leading
+// underscore and a capital, or a double underscore) or one of the struct's own names.
+std::string cppName(const std::string& name, const std::set<std::string>& taken) {
+  std::string n = name;
+  auto bad = [&](const std::string& s) {
+    return cppKeywords().count(s) > 0 || s.find("__") != std::string::npos ||
+           (s.size() > 1 && s[0] == '_' && s[1] >= 'A' && s[1] <= 'Z') || taken.count(s) > 0 ||
+           s.rfind("_pad_", 0) == 0;
+  };
+  while (bad(n)) n += "_";
+  return n;
+}
+
+std::string cString(const std::string& s) {
+  std::string out = "\"";
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += char(c);
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c < 0x20 || c >= 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\%03o", c);
+      out += buf;
+    } else {
+      out += char(c);
+    }
+  }
+  return out + "\"";
+}
+
+// A long string as adjacent literals, one line each (compilers cap a single literal's length).
+std::string cStringLines(const std::string& s) {
+  std::string out;
+  size_t start = 0;
+  while (start < s.size()) {
+    size_t end = s.find('\n', start);
+    end = end == std::string::npos ? s.size() : end + 1;
+    out += "    " + cString(s.substr(start, end - start)) + "\n";
+    start = end;
+  }
+  if (out.empty()) out = "    \"\"\n";
+  return out;
+}
+
+struct MemberType {
+  const char* embedType;  // fenyx::embed::Type enumerator
+  const char* cppType;    // one element
+  uint32_t size;          // bytes of one element
+};
+
+MemberType memberType(const std::string& type) {
+  if (type == "float") return {"Float", "float", 4};
+  if (type == "float2") return {"Float2", "std::array<float, 2>", 8};
+  if (type == "float3") return {"Float3", "std::array<float, 3>", 12};
+  if (type == "float4") return {"Float4", "std::array<float, 4>", 16};
+  if (type == "float4x4") return {"Float4x4", "std::array<float, 16>", 64};
+  if (type == "uint") return {"Uint", "std::uint32_t", 4};
+  fail("unknown member type '" + type + "'");
+}
+
+uint32_t u32(const Json& j, const char* key, const std::string& where) {
+  if (!j.contains(key) || !j[key].is_number_unsigned()) fail(where + ": missing or invalid '" + key + "'");
+  return j[key].get<uint32_t>();
+}
+
+std::string str(const Json& j, const char* key, const std::string& where) {
+  if (!j.contains(key) || !j[key].is_string()) fail(where + ": missing or invalid '" + key + "'");
+  return j[key].get<std::string>();
+}
+
+bool hasStage(const Json& j, const char* stage) {
+  if (!j.contains("stages")) return false;
+  for (const Json& s : j["stages"])
+    if (s == stage) return true;
+  return false;
+}
+
+std::vector<uint32_t> readSpirv(const fs::path& path) {
+  const std::string bytes = readFile(path);
+  if (bytes.size() % 4 != 0 || bytes.size() < 20) fail("'" + path.string() + "' is not a SPIR-V module");
+  std::vector<uint32_t> words(bytes.size() / 4);
+  std::memcpy(words.data(), bytes.data(), bytes.size());
+  if (words[0] != 0x07230203u) fail("'" + path.string() + "' is not a SPIR-V module (bad magic number)");
+  return words;
+}
+
+std::string wordsText(const std::vector<uint32_t>& words) {
+  std::string out;
+  char buf[16];
+  for (size_t i = 0; i < words.size(); ++i) {
+    if (i % 8 == 0) out += "    ";
+    std::snprintf(buf, sizeof buf, "0x%08xu,", words[i]);
+    out += buf;
+    out += (i % 8 == 7 || i + 1 == words.size()) ? "\n" : " ";
+  }
+  return out;
+}
+
+struct Generated {
+  std::string header, source;
+};
+
+// One uniform block: its member table, its struct and the struct's static_asserts.
+void emitBlock(const Json& block, std::string& h) {
+  const std::string name = str(block, "name", "/uniform_blocks");
+  const std::string where = "/uniform_blocks/" + name;
+  if (!isIdentifier(name)) fail(where + ": the block name is not an identifier");
+  const uint32_t size = u32(block, "size", where);
+  const uint32_t set = u32(block, "set", where);
+  const uint32_t binding = u32(block, "binding", where);
+  const Json& members = block.at("members");
+
+  std::set<std::string> taken = {name, "kName", "kSet", "kBinding", "kSize", "kBlock"};
+  struct Field {
+    std::string cppName, cppType, layoutName, comment;
+    uint32_t offset, size;
+  };
+  std::vector<Field> fields;
+  std::string table;
+  uint32_t at = 0;
+  for (const Json& m : members) {
+    const std::string mname = str(m, "name", where);
+    const std::string mwhere = where + "/" + mname;
+    const std::string type = str(m, "type", mwhere);
+    const MemberType t = memberType(type);
+    const uint32_t offset = u32(m, "offset", mwhere);
+    const uint32_t msize = u32(m, "size", mwhere);
+    const uint32_t arraySize = m.contains("array_size") ? u32(m, "array_size", mwhere) : 0;
+    const uint32_t stride = arraySize ? u32(m, "array_stride", mwhere) : 0;
+    const bool rowMajor = m.value("matrix_layout", std::string()) == "row_major";
+    if (offset % 4 != 0) fail(mwhere + ": offset " + std::to_string(offset) + " is not a multiple of 4");
+    if (offset < at) fail(mwhere + ": members overlap or are not in offset order");
+    if (uint64_t(offset) + msize > size) fail(mwhere + ": the member ends past the block");
+    std::string cppType = t.cppType;
+    std::string comment = "offset " + std::to_string(offset) + ": " + type;
+    if (type == "float4x4") comment += rowMajor ? ", row-major (element 4 * row + column)" : ", column-major";
+    if (arraySize) {
+      if (stride < t.size || stride % 4 != 0) fail(mwhere + ": array stride " + std::to_string(stride) + " is invalid");
+      if (msize != stride * arraySize) fail(mwhere + ": size is not array_size * array_stride");
+      const std::string element =
+          stride == t.size ? cppType : "fenyx::embed::Padded<" + cppType + ", " + std::to_string(stride - t.size) + ">";
+      cppType = "std::array<" + element + ", " + std::to_string(arraySize) + ">";
+      comment += "[" + std::to_string(arraySize) + "], stride " + std::to_string(stride);
+    } else if (msize != t.size) {
+      fail(mwhere + ": size " + std::to_string(msize) + " does not match type " + type);
+    }
+    if (offset > at) {
+      fields.push_back({"_pad_" + std::to_string(at), "std::array<std::uint32_t, " + std::to_string((offset - at) / 4) + ">",
+                        "", "", at, offset - at});
+    }
+    const std::string cpp = cppName(mname, taken);
+    taken.insert(cpp);
+    fields.push_back({cpp, cppType, mname, comment, offset, msize});
+    at = offset + msize;
+    char row[512];
+    std::snprintf(row, sizeof row, "    {%s, %s, fenyx::embed::Type::%s, %u, %u, %u, %u, %s},\n", cString(mname).c_str(),
+                  cString(m.value("symbol", mname)).c_str(), t.embedType, offset, msize, arraySize, stride,
+                  rowMajor ? "true" : "false");
+    table += row;
+  }
+  if (size % 4 != 0) fail(where + ": size " + std::to_string(size) + " is not a multiple of 4");
+  if (size > at) fields.push_back({"_pad_" + std::to_string(at), "std::array<std::uint32_t, " + std::to_string((size - at) / 4) + ">",
+                                   "", "", at, size - at});
+
+  const bool vertex = hasStage(block, "vertex"), fragment = hasStage(block, "fragment");
+  std::string stages = vertex && fragment ? "vertex and fragment" : vertex ? "vertex" : fragment ? "fragment" : "none";
+  h += "// Uniform block " + name + ": set " + std::to_string(set) + ", binding " + std::to_string(binding) + ", " +
+       std::to_string(size) + " bytes, read by the " + stages + " stage" + (vertex && fragment ? "s" : "") + ".\n";
+  const size_t count = members.size();
+  if (count) {
+    h += "inline constexpr fenyx::embed::Member " + name + "_members[] = {\n" + table + "};\n";
+  }
+  h += "struct " + name + " {\n";
+  for (const Field& f : fields) {
+    std::string line = "  " + f.cppType + " " + f.cppName + "{};";
+    if (!f.comment.empty()) {
+      if (line.size() < 64) line.resize(64, ' ');
+      line += " // " + f.comment;
+      if (f.cppName != f.layoutName) line += " (layout name '" + f.layoutName + "')";
+    }
+    h += line + "\n";
+  }
+  h += "\n  static constexpr const char* kName = " + cString(name) + ";\n";
+  h += "  static constexpr std::uint32_t kSet = " + std::to_string(set) + ", kBinding = " + std::to_string(binding) +
+       ", kSize = " + std::to_string(size) + ";\n";
+  h += "  static constexpr fenyx::embed::Block kBlock{" + cString(name) + ", " + std::to_string(set) + ", " +
+       std::to_string(binding) + ", " + std::to_string(size) + ", " + (vertex ? "true" : "false") + ", " +
+       (fragment ? "true" : "false") + ", " + (count ? name + "_members" : std::string("nullptr")) + ", " +
+       std::to_string(count) + "};\n";
+  h += "};\n";
+  h += "static_assert(std::is_standard_layout_v<" + name + ">);\n";
+  for (const Field& f : fields) {
+    if (f.layoutName.empty()) continue;
+    h += "static_assert(offsetof(" + name + ", " + f.cppName + ") == " + std::to_string(f.offset) + ", " +
+         cString("layout: " + name + "." + f.layoutName + " is at offset " + std::to_string(f.offset)) + ");\n";
+    h += "static_assert(sizeof(" + name + "::" + f.cppName + ") == " + std::to_string(f.size) + ");\n";
+  }
+  h += "static_assert(sizeof(" + name + ") == " + std::to_string(size) + ", " +
+       cString("layout: " + name + " is " + std::to_string(size) + " bytes") + ");\n\n";
+}
+
+// A texture's default as the layout gives it (relative to the graph file) made absolute.
+std::string texturePath(const std::string& asWritten, const fs::path& graphDir) {
+  if (asWritten.empty()) return asWritten;
+  fs::path p(asWritten);
+  return (p.is_absolute() ? p : fs::absolute(graphDir / p)).lexically_normal().string();
+}
+
+Generated generate(const Json& layout, const std::string& layoutText, const fs::path& dir, const fs::path& graphDir,
+                   const std::string& ns, const std::string& headerName) {
+  const std::string material = str(layout, "material", "");
+  if (!isIdentifier(material)) fail("/material: '" + material + "' is not an identifier");
+  std::map<std::string, std::string> entry;  // stage -> entry point
+  std::map<std::string, std::vector<uint32_t>> spirv;
+  for (const Json& s : layout.at("stages")) {
+    const std::string stage = str(s, "stage", "/stages");
+    entry[stage] = str(s, "entry_point", "/stages");
+    spirv["glsl_" + stage] = readSpirv(dir / str(s, "spirv_glsl", "/stages"));
+    spirv["hlsl_" + stage] = readSpirv(dir / str(s, "spirv_hlsl", "/stages"));
+  }
+  for (const char* k : {"glsl_vertex", "glsl_fragment", "hlsl_vertex", "hlsl_fragment"})
+    if (!spirv.count(k)) fail("/stages: the layout lacks a vertex or a fragment stage");
+
+  std::string h;
+  h += "// Generated by fenyx-embed from " + material + ".layout.json. Do not edit: edit the graph.\n";
+  h += "// Types: <fenyx/embedded.h>. Every struct member sits at the offset the layout gives it.\n";
+  h += "#pragma once\n\n#include <array>\n#include <cstddef>\n#include <cstdint>\n#include <type_traits>\n\n";
+  h += "#include <fenyx/embedded.h>\n\n";
+  h += "namespace " + ns + "::" + material + " {\n\n";
+  h += "inline constexpr const char* name = " + cString(material) + ";\n";
+  h += "inline constexpr const char* vertexEntryPoint = " + cString(entry["vertex"]) + ";\n";
+  h += "inline constexpr const char* fragmentEntryPoint = " + cString(entry["fragment"]) + ";\n\n";
+  h += "// SPIR-V words of each stage, through glslang's GLSL and HLSL front ends.\n";
+  for (const auto& [var, key] : std::vector<std::pair<std::string, std::string>>{{"glslVertexSpirv", "glsl_vertex"},
+                                                                                 {"glslFragmentSpirv", "glsl_fragment"},
+                                                                                 {"hlslVertexSpirv", "hlsl_vertex"},
+                                                                                 {"hlslFragmentSpirv", "hlsl_fragment"}})
+    h += "extern const std::uint32_t " + var + "[" + std::to_string(spirv[key].size()) + "];\n";
+  h += "// NAME.layout.json, as fenyx compile wrote it (fenyx::vk::DrawRequest::layout parses it).\n";
+  h += "extern const char layoutJson[];\n\n";
+
+  // Vertex inputs.
+  std::string inputs;
+  size_t inputCount = 0;
+  for (const Json& v : layout.at("vertex_inputs")) {
+    const MemberType t = memberType(str(v, "type", "/vertex_inputs"));
+    inputs += "    {" + cString(str(v, "name", "/vertex_inputs")) + ", " + std::to_string(u32(v, "location", "/vertex_inputs")) +
+              ", fenyx::embed::Type::" + t.embedType + ", " + cString(v.value("semantic", std::string())) + "},\n";
+    ++inputCount;
+  }
+  h += "inline constexpr fenyx::embed::VertexInput vertexInputs[] = {\n" + inputs + "};\n\n";
+
+  std::vector<std::string> blockNames;
+  for (const Json& b : layout.at("uniform_blocks")) {
+    emitBlock(b, h);
+    blockNames.push_back(str(b, "name", "/uniform_blocks"));
+  }
+
+  // Textures and their samplers.
+  std::map<std::string, uint32_t> samplerBinding;
+  for (const Json& s : layout.at("samplers")) samplerBinding[str(s, "texture", "/samplers")] = u32(s, "binding", "/samplers");
+  std::string textures;
+  std::vector<std::string> textureNames;
+  h += "// One per texture parameter: the sampled image's binding, its sampler's, and the default PNG.\n";
+  h += "namespace textures {\n";
+  std::set<std::string> takenTextures;
+  for (const Json& t : layout.at("textures")) {
+    const std::string tname = str(t, "name", "/textures");
+    const std::string cpp = cppName(tname, takenTextures);
+    takenTextures.insert(cpp);
+    const std::string path = texturePath(t.value("default", std::string()), graphDir);
+    h += "inline constexpr fenyx::embed::Texture " + cpp + "{" + cString(tname) + ", " +
+         std::to_string(u32(t, "set", "/textures")) + ", " + std::to_string(u32(t, "binding", "/textures")) + ", " +
+         std::to_string(samplerBinding.count(tname) ? samplerBinding[tname] : 0) + ", " +
+         (hasStage(t, "fragment") ? "true" : "false") + ", " + cString(path) + "};\n";
+    textureNames.push_back(cpp);
+  }
+  h += "}  // namespace textures\n\n";
+  h += "// Everything above in one value, for code that handles any material.\n";
+  h += "extern const fenyx::embed::Material material;\n\n";
+  h += "}  // namespace " + ns + "::" + material + "\n";
+
+  std::string c;
+  c += "// Generated by fenyx-embed from " + material + ".layout.json and its SPIR-V. Do not edit.\n";
+  c += "#include \"" + headerName + "\"\n\n#include <iterator>\n\n";
+  c += "namespace " + ns + "::" + material + " {\n\n";
+  for (const auto& [var, key] : std::vector<std::pair<std::string, std::string>>{{"glslVertexSpirv", "glsl_vertex"},
+                                                                                 {"glslFragmentSpirv", "glsl_fragment"},
+                                                                                 {"hlslVertexSpirv", "hlsl_vertex"},
+                                                                                 {"hlslFragmentSpirv", "hlsl_fragment"}})
+    c += "const std::uint32_t " + var + "[" + std::to_string(spirv[key].size()) + "] = {\n" + wordsText(spirv[key]) + "};\n\n";
+  c += "const char layoutJson[] =\n" + cStringLines(layoutText) + ";\n\n";
+  c += "namespace {\n";
+  c += "constexpr fenyx::embed::Block blocks[] = {";
+  for (size_t i = 0; i < blockNames.size(); ++i) c += (i ? ", " : "") + blockNames[i] + "::kBlock";
+  if (blockNames.empty()) c += "{}";
+  c += "};\n";
+  c += "constexpr fenyx::embed::Texture textureList[] = {";
+  for (size_t i = 0; i < textureNames.size(); ++i) c += (i ? ", " : "") + std::string("textures::") + textureNames[i];
+  if (textureNames.empty()) c += "{}";
+  c += "};\n";
+  c += "}  // namespace\n\n";
+  auto spirvRef = [&](const std::string& var, const std::string& entryPoint) {
+    return "{" + var + ", std::size(" + var + "), " + cString(entryPoint) + "}";
+  };
+  c += "const fenyx::embed::Material material{\n";
+  c += "    " + cString(material) + ",\n";
+  c += "    " + spirvRef("glslVertexSpirv", entry["vertex"]) + ",\n";
+  c += "    " + spirvRef("glslFragmentSpirv", entry["fragment"]) + ",\n";
+  c += "    " + spirvRef("hlslVertexSpirv", entry["vertex"]) + ",\n";
+  c += "    " + spirvRef("hlslFragmentSpirv", entry["fragment"]) + ",\n";
+  c += "    blocks, " + std::to_string(blockNames.size()) + ",\n";
+  c += "    textureList, " + std::to_string(textureNames.size()) + ",\n";
+  c += "    vertexInputs, " + std::to_string(inputCount) + ",\n";
+  c += "    layoutJson};\n\n";
+  c += "}  // namespace " + ns + "::" + material + "\n";
+  return {h, c};
+}
+
+// Escapes a path for a Makefile-syntax depfile (what Ninja and CMake read).
+std::string depfileEscape(const std::string& p) {
+  std::string out;
+  for (char ch : p) {
+    if (ch == ' ' || ch == '#' || ch == '\\') out += '\\';
+    if (ch == '$') out += '$';
+    out += ch;
+  }
+  return out;
+}
+
+struct Args {
+  std::string layout, header, source, ns = "fenyx::materials", depfile, depfileTarget, graph, scene, checkName;
+};
+
+int usage(const std::string& message) {
+  std::fprintf(stderr,
+               "fenyx-embed: %s\n"
+               "usage: fenyx-embed --check-name NAME --graph GRAPH\n"
+               "       fenyx-embed --layout NAME.layout.json [--graph GRAPH] [--header OUT.h --source OUT.cpp\n"
+               "                   [--namespace NS]] [--depfile FILE --depfile-target OUTPUT [--scene SCENE]]\n",
+               message.c_str());
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  std::map<std::string, std::string*> options = {
+      {"--layout", &a.layout},   {"--header", &a.header},   {"--source", &a.source},
+      {"--namespace", &a.ns},    {"--depfile", &a.depfile}, {"--depfile-target", &a.depfileTarget},
+      {"--graph", &a.graph},     {"--scene", &a.scene},     {"--check-name", &a.checkName}};
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--version") {
+      std::printf("fenyx-embed %s\n", FENYX_VERSION);
+      return 0;
+    }
+    if (arg == "--help" || arg == "-h") {
+      usage("writes C++ for a compiled fenyx material");
+      return 0;
+    }
+    auto it = options.find(arg);
+    if (it == options.end()) return usage("unknown argument '" + arg + "'");
+    if (i + 1 >= argc) return usage(arg + " needs a value");
+    *it->second = argv[++i];
+  }
+  try {
+    if (!a.checkName.empty()) {
+      if (a.graph.empty()) return usage("--check-name needs --graph");
+      const std::string name = materialName(a.graph);
+      if (name != a.checkName) {
+        std::fprintf(stderr,
+                     "%s: error: the material is now named '%s', the build expects '%s': re-run CMake "
+                     "(fenyx_add_materials reads the names when it configures)\n",
+                     a.graph.c_str(), name.c_str(), a.checkName.c_str());
+        return 1;
+      }
+      return 0;
+    }
+    if (a.layout.empty()) return usage("--layout is required");
+    if (a.header.empty() != a.source.empty()) return usage("--header and --source go together");
+    if (a.depfile.empty() != a.depfileTarget.empty()) return usage("--depfile and --depfile-target go together");
+    for (size_t start = 0; start <= a.ns.size();) {
+      size_t end = a.ns.find("::", start);
+      if (!isIdentifier(a.ns.substr(start, end == std::string::npos ? std::string::npos : end - start)))
+        return usage("--namespace '" + a.ns + "' is not a C++ namespace name");
+      if (end == std::string::npos) break;
+      start = end + 2;
+    }
+    const fs::path layoutPath = a.layout;
+    const std::string layoutText = readFile(layoutPath);
+    Json layout = Json::parse(layoutText, nullptr, /*allow_exceptions=*/false);
+    if (layout.is_discarded() || !layout.is_object()) fail("'" + a.layout + "' is not a layout document");
+    if (layout.value("fenyx_layout", 0) != 1) fail("'" + a.layout + "': unsupported fenyx_layout version");
+
+    // Texture paths in the layout are relative to the graph file (without --graph: to the layout).
+    const fs::path graphDir = a.graph.empty() ? fs::absolute(layoutPath).parent_path() : fs::absolute(a.graph).parent_path();
+    if (!a.header.empty()) {
+      Generated g = generate(layout, layoutText, layoutPath.parent_path(), graphDir, a.ns, fs::path(a.header).filename().string());
+      writeIfChanged(a.header, g.header);
+      writeIfChanged(a.source, g.source);
+    }
+    if (!a.depfile.empty()) {
+      std::vector<std::string> deps;
+      if (!a.graph.empty()) deps.push_back(fs::absolute(a.graph).lexically_normal().string());
+      if (!a.scene.empty()) deps.push_back(fs::absolute(a.scene).lexically_normal().string());
+      if (layout.contains("textures"))
+        for (const Json& t : layout["textures"])
+          if (t.contains("default") && t["default"].is_string())
+            deps.push_back(texturePath(t["default"].get<std::string>(), graphDir));
+      std::string text = depfileEscape(fs::absolute(a.depfileTarget).lexically_normal().string()) + ":";
+      for (const std::string& d : deps) text += " \\\n  " + depfileEscape(d);
+      writeIfChanged(a.depfile, text + "\n");
+    }
+  } catch (const Failure& f) {
+    std::fprintf(stderr, "fenyx-embed: %s: error: %s\n", a.layout.empty() ? a.graph.c_str() : a.layout.c_str(),
+                 f.message.c_str());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fenyx-embed: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
