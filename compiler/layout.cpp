@@ -80,6 +80,9 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights) {
       case ir::Op::LightSum: usesLights = true; break;
       case ir::Op::Parameter:
       case ir::Op::Texture: parameterUsed[inst.index] = true; break;
+      case ir::Op::WorldPosition: layout.varyings[0] = true; break;
+      case ir::Op::InterpolatedNormal: layout.varyings[1] = true; break;
+      case ir::Op::Uv: layout.varyings[2] = true; break;
       default: break;
     }
   }
@@ -179,6 +182,13 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
       {{{"name", "position"}, {"location", 0}, {"type", "float3"}, {"semantic", "POSITION"}},
        {{"name", "normal"}, {"location", 1}, {"type", "float3"}, {"semantic", "NORMAL"}},
        {{"name", "uv"}, {"location", 2}, {"type", "float2"}, {"semantic", "TEXCOORD0"}}});
+  ordered_json varyings = ordered_json::array();
+  const char* varyingNames[] = {"worldPosition", "worldNormal", "uv"};
+  const char* varyingTypes[] = {"float3", "float3", "float2"};
+  for (int i = 0; i < 3; ++i)
+    if (layout.varyings[i])
+      varyings.push_back({{"name", varyingNames[i]}, {"location", i}, {"type", varyingTypes[i]}});
+  j["varyings"] = varyings;
   ordered_json blocks = ordered_json::array();
   for (const UniformBlock& b : layout.blocks) {
     ordered_json members = ordered_json::array();

@@ -54,6 +54,9 @@ struct Layout {
   std::string material;
   LightConfig lights;
   std::vector<UniformBlock> blocks;  // frame, lights, material (those that exist)
+  // The varyings the fragment stage reads (world position, world normal, uv, at locations 0, 1,
+  // 2); the vertex stage writes exactly these, so no output goes unconsumed.
+  bool varyings[3] = {false, false, false};
   std::vector<TextureBinding> textures;
 
   const UniformBlock* block(const std::string& name) const;

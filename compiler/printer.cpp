@@ -1,7 +1,9 @@
 #include "printer.h"
 
+#include <cfloat>
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 #include "syntax.h"
 
@@ -10,6 +12,9 @@ namespace fenyx {
 namespace {
 
 constexpr const char* kVersion = "0.1.0";
+
+// FLT_MAX plus half an ulp (2^103): doubles from here on round to a float infinity.
+constexpr double kFloatOverflow = 0x1.ffffffp127;
 
 // Builds the text line by line, remembering which graph node each line came from.
 class Writer {
@@ -103,12 +108,13 @@ constexpr Varying kVaryings[] = {
     {"vUv", "uv", "float2", "TEXCOORD2"},
 };
 
-void declareHlslVaryingStruct(Writer& w, const char* name) {
+void declareHlslVaryingStruct(Writer& w, const char* name, const Layout& layout) {
   w.line(std::string("struct ") + name + " {");
   w.indent();
   w.line("float4 clipPosition : SV_Position;");
   for (int i = 0; i < 3; ++i)
-    w.line("[[vk::location(" + std::to_string(i) + ")]] " + kVaryings[i].type + " " + kVaryings[i].hlslName + " : " +
+    if (layout.varyings[i])
+      w.line("[[vk::location(" + std::to_string(i) + ")]] " + kVaryings[i].type + " " + kVaryings[i].hlslName + " : " +
            kVaryings[i].semantic + ";");
   w.dedent();
   w.line("};");
@@ -132,13 +138,14 @@ class FragmentPrinter {
     if (!layout_.textures.empty()) w_.line();
     if (lang == Language::Glsl) {
       for (int i = 0; i < 3; ++i)
-        w_.line("layout(location = " + std::to_string(i) + ") in " + glslMemberType(kVaryings[i].type) + " " +
+        if (layout_.varyings[i])
+          w_.line("layout(location = " + std::to_string(i) + ") in " + glslMemberType(kVaryings[i].type) + " " +
                 kVaryings[i].glslName + ";");
       w_.line("layout(location = 0) out vec4 fragColor;");
       w_.line();
       w_.line("void main() {");
     } else {
-      declareHlslVaryingStruct(w_, "PixelInput");
+      declareHlslVaryingStruct(w_, "PixelInput", layout_);
       w_.line();
       w_.line("float4 main(PixelInput input) : SV_Target0 {");
     }
@@ -158,14 +165,34 @@ class FragmentPrinter {
         names_[v] = leaf(inst, lightIndex);
         continue;
       }
+      if (inst.op == ir::Op::Splat) {  // an implicit broadcast: no statement of its own
+        names_[v] = syntax_.splat(inst.type, expr(inst.args[0]));
+        continue;
+      }
       comment(inst.origin);
       names_[v] = "t" + std::to_string(counter_++) + "_" + hint(inst);
       if (inst.op == ir::Op::LightSum) {
         printLightLoop(v, inst);
         continue;
       }
+      if (const ir::ValueId whole = xyzSourceOf(inst); whole != ir::kNone) {
+        // combine(v.xyz, a) of a float4 v as a copy of v with w replaced: that compiles to one
+        // OpCompositeInsert, where the constructor becomes three extracts and a construct.
+        w_.line(syntax_.typeName(inst.type) + " " + names_[v] + " = " + expr(whole) + ";", int(inst.origin));
+        w_.line(names_[v] + ".w = " + expr(inst.args[1]) + ";", int(inst.origin));
+        continue;
+      }
       w_.line(syntax_.typeName(inst.type) + " " + names_[v] + " = " + statement(inst) + ";", int(inst.origin));
     }
+  }
+
+  // For combine(v.xyz, a) with v a float4 and a a float: v. Otherwise kNone.
+  ir::ValueId xyzSourceOf(const ir::Inst& inst) const {
+    if (inst.op != ir::Op::Combine || inst.argc != 2 || inst.type != Type::Float4) return ir::kNone;
+    const ir::Inst& rgb = m_.insts[inst.args[0]];
+    if (rgb.op != ir::Op::Swizzle || rgb.field != 3 || rgb.index != ir::packSwizzle("xyz")) return ir::kNone;
+    if (m_.insts[rgb.args[0]].type != Type::Float4 || m_.insts[inst.args[1]].type != Type::Float) return ir::kNone;
+    return rgb.args[0];
   }
 
   void printLightLoop(ir::ValueId v, const ir::Inst& inst) {
@@ -241,15 +268,25 @@ class FragmentPrinter {
     }
   }
 
+  // A float constant. Constant folding computes in double, so a folded value can overflow float
+  // (3e38 * 2): neither language has an infinity literal, so those are printed as bit casts.
+  std::string number(double v) const {
+    if (std::isnan(v) || std::abs(v) >= kFloatOverflow) {
+      const char* bits = std::isnan(v) ? "0x7fc00000u" : v > 0 ? "0x7f800000u" : "0xff800000u";
+      return std::string(syntax_.language == Language::Glsl ? "uintBitsToFloat(" : "asfloat(") + bits + ")";
+    }
+    return floatLiteral(v);
+  }
+
   std::string literal(const ir::Inst& c) const {
     if (c.type == Type::Bool) return c.value[0] != 0.0 ? "true" : "false";
     const int n = componentCount(c.type);
-    if (n == 1) return floatLiteral(c.value[0]);
+    if (n == 1) return number(c.value[0]);
     bool same = true;
     for (int i = 1; i < n; ++i) same &= c.value[i] == c.value[0] && std::signbit(c.value[i]) == std::signbit(c.value[0]);
-    if (same && syntax_.language == Language::Glsl) return syntax_.typeName(c.type) + "(" + floatLiteral(c.value[0]) + ")";
+    if (same && syntax_.language == Language::Glsl) return syntax_.typeName(c.type) + "(" + number(c.value[0]) + ")";
     std::string s = syntax_.typeName(c.type) + "(";
-    for (int i = 0; i < n; ++i) s += (i ? ", " : "") + floatLiteral(c.value[i]);
+    for (int i = 0; i < n; ++i) s += (i ? ", " : "") + number(c.value[i]);
     return s + ")";
   }
 
@@ -267,8 +304,20 @@ class FragmentPrinter {
     return s + ")";
   }
 
+  // Both languages apply + - * / between a scalar and a vector componentwise, so a broadcast
+  // operand is printed as the scalar itself (tighter SPIR-V: OpVectorTimesScalar, no construct).
+  std::string operand(ir::ValueId v) const {
+    const ir::Inst& a = m_.insts[v];
+    return a.op == ir::Op::Splat ? expr(a.args[0]) : expr(v);
+  }
+
   std::string binary(const char* op, const ir::Inst& inst) const {
-    return expr(inst.args[0]) + " " + op + " " + expr(inst.args[1]);
+    // + - * / only (not the comparisons), and never both sides: the result must stay a vector.
+    const bool arithmetic = op[1] == '\0';
+    const bool firstSplat = m_.insts[inst.args[0]].op == ir::Op::Splat;
+    const std::string a = arithmetic ? operand(inst.args[0]) : expr(inst.args[0]);
+    const std::string b = arithmetic && !firstSplat ? operand(inst.args[1]) : expr(inst.args[1]);
+    return a + " " + op + " " + b;
   }
 
   std::string statement(const ir::Inst& inst) const {
@@ -335,7 +384,17 @@ class FragmentPrinter {
 }  // namespace
 
 std::string floatLiteral(double value) {
-  const float f = float(value);
+  // Rounded to float as IEEE does (to nearest), without the undefined conversion of a double past
+  // float's range: from FLT_MAX plus half an ulp on, the nearest float is an infinity.
+  float f = 0;
+  if (std::isnan(value))
+    f = std::numeric_limits<float>::quiet_NaN();
+  else if (std::abs(value) >= kFloatOverflow)
+    f = value > 0 ? std::numeric_limits<float>::infinity() : -std::numeric_limits<float>::infinity();
+  else if (std::abs(value) > double(FLT_MAX))
+    f = value > 0 ? FLT_MAX : -FLT_MAX;
+  else
+    f = float(value);
   char buf[64];
   auto r = std::to_chars(buf, buf + sizeof buf, f);
   std::string s(buf, r.ptr);
@@ -351,40 +410,45 @@ PrintedSource printVertexStage(const Layout& layout, Language language) {
   w.line();
   if (language == Language::Glsl) {
     w.line("layout(location = 0) in vec3 inPosition;");
-    w.line("layout(location = 1) in vec3 inNormal;");
-    w.line("layout(location = 2) in vec2 inUv;");
+    if (layout.varyings[1]) w.line("layout(location = 1) in vec3 inNormal;");
+    if (layout.varyings[2]) w.line("layout(location = 2) in vec2 inUv;");
     for (int i = 0; i < 3; ++i)
-      w.line("layout(location = " + std::to_string(i) + ") out " + glslMemberType(kVaryings[i].type) + " " +
+      if (layout.varyings[i])
+        w.line("layout(location = " + std::to_string(i) + ") out " + glslMemberType(kVaryings[i].type) + " " +
              kVaryings[i].glslName + ";");
     w.line();
     w.line("void main() {");
     w.indent();
     w.line("vec4 modelPosition = vec4(inPosition, 1.0);");
     w.line("gl_Position = worldViewProjection * modelPosition;");
-    w.line("vWorldPosition = (world * modelPosition).xyz;");
-    w.line("// The inverse-transpose of World keeps normals perpendicular under shear and non-uniform scale.");
-    w.line("vWorldNormal = (normalMatrix * vec4(inNormal, 0.0)).xyz;");
-    w.line("vUv = inUv;");
+    if (layout.varyings[0]) w.line("vWorldPosition = (world * modelPosition).xyz;");
+    if (layout.varyings[1]) {
+      w.line("// The inverse-transpose of World keeps normals perpendicular under shear and non-uniform scale.");
+      w.line("vWorldNormal = (normalMatrix * vec4(inNormal, 0.0)).xyz;");
+    }
+    if (layout.varyings[2]) w.line("vUv = inUv;");
   } else {
     w.line("struct VertexInput {");
     w.indent();
     w.line("[[vk::location(0)]] float3 position : POSITION;");
-    w.line("[[vk::location(1)]] float3 normal : NORMAL;");
-    w.line("[[vk::location(2)]] float2 uv : TEXCOORD0;");
+    if (layout.varyings[1]) w.line("[[vk::location(1)]] float3 normal : NORMAL;");
+    if (layout.varyings[2]) w.line("[[vk::location(2)]] float2 uv : TEXCOORD0;");
     w.dedent();
     w.line("};");
     w.line();
-    declareHlslVaryingStruct(w, "VertexOutput");
+    declareHlslVaryingStruct(w, "VertexOutput", layout);
     w.line();
     w.line("VertexOutput main(VertexInput input) {");
     w.indent();
     w.line("VertexOutput output;");
     w.line("float4 modelPosition = float4(input.position, 1.0);");
     w.line("output.clipPosition = mul(worldViewProjection, modelPosition);");
-    w.line("output.worldPosition = mul(world, modelPosition).xyz;");
-    w.line("// The inverse-transpose of World keeps normals perpendicular under shear and non-uniform scale.");
-    w.line("output.worldNormal = mul(normalMatrix, float4(input.normal, 0.0)).xyz;");
-    w.line("output.uv = input.uv;");
+    if (layout.varyings[0]) w.line("output.worldPosition = mul(world, modelPosition).xyz;");
+    if (layout.varyings[1]) {
+      w.line("// The inverse-transpose of World keeps normals perpendicular under shear and non-uniform scale.");
+      w.line("output.worldNormal = mul(normalMatrix, float4(input.normal, 0.0)).xyz;");
+    }
+    if (layout.varyings[2]) w.line("output.uv = input.uv;");
     w.line("return output;");
   }
   w.dedent();

@@ -1,6 +1,7 @@
 // fenyx::vk: a small headless Vulkan renderer on Mesa lavapipe. It draws one mesh with the SPIR-V
 // and the NAME.layout.json the compiler wrote, filling every buffer from the layout alone, and
-// reads the result back as an RGBA8 image. Create one Context per process and reuse it.
+// reads the result back as an RGBA8 image. Create one Context per process and reuse it; a Context
+// is not thread-safe (draw from one thread at a time).
 #pragma once
 
 #include <array>
