@@ -31,9 +31,15 @@ uint32_t bigEndian32(const unsigned char* p) {
   return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | uint32_t(p[3]);
 }
 
+// stb_image's reason, made one printable line: some reasons embed bytes of the file (an unknown
+// chunk's type: "XXXX PNG chunk not known"), which can be newlines or terminal controls.
 std::string stbReason() {
   const char* reason = stbi_failure_reason();
-  return reason ? std::string(" (") + reason + ")" : std::string();
+  if (!reason) return {};
+  std::string text = reason;
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
+  return " (" + text + ")";
 }
 
 void appendBytes(void* context, void* data, int size) {

@@ -54,6 +54,15 @@ bool readFileCapped(const std::string& path, uint64_t maxBytes, std::string& out
     error = "is a directory, not a file";
     return false;
   }
+  // Refuse a regular file that is already too large before reading any of it; the chunked read
+  // below still caps what it reads from a pipe or a file that grows.
+  if (std::filesystem::is_regular_file(status)) {
+    const uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > maxBytes) {
+      error = "file is larger than " + describeSize(maxBytes);
+      return false;
+    }
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     error = "cannot open file: " + errnoText(errno);

@@ -4,20 +4,27 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace fenyx::json {
 namespace {
 
+// Deeper than any scene needs; keeps pointers, and the work of building them, small.
+constexpr size_t kMaxJsonDepth = 64;
+
 // Builds the document from nlohmann's SAX events. Doing it here rather than with Json::parse gives
-// two things the DOM parser hides: the byte position of every error (an overflowing number has no
-// line in its message) and duplicate keys, which the DOM parser silently resolves to the last one.
+// what the DOM parser hides: the byte position of every error (an overflowing number has no line
+// in its message), duplicate keys (the DOM parser silently keeps the last), a nesting limit, and
+// linear time (ordered_json's operator[] searches an object's members linearly on every insert).
 class Builder final : public nlohmann::json_sax<Json> {
  public:
   Json root;
   std::vector<std::string> duplicates;  // pointers of repeated keys, in document order
-  bool failed = false;
+  bool syntaxError = false;             // nlohmann rejected the text at errorPosition
   size_t errorPosition = 0;
   std::string errorMessage;
+  std::optional<std::string> tooDeep;  // the pointer where nesting went past kMaxJsonDepth
 
   bool null() override { return put(Json(nullptr)); }
   bool boolean(bool v) override { return put(Json(v)); }
@@ -32,12 +39,12 @@ class Builder final : public nlohmann::json_sax<Json> {
   bool end_array() override { return close(); }
   bool key(string_t& k) override {
     Frame& top = stack_.back();
-    if (top.node->contains(k)) duplicates.push_back(jsonPointerAppend(top.pointer, k));
+    if (!top.keys.insert(k).second) duplicates.push_back(jsonPointerAppend(top.pointer, k));
     key_ = std::move(k);
     return true;
   }
   bool parse_error(std::size_t position, const std::string&, const Json::exception& ex) override {
-    failed = true;
+    syntaxError = true;
     errorPosition = position;
     errorMessage = ex.what();
     return false;
@@ -47,6 +54,7 @@ class Builder final : public nlohmann::json_sax<Json> {
   struct Frame {
     Json* node;  // stays valid: a container only grows while it is the innermost open one
     std::string pointer;
+    std::unordered_set<std::string> keys;  // an object's keys so far, to find duplicates
   };
 
   // Stores a value where the parser is now; returns the stored value and its pointer.
@@ -61,9 +69,11 @@ class Builder final : public nlohmann::json_sax<Json> {
       top.node->push_back(std::move(value));
       return {&top.node->back(), std::move(pointer)};
     }
-    Json& slot = (*top.node)[key_];
-    slot = std::move(value);
-    return {&slot, jsonPointerAppend(top.pointer, key_)};
+    // Append without ordered_map's linear search. A duplicate key appends a second member, but a
+    // document with duplicates is rejected as a whole, so that copy is never read.
+    auto& members = static_cast<Json::object_t::Container&>(top.node->get_ref<Json::object_t&>());
+    members.emplace_back(key_, std::move(value));
+    return {&members.back().second, jsonPointerAppend(top.pointer, key_)};
   }
   bool put(Json value) {
     store(std::move(value));
@@ -71,7 +81,11 @@ class Builder final : public nlohmann::json_sax<Json> {
   }
   bool open(Json container) {
     auto [node, pointer] = store(std::move(container));
-    stack_.push_back({node, std::move(pointer)});
+    if (stack_.size() >= kMaxJsonDepth) {
+      tooDeep = std::move(pointer);
+      return false;
+    }
+    stack_.push_back({node, std::move(pointer), {}});
     return true;
   }
   bool close() {
@@ -115,8 +129,14 @@ std::string unescapeToken(std::string_view token) {
   return out;
 }
 
+// Member indexes of the objects that errors point into, built once per object so that many errors
+// in one large object (say, thousands of unknown keys) still sort in linear time.
+// (Json::find and at() search linearly.)
+using MemberIndex =
+    std::unordered_map<const Json*, std::unordered_map<std::string_view, std::pair<size_t, const Json*>>>;
+
 // Where a pointer lands in document order: the index of each member or element on the way down.
-std::vector<size_t> documentPosition(const Json& root, const std::string& pointer) {
+std::vector<size_t> documentPosition(const Json& root, const std::string& pointer, MemberIndex& cache) {
   std::vector<size_t> position;
   const Json* node = &root;
   size_t start = 0;
@@ -127,13 +147,14 @@ std::vector<size_t> documentPosition(const Json& root, const std::string& pointe
     const Json* next = nullptr;
     size_t index = std::numeric_limits<size_t>::max();
     if (node->is_object()) {
-      size_t i = 0;
-      for (auto it = node->begin(); it != node->end(); ++it, ++i)
-        if (it.key() == token) {
-          next = &it.value();
-          index = i;
-          break;
-        }
+      auto [entry, inserted] = cache.try_emplace(node);
+      if (inserted) {
+        size_t i = 0;
+        for (auto it = node->begin(); it != node->end(); ++it, ++i)
+          entry->second.try_emplace(it.key(), i, &it.value());
+      }
+      if (auto found = entry->second.find(token); found != entry->second.end())
+        std::tie(index, next) = found->second;
     } else if (node->is_array()) {
       size_t i = 0;
       auto [p, ec] = std::from_chars(token.data(), token.data() + token.size(), i);
@@ -168,13 +189,13 @@ std::optional<Json> parseDocument(const std::string& text, const std::string& fi
   try {
     Json::sax_parse(text, &builder);
   } catch (const std::exception& e) {  // not expected with a SAX handler; never let one escape
-    builder.failed = true;
+    builder.syntaxError = true;
     builder.errorPosition = 0;
     builder.errorMessage = e.what();
   }
-  if (builder.failed) {
+  if (builder.syntaxError) {
     diags.error(file, "",
-                "invalid json at " + location(text, builder.errorPosition) + ": " +
+                "invalid JSON at " + location(text, builder.errorPosition) + ": " +
                     plainMessage(builder.errorMessage));
     return std::nullopt;
   }
@@ -182,20 +203,27 @@ std::optional<Json> parseDocument(const std::string& text, const std::string& fi
     const std::string key = unescapeToken(pointer.substr(pointer.rfind('/') + 1));
     diags.error(file, pointer, "duplicate key " + quote(key));
   }
-  if (!builder.duplicates.empty()) return std::nullopt;
+  if (builder.tooDeep)
+    diags.error(file, *builder.tooDeep,
+                "nesting is deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  if (!builder.duplicates.empty() || builder.tooDeep) return std::nullopt;
   return std::move(builder.root);
 }
 
 void Reporter::add(std::string pointer, std::string message, bool atEnd) {
-  Pending p{documentPosition(root_, pointer), std::move(pointer), std::move(message)};
-  if (atEnd) p.position.push_back(std::numeric_limits<size_t>::max());
-  pending_.push_back(std::move(p));
+  pending_.push_back({std::move(pointer), std::move(message), atEnd});
 }
 
 void Reporter::flush(DiagnosticList& out) {
-  std::stable_sort(pending_.begin(), pending_.end(),
-                   [](const Pending& a, const Pending& b) { return a.position < b.position; });
-  for (Pending& p : pending_) out.error(file_, std::move(p.pointer), std::move(p.message));
+  MemberIndex cache;
+  std::vector<std::pair<std::vector<size_t>, const Pending*>> sorted;
+  for (const Pending& p : pending_) {
+    sorted.emplace_back(documentPosition(root_, p.pointer, cache), &p);
+    if (p.atEnd) sorted.back().first.push_back(std::numeric_limits<size_t>::max());
+  }
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [position, p] : sorted) out.error(file_, p->pointer, p->message);
   pending_.clear();
 }
 
@@ -239,7 +267,9 @@ const Json* member(const Json& object, std::string_view key) {
 
 const Json* required(const Json& object, const std::string& pointer, std::string_view key, Reporter& r) {
   const Json* m = member(object, key);
-  if (!m) r.errorAtEnd(pointer, "missing required key " + quote(key));
+  // At the pointer where the member belongs, like the graph loader; a pointer to nothing sorts
+  // after the object's members.
+  if (!m) r.error(jsonPointerAppend(pointer, std::string(key)), "missing required key " + quote(key));
   return m;
 }
 

@@ -18,9 +18,9 @@ namespace fenyx::json {
 
 using Json = nlohmann::ordered_json;  // ordered: members keep document order
 
-// Parses `text`. Invalid JSON (with line and column) and duplicate keys are reported at pointer ""
-// and the key's pointer respectively, and give nullopt: a document with a duplicate key has no one
-// meaning, so nothing more is checked.
+// Parses `text`. Invalid JSON (at pointer "", with line and column), duplicate keys and nesting
+// deeper than 64 levels (at their pointers) are reported and give nullopt: a document with a
+// duplicate key has no one meaning, so nothing more is checked.
 std::optional<Json> parseDocument(const std::string& text, const std::string& file, DiagnosticList& diags);
 
 // Collects errors for one document and hands them on sorted by where they point in it.
@@ -28,7 +28,8 @@ class Reporter {
  public:
   Reporter(const Json& root, std::string file) : root_(root), file_(std::move(file)) {}
   void error(std::string pointer, std::string message) { add(std::move(pointer), std::move(message), false); }
-  // For what is found missing when an object has been read: sorts after the object's members.
+  // For what an object as a whole lacks (pointer: the object): sorts after the object's members.
+  // A pointer to an absent member sorts there by itself.
   void errorAtEnd(std::string pointer, std::string message) {
     add(std::move(pointer), std::move(message), true);
   }
@@ -38,8 +39,8 @@ class Reporter {
 
  private:
   struct Pending {
-    std::vector<size_t> position;  // child indices from the root: lexicographic = document order
     std::string pointer, message;
+    bool atEnd;  // sorts after everything inside the value at pointer
   };
   void add(std::string pointer, std::string message, bool atEnd);
   const Json& root_;
@@ -62,7 +63,7 @@ bool checkObject(const Json& v, const std::string& pointer, std::initializer_lis
                  Reporter& r, std::string_view what = {});
 // The member, or nullptr when absent.
 const Json* member(const Json& object, std::string_view key);
-// Reports "missing required key" (after the object's members) and returns nullptr when absent.
+// Reports "missing required key" at the member's pointer and returns nullptr when absent.
 const Json* required(const Json& object, const std::string& pointer, std::string_view key, Reporter& r);
 
 // A member read with `read` (any of the readers below): the default when absent, nullopt when

@@ -15,19 +15,16 @@ struct TypeInfo {
   std::initializer_list<std::string_view> keys;
 };
 
-// Keys that a light type does not use are errors: "direction" on a point light is a typo for a
-// spot, not something to ignore.
+// Every light accepts every light key: a light template shared across types ("direction" left on a
+// point light) is common, and the keys a type does not use are ignored (runtime/scene/README.md).
+// Keys no light has are still errors, so typos are caught.
+#define FENYX_LIGHT_KEYS {"type", "position", "direction", "cos_inner", "cos_outer", "diffuse", "specular", "attenuation"}
 const TypeInfo kTypes[] = {
-    {"directional",
-     LightType::Directional,
-     "a directional light",
-     {"type", "direction", "diffuse", "specular"}},
-    {"point", LightType::Point, "a point light", {"type", "position", "diffuse", "specular", "attenuation"}},
-    {"spot",
-     LightType::Spot,
-     "a spot light",
-     {"type", "position", "direction", "cos_inner", "cos_outer", "diffuse", "specular", "attenuation"}},
+    {"directional", LightType::Directional, "a directional light", FENYX_LIGHT_KEYS},
+    {"point", LightType::Point, "a point light", FENYX_LIGHT_KEYS},
+    {"spot", LightType::Spot, "a spot light", FENYX_LIGHT_KEYS},
 };
+#undef FENYX_LIGHT_KEYS
 
 std::optional<math::Vec3> readDirection(const Json& v, const std::string& pointer, json::Reporter& r) {
   auto d = json::readVec3(v, pointer, r);
