@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "compile.h"
 #include "spirv.h"
+#include "fx_trace_tmp.h"
 #include "output_files.h"
 #include "scene/scene.h"
 
@@ -67,11 +68,24 @@ void finish(const std::string& graph, const CompileOptions& options, CompileResu
   m.hlslFragmentSpirv = std::move(s.results[3].words);
 }
 
+// The helper process of StagePool (spirv.h) pays off only where a core is idle: its start and its
+// first touches of memory cost about as much CPU time as the HLSL tables it builds in parallel, so
+// on a machine that other work keeps busy, threads in this process finish sooner (the kernel's
+// autogroup scheduling gives a session one share whatever its thread count). make -l and ninja -l
+// reason the same way. FENYX_HELPER=1 or 0 decides instead (for benchmarks).
+bool wantHelperProcess(unsigned threads) {
+  if (threads < 2) return false;
+  if (const char* v = std::getenv("FENYX_HELPER")) return std::string(v) != "0";
+  double load = 0;
+  return ::getloadavg(&load, 1) == 1 && load < double(std::thread::hardware_concurrency()) - 0.5;
+}
+
 int exitCodeOf(CompileStatus s) { return s == CompileStatus::Ok ? kExitOk : s == CompileStatus::InputError ? kExitInput : kExitInternal; }
 
 }  // namespace
 
 int runCompile(const CompileArgs& args) {
+  fxTrace("runCompile");
   CompileOptions options;
   options.optimize = !args.noOptimize;
   options.lights.maxLights = args.maxLights;
@@ -100,7 +114,7 @@ int runCompile(const CompileArgs& args) {
   // Compile in parallel; report and write in command-line order, so output is the same for any -j.
   // Each graph's front end (load, passes, layout, sources) is a pool task; its four stages go to a
   // StageCompiler, which compiles each distinct stage of the run once (the vertex stages are the
-  // same for every material), in the helper process for HLSL when there is one (spirv.h). The
+  // same for every material), in a helper process for HLSL when one helps (spirv.h). The
   // outputs of graph i are written as soon as it and the graphs before it are done.
   const unsigned jobs = args.jobs ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
   const unsigned threads = std::max(1u, std::min<unsigned>(jobs, unsigned(4 * args.graphs.size())));
@@ -108,7 +122,7 @@ int runCompile(const CompileArgs& args) {
   std::vector<Stages> stages(args.graphs.size());
   int worst = kExitOk;
   {
-    StagePool pool(threads, /*helperProcess=*/true);
+    StagePool pool(threads, wantHelperProcess(threads));
     StageCompiler compiler(pool, cache.get());
     CompileOptions frontEnd = options;
     frontEnd.spirv = false;
@@ -130,6 +144,7 @@ int runCompile(const CompileArgs& args) {
     std::map<std::string, std::string> producedBy;  // output name -> graph
     for (size_t i = 0; i < results.size(); ++i) {
       stages[i].ready.get_future().wait();
+      fxTrace("main: graph ready");
       CompileResult& r = results[i];
       finish(args.graphs[i], options, r, stages[i]);
       if (r.output) {
@@ -154,6 +169,7 @@ int runCompile(const CompileArgs& args) {
       r = CompileResult{};  // written: free it
     }
   }
+  fxTrace("pool destroyed");
   if (cache && std::getenv("FENYX_CACHE_STATS")) {
     const SpirvCache::Stats st = cache->stats();
     std::fprintf(stderr, "fenyx: cache: %zu hits, %zu misses, %zu corrupt, %zu stored, %zu not stored\n", st.hits,

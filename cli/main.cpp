@@ -13,7 +13,9 @@ int main(int argc, char** argv) {
 
   CompileArgs compile;
   CLI::App* compileCmd = app.add_subcommand("compile", "compile graphs to shaders, SPIR-V and a binding layout");
-  compileCmd->add_option("graphs", compile.graphs, "material graph files (JSON)")->required()->check(CLI::ExistingFile);
+  // No ExistingFile check: a missing graph is a diagnostic (exit 1) for that graph, and the rest of
+  // the batch still compiles.
+  compileCmd->add_option("graphs", compile.graphs, "material graph files (JSON)")->required();
   compileCmd->add_option("-o,--output", compile.outputDir, "output directory (default: .)");
   compileCmd->add_option("--scene", compile.scene, "specialize the shaders to this scene's lights")->check(CLI::ExistingFile);
   compileCmd->add_option("--max-lights", compile.maxLights, "size of the dynamic light array (default 8)")

@@ -2,12 +2,46 @@
 
 namespace fenyx {
 
+namespace {
+
+// User text (node ids, keys, strings quoted in messages, file names) goes into a diagnostic as it
+// was written, but the line must stay one line and must not drive the terminal: control characters
+// (C0, DEL and, UTF-8 encoded, C1) are printed as escapes.
+void appendEscaped(std::string& out, const std::string& text) {
+  static const char* kHex = "0123456789abcdef";
+  for (size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == 0xc2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80 &&
+        static_cast<unsigned char>(text[i + 1]) <= 0x9f) {
+      const unsigned char c1 = static_cast<unsigned char>(text[++i]);
+      out += "\\u00";
+      out += kHex[c1 >> 4];
+      out += kHex[c1 & 15];
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c < 0x20 || c == 0x7f) {
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    } else {
+      out += char(c);
+    }
+  }
+}
+
+}  // namespace
+
 std::string formatDiagnostic(const Diagnostic& d) {
-  std::string line = d.file;
+  std::string line;
+  appendEscaped(line, d.file);
   line += ": ";
-  line += d.pointer.empty() ? std::string("/") : d.pointer;
+  appendEscaped(line, d.pointer.empty() ? std::string("/") : d.pointer);
   line += d.severity == Severity::Error ? ": error: " : ": warning: ";
-  line += d.message;
+  appendEscaped(line, d.message);
   return line;
 }
 

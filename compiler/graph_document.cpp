@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <charconv>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <locale>
 #include <set>
 #include <sstream>
 
@@ -21,9 +23,11 @@ bool isReservedField(const std::string& key) { return key == "comment" || key ==
 // "2", "-0.5", "1e3": a number written as a string (a reference can never look like this).
 bool looksLikeNumber(const std::string& s) {
   if (s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
-  char* end = nullptr;
-  std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size();
+  // from_chars, not strtod: the same answer in every locale ("2.5" under a decimal comma).
+  const char* begin = s.c_str() + (s[0] == '+' ? 1 : 0);
+  double value = 0;
+  const auto [end, ec] = std::from_chars(begin, s.c_str() + s.size(), value);
+  return (ec == std::errc() || ec == std::errc::result_out_of_range) && end == s.c_str() + s.size();
 }
 
 // nlohmann's messages start with "[json.exception.parse_error.101] " or similar; users need none of it.
@@ -38,6 +42,7 @@ std::string withoutExceptionId(std::string message) {
 
 std::string describeNumber(double v) {
   std::ostringstream s;
+  s.imbue(std::locale::classic());  // "1.5e+39" whatever the global locale
   s << v;
   return s.str();
 }
@@ -427,7 +432,8 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
                 "the graph has " + std::to_string(nodes->members.size()) + " nodes, more than the limit of " +
                     std::to_string(limits.maxNodes));
   } else {
-    for (const auto& [id, node] : nodes->isObject() ? nodes->members : decltype(nodes->members){}) {
+    // (No copy of the member list: iterate it only when the node table is an object.)
+    for (const auto& [id, node] : nodes->members) {
       (void)node;
       if (id.size() > limits.maxIdentifierLength)
         diags.error(path, jsonPointerAppend("/nodes", id),

@@ -15,6 +15,15 @@ namespace fenyx {
 
 struct JsonValue {
   enum class Kind { Null, Bool, Number, String, Array, Object };
+  // Declared here and defaulted in json_dom.cpp: the members hold JsonValue itself, which is
+  // incomplete in this definition, and clang with libstdc++ rejects the implicit versions.
+  JsonValue();
+  ~JsonValue();
+  JsonValue(const JsonValue&);
+  JsonValue(JsonValue&&) noexcept;
+  JsonValue& operator=(const JsonValue&);
+  JsonValue& operator=(JsonValue&&) noexcept;
+
   Kind kind = Kind::Null;
   bool boolean = false;
   double number = 0.0;

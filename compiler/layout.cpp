@@ -129,7 +129,7 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights) {
       TextureBinding t;
       t.name = p.name;
       t.symbol = parameterSymbol(p.name);
-      t.samplerSymbol = t.symbol + "_sampler";
+      t.samplerSymbol = "s_" + p.name;  // its own prefix: no parameter symbol (p_...) can equal it
       t.textureBinding = 3 + 2 * textureIndex;
       t.samplerBinding = 4 + 2 * textureIndex;
       t.hlslRegister = textureIndex;

@@ -1,11 +1,20 @@
 #include "spirv.h"
+#include "fx_trace_tmp.h"
 
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
 #include <glslang/build_info.h>
 
+#include <dirent.h>
+#include <fcntl.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
 #include <regex>
 #include <spirv-tools/libspirv.hpp>
@@ -40,6 +49,8 @@ std::string glslangVersion() {
          std::to_string(GLSLANG_VERSION_PATCH);
 }
 
+std::string spirvToolsVersion() { return spvSoftwareVersionDetailsString(); }
+
 bool validateSpirv(const std::vector<uint32_t>& words, std::string& log) {
   spvtools::SpirvTools tools(kTargetEnv);
   tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t& p, const char* message) {
@@ -48,7 +59,7 @@ bool validateSpirv(const std::vector<uint32_t>& words, std::string& log) {
   return tools.Validate(words);
 }
 
-SpirvResult compileToSpirv(const std::string& source, Stage stage, Language language, bool optimize) {
+SpirvResult glslangToSpirv(const std::string& source, Stage stage, Language language) {
   initializeGlslang();
   SpirvResult result;
   const EShLanguage lang = stage == Stage::Vertex ? EShLangVertex : EShLangFragment;
@@ -74,37 +85,347 @@ SpirvResult compileToSpirv(const std::string& source, Stage stage, Language lang
     return result;
   }
   glslang::SpvOptions options;
-  options.disableOptimizer = true;  // SPIRV-Tools runs below, with our own pass list
+  options.disableOptimizer = true;  // SPIRV-Tools runs after, with our own pass list
   options.validate = false;
   spv::SpvBuildLogger logger;
   glslang::GlslangToSpv(*program.getIntermediate(lang), result.words, &logger, &options);
-  std::string validation;
-  if (!validateSpirv(result.words, validation)) {
-    result.log = "glslang produced invalid SPIR-V:\n" + validation;
-    return result;
-  }
-  if (optimize) {
-    spvtools::Optimizer optimizer(kTargetEnv);
-    std::string optLog;
-    optimizer.SetMessageConsumer([&](spv_message_level_t level, const char*, const spv_position_t&, const char* m) {
-      if (level <= SPV_MSG_ERROR) optLog += std::string(m) + "\n";
-    });
-    optimizer.RegisterPerformancePasses();
-    std::vector<uint32_t> optimized;
-    spvtools::OptimizerOptions optimizerOptions;
-    optimizerOptions.set_run_validator(false);
-    if (!optimizer.Run(result.words.data(), result.words.size(), &optimized, optimizerOptions)) {
-      result.log = "spirv-opt failed: " + optLog;
-      return result;
-    }
-    result.words = std::move(optimized);
-    if (!validateSpirv(result.words, validation)) {
-      result.log = "spirv-opt produced invalid SPIR-V:\n" + validation;
-      return result;
-    }
-  }
   result.ok = true;
   return result;
+}
+
+bool optimizeSpirv(std::vector<uint32_t>& words, std::string& log) {
+  spvtools::Optimizer optimizer(kTargetEnv);
+  optimizer.SetMessageConsumer([&](spv_message_level_t level, const char*, const spv_position_t&, const char* m) {
+    if (level <= SPV_MSG_ERROR) log += std::string(m) + "\n";
+  });
+  optimizer.RegisterPerformancePasses();
+  std::vector<uint32_t> optimized;
+  spvtools::OptimizerOptions optimizerOptions;
+  optimizerOptions.set_run_validator(false);  // the caller validates the result
+  if (!optimizer.Run(words.data(), words.size(), &optimized, optimizerOptions)) return false;
+  words = std::move(optimized);
+  return true;
+}
+
+SpirvResult compileToSpirv(const std::string& source, Stage stage, Language language, bool optimize) {
+  fxTrace(language == Language::Glsl ? (stage == Stage::Vertex ? "glsl vert start" : "glsl frag start") : (stage == Stage::Vertex ? "hlsl vert start" : "hlsl frag start"));
+  SpirvResult result = glslangToSpirv(source, stage, language);
+  fxTrace("  glslang done");
+  if (!result.ok) return result;
+  result.ok = false;
+  std::string validation;
+  if (!optimize) {
+    if (!validateSpirv(result.words, validation)) result.log = "glslang produced invalid SPIR-V:\n" + validation;
+    result.ok = result.log.empty();
+    return result;
+  }
+  // One validation on the success path: of the module we return. glslang's own output is checked
+  // only to assign the blame when that fails (spirv-opt is robust to any module glslang emits).
+  std::vector<uint32_t> optimized = result.words;
+  std::string optLog;
+  if (!optimizeSpirv(optimized, optLog)) {
+    if (!validateSpirv(result.words, validation))
+      result.log = "glslang produced invalid SPIR-V:\n" + validation;
+    else
+      result.log = "spirv-opt failed: " + optLog;
+    return result;
+  }
+  if (!validateSpirv(optimized, validation)) {
+    std::string original;
+    result.log = validateSpirv(result.words, original) ? "spirv-opt produced invalid SPIR-V:\n" + validation
+                                                       : "glslang produced invalid SPIR-V:\n" + original;
+    return result;
+  }
+  result.words = std::move(optimized);
+  result.ok = true;
+  fxTrace("  opt+val done");
+  return result;
+}
+
+
+// ---- StagePool -----------------------------------------------------------------------------
+
+namespace {
+
+bool sendAll(int fd, const void* data, size_t size) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::send(fd, p, size, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= size_t(n);
+  }
+  return true;
+}
+
+bool recvAll(int fd, void* data, size_t size) {
+  char* p = static_cast<char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::recv(fd, p, size, 0);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= size_t(n);
+  }
+  return true;
+}
+
+// The wire format between the pool and its helper: fixed headers, then the variable parts.
+struct RequestHeader {
+  uint64_t id;
+  uint8_t stage, language, optimize, pad[5];
+  uint64_t sourceBytes;
+};
+struct ResponseHeader {
+  uint64_t id;
+  uint8_t ok, pad[3];
+  int32_t errorLine;
+  uint64_t logBytes;
+  uint64_t wordCount;
+};
+
+bool sendRequest(int fd, uint64_t id, const StageJob& job) {
+  RequestHeader h{};
+  h.id = id;
+  h.stage = uint8_t(job.stage);
+  h.language = uint8_t(job.language);
+  h.optimize = job.optimize;
+  h.sourceBytes = job.source.size();
+  return sendAll(fd, &h, sizeof h) && sendAll(fd, job.source.data(), job.source.size());
+}
+
+bool recvRequest(int fd, uint64_t& id, StageJob& job) {
+  RequestHeader h{};
+  if (!recvAll(fd, &h, sizeof h)) return false;
+  id = h.id;
+  job.stage = Stage(h.stage);
+  job.language = Language(h.language);
+  job.optimize = h.optimize != 0;
+  job.source.resize(h.sourceBytes);
+  return recvAll(fd, job.source.data(), job.source.size());
+}
+
+bool sendResponse(int fd, uint64_t id, const SpirvResult& r) {
+  ResponseHeader h{};
+  h.id = id;
+  h.ok = r.ok;
+  h.errorLine = r.errorLine;
+  h.logBytes = r.log.size();
+  h.wordCount = r.words.size();
+  return sendAll(fd, &h, sizeof h) && sendAll(fd, r.log.data(), r.log.size()) &&
+         sendAll(fd, r.words.data(), r.words.size() * sizeof(uint32_t));
+}
+
+bool recvResponse(int fd, uint64_t& id, SpirvResult& r) {
+  ResponseHeader h{};
+  if (!recvAll(fd, &h, sizeof h)) return false;
+  id = h.id;
+  r.ok = h.ok != 0;
+  r.errorLine = h.errorLine;
+  r.log.resize(h.logBytes);
+  r.words.resize(h.wordCount);
+  return recvAll(fd, r.log.data(), r.log.size()) && recvAll(fd, r.words.data(), r.words.size() * sizeof(uint32_t));
+}
+
+// The helper process. With one thread it reads a request, compiles it and answers, in turn; with
+// more, this thread reads requests into a queue and the workers answer in any order. It ends as
+// soon as the pool closes its side and nothing is left to answer. It keeps no descriptor of the
+// parent's but its socket: whoever reads the parent's output must not wait for the helper too.
+[[noreturn]] void helperMain(int fd, unsigned threads) {
+  const int null = ::open("/dev/null", O_RDWR | O_CLOEXEC);
+  for (int std = 0; std < 3; ++std) ::dup2(null, std);
+  if (threads <= 1) {
+    for (;;) {
+      uint64_t id = 0;
+      StageJob job;
+      if (!recvRequest(fd, id, job)) _exit(0);
+      if (!sendResponse(fd, id, compileToSpirv(job.source, job.stage, job.language, job.optimize))) _exit(1);
+    }
+  }
+  std::mutex mutex, sendMutex;
+  std::condition_variable wake;
+  std::deque<std::pair<uint64_t, StageJob>> queue;
+  bool end = false;
+  std::vector<std::thread> workers;
+  for (unsigned t = 0; t < threads; ++t)
+    workers.emplace_back([&] {
+      for (;;) {
+        std::unique_lock<std::mutex> lock(mutex);
+        wake.wait(lock, [&] { return end || !queue.empty(); });
+        if (queue.empty()) return;
+        auto [id, job] = std::move(queue.front());
+        queue.pop_front();
+        lock.unlock();
+        const SpirvResult r = compileToSpirv(job.source, job.stage, job.language, job.optimize);
+        std::lock_guard<std::mutex> send(sendMutex);
+        if (!sendResponse(fd, id, r)) _exit(1);
+      }
+    });
+  for (;;) {
+    uint64_t id = 0;
+    StageJob job;
+    if (!recvRequest(fd, id, job)) break;
+    std::lock_guard<std::mutex> lock(mutex);
+    queue.emplace_back(id, std::move(job));
+    wake.notify_one();
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    end = true;
+  }
+  wake.notify_all();
+  for (std::thread& w : workers) w.join();
+  _exit(0);
+}
+
+bool singleThreaded() {
+  DIR* dir = ::opendir("/proc/self/task");
+  if (!dir) return false;
+  int entries = 0;
+  while (const dirent* e = ::readdir(dir))
+    if (e->d_name[0] != '.') ++entries;
+  ::closedir(dir);
+  return entries == 1;
+}
+
+}  // namespace
+
+StagePool::StagePool(unsigned threads, bool helperProcess) {
+  threads = std::max(1u, threads);
+  unsigned local = threads;
+  if (helperProcess && threads >= 2 && singleThreaded()) {
+    int fds[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) == 0) {
+      fxTrace("fork");
+      const pid_t pid = ::fork();
+      if (pid == 0) {
+        ::close(fds[0]);
+        helperMain(fds[1], threads / 2);
+      }
+      ::close(fds[1]);
+      if (pid > 0) {
+        helperPid_ = pid;
+        socket_ = fds[0];
+        helperAlive_ = true;
+        local = threads - threads / 2;
+        receiver_ = std::thread([this] { receive(); });
+      } else {
+        ::close(fds[0]);
+      }
+    }
+  }
+  for (unsigned t = 0; t < local; ++t) threads_.emplace_back([this] { work(); });
+}
+
+StagePool::~StagePool() {
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    idle_.wait(lock, [&] { return outstanding_ == 0; });
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  for (std::thread& t : threads_) t.join();
+  if (helperPid_ > 0) {
+    // Every answer is in: end the receiver at once, and let the helper exit on its own (it sees
+    // the end of the socket) without waiting for it; a thread reaps it, or the process's exit.
+    ::shutdown(socket_, SHUT_RDWR);
+    receiver_.join();
+    ::close(socket_);
+    const pid_t pid = helperPid_;
+    if (::waitpid(pid, nullptr, WNOHANG) != pid)
+      std::thread([pid] {
+        while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+        }
+      }).detach();
+  }
+}
+
+void StagePool::finished() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (--outstanding_ == 0) idle_.notify_all();
+}
+
+void StagePool::run(std::function<void()> task) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++outstanding_;
+    queue_.push_back(std::move(task));
+  }
+  wake_.notify_one();
+}
+
+void StagePool::compileHere(std::shared_ptr<const StageJob> job, std::function<void(SpirvResult)> done) {
+  // Counted as outstanding by the caller.
+  std::lock_guard<std::mutex> lock(mutex_);
+  queue_.push_back([job = std::move(job), done = std::move(done)] {
+    done(compileToSpirv(job->source, job->stage, job->language, job->optimize));
+  });
+  wake_.notify_one();
+}
+
+void StagePool::compile(StageJob stage, std::function<void(SpirvResult)> done) {
+  auto job = std::make_shared<const StageJob>(std::move(stage));
+  std::unique_lock<std::mutex> lock(mutex_);
+  ++outstanding_;
+  if (job->language != Language::Hlsl || !helperAlive_) {
+    lock.unlock();
+    compileHere(std::move(job), std::move(done));
+    return;
+  }
+  const uint64_t id = nextId_++;
+  inFlight_.emplace(id, Pending{job, std::move(done)});
+  lock.unlock();
+  bool sent;
+  {
+    std::lock_guard<std::mutex> send(sendMutex_);
+    sent = sendRequest(socket_, id, *job);
+  }
+  if (!sent) helperDied();
+}
+
+void StagePool::work() {
+  for (;;) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    wake_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+    if (queue_.empty()) return;
+    std::function<void()> task = std::move(queue_.front());
+    queue_.pop_front();
+    lock.unlock();
+    task();
+    finished();
+  }
+}
+
+void StagePool::receive() {
+  for (;;) {
+    uint64_t id = 0;
+    SpirvResult r;
+    if (!recvResponse(socket_, id, r)) break;
+    Pending p;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      auto it = inFlight_.find(id);
+      if (it == inFlight_.end()) continue;  // already handed to a local thread
+      p = std::move(it->second);
+      inFlight_.erase(it);
+    }
+    fxTrace("response received");
+    p.done(std::move(r));
+    finished();
+  }
+  fxTrace("helper EOF");
+  helperDied();
+}
+
+void StagePool::helperDied() {
+  std::map<uint64_t, Pending> orphans;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    helperAlive_ = false;
+    orphans.swap(inFlight_);
+  }
+  for (auto& [id, p] : orphans) compileHere(std::move(p.job), std::move(p.done));
 }
 
 }  // namespace fenyx

@@ -3,8 +3,17 @@
 // driver accept it; HLSL cbuffer offsets are explicit and 16-byte aligned, valid under any rules).
 #pragma once
 
+#include <sys/types.h>
+
+#include <condition_variable>
 #include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "layout.h"
@@ -22,11 +31,81 @@ struct SpirvResult {
 // Calls glslang::InitializeProcess once per process (thread-safe) and finalizes at exit.
 void initializeGlslang();
 
+// The whole path for one stage: glslangToSpirv, then (optimize) optimizeSpirv, then validateSpirv
+// of the module it returns. The module glslang produced is validated on its own only when the
+// optimized one fails, to say which tool is at fault.
 SpirvResult compileToSpirv(const std::string& source, Stage stage, Language language, bool optimize);
 
+// The steps of compileToSpirv, for benchmarks and for callers that schedule them.
+// glslang alone: parse, link and SPIR-V generation (neither validated nor optimized).
+SpirvResult glslangToSpirv(const std::string& source, Stage stage, Language language);
+// SPIRV-Tools' performance passes (the pass list of `spirv-opt -O`); false with *log on failure.
+bool optimizeSpirv(std::vector<uint32_t>& words, std::string& log);
 // spirv-val on a module (Vulkan 1.1 rules).
 bool validateSpirv(const std::vector<uint32_t>& words, std::string& log);
 
 std::string glslangVersion();
+// SPIRV-Tools' build string (part of the compile cache key).
+std::string spirvToolsVersion();
+// Changes whenever compileToSpirv's settings (target environment, pass list) change, so that a
+// compile cache never serves a module built differently.
+inline constexpr const char* kSpirvPipelineRevision = "vulkan1.1/spv1.3/performance-passes/1";
+
+// One stage to compile: what compileToSpirv takes.
+struct StageJob {
+  std::string source;
+  Stage stage = Stage::Fragment;
+  Language language = Language::Glsl;
+  bool optimize = true;
+};
+
+// Worker threads for a batch: tasks (any function) and stage compiles, first in, first out.
+//
+// glslang builds the built-in symbol tables of a language on its first use in a process, under one
+// process-wide lock (about 0.2 s for GLSL 450, 0.05 s for HLSL), so two threads cannot build the
+// GLSL and the HLSL tables at the same time, and no thread can start a parse while either is being
+// built. With `helperProcess` and two or more threads, the pool therefore forks a helper process
+// that compiles every HLSL stage with threads/2 of the threads, while the GLSL stages and the
+// tasks run here: each process builds one language's tables, in parallel. Only a process with a
+// single thread can fork safely; in any other the pool works in-process. If the helper dies, its
+// pending stages are compiled here. Results do not depend on where a stage was compiled.
+class StagePool {
+ public:
+  StagePool(unsigned threads, bool helperProcess);
+  ~StagePool();  // waits for everything submitted
+  StagePool(const StagePool&) = delete;
+  StagePool& operator=(const StagePool&) = delete;
+
+  void run(std::function<void()> task);
+  // `done` is called once, on one of the pool's threads, with the result.
+  void compile(StageJob job, std::function<void(SpirvResult)> done);
+  bool usesHelperProcess() const { return helperPid_ > 0; }
+
+ private:
+  struct Pending {
+    std::shared_ptr<const StageJob> job;
+    std::function<void(SpirvResult)> done;
+  };
+  void work();
+  void receive();
+  void helperDied();
+  void finished();
+  void compileHere(std::shared_ptr<const StageJob> job, std::function<void(SpirvResult)> done);
+
+  std::mutex mutex_;
+  std::condition_variable wake_, idle_;
+  std::deque<std::function<void()>> queue_;
+  size_t outstanding_ = 0;  // tasks and stages submitted and not finished
+  bool stopping_ = false;
+  std::vector<std::thread> threads_;
+  // The helper process: a socket, the stages sent and not answered yet, and the thread that reads.
+  pid_t helperPid_ = -1;
+  int socket_ = -1;
+  std::mutex sendMutex_;
+  uint64_t nextId_ = 0;
+  std::map<uint64_t, Pending> inFlight_;  // guarded by mutex_
+  bool helperAlive_ = false;              // guarded by mutex_
+  std::thread receiver_;
+};
 
 }  // namespace fenyx

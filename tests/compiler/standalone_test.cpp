@@ -1,0 +1,143 @@
+// Every emitted source of every example (dynamic lights, and static for every scene) compiles
+// standalone with glslangValidator exactly as formats-v1 section 3 says, every .spv that
+// `fenyx compile` writes passes spirv-val, and the CLI writes the sources the goldens hold. The
+// vertex stage, shared by every material that reads the same varyings, compiles once per variant.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "test_support.h"
+
+namespace fenyx::test {
+namespace {
+
+const char* const kSourceSuffixes[] = {"vert.glsl", "frag.glsl", "vs.hlsl", "ps.hlsl"};
+const char* const kSpirvSuffixes[] = {"glsl.vert.spv", "glsl.frag.spv", "hlsl.vert.spv", "hlsl.frag.spv"};
+
+// glslangValidator, run in a scratch directory (it writes vert.spv / frag.spv into its cwd).
+void expectStandaloneCompile(const fs::path& source, const fs::path& scratch) {
+  const std::string name = source.filename().string();
+  std::vector<std::string> argv{kGlslangValidator, "-V"};
+  if (name.ends_with(".hlsl")) {
+    argv.insert(argv.end(), {"-D", "-e", "main", "-S", name.ends_with(".vs.hlsl") ? "vert" : "frag"});
+  }
+  argv.push_back(source.string());
+  const ProcessResult r = run(argv, scratch);
+  EXPECT_EQ(r.exitCode, 0) << "glslangValidator rejects " << name << ":\n" << r.out << r.err;
+  // It compiled to what the stage says.
+  const fs::path spv = scratch / (name.ends_with(".vert.glsl") || name.ends_with(".vs.hlsl") ? "vert.spv" : "frag.spv");
+  EXPECT_TRUE(fs::exists(spv)) << name;
+  fs::remove(spv);
+}
+
+void expectValid(const fs::path& spv) {
+  ASSERT_TRUE(fs::exists(spv)) << spv;
+  EXPECT_GT(fs::file_size(spv), 20u) << spv;
+  const ProcessResult r = run({kSpirvVal, "--target-env", "vulkan1.1", spv.string()});
+  EXPECT_EQ(r.exitCode, 0) << "spirv-val rejects " << spv.filename() << ":\n" << r.out << r.err;
+}
+
+std::string nameOf(const ::testing::TestParamInfo<fs::path>& info) { return exampleStem(info.param); }
+
+// The sources the library gives for one configuration.
+CompiledMaterial sourcesFor(const fs::path& graph, const LightConfig& lights) {
+  CompileOptions options;
+  options.spirv = false;
+  options.lights = lights;
+  const CompileResult r = compileFile(graph.string(), options);
+  if (!r.output) throw std::runtime_error(graph.string() + ":\n" + r.diags.format());
+  return *r.output;
+}
+
+// The vertex stage depends only on the varyings a material reads (docs/formats.md: at most eight
+// variants), so many examples share one: each distinct vertex source of every example and scene
+// compiles standalone once, here; the per-example tests compile the fragment sources.
+TEST(Standalone, VertexStages) {
+  std::set<std::string> glsl, hlsl;
+  for (const fs::path& g : exampleMaterials()) {
+    const CompiledMaterial m = sourcesFor(g, dynamicLights());
+    glsl.insert(m.vertexGlsl);
+    hlsl.insert(m.vertexHlsl);
+  }
+  for (const fs::path& s : exampleScenes()) {
+    const SceneLights lights = readSceneLights(s);
+    const CompiledMaterial m = sourcesFor(lights.material, staticLights(lights.types));
+    glsl.insert(m.vertexGlsl);
+    hlsl.insert(m.vertexHlsl);
+  }
+  EXPECT_LE(glsl.size(), 8u);
+  EXPECT_EQ(glsl.size(), hlsl.size());
+  TempDir dir, scratch;
+  int n = 0;
+  for (const std::string& text : glsl) {
+    const fs::path f = dir / ("v" + std::to_string(n++) + ".vert.glsl");
+    writeFile(f, text);
+    expectStandaloneCompile(f, scratch.path());
+  }
+  for (const std::string& text : hlsl) {
+    const fs::path f = dir / ("v" + std::to_string(n++) + ".vs.hlsl");
+    writeFile(f, text);
+    expectStandaloneCompile(f, scratch.path());
+  }
+}
+
+// The vertex sources the CLI wrote are the ones VertexStages compiled.
+void expectVertexSources(const fs::path& dir, const std::string& material, const CompiledMaterial& library) {
+  EXPECT_TRUE(readFile(dir / (material + ".vert.glsl")) == library.vertexGlsl) << material;
+  EXPECT_TRUE(readFile(dir / (material + ".vs.hlsl")) == library.vertexHlsl) << material;
+}
+
+class StandaloneMaterial : public ::testing::TestWithParam<fs::path> {};
+class StandaloneScene : public ::testing::TestWithParam<fs::path> {};
+
+TEST_P(StandaloneMaterial, DynamicSourcesAndSpirv) {
+  TempDir out, scratch;
+  const ProcessResult c = fenyx({"compile", GetParam().string(), "-o", out.path().string()});
+  ASSERT_EQ(c.exitCode, 0) << c.err;
+  EXPECT_EQ(c.err, "");
+  const std::string stem = exampleStem(GetParam());
+  for (const char* suffix : kSourceSuffixes) {
+    const fs::path source = out / (stem + "." + suffix);
+    ASSERT_TRUE(fs::exists(source)) << source;
+    // The CLI writes what the library (and so the golden file) holds.
+    const fs::path golden = kGoldenDir / (stem + "." + suffix);
+    if (fs::exists(golden)) {
+      EXPECT_TRUE(readFile(source) == readFile(golden)) << source.filename() << " != golden";
+    }
+  }
+  expectVertexSources(out.path(), stem, sourcesFor(GetParam(), dynamicLights()));
+  expectStandaloneCompile(out / (stem + ".frag.glsl"), scratch.path());
+  expectStandaloneCompile(out / (stem + ".ps.hlsl"), scratch.path());
+  for (const char* suffix : kSpirvSuffixes) expectValid(out / (stem + "." + suffix));
+}
+
+TEST_P(StandaloneScene, StaticSourcesAndSpirv) {
+  TempDir out, scratch;
+  const SceneLights lights = readSceneLights(GetParam());
+  const ProcessResult c =
+      fenyx({"compile", lights.material.string(), "--scene", GetParam().string(), "-o", out.path().string()});
+  ASSERT_EQ(c.exitCode, 0) << c.err;
+  EXPECT_EQ(c.err, "");
+  const std::string material = exampleStem(lights.material), scene = exampleStem(GetParam());
+  for (const char* suffix : kSourceSuffixes) ASSERT_TRUE(fs::exists(out / (material + "." + suffix))) << suffix;
+  expectVertexSources(out.path(), material, sourcesFor(lights.material, staticLights(lights.types)));
+  expectStandaloneCompile(out / (material + ".frag.glsl"), scratch.path());
+  expectStandaloneCompile(out / (material + ".ps.hlsl"), scratch.path());
+  // The CLI's scene loader and the test's reading of the scene agree: the goldens' static sources.
+  for (const auto& [written, golden] : {std::pair{".frag.glsl", ".static.frag.glsl"}, std::pair{".ps.hlsl", ".static.ps.hlsl"}}) {
+    const fs::path g = kGoldenDir / (scene + golden);
+    if (fs::exists(g)) {
+      EXPECT_TRUE(readFile(out / (material + written)) == readFile(g)) << scene << golden << " != CLI output";
+    }
+  }
+  for (const char* suffix : kSpirvSuffixes) expectValid(out / (material + "." + suffix));
+  // The layout says which lights it was specialized to.
+  const std::string layout = readFile(out / (material + ".layout.json"));
+  EXPECT_NE(layout.find("\"mode\": \"static\""), std::string::npos) << layout;
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, StandaloneMaterial, ::testing::ValuesIn(exampleMaterials()), nameOf);
+INSTANTIATE_TEST_SUITE_P(Examples, StandaloneScene, ::testing::ValuesIn(exampleScenes()), nameOf);
+
+}  // namespace
+}  // namespace fenyx::test

@@ -1,0 +1,86 @@
+// Shared helpers for compiler_tests: paths to the source tree and the tools, the example graphs,
+// temporary directories, files and child processes.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "compile.h"
+
+namespace fenyx::test {
+
+namespace fs = std::filesystem;
+
+// Paths compiled in by tests/compiler/CMakeLists.txt.
+inline const fs::path kSourceDir = FENYX_SOURCE_DIR;
+inline const fs::path kGoldenDir = FENYX_GOLDEN_DIR;
+inline const std::string kFenyx = FENYX_BINARY;
+inline const std::string kGlslangValidator = FENYX_GLSLANG_VALIDATOR;
+inline const std::string kSpirvVal = FENYX_SPIRV_VAL;
+inline const std::string kSpirvCross = FENYX_SPIRV_CROSS;
+
+inline fs::path graphsDir() { return kSourceDir / "graphs"; }
+
+// graphs/*.json that are materials (not *.scene.json), sorted by file name.
+std::vector<fs::path> exampleMaterials();
+// graphs/*.scene.json, sorted by file name.
+std::vector<fs::path> exampleScenes();
+// "seed_phong" for graphs/seed_phong.json, "seed_spot" for graphs/seed_spot.scene.json.
+std::string exampleStem(const fs::path& p);
+
+// A scene's material (resolved against the scene's folder) and its lights' type codes
+// (passes::LightTypeCode: directional 0, point 1, spot 2), read straight from the scene JSON.
+struct SceneLights {
+  fs::path material;
+  std::vector<int> types;
+};
+SceneLights readSceneLights(const fs::path& scene);
+
+std::string readFile(const fs::path& p);
+void writeFile(const fs::path& p, const std::string& contents);
+// Every regular file under `dir` (relative path -> contents).
+std::map<std::string, std::string> readTree(const fs::path& dir);
+
+// A fresh directory under the system temp dir, removed with everything in it on destruction.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const fs::path& path() const { return path_; }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  fs::path path_;
+};
+
+// Runs argv[0] with the arguments (no shell), stdout and stderr captured separately.
+struct ProcessResult {
+  int exitCode = -1;  // -1: did not exit normally (signal)
+  int signal = 0;
+  std::string out, err;
+};
+ProcessResult run(const std::vector<std::string>& argv, const fs::path& cwd = {});
+
+// The fenyx CLI.
+ProcessResult fenyx(const std::vector<std::string>& args, const fs::path& cwd = {});
+
+// Diagnostics of loading + type checking a graph given as text (file name `file` in messages).
+// Returns the formatted lines; `ok` is set to whether the graph loaded.
+std::string checkText(const std::string& text, const std::string& file, bool* ok = nullptr);
+
+// The four sources of one compile, by output file suffix ("vert.glsl", "frag.glsl", "vs.hlsl", "ps.hlsl").
+std::map<std::string, std::string> sourcesOf(const CompiledMaterial& m);
+
+// layout_parity_test.cpp: spirv-cross reflection of DIR/MATERIAL.*.spv against each other and
+// against DIR/MATERIAL.layout.json (gtest expectations).
+void checkLayoutParity(const fs::path& dir, const std::string& material);
+
+// Light configurations.
+LightConfig dynamicLights(uint32_t maxLights = 8);
+LightConfig staticLights(const std::vector<int>& types);
+
+}  // namespace fenyx::test
