@@ -1,1 +1,3 @@
-# placeholder
+add_executable(reference_raster_tests raster_test.cpp)
+target_link_libraries(reference_raster_tests PRIVATE fenyx_reference GTest::gtest_main)
+gtest_discover_tests(reference_raster_tests)
