@@ -8,3 +8,7 @@ add_subdirectory(compiler)
 add_subdirectory(scene)
 add_subdirectory(vulkan)
 add_subdirectory(reference)
+add_subdirectory(render)
+
+add_subdirectory(install)
+add_subdirectory(schema)

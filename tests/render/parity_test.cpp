@@ -1,0 +1,168 @@
+// Parity: every example scene (graphs/*.scene.json) rendered through the GLSL path, the HLSL path and
+// the CPU reference (static lights), and through GLSL and HLSL with the dynamic light array, agrees
+// with the GLSL static render: at most 5/255 per channel, at most 0.1% of the compared pixels over
+// that, silhouette pixels (where the CPU coverage differs from any 8-neighbour) left out, since the
+// rasterizers may round a pixel centre on an edge either way. A failure leaves the two images and a
+// diff under failureDir() and names them.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "image/png.h"
+#include "render_support.h"
+
+namespace fenyx::rtest {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kChannelTolerance = 5;
+constexpr double kFailingFraction = 0.001;
+constexpr size_t kMinDistinctColors = 32;
+
+std::vector<std::string> exampleScenes() {
+  std::vector<std::string> scenes;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(fs::path(sourceDir()) / "graphs", ec)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file() && name.size() > 11 && name.ends_with(".scene.json")) scenes.push_back(e.path().string());
+  }
+  std::sort(scenes.begin(), scenes.end());
+  return scenes;
+}
+
+std::string sceneStem(const std::string& path) {
+  std::string stem = fs::path(path).filename().string();
+  stem = stem.substr(0, stem.size() - std::string(".scene.json").size());
+  for (char& c : stem)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return stem;
+}
+
+// 1 for pixels on the silhouette: the CPU coverage differs from one of the 8 neighbours.
+std::vector<uint8_t> silhouette(const std::vector<uint8_t>& coverage, uint32_t w, uint32_t h) {
+  std::vector<uint8_t> edge(coverage.size(), 0);
+  for (uint32_t y = 0; y < h; ++y)
+    for (uint32_t x = 0; x < w; ++x) {
+      const uint8_t c = coverage[size_t(y) * w + x];
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = int(x) + dx, ny = int(y) + dy;
+          if (nx < 0 || ny < 0 || nx >= int(w) || ny >= int(h)) continue;
+          if (coverage[size_t(ny) * w + size_t(nx)] != c) edge[size_t(y) * w + x] = 1;
+        }
+    }
+  return edge;
+}
+
+class ParityTest : public RenderFixture, public ::testing::WithParamInterface<std::string> {};
+
+TEST(ParityScenes, ExamplesExist) {
+  // The parity suite is only as good as its scene list: the five example scenes of the repository.
+  EXPECT_GE(exampleScenes().size(), 5u);
+}
+
+TEST_P(ParityTest, AllPathsAgreeWithGlsl) {
+  const std::string scene = GetParam();
+  const std::string stem = sceneStem(scene);
+
+  std::vector<RenderResult> results;
+  for (const PathCase& p : allPathsDynamic()) {
+    const auto t0 = std::chrono::steady_clock::now();
+    RenderResult r = renderer().render(scene, p.options);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    ASSERT_EQ(r.status, RenderStatus::Ok) << p.name << ": " << r.diags.format() << r.deviceError;
+    ASSERT_TRUE(r.image.has_value()) << p.name;
+    std::printf("[render time] %-16s %-13s %7.1f ms wall (pipeline %.1f, frame %.1f, readback %.1f ms)\n",
+                stem.c_str(), p.name, ms, r.timings.pipelineMs, r.timings.frameMs, r.timings.readbackMs);
+    results.push_back(std::move(r));
+  }
+  const RenderResult* cpu = nullptr;
+  for (size_t i = 0; i < results.size(); ++i)
+    if (allPathsDynamic()[i].options.via == RenderPath::Cpu) cpu = &results[i];
+  ASSERT_NE(cpu, nullptr);
+  const Image& reference = *results[0].image;  // GLSL, static lights
+  const uint32_t w = reference.width, h = reference.height;
+  ASSERT_GT(w, 0u);
+  ASSERT_EQ(cpu->coverage.size(), size_t(w) * h) << "the CPU path gives no coverage mask";
+
+  // Not trivially uniform: a black (or background-only) render must not pass.
+  const size_t covered = size_t(std::count(cpu->coverage.begin(), cpu->coverage.end(), uint8_t(1)));
+  EXPECT_GT(covered, size_t(w) * h / 20) << "the mesh covers under 5% of the image";
+  for (size_t i = 0; i < results.size(); ++i) {
+    const size_t colours = distinctColors(*results[i].image);
+    EXPECT_GE(colours, kMinDistinctColors) << allPathsDynamic()[i].name << ": only " << colours << " distinct colours";
+  }
+
+  const std::vector<uint8_t> edge = silhouette(cpu->coverage, w, h);
+  const size_t excluded = size_t(std::count(edge.begin(), edge.end(), uint8_t(1)));
+  const size_t compared = size_t(w) * h - excluded;
+  for (size_t i = 1; i < results.size(); ++i) {
+    const PathCase& path = allPathsDynamic()[i];
+    const Image& img = *results[i].image;
+    ASSERT_EQ(img.width, w) << path.name;
+    ASSERT_EQ(img.height, h) << path.name;
+    size_t failing = 0, differing = 0;
+    int maxDiff = 0, maxDiffX = -1, maxDiffY = -1;
+    std::string overTolerance;  // the first few pixels over the tolerance, for the log
+    for (uint32_t y = 0; y < h; ++y)
+      for (uint32_t x = 0; x < w; ++x) {
+        if (edge[size_t(y) * w + x]) continue;
+        int d = 0;
+        for (int k = 0; k < 4; ++k) d = std::max(d, std::abs(int(reference.pixel(x, y)[k]) - int(img.pixel(x, y)[k])));
+        if (d > 0) ++differing;
+        if (d > kChannelTolerance && ++failing <= 5)
+          overTolerance += " (" + std::to_string(x) + ", " + std::to_string(y) + "): glsl " +
+                           describe(px(reference, x, y)) + " " + path.name + " " + describe(px(img, x, y)) + ";";
+        if (d > maxDiff) {
+          maxDiff = d;
+          maxDiffX = int(x);
+          maxDiffY = int(y);
+        }
+      }
+    std::printf("[parity] %-16s glsl vs %-13s max %3d/255 at (%d, %d); %zu differing, %zu over %d/255 of %zu compared "
+                "(%zu silhouette pixels excluded)\n",
+                stem.c_str(), path.name, maxDiff, maxDiffX, maxDiffY, differing, failing, kChannelTolerance, compared,
+                excluded);
+    if (!overTolerance.empty()) std::printf("[parity]   over %d/255:%s\n", kChannelTolerance, overTolerance.c_str());
+    if (double(failing) > kFailingFraction * double(compared)) {
+      const std::string diff = writeFailureImages(stem + "_glsl_vs_" + path.name, reference, img, edge);
+      ADD_FAILURE() << stem << ": glsl vs " << path.name << ": " << failing << " of " << compared
+                    << " pixels differ by more than " << kChannelTolerance << "/255 (allowed "
+                    << size_t(kFailingFraction * double(compared)) << "); max " << maxDiff << "/255 at (" << maxDiffX
+                    << ", " << maxDiffY << "): glsl " << describe(px(reference, uint32_t(maxDiffX), uint32_t(maxDiffY)))
+                    << ", " << path.name << " " << describe(px(img, uint32_t(maxDiffX), uint32_t(maxDiffY)))
+                    << "; images: " << diff << " (and _reference.png, _actual.png beside it)";
+    }
+  }
+}
+
+// The failure images themselves: the diff marks differences per channel (x16), excluded pixels blue.
+TEST(ParityHelpers, FailureImagesAreWritten) {
+  Image a, b;
+  a.width = b.width = 3;
+  a.height = b.height = 1;
+  a.rgba = {10, 20, 30, 255, 0, 0, 0, 255, 5, 5, 5, 255};
+  b.rgba = {12, 20, 30, 255, 0, 0, 0, 255, 5, 5, 5, 255};
+  const std::string diffPath = writeFailureImages("selftest", a, b, {0, 0, 1});
+  Image diff;
+  std::string error;
+  ASSERT_TRUE(readPng(diffPath, diff, error)) << diffPath << ": " << error;
+  ASSERT_EQ(diff.width, 3u);
+  EXPECT_EQ(px(diff, 0, 0), (std::array<int, 4>{32, 0, 0, 255}));
+  EXPECT_EQ(px(diff, 1, 0), (std::array<int, 4>{0, 0, 0, 255}));
+  EXPECT_EQ(px(diff, 2, 0), (std::array<int, 4>{0, 0, 255, 255}));
+  for (const char* suffix : {"_diff.png", "_reference.png", "_actual.png"}) {
+    const fs::path p = fs::path(failureDir()) / (std::string("selftest") + suffix);
+    EXPECT_TRUE(fs::exists(p)) << p;
+    fs::remove(p);
+  }
+}
+
+std::string paramName(const ::testing::TestParamInfo<std::string>& info) { return sceneStem(info.param); }
+
+INSTANTIATE_TEST_SUITE_P(Examples, ParityTest, ::testing::ValuesIn(exampleScenes()), paramName);
+
+}  // namespace
+}  // namespace fenyx::rtest
