@@ -44,3 +44,10 @@ endif()
 
 # Installation, the CMake package and the build-time material compiler (cmake/).
 include(cmake/FenyxInstall.cmake OPTIONAL)
+
+if(FENYX_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+if(FENYX_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

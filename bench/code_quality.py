@@ -1,0 +1,78 @@
+#!/usr/bin/env python3
+"""Code quality of fenyx's fragment SPIR-V: instructions in function bodies (everything between
+OpFunction and OpFunctionEnd, those two excluded; no debug instructions are emitted), against
+  - bench/seed_spot.hlsl, the seed's hand-written shader for the same model and one spot light,
+    compiled with glslangValidator and optimized with `spirv-opt -O` (the target: fenyx <= it);
+  - bench/seed_spot_slides.hlsl, the slides' shader without attenuation (a smaller model);
+  - `spirv-opt -O` run once more on fenyx's own output (what is left to gain).
+for every example graph with dynamic lights and every example scene with its static lights.
+
+  bench/code_quality.py [--fenyx build/fenyx]
+"""
+import argparse, glob, json, os, struct, subprocess, sys, tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def body_instructions(path):
+    data = open(path, 'rb').read()
+    words = struct.unpack('<%dI' % (len(data) // 4), data)
+    assert words[0] == 0x07230203, path
+    i, n, inside = 5, 0, False
+    while i < len(words):
+        count, op = words[i] >> 16, words[i] & 0xffff
+        if op == 54: inside = True          # OpFunction
+        elif op == 56: inside = False       # OpFunctionEnd
+        elif inside and op not in (8, 317): n += 1  # OpLine, OpNoLine
+        i += count
+    return n
+
+
+def sh(cmd):
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0: sys.exit(f'{" ".join(cmd)}:\n{r.stdout}{r.stderr}')
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--fenyx', default=os.path.join(ROOT, 'build', 'fenyx'))
+    args = ap.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        hand = {}
+        for name in ('seed_spot', 'seed_spot_slides'):
+            raw, opt = os.path.join(tmp, name + '.spv'), os.path.join(tmp, name + '.O.spv')
+            sh(['glslangValidator', '-V', '--target-env', 'vulkan1.1', '-D', '-e', 'LightingPS', '-S', 'frag',
+                os.path.join(ROOT, 'bench', name + '.hlsl'), '-o', raw])
+            sh(['spirv-opt', '-O', raw, '-o', opt])
+            hand[name] = body_instructions(opt)
+        print(f'hand-written seed shader, one spot light (glslangValidator + spirv-opt -O): '
+              f'{hand["seed_spot"]} instructions (bench/seed_spot.hlsl); '
+              f'{hand["seed_spot_slides"]} without attenuation and alpha (seed_spot_slides.hlsl)\n')
+        cases = [(os.path.basename(g)[:-5], g, None)
+                 for g in sorted(glob.glob(os.path.join(ROOT, 'graphs', '*.json'))) if not g.endswith('.scene.json')]
+        for scene in sorted(glob.glob(os.path.join(ROOT, 'graphs', '*.scene.json'))):
+            material = os.path.join(os.path.dirname(scene), json.load(open(scene))['material'])
+            cases.append((os.path.basename(scene)[:-11] + ' (static)', material, scene))
+        print(f'{"graph":28} {"lights":22} {"GLSL":>5} {"HLSL":>5} {"re-opt":>7} {"/ hand":>7} {"/ slides":>8}')
+        met = None
+        for label, graph, scene in cases:
+            out = os.path.join(tmp, label.replace(' ', '_').replace('(', '').replace(')', ''))
+            os.makedirs(out)
+            cmd = [args.fenyx, 'compile', graph, '-o', out] + (['--scene', scene] if scene else [])
+            sh(cmd)
+            name = json.load(open(os.path.join(out, [f for f in os.listdir(out) if f.endswith('.layout.json')][0])))['material']
+            g = os.path.join(out, name + '.glsl.frag.spv')
+            h = os.path.join(out, name + '.hlsl.frag.spv')
+            again = os.path.join(out, 'again.spv')
+            sh(['spirv-opt', '-O', g, '-o', again])
+            ng, nh, na = body_instructions(g), body_instructions(h), body_instructions(again)
+            lights = 'dynamic (8)' if not scene else ', '.join(l['type'] for l in json.load(open(scene)).get('lights', [])) or 'none'
+            print(f'{label:28} {lights:22} {ng:5} {nh:5} {na:7} {max(ng, nh) / hand["seed_spot"]:7.3f} '
+                  f'{max(ng, nh) / hand["seed_spot_slides"]:8.3f}')
+            if label == 'seed_spot (static)': met = max(ng, nh) <= hand['seed_spot']
+        print(f'\ntarget: seed_phong with one spot light (seed_spot, static) <= the hand-written shader: '
+              f'{"met" if met else "NOT met"}')
+
+
+if __name__ == '__main__':
+    main()

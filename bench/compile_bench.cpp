@@ -1,0 +1,348 @@
+// fenyx_compile_bench: the compiler's in-process stages, one benchmark each, on the example graphs
+// (graphs/*.json), plus the first-use cost of glslang's built-in symbol tables and the node-count
+// curve. See bench/README.md for the figures and how to run it.
+//
+// The symbol-table benchmarks fork a child per iteration, so each one sees a process in which
+// glslang has built nothing yet; they must run before anything in this process compiles a shader,
+// and are registered first for that reason (a filtered run that compiled already reports an error).
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <thread>
+
+#include "bench_graphs.h"
+#include "build_ir.h"
+#include "compile.h"
+#include "layout.h"
+#include "passes/passes.h"
+#include "printer.h"
+#include "spirv.h"
+
+namespace fs = std::filesystem;
+using namespace fenyx;
+
+namespace {
+
+bool gCompiledInProcess = false;  // glslang has built its tables in this process
+
+const char* kGlslFragment = "#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(1.0); }\n";
+const char* kHlslFragment = "float4 main() : SV_Target0 { return float4(1, 1, 1, 1); }\n";
+
+fs::path graphsDir() { return fs::path(FENYX_SOURCE_DIR) / "graphs"; }
+
+std::string langName(Language l) { return l == Language::Glsl ? "glsl" : "hlsl"; }
+
+// ---- First use: glslang builds the built-in symbol tables of a (language, version) on its first
+// parse in a process, under one global lock. Each iteration forks a child that compiles a trivial
+// shader and exits; the time is the child's whole life.
+enum class FirstUse { ForkOnly, Glsl, Hlsl, BothOneThread, BothTwoThreads, BothTwoProcesses };
+
+void compileTrivial(Language l) {
+  const SpirvResult r = glslangToSpirv(l == Language::Glsl ? kGlslFragment : kHlslFragment, Stage::Fragment, l);
+  if (!r.ok) _exit(1);
+}
+
+pid_t spawn(void (*body)()) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    body();
+    _exit(0);
+  }
+  return pid;
+}
+
+bool waitAll(std::initializer_list<pid_t> pids) {
+  bool ok = true;
+  for (pid_t p : pids) {
+    int status = 0;
+    ok &= p > 0 && waitpid(p, &status, 0) == p && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  }
+  return ok;
+}
+
+void BM_GlslangFirstUse(benchmark::State& state, FirstUse what) {
+  if (gCompiledInProcess) {
+    state.SkipWithError("glslang already built its tables in this process: run the FirstUse benchmarks first");
+    return;
+  }
+  double childCpu = 0;
+  for (auto _ : state) {
+    rusage before{}, after{};
+    getrusage(RUSAGE_CHILDREN, &before);
+    const auto start = std::chrono::steady_clock::now();
+    bool ok = true;
+    switch (what) {
+      case FirstUse::ForkOnly: ok = waitAll({spawn([] {})}); break;
+      case FirstUse::Glsl: ok = waitAll({spawn([] { compileTrivial(Language::Glsl); })}); break;
+      case FirstUse::Hlsl: ok = waitAll({spawn([] { compileTrivial(Language::Hlsl); })}); break;
+      case FirstUse::BothOneThread:
+        ok = waitAll({spawn([] {
+          compileTrivial(Language::Glsl);
+          compileTrivial(Language::Hlsl);
+        })});
+        break;
+      case FirstUse::BothTwoThreads:
+        ok = waitAll({spawn([] {
+          std::thread hlsl([] { compileTrivial(Language::Hlsl); });
+          compileTrivial(Language::Glsl);
+          hlsl.join();
+        })});
+        break;
+      case FirstUse::BothTwoProcesses:
+        ok = waitAll({spawn([] { compileTrivial(Language::Glsl); }), spawn([] { compileTrivial(Language::Hlsl); })});
+        break;
+    }
+    if (!ok) state.SkipWithError("child failed");
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    getrusage(RUSAGE_CHILDREN, &after);
+    auto seconds = [](const timeval& t) { return double(t.tv_sec) + double(t.tv_usec) / 1e6; };
+    childCpu += seconds(after.ru_utime) + seconds(after.ru_stime) - seconds(before.ru_utime) - seconds(before.ru_stime);
+  }
+  // CPU time of the children (user + system): what the tables cost whatever else runs.
+  state.counters["child_cpu_ms"] = benchmark::Counter(childCpu * 1000 / double(state.iterations()));
+}
+
+// ---- The stages of one material, on each example graph.
+struct Prepared {
+  std::string path;
+  Material material;
+  ir::Module optimized;
+  Layout layout;
+  PrintedSource vertex[2], fragment[2];
+  std::vector<uint32_t> fragmentSpirv[2], vertexSpirv[2];  // glslang's output, unoptimized
+  std::vector<uint32_t> fragmentOptimized[2];
+};
+
+passes::PipelineOptions pipelineOptions() {
+  passes::PipelineOptions p;
+  p.optimize = true;
+  return p;
+}
+
+const Prepared& prepared(const std::string& graph) {
+  static std::map<std::string, std::unique_ptr<Prepared>> cache;
+  auto& slot = cache[graph];
+  if (slot) return *slot;
+  gCompiledInProcess = true;
+  auto p = std::make_unique<Prepared>();
+  p->path = (graphsDir() / (graph + ".json")).string();
+  DiagnosticList diags;
+  std::optional<Material> m = loadMaterial(p->path, diags);
+  if (!m) throw std::runtime_error(diags.format());
+  p->material = std::move(*m);
+  p->optimized = passes::runPipeline(p->material.module, pipelineOptions());
+  p->layout = decideLayout(p->optimized, LightConfig{});
+  for (Language l : {Language::Glsl, Language::Hlsl}) {
+    const int i = int(l);
+    p->vertex[i] = printVertexStage(p->layout, l);
+    p->fragment[i] = printFragmentStage(p->optimized, p->layout, l);
+    p->vertexSpirv[i] = glslangToSpirv(p->vertex[i].text, Stage::Vertex, l).words;
+    p->fragmentSpirv[i] = glslangToSpirv(p->fragment[i].text, Stage::Fragment, l).words;
+    p->fragmentOptimized[i] = p->fragmentSpirv[i];
+    std::string log;
+    optimizeSpirv(p->fragmentOptimized[i], l, log);
+  }
+  slot = std::move(p);
+  return *slot;
+}
+
+void BM_Load(benchmark::State& state, std::string graph) {
+  const std::string path = prepared(graph).path;
+  for (auto _ : state) {
+    DiagnosticList diags;
+    benchmark::DoNotOptimize(loadMaterial(path, diags));
+  }
+}
+
+void BM_Passes(benchmark::State& state, std::string graph) {
+  const Prepared& p = prepared(graph);
+  for (auto _ : state) benchmark::DoNotOptimize(passes::runPipeline(p.material.module, pipelineOptions()));
+}
+
+void BM_Layout(benchmark::State& state, std::string graph) {
+  const Prepared& p = prepared(graph);
+  for (auto _ : state) {
+    Layout layout = decideLayout(p.optimized, LightConfig{});
+    benchmark::DoNotOptimize(layoutJson(layout, p.material.graph.name));
+  }
+}
+
+void BM_PrintFragment(benchmark::State& state, std::string graph, Language l) {
+  const Prepared& p = prepared(graph);
+  for (auto _ : state) benchmark::DoNotOptimize(printFragmentStage(p.optimized, p.layout, l));
+}
+
+void BM_PrintVertex(benchmark::State& state, Language l) {
+  const Prepared& p = prepared("seed_phong");
+  for (auto _ : state) benchmark::DoNotOptimize(printVertexStage(p.layout, l));
+}
+
+void BM_Glslang(benchmark::State& state, std::string graph, Language l, Stage stage) {
+  const Prepared& p = prepared(graph);
+  const std::string& text = (stage == Stage::Vertex ? p.vertex : p.fragment)[int(l)].text;
+  for (auto _ : state) {
+    SpirvResult r = glslangToSpirv(text, stage, l);
+    if (!r.ok) state.SkipWithError("glslang rejected the source");
+    benchmark::DoNotOptimize(r.words.data());
+  }
+}
+
+void BM_SpirvOptimize(benchmark::State& state, std::string graph, Language l) {
+  const Prepared& p = prepared(graph);
+  for (auto _ : state) {
+    std::vector<uint32_t> words = p.fragmentSpirv[int(l)];
+    std::string log;
+    if (!optimizeSpirv(words, l, log)) state.SkipWithError("spirv-opt failed");
+    benchmark::DoNotOptimize(words.data());
+  }
+}
+
+void BM_SpirvValidate(benchmark::State& state, std::string graph, Language l) {
+  const Prepared& p = prepared(graph);
+  for (auto _ : state) {
+    std::string log;
+    if (!validateSpirv(p.fragmentOptimized[int(l)], log)) state.SkipWithError("invalid module");
+  }
+}
+
+// compileMaterial as the CLI runs it per graph (the vertex stages hit the per-process memo).
+void BM_CompileMaterial(benchmark::State& state, std::string graph) {
+  const Prepared& p = prepared(graph);
+  for (auto _ : state) {
+    CompileResult r = compileMaterial(p.material, CompileOptions{});
+    if (!r.output) state.SkipWithError("compile failed");
+  }
+}
+
+// ---- The node-count curve: load, passes, printers and all SPIR-V of a scaleGraph(N) file.
+fs::path scaleFile(int nodes) {
+  const fs::path dir = fs::temp_directory_path() / ("fenyx_bench_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path path = dir / ("scale_" + std::to_string(nodes) + ".json");
+  if (!fs::exists(path)) std::ofstream(path, std::ios::binary) << bench::scaleGraph(nodes);
+  return path;
+}
+
+void BM_Scale(benchmark::State& state) {
+  gCompiledInProcess = true;
+  const int nodes = int(state.range(0));
+  const std::string path = scaleFile(nodes).string();
+  compileFile(path, CompileOptions{});  // warm: tables and the vertex memo
+  for (auto _ : state) {
+    CompileResult r = compileFile(path, CompileOptions{});
+    if (!r.output) state.SkipWithError("compile failed");
+  }
+  state.counters["nodes"] = nodes;
+  state.counters["us_per_node"] = benchmark::Counter(double(nodes), benchmark::Counter::kIsIterationInvariantRate |
+                                                                          benchmark::Counter::kInvert);
+}
+
+// One stage of the 10,000-node graph at a time, to show which part grows how.
+enum class ScaleStage { Load, Passes, PrintGlsl, PrintHlsl, GlslangGlsl, GlslangHlsl, OptimizeGlsl, OptimizeHlsl, ValidateGlsl };
+
+void BM_ScaleStage(benchmark::State& state, ScaleStage what) {
+  gCompiledInProcess = true;
+  const int nodes = int(state.range(0));
+  const std::string path = scaleFile(nodes).string();
+  DiagnosticList diags;
+  std::optional<Material> m = loadMaterial(path, diags);
+  if (!m) {
+    state.SkipWithError("load failed");
+    return;
+  }
+  const ir::Module optimized = passes::runPipeline(m->module, pipelineOptions());
+  const Layout layout = decideLayout(optimized, LightConfig{});
+  const std::string glsl = printFragmentStage(optimized, layout, Language::Glsl).text;
+  const std::string hlsl = printFragmentStage(optimized, layout, Language::Hlsl).text;
+  const std::vector<uint32_t> glslWords = glslangToSpirv(glsl, Stage::Fragment, Language::Glsl).words;
+  const std::vector<uint32_t> hlslWords = glslangToSpirv(hlsl, Stage::Fragment, Language::Hlsl).words;
+  std::vector<uint32_t> optimizedGlsl = glslWords;
+  std::string log;
+  optimizeSpirv(optimizedGlsl, Language::Glsl, log);
+  for (auto _ : state) {
+    switch (what) {
+      case ScaleStage::Load: benchmark::DoNotOptimize(loadMaterial(path, diags)); break;
+      case ScaleStage::Passes: benchmark::DoNotOptimize(passes::runPipeline(m->module, pipelineOptions())); break;
+      case ScaleStage::PrintGlsl: benchmark::DoNotOptimize(printFragmentStage(optimized, layout, Language::Glsl)); break;
+      case ScaleStage::PrintHlsl: benchmark::DoNotOptimize(printFragmentStage(optimized, layout, Language::Hlsl)); break;
+      case ScaleStage::GlslangGlsl: benchmark::DoNotOptimize(glslangToSpirv(glsl, Stage::Fragment, Language::Glsl)); break;
+      case ScaleStage::GlslangHlsl: benchmark::DoNotOptimize(glslangToSpirv(hlsl, Stage::Fragment, Language::Hlsl)); break;
+      case ScaleStage::OptimizeGlsl:
+      case ScaleStage::OptimizeHlsl: {
+        std::vector<uint32_t> words = what == ScaleStage::OptimizeGlsl ? glslWords : hlslWords;
+        optimizeSpirv(words, what == ScaleStage::OptimizeGlsl ? Language::Glsl : Language::Hlsl, log);
+        benchmark::DoNotOptimize(words.data());
+        break;
+      }
+      case ScaleStage::ValidateGlsl: validateSpirv(optimizedGlsl, log); break;
+    }
+  }
+}
+
+void registerAll() {
+  using benchmark::RegisterBenchmark;
+  const std::pair<const char*, FirstUse> firstUse[] = {
+      {"fork_only", FirstUse::ForkOnly},          {"glsl", FirstUse::Glsl},
+      {"hlsl", FirstUse::Hlsl},                   {"glsl_then_hlsl_one_thread", FirstUse::BothOneThread},
+      {"glsl_hlsl_two_threads", FirstUse::BothTwoThreads}, {"glsl_hlsl_two_processes", FirstUse::BothTwoProcesses}};
+  for (const auto& [name, what] : firstUse)
+    RegisterBenchmark((std::string("BM_GlslangFirstUse/") + name).c_str(), BM_GlslangFirstUse, what)
+        ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(7);
+
+  std::vector<std::string> graphs;
+  for (const auto& e : fs::directory_iterator(graphsDir()))
+    if (e.path().extension() == ".json" && e.path().stem().extension() != ".scene") graphs.push_back(e.path().stem().string());
+  std::sort(graphs.begin(), graphs.end());
+  const auto us = benchmark::kMicrosecond;
+  for (const std::string& g : graphs) {
+    RegisterBenchmark(("BM_Load/" + g).c_str(), BM_Load, g)->Unit(us);
+    RegisterBenchmark(("BM_Passes/" + g).c_str(), BM_Passes, g)->Unit(us);
+    RegisterBenchmark(("BM_Layout/" + g).c_str(), BM_Layout, g)->Unit(us);
+    for (Language l : {Language::Glsl, Language::Hlsl})
+      RegisterBenchmark(("BM_PrintFragment/" + g + "/" + langName(l)).c_str(), BM_PrintFragment, g, l)->Unit(us);
+  }
+  for (Language l : {Language::Glsl, Language::Hlsl})
+    RegisterBenchmark(("BM_PrintVertex/" + langName(l)).c_str(), BM_PrintVertex, l)->Unit(us);
+  for (Language l : {Language::Glsl, Language::Hlsl})
+    RegisterBenchmark(("BM_Glslang/vertex/" + langName(l)).c_str(), BM_Glslang, std::string("seed_phong"), l, Stage::Vertex)
+        ->Unit(us);
+  for (const std::string& g : graphs)
+    for (Language l : {Language::Glsl, Language::Hlsl}) {
+      RegisterBenchmark(("BM_Glslang/" + g + "/" + langName(l)).c_str(), BM_Glslang, g, l, Stage::Fragment)->Unit(us);
+      RegisterBenchmark(("BM_SpirvOptimize/" + g + "/" + langName(l)).c_str(), BM_SpirvOptimize, g, l)->Unit(us);
+      RegisterBenchmark(("BM_SpirvValidate/" + g + "/" + langName(l)).c_str(), BM_SpirvValidate, g, l)->Unit(us);
+    }
+  for (const std::string& g : graphs) RegisterBenchmark(("BM_CompileMaterial/" + g).c_str(), BM_CompileMaterial, g)->Unit(us);
+
+  benchmark::RegisterBenchmark("BM_Scale", BM_Scale)
+      ->Arg(1000)->Arg(2500)->Arg(5000)->Arg(10000)->Arg(20000)
+      ->Unit(benchmark::kMillisecond)->MinTime(1.0);
+  const std::pair<const char*, ScaleStage> stages[] = {
+      {"load", ScaleStage::Load},           {"passes", ScaleStage::Passes},
+      {"print_glsl", ScaleStage::PrintGlsl}, {"print_hlsl", ScaleStage::PrintHlsl},
+      {"glslang_glsl", ScaleStage::GlslangGlsl}, {"glslang_hlsl", ScaleStage::GlslangHlsl},
+      {"optimize_glsl", ScaleStage::OptimizeGlsl}, {"optimize_hlsl", ScaleStage::OptimizeHlsl},
+      {"validate_glsl", ScaleStage::ValidateGlsl}};
+  for (const auto& [name, what] : stages)
+    RegisterBenchmark((std::string("BM_ScaleStage/") + name).c_str(), BM_ScaleStage, what)
+        ->Arg(10000)->Arg(20000)->Unit(benchmark::kMillisecond);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  registerAll();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  std::error_code ec;
+  fs::remove_all(fs::temp_directory_path() / ("fenyx_bench_" + std::to_string(getpid())), ec);
+  return 0;
+}

@@ -1,0 +1,115 @@
+// Graph documents through loading, checking, IR building, the passes, both printers and glslang.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "build_ir.h"
+#include "compile.h"
+#include "fuzz_targets.h"
+#include "graph_document.h"
+#include "json_dom.h"
+#include "reference/interpreter.h"
+#include "target_support.h"
+#include "type_check.h"
+
+namespace fenyx::fuzz {
+
+namespace {
+
+// Generated sources are printable ASCII and newlines only: no user text reaches them except
+// identifiers and numbers (formats-v1 section 1, and the reliability docs).
+std::string checkSource(const std::string& what, const std::string& text) {
+  for (size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '\n' || (c >= 0x20 && c < 0x7f)) continue;
+    return what + " has byte " + std::to_string(int(c)) + " at offset " + std::to_string(i);
+  }
+  return {};
+}
+
+// The CPU interpreter on one fragment, with a light of each type and 1x1 textures.
+void shadeOneFragment(const ir::Module& module) {
+  static const Image kTexel = [] {
+    Image img;
+    img.width = img.height = 1;
+    img.rgba = {10, 20, 30, 255};
+    return img;
+  }();
+  reference::ShadingInputs in;
+  in.module = &module;
+  for (const ir::Parameter& p : module.parameters) {
+    in.parameters.push_back(p.defaultValue.v);
+    in.textures.push_back(&kTexel);
+  }
+  for (int type = 0; type < 3; ++type) {
+    reference::LightValues l;
+    l.type = type;
+    l.position = {0, 0, 2};
+    l.cosOuter = 0.9;
+    l.cosInner = 0.95;
+    in.lights.push_back(l);
+  }
+  in.eyePosition = {0, 0, 5};
+  reference::Interpreter interpreter(in);
+  reference::FragmentInputs f;
+  f.worldPosition = {0.25, -0.5, 0};
+  f.worldNormal = {0, 0, 1};
+  f.uv = {0.25, 0.75};
+  (void)interpreter.shade(f);
+}
+
+}  // namespace
+
+std::string runGraph(const uint8_t* data, size_t size) { return runGraphMode(data, size, int(size % 3)); }
+
+std::string runGraphMode(const uint8_t* data, size_t size, int mode) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  const std::string file = "fuzz/input.json";
+  DiagnosticList diags;
+  std::optional<GraphDoc> graph = parseGraph(text, file, diags);
+  std::optional<GraphTyping> typing;
+  if (graph) typing = typeCheck(*graph, diags);
+  if (std::string bad = checkDiagnostics(diags); !bad.empty()) return bad;
+  if (!graph || !typing) {
+    if (!diags.hasErrors()) return "a rejected graph has no error diagnostic";
+    return {};
+  }
+  if (diags.hasErrors()) return "an accepted graph has error diagnostics:\n" + diags.format();
+  Material material{std::move(*graph), std::move(*typing), {}};
+  material.module = buildIr(material.graph, material.typing);
+  shadeOneFragment(material.module);
+
+  CompileOptions options;
+  switch (mode) {
+    case 0: break;  // dynamic lights (8), optimized
+    case 1:
+      options.lights.dynamic = false;
+      options.lights.staticTypes = {0, 1, 2, 1};
+      break;
+    case 2:
+      options.optimize = false;
+      options.lights.maxLights = 1;
+      break;
+  }
+  CompileResult result = compileMaterial(material, options);
+  if (std::string bad = checkDiagnostics(result.diags); !bad.empty()) return bad;
+  if (result.status != CompileStatus::Ok || !result.output)
+    return "compileMaterial failed on an accepted graph:\n" + result.diags.format();
+  const CompiledMaterial& out = *result.output;
+  for (const auto& [what, source] : {std::pair{"vertex GLSL", &out.vertexGlsl}, {"fragment GLSL", &out.fragmentGlsl},
+                                     {"vertex HLSL", &out.vertexHlsl}, {"fragment HLSL", &out.fragmentHlsl}})
+    if (std::string bad = checkSource(what, *source); !bad.empty()) return bad;
+  if (!parseJson(out.layoutJson).value) return "layout.json is not valid JSON";
+  if (out.glslFragmentSpirv.empty() || out.hlslFragmentSpirv.empty()) return "empty SPIR-V";
+
+  // Determinism: the sources and layout again, without SPIR-V (cheap), must be byte-identical.
+  CompileOptions again = options;
+  again.spirv = false;
+  CompileResult second = compileMaterial(material, again);
+  if (!second.output || second.output->fragmentGlsl != out.fragmentGlsl ||
+      second.output->fragmentHlsl != out.fragmentHlsl || second.output->layoutJson != out.layoutJson)
+    return "a second compile of the same graph gave different output";
+  return {};
+}
+
+}  // namespace fenyx::fuzz

@@ -1,0 +1,46 @@
+// Scene documents through the scene loader, the material inputs, the scene uniforms and, for
+// small images, the CPU reference renderer.
+#include <string>
+
+#include "compile.h"
+#include "fuzz_targets.h"
+#include "reference/cpu_renderer.h"
+#include "render/material_inputs.h"
+#include "render/scene_uniforms.h"
+#include "scene/scene.h"
+#include "target_support.h"
+
+namespace fenyx::fuzz {
+
+std::string runScene(const uint8_t* data, size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  // Relative paths (an OBJ mesh) resolve into a folder that does not exist, so no input reads a file.
+  const std::string path = "/nonexistent-fenyx-fuzz/scene.json";
+  DiagnosticList diags;
+  std::optional<Scene> scene = parseScene(text, path, diags);
+  if (std::string bad = checkDiagnostics(diags); !bad.empty()) return bad;
+  if (!scene) return diags.hasErrors() ? std::string() : "a rejected scene has no error diagnostic";
+  if (diags.hasErrors()) return "an accepted scene has error diagnostics:\n" + diags.format();
+  if (scene->width == 0 || scene->height == 0 || scene->lights.size() > SceneLimits{}.maxLights)
+    return "an accepted scene is outside the limits";
+
+  const Material& material = fixedMaterial();
+  DiagnosticList inputDiags;
+  std::optional<MaterialInputs> inputs = resolveMaterialInputs(material, *scene, 16, inputDiags);
+  if (std::string bad = checkDiagnostics(inputDiags); !bad.empty()) return bad;
+  if (!inputs) return {};
+  CompileOptions options;
+  options.spirv = false;
+  options.lights.dynamic = false;
+  for (const Light& l : scene->lights) options.lights.staticTypes.push_back(lightTypeCode(l.type));
+  CompileResult compiled = compileMaterial(material, options);
+  if (!compiled.output) return "the fixed material does not compile for this scene:\n" + compiled.diags.format();
+  (void)sceneUniforms(compiled.output->layout, *scene, material, *inputs);
+  if (uint64_t(scene->width) * scene->height <= 4096) {
+    Image image = reference::renderCpu(*scene, material, *inputs);
+    if (image.rgba.size() != size_t(scene->width) * scene->height * 4) return "the CPU render has the wrong size";
+  }
+  return {};
+}
+
+}  // namespace fenyx::fuzz
