@@ -1,3 +1,4 @@
+#include <cfloat>
 #include <cmath>
 
 #include "../ir_eval.h"
@@ -64,7 +65,8 @@ ir::Module foldConstants(const ir::Module& m) {
     ir::Value result;
     if (!ir::evaluate(inst, args, out, result)) return r.emit(inst, block);
     for (int i = 0; i < std::max(1, componentCount(inst.type)); ++i)
-      if (!std::isfinite(result.v[i])) return r.emit(inst, block);  // leave NaN/inf to the GPU's rules
+      // Leave NaN, inf and values beyond float's range to the GPU's rules: they have no literal.
+      if (!std::isfinite(result.v[i]) || std::abs(result.v[i]) > double(FLT_MAX)) return r.emit(inst, block);
     ir::Inst c;
     c.op = ir::Op::Constant;
     c.type = inst.type;
