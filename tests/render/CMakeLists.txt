@@ -25,11 +25,13 @@ target_compile_definitions(render_tests PRIVATE
 # The CLI tests run the built fenyx.
 add_dependencies(render_tests fenyx)
 
-# lavapipe's LLVM JIT and the validation layer keep allocations alive past exit; only those leaks are
-# suppressed (tests/vulkan's suppression file), never leaks in fenyx code.
+# lavapipe's LLVM JIT code and the driver, unloaded at exit, keep allocations that LeakSanitizer
+# can only show as <unknown module>, so leak detection is off for this binary under ASan (ASan's
+# memory errors and UBSan stay fatal). The runtime's own leak checking is vulkan_tests', which keeps
+# lavapipe loaded so that a leak in fenyx code is still reported there.
 set(render_test_env "")
 if(FENYX_SANITIZE)
-  set(render_test_env "LSAN_OPTIONS=suppressions=${FENYX_SOURCE_DIR}/tests/vulkan/lsan.supp:print_suppressions=0")
+  set(render_test_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
 gtest_discover_tests(render_tests
   DISCOVERY_TIMEOUT 60
