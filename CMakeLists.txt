@@ -18,8 +18,11 @@ if(FENYX_WERROR)
   add_compile_options(-Werror)
 endif()
 if(FENYX_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # vptr checks need the RTTI of every polymorphic class they see, and Debian's glslang is built
+  # with -fno-rtti (its TShader and TProgram have no typeinfo to link against): vptr is left out.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 # glslang's CMake config needs Threads to be found first.
