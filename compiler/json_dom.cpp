@@ -1,6 +1,8 @@
 #include "json_dom.h"
 
 #include <cmath>
+#include <memory>
+#include <unordered_set>
 #include <nlohmann/json.hpp>
 
 #include "diagnostics.h"
@@ -76,8 +78,21 @@ class DomBuilder : public nlohmann::json_sax<nlohmann::json> {
   }
   bool key(string_t& k) override {
     JsonValue& obj = *stack_.back();
-    for (const auto& m : obj.members)
-      if (m.first == k) return fail("duplicate key '" + k + "'", jsonPointerAppend(pointer(), k));
+    // Small objects are searched; a large one gets a hash set of its keys, so that an object of
+    // 200,000 nodes is not checked in quadratic time.
+    bool duplicate = false;
+    std::unique_ptr<std::unordered_set<std::string>>& keys = keySets_.back();
+    if (keys) {
+      duplicate = !keys->insert(k).second;
+    } else {
+      for (const auto& m : obj.members) duplicate |= m.first == k;
+      if (!duplicate && obj.members.size() >= kLinearKeySearch) {
+        keys = std::make_unique<std::unordered_set<std::string>>();
+        for (const auto& m : obj.members) keys->insert(m.first);
+        keys->insert(k);
+      }
+    }
+    if (duplicate) return fail("duplicate key '" + k + "'", jsonPointerAppend(pointer(), k));
     pendingKey_ = std::move(k);
     return true;
   }
@@ -147,11 +162,13 @@ class DomBuilder : public nlohmann::json_sax<nlohmann::json> {
     if (stack_.size() >= limits_.maxDepth)
       return fail("nesting is deeper than " + std::to_string(limits_.maxDepth) + " levels", pointer());
     stack_.push_back(place(std::move(v)));
+    keySets_.emplace_back();
     return true;
   }
 
   bool close() {
     stack_.pop_back();
+    keySets_.pop_back();
     return true;
   }
 
@@ -167,6 +184,8 @@ class DomBuilder : public nlohmann::json_sax<nlohmann::json> {
   // Pointers stay valid: a container only grows while it is the innermost open one, and the
   // pointer to it lives in its parent, which does not grow until the child is closed.
   std::vector<JsonValue*> stack_;
+  static constexpr size_t kLinearKeySearch = 16;
+  std::vector<std::unique_ptr<std::unordered_set<std::string>>> keySets_;  // per open container, or null
   std::string pendingKey_;
   std::string error_;
   std::string errorPointer_;

@@ -331,7 +331,12 @@ class FragmentPrinter {
       }
       case Op::Abs: return call("abs", inst);
       case Op::Saturate: return syntax_.saturate(expr(inst.args[0]));
-      case Op::Normalize: return call("normalize", inst);
+      case Op::Normalize:
+        // HLSL has normalize and reflect for vectors only (glslang calls a scalar argument
+        // ambiguous): for a float they are written out, x / |x| and i - 2 n i n, as GLSL computes them.
+        if (syntax_.language == Language::Hlsl && componentCount(inst.type) == 1)
+          return expr(inst.args[0]) + " / abs(" + expr(inst.args[0]) + ")";
+        return call("normalize", inst);
       case Op::Sqrt: return call("sqrt", inst);
       case Op::Sin: return call("sin", inst);
       case Op::Cos: return call("cos", inst);
@@ -347,7 +352,11 @@ class FragmentPrinter {
       case Op::Pow: return call("pow", inst);
       case Op::Dot: return call("dot", inst);
       case Op::Cross: return call("cross", inst);
-      case Op::Reflect: return call("reflect", inst);
+      case Op::Reflect:
+        if (syntax_.language == Language::Hlsl && componentCount(inst.type) == 1)
+          return expr(inst.args[0]) + " - 2.0 * " + expr(inst.args[1]) + " * " + expr(inst.args[0]) + " * " +
+                 expr(inst.args[1]);
+        return call("reflect", inst);
       case Op::Step: return call("step", inst);
       case Op::LessEqual: return binary("<=", inst);
       case Op::Equal: return binary("==", inst);

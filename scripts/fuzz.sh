@@ -3,14 +3,17 @@
 #
 #   scripts/fuzz.sh [SECONDS] [TARGET...]     TARGET: graph scene mesh_image (default: all three)
 #
-# Environment: FUZZ_PARALLEL=N runs N targets at once (default 1; each target is one fuzzing
-# process), FUZZ_BUILD_DIR (default build-fuzz), FUZZ_MAX_LEN (default 16384 bytes),
-# FUZZ_SKIP_BUILD=1, FUZZ_SECONDS_<target> (that target's time instead of SECONDS). The growing corpus lives in $FUZZ_BUILD_DIR/corpus/TARGET, seeded from
-# fuzz/corpus/TARGET; crashes, timeouts and OOMs in $FUZZ_BUILD_DIR/artifacts/TARGET; the log in
-# $FUZZ_BUILD_DIR/logs/TARGET.log. A finding ends a libFuzzer run, which is then restarted for the time left. At the end each
-# target prints one summary line: time, executions, coverage (edges and features), corpus size,
-# findings. Findings become regression inputs: copy them to fuzz/regressions/TARGET/ (named after
-# what they found); tests/reliability replays that folder. See docs/reliability.md.
+# Environment: FUZZ_PARALLEL=N runs N targets at once (default 1), FUZZ_SECONDS_<target> gives one
+# target its own time (FUZZ_SECONDS_graph=1800), FUZZ_MAX_LEN (default 16384 bytes), FUZZ_BUILD_DIR
+# (default build-fuzz), FUZZ_SKIP_BUILD=1.
+#
+# Each target is one libFuzzer process. The growing corpus lives in $FUZZ_BUILD_DIR/corpus/TARGET,
+# seeded from fuzz/corpus/TARGET; crashes, timeouts and OOMs go to $FUZZ_BUILD_DIR/artifacts/TARGET
+# and the log to $FUZZ_BUILD_DIR/logs/TARGET.log. A finding ends a libFuzzer run, which is then
+# restarted for the time that is left. At the end each target prints one summary line: time,
+# executions, coverage (edges, features, corpus) and findings. A finding, once fixed, becomes a
+# regression input: copy it to fuzz/regressions/TARGET/ under a name that says what it found;
+# tests/reliability replays that folder. See docs/reliability.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}

@@ -12,3 +12,4 @@ add_subdirectory(render)
 
 add_subdirectory(install)
 add_subdirectory(schema)
+add_subdirectory(reliability)

@@ -27,7 +27,11 @@ ir::Value scalar(double x) {
 }  // namespace
 
 std::array<double, 4> sampleBilinearRepeat(const Image& image, double u, double v) {
-  const double x = u * image.width - 0.5, y = v * image.height - 0.5;
+  // A non-finite coordinate (uv / 0, or one too large to scale) has no texel; GPUs return an
+  // unspecified one, the reference takes the texture's origin. Casting NaN to an integer is UB.
+  double x = u * image.width - 0.5, y = v * image.height - 0.5;
+  if (!std::isfinite(x)) x = -0.5;
+  if (!std::isfinite(y)) y = -0.5;
   const double fx = std::floor(x), fy = std::floor(y);
   const double ax = x - fx, ay = y - fy;
   auto wrap = [](double i, uint32_t n) {

@@ -1,0 +1,36 @@
+# reliability_tests: limits, failure handling, batch concurrency and determinism, injection and
+# locale independence, and the fuzzers' regression inputs replayed without libFuzzer (the target
+# bodies in fuzz/targets are compiled in). See docs/reliability.md.
+
+# A Vulkan layer that injects allocation failure and device loss (failure_test.cpp).
+add_library(fenyx_fault_layer MODULE fault_layer.cpp)
+target_link_libraries(fenyx_fault_layer PRIVATE Vulkan::Headers)
+set_target_properties(fenyx_fault_layer PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/fault_layer.json.in _fenyx_fault_manifest)
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fault_layer/fenyx_fault_layer.json CONTENT "${_fenyx_fault_manifest}")
+
+set(_fuzz_dir ${PROJECT_SOURCE_DIR}/fuzz/targets)
+add_executable(reliability_tests
+  support.cpp
+  fuzz_regression_test.cpp
+  limits_test.cpp
+  failure_test.cpp
+  batch_test.cpp
+  injection_test.cpp
+  ${_fuzz_dir}/graph_target.cpp
+  ${_fuzz_dir}/scene_target.cpp
+  ${_fuzz_dir}/mesh_image_target.cpp
+  ${_fuzz_dir}/target_support.cpp
+)
+target_include_directories(reliability_tests PRIVATE ${_fuzz_dir} ${PROJECT_SOURCE_DIR}/runtime)
+target_link_libraries(reliability_tests PRIVATE fenyx_runtime fenyx_compiler fenyx_scene GTest::gtest_main
+                      Threads::Threads)
+target_compile_definitions(reliability_tests PRIVATE
+  FENYX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FENYX_BINARY="$<TARGET_FILE:fenyx>"
+  FENYX_FAULT_LAYER_DIR="${CMAKE_CURRENT_BINARY_DIR}/fault_layer")
+add_dependencies(reliability_tests fenyx fenyx_fault_layer)
+gtest_discover_tests(reliability_tests
+  DISCOVERY_MODE PRE_TEST
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 120 LABELS reliability)
