@@ -5,6 +5,7 @@ add_library(fenyx_vulkan STATIC
   device.cpp
   frame.cpp
   layout.cpp
+  loader.cpp
   pipeline.cpp
   renderer.cpp
   spirv_reflect.cpp
@@ -13,4 +14,8 @@ add_library(fenyx_vulkan STATIC
   vk_check.cpp
 )
 target_include_directories(fenyx_vulkan PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
-target_link_libraries(fenyx_vulkan PUBLIC Vulkan::Vulkan nlohmann_json::nlohmann_json)
+# The Vulkan loader is opened at run time (loader.h), not linked: what links fenyx_vulkan, the CLI
+# included, starts without any Vulkan installed. VK_NO_PROTOTYPES keeps every call on loader.h's
+# pointers; code that calls Vulkan itself (tests, benchmarks) links Vulkan::Vulkan as well.
+target_compile_definitions(fenyx_vulkan PRIVATE VK_NO_PROTOTYPES)
+target_link_libraries(fenyx_vulkan PUBLIC Vulkan::Headers nlohmann_json::nlohmann_json PRIVATE ${CMAKE_DL_LIBS})

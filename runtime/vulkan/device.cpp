@@ -133,6 +133,7 @@ MessengerHandle::~MessengerHandle() {
 }
 
 bool createVulkanDevice(bool wantValidation, MessageLog* log, VulkanDevice* out, std::string* error) {
+  if (!loadVulkan(error)) return false;
   uint32_t loaderApi = VK_API_VERSION_1_0;
   if (!check(vkEnumerateInstanceVersion(&loaderApi), "vkEnumerateInstanceVersion", error)) return false;
   if (loaderApi < VK_API_VERSION_1_1) {

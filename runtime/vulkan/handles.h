@@ -5,12 +5,15 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vulkan/loader.h"
+
 #include <utility>
 
 namespace fenyx::vk {
 
-// An object created from a VkDevice and destroyed with vkDestroyX(device, handle, nullptr).
-template <typename T, auto Destroy>
+// An object created from a VkDevice and destroyed with vkDestroyX(device, handle, nullptr); Destroy
+// is the address of loader.h's pointer to vkDestroyX (resolved at run time).
+template <typename T, auto* Destroy>
 class DeviceHandle {
  public:
   DeviceHandle() = default;
@@ -32,7 +35,7 @@ class DeviceHandle {
   T get() const { return handle_; }
   explicit operator bool() const { return handle_ != VK_NULL_HANDLE; }
   void reset() {
-    if (handle_ != VK_NULL_HANDLE) Destroy(device_, handle_, nullptr);
+    if (handle_ != VK_NULL_HANDLE) (*Destroy)(device_, handle_, nullptr);
     handle_ = VK_NULL_HANDLE;
   }
 
@@ -41,21 +44,21 @@ class DeviceHandle {
   T handle_ = VK_NULL_HANDLE;
 };
 
-using BufferHandle = DeviceHandle<VkBuffer, vkDestroyBuffer>;
-using MemoryHandle = DeviceHandle<VkDeviceMemory, vkFreeMemory>;
-using ImageHandle = DeviceHandle<VkImage, vkDestroyImage>;
-using ImageViewHandle = DeviceHandle<VkImageView, vkDestroyImageView>;
-using SamplerHandle = DeviceHandle<VkSampler, vkDestroySampler>;
-using FramebufferHandle = DeviceHandle<VkFramebuffer, vkDestroyFramebuffer>;
-using RenderPassHandle = DeviceHandle<VkRenderPass, vkDestroyRenderPass>;
-using ShaderModuleHandle = DeviceHandle<VkShaderModule, vkDestroyShaderModule>;
-using DescriptorSetLayoutHandle = DeviceHandle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>;
-using DescriptorPoolHandle = DeviceHandle<VkDescriptorPool, vkDestroyDescriptorPool>;
-using PipelineLayoutHandle = DeviceHandle<VkPipelineLayout, vkDestroyPipelineLayout>;
-using PipelineHandle = DeviceHandle<VkPipeline, vkDestroyPipeline>;
-using PipelineCacheHandle = DeviceHandle<VkPipelineCache, vkDestroyPipelineCache>;
-using CommandPoolHandle = DeviceHandle<VkCommandPool, vkDestroyCommandPool>;
-using FenceHandle = DeviceHandle<VkFence, vkDestroyFence>;
+using BufferHandle = DeviceHandle<VkBuffer, &vkDestroyBuffer>;
+using MemoryHandle = DeviceHandle<VkDeviceMemory, &vkFreeMemory>;
+using ImageHandle = DeviceHandle<VkImage, &vkDestroyImage>;
+using ImageViewHandle = DeviceHandle<VkImageView, &vkDestroyImageView>;
+using SamplerHandle = DeviceHandle<VkSampler, &vkDestroySampler>;
+using FramebufferHandle = DeviceHandle<VkFramebuffer, &vkDestroyFramebuffer>;
+using RenderPassHandle = DeviceHandle<VkRenderPass, &vkDestroyRenderPass>;
+using ShaderModuleHandle = DeviceHandle<VkShaderModule, &vkDestroyShaderModule>;
+using DescriptorSetLayoutHandle = DeviceHandle<VkDescriptorSetLayout, &vkDestroyDescriptorSetLayout>;
+using DescriptorPoolHandle = DeviceHandle<VkDescriptorPool, &vkDestroyDescriptorPool>;
+using PipelineLayoutHandle = DeviceHandle<VkPipelineLayout, &vkDestroyPipelineLayout>;
+using PipelineHandle = DeviceHandle<VkPipeline, &vkDestroyPipeline>;
+using PipelineCacheHandle = DeviceHandle<VkPipelineCache, &vkDestroyPipelineCache>;
+using CommandPoolHandle = DeviceHandle<VkCommandPool, &vkDestroyCommandPool>;
+using FenceHandle = DeviceHandle<VkFence, &vkDestroyFence>;
 
 // The instance and the device themselves: destroyed last, by whoever declares them first.
 class InstanceHandle {

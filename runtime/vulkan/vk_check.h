@@ -4,6 +4,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vulkan/loader.h"
+
 #include <string>
 
 namespace fenyx::vk {

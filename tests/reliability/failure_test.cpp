@@ -88,6 +88,33 @@ TEST(Failure, CompileNeedsNoVulkanAtAll) {
   EXPECT_NE(withoutLoaderBanner(gpu.err).find("vkCreateInstance"), std::string::npos) << gpu.err;
 }
 
+// No Vulkan installed at all: fenyx opens the loader only to render on the GPU path (loader.h),
+// and does not link it, so a machine without libvulkan1 still compiles.
+TEST(Failure, NoVulkanLoaderAtAll) {
+  ChildOptions o;
+  o.env = {{"FENYX_VULKAN_LOADER", "/nonexistent/libvulkan.so.1"}};
+  TempDir out;
+  ChildResult r = run({kFenyx, "compile", kGraph, "-o", out.path().string()}, o);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(readDir(out.path()).size(), 9u);
+  ChildResult cpu = run({kFenyx, "render", kScene, "--via", "cpu", "-o", (out / "cpu.png").string()}, o);
+  EXPECT_EQ(cpu.exitCode, 0) << cpu.err;
+  for (const char* via : {"glsl", "hlsl"}) {
+    ChildResult gpu = run({kFenyx, "render", kScene, "--via", via, "-o", (out / "gpu.png").string()}, o);
+    EXPECT_EQ(gpu.exitCode, 3) << gpu.err;
+    expectOneLine(gpu);
+    EXPECT_NE(gpu.err.find("fenyx: error: the Vulkan loader /nonexistent/libvulkan.so.1 could not be opened"),
+              std::string::npos)
+        << gpu.err;
+    EXPECT_FALSE(fs::exists(out / "gpu.png"));
+  }
+  // And the executable does not name the loader among the libraries it needs to start.
+  ChildResult elf = run({"/usr/bin/readelf", "-d", kFenyx}, ChildOptions{});
+  ASSERT_EQ(elf.exitCode, 0) << elf.err;
+  EXPECT_NE(elf.out.find("(NEEDED)"), std::string::npos) << elf.out;
+  EXPECT_EQ(elf.out.find("libvulkan"), std::string::npos) << elf.out;
+}
+
 TEST(Failure, AllocationFailureIsReported) {
   TempDir out;
   ChildResult r = run({kFenyx, "render", kScene, "-o", (out / "x.png").string()}, withFault("alloc"));
