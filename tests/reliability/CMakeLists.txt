@@ -30,7 +30,12 @@ target_compile_definitions(reliability_tests PRIVATE
   FENYX_BINARY="$<TARGET_FILE:fenyx>"
   FENYX_FAULT_LAYER_DIR="${CMAKE_CURRENT_BINARY_DIR}/fault_layer")
 add_dependencies(reliability_tests fenyx fenyx_fault_layer)
+# Under ASan, leak detection stays on with lsan.supp (one glibc setlocale leak, nothing of fenyx's).
+set(reliability_test_env "")
+if(FENYX_SANITIZE)
+  set(reliability_test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+endif()
 gtest_discover_tests(reliability_tests
   DISCOVERY_MODE PRE_TEST
   DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 120 LABELS reliability)
+  PROPERTIES TIMEOUT 120 LABELS reliability ENVIRONMENT "${reliability_test_env}")

@@ -17,7 +17,7 @@ add_executable(render_tests
   lights_test.cpp
   bad_scene_test.cpp
 )
-target_link_libraries(render_tests PRIVATE fenyx_runtime GTest::gtest_main)
+target_link_libraries(render_tests PRIVATE fenyx_runtime GTest::gtest_main Vulkan::Vulkan ${CMAKE_DL_LIBS})
 target_compile_definitions(render_tests PRIVATE
   FENYX_SOURCE_DIR="${FENYX_SOURCE_DIR}"
   FENYX_RENDER_FAILURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/failures"
@@ -25,13 +25,14 @@ target_compile_definitions(render_tests PRIVATE
 # The CLI tests run the built fenyx.
 add_dependencies(render_tests fenyx)
 
-# lavapipe's LLVM JIT code and the driver, unloaded at exit, keep allocations that LeakSanitizer
-# can only show as <unknown module>, so leak detection is off for this binary under ASan (ASan's
-# memory errors and UBSan stay fatal). The runtime's own leak checking is vulkan_tests', which keeps
-# lavapipe loaded so that a leak in fenyx code is still reported there.
+# Under ASan, LeakSanitizer stays on. render_support.cpp keeps lavapipe loaded until exit (as
+# tests/vulkan does), so memory its globals hold stays reachable and its frames keep their module
+# name. What lavapipe (Mesa 22.3) still leaks on its own, 0.4-0.7 MB per draw of a dynamic-light
+# pipeline whose light count is not 1 (apparently its shader variants specialized on inlined uniform
+# values), is suppressed by module in lsan.supp: the driver only, never fenyx code.
 set(render_test_env "")
 if(FENYX_SANITIZE)
-  set(render_test_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  set(render_test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endif()
 gtest_discover_tests(render_tests
   DISCOVERY_TIMEOUT 60

@@ -151,9 +151,19 @@ std::string quote(const std::string& s) {
   return q + "'";
 }
 
-CliRun runCli(const TempDir& dir, const std::string& args) {
+CliRun runCli(const TempDir& dir, const std::string& args, bool gpu) {
   const std::string log = dir.file("cli.log");
-  const std::string command = quote(fenyxCli()) + " " + args + " > " + quote(log) + " 2>&1";
+  std::string env;
+#if defined(__SANITIZE_ADDRESS__)
+  // In a sanitizer build the CLI is sanitized too. Its Vulkan driver (lavapipe) leaks and is unloaded
+  // before LeakSanitizer runs, so those leaks cannot be suppressed by module and would turn the exit
+  // code into LeakSanitizer's. The Renderer's leaks are checked in this process (with the driver
+  // pinned, render_support.cpp); the CLI's CPU runs keep leak detection on.
+  if (gpu) env = "ASAN_OPTIONS=detect_leaks=0 ";
+#else
+  (void)gpu;
+#endif
+  const std::string command = env + quote(fenyxCli()) + " " + args + " > " + quote(log) + " 2>&1";
   const int status = std::system(command.c_str());
   CliRun r;
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -191,7 +201,8 @@ TEST(CliBadScene, ExitCodeOneAndNoOutputFile) {
     c.mutate(doc);
     const std::string scene = files.dir.write("bad.scene.json", doc);
     const std::string out = files.dir.file("out.png");
-    const CliRun r = runCli(files.dir, "render " + quote(scene) + " -o " + quote(out) + " --validation --via " + c.via);
+    const CliRun r = runCli(files.dir, "render " + quote(scene) + " -o " + quote(out) + " --validation --via " + c.via,
+                            std::string(c.via) != "cpu");
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_FALSE(fs::exists(out)) << "a failed render wrote " << out;
     EXPECT_NE(r.output.find(scene + ": " + c.pointer + ": error: "), std::string::npos) << r.output;
@@ -209,8 +220,8 @@ TEST(CliGoodScene, ExitCodeZeroAndThePng) {
   for (const char* via : {"glsl", "hlsl", "cpu"}) {
     SCOPED_TRACE(via);
     const std::string out = files.dir.file(std::string("out_") + via + ".png");
-    const CliRun r =
-        runCli(files.dir, "render " + quote(scene) + " -o " + quote(out) + " --via " + via + " --validation");
+    const CliRun r = runCli(files.dir, "render " + quote(scene) + " -o " + quote(out) + " --via " + via + " --validation",
+                            std::string(via) != "cpu");
     EXPECT_EQ(r.exitCode, 0) << r.output;
     Image img;
     std::string error;

@@ -1,5 +1,6 @@
 #include "render_support.h"
 
+#include <dlfcn.h>
 #include <unistd.h>
 #include <vulkan/vulkan.h>
 
@@ -91,9 +92,26 @@ const std::vector<PathCase>& allPathsDynamic() {
   return paths;
 }
 
+namespace {
+
+// Under AddressSanitizer: keeps the Vulkan driver (and the libraries it loads) mapped until the
+// process exits. The loader unloads the ICD in vkDestroyInstance, before LeakSanitizer runs, and
+// then the driver's own leaks show only as "<unknown module>" frames that no suppression can name;
+// pinned, they are attributed to libvulkan_lvp.so and lsan.supp can suppress exactly those. fenyx's
+// own code is linked into the test binary and is never suppressed.
+void pinVulkanDriver() {
+#if defined(__SANITIZE_ADDRESS__)
+  for (const char* lib : {"libvulkan_lvp.so", "libLLVM-15.so.1", "libVkLayer_khronos_validation.so"})
+    dlopen(lib, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);  // no-op when the library is not loaded
+#endif
+}
+
+}  // namespace
+
 void RenderFixture::SetUp() { messagesBefore_ = renderer().validationMessages().size(); }
 
 void RenderFixture::TearDown() {
+  pinVulkanDriver();
   const std::vector<std::string> messages = renderer().validationMessages();
   for (size_t i = messagesBefore_; i < messages.size(); ++i) ADD_FAILURE() << "validation: " << messages[i];
 }
