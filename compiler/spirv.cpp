@@ -1,5 +1,4 @@
 #include "spirv.h"
-#include "fx_trace_tmp.h"
 
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
@@ -93,12 +92,35 @@ SpirvResult glslangToSpirv(const std::string& source, Stage stage, Language lang
   return result;
 }
 
-bool optimizeSpirv(std::vector<uint32_t>& words, std::string& log) {
+// The passes, in order. fenyx's generated code is straight-line SSA-like statements (plus the one
+// light loop of dynamic lights) that the IR passes have already folded and deduplicated, so most of
+// `spirv-opt -O`'s 44 passes find nothing to do and only cost time. This list came from removing
+// passes from -O one at a time while every fragment stage of the example graphs, the example
+// scenes' static lights, the bench batch shapes and a scale graph kept exactly -O's instruction
+// count (38 modules): it is about a fifth faster. Local load/store elimination comes first because
+// the SSA rewrite is slow on thousands of variables that are stored once; for HLSL it also shrinks
+// glslang's @main before it is inlined into the entry point wrapper. bench/code_quality.py checks
+// that -O finds nothing more to remove in the result.
+constexpr const char* kPasses[] = {
+    "--eliminate-local-single-block", "--eliminate-local-single-store", "--inline-entry-points-exhaustive",
+    "--redundancy-elimination",       "--convert-local-access-chains",  "--eliminate-dead-code-aggressive",
+    "--ssa-rewrite",                  "--eliminate-dead-code-aggressive", "--simplify-instructions",
+    "--eliminate-dead-code-aggressive", "--redundancy-elimination",     "--merge-blocks"};
+constexpr const char* kHlslFirst[] = {"--eliminate-local-single-block", "--eliminate-local-single-store",
+                                      "--eliminate-dead-code-aggressive"};
+
+bool optimizeSpirv(std::vector<uint32_t>& words, Language language, std::string& log) {
   spvtools::Optimizer optimizer(kTargetEnv);
   optimizer.SetMessageConsumer([&](spv_message_level_t level, const char*, const spv_position_t&, const char* m) {
     if (level <= SPV_MSG_ERROR) log += std::string(m) + "\n";
   });
-  optimizer.RegisterPerformancePasses();
+  std::vector<std::string> flags;
+  if (language == Language::Hlsl) flags.assign(std::begin(kHlslFirst), std::end(kHlslFirst));
+  flags.insert(flags.end(), std::begin(kPasses), std::end(kPasses));
+  if (!optimizer.RegisterPassesFromFlags(flags)) {
+    log += "spirv-opt rejected fenyx's pass list\n";
+    return false;
+  }
   std::vector<uint32_t> optimized;
   spvtools::OptimizerOptions optimizerOptions;
   optimizerOptions.set_run_validator(false);  // the caller validates the result
@@ -108,9 +130,7 @@ bool optimizeSpirv(std::vector<uint32_t>& words, std::string& log) {
 }
 
 SpirvResult compileToSpirv(const std::string& source, Stage stage, Language language, bool optimize) {
-  fxTrace(language == Language::Glsl ? (stage == Stage::Vertex ? "glsl vert start" : "glsl frag start") : (stage == Stage::Vertex ? "hlsl vert start" : "hlsl frag start"));
   SpirvResult result = glslangToSpirv(source, stage, language);
-  fxTrace("  glslang done");
   if (!result.ok) return result;
   result.ok = false;
   std::string validation;
@@ -123,7 +143,7 @@ SpirvResult compileToSpirv(const std::string& source, Stage stage, Language lang
   // only to assign the blame when that fails (spirv-opt is robust to any module glslang emits).
   std::vector<uint32_t> optimized = result.words;
   std::string optLog;
-  if (!optimizeSpirv(optimized, optLog)) {
+  if (!optimizeSpirv(optimized, language, optLog)) {
     if (!validateSpirv(result.words, validation))
       result.log = "glslang produced invalid SPIR-V:\n" + validation;
     else
@@ -138,7 +158,6 @@ SpirvResult compileToSpirv(const std::string& source, Stage stage, Language lang
   }
   result.words = std::move(optimized);
   result.ok = true;
-  fxTrace("  opt+val done");
   return result;
 }
 
@@ -297,7 +316,6 @@ StagePool::StagePool(unsigned threads, bool helperProcess) {
   if (helperProcess && threads >= 2 && singleThreaded()) {
     int fds[2];
     if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) == 0) {
-      fxTrace("fork");
       const pid_t pid = ::fork();
       if (pid == 0) {
         ::close(fds[0]);
@@ -326,6 +344,7 @@ StagePool::~StagePool() {
   }
   wake_.notify_all();
   for (std::thread& t : threads_) t.join();
+  if (warmer_.joinable()) warmer_.join();
   if (helperPid_ > 0) {
     // Every answer is in: end the receiver at once, and let the helper exit on its own (it sees
     // the end of the socket) without waiting for it; a thread reaps it, or the process's exit.
@@ -339,6 +358,22 @@ StagePool::~StagePool() {
         }
       }).detach();
   }
+}
+
+void StagePool::warmUp() {
+  if (warmer_.joinable()) return;
+  static const char* const kGlsl = "#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(0.0); }\n";
+  static const char* const kHlsl = "float4 main() : SV_Target0 { return float4(0, 0, 0, 0); }\n";
+  bool remote = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    remote = helperAlive_;
+  }
+  if (remote) compile({kHlsl, Stage::Fragment, Language::Hlsl, false}, [](SpirvResult) {});
+  warmer_ = std::thread([remote] {
+    glslangToSpirv(kGlsl, Stage::Fragment, Language::Glsl);
+    if (!remote) glslangToSpirv(kHlsl, Stage::Fragment, Language::Hlsl);
+  });
 }
 
 void StagePool::finished() {
@@ -410,11 +445,9 @@ void StagePool::receive() {
       p = std::move(it->second);
       inFlight_.erase(it);
     }
-    fxTrace("response received");
     p.done(std::move(r));
     finished();
   }
-  fxTrace("helper EOF");
   helperDied();
 }
 

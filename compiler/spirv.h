@@ -39,8 +39,10 @@ SpirvResult compileToSpirv(const std::string& source, Stage stage, Language lang
 // The steps of compileToSpirv, for benchmarks and for callers that schedule them.
 // glslang alone: parse, link and SPIR-V generation (neither validated nor optimized).
 SpirvResult glslangToSpirv(const std::string& source, Stage stage, Language language);
-// SPIRV-Tools' performance passes (the pass list of `spirv-opt -O`); false with *log on failure.
-bool optimizeSpirv(std::vector<uint32_t>& words, std::string& log);
+// SPIRV-Tools' optimizer with fenyx's pass list: `spirv-opt -O` cut down to the passes that change
+// fenyx's code (the same instruction counts, about a fifth less time; spirv.cpp says how the list
+// was chosen). False with *log on failure.
+bool optimizeSpirv(std::vector<uint32_t>& words, Language language, std::string& log);
 // spirv-val on a module (Vulkan 1.1 rules).
 bool validateSpirv(const std::vector<uint32_t>& words, std::string& log);
 
@@ -49,7 +51,7 @@ std::string glslangVersion();
 std::string spirvToolsVersion();
 // Changes whenever compileToSpirv's settings (target environment, pass list) change, so that a
 // compile cache never serves a module built differently.
-inline constexpr const char* kSpirvPipelineRevision = "vulkan1.1/spv1.3/performance-passes/1";
+inline constexpr const char* kSpirvPipelineRevision = "vulkan1.1/spv1.3/fenyx-passes/3";
 
 // One stage to compile: what compileToSpirv takes.
 struct StageJob {
@@ -77,6 +79,11 @@ class StagePool {
   StagePool& operator=(const StagePool&) = delete;
 
   void run(std::function<void()> task);
+  // Builds both languages' built-in symbol tables now, on a thread of its own (and in the helper),
+  // so that they are ready when the first stages arrive: the batch's front ends overlap them.
+  // Worth it only when stages will be compiled (not when a cache may already hold them all).
+  // Call it once, from any thread.
+  void warmUp();
   // `done` is called once, on one of the pool's threads, with the result.
   void compile(StageJob job, std::function<void(SpirvResult)> done);
   bool usesHelperProcess() const { return helperPid_ > 0; }
@@ -106,6 +113,7 @@ class StagePool {
   std::map<uint64_t, Pending> inFlight_;  // guarded by mutex_
   bool helperAlive_ = false;              // guarded by mutex_
   std::thread receiver_;
+  std::thread warmer_;
 };
 
 }  // namespace fenyx
