@@ -40,6 +40,17 @@ def spin(seconds_of_work, threads):
     return time.perf_counter() - start
 
 
+def fresh(entry):
+    cmd, cwd, _ = entry
+    if cwd:  # glslangValidator writes vert.spv and frag.spv where it runs
+        for f in ('vert.spv', 'frag.spv'):
+            if os.path.exists(os.path.join(cwd, f)): os.remove(os.path.join(cwd, f))
+    else:
+        out = cmd[cmd.index('-o') + 1]
+        shutil.rmtree(out, ignore_errors=True)
+        os.makedirs(out)
+
+
 def same_trees(a, b):
     ca = sorted(os.listdir(a)); cb = sorted(os.listdir(b))
     if ca != cb: return False
@@ -79,10 +90,16 @@ def main():
     if 'latency' in only or 'batch' in only or 'scale' in only:
         cmds['glslangValidator'] = (['glslangValidator', '-V', 'seed_phong.vert.glsl', 'seed_phong.frag.glsl'], j('gv'), {})
     if 'latency' in only:
+        # For reference: glslangValidator with glibc's tunables for what fenyx does to its heap
+        # (cli/main.cpp: reserveHeap), and fenyx without it.
+        cmds['gV, THP heap'] = (cmds['glslangValidator'][0], j('gv'),
+                                {'GLIBC_TUNABLES': 'glibc.malloc.hugetlb=1:glibc.malloc.top_pad=33554432'})
+    if 'latency' in only:
         cmds['one'] = ([fenyx, 'compile', seed, '-o', j('one')], None, {})
         cmds['one -j 1'] = ([fenyx, 'compile', seed, '-o', j('one'), '-j', '1'], None, {})
         cmds['one, helper'] = ([fenyx, 'compile', seed, '-o', j('one')], None, {'FENYX_HELPER': '1'})
         cmds['one, threads'] = ([fenyx, 'compile', seed, '-o', j('one')], None, {'FENYX_HELPER': '0'})
+        cmds['one, no THP heap'] = ([fenyx, 'compile', seed, '-o', j('one')], None, {'FENYX_HEAP': '0'})
     if 'batch' in only:
         cmds['batch -j 1'] = ([fenyx, 'compile', *batch, '-o', j('b1'), '-j', '1'], None, {})
         cmds['batch -j 2'] = ([fenyx, 'compile', *batch, '-o', j('b2'), '-j', '2'], None, {})
@@ -105,8 +122,12 @@ def main():
             order.remove('cache warm')
             order.insert(order.index('cache cold') + 1, 'cache warm')
         for k in order:
+            # Every run writes new files, as a first build does (renaming over existing files costs
+            # more on ext4), except the warm rebuild, which rewrites the cold run's outputs.
             if k == 'cache cold':
                 shutil.rmtree(cache, ignore_errors=True)
+            if k != 'cache warm':
+                fresh(cmds[k])
             cmd, cwd, extra = cmds[k]
             w, c, err = run(cmd, cwd=cwd, env=dict(env, **extra))
             wall[k].append(w)
@@ -147,6 +168,8 @@ def main():
         rows.append(('one graph -j 1 / glslangValidator', ratio('one -j 1', g), '(info)', None))
         rows.append(('one graph, helper process / glslangValidator', ratio('one, helper', g), '(info)', None))
         rows.append(('one graph, threads only / glslangValidator', ratio('one, threads', g), '(info)', None))
+        rows.append(('one graph, no THP heap / glslangValidator', ratio('one, no THP heap', g), '(info)', None))
+        rows.append(('one graph / glslangValidator with THP heap', ratio('one', 'gV, THP heap'), '(info)', None))
     if 'batch' in only:
         rows.append((f'{args.batch} graphs -j 2 / glslangValidator', ratio('batch -j 2', g), '<= 6.0', ratio('batch -j 2', g) <= 6.0))
         rows.append((f'{args.batch} graphs -j 1 / -j 2', ratio('batch -j 1', 'batch -j 2'), '>= 1.70', ratio('batch -j 1', 'batch -j 2') >= 1.70))

@@ -53,7 +53,7 @@ def main():
         for scene in sorted(glob.glob(os.path.join(ROOT, 'graphs', '*.scene.json'))):
             material = os.path.join(os.path.dirname(scene), json.load(open(scene))['material'])
             cases.append((os.path.basename(scene)[:-11] + ' (static)', material, scene))
-        print(f'{"graph":28} {"lights":22} {"GLSL":>5} {"HLSL":>5} {"re-opt":>7} {"/ hand":>7} {"/ slides":>8}')
+        print(f'{"graph":28} {"lights":22} {"GLSL":>5} {"HLSL":>5} {"-O again":>9} {"/ hand":>7} {"/ slides":>8}')
         met = None
         for label, graph, scene in cases:
             out = os.path.join(tmp, label.replace(' ', '_').replace('(', '').replace(')', ''))
@@ -63,11 +63,13 @@ def main():
             name = json.load(open(os.path.join(out, [f for f in os.listdir(out) if f.endswith('.layout.json')][0])))['material']
             g = os.path.join(out, name + '.glsl.frag.spv')
             h = os.path.join(out, name + '.hlsl.frag.spv')
-            again = os.path.join(out, 'again.spv')
-            sh(['spirv-opt', '-O', g, '-o', again])
-            ng, nh, na = body_instructions(g), body_instructions(h), body_instructions(again)
+            again = [os.path.join(out, 'again_glsl.spv'), os.path.join(out, 'again_hlsl.spv')]
+            sh(['spirv-opt', '-O', g, '-o', again[0]])
+            sh(['spirv-opt', '-O', h, '-o', again[1]])
+            ng, nh = body_instructions(g), body_instructions(h)
+            na = f'{body_instructions(again[0])}/{body_instructions(again[1])}'
             lights = 'dynamic (8)' if not scene else ', '.join(l['type'] for l in json.load(open(scene)).get('lights', [])) or 'none'
-            print(f'{label:28} {lights:22} {ng:5} {nh:5} {na:7} {max(ng, nh) / hand["seed_spot"]:7.3f} '
+            print(f'{label:28} {lights:22} {ng:5} {nh:5} {na:>9} {max(ng, nh) / hand["seed_spot"]:7.3f} '
                   f'{max(ng, nh) / hand["seed_spot_slides"]:8.3f}')
             if label == 'seed_spot (static)': met = max(ng, nh) <= hand['seed_spot']
         print(f'\ntarget: seed_phong with one spot light (seed_spot, static) <= the hand-written shader: '

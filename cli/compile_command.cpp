@@ -1,20 +1,25 @@
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <array>
 #include <atomic>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <future>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 #include "cache.h"
 #include "commands.h"
 #include "compile.h"
-#include "spirv.h"
-#include "fx_trace_tmp.h"
 #include "output_files.h"
 #include "scene/scene.h"
+#include "spirv.h"
 
 namespace fenyx::cli {
 
@@ -80,12 +85,35 @@ bool wantHelperProcess(unsigned threads) {
   return ::getloadavg(&load, 1) == 1 && load < double(std::thread::hardware_concurrency()) - 0.5;
 }
 
+// True when path holds exactly these bytes (a regular file of the same size and contents).
+bool alreadyOnDisk(const std::string& path, const std::string& contents) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  struct stat st {};
+  bool same = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && size_t(st.st_size) == contents.size();
+  std::string bytes(same ? contents.size() : 0, '\0');
+  for (size_t done = 0; same && done < bytes.size();) {
+    const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    same = n > 0;
+    if (same) done += size_t(n);
+  }
+  ::close(fd);
+  return same && bytes == contents;
+}
+
+// With --cache, a rebuild leaves an output that already has its bytes on disk as it is (its
+// modification time too), so a rebuild that changes nothing writes nothing.
+std::vector<OutputFile> changedOnly(std::vector<OutputFile> files) {
+  std::erase_if(files, [](const OutputFile& f) { return alreadyOnDisk(f.path, f.contents); });
+  return files;
+}
+
 int exitCodeOf(CompileStatus s) { return s == CompileStatus::Ok ? kExitOk : s == CompileStatus::InputError ? kExitInput : kExitInternal; }
 
 }  // namespace
 
 int runCompile(const CompileArgs& args) {
-  fxTrace("runCompile");
   CompileOptions options;
   options.optimize = !args.noOptimize;
   options.lights.maxLights = args.maxLights;
@@ -121,15 +149,22 @@ int runCompile(const CompileArgs& args) {
   std::vector<CompileResult> results(args.graphs.size());
   std::vector<Stages> stages(args.graphs.size());
   int worst = kExitOk;
+  size_t stagesRequested = 0, stagesCompiled = 0;
+  bool helper = false;
   {
     StagePool pool(threads, wantHelperProcess(threads));
+    helper = pool.usesHelperProcess();
     StageCompiler compiler(pool, cache.get());
+    // Once a graph has passed its front end, glslang's tables are surely needed: build them while the
+    // other front ends run (not with a cache, which may hold every stage; not on one thread).
+    std::once_flag warm;
     CompileOptions frontEnd = options;
     frontEnd.spirv = false;
     for (size_t i = 0; i < args.graphs.size(); ++i)
       pool.run([&, i] {
         results[i] = compileFile(args.graphs[i], frontEnd);
         if (!results[i].output) return stages[i].ready.set_value();
+        if (!cache && threads >= 2) std::call_once(warm, [&] { pool.warmUp(); });
         const CompiledMaterial& m = *results[i].output;
         const std::string* sources[4] = {&m.vertexGlsl, &m.fragmentGlsl, &m.vertexHlsl, &m.fragmentHlsl};
         for (int k = 0; k < 4; ++k) {
@@ -144,7 +179,6 @@ int runCompile(const CompileArgs& args) {
     std::map<std::string, std::string> producedBy;  // output name -> graph
     for (size_t i = 0; i < results.size(); ++i) {
       stages[i].ready.get_future().wait();
-      fxTrace("main: graph ready");
       CompileResult& r = results[i];
       finish(args.graphs[i], options, r, stages[i]);
       if (r.output) {
@@ -160,7 +194,9 @@ int runCompile(const CompileArgs& args) {
       std::fputs(r.diags.format().c_str(), stderr);
       if (r.output) {
         std::string error;
-        if (!writeFilesAtomically(outputsOf(*r.output, args.outputDir), error)) {
+        std::vector<OutputFile> files = outputsOf(*r.output, args.outputDir);
+        if (cache) files = changedOnly(std::move(files));
+        if (!files.empty() && !writeFilesAtomically(files, error)) {
           std::fprintf(stderr, "%s: error: %s\n", args.graphs[i].c_str(), error.c_str());
           r.status = CompileStatus::InternalError;
         }
@@ -168,12 +204,17 @@ int runCompile(const CompileArgs& args) {
       worst = std::max(worst, exitCodeOf(r.status));
       r = CompileResult{};  // written: free it
     }
+    stagesRequested = compiler.requested();
+    stagesCompiled = compiler.compiled();
   }
-  fxTrace("pool destroyed");
-  if (cache && std::getenv("FENYX_CACHE_STATS")) {
-    const SpirvCache::Stats st = cache->stats();
-    std::fprintf(stderr, "fenyx: cache: %zu hits, %zu misses, %zu corrupt, %zu stored, %zu not stored\n", st.hits,
-                 st.misses, st.corrupt, st.stored, st.storeFailures);
+  if (std::getenv("FENYX_STATS")) {  // for benchmarks and checks: how much work the run did
+    std::fprintf(stderr, "fenyx: stages: %zu requested, %zu compiled%s\n", stagesRequested, stagesCompiled,
+                 helper ? " (HLSL in a helper process)" : "");
+    if (cache) {
+      const SpirvCache::Stats st = cache->stats();
+      std::fprintf(stderr, "fenyx: cache: %zu hits, %zu misses, %zu corrupt, %zu stored, %zu not stored\n", st.hits,
+                   st.misses, st.corrupt, st.stored, st.storeFailures);
+    }
   }
   return worst;
 }

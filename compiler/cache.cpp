@@ -268,6 +268,7 @@ SpirvCache::Stats SpirvCache::stats() const {
 }
 
 void StageCompiler::get(StageJob job, std::function<void(const SpirvResult&)> done) {
+  ++requested_;
   // The memo key: the source with the stage's settings in front (distinct settings, distinct keys).
   std::string memoKey;
   memoKey.reserve(job.source.size() + 4);

@@ -59,7 +59,8 @@ class StageCompiler {
   StageCompiler(StagePool& pool, SpirvCache* cache) : pool_(pool), cache_(cache) {}
   // Calls done(result) once, on this thread (a memo or cache hit) or on a pool thread.
   void get(StageJob job, std::function<void(const SpirvResult&)> done);
-  size_t compiled() const { return compiled_; }  // stages that reached the pool
+  size_t requested() const { return requested_; }  // calls of get()
+  size_t compiled() const { return compiled_; }    // distinct stages neither memo nor cache had
 
  private:
   struct Entry {
@@ -73,7 +74,7 @@ class StageCompiler {
   SpirvCache* cache_;
   std::mutex mutex_;
   std::map<std::string, Entry> memo_;
-  std::atomic<size_t> compiled_{0};
+  std::atomic<size_t> requested_{0}, compiled_{0};
 };
 
 }  // namespace fenyx
