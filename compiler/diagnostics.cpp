@@ -1,5 +1,7 @@
 #include "diagnostics.h"
 
+#include <algorithm>
+
 namespace fenyx {
 
 namespace {
@@ -57,6 +59,15 @@ void DiagnosticList::warning(std::string file, std::string pointer, std::string 
 void DiagnosticList::append(const DiagnosticList& other) {
   items_.insert(items_.end(), other.items_.begin(), other.items_.end());
   errorCount_ += other.errorCount_;
+}
+
+void DiagnosticList::stableSortFrom(size_t first, const std::function<size_t(const Diagnostic&)>& rank) {
+  if (first >= items_.size()) return;
+  std::vector<std::pair<size_t, Diagnostic>> ranked;
+  ranked.reserve(items_.size() - first);
+  for (size_t i = first; i < items_.size(); ++i) ranked.emplace_back(rank(items_[i]), std::move(items_[i]));
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (size_t i = 0; i < ranked.size(); ++i) items_[first + i] = std::move(ranked[i].second);
 }
 
 std::string DiagnosticList::format() const {

@@ -3,6 +3,8 @@
 // across a module boundary.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,9 @@ class DiagnosticList {
   void error(std::string file, std::string pointer, std::string message);
   void warning(std::string file, std::string pointer, std::string message);
   void append(const DiagnosticList& other);
+  // Reorders the diagnostics from index `first` on by rank, keeping the order of equal ranks (so
+  // that errors found by different passes over one document come out in document order).
+  void stableSortFrom(size_t first, const std::function<size_t(const Diagnostic&)>& rank);
 
   bool hasErrors() const { return errorCount_ > 0; }
   size_t errorCount() const { return errorCount_; }

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "json_dom.h"
+#include "type_check.h"
 
 namespace fenyx {
 
@@ -242,6 +243,43 @@ bool resolveReference(GraphDoc& graph, InputValue& value, DiagnosticList& diags)
   return true;
 }
 
+namespace {
+
+// The first reference token of a JSON pointer, unescaped, and the rest of the pointer.
+std::pair<std::string, std::string> firstToken(const std::string& pointer) {
+  if (pointer.empty() || pointer[0] != '/') return {};
+  const size_t end = pointer.find('/', 1);
+  const std::string raw = pointer.substr(1, end == std::string::npos ? std::string::npos : end - 1);
+  std::string token;
+  for (size_t i = 0; i < raw.size(); ++i) {
+    if (raw[i] == '~' && i + 1 < raw.size()) token += raw[++i] == '1' ? '/' : '~';
+    else token += raw[i];
+  }
+  return {token, end == std::string::npos ? std::string() : pointer.substr(end)};
+}
+
+size_t memberIndex(const JsonValue& object, const std::string& key) {
+  for (size_t i = 0; i < object.members.size(); ++i)
+    if (object.members[i].first == key) return i;
+  return object.members.size();
+}
+
+// Where a diagnostic's pointer falls in the document: the top-level member, then (under "nodes")
+// the node, in the order they are written. The whole document and members that are missing rank
+// first; what is inside one node keeps the order it was reported in.
+size_t documentRank(const JsonValue& root, const JsonValue* nodes, const std::string& pointer) {
+  const auto [key, rest] = firstToken(pointer);
+  if (key.empty()) return 0;
+  const size_t top = memberIndex(root, key);
+  if (top == root.members.size()) return 0;
+  size_t node = 0;
+  if (key == "nodes" && nodes && nodes->isObject() && !rest.empty()) node = 1 + memberIndex(*nodes, firstToken(rest).first);
+  const size_t stride = (nodes && nodes->isObject() ? nodes->members.size() : 0) + 2;  // node ranks fit between
+  return (top + 1) * stride + node;
+}
+
+}  // namespace
+
 bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::string& file, bool libraryMode,
                const NodeLibrary* library, GraphDoc& graph, DiagnosticList& diags) {
   const size_t errorsBefore = diags.errorCount();
@@ -377,6 +415,7 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
 std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& path, DiagnosticList& diags,
                                    const NodeLibrary& library, const GraphLimits& limits) {
   const size_t errorsBefore = diags.errorCount();
+  const size_t firstDiagnostic = diags.all().size();
   GraphDoc graph;
   graph.file = path;
   graph.directory = std::filesystem::path(path).parent_path().string();
@@ -467,8 +506,14 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
     graph.output.pointer = "/output";
     resolve(graph.output);
   }
-  if (diags.errorCount() != errorsBefore) return std::nullopt;
-  return graph;
+  if (diags.errorCount() == errorsBefore) return graph;
+  // Structural errors: the graph is not returned, but what loaded is type-checked anyway, so that
+  // the document's independent type errors (missing inputs, mismatches, cycles) come in this run
+  // too. Nodes with errors are not in `graph`, and references to them are left unresolved: the
+  // checker gives those no type, so nothing that reads them is reported a second time.
+  if (nodeTable) typeCheck(graph, diags);
+  diags.stableSortFrom(firstDiagnostic, [&](const Diagnostic& d) { return documentRank(root, nodes, d.pointer); });
+  return std::nullopt;
 }
 
 std::optional<GraphDoc> loadGraphFile(const std::string& path, DiagnosticList& diags, const NodeLibrary& library,

@@ -27,7 +27,7 @@ bool topologicalOrder(const GraphDoc& graph, std::vector<int>& order, Diagnostic
   std::vector<std::vector<int>> readers(n);
   for (size_t i = 0; i < n; ++i)
     for (const auto& [port, v] : graph.nodes[i].inputs)
-      if (v.kind == InputValue::Kind::Node) {
+      if (v.kind == InputValue::Kind::Node && v.node >= 0) {
         ++pending[i];
         readers[v.node].push_back(int(i));
       }
@@ -57,7 +57,7 @@ bool topologicalOrder(const GraphDoc& graph, std::vector<int>& order, Diagnostic
       walk.push_back(cur);
       int next = -1;
       for (const auto& [port, v] : graph.nodes[cur].inputs)
-        if (v.kind == InputValue::Kind::Node && pending[v.node] > 0) {
+        if (v.kind == InputValue::Kind::Node && v.node >= 0 && pending[v.node] > 0) {
           next = v.node;
           break;
         }
@@ -210,7 +210,8 @@ class Checker {
     switch (v.kind) {
       case InputValue::Kind::Constant: return numericType(v.constant.width);
       case InputValue::Kind::Node:
-        if (!typed[v.node].ok) return std::nullopt;
+        // An unresolved reference (already reported by the loader) has no type, like an erroneous node.
+        if (v.node < 0 || !typed[v.node].ok) return std::nullopt;
         return typed[v.node].result;
       case InputValue::Kind::Port: {
         const PortDef* p = compound_ ? compound_->port(v.port) : nullptr;
@@ -245,7 +246,8 @@ std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diag
     const NodeDoc& n = graph.nodes[i];
     if (n.op == "light_sum") continue;
     bool p = n.def && n.def->perLight;
-    for (const auto& [port, v] : n.inputs) p |= v.kind == InputValue::Kind::Node && result.nodes[v.node].perLight;
+    for (const auto& [port, v] : n.inputs)
+      p |= v.kind == InputValue::Kind::Node && v.node >= 0 && result.nodes[v.node].perLight;
     result.nodes[i].perLight = p;
   }
   // A per-light value that reaches the output without passing a light_sum is an error, reported at
@@ -260,7 +262,7 @@ std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diag
       const NodeDoc& n = graph.nodes[i];
       if (n.op == "light_sum" || !result.nodes[i].perLight) continue;
       for (const auto& [port, v] : n.inputs)
-        if (v.kind == InputValue::Kind::Node && !seen[v.node]) {
+        if (v.kind == InputValue::Kind::Node && v.node >= 0 && !seen[v.node]) {
           seen[v.node] = 1;
           stack.push_back(v.node);
         }

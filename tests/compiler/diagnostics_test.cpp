@@ -89,7 +89,8 @@ const std::vector<Case>& cases() {
       {"NodeIdEmpty", graphWith(R"("": {"op": "texcoord"})", ""),
        "bad.json: /nodes/: error: node id '' is not an identifier ([A-Za-z_][A-Za-z0-9_]*)\n"},
       {"NodeIdTooLong", graphWith("\"" + std::string(300, 'n') + R"(": {"op": "texcoord"})", std::string(300, 'n')),
-       "bad.json: /nodes/" + std::string(300, 'n') + ": error: node id is longer than 256 characters\n"},
+       "bad.json: /nodes/" + std::string(300, 'n') + ": error: node id is longer than 256 characters\n"
+       "bad.json: /output: error: expected a surface or a float4, got float2 from node '" + std::string(300, 'n') + "'\n"},
       {"MissingOp", graphWith(R"("p": {"text": 1})", "p"), "bad.json: /nodes/p/op: error: node needs an 'op'\n"},
       {"UnknownOp", graphWith(R"("c": {"op": "blend"})", "c"), "bad.json: /nodes/c/op: error: unknown op 'blend'\n"},
       {"InternalOpLightField", graphWith(R"("c": {"op": "light_field", "field": "diffuse"})", "c"),
@@ -336,10 +337,23 @@ const std::vector<Case>& cases() {
        "bad.json: /nodes/o/inputs/color: error: expected float4, got float2 (constant)\n"},
       {"TopLevelAndNodeErrors",
        R"({"fenyx": 2, "name": "a b", "extra": 1, "nodes": {"c": {"op": "nope"}}, "output": "c"})",
-       "bad.json: /extra: error: unknown field 'extra' (fields: fenyx, name, nodes, output, comment, description)\n"
        "bad.json: /fenyx: error: unsupported format version (expected the integer 1)\n"
        "bad.json: /name: error: name 'a b' is not an identifier ([A-Za-z_][A-Za-z0-9_]*)\n"
+       "bad.json: /extra: error: unknown field 'extra' (fields: fenyx, name, nodes, output, comment, description)\n"
        "bad.json: /nodes/c/op: error: unknown op 'nope'\n"},
+      // Load errors and type errors of one document come in one run, in document order; what reads
+      // a node with errors ('b' reads 'a') is not reported again.
+      {"LoadAndTypeErrorsInOneRun",
+       graphWith(R"("m": {"op": "add", "inputs": {"a": [1, 2], "b": [1, 2, 3]}}, "a": {"op": "blend"}, "b": {"op": "add", "inputs": {"a": "a", "b": [1, 2, 3]}}, "u": {"op": "sample", "inputs": {"uv": "zz"}}, "o": {"op": "unlit", "inputs": {"color": [1, 2]}})", "o"),
+       "bad.json: /nodes/m/inputs/b: error: expected float2, got float3 (constant)\n"
+       "bad.json: /nodes/a/op: error: unknown op 'blend'\n"
+       "bad.json: /nodes/u/inputs/uv: error: unknown node 'zz'\n"
+       "bad.json: /nodes/u/inputs/texture: error: missing input 'texture' of op 'sample'\n"
+       "bad.json: /nodes/o/inputs/color: error: expected float4, got float2 (constant)\n"},
+      {"LoadErrorsAndACycle",
+       R"({"fenyx": 1, "extra": true, "nodes": {"p": {"op": "add", "inputs": {"a": "q", "b": 1}}, "q": {"op": "add", "inputs": {"a": "p", "b": 1}}}, "output": "p"})",
+       "bad.json: /extra: error: unknown field 'extra' (fields: fenyx, name, nodes, output, comment, description)\n"
+       "bad.json: /nodes/p: error: cycle: 'p' -> 'q' -> 'p'\n"},
   };
   return kCases;
 }
