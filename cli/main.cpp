@@ -29,7 +29,8 @@ namespace {
 // 2 MiB transparent huge pages (MADV_HUGEPAGE, honoured where THP is "madvise" or "always"): the
 // same work then takes a few hundred faults. Memory use does not change (pages are still only
 // backed when touched, in 2 MiB steps); nothing is ever returned to the system before exit.
-// All threads allocate from this heap (one malloc arena). FENYX_HEAP=0 turns it off.
+// All threads allocate from this heap (one malloc arena). Done for `compile` without --cache;
+// FENYX_HEAP=0 turns it off.
 #ifndef FENYX_SANITIZED  // the sanitizers bring their own allocator
 bool addressSpaceToSpare() {
   constexpr rlim_t kEnough = rlim_t(4) << 30;
@@ -63,7 +64,6 @@ void reserveHeap() {}
 }  // namespace
 
 int main(int argc, char** argv) {
-  reserveHeap();
   using namespace fenyx::cli;
   CLI::App app{"fenyx: a shader-graph lighting compiler (JSON material graphs to HLSL, GLSL and SPIR-V)"};
   app.set_version_flag("--version", std::string("fenyx ") + FENYX_VERSION + " (glslang " + fenyx::glslangVersion() + ")");
@@ -111,7 +111,12 @@ int main(int argc, char** argv) {
     app.exit(e);
     return kExitUsage;
   }
-  if (*compileCmd) return runCompile(compile);
+  if (*compileCmd) {
+    // Only where glslang will build its tables: a run with a cache usually compiles nothing, and
+    // there the huge pages' first touches cost more than they save (bench/README.md).
+    if (compile.cacheDir.empty()) reserveHeap();
+    return runCompile(compile);
+  }
   if (*checkCmd) return runCheck(checkGraphs);
   if (*renderCmd) return runRender(render);
   return kExitUsage;
