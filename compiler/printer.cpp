@@ -299,6 +299,27 @@ class FragmentPrinter {
 
   std::string expr(ir::ValueId v) const { return names_[v]; }
 
+  // `e.components`, except that a swizzle of an array element's swizzle composes into one
+  // (`lightAttenuation[li].xyz` then `.x` prints `lightAttenuation[li].x`, not `.xyz.x`).
+  static std::string swizzleOf(const std::string& e, const std::string& components) {
+    const size_t dot = e.rfind('.');
+    if (dot != std::string::npos && dot > 0 && e[dot - 1] == ']') {
+      const std::string inner = e.substr(dot + 1);
+      const bool swizzle = inner.size() >= 2 && inner.size() <= 4 &&
+                           inner.find_first_not_of("xyzw") == std::string::npos;
+      if (swizzle) {
+        std::string composed;
+        for (char c : components) {
+          const size_t index = std::string("xyzw").find(c);
+          if (index >= inner.size()) return e + "." + components;  // cannot happen in a typed graph
+          composed += inner[index];
+        }
+        return e.substr(0, dot + 1) + composed;
+      }
+    }
+    return e + "." + components;
+  }
+
   std::string call(const char* fn, const ir::Inst& inst) const {
     std::string s = std::string(fn) + "(";
     for (int a = 0; a < inst.argc; ++a) s += (a ? ", " : "") + expr(inst.args[a]);
@@ -368,9 +389,9 @@ class FragmentPrinter {
         const ir::Inst& a = m_.insts[inst.args[0]];
         if (componentCount(a.type) == 1)  // a scalar has only x: no swizzle syntax needed
           return inst.field == 1 ? expr(inst.args[0]) : syntax_.splat(inst.type, expr(inst.args[0]));
-        std::string s = expr(inst.args[0]) + ".";
-        for (uint32_t i = 0; i < inst.field; ++i) s += "xyzw"[ir::swizzleComponent(inst.index, int(i))];
-        return s;
+        std::string components;
+        for (uint32_t i = 0; i < inst.field; ++i) components += "xyzw"[ir::swizzleComponent(inst.index, int(i))];
+        return swizzleOf(expr(inst.args[0]), components);
       }
       case Op::Combine: return call(syntax_.typeName(inst.type).c_str(), inst);
       case Op::Sample: {

@@ -116,11 +116,11 @@ void main() {
     // graph node #20 (phong: lightFactor.distance)
     float t40_distance = length(t22_surfaceToLight);
     // graph node #20 (phong: lightFactor.constantTerm)
-    float t41_constantTerm = lightAttenuation[li].xyz.x;
+    float t41_constantTerm = lightAttenuation[li].x;
     // graph node #20 (phong: lightFactor.linearCoefficient)
-    float t42_linearCoefficient = lightAttenuation[li].xyz.y;
+    float t42_linearCoefficient = lightAttenuation[li].y;
     // graph node #20 (phong: lightFactor.quadraticCoefficient)
-    float t43_quadraticCoefficient = lightAttenuation[li].xyz.z;
+    float t43_quadraticCoefficient = lightAttenuation[li].z;
     // graph node #20 (phong: lightFactor.linearTerm)
     float t44_linearTerm = t42_linearCoefficient * t40_distance;
     // graph node #20 (phong: lightFactor.distanceSquared)

@@ -134,11 +134,11 @@ float4 main(PixelInput input) : SV_Target0 {
   // graph node #20 (phong: lightFactor.distance)
   float t49_distance = length(t33_surfaceToLight);
   // graph node #20 (phong: lightFactor.constantTerm)
-  float t50_constantTerm = lightAttenuation[1].xyz.x;
+  float t50_constantTerm = lightAttenuation[1].x;
   // graph node #20 (phong: lightFactor.linearCoefficient)
-  float t51_linearCoefficient = lightAttenuation[1].xyz.y;
+  float t51_linearCoefficient = lightAttenuation[1].y;
   // graph node #20 (phong: lightFactor.quadraticCoefficient)
-  float t52_quadraticCoefficient = lightAttenuation[1].xyz.z;
+  float t52_quadraticCoefficient = lightAttenuation[1].z;
   // graph node #20 (phong: lightFactor.linearTerm)
   float t53_linearTerm = t51_linearCoefficient * t49_distance;
   // graph node #20 (phong: lightFactor.distanceSquared)

@@ -85,11 +85,11 @@ float4 main(PixelInput input) : SV_Target0 {
     // graph node #4 (phong: lightFactor.distance)
     float t24_distance = length(t6_surfaceToLight);
     // graph node #4 (phong: lightFactor.constantTerm)
-    float t25_constantTerm = lightAttenuation[li].xyz.x;
+    float t25_constantTerm = lightAttenuation[li].x;
     // graph node #4 (phong: lightFactor.linearCoefficient)
-    float t26_linearCoefficient = lightAttenuation[li].xyz.y;
+    float t26_linearCoefficient = lightAttenuation[li].y;
     // graph node #4 (phong: lightFactor.quadraticCoefficient)
-    float t27_quadraticCoefficient = lightAttenuation[li].xyz.z;
+    float t27_quadraticCoefficient = lightAttenuation[li].z;
     // graph node #4 (phong: lightFactor.linearTerm)
     float t28_linearTerm = t26_linearCoefficient * t24_distance;
     // graph node #4 (phong: lightFactor.distanceSquared)

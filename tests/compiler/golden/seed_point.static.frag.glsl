@@ -73,11 +73,11 @@ void main() {
   // graph node #4 (phong: lightFactor.distance)
   float t19_distance = length(t3_surfaceToLight);
   // graph node #4 (phong: lightFactor.constantTerm)
-  float t20_constantTerm = lightAttenuation[0].xyz.x;
+  float t20_constantTerm = lightAttenuation[0].x;
   // graph node #4 (phong: lightFactor.linearCoefficient)
-  float t21_linearCoefficient = lightAttenuation[0].xyz.y;
+  float t21_linearCoefficient = lightAttenuation[0].y;
   // graph node #4 (phong: lightFactor.quadraticCoefficient)
-  float t22_quadraticCoefficient = lightAttenuation[0].xyz.z;
+  float t22_quadraticCoefficient = lightAttenuation[0].z;
   // graph node #4 (phong: lightFactor.linearTerm)
   float t23_linearTerm = t21_linearCoefficient * t19_distance;
   // graph node #4 (phong: lightFactor.distanceSquared)

@@ -97,11 +97,11 @@ float4 main(PixelInput input) : SV_Target0 {
     // graph node #9 (phong: lightFactor.distance)
     float t28_distance = length(t10_surfaceToLight);
     // graph node #9 (phong: lightFactor.constantTerm)
-    float t29_constantTerm = lightAttenuation[li].xyz.x;
+    float t29_constantTerm = lightAttenuation[li].x;
     // graph node #9 (phong: lightFactor.linearCoefficient)
-    float t30_linearCoefficient = lightAttenuation[li].xyz.y;
+    float t30_linearCoefficient = lightAttenuation[li].y;
     // graph node #9 (phong: lightFactor.quadraticCoefficient)
-    float t31_quadraticCoefficient = lightAttenuation[li].xyz.z;
+    float t31_quadraticCoefficient = lightAttenuation[li].z;
     // graph node #9 (phong: lightFactor.linearTerm)
     float t32_linearTerm = t30_linearCoefficient * t28_distance;
     // graph node #9 (phong: lightFactor.distanceSquared)

@@ -86,11 +86,11 @@ float4 main(PixelInput input) : SV_Target0 {
   // graph node #9 (phong: lightFactor.distance)
   float t23_distance = length(t7_surfaceToLight);
   // graph node #9 (phong: lightFactor.constantTerm)
-  float t24_constantTerm = lightAttenuation[0].xyz.x;
+  float t24_constantTerm = lightAttenuation[0].x;
   // graph node #9 (phong: lightFactor.linearCoefficient)
-  float t25_linearCoefficient = lightAttenuation[0].xyz.y;
+  float t25_linearCoefficient = lightAttenuation[0].y;
   // graph node #9 (phong: lightFactor.quadraticCoefficient)
-  float t26_quadraticCoefficient = lightAttenuation[0].xyz.z;
+  float t26_quadraticCoefficient = lightAttenuation[0].z;
   // graph node #9 (phong: lightFactor.linearTerm)
   float t27_linearTerm = t25_linearCoefficient * t23_distance;
   // graph node #9 (phong: lightFactor.distanceSquared)

@@ -61,11 +61,11 @@ float4 main(PixelInput input) : SV_Target0 {
     // graph node #10 (light_factor: distance)
     float t13_distance = length(t4_surfaceToLight);
     // graph node #10 (light_factor: constantTerm)
-    float t14_constantTerm = lightAttenuation[li].xyz.x;
+    float t14_constantTerm = lightAttenuation[li].x;
     // graph node #10 (light_factor: linearCoefficient)
-    float t15_linearCoefficient = lightAttenuation[li].xyz.y;
+    float t15_linearCoefficient = lightAttenuation[li].y;
     // graph node #10 (light_factor: quadraticCoefficient)
-    float t16_quadraticCoefficient = lightAttenuation[li].xyz.z;
+    float t16_quadraticCoefficient = lightAttenuation[li].z;
     // graph node #10 (light_factor: linearTerm)
     float t17_linearTerm = t15_linearCoefficient * t13_distance;
     // graph node #10 (light_factor: distanceSquared)

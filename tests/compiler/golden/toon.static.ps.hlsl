@@ -64,11 +64,11 @@ float4 main(PixelInput input) : SV_Target0 {
   // graph node #10 (light_factor: distance)
   float t15_distance = length(t8_surfaceToLight);
   // graph node #10 (light_factor: constantTerm)
-  float t16_constantTerm = lightAttenuation[1].xyz.x;
+  float t16_constantTerm = lightAttenuation[1].x;
   // graph node #10 (light_factor: linearCoefficient)
-  float t17_linearCoefficient = lightAttenuation[1].xyz.y;
+  float t17_linearCoefficient = lightAttenuation[1].y;
   // graph node #10 (light_factor: quadraticCoefficient)
-  float t18_quadraticCoefficient = lightAttenuation[1].xyz.z;
+  float t18_quadraticCoefficient = lightAttenuation[1].z;
   // graph node #10 (light_factor: linearTerm)
   float t19_linearTerm = t17_linearCoefficient * t15_distance;
   // graph node #10 (light_factor: distanceSquared)
