@@ -4,6 +4,7 @@ include(GoogleTest)
 # Where tests find the example graphs and the tools they compare against.
 set(FENYX_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 
+add_subdirectory(common)
 add_subdirectory(compiler)
 add_subdirectory(scene)
 add_subdirectory(vulkan)

@@ -15,7 +15,7 @@ add_executable(compiler_tests
   cli_test.cpp
   cache_test.cpp
 )
-target_link_libraries(compiler_tests PRIVATE fenyx_compiler GTest::gtest_main)
+target_link_libraries(compiler_tests PRIVATE fenyx_compiler fenyx_test_support GTest::gtest_main)
 target_compile_definitions(compiler_tests PRIVATE
   FENYX_SOURCE_DIR="${FENYX_SOURCE_DIR}"
   FENYX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

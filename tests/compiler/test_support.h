@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "compile.h"
+#include "test_common.h"
 
 namespace fenyx::test {
 
@@ -38,31 +39,14 @@ struct SceneLights {
 };
 SceneLights readSceneLights(const fs::path& scene);
 
-std::string readFile(const fs::path& p);
-void writeFile(const fs::path& p, const std::string& contents);
-// Every regular file under `dir` (relative path -> contents).
-std::map<std::string, std::string> readTree(const fs::path& dir);
+// Files, temporary folders and child processes: tests/common.
+using testcommon::ProcessResult;
+using testcommon::readFile;
+using testcommon::readTree;
+using testcommon::TempDir;
+using testcommon::writeFile;
 
-// A fresh directory under the system temp dir, removed with everything in it on destruction.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
-
-// Runs argv[0] with the arguments (no shell), stdout and stderr captured separately.
-struct ProcessResult {
-  int exitCode = -1;  // -1: did not exit normally (signal)
-  int signal = 0;
-  std::string out, err;
-};
+// Runs argv[0] with the arguments (no shell) in cwd, stdout and stderr captured separately.
 ProcessResult run(const std::vector<std::string>& argv, const fs::path& cwd = {});
 
 // The fenyx CLI.

@@ -23,7 +23,7 @@ add_executable(reliability_tests
   ${_fuzz_dir}/target_support.cpp
 )
 target_include_directories(reliability_tests PRIVATE ${_fuzz_dir} ${PROJECT_SOURCE_DIR}/runtime)
-target_link_libraries(reliability_tests PRIVATE fenyx_runtime fenyx_compiler fenyx_scene GTest::gtest_main
+target_link_libraries(reliability_tests PRIVATE fenyx_runtime fenyx_compiler fenyx_scene fenyx_test_support GTest::gtest_main
                       Threads::Threads)
 target_compile_definitions(reliability_tests PRIVATE
   FENYX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "test_common.h"
+
 namespace fenyx::reliability {
 
 namespace fs = std::filesystem;
@@ -17,48 +19,18 @@ namespace fs = std::filesystem;
 inline const fs::path kSourceDir = FENYX_SOURCE_DIR;
 inline const std::string kFenyx = FENYX_BINARY;
 
-std::string readFile(const fs::path& p);
-void writeFile(const fs::path& p, const std::string& contents);
-// Every regular file directly in `dir`, by name.
-std::map<std::string, std::string> readDir(const fs::path& dir);
-
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
-
-struct ChildOptions {
-  std::vector<std::pair<std::string, std::optional<std::string>>> env;  // set (value) or unset (nullopt)
-  std::optional<unsigned long long> fileSizeLimit;                      // RLIMIT_FSIZE, bytes
-  std::optional<unsigned long long> addressSpaceLimit;                  // RLIMIT_AS, bytes
-  bool ignoreSigxfsz = false;  // with fileSizeLimit: a write past it fails with EFBIG instead
-  std::string cwd;
-};
-
-struct ChildResult {
-  int exitCode = -1;    // -1 when killed by a signal
-  int signal = 0;       // the signal that ended it, or 0
-  std::string out, err;
-};
-
-// Runs argv (argv[0] a path, no shell) to completion.
-ChildResult run(const std::vector<std::string>& argv, const ChildOptions& options = {});
-
-// Starts argv with stdout and stderr going to /dev/null; returns its pid.
-pid_t start(const std::vector<std::string>& argv, const ChildOptions& options = {});
-// Waits for pid; returns the wait status.
-int waitFor(pid_t pid);
-
-// stderr split into lines (without the newlines).
-std::vector<std::string> lines(const std::string& text);
+// Files, temporary folders and child processes: tests/common.
+using testcommon::lines;
+using testcommon::readDir;
+using testcommon::readFile;
+using testcommon::readTree;
+using testcommon::run;
+using testcommon::start;
+using testcommon::TempDir;
+using testcommon::waitFor;
+using testcommon::writeFile;
+using ChildOptions = testcommon::ProcessOptions;
+using ChildResult = testcommon::ProcessResult;
 
 // The example graphs (graphs/*.json, not scenes), sorted.
 std::vector<fs::path> exampleGraphs();

@@ -133,39 +133,6 @@ RenderResult RenderFixture::renderOk(const std::string& scenePath, const PathCas
   return r;
 }
 
-// ---- Temporary files -------------------------------------------------------------------------------
-
-TempDir::TempDir() {
-  static std::atomic<unsigned> counter{0};
-  std::random_device rd;
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    std::ostringstream name;
-    name << "fenyx-render-tests-" << ::getpid() << "-" << counter++ << "-" << std::hex << rd();
-    fs::path p = fs::temp_directory_path() / name.str();
-    std::error_code ec;
-    if (fs::create_directory(p, ec)) {
-      path_ = p;
-      return;
-    }
-  }
-  throw std::runtime_error("cannot create a temporary directory");
-}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  fs::remove_all(path_, ec);
-}
-
-std::string TempDir::write(const std::string& name, const std::string& text) const {
-  const fs::path p = path_ / name;
-  fs::create_directories(p.parent_path());
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + p.string());
-  return p.string();
-}
-
 std::string sourceDir() { return FENYX_SOURCE_DIR; }
 std::string failureDir() { return FENYX_RENDER_FAILURE_DIR; }
 std::string fenyxCli() { return FENYX_CLI; }

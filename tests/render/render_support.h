@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "test_common.h"
 #include "image/image.h"
 #include "render/render.h"
 
@@ -58,22 +59,17 @@ class RenderFixture : public ::testing::Test {
 
 // ---- Temporary files -------------------------------------------------------------------------------
 
-// A fresh directory under temp_directory_path(), removed with everything in it on destruction.
-class TempDir {
+// tests/common's temporary directory, with the file helpers these tests use.
+class TempDir : public testcommon::TempDir {
  public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  std::string file(const std::string& name) const { return (path() / name).string(); }
   // Writes text (or a JSON document) to name and returns the full path.
-  std::string write(const std::string& name, const std::string& text) const;
+  std::string write(const std::string& name, const std::string& text) const {
+    testcommon::writeFile(path() / name, text);
+    return file(name);
+  }
   std::string write(const std::string& name, const char* text) const { return write(name, std::string(text)); }
   std::string write(const std::string& name, const Json& doc) const { return write(name, doc.dump(2)); }
-
- private:
-  std::filesystem::path path_;
 };
 
 std::string sourceDir();    // the repository root
