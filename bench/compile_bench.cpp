@@ -31,12 +31,17 @@ namespace {
 
 bool gCompiledInProcess = false;  // glslang has built its tables in this process
 
-const char* kGlslFragment = "#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(1.0); }\n";
+const char* kGlslFragment =
+    "#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(1.0); }\n";
 const char* kHlslFragment = "float4 main() : SV_Target0 { return float4(1, 1, 1, 1); }\n";
 
-fs::path graphsDir() { return fs::path(FENYX_SOURCE_DIR) / "graphs"; }
+fs::path graphsDir() {
+  return fs::path(FENYX_SOURCE_DIR) / "graphs";
+}
 
-std::string langName(Language l) { return l == Language::Glsl ? "glsl" : "hlsl"; }
+std::string langName(Language l) {
+  return l == Language::Glsl ? "glsl" : "hlsl";
+}
 
 // ---- First use: glslang builds the built-in symbol tables of a (language, version) on its first
 // parse in a process, under one global lock. Each iteration forks a child that compiles a trivial
@@ -44,7 +49,8 @@ std::string langName(Language l) { return l == Language::Glsl ? "glsl" : "hlsl";
 enum class FirstUse { ForkOnly, Glsl, Hlsl, BothOneThread, BothTwoThreads, BothTwoProcesses };
 
 void compileTrivial(Language l) {
-  const SpirvResult r = glslangToSpirv(l == Language::Glsl ? kGlslFragment : kHlslFragment, Stage::Fragment, l);
+  const SpirvResult r =
+      glslangToSpirv(l == Language::Glsl ? kGlslFragment : kHlslFragment, Stage::Fragment, l);
   if (!r.ok) _exit(1);
 }
 
@@ -68,7 +74,8 @@ bool waitAll(std::initializer_list<pid_t> pids) {
 
 void BM_GlslangFirstUse(benchmark::State& state, FirstUse what) {
   if (gCompiledInProcess) {
-    state.SkipWithError("glslang already built its tables in this process: run the FirstUse benchmarks first");
+    state.SkipWithError(
+        "glslang already built its tables in this process: run the FirstUse benchmarks first");
     return;
   }
   double childCpu = 0;
@@ -78,9 +85,15 @@ void BM_GlslangFirstUse(benchmark::State& state, FirstUse what) {
     const auto start = std::chrono::steady_clock::now();
     bool ok = true;
     switch (what) {
-      case FirstUse::ForkOnly: ok = waitAll({spawn([] {})}); break;
-      case FirstUse::Glsl: ok = waitAll({spawn([] { compileTrivial(Language::Glsl); })}); break;
-      case FirstUse::Hlsl: ok = waitAll({spawn([] { compileTrivial(Language::Hlsl); })}); break;
+      case FirstUse::ForkOnly:
+        ok = waitAll({spawn([] {})});
+        break;
+      case FirstUse::Glsl:
+        ok = waitAll({spawn([] { compileTrivial(Language::Glsl); })});
+        break;
+      case FirstUse::Hlsl:
+        ok = waitAll({spawn([] { compileTrivial(Language::Hlsl); })});
+        break;
       case FirstUse::BothOneThread:
         ok = waitAll({spawn([] {
           compileTrivial(Language::Glsl);
@@ -95,14 +108,16 @@ void BM_GlslangFirstUse(benchmark::State& state, FirstUse what) {
         })});
         break;
       case FirstUse::BothTwoProcesses:
-        ok = waitAll({spawn([] { compileTrivial(Language::Glsl); }), spawn([] { compileTrivial(Language::Hlsl); })});
+        ok = waitAll(
+            {spawn([] { compileTrivial(Language::Glsl); }), spawn([] { compileTrivial(Language::Hlsl); })});
         break;
     }
     if (!ok) state.SkipWithError("child failed");
     state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     getrusage(RUSAGE_CHILDREN, &after);
     auto seconds = [](const timeval& t) { return double(t.tv_sec) + double(t.tv_usec) / 1e6; };
-    childCpu += seconds(after.ru_utime) + seconds(after.ru_stime) - seconds(before.ru_utime) - seconds(before.ru_stime);
+    childCpu += seconds(after.ru_utime) + seconds(after.ru_stime) - seconds(before.ru_utime) -
+                seconds(before.ru_stime);
   }
   // CPU time of the children (user + system): what the tables cost whatever else runs.
   state.counters["child_cpu_ms"] = benchmark::Counter(childCpu * 1000 / double(state.iterations()));
@@ -239,12 +254,22 @@ void BM_Scale(benchmark::State& state) {
     if (!r.output) state.SkipWithError("compile failed");
   }
   state.counters["nodes"] = nodes;
-  state.counters["us_per_node"] = benchmark::Counter(double(nodes), benchmark::Counter::kIsIterationInvariantRate |
-                                                                          benchmark::Counter::kInvert);
+  state.counters["us_per_node"] = benchmark::Counter(
+      double(nodes), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 // One stage of the 10,000-node graph at a time, to show which part grows how.
-enum class ScaleStage { Load, Passes, PrintGlsl, PrintHlsl, GlslangGlsl, GlslangHlsl, OptimizeGlsl, OptimizeHlsl, ValidateGlsl };
+enum class ScaleStage {
+  Load,
+  Passes,
+  PrintGlsl,
+  PrintHlsl,
+  GlslangGlsl,
+  GlslangHlsl,
+  OptimizeGlsl,
+  OptimizeHlsl,
+  ValidateGlsl
+};
 
 void BM_ScaleStage(benchmark::State& state, ScaleStage what) {
   gCompiledInProcess = true;
@@ -267,12 +292,24 @@ void BM_ScaleStage(benchmark::State& state, ScaleStage what) {
   optimizeSpirv(optimizedGlsl, Language::Glsl, log);
   for (auto _ : state) {
     switch (what) {
-      case ScaleStage::Load: benchmark::DoNotOptimize(loadMaterial(path, diags)); break;
-      case ScaleStage::Passes: benchmark::DoNotOptimize(passes::runPipeline(m->module, pipelineOptions())); break;
-      case ScaleStage::PrintGlsl: benchmark::DoNotOptimize(printFragmentStage(optimized, layout, Language::Glsl)); break;
-      case ScaleStage::PrintHlsl: benchmark::DoNotOptimize(printFragmentStage(optimized, layout, Language::Hlsl)); break;
-      case ScaleStage::GlslangGlsl: benchmark::DoNotOptimize(glslangToSpirv(glsl, Stage::Fragment, Language::Glsl)); break;
-      case ScaleStage::GlslangHlsl: benchmark::DoNotOptimize(glslangToSpirv(hlsl, Stage::Fragment, Language::Hlsl)); break;
+      case ScaleStage::Load:
+        benchmark::DoNotOptimize(loadMaterial(path, diags));
+        break;
+      case ScaleStage::Passes:
+        benchmark::DoNotOptimize(passes::runPipeline(m->module, pipelineOptions()));
+        break;
+      case ScaleStage::PrintGlsl:
+        benchmark::DoNotOptimize(printFragmentStage(optimized, layout, Language::Glsl));
+        break;
+      case ScaleStage::PrintHlsl:
+        benchmark::DoNotOptimize(printFragmentStage(optimized, layout, Language::Hlsl));
+        break;
+      case ScaleStage::GlslangGlsl:
+        benchmark::DoNotOptimize(glslangToSpirv(glsl, Stage::Fragment, Language::Glsl));
+        break;
+      case ScaleStage::GlslangHlsl:
+        benchmark::DoNotOptimize(glslangToSpirv(hlsl, Stage::Fragment, Language::Hlsl));
+        break;
       case ScaleStage::OptimizeGlsl:
       case ScaleStage::OptimizeHlsl: {
         std::vector<uint32_t> words = what == ScaleStage::OptimizeGlsl ? glslWords : hlslWords;
@@ -280,7 +317,9 @@ void BM_ScaleStage(benchmark::State& state, ScaleStage what) {
         benchmark::DoNotOptimize(words.data());
         break;
       }
-      case ScaleStage::ValidateGlsl: validateSpirv(optimizedGlsl, log); break;
+      case ScaleStage::ValidateGlsl:
+        validateSpirv(optimizedGlsl, log);
+        break;
     }
   }
 }
@@ -288,16 +327,22 @@ void BM_ScaleStage(benchmark::State& state, ScaleStage what) {
 void registerAll() {
   using benchmark::RegisterBenchmark;
   const std::pair<const char*, FirstUse> firstUse[] = {
-      {"fork_only", FirstUse::ForkOnly},          {"glsl", FirstUse::Glsl},
-      {"hlsl", FirstUse::Hlsl},                   {"glsl_then_hlsl_one_thread", FirstUse::BothOneThread},
-      {"glsl_hlsl_two_threads", FirstUse::BothTwoThreads}, {"glsl_hlsl_two_processes", FirstUse::BothTwoProcesses}};
+      {"fork_only", FirstUse::ForkOnly},
+      {"glsl", FirstUse::Glsl},
+      {"hlsl", FirstUse::Hlsl},
+      {"glsl_then_hlsl_one_thread", FirstUse::BothOneThread},
+      {"glsl_hlsl_two_threads", FirstUse::BothTwoThreads},
+      {"glsl_hlsl_two_processes", FirstUse::BothTwoProcesses}};
   for (const auto& [name, what] : firstUse)
     RegisterBenchmark((std::string("BM_GlslangFirstUse/") + name).c_str(), BM_GlslangFirstUse, what)
-        ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(7);
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(7);
 
   std::vector<std::string> graphs;
   for (const auto& e : fs::directory_iterator(graphsDir()))
-    if (e.path().extension() == ".json" && e.path().stem().extension() != ".scene") graphs.push_back(e.path().stem().string());
+    if (e.path().extension() == ".json" && e.path().stem().extension() != ".scene")
+      graphs.push_back(e.path().stem().string());
   std::sort(graphs.begin(), graphs.end());
   const auto us = benchmark::kMicrosecond;
   for (const std::string& g : graphs) {
@@ -305,33 +350,49 @@ void registerAll() {
     RegisterBenchmark(("BM_Passes/" + g).c_str(), BM_Passes, g)->Unit(us);
     RegisterBenchmark(("BM_Layout/" + g).c_str(), BM_Layout, g)->Unit(us);
     for (Language l : {Language::Glsl, Language::Hlsl})
-      RegisterBenchmark(("BM_PrintFragment/" + g + "/" + langName(l)).c_str(), BM_PrintFragment, g, l)->Unit(us);
+      RegisterBenchmark(("BM_PrintFragment/" + g + "/" + langName(l)).c_str(), BM_PrintFragment, g, l)
+          ->Unit(us);
   }
   for (Language l : {Language::Glsl, Language::Hlsl})
     RegisterBenchmark(("BM_PrintVertex/" + langName(l)).c_str(), BM_PrintVertex, l)->Unit(us);
   for (Language l : {Language::Glsl, Language::Hlsl})
-    RegisterBenchmark(("BM_Glslang/vertex/" + langName(l)).c_str(), BM_Glslang, std::string("seed_phong"), l, Stage::Vertex)
+    RegisterBenchmark(("BM_Glslang/vertex/" + langName(l)).c_str(), BM_Glslang, std::string("seed_phong"), l,
+                      Stage::Vertex)
         ->Unit(us);
   for (const std::string& g : graphs)
     for (Language l : {Language::Glsl, Language::Hlsl}) {
-      RegisterBenchmark(("BM_Glslang/" + g + "/" + langName(l)).c_str(), BM_Glslang, g, l, Stage::Fragment)->Unit(us);
-      RegisterBenchmark(("BM_SpirvOptimize/" + g + "/" + langName(l)).c_str(), BM_SpirvOptimize, g, l)->Unit(us);
-      RegisterBenchmark(("BM_SpirvValidate/" + g + "/" + langName(l)).c_str(), BM_SpirvValidate, g, l)->Unit(us);
+      RegisterBenchmark(("BM_Glslang/" + g + "/" + langName(l)).c_str(), BM_Glslang, g, l, Stage::Fragment)
+          ->Unit(us);
+      RegisterBenchmark(("BM_SpirvOptimize/" + g + "/" + langName(l)).c_str(), BM_SpirvOptimize, g, l)
+          ->Unit(us);
+      RegisterBenchmark(("BM_SpirvValidate/" + g + "/" + langName(l)).c_str(), BM_SpirvValidate, g, l)
+          ->Unit(us);
     }
-  for (const std::string& g : graphs) RegisterBenchmark(("BM_CompileMaterial/" + g).c_str(), BM_CompileMaterial, g)->Unit(us);
+  for (const std::string& g : graphs)
+    RegisterBenchmark(("BM_CompileMaterial/" + g).c_str(), BM_CompileMaterial, g)->Unit(us);
 
   benchmark::RegisterBenchmark("BM_Scale", BM_Scale)
-      ->Arg(1000)->Arg(2500)->Arg(5000)->Arg(10000)->Arg(20000)
-      ->Unit(benchmark::kMillisecond)->MinTime(1.0);
-  const std::pair<const char*, ScaleStage> stages[] = {
-      {"load", ScaleStage::Load},           {"passes", ScaleStage::Passes},
-      {"print_glsl", ScaleStage::PrintGlsl}, {"print_hlsl", ScaleStage::PrintHlsl},
-      {"glslang_glsl", ScaleStage::GlslangGlsl}, {"glslang_hlsl", ScaleStage::GlslangHlsl},
-      {"optimize_glsl", ScaleStage::OptimizeGlsl}, {"optimize_hlsl", ScaleStage::OptimizeHlsl},
-      {"validate_glsl", ScaleStage::ValidateGlsl}};
+      ->Arg(1000)
+      ->Arg(2500)
+      ->Arg(5000)
+      ->Arg(10000)
+      ->Arg(20000)
+      ->Unit(benchmark::kMillisecond)
+      ->MinTime(1.0);
+  const std::pair<const char*, ScaleStage> stages[] = {{"load", ScaleStage::Load},
+                                                       {"passes", ScaleStage::Passes},
+                                                       {"print_glsl", ScaleStage::PrintGlsl},
+                                                       {"print_hlsl", ScaleStage::PrintHlsl},
+                                                       {"glslang_glsl", ScaleStage::GlslangGlsl},
+                                                       {"glslang_hlsl", ScaleStage::GlslangHlsl},
+                                                       {"optimize_glsl", ScaleStage::OptimizeGlsl},
+                                                       {"optimize_hlsl", ScaleStage::OptimizeHlsl},
+                                                       {"validate_glsl", ScaleStage::ValidateGlsl}};
   for (const auto& [name, what] : stages)
     RegisterBenchmark((std::string("BM_ScaleStage/") + name).c_str(), BM_ScaleStage, what)
-        ->Arg(10000)->Arg(20000)->Unit(benchmark::kMillisecond);
+        ->Arg(10000)
+        ->Arg(20000)
+        ->Unit(benchmark::kMillisecond);
 }
 
 }  // namespace

@@ -22,9 +22,12 @@ int main(int argc, char** argv) {
   std::vector<int> scales;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
-    if (flag == "--batch") batch = std::atoi(argv[i + 1]);
-    else if (flag == "--textures") textures = fs::absolute(argv[i + 1]).string();
-    else if (flag == "--scale") scales.push_back(std::atoi(argv[i + 1]));
+    if (flag == "--batch")
+      batch = std::atoi(argv[i + 1]);
+    else if (flag == "--textures")
+      textures = fs::absolute(argv[i + 1]).string();
+    else if (flag == "--scale")
+      scales.push_back(std::atoi(argv[i + 1]));
   }
   auto write = [](const fs::path& path, const std::string& text) {
     fs::create_directories(path.parent_path());
@@ -35,6 +38,7 @@ int main(int argc, char** argv) {
     std::snprintf(name, sizeof name, "batch_%03d.json", i);
     write(dir / "batch" / name, fenyx::bench::batchMaterial(i, textures));
   }
-  for (int n : scales) write(dir / "scale" / ("scale_" + std::to_string(n) + ".json"), fenyx::bench::scaleGraph(n));
+  for (int n : scales)
+    write(dir / "scale" / ("scale_" + std::to_string(n) + ".json"), fenyx::bench::scaleGraph(n));
   return 0;
 }

@@ -10,7 +10,9 @@ namespace fenyx::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
 
 struct Buffer {
   VkBuffer buffer = VK_NULL_HANDLE;
@@ -100,8 +102,8 @@ struct MinimalDraw::Impl {
     VkMemoryAllocateInfo alloc{};
     alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
     alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex =
-        memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    alloc.memoryTypeIndex = memoryType(
+        req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     if (vkAllocateMemory(device, &alloc, nullptr, &out->memory) != VK_SUCCESS ||
         vkBindBufferMemory(device, out->buffer, out->memory, 0) != VK_SUCCESS ||
         vkMapMemory(device, out->memory, 0, VK_WHOLE_SIZE, 0, &out->mapped) != VK_SUCCESS)
@@ -241,10 +243,13 @@ struct MinimalDraw::Impl {
     passInfo.pSubpasses = &subpass;
     passInfo.dependencyCount = 1;
     passInfo.pDependencies = &dependency;
-    if (vkCreateRenderPass(device, &passInfo, nullptr, &renderPass) != VK_SUCCESS) return fail("vkCreateRenderPass");
-    if (!image(VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+    if (vkCreateRenderPass(device, &passInfo, nullptr, &renderPass) != VK_SUCCESS)
+      return fail("vkCreateRenderPass");
+    if (!image(VK_FORMAT_R8G8B8A8_UNORM,
+               VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                VK_IMAGE_ASPECT_COLOR_BIT, &color) ||
-        !image(VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT, &depth))
+        !image(VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT,
+               &depth))
       return fail("target images");
     VkImageView views[2] = {color.view, depth.view};
     VkFramebufferCreateInfo fbInfo{};
@@ -255,26 +260,29 @@ struct MinimalDraw::Impl {
     fbInfo.width = width;
     fbInfo.height = height;
     fbInfo.layers = 1;
-    if (vkCreateFramebuffer(device, &fbInfo, nullptr, &framebuffer) != VK_SUCCESS) return fail("vkCreateFramebuffer");
+    if (vkCreateFramebuffer(device, &fbInfo, nullptr, &framebuffer) != VK_SUCCESS)
+      return fail("vkCreateFramebuffer");
 
     // Pipeline.
     start = Clock::now();
     std::vector<VkDescriptorSetLayoutBinding> bindings;
     for (const UniformBuffer& u : r.uniforms) {
-      const VkShaderStageFlags stages = (u.vertex ? VK_SHADER_STAGE_VERTEX_BIT : 0) |
-                                        (u.fragment ? VK_SHADER_STAGE_FRAGMENT_BIT : 0);
+      const VkShaderStageFlags stages =
+          (u.vertex ? VK_SHADER_STAGE_VERTEX_BIT : 0) | (u.fragment ? VK_SHADER_STAGE_FRAGMENT_BIT : 0);
       if (stages) bindings.push_back({u.binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr});
     }
     VkDescriptorSetLayoutCreateInfo setInfo{};
     setInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
     setInfo.bindingCount = uint32_t(bindings.size());
     setInfo.pBindings = bindings.data();
-    if (vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout) != VK_SUCCESS) return fail("set layout");
+    if (vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout) != VK_SUCCESS)
+      return fail("set layout");
     VkPipelineLayoutCreateInfo layoutInfo{};
     layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
     layoutInfo.setLayoutCount = 1;
     layoutInfo.pSetLayouts = &setLayout;
-    if (vkCreatePipelineLayout(device, &layoutInfo, nullptr, &pipelineLayout) != VK_SUCCESS) return fail("layout");
+    if (vkCreatePipelineLayout(device, &layoutInfo, nullptr, &pipelineLayout) != VK_SUCCESS)
+      return fail("layout");
     VkShaderModule modules[2]{};
     const std::vector<uint32_t>* code[2] = {&r.vertexSpirv, &r.fragmentSpirv};
     for (int i = 0; i < 2; ++i) {
@@ -282,7 +290,8 @@ struct MinimalDraw::Impl {
       info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
       info.codeSize = code[i]->size() * 4;
       info.pCode = code[i]->data();
-      if (vkCreateShaderModule(device, &info, nullptr, &modules[i]) != VK_SUCCESS) return fail("shader module");
+      if (vkCreateShaderModule(device, &info, nullptr, &modules[i]) != VK_SUCCESS)
+        return fail("shader module");
     }
     VkPipelineShaderStageCreateInfo stages[2]{};
     stages[0].sType = stages[1].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
@@ -293,9 +302,10 @@ struct MinimalDraw::Impl {
     stages[1].module = modules[1];
     stages[1].pName = r.fragmentEntry.c_str();
     VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
-    VkVertexInputAttributeDescription attributes[3] = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
-                                                       {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
-                                                       {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)}};
+    VkVertexInputAttributeDescription attributes[3] = {
+        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
+        {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+        {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)}};
     VkPipelineVertexInputStateCreateInfo vertexInput{};
     vertexInput.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
     vertexInput.vertexBindingDescriptionCount = 1;
@@ -354,8 +364,8 @@ struct MinimalDraw::Impl {
     // Buffers and the descriptor set.
     const Mesh& mesh = *r.mesh;
     indexCount = uint32_t(mesh.indices.size());
-    if (!buffer(mesh.vertices.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, mesh.vertices.data(),
-                &vertices) ||
+    if (!buffer(mesh.vertices.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                mesh.vertices.data(), &vertices) ||
         !buffer(mesh.indices.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, mesh.indices.data(), &indices) ||
         !buffer(VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, nullptr, &readback))
       return fail("buffers");
@@ -364,13 +374,15 @@ struct MinimalDraw::Impl {
       if (!buffer(r.uniforms[i].bytes.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, r.uniforms[i].bytes.data(),
                   &uniforms[i]))
         return fail("uniform buffer");
-    VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uint32_t(std::max<size_t>(1, bindings.size()))};
+    VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                  uint32_t(std::max<size_t>(1, bindings.size()))};
     VkDescriptorPoolCreateInfo poolInfo{};
     poolInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
     poolInfo.maxSets = 1;
     poolInfo.poolSizeCount = 1;
     poolInfo.pPoolSizes = &poolSize;
-    if (vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool) != VK_SUCCESS) return fail("descriptor pool");
+    if (vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool) != VK_SUCCESS)
+      return fail("descriptor pool");
     VkDescriptorSetAllocateInfo setAlloc{};
     setAlloc.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
     setAlloc.descriptorPool = pool;
@@ -398,7 +410,8 @@ struct MinimalDraw::Impl {
     cmdPool.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO;
     cmdPool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     cmdPool.queueFamilyIndex = family;
-    if (vkCreateCommandPool(device, &cmdPool, nullptr, &commandPool) != VK_SUCCESS) return fail("command pool");
+    if (vkCreateCommandPool(device, &cmdPool, nullptr, &commandPool) != VK_SUCCESS)
+      return fail("command pool");
     VkCommandBufferAllocateInfo cmdAlloc{};
     cmdAlloc.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
     cmdAlloc.commandPool = commandPool;
@@ -450,7 +463,8 @@ struct MinimalDraw::Impl {
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {width, height, 1};
-    vkCmdCopyImageToBuffer(cmd, color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.buffer, 1, &region);
+    vkCmdCopyImageToBuffer(cmd, color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.buffer, 1,
+                           &region);
     VkBufferMemoryBarrier barrier{};
     barrier.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
     barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
@@ -458,8 +472,8 @@ struct MinimalDraw::Impl {
     barrier.srcQueueFamilyIndex = barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     barrier.buffer = readback.buffer;
     barrier.size = VK_WHOLE_SIZE;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &barrier,
-                         0, nullptr);
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1,
+                         &barrier, 0, nullptr);
     vkEndCommandBuffer(cmd);
     submitAndWait();
     std::vector<uint8_t> out(size_t(width) * height * 4);
@@ -484,10 +498,20 @@ double MinimalDraw::timeInstanceAndDevice() {
   return impl.initDevice(&error) ? impl.instanceMs : -1;
 }
 
-double MinimalDraw::instanceMs() const { return impl_->instanceMs; }
-double MinimalDraw::firstFrameMs() const { return impl_->firstFrameMs; }
-double MinimalDraw::pipelineMs() const { return impl_->pipelineMs; }
-double MinimalDraw::frameMs() { return impl_->frame(); }
-std::vector<uint8_t> MinimalDraw::readback(double* ms) { return impl_->copyOut(ms); }
+double MinimalDraw::instanceMs() const {
+  return impl_->instanceMs;
+}
+double MinimalDraw::firstFrameMs() const {
+  return impl_->firstFrameMs;
+}
+double MinimalDraw::pipelineMs() const {
+  return impl_->pipelineMs;
+}
+double MinimalDraw::frameMs() {
+  return impl_->frame();
+}
+std::vector<uint8_t> MinimalDraw::readback(double* ms) {
+  return impl_->copyOut(ms);
+}
 
 }  // namespace fenyx::bench

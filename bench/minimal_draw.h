@@ -34,8 +34,8 @@ class MinimalDraw {
   // Creates and destroys only the instance and the device; the milliseconds creation took, or -1.
   static double timeInstanceAndDevice();
   ~MinimalDraw();
-  double instanceMs() const;  // instance + device creation
-  double pipelineMs() const;  // shader modules + descriptor set layout + pipeline layout + pipeline
+  double instanceMs() const;    // instance + device creation
+  double pipelineMs() const;    // shader modules + descriptor set layout + pipeline layout + pipeline
   double firstFrameMs() const;  // the frame create() draws once, right after the pipeline
   // Records, submits and waits for one frame (what the runtime's Timings::frameMs measures).
   double frameMs();

@@ -96,7 +96,8 @@ const Prepared& prepared() {
     vk::MaterialLayout layout;
     std::vector<std::vector<uint8_t>> blocks;
     std::string error;
-    if (!vk::parseLayout(p->layout, &layout, &error) || !vk::fillUniformBlocks(layout, q.uniforms, &blocks, &error))
+    if (!vk::parseLayout(p->layout, &layout, &error) ||
+        !vk::fillUniformBlocks(layout, q.uniforms, &blocks, &error))
       throw std::runtime_error(error);
     bench::MinimalDrawRequest& m = p->minimal;
     m.vertexSpirv = p->compiled.glslVertexSpirv;
@@ -104,7 +105,8 @@ const Prepared& prepared() {
     m.vertexEntry = layout.vertexEntry;
     m.fragmentEntry = layout.fragmentEntry;
     for (size_t i = 0; i < layout.uniformBlocks.size(); ++i)
-      m.uniforms.push_back({layout.uniformBlocks[i].binding, (layout.uniformBlocks[i].stages & vk::kStageVertex) != 0,
+      m.uniforms.push_back({layout.uniformBlocks[i].binding,
+                            (layout.uniformBlocks[i].stages & vk::kStageVertex) != 0,
                             (layout.uniformBlocks[i].stages & vk::kStageFragment) != 0, blocks[i]});
     m.mesh = &p->scene.mesh;
     m.width = q.width;
@@ -144,7 +146,8 @@ void BM_InstanceFirstUse(benchmark::State& state, bool fenyxRuntime) {
         const auto start = std::chrono::steady_clock::now();
         std::string error;
         auto c = vk::Context::create({}, &error);
-        if (c) ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        if (c)
+          ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       } else {
         ms = bench::MinimalDraw::timeInstanceAndDevice();
       }
@@ -242,14 +245,23 @@ void BM_FrameVsMinimal(benchmark::State& state) {
 
 int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("BM_InstanceFirstUse/fenyx", BM_InstanceFirstUse, true)
-      ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(7);
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(7);
   benchmark::RegisterBenchmark("BM_InstanceFirstUse/minimal", BM_InstanceFirstUse, false)
-      ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(7);
-  benchmark::RegisterBenchmark("BM_RenderScene/glsl", BM_RenderScene, RenderPath::Glsl)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("BM_RenderScene/hlsl", BM_RenderScene, RenderPath::Hlsl)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("BM_RenderScene/cpu", BM_RenderScene, RenderPath::Cpu)->Unit(benchmark::kMillisecond);
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(7);
+  benchmark::RegisterBenchmark("BM_RenderScene/glsl", BM_RenderScene, RenderPath::Glsl)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_RenderScene/hlsl", BM_RenderScene, RenderPath::Hlsl)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_RenderScene/cpu", BM_RenderScene, RenderPath::Cpu)
+      ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_FrameVsMinimal/sphere512", BM_FrameVsMinimal)
-      ->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond)
+      ->MinTime(2.0);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

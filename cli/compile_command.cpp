@@ -60,8 +60,9 @@ void finish(const std::string& graph, const CompileOptions& options, CompileResu
       if (direct.status == CompileStatus::Ok) {  // not reproducible: report the first log line
         direct.status = CompileStatus::InternalError;
         direct.output.reset();
-        direct.diags.error(graph, "", "internal compiler error: a generated stage does not compile: " +
-                                          stage.log.substr(0, stage.log.find('\n')));
+        direct.diags.error(graph, "",
+                           "internal compiler error: a generated stage does not compile: " +
+                               stage.log.substr(0, stage.log.find('\n')));
       }
       r = std::move(direct);
       return;
@@ -109,7 +110,9 @@ std::vector<OutputFile> changedOnly(std::vector<OutputFile> files) {
   return files;
 }
 
-int exitCodeOf(CompileStatus s) { return s == CompileStatus::Ok ? kExitOk : s == CompileStatus::InputError ? kExitInput : kExitInternal; }
+int exitCodeOf(CompileStatus s) {
+  return s == CompileStatus::Ok ? kExitOk : s == CompileStatus::InputError ? kExitInput : kExitInternal;
+}
 
 }  // namespace
 
@@ -168,8 +171,8 @@ int runCompile(const CompileArgs& args) {
         const CompiledMaterial& m = *results[i].output;
         const std::string* sources[4] = {&m.vertexGlsl, &m.fragmentGlsl, &m.vertexHlsl, &m.fragmentHlsl};
         for (int k = 0; k < 4; ++k) {
-          StageJob job{*sources[k], k % 2 ? Stage::Fragment : Stage::Vertex, k < 2 ? Language::Glsl : Language::Hlsl,
-                       options.optimize};
+          StageJob job{*sources[k], k % 2 ? Stage::Fragment : Stage::Vertex,
+                       k < 2 ? Language::Glsl : Language::Hlsl, options.optimize};
           compiler.get(std::move(job), [&, i, k](const SpirvResult& r) {
             stages[i].results[size_t(k)] = r;
             if (--stages[i].remaining == 0) stages[i].ready.set_value();
@@ -212,8 +215,8 @@ int runCompile(const CompileArgs& args) {
                  helper ? " (HLSL in a helper process)" : "");
     if (cache) {
       const SpirvCache::Stats st = cache->stats();
-      std::fprintf(stderr, "fenyx: cache: %zu hits, %zu misses, %zu corrupt, %zu stored, %zu not stored\n", st.hits,
-                   st.misses, st.corrupt, st.stored, st.storeFailures);
+      std::fprintf(stderr, "fenyx: cache: %zu hits, %zu misses, %zu corrupt, %zu stored, %zu not stored\n",
+                   st.hits, st.misses, st.corrupt, st.stored, st.storeFailures);
     }
   }
   return worst;

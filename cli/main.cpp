@@ -46,13 +46,14 @@ void reserveHeap() {
   if (!addressSpaceToSpare()) return;  // under a memory limit, reserve nothing
   constexpr size_t kPiece = size_t(16) << 20, kPieces = 16, kHuge = size_t(2) << 20;  // 256 MiB
   mallopt(M_ARENA_MAX, 1);
-  mallopt(M_MMAP_THRESHOLD, int(2 * kPiece));              // pieces come from the heap, not mmap
-  mallopt(M_TRIM_THRESHOLD, int(2 * kPiece * kPieces));    // and it is not given back when freed
+  mallopt(M_MMAP_THRESHOLD, int(2 * kPiece));            // pieces come from the heap, not mmap
+  mallopt(M_TRIM_THRESHOLD, int(2 * kPiece * kPieces));  // and it is not given back when freed
   mallopt(M_TOP_PAD, int(kHuge));
   void* pieces[kPieces] = {};
   for (void*& p : pieces) p = std::malloc(kPiece);
   const uintptr_t first = uintptr_t(pieces[0]), last = uintptr_t(pieces[kPieces - 1]);
-  const bool contiguous = pieces[0] && pieces[kPieces - 1] && last > first && last - first < 2 * kPiece * kPieces;
+  const bool contiguous =
+      pieces[0] && pieces[kPieces - 1] && last > first && last - first < 2 * kPiece * kPieces;
   const uintptr_t begin = (first + kHuge - 1) & ~(kHuge - 1), end = (last + kPiece) & ~(kHuge - 1);
   for (void* p : pieces) std::free(p);
   if (contiguous && end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
@@ -66,16 +67,19 @@ void reserveHeap() {}
 int main(int argc, char** argv) {
   using namespace fenyx::cli;
   CLI::App app{"fenyx: a shader-graph lighting compiler (JSON material graphs to HLSL, GLSL and SPIR-V)"};
-  app.set_version_flag("--version", std::string("fenyx ") + FENYX_VERSION + " (glslang " + fenyx::glslangVersion() + ")");
+  app.set_version_flag("--version",
+                       std::string("fenyx ") + FENYX_VERSION + " (glslang " + fenyx::glslangVersion() + ")");
   app.require_subcommand(1);
 
   CompileArgs compile;
-  CLI::App* compileCmd = app.add_subcommand("compile", "compile graphs to shaders, SPIR-V and a binding layout");
+  CLI::App* compileCmd =
+      app.add_subcommand("compile", "compile graphs to shaders, SPIR-V and a binding layout");
   // No ExistingFile check: a missing graph is a diagnostic (exit 1) for that graph, and the rest of
   // the batch still compiles.
   compileCmd->add_option("graphs", compile.graphs, "material graph files (JSON)")->required();
   compileCmd->add_option("-o,--output", compile.outputDir, "output directory (default: .)");
-  compileCmd->add_option("--scene", compile.scene, "specialize the shaders to this scene's lights")->check(CLI::ExistingFile);
+  compileCmd->add_option("--scene", compile.scene, "specialize the shaders to this scene's lights")
+      ->check(CLI::ExistingFile);
   compileCmd->add_option("--max-lights", compile.maxLights, "size of the dynamic light array (default 8)")
       ->check(CLI::Range(1u, 64u));
   compileCmd->add_option("-j,--jobs", compile.jobs, "threads compiling in parallel (default: one per CPU)")
@@ -92,8 +96,10 @@ int main(int argc, char** argv) {
   RenderArgs render;
   CLI::App* renderCmd = app.add_subcommand("render", "render a scene to a PNG");
   renderCmd->add_option("scene", render.scene, "scene file (JSON)")->required();
-  renderCmd->add_option("-o,--output", render.output, "output PNG (default: the scene's name, x.scene.json -> x.png)");
-  renderCmd->add_option("--via", render.via, "glsl (default), hlsl or cpu")->check(CLI::IsMember({"glsl", "hlsl", "cpu"}));
+  renderCmd->add_option("-o,--output", render.output,
+                        "output PNG (default: the scene's name, x.scene.json -> x.png)");
+  renderCmd->add_option("--via", render.via, "glsl (default), hlsl or cpu")
+      ->check(CLI::IsMember({"glsl", "hlsl", "cpu"}));
   renderCmd->add_option("--lights", render.lights, "static (default) or dynamic")
       ->check(CLI::IsMember({"static", "dynamic"}));
   renderCmd->add_flag("--validation", render.validation, "enable the Vulkan validation layer when installed");

@@ -35,7 +35,8 @@ struct Pending {
 
 std::string temporaryName(const std::filesystem::path& target) {
   static std::atomic<unsigned> counter{0};
-  const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+  const std::filesystem::path dir =
+      target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
   return (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
                  std::to_string(counter++)))
       .string();
@@ -71,7 +72,8 @@ bool writeFilesAtomically(const std::vector<OutputFile>& files, std::string& err
   };
   for (const OutputFile& f : files) {
     const std::filesystem::path target(f.path);
-    const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+    const std::filesystem::path dir =
+        target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
     Pending p;
     p.fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
     if (p.fd < 0 && (errno == EOPNOTSUPP || errno == EISDIR || errno == EINVAL)) {

@@ -10,20 +10,24 @@ namespace fenyx::cli {
 
 int runRender(const RenderArgs& args) {
   RenderOptions options;
-  options.via = args.via == "hlsl" ? RenderPath::Hlsl : args.via == "cpu" ? RenderPath::Cpu : RenderPath::Glsl;
+  options.via = args.via == "hlsl"  ? RenderPath::Hlsl
+                : args.via == "cpu" ? RenderPath::Cpu
+                                    : RenderPath::Glsl;
   options.staticLights = args.lights != "dynamic";
   options.validation = args.validation;
   Renderer renderer;
   RenderResult r = renderer.render(args.scene, options);
   std::fputs(r.diags.format().c_str(), stderr);
   if (!r.deviceError.empty()) std::fprintf(stderr, "fenyx: error: %s\n", r.deviceError.c_str());
-  for (const std::string& m : renderer.validationMessages()) std::fprintf(stderr, "fenyx: validation: %s\n", m.c_str());
+  for (const std::string& m : renderer.validationMessages())
+    std::fprintf(stderr, "fenyx: validation: %s\n", m.c_str());
   if (r.status != RenderStatus::Ok) return int(r.status);
   std::string output = args.output;
   if (output.empty()) {
     std::string stem = std::filesystem::path(args.scene).filename().string();
     for (const char* suffix : {".json", ".scene"})
-      if (stem.size() > std::strlen(suffix) && stem.ends_with(suffix)) stem.resize(stem.size() - std::strlen(suffix));
+      if (stem.size() > std::strlen(suffix) && stem.ends_with(suffix))
+        stem.resize(stem.size() - std::strlen(suffix));
     output = stem + ".png";
   }
   std::string error;

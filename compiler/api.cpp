@@ -1,8 +1,6 @@
 // The public library API (include/fenyx/compiler.h) over the internal compiler (compile.h).
 // Everything here converts: internal diagnostics to public ones, the layout text to public structs,
 // and every exception an internal part might throw into a Status::InternalError value.
-#include "fenyx/compiler.h"
-
 #include <exception>
 #include <new>
 #include <nlohmann/json.hpp>
@@ -10,6 +8,7 @@
 #include "build_ir.h"
 #include "compile.h"
 #include "diagnostics.h"
+#include "fenyx/compiler.h"
 #include "spirv.h"
 
 namespace fenyx::api {
@@ -27,8 +26,8 @@ std::vector<Diagnostic> convert(const ::fenyx::DiagnosticList& list) {
   std::vector<Diagnostic> out;
   out.reserve(list.all().size());
   for (const ::fenyx::Diagnostic& d : list.all())
-    out.push_back({d.severity == ::fenyx::Severity::Error ? Severity::Error : Severity::Warning, d.file, d.pointer,
-                   d.message});
+    out.push_back({d.severity == ::fenyx::Severity::Error ? Severity::Error : Severity::Warning, d.file,
+                   d.pointer, d.message});
   return out;
 }
 
@@ -61,11 +60,16 @@ Result guarded(const std::string& file, F&& f) noexcept {
 
 ParameterType parameterType(::fenyx::Type t) {
   switch (t) {
-    case ::fenyx::Type::Float2: return ParameterType::Float2;
-    case ::fenyx::Type::Float3: return ParameterType::Float3;
-    case ::fenyx::Type::Float4: return ParameterType::Float4;
-    case ::fenyx::Type::Texture2D: return ParameterType::Texture2D;
-    default: return ParameterType::Float;
+    case ::fenyx::Type::Float2:
+      return ParameterType::Float2;
+    case ::fenyx::Type::Float3:
+      return ParameterType::Float3;
+    case ::fenyx::Type::Float4:
+      return ParameterType::Float4;
+    case ::fenyx::Type::Texture2D:
+      return ParameterType::Texture2D;
+    default:
+      return ParameterType::Float;
   }
 }
 
@@ -136,16 +140,20 @@ struct LayoutReader {
     const Json& s = at(j, "stages", where);
     if (!s.is_array()) throw std::runtime_error(where + "/stages: expected an array");
     for (const Json& e : s) {
-      if (e == "vertex") vertex = true;
-      else if (e == "fragment") fragment = true;
-      else throw std::runtime_error(where + "/stages: unknown stage");
+      if (e == "vertex")
+        vertex = true;
+      else if (e == "fragment")
+        fragment = true;
+      else
+        throw std::runtime_error(where + "/stages: unknown stage");
     }
   }
 
   static MaterialLayout read(const Json& j) {
     MaterialLayout out;
     if (!j.is_object()) throw std::runtime_error("expected a layout object");
-    if (at(j, "fenyx_layout", "") != 1) throw std::runtime_error("/fenyx_layout: unsupported version (expected 1)");
+    if (at(j, "fenyx_layout", "") != 1)
+      throw std::runtime_error("/fenyx_layout: unsupported version (expected 1)");
     out.material = str(j, "material", "");
     const Json& lights = at(j, "lights", "");
     if (str(lights, "mode", "/lights") == "dynamic") {
@@ -153,17 +161,23 @@ struct LayoutReader {
     } else {
       std::vector<LightType> types;
       for (const Json& t : at(lights, "types", "/lights")) {
-        if (t == "directional") types.push_back(LightType::Directional);
-        else if (t == "point") types.push_back(LightType::Point);
-        else if (t == "spot") types.push_back(LightType::Spot);
-        else throw std::runtime_error("/lights/types: unknown light type");
+        if (t == "directional")
+          types.push_back(LightType::Directional);
+        else if (t == "point")
+          types.push_back(LightType::Point);
+        else if (t == "spot")
+          types.push_back(LightType::Spot);
+        else
+          throw std::runtime_error("/lights/types: unknown light type");
       }
       out.lights = LightOptions::Static(std::move(types));
     }
     for (const Json& s : at(j, "stages", "")) {
       const std::string stage = str(s, "stage", "/stages");
-      if (stage == "vertex") out.vertexEntryPoint = str(s, "entry_point", "/stages");
-      else if (stage == "fragment") out.fragmentEntryPoint = str(s, "entry_point", "/stages");
+      if (stage == "vertex")
+        out.vertexEntryPoint = str(s, "entry_point", "/stages");
+      else if (stage == "fragment")
+        out.fragmentEntryPoint = str(s, "entry_point", "/stages");
     }
     for (const Json& v : at(j, "vertex_inputs", "")) {
       const std::string where = "/vertex_inputs";
@@ -239,9 +253,11 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
     result.diagnostics.push_back({Severity::Error, file, "", message});
     return result;
   };
-  if (!options.targets.glsl && !options.targets.hlsl) return inputError("no target selected (glsl, hlsl or both)");
+  if (!options.targets.glsl && !options.targets.hlsl)
+    return inputError("no target selected (glsl, hlsl or both)");
   if (options.lights.dynamic && (options.lights.maxLights < 1 || options.lights.maxLights > kMaxLights))
-    return inputError("the dynamic light array takes 1 to 64 lights, not " + std::to_string(options.lights.maxLights));
+    return inputError("the dynamic light array takes 1 to 64 lights, not " +
+                      std::to_string(options.lights.maxLights));
   if (!options.lights.dynamic && options.lights.staticTypes.size() > kMaxLights)
     return inputError("at most 64 static lights, got " + std::to_string(options.lights.staticTypes.size()));
 
@@ -257,13 +273,15 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
   ::fenyx::CompileResult compiled = ::fenyx::compileMaterial(material, internal);
   result.diagnostics = convert(compiled.diags);
   if (compiled.status != ::fenyx::CompileStatus::Ok || !compiled.output) {
-    result.status = compiled.status == ::fenyx::CompileStatus::InputError ? Status::InputError : Status::InternalError;
+    result.status =
+        compiled.status == ::fenyx::CompileStatus::InputError ? Status::InputError : Status::InternalError;
     if (result.diagnostics.empty()) result.diagnostics.push_back(internalError(file, "compilation failed"));
     return result;
   }
   ::fenyx::CompiledMaterial& m = *compiled.output;
   if (options.spirv && !both) {
-    const ::fenyx::Language language = options.targets.glsl ? ::fenyx::Language::Glsl : ::fenyx::Language::Hlsl;
+    const ::fenyx::Language language =
+        options.targets.glsl ? ::fenyx::Language::Glsl : ::fenyx::Language::Hlsl;
     const std::string& vertex = options.targets.glsl ? m.vertexGlsl : m.vertexHlsl;
     const std::string& fragment = options.targets.glsl ? m.fragmentGlsl : m.fragmentHlsl;
     auto& vertexWords = options.targets.glsl ? m.glslVertexSpirv : m.hlslVertexSpirv;
@@ -290,19 +308,22 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
   for (TextureBinding& t : out.layout.textures)
     for (const ::fenyx::ir::Parameter& p : material.module.parameters)
       if (p.name == t.name) t.resolvedDefaultPath = p.textureDefault;
-  auto stage = [&](std::string source, std::vector<uint32_t> words, const std::string& entry, const char* sourceSuffix,
-                   const char* spirvSuffix) {
-    return ShaderStage{std::move(source), std::move(words), entry, m.name + sourceSuffix, m.name + spirvSuffix};
+  auto stage = [&](std::string source, std::vector<uint32_t> words, const std::string& entry,
+                   const char* sourceSuffix, const char* spirvSuffix) {
+    return ShaderStage{std::move(source), std::move(words), entry, m.name + sourceSuffix,
+                       m.name + spirvSuffix};
   };
   if (options.targets.glsl) {
-    out.glsl.vertex = stage(m.vertexGlsl, m.glslVertexSpirv, out.layout.vertexEntryPoint, ".vert.glsl", ".glsl.vert.spv");
-    out.glsl.fragment =
-        stage(m.fragmentGlsl, m.glslFragmentSpirv, out.layout.fragmentEntryPoint, ".frag.glsl", ".glsl.frag.spv");
+    out.glsl.vertex =
+        stage(m.vertexGlsl, m.glslVertexSpirv, out.layout.vertexEntryPoint, ".vert.glsl", ".glsl.vert.spv");
+    out.glsl.fragment = stage(m.fragmentGlsl, m.glslFragmentSpirv, out.layout.fragmentEntryPoint,
+                              ".frag.glsl", ".glsl.frag.spv");
   }
   if (options.targets.hlsl) {
-    out.hlsl.vertex = stage(m.vertexHlsl, m.hlslVertexSpirv, out.layout.vertexEntryPoint, ".vs.hlsl", ".hlsl.vert.spv");
-    out.hlsl.fragment =
-        stage(m.fragmentHlsl, m.hlslFragmentSpirv, out.layout.fragmentEntryPoint, ".ps.hlsl", ".hlsl.frag.spv");
+    out.hlsl.vertex =
+        stage(m.vertexHlsl, m.hlslVertexSpirv, out.layout.vertexEntryPoint, ".vs.hlsl", ".hlsl.vert.spv");
+    out.hlsl.fragment = stage(m.fragmentHlsl, m.hlslFragmentSpirv, out.layout.fragmentEntryPoint, ".ps.hlsl",
+                              ".hlsl.frag.spv");
   }
   result.material = std::move(out);
   return result;
@@ -328,9 +349,15 @@ std::string formatDiagnostics(const std::vector<Diagnostic>& diagnostics) {
 }
 
 Graph::Graph(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
-const std::string& Graph::name() const { return impl_->material.graph.name; }
-const std::string& Graph::file() const { return impl_->material.graph.file; }
-const std::vector<Parameter>& Graph::parameters() const { return impl_->parameters; }
+const std::string& Graph::name() const {
+  return impl_->material.graph.name;
+}
+const std::string& Graph::file() const {
+  return impl_->material.graph.file;
+}
+const std::vector<Parameter>& Graph::parameters() const {
+  return impl_->parameters;
+}
 
 LoadResult loadGraph(const std::string& path) noexcept {
   return guarded<LoadResult>(path, [&] {
@@ -423,7 +450,8 @@ CompileResult compileFile(const std::string& path, const CompileOptions& options
   });
 }
 
-CompileResult compileString(std::string_view json, const std::string& path, const CompileOptions& options) noexcept {
+CompileResult compileString(std::string_view json, const std::string& path,
+                            const CompileOptions& options) noexcept {
   return guarded<CompileResult>(path, [&] {
     LoadResult loaded = parseGraph(json, path);
     if (!loaded.ok()) {
@@ -438,7 +466,9 @@ CompileResult compileString(std::string_view json, const std::string& path, cons
   });
 }
 
-const char* version() noexcept { return FENYX_VERSION_STRING; }
+const char* version() noexcept {
+  return FENYX_VERSION_STRING;
+}
 
 std::string glslangVersion() noexcept {
   try {

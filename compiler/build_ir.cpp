@@ -86,7 +86,8 @@ class Builder {
   // Instantiates `graph` into `block`. `iface` holds the values of a compound's ports (by port
   // index); `context` names the user node being expanded (-1 at the top level).
   ValueId instantiate(const GraphDoc& graph, const GraphTyping& typing, const OpDef* compound,
-                      const std::vector<ValueId>& iface, uint32_t block, int userNode, const std::string& path) {
+                      const std::vector<ValueId>& iface, uint32_t block, int userNode,
+                      const std::string& path) {
     const bool inBody = block != 0;
     std::vector<ValueId> values(graph.nodes.size(), ir::kNone);
     auto lookup = [&](int i) { return values[i]; };
@@ -146,8 +147,10 @@ class Builder {
   ValueId inputValue(const InputValue& v, const std::vector<ValueId>& iface, const OpDef* compound,
                      const std::function<ValueId(int)>& lookup, uint32_t block, uint32_t org) {
     switch (v.kind) {
-      case InputValue::Kind::Constant: return constant(v.constant, block, org);
-      case InputValue::Kind::Node: return lookup(v.node);
+      case InputValue::Kind::Constant:
+        return constant(v.constant, block, org);
+      case InputValue::Kind::Node:
+        return lookup(v.node);
       case InputValue::Kind::Port:
         for (size_t p = 0; p < compound->inputs.size(); ++p)
           if (compound->inputs[p].name == v.port) return iface[p];

@@ -63,7 +63,8 @@ class Sha256 {
         0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
     uint32_t w[64];
     for (int i = 0; i < 16; ++i)
-      w[i] = uint32_t(p[4 * i]) << 24 | uint32_t(p[4 * i + 1]) << 16 | uint32_t(p[4 * i + 2]) << 8 | p[4 * i + 3];
+      w[i] = uint32_t(p[4 * i]) << 24 | uint32_t(p[4 * i + 1]) << 16 | uint32_t(p[4 * i + 2]) << 8 |
+             p[4 * i + 3];
     for (int i = 16; i < 64; ++i) {
       const uint32_t s0 = rotr(w[i - 15], 7) ^ rotr(w[i - 15], 18) ^ (w[i - 15] >> 3);
       const uint32_t s1 = rotr(w[i - 2], 17) ^ rotr(w[i - 2], 19) ^ (w[i - 2] >> 10);
@@ -85,7 +86,8 @@ class Sha256 {
     h_[0] += a, h_[1] += b, h_[2] += c, h_[3] += d, h_[4] += e, h_[5] += f, h_[6] += g, h_[7] += h;
   }
 
-  uint32_t h_[8] = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+  uint32_t h_[8] = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
+                    0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
   uint8_t buffer_[64];
   size_t used_ = 0;
   uint64_t total_ = 0;
@@ -116,8 +118,8 @@ uint64_t checksum(const uint8_t* p, size_t n) {
 
 // An entry file: this header, then wordCount SPIR-V words.
 struct EntryHeader {
-  char magic[8];      // "fxspv01\n"
-  char key[64];       // the entry's own key, hex
+  char magic[8];  // "fxspv01\n"
+  char key[64];   // the entry's own key, hex
   uint64_t wordCount;
   uint64_t payloadChecksum;
   uint64_t headerChecksum;  // of the fields above
@@ -180,7 +182,8 @@ SpirvCache::SpirvCache(std::string dir) : dir_(std::move(dir)) {
   if (::access(tag.c_str(), F_OK) != 0) {
     const int fd = ::open(tag.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd >= 0) {
-      const char text[] = "Signature: 8a477f597d28d172789f06886806bc55\n# The fenyx compile cache (fenyx compile --cache).\n";
+      const char text[] =
+          "Signature: 8a477f597d28d172789f06886806bc55\n# The fenyx compile cache (fenyx compile --cache).\n";
       writeAll(fd, text, sizeof text - 1);
       ::close(fd);
     }
@@ -189,18 +192,21 @@ SpirvCache::SpirvCache(std::string dir) : dir_(std::move(dir)) {
 
 std::string SpirvCache::keyOf(const StageJob& job) {
   Sha256 h;
-  const std::string head = std::string("fenyx stage cache 1\nfenyx ") + FENYX_VERSION_STRING + "\nglslang " +
-                           glslangVersion() + "\nSPIRV-Tools " + spirvToolsVersion() + "\npipeline " +
-                           kSpirvPipelineRevision + "\nstage " + (job.stage == Stage::Vertex ? "vertex" : "fragment") +
-                           "\nlanguage " + (job.language == Language::Glsl ? "glsl" : "hlsl") + "\noptimize " +
-                           (job.optimize ? "1" : "0") + "\nsource " + std::to_string(job.source.size()) + "\n";
+  const std::string head =
+      std::string("fenyx stage cache 1\nfenyx ") + FENYX_VERSION_STRING + "\nglslang " + glslangVersion() +
+      "\nSPIRV-Tools " + spirvToolsVersion() + "\npipeline " + kSpirvPipelineRevision + "\nstage " +
+      (job.stage == Stage::Vertex ? "vertex" : "fragment") + "\nlanguage " +
+      (job.language == Language::Glsl ? "glsl" : "hlsl") + "\noptimize " + (job.optimize ? "1" : "0") +
+      "\nsource " + std::to_string(job.source.size()) + "\n";
   h.update(head.data(), head.size());
   h.update(job.source.data(), job.source.size());
   const auto digest = h.finish();
   return hex(digest.data(), digest.size());
 }
 
-std::string SpirvCache::pathOf(const std::string& key) const { return dir_ + "/" + key.substr(0, 2) + "/" + key; }
+std::string SpirvCache::pathOf(const std::string& key) const {
+  return dir_ + "/" + key.substr(0, 2) + "/" + key;
+}
 
 std::optional<std::vector<uint32_t>> SpirvCache::load(const std::string& key) {
   std::string bytes;
@@ -212,9 +218,10 @@ std::optional<std::vector<uint32_t>> SpirvCache::load(const std::string& key) {
   bool ok = bytes.size() >= sizeof h;
   if (ok) {
     std::memcpy(&h, bytes.data(), sizeof h);
-    ok = std::memcmp(h.magic, kMagic, sizeof kMagic) == 0 && std::memcmp(h.key, key.data(), sizeof h.key) == 0 &&
-         h.headerChecksum == headerChecksum(h) && h.wordCount > 0 &&
-         h.wordCount <= (bytes.size() - sizeof h) / 4 && bytes.size() == sizeof h + h.wordCount * 4;
+    ok = std::memcmp(h.magic, kMagic, sizeof kMagic) == 0 &&
+         std::memcmp(h.key, key.data(), sizeof h.key) == 0 && h.headerChecksum == headerChecksum(h) &&
+         h.wordCount > 0 && h.wordCount <= (bytes.size() - sizeof h) / 4 &&
+         bytes.size() == sizeof h + h.wordCount * 4;
   }
   std::vector<uint32_t> words;
   if (ok) {
@@ -251,7 +258,8 @@ bool SpirvCache::store(const std::string& key, const std::vector<uint32_t>& word
     return false;
   }
   bool ok = writeAll(fd, reinterpret_cast<const char*>(&h), sizeof h) &&
-            writeAll(fd, reinterpret_cast<const char*>(words.data()), words.size() * 4) && ::fchmod(fd, 0644) == 0;
+            writeAll(fd, reinterpret_cast<const char*>(words.data()), words.size() * 4) &&
+            ::fchmod(fd, 0644) == 0;
   ok = ::close(fd) == 0 && ok;
   ok = ok && std::rename(tmp.c_str(), pathOf(key).c_str()) == 0;  // atomic: readers see old or new
   if (!ok) {

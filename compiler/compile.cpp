@@ -21,13 +21,16 @@ const SpirvResult& cachedVertexSpirv(const std::string& source, Language languag
   {
     std::lock_guard<std::mutex> lock(mutex);
     auto& slot = cache[{source, int(language), optimize}];
-    if (!slot) slot = std::make_shared<SpirvResult>(compileToSpirv(source, Stage::Vertex, language, optimize));
+    if (!slot)
+      slot = std::make_shared<SpirvResult>(compileToSpirv(source, Stage::Vertex, language, optimize));
     entry = slot;
   }
   return *entry;
 }
 
-const char* languageName(Language l) { return l == Language::Glsl ? "GLSL" : "HLSL"; }
+const char* languageName(Language l) {
+  return l == Language::Glsl ? "GLSL" : "HLSL";
+}
 
 // glslang rejecting generated code is a compiler bug; name the graph node whose statement failed.
 void reportRejection(const CompiledMaterial& out, const ir::Module& m, const PrintedSource& printed,
@@ -91,8 +94,9 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
                                 ? cachedVertexSpirv(job.source->text, job.language, options.optimize)
                                 : compileToSpirv(job.source->text, job.stage, job.language, options.optimize);
       if (!r.ok) {
-        reportRejection(out, out.optimized, *job.source, r, job.stage == Stage::Vertex ? "vertex" : "fragment",
-                        job.language, material.graph.file, result.diags);
+        reportRejection(out, out.optimized, *job.source, r,
+                        job.stage == Stage::Vertex ? "vertex" : "fragment", job.language, material.graph.file,
+                        result.diags);
         result.status = CompileStatus::InternalError;
         continue;
       }

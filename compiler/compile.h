@@ -14,9 +14,9 @@
 namespace fenyx {
 
 struct CompileOptions {
-  LightConfig lights;     // dynamic (default, 8 lights) or static
-  bool optimize = true;   // IR passes and spirv-opt
-  bool spirv = true;      // compile the sources to SPIR-V (false: sources and layout only)
+  LightConfig lights;    // dynamic (default, 8 lights) or static
+  bool optimize = true;  // IR passes and spirv-opt
+  bool spirv = true;     // compile the sources to SPIR-V (false: sources and layout only)
 };
 
 // A loaded, typed material and its unoptimized IR (the CPU reference interprets that one).

@@ -66,7 +66,8 @@ void DiagnosticList::stableSortFrom(size_t first, const std::function<size_t(con
   std::vector<std::pair<size_t, Diagnostic>> ranked;
   ranked.reserve(items_.size() - first);
   for (size_t i = first; i < items_.size(); ++i) ranked.emplace_back(rank(items_[i]), std::move(items_[i]));
-  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   for (size_t i = 0; i < ranked.size(); ++i) items_[first + i] = std::move(ranked[i].second);
 }
 

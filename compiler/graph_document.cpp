@@ -1,9 +1,9 @@
 #include "graph_document.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cfloat>
 #include <charconv>
-#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -19,7 +19,9 @@ namespace fenyx {
 
 namespace {
 
-bool isReservedField(const std::string& key) { return key == "comment" || key == "description"; }
+bool isReservedField(const std::string& key) {
+  return key == "comment" || key == "description";
+}
 
 // "2", "-0.5", "1e3": a number written as a string (a reference can never look like this).
 bool looksLikeNumber(const std::string& s) {
@@ -72,8 +74,9 @@ bool readConstant(const JsonValue& v, const std::string& pointer, const std::str
   }
   if (v.isArray()) {
     if (v.items.size() < 2 || v.items.size() > 4) {
-      diags.error(file, pointer, "expected an array of 2 to 4 numbers, got " + std::to_string(v.items.size()) +
-                                     (v.items.size() == 1 ? " element" : " elements"));
+      diags.error(file, pointer,
+                  "expected an array of 2 to 4 numbers, got " + std::to_string(v.items.size()) +
+                      (v.items.size() == 1 ? " element" : " elements"));
       return false;
     }
     out.width = int(v.items.size());
@@ -82,8 +85,8 @@ bool readConstant(const JsonValue& v, const std::string& pointer, const std::str
       ok &= readFloat(v.items[i], jsonPointerAppend(pointer, i), file, out.v[i], diags);
     return ok;
   }
-  diags.error(file, pointer, "expected a number or an array of 2 to 4 numbers, got " +
-                                 std::string(jsonKindName(v.kind)));
+  diags.error(file, pointer,
+              "expected a number or an array of 2 to 4 numbers, got " + std::string(jsonKindName(v.kind)));
   return false;
 }
 
@@ -131,7 +134,8 @@ bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file,
   bool ok = true;
   const JsonValue* type = node.find("type");
   if (!type) {
-    diags.error(file, doc.pointer + "/type", "parameter needs a 'type' (float, float2, float3, float4 or texture2d)");
+    diags.error(file, doc.pointer + "/type",
+                "parameter needs a 'type' (float, float2, float3, float4 or texture2d)");
     return false;
   }
   const std::string typePointer = doc.pointer + "/type";
@@ -139,8 +143,9 @@ bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file,
   if (!readString(*type, typePointer, file, typeText, diags)) return false;
   std::optional<Type> t = parseTypeName(typeText);
   if (!t || *t == Type::Surface) {
-    diags.error(file, typePointer,
-                "unknown parameter type '" + typeText + "' (expected float, float2, float3, float4 or texture2d)");
+    diags.error(
+        file, typePointer,
+        "unknown parameter type '" + typeText + "' (expected float, float2, float3, float4 or texture2d)");
     return false;
   }
   doc.parameterType = t;
@@ -156,7 +161,8 @@ bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file,
     }
     std::filesystem::path p(path);
     doc.textureDefaultAsWritten = path;
-    doc.textureDefault = p.is_absolute() ? path : (std::filesystem::path(directory) / p).lexically_normal().string();
+    doc.textureDefault =
+        p.is_absolute() ? path : (std::filesystem::path(directory) / p).lexically_normal().string();
     return true;
   }
   ConstValue c;
@@ -252,8 +258,10 @@ std::pair<std::string, std::string> firstToken(const std::string& pointer) {
   const std::string raw = pointer.substr(1, end == std::string::npos ? std::string::npos : end - 1);
   std::string token;
   for (size_t i = 0; i < raw.size(); ++i) {
-    if (raw[i] == '~' && i + 1 < raw.size()) token += raw[++i] == '1' ? '/' : '~';
-    else token += raw[i];
+    if (raw[i] == '~' && i + 1 < raw.size())
+      token += raw[++i] == '1' ? '/' : '~';
+    else
+      token += raw[i];
   }
   return {token, end == std::string::npos ? std::string() : pointer.substr(end)};
 }
@@ -273,8 +281,10 @@ size_t documentRank(const JsonValue& root, const JsonValue* nodes, const std::st
   const size_t top = memberIndex(root, key);
   if (top == root.members.size()) return 0;
   size_t node = 0;
-  if (key == "nodes" && nodes && nodes->isObject() && !rest.empty()) node = 1 + memberIndex(*nodes, firstToken(rest).first);
-  const size_t stride = (nodes && nodes->isObject() ? nodes->members.size() : 0) + 2;  // node ranks fit between
+  if (key == "nodes" && nodes && nodes->isObject() && !rest.empty())
+    node = 1 + memberIndex(*nodes, firstToken(rest).first);
+  const size_t stride =
+      (nodes && nodes->isObject() ? nodes->members.size() : 0) + 2;  // node ranks fit between
   return (top + 1) * stride + node;
 }
 
@@ -327,7 +337,8 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
     if (const JsonValue* inputs = node.find("inputs")) {
       const std::string inputsPointer = doc.pointer + "/inputs";
       if (!inputs->isObject()) {
-        diags.error(file, inputsPointer, "expected an object of inputs, got " + std::string(jsonKindName(inputs->kind)));
+        diags.error(file, inputsPointer,
+                    "expected an object of inputs, got " + std::string(jsonKindName(inputs->kind)));
         ok = false;
       } else {
         for (const auto& [port, value] : inputs->members) {
@@ -336,8 +347,9 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
             std::vector<std::string> names;
             if (doc.def)
               for (const PortDef& p : doc.def->inputs) names.push_back(p.name);
-            diags.error(file, portPointer,
-                        "unknown input '" + port + "' for op '" + doc.op + "' (inputs: " + joinNames(names) + ")");
+            diags.error(
+                file, portPointer,
+                "unknown input '" + port + "' for op '" + doc.op + "' (inputs: " + joinNames(names) + ")");
             ok = false;
             continue;
           }
@@ -364,12 +376,13 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
             std::optional<Type> t;
             if (readString(*type, doc.pointer + "/type", file, typeText, diags)) t = parseTypeName(typeText);
             if (!t || !isNumeric(*t)) {
-              diags.error(file, doc.pointer + "/type", "constant type must be float, float2, float3 or float4");
+              diags.error(file, doc.pointer + "/type",
+                          "constant type must be float, float2, float3 or float4");
               ok = false;
             } else if (c.width != 1 && c.width != componentCount(*t)) {
               diags.error(file, doc.pointer + "/value",
-                          "expected " + std::to_string(componentCount(*t)) + " numbers for " + typeText + ", got " +
-                              std::to_string(c.width));
+                          "expected " + std::to_string(componentCount(*t)) + " numbers for " + typeText +
+                              ", got " + std::to_string(c.width));
               ok = false;
             } else {
               for (int i = c.width; i < componentCount(*t); ++i) c.v[i] = c.v[0];
@@ -384,12 +397,14 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
     } else if (doc.op == "swizzle") {
       const JsonValue* comps = node.find("components");
       if (!comps) {
-        diags.error(file, doc.pointer + "/components", "swizzle needs 'components' (1 to 4 letters of xyzw or of rgba)");
+        diags.error(file, doc.pointer + "/components",
+                    "swizzle needs 'components' (1 to 4 letters of xyzw or of rgba)");
         ok = false;
       } else if (readString(*comps, doc.pointer + "/components", file, doc.components, diags)) {
         if (!validSwizzle(doc.components)) {
-          diags.error(file, doc.pointer + "/components",
-                      "invalid components '" + doc.components + "' (1 to 4 letters, all of xyzw or all of rgba)");
+          diags.error(
+              file, doc.pointer + "/components",
+              "invalid components '" + doc.components + "' (1 to 4 letters, all of xyzw or all of rgba)");
           ok = false;
         }
       } else {
@@ -420,7 +435,8 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
   graph.file = path;
   graph.directory = std::filesystem::path(path).parent_path().string();
   if (text.size() > limits.maxFileBytes) {
-    diags.error(path, "", "the document is larger than " + std::to_string(limits.maxFileBytes >> 20) + " MiB");
+    diags.error(path, "",
+                "the document is larger than " + std::to_string(limits.maxFileBytes >> 20) + " MiB");
     return std::nullopt;
   }
   JsonParseResult parsed = parseJson(text);
@@ -449,7 +465,8 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
     if (readString(*name, "/name", path, graph.name, diags) && !isIdentifier(graph.name))
       diags.error(path, "/name", "name '" + graph.name + "' is not an identifier ([A-Za-z_][A-Za-z0-9_]*)");
     else if (graph.name.size() > limits.maxIdentifierLength)
-      diags.error(path, "/name", "name is longer than " + std::to_string(limits.maxIdentifierLength) + " characters");
+      diags.error(path, "/name",
+                  "name is longer than " + std::to_string(limits.maxIdentifierLength) + " characters");
   } else {
     // The file's stem, made an identifier.
     std::string stem = std::filesystem::path(path).stem().string();
@@ -512,12 +529,13 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
   // too. Nodes with errors are not in `graph`, and references to them are left unresolved: the
   // checker gives those no type, so nothing that reads them is reported a second time.
   if (nodeTable) typeCheck(graph, diags);
-  diags.stableSortFrom(firstDiagnostic, [&](const Diagnostic& d) { return documentRank(root, nodes, d.pointer); });
+  diags.stableSortFrom(firstDiagnostic,
+                       [&](const Diagnostic& d) { return documentRank(root, nodes, d.pointer); });
   return std::nullopt;
 }
 
-std::optional<GraphDoc> loadGraphFile(const std::string& path, DiagnosticList& diags, const NodeLibrary& library,
-                                      const GraphLimits& limits) {
+std::optional<GraphDoc> loadGraphFile(const std::string& path, DiagnosticList& diags,
+                                      const NodeLibrary& library, const GraphLimits& limits) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     diags.error(path, "", std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
@@ -525,7 +543,8 @@ std::optional<GraphDoc> loadGraphFile(const std::string& path, DiagnosticList& d
   }
   const auto size = std::filesystem::file_size(path, ec);
   if (!ec && size > limits.maxFileBytes) {
-    diags.error(path, "", "the document is larger than " + std::to_string(limits.maxFileBytes >> 20) + " MiB");
+    diags.error(path, "",
+                "the document is larger than " + std::to_string(limits.maxFileBytes >> 20) + " MiB");
     return std::nullopt;
   }
   std::ifstream in(path, std::ios::binary);

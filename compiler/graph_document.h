@@ -16,11 +16,11 @@ namespace fenyx {
 struct InputValue {
   enum class Kind { Constant, Node, Port };
   Kind kind = Kind::Constant;
-  ConstValue constant;   // Constant
-  int node = -1;         // Node: index into GraphDoc::nodes
-  std::string nodeId;    // Node: as written
-  std::string port;      // Port ("$name" inside a compound body)
-  std::string pointer;   // where the value is written
+  ConstValue constant;  // Constant
+  int node = -1;        // Node: index into GraphDoc::nodes
+  std::string nodeId;   // Node: as written
+  std::string port;     // Port ("$name" inside a compound body)
+  std::string pointer;  // where the value is written
 };
 
 struct NodeDoc {
@@ -30,13 +30,13 @@ struct NodeDoc {
   const OpDef* def = nullptr;
   std::vector<std::pair<std::string, InputValue>> inputs;  // in document order
   // Fields of particular ops.
-  std::optional<Type> parameterType;     // parameter
+  std::optional<Type> parameterType;        // parameter
   std::optional<ConstValue> numberDefault;  // parameter (numeric)
-  std::string textureDefault;            // parameter (texture2d): resolved against the graph's folder
-  std::string textureDefaultAsWritten;   // parameter (texture2d): relative to the graph file
-  std::optional<ConstValue> constant;    // constant
-  std::string components;                // swizzle
-  int lightField = -1;                   // light_field
+  std::string textureDefault;               // parameter (texture2d): resolved against the graph's folder
+  std::string textureDefaultAsWritten;      // parameter (texture2d): relative to the graph file
+  std::optional<ConstValue> constant;       // constant
+  std::string components;                   // swizzle
+  int lightField = -1;                      // light_field
 
   const InputValue* input(const std::string& port) const;
 };

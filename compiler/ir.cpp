@@ -5,12 +5,48 @@
 namespace fenyx::ir {
 
 std::string_view opName(Op op) {
-  static constexpr std::string_view kNames[] = {
-      "constant", "parameter", "texture", "uv", "world_position", "interpolated_normal", "eye_position",
-      "ambient_light", "light_field", "light_uniform", "splat", "negate", "abs", "saturate", "normalize",
-      "sqrt", "sin", "cos", "floor", "fract", "length", "add", "subtract", "multiply", "divide", "min",
-      "max", "pow", "dot", "cross", "reflect", "step", "less_equal", "equal", "clamp", "lerp", "smoothstep",
-      "select", "swizzle", "combine", "sample", "light_sum"};
+  static constexpr std::string_view kNames[] = {"constant",
+                                                "parameter",
+                                                "texture",
+                                                "uv",
+                                                "world_position",
+                                                "interpolated_normal",
+                                                "eye_position",
+                                                "ambient_light",
+                                                "light_field",
+                                                "light_uniform",
+                                                "splat",
+                                                "negate",
+                                                "abs",
+                                                "saturate",
+                                                "normalize",
+                                                "sqrt",
+                                                "sin",
+                                                "cos",
+                                                "floor",
+                                                "fract",
+                                                "length",
+                                                "add",
+                                                "subtract",
+                                                "multiply",
+                                                "divide",
+                                                "min",
+                                                "max",
+                                                "pow",
+                                                "dot",
+                                                "cross",
+                                                "reflect",
+                                                "step",
+                                                "less_equal",
+                                                "equal",
+                                                "clamp",
+                                                "lerp",
+                                                "smoothstep",
+                                                "select",
+                                                "swizzle",
+                                                "combine",
+                                                "sample",
+                                                "light_sum"};
   static_assert(std::size(kNames) == size_t(Op::Count_));
   return kNames[size_t(op)];
 }
@@ -39,7 +75,8 @@ void dumpBlock(const Module& m, uint32_t block, int depth, std::string& out) {
   for (ValueId v : m.blocks[block].insts) {
     const Inst& inst = m.insts[v];
     out.append(size_t(depth) * 2, ' ');
-    out += "%" + std::to_string(v) + ": " + std::string(typeName(inst.type)) + " = " + std::string(opName(inst.op));
+    out += "%" + std::to_string(v) + ": " + std::string(typeName(inst.type)) + " = " +
+           std::string(opName(inst.op));
     for (int i = 0; i < inst.argc; ++i) out += (i ? ", %" : " %") + std::to_string(inst.args[i]);
     if (inst.op == Op::Constant) {
       out += " [";

@@ -32,15 +32,37 @@ enum class Op : uint8_t {
   // Conversion.
   Splat,  // a float broadcast to `type`
   // Componentwise and geometric math.
-  Negate, Abs, Saturate, Normalize, Sqrt, Sin, Cos, Floor, Fract, Length,
-  Add, Subtract, Multiply, Divide, Min, Max, Pow, Dot, Cross, Reflect, Step,
-  LessEqual, Equal,  // float comparisons giving bool
-  Clamp, Lerp, Smoothstep,
-  Select,  // args: bool condition, a (if true), b
-  Swizzle,  // index: the components, 2 bits each; field: their count
-  Combine,  // args concatenated
-  Sample,   // args: texture, uv
-  LightSum, // args[0]: the per-light value in block `index`; the sum over all lights
+  Negate,
+  Abs,
+  Saturate,
+  Normalize,
+  Sqrt,
+  Sin,
+  Cos,
+  Floor,
+  Fract,
+  Length,
+  Add,
+  Subtract,
+  Multiply,
+  Divide,
+  Min,
+  Max,
+  Pow,
+  Dot,
+  Cross,
+  Reflect,
+  Step,
+  LessEqual,
+  Equal,  // float comparisons giving bool
+  Clamp,
+  Lerp,
+  Smoothstep,
+  Select,    // args: bool condition, a (if true), b
+  Swizzle,   // index: the components, 2 bits each; field: their count
+  Combine,   // args concatenated
+  Sample,    // args: texture, uv
+  LightSum,  // args[0]: the per-light value in block `index`; the sum over all lights
   Count_
 };
 
@@ -74,7 +96,7 @@ struct Block {
 struct Parameter {
   std::string name;
   Type type = Type::Float;
-  ConstValue defaultValue;     // numeric parameters
+  ConstValue defaultValue;              // numeric parameters
   std::string textureDefault;           // texture parameters: a PNG path (resolved), possibly empty
   std::string textureDefaultAsWritten;  // the same path relative to the graph file, as written
   std::string pointer;
@@ -96,7 +118,9 @@ struct Module {
 
 // Swizzle components packed as Inst::index, 2 bits each.
 uint32_t packSwizzle(const std::string& components);
-inline int swizzleComponent(uint32_t packed, int i) { return int((packed >> (2 * i)) & 3u); }
+inline int swizzleComponent(uint32_t packed, int i) {
+  return int((packed >> (2 * i)) & 3u);
+}
 
 // A textual dump, one instruction per line, for tests and --dump-ir.
 std::string dump(const Module& m);

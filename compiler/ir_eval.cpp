@@ -7,7 +7,9 @@ namespace fenyx::ir {
 
 namespace {
 
-double saturate(double x) { return std::min(1.0, std::max(0.0, x)); }
+double saturate(double x) {
+  return std::min(1.0, std::max(0.0, x));
+}
 
 // GLSL/HLSL smoothstep: the cubic Hermite between the edges.
 double smoothstep(double low, double high, double x) {
@@ -37,8 +39,10 @@ bool isPure(Op op) {
     case Op::LightUniform:
     case Op::Sample:
     case Op::LightSum:
-    case Op::Count_: return false;
-    default: return true;
+    case Op::Count_:
+      return false;
+    default:
+      return true;
   }
 }
 
@@ -51,29 +55,65 @@ bool evaluate(const Inst& inst, const Value* a, const Module& m, Value& out) {
     for (int i = 0; i < n; ++i) out.v[i] = f(i);
   };
   switch (inst.op) {
-    case Op::Splat: each([&](int) { return a[0].v[0]; }); return true;
-    case Op::Negate: each([&](int i) { return -a[0].v[i]; }); return true;
-    case Op::Abs: each([&](int i) { return std::abs(a[0].v[i]); }); return true;
-    case Op::Saturate: each([&](int i) { return saturate(a[0].v[i]); }); return true;
-    case Op::Sqrt: each([&](int i) { return std::sqrt(a[0].v[i]); }); return true;
-    case Op::Sin: each([&](int i) { return std::sin(a[0].v[i]); }); return true;
-    case Op::Cos: each([&](int i) { return std::cos(a[0].v[i]); }); return true;
-    case Op::Floor: each([&](int i) { return std::floor(a[0].v[i]); }); return true;
-    case Op::Fract: each([&](int i) { return a[0].v[i] - std::floor(a[0].v[i]); }); return true;
+    case Op::Splat:
+      each([&](int) { return a[0].v[0]; });
+      return true;
+    case Op::Negate:
+      each([&](int i) { return -a[0].v[i]; });
+      return true;
+    case Op::Abs:
+      each([&](int i) { return std::abs(a[0].v[i]); });
+      return true;
+    case Op::Saturate:
+      each([&](int i) { return saturate(a[0].v[i]); });
+      return true;
+    case Op::Sqrt:
+      each([&](int i) { return std::sqrt(a[0].v[i]); });
+      return true;
+    case Op::Sin:
+      each([&](int i) { return std::sin(a[0].v[i]); });
+      return true;
+    case Op::Cos:
+      each([&](int i) { return std::cos(a[0].v[i]); });
+      return true;
+    case Op::Floor:
+      each([&](int i) { return std::floor(a[0].v[i]); });
+      return true;
+    case Op::Fract:
+      each([&](int i) { return a[0].v[i] - std::floor(a[0].v[i]); });
+      return true;
     case Op::Normalize: {
       const double len = std::sqrt(dot(a[0], a[0], n));
       each([&](int i) { return a[0].v[i] / len; });
       return true;
     }
-    case Op::Length: out.v[0] = std::sqrt(dot(a[0], a[0], an)); return true;
-    case Op::Add: each([&](int i) { return a[0].v[i] + a[1].v[i]; }); return true;
-    case Op::Subtract: each([&](int i) { return a[0].v[i] - a[1].v[i]; }); return true;
-    case Op::Multiply: each([&](int i) { return a[0].v[i] * a[1].v[i]; }); return true;
-    case Op::Divide: each([&](int i) { return a[0].v[i] / a[1].v[i]; }); return true;
-    case Op::Min: each([&](int i) { return std::min(a[0].v[i], a[1].v[i]); }); return true;
-    case Op::Max: each([&](int i) { return std::max(a[0].v[i], a[1].v[i]); }); return true;
-    case Op::Pow: each([&](int i) { return std::pow(a[0].v[i], a[1].v[i]); }); return true;
-    case Op::Dot: out.v[0] = dot(a[0], a[1], an); return true;
+    case Op::Length:
+      out.v[0] = std::sqrt(dot(a[0], a[0], an));
+      return true;
+    case Op::Add:
+      each([&](int i) { return a[0].v[i] + a[1].v[i]; });
+      return true;
+    case Op::Subtract:
+      each([&](int i) { return a[0].v[i] - a[1].v[i]; });
+      return true;
+    case Op::Multiply:
+      each([&](int i) { return a[0].v[i] * a[1].v[i]; });
+      return true;
+    case Op::Divide:
+      each([&](int i) { return a[0].v[i] / a[1].v[i]; });
+      return true;
+    case Op::Min:
+      each([&](int i) { return std::min(a[0].v[i], a[1].v[i]); });
+      return true;
+    case Op::Max:
+      each([&](int i) { return std::max(a[0].v[i], a[1].v[i]); });
+      return true;
+    case Op::Pow:
+      each([&](int i) { return std::pow(a[0].v[i], a[1].v[i]); });
+      return true;
+    case Op::Dot:
+      out.v[0] = dot(a[0], a[1], an);
+      return true;
     case Op::Cross:
       out.v[0] = a[0].v[1] * a[1].v[2] - a[0].v[2] * a[1].v[1];
       out.v[1] = a[0].v[2] * a[1].v[0] - a[0].v[0] * a[1].v[2];
@@ -84,14 +124,30 @@ bool evaluate(const Inst& inst, const Value* a, const Module& m, Value& out) {
       each([&](int i) { return a[0].v[i] - 2.0 * d * a[1].v[i]; });
       return true;
     }
-    case Op::Step: each([&](int i) { return a[1].v[i] < a[0].v[i] ? 0.0 : 1.0; }); return true;
-    case Op::LessEqual: out.b = a[0].v[0] <= a[1].v[0]; return true;
-    case Op::Equal: out.b = a[0].v[0] == a[1].v[0]; return true;
-    case Op::Clamp: each([&](int i) { return std::min(std::max(a[0].v[i], a[1].v[i]), a[2].v[i]); }); return true;
-    case Op::Lerp: each([&](int i) { return a[0].v[i] + (a[1].v[i] - a[0].v[i]) * a[2].v[i]; }); return true;
-    case Op::Smoothstep: each([&](int i) { return smoothstep(a[0].v[i], a[1].v[i], a[2].v[i]); }); return true;
-    case Op::Select: out = a[0].b ? a[1] : a[2]; return true;
-    case Op::Swizzle: each([&](int i) { return a[0].v[swizzleComponent(inst.index, i)]; }); return true;
+    case Op::Step:
+      each([&](int i) { return a[1].v[i] < a[0].v[i] ? 0.0 : 1.0; });
+      return true;
+    case Op::LessEqual:
+      out.b = a[0].v[0] <= a[1].v[0];
+      return true;
+    case Op::Equal:
+      out.b = a[0].v[0] == a[1].v[0];
+      return true;
+    case Op::Clamp:
+      each([&](int i) { return std::min(std::max(a[0].v[i], a[1].v[i]), a[2].v[i]); });
+      return true;
+    case Op::Lerp:
+      each([&](int i) { return a[0].v[i] + (a[1].v[i] - a[0].v[i]) * a[2].v[i]; });
+      return true;
+    case Op::Smoothstep:
+      each([&](int i) { return smoothstep(a[0].v[i], a[1].v[i], a[2].v[i]); });
+      return true;
+    case Op::Select:
+      out = a[0].b ? a[1] : a[2];
+      return true;
+    case Op::Swizzle:
+      each([&](int i) { return a[0].v[swizzleComponent(inst.index, i)]; });
+      return true;
     case Op::Combine: {
       int k = 0;
       for (int arg = 0; arg < inst.argc; ++arg) {
@@ -100,7 +156,8 @@ bool evaluate(const Inst& inst, const Value* a, const Module& m, Value& out) {
       }
       return true;
     }
-    default: return false;
+    default:
+      return false;
   }
 }
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <memory>
-#include <unordered_set>
 #include <nlohmann/json.hpp>
+#include <unordered_set>
 
 #include "diagnostics.h"
 
@@ -24,12 +24,18 @@ const JsonValue* JsonValue::find(std::string_view key) const {
 
 std::string_view jsonKindName(JsonValue::Kind kind) {
   switch (kind) {
-    case JsonValue::Kind::Null: return "null";
-    case JsonValue::Kind::Bool: return "boolean";
-    case JsonValue::Kind::Number: return "number";
-    case JsonValue::Kind::String: return "string";
-    case JsonValue::Kind::Array: return "array";
-    case JsonValue::Kind::Object: return "object";
+    case JsonValue::Kind::Null:
+      return "null";
+    case JsonValue::Kind::Bool:
+      return "boolean";
+    case JsonValue::Kind::Number:
+      return "number";
+    case JsonValue::Kind::String:
+      return "string";
+    case JsonValue::Kind::Array:
+      return "array";
+    case JsonValue::Kind::Object:
+      return "object";
   }
   return "?";
 }
@@ -200,8 +206,9 @@ JsonParseResult parseJson(std::string_view text, const JsonParseLimits& limits) 
     return result;
   }
   DomBuilder builder(text, limits);
-  bool ok = nlohmann::json::sax_parse(text.begin(), text.end(), &builder, nlohmann::json::input_format_t::json,
-                                      /*strict=*/true);
+  bool ok =
+      nlohmann::json::sax_parse(text.begin(), text.end(), &builder, nlohmann::json::input_format_t::json,
+                                /*strict=*/true);
   if (!ok) {
     result.error = builder.error().empty() ? "invalid JSON" : builder.error();
     result.pointer = builder.errorPointer();

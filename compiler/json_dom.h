@@ -29,8 +29,8 @@ struct JsonValue {
   double number = 0.0;
   bool isInteger = false;  // written without fraction or exponent, and representable exactly
   std::string string;
-  std::vector<JsonValue> items;                              // Array
-  std::vector<std::pair<std::string, JsonValue>> members;    // Object, in document order
+  std::vector<JsonValue> items;                            // Array
+  std::vector<std::pair<std::string, JsonValue>> members;  // Object, in document order
 
   bool isObject() const { return kind == Kind::Object; }
   bool isArray() const { return kind == Kind::Array; }

@@ -14,13 +14,16 @@ uint32_t typeSize(const std::string& type) {
   return 64;  // float4x4
 }
 
-uint32_t alignUp(uint32_t v, uint32_t a) { return (v + a - 1) / a * a; }
+uint32_t alignUp(uint32_t v, uint32_t a) {
+  return (v + a - 1) / a * a;
+}
 
 // Appends members one after another, each on a 16-byte boundary.
 class BlockBuilder {
  public:
   explicit BlockBuilder(UniformBlock& b) : block_(b) {}
-  void add(const std::string& name, const std::string& symbol, const std::string& type, uint32_t arraySize = 0) {
+  void add(const std::string& name, const std::string& symbol, const std::string& type,
+           uint32_t arraySize = 0) {
     BlockMember m;
     m.name = name;
     m.symbol = symbol;
@@ -51,7 +54,9 @@ const UniformBlock* Layout::block(const std::string& name) const {
   return nullptr;
 }
 
-std::string parameterSymbol(const std::string& name) { return "p_" + name; }
+std::string parameterSymbol(const std::string& name) {
+  return "p_" + name;
+}
 
 LightFieldSlot lightFieldSlot(uint32_t field) {
   const std::string name = lightFields()[field].name;
@@ -74,16 +79,29 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights) {
   for (const ir::Inst& inst : m.insts) {
     switch (inst.op) {
       case ir::Op::EyePosition:
-      case ir::Op::AmbientLight: usesFrame = true; break;
+      case ir::Op::AmbientLight:
+        usesFrame = true;
+        break;
       case ir::Op::LightField:
       case ir::Op::LightUniform:
-      case ir::Op::LightSum: usesLights = true; break;
+      case ir::Op::LightSum:
+        usesLights = true;
+        break;
       case ir::Op::Parameter:
-      case ir::Op::Texture: parameterUsed[inst.index] = true; break;
-      case ir::Op::WorldPosition: layout.varyings[0] = true; break;
-      case ir::Op::InterpolatedNormal: layout.varyings[1] = true; break;
-      case ir::Op::Uv: layout.varyings[2] = true; break;
-      default: break;
+      case ir::Op::Texture:
+        parameterUsed[inst.index] = true;
+        break;
+      case ir::Op::WorldPosition:
+        layout.varyings[0] = true;
+        break;
+      case ir::Op::InterpolatedNormal:
+        layout.varyings[1] = true;
+        break;
+      case ir::Op::Uv:
+        layout.varyings[2] = true;
+        break;
+      default:
+        break;
     }
   }
   // set 0, binding 0: per-draw transforms and scene values (vertex; fragment where it reads them).
@@ -110,8 +128,8 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights) {
     lb.fragment = true;
     BlockBuilder b(lb);
     b.add("lightCount", "lightCount", "uint");
-    for (const char* member : {"lightPosition", "lightDirection", "lightDiffuse", "lightSpecular", "lightAttenuation",
-                               "lightParams"})
+    for (const char* member : {"lightPosition", "lightDirection", "lightDiffuse", "lightSpecular",
+                               "lightAttenuation", "lightParams"})
       b.add(member, member, "float4", count);
     layout.blocks.push_back(lb);
   }
@@ -162,22 +180,22 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
     j["lights"] = {{"mode", "dynamic"}, {"max_lights", layout.lights.maxLights}};
   } else {
     ordered_json types = ordered_json::array();
-    for (int t : layout.lights.staticTypes) types.push_back(t == 0 ? "directional" : t == 1 ? "point" : "spot");
+    for (int t : layout.lights.staticTypes)
+      types.push_back(t == 0 ? "directional" : t == 1 ? "point" : "spot");
     j["lights"] = {{"mode", "static"}, {"types", types}};
   }
-  j["stages"] = ordered_json::array(
-      {{{"stage", "vertex"},
-        {"entry_point", "main"},
-        {"glsl", name + ".vert.glsl"},
-        {"hlsl", name + ".vs.hlsl"},
-        {"spirv_glsl", name + ".glsl.vert.spv"},
-        {"spirv_hlsl", name + ".hlsl.vert.spv"}},
-       {{"stage", "fragment"},
-        {"entry_point", "main"},
-        {"glsl", name + ".frag.glsl"},
-        {"hlsl", name + ".ps.hlsl"},
-        {"spirv_glsl", name + ".glsl.frag.spv"},
-        {"spirv_hlsl", name + ".hlsl.frag.spv"}}});
+  j["stages"] = ordered_json::array({{{"stage", "vertex"},
+                                      {"entry_point", "main"},
+                                      {"glsl", name + ".vert.glsl"},
+                                      {"hlsl", name + ".vs.hlsl"},
+                                      {"spirv_glsl", name + ".glsl.vert.spv"},
+                                      {"spirv_hlsl", name + ".hlsl.vert.spv"}},
+                                     {{"stage", "fragment"},
+                                      {"entry_point", "main"},
+                                      {"glsl", name + ".frag.glsl"},
+                                      {"hlsl", name + ".ps.hlsl"},
+                                      {"spirv_glsl", name + ".glsl.frag.spv"},
+                                      {"spirv_hlsl", name + ".hlsl.frag.spv"}}});
   j["vertex_inputs"] = ordered_json::array(
       {{{"name", "position"}, {"location", 0}, {"type", "float3"}, {"semantic", "POSITION"}},
        {{"name", "normal"}, {"location", 1}, {"type", "float3"}, {"semantic", "NORMAL"}},
@@ -193,7 +211,8 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
   for (const UniformBlock& b : layout.blocks) {
     ordered_json members = ordered_json::array();
     for (const BlockMember& m : b.members) {
-      ordered_json mj = {{"name", m.name}, {"symbol", m.symbol}, {"type", m.type}, {"offset", m.offset}, {"size", m.size}};
+      ordered_json mj = {
+          {"name", m.name}, {"symbol", m.symbol}, {"type", m.type}, {"offset", m.offset}, {"size", m.size}};
       if (m.type == "float4x4") mj["matrix_layout"] = "row_major";
       if (m.arraySize) {
         mj["array_size"] = m.arraySize;

@@ -45,8 +45,8 @@ struct TextureBinding {
 
 struct LightConfig {
   bool dynamic = true;
-  uint32_t maxLights = 8;              // dynamic
-  std::vector<int> staticTypes;        // static: the scene's light types (passes::LightTypeCode)
+  uint32_t maxLights = 8;        // dynamic
+  std::vector<int> staticTypes;  // static: the scene's light types (passes::LightTypeCode)
   uint32_t arraySize() const { return dynamic ? maxLights : uint32_t(staticTypes.size()); }
 };
 

@@ -43,13 +43,20 @@ bool parsePortSpec(const std::string& spec, PortDef& port) {
 }
 
 bool parseOutputSpec(const std::string& spec, OpDef& op) {
-  if (spec == "T") op.outputRule = OutputRule::Generic;
-  else if (spec == "swizzle") op.outputRule = OutputRule::Swizzle;
-  else if (spec == "concat") op.outputRule = OutputRule::Concat;
-  else if (spec == "light_field") op.outputRule = OutputRule::LightField;
-  else if (spec == "bool") op.outputType = Type::Bool;
-  else if (std::optional<Type> t = parseTypeName(spec)) op.outputType = *t;
-  else return false;
+  if (spec == "T")
+    op.outputRule = OutputRule::Generic;
+  else if (spec == "swizzle")
+    op.outputRule = OutputRule::Swizzle;
+  else if (spec == "concat")
+    op.outputRule = OutputRule::Concat;
+  else if (spec == "light_field")
+    op.outputRule = OutputRule::LightField;
+  else if (spec == "bool")
+    op.outputType = Type::Bool;
+  else if (std::optional<Type> t = parseTypeName(spec))
+    op.outputType = *t;
+  else
+    return false;
   return true;
 }
 
@@ -63,9 +70,9 @@ const PortDef* OpDef::port(const std::string& portName) const {
 
 const std::vector<LightFieldInfo>& lightFields() {
   static const std::vector<LightFieldInfo> fields = {
-      {"type", Type::Float},         {"position", Type::Float3},  {"direction", Type::Float3},
-      {"diffuse", Type::Float4},     {"specular", Type::Float4},  {"attenuation", Type::Float3},
-      {"cos_outer", Type::Float},    {"cos_inner", Type::Float},
+      {"type", Type::Float},      {"position", Type::Float3}, {"direction", Type::Float3},
+      {"diffuse", Type::Float4},  {"specular", Type::Float4}, {"attenuation", Type::Float3},
+      {"cos_outer", Type::Float}, {"cos_inner", Type::Float},
   };
   return fields;
 }
@@ -114,7 +121,8 @@ std::unique_ptr<NodeLibrary> NodeLibrary::fromJson(const std::string& text, std:
     op->perLight = perLight && perLight->boolean;
     const JsonValue* inputs = def.find("inputs");
     const JsonValue* output = def.find("output");
-    if (!inputs || !inputs->isObject() || !output || !output->isString() || !parseOutputSpec(output->string, *op)) {
+    if (!inputs || !inputs->isObject() || !output || !output->isString() ||
+        !parseOutputSpec(output->string, *op)) {
       error = "op '" + name + "' needs 'inputs' and a valid 'output'";
       return nullptr;
     }
@@ -168,7 +176,8 @@ std::unique_ptr<NodeLibrary> NodeLibrary::fromJson(const std::string& text, std:
         resolveReference(*body, value, diags);
       }
     op.result = result->string;
-    if (op.result.empty() || (op.result[0] == '$' ? !op.port(op.result.substr(1)) : !body->index.count(op.result)))
+    if (op.result.empty() ||
+        (op.result[0] == '$' ? !op.port(op.result.substr(1)) : !body->index.count(op.result)))
       diags.error(kLibraryFile, "/ops/" + name + "/result", "unknown result '" + op.result + "'");
     if (diags.hasErrors()) {
       error = diags.format();
@@ -189,7 +198,8 @@ std::unique_ptr<NodeLibrary> NodeLibrary::fromJson(const std::string& text, std:
         const NodeDoc& n = op.body->nodes[i];
         if (perLight[i] || n.op == "light_sum") continue;
         bool p = n.def && resolvePerLight(const_cast<OpDef&>(*n.def));
-        for (const auto& [port, value] : n.inputs) p |= value.kind == InputValue::Kind::Node && perLight[value.node];
+        for (const auto& [port, value] : n.inputs)
+          p |= value.kind == InputValue::Kind::Node && perLight[value.node];
         if (p) perLight[i] = changed = true;
       }
     }
@@ -205,7 +215,8 @@ const NodeLibrary& NodeLibrary::builtin() {
     std::string error;
     auto lib = fromJson(kStdlibNodesJson, error);
     if (!lib) {
-      std::fprintf(stderr, "fenyx: internal error: the built-in node library is invalid: %s\n", error.c_str());
+      std::fprintf(stderr, "fenyx: internal error: the built-in node library is invalid: %s\n",
+                   error.c_str());
       std::abort();
     }
     return lib;

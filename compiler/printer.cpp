@@ -60,20 +60,21 @@ void declareBlock(Writer& w, const UniformBlock& b, Language language) {
            ") uniform " + b.name + " {");
     w.indent();
     for (const BlockMember& m : b.members) {
-      std::string q = "layout(offset = " + std::to_string(m.offset) + (m.type == "float4x4" ? ", row_major" : "") + ") ";
-      w.line(q + glslMemberType(m.type) + " " + m.symbol + (m.arraySize ? "[" + std::to_string(m.arraySize) + "]" : "") +
-             ";");
+      std::string q =
+          "layout(offset = " + std::to_string(m.offset) + (m.type == "float4x4" ? ", row_major" : "") + ") ";
+      w.line(q + glslMemberType(m.type) + " " + m.symbol +
+             (m.arraySize ? "[" + std::to_string(m.arraySize) + "]" : "") + ";");
     }
     w.dedent();
     w.line("};");
   } else {
-    w.line("[[vk::binding(" + std::to_string(b.binding) + ", " + std::to_string(b.set) + ")]] cbuffer " + b.name +
-           " : register(b" + std::to_string(b.hlslRegister) + ") {");
+    w.line("[[vk::binding(" + std::to_string(b.binding) + ", " + std::to_string(b.set) + ")]] cbuffer " +
+           b.name + " : register(b" + std::to_string(b.hlslRegister) + ") {");
     w.indent();
     for (const BlockMember& m : b.members) {
       std::string type = m.type == "float4x4" ? "row_major float4x4" : m.type;
-      w.line(type + " " + m.symbol + (m.arraySize ? "[" + std::to_string(m.arraySize) + "]" : "") + " : packoffset(c" +
-             std::to_string(m.offset / 16) + ");");
+      w.line(type + " " + m.symbol + (m.arraySize ? "[" + std::to_string(m.arraySize) + "]" : "") +
+             " : packoffset(c" + std::to_string(m.offset / 16) + ");");
     }
     w.dedent();
     w.line("};");
@@ -83,16 +84,16 @@ void declareBlock(Writer& w, const UniformBlock& b, Language language) {
 void declareTexture(Writer& w, const TextureBinding& t, Language language) {
   const std::string set = std::to_string(t.set);
   if (language == Language::Glsl) {
-    w.line("layout(set = " + set + ", binding = " + std::to_string(t.textureBinding) + ") uniform texture2D " +
-           t.symbol + ";");
+    w.line("layout(set = " + set + ", binding = " + std::to_string(t.textureBinding) +
+           ") uniform texture2D " + t.symbol + ";");
     w.line("layout(set = " + set + ", binding = " + std::to_string(t.samplerBinding) + ") uniform sampler " +
            t.samplerSymbol + ";");
   } else {
     const std::string reg = std::to_string(t.hlslRegister);
-    w.line("[[vk::binding(" + std::to_string(t.textureBinding) + ", " + set + ")]] Texture2D<float4> " + t.symbol +
-           " : register(t" + reg + ");");
-    w.line("[[vk::binding(" + std::to_string(t.samplerBinding) + ", " + set + ")]] SamplerState " + t.samplerSymbol +
-           " : register(s" + reg + ");");
+    w.line("[[vk::binding(" + std::to_string(t.textureBinding) + ", " + set + ")]] Texture2D<float4> " +
+           t.symbol + " : register(t" + reg + ");");
+    w.line("[[vk::binding(" + std::to_string(t.samplerBinding) + ", " + set + ")]] SamplerState " +
+           t.samplerSymbol + " : register(s" + reg + ");");
   }
 }
 
@@ -115,8 +116,8 @@ void declareHlslVaryingStruct(Writer& w, const char* name, const Layout& layout)
   w.line("float4 clipPosition : SV_Position;");
   for (int i = 0; i < 3; ++i)
     if (layout.varyings[i])
-      w.line("[[vk::location(" + std::to_string(i) + ")]] " + kVaryings[i].type + " " + kVaryings[i].hlslName + " : " +
-           kVaryings[i].semantic + ";");
+      w.line("[[vk::location(" + std::to_string(i) + ")]] " + kVaryings[i].type + " " +
+             kVaryings[i].hlslName + " : " + kVaryings[i].semantic + ";");
   w.dedent();
   w.line("};");
 }
@@ -140,8 +141,8 @@ class FragmentPrinter {
     if (lang == Language::Glsl) {
       for (int i = 0; i < 3; ++i)
         if (layout_.varyings[i])
-          w_.line("layout(location = " + std::to_string(i) + ") in " + glslMemberType(kVaryings[i].type) + " " +
-                kVaryings[i].glslName + ";");
+          w_.line("layout(location = " + std::to_string(i) + ") in " + glslMemberType(kVaryings[i].type) +
+                  " " + kVaryings[i].glslName + ";");
       w_.line("layout(location = 0) out vec4 fragColor;");
       w_.line();
       w_.line("void main() {");
@@ -152,7 +153,8 @@ class FragmentPrinter {
     }
     w_.indent();
     printBlock(0, nullptr);
-    w_.line(lang == Language::Glsl ? "fragColor = " + expr(m_.output) + ";" : "return " + expr(m_.output) + ";");
+    w_.line(lang == Language::Glsl ? "fragColor = " + expr(m_.output) + ";"
+                                   : "return " + expr(m_.output) + ";");
     w_.dedent();
     w_.line("}");
     return w_.take();
@@ -183,7 +185,8 @@ class FragmentPrinter {
         w_.line(names_[v] + ".w = " + expr(inst.args[1]) + ";", int(inst.origin));
         continue;
       }
-      w_.line(syntax_.typeName(inst.type) + " " + names_[v] + " = " + statement(inst) + ";", int(inst.origin));
+      w_.line(syntax_.typeName(inst.type) + " " + names_[v] + " = " + statement(inst) + ";",
+              int(inst.origin));
     }
   }
 
@@ -192,7 +195,8 @@ class FragmentPrinter {
     if (inst.op != ir::Op::Combine || inst.argc != 2 || inst.type != Type::Float4) return ir::kNone;
     const ir::Inst& rgb = m_.insts[inst.args[0]];
     if (rgb.op != ir::Op::Swizzle || rgb.field != 3 || rgb.index != ir::packSwizzle("xyz")) return ir::kNone;
-    if (m_.insts[rgb.args[0]].type != Type::Float4 || m_.insts[inst.args[1]].type != Type::Float) return ir::kNone;
+    if (m_.insts[rgb.args[0]].type != Type::Float4 || m_.insts[inst.args[1]].type != Type::Float)
+      return ir::kNone;
     return rgb.args[0];
   }
 
@@ -237,8 +241,10 @@ class FragmentPrinter {
       case ir::Op::EyePosition:
       case ir::Op::AmbientLight:
       case ir::Op::LightField:
-      case ir::Op::LightUniform: return true;
-      default: return false;
+      case ir::Op::LightUniform:
+        return true;
+      default:
+        return false;
     }
   }
 
@@ -249,14 +255,21 @@ class FragmentPrinter {
 
   std::string leaf(const ir::Inst& inst, const char* lightIndex) const {
     switch (inst.op) {
-      case ir::Op::Constant: return literal(inst);
+      case ir::Op::Constant:
+        return literal(inst);
       case ir::Op::Parameter:
-      case ir::Op::Texture: return parameterSymbol(m_.parameters[inst.index].name);
-      case ir::Op::WorldPosition: return input(0);
-      case ir::Op::InterpolatedNormal: return input(1);
-      case ir::Op::Uv: return input(2);
-      case ir::Op::EyePosition: return "eyePosition";
-      case ir::Op::AmbientLight: return "ambientLight";
+      case ir::Op::Texture:
+        return parameterSymbol(m_.parameters[inst.index].name);
+      case ir::Op::WorldPosition:
+        return input(0);
+      case ir::Op::InterpolatedNormal:
+        return input(1);
+      case ir::Op::Uv:
+        return input(2);
+      case ir::Op::EyePosition:
+        return "eyePosition";
+      case ir::Op::AmbientLight:
+        return "ambientLight";
       case ir::Op::LightField: {
         const LightFieldSlot s = lightFieldSlot(inst.index);
         return std::string(s.member) + "[" + (lightIndex ? lightIndex : "0") + "]" + s.swizzle;
@@ -265,7 +278,8 @@ class FragmentPrinter {
         const LightFieldSlot s = lightFieldSlot(inst.field);
         return std::string(s.member) + "[" + std::to_string(inst.index) + "]" + s.swizzle;
       }
-      default: return "?";
+      default:
+        return "?";
     }
   }
 
@@ -284,8 +298,10 @@ class FragmentPrinter {
     const int n = componentCount(c.type);
     if (n == 1) return number(c.value[0]);
     bool same = true;
-    for (int i = 1; i < n; ++i) same &= c.value[i] == c.value[0] && std::signbit(c.value[i]) == std::signbit(c.value[0]);
-    if (same && syntax_.language == Language::Glsl) return syntax_.typeName(c.type) + "(" + number(c.value[0]) + ")";
+    for (int i = 1; i < n; ++i)
+      same &= c.value[i] == c.value[0] && std::signbit(c.value[i]) == std::signbit(c.value[0]);
+    if (same && syntax_.language == Language::Glsl)
+      return syntax_.typeName(c.type) + "(" + number(c.value[0]) + ")";
     std::string s = syntax_.typeName(c.type) + "(";
     for (int i = 0; i < n; ++i) s += (i ? ", " : "") + number(c.value[i]);
     return s + ")";
@@ -305,8 +321,8 @@ class FragmentPrinter {
     const size_t dot = e.rfind('.');
     if (dot != std::string::npos && dot > 0 && e[dot - 1] == ']') {
       const std::string inner = e.substr(dot + 1);
-      const bool swizzle = inner.size() >= 2 && inner.size() <= 4 &&
-                           inner.find_first_not_of("xyzw") == std::string::npos;
+      const bool swizzle =
+          inner.size() >= 2 && inner.size() <= 4 && inner.find_first_not_of("xyzw") == std::string::npos;
       if (swizzle) {
         std::string composed;
         for (char c : components) {
@@ -345,55 +361,82 @@ class FragmentPrinter {
   std::string statement(const ir::Inst& inst) const {
     using ir::Op;
     switch (inst.op) {
-      case Op::Splat: return syntax_.splat(inst.type, expr(inst.args[0]));
+      case Op::Splat:
+        return syntax_.splat(inst.type, expr(inst.args[0]));
       case Op::Negate: {
         const std::string a = expr(inst.args[0]);
         return a[0] == '-' ? "-(" + a + ")" : "-" + a;
       }
-      case Op::Abs: return call("abs", inst);
-      case Op::Saturate: return syntax_.saturate(expr(inst.args[0]));
+      case Op::Abs:
+        return call("abs", inst);
+      case Op::Saturate:
+        return syntax_.saturate(expr(inst.args[0]));
       case Op::Normalize:
         // HLSL has normalize and reflect for vectors only (glslang calls a scalar argument
         // ambiguous): for a float they are written out, x / |x| and i - 2 n i n, as GLSL computes them.
         if (syntax_.language == Language::Hlsl && componentCount(inst.type) == 1)
           return expr(inst.args[0]) + " / abs(" + expr(inst.args[0]) + ")";
         return call("normalize", inst);
-      case Op::Sqrt: return call("sqrt", inst);
-      case Op::Sin: return call("sin", inst);
-      case Op::Cos: return call("cos", inst);
-      case Op::Floor: return call("floor", inst);
-      case Op::Fract: return call(syntax_.fract, inst);
-      case Op::Length: return call("length", inst);
-      case Op::Add: return binary("+", inst);
-      case Op::Subtract: return binary("-", inst);
-      case Op::Multiply: return binary("*", inst);
-      case Op::Divide: return binary("/", inst);
-      case Op::Min: return call("min", inst);
-      case Op::Max: return call("max", inst);
-      case Op::Pow: return call("pow", inst);
-      case Op::Dot: return call("dot", inst);
-      case Op::Cross: return call("cross", inst);
+      case Op::Sqrt:
+        return call("sqrt", inst);
+      case Op::Sin:
+        return call("sin", inst);
+      case Op::Cos:
+        return call("cos", inst);
+      case Op::Floor:
+        return call("floor", inst);
+      case Op::Fract:
+        return call(syntax_.fract, inst);
+      case Op::Length:
+        return call("length", inst);
+      case Op::Add:
+        return binary("+", inst);
+      case Op::Subtract:
+        return binary("-", inst);
+      case Op::Multiply:
+        return binary("*", inst);
+      case Op::Divide:
+        return binary("/", inst);
+      case Op::Min:
+        return call("min", inst);
+      case Op::Max:
+        return call("max", inst);
+      case Op::Pow:
+        return call("pow", inst);
+      case Op::Dot:
+        return call("dot", inst);
+      case Op::Cross:
+        return call("cross", inst);
       case Op::Reflect:
         if (syntax_.language == Language::Hlsl && componentCount(inst.type) == 1)
           return expr(inst.args[0]) + " - 2.0 * " + expr(inst.args[1]) + " * " + expr(inst.args[0]) + " * " +
                  expr(inst.args[1]);
         return call("reflect", inst);
-      case Op::Step: return call("step", inst);
-      case Op::LessEqual: return binary("<=", inst);
-      case Op::Equal: return binary("==", inst);
-      case Op::Clamp: return call("clamp", inst);
-      case Op::Lerp: return call(syntax_.lerp, inst);
-      case Op::Smoothstep: return call("smoothstep", inst);
-      case Op::Select: return expr(inst.args[0]) + " ? " + expr(inst.args[1]) + " : " + expr(inst.args[2]);
+      case Op::Step:
+        return call("step", inst);
+      case Op::LessEqual:
+        return binary("<=", inst);
+      case Op::Equal:
+        return binary("==", inst);
+      case Op::Clamp:
+        return call("clamp", inst);
+      case Op::Lerp:
+        return call(syntax_.lerp, inst);
+      case Op::Smoothstep:
+        return call("smoothstep", inst);
+      case Op::Select:
+        return expr(inst.args[0]) + " ? " + expr(inst.args[1]) + " : " + expr(inst.args[2]);
       case Op::Swizzle: {
         const ir::Inst& a = m_.insts[inst.args[0]];
         if (componentCount(a.type) == 1)  // a scalar has only x: no swizzle syntax needed
           return inst.field == 1 ? expr(inst.args[0]) : syntax_.splat(inst.type, expr(inst.args[0]));
         std::string components;
-        for (uint32_t i = 0; i < inst.field; ++i) components += "xyzw"[ir::swizzleComponent(inst.index, int(i))];
+        for (uint32_t i = 0; i < inst.field; ++i)
+          components += "xyzw"[ir::swizzleComponent(inst.index, int(i))];
         return swizzleOf(expr(inst.args[0]), components);
       }
-      case Op::Combine: return call(syntax_.typeName(inst.type).c_str(), inst);
+      case Op::Combine:
+        return call(syntax_.typeName(inst.type).c_str(), inst);
       case Op::Sample: {
         const ir::Inst& t = m_.insts[inst.args[0]];
         const std::string symbol = parameterSymbol(m_.parameters[t.index].name);
@@ -402,7 +445,8 @@ class FragmentPrinter {
           if (binding.parameter == t.index) sampler = binding.samplerSymbol;
         return syntax_.sample(symbol, sampler, expr(inst.args[1]));
       }
-      default: return "?";
+      default:
+        return "?";
     }
   }
 
@@ -449,7 +493,7 @@ PrintedSource printVertexStage(const Layout& layout, Language language) {
     for (int i = 0; i < 3; ++i)
       if (layout.varyings[i])
         w.line("layout(location = " + std::to_string(i) + ") out " + glslMemberType(kVaryings[i].type) + " " +
-             kVaryings[i].glslName + ";");
+               kVaryings[i].glslName + ";");
     w.line();
     w.line("void main() {");
     w.indent();
@@ -457,7 +501,8 @@ PrintedSource printVertexStage(const Layout& layout, Language language) {
     w.line("gl_Position = worldViewProjection * modelPosition;");
     if (layout.varyings[0]) w.line("vWorldPosition = (world * modelPosition).xyz;");
     if (layout.varyings[1]) {
-      w.line("// The inverse-transpose of World keeps normals perpendicular under shear and non-uniform scale.");
+      w.line(
+          "// The inverse-transpose of World keeps normals perpendicular under shear and non-uniform scale.");
       w.line("vWorldNormal = (normalMatrix * vec4(inNormal, 0.0)).xyz;");
     }
     if (layout.varyings[2]) w.line("vUv = inUv;");
@@ -479,7 +524,8 @@ PrintedSource printVertexStage(const Layout& layout, Language language) {
     w.line("output.clipPosition = mul(worldViewProjection, modelPosition);");
     if (layout.varyings[0]) w.line("output.worldPosition = mul(world, modelPosition).xyz;");
     if (layout.varyings[1]) {
-      w.line("// The inverse-transpose of World keeps normals perpendicular under shear and non-uniform scale.");
+      w.line(
+          "// The inverse-transpose of World keeps normals perpendicular under shear and non-uniform scale.");
       w.line("output.worldNormal = mul(normalMatrix, float4(input.normal, 0.0)).xyz;");
     }
     if (layout.varyings[2]) w.line("output.uv = input.uv;");

@@ -1,12 +1,11 @@
 #include "spirv.h"
 
+#include <dirent.h>
+#include <fcntl.h>
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
 #include <glslang/build_info.h>
-
-#include <dirent.h>
-#include <fcntl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -48,13 +47,16 @@ std::string glslangVersion() {
          std::to_string(GLSLANG_VERSION_PATCH);
 }
 
-std::string spirvToolsVersion() { return spvSoftwareVersionDetailsString(); }
+std::string spirvToolsVersion() {
+  return spvSoftwareVersionDetailsString();
+}
 
 bool validateSpirv(const std::vector<uint32_t>& words, std::string& log) {
   spvtools::SpirvTools tools(kTargetEnv);
-  tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t& p, const char* message) {
-    log += "spirv-val: " + std::string(message) + " (word " + std::to_string(p.index) + ")\n";
-  });
+  tools.SetMessageConsumer(
+      [&](spv_message_level_t, const char*, const spv_position_t& p, const char* message) {
+        log += "spirv-val: " + std::string(message) + " (word " + std::to_string(p.index) + ")\n";
+      });
   return tools.Validate(words);
 }
 
@@ -68,10 +70,12 @@ SpirvResult glslangToSpirv(const std::string& source, Stage stage, Language lang
   shader.setEntryPoint("main");
   shader.setSourceEntryPoint("main");
   const bool hlsl = language == Language::Hlsl;
-  shader.setEnvInput(hlsl ? glslang::EShSourceHlsl : glslang::EShSourceGlsl, lang, glslang::EShClientVulkan, 100);
+  shader.setEnvInput(hlsl ? glslang::EShSourceHlsl : glslang::EShSourceGlsl, lang, glslang::EShClientVulkan,
+                     100);
   shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_1);
   shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_3);
-  EShMessages messages = EShMessages(int(EShMsgSpvRules) | int(EShMsgVulkanRules) | (hlsl ? int(EShMsgReadHlsl) : 0));
+  EShMessages messages =
+      EShMessages(int(EShMsgSpvRules) | int(EShMsgVulkanRules) | (hlsl ? int(EShMsgReadHlsl) : 0));
   if (!shader.parse(GetDefaultResources(), hlsl ? 500 : 450, false, messages)) {
     result.log = shader.getInfoLog();
     result.errorLine = firstErrorLine(result.log);
@@ -101,19 +105,27 @@ SpirvResult glslangToSpirv(const std::string& source, Stage stage, Language lang
 // the SSA rewrite is slow on thousands of variables that are stored once; for HLSL it also shrinks
 // glslang's @main before it is inlined into the entry point wrapper. bench/code_quality.py checks
 // that -O finds nothing more to remove in the result.
-constexpr const char* kPasses[] = {
-    "--eliminate-local-single-block", "--eliminate-local-single-store", "--inline-entry-points-exhaustive",
-    "--redundancy-elimination",       "--convert-local-access-chains",  "--eliminate-dead-code-aggressive",
-    "--ssa-rewrite",                  "--eliminate-dead-code-aggressive", "--simplify-instructions",
-    "--eliminate-dead-code-aggressive", "--redundancy-elimination",     "--merge-blocks"};
+constexpr const char* kPasses[] = {"--eliminate-local-single-block",
+                                   "--eliminate-local-single-store",
+                                   "--inline-entry-points-exhaustive",
+                                   "--redundancy-elimination",
+                                   "--convert-local-access-chains",
+                                   "--eliminate-dead-code-aggressive",
+                                   "--ssa-rewrite",
+                                   "--eliminate-dead-code-aggressive",
+                                   "--simplify-instructions",
+                                   "--eliminate-dead-code-aggressive",
+                                   "--redundancy-elimination",
+                                   "--merge-blocks"};
 constexpr const char* kHlslFirst[] = {"--eliminate-local-single-block", "--eliminate-local-single-store",
                                       "--eliminate-dead-code-aggressive"};
 
 bool optimizeSpirv(std::vector<uint32_t>& words, Language language, std::string& log) {
   spvtools::Optimizer optimizer(kTargetEnv);
-  optimizer.SetMessageConsumer([&](spv_message_level_t level, const char*, const spv_position_t&, const char* m) {
-    if (level <= SPV_MSG_ERROR) log += std::string(m) + "\n";
-  });
+  optimizer.SetMessageConsumer(
+      [&](spv_message_level_t level, const char*, const spv_position_t&, const char* m) {
+        if (level <= SPV_MSG_ERROR) log += std::string(m) + "\n";
+      });
   std::vector<std::string> flags;
   if (language == Language::Hlsl) flags.assign(std::begin(kHlslFirst), std::end(kHlslFirst));
   flags.insert(flags.end(), std::begin(kPasses), std::end(kPasses));
@@ -135,7 +147,8 @@ SpirvResult compileToSpirv(const std::string& source, Stage stage, Language lang
   result.ok = false;
   std::string validation;
   if (!optimize) {
-    if (!validateSpirv(result.words, validation)) result.log = "glslang produced invalid SPIR-V:\n" + validation;
+    if (!validateSpirv(result.words, validation))
+      result.log = "glslang produced invalid SPIR-V:\n" + validation;
     result.ok = result.log.empty();
     return result;
   }
@@ -160,7 +173,6 @@ SpirvResult compileToSpirv(const std::string& source, Stage stage, Language lang
   result.ok = true;
   return result;
 }
-
 
 // ---- StagePool -----------------------------------------------------------------------------
 
@@ -244,7 +256,8 @@ bool recvResponse(int fd, uint64_t& id, SpirvResult& r) {
   r.errorLine = h.errorLine;
   r.log.resize(h.logBytes);
   r.words.resize(h.wordCount);
-  return recvAll(fd, r.log.data(), r.log.size()) && recvAll(fd, r.words.data(), r.words.size() * sizeof(uint32_t));
+  return recvAll(fd, r.log.data(), r.log.size()) &&
+         recvAll(fd, r.words.data(), r.words.size() * sizeof(uint32_t));
 }
 
 // The helper process. With one thread it reads a request, compiles it and answers, in turn; with
@@ -362,7 +375,8 @@ StagePool::~StagePool() {
 
 void StagePool::warmUp() {
   if (warmer_.joinable()) return;
-  static const char* const kGlsl = "#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(0.0); }\n";
+  static const char* const kGlsl =
+      "#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(0.0); }\n";
   static const char* const kHlsl = "float4 main() : SV_Target0 { return float4(0, 0, 0, 0); }\n";
   bool remote = false;
   {

@@ -24,7 +24,7 @@ namespace fenyx {
 struct SpirvResult {
   bool ok = false;
   std::vector<uint32_t> words;
-  std::string log;  // glslang's or SPIRV-Tools' messages when !ok
+  std::string log;     // glslang's or SPIRV-Tools' messages when !ok
   int errorLine = -1;  // 1-based line of the source that glslang rejected, when it says
 };
 

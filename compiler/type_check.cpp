@@ -8,14 +8,19 @@ namespace fenyx {
 
 namespace {
 
-std::string typeText(Type t) { return std::string(typeName(t)); }
+std::string typeText(Type t) {
+  return std::string(typeName(t));
+}
 
 // "from node 'n'" or "(constant)": where a mismatching value comes from.
 std::string source(const GraphDoc& graph, const InputValue& v) {
   switch (v.kind) {
-    case InputValue::Kind::Node: return " from node '" + graph.nodes[v.node].id + "'";
-    case InputValue::Kind::Port: return " from input '$" + v.port + "'";
-    case InputValue::Kind::Constant: return " (constant)";
+    case InputValue::Kind::Node:
+      return " from node '" + graph.nodes[v.node].id + "'";
+    case InputValue::Kind::Port:
+      return " from input '$" + v.port + "'";
+    case InputValue::Kind::Constant:
+      return " (constant)";
   }
   return {};
 }
@@ -144,7 +149,8 @@ class Checker {
             diags_.error(graph_.file, where, "expected a numeric value, got " + typeText(pt.actual) + from);
             ok = false;
           } else if (pt.actual != Type::Float && pt.actual != generic) {
-            diags_.error(graph_.file, where, "expected " + typeText(generic) + ", got " + typeText(pt.actual) + from);
+            diags_.error(graph_.file, where,
+                         "expected " + typeText(generic) + ", got " + typeText(pt.actual) + from);
             ok = false;
           }
           pt.target = generic;
@@ -168,16 +174,26 @@ class Checker {
     }
     if (!ok) return t;
     switch (op.outputRule) {
-      case OutputRule::Generic: t.result = generic; break;
-      case OutputRule::Concrete: t.result = op.outputType; break;
-      case OutputRule::LightField: t.result = lightFields()[node.lightField].type; break;
+      case OutputRule::Generic:
+        t.result = generic;
+        break;
+      case OutputRule::Concrete:
+        t.result = op.outputType;
+        break;
+      case OutputRule::LightField:
+        t.result = lightFields()[node.lightField].type;
+        break;
       case OutputRule::Swizzle: {
         const int width = componentCount(t.ports[0].actual);
         for (char c : node.components) {
-          const int index = c == 'x' || c == 'r' ? 0 : c == 'y' || c == 'g' ? 1 : c == 'z' || c == 'b' ? 2 : 3;
+          const int index = c == 'x' || c == 'r'   ? 0
+                            : c == 'y' || c == 'g' ? 1
+                            : c == 'z' || c == 'b' ? 2
+                                                   : 3;
           if (index >= width) {
-            diags_.error(graph_.file, node.pointer + "/components",
-                         std::string("component '") + c + "' is out of range for " + typeText(t.ports[0].actual));
+            diags_.error(
+                graph_.file, node.pointer + "/components",
+                std::string("component '") + c + "' is out of range for " + typeText(t.ports[0].actual));
             return t;
           }
         }
@@ -193,8 +209,8 @@ class Checker {
         }
         if (width < 2 || width > 4) {
           diags_.error(graph_.file, node.pointer,
-                       "combine makes " + std::to_string(width) + (width == 1 ? " component" : " components") +
-                           "; it needs 2 to 4");
+                       "combine makes " + std::to_string(width) +
+                           (width == 1 ? " component" : " components") + "; it needs 2 to 4");
           return t;
         }
         t.result = numericType(width);
@@ -208,7 +224,8 @@ class Checker {
  private:
   std::optional<Type> valueType(const InputValue& v, const std::vector<NodeTyping>& typed) {
     switch (v.kind) {
-      case InputValue::Kind::Constant: return numericType(v.constant.width);
+      case InputValue::Kind::Constant:
+        return numericType(v.constant.width);
       case InputValue::Kind::Node:
         // An unresolved reference (already reported by the loader) has no type, like an erroneous node.
         if (v.node < 0 || !typed[v.node].ok) return std::nullopt;

@@ -12,15 +12,22 @@ enum class Type { Float, Float2, Float3, Float4, Texture2D, Surface, Bool };
 // Number of float components of a numeric type (Float..Float4), 0 otherwise.
 inline int componentCount(Type t) {
   switch (t) {
-    case Type::Float: return 1;
-    case Type::Float2: return 2;
-    case Type::Float3: return 3;
-    case Type::Float4: return 4;
-    default: return 0;
+    case Type::Float:
+      return 1;
+    case Type::Float2:
+      return 2;
+    case Type::Float3:
+      return 3;
+    case Type::Float4:
+      return 4;
+    default:
+      return 0;
   }
 }
 
-inline bool isNumeric(Type t) { return componentCount(t) > 0; }
+inline bool isNumeric(Type t) {
+  return componentCount(t) > 0;
+}
 
 // The numeric type with n components (1..4).
 inline Type numericType(int n) {

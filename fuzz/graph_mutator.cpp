@@ -4,11 +4,10 @@
 // op, an input (a node reference or a constant), a node added or removed, the output, a number, a
 // parameter type, a swizzle. The rest of the time, and whenever the input is no JSON object, it
 // leaves the mutation to libFuzzer.
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
 #include <cstring>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 #include <vector>
@@ -26,10 +25,27 @@ const std::vector<std::string>& ops() {
   return names;
 }
 
-const double kNumbers[] = {0.0, -0.0, 1.0, -1.0, 0.5, 2.0, 3.0, 1e-45, 1e-38, 3.4028234663852886e38, -3.4028234663852886e38,
-                           1e20, 1e30, 65504.0, 0.1, 1e-7, 16777217.0, 255.0};
+const double kNumbers[] = {0.0,
+                           -0.0,
+                           1.0,
+                           -1.0,
+                           0.5,
+                           2.0,
+                           3.0,
+                           1e-45,
+                           1e-38,
+                           3.4028234663852886e38,
+                           -3.4028234663852886e38,
+                           1e20,
+                           1e30,
+                           65504.0,
+                           0.1,
+                           1e-7,
+                           16777217.0,
+                           255.0};
 const char* kTypes[] = {"float", "float2", "float3", "float4", "texture2d"};
-const char* kSwizzles[] = {"x", "y", "w", "xy", "yx", "xyz", "zyx", "xyzw", "wzyx", "rgba", "bgr", "a", "xxxx"};
+const char* kSwizzles[] = {"x",    "y",    "w",    "xy",  "yx", "xyz", "zyx",
+                           "xyzw", "wzyx", "rgba", "bgr", "a",  "xxxx"};
 
 class Mutation {
  public:
@@ -46,16 +62,23 @@ class Mutation {
     Json& node = nodes[ids[pick(ids.size())]];
     if (!node.is_object()) node = Json::object();
     switch (kind) {
-      case 1: node["op"] = ops()[pick(ops().size())]; return true;
+      case 1:
+        node["op"] = ops()[pick(ops().size())];
+        return true;
       case 2:
       case 3:
-      case 4: return setInput(node, ids);
+      case 4:
+        return setInput(node, ids);
       case 5:
         if (node.contains("inputs") && node["inputs"].is_object() && !node["inputs"].empty())
-          node["inputs"].erase(std::next(node["inputs"].begin(), std::ptrdiff_t(pick(node["inputs"].size()))));
+          node["inputs"].erase(
+              std::next(node["inputs"].begin(), std::ptrdiff_t(pick(node["inputs"].size()))));
         return true;
-      case 6: doc_["output"] = ids[pick(ids.size())]; return true;
-      case 7: return changeNumber(doc_);
+      case 6:
+        doc_["output"] = ids[pick(ids.size())];
+        return true;
+      case 7:
+        return changeNumber(doc_);
       case 8:
         if (pick(2)) {
           node["op"] = "parameter";

@@ -7,6 +7,9 @@ bash scripts/install-deps.sh
 export FENYX_WERROR=ON
 jobs=$(nproc)
 
+echo "== clang-format"
+bash scripts/check-format.sh
+
 echo "== build and test (RelWithDebInfo, -Werror)"
 BUILD_DIR=build bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$jobs"

@@ -9,7 +9,9 @@ namespace fenyx::passes {
 
 namespace {
 
-bool isConstant(const ir::Module& m, ir::ValueId v) { return m.insts[v].op == ir::Op::Constant; }
+bool isConstant(const ir::Module& m, ir::ValueId v) {
+  return m.insts[v].op == ir::Op::Constant;
+}
 
 // Every component of constant `v` equals x.
 bool isSplatOf(const ir::Module& m, ir::ValueId v, double x) {
@@ -52,7 +54,8 @@ ir::Module foldConstants(const ir::Module& m) {
       case ir::Op::Saturate:   // saturate(saturate(x)) == saturate(x)
         if (out.insts[inst.args[0]].op == inst.op) return inst.args[0];
         break;
-      default: break;
+      default:
+        break;
     }
     if (!ir::isPure(inst.op)) return r.emit(inst, block);
     ir::Value args[4];

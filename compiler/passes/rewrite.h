@@ -29,6 +29,8 @@ struct Rewrite {
 };
 
 // The default visit: emit the instruction unchanged.
-inline ir::ValueId keepInst(Rewrite& r, const ir::Inst& inst, uint32_t block) { return r.emit(inst, block); }
+inline ir::ValueId keepInst(Rewrite& r, const ir::Inst& inst, uint32_t block) {
+  return r.emit(inst, block);
+}
 
 }  // namespace fenyx::passes

@@ -4,6 +4,8 @@
 // Vulkan renderer (Mesa lavapipe). The pixels are checked; the exit code says whether they match.
 //
 //   engine_example [OUT_DIR]   writes lit.png and decal.png into OUT_DIR when given
+#include <fenyx/compiler.h>  // fenyx::compiler: compile graphs at run time (here: a cross-check)
+
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -16,10 +18,9 @@
 #include <string>
 #include <vector>
 
-#include <fenyx/compiler.h>   // fenyx::compiler: compile graphs at run time (here: a cross-check)
-#include "decal.h"            // generated from materials/decal.json
-#include "image/png.h"        // fenyx::runtime
-#include "lit.h"              // generated from materials/lit.json
+#include "decal.h"      // generated from materials/decal.json
+#include "image/png.h"  // fenyx::runtime
+#include "lit.h"        // generated from materials/lit.json
 #include "scene/camera.h"
 #include "scene/meshes.h"
 #include "vulkan/renderer.h"
@@ -69,7 +70,8 @@ std::map<std::string, std::vector<double>> uniforms(const Blocks&... blocks) {
 }
 
 bool near(const uint8_t* px, int r, int g, int b, int tolerance) {
-  return std::abs(px[0] - r) <= tolerance && std::abs(px[1] - g) <= tolerance && std::abs(px[2] - b) <= tolerance;
+  return std::abs(px[0] - r) <= tolerance && std::abs(px[1] - g) <= tolerance &&
+         std::abs(px[2] - b) <= tolerance;
 }
 
 std::string rgb(const uint8_t* px) {
@@ -112,7 +114,8 @@ int main(int argc, char** argv) {
           "run-time layout offset equals the generated struct's");
   }
   // Errors are values, never exceptions.
-  fenyx::api::CompileResult bad = fenyx::api::compileString(R"({"fenyx": 1, "nodes": {}, "output": "nowhere"})");
+  fenyx::api::CompileResult bad =
+      fenyx::api::compileString(R"({"fenyx": 1, "nodes": {}, "output": "nowhere"})");
   check(bad.status == fenyx::api::Status::InputError && !bad.diagnostics.empty(),
         "a broken graph gives diagnostics: " + (bad.diagnostics.empty() ? "" : bad.diagnostics[0].message));
 
@@ -127,7 +130,8 @@ int main(int argc, char** argv) {
 
   // --- lit: every block filled by assignment.
   {
-    lit::FenyxFrame frame = makeFrame<lit::FenyxFrame>(2.0, {0.2f, 0.2f, 0.2f, 1.0f});  // plane covers the middle
+    lit::FenyxFrame frame =
+        makeFrame<lit::FenyxFrame>(2.0, {0.2f, 0.2f, 0.2f, 1.0f});  // plane covers the middle
     lit::FenyxLights lights;
     lights.lightCount = 1;
     lights.lightDirection[0] = {0.0f, 0.0f, -1.0f, 0.0f};  // a directional light shining down -z
@@ -177,9 +181,10 @@ int main(int argc, char** argv) {
       } probes[] = {{16, 16, 255, 0, 0}, {48, 16, 0, 255, 0}, {16, 48, 0, 0, 128}, {48, 48, 255, 255, 128}};
       for (const Probe& p : probes) {
         const uint8_t* px = image.pixel(p.x, p.y);
-        check(near(px, p.r, p.g, p.b, 10), "decal: pixel (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
-                                               ") " + rgb(px) + " is ~(" + std::to_string(p.r) + ", " +
-                                               std::to_string(p.g) + ", " + std::to_string(p.b) + ")");
+        check(near(px, p.r, p.g, p.b, 10), "decal: pixel (" + std::to_string(p.x) + ", " +
+                                               std::to_string(p.y) + ") " + rgb(px) + " is ~(" +
+                                               std::to_string(p.r) + ", " + std::to_string(p.g) + ", " +
+                                               std::to_string(p.b) + ")");
       }
       if (!outDir.empty()) fenyx::writePng(outDir + "/decal.png", image, error);
     }

@@ -60,7 +60,9 @@ void shadeOneFragment(const ir::Module& module) {
 
 }  // namespace
 
-std::string runGraph(const uint8_t* data, size_t size) { return runGraphMode(data, size, int(size % 3)); }
+std::string runGraph(const uint8_t* data, size_t size) {
+  return runGraphMode(data, size, int(size % 3));
+}
 
 std::string runGraphMode(const uint8_t* data, size_t size, int mode) {
   const std::string text(reinterpret_cast<const char*>(data), size);
@@ -81,7 +83,8 @@ std::string runGraphMode(const uint8_t* data, size_t size, int mode) {
 
   CompileOptions options;
   switch (mode) {
-    case 0: break;  // dynamic lights (8), optimized
+    case 0:
+      break;  // dynamic lights (8), optimized
     case 1:
       options.lights.dynamic = false;
       options.lights.staticTypes = {0, 1, 2, 1};
@@ -96,8 +99,10 @@ std::string runGraphMode(const uint8_t* data, size_t size, int mode) {
   if (result.status != CompileStatus::Ok || !result.output)
     return "compileMaterial failed on an accepted graph:\n" + result.diags.format();
   const CompiledMaterial& out = *result.output;
-  for (const auto& [what, source] : {std::pair{"vertex GLSL", &out.vertexGlsl}, {"fragment GLSL", &out.fragmentGlsl},
-                                     {"vertex HLSL", &out.vertexHlsl}, {"fragment HLSL", &out.fragmentHlsl}})
+  for (const auto& [what, source] : {std::pair{"vertex GLSL", &out.vertexGlsl},
+                                     {"fragment GLSL", &out.fragmentGlsl},
+                                     {"vertex HLSL", &out.vertexHlsl},
+                                     {"fragment HLSL", &out.fragmentHlsl}})
     if (std::string bad = checkSource(what, *source); !bad.empty()) return bad;
   if (!parseJson(out.layoutJson).value) return "layout.json is not valid JSON";
   if (out.glslFragmentSpirv.empty() || out.hlslFragmentSpirv.empty()) return "empty SPIR-V";

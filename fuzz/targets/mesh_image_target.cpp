@@ -85,10 +85,12 @@ std::string runMeshImage(const uint8_t* data, size_t size) {
     // A smaller dimension limit than the default keeps the fuzzer's memory small; the limit check
     // itself is the same code.
     constexpr uint32_t kMaxDimension = 2048;
-    if (!readPng(path, image, error, kMaxDimension)) return isLowerPhrase(error) ? "" : "bad png error: " + error;
+    if (!readPng(path, image, error, kMaxDimension))
+      return isLowerPhrase(error) ? "" : "bad png error: " + error;
     if (image.width == 0 || image.height == 0 || image.width > kMaxDimension || image.height > kMaxDimension)
       return "an accepted png is outside the limits";
-    if (image.rgba.size() != size_t(image.width) * image.height * 4) return "an accepted png has the wrong size";
+    if (image.rgba.size() != size_t(image.width) * image.height * 4)
+      return "an accepted png has the wrong size";
     return {};
   }
   Mesh mesh;

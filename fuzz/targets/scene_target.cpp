@@ -34,11 +34,13 @@ std::string runScene(const uint8_t* data, size_t size) {
   options.lights.dynamic = false;
   for (const Light& l : scene->lights) options.lights.staticTypes.push_back(lightTypeCode(l.type));
   CompileResult compiled = compileMaterial(material, options);
-  if (!compiled.output) return "the fixed material does not compile for this scene:\n" + compiled.diags.format();
+  if (!compiled.output)
+    return "the fixed material does not compile for this scene:\n" + compiled.diags.format();
   (void)sceneUniforms(compiled.output->layout, *scene, material, *inputs);
   if (uint64_t(scene->width) * scene->height <= 4096) {
     Image image = reference::renderCpu(*scene, material, *inputs);
-    if (image.rgba.size() != size_t(scene->width) * scene->height * 4) return "the CPU render has the wrong size";
+    if (image.rgba.size() != size_t(scene->width) * scene->height * 4)
+      return "the CPU render has the wrong size";
   }
   return {};
 }

@@ -1,7 +1,7 @@
 #include "target_support.h"
 
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 
 #include "build_ir.h"
 #include "graph_document.h"

@@ -77,8 +77,8 @@ struct Parameter {
 // A loaded, checked material graph. Cheap to copy (it shares its immutable contents).
 class Graph {
  public:
-  const std::string& name() const;  // the material's name: NAME of the output files
-  const std::string& file() const;  // as the caller named it
+  const std::string& name() const;                   // the material's name: NAME of the output files
+  const std::string& file() const;                   // as the caller named it
   const std::vector<Parameter>& parameters() const;  // in document order
 
   struct Impl;  // internal
@@ -127,10 +127,10 @@ struct Targets {
 };
 
 struct CompileOptions {
-  Targets targets;      // at least one; a target left out has empty sources and SPIR-V
-  LightOptions lights;  // default: dynamic, 8 lights (as `fenyx compile` without --scene)
-  bool optimize = true; // IR passes and spirv-opt (`--no-optimize` turns both off)
-  bool spirv = true;    // false: sources and layout only (no glslang, much faster)
+  Targets targets;       // at least one; a target left out has empty sources and SPIR-V
+  LightOptions lights;   // default: dynamic, 8 lights (as `fenyx compile` without --scene)
+  bool optimize = true;  // IR passes and spirv-opt (`--no-optimize` turns both off)
+  bool spirv = true;     // false: sources and layout only (no glslang, much faster)
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -142,9 +142,9 @@ struct BlockMember {
   std::string name;    // what an engine or a scene calls it (a parameter's name)
   std::string symbol;  // the identifier in the generated code
   ValueType type = ValueType::Float;
-  std::string typeName;  // "float", "float2", "float3", "float4", "float4x4", "uint"
-  uint32_t offset = 0;   // bytes from the start of the block
-  uint32_t size = 0;     // bytes (arrays: arraySize * arrayStride)
+  std::string typeName;      // "float", "float2", "float3", "float4", "float4x4", "uint"
+  uint32_t offset = 0;       // bytes from the start of the block
+  uint32_t size = 0;         // bytes (arrays: arraySize * arrayStride)
   uint32_t arraySize = 0;    // 0: not an array
   uint32_t arrayStride = 0;  // arrays: bytes from one element to the next (16 for float4)
   bool rowMajor = false;     // float4x4: true (row r, column c at offset + 16 r + 4 c)
@@ -154,8 +154,8 @@ struct UniformBlock {
   std::string name;  // FenyxFrame (binding 0), FenyxLights (1), FenyxMaterial (2)
   uint32_t set = 0;
   uint32_t binding = 0;
-  std::string hlslRegister;  // "b0"...
-  uint32_t size = 0;         // bytes; a multiple of 16
+  std::string hlslRegister;               // "b0"...
+  uint32_t size = 0;                      // bytes; a multiple of 16
   bool vertex = false, fragment = false;  // the stages that declare it
   std::vector<BlockMember> members;       // in offset order
 
@@ -166,14 +166,14 @@ struct TextureBinding {
   std::string name;    // the parameter's name
   std::string symbol;  // the identifier in the generated code
   uint32_t set = 0;
-  uint32_t binding = 0;        // the sampled image (a separate image and sampler, as in HLSL)
-  std::string hlslRegister;    // "t0"...
-  std::string samplerName;     // NAME_sampler
+  uint32_t binding = 0;      // the sampled image (a separate image and sampler, as in HLSL)
+  std::string hlslRegister;  // "t0"...
+  std::string samplerName;   // NAME_sampler
   uint32_t samplerBinding = 0;
   std::string samplerHlslRegister;  // "s0"...
-  bool fragment = false;       // false when the optimizer removed every use
-  std::string defaultPath;     // the graph's default PNG as the layout gives it: relative to the
-                               // graph file (as written there), or ""
+  bool fragment = false;            // false when the optimizer removed every use
+  std::string defaultPath;          // the graph's default PNG as the layout gives it: relative to the
+                                    // graph file (as written there), or ""
   std::string resolvedDefaultPath;  // compile results only: that path joined to the graph's
                                     // folder, so it opens from the current directory
 };

@@ -38,12 +38,18 @@ enum class Type : std::uint8_t { Float, Float2, Float3, Float4, Float4x4, Uint }
 // Values of one element: 1, 2, 3, 4, 16 or 1.
 constexpr std::uint32_t componentCount(Type t) {
   switch (t) {
-    case Type::Float: return 1;
-    case Type::Float2: return 2;
-    case Type::Float3: return 3;
-    case Type::Float4: return 4;
-    case Type::Float4x4: return 16;
-    case Type::Uint: return 1;
+    case Type::Float:
+      return 1;
+    case Type::Float2:
+      return 2;
+    case Type::Float3:
+      return 3;
+    case Type::Float4:
+      return 4;
+    case Type::Float4x4:
+      return 16;
+    case Type::Uint:
+      return 1;
   }
   return 1;
 }
@@ -82,11 +88,11 @@ struct Block {
 };
 
 struct Texture {
-  const char* name;          // the parameter's name
+  const char* name;            // the parameter's name
   std::uint32_t set, binding;  // the sampled image
   std::uint32_t samplerBinding;
-  bool fragment;             // false when the optimizer removed every use
-  const char* defaultPath;   // the graph's default PNG, absolute, as resolved at build time ("" if none)
+  bool fragment;            // false when the optimizer removed every use
+  const char* defaultPath;  // the graph's default PNG, absolute, as resolved at build time ("" if none)
 };
 
 struct VertexInput {

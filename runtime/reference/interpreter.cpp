@@ -65,12 +65,18 @@ ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const
       r.v = in_.parameters[inst.index];
       return r;
     }
-    case ir::Op::Texture: return {};
-    case ir::Op::Uv: return ir::Value{{f.uv[0], f.uv[1], 0, 0}, false};
-    case ir::Op::WorldPosition: return vec3(f.worldPosition);
-    case ir::Op::InterpolatedNormal: return vec3(f.worldNormal);
-    case ir::Op::EyePosition: return vec3(in_.eyePosition);
-    case ir::Op::AmbientLight: return vec4(in_.ambientLight);
+    case ir::Op::Texture:
+      return {};
+    case ir::Op::Uv:
+      return ir::Value{{f.uv[0], f.uv[1], 0, 0}, false};
+    case ir::Op::WorldPosition:
+      return vec3(f.worldPosition);
+    case ir::Op::InterpolatedNormal:
+      return vec3(f.worldNormal);
+    case ir::Op::EyePosition:
+      return vec3(in_.eyePosition);
+    case ir::Op::AmbientLight:
+      return vec4(in_.ambientLight);
     case ir::Op::LightField:
     case ir::Op::LightUniform: {
       const LightValues& l = inst.op == ir::Op::LightField ? *light : in_.lights[inst.index];
@@ -84,7 +90,8 @@ ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const
       if (name == "cos_outer") return scalar(l.cosOuter);
       return scalar(l.cosInner);
     }
-    default: return {};
+    default:
+      return {};
   }
 }
 

@@ -9,7 +9,8 @@ namespace fenyx {
 
 namespace {
 
-bool readNumbers(const nlohmann::ordered_json& v, int width, std::array<double, 4>& out, std::string& problem) {
+bool readNumbers(const nlohmann::ordered_json& v, int width, std::array<double, 4>& out,
+                 std::string& problem) {
   auto finite = [](const nlohmann::ordered_json& x) {
     return x.is_number() && std::isfinite(x.get<double>()) && std::abs(x.get<double>()) <= double(FLT_MAX);
   };
@@ -55,8 +56,8 @@ std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, co
       std::string names;
       for (const auto& p : params) names += (names.empty() ? "" : ", ") + p.name;
       diags.error(scene.path, o.pointer,
-                  "the material has no parameter '" + o.name + "' (parameters: " + (names.empty() ? "none" : names) +
-                      ")");
+                  "the material has no parameter '" + o.name +
+                      "' (parameters: " + (names.empty() ? "none" : names) + ")");
       continue;
     }
     const ir::Parameter& p = params[index];
@@ -77,8 +78,9 @@ std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, co
   for (size_t i = 0; i < params.size(); ++i) {
     if (params[i].type != Type::Texture2D) continue;
     if (texturePaths[i].empty()) {
-      diags.error(material.graph.file, params[i].pointer,
-                  "texture parameter '" + params[i].name + "' has no default and the scene gives no PNG for it");
+      diags.error(
+          material.graph.file, params[i].pointer,
+          "texture parameter '" + params[i].name + "' has no default and the scene gives no PNG for it");
       continue;
     }
     std::string error;

@@ -36,7 +36,9 @@ std::vector<std::string> Renderer::validationMessages() const {
   return context_ ? context_->validationMessages() : std::vector<std::string>{};
 }
 
-bool Renderer::validationEnabled() const { return context_ && context_->validationEnabled(); }
+bool Renderer::validationEnabled() const {
+  return context_ && context_->validationEnabled();
+}
 
 RenderResult Renderer::render(const std::string& scenePath, const RenderOptions& options) {
   RenderResult result;
@@ -87,13 +89,15 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   request.fragmentSpirv = glsl ? &out.glslFragmentSpirv : &out.hlslFragmentSpirv;
   request.layout = &layout;
   request.uniforms = sceneUniforms(out.layout, *scene, *material, *inputs);
-  for (const TextureBinding& t : out.layout.textures) request.textures[t.name] = &inputs->textures[t.parameter];
+  for (const TextureBinding& t : out.layout.textures)
+    request.textures[t.name] = &inputs->textures[t.parameter];
   request.mesh = &scene->mesh;
   request.width = scene->width;
   request.height = scene->height;
   for (int c = 0; c < 4; ++c) request.background[size_t(c)] = float(scene->background[size_t(c)]);
   Image image;
-  if (!ctx->draw(request, &image, &result.deviceError, &result.timings)) return fail(RenderStatus::InternalError);
+  if (!ctx->draw(request, &image, &result.deviceError, &result.timings))
+    return fail(RenderStatus::InternalError);
   result.image = std::move(image);
   return result;
 }

@@ -25,8 +25,8 @@ enum class RenderStatus { Ok = 0, InputError = 1, InternalError = 3 };
 
 struct RenderResult {
   RenderStatus status = RenderStatus::Ok;
-  DiagnosticList diags;    // input errors (and compiler bugs, as internal errors)
-  std::string deviceError; // one line, for device failures
+  DiagnosticList diags;     // input errors (and compiler bugs, as internal errors)
+  std::string deviceError;  // one line, for device failures
   std::optional<Image> image;
   std::vector<uint8_t> coverage;  // CPU path: 1 where the mesh covers a pixel
   vk::Timings timings;

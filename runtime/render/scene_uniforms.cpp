@@ -2,16 +2,21 @@
 
 namespace fenyx {
 
-int lightTypeCode(LightType type) { return type == LightType::Directional ? 0 : type == LightType::Point ? 1 : 2; }
+int lightTypeCode(LightType type) {
+  return type == LightType::Directional ? 0 : type == LightType::Point ? 1 : 2;
+}
 
 namespace {
 
-std::vector<double> matrix(const math::Mat4& m) { return std::vector<double>(m.m.begin(), m.m.end()); }
+std::vector<double> matrix(const math::Mat4& m) {
+  return std::vector<double>(m.m.begin(), m.m.end());
+}
 
 }  // namespace
 
 std::map<std::string, std::vector<double>> sceneUniforms(const Layout& layout, const Scene& scene,
-                                                         const Material& material, const MaterialInputs& inputs) {
+                                                         const Material& material,
+                                                         const MaterialInputs& inputs) {
   std::map<std::string, std::vector<double>> u;
   const std::string frame = std::string(kFrameBlock) + ".";
   u[frame + "world"] = matrix(scene.world);

@@ -13,7 +13,8 @@
 namespace fenyx {
 
 std::map<std::string, std::vector<double>> sceneUniforms(const Layout& layout, const Scene& scene,
-                                                         const Material& material, const MaterialInputs& inputs);
+                                                         const Material& material,
+                                                         const MaterialInputs& inputs);
 
 // Light type codes, as the compiler's light_field 'type' reads them.
 int lightTypeCode(LightType type);

@@ -18,7 +18,8 @@ struct TypeInfo {
 // Every light accepts every light key: a light template shared across types ("direction" left on a
 // point light) is common, and the keys a type does not use are ignored (runtime/scene/README.md).
 // Keys no light has are still errors, so typos are caught.
-#define FENYX_LIGHT_KEYS {"type", "position", "direction", "cos_inner", "cos_outer", "diffuse", "specular", "attenuation"}
+#define FENYX_LIGHT_KEYS \
+  { "type", "position", "direction", "cos_inner", "cos_outer", "diffuse", "specular", "attenuation" }
 const TypeInfo kTypes[] = {
     {"directional", LightType::Directional, "a directional light", FENYX_LIGHT_KEYS},
     {"point", LightType::Point, "a point light", FENYX_LIGHT_KEYS},

@@ -5,9 +5,9 @@
 
 #include <vulkan/vulkan.h>
 
-#include "vulkan/loader.h"
-
 #include <utility>
+
+#include "vulkan/loader.h"
 
 namespace fenyx::vk {
 

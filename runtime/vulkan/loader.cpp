@@ -23,8 +23,8 @@ std::string openLoader() {
            "): install libvulkan1 and a driver (mesa-vulkan-drivers) to render on the GPU path";
   }
   std::string missing;
-#define FENYX_VK_RESOLVE(name)                                             \
-  name = reinterpret_cast<PFN_##name>(dlsym(handle, #name));                \
+#define FENYX_VK_RESOLVE(name)                               \
+  name = reinterpret_cast<PFN_##name>(dlsym(handle, #name)); \
   if (!name && missing.empty()) missing = #name;
   FENYX_VK_COMMANDS(FENYX_VK_RESOLVE)
 #undef FENYX_VK_RESOLVE

@@ -4,9 +4,9 @@
 
 #include <vulkan/vulkan.h>
 
-#include "vulkan/loader.h"
-
 #include <string>
+
+#include "vulkan/loader.h"
 
 namespace fenyx::vk {
 

@@ -108,11 +108,15 @@ void prepare(const std::vector<std::string>& args, const ProcessOptions& options
   if (p.devNull >= 0) ::dup2(p.devNull, STDIN_FILENO);  // no child waits on the test's terminal
   if (!p.cwd.empty() && ::chdir(p.cwd.c_str()) != 0) ::_exit(126);
   if (options.fileSizeLimit) {
-    struct rlimit r{rlim_t(*options.fileSizeLimit), rlim_t(*options.fileSizeLimit)};
+    struct rlimit r {
+      rlim_t(*options.fileSizeLimit), rlim_t(*options.fileSizeLimit)
+    };
     ::setrlimit(RLIMIT_FSIZE, &r);
   }
   if (options.addressSpaceLimit) {
-    struct rlimit r{rlim_t(*options.addressSpaceLimit), rlim_t(*options.addressSpaceLimit)};
+    struct rlimit r {
+      rlim_t(*options.addressSpaceLimit), rlim_t(*options.addressSpaceLimit)
+    };
     ::setrlimit(RLIMIT_AS, &r);
   }
   // An ignored disposition survives exec: the child's writes past the limit then fail with EFBIG.
@@ -178,6 +182,5 @@ int waitFor(pid_t pid) {
   }
   return status;
 }
-
 
 }  // namespace fenyx::testcommon

@@ -22,7 +22,8 @@ struct Stats {
 Stats statsOf(const std::string& err) {
   std::smatch m;
   Stats s;
-  if (std::regex_search(err, m, std::regex(R"(cache: (\d+) hits, (\d+) misses, (\d+) corrupt, (\d+) stored)"))) {
+  if (std::regex_search(err, m,
+                        std::regex(R"(cache: (\d+) hits, (\d+) misses, (\d+) corrupt, (\d+) stored)"))) {
     s.hits = std::stoi(m[1]);
     s.misses = std::stoi(m[2]);
     s.corrupt = std::stoi(m[3]);
@@ -73,7 +74,8 @@ TEST_F(CacheTest, WarmRebuildIsAllHitsAndTouchesNothing) {
   EXPECT_EQ(w.hits, c.misses) << warm.err;
   EXPECT_NE(warm.err.find("0 compiled"), std::string::npos) << "no stage reached glslang: " << warm.err;
   EXPECT_EQ(readTree(dir / "out"), before);
-  for (const auto& [name, t] : mtimes) EXPECT_EQ(fs::last_write_time(dir / "out" / name), t) << name << " was rewritten";
+  for (const auto& [name, t] : mtimes)
+    EXPECT_EQ(fs::last_write_time(dir / "out" / name), t) << name << " was rewritten";
 
   // The cache serves what a compile without it makes.
   unsetenv("FENYX_STATS");
@@ -129,12 +131,14 @@ TEST_F(CacheTest, ConcurrentRunsShareOneCache) {
   std::vector<ProcessResult> results(kRuns);
   std::vector<std::thread> runs;
   for (int i = 0; i < kRuns; ++i)
-    runs.emplace_back([&, i] { results[i] = compile(dir / ("out" + std::to_string(i)), dir / "cache", graphs_); });
+    runs.emplace_back(
+        [&, i] { results[i] = compile(dir / ("out" + std::to_string(i)), dir / "cache", graphs_); });
   for (std::thread& t : runs) t.join();
   for (int i = 0; i < kRuns; ++i) ASSERT_EQ(results[i].exitCode, 0) << results[i].err;
   const auto first = readTree(dir / "out0");
   for (int i = 1; i < kRuns; ++i) EXPECT_EQ(readTree(dir / ("out" + std::to_string(i))), first);
-  // Only whole entries are left (no temporaries; CACHEDIR.TAG marks the folder for backup tools), and every one of them is served.
+  // Only whole entries are left (no temporaries; CACHEDIR.TAG marks the folder for backup tools), and every
+  // one of them is served.
   for (const auto& e : fs::recursive_directory_iterator(dir / "cache")) {
     if (!e.is_regular_file() || e.path().filename() == "CACHEDIR.TAG") continue;
     EXPECT_EQ(e.path().filename().string().size(), 64u) << e.path();

@@ -11,20 +11,22 @@
 namespace fenyx::test {
 namespace {
 
-const std::string kGood = R"({"fenyx": 1, "nodes": {"c": {"op": "constant", "value": [1, 0, 0, 1]}}, "output": "c"})";
+const std::string kGood =
+    R"({"fenyx": 1, "nodes": {"c": {"op": "constant", "value": [1, 0, 0, 1]}}, "output": "c"})";
 const std::string kBad =
     R"({"fenyx": 1, "nodes": {"n": {"op": "world_normal"}, "s": {"op": "phong", "inputs": {"diffuseColor": "n"}}}, "output": "s"})";
 
 std::set<std::string> filesIn(const fs::path& dir) {
   std::set<std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) out.insert(fs::relative(e.path(), dir).string());
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    out.insert(fs::relative(e.path(), dir).string());
   return out;
 }
 
 std::set<std::string> outputsOf(const std::string& name) {
   std::set<std::string> out;
-  for (const char* s : {".vert.glsl", ".frag.glsl", ".vs.hlsl", ".ps.hlsl", ".glsl.vert.spv", ".glsl.frag.spv",
-                        ".hlsl.vert.spv", ".hlsl.frag.spv", ".layout.json"})
+  for (const char* s : {".vert.glsl", ".frag.glsl", ".vs.hlsl", ".ps.hlsl", ".glsl.vert.spv",
+                        ".glsl.frag.spv", ".hlsl.vert.spv", ".hlsl.frag.spv", ".layout.json"})
     out.insert(name + s);
   return out;
 }
@@ -39,7 +41,8 @@ TEST(Cli, CompileWritesNineFiles) {
   TempDir dir;
   writeFile(dir / "in" / "good.json", kGood);
   fs::create_directories(dir / "out");
-  const ProcessResult r = fenyx({"compile", (dir / "in" / "good.json").string(), "-o", (dir / "out").string()});
+  const ProcessResult r =
+      fenyx({"compile", (dir / "in" / "good.json").string(), "-o", (dir / "out").string()});
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.err, "");
   EXPECT_EQ(filesIn(dir / "out"), outputsOf("good"));
@@ -58,15 +61,15 @@ TEST(Cli, UsageErrorsExitWith2) {
   writeFile(dir / "good.json", kGood);
   const std::string g = (dir / "good.json").string(), o = dir.path().string();
   const std::vector<std::vector<std::string>> lines = {
-      {},                                                  // no subcommand
-      {"frobnicate"},                                      // unknown subcommand
-      {"compile"},                                         // no graph
-      {"compile", g, "-o", o, "--bogus"},                  // unknown flag
-      {"compile", g, "-o", o, "--max-lights", "0"},        // out of range
-      {"compile", g, "-o", o, "--max-lights", "65"},       // out of range
-      {"compile", g, "-o", o, "--max-lights", "many"},     // not a number
-      {"compile", g, "-o", o, "-j", "0"},                  // out of range
-      {"compile", g, "-o"},                                // option without its value
+      {},                                                                        // no subcommand
+      {"frobnicate"},                                                            // unknown subcommand
+      {"compile"},                                                               // no graph
+      {"compile", g, "-o", o, "--bogus"},                                        // unknown flag
+      {"compile", g, "-o", o, "--max-lights", "0"},                              // out of range
+      {"compile", g, "-o", o, "--max-lights", "65"},                             // out of range
+      {"compile", g, "-o", o, "--max-lights", "many"},                           // not a number
+      {"compile", g, "-o", o, "-j", "0"},                                        // out of range
+      {"compile", g, "-o"},                                                      // option without its value
       {"compile", g, "-o", o, "--scene", (dir / "absent.scene.json").string()},  // CLI11: ExistingFile
       {"check"},
   };
@@ -82,7 +85,8 @@ TEST(Cli, UsageErrorsExitWith2) {
 }
 
 TEST(Cli, HelpAndVersionExitWith0) {
-  for (const std::vector<std::string>& args : {std::vector<std::string>{"--help"}, {"--version"}, {"compile", "--help"}}) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--help"}, {"--version"}, {"compile", "--help"}}) {
     const ProcessResult r = fenyx(args);
     EXPECT_EQ(r.exitCode, 0) << args[0];
     EXPECT_NE(r.out, "");
@@ -97,7 +101,8 @@ TEST(Cli, InputErrorExitsWith1AndWritesNothing) {
   const ProcessResult r = fenyx({"compile", "bad.json", "-o", "out"}, dir.path());
   EXPECT_EQ(r.exitCode, 1);
   // The file as the user named it; one line per diagnostic.
-  EXPECT_EQ(r.err, "bad.json: /nodes/s/inputs/diffuseColor: error: expected float4, got float3 from node 'n'\n");
+  EXPECT_EQ(r.err,
+            "bad.json: /nodes/s/inputs/diffuseColor: error: expected float4, got float3 from node 'n'\n");
   EXPECT_EQ(r.out, "");
   EXPECT_TRUE(filesIn(dir / "out").empty());
 }
@@ -114,9 +119,11 @@ TEST(Cli, MissingOutputDirectoryIsAnInputError) {
 TEST(Cli, BadSceneIsAnInputError) {
   TempDir dir;
   writeFile(dir / "good.json", kGood);
-  writeFile(dir / "bad.scene.json", R"({"fenyx": 1, "material": "good.json", "lights": [{"type": "laser"}]})");
+  writeFile(dir / "bad.scene.json",
+            R"({"fenyx": 1, "material": "good.json", "lights": [{"type": "laser"}]})");
   fs::create_directories(dir / "out");
-  const ProcessResult r = fenyx({"compile", "good.json", "--scene", "bad.scene.json", "-o", "out"}, dir.path());
+  const ProcessResult r =
+      fenyx({"compile", "good.json", "--scene", "bad.scene.json", "-o", "out"}, dir.path());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_EQ(r.err.rfind("bad.scene.json: /lights/0", 0), 0u) << r.err;
   EXPECT_TRUE(filesIn(dir / "out").empty());
@@ -132,14 +139,15 @@ TEST(Cli, BatchWithAFailingGraph) {
     writeFile(dir / "c.json", kGood);
     writeFile(dir / "broken.json", "{");
     fs::create_directories(dir / "out");
-    const ProcessResult r =
-        fenyx({"compile", "a.json", "bad.json", "c.json", "broken.json", "-o", "out", "-j", jobs}, dir.path());
+    const ProcessResult r = fenyx(
+        {"compile", "a.json", "bad.json", "c.json", "broken.json", "-o", "out", "-j", jobs}, dir.path());
     EXPECT_EQ(r.exitCode, 1) << jobs;
     // Diagnostics in command-line order, whatever -j.
-    EXPECT_EQ(r.err,
-              "bad.json: /nodes/s/inputs/diffuseColor: error: expected float4, got float3 from node 'n'\n"
-              "broken.json: /: error: invalid JSON at line 1, column 2: syntax error while parsing object key - "
-              "unexpected end of input; expected string literal\n")
+    EXPECT_EQ(
+        r.err,
+        "bad.json: /nodes/s/inputs/diffuseColor: error: expected float4, got float3 from node 'n'\n"
+        "broken.json: /: error: invalid JSON at line 1, column 2: syntax error while parsing object key - "
+        "unexpected end of input; expected string literal\n")
         << jobs;
     EXPECT_EQ(filesIn(dir / "out"), unite({outputsOf("a"), outputsOf("c")})) << jobs;
   }
@@ -160,12 +168,18 @@ TEST(Cli, BatchOfGoodGraphsExitsWith0) {
 // Two graphs of one material name in one output directory: the second is an input error.
 TEST(Cli, DuplicateMaterialNameInABatch) {
   TempDir dir;
-  writeFile(dir / "one.json", R"({"fenyx": 1, "name": "same", "nodes": {"c": {"op": "constant", "value": [1, 0, 0, 1]}}, "output": "c"})");
-  writeFile(dir / "two.json", R"({"fenyx": 1, "name": "same", "nodes": {"c": {"op": "constant", "value": [0, 1, 0, 1]}}, "output": "c"})");
+  writeFile(
+      dir / "one.json",
+      R"({"fenyx": 1, "name": "same", "nodes": {"c": {"op": "constant", "value": [1, 0, 0, 1]}}, "output": "c"})");
+  writeFile(
+      dir / "two.json",
+      R"({"fenyx": 1, "name": "same", "nodes": {"c": {"op": "constant", "value": [0, 1, 0, 1]}}, "output": "c"})");
   fs::create_directories(dir / "out");
   const ProcessResult r = fenyx({"compile", "one.json", "two.json", "-o", "out", "-j", "2"}, dir.path());
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_EQ(r.err, "two.json: /name: error: material name 'same' is also produced by 'one.json' in the same output directory\n");
+  EXPECT_EQ(r.err,
+            "two.json: /name: error: material name 'same' is also produced by 'one.json' in the same output "
+            "directory\n");
   EXPECT_EQ(filesIn(dir / "out"), outputsOf("same"));
   EXPECT_NE(readFile(dir / "out" / "same.frag.glsl").find("vec4(1.0, 0.0, 0.0, 1.0)"), std::string::npos);
 }
@@ -192,7 +206,8 @@ TEST(Cli, CheckWritesNothing) {
   EXPECT_EQ(ok.out, "");
   const ProcessResult bad = fenyx({"check", "good.json", "bad.json"}, dir.path());
   EXPECT_EQ(bad.exitCode, 1);
-  EXPECT_EQ(bad.err, "bad.json: /nodes/s/inputs/diffuseColor: error: expected float4, got float3 from node 'n'\n");
+  EXPECT_EQ(bad.err,
+            "bad.json: /nodes/s/inputs/diffuseColor: error: expected float4, got float3 from node 'n'\n");
   // An example with textures and lights: still nothing written.
   const ProcessResult example = fenyx({"check", (graphsDir() / "textured.json").string()}, dir.path());
   EXPECT_EQ(example.exitCode, 0) << example.err;

@@ -56,7 +56,8 @@ TEST(Determinism, PathSpellingAndWorkingDirectory) {
   ASSERT_EQ(fenyx({"compile", graph.string(), "-o", a.path().string()}).exitCode, 0);
   const ProcessResult r = fenyx({"compile", "textured.json", "-o", b.path().string()}, graphsDir());
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  expectSameTrees(readTree(a.path()), readTree(b.path()), "absolute path vs relative path from the graph's folder");
+  expectSameTrees(readTree(a.path()), readTree(b.path()),
+                  "absolute path vs relative path from the graph's folder");
 }
 
 // A SPIR-V cache (--cache DIR) serves the same bytes a fresh compile makes, cold and warm.
@@ -130,7 +131,9 @@ std::map<std::string, std::string> outputsOf(const fs::path& graph, const LightC
   EXPECT_TRUE(r.output) << r.diags.format();
   if (!r.output) return {};
   const CompiledMaterial& m = *r.output;
-  auto bytes = [](const std::vector<uint32_t>& w) { return std::string(reinterpret_cast<const char*>(w.data()), w.size() * 4); };
+  auto bytes = [](const std::vector<uint32_t>& w) {
+    return std::string(reinterpret_cast<const char*>(w.data()), w.size() * 4);
+  };
   auto files = sourcesOf(m);
   files["glsl.vert.spv"] = bytes(m.glslVertexSpirv);
   files["glsl.frag.spv"] = bytes(m.glslFragmentSpirv);
@@ -153,12 +156,14 @@ TEST_P(RenamedIds, GiveIdenticalOutput) {
   // Same file name (the default material name) and the same relative texture paths.
   const fs::path copy = copyDir / graph.filename().string();
   writeFile(copy, text);
-  if (fs::exists(graphsDir() / "textures")) fs::copy(graphsDir() / "textures", copyDir / "textures", fs::copy_options::recursive);
+  if (fs::exists(graphsDir() / "textures"))
+    fs::copy(graphsDir() / "textures", copyDir / "textures", fs::copy_options::recursive);
   // Dynamic lights, and static lights for each scene of this material.
   std::vector<std::pair<std::string, LightConfig>> configs{{"dynamic", dynamicLights()}};
   for (const fs::path& scene : exampleScenes()) {
     const SceneLights lights = readSceneLights(scene);
-    if (lights.material == graph.lexically_normal()) configs.emplace_back(scene.filename().string(), staticLights(lights.types));
+    if (lights.material == graph.lexically_normal())
+      configs.emplace_back(scene.filename().string(), staticLights(lights.types));
   }
   for (const auto& [what, lights] : configs) {
     const auto original = outputsOf(graph, lights), copied = outputsOf(copy, lights);
@@ -167,12 +172,15 @@ TEST_P(RenamedIds, GiveIdenticalOutput) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, RenamedIds, ::testing::ValuesIn(exampleMaterials()),
-                         [](const ::testing::TestParamInfo<fs::path>& info) { return exampleStem(info.param); });
+                         [](const ::testing::TestParamInfo<fs::path>& info) {
+                           return exampleStem(info.param);
+                         });
 
 // --- Keywords as ids and as parameter names.
 
-const std::vector<std::string> kKeywords = {"main",   "texture", "float4", "sampler", "cbuffer",  "return",
-                                            "gl_Position", "input", "output", "discard", "precision"};
+const std::vector<std::string> kKeywords = {"main",    "texture", "float4",      "sampler",
+                                            "cbuffer", "return",  "gl_Position", "input",
+                                            "output",  "discard", "precision"};
 
 // Keywords as parameter names: "texture" and "sampler" are textures, the rest numeric.
 std::string keywordParameterGraph() {
@@ -286,8 +294,8 @@ TEST(Keywords, AsParameterNames) {
   for (const auto& b : layout.at("uniform_blocks"))
     if (b.at("name") == "FenyxMaterial")
       for (const auto& member : b.at("members")) order.push_back(member.at("name"));
-  EXPECT_EQ(order, (std::vector<std::string>{"main", "float4", "cbuffer", "return", "gl_Position", "input", "output",
-                                             "discard", "precision"}));
+  EXPECT_EQ(order, (std::vector<std::string>{"main", "float4", "cbuffer", "return", "gl_Position", "input",
+                                             "output", "discard", "precision"}));
   EXPECT_EQ(layout.at("samplers")[1].at("name"), "sampler_sampler");
   EXPECT_EQ(layout.at("samplers")[1].at("symbol"), "s_sampler");
 }

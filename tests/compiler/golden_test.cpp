@@ -34,9 +34,11 @@ std::map<std::string, std::string> expectedForScene(const fs::path& scene) {
   options.lights = staticLights(lights.types);
   options.spirv = false;
   CompileResult r = compileFile(lights.material.string(), options);
-  if (!r.output) throw std::runtime_error(lights.material.string() + " does not compile:\n" + r.diags.format());
+  if (!r.output)
+    throw std::runtime_error(lights.material.string() + " does not compile:\n" + r.diags.format());
   const std::string stem = exampleStem(scene);
-  return {{stem + ".static.frag.glsl", r.output->fragmentGlsl}, {stem + ".static.ps.hlsl", r.output->fragmentHlsl}};
+  return {{stem + ".static.frag.glsl", r.output->fragmentGlsl},
+          {stem + ".static.ps.hlsl", r.output->fragmentHlsl}};
 }
 
 // The first differing line, for a readable failure.
@@ -63,10 +65,12 @@ void compareOrUpdate(const std::map<std::string, std::string>& files) {
       writeFile(golden, text);
       continue;
     }
-    ASSERT_TRUE(fs::exists(golden)) << golden << " is missing; run the tests with FENYX_UPDATE_GOLDENS=1 to create it";
+    ASSERT_TRUE(fs::exists(golden)) << golden
+                                    << " is missing; run the tests with FENYX_UPDATE_GOLDENS=1 to create it";
     const std::string want = readFile(golden);
-    EXPECT_TRUE(want == text) << name << " differs from its golden file, first at " << firstDifference(want, text)
-                              << "\n(if the change is intended, rerun with FENYX_UPDATE_GOLDENS=1 and review the diff)";
+    EXPECT_TRUE(want == text)
+        << name << " differs from its golden file, first at " << firstDifference(want, text)
+        << "\n(if the change is intended, rerun with FENYX_UPDATE_GOLDENS=1 and review the diff)";
   }
 }
 
@@ -133,7 +137,8 @@ TEST(Golden, NoStaleFiles) {
       fs::remove(kGoldenDir / name);
       continue;
     }
-    ADD_FAILURE() << "stale golden file " << name << " (no example produces it; FENYX_UPDATE_GOLDENS=1 removes it)";
+    ADD_FAILURE() << "stale golden file " << name
+                  << " (no example produces it; FENYX_UPDATE_GOLDENS=1 removes it)";
   }
   if (!updating()) {
     for (const std::string& name : wanted) EXPECT_TRUE(present.count(name)) << "missing golden file " << name;

@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 
 #include <functional>
-
 #include <nlohmann/json.hpp>
 #include <set>
 #include <tuple>
@@ -42,12 +41,14 @@ struct Reflection {
 
 Reflection reflect(const fs::path& spv) {
   const ProcessResult r = run({kSpirvCross, spv.string(), "--reflect"});
-  if (r.exitCode != 0) throw std::runtime_error("spirv-cross --reflect failed on " + spv.string() + ":\n" + r.err);
+  if (r.exitCode != 0)
+    throw std::runtime_error("spirv-cross --reflect failed on " + spv.string() + ":\n" + r.err);
   Reflection out;
   out.raw = json::parse(r.out);
   const json& j = out.raw;
   for (const json& ubo : j.value("ubos", json::array())) {
-    json block = {{"set", ubo.at("set")}, {"binding", ubo.at("binding")}, {"block_size", ubo.at("block_size")}};
+    json block = {
+        {"set", ubo.at("set")}, {"binding", ubo.at("binding")}, {"block_size", ubo.at("block_size")}};
     json members = json::array();
     for (const json& m : j.at("types").at(ubo.at("type").get<std::string>()).at("members")) {
       json member = {{"name", m.at("name")}, {"type", m.at("type")}, {"offset", m.at("offset")}};
@@ -62,7 +63,8 @@ Reflection reflect(const fs::path& spv) {
     out.ubos[ubo.at("name").get<std::string>()] = block;
   }
   for (const json& i : j.value("separate_images", json::array()))
-    out.images[i.at("name").get<std::string>()] = {{"set", i.at("set")}, {"binding", i.at("binding")}, {"type", i.at("type")}};
+    out.images[i.at("name").get<std::string>()] = {
+        {"set", i.at("set")}, {"binding", i.at("binding")}, {"type", i.at("type")}};
   for (const json& s : j.value("separate_samplers", json::array()))
     out.samplers[s.at("name").get<std::string>()] = {{"set", s.at("set")}, {"binding", s.at("binding")}};
   for (const json& i : j.value("inputs", json::array()))
@@ -71,7 +73,8 @@ Reflection reflect(const fs::path& spv) {
     out.outputs[std::to_string(o.at("location").get<int>())] = o.at("type");
   out.entryPoints = j.at("entryPoints");
   // Kinds of resources the layout has no words for must not appear at all.
-  for (const char* kind : {"ssbos", "textures", "images", "push_constants", "storage_images", "acceleration_structures"})
+  for (const char* kind :
+       {"ssbos", "textures", "images", "push_constants", "storage_images", "acceleration_structures"})
     if (j.contains(kind) && !j.at(kind).empty())
       throw std::runtime_error(spv.string() + " declares " + kind + ", which layout.json cannot describe");
   return out;
@@ -84,7 +87,8 @@ bool hasStage(const json& entry, const std::string& stage) {
 }
 
 // One stage's reflection against layout.json.
-void expectMatchesLayout(const Reflection& r, const json& layout, const std::string& stage, const std::string& what) {
+void expectMatchesLayout(const Reflection& r, const json& layout, const std::string& stage,
+                         const std::string& what) {
   SCOPED_TRACE(what);
   // Entry point.
   ASSERT_EQ(r.entryPoints.size(), 1u);
@@ -117,9 +121,12 @@ void expectMatchesLayout(const Reflection& r, const json& layout, const std::str
       EXPECT_EQ(m.at("type"), reflectedType(want.at("type"))) << name << "." << symbol;
       EXPECT_EQ(m.at("offset"), want.at("offset")) << name << "." << symbol;
       if (want.contains("array_size")) {
-        EXPECT_EQ(m.value("array", json::array()), json::array({want.at("array_size")})) << name << "." << symbol;
-        EXPECT_EQ(m.value("array_stride", 0u), want.at("array_stride").get<uint32_t>()) << name << "." << symbol;
-        EXPECT_EQ(want.at("size").get<uint32_t>(), want.at("array_size").get<uint32_t>() * want.at("array_stride").get<uint32_t>());
+        EXPECT_EQ(m.value("array", json::array()), json::array({want.at("array_size")}))
+            << name << "." << symbol;
+        EXPECT_EQ(m.value("array_stride", 0u), want.at("array_stride").get<uint32_t>())
+            << name << "." << symbol;
+        EXPECT_EQ(want.at("size").get<uint32_t>(),
+                  want.at("array_size").get<uint32_t>() * want.at("array_stride").get<uint32_t>());
       } else {
         EXPECT_FALSE(m.contains("array")) << name << "." << symbol;
       }
@@ -157,19 +164,22 @@ void expectMatchesLayout(const Reflection& r, const json& layout, const std::str
   // position and those the varyings need. The varyings are exactly the vertex stage's outputs and
   // the fragment stage's inputs.
   json varyings = json::object();
-  for (const json& v : layout.at("varyings")) varyings[std::to_string(v.at("location").get<int>())] = reflectedType(v.at("type"));
+  for (const json& v : layout.at("varyings"))
+    varyings[std::to_string(v.at("location").get<int>())] = reflectedType(v.at("type"));
   if (stage == "vertex") {
     json bound = json::object();
     for (const json& v : layout.at("vertex_inputs"))
       bound[std::to_string(v.at("location").get<int>())] = reflectedType(v.at("type"));
     EXPECT_TRUE(r.inputs.contains("0")) << "position";
     for (const auto& [location, type] : r.inputs.items()) {
-      EXPECT_TRUE(bound.contains(location)) << "vertex input at location " << location << " is not in vertex_inputs";
+      EXPECT_TRUE(bound.contains(location))
+          << "vertex input at location " << location << " is not in vertex_inputs";
       if (bound.contains(location)) {
         EXPECT_EQ(type, bound.at(location)) << location;
       }
     }
-    EXPECT_EQ(r.inputs.contains("1"), varyings.contains("1")) << "normal is read when worldNormal is a varying";
+    EXPECT_EQ(r.inputs.contains("1"), varyings.contains("1"))
+        << "normal is read when worldNormal is a varying";
     EXPECT_EQ(r.inputs.contains("2"), varyings.contains("2")) << "uv is read when uv is a varying";
     EXPECT_EQ(r.outputs, varyings);
   } else {
@@ -197,7 +207,8 @@ void checkLayoutParity(const fs::path& dir, const std::string& material) {
   const Reflection glslFrag = reflect(dir / (material + ".glsl.frag.spv"));
   const Reflection hlslFrag = reflect(dir / (material + ".hlsl.frag.spv"));
   // The two languages declare the same thing, stage by stage.
-  for (const auto& [stage, g, h] : {std::tuple{"vertex", &glslVert, &hlslVert}, std::tuple{"fragment", &glslFrag, &hlslFrag}}) {
+  for (const auto& [stage, g, h] :
+       {std::tuple{"vertex", &glslVert, &hlslVert}, std::tuple{"fragment", &glslFrag, &hlslFrag}}) {
     SCOPED_TRACE(stage);
     EXPECT_EQ(g->ubos, h->ubos);
     EXPECT_EQ(g->images, h->images);
@@ -215,7 +226,9 @@ void checkLayoutParity(const fs::path& dir, const std::string& material) {
 
 namespace {
 
-std::string nameOf(const ::testing::TestParamInfo<fs::path>& info) { return exampleStem(info.param); }
+std::string nameOf(const ::testing::TestParamInfo<fs::path>& info) {
+  return exampleStem(info.param);
+}
 
 class LayoutParityMaterial : public ::testing::TestWithParam<fs::path> {};
 class LayoutParityScene : public ::testing::TestWithParam<fs::path> {};
@@ -272,7 +285,8 @@ TEST(LayoutParity, MaxLightsSizesTheLightArrays) {
 // binding or one stage list is caught.
 TEST(LayoutParity, DetectsATamperedLayout) {
   TempDir out;
-  const ProcessResult c = fenyx({"compile", (graphsDir() / "textured.json").string(), "-o", out.path().string()});
+  const ProcessResult c =
+      fenyx({"compile", (graphsDir() / "textured.json").string(), "-o", out.path().string()});
   ASSERT_EQ(c.exitCode, 0) << c.err;
   const fs::path file = out / "textured.layout.json";
   const json original = json::parse(readFile(file));
@@ -291,8 +305,8 @@ TEST(LayoutParity, DetectsATamperedLayout) {
     writeFile(file, j.dump(2));
     ::testing::TestPartResultArray failures;
     {
-      ::testing::ScopedFakeTestPartResultReporter reporter(::testing::ScopedFakeTestPartResultReporter::INTERCEPT_ONLY_CURRENT_THREAD,
-                                                           &failures);
+      ::testing::ScopedFakeTestPartResultReporter reporter(
+          ::testing::ScopedFakeTestPartResultReporter::INTERCEPT_ONLY_CURRENT_THREAD, &failures);
       checkLayoutParity(out.path(), "textured");
     }
     EXPECT_GT(failures.size(), 0) << "tampering " << i << " went unnoticed";
@@ -305,9 +319,11 @@ TEST(LayoutParity, DetectsATamperedLayout) {
 // A scene without lights: no light block at all, in either language.
 TEST(LayoutParity, SceneWithoutLights) {
   TempDir out;
-  writeFile(out / "dark.scene.json", R"({"fenyx": 1, "material": ")" + (graphsDir() / "toon.json").string() + R"(", "camera": {"eye": [0, 0, 5], "orthographic": {"half_height": 1}}})");
-  const ProcessResult c = fenyx({"compile", (graphsDir() / "toon.json").string(), "--scene", (out / "dark.scene.json").string(),
-                                 "-o", out.path().string()});
+  writeFile(out / "dark.scene.json",
+            R"({"fenyx": 1, "material": ")" + (graphsDir() / "toon.json").string() +
+                R"(", "camera": {"eye": [0, 0, 5], "orthographic": {"half_height": 1}}})");
+  const ProcessResult c = fenyx({"compile", (graphsDir() / "toon.json").string(), "--scene",
+                                 (out / "dark.scene.json").string(), "-o", out.path().string()});
   ASSERT_EQ(c.exitCode, 0) << c.err;
   checkLayoutParity(out.path(), "toon");
   const json layout = json::parse(readFile(out / "toon.layout.json"));

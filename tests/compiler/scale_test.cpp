@@ -10,24 +10,29 @@
 namespace fenyx::test {
 namespace {
 
-std::string id(const char* prefix, int i) { return std::string(prefix) + std::to_string(i); }
+std::string id(const char* prefix, int i) {
+  return std::string(prefix) + std::to_string(i);
+}
 
 // p -> n0 = p + p -> n1 = n0 + p -> ... -> n{N-1}; a float4 output (unlit).
 std::string chainGraph(int n) {
-  std::string s = R"({"fenyx": 1, "name": "chain", "nodes": {"p": {"op": "parameter", "type": "float4", "default": [0.001, 0, 0, 1]})";
+  std::string s =
+      R"({"fenyx": 1, "name": "chain", "nodes": {"p": {"op": "parameter", "type": "float4", "default": [0.001, 0, 0, 1]})";
   for (int i = 0; i < n; ++i)
-    s += ",\n\"" + id("n", i) + R"(": {"op": "add", "inputs": {"a": ")" + (i ? id("n", i - 1) : std::string("p")) +
-         R"(", "b": "p"}})";
+    s += ",\n\"" + id("n", i) + R"(": {"op": "add", "inputs": {"a": ")" +
+         (i ? id("n", i - 1) : std::string("p")) + R"(", "b": "p"}})";
   return s + "}, \"output\": \"" + id("n", n - 1) + "\"}";
 }
 
 // A chain inside a light_sum: every link is per-light.
 std::string perLightChainGraph(int n) {
-  std::string s = R"({"fenyx": 1, "name": "light_chain", "nodes": {"d": {"op": "light_diffuse"}, "k": {"op": "parameter", "type": "float", "default": 0.999})";
+  std::string s =
+      R"({"fenyx": 1, "name": "light_chain", "nodes": {"d": {"op": "light_diffuse"}, "k": {"op": "parameter", "type": "float", "default": 0.999})";
   for (int i = 0; i < n; ++i)
-    s += ",\n\"" + id("n", i) + R"(": {"op": "multiply", "inputs": {"a": ")" + (i ? id("n", i - 1) : std::string("d")) +
-         R"(", "b": "k"}})";
-  return s + ",\n\"sum\": {\"op\": \"light_sum\", \"inputs\": {\"value\": \"" + id("n", n - 1) + "\"}}}, \"output\": \"sum\"}";
+    s += ",\n\"" + id("n", i) + R"(": {"op": "multiply", "inputs": {"a": ")" +
+         (i ? id("n", i - 1) : std::string("d")) + R"(", "b": "k"}})";
+  return s + ",\n\"sum\": {\"op\": \"light_sum\", \"inputs\": {\"value\": \"" + id("n", n - 1) +
+         "\"}}}, \"output\": \"sum\"}";
 }
 
 // `leaves` independent values of uv, summed by a balanced tree.
@@ -35,7 +40,8 @@ std::string wideGraph(int leaves) {
   std::string s = R"({"fenyx": 1, "name": "wide", "nodes": {"uv": {"op": "texcoord"})";
   std::vector<std::string> level;
   for (int i = 0; i < leaves; ++i) {
-    s += ",\n\"" + id("m", i) + R"(": {"op": "multiply", "inputs": {"a": "uv", "b": )" + std::to_string(i + 1) + "}}";
+    s += ",\n\"" + id("m", i) + R"(": {"op": "multiply", "inputs": {"a": "uv", "b": )" +
+         std::to_string(i + 1) + "}}";
     s += ",\n\"" + id("s", i) + R"(": {"op": "sin", "inputs": {"a": ")" + id("m", i) + "\"}}";
     level.push_back(id("s", i));
   }
@@ -44,7 +50,8 @@ std::string wideGraph(int leaves) {
     std::vector<std::string> next;
     for (size_t i = 0; i + 1 < level.size(); i += 2) {
       next.push_back(id("t", sums++));
-      s += ",\n\"" + next.back() + R"(": {"op": "add", "inputs": {"a": ")" + level[i] + R"(", "b": ")" + level[i + 1] + "\"}}";
+      s += ",\n\"" + next.back() + R"(": {"op": "add", "inputs": {"a": ")" + level[i] + R"(", "b": ")" +
+           level[i + 1] + "\"}}";
     }
     if (level.size() % 2) next.push_back(level.back());
     level = next;
@@ -111,7 +118,8 @@ TEST(Scale, RingOf3000NodesIsOneCycle) {
   const std::string diags = checkText(ringGraph(3000), "ring.json", &ok);
   EXPECT_FALSE(ok);
   EXPECT_EQ(count(diags, "\n"), 1u);
-  EXPECT_EQ(diags.rfind("ring.json: /nodes/r0: error: cycle: 'r0' -> 'r1' -> 'r2' -> ", 0), 0u) << diags.substr(0, 200);
+  EXPECT_EQ(diags.rfind("ring.json: /nodes/r0: error: cycle: 'r0' -> 'r1' -> 'r2' -> ", 0), 0u)
+      << diags.substr(0, 200);
   EXPECT_NE(diags.find("'r2999' -> 'r0'\n"), std::string::npos);
 }
 

@@ -25,7 +25,8 @@ void expectStandaloneCompile(const fs::path& source, const fs::path& scratch) {
   const ProcessResult r = run(argv, scratch);
   EXPECT_EQ(r.exitCode, 0) << "glslangValidator rejects " << name << ":\n" << r.out << r.err;
   // It compiled to what the stage says.
-  const fs::path spv = scratch / (name.ends_with(".vert.glsl") || name.ends_with(".vs.hlsl") ? "vert.spv" : "frag.spv");
+  const fs::path spv =
+      scratch / (name.ends_with(".vert.glsl") || name.ends_with(".vs.hlsl") ? "vert.spv" : "frag.spv");
   EXPECT_TRUE(fs::exists(spv)) << name;
   fs::remove(spv);
 }
@@ -37,7 +38,9 @@ void expectValid(const fs::path& spv) {
   EXPECT_EQ(r.exitCode, 0) << "spirv-val rejects " << spv.filename() << ":\n" << r.out << r.err;
 }
 
-std::string nameOf(const ::testing::TestParamInfo<fs::path>& info) { return exampleStem(info.param); }
+std::string nameOf(const ::testing::TestParamInfo<fs::path>& info) {
+  return exampleStem(info.param);
+}
 
 // The sources the library gives for one configuration.
 CompiledMaterial sourcesFor(const fs::path& graph, const LightConfig& lights) {
@@ -119,12 +122,14 @@ TEST_P(StandaloneScene, StaticSourcesAndSpirv) {
   ASSERT_EQ(c.exitCode, 0) << c.err;
   EXPECT_EQ(c.err, "");
   const std::string material = exampleStem(lights.material), scene = exampleStem(GetParam());
-  for (const char* suffix : kSourceSuffixes) ASSERT_TRUE(fs::exists(out / (material + "." + suffix))) << suffix;
+  for (const char* suffix : kSourceSuffixes)
+    ASSERT_TRUE(fs::exists(out / (material + "." + suffix))) << suffix;
   expectVertexSources(out.path(), material, sourcesFor(lights.material, staticLights(lights.types)));
   expectStandaloneCompile(out / (material + ".frag.glsl"), scratch.path());
   expectStandaloneCompile(out / (material + ".ps.hlsl"), scratch.path());
   // The CLI's scene loader and the test's reading of the scene agree: the goldens' static sources.
-  for (const auto& [written, golden] : {std::pair{".frag.glsl", ".static.frag.glsl"}, std::pair{".ps.hlsl", ".static.ps.hlsl"}}) {
+  for (const auto& [written, golden] :
+       {std::pair{".frag.glsl", ".static.frag.glsl"}, std::pair{".ps.hlsl", ".static.ps.hlsl"}}) {
     const fs::path g = kGoldenDir / (scene + golden);
     if (fs::exists(g)) {
       EXPECT_TRUE(readFile(out / (material + written)) == readFile(g)) << scene << golden << " != CLI output";

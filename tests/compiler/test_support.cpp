@@ -30,8 +30,12 @@ std::vector<fs::path> listGraphs(bool scenes) {
 
 }  // namespace
 
-std::vector<fs::path> exampleMaterials() { return listGraphs(false); }
-std::vector<fs::path> exampleScenes() { return listGraphs(true); }
+std::vector<fs::path> exampleMaterials() {
+  return listGraphs(false);
+}
+std::vector<fs::path> exampleScenes() {
+  return listGraphs(true);
+}
 
 std::string exampleStem(const fs::path& p) {
   std::string name = p.filename().string();
@@ -47,10 +51,14 @@ SceneLights readSceneLights(const fs::path& scene) {
   if (j.contains("lights"))
     for (const auto& l : j.at("lights")) {
       const std::string type = l.at("type").get<std::string>();
-      if (type == "directional") out.types.push_back(0);
-      else if (type == "point") out.types.push_back(1);
-      else if (type == "spot") out.types.push_back(2);
-      else throw std::runtime_error("unknown light type '" + type + "' in " + scene.string());
+      if (type == "directional")
+        out.types.push_back(0);
+      else if (type == "point")
+        out.types.push_back(1);
+      else if (type == "spot")
+        out.types.push_back(2);
+      else
+        throw std::runtime_error("unknown light type '" + type + "' in " + scene.string());
     }
   return out;
 }
@@ -70,13 +78,17 @@ ProcessResult fenyx(const std::vector<std::string>& args, const fs::path& cwd) {
 std::string checkText(const std::string& text, const std::string& file, bool* ok) {
   DiagnosticList diags;
   bool loaded = false;
-  if (std::optional<GraphDoc> graph = parseGraph(text, file, diags)) loaded = typeCheck(*graph, diags).has_value();
+  if (std::optional<GraphDoc> graph = parseGraph(text, file, diags))
+    loaded = typeCheck(*graph, diags).has_value();
   if (ok) *ok = loaded;
   return diags.format();
 }
 
 std::map<std::string, std::string> sourcesOf(const CompiledMaterial& m) {
-  return {{"vert.glsl", m.vertexGlsl}, {"frag.glsl", m.fragmentGlsl}, {"vs.hlsl", m.vertexHlsl}, {"ps.hlsl", m.fragmentHlsl}};
+  return {{"vert.glsl", m.vertexGlsl},
+          {"frag.glsl", m.fragmentGlsl},
+          {"vs.hlsl", m.vertexHlsl},
+          {"ps.hlsl", m.fragmentHlsl}};
 }
 
 LightConfig dynamicLights(uint32_t maxLights) {

@@ -22,7 +22,9 @@ inline const std::string kGlslangValidator = FENYX_GLSLANG_VALIDATOR;
 inline const std::string kSpirvVal = FENYX_SPIRV_VAL;
 inline const std::string kSpirvCross = FENYX_SPIRV_CROSS;
 
-inline fs::path graphsDir() { return kSourceDir / "graphs"; }
+inline fs::path graphsDir() {
+  return kSourceDir / "graphs";
+}
 
 // graphs/*.json that are materials (not *.scene.json), sorted by file name.
 std::vector<fs::path> exampleMaterials();

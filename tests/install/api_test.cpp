@@ -2,6 +2,7 @@
 // values, options (targets, lights, optimization), parity with `fenyx compile`, layout parsing and
 // concurrent compiles.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -9,7 +10,6 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
-#include <unistd.h>
 
 #include "fenyx/compiler.h"
 
@@ -18,7 +18,9 @@ namespace api = fenyx::api;
 
 namespace {
 
-std::string graphPath(const std::string& name) { return std::string(FENYX_SOURCE_DIR) + "/graphs/" + name; }
+std::string graphPath(const std::string& name) {
+  return std::string(FENYX_SOURCE_DIR) + "/graphs/" + name;
+}
 
 std::string readFile(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -83,7 +85,9 @@ TEST(Api, UserErrorsAreValues) {
   EXPECT_EQ(typed.diagnostics[0].pointer, "/nodes/s/inputs/diffuseColor");
   EXPECT_NE(typed.diagnostics[0].message.find("float4"), std::string::npos);
   EXPECT_NE(typed.diagnostics[0].message.find("float3"), std::string::npos);
-  EXPECT_EQ(api::formatDiagnostic(typed.diagnostics[0]).rfind("bad.json: /nodes/s/inputs/diffuseColor: error: ", 0), 0u);
+  EXPECT_EQ(
+      api::formatDiagnostic(typed.diagnostics[0]).rfind("bad.json: /nodes/s/inputs/diffuseColor: error: ", 0),
+      0u);
 
   api::CompileResult cycle = api::compileString(R"({"fenyx": 1, "nodes": {
       "a": {"op": "add", "inputs": {"a": "b", "b": 1}}, "b": {"op": "add", "inputs": {"a": "a", "b": 1}},

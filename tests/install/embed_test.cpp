@@ -9,25 +9,30 @@
 #include "fenyx/compiler.h"
 #include "procedural.h"
 #include "seed_phong.h"
+#include "static_toon/toon.h"
 #include "textured.h"
 #include "toon.h"
-#include "static_toon/toon.h"
 
 namespace api = fenyx::api;
 namespace m = fenyx_test_materials;
 
 namespace {
 
-std::string graphPath(const std::string& name) { return std::string(FENYX_SOURCE_DIR) + "/graphs/" + name; }
+std::string graphPath(const std::string& name) {
+  return std::string(FENYX_SOURCE_DIR) + "/graphs/" + name;
+}
 
-void expectMatches(const fenyx::embed::Material& embedded, const std::string& graph, const api::CompileOptions& options) {
+void expectMatches(const fenyx::embed::Material& embedded, const std::string& graph,
+                   const api::CompileOptions& options) {
   SCOPED_TRACE(graph);
   api::CompileResult r = api::compileFile(graphPath(graph), options);
   ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
   const api::CompiledMaterial& c = *r.material;
   EXPECT_EQ(embedded.name, c.name);
   EXPECT_EQ(std::string(embedded.layoutJson), c.layoutJson);
-  auto words = [](const fenyx::embed::Spirv& s) { return std::vector<uint32_t>(s.words, s.words + s.wordCount); };
+  auto words = [](const fenyx::embed::Spirv& s) {
+    return std::vector<uint32_t>(s.words, s.words + s.wordCount);
+  };
   EXPECT_EQ(words(embedded.glslVertex), c.glsl.vertex.spirv);
   EXPECT_EQ(words(embedded.glslFragment), c.glsl.fragment.spirv);
   EXPECT_EQ(words(embedded.hlslVertex), c.hlsl.vertex.spirv);

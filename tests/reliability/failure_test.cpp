@@ -79,7 +79,8 @@ TEST(Failure, CompileNeedsNoVulkanAtAll) {
   ChildResult c = run({kFenyx, "check", kGraph}, noVulkan());
   EXPECT_EQ(c.exitCode, 0) << c.err;
   EXPECT_EQ(withoutLoaderBanner(c.err), "");
-  ChildResult cpu = run({kFenyx, "render", kScene, "--via", "cpu", "-o", (out / "cpu.png").string()}, noVulkan());
+  ChildResult cpu =
+      run({kFenyx, "render", kScene, "--via", "cpu", "-o", (out / "cpu.png").string()}, noVulkan());
   EXPECT_EQ(cpu.exitCode, 0) << cpu.err;
   EXPECT_EQ(withoutLoaderBanner(cpu.err), "");
   // The render path, by contrast, does call the loader, which then reports its search.
@@ -148,7 +149,8 @@ TEST(Failure, UnwritableOutputDirectory) {
   ChildResult r = run({kFenyx, "compile", kGraph, "-o", target.string()});
   EXPECT_EQ(r.exitCode, 3) << r.err;
   expectOneLine(r);
-  EXPECT_NE(r.err.find("error: cannot create a file in '" + target.string() + "'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("error: cannot create a file in '" + target.string() + "'"), std::string::npos)
+      << r.err;
   // Not a directory at all, or missing: exit 1 before anything is compiled.
   writeFile(dir / "file", "x");
   ChildResult notDir = run({kFenyx, "compile", kGraph, "-o", (dir / "file").string()});
@@ -218,7 +220,8 @@ TEST(Failure, DirectoryAsInput) {
   expectOneLine(d);
   EXPECT_NE(d.err.find("not a regular file"), std::string::npos) << d.err;
   fs::create_directory(dir / "s.scene.json");
-  ChildResult s = run({kFenyx, "render", (dir / "s.scene.json").string(), "--via", "cpu", "-o", (dir / "x.png").string()});
+  ChildResult s = run(
+      {kFenyx, "render", (dir / "s.scene.json").string(), "--via", "cpu", "-o", (dir / "x.png").string()});
   EXPECT_EQ(s.exitCode, 1) << s.err;
   expectOneLine(s);
   EXPECT_NE(s.err.find("is a directory"), std::string::npos) << s.err;

@@ -27,18 +27,20 @@ bool fault(const char* kind) {
 }
 
 VKAPI_ATTR VkResult VKAPI_CALL AllocateMemory(VkDevice device, const VkMemoryAllocateInfo* info,
-                                              const VkAllocationCallbacks* allocator, VkDeviceMemory* memory) {
+                                              const VkAllocationCallbacks* allocator,
+                                              VkDeviceMemory* memory) {
   if (fault("alloc")) return VK_ERROR_OUT_OF_DEVICE_MEMORY;
   return nextAllocateMemory(device, info, allocator, memory);
 }
 
-VKAPI_ATTR VkResult VKAPI_CALL QueueSubmit(VkQueue queue, uint32_t count, const VkSubmitInfo* submits, VkFence fence) {
+VKAPI_ATTR VkResult VKAPI_CALL QueueSubmit(VkQueue queue, uint32_t count, const VkSubmitInfo* submits,
+                                           VkFence fence) {
   if (fault("device_lost")) return VK_ERROR_DEVICE_LOST;
   return nextQueueSubmit(queue, count, submits, fence);
 }
 
-VKAPI_ATTR VkResult VKAPI_CALL WaitForFences(VkDevice device, uint32_t count, const VkFence* fences, VkBool32 all,
-                                             uint64_t timeout) {
+VKAPI_ATTR VkResult VKAPI_CALL WaitForFences(VkDevice device, uint32_t count, const VkFence* fences,
+                                             VkBool32 all, uint64_t timeout) {
   if (fault("device_lost")) return VK_ERROR_DEVICE_LOST;
   return nextWaitForFences(device, count, fences, all, timeout);
 }
@@ -53,25 +55,29 @@ VKAPI_ATTR VkResult VKAPI_CALL DeviceWaitIdle(VkDevice device) {
   return nextDeviceWaitIdle(device);
 }
 
-VKAPI_ATTR VkResult VKAPI_CALL CreateInstance(const VkInstanceCreateInfo* info, const VkAllocationCallbacks* allocator,
-                                              VkInstance* instance) {
+VKAPI_ATTR VkResult VKAPI_CALL CreateInstance(const VkInstanceCreateInfo* info,
+                                              const VkAllocationCallbacks* allocator, VkInstance* instance) {
   auto* link = static_cast<const VkLayerInstanceCreateInfo*>(info->pNext);
-  while (link && !(link->sType == VK_STRUCTURE_TYPE_LOADER_INSTANCE_CREATE_INFO && link->function == VK_LAYER_LINK_INFO))
+  while (link && !(link->sType == VK_STRUCTURE_TYPE_LOADER_INSTANCE_CREATE_INFO &&
+                   link->function == VK_LAYER_LINK_INFO))
     link = static_cast<const VkLayerInstanceCreateInfo*>(link->pNext);
   if (!link) return VK_ERROR_INITIALIZATION_FAILED;
   nextInstanceProcAddr = link->u.pLayerInfo->pfnNextGetInstanceProcAddr;
   const_cast<VkLayerInstanceCreateInfo*>(link)->u.pLayerInfo = link->u.pLayerInfo->pNext;
-  auto create = reinterpret_cast<PFN_vkCreateInstance>(nextInstanceProcAddr(VK_NULL_HANDLE, "vkCreateInstance"));
+  auto create =
+      reinterpret_cast<PFN_vkCreateInstance>(nextInstanceProcAddr(VK_NULL_HANDLE, "vkCreateInstance"));
   const VkResult r = create(info, allocator, instance);
   if (r == VK_SUCCESS)
-    nextCreateDevice = reinterpret_cast<PFN_vkCreateDevice>(nextInstanceProcAddr(*instance, "vkCreateDevice"));
+    nextCreateDevice =
+        reinterpret_cast<PFN_vkCreateDevice>(nextInstanceProcAddr(*instance, "vkCreateDevice"));
   return r;
 }
 
 VKAPI_ATTR VkResult VKAPI_CALL CreateDevice(VkPhysicalDevice physical, const VkDeviceCreateInfo* info,
                                             const VkAllocationCallbacks* allocator, VkDevice* device) {
   auto* link = static_cast<const VkLayerDeviceCreateInfo*>(info->pNext);
-  while (link && !(link->sType == VK_STRUCTURE_TYPE_LOADER_DEVICE_CREATE_INFO && link->function == VK_LAYER_LINK_INFO))
+  while (link && !(link->sType == VK_STRUCTURE_TYPE_LOADER_DEVICE_CREATE_INFO &&
+                   link->function == VK_LAYER_LINK_INFO))
     link = static_cast<const VkLayerDeviceCreateInfo*>(link->pNext);
   if (!link) return VK_ERROR_INITIALIZATION_FAILED;
   PFN_vkGetInstanceProcAddr gipa = link->u.pLayerInfo->pfnNextGetInstanceProcAddr;
@@ -81,11 +87,13 @@ VKAPI_ATTR VkResult VKAPI_CALL CreateDevice(VkPhysicalDevice physical, const VkD
   if (!create) create = nextCreateDevice;
   const VkResult r = create(physical, info, allocator, device);
   if (r != VK_SUCCESS) return r;
-  nextAllocateMemory = reinterpret_cast<PFN_vkAllocateMemory>(nextDeviceProcAddr(*device, "vkAllocateMemory"));
+  nextAllocateMemory =
+      reinterpret_cast<PFN_vkAllocateMemory>(nextDeviceProcAddr(*device, "vkAllocateMemory"));
   nextQueueSubmit = reinterpret_cast<PFN_vkQueueSubmit>(nextDeviceProcAddr(*device, "vkQueueSubmit"));
   nextWaitForFences = reinterpret_cast<PFN_vkWaitForFences>(nextDeviceProcAddr(*device, "vkWaitForFences"));
   nextQueueWaitIdle = reinterpret_cast<PFN_vkQueueWaitIdle>(nextDeviceProcAddr(*device, "vkQueueWaitIdle"));
-  nextDeviceWaitIdle = reinterpret_cast<PFN_vkDeviceWaitIdle>(nextDeviceProcAddr(*device, "vkDeviceWaitIdle"));
+  nextDeviceWaitIdle =
+      reinterpret_cast<PFN_vkDeviceWaitIdle>(nextDeviceProcAddr(*device, "vkDeviceWaitIdle"));
   return r;
 }
 
@@ -99,7 +107,8 @@ VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL GetDeviceProcAddr(VkDevice device, cons
 VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL GetInstanceProcAddr(VkInstance instance, const char* name) {
   if (std::strcmp(name, "vkCreateInstance") == 0) return reinterpret_cast<PFN_vkVoidFunction>(CreateInstance);
   if (std::strcmp(name, "vkCreateDevice") == 0) return reinterpret_cast<PFN_vkVoidFunction>(CreateDevice);
-  if (std::strcmp(name, "vkGetInstanceProcAddr") == 0) return reinterpret_cast<PFN_vkVoidFunction>(GetInstanceProcAddr);
+  if (std::strcmp(name, "vkGetInstanceProcAddr") == 0)
+    return reinterpret_cast<PFN_vkVoidFunction>(GetInstanceProcAddr);
   if (PFN_vkVoidFunction f = intercepted(name)) return f;
   return nextInstanceProcAddr ? nextInstanceProcAddr(instance, name) : nullptr;
 }

@@ -47,12 +47,24 @@ std::string graphAllModes(const uint8_t* data, size_t size) {
   return {};
 }
 
-TEST(FuzzRegression, GraphRegressions) { replay("graph", graphAllModes, "regressions", 1); }
-TEST(FuzzRegression, SceneRegressions) { replay("scene", fuzz::runScene, "regressions", 0); }
-TEST(FuzzRegression, MeshImageRegressions) { replay("mesh_image", fuzz::runMeshImage, "regressions", 0); }
-TEST(FuzzRegression, GraphSeeds) { replay("graph", fuzz::runGraph, "corpus", 10); }
-TEST(FuzzRegression, SceneSeeds) { replay("scene", fuzz::runScene, "corpus", 5); }
-TEST(FuzzRegression, MeshImageSeeds) { replay("mesh_image", fuzz::runMeshImage, "corpus", 5); }
+TEST(FuzzRegression, GraphRegressions) {
+  replay("graph", graphAllModes, "regressions", 1);
+}
+TEST(FuzzRegression, SceneRegressions) {
+  replay("scene", fuzz::runScene, "regressions", 0);
+}
+TEST(FuzzRegression, MeshImageRegressions) {
+  replay("mesh_image", fuzz::runMeshImage, "regressions", 0);
+}
+TEST(FuzzRegression, GraphSeeds) {
+  replay("graph", fuzz::runGraph, "corpus", 10);
+}
+TEST(FuzzRegression, SceneSeeds) {
+  replay("scene", fuzz::runScene, "corpus", 5);
+}
+TEST(FuzzRegression, MeshImageSeeds) {
+  replay("mesh_image", fuzz::runMeshImage, "corpus", 5);
+}
 
 }  // namespace
 }  // namespace fenyx::reliability

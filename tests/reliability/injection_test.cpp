@@ -25,12 +25,13 @@ std::string allOutputs(const CompiledMaterial& m) {
   auto bytes = [](const std::vector<uint32_t>& w) {
     return std::string(reinterpret_cast<const char*>(w.data()), w.size() * 4);
   };
-  return m.vertexGlsl + "\n--\n" + m.fragmentGlsl + "\n--\n" + m.vertexHlsl + "\n--\n" + m.fragmentHlsl + "\n--\n" +
-         m.layoutJson + "\n--\n" + bytes(m.glslVertexSpirv) + bytes(m.glslFragmentSpirv) +
+  return m.vertexGlsl + "\n--\n" + m.fragmentGlsl + "\n--\n" + m.vertexHlsl + "\n--\n" + m.fragmentHlsl +
+         "\n--\n" + m.layoutJson + "\n--\n" + bytes(m.glslVertexSpirv) + bytes(m.glslFragmentSpirv) +
          bytes(m.hlslVertexSpirv) + bytes(m.hlslFragmentSpirv);
 }
 
-CompileResult compileText(const std::string& text, const std::string& path, const CompileOptions& options = {}) {
+CompileResult compileText(const std::string& text, const std::string& path,
+                          const CompileOptions& options = {}) {
   CompileResult r;
   std::optional<GraphDoc> g = parseGraph(text, path, r.diags);
   std::optional<GraphTyping> t;
@@ -69,8 +70,8 @@ TEST(Injection, UserTextReachesNoSource) {
   options.optimize = false;
   CompileResult r = compileText(kNumbersGraph, "numbers.json", options);
   ASSERT_TRUE(r.output) << r.diags.format();
-  for (const std::string* s : {&r.output->vertexGlsl, &r.output->fragmentGlsl, &r.output->vertexHlsl,
-                               &r.output->fragmentHlsl}) {
+  for (const std::string* s :
+       {&r.output->vertexGlsl, &r.output->fragmentGlsl, &r.output->vertexHlsl, &r.output->fragmentHlsl}) {
     EXPECT_EQ(s->find("injected"), std::string::npos) << *s;
     EXPECT_EQ(s->find("discard"), std::string::npos) << *s;
     for (char c : *s) EXPECT_TRUE(c == '\n' || (c >= 0x20 && c < 0x7f)) << int(c);
@@ -82,13 +83,16 @@ TEST(Injection, UserTextReachesNoSource) {
 TEST(Injection, IdentifiersAreValidated) {
   // Every place a name comes from: the material name, node ids, parameter ids. Each is refused.
   for (const char* bad : {"a b", "a;b", "1a", "a-b", "", "a\\nb", "a/*", "\\u00e9"}) {
-    const std::string name = std::string("{\"fenyx\":1,\"name\":\"") + bad +
-                             "\",\"nodes\":{\"c\":{\"op\":\"constant\",\"value\":[1,1,1,1]}},\"output\":\"c\"}";
+    const std::string name =
+        std::string("{\"fenyx\":1,\"name\":\"") + bad +
+        "\",\"nodes\":{\"c\":{\"op\":\"constant\",\"value\":[1,1,1,1]}},\"output\":\"c\"}";
     DiagnosticList d1;
     EXPECT_FALSE(parseGraph(name, "g.json", d1)) << bad;
-    const std::string node = std::string("{\"fenyx\":1,\"name\":\"g\",\"nodes\":{\"") + bad +
-                             "\":{\"op\":\"parameter\",\"type\":\"float4\"},\"u\":{\"op\":\"unlit\",\"inputs\":"
-                             "{\"color\":\"" + bad + "\"}}},\"output\":\"u\"}";
+    const std::string node =
+        std::string("{\"fenyx\":1,\"name\":\"g\",\"nodes\":{\"") + bad +
+        "\":{\"op\":\"parameter\",\"type\":\"float4\"},\"u\":{\"op\":\"unlit\",\"inputs\":"
+        "{\"color\":\"" +
+        bad + "\"}}},\"output\":\"u\"}";
     DiagnosticList d2;
     EXPECT_FALSE(parseGraph(node, "g.json", d2)) << bad;
   }
@@ -169,9 +173,10 @@ Outputs everything() {
   CompileResult numbers = compileText(kNumbersGraph, "numbers.json");
   o.compiled.push_back(numbers.output ? allOutputs(*numbers.output) : numbers.diags.format());
   DiagnosticList d;
-  parseGraph("{\"fenyx\":1,\"nodes\":{\"k\":{\"op\":\"constant\",\"value\":[1.5e39, 2500000.5]},"
-             "\"a\":{\"op\":\"add\",\"inputs\":{\"a\":\"2.5\",\"b\":\"1e3\"}}},\"output\":\"k\"}",
-             "n.json", d);
+  parseGraph(
+      "{\"fenyx\":1,\"nodes\":{\"k\":{\"op\":\"constant\",\"value\":[1.5e39, 2500000.5]},"
+      "\"a\":{\"op\":\"add\",\"inputs\":{\"a\":\"2.5\",\"b\":\"1e3\"}}},\"output\":\"k\"}",
+      "n.json", d);
   o.diagnostics = d.format();
   DiagnosticList sd;
   std::optional<Scene> s = parseScene(
@@ -179,8 +184,10 @@ Outputs everything() {
       "{\"half_height\":1.5}},\"lights\":[{\"type\":\"spot\",\"position\":[0,0,2.5],\"direction\":[0,0,-1],"
       "\"cos_inner\":0.95,\"cos_outer\":0.9}],\"ambient\":[0.125,0.25,0.5],\"width\":3,\"height\":2}",
       "s.json", sd);
-  if (s) o.sceneNumbers = {s->camera.eye[0], s->camera.eye[1], s->camera.eye[2], s->camera.halfHeight,
-                           s->lights[0].cosInner, s->lights[0].cosOuter, s->ambient[0], s->lights[0].position[2]};
+  if (s)
+    o.sceneNumbers = {s->camera.eye[0],     s->camera.eye[1],        s->camera.eye[2],
+                      s->camera.halfHeight, s->lights[0].cosInner,   s->lights[0].cosOuter,
+                      s->ambient[0],        s->lights[0].position[2]};
   else
     o.diagnostics += sd.format();
   return o;
@@ -188,7 +195,8 @@ Outputs everything() {
 
 void expectSame(const Outputs& a, const Outputs& b, const std::string& what) {
   ASSERT_EQ(a.compiled.size(), b.compiled.size());
-  for (size_t i = 0; i < a.compiled.size(); ++i) EXPECT_TRUE(a.compiled[i] == b.compiled[i]) << what << ", output " << i;
+  for (size_t i = 0; i < a.compiled.size(); ++i)
+    EXPECT_TRUE(a.compiled[i] == b.compiled[i]) << what << ", output " << i;
   EXPECT_EQ(a.diagnostics, b.diagnostics) << what;
   EXPECT_EQ(a.sceneNumbers, b.sceneNumbers) << what;
 }

@@ -28,7 +28,8 @@ bool hasError(const DiagnosticList& d, const std::string& pointer, const std::st
 std::string nodes(size_t count, const std::string& op = "texcoord") {
   std::string s;
   s.reserve(count * 32);
-  for (size_t i = 0; i < count; ++i) s += (i ? ",\"n" : "\"n") + std::to_string(i) + "\":{\"op\":\"" + op + "\"}";
+  for (size_t i = 0; i < count; ++i)
+    s += (i ? ",\"n" : "\"n") + std::to_string(i) + "\":{\"op\":\"" + op + "\"}";
   return s;
 }
 
@@ -68,7 +69,8 @@ TEST(Limits, InputsPerNodeAreTheOpsPorts) {
   DiagnosticList d;
   EXPECT_FALSE(parseGraph(graphWith("\"n0\":{\"op\":\"add\",\"inputs\":{" + inputs + "}}"), "g.json", d));
   EXPECT_EQ(d.errorCount(), 300u);
-  EXPECT_TRUE(hasError(d, "/nodes/n0/inputs/x0", "unknown input 'x0' for op 'add' (inputs: a, b)")) << d.format();
+  EXPECT_TRUE(hasError(d, "/nodes/n0/inputs/x0", "unknown input 'x0' for op 'add' (inputs: a, b)"))
+      << d.format();
   // A repeated port is a duplicate key, refused by the parser.
   DiagnosticList dup;
   EXPECT_FALSE(parseGraph(graphWith("\"n0\":{\"op\":\"add\",\"inputs\":{\"a\":1,\"a\":2}}"), "g.json", dup));
@@ -79,11 +81,16 @@ TEST(Limits, IdentifierLength) {
   EXPECT_EQ(GraphLimits{}.maxIdentifierLength, 256u);
   const std::string ok(256, 'a'), tooLong(257, 'a');
   DiagnosticList d1, d2, d3;
-  EXPECT_TRUE(parseGraph("{\"fenyx\":1,\"name\":\"" + ok + "\",\"nodes\":{\"" + ok + "\":{\"op\":\"texcoord\"}},"
-                         "\"output\":\"" + ok + "\"}", "g.json", d1))
+  EXPECT_TRUE(parseGraph("{\"fenyx\":1,\"name\":\"" + ok + "\",\"nodes\":{\"" + ok +
+                             "\":{\"op\":\"texcoord\"}},"
+                             "\"output\":\"" +
+                             ok + "\"}",
+                         "g.json", d1))
       << d1.format();
-  EXPECT_FALSE(parseGraph("{\"fenyx\":1,\"name\":\"" + tooLong + "\",\"nodes\":{\"n0\":{\"op\":\"texcoord\"}},"
-                          "\"output\":\"n0\"}", "g.json", d2));
+  EXPECT_FALSE(parseGraph("{\"fenyx\":1,\"name\":\"" + tooLong +
+                              "\",\"nodes\":{\"n0\":{\"op\":\"texcoord\"}},"
+                              "\"output\":\"n0\"}",
+                          "g.json", d2));
   EXPECT_TRUE(hasError(d2, "/name", "longer than 256 characters")) << d2.format();
   EXPECT_FALSE(parseGraph(graphWith("\"" + tooLong + "\":{\"op\":\"texcoord\"}", tooLong), "g.json", d3));
   EXPECT_TRUE(hasError(d3, "/nodes/" + tooLong, "node id is longer than 256 characters")) << d3.format();
@@ -110,7 +117,8 @@ TEST(Limits, JsonNestingDepth) {
     DiagnosticList g, s;
     EXPECT_FALSE(parseGraph("{\"fenyx\":1,\"nodes\":{},\"output\":" + value + "}", "g.json", g));
     EXPECT_TRUE(hasError(g, "/output", "nesting is deeper than 64 levels") ||
-                hasError(g, "/output/0", "nesting is deeper than 64 levels") || g.format().find("deeper than 64") != std::string::npos)
+                hasError(g, "/output/0", "nesting is deeper than 64 levels") ||
+                g.format().find("deeper than 64") != std::string::npos)
         << g.format();
     EXPECT_FALSE(parseScene("{\"fenyx\":1,\"camera\":" + value + "}", "s.json", s));
     EXPECT_NE(s.format().find("nesting is deeper than 64 levels"), std::string::npos) << s.format();
@@ -127,7 +135,8 @@ TEST(Limits, SceneFileSize) {
 }
 
 std::string sceneWith(const std::string& extra) {
-  return "{\"fenyx\":1,\"material\":\"m.json\",\"camera\":{\"eye\":[0,0,5],\"orthographic\":{}}" + extra + "}";
+  return "{\"fenyx\":1,\"material\":\"m.json\",\"camera\":{\"eye\":[0,0,5],\"orthographic\":{}}" + extra +
+         "}";
 }
 
 TEST(Limits, ImageDimensions) {
@@ -144,7 +153,8 @@ TEST(Limits, LightCount) {
   EXPECT_EQ(SceneLimits{}.maxLights, 64u);
   auto lights = [](int n) {
     std::string s = ",\"lights\":[";
-    for (int i = 0; i < n; ++i) s += std::string(i ? "," : "") + "{\"type\":\"directional\",\"direction\":[0,0,-1]}";
+    for (int i = 0; i < n; ++i)
+      s += std::string(i ? "," : "") + "{\"type\":\"directional\",\"direction\":[0,0,-1]}";
     return s + "]";
   };
   DiagnosticList ok, over;
@@ -158,7 +168,8 @@ TEST(Limits, LightCount) {
   const std::string graph = (kSourceDir / "graphs" / "seed_phong.json").string();
   ChildResult bad = run({kFenyx, "compile", graph, "-o", out.path().string(), "--max-lights", "65"});
   EXPECT_EQ(bad.exitCode, 2) << bad.err;
-  ChildResult good = run({kFenyx, "compile", graph, "-o", out.path().string(), "--max-lights", "64", "--no-optimize"});
+  ChildResult good =
+      run({kFenyx, "compile", graph, "-o", out.path().string(), "--max-lights", "64", "--no-optimize"});
   EXPECT_EQ(good.exitCode, 0) << good.err;
 }
 
@@ -225,7 +236,9 @@ void onSmallStack(const std::function<void()>& f, size_t stackBytes) {
 TEST(Limits, NoRecursionOverGraphDepth) {
   // A chain n0 <- n1 <- ... : every stage (loading, typing, IR, passes, printing) must be iterative.
   const int kDepth = 100000;
-  std::string table = "\"p\":{\"op\":\"parameter\",\"type\":\"float\",\"default\":0.5},\"n0\":{\"op\":\"sin\",\"inputs\":{\"a\":\"p\"}}";
+  std::string table =
+      "\"p\":{\"op\":\"parameter\",\"type\":\"float\",\"default\":0.5},\"n0\":{\"op\":\"sin\",\"inputs\":{"
+      "\"a\":\"p\"}}";
   for (int i = 1; i < kDepth; ++i)
     table += ",\"n" + std::to_string(i) + "\":{\"op\":\"add\",\"inputs\":{\"a\":\"n" + std::to_string(i - 1) +
              "\",\"b\":\"p\"}}";

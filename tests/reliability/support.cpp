@@ -23,7 +23,8 @@ std::vector<std::string> writeGraphCopies(const fs::path& dir, int copies) {
     for (const fs::path& g : exampleGraphs()) {
       std::string text = readFile(g);
       const std::string stem = g.stem().string() + "_" + std::to_string(k);
-      text = std::regex_replace(text, std::regex("\"name\"\\s*:\\s*\"[A-Za-z0-9_]*\""), "\"name\": \"" + stem + "\"");
+      text = std::regex_replace(text, std::regex("\"name\"\\s*:\\s*\"[A-Za-z0-9_]*\""),
+                                "\"name\": \"" + stem + "\"");
       const fs::path out = dir / (stem + ".json");
       writeFile(out, text);
       paths.push_back(out.string());
@@ -45,6 +46,8 @@ bool builtWithSanitizer() {
 #endif
 }
 
-bool runningAsRoot() { return ::geteuid() == 0; }
+bool runningAsRoot() {
+  return ::geteuid() == 0;
+}
 
 }  // namespace fenyx::reliability

@@ -63,7 +63,9 @@ struct BadCase {
 };
 
 // GoogleTest prints a parameter in test names and failure messages; the case's name says it all.
-void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name << " (" << c.pointer << ")"; }
+void PrintTo(const BadCase& c, std::ostream* os) {
+  *os << c.name << " (" << c.pointer << ")";
+}
 
 Json spot(double cosInner, double cosOuter) {
   LightDesc l;
@@ -78,26 +80,55 @@ const std::vector<BadCase>& badCases() {
   static const std::vector<BadCase> cases = {
       {"SpotOuterAboveInner", [](Json& s) { s["lights"] = spot(0.9, 0.95); }, "/lights/0/cos_outer"},
       {"SpotOuterEqualsInner", [](Json& s) { s["lights"] = spot(0.9, 0.9); }, "/lights/0/cos_outer"},
-      {"ZeroLightDirection", [](Json& s) { s["lights"][0]["direction"] = {0, 0, 0}; }, "/lights/0/direction"},
+      {"ZeroLightDirection",
+       [](Json& s) {
+         s["lights"][0]["direction"] = {0, 0, 0};
+       },
+       "/lights/0/direction"},
       {"EyeEqualsTarget",
        [](Json& s) {
          s["camera"]["eye"] = {1, 2, 3};
          s["camera"]["target"] = {1, 2, 3};
        },
        "/camera/eye"},
-      {"MissingTexture", [](Json& s) { s["parameters"] = {{"tex", "missing.png"}}; }, "/parameters/tex"},
-      {"MissingDefaultTexture", [](Json& s) { s["material"] = "missing_default.json"; }, "/nodes/tex/default", true},
-      {"CorruptPng", [](Json& s) { s["parameters"] = {{"tex", "corrupt.png"}}; }, "/parameters/tex"},
-      {"TruncatedPng", [](Json& s) { s["parameters"] = {{"tex", "truncated.png"}}; }, "/parameters/tex"},
-      {"TextFileAsPng", [](Json& s) { s["parameters"] = {{"tex", "text.png"}}; }, "/parameters/tex"},
+      {"MissingTexture",
+       [](Json& s) {
+         s["parameters"] = {{"tex", "missing.png"}};
+       },
+       "/parameters/tex"},
+      {"MissingDefaultTexture", [](Json& s) { s["material"] = "missing_default.json"; }, "/nodes/tex/default",
+       true},
+      {"CorruptPng",
+       [](Json& s) {
+         s["parameters"] = {{"tex", "corrupt.png"}};
+       },
+       "/parameters/tex"},
+      {"TruncatedPng",
+       [](Json& s) {
+         s["parameters"] = {{"tex", "truncated.png"}};
+       },
+       "/parameters/tex"},
+      {"TextFileAsPng",
+       [](Json& s) {
+         s["parameters"] = {{"tex", "text.png"}};
+       },
+       "/parameters/tex"},
       {"CorruptObjIndex", [](Json& s) { s["mesh"] = "bad_index.obj"; }, "/mesh"},
       {"CorruptObjNumber", [](Json& s) { s["mesh"] = "bad_number.obj"; }, "/mesh"},
       {"MissingObj", [](Json& s) { s["mesh"] = "no_such.obj"; }, "/mesh"},
-      {"UnknownParameter", [](Json& s) { s["parameters"] = {{"nosuch", 1}}; }, "/parameters/nosuch"},
+      {"UnknownParameter",
+       [](Json& s) {
+         s["parameters"] = {{"nosuch", 1}};
+       },
+       "/parameters/nosuch"},
       {"WidthZero", [](Json& s) { s["width"] = 0; }, "/width"},
       {"WidthOverDeviceLimit", [](Json& s) { s["width"] = 100000; }, "/width"},
       {"HeightOverDeviceLimit", [](Json& s) { s["height"] = 100000; }, "/height"},
-      {"UnknownLightType", [](Json& s) { s["lights"] = Json::array({{{"type", "area"}}}); }, "/lights/0/type"},
+      {"UnknownLightType",
+       [](Json& s) {
+         s["lights"] = Json::array({{{"type", "area"}}});
+       },
+       "/lights/0/type"},
       {"UnknownMesh", [](Json& s) { s["mesh"] = "teapot"; }, "/mesh"},
   };
   return cases;
@@ -122,12 +153,15 @@ TEST_P(BadSceneTest, InputErrorWithPointerAndNoImage) {
     for (const Diagnostic& d : r.diags.all())
       if (d.severity == Severity::Error && d.file == file && d.pointer == c.pointer) found = true;
     EXPECT_TRUE(found) << "no error at " << file << ": " << c.pointer << "; got:\n" << r.diags.format();
-    EXPECT_NE(r.diags.format().find(file + ": " + c.pointer + ": error: "), std::string::npos) << r.diags.format();
+    EXPECT_NE(r.diags.format().find(file + ": " + c.pointer + ": error: "), std::string::npos)
+        << r.diags.format();
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, BadSceneTest, ::testing::ValuesIn(badCases()),
-                         [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
+                         [](const ::testing::TestParamInfo<BadCase>& info) {
+                           return std::string(info.param.name);
+                         });
 
 // The base scene itself renders, so each bad case fails for its own reason.
 using BadSceneBase = RenderFixture;
@@ -189,7 +223,11 @@ TEST(CliBadScene, ExitCodeOneAndNoOutputFile) {
          s["camera"]["eye"] = {0, 0, 0};
        },
        "/camera/eye"},
-      {"corrupt png (cpu)", "cpu", [](Json& s) { s["parameters"] = {{"tex", "corrupt.png"}}; }, "/parameters/tex"},
+      {"corrupt png (cpu)", "cpu",
+       [](Json& s) {
+         s["parameters"] = {{"tex", "corrupt.png"}};
+       },
+       "/parameters/tex"},
       {"width over the device limit (glsl)", "glsl", [](Json& s) { s["width"] = 100000; }, "/width"},
       {"spot cones (glsl, dynamic)", "glsl --lights dynamic", [](Json& s) { s["lights"] = spot(0.8, 0.9); },
        "/lights/0/cos_outer"},
@@ -201,8 +239,9 @@ TEST(CliBadScene, ExitCodeOneAndNoOutputFile) {
     c.mutate(doc);
     const std::string scene = files.dir.write("bad.scene.json", doc);
     const std::string out = files.dir.file("out.png");
-    const CliRun r = runCli(files.dir, "render " + quote(scene) + " -o " + quote(out) + " --validation --via " + c.via,
-                            std::string(c.via) != "cpu");
+    const CliRun r =
+        runCli(files.dir, "render " + quote(scene) + " -o " + quote(out) + " --validation --via " + c.via,
+               std::string(c.via) != "cpu");
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_FALSE(fs::exists(out)) << "a failed render wrote " << out;
     EXPECT_NE(r.output.find(scene + ": " + c.pointer + ": error: "), std::string::npos) << r.output;
@@ -220,8 +259,9 @@ TEST(CliGoodScene, ExitCodeZeroAndThePng) {
   for (const char* via : {"glsl", "hlsl", "cpu"}) {
     SCOPED_TRACE(via);
     const std::string out = files.dir.file(std::string("out_") + via + ".png");
-    const CliRun r = runCli(files.dir, "render " + quote(scene) + " -o " + quote(out) + " --via " + via + " --validation",
-                            std::string(via) != "cpu");
+    const CliRun r =
+        runCli(files.dir, "render " + quote(scene) + " -o " + quote(out) + " --via " + via + " --validation",
+               std::string(via) != "cpu");
     EXPECT_EQ(r.exitCode, 0) << r.output;
     Image img;
     std::string error;

@@ -77,8 +77,8 @@ TEST_F(StaticDynamicTest, DirectionalPointAndSpotTogether) {
       if (d) ++differing;
     }
     std::printf("[static vs dynamic] %s: max %d/255, %zu channel values differ\n", name, worst, differing);
-    EXPECT_LE(worst, kStaticDynamicTolerance) << name << ": static and dynamic lights differ by up to " << worst
-                                              << "/255 (" << differing << " channel values differ)";
+    EXPECT_LE(worst, kStaticDynamicTolerance) << name << ": static and dynamic lights differ by up to "
+                                              << worst << "/255 (" << differing << " channel values differ)";
     // Every light counts: the spot's cone is visible (it points at the sphere's front, slightly left
     // and up of centre), so removing it changes the image there.
     int spotGain = 0;
@@ -103,7 +103,8 @@ TEST_F(StaticDynamicTest, DirectionalPointAndSpotTogether) {
             if (r.coverage[(y + dy) * 128 + x + dx] != r.coverage[y * 128 + x]) edge = true;
         if (edge) continue;
         int d = 0;
-        for (int k = 0; k < 4; ++k) d = std::max(d, std::abs(int(r.image->pixel(x, y)[k]) - int(g.image->pixel(x, y)[k])));
+        for (int k = 0; k < 4; ++k)
+          d = std::max(d, std::abs(int(r.image->pixel(x, y)[k]) - int(g.image->pixel(x, y)[k])));
         worst = std::max(worst, d);
         if (d > 5) ++failing;
       }

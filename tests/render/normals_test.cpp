@@ -87,7 +87,8 @@ class NormalsTest : public TermTest {
     dir.write("material.json", phongGraph(mat));
     const std::string scene = dir.write("scene.json", planeSceneJson(s));
     std::vector<PixelCheck> checks;
-    for (auto [x, y] : c.covered) checks.push_back({x, y, expected, "on the plane (inverse-transpose normal)"});
+    for (auto [x, y] : c.covered)
+      checks.push_back({x, y, expected, "on the plane (inverse-transpose normal)"});
     for (auto [x, y] : c.uncovered) checks.push_back({x, y, V4{0, 0, 1, 1}, "background"});
     renderAndCheck(scene, 64, 64, checks);
   }
@@ -100,10 +101,10 @@ class NormalsTest : public TermTest {
 // plane still fills the image.
 TEST_F(NormalsTest, ShearedWorldMatrix) {
   NormalCase c;
-  c.world = {1, 0, 0, 0,  //
-             0, 1, 0, 0,  //
+  c.world = {1,   0, 0, 0,  //
+             0,   1, 0, 0,  //
              0.5, 0, 1, 0,  //
-             0, 0, 0, 1};
+             0,   0, 0, 1};
   c.lightDirection = {0.6, 0, -0.8};
   c.covered = {{0, 0}, {10, 50}, {32, 32}, {63, 63}, {63, 5}};
   run(c);
@@ -118,10 +119,10 @@ TEST_F(NormalsTest, ShearedWorldMatrix) {
 TEST_F(NormalsTest, NonUniformlyScaledWorldMatrix) {
   const double r = std::sqrt(0.5);
   NormalCase c;
-  c.world = {r, 0, r, 0,  //
-             0, 1, 0, 0,  //
+  c.world = {r,      0, r,     0,  //
+             0,      1, 0,     0,  //
              -2 * r, 0, 2 * r, 0,  //
-             0, 0, 0, 1};
+             0,      0, 0,     1};
   c.lightDirection = {0, 0, -1};
   c.covered = {{16, 0}, {32, 32}, {47, 63}, {20, 40}};
   c.uncovered = {{2, 32}, {61, 10}};

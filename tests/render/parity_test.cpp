@@ -26,7 +26,8 @@ std::vector<std::string> exampleScenes() {
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(fs::path(sourceDir()) / "graphs", ec)) {
     const std::string name = e.path().filename().string();
-    if (e.is_regular_file() && name.size() > 11 && name.ends_with(".scene.json")) scenes.push_back(e.path().string());
+    if (e.is_regular_file() && name.size() > 11 && name.ends_with(".scene.json"))
+      scenes.push_back(e.path().string());
   }
   std::sort(scenes.begin(), scenes.end());
   return scenes;
@@ -71,7 +72,8 @@ TEST_P(ParityTest, AllPathsAgreeWithGlsl) {
   for (const PathCase& p : allPathsDynamic()) {
     const auto t0 = std::chrono::steady_clock::now();
     RenderResult r = renderer().render(scene, p.options);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     ASSERT_EQ(r.status, RenderStatus::Ok) << p.name << ": " << r.diags.format() << r.deviceError;
     ASSERT_TRUE(r.image.has_value()) << p.name;
     std::printf("[render time] %-16s %-13s %7.1f ms wall (pipeline %.1f, frame %.1f, readback %.1f ms)\n",
@@ -92,7 +94,8 @@ TEST_P(ParityTest, AllPathsAgreeWithGlsl) {
   EXPECT_GT(covered, size_t(w) * h / 20) << "the mesh covers under 5% of the image";
   for (size_t i = 0; i < results.size(); ++i) {
     const size_t colours = distinctColors(*results[i].image);
-    EXPECT_GE(colours, kMinDistinctColors) << allPathsDynamic()[i].name << ": only " << colours << " distinct colours";
+    EXPECT_GE(colours, kMinDistinctColors)
+        << allPathsDynamic()[i].name << ": only " << colours << " distinct colours";
   }
 
   const std::vector<uint8_t> edge = silhouette(cpu->coverage, w, h);
@@ -110,29 +113,35 @@ TEST_P(ParityTest, AllPathsAgreeWithGlsl) {
       for (uint32_t x = 0; x < w; ++x) {
         if (edge[size_t(y) * w + x]) continue;
         int d = 0;
-        for (int k = 0; k < 4; ++k) d = std::max(d, std::abs(int(reference.pixel(x, y)[k]) - int(img.pixel(x, y)[k])));
+        for (int k = 0; k < 4; ++k)
+          d = std::max(d, std::abs(int(reference.pixel(x, y)[k]) - int(img.pixel(x, y)[k])));
         if (d > 0) ++differing;
         if (d > kChannelTolerance && ++failing <= 5)
           overTolerance += " (" + std::to_string(x) + ", " + std::to_string(y) + "): glsl " +
-                           describe(px(reference, x, y)) + " " + path.name + " " + describe(px(img, x, y)) + ";";
+                           describe(px(reference, x, y)) + " " + path.name + " " + describe(px(img, x, y)) +
+                           ";";
         if (d > maxDiff) {
           maxDiff = d;
           maxDiffX = int(x);
           maxDiffY = int(y);
         }
       }
-    std::printf("[parity] %-16s glsl vs %-13s max %3d/255 at (%d, %d); %zu differing, %zu over %d/255 of %zu compared "
-                "(%zu silhouette pixels excluded)\n",
-                stem.c_str(), path.name, maxDiff, maxDiffX, maxDiffY, differing, failing, kChannelTolerance, compared,
-                excluded);
-    if (!overTolerance.empty()) std::printf("[parity]   over %d/255:%s\n", kChannelTolerance, overTolerance.c_str());
+    std::printf(
+        "[parity] %-16s glsl vs %-13s max %3d/255 at (%d, %d); %zu differing, %zu over %d/255 of %zu "
+        "compared "
+        "(%zu silhouette pixels excluded)\n",
+        stem.c_str(), path.name, maxDiff, maxDiffX, maxDiffY, differing, failing, kChannelTolerance, compared,
+        excluded);
+    if (!overTolerance.empty())
+      std::printf("[parity]   over %d/255:%s\n", kChannelTolerance, overTolerance.c_str());
     if (double(failing) > kFailingFraction * double(compared)) {
       const std::string diff = writeFailureImages(stem + "_glsl_vs_" + path.name, reference, img, edge);
       ADD_FAILURE() << stem << ": glsl vs " << path.name << ": " << failing << " of " << compared
                     << " pixels differ by more than " << kChannelTolerance << "/255 (allowed "
-                    << size_t(kFailingFraction * double(compared)) << "); max " << maxDiff << "/255 at (" << maxDiffX
-                    << ", " << maxDiffY << "): glsl " << describe(px(reference, uint32_t(maxDiffX), uint32_t(maxDiffY)))
-                    << ", " << path.name << " " << describe(px(img, uint32_t(maxDiffX), uint32_t(maxDiffY)))
+                    << size_t(kFailingFraction * double(compared)) << "); max " << maxDiff << "/255 at ("
+                    << maxDiffX << ", " << maxDiffY << "): glsl "
+                    << describe(px(reference, uint32_t(maxDiffX), uint32_t(maxDiffY))) << ", " << path.name
+                    << " " << describe(px(img, uint32_t(maxDiffX), uint32_t(maxDiffY)))
                     << "; images: " << diff << " (and _reference.png, _actual.png beside it)";
     }
   }
@@ -160,7 +169,9 @@ TEST(ParityHelpers, FailureImagesAreWritten) {
   }
 }
 
-std::string paramName(const ::testing::TestParamInfo<std::string>& info) { return sceneStem(info.param); }
+std::string paramName(const ::testing::TestParamInfo<std::string>& info) {
+  return sceneStem(info.param);
+}
 
 INSTANTIATE_TEST_SUITE_P(Examples, ParityTest, ::testing::ValuesIn(exampleScenes()), paramName);
 

@@ -58,9 +58,13 @@ Renderer& renderer() {
   return *rendererSlot();
 }
 
-void destroyRenderer() { rendererSlot().reset(); }
+void destroyRenderer() {
+  rendererSlot().reset();
+}
 
-bool validationRequested() { return validationWanted(); }
+bool validationRequested() {
+  return validationWanted();
+}
 
 bool validationLayerInstalled() {
   uint32_t count = 0;
@@ -108,7 +112,9 @@ void pinVulkanDriver() {
 
 }  // namespace
 
-void RenderFixture::SetUp() { messagesBefore_ = renderer().validationMessages().size(); }
+void RenderFixture::SetUp() {
+  messagesBefore_ = renderer().validationMessages().size();
+}
 
 void RenderFixture::TearDown() {
   pinVulkanDriver();
@@ -128,21 +134,32 @@ RenderResult RenderFixture::renderOk(const std::string& scenePath, const PathCas
   EXPECT_EQ(r.image->width, width) << path.name;
   EXPECT_EQ(r.image->height, height) << path.name;
   EXPECT_EQ(r.image->rgba.size(), size_t(width) * height * 4) << path.name;
-  if (r.image->width != width || r.image->height != height || r.image->rgba.size() != size_t(width) * height * 4)
+  if (r.image->width != width || r.image->height != height ||
+      r.image->rgba.size() != size_t(width) * height * 4)
     r.image = Image{};
   return r;
 }
 
-std::string sourceDir() { return FENYX_SOURCE_DIR; }
-std::string failureDir() { return FENYX_RENDER_FAILURE_DIR; }
-std::string fenyxCli() { return FENYX_CLI; }
+std::string sourceDir() {
+  return FENYX_SOURCE_DIR;
+}
+std::string failureDir() {
+  return FENYX_RENDER_FAILURE_DIR;
+}
+std::string fenyxCli() {
+  return FENYX_CLI;
+}
 
 // ---- Documents -------------------------------------------------------------------------------------
 
 namespace {
 
-Json arr(const V3& v) { return Json::array({v[0], v[1], v[2]}); }
-Json arr(const V4& v) { return Json::array({v[0], v[1], v[2], v[3]}); }
+Json arr(const V3& v) {
+  return Json::array({v[0], v[1], v[2]});
+}
+Json arr(const V4& v) {
+  return Json::array({v[0], v[1], v[2], v[3]});
+}
 
 }  // namespace
 
@@ -163,7 +180,9 @@ Json phongGraph(const PhongMaterial& m) {
 
 Json lightJson(const LightDesc& l) {
   Json j = Json::object();
-  j["type"] = l.type == LightDesc::Directional ? "directional" : l.type == LightDesc::Point ? "point" : "spot";
+  j["type"] = l.type == LightDesc::Directional ? "directional"
+              : l.type == LightDesc::Point     ? "point"
+                                               : "spot";
   if (l.type != LightDesc::Directional) j["position"] = arr(l.position);
   if (l.type != LightDesc::Point) j["direction"] = arr(l.direction);
   j["diffuse"] = arr(l.diffuse);
@@ -186,7 +205,9 @@ Json planeSceneJson(const PlaneScene& s) {
     for (double x : *s.world) m.push_back(x);
     j["world"] = {{"matrix", m}};
   }
-  j["camera"] = {{"eye", {0, 0, s.eyeZ}}, {"target", {0, 0, 0}}, {"up", {0, 1, 0}},
+  j["camera"] = {{"eye", {0, 0, s.eyeZ}},
+                 {"target", {0, 0, 0}},
+                 {"up", {0, 1, 0}},
                  {"orthographic", {{"half_height", s.halfHeight}}}};
   j["ambient"] = arr(s.ambientLight);
   Json lights = Json::array();
@@ -200,14 +221,30 @@ Json planeSceneJson(const PlaneScene& s) {
 
 // ---- Geometry and the analytic model ---------------------------------------------------------------
 
-V3 add(const V3& a, const V3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-V3 scale(const V3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-double dot3(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double len3(const V3& a) { return std::sqrt(dot3(a, a)); }
-V3 norm3(const V3& a) { return scale(a, 1.0 / len3(a)); }
-V3 reflect3(const V3& i, const V3& n) { return sub(i, scale(n, 2.0 * dot3(n, i))); }
-double saturate(double x) { return std::min(1.0, std::max(0.0, x)); }
+V3 add(const V3& a, const V3& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+V3 sub(const V3& a, const V3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+V3 scale(const V3& a, double s) {
+  return {a[0] * s, a[1] * s, a[2] * s};
+}
+double dot3(const V3& a, const V3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+double len3(const V3& a) {
+  return std::sqrt(dot3(a, a));
+}
+V3 norm3(const V3& a) {
+  return scale(a, 1.0 / len3(a));
+}
+V3 reflect3(const V3& i, const V3& n) {
+  return sub(i, scale(n, 2.0 * dot3(n, i)));
+}
+double saturate(double x) {
+  return std::min(1.0, std::max(0.0, x));
+}
 double smoothstepRef(double lo, double hi, double x) {
   const double t = saturate((x - lo) / (hi - lo));
   return t * t * (3.0 - 2.0 * t);
@@ -220,8 +257,8 @@ V3 planePoint(const PlaneScene& s, uint32_t px, uint32_t py) {
   return {x, y, 0.0};
 }
 
-V4 phongRef(const PhongMaterial& m, const V4& ambientLight, const std::vector<LightDesc>& lights, const V3& worldPos,
-            const V3& normal, const V3& eye, bool ignoreUnlitSideRule) {
+V4 phongRef(const PhongMaterial& m, const V4& ambientLight, const std::vector<LightDesc>& lights,
+            const V3& worldPos, const V3& normal, const V3& eye, bool ignoreUnlitSideRule) {
   const V3 n = norm3(normal);
   const V3 v = norm3(sub(eye, worldPos));
   V4 c{};
@@ -233,13 +270,15 @@ V4 phongRef(const PhongMaterial& m, const V4& ambientLight, const std::vector<Li
     if (l.type != LightDesc::Directional) {
       const double d = len3(sub(l.position, worldPos));
       factor = 1.0 / (l.attenuation[0] + l.attenuation[1] * d + l.attenuation[2] * d * d);
-      if (l.type == LightDesc::Spot) factor *= smoothstepRef(l.cosOuter, l.cosInner, dot3(dir, scale(toLight, -1.0)));
+      if (l.type == LightDesc::Spot)
+        factor *= smoothstepRef(l.cosOuter, l.cosInner, dot3(dir, scale(toLight, -1.0)));
     }
     const double diffuseIntensity = saturate(dot3(n, toLight));
     double specularIntensity = std::pow(saturate(dot3(reflect3(scale(toLight, -1.0), n), v)), m.power);
     if (diffuseIntensity <= 0 && !ignoreUnlitSideRule) specularIntensity = 0;
     for (int k = 0; k < 4; ++k)
-      c[k] += factor * (diffuseIntensity * m.diffuse[k] * l.diffuse[k] + specularIntensity * m.specular[k] * l.specular[k]);
+      c[k] += factor * (diffuseIntensity * m.diffuse[k] * l.diffuse[k] +
+                        specularIntensity * m.specular[k] * l.specular[k]);
   }
   c[3] = m.diffuse[3];
   return c;
@@ -261,8 +300,8 @@ std::string describe(const std::array<int, 4>& p) {
 std::string describe(const V4& e) {
   std::ostringstream s;
   s.precision(4);
-  s << std::fixed << "(" << saturate(e[0]) * 255 << ", " << saturate(e[1]) * 255 << ", " << saturate(e[2]) * 255
-    << ", " << saturate(e[3]) * 255 << ")";
+  s << std::fixed << "(" << saturate(e[0]) * 255 << ", " << saturate(e[1]) * 255 << ", "
+    << saturate(e[2]) * 255 << ", " << saturate(e[3]) * 255 << ")";
   return s.str();
 }
 

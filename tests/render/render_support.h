@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "test_common.h"
 #include "image/image.h"
 #include "render/render.h"
+#include "test_common.h"
 
 namespace fenyx::rtest {
 
@@ -40,8 +40,8 @@ struct PathCase {
   const char* name;
   RenderOptions options;
 };
-const std::vector<PathCase>& allPaths();        // glsl, hlsl, cpu (static lights)
-const std::vector<PathCase>& allPathsDynamic(); // the above plus glsl and hlsl with dynamic lights
+const std::vector<PathCase>& allPaths();         // glsl, hlsl, cpu (static lights)
+const std::vector<PathCase>& allPathsDynamic();  // the above plus glsl and hlsl with dynamic lights
 
 // Every render test derives from this. TearDown fails the test on every validation message its
 // renders caused (validation is on for every Vulkan render of this binary when the layer exists).
@@ -68,13 +68,15 @@ class TempDir : public testcommon::TempDir {
     testcommon::writeFile(path() / name, text);
     return file(name);
   }
-  std::string write(const std::string& name, const char* text) const { return write(name, std::string(text)); }
+  std::string write(const std::string& name, const char* text) const {
+    return write(name, std::string(text));
+  }
   std::string write(const std::string& name, const Json& doc) const { return write(name, doc.dump(2)); }
 };
 
-std::string sourceDir();    // the repository root
-std::string failureDir();   // where parity failures leave their images
-std::string fenyxCli();     // the built `fenyx` executable
+std::string sourceDir();   // the repository root
+std::string failureDir();  // where parity failures leave their images
+std::string fenyxCli();    // the built `fenyx` executable
 
 // ---- Documents -------------------------------------------------------------------------------------
 
@@ -126,15 +128,16 @@ double saturate(double x);
 double smoothstepRef(double lo, double hi, double x);  // cubic Hermite 3t^2 - 2t^3
 
 // The world-space point that the centre of pixel (px, py) sees on the plane z = 0 with no world
-// transform, for PlaneScene's camera: x = ((px + 0.5) / W * 2 - 1) * h * aspect, y = (1 - (py + 0.5) / H * 2) * h.
+// transform, for PlaneScene's camera: x = ((px + 0.5) / W * 2 - 1) * h * aspect, y = (1 - (py + 0.5) / H * 2)
+// * h.
 V3 planePoint(const PlaneScene& s, uint32_t px, uint32_t py);
 
 // The seed's Phong model, evaluated in double precision for one surface point: ambientColor *
 // ambientLight plus, per light, light_factor * (diffuseIntensity * kd * Ld + specularIntensity * ks * Ls)
 // with the diffuseIntensity <= 0 rule; alpha = kd.a. `ignoreUnlitSideRule` drops that rule (for
 // showing that a test would catch its absence).
-V4 phongRef(const PhongMaterial& m, const V4& ambientLight, const std::vector<LightDesc>& lights, const V3& worldPos,
-            const V3& normal, const V3& eye, bool ignoreUnlitSideRule = false);
+V4 phongRef(const PhongMaterial& m, const V4& ambientLight, const std::vector<LightDesc>& lights,
+            const V3& worldPos, const V3& normal, const V3& eye, bool ignoreUnlitSideRule = false);
 
 // ---- Images ----------------------------------------------------------------------------------------
 

@@ -5,8 +5,8 @@
 namespace fenyx::rtest {
 
 std::vector<Image> TermTest::renderAndCheck(const std::string& scenePath, uint32_t width, uint32_t height,
-                                            const std::vector<PixelCheck>& checks, const std::vector<PathCase>& paths,
-                                            double tolerance) {
+                                            const std::vector<PixelCheck>& checks,
+                                            const std::vector<PathCase>& paths, double tolerance) {
   std::vector<Image> images;
   for (const PathCase& path : paths) {
     RenderResult r = renderOk(scenePath, path, width, height);
@@ -44,7 +44,8 @@ void TermTest::checkEveryPixel(const Image& image, const std::string& pathName,
         worstY = y;
       }
       if (err > tolerance) {
-        if (failing < 5) first << "\n  (" << x << ", " << y << "): got " << describe(a) << ", expected " << describe(e);
+        if (failing < 5)
+          first << "\n  (" << x << ", " << y << "): got " << describe(a) << ", expected " << describe(e);
         ++failing;
       }
     }

@@ -31,7 +31,8 @@ class TermTest : public RenderFixture {
   // Checks every pixel of image against expected(x, y) (the sweep behind the point checks); reports
   // the count, the worst pixel and the first few failures.
   void checkEveryPixel(const Image& image, const std::string& pathName,
-                       const std::function<V4(uint32_t, uint32_t)>& expected, double tolerance = kTermTolerance);
+                       const std::function<V4(uint32_t, uint32_t)>& expected,
+                       double tolerance = kTermTolerance);
 };
 
 }  // namespace fenyx::rtest

@@ -24,8 +24,10 @@ std::string writePlaneScene(const TempDir& dir, const PhongMaterial& m, const Pl
 }
 
 // phongRef for the flat plane (normal +z) at pixel (x, y) of scene s.
-V4 planeRef(const PhongMaterial& m, const PlaneScene& s, uint32_t x, uint32_t y, bool ignoreUnlitSideRule = false) {
-  return phongRef(m, s.ambientLight, s.lights, planePoint(s, x, y), {0, 0, 1}, {0, 0, s.eyeZ}, ignoreUnlitSideRule);
+V4 planeRef(const PhongMaterial& m, const PlaneScene& s, uint32_t x, uint32_t y,
+            bool ignoreUnlitSideRule = false) {
+  return phongRef(m, s.ambientLight, s.lights, planePoint(s, x, y), {0, 0, 1}, {0, 0, s.eyeZ},
+                  ignoreUnlitSideRule);
 }
 
 using AmbientTest = TermTest;
@@ -43,8 +45,8 @@ TEST_F(AmbientTest, AmbientOnly) {
   s.background = {1, 0, 1, 1};  // never visible: the plane fills the image
   const std::string scene = writePlaneScene(dir, m, s);
   const V4 expected{0.4 * 0.5, 0.6 * 0.25, 0.8 * 1.0, 0.6};  // (51, 38.25, 204, 153)
-  const std::vector<Image> images =
-      renderAndCheck(scene, 64, 64, {{0, 0, expected, "corner"}, {32, 32, expected, "centre"}, {63, 20, expected, "edge"}});
+  const std::vector<Image> images = renderAndCheck(
+      scene, 64, 64, {{0, 0, expected, "corner"}, {32, 32, expected, "centre"}, {63, 20, expected, "edge"}});
   for (size_t i = 0; i < images.size(); ++i)
     checkEveryPixel(images[i], allPathsDynamic()[i].name, [&](uint32_t, uint32_t) { return expected; });
 }
@@ -72,7 +74,8 @@ TEST_F(DirectionalTest, LambertAtSixtyDegrees) {
   const V4 ref = planeRef(m, s, 10, 50);
   for (int k = 0; k < 4; ++k) ASSERT_NEAR(ref[k], expected[k], 1e-12);
   const std::vector<Image> images = renderAndCheck(
-      scene, 64, 64, {{0, 0, expected, "corner"}, {31, 31, expected, "centre"}, {63, 63, expected, "corner"}});
+      scene, 64, 64,
+      {{0, 0, expected, "corner"}, {31, 31, expected, "centre"}, {63, 63, expected, "corner"}});
   for (size_t i = 0; i < images.size(); ++i)
     checkEveryPixel(images[i], allPathsDynamic()[i].name, [&](uint32_t, uint32_t) { return expected; });
 }
@@ -113,12 +116,12 @@ TEST_F(SpecularTest, HighlightWhereTheMirrorDirectionHitsTheEye) {
   const V4 ref = planeRef(m, s, hx, hy);
   for (int k = 0; k < 4; ++k) ASSERT_NEAR(ref[k], atHighlight[k], 1e-9);
 
-  const std::vector<Image> images = renderAndCheck(
-      scene, 64, 64,
-      {{hx, hy, atHighlight, "the highlight (ambient + diffuse + full specular)"},
-       {hx + 1, hy, planeRef(m, s, hx + 1, hy), "right of the highlight"},
-       {hx, hy - 3, planeRef(m, s, hx, hy - 3), "above the highlight"},
-       {0, 63, planeRef(m, s, 0, 63), "a corner: no highlight"}});
+  const std::vector<Image> images =
+      renderAndCheck(scene, 64, 64,
+                     {{hx, hy, atHighlight, "the highlight (ambient + diffuse + full specular)"},
+                      {hx + 1, hy, planeRef(m, s, hx + 1, hy), "right of the highlight"},
+                      {hx, hy - 3, planeRef(m, s, hx, hy - 3), "above the highlight"},
+                      {0, 63, planeRef(m, s, 0, 63), "a corner: no highlight"}});
   for (size_t i = 0; i < images.size(); ++i) {
     const Image& img = images[i];
     if (img.rgba.empty()) continue;
@@ -128,8 +131,9 @@ TEST_F(SpecularTest, HighlightWhereTheMirrorDirectionHitsTheEye) {
     for (uint32_t y = 0; y < img.height; ++y)
       for (uint32_t x = 0; x < img.width; ++x)
         if (x != hx || y != hy) {
-          ASSERT_LT(px(img, x, y)[1], peak) << name << ": green at (" << x << ", " << y << ") is not below the "
-                                            << "highlight's " << peak;
+          ASSERT_LT(px(img, x, y)[1], peak)
+              << name << ": green at (" << x << ", " << y << ") is not below the "
+              << "highlight's " << peak;
         }
     checkEveryPixel(img, name, [&](uint32_t x, uint32_t y) { return planeRef(m, s, x, y); });
   }
@@ -177,9 +181,12 @@ TEST_F(SpotTest, InnerAndOuterConeEdges) {
     const double c = spotCos(b.x, b.y);
     const double t = (c - 0.85) / (0.95 - 0.85);
     const double factor = t * t * (3 - 2 * t);
-    ASSERT_GT(factor, 0.2) << "pixel (" << b.x << ", " << b.y << ") should be well inside the transition band";
-    ASSERT_LT(factor, 0.8) << "pixel (" << b.x << ", " << b.y << ") should be well inside the transition band";
-    checks.push_back({b.x, b.y, lambert(b.x, b.y, factor), "between the cones (factor " + std::to_string(factor) + ")"});
+    ASSERT_GT(factor, 0.2) << "pixel (" << b.x << ", " << b.y
+                           << ") should be well inside the transition band";
+    ASSERT_LT(factor, 0.8) << "pixel (" << b.x << ", " << b.y
+                           << ") should be well inside the transition band";
+    checks.push_back(
+        {b.x, b.y, lambert(b.x, b.y, factor), "between the cones (factor " + std::to_string(factor) + ")"});
   }
   checks.push_back({31, 31, lambert(31, 31, 1), "the centre: full light"});
   checks.push_back({0, 0, ambientOnly, "a corner: outside the outer cone"});
@@ -197,11 +204,13 @@ TEST_F(SpotTest, InnerAndOuterConeEdges) {
         if (c > 0.96) {  // well inside the inner cone: full light
           ++inside;
           EXPECT_LE(channelError(px(img, x, y), lambert(x, y, 1)), kTermTolerance)
-              << name << ": (" << x << ", " << y << ") inside the inner cone: got " << describe(px(img, x, y));
+              << name << ": (" << x << ", " << y << ") inside the inner cone: got "
+              << describe(px(img, x, y));
         } else if (c < 0.84) {  // well outside the outer cone: no light
           ++outside;
           EXPECT_LE(channelError(px(img, x, y), ambientOnly), kTermTolerance)
-              << name << ": (" << x << ", " << y << ") outside the outer cone: got " << describe(px(img, x, y));
+              << name << ": (" << x << ", " << y << ") outside the outer cone: got "
+              << describe(px(img, x, y));
         }
       }
     EXPECT_GT(inside, 500u);
@@ -253,7 +262,8 @@ TEST_F(AttenuationTest, ConstantLinearQuadratic) {
   }
   const std::vector<Image> images = renderAndCheck(scene, 64, 64, checks);
   for (size_t i = 0; i < images.size(); ++i)
-    checkEveryPixel(images[i], allPathsDynamic()[i].name, [&](uint32_t x, uint32_t y) { return planeRef(m, s, x, y); });
+    checkEveryPixel(images[i], allPathsDynamic()[i].name,
+                    [&](uint32_t x, uint32_t y) { return planeRef(m, s, x, y); });
 }
 
 using LightSumTest = TermTest;
@@ -288,9 +298,9 @@ TEST_F(LightSumTest, TwoLightsAreTheSumOfEachAlone) {
     PlaneScene si = s;
     si.lights = lights;
     const std::string scene = writePlaneScene(dir, m, si);
-    images.push_back(renderAndCheck(scene, 64, 64,
-                                    {{20, 20, planeRef(m, si, 20, 20), "formula"},
-                                     {45, 40, planeRef(m, si, 45, 40), "formula"}}));
+    images.push_back(renderAndCheck(
+        scene, 64, 64,
+        {{20, 20, planeRef(m, si, 20, 20), "formula"}, {45, 40, planeRef(m, si, 45, 40), "formula"}}));
     for (size_t i = 0; i < images.back().size(); ++i) {
       // No channel saturates, so the sum below is a fair test.
       for (uint32_t y = 0; y < 64; ++y)
@@ -313,8 +323,8 @@ TEST_F(LightSumTest, TwoLightsAreTheSumOfEachAlone) {
       worst = std::max(worst, d);
       if (d > 2) ++failing;
     }
-    EXPECT_EQ(failing, 0u) << allPathsDynamic()[i].name << ": two lights differ from the sum of each alone by up to "
-                           << worst << "/255";
+    EXPECT_EQ(failing, 0u) << allPathsDynamic()[i].name
+                           << ": two lights differ from the sum of each alone by up to " << worst << "/255";
     // And the second light really adds something.
     EXPECT_GT(int(both.pixel(48, 16)[0]) - int(onlyA.pixel(48, 16)[0]), 20) << allPathsDynamic()[i].name;
   }
@@ -357,13 +367,15 @@ TEST_F(UnlitSideTest, NoSpecularFromBelowTheSurface) {
         EXPECT_GT((naive[0] - e[0]) * 255, 10 * kTermTolerance) << "pixel " << x;
         checks.push_back({x, 32, e, "far side of the light: ambient only"});
       } else {
-        EXPECT_GT((e[0] - 0.15 - 0.6 * 0.0995) * 255, 10 * kTermTolerance) << "control pixel " << x << " has no highlight";
+        EXPECT_GT((e[0] - 0.15 - 0.6 * 0.0995) * 255, 10 * kTermTolerance)
+            << "control pixel " << x << " has no highlight";
         checks.push_back({x, 32, e, "control: ambient + grazing diffuse + highlight"});
       }
     }
     const std::vector<Image> images = renderAndCheck(scene, 64, 64, checks);
     for (size_t i = 0; i < images.size(); ++i)
-      checkEveryPixel(images[i], allPathsDynamic()[i].name, [&](uint32_t x, uint32_t y) { return planeRef(m, s, x, y); });
+      checkEveryPixel(images[i], allPathsDynamic()[i].name,
+                      [&](uint32_t x, uint32_t y) { return planeRef(m, s, x, y); });
   }
 }
 
@@ -388,7 +400,8 @@ TEST_F(TextureTest, TexelsMapOneToOneOntoPixels) {
     ASSERT_EQ(t.height, 4u);
     for (uint32_t y = 0; y < 4; ++y)
       for (uint32_t x = 0; x < 4; ++x)
-        ASSERT_EQ(px(t, x, y), (std::array<int, 4>{int(x * 60 + 15), int(y * 60 + 15), int((x + y) * 25 + 10), 255}))
+        ASSERT_EQ(px(t, x, y),
+                  (std::array<int, 4>{int(x * 60 + 15), int(y * 60 + 15), int((x + y) * 25 + 10), 255}))
             << "texel (" << x << ", " << y << ")";
   }
   const Json texNodes = {
@@ -411,7 +424,8 @@ TEST_F(TextureTest, TexelsMapOneToOneOntoPixels) {
     std::vector<PixelCheck> checks;
     for (uint32_t y = 0; y < 4; ++y)
       for (uint32_t x = 0; x < 4; ++x)
-        checks.push_back({x, y, V4{(x * 60 + 15) / 255.0, (y * 60 + 15) / 255.0, ((x + y) * 25 + 10) / 255.0, 1},
+        checks.push_back({x, y,
+                          V4{(x * 60 + 15) / 255.0, (y * 60 + 15) / 255.0, ((x + y) * 25 + 10) / 255.0, 1},
                           "texel (" + std::to_string(x) + ", " + std::to_string(y) + ")"});
     renderAndCheck(scene, 4, 4, checks, allPathsDynamic(), /*tolerance=*/0.0);
   }

@@ -35,7 +35,9 @@ struct Failure {
   std::string message;
 };
 
-[[noreturn]] void fail(const std::string& message) { throw Failure{message}; }
+[[noreturn]] void fail(const std::string& message) {
+  throw Failure{message};
+}
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -74,7 +76,8 @@ void writeIfChanged(const fs::path& path, const std::string& contents) {
 bool isIdentifier(const std::string& s) {
   if (s.empty() || (s[0] >= '0' && s[0] <= '9')) return false;
   for (char c : s)
-    if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+    if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'))
+      return false;
   return true;
 }
 
@@ -83,7 +86,8 @@ bool isIdentifier(const std::string& s) {
 // (or a document that is not JSON) falls back to the stem: `fenyx compile` then reports the error.
 std::string materialName(const fs::path& graph) {
   Json j = Json::parse(readFile(graph), nullptr, /*allow_exceptions=*/false);
-  if (j.is_object() && j.contains("name") && j["name"].is_string() && isIdentifier(j["name"].get<std::string>()))
+  if (j.is_object() && j.contains("name") && j["name"].is_string() &&
+      isIdentifier(j["name"].get<std::string>()))
     return j["name"].get<std::string>();
   std::string stem = graph.stem().string();
   for (char& c : stem)
@@ -94,15 +98,16 @@ std::string materialName(const fs::path& graph) {
 
 const std::set<std::string>& cppKeywords() {
   static const std::set<std::string> k = {
-      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
-      "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
-      "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete",
-      "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for",
-      "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
-      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
-      "requires", "return", "short", "signed", "sizeof", "static", "static_assert", "static_cast", "struct",
-      "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
-      "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
+      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case",
+      "catch", "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval",
+      "constexpr", "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype",
+      "default", "delete", "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern",
+      "false", "float", "for", "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new",
+      "noexcept", "not", "not_eq", "nullptr", "operator", "or", "or_eq", "private", "protected", "public",
+      "register", "reinterpret_cast", "requires", "return", "short", "signed", "sizeof", "static",
+      "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local", "throw", "true",
+      "try", "typedef", "typeid", "typename", "union", "unsigned", "using", "virtual", "void", "volatile",
+      "wchar_t", "while", "xor", "xor_eq",
       // macros and names the generated code relies on
       "offsetof", "std", "NULL", "assert", "errno"};
   return k;
@@ -249,37 +254,46 @@ void emitBlock(const Json& block, std::string& h) {
     std::string comment = "offset " + std::to_string(offset) + ": " + type;
     if (type == "float4x4") comment += rowMajor ? ", row-major (element 4 * row + column)" : ", column-major";
     if (arraySize) {
-      if (stride < t.size || stride % 4 != 0) fail(mwhere + ": array stride " + std::to_string(stride) + " is invalid");
+      if (stride < t.size || stride % 4 != 0)
+        fail(mwhere + ": array stride " + std::to_string(stride) + " is invalid");
       if (msize != stride * arraySize) fail(mwhere + ": size is not array_size * array_stride");
       const std::string element =
-          stride == t.size ? cppType : "fenyx::embed::Padded<" + cppType + ", " + std::to_string(stride - t.size) + ">";
+          stride == t.size ? cppType
+                           : "fenyx::embed::Padded<" + cppType + ", " + std::to_string(stride - t.size) + ">";
       cppType = "std::array<" + element + ", " + std::to_string(arraySize) + ">";
       comment += "[" + std::to_string(arraySize) + "], stride " + std::to_string(stride);
     } else if (msize != t.size) {
       fail(mwhere + ": size " + std::to_string(msize) + " does not match type " + type);
     }
     if (offset > at) {
-      fields.push_back({"_pad_" + std::to_string(at), "std::array<std::uint32_t, " + std::to_string((offset - at) / 4) + ">",
-                        "", "", at, offset - at});
+      fields.push_back({"_pad_" + std::to_string(at),
+                        "std::array<std::uint32_t, " + std::to_string((offset - at) / 4) + ">", "", "", at,
+                        offset - at});
     }
     const std::string cpp = cppName(mname, taken);
     taken.insert(cpp);
     fields.push_back({cpp, cppType, mname, comment, offset, msize});
     at = offset + msize;
     char row[512];
-    std::snprintf(row, sizeof row, "    {%s, %s, fenyx::embed::Type::%s, %u, %u, %u, %u, %s},\n", cString(mname).c_str(),
-                  cString(m.value("symbol", mname)).c_str(), t.embedType, offset, msize, arraySize, stride,
-                  rowMajor ? "true" : "false");
+    std::snprintf(row, sizeof row, "    {%s, %s, fenyx::embed::Type::%s, %u, %u, %u, %u, %s},\n",
+                  cString(mname).c_str(), cString(m.value("symbol", mname)).c_str(), t.embedType, offset,
+                  msize, arraySize, stride, rowMajor ? "true" : "false");
     table += row;
   }
   if (size % 4 != 0) fail(where + ": size " + std::to_string(size) + " is not a multiple of 4");
-  if (size > at) fields.push_back({"_pad_" + std::to_string(at), "std::array<std::uint32_t, " + std::to_string((size - at) / 4) + ">",
-                                   "", "", at, size - at});
+  if (size > at)
+    fields.push_back({"_pad_" + std::to_string(at),
+                      "std::array<std::uint32_t, " + std::to_string((size - at) / 4) + ">", "", "", at,
+                      size - at});
 
   const bool vertex = hasStage(block, "vertex"), fragment = hasStage(block, "fragment");
-  std::string stages = vertex && fragment ? "vertex and fragment" : vertex ? "vertex" : fragment ? "fragment" : "none";
-  h += "// Uniform block " + name + ": set " + std::to_string(set) + ", binding " + std::to_string(binding) + ", " +
-       std::to_string(size) + " bytes, read by the " + stages + " stage" + (vertex && fragment ? "s" : "") + ".\n";
+  std::string stages = vertex && fragment ? "vertex and fragment"
+                       : vertex           ? "vertex"
+                       : fragment         ? "fragment"
+                                          : "none";
+  h += "// Uniform block " + name + ": set " + std::to_string(set) + ", binding " + std::to_string(binding) +
+       ", " + std::to_string(size) + " bytes, read by the " + stages + " stage" +
+       (vertex && fragment ? "s" : "") + ".\n";
   const size_t count = members.size();
   if (count) {
     h += "inline constexpr fenyx::embed::Member " + name + "_members[] = {\n" + table + "};\n";
@@ -295,8 +309,8 @@ void emitBlock(const Json& block, std::string& h) {
     h += line + "\n";
   }
   h += "\n  static constexpr const char* kName = " + cString(name) + ";\n";
-  h += "  static constexpr std::uint32_t kSet = " + std::to_string(set) + ", kBinding = " + std::to_string(binding) +
-       ", kSize = " + std::to_string(size) + ";\n";
+  h += "  static constexpr std::uint32_t kSet = " + std::to_string(set) +
+       ", kBinding = " + std::to_string(binding) + ", kSize = " + std::to_string(size) + ";\n";
   h += "  static constexpr fenyx::embed::Block kBlock{" + cString(name) + ", " + std::to_string(set) + ", " +
        std::to_string(binding) + ", " + std::to_string(size) + ", " + (vertex ? "true" : "false") + ", " +
        (fragment ? "true" : "false") + ", " + (count ? name + "_members" : std::string("nullptr")) + ", " +
@@ -306,7 +320,8 @@ void emitBlock(const Json& block, std::string& h) {
   for (const Field& f : fields) {
     if (f.layoutName.empty()) continue;
     h += "static_assert(offsetof(" + name + ", " + f.cppName + ") == " + std::to_string(f.offset) + ", " +
-         cString("layout: " + name + "." + f.layoutName + " is at offset " + std::to_string(f.offset)) + ");\n";
+         cString("layout: " + name + "." + f.layoutName + " is at offset " + std::to_string(f.offset)) +
+         ");\n";
     h += "static_assert(sizeof(" + name + "::" + f.cppName + ") == " + std::to_string(f.size) + ");\n";
   }
   h += "static_assert(sizeof(" + name + ") == " + std::to_string(size) + ", " +
@@ -320,8 +335,8 @@ std::string texturePath(const std::string& asWritten, const fs::path& graphDir) 
   return (p.is_absolute() ? p : fs::absolute(graphDir / p)).lexically_normal().string();
 }
 
-Generated generate(const Json& layout, const std::string& layoutText, const fs::path& dir, const fs::path& graphDir,
-                   const std::string& ns, const std::string& headerName) {
+Generated generate(const Json& layout, const std::string& layoutText, const fs::path& dir,
+                   const fs::path& graphDir, const std::string& ns, const std::string& headerName) {
   const std::string material = str(layout, "material", "");
   if (!isIdentifier(material)) fail("/material: '" + material + "' is not an identifier");
   std::map<std::string, std::string> entry;  // stage -> entry point
@@ -345,10 +360,11 @@ Generated generate(const Json& layout, const std::string& layoutText, const fs::
   h += "inline constexpr const char* vertexEntryPoint = " + cString(entry["vertex"]) + ";\n";
   h += "inline constexpr const char* fragmentEntryPoint = " + cString(entry["fragment"]) + ";\n\n";
   h += "// SPIR-V words of each stage, through glslang's GLSL and HLSL front ends.\n";
-  for (const auto& [var, key] : std::vector<std::pair<std::string, std::string>>{{"glslVertexSpirv", "glsl_vertex"},
-                                                                                 {"glslFragmentSpirv", "glsl_fragment"},
-                                                                                 {"hlslVertexSpirv", "hlsl_vertex"},
-                                                                                 {"hlslFragmentSpirv", "hlsl_fragment"}})
+  for (const auto& [var, key] :
+       std::vector<std::pair<std::string, std::string>>{{"glslVertexSpirv", "glsl_vertex"},
+                                                        {"glslFragmentSpirv", "glsl_fragment"},
+                                                        {"hlslVertexSpirv", "hlsl_vertex"},
+                                                        {"hlslFragmentSpirv", "hlsl_fragment"}})
     h += "extern const std::uint32_t " + var + "[" + std::to_string(spirv[key].size()) + "];\n";
   h += "// NAME.layout.json, as fenyx compile wrote it (fenyx::vk::DrawRequest::layout parses it).\n";
   h += "extern const char layoutJson[];\n\n";
@@ -358,8 +374,9 @@ Generated generate(const Json& layout, const std::string& layoutText, const fs::
   size_t inputCount = 0;
   for (const Json& v : layout.at("vertex_inputs")) {
     const MemberType t = memberType(str(v, "type", "/vertex_inputs"));
-    inputs += "    {" + cString(str(v, "name", "/vertex_inputs")) + ", " + std::to_string(u32(v, "location", "/vertex_inputs")) +
-              ", fenyx::embed::Type::" + t.embedType + ", " + cString(v.value("semantic", std::string())) + "},\n";
+    inputs += "    {" + cString(str(v, "name", "/vertex_inputs")) + ", " +
+              std::to_string(u32(v, "location", "/vertex_inputs")) + ", fenyx::embed::Type::" + t.embedType +
+              ", " + cString(v.value("semantic", std::string())) + "},\n";
     ++inputCount;
   }
   h += "inline constexpr fenyx::embed::VertexInput vertexInputs[] = {\n" + inputs + "};\n\n";
@@ -372,7 +389,8 @@ Generated generate(const Json& layout, const std::string& layoutText, const fs::
 
   // Textures and their samplers.
   std::map<std::string, uint32_t> samplerBinding;
-  for (const Json& s : layout.at("samplers")) samplerBinding[str(s, "texture", "/samplers")] = u32(s, "binding", "/samplers");
+  for (const Json& s : layout.at("samplers"))
+    samplerBinding[str(s, "texture", "/samplers")] = u32(s, "binding", "/samplers");
   std::string textures;
   std::vector<std::string> textureNames;
   h += "// One per texture parameter: the sampled image's binding, its sampler's, and the default PNG.\n";
@@ -384,8 +402,8 @@ Generated generate(const Json& layout, const std::string& layoutText, const fs::
     takenTextures.insert(cpp);
     const std::string path = texturePath(t.value("default", std::string()), graphDir);
     h += "inline constexpr fenyx::embed::Texture " + cpp + "{" + cString(tname) + ", " +
-         std::to_string(u32(t, "set", "/textures")) + ", " + std::to_string(u32(t, "binding", "/textures")) + ", " +
-         std::to_string(samplerBinding.count(tname) ? samplerBinding[tname] : 0) + ", " +
+         std::to_string(u32(t, "set", "/textures")) + ", " + std::to_string(u32(t, "binding", "/textures")) +
+         ", " + std::to_string(samplerBinding.count(tname) ? samplerBinding[tname] : 0) + ", " +
          (hasStage(t, "fragment") ? "true" : "false") + ", " + cString(path) + "};\n";
     textureNames.push_back(cpp);
   }
@@ -398,11 +416,13 @@ Generated generate(const Json& layout, const std::string& layoutText, const fs::
   c += "// Generated by fenyx-embed from " + material + ".layout.json and its SPIR-V. Do not edit.\n";
   c += "#include \"" + headerName + "\"\n\n#include <iterator>\n\n";
   c += "namespace " + ns + "::" + material + " {\n\n";
-  for (const auto& [var, key] : std::vector<std::pair<std::string, std::string>>{{"glslVertexSpirv", "glsl_vertex"},
-                                                                                 {"glslFragmentSpirv", "glsl_fragment"},
-                                                                                 {"hlslVertexSpirv", "hlsl_vertex"},
-                                                                                 {"hlslFragmentSpirv", "hlsl_fragment"}})
-    c += "const std::uint32_t " + var + "[" + std::to_string(spirv[key].size()) + "] = {\n" + wordsText(spirv[key]) + "};\n\n";
+  for (const auto& [var, key] :
+       std::vector<std::pair<std::string, std::string>>{{"glslVertexSpirv", "glsl_vertex"},
+                                                        {"glslFragmentSpirv", "glsl_fragment"},
+                                                        {"hlslVertexSpirv", "hlsl_vertex"},
+                                                        {"hlslFragmentSpirv", "hlsl_fragment"}})
+    c += "const std::uint32_t " + var + "[" + std::to_string(spirv[key].size()) + "] = {\n" +
+         wordsText(spirv[key]) + "};\n\n";
   c += "const char layoutJson[] =\n" + cStringLines(layoutText) + ";\n\n";
   c += "namespace {\n";
   c += "constexpr fenyx::embed::Block blocks[] = {";
@@ -410,7 +430,8 @@ Generated generate(const Json& layout, const std::string& layoutText, const fs::
   if (blockNames.empty()) c += "{}";
   c += "};\n";
   c += "constexpr fenyx::embed::Texture textureList[] = {";
-  for (size_t i = 0; i < textureNames.size(); ++i) c += (i ? ", " : "") + std::string("textures::") + textureNames[i];
+  for (size_t i = 0; i < textureNames.size(); ++i)
+    c += (i ? ", " : "") + std::string("textures::") + textureNames[i];
   if (textureNames.empty()) c += "{}";
   c += "};\n";
   c += "}  // namespace\n\n";
@@ -443,16 +464,18 @@ std::string depfileEscape(const std::string& p) {
 }
 
 struct Args {
-  std::string layout, header, source, ns = "fenyx::materials", depfile, depfileTarget, graph, scene, checkName;
+  std::string layout, header, source, ns = "fenyx::materials", depfile, depfileTarget, graph, scene,
+                                      checkName;
 };
 
 int usage(const std::string& message) {
-  std::fprintf(stderr,
-               "fenyx-embed: %s\n"
-               "usage: fenyx-embed --check-name NAME --graph GRAPH\n"
-               "       fenyx-embed --layout NAME.layout.json [--graph GRAPH] [--header OUT.h --source OUT.cpp\n"
-               "                   [--namespace NS]] [--depfile FILE --depfile-target OUTPUT [--scene SCENE]]\n",
-               message.c_str());
+  std::fprintf(
+      stderr,
+      "fenyx-embed: %s\n"
+      "usage: fenyx-embed --check-name NAME --graph GRAPH\n"
+      "       fenyx-embed --layout NAME.layout.json [--graph GRAPH] [--header OUT.h --source OUT.cpp\n"
+      "                   [--namespace NS]] [--depfile FILE --depfile-target OUTPUT [--scene SCENE]]\n",
+      message.c_str());
   return 2;
 }
 
@@ -461,9 +484,9 @@ int usage(const std::string& message) {
 int main(int argc, char** argv) {
   Args a;
   std::map<std::string, std::string*> options = {
-      {"--layout", &a.layout},   {"--header", &a.header},   {"--source", &a.source},
-      {"--namespace", &a.ns},    {"--depfile", &a.depfile}, {"--depfile-target", &a.depfileTarget},
-      {"--graph", &a.graph},     {"--scene", &a.scene},     {"--check-name", &a.checkName}};
+      {"--layout", &a.layout}, {"--header", &a.header},   {"--source", &a.source},
+      {"--namespace", &a.ns},  {"--depfile", &a.depfile}, {"--depfile-target", &a.depfileTarget},
+      {"--graph", &a.graph},   {"--scene", &a.scene},     {"--check-name", &a.checkName}};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--version") {
@@ -494,7 +517,8 @@ int main(int argc, char** argv) {
     }
     if (a.layout.empty()) return usage("--layout is required");
     if (a.header.empty() != a.source.empty()) return usage("--header and --source go together");
-    if (a.depfile.empty() != a.depfileTarget.empty()) return usage("--depfile and --depfile-target go together");
+    if (a.depfile.empty() != a.depfileTarget.empty())
+      return usage("--depfile and --depfile-target go together");
     for (size_t start = 0; start <= a.ns.size();) {
       size_t end = a.ns.find("::", start);
       if (!isIdentifier(a.ns.substr(start, end == std::string::npos ? std::string::npos : end - start)))
@@ -509,9 +533,11 @@ int main(int argc, char** argv) {
     if (layout.value("fenyx_layout", 0) != 1) fail("'" + a.layout + "': unsupported fenyx_layout version");
 
     // Texture paths in the layout are relative to the graph file (without --graph: to the layout).
-    const fs::path graphDir = a.graph.empty() ? fs::absolute(layoutPath).parent_path() : fs::absolute(a.graph).parent_path();
+    const fs::path graphDir =
+        a.graph.empty() ? fs::absolute(layoutPath).parent_path() : fs::absolute(a.graph).parent_path();
     if (!a.header.empty()) {
-      Generated g = generate(layout, layoutText, layoutPath.parent_path(), graphDir, a.ns, fs::path(a.header).filename().string());
+      Generated g = generate(layout, layoutText, layoutPath.parent_path(), graphDir, a.ns,
+                             fs::path(a.header).filename().string());
       writeIfChanged(a.header, g.header);
       writeIfChanged(a.source, g.source);
     }
@@ -528,8 +554,8 @@ int main(int argc, char** argv) {
       writeIfChanged(a.depfile, text + "\n");
     }
   } catch (const Failure& f) {
-    std::fprintf(stderr, "fenyx-embed: %s: error: %s\n", a.layout.empty() ? a.graph.c_str() : a.layout.c_str(),
-                 f.message.c_str());
+    std::fprintf(stderr, "fenyx-embed: %s: error: %s\n",
+                 a.layout.empty() ? a.graph.c_str() : a.layout.c_str(), f.message.c_str());
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fenyx-embed: error: %s\n", e.what());
