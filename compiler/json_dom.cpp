@@ -100,6 +100,7 @@ class DomBuilder : public nlohmann::json_sax<nlohmann::json> {
     }
     if (duplicate) return fail("duplicate key '" + k + "'", jsonPointerAppend(pointer(), k));
     pendingKey_ = std::move(k);
+    keyPending_ = true;
     return true;
   }
   bool end_object() override { return close(); }
@@ -116,6 +117,9 @@ class DomBuilder : public nlohmann::json_sax<nlohmann::json> {
     size_t colon = what.find(": ");
     std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
     error_ = "invalid JSON at " + describePosition(text_, position == 0 ? 0 : position - 1) + ": " + detail;
+    // Where the parser was: the member whose value it was reading, else the innermost open
+    // object or array (the whole document when none is open).
+    errorPointer_ = keyPending_ && !stack_.empty() ? jsonPointerAppend(pointer(), pendingKey_) : pointer();
     return false;
   }
 
@@ -156,6 +160,7 @@ class DomBuilder : public nlohmann::json_sax<nlohmann::json> {
       return &parent.items.back();
     }
     parent.members.emplace_back(std::move(pendingKey_), std::move(v));
+    keyPending_ = false;
     return &parent.members.back().second;
   }
 
@@ -193,6 +198,7 @@ class DomBuilder : public nlohmann::json_sax<nlohmann::json> {
   static constexpr size_t kLinearKeySearch = 16;
   std::vector<std::unique_ptr<std::unordered_set<std::string>>> keySets_;  // per open container, or null
   std::string pendingKey_;
+  bool keyPending_ = false;  // a key was read and its value not yet placed
   std::string error_;
   std::string errorPointer_;
 };

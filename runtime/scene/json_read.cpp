@@ -24,6 +24,7 @@ class Builder final : public nlohmann::json_sax<Json> {
   bool syntaxError = false;             // nlohmann rejected the text at errorPosition
   size_t errorPosition = 0;
   std::string errorMessage;
+  std::string errorPointer;            // where the parser was when it stopped ("" = the whole document)
   std::optional<std::string> tooDeep;  // the pointer where nesting went past kMaxJsonDepth
 
   bool null() override { return put(Json(nullptr)); }
@@ -41,12 +42,19 @@ class Builder final : public nlohmann::json_sax<Json> {
     Frame& top = stack_.back();
     if (!top.keys.insert(k).second) duplicates.push_back(jsonPointerAppend(top.pointer, k));
     key_ = std::move(k);
+    keyPending_ = true;
     return true;
   }
   bool parse_error(std::size_t position, const std::string&, const Json::exception& ex) override {
     syntaxError = true;
     errorPosition = position;
     errorMessage = ex.what();
+    // Where the parser was: the member whose value it was reading, else the innermost open
+    // object or array (the whole document when none is open).
+    if (!stack_.empty())
+      errorPointer = keyPending_ && stack_.back().node->is_object()
+                         ? jsonPointerAppend(stack_.back().pointer, key_)
+                         : stack_.back().pointer;
     return false;
   }
 
@@ -73,6 +81,7 @@ class Builder final : public nlohmann::json_sax<Json> {
     // document with duplicates is rejected as a whole, so that copy is never read.
     auto& members = static_cast<Json::object_t::Container&>(top.node->get_ref<Json::object_t&>());
     members.emplace_back(key_, std::move(value));
+    keyPending_ = false;
     return {&members.back().second, jsonPointerAppend(top.pointer, key_)};
   }
   bool put(Json value) {
@@ -95,6 +104,7 @@ class Builder final : public nlohmann::json_sax<Json> {
 
   std::vector<Frame> stack_;
   std::string key_;
+  bool keyPending_ = false;  // a key was read and its value not yet stored
 };
 
 // nlohmann's message without its "[json.exception...] parse error at line 1, column 2: " prefix;
@@ -194,7 +204,7 @@ std::optional<Json> parseDocument(const std::string& text, const std::string& fi
     builder.errorMessage = e.what();
   }
   if (builder.syntaxError) {
-    diags.error(file, "",
+    diags.error(file, builder.errorPointer,
                 "invalid JSON at " + location(text, builder.errorPosition) + ": " +
                     plainMessage(builder.errorMessage));
     return std::nullopt;

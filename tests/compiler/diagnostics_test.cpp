@@ -30,11 +30,11 @@ const std::vector<Case>& cases() {
   static const std::vector<Case> kCases = {
       // --- The document itself.
       {"InvalidJson", R"({"fenyx": 1, "nodes": {)",
-       "bad.json: /: error: invalid JSON at line 1, column 24: syntax error while parsing object key - "
+       "bad.json: /nodes: error: invalid JSON at line 1, column 24: syntax error while parsing object key - "
        "unexpected end "
        "of input; expected string literal\n"},
       {"InvalidJsonSecondLine", "{\"fenyx\": 1,\n  \"nodes\": {,}}",
-       "bad.json: /: error: invalid JSON at line 2, column 13: syntax error while parsing object key - "
+       "bad.json: /nodes: error: invalid JSON at line 2, column 13: syntax error while parsing object key - "
        "unexpected ','; "
        "expected string literal\n"},
       {"TrailingGarbage", graphWith(R"("c": {"op": "constant", "value": [1, 1, 1, 1]})", "c") + " x",
@@ -364,7 +364,8 @@ const std::vector<Case>& cases() {
        graphWith(R"("c": {"op": "add", "inputs": {"a": [1, 1, 1, 1], "b": -3.5e38}})", "c"),
        "bad.json: /nodes/c/inputs/b: error: number -3.5e+38 is out of range for float\n"},
       {"NumberOverflowingDouble", graphWith(R"("c": {"op": "constant", "value": 1e400})", "c"),
-       "bad.json: /: error: invalid JSON at line 1, column 61: number overflow parsing '1e400'\n"},
+       "bad.json: /nodes/c/value: error: invalid JSON at line 1, column 61: number overflow parsing "
+       "'1e400'\n"},
       {"ParameterDefaultTooLarge",
        graphWith(
            R"("p": {"op": "parameter", "type": "float", "default": 1e39}, "o": {"op": "combine", "inputs": {"x": "p", "y": [0, 0, 1]}})",

@@ -49,11 +49,11 @@ TEST_P(SceneErrors, GiveExactDiagnostics) {
 // clang-format off
 const Case kDocumentCases[] = {
     {"InvalidJson", "{\"fenyx\": 1,\n  \"material\" \"m.json\"}",
-     "s.json: /: error: invalid JSON at line 2, column 21: syntax error while parsing object separator - unexpected string literal; expected ':'\n"},
+     "s.json: /material: error: invalid JSON at line 2, column 21: syntax error while parsing object separator - unexpected string literal; expected ':'\n"},
     {"TruncatedJson", R"({"fenyx": 1, "lights": [)",
-     "s.json: /: error: invalid JSON at line 1, column 25: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal\n"},
+     "s.json: /lights: error: invalid JSON at line 1, column 25: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal\n"},
     {"NumberOverflow", R"({"fenyx": 1e400})",
-     "s.json: /: error: invalid JSON at line 1, column 15: number overflow parsing '1e400'\n"},
+     "s.json: /fenyx: error: invalid JSON at line 1, column 15: number overflow parsing '1e400'\n"},
     {"Empty", "", "s.json: /: error: the document is empty\n"},
     {"Whitespace", " \n\t ", "s.json: /: error: the document is empty\n"},
     {"NotAnObject", "[1, 2]", "s.json: /: error: expected an object, got array\n"},
