@@ -315,25 +315,20 @@ class FragmentPrinter {
 
   std::string expr(ir::ValueId v) const { return names_[v]; }
 
-  // `e.components`, except that a swizzle of an array element's swizzle composes into one
-  // (`lightAttenuation[li].xyz` then `.x` prints `lightAttenuation[li].x`, not `.xyz.x`).
-  static std::string swizzleOf(const std::string& e, const std::string& components) {
-    const size_t dot = e.rfind('.');
-    if (dot != std::string::npos && dot > 0 && e[dot - 1] == ']') {
-      const std::string inner = e.substr(dot + 1);
-      const bool swizzle =
-          inner.size() >= 2 && inner.size() <= 4 && inner.find_first_not_of("xyzw") == std::string::npos;
-      if (swizzle) {
-        std::string composed;
-        for (char c : components) {
-          const size_t index = std::string("xyzw").find(c);
-          if (index >= inner.size()) return e + "." + components;  // cannot happen in a typed graph
-          composed += inner[index];
-        }
-        return e.substr(0, dot + 1) + composed;
-      }
-    }
-    return e + "." + components;
+  // `arg.components`, except that a swizzle of a light field reads the field's float4 array
+  // element directly: the field's own slot swizzle and this one compose into one
+  // (`lightAttenuation[li].x`, not `lightAttenuation[li].xyz.x`).
+  std::string swizzleOf(ir::ValueId arg, const std::string& components) const {
+    const std::string e = expr(arg);
+    const ir::Inst& a = m_.insts[arg];
+    if (a.op != ir::Op::LightField && a.op != ir::Op::LightUniform) return e + "." + components;
+    const std::string slot =
+        lightFieldSlot(a.op == ir::Op::LightField ? a.index : a.field).swizzle;  // ".xyz"
+    if (slot.empty() || e.size() <= slot.size() || e.compare(e.size() - slot.size(), slot.size(), slot) != 0)
+      return e + "." + components;
+    std::string composed;
+    for (char c : components) composed += slot[1 + std::string_view("xyzw").find(c)];
+    return e.substr(0, e.size() - slot.size()) + "." + composed;
   }
 
   std::string call(const char* fn, const ir::Inst& inst) const {
@@ -433,7 +428,7 @@ class FragmentPrinter {
         std::string components;
         for (uint32_t i = 0; i < inst.field; ++i)
           components += "xyzw"[ir::swizzleComponent(inst.index, int(i))];
-        return swizzleOf(expr(inst.args[0]), components);
+        return swizzleOf(inst.args[0], components);
       }
       case Op::Combine:
         return call(syntax_.typeName(inst.type).c_str(), inst);
