@@ -132,7 +132,9 @@ class Checker {
       }
       t.ports.push_back(pt);
     }
-    if (!upstreamOk || !ok) return t;
+    // With an input of unknown type (an upstream error) or a missing one, the other ports are still
+    // checked where that needs no generic type: their errors are independent of the unknown one.
+    const bool partial = !upstreamOk || !ok;
     // The generic type T: the first vector among the generic ports, else float.
     Type generic = Type::Float;
     for (const PortTyping& pt : t.ports)
@@ -148,7 +150,7 @@ class Checker {
           if (!isNumeric(pt.actual)) {
             diags_.error(graph_.file, where, "expected a numeric value, got " + typeText(pt.actual) + from);
             ok = false;
-          } else if (pt.actual != Type::Float && pt.actual != generic) {
+          } else if (!partial && pt.actual != Type::Float && pt.actual != generic) {
             diags_.error(graph_.file, where,
                          "expected " + typeText(generic) + ", got " + typeText(pt.actual) + from);
             ok = false;
@@ -172,7 +174,7 @@ class Checker {
           break;
       }
     }
-    if (!ok) return t;
+    if (!ok || partial) return t;
     switch (op.outputRule) {
       case OutputRule::Generic:
         t.result = generic;

@@ -472,6 +472,20 @@ const std::vector<Case>& cases() {
        "bad.json: /nodes/u/inputs/uv: error: unknown node 'zz'\n"
        "bad.json: /nodes/u/inputs/texture: error: missing input 'texture' of op 'sample'\n"
        "bad.json: /nodes/o/inputs/color: error: expected float4, got float2 (constant)\n"},
+      // A node that reads a node with errors, or misses an input, still has its other inputs checked
+      // (a node's errors in the order of its op's ports).
+      {"TypeErrorBesideAnInputWithErrors",
+       graphWith(
+           R"("c": {"op": "constant", "value": [1, 0, 0]}, "x": {"op": "blend"}, "s": {"op": "phong", "inputs": {"diffuseColor": "c", "specularPower": "x"}})",
+           "s"),
+       "bad.json: /nodes/x/op: error: unknown op 'blend'\n"
+       "bad.json: /nodes/s/inputs/diffuseColor: error: expected float4, got float3 from node 'c'\n"},
+      {"TypeErrorBesideAMissingInput",
+       graphWith(
+           R"("u": {"op": "sample", "inputs": {"uv": [0, 0, 0]}}, "o": {"op": "unlit", "inputs": {"color": "u"}})",
+           "o"),
+       "bad.json: /nodes/u/inputs/texture: error: missing input 'texture' of op 'sample'\n"
+       "bad.json: /nodes/u/inputs/uv: error: expected float2, got float3 (constant)\n"},
       {"LoadErrorsAndACycle",
        R"({"fenyx": 1, "extra": true, "nodes": {"p": {"op": "add", "inputs": {"a": "q", "b": 1}}, "q": {"op": "add", "inputs": {"a": "p", "b": 1}}}, "output": "p"})",
        "bad.json: /extra: error: unknown field 'extra' (fields: fenyx, name, nodes, output, comment, "
