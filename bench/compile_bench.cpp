@@ -161,7 +161,7 @@ const Prepared& prepared(const std::string& graph) {
     p->fragmentSpirv[i] = glslangToSpirv(p->fragment[i].text, Stage::Fragment, l).words;
     p->fragmentOptimized[i] = p->fragmentSpirv[i];
     std::string log;
-    optimizeSpirv(p->fragmentOptimized[i], l, log);
+    optimizeSpirv(p->fragmentOptimized[i], l, Stage::Fragment, log);
   }
   slot = std::move(p);
   return *slot;
@@ -213,7 +213,7 @@ void BM_SpirvOptimize(benchmark::State& state, std::string graph, Language l) {
   for (auto _ : state) {
     std::vector<uint32_t> words = p.fragmentSpirv[int(l)];
     std::string log;
-    if (!optimizeSpirv(words, l, log)) state.SkipWithError("spirv-opt failed");
+    if (!optimizeSpirv(words, l, Stage::Fragment, log)) state.SkipWithError("spirv-opt failed");
     benchmark::DoNotOptimize(words.data());
   }
 }
@@ -289,7 +289,7 @@ void BM_ScaleStage(benchmark::State& state, ScaleStage what) {
   const std::vector<uint32_t> hlslWords = glslangToSpirv(hlsl, Stage::Fragment, Language::Hlsl).words;
   std::vector<uint32_t> optimizedGlsl = glslWords;
   std::string log;
-  optimizeSpirv(optimizedGlsl, Language::Glsl, log);
+  optimizeSpirv(optimizedGlsl, Language::Glsl, Stage::Fragment, log);
   for (auto _ : state) {
     switch (what) {
       case ScaleStage::Load:
@@ -313,7 +313,8 @@ void BM_ScaleStage(benchmark::State& state, ScaleStage what) {
       case ScaleStage::OptimizeGlsl:
       case ScaleStage::OptimizeHlsl: {
         std::vector<uint32_t> words = what == ScaleStage::OptimizeGlsl ? glslWords : hlslWords;
-        optimizeSpirv(words, what == ScaleStage::OptimizeGlsl ? Language::Glsl : Language::Hlsl, log);
+        optimizeSpirv(words, what == ScaleStage::OptimizeGlsl ? Language::Glsl : Language::Hlsl,
+                      Stage::Fragment, log);
         benchmark::DoNotOptimize(words.data());
         break;
       }

@@ -31,22 +31,25 @@ std::string spirvBytes(const std::vector<uint32_t>& words) {
 
 std::vector<OutputFile> outputsOf(const CompiledMaterial& m, const std::string& dir) {
   const std::string base = (std::filesystem::path(dir) / m.name).string();
-  return {{base + ".vert.glsl", m.vertexGlsl},
-          {base + ".frag.glsl", m.fragmentGlsl},
-          {base + ".vs.hlsl", m.vertexHlsl},
-          {base + ".ps.hlsl", m.fragmentHlsl},
-          {base + ".glsl.vert.spv", spirvBytes(m.glslVertexSpirv)},
-          {base + ".glsl.frag.spv", spirvBytes(m.glslFragmentSpirv)},
-          {base + ".hlsl.vert.spv", spirvBytes(m.hlslVertexSpirv)},
-          {base + ".hlsl.frag.spv", spirvBytes(m.hlslFragmentSpirv)},
-          {base + ".layout.json", m.layoutJson}};
+  std::vector<OutputFile> files;
+  const std::vector<StageCode> code = stageCode(m);
+  for (const StageCode& c : code) {
+    const StageInfo& info = stageInfo(c.stage);
+    files.push_back({base + (c.language == Language::Glsl ? info.glslSource : info.hlslSource), *c.source});
+  }
+  for (const StageCode& c : code) {
+    const StageInfo& info = stageInfo(c.stage);
+    files.push_back(
+        {base + (c.language == Language::Glsl ? info.glslSpirv : info.hlslSpirv), spirvBytes(*c.spirv)});
+  }
+  files.push_back({base + ".layout.json", m.layoutJson});
+  return files;
 }
 
-// The SPIR-V of one graph's four stages (GLSL vertex, fragment, HLSL vertex, fragment), filled in
-// by whichever threads compile them.
+// The SPIR-V of one graph's stages (stageCode order), filled in by whichever threads compile them.
 struct Stages {
-  std::array<SpirvResult, 4> results;
-  std::atomic<int> remaining{4};
+  std::vector<SpirvResult> results;
+  std::atomic<int> remaining{0};
   std::promise<void> ready;
 };
 
@@ -67,11 +70,8 @@ void finish(const std::string& graph, const CompileOptions& options, CompileResu
       r = std::move(direct);
       return;
     }
-  CompiledMaterial& m = *r.output;
-  m.glslVertexSpirv = std::move(s.results[0].words);
-  m.glslFragmentSpirv = std::move(s.results[1].words);
-  m.hlslVertexSpirv = std::move(s.results[2].words);
-  m.hlslFragmentSpirv = std::move(s.results[3].words);
+  const std::vector<StageCode> code = stageCode(*r.output);
+  for (size_t k = 0; k < code.size(); ++k) *code[k].spirv = std::move(s.results[k].words);
 }
 
 // The helper process of StagePool (spirv.h) pays off only where a core is idle: its start and its
@@ -143,7 +143,7 @@ int runCompile(const CompileArgs& args) {
     }
   }
   // Compile in parallel; report and write in command-line order, so output is the same for any -j.
-  // Each graph's front end (load, passes, layout, sources) is a pool task; its four stages go to a
+  // Each graph's front end (load, passes, layout, sources) is a pool task; its stages go to a
   // StageCompiler, which compiles each distinct stage of the run once (the vertex stages are the
   // same for every material), in a helper process for HLSL when one helps (spirv.h). The
   // outputs of graph i are written as soon as it and the graphs before it are done.
@@ -168,13 +168,13 @@ int runCompile(const CompileArgs& args) {
         results[i] = compileFile(args.graphs[i], frontEnd);
         if (!results[i].output) return stages[i].ready.set_value();
         if (!cache && threads >= 2) std::call_once(warm, [&] { pool.warmUp(); });
-        const CompiledMaterial& m = *results[i].output;
-        const std::string* sources[4] = {&m.vertexGlsl, &m.fragmentGlsl, &m.vertexHlsl, &m.fragmentHlsl};
-        for (int k = 0; k < 4; ++k) {
-          StageJob job{*sources[k], k % 2 ? Stage::Fragment : Stage::Vertex,
-                       k < 2 ? Language::Glsl : Language::Hlsl, options.optimize};
+        const std::vector<StageCode> code = stageCode(*results[i].output);
+        stages[i].results.resize(code.size());
+        stages[i].remaining = int(code.size());
+        for (size_t k = 0; k < code.size(); ++k) {
+          StageJob job{*code[k].source, code[k].stage, code[k].language, options.optimize};
           compiler.get(std::move(job), [&, i, k](const SpirvResult& r) {
-            stages[i].results[size_t(k)] = r;
+            stages[i].results[k] = r;
             if (--stages[i].remaining == 0) stages[i].ready.set_value();
           });
         }

@@ -178,6 +178,8 @@ struct LayoutReader {
         out.vertexEntryPoint = str(s, "entry_point", "/stages");
       else if (stage == "fragment")
         out.fragmentEntryPoint = str(s, "entry_point", "/stages");
+      else if (stage == "geometry")
+        out.geometryEntryPoint = str(s, "entry_point", "/stages");
     }
     for (const Json& v : at(j, "vertex_inputs", "")) {
       const std::string where = "/vertex_inputs";
@@ -282,22 +284,18 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
   if (options.spirv && !both) {
     const ::fenyx::Language language =
         options.targets.glsl ? ::fenyx::Language::Glsl : ::fenyx::Language::Hlsl;
-    const std::string& vertex = options.targets.glsl ? m.vertexGlsl : m.vertexHlsl;
-    const std::string& fragment = options.targets.glsl ? m.fragmentGlsl : m.fragmentHlsl;
-    auto& vertexWords = options.targets.glsl ? m.glslVertexSpirv : m.hlslVertexSpirv;
-    auto& fragmentWords = options.targets.glsl ? m.glslFragmentSpirv : m.hlslFragmentSpirv;
-    for (auto [source, stage, words] : {std::tuple{&vertex, ::fenyx::Stage::Vertex, &vertexWords},
-                                        std::tuple{&fragment, ::fenyx::Stage::Fragment, &fragmentWords}}) {
-      ::fenyx::SpirvResult r = ::fenyx::compileToSpirv(*source, stage, language, options.optimize);
+    for (const ::fenyx::StageCode& c : ::fenyx::stageCode(m)) {
+      if (c.language != language) continue;
+      ::fenyx::SpirvResult r = ::fenyx::compileToSpirv(*c.source, c.stage, language, options.optimize);
       if (!r.ok) {
         result.status = Status::InternalError;
-        result.diagnostics.push_back(internalError(
-            file, std::string("the generated ") + (options.targets.glsl ? "GLSL " : "HLSL ") +
-                      (stage == ::fenyx::Stage::Vertex ? "vertex" : "fragment") + " stage of '" + m.name +
-                      "' does not compile: " + r.log.substr(0, r.log.find('\n'))));
+        result.diagnostics.push_back(
+            internalError(file, std::string("the generated ") + (options.targets.glsl ? "GLSL " : "HLSL ") +
+                                    ::fenyx::stageInfo(c.stage).name + " stage of '" + m.name +
+                                    "' does not compile: " + r.log.substr(0, r.log.find('\n'))));
         return result;
       }
-      *words = std::move(r.words);
+      *c.spirv = std::move(r.words);
     }
   }
 
@@ -308,22 +306,21 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
   for (TextureBinding& t : out.layout.textures)
     for (const ::fenyx::ir::Parameter& p : material.module.parameters)
       if (p.name == t.name) t.resolvedDefaultPath = p.textureDefault;
-  auto stage = [&](std::string source, std::vector<uint32_t> words, const std::string& entry,
-                   const char* sourceSuffix, const char* spirvSuffix) {
-    return ShaderStage{std::move(source), std::move(words), entry, m.name + sourceSuffix,
-                       m.name + spirvSuffix};
-  };
-  if (options.targets.glsl) {
-    out.glsl.vertex =
-        stage(m.vertexGlsl, m.glslVertexSpirv, out.layout.vertexEntryPoint, ".vert.glsl", ".glsl.vert.spv");
-    out.glsl.fragment = stage(m.fragmentGlsl, m.glslFragmentSpirv, out.layout.fragmentEntryPoint,
-                              ".frag.glsl", ".glsl.frag.spv");
-  }
-  if (options.targets.hlsl) {
-    out.hlsl.vertex =
-        stage(m.vertexHlsl, m.hlslVertexSpirv, out.layout.vertexEntryPoint, ".vs.hlsl", ".hlsl.vert.spv");
-    out.hlsl.fragment = stage(m.fragmentHlsl, m.hlslFragmentSpirv, out.layout.fragmentEntryPoint, ".ps.hlsl",
-                              ".hlsl.frag.spv");
+  for (const ::fenyx::StageCode& c : ::fenyx::stageCode(m)) {
+    const bool glsl = c.language == ::fenyx::Language::Glsl;
+    if (glsl ? !options.targets.glsl : !options.targets.hlsl) continue;
+    const ::fenyx::StageInfo& info = ::fenyx::stageInfo(c.stage);
+    ShaderPair& pair = glsl ? out.glsl : out.hlsl;
+    ShaderStage& stage = c.stage == ::fenyx::Stage::Vertex     ? pair.vertex
+                         : c.stage == ::fenyx::Stage::Geometry ? pair.geometry
+                                                               : pair.fragment;
+    stage.source = std::move(*c.source);
+    stage.spirv = std::move(*c.spirv);
+    stage.entryPoint = c.stage == ::fenyx::Stage::Vertex     ? out.layout.vertexEntryPoint
+                       : c.stage == ::fenyx::Stage::Geometry ? out.layout.geometryEntryPoint
+                                                             : out.layout.fragmentEntryPoint;
+    stage.sourceFile = m.name + (glsl ? info.glslSource : info.hlslSource);
+    stage.spirvFile = m.name + (glsl ? info.glslSpirv : info.hlslSpirv);
   }
   result.material = std::move(out);
   return result;
@@ -415,11 +412,11 @@ std::optional<MaterialLayout> parseLayout(std::string_view json, std::string* er
 std::vector<OutputFile> CompiledMaterial::files() const {
   std::vector<OutputFile> out;
   for (const ShaderPair* pair : {&glsl, &hlsl}) {
-    for (const ShaderStage* s : {&pair->vertex, &pair->fragment})
+    for (const ShaderStage* s : {&pair->vertex, &pair->geometry, &pair->fragment})
       if (!s->sourceFile.empty()) out.push_back({s->sourceFile, s->source});
   }
   for (const ShaderPair* pair : {&glsl, &hlsl}) {
-    for (const ShaderStage* s : {&pair->vertex, &pair->fragment})
+    for (const ShaderStage* s : {&pair->vertex, &pair->geometry, &pair->fragment})
       if (!s->spirvFile.empty() && !s->spirv.empty()) out.push_back({s->spirvFile, spirvBytes(s->spirv)});
   }
   out.push_back({name + ".layout.json", layoutJson});

@@ -36,6 +36,8 @@ Op primitiveOp(const std::string& name) {
       {"texcoord", Op::Uv},
       {"world_position", Op::WorldPosition},
       {"interpolated_normal", Op::InterpolatedNormal},
+      {"face_normal", Op::FaceNormal},
+      {"barycentric", Op::Barycentric},
       {"eye_position", Op::EyePosition},
       {"ambient_light", Op::AmbientLight},
       {"light_field", Op::LightField},

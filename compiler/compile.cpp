@@ -49,6 +49,36 @@ void reportRejection(const CompiledMaterial& out, const ir::Module& m, const Pri
 
 }  // namespace
 
+std::vector<StageCode> stageCode(CompiledMaterial& m) {
+  std::vector<StageCode> out;
+  for (Language language : {Language::Glsl, Language::Hlsl}) {
+    const bool glsl = language == Language::Glsl;
+    for (Stage stage : m.layout.stages()) {
+      switch (stage) {
+        case Stage::Vertex:
+          out.push_back({stage, language, glsl ? &m.vertexGlsl : &m.vertexHlsl,
+                         glsl ? &m.glslVertexSpirv : &m.hlslVertexSpirv});
+          break;
+        case Stage::Geometry:
+          out.push_back({stage, language, glsl ? &m.geometryGlsl : &m.geometryHlsl,
+                         glsl ? &m.glslGeometrySpirv : &m.hlslGeometrySpirv});
+          break;
+        case Stage::Fragment:
+          out.push_back({stage, language, glsl ? &m.fragmentGlsl : &m.fragmentHlsl,
+                         glsl ? &m.glslFragmentSpirv : &m.hlslFragmentSpirv});
+          break;
+        case Stage::Compute:
+          break;
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<StageCode> stageCode(const CompiledMaterial& m) {
+  return stageCode(const_cast<CompiledMaterial&>(m));
+}
+
 std::optional<Material> loadMaterial(const std::string& path, DiagnosticList& diags) {
   std::optional<GraphDoc> graph = loadGraphFile(path, diags);
   if (!graph) return std::nullopt;
@@ -70,37 +100,36 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
   out.optimized = passes::runPipeline(material.module, pipeline);
   out.layout = decideLayout(out.optimized, options.lights);
   out.layoutJson = layoutJson(out.layout, out.name);
-  const PrintedSource vertGlsl = printVertexStage(out.layout, Language::Glsl);
-  const PrintedSource vertHlsl = printVertexStage(out.layout, Language::Hlsl);
-  const PrintedSource fragGlsl = printFragmentStage(out.optimized, out.layout, Language::Glsl);
-  const PrintedSource fragHlsl = printFragmentStage(out.optimized, out.layout, Language::Hlsl);
-  out.vertexGlsl = vertGlsl.text;
-  out.vertexHlsl = vertHlsl.text;
-  out.fragmentGlsl = fragGlsl.text;
-  out.fragmentHlsl = fragHlsl.text;
+  // The printed sources (with their line origins, for error mapping), parallel to stageCode(out).
+  std::vector<PrintedSource> printed;
+  std::vector<StageCode> code = stageCode(out);
+  for (const StageCode& c : code) {
+    switch (c.stage) {
+      case Stage::Vertex:
+        printed.push_back(printVertexStage(out.layout, c.language));
+        break;
+      case Stage::Geometry:
+        printed.push_back(printGeometryStage(out.layout, c.language));
+        break;
+      default:
+        printed.push_back(printFragmentStage(out.optimized, out.layout, c.language));
+        break;
+    }
+    *c.source = printed.back().text;
+  }
   if (options.spirv) {
-    struct Job {
-      const PrintedSource* source;
-      Stage stage;
-      Language language;
-      std::vector<uint32_t>* words;
-    };
-    const Job jobs[] = {{&vertGlsl, Stage::Vertex, Language::Glsl, &out.glslVertexSpirv},
-                        {&fragGlsl, Stage::Fragment, Language::Glsl, &out.glslFragmentSpirv},
-                        {&vertHlsl, Stage::Vertex, Language::Hlsl, &out.hlslVertexSpirv},
-                        {&fragHlsl, Stage::Fragment, Language::Hlsl, &out.hlslFragmentSpirv}};
-    for (const Job& job : jobs) {
-      const SpirvResult r = job.stage == Stage::Vertex
-                                ? cachedVertexSpirv(job.source->text, job.language, options.optimize)
-                                : compileToSpirv(job.source->text, job.stage, job.language, options.optimize);
+    for (size_t i = 0; i < code.size(); ++i) {
+      const StageCode& c = code[i];
+      const SpirvResult r = c.stage == Stage::Vertex
+                                ? cachedVertexSpirv(*c.source, c.language, options.optimize)
+                                : compileToSpirv(*c.source, c.stage, c.language, options.optimize);
       if (!r.ok) {
-        reportRejection(out, out.optimized, *job.source, r,
-                        job.stage == Stage::Vertex ? "vertex" : "fragment", job.language, material.graph.file,
-                        result.diags);
+        reportRejection(out, out.optimized, printed[i], r, stageInfo(c.stage).name, c.language,
+                        material.graph.file, result.diags);
         result.status = CompileStatus::InternalError;
         continue;
       }
-      *job.words = r.words;
+      *c.spirv = r.words;
     }
     if (result.status != CompileStatus::Ok) return result;
   }

@@ -9,6 +9,7 @@
 #include "graph_document.h"
 #include "ir.h"
 #include "layout.h"
+#include "printer.h"
 #include "type_check.h"
 
 namespace fenyx {
@@ -34,8 +35,21 @@ struct CompiledMaterial {
   std::string layoutJson;
   std::string vertexGlsl, fragmentGlsl, vertexHlsl, fragmentHlsl;
   std::vector<uint32_t> glslVertexSpirv, glslFragmentSpirv, hlslVertexSpirv, hlslFragmentSpirv;
+  std::string geometryGlsl, geometryHlsl;  // empty when the layout has no geometry stage
+  std::vector<uint32_t> glslGeometrySpirv, hlslGeometrySpirv;
   ir::Module optimized;
 };
+
+// One stage of one language of a compiled material: where its source and SPIR-V live.
+struct StageCode {
+  Stage stage;
+  Language language;
+  std::string* source;
+  std::vector<uint32_t>* spirv;
+};
+// The stages the layout lists, in pipeline order, GLSL first, then HLSL.
+std::vector<StageCode> stageCode(CompiledMaterial& m);
+std::vector<StageCode> stageCode(const CompiledMaterial& m);  // the same; do not write through it
 
 enum class CompileStatus { Ok = 0, InputError = 1, InternalError = 3 };
 

@@ -11,6 +11,8 @@ std::string_view opName(Op op) {
                                                 "uv",
                                                 "world_position",
                                                 "interpolated_normal",
+                                                "face_normal",
+                                                "barycentric",
                                                 "eye_position",
                                                 "ambient_light",
                                                 "light_field",

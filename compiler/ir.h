@@ -25,6 +25,8 @@ enum class Op : uint8_t {
   Uv,                  // the interpolated uv0
   WorldPosition,       // the interpolated world position
   InterpolatedNormal,  // the interpolated world normal, not renormalized
+  FaceNormal,          // the triangle's unit world normal (a geometry stage computes it)
+  Barycentric,         // the pixel's barycentric coordinates in its triangle (geometry stage)
   EyePosition,
   AmbientLight,
   LightField,    // index: field of the light being summed (inside a light_sum block)

@@ -33,6 +33,8 @@ bool isPure(Op op) {
     case Op::Uv:
     case Op::WorldPosition:
     case Op::InterpolatedNormal:
+    case Op::FaceNormal:
+    case Op::Barycentric:
     case Op::EyePosition:
     case Op::AmbientLight:
     case Op::LightField:

@@ -54,6 +54,27 @@ const UniformBlock* Layout::block(const std::string& name) const {
   return nullptr;
 }
 
+const StageInfo& stageInfo(Stage stage) {
+  static const StageInfo kInfo[] = {
+      {"vertex", ".vert.glsl", ".vs.hlsl", ".glsl.vert.spv", ".hlsl.vert.spv"},
+      {"fragment", ".frag.glsl", ".ps.hlsl", ".glsl.frag.spv", ".hlsl.frag.spv"},
+      {"geometry", ".geom.glsl", ".gs.hlsl", ".glsl.geom.spv", ".hlsl.geom.spv"},
+      {"compute", ".comp.glsl", ".cs.hlsl", ".glsl.comp.spv", ".hlsl.comp.spv"},
+  };
+  return kInfo[size_t(stage)];
+}
+
+std::vector<Stage> Layout::stages() const {
+  if (geometry) return {Stage::Vertex, Stage::Geometry, Stage::Fragment};
+  return {Stage::Vertex, Stage::Fragment};
+}
+
+bool Layout::vertexWrites(int varying) const {
+  if (varying > kUvVarying) return false;
+  const bool forFaceNormal = varying == kWorldPositionVarying || varying == kWorldNormalVarying;
+  return varyings[varying] || (forFaceNormal && varyings[kFaceNormalVarying]);
+}
+
 std::string parameterSymbol(const std::string& name) {
   return "p_" + name;
 }
@@ -99,6 +120,12 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights) {
         break;
       case ir::Op::Uv:
         layout.varyings[2] = true;
+        break;
+      case ir::Op::FaceNormal:
+        layout.varyings[kFaceNormalVarying] = layout.geometry = true;
+        break;
+      case ir::Op::Barycentric:
+        layout.varyings[kBarycentricVarying] = layout.geometry = true;
         break;
       default:
         break;
@@ -184,29 +211,39 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
       types.push_back(t == 0 ? "directional" : t == 1 ? "point" : "spot");
     j["lights"] = {{"mode", "static"}, {"types", types}};
   }
-  j["stages"] = ordered_json::array({{{"stage", "vertex"},
-                                      {"entry_point", "main"},
-                                      {"glsl", name + ".vert.glsl"},
-                                      {"hlsl", name + ".vs.hlsl"},
-                                      {"spirv_glsl", name + ".glsl.vert.spv"},
-                                      {"spirv_hlsl", name + ".hlsl.vert.spv"}},
-                                     {{"stage", "fragment"},
-                                      {"entry_point", "main"},
-                                      {"glsl", name + ".frag.glsl"},
-                                      {"hlsl", name + ".ps.hlsl"},
-                                      {"spirv_glsl", name + ".glsl.frag.spv"},
-                                      {"spirv_hlsl", name + ".hlsl.frag.spv"}}});
+  ordered_json stageList = ordered_json::array();
+  for (Stage stage : layout.stages()) {
+    const StageInfo& info = stageInfo(stage);
+    stageList.push_back({{"stage", info.name},
+                         {"entry_point", "main"},
+                         {"glsl", name + info.glslSource},
+                         {"hlsl", name + info.hlslSource},
+                         {"spirv_glsl", name + info.glslSpirv},
+                         {"spirv_hlsl", name + info.hlslSpirv}});
+  }
+  j["stages"] = stageList;
   j["vertex_inputs"] = ordered_json::array(
       {{{"name", "position"}, {"location", 0}, {"type", "float3"}, {"semantic", "POSITION"}},
        {{"name", "normal"}, {"location", 1}, {"type", "float3"}, {"semantic", "NORMAL"}},
        {{"name", "uv"}, {"location", 2}, {"type", "float2"}, {"semantic", "TEXCOORD0"}}});
   ordered_json varyings = ordered_json::array();
-  const char* varyingNames[] = {"worldPosition", "worldNormal", "uv"};
-  const char* varyingTypes[] = {"float3", "float3", "float2"};
-  for (int i = 0; i < 3; ++i)
-    if (layout.varyings[i])
-      varyings.push_back({{"name", varyingNames[i]}, {"location", i}, {"type", varyingTypes[i]}});
+  const char* varyingNames[] = {"worldPosition", "worldNormal", "uv", "faceNormal", "barycentric"};
+  const char* varyingTypes[] = {"float3", "float3", "float2", "float3", "float3"};
+  for (int i = 0; i < kVaryingCount; ++i)
+    if (layout.varyings[i]) {
+      ordered_json v = {{"name", varyingNames[i]}, {"location", i}, {"type", varyingTypes[i]}};
+      v["stage"] = i >= kFaceNormalVarying ? "geometry" : "vertex";  // the stage that writes it
+      if (i == kFaceNormalVarying) v["interpolation"] = "flat";
+      varyings.push_back(v);
+    }
   j["varyings"] = varyings;
+  if (layout.geometry) {  // what the vertex stage writes for the geometry stage
+    ordered_json inputs = ordered_json::array();
+    for (int i = 0; i <= kUvVarying; ++i)
+      if (layout.vertexWrites(i))
+        inputs.push_back({{"name", varyingNames[i]}, {"location", i}, {"type", varyingTypes[i]}});
+    j["geometry_inputs"] = inputs;
+  }
   ordered_json blocks = ordered_json::array();
   for (const UniformBlock& b : layout.blocks) {
     ordered_json members = ordered_json::array();

@@ -11,7 +11,17 @@
 
 namespace fenyx {
 
-enum class Stage { Vertex, Fragment };
+enum class Stage { Vertex, Fragment, Geometry, Compute };
+
+// A stage's name in layout.json and the suffixes of the files `fenyx compile` writes for it.
+struct StageInfo {
+  const char* name;  // "vertex"...
+  const char* glslSource;
+  const char* hlslSource;
+  const char* glslSpirv;
+  const char* hlslSpirv;
+};
+const StageInfo& stageInfo(Stage stage);
 
 struct BlockMember {
   std::string name;    // what an engine or a scene calls it (a parameter's name)
@@ -50,13 +60,24 @@ struct LightConfig {
   uint32_t arraySize() const { return dynamic ? maxLights : uint32_t(staticTypes.size()); }
 };
 
+// Varying locations.
+inline constexpr int kWorldPositionVarying = 0, kWorldNormalVarying = 1, kUvVarying = 2,
+                     kFaceNormalVarying = 3, kBarycentricVarying = 4, kVaryingCount = 5;
+
 struct Layout {
   std::string material;
   LightConfig lights;
   std::vector<UniformBlock> blocks;  // frame, lights, material (those that exist)
-  // The varyings the fragment stage reads (world position, world normal, uv, at locations 0, 1,
-  // 2); the vertex stage writes exactly these, so no output goes unconsumed.
-  bool varyings[3] = {false, false, false};
+  // The varyings the fragment stage reads, by location: world position, world normal, uv (written
+  // by the vertex stage), face normal and barycentric coordinates (by the geometry stage).
+  bool varyings[kVaryingCount] = {};
+  // A geometry stage runs between vertex and fragment when the material reads a per-triangle value.
+  bool geometry = false;
+  // What the vertex stage writes: what the next stage reads, so no output goes unconsumed. The
+  // geometry stage needs world positions and normals for the face normal.
+  bool vertexWrites(int varying) const;
+  // The stages in pipeline order.
+  std::vector<Stage> stages() const;
   std::vector<TextureBinding> textures;
 
   const UniformBlock* block(const std::string& name) const;

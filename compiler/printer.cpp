@@ -1,5 +1,6 @@
 #include "printer.h"
 
+#include <array>
 #include <cfloat>
 #include <charconv>
 #include <cmath>
@@ -97,29 +98,57 @@ void declareTexture(Writer& w, const TextureBinding& t, Language language) {
   }
 }
 
-// The varyings both stages agree on, by location.
+// The varyings the stages agree on, by location (layout.h: kWorldPositionVarying...).
 struct Varying {
   const char* glslName;
   const char* hlslName;
   const char* type;  // HLSL spelling
   const char* semantic;
+  bool flat;  // the same value at every vertex of a triangle: not interpolated
 };
-constexpr Varying kVaryings[] = {
-    {"vWorldPosition", "worldPosition", "float3", "TEXCOORD0"},
-    {"vWorldNormal", "worldNormal", "float3", "TEXCOORD1"},
-    {"vUv", "uv", "float2", "TEXCOORD2"},
+constexpr Varying kVaryings[kVaryingCount] = {
+    {"vWorldPosition", "worldPosition", "float3", "TEXCOORD0", false},
+    {"vWorldNormal", "worldNormal", "float3", "TEXCOORD1", false},
+    {"vUv", "uv", "float2", "TEXCOORD2", false},
+    {"vFaceNormal", "faceNormal", "float3", "TEXCOORD3", true},
+    {"vBarycentric", "barycentric", "float3", "TEXCOORD4", false},
 };
 
-void declareHlslVaryingStruct(Writer& w, const char* name, const Layout& layout) {
+using VaryingMask = std::array<bool, kVaryingCount>;
+
+VaryingMask fragmentReads(const Layout& layout) {
+  VaryingMask m{};
+  for (int i = 0; i < kVaryingCount; ++i) m[size_t(i)] = layout.varyings[i];
+  return m;
+}
+
+VaryingMask vertexWrites(const Layout& layout) {
+  VaryingMask m{};
+  for (int i = 0; i < kVaryingCount; ++i) m[size_t(i)] = layout.vertexWrites(i);
+  return m;
+}
+
+void declareHlslVaryingStruct(Writer& w, const char* name, const VaryingMask& mask) {
   w.line(std::string("struct ") + name + " {");
   w.indent();
   w.line("float4 clipPosition : SV_Position;");
-  for (int i = 0; i < 3; ++i)
-    if (layout.varyings[i])
-      w.line("[[vk::location(" + std::to_string(i) + ")]] " + kVaryings[i].type + " " +
-             kVaryings[i].hlslName + " : " + kVaryings[i].semantic + ";");
+  for (int i = 0; i < kVaryingCount; ++i)
+    if (mask[size_t(i)])
+      w.line("[[vk::location(" + std::to_string(i) + ")]] " + (kVaryings[i].flat ? "nointerpolation " : "") +
+             kVaryings[i].type + " " + kVaryings[i].hlslName + " : " + kVaryings[i].semantic + ";");
   w.dedent();
   w.line("};");
+}
+
+// GLSL: `layout(location = i) [flat] in|out TYPE PREFIX+NAME[SUFFIX];` for each varying of mask.
+void declareGlslVaryings(Writer& w, const VaryingMask& mask, const char* direction, bool arrays) {
+  for (int i = 0; i < kVaryingCount; ++i) {
+    if (!mask[size_t(i)]) continue;
+    std::string name = kVaryings[i].glslName;
+    if (arrays) name = "in" + name.substr(1);  // vWorldPosition -> inWorldPosition[]
+    w.line("layout(location = " + std::to_string(i) + ") " + (kVaryings[i].flat ? "flat " : "") + direction +
+           " " + glslMemberType(kVaryings[i].type) + " " + name + (arrays ? "[]" : "") + ";");
+  }
 }
 
 class FragmentPrinter {
@@ -139,15 +168,12 @@ class FragmentPrinter {
       if (t.fragment) declareTexture(w_, t, lang);
     if (!layout_.textures.empty()) w_.line();
     if (lang == Language::Glsl) {
-      for (int i = 0; i < 3; ++i)
-        if (layout_.varyings[i])
-          w_.line("layout(location = " + std::to_string(i) + ") in " + glslMemberType(kVaryings[i].type) +
-                  " " + kVaryings[i].glslName + ";");
+      declareGlslVaryings(w_, fragmentReads(layout_), "in", false);
       w_.line("layout(location = 0) out vec4 fragColor;");
       w_.line();
       w_.line("void main() {");
     } else {
-      declareHlslVaryingStruct(w_, "PixelInput", layout_);
+      declareHlslVaryingStruct(w_, "PixelInput", fragmentReads(layout_));
       w_.line();
       w_.line("float4 main(PixelInput input) : SV_Target0 {");
     }
@@ -238,6 +264,8 @@ class FragmentPrinter {
       case ir::Op::Uv:
       case ir::Op::WorldPosition:
       case ir::Op::InterpolatedNormal:
+      case ir::Op::FaceNormal:
+      case ir::Op::Barycentric:
       case ir::Op::EyePosition:
       case ir::Op::AmbientLight:
       case ir::Op::LightField:
@@ -266,6 +294,10 @@ class FragmentPrinter {
         return input(1);
       case ir::Op::Uv:
         return input(2);
+      case ir::Op::FaceNormal:
+        return input(kFaceNormalVarying);
+      case ir::Op::Barycentric:
+        return input(kBarycentricVarying);
       case ir::Op::EyePosition:
         return "eyePosition";
       case ir::Op::AmbientLight:
@@ -481,51 +513,115 @@ PrintedSource printVertexStage(const Layout& layout, Language language) {
   const UniformBlock& frame = *layout.block(kFrameBlock);
   declareBlock(w, frame, language);
   w.line();
+  const VaryingMask writes = vertexWrites(layout);
+  const bool position = writes[kWorldPositionVarying], normal = writes[kWorldNormalVarying],
+             uv = writes[kUvVarying];
   if (language == Language::Glsl) {
     w.line("layout(location = 0) in vec3 inPosition;");
-    if (layout.varyings[1]) w.line("layout(location = 1) in vec3 inNormal;");
-    if (layout.varyings[2]) w.line("layout(location = 2) in vec2 inUv;");
-    for (int i = 0; i < 3; ++i)
-      if (layout.varyings[i])
-        w.line("layout(location = " + std::to_string(i) + ") out " + glslMemberType(kVaryings[i].type) + " " +
-               kVaryings[i].glslName + ";");
+    if (normal) w.line("layout(location = 1) in vec3 inNormal;");
+    if (uv) w.line("layout(location = 2) in vec2 inUv;");
+    declareGlslVaryings(w, writes, "out", false);
     w.line();
     w.line("void main() {");
     w.indent();
     w.line("vec4 modelPosition = vec4(inPosition, 1.0);");
     w.line("gl_Position = worldViewProjection * modelPosition;");
-    if (layout.varyings[0]) w.line("vWorldPosition = (world * modelPosition).xyz;");
-    if (layout.varyings[1]) {
+    if (position) w.line("vWorldPosition = (world * modelPosition).xyz;");
+    if (normal) {
       w.line(
           "// The inverse-transpose of World keeps normals perpendicular under shear and non-uniform scale.");
       w.line("vWorldNormal = (normalMatrix * vec4(inNormal, 0.0)).xyz;");
     }
-    if (layout.varyings[2]) w.line("vUv = inUv;");
+    if (uv) w.line("vUv = inUv;");
   } else {
     w.line("struct VertexInput {");
     w.indent();
     w.line("[[vk::location(0)]] float3 position : POSITION;");
-    if (layout.varyings[1]) w.line("[[vk::location(1)]] float3 normal : NORMAL;");
-    if (layout.varyings[2]) w.line("[[vk::location(2)]] float2 uv : TEXCOORD0;");
+    if (normal) w.line("[[vk::location(1)]] float3 normal : NORMAL;");
+    if (uv) w.line("[[vk::location(2)]] float2 uv : TEXCOORD0;");
     w.dedent();
     w.line("};");
     w.line();
-    declareHlslVaryingStruct(w, "VertexOutput", layout);
+    declareHlslVaryingStruct(w, "VertexOutput", writes);
     w.line();
     w.line("VertexOutput main(VertexInput input) {");
     w.indent();
     w.line("VertexOutput output;");
     w.line("float4 modelPosition = float4(input.position, 1.0);");
     w.line("output.clipPosition = mul(worldViewProjection, modelPosition);");
-    if (layout.varyings[0]) w.line("output.worldPosition = mul(world, modelPosition).xyz;");
-    if (layout.varyings[1]) {
+    if (position) w.line("output.worldPosition = mul(world, modelPosition).xyz;");
+    if (normal) {
       w.line(
           "// The inverse-transpose of World keeps normals perpendicular under shear and non-uniform scale.");
       w.line("output.worldNormal = mul(normalMatrix, float4(input.normal, 0.0)).xyz;");
     }
-    if (layout.varyings[2]) w.line("output.uv = input.uv;");
+    if (uv) w.line("output.uv = input.uv;");
     w.line("return output;");
   }
+  w.dedent();
+  w.line("}");
+  return w.take();
+}
+
+// Passes each triangle through unchanged and adds the per-triangle values the material reads: the
+// face normal and the barycentric coordinates of the three corners (interpolated by the rasterizer).
+PrintedSource printGeometryStage(const Layout& layout, Language language) {
+  Writer w;
+  header(w, layout.material, language, "Geometry");
+  const VaryingMask in = vertexWrites(layout), out = fragmentReads(layout);
+  const bool faceNormal = out[kFaceNormalVarying], barycentric = out[kBarycentricVarying];
+  const char* orient =
+      "// The normal of the triangle's plane, turned to the side its vertex normals point to: the same "
+      "for either winding and under a mirroring world matrix.";
+  const bool glsl = language == Language::Glsl;
+  if (glsl) {
+    w.line("layout(triangles) in;");
+    w.line("layout(triangle_strip, max_vertices = 3) out;");
+    w.line();
+    declareGlslVaryings(w, in, "in", true);
+    declareGlslVaryings(w, out, "out", false);
+    w.line();
+    w.line("void main() {");
+  } else {
+    declareHlslVaryingStruct(w, "GeometryInput", in);
+    w.line();
+    declareHlslVaryingStruct(w, "GeometryOutput", out);
+    w.line();
+    w.line("[maxvertexcount(3)]");
+    w.line("void main(triangle GeometryInput input[3], inout TriangleStream<GeometryOutput> stream) {");
+  }
+  w.indent();
+  const std::string f3 = glsl ? "vec3" : "float3";
+  auto at = [&](int varying, const char* index) {
+    return glsl ? "in" + std::string(kVaryings[varying].glslName).substr(1) + "[" + index + "]"
+                : std::string("input[") + index + "]." + kVaryings[varying].hlslName;
+  };
+  if (faceNormal) {
+    w.line(orient);
+    w.line(f3 + " faceNormal = normalize(cross(" + at(0, "1") + " - " + at(0, "0") + ", " + at(0, "2") +
+           " - " + at(0, "0") + "));");
+    w.line("if (dot(faceNormal, " + at(1, "0") + " + " + at(1, "1") + " + " + at(1, "2") +
+           ") < 0.0) faceNormal = -faceNormal;");
+  }
+  if (barycentric)
+    w.line(glsl ? "const vec3 corners[3] = vec3[3](vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0), vec3(0.0, 0.0, "
+                  "1.0));"
+                : "const float3 corners[3] = {float3(1.0, 0.0, 0.0), float3(0.0, 1.0, 0.0), float3(0.0, 0.0, "
+                  "1.0)};");
+  w.line(glsl ? "for (int i = 0; i < 3; ++i) {" : "for (uint i = 0u; i < 3u; ++i) {");
+  w.indent();
+  if (!glsl) w.line("GeometryOutput output;");
+  w.line(glsl ? "gl_Position = gl_in[i].gl_Position;" : "output.clipPosition = input[i].clipPosition;");
+  for (int v = 0; v <= kUvVarying; ++v)
+    if (out[size_t(v)])
+      w.line(glsl ? std::string(kVaryings[v].glslName) + " = " + at(v, "i") + ";"
+                  : std::string("output.") + kVaryings[v].hlslName + " = " + at(v, "i") + ";");
+  if (faceNormal) w.line(glsl ? "vFaceNormal = faceNormal;" : "output.faceNormal = faceNormal;");
+  if (barycentric) w.line(glsl ? "vBarycentric = corners[i];" : "output.barycentric = corners[i];");
+  w.line(glsl ? "EmitVertex();" : "stream.Append(output);");
+  w.dedent();
+  w.line("}");
+  w.line(glsl ? "EndPrimitive();" : "stream.RestartStrip();");
   w.dedent();
   w.line("}");
   return w.take();

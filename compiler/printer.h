@@ -22,6 +22,8 @@ struct PrintedSource {
 };
 
 PrintedSource printVertexStage(const Layout& layout, Language language);
+// Only for a layout with `geometry` set.
+PrintedSource printGeometryStage(const Layout& layout, Language language);
 PrintedSource printFragmentStage(const ir::Module& m, const Layout& layout, Language language);
 
 // A float printed so that it reads back to the same float: the shortest round-trip form,

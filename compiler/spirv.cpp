@@ -63,7 +63,10 @@ bool validateSpirv(const std::vector<uint32_t>& words, std::string& log) {
 SpirvResult glslangToSpirv(const std::string& source, Stage stage, Language language) {
   initializeGlslang();
   SpirvResult result;
-  const EShLanguage lang = stage == Stage::Vertex ? EShLangVertex : EShLangFragment;
+  const EShLanguage lang = stage == Stage::Vertex     ? EShLangVertex
+                           : stage == Stage::Geometry ? EShLangGeometry
+                           : stage == Stage::Compute  ? EShLangCompute
+                                                      : EShLangFragment;
   glslang::TShader shader(lang);
   const char* text = source.c_str();
   shader.setStrings(&text, 1);
@@ -120,7 +123,10 @@ constexpr const char* kPasses[] = {"--eliminate-local-single-block",
 constexpr const char* kHlslFirst[] = {"--eliminate-local-single-block", "--eliminate-local-single-store",
                                       "--eliminate-dead-code-aggressive"};
 
-bool optimizeSpirv(std::vector<uint32_t>& words, Language language, std::string& log) {
+// spirv-opt 2022.4's --simplify-instructions folds glslang's copy of an HLSL geometry stage's input
+// array into an OpCompositeInsert of the wrong struct type (spirv-val rejects it): geometry stages,
+// a dozen statements that copy varyings, skip it.
+bool optimizeSpirv(std::vector<uint32_t>& words, Language language, Stage stage, std::string& log) {
   spvtools::Optimizer optimizer(kTargetEnv);
   optimizer.SetMessageConsumer(
       [&](spv_message_level_t level, const char*, const spv_position_t&, const char* m) {
@@ -129,6 +135,7 @@ bool optimizeSpirv(std::vector<uint32_t>& words, Language language, std::string&
   std::vector<std::string> flags;
   if (language == Language::Hlsl) flags.assign(std::begin(kHlslFirst), std::end(kHlslFirst));
   flags.insert(flags.end(), std::begin(kPasses), std::end(kPasses));
+  if (stage == Stage::Geometry) std::erase(flags, std::string("--simplify-instructions"));
   if (!optimizer.RegisterPassesFromFlags(flags)) {
     log += "spirv-opt rejected fenyx's pass list\n";
     return false;
@@ -148,7 +155,7 @@ SpirvResult compileToSpirv(const std::string& source, Stage stage, Language lang
   std::string validation;
   if (!optimize) {
     if (!validateSpirv(result.words, validation))
-      result.log = "glslang produced invalid SPIR-V:\n" + validation;
+      result.log = "glslang produced invalid SPIR-V: " + validation;
     result.ok = result.log.empty();
     return result;
   }
@@ -156,17 +163,17 @@ SpirvResult compileToSpirv(const std::string& source, Stage stage, Language lang
   // only to assign the blame when that fails (spirv-opt is robust to any module glslang emits).
   std::vector<uint32_t> optimized = result.words;
   std::string optLog;
-  if (!optimizeSpirv(optimized, language, optLog)) {
+  if (!optimizeSpirv(optimized, language, stage, optLog)) {
     if (!validateSpirv(result.words, validation))
-      result.log = "glslang produced invalid SPIR-V:\n" + validation;
+      result.log = "glslang produced invalid SPIR-V: " + validation;
     else
       result.log = "spirv-opt failed: " + optLog;
     return result;
   }
   if (!validateSpirv(optimized, validation)) {
     std::string original;
-    result.log = validateSpirv(result.words, original) ? "spirv-opt produced invalid SPIR-V:\n" + validation
-                                                       : "glslang produced invalid SPIR-V:\n" + original;
+    result.log = validateSpirv(result.words, original) ? "spirv-opt produced invalid SPIR-V: " + validation
+                                                       : "glslang produced invalid SPIR-V: " + original;
     return result;
   }
   result.words = std::move(optimized);

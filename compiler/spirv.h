@@ -42,7 +42,7 @@ SpirvResult glslangToSpirv(const std::string& source, Stage stage, Language lang
 // SPIRV-Tools' optimizer with fenyx's pass list: `spirv-opt -O` cut down to the passes that change
 // fenyx's code (the same instruction counts, about a fifth less time; spirv.cpp says how the list
 // was chosen). False with *log on failure.
-bool optimizeSpirv(std::vector<uint32_t>& words, Language language, std::string& log);
+bool optimizeSpirv(std::vector<uint32_t>& words, Language language, Stage stage, std::string& log);
 // spirv-val on a module (Vulkan 1.1 rules).
 bool validateSpirv(const std::vector<uint32_t>& words, std::string& log);
 

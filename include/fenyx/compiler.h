@@ -189,6 +189,7 @@ struct MaterialLayout {
   std::string material;
   LightOptions lights;
   std::string vertexEntryPoint = "main", fragmentEntryPoint = "main";
+  std::string geometryEntryPoint;  // "" when the material has no geometry stage
   std::vector<VertexInput> vertexInputs;
   std::vector<UniformBlock> uniformBlocks;
   std::vector<TextureBinding> textures;
@@ -212,8 +213,12 @@ struct ShaderStage {
   std::string spirvFile;        // NAME.glsl.vert.spv...
 };
 
+// The stages of one language. `geometry` is empty (no source, no file names) unless the material
+// reads a per-triangle value (face_normal, barycentric): then the pipeline is vertex, geometry,
+// fragment.
 struct ShaderPair {
   ShaderStage vertex, fragment;
+  ShaderStage geometry;
 };
 
 struct OutputFile {

@@ -8,6 +8,30 @@
 
 namespace fenyx::reference {
 
+namespace {
+
+bool usesPerTriangleValues(const ir::Module& m) {
+  for (const ir::Inst& inst : m.insts)
+    if (inst.op == ir::Op::FaceNormal || inst.op == ir::Op::Barycentric) return true;
+  return false;
+}
+
+// As the generated geometry stage computes it: the unit normal of the triangle's world-space plane,
+// flipped to the side of the sum of its vertex normals.
+math::Vec3 orientedFaceNormal(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c) {
+  using namespace math;
+  auto at = [](const RasterVertex& v, size_t i) {
+    return math::Vec3{v.varyings[i], v.varyings[i + 1], v.varyings[i + 2]};
+  };
+  const math::Vec3 p0 = at(a, 0), p1 = at(b, 0), p2 = at(c, 0);
+  math::Vec3 n = math::normalize(math::cross(p1 - p0, p2 - p0));
+  const math::Vec3 vertexNormals = at(a, 3) + at(b, 3) + at(c, 3);
+  if (math::dot(n, vertexNormals) < 0) n = n * -1.0;
+  return n;
+}
+
+}  // namespace
+
 Image renderCpu(const Scene& scene, const Material& material, const MaterialInputs& inputs,
                 std::vector<uint8_t>* coverage) {
   // Vertex stage: what the generated vertex shader computes, in double precision.
@@ -23,6 +47,28 @@ Image renderCpu(const Scene& scene, const Material& material, const MaterialInpu
     const math::Vec3 wn = math::transformDirection(scene.normalMatrix, n);
     r.varyings = {wp[0], wp[1], wp[2], wn[0], wn[1], wn[2], v.uv[0], v.uv[1]};
     vertices.push_back(std::move(r));
+  }
+  // A geometry stage's values: every triangle gets its own three vertices, carrying its face normal
+  // (the same at each) and the barycentric corners (1,0,0), (0,1,0), (0,0,1), which the
+  // rasterizer interpolates perspective-correct as the GPU does a geometry stage's outputs.
+  std::vector<uint32_t> indices = scene.mesh.indices;
+  if (usesPerTriangleValues(material.module)) {
+    std::vector<RasterVertex> corners;
+    corners.reserve(indices.size());
+    for (size_t t = 0; t + 2 < indices.size(); t += 3) {
+      const RasterVertex* v[3];
+      for (int i = 0; i < 3; ++i) v[i] = &vertices.at(indices[t + size_t(i)]);
+      const math::Vec3 faceNormal = orientedFaceNormal(*v[0], *v[1], *v[2]);
+      for (int i = 0; i < 3; ++i) {
+        RasterVertex c = *v[i];
+        c.varyings.insert(c.varyings.end(), {faceNormal[0], faceNormal[1], faceNormal[2], double(i == 0),
+                                             double(i == 1), double(i == 2)});
+        corners.push_back(std::move(c));
+      }
+    }
+    vertices = std::move(corners);
+    indices.resize(vertices.size());
+    for (size_t i = 0; i < indices.size(); ++i) indices[i] = uint32_t(i);
   }
   ShadingInputs shading;
   shading.module = &material.module;
@@ -59,9 +105,13 @@ Image renderCpu(const Scene& scene, const Material& material, const MaterialInpu
     in.worldPosition = {f.varyings[0], f.varyings[1], f.varyings[2]};
     in.worldNormal = {f.varyings[3], f.varyings[4], f.varyings[5]};
     in.uv = {f.varyings[6], f.varyings[7]};
+    if (f.varyingCount >= 14) {
+      in.faceNormal = {f.varyings[8], f.varyings[9], f.varyings[10]};
+      in.barycentric = {f.varyings[11], f.varyings[12], f.varyings[13]};
+    }
     return interpreter.shade(in);
   };
-  rasterize(vertices, scene.mesh.indices, RasterTarget{scene.width, scene.height}, shade, image, coverage);
+  rasterize(vertices, indices, RasterTarget{scene.width, scene.height}, shade, image, coverage);
   return image;
 }
 

@@ -73,6 +73,10 @@ ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const
       return vec3(f.worldPosition);
     case ir::Op::InterpolatedNormal:
       return vec3(f.worldNormal);
+    case ir::Op::FaceNormal:
+      return vec3(f.faceNormal);
+    case ir::Op::Barycentric:
+      return vec3(f.barycentric);
     case ir::Op::EyePosition:
       return vec3(in_.eyePosition);
     case ir::Op::AmbientLight:

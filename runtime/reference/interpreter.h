@@ -33,6 +33,7 @@ struct ShadingInputs {
 
 struct FragmentInputs {
   math::Vec3 worldPosition{}, worldNormal{};
+  math::Vec3 faceNormal{}, barycentric{};  // per triangle (what a geometry stage computes)
   std::array<double, 2> uv{};
 };
 

@@ -87,6 +87,7 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   const bool glsl = options.via == RenderPath::Glsl;
   request.vertexSpirv = glsl ? &out.glslVertexSpirv : &out.hlslVertexSpirv;
   request.fragmentSpirv = glsl ? &out.glslFragmentSpirv : &out.hlslFragmentSpirv;
+  if (out.layout.geometry) request.geometrySpirv = glsl ? &out.glslGeometrySpirv : &out.hlslGeometrySpirv;
   request.layout = &layout;
   request.uniforms = sceneUniforms(out.layout, *scene, *material, *inputs);
   for (const TextureBinding& t : out.layout.textures)

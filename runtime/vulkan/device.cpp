@@ -229,7 +229,13 @@ bool createVulkanDevice(bool wantValidation, MessageLog* log, VulkanDevice* out,
   queueInfo.queueFamilyIndex = out->queueFamily;
   queueInfo.queueCount = 1;
   queueInfo.pQueuePriorities = &priority;
-  VkPhysicalDeviceFeatures features{};  // nothing optional: no anisotropy, no wide lines
+  // Only what fenyx's shaders can need: geometry stages (face_normal, barycentric); no anisotropy,
+  // no wide lines.
+  VkPhysicalDeviceFeatures supported{};
+  vkGetPhysicalDeviceFeatures(out->physical, &supported);
+  VkPhysicalDeviceFeatures features{};
+  features.geometryShader = supported.geometryShader;
+  out->geometryShader = supported.geometryShader == VK_TRUE;
   VkDeviceCreateInfo deviceInfo{};
   deviceInfo.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
   deviceInfo.queueCreateInfoCount = 1;

@@ -52,6 +52,7 @@ struct VulkanDevice {
   VkQueue queue = VK_NULL_HANDLE;
   uint32_t queueFamily = 0;
   bool validation = false;
+  bool geometryShader = false;  // the feature, enabled where the device has it
 };
 
 // Fills *out, or returns false with a one-line *error. log receives validation messages.

@@ -136,20 +136,26 @@ bool parseMemberType(const std::string& name, MemberType* out) {
 bool parseStages(Reader& r, const Json& doc, MaterialLayout* out) {
   auto it = doc.find("stages");
   if (it == doc.end() || !it->is_array()) return r.fail("/stages", "expected an array of shader stages");
-  bool haveVertex = false, haveFragment = false;
+  bool haveVertex = false, haveFragment = false, haveGeometry = false;
   for (size_t i = 0; i < it->size(); ++i) {
     const Json& stage = (*it)[i];
     std::string pointer = Reader::at("/stages", i), kind, entry;
     if (!stage.is_object()) return r.fail(pointer, "expected an object");
     if (!r.string(stage, "stage", pointer, &kind) || !r.string(stage, "entry_point", pointer, &entry))
       return false;
-    bool* have = kind == "vertex" ? &haveVertex : kind == "fragment" ? &haveFragment : nullptr;
+    bool* have = kind == "vertex"     ? &haveVertex
+                 : kind == "fragment" ? &haveFragment
+                 : kind == "geometry" ? &haveGeometry
+                                      : nullptr;
     if (!have)
       return r.fail(Reader::at(pointer, "stage"),
-                    "expected \"vertex\" or \"fragment\", got \"" + kind + "\"");
+                    "expected \"vertex\", \"geometry\" or \"fragment\", got \"" + kind + "\"");
     if (*have) return r.fail(pointer, "a second " + kind + " stage");
+    if (entry.empty()) return r.fail(Reader::at(pointer, "entry_point"), "expected an entry point name");
     *have = true;
-    (kind == "vertex" ? out->vertexEntry : out->fragmentEntry) = entry;
+    (kind == "vertex"     ? out->vertexEntry
+     : kind == "fragment" ? out->fragmentEntry
+                          : out->geometryEntry) = entry;
   }
   if (!haveVertex) return r.fail("/stages", "no vertex stage");
   if (!haveFragment) return r.fail("/stages", "no fragment stage");

@@ -57,6 +57,7 @@ struct VertexInput {
 
 struct MaterialLayout {
   std::string vertexEntry, fragmentEntry;
+  std::string geometryEntry;  // "" when the layout lists no geometry stage
   std::vector<VertexInput> vertexInputs;
   std::vector<UniformBlock> uniformBlocks;
   std::vector<TextureBinding> textures;

@@ -23,6 +23,7 @@
   X(vkEnumeratePhysicalDevices)               \
   X(vkEnumerateDeviceExtensionProperties)     \
   X(vkGetPhysicalDeviceProperties)            \
+  X(vkGetPhysicalDeviceFeatures)              \
   X(vkGetPhysicalDeviceProperties2)           \
   X(vkGetPhysicalDeviceMemoryProperties)      \
   X(vkGetPhysicalDeviceFormatProperties)      \

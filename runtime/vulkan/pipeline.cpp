@@ -135,13 +135,16 @@ bool createRenderPass(VkDevice device, RenderPassHandle* out, std::string* error
 
 bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRenderPass renderPass,
                             const MaterialLayout& layout, const std::vector<uint32_t>& vertexSpirv,
-                            const std::vector<uint32_t>& fragmentSpirv, uint32_t width, uint32_t height,
+                            const std::vector<uint32_t>& fragmentSpirv,
+                            const std::vector<uint32_t>* geometrySpirv, uint32_t width, uint32_t height,
                             GraphicsPipeline* out, std::string* error) {
   VkDevice device = gpu.device.get();
-  SpirvEntryPoint vertexEntry, fragmentEntry;
+  SpirvEntryPoint vertexEntry, fragmentEntry, geometryEntry;
   std::vector<VkVertexInputAttributeDescription> attributes;
   if (!reflectEntryPoint(vertexSpirv, SpirvStage::Vertex, layout.vertexEntry, &vertexEntry, error) ||
       !reflectEntryPoint(fragmentSpirv, SpirvStage::Fragment, layout.fragmentEntry, &fragmentEntry, error) ||
+      (geometrySpirv && !reflectEntryPoint(*geometrySpirv, SpirvStage::Geometry, layout.geometryEntry,
+                                           &geometryEntry, error)) ||
       !vertexAttributes(layout, vertexEntry, gpu.properties.limits.maxVertexInputAttributes, &attributes,
                         error))
     return false;
@@ -168,11 +171,12 @@ bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRe
   out->layout = PipelineLayoutHandle(device, pipelineLayout);
 
   // Modules are only needed while the pipeline is created.
-  ShaderModuleHandle vertexModule, fragmentModule;
+  ShaderModuleHandle vertexModule, fragmentModule, geometryModule;
   if (!createShaderModule(device, vertexSpirv, &vertexModule, error) ||
-      !createShaderModule(device, fragmentSpirv, &fragmentModule, error))
+      !createShaderModule(device, fragmentSpirv, &fragmentModule, error) ||
+      (geometrySpirv && !createShaderModule(device, *geometrySpirv, &geometryModule, error)))
     return false;
-  VkPipelineShaderStageCreateInfo stages[2]{};
+  VkPipelineShaderStageCreateInfo stages[3]{};
   stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
   stages[0].module = vertexModule.get();
@@ -181,6 +185,12 @@ bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRe
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = fragmentModule.get();
   stages[1].pName = layout.fragmentEntry.c_str();
+  if (geometrySpirv) {
+    stages[2] = stages[0];
+    stages[2].stage = VK_SHADER_STAGE_GEOMETRY_BIT;
+    stages[2].module = geometryModule.get();
+    stages[2].pName = layout.geometryEntry.c_str();
+  }
 
   // One interleaved fenyx::Vertex stream; attributes pick its fields.
   VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
@@ -232,7 +242,7 @@ bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRe
 
   VkGraphicsPipelineCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
-  info.stageCount = 2;
+  info.stageCount = geometrySpirv ? 3 : 2;
   info.pStages = stages;
   info.pVertexInputState = &vertexInput;
   info.pInputAssemblyState = &assembly;

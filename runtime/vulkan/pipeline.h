@@ -29,7 +29,8 @@ struct GraphicsPipeline {
 
 bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRenderPass renderPass,
                             const MaterialLayout& layout, const std::vector<uint32_t>& vertexSpirv,
-                            const std::vector<uint32_t>& fragmentSpirv, uint32_t width, uint32_t height,
+                            const std::vector<uint32_t>& fragmentSpirv,
+                            const std::vector<uint32_t>* geometrySpirv, uint32_t width, uint32_t height,
                             GraphicsPipeline* out, std::string* error);
 
 }  // namespace fenyx::vk

@@ -43,6 +43,7 @@ struct Context::Impl {
 
   bool init(const ContextOptions& options, std::string* error);
   bool checkRequest(const DrawRequest& request, std::string* error) const;
+  bool checkGeometryStage(const DrawRequest& request, const MaterialLayout& layout, std::string* error) const;
   bool drawChecked(const DrawRequest& request, const MaterialLayout& layout,
                    const std::vector<std::vector<uint8_t>>& blocks, Image* out, std::string* error,
                    Timings* timings);
@@ -107,6 +108,22 @@ bool Context::Impl::checkRequest(const DrawRequest& request, std::string* error)
   return checkMesh(*request.mesh, error);
 }
 
+bool Context::Impl::checkGeometryStage(const DrawRequest& request, const MaterialLayout& layout,
+                                       std::string* error) const {
+  const bool listed = !layout.geometryEntry.empty();
+  if (listed != (request.geometrySpirv != nullptr)) {
+    *error = listed ? "the layout lists a geometry stage but the draw request has no geometry SPIR-V"
+                    : "the draw request has geometry SPIR-V but the layout lists no geometry stage";
+    return false;
+  }
+  if (listed && !gpu.geometryShader) {
+    *error = "the material needs a geometry stage (face_normal or barycentric) and the Vulkan device '" +
+             std::string(gpu.properties.deviceName) + "' has no geometryShader feature";
+    return false;
+  }
+  return true;
+}
+
 bool Context::Impl::drawChecked(const DrawRequest& request, const MaterialLayout& layout,
                                 const std::vector<std::vector<uint8_t>>& blocks, Image* out,
                                 std::string* error, Timings* timings) {
@@ -116,7 +133,8 @@ bool Context::Impl::drawChecked(const DrawRequest& request, const MaterialLayout
   Clock::time_point start = Clock::now();
   GraphicsPipeline pipeline;
   if (!createGraphicsPipeline(gpu, pipelineCache.get(), renderPass.get(), layout, *request.vertexSpirv,
-                              *request.fragmentSpirv, request.width, request.height, &pipeline, error))
+                              *request.fragmentSpirv, request.geometrySpirv, request.width, request.height,
+                              &pipeline, error))
     return false;
   t.pipelineMs = millisecondsSince(start);
 
@@ -186,6 +204,7 @@ bool Context::draw(const DrawRequest& request, Image* out, std::string* error, T
     return false;
   }
   if (!impl_->checkRequest(request, err) || !parseLayout(*request.layout, &layout, err) ||
+      !impl_->checkGeometryStage(request, layout, err) ||
       !fillUniformBlocks(layout, request.uniforms, &blocks, err) ||
       !checkTextures(layout, request.textures, maxImageDimension2D(), err))
     return false;

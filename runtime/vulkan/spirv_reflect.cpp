@@ -12,7 +12,8 @@ constexpr uint32_t kHeaderWords = 5;
 constexpr uint32_t kOpEntryPoint = 15, kOpDecorate = 71, kOpVariable = 59;
 constexpr uint32_t kDecorationLocation = 30;
 constexpr uint32_t kStorageClassInput = 1;
-constexpr uint32_t kExecutionModelVertex = 0, kExecutionModelFragment = 4;
+constexpr uint32_t kExecutionModelVertex = 0, kExecutionModelGeometry = 3, kExecutionModelFragment = 4,
+                   kExecutionModelCompute = 5;
 
 // A literal string starting at words[0]: its text and how many words it takes.
 std::string literalString(const uint32_t* words, size_t available, size_t* used) {
@@ -35,12 +36,18 @@ std::string literalString(const uint32_t* words, size_t available, size_t* used)
 
 bool reflectEntryPoint(const std::vector<uint32_t>& code, SpirvStage stage, const std::string& name,
                        SpirvEntryPoint* out, std::string* error) {
-  const char* stageName = stage == SpirvStage::Vertex ? "vertex" : "fragment";
+  const char* stageName = stage == SpirvStage::Vertex     ? "vertex"
+                          : stage == SpirvStage::Geometry ? "geometry"
+                          : stage == SpirvStage::Compute  ? "compute"
+                                                          : "fragment";
   if (code.size() < kHeaderWords || code[0] != kMagic) {
     *error = std::string(stageName) + " shader is not SPIR-V (no magic number)";
     return false;
   }
-  const uint32_t model = stage == SpirvStage::Vertex ? kExecutionModelVertex : kExecutionModelFragment;
+  const uint32_t model = stage == SpirvStage::Vertex     ? kExecutionModelVertex
+                         : stage == SpirvStage::Geometry ? kExecutionModelGeometry
+                         : stage == SpirvStage::Compute  ? kExecutionModelCompute
+                                                         : kExecutionModelFragment;
   bool found = false;
   std::vector<uint32_t> interface;
   std::map<uint32_t, uint32_t> locations;  // id -> Location

@@ -11,7 +11,7 @@
 
 namespace fenyx::vk {
 
-enum class SpirvStage { Vertex, Fragment };
+enum class SpirvStage { Vertex, Fragment, Geometry, Compute };
 
 struct SpirvEntryPoint {
   std::set<uint32_t> inputLocations;  // Location decorations of the entry point's Input variables

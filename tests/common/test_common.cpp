@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -181,6 +182,20 @@ int waitFor(pid_t pid) {
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   return status;
+}
+
+size_t compileOutputCount(const std::vector<std::string>& graphs) {
+  size_t files = 0;
+  for (const std::string& g : graphs) {
+    const nlohmann::json doc = nlohmann::json::parse(readFile(g));
+    bool geometry = false;
+    for (const auto& [id, node] : doc.at("nodes").items()) {
+      const std::string op = node.value("op", "");
+      geometry |= op == "face_normal" || op == "barycentric";
+    }
+    files += 4 * (geometry ? 3 : 2) + 1;
+  }
+  return files;
 }
 
 }  // namespace fenyx::testcommon

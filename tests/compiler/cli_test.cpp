@@ -23,11 +23,13 @@ std::set<std::string> filesIn(const fs::path& dir) {
   return out;
 }
 
-std::set<std::string> outputsOf(const std::string& name) {
+std::set<std::string> outputsOf(const std::string& name, bool geometry = false) {
   std::set<std::string> out;
   for (const char* s : {".vert.glsl", ".frag.glsl", ".vs.hlsl", ".ps.hlsl", ".glsl.vert.spv",
                         ".glsl.frag.spv", ".hlsl.vert.spv", ".hlsl.frag.spv", ".layout.json"})
     out.insert(name + s);
+  if (geometry)
+    for (const char* s : {".geom.glsl", ".gs.hlsl", ".glsl.geom.spv", ".hlsl.geom.spv"}) out.insert(name + s);
   return out;
 }
 
@@ -161,7 +163,10 @@ TEST(Cli, BatchOfGoodGraphsExitsWith0) {
   const ProcessResult r = fenyx(args);
   EXPECT_EQ(r.exitCode, 0) << r.err;
   std::set<std::string> want;
-  for (const fs::path& g : exampleMaterials()) want = unite({want, outputsOf(exampleStem(g))});
+  for (const fs::path& g : exampleMaterials()) {
+    const bool geometry = testcommon::compileOutputCount({g.string()}) > 9;  // it uses face_normal...
+    want = unite({want, outputsOf(exampleStem(g), geometry)});
+  }
   EXPECT_EQ(filesIn(dir.path()), want);
 }
 

@@ -43,7 +43,9 @@ TEST(Determinism, TwiceAndAcrossJobCounts) {
   const auto first = compileAll({"-j", "1"}, a.path());
   const auto second = compileAll({"-j", "1"}, b.path());
   const auto parallel = compileAll({"-j", "2"}, c.path());
-  ASSERT_EQ(first.size(), 9 * exampleMaterials().size()) << "nine files per material";
+  std::vector<std::string> graphs;
+  for (const fs::path& g : exampleMaterials()) graphs.push_back(g.string());
+  ASSERT_EQ(first.size(), testcommon::compileOutputCount(graphs)) << "four files per stage and the layout";
   expectSameTrees(first, second, "-j 1 twice");
   expectSameTrees(first, parallel, "-j 1 vs -j 2");
 }

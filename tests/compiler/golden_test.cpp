@@ -79,7 +79,7 @@ class GoldenScene : public ::testing::TestWithParam<fs::path> {};
 
 TEST_P(GoldenMaterial, DynamicSourcesMatch) {
   const auto files = expectedForMaterial(GetParam());
-  ASSERT_EQ(files.size(), 4u);
+  ASSERT_GE(files.size(), 4u);  // vertex and fragment; geometry too where the material has one
   compareOrUpdate(files);
 }
 

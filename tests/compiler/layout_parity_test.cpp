@@ -96,7 +96,7 @@ void expectMatchesLayout(const Reflection& r, const json& layout, const std::str
     if (s.at("stage") == stage) {
       EXPECT_EQ(r.entryPoints[0].at("name"), s.at("entry_point"));
     }
-  EXPECT_EQ(r.entryPoints[0].at("mode"), stage == "vertex" ? "vert" : "frag");
+  EXPECT_EQ(r.entryPoints[0].at("mode"), stage == "vertex" ? "vert" : stage == "geometry" ? "geom" : "frag");
   // Uniform blocks: those the layout gives this stage, and no others.
   size_t declared = 0;
   for (const json& b : layout.at("uniform_blocks")) {
@@ -163,9 +163,15 @@ void expectMatchesLayout(const Reflection& r, const json& layout, const std::str
   // Interface. The runtime binds all three vertex inputs (docs/formats.md); the vertex stage reads
   // position and those the varyings need. The varyings are exactly the vertex stage's outputs and
   // the fragment stage's inputs.
-  json varyings = json::object();
-  for (const json& v : layout.at("varyings"))
-    varyings[std::to_string(v.at("location").get<int>())] = reflectedType(v.at("type"));
+  auto byLocation = [](const json& list) {
+    json out = json::object();
+    for (const json& v : list) out[std::to_string(v.at("location").get<int>())] = reflectedType(v.at("type"));
+    return out;
+  };
+  const json varyings = byLocation(layout.at("varyings"));
+  // With a geometry stage between them, the vertex stage writes geometry_inputs.
+  const json vertexOutputs =
+      layout.contains("geometry_inputs") ? byLocation(layout.at("geometry_inputs")) : varyings;
   if (stage == "vertex") {
     json bound = json::object();
     for (const json& v : layout.at("vertex_inputs"))
@@ -178,9 +184,12 @@ void expectMatchesLayout(const Reflection& r, const json& layout, const std::str
         EXPECT_EQ(type, bound.at(location)) << location;
       }
     }
-    EXPECT_EQ(r.inputs.contains("1"), varyings.contains("1"))
+    EXPECT_EQ(r.inputs.contains("1"), vertexOutputs.contains("1"))
         << "normal is read when worldNormal is a varying";
-    EXPECT_EQ(r.inputs.contains("2"), varyings.contains("2")) << "uv is read when uv is a varying";
+    EXPECT_EQ(r.inputs.contains("2"), vertexOutputs.contains("2")) << "uv is read when uv is a varying";
+    EXPECT_EQ(r.outputs, vertexOutputs);
+  } else if (stage == "geometry") {
+    EXPECT_EQ(r.inputs, vertexOutputs);
     EXPECT_EQ(r.outputs, varyings);
   } else {
     EXPECT_EQ(r.inputs, varyings);
@@ -216,8 +225,23 @@ void checkLayoutParity(const fs::path& dir, const std::string& material) {
     EXPECT_EQ(g->inputs, h->inputs);
     EXPECT_EQ(g->outputs, h->outputs);
   }
-  EXPECT_EQ(glslVert.outputs, glslFrag.inputs);
-  EXPECT_EQ(hlslVert.outputs, hlslFrag.inputs);
+  bool geometry = false;
+  for (const json& s : layout.at("stages")) geometry |= s.at("stage") == "geometry";
+  if (geometry) {
+    const Reflection glslGeom = reflect(dir / (material + ".glsl.geom.spv"));
+    const Reflection hlslGeom = reflect(dir / (material + ".hlsl.geom.spv"));
+    EXPECT_EQ(glslGeom.inputs, hlslGeom.inputs);
+    EXPECT_EQ(glslGeom.outputs, hlslGeom.outputs);
+    EXPECT_TRUE(glslGeom.ubos.empty() && hlslGeom.ubos.empty()) << "the geometry stage binds nothing";
+    EXPECT_EQ(glslVert.outputs, glslGeom.inputs);
+    EXPECT_EQ(glslGeom.outputs, glslFrag.inputs);
+    EXPECT_EQ(hlslGeom.outputs, hlslFrag.inputs);
+    expectMatchesLayout(glslGeom, layout, "geometry", "GLSL geometry");
+    expectMatchesLayout(hlslGeom, layout, "geometry", "HLSL geometry");
+  } else {
+    EXPECT_EQ(glslVert.outputs, glslFrag.inputs);
+    EXPECT_EQ(hlslVert.outputs, hlslFrag.inputs);
+  }
   expectMatchesLayout(glslVert, layout, "vertex", "GLSL vertex");
   expectMatchesLayout(hlslVert, layout, "vertex", "HLSL vertex");
   expectMatchesLayout(glslFrag, layout, "fragment", "GLSL fragment");

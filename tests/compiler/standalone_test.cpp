@@ -14,19 +14,35 @@ namespace {
 const char* const kSourceSuffixes[] = {"vert.glsl", "frag.glsl", "vs.hlsl", "ps.hlsl"};
 const char* const kSpirvSuffixes[] = {"glsl.vert.spv", "glsl.frag.spv", "hlsl.vert.spv", "hlsl.frag.spv"};
 
+// The -S name glslangValidator takes for a source of ours, and the .spv it then writes.
+std::string stageOfSource(const std::string& name) {
+  for (const auto& [suffix, stage] :
+       {std::pair{".vert.glsl", "vert"}, std::pair{".vs.hlsl", "vert"}, std::pair{".geom.glsl", "geom"},
+        std::pair{".gs.hlsl", "geom"}, std::pair{".comp.glsl", "comp"}, std::pair{".cs.hlsl", "comp"}})
+    if (name.ends_with(suffix)) return stage;
+  return "frag";
+}
+
+// The per-material stages other than vertex and fragment that `fenyx compile` wrote into dir.
+std::vector<fs::path> otherStageFiles(const fs::path& dir, const std::string& stem) {
+  std::vector<fs::path> files;
+  for (const char* suffix : {".geom.glsl", ".gs.hlsl", ".comp.glsl", ".cs.hlsl", ".glsl.geom.spv",
+                             ".hlsl.geom.spv", ".glsl.comp.spv", ".hlsl.comp.spv"})
+    if (fs::exists(dir / (stem + suffix))) files.push_back(dir / (stem + suffix));
+  return files;
+}
+
 // glslangValidator, run in a scratch directory (it writes vert.spv / frag.spv into its cwd).
 void expectStandaloneCompile(const fs::path& source, const fs::path& scratch) {
   const std::string name = source.filename().string();
   std::vector<std::string> argv{kGlslangValidator, "-V"};
-  if (name.ends_with(".hlsl")) {
-    argv.insert(argv.end(), {"-D", "-e", "main", "-S", name.ends_with(".vs.hlsl") ? "vert" : "frag"});
-  }
+  const std::string stage = stageOfSource(name);
+  if (name.ends_with(".hlsl")) argv.insert(argv.end(), {"-D", "-e", "main", "-S", stage});
   argv.push_back(source.string());
   const ProcessResult r = run(argv, scratch);
   EXPECT_EQ(r.exitCode, 0) << "glslangValidator rejects " << name << ":\n" << r.out << r.err;
   // It compiled to what the stage says.
-  const fs::path spv =
-      scratch / (name.ends_with(".vert.glsl") || name.ends_with(".vs.hlsl") ? "vert.spv" : "frag.spv");
+  const fs::path spv = scratch / (stage + ".spv");
   EXPECT_TRUE(fs::exists(spv)) << name;
   fs::remove(spv);
 }
@@ -36,6 +52,24 @@ void expectValid(const fs::path& spv) {
   EXPECT_GT(fs::file_size(spv), 20u) << spv;
   const ProcessResult r = run({kSpirvVal, "--target-env", "vulkan1.1", spv.string()});
   EXPECT_EQ(r.exitCode, 0) << "spirv-val rejects " << spv.filename() << ":\n" << r.out << r.err;
+}
+
+// Geometry and compute stages: each source standalone, each .spv valid, and the layout lists exactly
+// the stages whose files were written.
+void expectOtherStages(const fs::path& dir, const std::string& stem, const fs::path& scratch) {
+  const std::string layout = readFile(dir / (stem + ".layout.json"));
+  for (const char* stage : {"geometry", "compute"}) {
+    const bool listed = layout.find(std::string("\"stage\": \"") + stage + "\"") != std::string::npos;
+    const bool written =
+        fs::exists(dir / (stem + (std::string(stage) == "geometry" ? ".geom.glsl" : ".comp.glsl")));
+    EXPECT_EQ(listed, written) << stem << ": " << stage;
+  }
+  for (const fs::path& f : otherStageFiles(dir, stem)) {
+    if (f.extension() == ".spv")
+      expectValid(f);
+    else
+      expectStandaloneCompile(f, scratch);
+  }
 }
 
 std::string nameOf(const ::testing::TestParamInfo<fs::path>& info) {
@@ -112,6 +146,7 @@ TEST_P(StandaloneMaterial, DynamicSourcesAndSpirv) {
   expectStandaloneCompile(out / (stem + ".frag.glsl"), scratch.path());
   expectStandaloneCompile(out / (stem + ".ps.hlsl"), scratch.path());
   for (const char* suffix : kSpirvSuffixes) expectValid(out / (stem + "." + suffix));
+  expectOtherStages(out.path(), stem, scratch.path());
 }
 
 TEST_P(StandaloneScene, StaticSourcesAndSpirv) {
@@ -136,6 +171,7 @@ TEST_P(StandaloneScene, StaticSourcesAndSpirv) {
     }
   }
   for (const char* suffix : kSpirvSuffixes) expectValid(out / (material + "." + suffix));
+  expectOtherStages(out.path(), material, scratch.path());
   // The layout says which lights it was specialized to.
   const std::string layout = readFile(out / (material + ".layout.json"));
   EXPECT_NE(layout.find("\"mode\": \"static\""), std::string::npos) << layout;

@@ -85,10 +85,12 @@ std::string checkText(const std::string& text, const std::string& file, bool* ok
 }
 
 std::map<std::string, std::string> sourcesOf(const CompiledMaterial& m) {
-  return {{"vert.glsl", m.vertexGlsl},
-          {"frag.glsl", m.fragmentGlsl},
-          {"vs.hlsl", m.vertexHlsl},
-          {"ps.hlsl", m.fragmentHlsl}};
+  std::map<std::string, std::string> out;
+  for (const StageCode& c : stageCode(m)) {
+    const StageInfo& info = stageInfo(c.stage);
+    out[(c.language == Language::Glsl ? info.glslSource : info.hlslSource) + 1] = *c.source;  // no '.'
+  }
+  return out;
 }
 
 LightConfig dynamicLights(uint32_t maxLights) {

@@ -34,7 +34,7 @@ TEST(Batch, OutputIsTheSameForEveryJobCount) {
     ASSERT_EQ(r.exitCode, 0) << "-j " << jobs << ": " << r.err;
     EXPECT_EQ(r.err, "");
     std::map<std::string, std::string> files = readDir(out);
-    EXPECT_EQ(files.size(), graphs.size() * 9);
+    EXPECT_EQ(files.size(), testcommon::compileOutputCount(graphs));
     if (first.empty())
       first = files;
     else
@@ -46,6 +46,7 @@ TEST(Batch, FailingGraphsDoNotDisturbTheOthers) {
   TempDir dir;
   std::vector<std::string> graphs = writeGraphCopies(dir.path(), 1);
   writeFile(dir / "bad.json", "{\"fenyx\":1,\"nodes\":{\"a\":{\"op\":\"nope\"}},\"output\":\"a\"}");
+  const std::vector<std::string> goodGraphs = graphs;
   graphs.insert(graphs.begin() + 1, (dir / "bad.json").string());
   std::string reference;
   for (int jobs : {1, 4}) {
@@ -53,7 +54,7 @@ TEST(Batch, FailingGraphsDoNotDisturbTheOthers) {
     fs::create_directory(out);
     ChildResult r = run(compileArgs(graphs, out, jobs));
     EXPECT_EQ(r.exitCode, 1) << r.err;
-    EXPECT_EQ(readDir(out).size(), (graphs.size() - 1) * 9);
+    EXPECT_EQ(readDir(out).size(), testcommon::compileOutputCount(goodGraphs));
     if (reference.empty()) reference = r.err;
     EXPECT_EQ(r.err, reference) << "diagnostics in the same order for every -j";
   }
@@ -99,7 +100,7 @@ TEST(Batch, SigkillLeavesOnlyCompleteFiles) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   ASSERT_EQ(ref.exitCode, 0) << ref.err;
   const std::map<std::string, std::string> expected = readDir(refDir);
-  ASSERT_EQ(expected.size(), graphs.size() * 9);
+  ASSERT_EQ(expected.size(), testcommon::compileOutputCount(graphs));
   std::map<std::string, std::string> stale;
   for (const auto& [name, contents] : expected) stale[name] = "stale " + name + "\n";
 
