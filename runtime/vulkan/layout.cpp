@@ -37,7 +37,8 @@ namespace {
 // Reads one document, stopping at the first problem: the error names where it is.
 class Reader {
  public:
-  explicit Reader(std::string* error) : error_(error) {}
+  // A post-process's resources name the compute stage, a material's the vertex and fragment stages.
+  explicit Reader(std::string* error, bool compute = false) : error_(error), compute_(compute) {}
 
   bool fail(const std::string& pointer, const std::string& message) {
     *error_ = "layout " + (pointer.empty() ? std::string("/") : pointer) + ": " + message;
@@ -85,7 +86,7 @@ class Reader {
     return true;
   }
 
-  // "stages": ["vertex", "fragment"] -> StageBits; an empty array gives 0 (not bound).
+  // "stages": ["vertex", "fragment"] (or ["compute"]) -> StageBits; an empty array gives 0 (not bound).
   bool stages(const Json& object, const std::string& pointer, uint32_t* out) {
     auto it = object.find("stages");
     if (it == object.end() || !it->is_array())
@@ -93,12 +94,15 @@ class Reader {
     *out = 0;
     for (size_t i = 0; i < it->size(); ++i) {
       const Json& stage = (*it)[i];
-      if (stage == "vertex")
+      if (compute_ && stage == "compute")
+        *out |= kStageCompute;
+      else if (!compute_ && stage == "vertex")
         *out |= kStageVertex;
-      else if (stage == "fragment")
+      else if (!compute_ && stage == "fragment")
         *out |= kStageFragment;
       else
-        return fail(at(at(pointer, "stages"), i), "expected \"vertex\" or \"fragment\"");
+        return fail(at(at(pointer, "stages"), i),
+                    compute_ ? "expected \"compute\"" : "expected \"vertex\" or \"fragment\"");
     }
     return true;
   }
@@ -120,6 +124,7 @@ class Reader {
 
  private:
   std::string* error_;
+  bool compute_;
   std::map<uint32_t, std::string> bindings_;
 };
 
@@ -248,7 +253,7 @@ bool parseMember(Reader& r, const Json& member, const std::string& pointer, cons
   return true;
 }
 
-bool parseUniformBlocks(Reader& r, const Json& doc, MaterialLayout* out) {
+bool parseUniformBlocks(Reader& r, const Json& doc, std::vector<UniformBlock>* out) {
   const Json* blocks = nullptr;
   if (!r.array(doc, "uniform_blocks", "", &blocks)) return false;
   std::set<std::string> blockNames;
@@ -275,7 +280,7 @@ bool parseUniformBlocks(Reader& r, const Json& doc, MaterialLayout* out) {
         return r.fail(Reader::at(memberPointer, "name"), "member '" + member.name + "' appears twice");
       block.members.push_back(std::move(member));
     }
-    out->uniformBlocks.push_back(std::move(block));
+    out->push_back(std::move(block));
   }
   return true;
 }
@@ -335,9 +340,107 @@ bool parseLayout(const Json& document, MaterialLayout* out, std::string* error) 
   if (!document.is_object()) return r.fail("", "expected a JSON object");
   auto version = document.find("fenyx_layout");
   if (version == document.end() || *version != 1) return r.fail("/fenyx_layout", "expected the integer 1");
+  // Said plainly: its compute stage would otherwise be reported as an unknown material stage.
+  auto kind = document.find("kind");
+  if (kind != document.end() && *kind == "post_process")
+    return r.fail("/kind", "a post-process layout, not a material's (it belongs in DrawRequest::post)");
   return parseStages(r, document, out) && parseVertexInputs(r, document, out) &&
-         parseUniformBlocks(r, document, out) && parseTextures(r, document, out) &&
+         parseUniformBlocks(r, document, &out->uniformBlocks) && parseTextures(r, document, out) &&
          parseSamplers(r, document, out);
+}
+
+namespace {
+
+// "stages": exactly one compute stage, with the work group size the dispatch divides the image by.
+bool parseComputeStage(Reader& r, const Json& doc, PostProcessLayout* out) {
+  auto it = doc.find("stages");
+  if (it == doc.end() || !it->is_array()) return r.fail("/stages", "expected an array of shader stages");
+  if (it->size() != 1) return r.fail("/stages", "a post-process has exactly one stage, compute");
+  const Json& stage = (*it)[0];
+  const std::string pointer = "/stages/0";
+  std::string kind;
+  if (!stage.is_object()) return r.fail(pointer, "expected an object");
+  if (!r.string(stage, "stage", pointer, &kind) ||
+      !r.string(stage, "entry_point", pointer, &out->computeEntry))
+    return false;
+  if (kind != "compute")
+    return r.fail(Reader::at(pointer, "stage"), "expected \"compute\", got \"" + kind + "\"");
+  auto size = stage.find("local_size");
+  const std::string sizePointer = Reader::at(pointer, "local_size");
+  if (size == stage.end() || !size->is_array() || size->size() != 3)
+    return r.fail(sizePointer, "expected an array of 3 positive integers");
+  for (size_t i = 0; i < 3; ++i) {
+    const Json& n = (*size)[i];
+    bool positive = n.is_number_unsigned()  ? n.get<uint64_t>() >= 1 && n.get<uint64_t>() <= UINT32_MAX
+                    : n.is_number_integer() ? n.get<int64_t>() >= 1 && n.get<int64_t>() <= UINT32_MAX
+                                            : false;
+    if (!positive) return r.fail(Reader::at(sizePointer, i), "expected a positive integer");
+    out->localSize[i] = n.get<uint32_t>();
+  }
+  return true;
+}
+
+// The two storage images, by name: what each one is bound to is fixed by the renderer (source = the
+// rendered image, target = the image read back), so the access each may have is fixed too.
+bool parseStorageImages(Reader& r, const Json& doc, PostProcessLayout* out) {
+  const Json* images = nullptr;
+  if (!r.array(doc, "storage_images", "", &images)) return false;
+  bool haveSource = false, haveTarget = false;
+  for (size_t i = 0; i < images->size(); ++i) {
+    const Json& json = (*images)[i];
+    std::string pointer = Reader::at("/storage_images", i), format, access;
+    StorageImageBinding image;
+    if (!json.is_object()) return r.fail(pointer, "expected an object");
+    if (!r.string(json, "name", pointer, &image.name)) return false;
+    const bool source = image.name == "source";
+    if (!source && image.name != "target")
+      return r.fail(Reader::at(pointer, "name"), "unknown storage image '" + image.name +
+                                                     "' (a post-process reads 'source' and writes 'target')");
+    bool& have = source ? haveSource : haveTarget;
+    if (have) return r.fail(Reader::at(pointer, "name"), "storage image '" + image.name + "' appears twice");
+    have = true;
+    if (!r.stages(json, pointer, &image.stages) || !r.binding(json, pointer, image.stages, &image.binding) ||
+        !r.string(json, "format", pointer, &format) || !r.string(json, "access", pointer, &access))
+      return false;
+    if (format != "rgba8")
+      return r.fail(Reader::at(pointer, "format"), "unsupported format '" + format + "' (rgba8)");
+    const char* expected = source ? "read" : "write";
+    if (access != expected)
+      return r.fail(Reader::at(pointer, "access"), "storage image '" + image.name + "' must be \"" +
+                                                       expected + "\", got \"" + access + "\"");
+    (source ? out->source : out->target) = std::move(image);
+  }
+  if (!haveSource) return r.fail("/storage_images", "no 'source' storage image");
+  if (!haveTarget) return r.fail("/storage_images", "no 'target' storage image");
+  if (out->target.stages == 0)
+    return r.fail("/storage_images", "the 'target' storage image is used by no stage; it is the result");
+  return true;
+}
+
+// Nothing binds a post-process texture or sampler yet: refuse one rather than leave it unbound.
+bool noneOf(Reader& r, const Json& doc, const char* key) {
+  const Json* entries = nullptr;
+  if (!r.array(doc, key, "", &entries)) return false;
+  if (!entries->empty())
+    return r.fail(Reader::at("", key), std::string("a post-process cannot bind ") + key +
+                                           " (only its storage images and uniform blocks)");
+  return true;
+}
+
+}  // namespace
+
+bool parsePostProcessLayout(const Json& document, PostProcessLayout* out, std::string* error) {
+  Reader r(error, /*compute=*/true);
+  *out = PostProcessLayout{};
+  if (!document.is_object()) return r.fail("", "expected a JSON object");
+  auto version = document.find("fenyx_layout");
+  if (version == document.end() || *version != 1) return r.fail("/fenyx_layout", "expected the integer 1");
+  auto kind = document.find("kind");
+  if (kind == document.end() || *kind != "post_process")
+    return r.fail("/kind", "expected \"post_process\" (a post-process graph's layout)");
+  return parseComputeStage(r, document, out) && parseStorageImages(r, document, out) &&
+         parseUniformBlocks(r, document, &out->uniformBlocks) && noneOf(r, document, "textures") &&
+         noneOf(r, document, "samplers");
 }
 
 }  // namespace fenyx::vk

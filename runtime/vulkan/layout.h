@@ -1,6 +1,6 @@
 // The parts of a NAME.layout.json document (fenyx_layout 1) the renderer binds, parsed and checked
-// once so that the Vulkan code never meets a malformed value. Errors are one line:
-// "layout /json/pointer: message".
+// once so that the Vulkan code never meets a malformed value: a material's layout, and a
+// post-process graph's ("kind": "post_process"). Errors are one line: "layout /json/pointer: message".
 #pragma once
 
 #include <cstdint>
@@ -10,7 +10,8 @@
 
 namespace fenyx::vk {
 
-enum StageBits : uint32_t { kStageVertex = 1, kStageFragment = 2 };
+// A material's resources are seen by vertex and fragment stages, a post-process's by compute only.
+enum StageBits : uint32_t { kStageVertex = 1, kStageFragment = 2, kStageCompute = 4 };
 
 enum class MemberType { Float, Float2, Float3, Float4, Float4x4, Uint };
 
@@ -65,5 +66,25 @@ struct MaterialLayout {
 };
 
 bool parseLayout(const nlohmann::ordered_json& document, MaterialLayout* out, std::string* error);
+
+// A storage image of a post-process: "source" is the rendered colour target (read), "target" the
+// image of the same size the shader writes and the draw reads back. Both are rgba8.
+struct StorageImageBinding {
+  std::string name;
+  uint32_t binding = 0;
+  uint32_t stages = 0;  // kStageCompute, or 0 when the shader does not use it
+};
+
+struct PostProcessLayout {
+  std::string computeEntry;
+  uint32_t localSize[3] = {1, 1, 1};  // each at least 1
+  StorageImageBinding source, target;
+  std::vector<UniformBlock> uniformBlocks;  // members exactly as in a material layout
+};
+
+// The target must be bound (the draw reads it back); textures and samplers must be absent or empty
+// (nothing would bind them).
+bool parsePostProcessLayout(const nlohmann::ordered_json& document, PostProcessLayout* out,
+                            std::string* error);
 
 }  // namespace fenyx::vk

@@ -48,10 +48,15 @@ bool encode(const UniformMember& member, const std::string& key, double value, u
 
 bool fillUniformBlocks(const MaterialLayout& layout, const UniformValues& values,
                        std::vector<std::vector<uint8_t>>* blocks, std::string* error) {
+  return fillUniformBlocks(layout.uniformBlocks, values, blocks, error);
+}
+
+bool fillUniformBlocks(const std::vector<UniformBlock>& uniformBlocks, const UniformValues& values,
+                       std::vector<std::vector<uint8_t>>* blocks, std::string* error) {
   std::map<std::string, std::pair<size_t, const UniformMember*>> members;
-  std::vector<std::vector<uint8_t>> result(layout.uniformBlocks.size());
-  for (size_t b = 0; b < layout.uniformBlocks.size(); ++b) {
-    const UniformBlock& block = layout.uniformBlocks[b];
+  std::vector<std::vector<uint8_t>> result(uniformBlocks.size());
+  for (size_t b = 0; b < uniformBlocks.size(); ++b) {
+    const UniformBlock& block = uniformBlocks[b];
     result[b].assign(block.size, 0);
     for (const UniformMember& member : block.members) members[block.name + "." + member.name] = {b, &member};
   }

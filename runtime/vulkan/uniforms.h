@@ -19,5 +19,8 @@ using UniformValues = std::map<std::string, std::vector<double>>;
 // float range is an error naming the member; missing values stay zero.
 bool fillUniformBlocks(const MaterialLayout& layout, const UniformValues& values,
                        std::vector<std::vector<uint8_t>>* blocks, std::string* error);
+// The same for any list of blocks (a post-process layout's); (*blocks)[i] holds uniformBlocks[i].
+bool fillUniformBlocks(const std::vector<UniformBlock>& uniformBlocks, const UniformValues& values,
+                       std::vector<std::vector<uint8_t>>* blocks, std::string* error);
 
 }  // namespace fenyx::vk

@@ -175,5 +175,100 @@ TEST(Layout, SamplerForAnUnknownTexture) {
   EXPECT_EQ(parseError(document), "layout /samplers/0/texture: no texture named 'normalMap'");
 }
 
+std::string postError(const Json& document) {
+  PostProcessLayout layout;
+  std::string error;
+  EXPECT_FALSE(parsePostProcessLayout(document, &layout, &error));
+  return error;
+}
+
+TEST(PostProcessLayout, ParsesTheCompilersExample) {
+  PostProcessLayout layout;
+  std::string error;
+  ASSERT_TRUE(parsePostProcessLayout(test::postProcessLayout(), &layout, &error)) << error;
+  EXPECT_EQ(layout.computeEntry, "main");
+  EXPECT_EQ(layout.localSize[0], 8u);
+  EXPECT_EQ(layout.localSize[1], 8u);
+  EXPECT_EQ(layout.localSize[2], 1u);
+  EXPECT_EQ(layout.source.binding, 0u);
+  EXPECT_EQ(layout.source.stages, uint32_t(kStageCompute));
+  EXPECT_EQ(layout.target.binding, 1u);
+  ASSERT_EQ(layout.uniformBlocks.size(), 1u);
+  EXPECT_EQ(layout.uniformBlocks[0].stages, uint32_t(kStageCompute));
+  EXPECT_EQ(layout.uniformBlocks[0].binding, 2u);
+  ASSERT_EQ(layout.uniformBlocks[0].members.size(), 2u);
+  EXPECT_EQ(layout.uniformBlocks[0].members[1].offset, 16u);
+  EXPECT_EQ(layout.uniformBlocks[0].members[1].type, MemberType::Float4);
+}
+
+TEST(PostProcessLayout, WithoutUniformBlocks) {
+  Json document = test::postProcessLayout();
+  document.erase("uniform_blocks");
+  PostProcessLayout layout;
+  std::string error;
+  ASSERT_TRUE(parsePostProcessLayout(document, &layout, &error)) << error;
+  EXPECT_TRUE(layout.uniformBlocks.empty());
+}
+
+TEST(PostProcessLayout, KindAndStages) {
+  Json document = test::postProcessLayout();
+  document.erase("kind");
+  EXPECT_EQ(postError(document), "layout /kind: expected \"post_process\" (a post-process graph's layout)");
+  document = test::postProcessLayout();
+  document["stages"][0]["stage"] = "fragment";
+  EXPECT_EQ(postError(document), "layout /stages/0/stage: expected \"compute\", got \"fragment\"");
+  document = test::postProcessLayout();
+  document["stages"].push_back(document["stages"][0]);
+  EXPECT_EQ(postError(document), "layout /stages: a post-process has exactly one stage, compute");
+  document = test::postProcessLayout();
+  document["stages"][0].erase("local_size");
+  EXPECT_EQ(postError(document), "layout /stages/0/local_size: expected an array of 3 positive integers");
+  document = test::postProcessLayout();
+  document["stages"][0]["local_size"][2] = -1;
+  EXPECT_EQ(postError(document), "layout /stages/0/local_size/2: expected a positive integer");
+}
+
+TEST(PostProcessLayout, StorageImages) {
+  Json document = test::postProcessLayout();
+  document["storage_images"].erase(1);
+  EXPECT_EQ(postError(document), "layout /storage_images: no 'target' storage image");
+  document = test::postProcessLayout();
+  document["storage_images"][0]["access"] = "write";
+  EXPECT_EQ(postError(document),
+            "layout /storage_images/0/access: storage image 'source' must be \"read\", got \"write\"");
+  document = test::postProcessLayout();
+  document["storage_images"][1]["name"] = "history";
+  EXPECT_EQ(postError(document),
+            "layout /storage_images/1/name: unknown storage image 'history' (a post-process reads 'source' "
+            "and writes 'target')");
+  document = test::postProcessLayout();
+  document["storage_images"][1]["name"] = "source";
+  EXPECT_EQ(postError(document), "layout /storage_images/1/name: storage image 'source' appears twice");
+  document = test::postProcessLayout();
+  document["storage_images"][1]["stages"] = Json::array();
+  EXPECT_EQ(postError(document),
+            "layout /storage_images: the 'target' storage image is used by no stage; it is the result");
+  document = test::postProcessLayout();
+  document["storage_images"][1]["binding"] = 0;
+  EXPECT_EQ(postError(document),
+            "layout /storage_images/1/binding: binding 0 is already used by /storage_images/0");
+}
+
+TEST(PostProcessLayout, NoTexturesOrSamplers) {
+  Json document = test::postProcessLayout();
+  document["textures"].push_back(Json::parse(R"({"name": "lut", "set": 0, "binding": 3, "stages": []})"));
+  EXPECT_EQ(postError(document),
+            "layout /textures: a post-process cannot bind textures (only its storage images and uniform "
+            "blocks)");
+}
+
+TEST(PostProcessLayout, MaterialLayoutsStayVertexAndFragment) {
+  Json document = test::uniformColorLayout();
+  document["uniform_blocks"][0]["stages"][0] = "compute";
+  EXPECT_EQ(parseError(document), "layout /uniform_blocks/0/stages/0: expected \"vertex\" or \"fragment\"");
+  EXPECT_EQ(parseError(test::postProcessLayout()),
+            "layout /kind: a post-process layout, not a material's (it belongs in DrawRequest::post)");
+}
+
 }  // namespace
 }  // namespace fenyx::vk

@@ -160,6 +160,31 @@ Json texturedLayout() {
   return layout;
 }
 
+Json postProcessLayout() {
+  return Json::parse(R"({
+    "fenyx_layout": 1,
+    "kind": "post_process",
+    "material": "tonemap",
+    "stages": [ { "stage": "compute", "entry_point": "main", "local_size": [8, 8, 1],
+                  "glsl": "tonemap.comp.glsl", "hlsl": "tonemap.cs.hlsl",
+                  "spirv_glsl": "tonemap.glsl.comp.spv", "spirv_hlsl": "tonemap.hlsl.comp.spv" } ],
+    "storage_images": [
+      { "name": "source", "symbol": "sourceImage", "set": 0, "binding": 0, "hlsl_register": "u0",
+        "format": "rgba8", "access": "read", "stages": ["compute"] },
+      { "name": "target", "symbol": "targetImage", "set": 0, "binding": 1, "hlsl_register": "u1",
+        "format": "rgba8", "access": "write", "stages": ["compute"] }
+    ],
+    "uniform_blocks": [
+      { "name": "FenyxMaterial", "set": 0, "binding": 2, "hlsl_register": "b2", "size": 32,
+        "stages": ["compute"],
+        "members": [ { "name": "exposure", "symbol": "p_exposure", "type": "float", "offset": 0, "size": 4 },
+                     { "name": "tint", "symbol": "p_tint", "type": "float4", "offset": 16, "size": 16 } ] }
+    ],
+    "textures": [],
+    "samplers": []
+  })");
+}
+
 void addQuad(Mesh* mesh, float x0, float y0, float x1, float y1, float z, std::array<float, 3> normal,
              std::array<float, 2> uv0, std::array<float, 2> uv1) {
   uint32_t base = static_cast<uint32_t>(mesh->vertices.size());

@@ -49,6 +49,9 @@ Json quadLayout();  // stages + vertex inputs, no resources
 Json uniformColorLayout();
 Json probeLayout();
 Json texturedLayout();
+// A post-process layout as the compiler writes it (8x8 work groups; storage images source at 0 and
+// target at 1; FenyxMaterial at 2 with exposure at 0 and tint at 16).
+Json postProcessLayout();
 
 // An axis-aligned rectangle in clip space at depth z, uv from uv0 (at x0,y0) to uv1, one normal.
 void addQuad(Mesh* mesh, float x0, float y0, float x1, float y1, float z, std::array<float, 3> normal,
