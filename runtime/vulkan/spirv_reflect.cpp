@@ -9,7 +9,8 @@ namespace {
 constexpr uint32_t kMagic = 0x07230203;
 constexpr uint32_t kHeaderWords = 5;
 // Opcodes, decorations and enumerants from the SPIR-V specification.
-constexpr uint32_t kOpEntryPoint = 15, kOpDecorate = 71, kOpVariable = 59;
+constexpr uint32_t kOpEntryPoint = 15, kOpExecutionMode = 16, kOpDecorate = 71, kOpVariable = 59;
+constexpr uint32_t kExecutionModeLocalSize = 17;
 constexpr uint32_t kDecorationLocation = 30;
 constexpr uint32_t kStorageClassInput = 1;
 constexpr uint32_t kExecutionModelVertex = 0, kExecutionModelGeometry = 3, kExecutionModelFragment = 4,
@@ -49,9 +50,11 @@ bool reflectEntryPoint(const std::vector<uint32_t>& code, SpirvStage stage, cons
                          : stage == SpirvStage::Compute  ? kExecutionModelCompute
                                                          : kExecutionModelFragment;
   bool found = false;
+  uint32_t entryId = 0;
   std::vector<uint32_t> interface;
-  std::map<uint32_t, uint32_t> locations;  // id -> Location
-  std::set<uint32_t> inputs;               // ids of Input variables
+  std::map<uint32_t, std::array<uint32_t, 3>> localSizes;  // entry point id -> LocalSize
+  std::map<uint32_t, uint32_t> locations;                  // id -> Location
+  std::set<uint32_t> inputs;                               // ids of Input variables
   for (size_t at = kHeaderWords; at < code.size();) {
     uint32_t count = code[at] >> 16, opcode = code[at] & 0xffff;
     if (count == 0 || at + count > code.size()) {
@@ -65,8 +68,11 @@ bool reflectEntryPoint(const std::vector<uint32_t>& code, SpirvStage stage, cons
       size_t used = 0;
       if (literalString(operands + 2, operandCount - 2, &used) == name) {
         found = true;
+        entryId = operands[1];
         interface.assign(operands + 2 + used, operands + operandCount);
       }
+    } else if (opcode == kOpExecutionMode && operandCount >= 5 && operands[1] == kExecutionModeLocalSize) {
+      localSizes[operands[0]] = {operands[2], operands[3], operands[4]};
     } else if (opcode == kOpDecorate && operandCount >= 3 && operands[1] == kDecorationLocation) {
       locations[operands[0]] = operands[2];
     } else if (opcode == kOpVariable && operandCount >= 3 && operands[2] == kStorageClassInput) {
@@ -79,6 +85,8 @@ bool reflectEntryPoint(const std::vector<uint32_t>& code, SpirvStage stage, cons
     return false;
   }
   out->inputLocations.clear();
+  auto localSize = localSizes.find(entryId);
+  out->localSize = localSize != localSizes.end() ? localSize->second : std::array<uint32_t, 3>{0, 0, 0};
   for (uint32_t id : interface) {
     auto location = locations.find(id);
     if (inputs.count(id) && location != locations.end()) out->inputLocations.insert(location->second);
