@@ -7,6 +7,7 @@ add_library(fenyx_vulkan STATIC
   layout.cpp
   loader.cpp
   pipeline.cpp
+  post_process.cpp
   renderer.cpp
   spirv_reflect.cpp
   resources.cpp

@@ -200,12 +200,18 @@ bool createVulkanDevice(bool wantValidation, MessageLog* log, VulkanDevice* out,
   vkGetPhysicalDeviceQueueFamilyProperties(out->physical, &familyCount, nullptr);
   std::vector<VkQueueFamilyProperties> families(familyCount);
   vkGetPhysicalDeviceQueueFamilyProperties(out->physical, &familyCount, families.data());
+  // The first graphics family that also runs compute (one exists wherever a graphics family does,
+  // by the Vulkan spec), else the first graphics family: then only post-processes are refused.
   bool found = false;
-  for (uint32_t i = 0; i < familyCount && !found; ++i) {
-    if ((families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && families[i].queueCount > 0) {
+  for (uint32_t i = 0; i < familyCount; ++i) {
+    if (!(families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) || families[i].queueCount == 0) continue;
+    const bool compute = (families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) != 0;
+    if (!found || (compute && !out->computeQueue)) {
       out->queueFamily = i;
-      found = true;
+      out->computeQueue = compute;
     }
+    found = true;
+    if (compute) break;
   }
   if (!found) {
     *error = std::string("Vulkan device '") + out->properties.deviceName + "' has no graphics queue";
@@ -222,6 +228,10 @@ bool createVulkanDevice(bool wantValidation, MessageLog* log, VulkanDevice* out,
              "' lacks R8G8B8A8_UNORM colour/sampling or D32_SFLOAT depth support";
     return false;
   }
+  // Every Vulkan device supports this (a required format feature), so a draw checks it rather than
+  // device creation refusing the device.
+  out->storageColor =
+      formatSupports(out->physical, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT);
 
   float priority = 1.0f;
   VkDeviceQueueCreateInfo queueInfo{};

@@ -53,6 +53,10 @@ struct VulkanDevice {
   uint32_t queueFamily = 0;
   bool validation = false;
   bool geometryShader = false;  // the feature, enabled where the device has it
+  // What a post-process needs: the queue runs compute work, and R8G8B8A8_UNORM optimal-tiled
+  // images can be storage images (the colour target and the post-process target).
+  bool computeQueue = false;
+  bool storageColor = false;
 };
 
 // Fills *out, or returns false with a one-line *error. log receives validation messages.

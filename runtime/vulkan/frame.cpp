@@ -7,11 +7,12 @@
 namespace fenyx::vk {
 
 bool createRenderTarget(const VulkanDevice& gpu, VkRenderPass renderPass, uint32_t width, uint32_t height,
-                        RenderTarget* out, std::string* error) {
+                        VkImageUsageFlags extraColorUsage, RenderTarget* out, std::string* error) {
   VkDevice device = gpu.device.get();
-  if (!createDeviceImage(gpu, width, height, kColorFormat,
-                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                         VK_IMAGE_ASPECT_COLOR_BIT, &out->color, error) ||
+  if (!createDeviceImage(
+          gpu, width, height, kColorFormat,
+          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | extraColorUsage,
+          VK_IMAGE_ASPECT_COLOR_BIT, &out->color, error) ||
       !createDeviceImage(gpu, width, height, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                          VK_IMAGE_ASPECT_DEPTH_BIT, &out->depth, error) ||
       !createHostBuffer(gpu, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -96,12 +97,16 @@ void recordFrame(VkCommandBuffer cmd, VkRenderPass renderPass, const RenderTarge
 }
 
 void recordReadback(VkCommandBuffer cmd, const RenderTarget& target) {
+  recordReadback(cmd, target, target.color.image.get());
+}
+
+void recordReadback(VkCommandBuffer cmd, const RenderTarget& target, VkImage image) {
   VkBufferImageCopy region{};
   region.bufferRowLength = 0;  // tightly packed
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {target.width, target.height, 1};
-  vkCmdCopyImageToBuffer(cmd, target.color.image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                         target.readback.buffer.get(), 1, &region);
+  vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target.readback.buffer.get(), 1,
+                         &region);
   VkBufferMemoryBarrier barrier{};
   barrier.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
   barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;

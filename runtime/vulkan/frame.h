@@ -24,8 +24,10 @@ struct RenderTarget {
   uint32_t width = 0, height = 0;
 };
 
+// extraColorUsage: added to the colour image's usage (STORAGE when a post-process reads it); 0 keeps
+// the image exactly as a plain draw has it.
 bool createRenderTarget(const VulkanDevice& gpu, VkRenderPass renderPass, uint32_t width, uint32_t height,
-                        RenderTarget* out, std::string* error);
+                        VkImageUsageFlags extraColorUsage, RenderTarget* out, std::string* error);
 
 // A triangle list whose every index names a vertex; checked before anything is allocated.
 bool checkMesh(const Mesh& mesh, std::string* error);
@@ -44,6 +46,8 @@ void recordFrame(VkCommandBuffer cmd, VkRenderPass renderPass, const RenderTarge
 // The colour target (TRANSFER_SRC_OPTIMAL after the render pass) into the readback buffer, made
 // visible to the host.
 void recordReadback(VkCommandBuffer cmd, const RenderTarget& target);
+// The same from another image of the target's size in TRANSFER_SRC_OPTIMAL (a post-process result).
+void recordReadback(VkCommandBuffer cmd, const RenderTarget& target, VkImage image);
 
 void copyReadback(const RenderTarget& target, Image* out);
 

@@ -55,6 +55,7 @@
   X(vkCreatePipelineLayout)                   \
   X(vkDestroyPipelineLayout)                  \
   X(vkCreateGraphicsPipelines)                \
+  X(vkCreateComputePipelines)                 \
   X(vkDestroyPipeline)                        \
   X(vkCreateRenderPass)                       \
   X(vkDestroyRenderPass)                      \
@@ -84,6 +85,7 @@
   X(vkCmdBindVertexBuffers)                   \
   X(vkCmdBindIndexBuffer)                     \
   X(vkCmdDrawIndexed)                         \
+  X(vkCmdDispatch)                            \
   X(vkCmdPipelineBarrier)                     \
   X(vkCmdCopyBufferToImage)                   \
   X(vkCmdCopyImageToBuffer)

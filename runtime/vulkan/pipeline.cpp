@@ -16,24 +16,12 @@ VkShaderStageFlags stageFlags(uint32_t stages) {
   VkShaderStageFlags flags = 0;
   if (stages & kStageVertex) flags |= VK_SHADER_STAGE_VERTEX_BIT;
   if (stages & kStageFragment) flags |= VK_SHADER_STAGE_FRAGMENT_BIT;
+  if (stages & kStageCompute) flags |= VK_SHADER_STAGE_COMPUTE_BIT;
   return flags;
 }
 
 VkFormat attributeFormat(uint32_t components) {
   return components == 2 ? VK_FORMAT_R32G32_SFLOAT : VK_FORMAT_R32G32B32_SFLOAT;
-}
-
-bool createShaderModule(VkDevice device, const std::vector<uint32_t>& code, ShaderModuleHandle* out,
-                        std::string* error) {
-  VkShaderModuleCreateInfo info{};
-  info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
-  info.codeSize = code.size() * sizeof(uint32_t);
-  info.pCode = code.data();
-  VkShaderModule module = VK_NULL_HANDLE;
-  if (!check(vkCreateShaderModule(device, &info, nullptr, &module), "vkCreateShaderModule", error))
-    return false;
-  *out = ShaderModuleHandle(device, module);
-  return true;
 }
 
 // Attributes for the layout's vertex inputs that the shader reads. One it ignores is left out (Vulkan
@@ -75,6 +63,19 @@ std::vector<VkDescriptorSetLayoutBinding> setBindings(const MaterialLayout& layo
 }
 
 }  // namespace
+
+bool createShaderModule(VkDevice device, const std::vector<uint32_t>& code, ShaderModuleHandle* out,
+                        std::string* error) {
+  VkShaderModuleCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
+  info.codeSize = code.size() * sizeof(uint32_t);
+  info.pCode = code.data();
+  VkShaderModule module = VK_NULL_HANDLE;
+  if (!check(vkCreateShaderModule(device, &info, nullptr, &module), "vkCreateShaderModule", error))
+    return false;
+  *out = ShaderModuleHandle(device, module);
+  return true;
+}
 
 bool createRenderPass(VkDevice device, RenderPassHandle* out, std::string* error) {
   VkAttachmentDescription attachments[2]{};

@@ -27,6 +27,9 @@ struct GraphicsPipeline {
   std::vector<VkDescriptorSetLayoutBinding> bindings;  // what set 0 holds (stages 0 skipped)
 };
 
+bool createShaderModule(VkDevice device, const std::vector<uint32_t>& code, ShaderModuleHandle* out,
+                        std::string* error);
+
 bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRenderPass renderPass,
                             const MaterialLayout& layout, const std::vector<uint32_t>& vertexSpirv,
                             const std::vector<uint32_t>& fragmentSpirv,

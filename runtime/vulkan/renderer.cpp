@@ -9,6 +9,7 @@
 #include "frame.h"
 #include "layout.h"
 #include "pipeline.h"
+#include "post_process.h"
 #include "uniforms.h"
 #include "vk_check.h"
 
@@ -44,9 +45,10 @@ struct Context::Impl {
   bool init(const ContextOptions& options, std::string* error);
   bool checkRequest(const DrawRequest& request, std::string* error) const;
   bool checkGeometryStage(const DrawRequest& request, const MaterialLayout& layout, std::string* error) const;
+  // post is null without a post-process.
   bool drawChecked(const DrawRequest& request, const MaterialLayout& layout,
-                   const std::vector<std::vector<uint8_t>>& blocks, Image* out, std::string* error,
-                   Timings* timings);
+                   const std::vector<std::vector<uint8_t>>& blocks, const PostProcessPlan* post, Image* out,
+                   std::string* error, Timings* timings);
 };
 
 bool Context::Impl::init(const ContextOptions& options, std::string* error) {
@@ -125,8 +127,8 @@ bool Context::Impl::checkGeometryStage(const DrawRequest& request, const Materia
 }
 
 bool Context::Impl::drawChecked(const DrawRequest& request, const MaterialLayout& layout,
-                                const std::vector<std::vector<uint8_t>>& blocks, Image* out,
-                                std::string* error, Timings* timings) {
+                                const std::vector<std::vector<uint8_t>>& blocks, const PostProcessPlan* post,
+                                Image* out, std::string* error, Timings* timings) {
   Timings t;
   t.instanceMs = instanceMs;
 
@@ -136,16 +138,25 @@ bool Context::Impl::drawChecked(const DrawRequest& request, const MaterialLayout
                               *request.fragmentSpirv, request.geometrySpirv, request.width, request.height,
                               &pipeline, error))
     return false;
-  t.pipelineMs = millisecondsSince(start);
 
   // Declared after the pipeline, destroyed before it; all idle by then (every submit is waited for).
+  // The post-process goes first: its descriptor set points at the colour target's view.
   RenderTarget target;
   MeshBuffers mesh;
   Bindings bindings;
-  if (!createRenderTarget(gpu, renderPass.get(), request.width, request.height, &target, error) ||
+  PostProcess postProcess;
+  if (post && !createPostProcessPipeline(gpu, pipelineCache.get(), *post, &postProcess, error)) return false;
+  t.pipelineMs = millisecondsSince(start);
+
+  // Only a post-process reads the colour target as a storage image: a plain draw's stays as it was.
+  const VkImageUsageFlags extraColorUsage = post ? VK_IMAGE_USAGE_STORAGE_BIT : 0;
+  if (!createRenderTarget(gpu, renderPass.get(), request.width, request.height, extraColorUsage, &target,
+                          error) ||
       !createMeshBuffers(gpu, *request.mesh, &mesh, error) ||
       !createBindings(gpu, layout, blocks, request.textures, pipeline.setLayout.get(), pipeline.bindings,
-                      &bindings, error))
+                      &bindings, error) ||
+      (post && !createPostProcessResources(gpu, *post, target.color.view.get(), request.width, request.height,
+                                           &postProcess, error)))
     return false;
 
   if (!beginCommands(commandBuffer, error)) return false;
@@ -159,9 +170,17 @@ bool Context::Impl::drawChecked(const DrawRequest& request, const MaterialLayout
   if (!submitAndWait(gpu, commandBuffer, fence.get(), error)) return false;
   t.frameMs = millisecondsSince(start);
 
+  if (post) {
+    start = Clock::now();
+    if (!beginCommands(commandBuffer, error)) return false;
+    recordPostProcess(commandBuffer, target.color.image.get(), postProcess);
+    if (!submitAndWait(gpu, commandBuffer, fence.get(), error)) return false;
+    t.postMs = millisecondsSince(start);
+  }
+
   start = Clock::now();
   if (!beginCommands(commandBuffer, error)) return false;
-  recordReadback(commandBuffer, target);
+  recordReadback(commandBuffer, target, post ? postProcess.target.image.get() : target.color.image.get());
   if (!submitAndWait(gpu, commandBuffer, fence.get(), error)) return false;
   copyReadback(target, out);
   t.readbackMs = millisecondsSince(start);
@@ -199,6 +218,7 @@ bool Context::draw(const DrawRequest& request, Image* out, std::string* error, T
   std::string* err = error ? error : &scratch;
   MaterialLayout layout;
   std::vector<std::vector<uint8_t>> blocks;
+  PostProcessPlan post;
   if (!out) {
     *err = "draw needs an output image";
     return false;
@@ -206,11 +226,13 @@ bool Context::draw(const DrawRequest& request, Image* out, std::string* error, T
   if (!impl_->checkRequest(request, err) || !parseLayout(*request.layout, &layout, err) ||
       !impl_->checkGeometryStage(request, layout, err) ||
       !fillUniformBlocks(layout, request.uniforms, &blocks, err) ||
-      !checkTextures(layout, request.textures, maxImageDimension2D(), err))
+      !checkTextures(layout, request.textures, maxImageDimension2D(), err) ||
+      (request.post &&
+       !planPostProcess(impl_->gpu, *request.post, request.width, request.height, &post, err)))
     return false;
 
   Image result;  // *out is left untouched on failure
-  if (!impl_->drawChecked(request, layout, blocks, &result, err, timings)) {
+  if (!impl_->drawChecked(request, layout, blocks, request.post ? &post : nullptr, &result, err, timings)) {
     // A lost device reports itself through the fence; from then on every draw fails at once.
     if (vkGetFenceStatus(impl_->gpu.device.get(), impl_->fence.get()) == VK_ERROR_DEVICE_LOST)
       impl_->deviceLost = true;

@@ -1,6 +1,7 @@
 // fenyx::vk: a small headless Vulkan renderer on Mesa lavapipe. It draws one mesh with the SPIR-V
 // and the NAME.layout.json the compiler wrote, filling every buffer from the layout alone, and
-// reads the result back as an RGBA8 image. Create one Context per process and reuse it; a Context
+// reads the result back as an RGBA8 image, optionally after a compute post-process over it. Create
+// one Context per process and reuse it; a Context
 // is not thread-safe (draw from one thread at a time).
 #pragma once
 
@@ -25,8 +26,20 @@ struct ContextOptions {
 struct Timings {
   double instanceMs = 0;  // instance + device creation
   double pipelineMs = 0;  // shader modules, descriptor set layout, pipeline layout, graphics pipeline
+                          // (and the post-process's compute pipeline)
   double frameMs = 0;     // record + submit + wait of the render pass
-  double readbackMs = 0;  // copy of the colour target to a buffer + wait + copy into the Image
+  double postMs = 0;      // record + submit + wait of the post-process dispatch; 0 without one
+  double readbackMs = 0;  // copy of the colour target (or post-process target) to a buffer + wait +
+                          // copy into the Image
+};
+
+// A compute post-process run on the rendered image before readback: the compute SPIR-V of a
+// post-process graph and its NAME.layout.json ("kind": "post_process").
+struct PostProcessRequest {
+  const std::vector<uint32_t>* computeSpirv = nullptr;
+  const nlohmann::ordered_json* layout = nullptr;
+  std::map<std::string, std::vector<double>>
+      uniforms;  // "BlockName.memberName" -> values, as DrawRequest::uniforms
 };
 
 struct DrawRequest {
@@ -39,6 +52,9 @@ struct DrawRequest {
   const Mesh* mesh = nullptr;
   uint32_t width = 256, height = 256;
   std::array<float, 4> background{0, 0, 0, 1};
+  // The shader reads the rendered image ("source") and writes every pixel of a new image of the
+  // same size ("target"), which is what *out receives.
+  const PostProcessRequest* post = nullptr;  // null: no post-process
 };
 
 class Context {
