@@ -27,11 +27,13 @@ add_executable(vulkan_tests
   texture_test.cpp
   errors_test.cpp
   no_device_test.cpp
+  post_process_test.cpp
   ${shader_headers}
 )
 # The generated headers lack <cstdint>; test_support.cpp includes it through its own header first.
 target_include_directories(vulkan_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vulkan_tests PRIVATE fenyx_vulkan GTest::gtest ${CMAKE_DL_LIBS})
+# fenyx_compiler: post_process_test.cpp compiles its GLSL and HLSL compute shaders in-process.
+target_link_libraries(vulkan_tests PRIVATE fenyx_vulkan fenyx_compiler GTest::gtest ${CMAKE_DL_LIBS})
 
 # No LeakSanitizer suppressions: test_support.cpp keeps lavapipe loaded instead (see there).
 gtest_discover_tests(vulkan_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
