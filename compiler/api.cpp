@@ -137,6 +137,10 @@ struct LayoutReader {
     return *t;
   }
   static void stages(const Json& j, const std::string& where, bool& vertex, bool& fragment) {
+    bool compute = false;
+    stages(j, where, vertex, fragment, compute);
+  }
+  static void stages(const Json& j, const std::string& where, bool& vertex, bool& fragment, bool& compute) {
     const Json& s = at(j, "stages", where);
     if (!s.is_array()) throw std::runtime_error(where + "/stages: expected an array");
     for (const Json& e : s) {
@@ -144,6 +148,8 @@ struct LayoutReader {
         vertex = true;
       else if (e == "fragment")
         fragment = true;
+      else if (e == "compute")
+        compute = true;
       else
         throw std::runtime_error(where + "/stages: unknown stage");
     }
@@ -155,12 +161,14 @@ struct LayoutReader {
     if (at(j, "fenyx_layout", "") != 1)
       throw std::runtime_error("/fenyx_layout: unsupported version (expected 1)");
     out.material = str(j, "material", "");
-    const Json& lights = at(j, "lights", "");
-    if (str(lights, "mode", "/lights") == "dynamic") {
+    out.postProcess = j.contains("kind") && j.at("kind") == "post_process";
+    if (out.postProcess) {
+      // no lights: a post-process has none
+    } else if (const Json& lights = at(j, "lights", ""); str(lights, "mode", "/lights") == "dynamic") {
       out.lights = LightOptions::Dynamic(u32(lights, "max_lights", "/lights"));
     } else {
       std::vector<LightType> types;
-      for (const Json& t : at(lights, "types", "/lights")) {
+      for (const Json& t : at(at(j, "lights", ""), "types", "/lights")) {
         if (t == "directional")
           types.push_back(LightType::Directional);
         else if (t == "point")
@@ -180,6 +188,8 @@ struct LayoutReader {
         out.fragmentEntryPoint = str(s, "entry_point", "/stages");
       else if (stage == "geometry")
         out.geometryEntryPoint = str(s, "entry_point", "/stages");
+      else if (stage == "compute")
+        out.computeEntryPoint = str(s, "entry_point", "/stages");
     }
     for (const Json& v : at(j, "vertex_inputs", "")) {
       const std::string where = "/vertex_inputs";
@@ -194,7 +204,7 @@ struct LayoutReader {
       block.binding = u32(b, "binding", where);
       block.hlslRegister = b.value("hlsl_register", std::string());
       block.size = u32(b, "size", where);
-      stages(b, where, block.vertex, block.fragment);
+      stages(b, where, block.vertex, block.fragment, block.compute);
       for (const Json& m : at(b, "members", where)) {
         BlockMember member;
         member.name = str(m, "name", where);
@@ -313,11 +323,13 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
     ShaderPair& pair = glsl ? out.glsl : out.hlsl;
     ShaderStage& stage = c.stage == ::fenyx::Stage::Vertex     ? pair.vertex
                          : c.stage == ::fenyx::Stage::Geometry ? pair.geometry
+                         : c.stage == ::fenyx::Stage::Compute  ? pair.compute
                                                                : pair.fragment;
     stage.source = std::move(*c.source);
     stage.spirv = std::move(*c.spirv);
     stage.entryPoint = c.stage == ::fenyx::Stage::Vertex     ? out.layout.vertexEntryPoint
                        : c.stage == ::fenyx::Stage::Geometry ? out.layout.geometryEntryPoint
+                       : c.stage == ::fenyx::Stage::Compute  ? out.layout.computeEntryPoint
                                                              : out.layout.fragmentEntryPoint;
     stage.sourceFile = m.name + (glsl ? info.glslSource : info.hlslSource);
     stage.spirvFile = m.name + (glsl ? info.glslSpirv : info.hlslSpirv);
@@ -412,11 +424,11 @@ std::optional<MaterialLayout> parseLayout(std::string_view json, std::string* er
 std::vector<OutputFile> CompiledMaterial::files() const {
   std::vector<OutputFile> out;
   for (const ShaderPair* pair : {&glsl, &hlsl}) {
-    for (const ShaderStage* s : {&pair->vertex, &pair->geometry, &pair->fragment})
+    for (const ShaderStage* s : {&pair->vertex, &pair->geometry, &pair->fragment, &pair->compute})
       if (!s->sourceFile.empty()) out.push_back({s->sourceFile, s->source});
   }
   for (const ShaderPair* pair : {&glsl, &hlsl}) {
-    for (const ShaderStage* s : {&pair->vertex, &pair->geometry, &pair->fragment})
+    for (const ShaderStage* s : {&pair->vertex, &pair->geometry, &pair->fragment, &pair->compute})
       if (!s->spirvFile.empty() && !s->spirv.empty()) out.push_back({s->spirvFile, spirvBytes(s->spirv)});
   }
   out.push_back({name + ".layout.json", layoutJson});

@@ -38,6 +38,9 @@ Op primitiveOp(const std::string& name) {
       {"interpolated_normal", Op::InterpolatedNormal},
       {"face_normal", Op::FaceNormal},
       {"barycentric", Op::Barycentric},
+      {"pixel_coord", Op::PixelCoord},
+      {"image_size", Op::ImageSize},
+      {"image_sample", Op::ImageSample},
       {"eye_position", Op::EyePosition},
       {"ambient_light", Op::AmbientLight},
       {"light_field", Op::LightField},
@@ -286,6 +289,7 @@ ir::Module buildIr(const GraphDoc& graph, const GraphTyping& typing) {
   Builder builder(graph, m);
   m.output = builder.instantiate(graph, typing, nullptr, {}, 0, -1, "");
   m.outputIsSurface = typing.outputType == Type::Surface;
+  m.postProcess = graph.kind == GraphKind::PostProcess;
   return m;
 }
 

@@ -68,6 +68,8 @@ std::vector<StageCode> stageCode(CompiledMaterial& m) {
                          glsl ? &m.glslFragmentSpirv : &m.hlslFragmentSpirv});
           break;
         case Stage::Compute:
+          out.push_back({stage, language, glsl ? &m.computeGlsl : &m.computeHlsl,
+                         glsl ? &m.glslComputeSpirv : &m.hlslComputeSpirv});
           break;
       }
     }
@@ -110,6 +112,9 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
         break;
       case Stage::Geometry:
         printed.push_back(printGeometryStage(out.layout, c.language));
+        break;
+      case Stage::Compute:
+        printed.push_back(printComputeStage(out.optimized, out.layout, c.language));
         break;
       default:
         printed.push_back(printFragmentStage(out.optimized, out.layout, c.language));

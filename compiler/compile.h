@@ -37,6 +37,9 @@ struct CompiledMaterial {
   std::vector<uint32_t> glslVertexSpirv, glslFragmentSpirv, hlslVertexSpirv, hlslFragmentSpirv;
   std::string geometryGlsl, geometryHlsl;  // empty when the layout has no geometry stage
   std::vector<uint32_t> glslGeometrySpirv, hlslGeometrySpirv;
+  // A post-process graph has only these (and the vertex and fragment members stay empty).
+  std::string computeGlsl, computeHlsl;
+  std::vector<uint32_t> glslComputeSpirv, hlslComputeSpirv;
   ir::Module optimized;
 };
 

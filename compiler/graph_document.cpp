@@ -451,15 +451,26 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
   }
   for (const auto& [key, value] : root.members) {
     (void)value;
-    if (key != "fenyx" && key != "name" && key != "nodes" && key != "output" && !isReservedField(key))
-      diags.error(path, jsonPointerAppend("", key),
-                  "unknown field '" + key + "' (fields: fenyx, name, nodes, output, comment, description)");
+    if (key != "fenyx" && key != "name" && key != "kind" && key != "nodes" && key != "output" &&
+        !isReservedField(key))
+      diags.error(
+          path, jsonPointerAppend("", key),
+          "unknown field '" + key + "' (fields: fenyx, name, kind, nodes, output, comment, description)");
   }
   const JsonValue* version = root.find("fenyx");
   if (!version) {
     diags.error(path, "/fenyx", "missing 'fenyx': 1 (the format version)");
   } else if (!version->isNumber() || !version->isInteger || version->number != 1) {
     diags.error(path, "/fenyx", "unsupported format version (expected the integer 1)");
+  }
+  if (const JsonValue* kind = root.find("kind")) {
+    std::string k;
+    if (readString(*kind, "/kind", path, k, diags)) {
+      if (k == "post_process")
+        graph.kind = GraphKind::PostProcess;
+      else if (k != "material")
+        diags.error(path, "/kind", "unknown kind '" + k + "' (kinds: material, post_process)");
+    }
   }
   if (const JsonValue* name = root.find("name")) {
     if (readString(*name, "/name", path, graph.name, diags) && !isIdentifier(graph.name))

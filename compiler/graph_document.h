@@ -41,8 +41,13 @@ struct NodeDoc {
   const InputValue* input(const std::string& port) const;
 };
 
+// What a graph describes: a material (shades a surface), or a post-process (shades the pixels of a
+// rendered image, in a compute stage).
+enum class GraphKind { Material, PostProcess };
+
 struct GraphDoc {
   std::string file;  // as the user named it, for diagnostics
+  GraphKind kind = GraphKind::Material;
   std::string directory;
   std::string name;
   std::vector<NodeDoc> nodes;  // in document order

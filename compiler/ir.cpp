@@ -13,6 +13,8 @@ std::string_view opName(Op op) {
                                                 "interpolated_normal",
                                                 "face_normal",
                                                 "barycentric",
+                                                "pixel_coord",
+                                                "image_size",
                                                 "eye_position",
                                                 "ambient_light",
                                                 "light_field",
@@ -48,6 +50,7 @@ std::string_view opName(Op op) {
                                                 "swizzle",
                                                 "combine",
                                                 "sample",
+                                                "image_sample",
                                                 "light_sum"};
   static_assert(std::size(kNames) == size_t(Op::Count_));
   return kNames[size_t(op)];

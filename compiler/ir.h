@@ -27,6 +27,8 @@ enum class Op : uint8_t {
   InterpolatedNormal,  // the interpolated world normal, not renormalized
   FaceNormal,          // the triangle's unit world normal (a geometry stage computes it)
   Barycentric,         // the pixel's barycentric coordinates in its triangle (geometry stage)
+  PixelCoord,          // post-process: the pixel's centre in pixels
+  ImageSize,           // post-process: the image's size in pixels
   EyePosition,
   AmbientLight,
   LightField,    // index: field of the light being summed (inside a light_sum block)
@@ -60,11 +62,12 @@ enum class Op : uint8_t {
   Clamp,
   Lerp,
   Smoothstep,
-  Select,    // args: bool condition, a (if true), b
-  Swizzle,   // index: the components, 2 bits each; field: their count
-  Combine,   // args concatenated
-  Sample,    // args: texture, uv
-  LightSum,  // args[0]: the per-light value in block `index`; the sum over all lights
+  Select,       // args: bool condition, a (if true), b
+  Swizzle,      // index: the components, 2 bits each; field: their count
+  Combine,      // args concatenated
+  Sample,       // args: texture, uv
+  ImageSample,  // post-process: args[0] a float2 offset in pixels; the rendered image there
+  LightSum,     // args[0]: the per-light value in block `index`; the sum over all lights
   Count_
 };
 
@@ -113,6 +116,7 @@ struct Module {
   std::vector<Parameter> parameters;  // in document order
   ValueId output = kNone;             // a float4
   bool outputIsSurface = false;
+  bool postProcess = false;  // a post-process graph: compiled to a compute stage
 
   ValueId emit(Inst inst, uint32_t block);
   const Inst& at(ValueId v) const { return insts[v]; }

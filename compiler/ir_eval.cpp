@@ -35,6 +35,9 @@ bool isPure(Op op) {
     case Op::InterpolatedNormal:
     case Op::FaceNormal:
     case Op::Barycentric:
+    case Op::PixelCoord:
+    case Op::ImageSize:
+    case Op::ImageSample:
     case Op::EyePosition:
     case Op::AmbientLight:
     case Op::LightField:

@@ -65,6 +65,7 @@ const StageInfo& stageInfo(Stage stage) {
 }
 
 std::vector<Stage> Layout::stages() const {
+  if (postProcess) return {Stage::Compute};
   if (geometry) return {Stage::Vertex, Stage::Geometry, Stage::Fragment};
   return {Stage::Vertex, Stage::Fragment};
 }
@@ -131,6 +132,24 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights) {
         break;
     }
   }
+  if (m.postProcess) {
+    // set 0, bindings 0 and 1: the rendered image and the image written; binding 2: the parameters.
+    layout.postProcess = true;
+    layout.storageImages = {{"source", "sourceImage", 0, 0, 0, false},
+                            {"target", "targetImage", 0, 1, 1, true}};
+    UniformBlock material;
+    material.name = kMaterialBlock;
+    material.binding = 2;
+    material.hlslRegister = 2;
+    BlockBuilder mb(material);
+    for (size_t i = 0; i < m.parameters.size(); ++i) {
+      mb.add(m.parameters[i].name, parameterSymbol(m.parameters[i].name),
+             std::string(typeName(m.parameters[i].type)));
+      material.compute |= parameterUsed[i];
+    }
+    if (!material.members.empty()) layout.blocks.push_back(material);
+    return layout;
+  }
   // set 0, binding 0: per-draw transforms and scene values (vertex; fragment where it reads them).
   UniformBlock frame;
   frame.name = kFrameBlock;
@@ -194,16 +213,20 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights) {
 
 std::string layoutJson(const Layout& layout, const std::string& name) {
   using nlohmann::ordered_json;
-  auto stages = [](bool vertex, bool fragment) {
+  auto stages = [](bool vertex, bool fragment, bool compute = false) {
     ordered_json s = ordered_json::array();
     if (vertex) s.push_back("vertex");
     if (fragment) s.push_back("fragment");
+    if (compute) s.push_back("compute");
     return s;
   };
   ordered_json j;
   j["fenyx_layout"] = 1;
+  j["kind"] = layout.postProcess ? "post_process" : "material";
   j["material"] = layout.material;
-  if (layout.lights.dynamic) {
+  if (layout.postProcess) {
+    // no lights
+  } else if (layout.lights.dynamic) {
     j["lights"] = {{"mode", "dynamic"}, {"max_lights", layout.lights.maxLights}};
   } else {
     ordered_json types = ordered_json::array();
@@ -214,18 +237,22 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
   ordered_json stageList = ordered_json::array();
   for (Stage stage : layout.stages()) {
     const StageInfo& info = stageInfo(stage);
-    stageList.push_back({{"stage", info.name},
-                         {"entry_point", "main"},
-                         {"glsl", name + info.glslSource},
-                         {"hlsl", name + info.hlslSource},
-                         {"spirv_glsl", name + info.glslSpirv},
-                         {"spirv_hlsl", name + info.hlslSpirv}});
+    ordered_json s = {{"stage", info.name}, {"entry_point", "main"}};
+    if (stage == Stage::Compute) s["local_size"] = {kPostLocalSize, kPostLocalSize, 1};
+    s["glsl"] = name + info.glslSource;
+    s["hlsl"] = name + info.hlslSource;
+    s["spirv_glsl"] = name + info.glslSpirv;
+    s["spirv_hlsl"] = name + info.hlslSpirv;
+    stageList.push_back(s);
   }
   j["stages"] = stageList;
-  j["vertex_inputs"] = ordered_json::array(
-      {{{"name", "position"}, {"location", 0}, {"type", "float3"}, {"semantic", "POSITION"}},
-       {{"name", "normal"}, {"location", 1}, {"type", "float3"}, {"semantic", "NORMAL"}},
-       {{"name", "uv"}, {"location", 2}, {"type", "float2"}, {"semantic", "TEXCOORD0"}}});
+  j["vertex_inputs"] =
+      layout.postProcess
+          ? ordered_json::array()
+          : ordered_json::array(
+                {{{"name", "position"}, {"location", 0}, {"type", "float3"}, {"semantic", "POSITION"}},
+                 {{"name", "normal"}, {"location", 1}, {"type", "float3"}, {"semantic", "NORMAL"}},
+                 {{"name", "uv"}, {"location", 2}, {"type", "float2"}, {"semantic", "TEXCOORD0"}}});
   ordered_json varyings = ordered_json::array();
   const char* varyingNames[] = {"worldPosition", "worldNormal", "uv", "faceNormal", "barycentric"};
   const char* varyingTypes[] = {"float3", "float3", "float2", "float3", "float3"};
@@ -262,10 +289,23 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
                       {"binding", b.binding},
                       {"hlsl_register", "b" + std::to_string(b.hlslRegister)},
                       {"size", b.size},
-                      {"stages", stages(b.vertex, b.fragment)},
+                      {"stages", stages(b.vertex, b.fragment, b.compute)},
                       {"members", members}});
   }
   j["uniform_blocks"] = blocks;
+  if (layout.postProcess) {
+    ordered_json images = ordered_json::array();
+    for (const StorageImage& s : layout.storageImages)
+      images.push_back({{"name", s.name},
+                        {"symbol", s.symbol},
+                        {"set", s.set},
+                        {"binding", s.binding},
+                        {"hlsl_register", "u" + std::to_string(s.hlslRegister)},
+                        {"format", "rgba8"},
+                        {"access", s.write ? "write" : "read"},
+                        {"stages", stages(false, false, true)}});
+    j["storage_images"] = images;
+  }
   ordered_json textures = ordered_json::array(), samplers = ordered_json::array();
   for (const TextureBinding& t : layout.textures) {
     ordered_json tj = {{"name", t.name},

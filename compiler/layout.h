@@ -41,7 +41,19 @@ struct UniformBlock {
   uint32_t size = 0;
   std::vector<BlockMember> members;
   bool vertex = false, fragment = false;  // the stages that declare it
+  bool compute = false;                   // post-process graphs
 };
+
+// A post-process's images: the rendered image it reads and the one it writes (rgba8 storage images).
+struct StorageImage {
+  std::string name, symbol;
+  uint32_t set = 0, binding = 0;
+  uint32_t hlslRegister = 0;  // u<N>
+  bool write = false;         // false: read only
+};
+
+// The compute stage's workgroup: 8 x 8 pixels.
+inline constexpr uint32_t kPostLocalSize = 8;
 
 struct TextureBinding {
   std::string name;  // the parameter's name
@@ -79,6 +91,9 @@ struct Layout {
   // The stages in pipeline order.
   std::vector<Stage> stages() const;
   std::vector<TextureBinding> textures;
+  // A post-process graph: one compute stage, no varyings, no frame or light blocks.
+  bool postProcess = false;
+  std::vector<StorageImage> storageImages;
 
   const UniformBlock* block(const std::string& name) const;
 };

@@ -119,6 +119,16 @@ std::unique_ptr<NodeLibrary> NodeLibrary::fromJson(const std::string& text, std:
     op->internal = internal && internal->boolean;
     const JsonValue* perLight = def.find("per_light");
     op->perLight = perLight && perLight->boolean;
+    if (const JsonValue* domain = def.find("domain")) {
+      if (domain->isString() && domain->string == "surface")
+        op->domain = OpDomain::Surface;
+      else if (domain->isString() && domain->string == "post_process")
+        op->domain = OpDomain::PostProcess;
+      else {
+        error = "op '" + name + "' has an unknown domain (domains: surface, post_process)";
+        return nullptr;
+      }
+    }
     const JsonValue* inputs = def.find("inputs");
     const JsonValue* output = def.find("output");
     if (!inputs || !inputs->isObject() || !output || !output->isString() ||
@@ -207,6 +217,15 @@ std::unique_ptr<NodeLibrary> NodeLibrary::fromJson(const std::string& text, std:
     return op.perLight;
   };
   for (auto& [name, op] : lib->ops_) resolvePerLight(*op);
+  // Pass 4: a compound has the domain of the ops of its body (phong reads the surface).
+  std::function<OpDomain(const OpDef&)> domainOf = [&](const OpDef& op) -> OpDomain {
+    if (op.primitive || !op.body) return op.domain;
+    for (const NodeDoc& n : op.body->nodes)
+      if (n.def && n.def != &op)
+        if (const OpDomain d = domainOf(*n.def); d != OpDomain::Any) return d;
+    return OpDomain::Any;
+  };
+  for (auto& [name, op] : lib->ops_) op->domain = domainOf(*op);
   return lib;
 }
 

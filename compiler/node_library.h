@@ -45,8 +45,13 @@ enum class OutputRule {
   LightField,  // the type of the `field` it reads
 };
 
+// Where an op can be evaluated: anywhere, only on a surface (a material's fragment: interpolated
+// varyings, lights), or only in a post-process (a pixel of the rendered image).
+enum class OpDomain { Any, Surface, PostProcess };
+
 struct OpDef {
   std::string name;
+  OpDomain domain = OpDomain::Any;  // compounds: the domain of the ops their body uses
   bool primitive = false;
   bool internal = false;  // only the stdlib may use it
   bool perLight = false;  // its value differs per light (it must end up inside a light_sum)

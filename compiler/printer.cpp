@@ -156,7 +156,55 @@ class FragmentPrinter {
   FragmentPrinter(const ir::Module& m, const Layout& layout, Language language)
       : m_(m), layout_(layout), syntax_(Syntax::of(language)), names_(m.insts.size()) {}
 
+  // A post-process graph: a compute stage that shades one pixel of the rendered image per invocation.
+  PrintedSource printCompute() {
+    const Language lang = syntax_.language;
+    const bool glsl = lang == Language::Glsl;
+    header(w_, layout_.material, lang, "Compute");
+    const std::string n = std::to_string(kPostLocalSize);
+    if (glsl) w_.line("layout(local_size_x = " + n + ", local_size_y = " + n + ", local_size_z = 1) in;");
+    for (const StorageImage& s : layout_.storageImages) {
+      if (glsl)
+        w_.line("layout(set = " + std::to_string(s.set) + ", binding = " + std::to_string(s.binding) +
+                ", rgba8) uniform " + (s.write ? "writeonly" : "readonly") + " image2D " + s.symbol + ";");
+      else
+        w_.line("[[vk::binding(" + std::to_string(s.binding) + ", " + std::to_string(s.set) +
+                ")]] [[spv::format_rgba8]] RWTexture2D<float4> " + s.symbol + " : register(u" +
+                std::to_string(s.hlslRegister) + ");");
+    }
+    w_.line();
+    for (const UniformBlock& b : layout_.blocks)
+      if (b.compute) {
+        declareBlock(w_, b, lang);
+        w_.line();
+      }
+    if (glsl) {
+      w_.line("void main() {");
+      w_.indent();
+      w_.line("ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);");
+      w_.line("ivec2 size = imageSize(sourceImage);");
+    } else {
+      w_.line("[numthreads(" + n + ", " + n + ", 1)]");
+      w_.line("void main(uint3 dispatchThread : SV_DispatchThreadID) {");
+      w_.indent();
+      w_.line("int2 pixel = int2(dispatchThread.xy);");
+      w_.line("uint width, height;");
+      w_.line("sourceImage.GetDimensions(width, height);");
+      w_.line("int2 size = int2(width, height);");
+    }
+    w_.line("// The dispatch covers the image in " + n + " x " + n +
+            " groups: invocations past its edge have no pixel.");
+    w_.line("if (pixel.x >= size.x || pixel.y >= size.y) return;");
+    printBlock(0, nullptr);
+    w_.line(glsl ? "imageStore(targetImage, pixel, " + expr(m_.output) + ");"
+                 : "targetImage[pixel] = " + expr(m_.output) + ";");
+    w_.dedent();
+    w_.line("}");
+    return w_.take();
+  }
+
   PrintedSource print() {
+    if (m_.postProcess) return printCompute();
     const Language lang = syntax_.language;
     header(w_, layout_.material, lang, "Fragment");
     for (const UniformBlock& b : layout_.blocks)
@@ -266,6 +314,8 @@ class FragmentPrinter {
       case ir::Op::InterpolatedNormal:
       case ir::Op::FaceNormal:
       case ir::Op::Barycentric:
+      case ir::Op::PixelCoord:
+      case ir::Op::ImageSize:
       case ir::Op::EyePosition:
       case ir::Op::AmbientLight:
       case ir::Op::LightField:
@@ -298,6 +348,10 @@ class FragmentPrinter {
         return input(kFaceNormalVarying);
       case ir::Op::Barycentric:
         return input(kBarycentricVarying);
+      case ir::Op::PixelCoord:
+        return syntax_.language == Language::Glsl ? "(vec2(pixel) + 0.5)" : "(float2(pixel) + 0.5)";
+      case ir::Op::ImageSize:
+        return syntax_.language == Language::Glsl ? "vec2(size)" : "float2(size)";
       case ir::Op::EyePosition:
         return "eyePosition";
       case ir::Op::AmbientLight:
@@ -464,6 +518,23 @@ class FragmentPrinter {
       }
       case Op::Combine:
         return call(syntax_.typeName(inst.type).c_str(), inst);
+      case Op::ImageSample: {
+        // The nearest pixel to pixel + offset, clamped to the image: floor(offset + 0.5) rounds
+        // halves up, the same on every backend.
+        const bool glsl = syntax_.language == Language::Glsl;
+        const ir::Inst& offset = m_.insts[inst.args[0]];
+        std::string shift =
+            std::string(glsl ? "ivec2(floor(" : "int2(floor(") + expr(inst.args[0]) + " + 0.5))";
+        if (offset.op == ir::Op::Constant && std::isfinite(offset.value[0]) &&
+            std::isfinite(offset.value[1]) && std::abs(offset.value[0]) < 1e6 &&
+            std::abs(offset.value[1]) < 1e6)  // rounded here
+          shift = std::string(glsl ? "ivec2(" : "int2(") +
+                  std::to_string(long(std::floor(offset.value[0] + 0.5))) + ", " +
+                  std::to_string(long(std::floor(offset.value[1] + 0.5))) + ")";
+        const std::string at =
+            "clamp(pixel + " + shift + ", " + (glsl ? "ivec2(0)" : "int2(0, 0)") + ", size - 1)";
+        return glsl ? "imageLoad(sourceImage, " + at + ")" : "sourceImage[" + at + "]";
+      }
       case Op::Sample: {
         const ir::Inst& t = m_.insts[inst.args[0]];
         const std::string symbol = parameterSymbol(m_.parameters[t.index].name);
@@ -625,6 +696,10 @@ PrintedSource printGeometryStage(const Layout& layout, Language language) {
   w.dedent();
   w.line("}");
   return w.take();
+}
+
+PrintedSource printComputeStage(const ir::Module& m, const Layout& layout, Language language) {
+  return FragmentPrinter(m, layout, language).print();
 }
 
 PrintedSource printFragmentStage(const ir::Module& m, const Layout& layout, Language language) {

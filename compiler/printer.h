@@ -22,6 +22,8 @@ struct PrintedSource {
 };
 
 PrintedSource printVertexStage(const Layout& layout, Language language);
+// Only for a post-process module (Module::postProcess): a compute stage, one invocation per pixel.
+PrintedSource printComputeStage(const ir::Module& m, const Layout& layout, Language language);
 // Only for a layout with `geometry` set.
 PrintedSource printGeometryStage(const Layout& layout, Language language);
 PrintedSource printFragmentStage(const ir::Module& m, const Layout& layout, Language language);

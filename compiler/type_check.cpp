@@ -246,6 +246,24 @@ class Checker {
   const OpDef* compound_;
 };
 
+// An op of the wrong domain for the graph's kind (formats: post-process graphs): a material has no
+// rendered image to read, a post-process no surface.
+void checkDomain(const GraphDoc& graph, const NodeDoc& n, const NodeTyping& typed, DiagnosticList& diags) {
+  const bool post = graph.kind == GraphKind::PostProcess;
+  if (post && n.op == "parameter" && typed.ok && typed.result == Type::Texture2D)
+    diags.error(graph.file, n.pointer, "a post-process graph cannot have texture parameters yet");
+  if (!n.def) return;  // parameter and constant
+  if (!post && n.def->domain == OpDomain::PostProcess)
+    diags.error(
+        graph.file, n.pointer,
+        "'" + n.op +
+            "' reads the rendered image: only a post-process graph (\"kind\": \"post_process\") has one");
+  if (post && n.def->domain == OpDomain::Surface)
+    diags.error(
+        graph.file, n.pointer,
+        "'" + n.op + "' reads a surface (its varyings or lights), which a post-process graph does not have");
+}
+
 }  // namespace
 
 std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diags, const OpDef* compound) {
@@ -258,6 +276,7 @@ std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diag
   for (int i : result.order) {
     Checker checker(graph, perNode[i], compound);
     result.nodes[i] = checker.check(graph.nodes[i], result.nodes);
+    if (!compound) checkDomain(graph, graph.nodes[i], result.nodes[i], perNode[i]);
   }
   for (const DiagnosticList& d : perNode) diags.append(d);
   // Per-light values: light_sum ends them.
@@ -293,7 +312,11 @@ std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diag
                     "'" + n.op + "' is a per-light op: it can only be used inside a light_sum");
     }
     const NodeTyping& out = result.nodes[graph.output.node];
-    if (out.ok && out.result != Type::Surface && out.result != Type::Float4)
+    if (graph.kind == GraphKind::PostProcess && out.ok && out.result != Type::Float4)
+      diags.error(graph.file, graph.output.pointer,
+                  "a post-process graph's output is a float4 colour, got " + typeText(out.result) +
+                      " from node '" + graph.nodes[graph.output.node].id + "'");
+    else if (out.ok && out.result != Type::Surface && out.result != Type::Float4)
       diags.error(graph.file, graph.output.pointer,
                   "expected a surface or a float4, got " + typeText(out.result) + " from node '" +
                       graph.nodes[graph.output.node].id + "'");

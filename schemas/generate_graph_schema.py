@@ -178,6 +178,9 @@ def build(nodes):
             "fenyx": {"const": 1, "description": "the format version: the integer 1"},
             "name": {"type": "string", "pattern": IDENTIFIER,
                      "description": "the material's name (default: the file's stem); names the output files"},
+            "kind": {"enum": ["material", "post_process"],
+                     "description": "material (default): shades a surface; post_process: shades each pixel of "
+                                    "the rendered image in a compute stage"},
             "nodes": {"type": "object", "propertyNames": {"pattern": IDENTIFIER},
                       "additionalProperties": {"$ref": "#/definitions/node"},
                       "description": "node id -> node"},

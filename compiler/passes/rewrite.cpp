@@ -8,6 +8,7 @@ Rewrite::Rewrite(const ir::Module& source) : in(source), map(source.insts.size()
   out.origins = in.origins;
   out.parameters = in.parameters;
   out.outputIsSurface = in.outputIsSurface;
+  out.postProcess = in.postProcess;
   out.insts.reserve(in.insts.size());
   out.blocks.push_back({});
 }

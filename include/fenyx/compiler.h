@@ -157,6 +157,7 @@ struct UniformBlock {
   std::string hlslRegister;               // "b0"...
   uint32_t size = 0;                      // bytes; a multiple of 16
   bool vertex = false, fragment = false;  // the stages that declare it
+  bool compute = false;                   // post-process graphs
   std::vector<BlockMember> members;       // in offset order
 
   const BlockMember* member(std::string_view name) const;  // nullptr when there is none
@@ -190,6 +191,8 @@ struct MaterialLayout {
   LightOptions lights;
   std::string vertexEntryPoint = "main", fragmentEntryPoint = "main";
   std::string geometryEntryPoint;  // "" when the material has no geometry stage
+  std::string computeEntryPoint;   // post-process graphs only
+  bool postProcess = false;        // "kind": "post_process": one compute stage, no lights
   std::vector<VertexInput> vertexInputs;
   std::vector<UniformBlock> uniformBlocks;
   std::vector<TextureBinding> textures;
@@ -216,9 +219,12 @@ struct ShaderStage {
 // The stages of one language. `geometry` is empty (no source, no file names) unless the material
 // reads a per-triangle value (face_normal, barycentric): then the pipeline is vertex, geometry,
 // fragment.
+// A post-process graph ("kind": "post_process") has only `compute` (and vertex and fragment stay
+// empty).
 struct ShaderPair {
   ShaderStage vertex, fragment;
   ShaderStage geometry;
+  ShaderStage compute;
 };
 
 struct OutputFile {

@@ -77,6 +77,10 @@ ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const
       return vec3(f.faceNormal);
     case ir::Op::Barycentric:
       return vec3(f.barycentric);
+    case ir::Op::PixelCoord:
+      return ir::Value{{f.pixelX + 0.5, f.pixelY + 0.5, 0, 0}, false};
+    case ir::Op::ImageSize:
+      return ir::Value{{double(in_.sourceImage->width), double(in_.sourceImage->height), 0, 0}, false};
     case ir::Op::EyePosition:
       return vec3(in_.eyePosition);
     case ir::Op::AmbientLight:
@@ -111,6 +115,22 @@ void Interpreter::runBlock(uint32_t block, const FragmentInputs& f, const LightV
         for (int c = 0; c < 4; ++c) sum.v[c] += v.v[c];
       }
       values_[id] = sum;
+      continue;
+    }
+    if (inst.op == ir::Op::ImageSample) {
+      // The nearest pixel to pixel + offset (floor(offset + 0.5)), clamped to the image's edge, read
+      // as the GPU reads an rgba8 storage image: byte / 255.
+      const Image& image = *in_.sourceImage;
+      const ir::Value& offset = values_[inst.args[0]];
+      auto at = [](double pixel, double shift, uint32_t size) {
+        const double p = pixel + std::floor(shift + 0.5);  // NaN and far shifts clamp too
+        return uint32_t(!(p > 0) ? 0.0 : p > double(size - 1) ? double(size - 1) : p);
+      };
+      const uint8_t* texel =
+          image.pixel(at(f.pixelX, offset.v[0], image.width), at(f.pixelY, offset.v[1], image.height));
+      ir::Value r;
+      for (int c = 0; c < 4; ++c) r.v[size_t(c)] = texel[c] / 255.0;
+      values_[id] = r;
       continue;
     }
     if (inst.op == ir::Op::Sample) {

@@ -29,12 +29,14 @@ struct ShadingInputs {
   std::vector<LightValues> lights;
   math::Vec3 eyePosition{};
   math::Vec4 ambientLight{0, 0, 0, 1};
+  const Image* sourceImage = nullptr;  // post-process: the rendered image
 };
 
 struct FragmentInputs {
   math::Vec3 worldPosition{}, worldNormal{};
   math::Vec3 faceNormal{}, barycentric{};  // per triangle (what a geometry stage computes)
   std::array<double, 2> uv{};
+  uint32_t pixelX = 0, pixelY = 0;  // post-process: the pixel shaded
 };
 
 class Interpreter {

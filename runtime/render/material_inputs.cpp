@@ -91,4 +91,13 @@ std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, co
   return inputs;
 }
 
+MaterialInputs defaultInputs(const Material& material) {
+  MaterialInputs inputs;
+  const auto& parameters = material.module.parameters;
+  inputs.numbers.resize(parameters.size());
+  inputs.textures.resize(parameters.size());
+  for (size_t i = 0; i < parameters.size(); ++i) inputs.numbers[i] = parameters[i].defaultValue.v;
+  return inputs;
+}
+
 }  // namespace fenyx

@@ -20,6 +20,9 @@ struct MaterialInputs {
 
 // Reports an unknown parameter name, a value of the wrong shape, a texture parameter without a
 // path, and a missing or corrupt PNG, each at the place in the document that named it.
+// The graph's defaults alone (a post-process graph's parameters: a scene does not override them).
+MaterialInputs defaultInputs(const Material& material);
+
 std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, const Scene& scene,
                                                     uint32_t maxTextureDimension, DiagnosticList& diags);
 

@@ -5,6 +5,7 @@
 
 #include "compile.h"
 #include "reference/cpu_renderer.h"
+#include "reference/post_process.h"
 #include "render/material_inputs.h"
 #include "render/scene_uniforms.h"
 #include "scene/scene.h"
@@ -64,11 +65,34 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
     result.diags.error(scenePath, "/material", "the material '" + scene->materialPath + "' has errors");
     return fail(RenderStatus::InputError);
   }
+  if (material->module.postProcess) {
+    result.diags.error(
+        scenePath, "/material",
+        "'" + scene->materialPath + "' is a post-process graph; name it as \"post\", not as the material");
+    return fail(RenderStatus::InputError);
+  }
+  std::optional<Material> post;
+  if (!scene->postPath.empty()) {
+    DiagnosticList postDiags;
+    post = loadMaterial(scene->postPath, postDiags);
+    result.diags.append(postDiags);
+    if (!post) {
+      result.diags.error(scenePath, "/post", "the post-process graph '" + scene->postPath + "' has errors");
+      return fail(RenderStatus::InputError);
+    }
+    if (!post->module.postProcess) {
+      result.diags.error(
+          scenePath, "/post",
+          "'" + scene->postPath + "' is a material, not a post-process graph (\"kind\": \"post_process\")");
+      return fail(RenderStatus::InputError);
+    }
+  }
   std::optional<MaterialInputs> inputs = resolveMaterialInputs(*material, *scene, maxDimension, result.diags);
   if (!inputs) return fail(RenderStatus::InputError);
 
   if (options.via == RenderPath::Cpu) {
     result.image = reference::renderCpu(*scene, *material, *inputs, &result.coverage);
+    if (post) result.image = reference::postProcessCpu(*result.image, *post, defaultInputs(*post).numbers);
     return result;
   }
   CompileOptions compile;
@@ -96,6 +120,21 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   request.width = scene->width;
   request.height = scene->height;
   for (int c = 0; c < 4; ++c) request.background[size_t(c)] = float(scene->background[size_t(c)]);
+  // The post-process: its compute stage of the same language as the draw.
+  std::optional<CompileResult> postCompiled;
+  nlohmann::ordered_json postLayout;
+  vk::PostProcessRequest postRequest;
+  if (post) {
+    postCompiled = compileMaterial(*post, CompileOptions{});
+    result.diags.append(postCompiled->diags);
+    if (!postCompiled->output) return fail(RenderStatus::InternalError);
+    const CompiledMaterial& p = *postCompiled->output;
+    postLayout = nlohmann::ordered_json::parse(p.layoutJson);
+    postRequest.computeSpirv = glsl ? &p.glslComputeSpirv : &p.hlslComputeSpirv;
+    postRequest.layout = &postLayout;
+    postRequest.uniforms = materialUniforms(p.layout, *post, defaultInputs(*post));
+    request.post = &postRequest;
+  }
   Image image;
   if (!ctx->draw(request, &image, &result.deviceError, &result.timings))
     return fail(RenderStatus::InternalError);

@@ -42,6 +42,13 @@ std::map<std::string, std::vector<double>> sceneUniforms(const Layout& layout, c
       params.insert(params.end(), {double(lightTypeCode(l.type)), l.cosOuter, l.cosInner, 0});
     }
   }
+  u.merge(materialUniforms(layout, material, inputs));
+  return u;
+}
+
+std::map<std::string, std::vector<double>> materialUniforms(const Layout& layout, const Material& material,
+                                                            const MaterialInputs& inputs) {
+  std::map<std::string, std::vector<double>> u;
   if (const UniformBlock* block = layout.block(kMaterialBlock)) {
     const auto& parameters = material.module.parameters;
     for (const BlockMember& m : block->members)

@@ -12,6 +12,10 @@
 
 namespace fenyx {
 
+// The FenyxMaterial members alone (what a post-process's compute stage binds).
+std::map<std::string, std::vector<double>> materialUniforms(const Layout& layout, const Material& material,
+                                                            const MaterialInputs& inputs);
+
 std::map<std::string, std::vector<double>> sceneUniforms(const Layout& layout, const Scene& scene,
                                                          const Material& material,
                                                          const MaterialInputs& inputs);

@@ -139,12 +139,14 @@ std::optional<Scene> parse(const std::string& text, const std::string& path, Dia
 
   if (json::checkObject(root, "",
                         {"fenyx", "material", "parameters", "mesh", "world", "camera", "ambient", "lights",
-                         "width", "height", "background"},
+                         "width", "height", "background", "post"},
                         r)) {
     if (const Json* v = json::required(root, "", "fenyx", r)) readVersion(*v, r);
     if (auto m = json::requiredMember(root, "", "material", readPath, r))
       scene.materialPath = resolve(dir, *m);
     if (const Json* v = json::member(root, "parameters")) readParameters(*v, dir, scene.parameters, r);
+    if (const Json* v = json::member(root, "post"))
+      if (auto post = readPath(*v, "/post", r)) scene.postPath = resolve(dir, *post);
     readMesh(root, dir, scene, r);
     if (const Json* v = json::member(root, "world")) {
       if (auto world = sceneio::readWorld(*v, r)) {

@@ -44,6 +44,7 @@ struct SceneLimits {
 struct Scene {
   std::string path;                           // as given
   std::string materialPath;                   // resolved relative to the scene file's directory
+  std::string postPath;                       // a post-process graph, resolved likewise; "" for none
   std::vector<ParameterOverride> parameters;  // in document order
   std::string meshName;                       // "plane" | "sphere" | "cube" | resolved OBJ path
   Mesh mesh;

@@ -188,6 +188,10 @@ size_t compileOutputCount(const std::vector<std::string>& graphs) {
   size_t files = 0;
   for (const std::string& g : graphs) {
     const nlohmann::json doc = nlohmann::json::parse(readFile(g));
+    if (doc.value("kind", "material") == "post_process") {  // one compute stage
+      files += 4 + 1;
+      continue;
+    }
     bool geometry = false;
     for (const auto& [id, node] : doc.at("nodes").items()) {
       const std::string op = node.value("op", "");

@@ -27,7 +27,8 @@ std::vector<std::string> lines(const std::string& text);
 
 // How many files `fenyx compile` writes for these (valid) graph files: four per stage (the GLSL and
 // HLSL sources and their SPIR-V) and the layout. Every material has a vertex and a fragment stage,
-// and a geometry stage when one of its nodes is a face_normal or barycentric.
+// and a geometry stage when one of its nodes is a face_normal or barycentric; a post-process graph
+// has one compute stage.
 size_t compileOutputCount(const std::vector<std::string>& graphs);
 
 // A fresh directory under the system temp dir, removed with everything in it on destruction (its

@@ -14,6 +14,7 @@ add_executable(compiler_tests
   scale_test.cpp
   cli_test.cpp
   geometry_stage_test.cpp
+  post_process_test.cpp
   cache_test.cpp
 )
 target_link_libraries(compiler_tests PRIVATE fenyx_compiler fenyx_test_support GTest::gtest_main)

@@ -15,7 +15,8 @@ using nlohmann::json;
 
 std::string unlitGraph(const std::string& op) {
   return R"({"fenyx": 1, "name": "g", "nodes": {
-    "v": { "op": ")" + op + R"(" },
+    "v": { "op": ")" +
+         op + R"(" },
     "c": { "op": "combine", "inputs": { "x": "v", "w": 1 } }
   }, "output": "c"})";
 }
@@ -98,7 +99,8 @@ TEST(GeometryStage, PassesThroughWhatTheFragmentStageReads) {
   EXPECT_EQ(names(layout.at("varyings")), (std::vector<std::string>{"worldPosition", "uv", "barycentric"}));
   EXPECT_EQ(names(layout.at("geometry_inputs")), (std::vector<std::string>{"worldPosition", "uv"}));
   EXPECT_NE(m.glsl.geometry.source.find("vUv = inUv[i];"), std::string::npos) << m.glsl.geometry.source;
-  EXPECT_NE(m.hlsl.geometry.source.find("output.uv = input[i].uv;"), std::string::npos) << m.hlsl.geometry.source;
+  EXPECT_NE(m.hlsl.geometry.source.find("output.uv = input[i].uv;"), std::string::npos)
+      << m.hlsl.geometry.source;
 }
 
 TEST(GeometryStage, OneLanguageOnly) {

@@ -79,7 +79,7 @@ class GoldenScene : public ::testing::TestWithParam<fs::path> {};
 
 TEST_P(GoldenMaterial, DynamicSourcesMatch) {
   const auto files = expectedForMaterial(GetParam());
-  ASSERT_GE(files.size(), 4u);  // vertex and fragment; geometry too where the material has one
+  ASSERT_GE(files.size(), 2u);  // vertex and fragment (and geometry), or compute
   compareOrUpdate(files);
 }
 
@@ -96,6 +96,7 @@ std::string nameOf(const ::testing::TestParamInfo<fs::path>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, GoldenMaterial, ::testing::ValuesIn(exampleMaterials()), nameOf);
+INSTANTIATE_TEST_SUITE_P(PostProcess, GoldenMaterial, ::testing::ValuesIn(examplePostProcesses()), nameOf);
 INSTANTIATE_TEST_SUITE_P(Examples, GoldenScene, ::testing::ValuesIn(exampleScenes()), nameOf);
 
 // Static sources differ from dynamic ones (the light loop is gone), so the goldens test something.
@@ -125,6 +126,8 @@ TEST(Golden, StaticSourcesAreSpecialized) {
 TEST(Golden, NoStaleFiles) {
   std::set<std::string> wanted;
   for (const fs::path& g : exampleMaterials())
+    for (const auto& [name, text] : expectedForMaterial(g)) wanted.insert(name);
+  for (const fs::path& g : examplePostProcesses())
     for (const auto& [name, text] : expectedForMaterial(g)) wanted.insert(name);
   for (const fs::path& s : exampleScenes())
     for (const auto& [name, text] : expectedForScene(s)) wanted.insert(name);

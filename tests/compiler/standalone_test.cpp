@@ -177,6 +177,22 @@ TEST_P(StandaloneScene, StaticSourcesAndSpirv) {
   EXPECT_NE(layout.find("\"mode\": \"static\""), std::string::npos) << layout;
 }
 
+// A post-process graph: its compute sources standalone and its SPIR-V valid (expectOtherStages),
+// and no vertex or fragment stage.
+class StandalonePost : public ::testing::TestWithParam<fs::path> {};
+
+TEST_P(StandalonePost, ComputeSourcesAndSpirv) {
+  TempDir out, scratch;
+  const ProcessResult c = fenyx({"compile", GetParam().string(), "-o", out.path().string()});
+  ASSERT_EQ(c.exitCode, 0) << c.err;
+  EXPECT_EQ(c.err, "");
+  const std::string stem = exampleStem(GetParam());
+  for (const char* suffix : kSourceSuffixes) EXPECT_FALSE(fs::exists(out / (stem + "." + suffix))) << suffix;
+  ASSERT_EQ(otherStageFiles(out.path(), stem).size(), 4u);
+  expectOtherStages(out.path(), stem, scratch.path());
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, StandalonePost, ::testing::ValuesIn(examplePostProcesses()), nameOf);
 INSTANTIATE_TEST_SUITE_P(Examples, StandaloneMaterial, ::testing::ValuesIn(exampleMaterials()), nameOf);
 INSTANTIATE_TEST_SUITE_P(Examples, StandaloneScene, ::testing::ValuesIn(exampleScenes()), nameOf);
 

@@ -16,13 +16,23 @@ bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-std::vector<fs::path> listGraphs(bool scenes) {
+bool isPostProcess(const fs::path& graph) {
+  return readFile(graph).find("\"kind\": \"post_process\"") != std::string::npos;
+}
+
+// Scenes, materials or post-process graphs.
+enum class Listing { Scenes, Materials, PostProcesses };
+
+std::vector<fs::path> listGraphs(Listing what) {
   std::vector<fs::path> out;
   for (const auto& e : fs::directory_iterator(graphsDir())) {
     if (!e.is_regular_file()) continue;
     const std::string name = e.path().filename().string();
     if (!endsWith(name, ".json")) continue;
-    if (endsWith(name, ".scene.json") == scenes) out.push_back(e.path());
+    const Listing kind = endsWith(name, ".scene.json") ? Listing::Scenes
+                         : isPostProcess(e.path())     ? Listing::PostProcesses
+                                                       : Listing::Materials;
+    if (kind == what) out.push_back(e.path());
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -31,10 +41,13 @@ std::vector<fs::path> listGraphs(bool scenes) {
 }  // namespace
 
 std::vector<fs::path> exampleMaterials() {
-  return listGraphs(false);
+  return listGraphs(Listing::Materials);
+}
+std::vector<fs::path> examplePostProcesses() {
+  return listGraphs(Listing::PostProcesses);
 }
 std::vector<fs::path> exampleScenes() {
-  return listGraphs(true);
+  return listGraphs(Listing::Scenes);
 }
 
 std::string exampleStem(const fs::path& p) {

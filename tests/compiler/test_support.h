@@ -27,7 +27,8 @@ inline fs::path graphsDir() {
 }
 
 // graphs/*.json that are materials (not *.scene.json), sorted by file name.
-std::vector<fs::path> exampleMaterials();
+std::vector<fs::path> exampleMaterials();      // graphs/*.json but scenes and post-process graphs
+std::vector<fs::path> examplePostProcesses();  // graphs/*.json with "kind": "post_process"
 // graphs/*.scene.json, sorted by file name.
 std::vector<fs::path> exampleScenes();
 // "seed_phong" for graphs/seed_phong.json, "seed_spot" for graphs/seed_spot.scene.json.

@@ -17,7 +17,8 @@ namespace {
 // or a barycentric triple, mapped into [0, 1] (bias 0.5, scale 0.5).
 Json colourOf(const std::string& op) {
   return Json::parse(R"({"fenyx": 1, "name": "shows_)" + op + R"(", "nodes": {
-    "value":  { "op": ")" + op + R"(" },
+    "value":  { "op": ")" +
+                     op + R"(" },
     "scaled": { "op": "multiply", "inputs": { "a": "value", "b": 0.5 } },
     "biased": { "op": "add", "inputs": { "a": "scaled", "b": 0.5 } },
     "color":  { "op": "combine", "inputs": { "x": "biased", "w": 1 } }
@@ -27,7 +28,8 @@ Json colourOf(const std::string& op) {
 // A phong material lit through `normal` (an op: world_normal or face_normal).
 Json phongLitBy(const std::string& normalOp) {
   return Json::parse(R"({"fenyx": 1, "name": "lit", "nodes": {
-    "n": { "op": ")" + normalOp + R"(" },
+    "n": { "op": ")" +
+                     normalOp + R"(" },
     "surface": { "op": "phong", "inputs": { "diffuseColor": [0.8, 0.6, 0.3, 1],
       "specularColor": [0.5, 0.5, 0.5, 1], "specularPower": 16, "ambientColor": [0.1, 0.1, 0.1, 1],
       "normal": "n" } }
@@ -94,8 +96,8 @@ TEST_F(GeometryStageTest, BarycentricOnThePlaneIsThePixelsPositionInItsTriangle)
 // also when the world matrix mirrors x (its triangles then wind the other way round on screen, and
 // cross(p1 - p0, p2 - p0) points inwards until it is turned to the vertex normals' side).
 TEST_F(GeometryStageTest, FaceNormalOnTheCubeIsItsFlatVertexNormal) {
-  for (const Json& world : {Json{{"rotate_deg", {25, 35, 0}}},
-                            Json{{"rotate_deg", {-20, 130, 10}}, {"scale", {-1, 1.2, 0.8}}}}) {
+  for (const Json& world :
+       {Json{{"rotate_deg", {25, 35, 0}}}, Json{{"rotate_deg", {-20, 130, 10}}, {"scale", {-1, 1.2, 0.8}}}}) {
     SCOPED_TRACE(world.dump());
     TempDir dir;
     const std::string scene = dir.write("scene.json", meshScene("cube", world));

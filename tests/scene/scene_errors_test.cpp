@@ -72,7 +72,7 @@ const Case kMemberCases[] = {
     member("VersionString", R"("fenyx": "1")", "s.json: /fenyx: error: expected the integer 1, got string\n"),
     member("UnknownKey", R"("lihgts": [])",
            "s.json: /lihgts: error: unknown key 'lihgts' (expected one of: fenyx, material, parameters, mesh, world, "
-           "camera, ambient, lights, width, height, background)\n"),
+           "camera, ambient, lights, width, height, background, post)\n"),
     member("MaterialNotString", R"("material": 3)", "s.json: /material: error: expected a string, got number\n"),
     member("MaterialEmpty", R"("material": "")", "s.json: /material: error: expected a path, got an empty string\n"),
     member("WidthString", R"("width": "256")", "s.json: /width: error: expected a positive integer, got string\n"),
@@ -237,7 +237,7 @@ TEST(SceneErrors, IndependentErrorsAreAllReportedInDocumentOrder) {
       "scenes/bad.json: /height: error: height 100000 is larger than the maximum 16384\n"
       "scenes/bad.json: /extra: error: unknown key 'extra' (expected one of: fenyx, material, parameters, "
       "mesh, "
-      "world, camera, ambient, lights, width, height, background)\n");
+      "world, camera, ambient, lights, width, height, background, post)\n");
 }
 
 TEST(SceneErrors, TooManyLightsAndLargeImagesAgainstLimits) {
@@ -263,7 +263,7 @@ TEST(SceneErrors, MessagesStayOnOneLine) {
   EXPECT_EQ(
       diags.all()[0].message,
       "unknown key 'bad\\nkey\\u0001' (expected one of: fenyx, material, parameters, mesh, world, camera, "
-      "ambient, lights, width, height, background)");
+      "ambient, lights, width, height, background, post)");
   const std::string line = diags.format();
   EXPECT_EQ(line.find('\n'), line.size() - 1) << line;
   // Long text is cut.
