@@ -83,8 +83,7 @@ LoadResult makeLoadResult(std::optional<::fenyx::GraphDoc> doc, ::fenyx::Diagnos
     return result;
   }
   auto impl = std::make_shared<Graph::Impl>();
-  impl->material = ::fenyx::Material{std::move(*doc), std::move(*typing), {}};
-  impl->material.module = ::fenyx::buildIr(impl->material.graph, impl->material.typing);
+  impl->material = ::fenyx::makeMaterial(std::move(*doc), std::move(*typing));
   for (const ::fenyx::ir::Parameter& p : impl->material.module.parameters) {
     Parameter out;
     out.name = p.name;
@@ -150,6 +149,8 @@ struct LayoutReader {
         fragment = true;
       else if (e == "compute")
         compute = true;
+      else if (e == "tessellation_control" || e == "tessellation_evaluation")
+        continue;  // a displaced material's: MaterialLayout does not list these stages per block
       else
         throw std::runtime_error(where + "/stages: unknown stage");
     }
@@ -190,6 +191,10 @@ struct LayoutReader {
         out.geometryEntryPoint = str(s, "entry_point", "/stages");
       else if (stage == "compute")
         out.computeEntryPoint = str(s, "entry_point", "/stages");
+      else if (stage == "tessellation_control")
+        out.tessControlEntryPoint = str(s, "entry_point", "/stages");
+      else if (stage == "tessellation_evaluation")
+        out.tessEvaluationEntryPoint = str(s, "entry_point", "/stages");
     }
     for (const Json& v : at(j, "vertex_inputs", "")) {
       const std::string where = "/vertex_inputs";
@@ -321,16 +326,20 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
     if (glsl ? !options.targets.glsl : !options.targets.hlsl) continue;
     const ::fenyx::StageInfo& info = ::fenyx::stageInfo(c.stage);
     ShaderPair& pair = glsl ? out.glsl : out.hlsl;
-    ShaderStage& stage = c.stage == ::fenyx::Stage::Vertex     ? pair.vertex
-                         : c.stage == ::fenyx::Stage::Geometry ? pair.geometry
-                         : c.stage == ::fenyx::Stage::Compute  ? pair.compute
-                                                               : pair.fragment;
+    ShaderStage& stage = c.stage == ::fenyx::Stage::Vertex           ? pair.vertex
+                         : c.stage == ::fenyx::Stage::Geometry       ? pair.geometry
+                         : c.stage == ::fenyx::Stage::Compute        ? pair.compute
+                         : c.stage == ::fenyx::Stage::TessControl    ? pair.tessControl
+                         : c.stage == ::fenyx::Stage::TessEvaluation ? pair.tessEvaluation
+                                                                     : pair.fragment;
     stage.source = std::move(*c.source);
     stage.spirv = std::move(*c.spirv);
-    stage.entryPoint = c.stage == ::fenyx::Stage::Vertex     ? out.layout.vertexEntryPoint
-                       : c.stage == ::fenyx::Stage::Geometry ? out.layout.geometryEntryPoint
-                       : c.stage == ::fenyx::Stage::Compute  ? out.layout.computeEntryPoint
-                                                             : out.layout.fragmentEntryPoint;
+    stage.entryPoint = c.stage == ::fenyx::Stage::Vertex           ? out.layout.vertexEntryPoint
+                       : c.stage == ::fenyx::Stage::Geometry       ? out.layout.geometryEntryPoint
+                       : c.stage == ::fenyx::Stage::Compute        ? out.layout.computeEntryPoint
+                       : c.stage == ::fenyx::Stage::TessControl    ? out.layout.tessControlEntryPoint
+                       : c.stage == ::fenyx::Stage::TessEvaluation ? out.layout.tessEvaluationEntryPoint
+                                                                   : out.layout.fragmentEntryPoint;
     stage.sourceFile = m.name + (glsl ? info.glslSource : info.hlslSource);
     stage.spirvFile = m.name + (glsl ? info.glslSpirv : info.hlslSpirv);
   }
@@ -424,11 +433,13 @@ std::optional<MaterialLayout> parseLayout(std::string_view json, std::string* er
 std::vector<OutputFile> CompiledMaterial::files() const {
   std::vector<OutputFile> out;
   for (const ShaderPair* pair : {&glsl, &hlsl}) {
-    for (const ShaderStage* s : {&pair->vertex, &pair->geometry, &pair->fragment, &pair->compute})
+    for (const ShaderStage* s : {&pair->vertex, &pair->tessControl, &pair->tessEvaluation, &pair->geometry,
+                                 &pair->fragment, &pair->compute})
       if (!s->sourceFile.empty()) out.push_back({s->sourceFile, s->source});
   }
   for (const ShaderPair* pair : {&glsl, &hlsl}) {
-    for (const ShaderStage* s : {&pair->vertex, &pair->geometry, &pair->fragment, &pair->compute})
+    for (const ShaderStage* s : {&pair->vertex, &pair->tessControl, &pair->tessEvaluation, &pair->geometry,
+                                 &pair->fragment, &pair->compute})
       if (!s->spirvFile.empty() && !s->spirv.empty()) out.push_back({s->spirvFile, spirvBytes(s->spirv)});
   }
   out.push_back({name + ".layout.json", layoutJson});

@@ -71,6 +71,14 @@ std::vector<StageCode> stageCode(CompiledMaterial& m) {
           out.push_back({stage, language, glsl ? &m.computeGlsl : &m.computeHlsl,
                          glsl ? &m.glslComputeSpirv : &m.hlslComputeSpirv});
           break;
+        case Stage::TessControl:
+          out.push_back({stage, language, glsl ? &m.tessControlGlsl : &m.tessControlHlsl,
+                         glsl ? &m.glslTessControlSpirv : &m.hlslTessControlSpirv});
+          break;
+        case Stage::TessEvaluation:
+          out.push_back({stage, language, glsl ? &m.tessEvaluationGlsl : &m.tessEvaluationHlsl,
+                         glsl ? &m.glslTessEvaluationSpirv : &m.hlslTessEvaluationSpirv});
+          break;
       }
     }
   }
@@ -81,13 +89,38 @@ std::vector<StageCode> stageCode(const CompiledMaterial& m) {
   return stageCode(const_cast<CompiledMaterial&>(m));
 }
 
+TessellationConfig tessellationOf(const GraphDoc& graph) {
+  TessellationConfig c;
+  if (!graph.tessellation) return c;
+  const TessellationDoc& t = *graph.tessellation;
+  c.enabled = true;
+  c.lod = t.lod;
+  c.factor = t.factor;
+  c.near = t.near;
+  c.far = t.far;
+  c.maxFactor = t.maxFactor;
+  c.minFactor = t.minFactor;
+  return c;
+}
+
 std::optional<Material> loadMaterial(const std::string& path, DiagnosticList& diags) {
   std::optional<GraphDoc> graph = loadGraphFile(path, diags);
   if (!graph) return std::nullopt;
   std::optional<GraphTyping> typing = typeCheck(*graph, diags);
   if (!typing) return std::nullopt;
-  Material m{std::move(*graph), std::move(*typing), {}};
+  return makeMaterial(std::move(*graph), std::move(*typing));
+}
+
+Material makeMaterial(GraphDoc graph, GraphTyping typing) {
+  Material m{std::move(graph), std::move(typing), {}, std::nullopt};
   m.module = buildIr(m.graph, m.typing);
+  if (m.graph.displacement) {
+    // The same nodes with the displacement as the output: its own module, evaluated per vertex of
+    // the tessellated surface (parameters keep their indices: both modules list all of them).
+    GraphDoc displaced = m.graph;
+    displaced.output = *m.graph.displacement;
+    m.displacement = buildIr(displaced, m.typing);
+  }
   return m;
 }
 
@@ -100,7 +133,11 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
   pipeline.staticLights = !options.lights.dynamic;
   pipeline.lightTypes = options.lights.staticTypes;
   out.optimized = passes::runPipeline(material.module, pipeline);
-  out.layout = decideLayout(out.optimized, options.lights);
+  if (material.displacement)
+    out.optimizedDisplacement = passes::runPipeline(*material.displacement, pipeline);
+  out.layout = decideLayout(out.optimized, options.lights,
+                            out.optimizedDisplacement ? &*out.optimizedDisplacement : nullptr,
+                            tessellationOf(material.graph));
   out.layoutJson = layoutJson(out.layout, out.name);
   // The printed sources (with their line origins, for error mapping), parallel to stageCode(out).
   std::vector<PrintedSource> printed;
@@ -116,6 +153,13 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
       case Stage::Compute:
         printed.push_back(printComputeStage(out.optimized, out.layout, c.language));
         break;
+      case Stage::TessControl:
+        printed.push_back(printTessControlStage(out.layout, c.language));
+        break;
+      case Stage::TessEvaluation:
+        printed.push_back(printTessEvaluationStage(
+            out.optimizedDisplacement ? &*out.optimizedDisplacement : nullptr, out.layout, c.language));
+        break;
       default:
         printed.push_back(printFragmentStage(out.optimized, out.layout, c.language));
         break;
@@ -129,7 +173,10 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
                                 ? cachedVertexSpirv(*c.source, c.language, options.optimize)
                                 : compileToSpirv(*c.source, c.stage, c.language, options.optimize);
       if (!r.ok) {
-        reportRejection(out, out.optimized, printed[i], r, stageInfo(c.stage).name, c.language,
+        const ir::Module& printedModule = c.stage == Stage::TessEvaluation && out.optimizedDisplacement
+                                              ? *out.optimizedDisplacement
+                                              : out.optimized;
+        reportRejection(out, printedModule, printed[i], r, stageInfo(c.stage).name, c.language,
                         material.graph.file, result.diags);
         result.status = CompileStatus::InternalError;
         continue;

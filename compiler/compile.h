@@ -25,7 +25,14 @@ struct Material {
   GraphDoc graph;
   GraphTyping typing;
   ir::Module module;
+  std::optional<ir::Module> displacement;  // a displaced material: the displacement graph's IR
 };
+
+// The graph's tessellation setting as the layout takes it (disabled without one).
+TessellationConfig tessellationOf(const GraphDoc& graph);
+
+// A loaded, typed graph with its IR built (and its displacement's).
+Material makeMaterial(GraphDoc graph, GraphTyping typing);
 
 std::optional<Material> loadMaterial(const std::string& path, DiagnosticList& diags);
 
@@ -40,6 +47,11 @@ struct CompiledMaterial {
   // A post-process graph has only these (and the vertex and fragment members stay empty).
   std::string computeGlsl, computeHlsl;
   std::vector<uint32_t> glslComputeSpirv, hlslComputeSpirv;
+  // A tessellated material: the control (hull) and evaluation (domain) stages.
+  std::string tessControlGlsl, tessControlHlsl, tessEvaluationGlsl, tessEvaluationHlsl;
+  std::vector<uint32_t> glslTessControlSpirv, hlslTessControlSpirv, glslTessEvaluationSpirv,
+      hlslTessEvaluationSpirv;
+  std::optional<ir::Module> optimizedDisplacement;
   ir::Module optimized;
 };
 

@@ -427,6 +427,8 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
   return diags.errorCount() == errorsBefore;
 }
 
+TessellationDoc readTessellation(const JsonValue& t, const std::string& path, DiagnosticList& diags);
+
 std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& path, DiagnosticList& diags,
                                    const NodeLibrary& library, const GraphLimits& limits) {
   const size_t errorsBefore = diags.errorCount();
@@ -452,10 +454,11 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
   for (const auto& [key, value] : root.members) {
     (void)value;
     if (key != "fenyx" && key != "name" && key != "kind" && key != "nodes" && key != "output" &&
-        !isReservedField(key))
-      diags.error(
-          path, jsonPointerAppend("", key),
-          "unknown field '" + key + "' (fields: fenyx, name, kind, nodes, output, comment, description)");
+        key != "displacement" && key != "tessellation" && !isReservedField(key))
+      diags.error(path, jsonPointerAppend("", key),
+                  "unknown field '" + key +
+                      "' (fields: fenyx, name, kind, nodes, output, displacement, tessellation, comment, "
+                      "description)");
   }
   const JsonValue* version = root.find("fenyx");
   if (!version) {
@@ -534,6 +537,23 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
     graph.output.pointer = "/output";
     resolve(graph.output);
   }
+  if (const JsonValue* d = root.find("displacement")) {
+    if (!d->isString()) {
+      diags.error(path, "/displacement",
+                  "expected a reference to a float node, got " + std::string(jsonKindName(d->kind)));
+    } else {
+      InputValue v;
+      v.kind = InputValue::Kind::Node;
+      v.nodeId = d->string;
+      v.pointer = "/displacement";
+      resolve(v);
+      graph.displacement = v;
+    }
+  }
+  if (const JsonValue* t = root.find("tessellation")) graph.tessellation = readTessellation(*t, path, diags);
+  if (graph.displacement && !root.find("tessellation"))
+    diags.error(path, "/displacement",
+                "displacement needs a 'tessellation' setting ({\"factor\": N} or {\"lod\": {...}})");
   if (diags.errorCount() == errorsBefore) return graph;
   // Structural errors: the graph is not returned, but what loaded is type-checked anyway, so that
   // the document's independent type errors (missing inputs, mismatches, cycles) come in this run
@@ -543,6 +563,54 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
   diags.stableSortFrom(firstDiagnostic,
                        [&](const Diagnostic& d) { return documentRank(root, nodes, d.pointer); });
   return std::nullopt;
+}
+
+// {"factor": F} or {"lod": {"near": n, "far": f, "max": M, "min": m}}: factors 1 to 64, near < far.
+TessellationDoc readTessellation(const JsonValue& t, const std::string& path, DiagnosticList& diags) {
+  TessellationDoc out;
+  auto number = [&](const JsonValue& parent, const char* key, const std::string& pointer, double lo,
+                    double hi, const char* range, double& value) {
+    const JsonValue* v = parent.find(key);
+    if (!v) return;
+    if (!v->isNumber() || !(v->number >= lo && v->number <= hi))
+      diags.error(path, jsonPointerAppend(pointer, key), std::string("expected a number ") + range);
+    else
+      value = v->number;
+  };
+  if (!t.isObject()) {
+    diags.error(path, "/tessellation", "expected an object ({\"factor\": N} or {\"lod\": {...}})");
+    return out;
+  }
+  for (const auto& [key, value] : t.members) {
+    (void)value;
+    if (key != "factor" && key != "lod")
+      diags.error(path, jsonPointerAppend("/tessellation", key),
+                  "unknown field '" + key + "' (fields: factor, lod)");
+  }
+  const JsonValue* lod = t.find("lod");
+  if (t.find("factor") && lod) diags.error(path, "/tessellation", "give either 'factor' or 'lod', not both");
+  if (!t.find("factor") && !lod) diags.error(path, "/tessellation", "missing 'factor' or 'lod'");
+  number(t, "factor", "/tessellation", 1, 64, "from 1 to 64", out.factor);
+  if (lod) {
+    out.lod = true;
+    if (!lod->isObject()) {
+      diags.error(path, "/tessellation/lod", "expected an object with near, far, max, min");
+      return out;
+    }
+    for (const auto& [key, value] : lod->members) {
+      (void)value;
+      if (key != "near" && key != "far" && key != "max" && key != "min")
+        diags.error(path, jsonPointerAppend("/tessellation/lod", key),
+                    "unknown field '" + key + "' (fields: near, far, max, min)");
+    }
+    number(*lod, "near", "/tessellation/lod", 0, 1e30, "of at least 0", out.near);
+    number(*lod, "far", "/tessellation/lod", 0, 1e30, "of at least 0", out.far);
+    number(*lod, "max", "/tessellation/lod", 1, 64, "from 1 to 64", out.maxFactor);
+    number(*lod, "min", "/tessellation/lod", 1, 64, "from 1 to 64", out.minFactor);
+    if (!(out.near < out.far)) diags.error(path, "/tessellation/lod", "near must be less than far");
+    if (out.minFactor > out.maxFactor) diags.error(path, "/tessellation/lod", "min must not exceed max");
+  }
+  return out;
 }
 
 std::optional<GraphDoc> loadGraphFile(const std::string& path, DiagnosticList& diags,

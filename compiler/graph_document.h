@@ -45,9 +45,24 @@ struct NodeDoc {
 // rendered image, in a compute stage).
 enum class GraphKind { Material, PostProcess };
 
+// How finely a displaced material's triangles are tessellated: one factor for every edge, or a
+// factor per edge from its distance to the eye (view-dependent LOD): maxFactor up to `near`,
+// minFactor from `far` on, linear between. Integer partitioning: a factor is rounded up.
+struct TessellationDoc {
+  bool lod = false;
+  double factor = 1;                     // constant
+  double near = 1, far = 10;             // lod
+  double maxFactor = 16, minFactor = 1;  // lod
+  std::string pointer = "/tessellation";
+};
+
 struct GraphDoc {
   std::string file;  // as the user named it, for diagnostics
   GraphKind kind = GraphKind::Material;
+  // A displaced material: `displacement` (a float node) moves the surface along its normal, on
+  // triangles tessellated as `tessellation` says.
+  std::optional<InputValue> displacement;
+  std::optional<TessellationDoc> tessellation;
   std::string directory;
   std::string name;
   std::vector<NodeDoc> nodes;  // in document order

@@ -60,17 +60,32 @@ const StageInfo& stageInfo(Stage stage) {
       {"fragment", ".frag.glsl", ".ps.hlsl", ".glsl.frag.spv", ".hlsl.frag.spv"},
       {"geometry", ".geom.glsl", ".gs.hlsl", ".glsl.geom.spv", ".hlsl.geom.spv"},
       {"compute", ".comp.glsl", ".cs.hlsl", ".glsl.comp.spv", ".hlsl.comp.spv"},
+      {"tessellation_control", ".tesc.glsl", ".hs.hlsl", ".glsl.tesc.spv", ".hlsl.tesc.spv"},
+      {"tessellation_evaluation", ".tese.glsl", ".ds.hlsl", ".glsl.tese.spv", ".hlsl.tese.spv"},
   };
   return kInfo[size_t(stage)];
 }
 
 std::vector<Stage> Layout::stages() const {
   if (postProcess) return {Stage::Compute};
-  if (geometry) return {Stage::Vertex, Stage::Geometry, Stage::Fragment};
-  return {Stage::Vertex, Stage::Fragment};
+  std::vector<Stage> s{Stage::Vertex};
+  if (tessellation.enabled) s.insert(s.end(), {Stage::TessControl, Stage::TessEvaluation});
+  if (geometry) s.push_back(Stage::Geometry);
+  s.push_back(Stage::Fragment);
+  return s;
 }
 
 bool Layout::vertexWrites(int varying) const {
+  if (tessellation.enabled) {
+    if (varying == kWorldPositionVarying) return true;
+    if (varying == kWorldNormalVarying) return tessellation.displaced || surfaceWrites(varying);
+    if (varying == kUvVarying) return tessellation.displacementReadsUv || surfaceWrites(varying);
+    return false;
+  }
+  return surfaceWrites(varying);
+}
+
+bool Layout::surfaceWrites(int varying) const {
   if (varying > kUvVarying) return false;
   const bool forFaceNormal = varying == kWorldPositionVarying || varying == kWorldNormalVarying;
   return varyings[varying] || (forFaceNormal && varyings[kFaceNormalVarying]);
@@ -92,10 +107,22 @@ LightFieldSlot lightFieldSlot(uint32_t field) {
   return {"lightAttenuation", ".xyz"};
 }
 
-Layout decideLayout(const ir::Module& m, const LightConfig& lights) {
+Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Module* displacement,
+                    const TessellationConfig& tessellation) {
   Layout layout;
   layout.material = m.name;
   layout.lights = lights;
+  layout.tessellation = tessellation;
+  layout.tessellation.displaced = displacement != nullptr;
+  // What the displacement (evaluated in the tessellation evaluation stage) reads.
+  std::vector<bool> displacementUses(m.parameters.size(), false);
+  bool displacementReadsFrame = false;
+  if (displacement)
+    for (const ir::Inst& inst : displacement->insts) {
+      if (inst.op == ir::Op::Parameter || inst.op == ir::Op::Texture) displacementUses[inst.index] = true;
+      if (inst.op == ir::Op::EyePosition) displacementReadsFrame = true;
+      if (inst.op == ir::Op::Uv) layout.tessellation.displacementReadsUv = true;
+    }
   bool usesFrame = false, usesLights = false;
   std::vector<bool> parameterUsed(m.parameters.size(), false);
   for (const ir::Inst& inst : m.insts) {
@@ -157,12 +184,18 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights) {
   frame.hlslRegister = 0;
   frame.vertex = true;
   frame.fragment = usesFrame;
+  // Tessellated: the control stage reads eyePosition (LOD), the evaluation stage projects the
+  // displaced points with viewProjection (world space to clip space).
+  frame.tessControl = tessellation.enabled && tessellation.lod;
+  frame.tessEvaluation = tessellation.enabled;
+  (void)displacementReadsFrame;
   BlockBuilder fb(frame);
   fb.add("world", "world", "float4x4");
   fb.add("worldViewProjection", "worldViewProjection", "float4x4");
   fb.add("normalMatrix", "normalMatrix", "float4x4");
   fb.add("eyePosition", "eyePosition", "float3");
   fb.add("ambientLight", "ambientLight", "float4");
+  if (tessellation.enabled) fb.add("viewProjection", "viewProjection", "float4x4");
   layout.blocks.push_back(frame);
   // binding 1: the lights, as parallel float4 arrays (one stride for every field in both languages).
   const uint32_t count = lights.arraySize();
@@ -200,12 +233,14 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights) {
       t.parameter = uint32_t(i);
       t.defaultPath = p.textureDefaultAsWritten;  // relative to the graph: the same from any directory
       t.fragment = parameterUsed[i];
+      t.tessEvaluation = displacementUses[i];
       layout.textures.push_back(t);
       ++textureIndex;
       continue;
     }
     mb.add(p.name, parameterSymbol(p.name), std::string(typeName(p.type)));
     material.fragment |= parameterUsed[i];
+    material.tessEvaluation |= displacementUses[i];
   }
   if (!material.members.empty()) layout.blocks.push_back(material);
   return layout;
@@ -213,9 +248,12 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights) {
 
 std::string layoutJson(const Layout& layout, const std::string& name) {
   using nlohmann::ordered_json;
-  auto stages = [](bool vertex, bool fragment, bool compute = false) {
+  auto stages = [](bool vertex, bool fragment, bool compute = false, bool tessControl = false,
+                   bool tessEvaluation = false) {
     ordered_json s = ordered_json::array();
     if (vertex) s.push_back("vertex");
+    if (tessControl) s.push_back("tessellation_control");
+    if (tessEvaluation) s.push_back("tessellation_evaluation");
     if (fragment) s.push_back("fragment");
     if (compute) s.push_back("compute");
     return s;
@@ -246,6 +284,16 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
     stageList.push_back(s);
   }
   j["stages"] = stageList;
+  if (layout.tessellation.enabled) {
+    const TessellationConfig& t = layout.tessellation;
+    ordered_json tj = {{"patch", "triangles"}, {"control_points", 3}, {"partitioning", "integer"}};
+    if (t.lod)
+      tj["lod"] = {{"near", t.near}, {"far", t.far}, {"max", t.maxFactor}, {"min", t.minFactor}};
+    else
+      tj["factor"] = t.factor;
+    tj["displaced"] = t.displaced;
+    j["tessellation"] = tj;
+  }
   j["vertex_inputs"] =
       layout.postProcess
           ? ordered_json::array()
@@ -267,7 +315,7 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
   if (layout.geometry) {  // what the vertex stage writes for the geometry stage
     ordered_json inputs = ordered_json::array();
     for (int i = 0; i <= kUvVarying; ++i)
-      if (layout.vertexWrites(i))
+      if (layout.surfaceWrites(i))
         inputs.push_back({{"name", varyingNames[i]}, {"location", i}, {"type", varyingTypes[i]}});
     j["geometry_inputs"] = inputs;
   }
@@ -289,7 +337,7 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
                       {"binding", b.binding},
                       {"hlsl_register", "b" + std::to_string(b.hlslRegister)},
                       {"size", b.size},
-                      {"stages", stages(b.vertex, b.fragment, b.compute)},
+                      {"stages", stages(b.vertex, b.fragment, b.compute, b.tessControl, b.tessEvaluation)},
                       {"members", members}});
   }
   j["uniform_blocks"] = blocks;
@@ -313,7 +361,7 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
                        {"set", t.set},
                        {"binding", t.textureBinding},
                        {"hlsl_register", "t" + std::to_string(t.hlslRegister)},
-                       {"stages", stages(false, t.fragment)}};
+                       {"stages", stages(false, t.fragment, false, false, t.tessEvaluation)}};
     if (!t.defaultPath.empty()) tj["default"] = t.defaultPath;
     textures.push_back(tj);
     samplers.push_back({{"name", t.name + "_sampler"},
@@ -322,7 +370,7 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
                         {"set", t.set},
                         {"binding", t.samplerBinding},
                         {"hlsl_register", "s" + std::to_string(t.hlslRegister)},
-                        {"stages", stages(false, t.fragment)},
+                        {"stages", stages(false, t.fragment, false, false, t.tessEvaluation)},
                         {"filter", "linear"},
                         {"address_mode", "repeat"}});
   }

@@ -11,7 +11,7 @@
 
 namespace fenyx {
 
-enum class Stage { Vertex, Fragment, Geometry, Compute };
+enum class Stage { Vertex, Fragment, Geometry, Compute, TessControl, TessEvaluation };
 
 // A stage's name in layout.json and the suffixes of the files `fenyx compile` writes for it.
 struct StageInfo {
@@ -40,8 +40,9 @@ struct UniformBlock {
   uint32_t hlslRegister = 0;  // b<N>
   uint32_t size = 0;
   std::vector<BlockMember> members;
-  bool vertex = false, fragment = false;  // the stages that declare it
-  bool compute = false;                   // post-process graphs
+  bool vertex = false, fragment = false;             // the stages that declare it
+  bool compute = false;                              // post-process graphs
+  bool tessControl = false, tessEvaluation = false;  // displaced materials
 };
 
 // A post-process's images: the rendered image it reads and the one it writes (rgba8 storage images).
@@ -63,6 +64,17 @@ struct TextureBinding {
   uint32_t parameter = 0;     // index into Module::parameters
   std::string defaultPath;
   bool fragment = false;
+  bool tessEvaluation = false;  // the displacement samples it
+};
+
+// A displaced material's tessellation (graph_document.h: TessellationDoc).
+struct TessellationConfig {
+  bool enabled = false;
+  bool lod = false;
+  double factor = 1;
+  double near = 1, far = 10, maxFactor = 16, minFactor = 1;
+  bool displaced = false;  // a displacement graph moves the surface (else: tessellation only)
+  bool displacementReadsUv = false;
 };
 
 struct LightConfig {
@@ -85,12 +97,18 @@ struct Layout {
   bool varyings[kVaryingCount] = {};
   // A geometry stage runs between vertex and fragment when the material reads a per-triangle value.
   bool geometry = false;
-  // What the vertex stage writes: what the next stage reads, so no output goes unconsumed. The
-  // geometry stage needs world positions and normals for the face normal.
+  // What the stage before the geometry or fragment stage (vertex, or tessellation evaluation)
+  // writes: what the next stage reads, so no output goes unconsumed. The geometry stage needs world
+  // positions and normals for the face normal.
+  bool surfaceWrites(int varying) const;
+  // What the vertex stage writes: surfaceWrites, or with tessellation what the evaluation stage
+  // reads to interpolate and displace the patch: positions always, normals for the displacement
+  // or the fragment stage, uvs for either.
   bool vertexWrites(int varying) const;
   // The stages in pipeline order.
   std::vector<Stage> stages() const;
   std::vector<TextureBinding> textures;
+  TessellationConfig tessellation;  // tessellation control and evaluation stages after the vertex stage
   // A post-process graph: one compute stage, no varyings, no frame or light blocks.
   bool postProcess = false;
   std::vector<StorageImage> storageImages;
@@ -107,7 +125,9 @@ inline constexpr const char* kMaterialBlock = "FenyxMaterial";
 // built-in of both languages.
 std::string parameterSymbol(const std::string& name);
 
-Layout decideLayout(const ir::Module& optimized, const LightConfig& lights);
+// `displacement`: a displaced material's displacement module (optimized), else null.
+Layout decideLayout(const ir::Module& optimized, const LightConfig& lights,
+                    const ir::Module* displacement = nullptr, const TessellationConfig& tessellation = {});
 
 // The light block member and component that hold a light field (for the printers).
 struct LightFieldSlot {

@@ -26,6 +26,15 @@ class Writer {
     text_ += '\n';
     origins_.push_back(origin);
   }
+  // Another printed text, indented here, keeping its line origins.
+  void append(const PrintedSource& s) {
+    size_t start = 0;
+    for (size_t i = 0; start < s.text.size(); ++i) {
+      const size_t end = s.text.find('\n', start);
+      line(s.text.substr(start, end - start), i < s.lineOrigins.size() ? s.lineOrigins[i] : -1);
+      start = end == std::string::npos ? s.text.size() : end + 1;
+    }
+  }
   void indent() { ++indent_; }
   void dedent() { --indent_; }
   PrintedSource take() { return {std::move(text_), std::move(origins_)}; }
@@ -128,6 +137,12 @@ VaryingMask vertexWrites(const Layout& layout) {
   return m;
 }
 
+VaryingMask surfaceWrites(const Layout& layout) {
+  VaryingMask m{};
+  for (int i = 0; i < kVaryingCount; ++i) m[size_t(i)] = layout.surfaceWrites(i);
+  return m;
+}
+
 void declareHlslVaryingStruct(Writer& w, const char* name, const VaryingMask& mask) {
   w.line(std::string("struct ") + name + " {");
   w.indent();
@@ -155,6 +170,23 @@ class FragmentPrinter {
  public:
   FragmentPrinter(const ir::Module& m, const Layout& layout, Language language)
       : m_(m), layout_(layout), syntax_(Syntax::of(language)), names_(m.insts.size()) {}
+
+  // The module as a function of a surface point, for the tessellation evaluation stage: its
+  // leaves read the parameters worldPosition, worldNormal (not renormalized) and uv, and textures
+  // are sampled at mip level 0 (there are no derivatives outside the fragment stage).
+  PrintedSource printFunction(const std::string& name) {
+    function_ = true;
+    const bool glsl = syntax_.language == Language::Glsl;
+    w_.line(std::string(glsl ? "float " : "float ") + name +
+            (glsl ? "(vec3 worldPosition, vec3 worldNormal, vec2 uv) {"
+                  : "(float3 worldPosition, float3 worldNormal, float2 uv) {"));
+    w_.indent();
+    printBlock(0, nullptr);
+    w_.line("return " + expr(m_.output) + ";");
+    w_.dedent();
+    w_.line("}");
+    return w_.take();
+  }
 
   // A post-process graph: a compute stage that shades one pixel of the rendered image per invocation.
   PrintedSource printCompute() {
@@ -327,6 +359,7 @@ class FragmentPrinter {
   }
 
   std::string input(int varying) const {
+    if (function_) return kVaryings[varying].hlslName;  // the function's parameters
     return syntax_.language == Language::Glsl ? kVaryings[varying].glslName
                                               : std::string("input.") + kVaryings[varying].hlslName;
   }
@@ -541,6 +574,11 @@ class FragmentPrinter {
         std::string sampler;
         for (const TextureBinding& binding : layout_.textures)
           if (binding.parameter == t.index) sampler = binding.samplerSymbol;
+        if (function_)
+          return syntax_.language == Language::Glsl
+                     ? "textureLod(sampler2D(" + symbol + ", " + sampler + "), " + expr(inst.args[1]) +
+                           ", 0.0)"
+                     : symbol + ".SampleLevel(" + sampler + ", " + expr(inst.args[1]) + ", 0.0)";
         return syntax_.sample(symbol, sampler, expr(inst.args[1]));
       }
       default:
@@ -555,6 +593,7 @@ class FragmentPrinter {
   Writer w_;
   int counter_ = 0;
   uint32_t lastOrigin_ = ~0u;
+  bool function_ = false;
 };
 
 }  // namespace
@@ -639,7 +678,7 @@ PrintedSource printVertexStage(const Layout& layout, Language language) {
 PrintedSource printGeometryStage(const Layout& layout, Language language) {
   Writer w;
   header(w, layout.material, language, "Geometry");
-  const VaryingMask in = vertexWrites(layout), out = fragmentReads(layout);
+  const VaryingMask in = surfaceWrites(layout), out = fragmentReads(layout);
   const bool faceNormal = out[kFaceNormalVarying], barycentric = out[kBarycentricVarying];
   const char* orient =
       "// The normal of the triangle's plane, turned to the side its vertex normals point to: the same "
@@ -704,6 +743,226 @@ PrintedSource printComputeStage(const ir::Module& m, const Layout& layout, Langu
 
 PrintedSource printFragmentStage(const ir::Module& m, const Layout& layout, Language language) {
   return FragmentPrinter(m, layout, language).print();
+}
+
+namespace {
+
+// Blocks and textures a tessellation stage declares.
+void declareTessellationResources(Writer& w, const Layout& layout, Language language, bool control) {
+  for (const UniformBlock& b : layout.blocks)
+    if (control ? b.tessControl : b.tessEvaluation) {
+      declareBlock(w, b, language);
+      w.line();
+    }
+  bool any = false;
+  for (const TextureBinding& t : layout.textures)
+    if (!control && t.tessEvaluation) {
+      declareTexture(w, t, language);
+      any = true;
+    }
+  if (any) w.line();
+}
+
+// The hull's control points: what the vertex stage writes (and the evaluation stage reads).
+VaryingMask controlPoints(const Layout& layout) {
+  VaryingMask m{};
+  for (int i = 0; i <= kUvVarying; ++i) m[size_t(i)] = layout.vertexWrites(i);
+  return m;
+}
+
+void declareHlslPatchConstants(Writer& w) {
+  w.line("struct PatchConstants {");
+  w.indent();
+  w.line("float edges[3] : SV_TessFactor;");
+  w.line("float inside : SV_InsideTessFactor;");
+  w.dedent();
+  w.line("};");
+}
+
+}  // namespace
+
+// Passes the triangle's three control points through and sets its tessellation factors: one
+// constant, or per edge from the distance of the edge's midpoint to the eye (neighbouring patches
+// compute the same factor for a shared edge, so no cracks open between them).
+PrintedSource printTessControlStage(const Layout& layout, Language language) {
+  Writer w;
+  header(w, layout.material, language, "Tessellation control");
+  const TessellationConfig& t = layout.tessellation;
+  const VaryingMask points = controlPoints(layout);
+  const bool glsl = language == Language::Glsl;
+  if (glsl) {
+    w.line("layout(vertices = 3) out;");
+    w.line();
+    declareGlslVaryings(w, points, "in", true);
+    for (int i = 0; i <= kUvVarying; ++i)
+      if (points[size_t(i)])
+        w.line("layout(location = " + std::to_string(i) + ") out " + glslMemberType(kVaryings[i].type) +
+               " tc" + std::string(kVaryings[i].glslName).substr(1) + "[];");
+  } else {
+    declareHlslVaryingStruct(w, "ControlPoint", points);
+    w.line();
+    declareHlslPatchConstants(w);
+  }
+  w.line();
+  declareTessellationResources(w, layout, language, true);
+  const std::string f3 = glsl ? "vec3" : "float3";
+  if (t.lod) {
+    w.line("// View-dependent LOD: the factor falls linearly from " + floatLiteral(t.maxFactor) +
+           " at distance " + floatLiteral(t.near) + " to " + floatLiteral(t.minFactor) + " at " +
+           floatLiteral(t.far) + ".");
+    w.line("float edgeFactor(" + f3 + " a, " + f3 + " b) {");
+    w.indent();
+    w.line("float d = distance(eyePosition, 0.5 * (a + b));");
+    w.line("return " + std::string(glsl ? "mix(" : "lerp(") + floatLiteral(t.maxFactor) + ", " +
+           floatLiteral(t.minFactor) + ", clamp((d - " + floatLiteral(t.near) + ") / " +
+           floatLiteral(t.far - t.near) + ", 0.0, 1.0));");
+    w.dedent();
+    w.line("}");
+    w.line();
+  }
+  // Edge i is the one opposite vertex i, in both languages.
+  auto edge = [&](int i, const std::string& at0, const std::string& at1, const std::string& at2) {
+    const std::string* p[3] = {&at0, &at1, &at2};
+    return t.lod ? "edgeFactor(" + *p[(i + 1) % 3] + ", " + *p[(i + 2) % 3] + ")" : floatLiteral(t.factor);
+  };
+  if (glsl) {
+    w.line("void main() {");
+    w.indent();
+    for (int i = 0; i <= kUvVarying; ++i) {
+      if (!points[size_t(i)]) continue;
+      const std::string n = std::string(kVaryings[i].glslName).substr(1);
+      w.line("tc" + n + "[gl_InvocationID] = in" + n + "[gl_InvocationID];");
+    }
+    w.line("gl_out[gl_InvocationID].gl_Position = gl_in[gl_InvocationID].gl_Position;");
+    w.line("if (gl_InvocationID == 0) {");
+    w.indent();
+    for (int i = 0; i < 3; ++i)
+      w.line("gl_TessLevelOuter[" + std::to_string(i) +
+             "] = " + edge(i, "inWorldPosition[0]", "inWorldPosition[1]", "inWorldPosition[2]") + ";");
+    w.line(
+        "gl_TessLevelInner[0] = max(gl_TessLevelOuter[0], max(gl_TessLevelOuter[1], gl_TessLevelOuter[2]));");
+    w.dedent();
+    w.line("}");
+  } else {
+    w.line("PatchConstants patchConstants(InputPatch<ControlPoint, 3> patch) {");
+    w.indent();
+    w.line("PatchConstants c;");
+    for (int i = 0; i < 3; ++i)
+      w.line("c.edges[" + std::to_string(i) + "] = " +
+             edge(i, "patch[0].worldPosition", "patch[1].worldPosition", "patch[2].worldPosition") + ";");
+    w.line("c.inside = max(c.edges[0], max(c.edges[1], c.edges[2]));");
+    w.line("return c;");
+    w.dedent();
+    w.line("}");
+    w.line();
+    w.line("[domain(\"tri\")]");
+    w.line("[partitioning(\"integer\")]");
+    w.line("[outputtopology(\"triangle_ccw\")]");
+    w.line("[outputcontrolpoints(3)]");
+    w.line("[patchconstantfunc(\"patchConstants\")]");
+    w.line("ControlPoint main(InputPatch<ControlPoint, 3> patch, uint id : SV_OutputControlPointID) {");
+    w.indent();
+    w.line("return patch[id];");
+  }
+  w.dedent();
+  w.line("}");
+  return w.take();
+}
+
+// Interpolates the patch at the tessellator's barycentric coordinates and, for a displaced
+// material, moves the point along the normal by the displacement graph and recomputes the normal
+// from two nearby displaced points.
+PrintedSource printTessEvaluationStage(const ir::Module* displacement, const Layout& layout,
+                                       Language language) {
+  Writer w;
+  header(w, layout.material, language, "Tessellation evaluation");
+  const bool glsl = language == Language::Glsl;
+  const VaryingMask out = surfaceWrites(layout), points = controlPoints(layout);
+  const std::string f2 = glsl ? "vec2" : "float2", f3 = glsl ? "vec3" : "float3",
+                    f4 = glsl ? "vec4" : "float4";
+  if (glsl) {
+    w.line("layout(triangles, equal_spacing, ccw) in;");
+    w.line();
+    declareGlslVaryings(w, points, "in", true);
+    declareGlslVaryings(w, out, "out", false);
+  } else {
+    declareHlslVaryingStruct(w, "ControlPoint", points);
+    w.line();
+    declareHlslPatchConstants(w);
+    w.line();
+    declareHlslVaryingStruct(w, "DomainOutput", out);
+  }
+  w.line();
+  declareTessellationResources(w, layout, language, false);
+  if (displacement) {
+    w.line("// The displacement graph: a distance along the normal at a point of the undisplaced surface.");
+    w.append(FragmentPrinter(*displacement, layout, language).printFunction("displacementAt"));
+    w.line();
+  }
+  // The surface point at barycentric coordinates b of the patch, displaced.
+  w.line(f3 + " surfaceAt(" + f3 + " b, " + f3 + " positions[3], " + f3 + " normals[3], " + f2 +
+         " uvs[3]) {");
+  w.indent();
+  w.line(f3 + " p = b.x * positions[0] + b.y * positions[1] + b.z * positions[2];");
+  if (displacement) {
+    w.line(f3 + " n = b.x * normals[0] + b.y * normals[1] + b.z * normals[2];");
+    w.line(f2 + " uv = b.x * uvs[0] + b.y * uvs[1] + b.z * uvs[2];");
+    w.line("return p + normalize(n) * displacementAt(p, n, uv);");
+  } else {
+    w.line("return p;");
+  }
+  w.dedent();
+  w.line("}");
+  w.line();
+  if (glsl) {
+    w.line("void main() {");
+    w.indent();
+    // A varying the vertex stage does not write is not read: zeros stand in (nothing uses them).
+    w.line("vec3 positions[3] = vec3[3](inWorldPosition[0], inWorldPosition[1], inWorldPosition[2]);");
+    w.line(points[kWorldNormalVarying]
+               ? "vec3 normals[3] = vec3[3](inWorldNormal[0], inWorldNormal[1], inWorldNormal[2]);"
+               : "vec3 normals[3] = vec3[3](vec3(0.0), vec3(0.0), vec3(0.0));");
+    w.line(points[kUvVarying] ? "vec2 uvs[3] = vec2[3](inUv[0], inUv[1], inUv[2]);"
+                              : "vec2 uvs[3] = vec2[3](vec2(0.0), vec2(0.0), vec2(0.0));");
+    w.line("vec3 b = gl_TessCoord;");
+  } else {
+    w.line("[domain(\"tri\")]");
+    w.line("DomainOutput main(PatchConstants constants, float3 b : SV_DomainLocation,");
+    w.line("                  const OutputPatch<ControlPoint, 3> patch) {");
+    w.indent();
+    w.line("float3 positions[3] = {patch[0].worldPosition, patch[1].worldPosition, patch[2].worldPosition};");
+    w.line(
+        points[kWorldNormalVarying]
+            ? "float3 normals[3] = {patch[0].worldNormal, patch[1].worldNormal, patch[2].worldNormal};"
+            : "float3 normals[3] = {float3(0.0, 0.0, 0.0), float3(0.0, 0.0, 0.0), float3(0.0, 0.0, 0.0)};");
+    w.line(points[kUvVarying] ? "float2 uvs[3] = {patch[0].uv, patch[1].uv, patch[2].uv};"
+                              : "float2 uvs[3] = {float2(0.0, 0.0), float2(0.0, 0.0), float2(0.0, 0.0)};");
+    w.line("DomainOutput output;");
+  }
+  w.line(f3 + " position = surfaceAt(b, positions, normals, uvs);");
+  w.line(f3 + " interpolatedNormal = b.x * normals[0] + b.y * normals[1] + b.z * normals[2];");
+  w.line(f3 + " normal = interpolatedNormal;");
+  if (displacement) {
+    w.line("// The displaced surface's normal: forward differences of two nearby displaced points (a step");
+    w.line("// of 1/1024 in the patch's barycentric coordinates), turned to the interpolated normal's side.");
+    w.line(f3 + " towardsSecond = surfaceAt(b + " + f3 +
+           "(-0.0009765625, 0.0009765625, 0.0), positions, normals, uvs) - position;");
+    w.line(f3 + " towardsThird = surfaceAt(b + " + f3 +
+           "(-0.0009765625, 0.0, 0.0009765625), positions, normals, uvs) - position;");
+    w.line("normal = normalize(cross(towardsSecond, towardsThird));");
+    w.line("if (dot(normal, interpolatedNormal) < 0.0) normal = -normal;");
+  }
+  const std::string set = glsl ? "" : "output.";
+  w.line(glsl ? "gl_Position = viewProjection * vec4(position, 1.0);"
+              : "output.clipPosition = mul(viewProjection, float4(position, 1.0));");
+  if (out[kWorldPositionVarying]) w.line(set + (glsl ? "vWorldPosition" : "worldPosition") + " = position;");
+  if (out[kWorldNormalVarying]) w.line(set + (glsl ? "vWorldNormal" : "worldNormal") + " = normal;");
+  if (out[kUvVarying]) w.line(set + (glsl ? "vUv" : "uv") + " = b.x * uvs[0] + b.y * uvs[1] + b.z * uvs[2];");
+  if (!glsl) w.line("return output;");
+  (void)f4;
+  w.dedent();
+  w.line("}");
+  return w.take();
 }
 
 }  // namespace fenyx

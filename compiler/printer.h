@@ -24,6 +24,10 @@ struct PrintedSource {
 PrintedSource printVertexStage(const Layout& layout, Language language);
 // Only for a post-process module (Module::postProcess): a compute stage, one invocation per pixel.
 PrintedSource printComputeStage(const ir::Module& m, const Layout& layout, Language language);
+// Only for a layout with tessellation enabled; `displacement` is the displacement module or null.
+PrintedSource printTessControlStage(const Layout& layout, Language language);
+PrintedSource printTessEvaluationStage(const ir::Module* displacement, const Layout& layout,
+                                       Language language);
 // Only for a layout with `geometry` set.
 PrintedSource printGeometryStage(const Layout& layout, Language language);
 PrintedSource printFragmentStage(const ir::Module& m, const Layout& layout, Language language);

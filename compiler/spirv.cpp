@@ -63,10 +63,12 @@ bool validateSpirv(const std::vector<uint32_t>& words, std::string& log) {
 SpirvResult glslangToSpirv(const std::string& source, Stage stage, Language language) {
   initializeGlslang();
   SpirvResult result;
-  const EShLanguage lang = stage == Stage::Vertex     ? EShLangVertex
-                           : stage == Stage::Geometry ? EShLangGeometry
-                           : stage == Stage::Compute  ? EShLangCompute
-                                                      : EShLangFragment;
+  const EShLanguage lang = stage == Stage::Vertex           ? EShLangVertex
+                           : stage == Stage::Geometry       ? EShLangGeometry
+                           : stage == Stage::Compute        ? EShLangCompute
+                           : stage == Stage::TessControl    ? EShLangTessControl
+                           : stage == Stage::TessEvaluation ? EShLangTessEvaluation
+                                                            : EShLangFragment;
   glslang::TShader shader(lang);
   const char* text = source.c_str();
   shader.setStrings(&text, 1);

@@ -264,6 +264,64 @@ void checkDomain(const GraphDoc& graph, const NodeDoc& n, const NodeTyping& type
         "'" + n.op + "' reads a surface (its varyings or lights), which a post-process graph does not have");
 }
 
+// The nodes `from` reads, itself included.
+std::vector<char> reachableFrom(const GraphDoc& graph, int from) {
+  std::vector<char> seen(graph.nodes.size(), 0);
+  if (from < 0) return seen;
+  std::vector<int> stack{from};
+  seen[size_t(from)] = 1;
+  while (!stack.empty()) {
+    const NodeDoc& n = graph.nodes[size_t(stack.back())];
+    stack.pop_back();
+    for (const auto& [port, v] : n.inputs)
+      if (v.kind == InputValue::Kind::Node && v.node >= 0 && !seen[size_t(v.node)]) {
+        seen[size_t(v.node)] = 1;
+        stack.push_back(v.node);
+      }
+  }
+  return seen;
+}
+
+// The displacement is evaluated per vertex of the tessellated surface (in the domain stage): a float
+// of the undisplaced surface, before lights and before the geometry stage.
+void checkDisplacement(const GraphDoc& graph, const GraphTyping& typing, DiagnosticList& diags) {
+  const InputValue& d = *graph.displacement;
+  if (graph.kind == GraphKind::PostProcess) {
+    diags.error(graph.file, d.pointer, "a post-process graph has no surface to displace");
+    return;
+  }
+  if (d.node < 0) return;  // an unknown node: reported by the loader
+  const NodeTyping& t = typing.nodes[size_t(d.node)];
+  if (t.ok && t.result != Type::Float)
+    diags.error(graph.file, d.pointer,
+                "expected a float, got " + typeText(t.result) + " from node '" +
+                    graph.nodes[size_t(d.node)].id + "'");
+  const std::vector<char> feeds = reachableFrom(graph, d.node);
+  for (size_t i = 0; i < graph.nodes.size(); ++i) {
+    const NodeDoc& n = graph.nodes[i];
+    if (!feeds[i] || !n.def) continue;
+    if (n.op == "face_normal" || n.op == "barycentric" || n.op == "light_sum" || n.def->perLight)
+      diags.error(graph.file, n.pointer,
+                  "'" + n.op +
+                      "' cannot feed the displacement: it is evaluated per vertex of the tessellated "
+                      "surface, before the lights and the geometry stage");
+  }
+  // Displacement moves the surface along its normal and recomputes the normal for lighting; an unlit
+  // output that reads no normal would show none of it but the silhouette.
+  if (graph.output.node >= 0) {
+    const std::vector<char> shades = reachableFrom(graph, graph.output.node);
+    bool readsNormal = false;
+    for (size_t i = 0; i < graph.nodes.size(); ++i)
+      readsNormal |= shades[i] && (graph.nodes[i].op == "world_normal" ||
+                                   graph.nodes[i].op == "face_normal" || graph.nodes[i].op == "phong");
+    if (!readsNormal)
+      diags.error(graph.file, d.pointer,
+                  "the output '" + graph.nodes[size_t(graph.output.node)].id +
+                      "' is unlit and reads no normal, so the displaced normal would go unused: light it "
+                      "(phong, or world_normal) or drop the displacement");
+  }
+}
+
 }  // namespace
 
 std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diags, const OpDef* compound) {
@@ -322,6 +380,7 @@ std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diag
                       graph.nodes[graph.output.node].id + "'");
     result.outputType = out.result;
   }
+  if (!compound && graph.displacement) checkDisplacement(graph, result, diags);
   if (diags.errorCount() != errorsBefore) return std::nullopt;
   return result;
 }

@@ -8,6 +8,7 @@ add_subdirectory(reference)
 add_library(fenyx_runtime STATIC
   reference/cpu_renderer.cpp
   reference/post_process.cpp
+  reference/tessellate.cpp
   reference/interpreter.cpp
   render/material_inputs.cpp
   render/render.cpp

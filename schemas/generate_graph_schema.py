@@ -186,6 +186,23 @@ def build(nodes):
                       "description": "node id -> node"},
             "output": {"$ref": "#/definitions/reference",
                        "description": "the result: a surface, or a float4 colour (treated as unlit)"},
+            "displacement": {"$ref": "#/definitions/reference",
+                             "description": "a float node: moves the surface along its normal on the tessellated "
+                                            "mesh (needs 'tessellation')"},
+            "tessellation": {
+                "description": "how finely the mesh's triangles are tessellated: one factor, or per edge "
+                               "from its distance to the eye (integer partitioning)",
+                "oneOf": [
+                    {"type": "object", "properties": {"factor": {"type": "number", "minimum": 1, "maximum": 64}},
+                     "required": ["factor"], "additionalProperties": False},
+                    {"type": "object", "properties": {"lod": {
+                        "type": "object",
+                        "properties": {"near": {"type": "number", "minimum": 0},
+                                       "far": {"type": "number", "minimum": 0},
+                                       "max": {"type": "number", "minimum": 1, "maximum": 64},
+                                       "min": {"type": "number", "minimum": 1, "maximum": 64}},
+                        "additionalProperties": False}},
+                     "required": ["lod"], "additionalProperties": False}]},
             "comment": {}, "description": {},
         },
         "required": ["fenyx", "nodes", "output"],

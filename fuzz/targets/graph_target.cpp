@@ -77,8 +77,7 @@ std::string runGraphMode(const uint8_t* data, size_t size, int mode) {
     return {};
   }
   if (diags.hasErrors()) return "an accepted graph has error diagnostics:\n" + diags.format();
-  Material material{std::move(*graph), std::move(*typing), {}};
-  material.module = buildIr(material.graph, material.typing);
+  Material material = makeMaterial(std::move(*graph), std::move(*typing));
   shadeOneFragment(material.module);
 
   CompileOptions options;

@@ -46,8 +46,7 @@ const Material& fixedMaterial() {
       std::fprintf(stderr, "fuzz: the fixed material does not load:\n%s", diags.format().c_str());
       std::abort();
     }
-    Material m{std::move(*graph), std::move(*typing), {}};
-    m.module = buildIr(m.graph, m.typing);
+    Material m = makeMaterial(std::move(*graph), std::move(*typing));
     return m;
   }();
   return material;

@@ -190,9 +190,10 @@ struct MaterialLayout {
   std::string material;
   LightOptions lights;
   std::string vertexEntryPoint = "main", fragmentEntryPoint = "main";
-  std::string geometryEntryPoint;  // "" when the material has no geometry stage
-  std::string computeEntryPoint;   // post-process graphs only
-  bool postProcess = false;        // "kind": "post_process": one compute stage, no lights
+  std::string geometryEntryPoint;                               // "" when the material has no geometry stage
+  std::string computeEntryPoint;                                // post-process graphs only
+  std::string tessControlEntryPoint, tessEvaluationEntryPoint;  // tessellated materials only
+  bool postProcess = false;  // "kind": "post_process": one compute stage, no lights
   std::vector<VertexInput> vertexInputs;
   std::vector<UniformBlock> uniformBlocks;
   std::vector<TextureBinding> textures;
@@ -225,6 +226,9 @@ struct ShaderPair {
   ShaderStage vertex, fragment;
   ShaderStage geometry;
   ShaderStage compute;
+  // A displaced material ("displacement" and "tessellation"): the hull / tessellation control and
+  // domain / tessellation evaluation stages, between vertex and geometry (or fragment).
+  ShaderStage tessControl, tessEvaluation;
 };
 
 struct OutputFile {

@@ -4,6 +4,7 @@
 
 #include "reference/interpreter.h"
 #include "reference/raster.h"
+#include "reference/tessellate.h"
 #include "render/scene_uniforms.h"
 
 namespace fenyx::reference {
@@ -52,6 +53,20 @@ Image renderCpu(const Scene& scene, const Material& material, const MaterialInpu
   // (the same at each) and the barycentric corners (1,0,0), (0,1,0), (0,0,1), which the
   // rasterizer interpolates perspective-correct as the GPU does a geometry stage's outputs.
   std::vector<uint32_t> indices = scene.mesh.indices;
+  const TessellationConfig tessellation = tessellationOf(material.graph);
+  if (tessellation.enabled) {
+    ShadingInputs displacement;
+    if (material.displacement) {
+      displacement.module = &*material.displacement;
+      displacement.parameters = inputs.numbers;
+      displacement.textures.resize(inputs.textures.size(), nullptr);
+      for (size_t i = 0; i < inputs.textures.size(); ++i) displacement.textures[i] = &inputs.textures[i];
+      displacement.eyePosition = scene.camera.eye;
+      displacement.ambientLight = scene.ambient;
+    }
+    tessellate(tessellation, material.displacement ? &displacement : nullptr, scene.viewProjection,
+               scene.camera.eye, vertices, indices);
+  }
   if (usesPerTriangleValues(material.module)) {
     std::vector<RasterVertex> corners;
     corners.reserve(indices.size());

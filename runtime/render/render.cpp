@@ -112,6 +112,10 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   request.vertexSpirv = glsl ? &out.glslVertexSpirv : &out.hlslVertexSpirv;
   request.fragmentSpirv = glsl ? &out.glslFragmentSpirv : &out.hlslFragmentSpirv;
   if (out.layout.geometry) request.geometrySpirv = glsl ? &out.glslGeometrySpirv : &out.hlslGeometrySpirv;
+  if (out.layout.tessellation.enabled) {
+    request.tessControlSpirv = glsl ? &out.glslTessControlSpirv : &out.hlslTessControlSpirv;
+    request.tessEvaluationSpirv = glsl ? &out.glslTessEvaluationSpirv : &out.hlslTessEvaluationSpirv;
+  }
   request.layout = &layout;
   request.uniforms = sceneUniforms(out.layout, *scene, *material, *inputs);
   for (const TextureBinding& t : out.layout.textures)

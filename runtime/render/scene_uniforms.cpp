@@ -24,6 +24,7 @@ std::map<std::string, std::vector<double>> sceneUniforms(const Layout& layout, c
   u[frame + "normalMatrix"] = matrix(scene.normalMatrix);
   u[frame + "eyePosition"] = {scene.camera.eye[0], scene.camera.eye[1], scene.camera.eye[2]};
   u[frame + "ambientLight"] = {scene.ambient[0], scene.ambient[1], scene.ambient[2], scene.ambient[3]};
+  if (layout.tessellation.enabled) u[frame + "viewProjection"] = matrix(scene.viewProjection);
   if (layout.block(kLightsBlock)) {
     const std::string lights = std::string(kLightsBlock) + ".";
     u[lights + "lightCount"] = {double(scene.lights.size())};

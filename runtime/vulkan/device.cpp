@@ -246,6 +246,8 @@ bool createVulkanDevice(bool wantValidation, MessageLog* log, VulkanDevice* out,
   VkPhysicalDeviceFeatures features{};
   features.geometryShader = supported.geometryShader;
   out->geometryShader = supported.geometryShader == VK_TRUE;
+  features.tessellationShader = supported.tessellationShader;
+  out->tessellationShader = supported.tessellationShader == VK_TRUE;
   VkDeviceCreateInfo deviceInfo{};
   deviceInfo.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
   deviceInfo.queueCreateInfoCount = 1;

@@ -52,7 +52,8 @@ struct VulkanDevice {
   VkQueue queue = VK_NULL_HANDLE;
   uint32_t queueFamily = 0;
   bool validation = false;
-  bool geometryShader = false;  // the feature, enabled where the device has it
+  bool geometryShader = false;      // the feature, enabled where the device has it
+  bool tessellationShader = false;  // likewise
   // What a post-process needs: the queue runs compute work, and R8G8B8A8_UNORM optimal-tiled
   // images can be storage images (the colour target and the post-process target).
   bool computeQueue = false;

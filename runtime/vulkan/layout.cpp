@@ -100,9 +100,16 @@ class Reader {
         *out |= kStageVertex;
       else if (!compute_ && stage == "fragment")
         *out |= kStageFragment;
+      else if (!compute_ && stage == "tessellation_control")
+        *out |= kStageTessControl;
+      else if (!compute_ && stage == "tessellation_evaluation")
+        *out |= kStageTessEvaluation;
       else
         return fail(at(at(pointer, "stages"), i),
-                    compute_ ? "expected \"compute\"" : "expected \"vertex\" or \"fragment\"");
+                    compute_
+                        ? "expected \"compute\""
+                        : "expected \"vertex\", \"tessellation_control\", \"tessellation_evaluation\" or "
+                          "\"fragment\"");
     }
     return true;
   }
@@ -141,27 +148,37 @@ bool parseMemberType(const std::string& name, MemberType* out) {
 bool parseStages(Reader& r, const Json& doc, MaterialLayout* out) {
   auto it = doc.find("stages");
   if (it == doc.end() || !it->is_array()) return r.fail("/stages", "expected an array of shader stages");
-  bool haveVertex = false, haveFragment = false, haveGeometry = false;
+  bool haveVertex = false, haveFragment = false, haveGeometry = false, haveControl = false,
+       haveEvaluation = false;
   for (size_t i = 0; i < it->size(); ++i) {
     const Json& stage = (*it)[i];
     std::string pointer = Reader::at("/stages", i), kind, entry;
     if (!stage.is_object()) return r.fail(pointer, "expected an object");
     if (!r.string(stage, "stage", pointer, &kind) || !r.string(stage, "entry_point", pointer, &entry))
       return false;
-    bool* have = kind == "vertex"     ? &haveVertex
-                 : kind == "fragment" ? &haveFragment
-                 : kind == "geometry" ? &haveGeometry
-                                      : nullptr;
+    bool* have = kind == "vertex"                    ? &haveVertex
+                 : kind == "fragment"                ? &haveFragment
+                 : kind == "geometry"                ? &haveGeometry
+                 : kind == "tessellation_control"    ? &haveControl
+                 : kind == "tessellation_evaluation" ? &haveEvaluation
+                                                     : nullptr;
     if (!have)
-      return r.fail(Reader::at(pointer, "stage"),
-                    "expected \"vertex\", \"geometry\" or \"fragment\", got \"" + kind + "\"");
+      return r.fail(
+          Reader::at(pointer, "stage"),
+          "expected \"vertex\", \"tessellation_control\", \"tessellation_evaluation\", \"geometry\" "
+          "or \"fragment\", got \"" +
+              kind + "\"");
     if (*have) return r.fail(pointer, "a second " + kind + " stage");
     if (entry.empty()) return r.fail(Reader::at(pointer, "entry_point"), "expected an entry point name");
     *have = true;
-    (kind == "vertex"     ? out->vertexEntry
-     : kind == "fragment" ? out->fragmentEntry
-                          : out->geometryEntry) = entry;
+    (kind == "vertex"                 ? out->vertexEntry
+     : kind == "fragment"             ? out->fragmentEntry
+     : kind == "geometry"             ? out->geometryEntry
+     : kind == "tessellation_control" ? out->tessControlEntry
+                                      : out->tessEvaluationEntry) = entry;
   }
+  if (haveControl != haveEvaluation)
+    return r.fail("/stages", "a tessellation control stage needs a tessellation evaluation stage and back");
   if (!haveVertex) return r.fail("/stages", "no vertex stage");
   if (!haveFragment) return r.fail("/stages", "no fragment stage");
   return true;

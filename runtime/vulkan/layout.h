@@ -11,7 +11,13 @@
 namespace fenyx::vk {
 
 // A material's resources are seen by vertex and fragment stages, a post-process's by compute only.
-enum StageBits : uint32_t { kStageVertex = 1, kStageFragment = 2, kStageCompute = 4 };
+enum StageBits : uint32_t {
+  kStageVertex = 1,
+  kStageFragment = 2,
+  kStageCompute = 4,
+  kStageTessControl = 8,
+  kStageTessEvaluation = 16
+};
 
 enum class MemberType { Float, Float2, Float3, Float4, Float4x4, Uint };
 
@@ -59,6 +65,8 @@ struct VertexInput {
 struct MaterialLayout {
   std::string vertexEntry, fragmentEntry;
   std::string geometryEntry;  // "" when the layout lists no geometry stage
+  // "" when the layout lists no tessellation stages (a displaced material has both).
+  std::string tessControlEntry, tessEvaluationEntry;
   std::vector<VertexInput> vertexInputs;
   std::vector<UniformBlock> uniformBlocks;
   std::vector<TextureBinding> textures;

@@ -17,6 +17,8 @@ VkShaderStageFlags stageFlags(uint32_t stages) {
   if (stages & kStageVertex) flags |= VK_SHADER_STAGE_VERTEX_BIT;
   if (stages & kStageFragment) flags |= VK_SHADER_STAGE_FRAGMENT_BIT;
   if (stages & kStageCompute) flags |= VK_SHADER_STAGE_COMPUTE_BIT;
+  if (stages & kStageTessControl) flags |= VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT;
+  if (stages & kStageTessEvaluation) flags |= VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT;
   return flags;
 }
 
@@ -136,16 +138,21 @@ bool createRenderPass(VkDevice device, RenderPassHandle* out, std::string* error
 
 bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRenderPass renderPass,
                             const MaterialLayout& layout, const std::vector<uint32_t>& vertexSpirv,
-                            const std::vector<uint32_t>& fragmentSpirv,
-                            const std::vector<uint32_t>* geometrySpirv, uint32_t width, uint32_t height,
-                            GraphicsPipeline* out, std::string* error) {
+                            const std::vector<uint32_t>& fragmentSpirv, const OptionalStages& optional,
+                            uint32_t width, uint32_t height, GraphicsPipeline* out, std::string* error) {
   VkDevice device = gpu.device.get();
-  SpirvEntryPoint vertexEntry, fragmentEntry, geometryEntry;
+  const std::vector<uint32_t>* geometrySpirv = optional.geometry;
+  const bool tessellated = optional.tessControl && optional.tessEvaluation;
+  SpirvEntryPoint vertexEntry, fragmentEntry, geometryEntry, controlEntry, evaluationEntry;
   std::vector<VkVertexInputAttributeDescription> attributes;
   if (!reflectEntryPoint(vertexSpirv, SpirvStage::Vertex, layout.vertexEntry, &vertexEntry, error) ||
       !reflectEntryPoint(fragmentSpirv, SpirvStage::Fragment, layout.fragmentEntry, &fragmentEntry, error) ||
       (geometrySpirv && !reflectEntryPoint(*geometrySpirv, SpirvStage::Geometry, layout.geometryEntry,
                                            &geometryEntry, error)) ||
+      (tessellated && !reflectEntryPoint(*optional.tessControl, SpirvStage::TessControl,
+                                         layout.tessControlEntry, &controlEntry, error)) ||
+      (tessellated && !reflectEntryPoint(*optional.tessEvaluation, SpirvStage::TessEvaluation,
+                                         layout.tessEvaluationEntry, &evaluationEntry, error)) ||
       !vertexAttributes(layout, vertexEntry, gpu.properties.limits.maxVertexInputAttributes, &attributes,
                         error))
     return false;
@@ -172,12 +179,15 @@ bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRe
   out->layout = PipelineLayoutHandle(device, pipelineLayout);
 
   // Modules are only needed while the pipeline is created.
-  ShaderModuleHandle vertexModule, fragmentModule, geometryModule;
+  ShaderModuleHandle vertexModule, fragmentModule, geometryModule, controlModule, evaluationModule;
   if (!createShaderModule(device, vertexSpirv, &vertexModule, error) ||
       !createShaderModule(device, fragmentSpirv, &fragmentModule, error) ||
-      (geometrySpirv && !createShaderModule(device, *geometrySpirv, &geometryModule, error)))
+      (geometrySpirv && !createShaderModule(device, *geometrySpirv, &geometryModule, error)) ||
+      (tessellated && !createShaderModule(device, *optional.tessControl, &controlModule, error)) ||
+      (tessellated && !createShaderModule(device, *optional.tessEvaluation, &evaluationModule, error)))
     return false;
-  VkPipelineShaderStageCreateInfo stages[3]{};
+  VkPipelineShaderStageCreateInfo stages[5]{};
+  uint32_t stageCount = 2;
   stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
   stages[0].module = vertexModule.get();
@@ -186,12 +196,22 @@ bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRe
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = fragmentModule.get();
   stages[1].pName = layout.fragmentEntry.c_str();
-  if (geometrySpirv) {
-    stages[2] = stages[0];
-    stages[2].stage = VK_SHADER_STAGE_GEOMETRY_BIT;
-    stages[2].module = geometryModule.get();
-    stages[2].pName = layout.geometryEntry.c_str();
+  auto addStage = [&](VkShaderStageFlagBits stage, VkShaderModule module, const std::string& entry) {
+    stages[stageCount] = stages[0];
+    stages[stageCount].stage = stage;
+    stages[stageCount].module = module;
+    stages[stageCount].pName = entry.c_str();
+    ++stageCount;
+  };
+  if (geometrySpirv) addStage(VK_SHADER_STAGE_GEOMETRY_BIT, geometryModule.get(), layout.geometryEntry);
+  if (tessellated) {
+    addStage(VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, controlModule.get(), layout.tessControlEntry);
+    addStage(VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, evaluationModule.get(), layout.tessEvaluationEntry);
   }
+  // Triangle patches: the mesh's triangles, three control points each.
+  VkPipelineTessellationStateCreateInfo tessellation{};
+  tessellation.sType = VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_STATE_CREATE_INFO;
+  tessellation.patchControlPoints = 3;
 
   // One interleaved fenyx::Vertex stream; attributes pick its fields.
   VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
@@ -204,7 +224,7 @@ bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRe
 
   VkPipelineInputAssemblyStateCreateInfo assembly{};
   assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
-  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  assembly.topology = tessellated ? VK_PRIMITIVE_TOPOLOGY_PATCH_LIST : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
 
   VkViewport viewport{0, 0, float(width), float(height), 0, 1};
   VkRect2D scissor{{0, 0}, {width, height}};
@@ -243,7 +263,8 @@ bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRe
 
   VkGraphicsPipelineCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
-  info.stageCount = geometrySpirv ? 3 : 2;
+  info.stageCount = stageCount;
+  if (tessellated) info.pTessellationState = &tessellation;
   info.pStages = stages;
   info.pVertexInputState = &vertexInput;
   info.pInputAssemblyState = &assembly;

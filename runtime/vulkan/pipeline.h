@@ -30,10 +30,16 @@ struct GraphicsPipeline {
 bool createShaderModule(VkDevice device, const std::vector<uint32_t>& code, ShaderModuleHandle* out,
                         std::string* error);
 
+// The stages beyond vertex and fragment, each null when the layout lists none.
+struct OptionalStages {
+  const std::vector<uint32_t>* geometry = nullptr;
+  const std::vector<uint32_t>* tessControl = nullptr;
+  const std::vector<uint32_t>* tessEvaluation = nullptr;
+};
+
 bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRenderPass renderPass,
                             const MaterialLayout& layout, const std::vector<uint32_t>& vertexSpirv,
-                            const std::vector<uint32_t>& fragmentSpirv,
-                            const std::vector<uint32_t>* geometrySpirv, uint32_t width, uint32_t height,
-                            GraphicsPipeline* out, std::string* error);
+                            const std::vector<uint32_t>& fragmentSpirv, const OptionalStages& optional,
+                            uint32_t width, uint32_t height, GraphicsPipeline* out, std::string* error);
 
 }  // namespace fenyx::vk

@@ -118,6 +118,19 @@ bool Context::Impl::checkGeometryStage(const DrawRequest& request, const Materia
                     : "the draw request has geometry SPIR-V but the layout lists no geometry stage";
     return false;
   }
+  const bool tessellated = !layout.tessControlEntry.empty();
+  if (tessellated != (request.tessControlSpirv && request.tessEvaluationSpirv) ||
+      (!tessellated && (request.tessControlSpirv || request.tessEvaluationSpirv))) {
+    *error = tessellated
+                 ? "the layout lists tessellation stages but the draw request lacks their SPIR-V"
+                 : "the draw request has tessellation SPIR-V but the layout lists no tessellation stages";
+    return false;
+  }
+  if (tessellated && !gpu.tessellationShader) {
+    *error = "the material is tessellated (displacement) and the Vulkan device '" +
+             std::string(gpu.properties.deviceName) + "' has no tessellationShader feature";
+    return false;
+  }
   if (listed && !gpu.geometryShader) {
     *error = "the material needs a geometry stage (face_normal or barycentric) and the Vulkan device '" +
              std::string(gpu.properties.deviceName) + "' has no geometryShader feature";
@@ -134,9 +147,10 @@ bool Context::Impl::drawChecked(const DrawRequest& request, const MaterialLayout
 
   Clock::time_point start = Clock::now();
   GraphicsPipeline pipeline;
-  if (!createGraphicsPipeline(gpu, pipelineCache.get(), renderPass.get(), layout, *request.vertexSpirv,
-                              *request.fragmentSpirv, request.geometrySpirv, request.width, request.height,
-                              &pipeline, error))
+  if (!createGraphicsPipeline(
+          gpu, pipelineCache.get(), renderPass.get(), layout, *request.vertexSpirv, *request.fragmentSpirv,
+          OptionalStages{request.geometrySpirv, request.tessControlSpirv, request.tessEvaluationSpirv},
+          request.width, request.height, &pipeline, error))
     return false;
 
   // Declared after the pipeline, destroyed before it; all idle by then (every submit is waited for).

@@ -46,9 +46,12 @@ struct DrawRequest {
   const std::vector<uint32_t>* vertexSpirv = nullptr;
   const std::vector<uint32_t>* fragmentSpirv = nullptr;
   const std::vector<uint32_t>* geometrySpirv = nullptr;  // exactly when the layout lists a geometry stage
-  const nlohmann::ordered_json* layout = nullptr;        // a NAME.layout.json document
-  std::map<std::string, std::vector<double>> uniforms;   // "BlockName.memberName" -> values
-  std::map<std::string, const Image*> textures;          // layout "textures"[].name -> image
+  // Exactly when the layout lists tessellation stages (a displaced material).
+  const std::vector<uint32_t>* tessControlSpirv = nullptr;
+  const std::vector<uint32_t>* tessEvaluationSpirv = nullptr;
+  const nlohmann::ordered_json* layout = nullptr;       // a NAME.layout.json document
+  std::map<std::string, std::vector<double>> uniforms;  // "BlockName.memberName" -> values
+  std::map<std::string, const Image*> textures;         // layout "textures"[].name -> image
   const Mesh* mesh = nullptr;
   uint32_t width = 256, height = 256;
   std::array<float, 4> background{0, 0, 0, 1};

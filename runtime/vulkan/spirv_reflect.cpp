@@ -13,8 +13,9 @@ constexpr uint32_t kOpEntryPoint = 15, kOpExecutionMode = 16, kOpDecorate = 71, 
 constexpr uint32_t kExecutionModeLocalSize = 17;
 constexpr uint32_t kDecorationLocation = 30;
 constexpr uint32_t kStorageClassInput = 1;
-constexpr uint32_t kExecutionModelVertex = 0, kExecutionModelGeometry = 3, kExecutionModelFragment = 4,
-                   kExecutionModelCompute = 5;
+constexpr uint32_t kExecutionModelVertex = 0, kExecutionModelTessControl = 1,
+                   kExecutionModelTessEvaluation = 2, kExecutionModelGeometry = 3,
+                   kExecutionModelFragment = 4, kExecutionModelCompute = 5;
 
 // A literal string starting at words[0]: its text and how many words it takes.
 std::string literalString(const uint32_t* words, size_t available, size_t* used) {
@@ -37,18 +38,22 @@ std::string literalString(const uint32_t* words, size_t available, size_t* used)
 
 bool reflectEntryPoint(const std::vector<uint32_t>& code, SpirvStage stage, const std::string& name,
                        SpirvEntryPoint* out, std::string* error) {
-  const char* stageName = stage == SpirvStage::Vertex     ? "vertex"
-                          : stage == SpirvStage::Geometry ? "geometry"
-                          : stage == SpirvStage::Compute  ? "compute"
-                                                          : "fragment";
+  const char* stageName = stage == SpirvStage::Vertex           ? "vertex"
+                          : stage == SpirvStage::Geometry       ? "geometry"
+                          : stage == SpirvStage::Compute        ? "compute"
+                          : stage == SpirvStage::TessControl    ? "tessellation control"
+                          : stage == SpirvStage::TessEvaluation ? "tessellation evaluation"
+                                                                : "fragment";
   if (code.size() < kHeaderWords || code[0] != kMagic) {
     *error = std::string(stageName) + " shader is not SPIR-V (no magic number)";
     return false;
   }
-  const uint32_t model = stage == SpirvStage::Vertex     ? kExecutionModelVertex
-                         : stage == SpirvStage::Geometry ? kExecutionModelGeometry
-                         : stage == SpirvStage::Compute  ? kExecutionModelCompute
-                                                         : kExecutionModelFragment;
+  const uint32_t model = stage == SpirvStage::Vertex           ? kExecutionModelVertex
+                         : stage == SpirvStage::Geometry       ? kExecutionModelGeometry
+                         : stage == SpirvStage::Compute        ? kExecutionModelCompute
+                         : stage == SpirvStage::TessControl    ? kExecutionModelTessControl
+                         : stage == SpirvStage::TessEvaluation ? kExecutionModelTessEvaluation
+                                                               : kExecutionModelFragment;
   bool found = false;
   uint32_t entryId = 0;
   std::vector<uint32_t> interface;

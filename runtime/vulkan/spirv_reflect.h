@@ -13,7 +13,7 @@
 
 namespace fenyx::vk {
 
-enum class SpirvStage { Vertex, Fragment, Geometry, Compute };
+enum class SpirvStage { Vertex, Fragment, Geometry, Compute, TessControl, TessEvaluation };
 
 struct SpirvEntryPoint {
   std::set<uint32_t> inputLocations;  // Location decorations of the entry point's Input variables

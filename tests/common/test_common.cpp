@@ -192,12 +192,13 @@ size_t compileOutputCount(const std::vector<std::string>& graphs) {
       files += 4 + 1;
       continue;
     }
+    const size_t tessellation = doc.contains("tessellation") ? 2 : 0;  // control and evaluation
     bool geometry = false;
     for (const auto& [id, node] : doc.at("nodes").items()) {
       const std::string op = node.value("op", "");
       geometry |= op == "face_normal" || op == "barycentric";
     }
-    files += 4 * (geometry ? 3 : 2) + 1;
+    files += 4 * ((geometry ? 3 : 2) + tessellation) + 1;
   }
   return files;
 }

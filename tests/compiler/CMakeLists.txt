@@ -15,6 +15,7 @@ add_executable(compiler_tests
   cli_test.cpp
   geometry_stage_test.cpp
   post_process_test.cpp
+  tessellation_test.cpp
   cache_test.cpp
 )
 target_link_libraries(compiler_tests PRIVATE fenyx_compiler fenyx_test_support GTest::gtest_main)

@@ -121,6 +121,8 @@ std::string renameNodes(const std::string& text, const std::string& prefix, size
   }
   g["nodes"] = nodes;
   g["output"] = renameReference(g.at("output").get<std::string>(), renames);
+  if (g.contains("displacement"))
+    g["displacement"] = renameReference(g.at("displacement").get<std::string>(), renames);
   *renamed = renames.size();
   return g.dump(2);
 }

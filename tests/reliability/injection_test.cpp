@@ -40,8 +40,7 @@ CompileResult compileText(const std::string& text, const std::string& path,
     r.status = CompileStatus::InputError;
     return r;
   }
-  Material m{std::move(*g), std::move(*t), {}};
-  m.module = buildIr(m.graph, m.typing);
+  Material m = makeMaterial(std::move(*g), std::move(*t));
   return compileMaterial(m, options);
 }
 

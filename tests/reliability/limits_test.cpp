@@ -257,8 +257,7 @@ TEST(Limits, NoRecursionOverGraphDepth) {
           diagnostics = d.format();
           return;
         }
-        Material m{std::move(*graph), std::move(*typing), {}};
-        m.module = buildIr(m.graph, m.typing);
+        Material m = makeMaterial(std::move(*graph), std::move(*typing));
         CompileOptions options;
         options.spirv = false;  // glslang's own limits are not ours to test
         CompileResult r = compileMaterial(m, options);

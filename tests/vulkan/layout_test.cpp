@@ -160,7 +160,9 @@ TEST(Layout, OnlySetZero) {
 TEST(Layout, UnknownStageName) {
   Json document = test::uniformColorLayout();
   document["uniform_blocks"][0]["stages"][0] = "pixel";
-  EXPECT_EQ(parseError(document), "layout /uniform_blocks/0/stages/0: expected \"vertex\" or \"fragment\"");
+  EXPECT_EQ(parseError(document),
+            "layout /uniform_blocks/0/stages/0: expected \"vertex\", \"tessellation_control\", "
+            "\"tessellation_evaluation\" or \"fragment\"");
 }
 
 TEST(Layout, UnsupportedSamplerFilter) {
@@ -265,7 +267,9 @@ TEST(PostProcessLayout, NoTexturesOrSamplers) {
 TEST(PostProcessLayout, MaterialLayoutsStayVertexAndFragment) {
   Json document = test::uniformColorLayout();
   document["uniform_blocks"][0]["stages"][0] = "compute";
-  EXPECT_EQ(parseError(document), "layout /uniform_blocks/0/stages/0: expected \"vertex\" or \"fragment\"");
+  EXPECT_EQ(parseError(document),
+            "layout /uniform_blocks/0/stages/0: expected \"vertex\", \"tessellation_control\", "
+            "\"tessellation_evaluation\" or \"fragment\"");
   EXPECT_EQ(parseError(test::postProcessLayout()),
             "layout /kind: a post-process layout, not a material's (it belongs in DrawRequest::post)");
 }
