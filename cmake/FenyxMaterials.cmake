@@ -11,7 +11,8 @@
 #
 # For each graph, one build step runs `fenyx compile` into the output directory (NAME.vert.glsl,
 # NAME.frag.glsl, NAME.vs.hlsl, NAME.ps.hlsl, four NAME.*.spv and NAME.layout.json, NAME being the
-# graph's "name" or its file stem) and, with EMBED, `fenyx-embed` writes NAME.h and NAME.cpp there;
+# graph's "name" or its file stem; the geometry, tessellation or compute stages' files too where the
+# graph has them, see docs/formats.md; EMBED accepts vertex + fragment materials only) and, with EMBED, `fenyx-embed` writes NAME.h and NAME.cpp there;
 # the .cpp files are added to <target>'s sources, the output directory to its include path, so
 #   #include "NAME.h"
 # works. The step depends on the graph, the scene, every texture the graph names (read from a
@@ -28,6 +29,26 @@
 
 cmake_policy(PUSH)
 cmake_policy(VERSION 3.20...3.28)
+
+# The file suffixes of the stages `fenyx compile` writes for a graph (sources and SPIR-V).
+function(_fenyx_material_stages graph out_var)
+  file(READ "${graph}" _text)
+  string(JSON _kind ERROR_VARIABLE _error GET "${_text}" kind)
+  if(NOT _error AND _kind STREQUAL "post_process")
+    set(${out_var} comp.glsl cs.hlsl glsl.comp.spv hlsl.comp.spv PARENT_SCOPE)
+    return()
+  endif()
+  set(_stages vert.glsl frag.glsl vs.hlsl ps.hlsl glsl.vert.spv glsl.frag.spv hlsl.vert.spv hlsl.frag.spv)
+  string(JSON _tessellation ERROR_VARIABLE _error GET "${_text}" tessellation)
+  if(NOT _error)
+    list(APPEND _stages tesc.glsl hs.hlsl tese.glsl ds.hlsl glsl.tesc.spv hlsl.tesc.spv glsl.tese.spv
+         hlsl.tese.spv)
+  endif()
+  if(_text MATCHES "\"op\"[ \t\r\n]*:[ \t\r\n]*\"(face_normal|barycentric)\"")
+    list(APPEND _stages geom.glsl gs.hlsl glsl.geom.spv hlsl.geom.spv)
+  endif()
+  set(${out_var} ${_stages} PARENT_SCOPE)
+endfunction()
 
 # The name `fenyx compile` gives a graph's outputs: its "name", else its stem made an identifier.
 function(_fenyx_material_name graph out_var)
@@ -129,10 +150,19 @@ function(fenyx_add_materials)
     list(APPEND _names "${_name}")
 
     set(_base "${_out}/${_name}")
-    set(_outputs
-        "${_base}.layout.json"
-        "${_base}.vert.glsl" "${_base}.frag.glsl" "${_base}.vs.hlsl" "${_base}.ps.hlsl"
-        "${_base}.glsl.vert.spv" "${_base}.glsl.frag.spv" "${_base}.hlsl.vert.spv" "${_base}.hlsl.frag.spv")
+    # The stages `fenyx compile` writes files for (docs/formats.md): a post-process graph has a
+    # compute stage only; a material vertex and fragment, tessellation control and evaluation with
+    # "tessellation", a geometry stage where a node is face_normal or barycentric.
+    _fenyx_material_stages("${_graph}" _stages)
+    set(_outputs "${_base}.layout.json")
+    foreach(_stage IN LISTS _stages)
+      list(APPEND _outputs "${_base}.${_stage}")
+    endforeach()
+    list(LENGTH _stages _stage_count)
+    if(ARG_EMBED AND NOT _stage_count EQUAL 8)
+      message(FATAL_ERROR "fenyx_add_materials: EMBED cannot embed '${_graph_arg}' yet: it has stages other "
+                          "than vertex and fragment (bind the .spv files its layout lists)")
+    endif()
     set(_embed_args)
     if(ARG_EMBED)
       list(APPEND _outputs "${_base}.h" "${_base}.cpp")
