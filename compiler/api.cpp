@@ -149,8 +149,8 @@ struct LayoutReader {
         fragment = true;
       else if (e == "compute")
         compute = true;
-      else if (e == "tessellation_control" || e == "tessellation_evaluation")
-        continue;  // a displaced material's: MaterialLayout does not list these stages per block
+      else if (e == "tessellation_control" || e == "tessellation_evaluation" || e == "geometry")
+        continue;  // displaced and sprite materials': MaterialLayout does not list these per block
       else
         throw std::runtime_error(where + "/stages: unknown stage");
     }

@@ -137,7 +137,7 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
     out.optimizedDisplacement = passes::runPipeline(*material.displacement, pipeline);
   out.layout = decideLayout(out.optimized, options.lights,
                             out.optimizedDisplacement ? &*out.optimizedDisplacement : nullptr,
-                            tessellationOf(material.graph));
+                            tessellationOf(material.graph), material.graph.spriteSize.value_or(0));
   out.layoutJson = layoutJson(out.layout, out.name);
   // The printed sources (with their line origins, for error mapping), parallel to stageCode(out).
   std::vector<PrintedSource> printed;

@@ -454,11 +454,11 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
   for (const auto& [key, value] : root.members) {
     (void)value;
     if (key != "fenyx" && key != "name" && key != "kind" && key != "nodes" && key != "output" &&
-        key != "displacement" && key != "tessellation" && !isReservedField(key))
+        key != "displacement" && key != "tessellation" && key != "sprites" && !isReservedField(key))
       diags.error(path, jsonPointerAppend("", key),
                   "unknown field '" + key +
-                      "' (fields: fenyx, name, kind, nodes, output, displacement, tessellation, comment, "
-                      "description)");
+                      "' (fields: fenyx, name, kind, nodes, output, displacement, tessellation, sprites, "
+                      "comment, description)");
   }
   const JsonValue* version = root.find("fenyx");
   if (!version) {
@@ -551,6 +551,20 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
     }
   }
   if (const JsonValue* t = root.find("tessellation")) graph.tessellation = readTessellation(*t, path, diags);
+  if (const JsonValue* sprites = root.find("sprites")) {
+    const JsonValue* size = sprites->isObject() ? sprites->find("size") : nullptr;
+    if (!sprites->isObject() || sprites->members.size() != 1 || !size)
+      diags.error(path, "/sprites", "expected {\"size\": S}, S the sprites' width in world units");
+    else if (!size->isNumber() || !(size->number > 0 && size->number <= 1e6))
+      diags.error(path, "/sprites/size", "expected a number above 0 and at most 1e6");
+    else
+      graph.spriteSize = size->number;
+    if (graph.kind == GraphKind::PostProcess)
+      diags.error(path, "/sprites", "a post-process graph has no points to draw as sprites");
+    else if (root.find("tessellation"))
+      diags.error(path, "/sprites",
+                  "sprites cannot be tessellated or displaced (drop 'tessellation' or 'sprites')");
+  }
   if (graph.displacement && !root.find("tessellation"))
     diags.error(path, "/displacement",
                 "displacement needs a 'tessellation' setting ({\"factor\": N} or {\"lod\": {...}})");

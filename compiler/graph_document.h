@@ -63,6 +63,9 @@ struct GraphDoc {
   // triangles tessellated as `tessellation` says.
   std::optional<InputValue> displacement;
   std::optional<TessellationDoc> tessellation;
+  // A particle material ("sprites": {"size": s}): drawn from a points mesh, each point expanded by a
+  // geometry stage into a camera-facing square of s world units whose uv covers [0, 1]^2.
+  std::optional<double> spriteSize;
   std::string directory;
   std::string name;
   std::vector<NodeDoc> nodes;  // in document order

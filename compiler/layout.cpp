@@ -87,6 +87,7 @@ bool Layout::vertexWrites(int varying) const {
 
 bool Layout::surfaceWrites(int varying) const {
   if (varying > kUvVarying) return false;
+  if (sprites) return varying == kWorldPositionVarying;  // the point; the geometry stage makes the rest
   const bool forFaceNormal = varying == kWorldPositionVarying || varying == kWorldNormalVarying;
   return varyings[varying] || (forFaceNormal && varyings[kFaceNormalVarying]);
 }
@@ -108,8 +109,11 @@ LightFieldSlot lightFieldSlot(uint32_t field) {
 }
 
 Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Module* displacement,
-                    const TessellationConfig& tessellation) {
+                    const TessellationConfig& tessellation, double spriteSize) {
   Layout layout;
+  layout.sprites = spriteSize > 0;
+  layout.spriteSize = spriteSize;
+  layout.geometry = layout.sprites;
   layout.material = m.name;
   layout.lights = lights;
   layout.tessellation = tessellation;
@@ -195,7 +199,12 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
   fb.add("normalMatrix", "normalMatrix", "float4x4");
   fb.add("eyePosition", "eyePosition", "float3");
   fb.add("ambientLight", "ambientLight", "float4");
-  if (tessellation.enabled) fb.add("viewProjection", "viewProjection", "float4x4");
+  if (tessellation.enabled || layout.sprites) fb.add("viewProjection", "viewProjection", "float4x4");
+  if (layout.sprites) {  // the camera's axes in world space, for squares that face it
+    fb.add("cameraRight", "cameraRight", "float3");
+    fb.add("cameraUp", "cameraUp", "float3");
+    frame.geometry = true;
+  }
   layout.blocks.push_back(frame);
   // binding 1: the lights, as parallel float4 arrays (one stride for every field in both languages).
   const uint32_t count = lights.arraySize();
@@ -249,11 +258,12 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
 std::string layoutJson(const Layout& layout, const std::string& name) {
   using nlohmann::ordered_json;
   auto stages = [](bool vertex, bool fragment, bool compute = false, bool tessControl = false,
-                   bool tessEvaluation = false) {
+                   bool tessEvaluation = false, bool geometry = false) {
     ordered_json s = ordered_json::array();
     if (vertex) s.push_back("vertex");
     if (tessControl) s.push_back("tessellation_control");
     if (tessEvaluation) s.push_back("tessellation_evaluation");
+    if (geometry) s.push_back("geometry");
     if (fragment) s.push_back("fragment");
     if (compute) s.push_back("compute");
     return s;
@@ -284,6 +294,7 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
     stageList.push_back(s);
   }
   j["stages"] = stageList;
+  if (layout.sprites) j["sprites"] = {{"primitive", "points"}, {"size", layout.spriteSize}};
   if (layout.tessellation.enabled) {
     const TessellationConfig& t = layout.tessellation;
     ordered_json tj = {{"patch", "triangles"}, {"control_points", 3}, {"partitioning", "integer"}};
@@ -332,13 +343,14 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
       }
       members.push_back(mj);
     }
-    blocks.push_back({{"name", b.name},
-                      {"set", b.set},
-                      {"binding", b.binding},
-                      {"hlsl_register", "b" + std::to_string(b.hlslRegister)},
-                      {"size", b.size},
-                      {"stages", stages(b.vertex, b.fragment, b.compute, b.tessControl, b.tessEvaluation)},
-                      {"members", members}});
+    blocks.push_back(
+        {{"name", b.name},
+         {"set", b.set},
+         {"binding", b.binding},
+         {"hlsl_register", "b" + std::to_string(b.hlslRegister)},
+         {"size", b.size},
+         {"stages", stages(b.vertex, b.fragment, b.compute, b.tessControl, b.tessEvaluation, b.geometry)},
+         {"members", members}});
   }
   j["uniform_blocks"] = blocks;
   if (layout.postProcess) {

@@ -43,6 +43,7 @@ struct UniformBlock {
   bool vertex = false, fragment = false;             // the stages that declare it
   bool compute = false;                              // post-process graphs
   bool tessControl = false, tessEvaluation = false;  // displaced materials
+  bool geometry = false;                             // sprite materials
 };
 
 // A post-process's images: the rendered image it reads and the one it writes (rgba8 storage images).
@@ -109,6 +110,10 @@ struct Layout {
   std::vector<Stage> stages() const;
   std::vector<TextureBinding> textures;
   TessellationConfig tessellation;  // tessellation control and evaluation stages after the vertex stage
+  // A sprite material: the geometry stage expands each point of a points mesh into a square of
+  // spriteSize world units facing the camera.
+  bool sprites = false;
+  double spriteSize = 0;
   // A post-process graph: one compute stage, no varyings, no frame or light blocks.
   bool postProcess = false;
   std::vector<StorageImage> storageImages;
@@ -127,7 +132,8 @@ std::string parameterSymbol(const std::string& name);
 
 // `displacement`: a displaced material's displacement module (optimized), else null.
 Layout decideLayout(const ir::Module& optimized, const LightConfig& lights,
-                    const ir::Module* displacement = nullptr, const TessellationConfig& tessellation = {});
+                    const ir::Module* displacement = nullptr, const TessellationConfig& tessellation = {},
+                    double spriteSize = 0);
 
 // The light block member and component that hold a light field (for the printers).
 struct LightFieldSlot {

@@ -675,7 +675,74 @@ PrintedSource printVertexStage(const Layout& layout, Language language) {
 
 // Passes each triangle through unchanged and adds the per-triangle values the material reads: the
 // face normal and the barycentric coordinates of the three corners (interpolated by the rasterizer).
+// A sprite material's geometry stage: each point becomes a square of spriteSize world units facing
+// the camera (a strip of two triangles), with uv (0, 0) at its top-left corner as on the plane and
+// the normal towards the camera.
+PrintedSource printSpriteStage(const Layout& layout, Language language) {
+  Writer w;
+  header(w, layout.material, language, "Geometry");
+  const bool glsl = language == Language::Glsl;
+  const VaryingMask in = surfaceWrites(layout), out = fragmentReads(layout);
+  if (glsl) {
+    w.line("layout(points) in;");
+    w.line("layout(triangle_strip, max_vertices = 4) out;");
+    w.line();
+    declareGlslVaryings(w, in, "in", true);
+    declareGlslVaryings(w, out, "out", false);
+  } else {
+    declareHlslVaryingStruct(w, "GeometryInput", in);
+    w.line();
+    declareHlslVaryingStruct(w, "GeometryOutput", out);
+  }
+  w.line();
+  declareBlock(w, *layout.block(kFrameBlock), language);
+  w.line();
+  const std::string size = floatLiteral(layout.spriteSize);
+  const std::string center = glsl ? "inWorldPosition[0]" : "input[0].worldPosition";
+  if (glsl) {
+    w.line("void main() {");
+    w.indent();
+    w.line(
+        "const vec2 corners[4] = vec2[4](vec2(0.0, 0.0), vec2(0.0, 1.0), vec2(1.0, 0.0), vec2(1.0, 1.0));");
+    w.line("vec3 towardsCamera = cross(cameraRight, cameraUp);");
+    w.line("for (int i = 0; i < 4; ++i) {");
+  } else {
+    w.line("[maxvertexcount(4)]");
+    w.line("void main(point GeometryInput input[1], inout TriangleStream<GeometryOutput> stream) {");
+    w.indent();
+    w.line(
+        "const float2 corners[4] = {float2(0.0, 0.0), float2(0.0, 1.0), float2(1.0, 0.0), float2(1.0, "
+        "1.0)};");
+    w.line("float3 towardsCamera = cross(cameraRight, cameraUp);");
+    w.line("for (uint i = 0u; i < 4u; ++i) {");
+  }
+  w.indent();
+  w.line(std::string(glsl ? "vec3" : "float3") + " position = " + center + " + (corners[i].x - 0.5) * " +
+         size + " * cameraRight + (0.5 - corners[i].y) * " + size + " * cameraUp;");
+  if (glsl) {
+    w.line("gl_Position = viewProjection * vec4(position, 1.0);");
+    if (out[kWorldPositionVarying]) w.line("vWorldPosition = position;");
+    if (out[kWorldNormalVarying]) w.line("vWorldNormal = towardsCamera;");
+    if (out[kUvVarying]) w.line("vUv = corners[i];");
+    w.line("EmitVertex();");
+  } else {
+    w.line("GeometryOutput output;");
+    w.line("output.clipPosition = mul(viewProjection, float4(position, 1.0));");
+    if (out[kWorldPositionVarying]) w.line("output.worldPosition = position;");
+    if (out[kWorldNormalVarying]) w.line("output.worldNormal = towardsCamera;");
+    if (out[kUvVarying]) w.line("output.uv = corners[i];");
+    w.line("stream.Append(output);");
+  }
+  w.dedent();
+  w.line("}");
+  w.line(glsl ? "EndPrimitive();" : "stream.RestartStrip();");
+  w.dedent();
+  w.line("}");
+  return w.take();
+}
+
 PrintedSource printGeometryStage(const Layout& layout, Language language) {
+  if (layout.sprites) return printSpriteStage(layout, language);
   Writer w;
   header(w, layout.material, language, "Geometry");
   const VaryingMask in = surfaceWrites(layout), out = fragmentReads(layout);

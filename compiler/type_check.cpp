@@ -257,7 +257,7 @@ void checkDomain(const GraphDoc& graph, const NodeDoc& n, const NodeTyping& type
     diags.error(
         graph.file, n.pointer,
         "'" + n.op +
-            "' reads the rendered image: only a post-process graph (\"kind\": \"post_process\") has one");
+            "' works on the rendered image: only a post-process graph (\"kind\": \"post_process\") has one");
   if (post && n.def->domain == OpDomain::Surface)
     diags.error(
         graph.file, n.pointer,
@@ -381,6 +381,11 @@ std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diag
     result.outputType = out.result;
   }
   if (!compound && graph.displacement) checkDisplacement(graph, result, diags);
+  if (!compound && graph.spriteSize)  // the sprite geometry stage makes squares, not the mesh's triangles
+    for (const NodeDoc& n : graph.nodes)
+      if (n.op == "face_normal" || n.op == "barycentric")
+        diags.error(graph.file, n.pointer,
+                    "'" + n.op + "' reads the mesh's triangles, and a sprite material draws points");
   if (diags.errorCount() != errorsBefore) return std::nullopt;
   return result;
 }

@@ -203,6 +203,10 @@ def build(nodes):
                                        "min": {"type": "number", "minimum": 1, "maximum": 64}},
                         "additionalProperties": False}},
                      "required": ["lod"], "additionalProperties": False}]},
+            "sprites": {"type": "object", "properties": {"size": {"type": "number", "exclusiveMinimum": 0}},
+                        "required": ["size"], "additionalProperties": False,
+                        "description": "a particle material: each point of a points mesh drawn as a camera-facing "
+                                       "square of `size` world units whose uv covers it"},
             "comment": {}, "description": {},
         },
         "required": ["fenyx", "nodes", "output"],

@@ -31,6 +31,35 @@ math::Vec3 orientedFaceNormal(const RasterVertex& a, const RasterVertex& b, cons
   return n;
 }
 
+// As the sprite geometry stage: each point becomes a square of `size` world units facing the camera,
+// corners top-left, bottom-left, top-right, bottom-right (uv (0,0), (0,1), (1,0), (1,1)) as the
+// triangle strip (0 1 2), (2 1 3), normal towards the camera.
+void expandSprites(const Scene& scene, double size, std::vector<RasterVertex>& vertices,
+                   std::vector<uint32_t>& indices) {
+  using namespace math;
+  const Vec3 right{scene.view.at(0, 0), scene.view.at(0, 1), scene.view.at(0, 2)};
+  const Vec3 up{scene.view.at(1, 0), scene.view.at(1, 1), scene.view.at(1, 2)};
+  const Vec3 towardsCamera = cross(right, up);
+  const double corners[4][2] = {{0, 0}, {0, 1}, {1, 0}, {1, 1}};
+  std::vector<RasterVertex> out;
+  std::vector<uint32_t> outIndices;
+  for (uint32_t index : indices) {
+    const Vec3 centre{vertices.at(index).varyings[0], vertices.at(index).varyings[1],
+                      vertices.at(index).varyings[2]};
+    const uint32_t base = uint32_t(out.size());
+    for (const auto& c : corners) {
+      const Vec3 p = centre + right * ((c[0] - 0.5) * size) + up * ((0.5 - c[1]) * size);
+      RasterVertex r;
+      r.clip = scene.viewProjection * Vec4{p[0], p[1], p[2], 1.0};
+      r.varyings = {p[0], p[1], p[2], towardsCamera[0], towardsCamera[1], towardsCamera[2], c[0], c[1]};
+      out.push_back(std::move(r));
+    }
+    outIndices.insert(outIndices.end(), {base, base + 1, base + 2, base + 2, base + 1, base + 3});
+  }
+  vertices = std::move(out);
+  indices = std::move(outIndices);
+}
+
 }  // namespace
 
 Image renderCpu(const Scene& scene, const Material& material, const MaterialInputs& inputs,
@@ -53,6 +82,7 @@ Image renderCpu(const Scene& scene, const Material& material, const MaterialInpu
   // (the same at each) and the barycentric corners (1,0,0), (0,1,0), (0,0,1), which the
   // rasterizer interpolates perspective-correct as the GPU does a geometry stage's outputs.
   std::vector<uint32_t> indices = scene.mesh.indices;
+  if (material.graph.spriteSize) expandSprites(scene, *material.graph.spriteSize, vertices, indices);
   const TessellationConfig tessellation = tessellationOf(material.graph);
   if (tessellation.enabled) {
     ShadingInputs displacement;

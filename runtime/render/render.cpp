@@ -71,6 +71,17 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
         "'" + scene->materialPath + "' is a post-process graph; name it as \"post\", not as the material");
     return fail(RenderStatus::InputError);
   }
+  // A sprite material draws a points mesh, and a points mesh needs one.
+  const bool sprites = material->graph.spriteSize.has_value();
+  if (sprites != scene->mesh.points) {
+    result.diags.error(
+        scenePath, "/mesh",
+        sprites ? "the material '" + scene->materialPath +
+                      "' draws sprites (\"sprites\"): the mesh must be {\"points\": [...]}"
+                : "a points mesh is drawn by a sprite material (\"sprites\": {\"size\": S}), and '" +
+                      scene->materialPath + "' is not one");
+    return fail(RenderStatus::InputError);
+  }
   std::optional<Material> post;
   if (!scene->postPath.empty()) {
     DiagnosticList postDiags;

@@ -24,7 +24,12 @@ std::map<std::string, std::vector<double>> sceneUniforms(const Layout& layout, c
   u[frame + "normalMatrix"] = matrix(scene.normalMatrix);
   u[frame + "eyePosition"] = {scene.camera.eye[0], scene.camera.eye[1], scene.camera.eye[2]};
   u[frame + "ambientLight"] = {scene.ambient[0], scene.ambient[1], scene.ambient[2], scene.ambient[3]};
-  if (layout.tessellation.enabled) u[frame + "viewProjection"] = matrix(scene.viewProjection);
+  if (layout.tessellation.enabled || layout.sprites)
+    u[frame + "viewProjection"] = matrix(scene.viewProjection);
+  if (layout.sprites) {  // rows 0 and 1 of the view matrix: the camera's right and up in world space
+    u[frame + "cameraRight"] = {scene.view.at(0, 0), scene.view.at(0, 1), scene.view.at(0, 2)};
+    u[frame + "cameraUp"] = {scene.view.at(1, 0), scene.view.at(1, 1), scene.view.at(1, 2)};
+  }
   if (layout.block(kLightsBlock)) {
     const std::string lights = std::string(kLightsBlock) + ".";
     u[lights + "lightCount"] = {double(scene.lights.size())};

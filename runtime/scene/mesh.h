@@ -16,6 +16,9 @@ struct Vertex {
 struct Mesh {
   std::vector<Vertex> vertices;
   std::vector<uint32_t> indices;  // triangle list, counter-clockwise seen from outside
+  // A point list instead (particles, `"mesh": {"points": [...]}`): one index per point, drawn by
+  // a sprite material's geometry stage as camera-facing squares.
+  bool points = false;
 };
 
 }  // namespace fenyx

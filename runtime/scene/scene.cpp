@@ -92,7 +92,30 @@ bool endsWithObj(const std::string& s) {
   return ext == ".obj";
 }
 
+// {"points": [[x, y, z], ...]}: a point list for sprite materials (model space, as any mesh).
+void readPoints(const Json& v, Scene& scene, json::Reporter& r) {
+  if (!json::checkObject(v, "/mesh", {"points"}, r)) return;
+  const Json* points = json::required(v, "/mesh", "points", r);
+  if (!points) return;
+  if (!points->is_array() || points->empty() || points->size() > kMaxPoints) {
+    r.error("/mesh/points", "expected an array of 1 to " + std::to_string(kMaxPoints) + " points [x, y, z]");
+    return;
+  }
+  Mesh mesh;
+  mesh.points = true;
+  for (size_t i = 0; i < points->size(); ++i) {
+    const auto p = json::readVec3((*points)[i], "/mesh/points/" + std::to_string(i), r);
+    if (!p) continue;
+    mesh.vertices.push_back(
+        Vertex{{float((*p)[0]), float((*p)[1]), float((*p)[2])}, {0.0f, 0.0f, 1.0f}, {0.0f, 0.0f}});
+    mesh.indices.push_back(uint32_t(mesh.indices.size()));
+  }
+  scene.mesh = std::move(mesh);
+  scene.meshName = "points";
+}
+
 void readMesh(const Json& root, const fs::path& dir, Scene& scene, json::Reporter& r) {
+  if (const Json* m = json::member(root, "mesh"); m && m->is_object()) return readPoints(*m, scene, r);
   auto name = json::optionalMember(root, "", "mesh", std::string("plane"), readPath, r);
   if (!name) return;
   if (*name == "plane") {

@@ -60,6 +60,9 @@ struct Scene {
   math::Vec4 background{0, 0, 0, 1};
 };
 
+// The most points a `"mesh": {"points": [...]}` may list.
+inline constexpr size_t kMaxPoints = 1u << 20;
+
 // Scene files larger than this are refused before parsing.
 inline constexpr uint64_t kMaxSceneFileBytes = uint64_t(16) << 20;
 

@@ -37,7 +37,7 @@ bool createRenderTarget(const VulkanDevice& gpu, VkRenderPass renderPass, uint32
 }
 
 bool checkMesh(const Mesh& mesh, std::string* error) {
-  if (mesh.indices.size() % 3 != 0) {
+  if (!mesh.points && mesh.indices.size() % 3 != 0) {
     *error = "mesh has " + std::to_string(mesh.indices.size()) + " indices, not a multiple of 3";
     return false;
   }

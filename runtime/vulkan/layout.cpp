@@ -104,6 +104,8 @@ class Reader {
         *out |= kStageTessControl;
       else if (!compute_ && stage == "tessellation_evaluation")
         *out |= kStageTessEvaluation;
+      else if (!compute_ && stage == "geometry")
+        *out |= kStageGeometry;
       else
         return fail(at(at(pointer, "stages"), i),
                     compute_
@@ -177,6 +179,8 @@ bool parseStages(Reader& r, const Json& doc, MaterialLayout* out) {
      : kind == "tessellation_control" ? out->tessControlEntry
                                       : out->tessEvaluationEntry) = entry;
   }
+  out->points = doc.contains("sprites");
+  if (out->points && !haveGeometry) return r.fail("/sprites", "sprites need a geometry stage");
   if (haveControl != haveEvaluation)
     return r.fail("/stages", "a tessellation control stage needs a tessellation evaluation stage and back");
   if (!haveVertex) return r.fail("/stages", "no vertex stage");

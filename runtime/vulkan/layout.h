@@ -16,7 +16,8 @@ enum StageBits : uint32_t {
   kStageFragment = 2,
   kStageCompute = 4,
   kStageTessControl = 8,
-  kStageTessEvaluation = 16
+  kStageTessEvaluation = 16,
+  kStageGeometry = 32
 };
 
 enum class MemberType { Float, Float2, Float3, Float4, Float4x4, Uint };
@@ -67,6 +68,7 @@ struct MaterialLayout {
   std::string geometryEntry;  // "" when the layout lists no geometry stage
   // "" when the layout lists no tessellation stages (a displaced material has both).
   std::string tessControlEntry, tessEvaluationEntry;
+  bool points = false;  // a sprite material ("sprites"): drawn from a point list
   std::vector<VertexInput> vertexInputs;
   std::vector<UniformBlock> uniformBlocks;
   std::vector<TextureBinding> textures;

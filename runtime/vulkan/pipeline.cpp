@@ -19,6 +19,7 @@ VkShaderStageFlags stageFlags(uint32_t stages) {
   if (stages & kStageCompute) flags |= VK_SHADER_STAGE_COMPUTE_BIT;
   if (stages & kStageTessControl) flags |= VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT;
   if (stages & kStageTessEvaluation) flags |= VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT;
+  if (stages & kStageGeometry) flags |= VK_SHADER_STAGE_GEOMETRY_BIT;
   return flags;
 }
 
@@ -224,7 +225,9 @@ bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRe
 
   VkPipelineInputAssemblyStateCreateInfo assembly{};
   assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
-  assembly.topology = tessellated ? VK_PRIMITIVE_TOPOLOGY_PATCH_LIST : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  assembly.topology = tessellated     ? VK_PRIMITIVE_TOPOLOGY_PATCH_LIST
+                      : layout.points ? VK_PRIMITIVE_TOPOLOGY_POINT_LIST
+                                      : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
 
   VkViewport viewport{0, 0, float(width), float(height), 0, 1};
   VkRect2D scissor{{0, 0}, {width, height}};

@@ -131,6 +131,11 @@ bool Context::Impl::checkGeometryStage(const DrawRequest& request, const Materia
              std::string(gpu.properties.deviceName) + "' has no tessellationShader feature";
     return false;
   }
+  if (layout.points != request.mesh->points) {
+    *error = layout.points ? "the material draws sprites and needs a points mesh"
+                           : "the mesh is a point list and the material is not a sprite material";
+    return false;
+  }
   if (listed && !gpu.geometryShader) {
     *error = "the material needs a geometry stage (face_normal or barycentric) and the Vulkan device '" +
              std::string(gpu.properties.deviceName) + "' has no geometryShader feature";

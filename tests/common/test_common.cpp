@@ -193,7 +193,7 @@ size_t compileOutputCount(const std::vector<std::string>& graphs) {
       continue;
     }
     const size_t tessellation = doc.contains("tessellation") ? 2 : 0;  // control and evaluation
-    bool geometry = false;
+    bool geometry = doc.contains("sprites");  // sprites: a geometry stage makes the squares
     for (const auto& [id, node] : doc.at("nodes").items()) {
       const std::string op = node.value("op", "");
       geometry |= op == "face_normal" || op == "barycentric";

@@ -170,7 +170,8 @@ TEST(Cli, BatchOfGoodGraphsExitsWith0) {
   for (const fs::path& g : exampleMaterials()) {
     const std::string text = readFile(g);
     const bool geometry = text.find("\"face_normal\"") != std::string::npos ||
-                          text.find("\"barycentric\"") != std::string::npos;
+                          text.find("\"barycentric\"") != std::string::npos ||
+                          text.find("\"sprites\"") != std::string::npos;
     const bool tessellation = text.find("\"tessellation\"") != std::string::npos;
     want = unite({want, outputsOf(exampleStem(g), geometry, tessellation)});
   }

@@ -113,5 +113,44 @@ TEST(GeometryStage, OneLanguageOnly) {
   EXPECT_EQ(r.material->files().size(), 7u);  // three GLSL sources, three .spv, the layout
 }
 
+TEST(GeometryStage, SpritesExpandPointsIntoCameraFacingSquares) {
+  const api::CompiledMaterial m = compiled(R"({"fenyx": 1, "name": "g", "sprites": {"size": 0.25}, "nodes": {
+    "uv": { "op": "texcoord" }, "c": { "op": "combine", "inputs": { "x": "uv", "z": 0, "w": 1 } }
+  }, "output": "c"})");
+  const json layout = json::parse(m.layoutJson);
+  EXPECT_EQ(stageNames(layout), (std::vector<std::string>{"vertex", "geometry", "fragment"}));
+  EXPECT_EQ(layout.at("sprites").at("primitive"), "points");
+  EXPECT_EQ(layout.at("sprites").at("size"), 0.25);
+  EXPECT_EQ(names(layout.at("geometry_inputs")), (std::vector<std::string>{"worldPosition"}));
+  EXPECT_EQ(names(layout.at("varyings")), (std::vector<std::string>{"uv"}));
+  const api::UniformBlock* frame = m.layout.block("FenyxFrame");
+  ASSERT_NE(frame, nullptr);
+  EXPECT_NE(frame->member("cameraRight"), nullptr);
+  EXPECT_NE(frame->member("cameraUp"), nullptr);
+  EXPECT_NE(m.glsl.geometry.source.find("layout(points) in;"), std::string::npos) << m.glsl.geometry.source;
+  EXPECT_NE(m.hlsl.geometry.source.find("[maxvertexcount(4)]"), std::string::npos);
+  EXPECT_NE(m.glsl.geometry.source.find("(corners[i].x - 0.5) * 0.25 * cameraRight"), std::string::npos);
+}
+
+TEST(GeometryStage, SpriteDiagnostics) {
+  auto errors = [](const std::string& graph) {
+    const api::CompileResult r = api::compileString(graph, "g.json");
+    EXPECT_EQ(r.status, api::Status::InputError);
+    return r.formattedDiagnostics();
+  };
+  EXPECT_EQ(
+      errors(
+          R"({"fenyx": 1, "sprites": {"size": 0}, "nodes": {"c": {"op": "constant", "value": [1, 1, 1, 1]}}, "output": "c"})"),
+      "g.json: /sprites/size: error: expected a number above 0 and at most 1e6\n");
+  EXPECT_EQ(errors(R"({"fenyx": 1, "sprites": {"size": 1}, "nodes": {"b": {"op": "barycentric"},
+                       "c": {"op": "combine", "inputs": {"x": "b", "w": 1}}}, "output": "c"})"),
+            "g.json: /nodes/b: error: 'barycentric' reads the mesh's triangles, and a sprite material draws "
+            "points\n");
+  EXPECT_EQ(errors(R"({"fenyx": 1, "sprites": {"size": 1}, "tessellation": {"factor": 2},
+                       "nodes": {"c": {"op": "constant", "value": [1, 1, 1, 1]}}, "output": "c"})"),
+            "g.json: /sprites: error: sprites cannot be tessellated or displaced (drop 'tessellation' or "
+            "'sprites')\n");
+}
+
 }  // namespace
 }  // namespace fenyx::test

@@ -108,8 +108,9 @@ TEST(Golden, StaticSourcesAreSpecialized) {
     const std::string& glsl = files.at(exampleStem(scene) + ".static.frag.glsl");
     EXPECT_EQ(glsl.find("for (uint li"), std::string::npos) << scene;
     EXPECT_EQ(glsl.find("[li]"), std::string::npos) << scene;
-    // The light arrays have one entry per light of the scene.
+    // The light arrays have one entry per light of the scene (an unlit material has none).
     const size_t lights = readSceneLights(scene).types.size();
+    if (lights == 0) continue;
     EXPECT_NE(glsl.find("vec4 lightDiffuse[" + std::to_string(lights) + "];"), std::string::npos) << scene;
   }
   for (const fs::path& graph : exampleMaterials()) {

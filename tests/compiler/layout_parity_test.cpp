@@ -232,7 +232,7 @@ void checkLayoutParity(const fs::path& dir, const std::string& material) {
     const Reflection hlslGeom = reflect(dir / (material + ".hlsl.geom.spv"));
     EXPECT_EQ(glslGeom.inputs, hlslGeom.inputs);
     EXPECT_EQ(glslGeom.outputs, hlslGeom.outputs);
-    EXPECT_TRUE(glslGeom.ubos.empty() && hlslGeom.ubos.empty()) << "the geometry stage binds nothing";
+    EXPECT_EQ(glslGeom.ubos, hlslGeom.ubos);
     EXPECT_EQ(glslVert.outputs, glslGeom.inputs);
     EXPECT_EQ(glslGeom.outputs, glslFrag.inputs);
     EXPECT_EQ(hlslGeom.outputs, hlslFrag.inputs);

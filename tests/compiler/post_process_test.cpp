@@ -70,9 +70,10 @@ TEST(PostProcess, SurfaceOpsAreErrorsInAPostProcessGraph) {
 }
 
 TEST(PostProcess, ImageOpsAreErrorsInAMaterial) {
-  EXPECT_EQ(errorsOf(R"({"fenyx": 1, "nodes": { "c": { "op": "image" } }, "output": "c"})"),
-            "g.json: /nodes/c: error: 'image' reads the rendered image: only a post-process graph (\"kind\": "
-            "\"post_process\") has one\n");
+  EXPECT_EQ(
+      errorsOf(R"({"fenyx": 1, "nodes": { "c": { "op": "image" } }, "output": "c"})"),
+      "g.json: /nodes/c: error: 'image' works on the rendered image: only a post-process graph (\"kind\": "
+      "\"post_process\") has one\n");
 }
 
 TEST(PostProcess, OutputIsAColourAndTexturesAreNotAvailable) {

@@ -84,7 +84,10 @@ const Case kMemberCases[] = {
            "s.json: /mesh: error: unknown mesh 'torus' (expected plane, sphere, cube or a path to a .obj file)\n"),
     member("MissingObj", R"("mesh": "meshes/none.obj")",
            "s.json: /mesh: error: cannot load mesh 'meshes/none.obj': file not found\n"),
-    member("MeshNotString", R"("mesh": {"name": "plane"})", "s.json: /mesh: error: expected a string, got object\n"),
+    member("MeshNotString", R"("mesh": 3)", "s.json: /mesh: error: expected a string, got number\n"),
+    member("MeshObjectWithoutPoints", R"("mesh": {"name": "plane"})",
+           "s.json: /mesh/name: error: unknown key 'name' (expected one of: points)\n"
+           "s.json: /mesh/points: error: missing required key 'points'\n"),
     member("ColorWrongLength", R"("ambient": [0.1, 0.2])",
            "s.json: /ambient: error: expected a color of 3 or 4 numbers (rgb or rgba), got 2 elements\n"),
     member("ColorElement", R"("background": [0, "red", 0, null])",
