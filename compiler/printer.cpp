@@ -1010,12 +1010,19 @@ PrintedSource printTessEvaluationStage(const ir::Module* displacement, const Lay
   w.line(f3 + " interpolatedNormal = b.x * normals[0] + b.y * normals[1] + b.z * normals[2];");
   w.line(f3 + " normal = interpolatedNormal;");
   if (displacement) {
-    w.line("// The displaced surface's normal: forward differences of two nearby displaced points (a step");
-    w.line("// of 1/1024 in the patch's barycentric coordinates), turned to the interpolated normal's side.");
-    w.line(f3 + " towardsSecond = surfaceAt(b + " + f3 +
-           "(-0.0009765625, 0.0009765625, 0.0), positions, normals, uvs) - position;");
-    w.line(f3 + " towardsThird = surfaceAt(b + " + f3 +
-           "(-0.0009765625, 0.0, 0.0009765625), positions, normals, uvs) - position;");
+    w.line("// The displaced surface's normal: central differences along the patch's two edge directions,");
+    w.line("// half a tessellated segment each way (a step the displacement's own resolution, a texture's");
+    w.line("// included, does not drown in rounding), turned to the interpolated normal's side.");
+    w.line(glsl ? "float h = 0.5 / gl_TessLevelInner[0];" : "float h = 0.5 / constants.inside;");
+    w.line(f3 + " alongSecond = " + f3 + "(-h, h, 0.0);");
+    w.line(f3 + " alongThird = " + f3 + "(-h, 0.0, h);");
+    w.line(
+        f3 +
+        " towardsSecond = surfaceAt(b + alongSecond, positions, normals, uvs) - surfaceAt(b - alongSecond, "
+        "positions, normals, uvs);");
+    w.line(f3 +
+           " towardsThird = surfaceAt(b + alongThird, positions, normals, uvs) - surfaceAt(b - alongThird, "
+           "positions, normals, uvs);");
     w.line("normal = normalize(cross(towardsSecond, towardsThird));");
     w.line("if (dot(normal, interpolatedNormal) < 0.0) normal = -normal;");
   }

@@ -74,7 +74,7 @@ void tessellate(const TessellationConfig& t, const ShadingInputs* displacement,
   const uint32_t n = tessellationFactor(t, vertices, indices, eye);
   std::optional<Interpreter> interpreter;
   if (displacement) interpreter.emplace(*displacement);
-  constexpr double kStep = 1.0 / 1024;  // as the generated evaluation stage
+  const double step = 0.5 / n;  // half a segment, as the generated evaluation stage (0.5 / inner factor)
   std::vector<RasterVertex> out;
   std::vector<uint32_t> outIndices;
   for (size_t k = 0; k + 2 < indices.size(); k += 3) {
@@ -98,8 +98,10 @@ void tessellate(const TessellationConfig& t, const ShadingInputs* displacement,
         Vec3 normal = interpolatedNormal;
         if (displacement) {
           using namespace math;
-          const Vec3 second = patch.surfaceAt(Vec3{b[0] - kStep, b[1] + kStep, b[2]}) - p;
-          const Vec3 third = patch.surfaceAt(Vec3{b[0] - kStep, b[1], b[2] + kStep}) - p;
+          const Vec3 second = patch.surfaceAt(Vec3{b[0] - step, b[1] + step, b[2]}) -
+                              patch.surfaceAt(Vec3{b[0] + step, b[1] - step, b[2]});
+          const Vec3 third = patch.surfaceAt(Vec3{b[0] - step, b[1], b[2] + step}) -
+                             patch.surfaceAt(Vec3{b[0] + step, b[1], b[2] - step});
           normal = normalize(cross(second, third));
           if (dot(normal, interpolatedNormal) < 0) normal = normal * -1.0;
         }

@@ -1,7 +1,7 @@
 // The CPU reference's tessellation stages: every triangle of the mesh cut into a uniform grid of
 // N x N sub-triangles, each grid vertex moved along its normal by the displacement graph (the IR,
 // interpreted) and given the displaced surface's normal, as the generated evaluation stage
-// computes them (the same formulas: surfaceAt, forward differences of 1/1024 in barycentric
+// computes them (the same formulas: surfaceAt, central differences of half a segment in barycentric
 // coordinates).
 //
 // The Vulkan tessellator cuts a triangle into concentric rings (its exact triangulation is left to

@@ -5,6 +5,7 @@
 // GLSL path, the HLSL path and the CPU reference (which tessellates on its own uniform grid).
 #include <cmath>
 
+#include "image/png.h"
 #include "term_support.h"
 
 namespace fenyx::rtest {
@@ -137,6 +138,53 @@ TEST_F(TessellationTest, LodFarFromTheEyeIsCoarse) {
           channelError(px(*r.image, x, y), V4{n[0] * 0.5 + 0.5, n[1] * 0.5 + 0.5, n[2] * 0.5 + 0.5, 1}) > 6;
     }
   EXPECT_GT(off, size_t(s.width) * s.height / 4);
+}
+
+// A displacement read from a texture (sampled at mip level 0 in the evaluation stage): a smooth
+// height map, so the three paths agree (the GPU's filtering precision would show in normals from
+// too small a step: they are central differences of half a segment).
+TEST_F(TessellationTest, TextureDisplacementAgreesOnEveryPath) {
+  TempDir dir;
+  Image height;
+  height.width = height.height = 64;
+  height.rgba.resize(64 * 64 * 4);
+  for (uint32_t y = 0; y < 64; ++y)
+    for (uint32_t x = 0; x < 64; ++x) {
+      const double v = 0.5 + 0.5 * std::sin(2 * M_PI * (x + 0.5) / 64) * std::cos(2 * M_PI * (y + 0.5) / 64);
+      uint8_t* p = height.pixel(x, y);
+      p[0] = p[1] = p[2] = uint8_t(std::lround(v * 255));
+      p[3] = 255;
+    }
+  std::string error;
+  ASSERT_TRUE(writePng(dir.file("height.png"), height, error)) << error;
+  dir.write("material.json", R"({"fenyx": 1, "nodes": {
+    "height": { "op": "parameter", "type": "texture2d", "default": "height.png" },
+    "uv": { "op": "texcoord" },
+    "s": { "op": "sample", "inputs": { "texture": "height", "uv": "uv" } },
+    "r": { "op": "swizzle", "components": "x", "inputs": { "a": "s" } },
+    "d": { "op": "multiply", "inputs": { "a": "r", "b": 0.15 } },
+    "surface": { "op": "phong", "inputs": { "diffuseColor": [0.8, 0.7, 0.6, 1] } }
+  }, "output": "surface", "displacement": "d", "tessellation": { "factor": 32 }})");
+  PlaneScene s;
+  LightDesc l;
+  l.direction = {-0.4, -0.5, -1};
+  s.lights = {l};
+  const std::string scene = dir.write("scene.json", planeSceneJson(s));
+  std::vector<Image> images;
+  for (const PathCase& p : allPaths()) {
+    const RenderResult r = renderOk(scene, p, s.width, s.height);
+    if (r.image) images.push_back(*r.image);
+  }
+  ASSERT_EQ(images.size(), 3u);
+  EXPECT_GT(distinctColors(images[0]), 50u);  // the displaced normal shades it
+  for (size_t i = 1; i < images.size(); ++i)
+    checkEveryPixel(
+        images[i], allPaths()[i].name,
+        [&](uint32_t x, uint32_t y) {
+          const std::array<int, 4> p = px(images[0], x, y);
+          return V4{p[0] / 255.0, p[1] / 255.0, p[2] / 255.0, p[3] / 255.0};
+        },
+        4.0);
 }
 
 }  // namespace

@@ -70,10 +70,14 @@ DomainOutput main(PatchConstants constants, float3 b : SV_DomainLocation,
   float3 position = surfaceAt(b, positions, normals, uvs);
   float3 interpolatedNormal = b.x * normals[0] + b.y * normals[1] + b.z * normals[2];
   float3 normal = interpolatedNormal;
-  // The displaced surface's normal: forward differences of two nearby displaced points (a step
-  // of 1/1024 in the patch's barycentric coordinates), turned to the interpolated normal's side.
-  float3 towardsSecond = surfaceAt(b + float3(-0.0009765625, 0.0009765625, 0.0), positions, normals, uvs) - position;
-  float3 towardsThird = surfaceAt(b + float3(-0.0009765625, 0.0, 0.0009765625), positions, normals, uvs) - position;
+  // The displaced surface's normal: central differences along the patch's two edge directions,
+  // half a tessellated segment each way (a step the displacement's own resolution, a texture's
+  // included, does not drown in rounding), turned to the interpolated normal's side.
+  float h = 0.5 / constants.inside;
+  float3 alongSecond = float3(-h, h, 0.0);
+  float3 alongThird = float3(-h, 0.0, h);
+  float3 towardsSecond = surfaceAt(b + alongSecond, positions, normals, uvs) - surfaceAt(b - alongSecond, positions, normals, uvs);
+  float3 towardsThird = surfaceAt(b + alongThird, positions, normals, uvs) - surfaceAt(b - alongThird, positions, normals, uvs);
   normal = normalize(cross(towardsSecond, towardsThird));
   if (dot(normal, interpolatedNormal) < 0.0) normal = -normal;
   output.clipPosition = mul(viewProjection, float4(position, 1.0));
