@@ -60,8 +60,10 @@ std::vector<uint8_t> silhouette(const std::vector<uint8_t>& coverage, uint32_t w
 class ParityTest : public RenderFixture, public ::testing::WithParamInterface<std::string> {};
 
 TEST(ParityScenes, ExamplesExist) {
-  // The parity suite is only as good as its scene list: the five example scenes of the repository.
-  EXPECT_GE(exampleScenes().size(), 5u);
+  // The parity suite is only as good as its scene list: the example scenes of the repository, one
+  // per feature (lights, textures, custom lighting, geometry stage, sprites, tessellation,
+  // post-process).
+  EXPECT_GE(exampleScenes().size(), 11u);
 }
 
 TEST_P(ParityTest, AllPathsAgreeWithGlsl) {
