@@ -81,19 +81,32 @@ Image renderCpu(const Scene& scene, const Material& material, const MaterialInpu
   // A geometry stage's values: every triangle gets its own three vertices, carrying its face normal
   // (the same at each) and the barycentric corners (1,0,0), (0,1,0), (0,0,1), which the
   // rasterizer interpolates perspective-correct as the GPU does a geometry stage's outputs.
+  ShadingInputs shading;
+  shading.module = &material.module;
+  shading.parameters = inputs.numbers;
+  shading.textures.resize(inputs.textures.size(), nullptr);
+  for (size_t i = 0; i < inputs.textures.size(); ++i) shading.textures[i] = &inputs.textures[i];
+  for (const Light& l : scene.lights) {
+    LightValues lv;
+    lv.type = lightTypeCode(l.type);
+    lv.position = l.position;
+    lv.direction = l.direction;
+    lv.attenuation = l.attenuation;
+    lv.diffuse = l.diffuse;
+    lv.specular = l.specular;
+    lv.cosOuter = l.cosOuter;
+    lv.cosInner = l.cosInner;
+    shading.lights.push_back(lv);
+  }
+  shading.eyePosition = scene.camera.eye;
+  shading.ambientLight = scene.ambient;
   std::vector<uint32_t> indices = scene.mesh.indices;
   if (material.graph.spriteSize) expandSprites(scene, *material.graph.spriteSize, vertices, indices);
   const TessellationConfig tessellation = tessellationOf(material.graph);
   if (tessellation.enabled) {
-    ShadingInputs displacement;
-    if (material.displacement) {
-      displacement.module = &*material.displacement;
-      displacement.parameters = inputs.numbers;
-      displacement.textures.resize(inputs.textures.size(), nullptr);
-      for (size_t i = 0; i < inputs.textures.size(); ++i) displacement.textures[i] = &inputs.textures[i];
-      displacement.eyePosition = scene.camera.eye;
-      displacement.ambientLight = scene.ambient;
-    }
+    // The displacement reads what the fragment does, through its own module.
+    ShadingInputs displacement = shading;
+    if (material.displacement) displacement.module = &*material.displacement;
     tessellate(tessellation, material.displacement ? &displacement : nullptr, scene.viewProjection,
                scene.camera.eye, vertices, indices);
   }
@@ -115,25 +128,6 @@ Image renderCpu(const Scene& scene, const Material& material, const MaterialInpu
     indices.resize(vertices.size());
     for (size_t i = 0; i < indices.size(); ++i) indices[i] = uint32_t(i);
   }
-  ShadingInputs shading;
-  shading.module = &material.module;
-  shading.parameters = inputs.numbers;
-  shading.textures.resize(inputs.textures.size(), nullptr);
-  for (size_t i = 0; i < inputs.textures.size(); ++i) shading.textures[i] = &inputs.textures[i];
-  for (const Light& l : scene.lights) {
-    LightValues lv;
-    lv.type = lightTypeCode(l.type);
-    lv.position = l.position;
-    lv.direction = l.direction;
-    lv.attenuation = l.attenuation;
-    lv.diffuse = l.diffuse;
-    lv.specular = l.specular;
-    lv.cosOuter = l.cosOuter;
-    lv.cosInner = l.cosInner;
-    shading.lights.push_back(lv);
-  }
-  shading.eyePosition = scene.camera.eye;
-  shading.ambientLight = scene.ambient;
   Interpreter interpreter(shading);
 
   Image image;

@@ -3,18 +3,9 @@
 #include <cmath>
 
 #include "reference/interpreter.h"
+#include "reference/raster.h"
 
 namespace fenyx::reference {
-
-namespace {
-
-// As the rasterizer stores a fragment ("Conversion from Floating-Point to Normalized Fixed-Point").
-uint8_t unorm8(double v) {
-  const double clamped = v > 0 ? (v < 1 ? v : 1.0) : 0.0;  // NaN becomes 0
-  return uint8_t(std::floor(clamped * 255.0 + 0.5));
-}
-
-}  // namespace
 
 Image postProcessCpu(const Image& rendered, const Material& post,
                      const std::vector<std::array<double, 4>>& parameters) {
@@ -34,7 +25,7 @@ Image postProcessCpu(const Image& rendered, const Material& post,
       pixel.pixelY = y;
       const std::array<double, 4> rgba = interpreter.shade(pixel);
       uint8_t* p = out.pixel(x, y);
-      for (int c = 0; c < 4; ++c) p[c] = unorm8(rgba[size_t(c)]);
+      for (int c = 0; c < 4; ++c) p[c] = toUnorm8(rgba[size_t(c)]);
     }
   return out;
 }

@@ -90,12 +90,16 @@ int64_t edgeFunction(int64_t ax, int64_t ay, int64_t bx, int64_t by, int64_t px,
   return (bx - ax) * (py - ay) - (by - ay) * (px - ax);
 }
 
+}  // namespace
+
 uint8_t toUnorm8(double c) {
   // "Conversion from Floating-Point to Normalized Fixed-Point": clamp to [0,1], scale by 255, round to
   // nearest. Written so that NaN maps to 0.
   const double clamped = c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0;
   return static_cast<uint8_t>(std::floor(clamped * 255.0 + 0.5));
 }
+
+namespace {
 
 class Rasterizer {
  public:

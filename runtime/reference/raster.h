@@ -39,6 +39,9 @@ struct RasterStats {
   size_t fragmentsShaded = 0;   // calls of `shade`: one per covered pixel
 };
 
+// A shader's rgba channel as the rasterizer stores it: clamped to [0,1] (NaN as 0), round to nearest.
+uint8_t toUnorm8(double c);
+
 // Largest width or height accepted; keeps the fixed-point edge functions far from int64 overflow.
 inline constexpr uint32_t kMaxTargetSize = 1u << 16;
 

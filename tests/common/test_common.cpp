@@ -184,22 +184,35 @@ int waitFor(pid_t pid) {
   return status;
 }
 
-size_t compileOutputCount(const std::vector<std::string>& graphs) {
-  size_t files = 0;
-  for (const std::string& g : graphs) {
-    const nlohmann::json doc = nlohmann::json::parse(readFile(g));
-    if (doc.value("kind", "material") == "post_process") {  // one compute stage
-      files += 4 + 1;
-      continue;
-    }
-    const size_t tessellation = doc.contains("tessellation") ? 2 : 0;  // control and evaluation
+std::vector<std::string> compileOutputSuffixes(const std::string& graph) {
+  const nlohmann::json doc = nlohmann::json::parse(readFile(graph));
+  std::vector<std::string> stages;  // file-name parts: vert gives .vert.glsl, .glsl.vert.spv...
+  if (doc.value("kind", "material") == "post_process") {
+    stages = {"comp"};
+  } else {
+    stages = {"vert", "frag"};
+    if (doc.contains("tessellation")) stages.insert(stages.end(), {"tesc", "tese"});
     bool geometry = doc.contains("sprites");  // sprites: a geometry stage makes the squares
     for (const auto& [id, node] : doc.at("nodes").items()) {
       const std::string op = node.value("op", "");
       geometry |= op == "face_normal" || op == "barycentric";
     }
-    files += 4 * ((geometry ? 3 : 2) + tessellation) + 1;
+    if (geometry) stages.push_back("geom");
   }
+  // The HLSL source names of each stage.
+  const std::map<std::string, std::string> hlsl = {{"vert", "vs"}, {"frag", "ps"}, {"tesc", "hs"},
+                                                   {"tese", "ds"}, {"geom", "gs"}, {"comp", "cs"}};
+  std::vector<std::string> out;
+  for (const std::string& s : stages)
+    out.insert(out.end(),
+               {"." + s + ".glsl", "." + hlsl.at(s) + ".hlsl", ".glsl." + s + ".spv", ".hlsl." + s + ".spv"});
+  out.push_back(".layout.json");
+  return out;
+}
+
+size_t compileOutputCount(const std::vector<std::string>& graphs) {
+  size_t files = 0;
+  for (const std::string& g : graphs) files += compileOutputSuffixes(g).size();
   return files;
 }
 

@@ -30,6 +30,8 @@ std::vector<std::string> lines(const std::string& text);
 // and a geometry stage when one of its nodes is a face_normal or barycentric; a post-process graph
 // has one compute stage.
 size_t compileOutputCount(const std::vector<std::string>& graphs);
+// The suffixes of those files for one graph (".vert.glsl", ..., ".layout.json"): NAME + suffix.
+std::vector<std::string> compileOutputSuffixes(const std::string& graph);
 
 // A fresh directory under the system temp dir, removed with everything in it on destruction (its
 // permissions are restored first: tests take them away).

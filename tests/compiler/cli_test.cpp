@@ -23,17 +23,11 @@ std::set<std::string> filesIn(const fs::path& dir) {
   return out;
 }
 
-std::set<std::string> outputsOf(const std::string& name, bool geometry = false, bool tessellation = false) {
+std::set<std::string> outputsOf(const std::string& name) {
   std::set<std::string> out;
   for (const char* s : {".vert.glsl", ".frag.glsl", ".vs.hlsl", ".ps.hlsl", ".glsl.vert.spv",
                         ".glsl.frag.spv", ".hlsl.vert.spv", ".hlsl.frag.spv", ".layout.json"})
     out.insert(name + s);
-  if (geometry)
-    for (const char* s : {".geom.glsl", ".gs.hlsl", ".glsl.geom.spv", ".hlsl.geom.spv"}) out.insert(name + s);
-  if (tessellation)
-    for (const char* s : {".tesc.glsl", ".hs.hlsl", ".glsl.tesc.spv", ".hlsl.tesc.spv", ".tese.glsl",
-                          ".ds.hlsl", ".glsl.tese.spv", ".hlsl.tese.spv"})
-      out.insert(name + s);
   return out;
 }
 
@@ -168,12 +162,8 @@ TEST(Cli, BatchOfGoodGraphsExitsWith0) {
   EXPECT_EQ(r.exitCode, 0) << r.err;
   std::set<std::string> want;
   for (const fs::path& g : exampleMaterials()) {
-    const std::string text = readFile(g);
-    const bool geometry = text.find("\"face_normal\"") != std::string::npos ||
-                          text.find("\"barycentric\"") != std::string::npos ||
-                          text.find("\"sprites\"") != std::string::npos;
-    const bool tessellation = text.find("\"tessellation\"") != std::string::npos;
-    want = unite({want, outputsOf(exampleStem(g), geometry, tessellation)});
+    for (const std::string& suffix : testcommon::compileOutputSuffixes(g.string()))
+      want.insert(exampleStem(g) + suffix);
   }
   EXPECT_EQ(filesIn(dir.path()), want);
 }
