@@ -14,6 +14,8 @@ struct CompileArgs {
   unsigned jobs = 0;  // 0: one per hardware thread
   bool noOptimize = false;
   std::string cacheDir;  // empty: no compile cache
+  std::string passes;    // comma-separated IR pass names; empty: the default pipeline
+  bool dumpIr = false;
 };
 int runCompile(const CompileArgs& args);
 

@@ -18,6 +18,7 @@
 #include "commands.h"
 #include "compile.h"
 #include "output_files.h"
+#include "passes/passes.h"
 #include "scene/scene.h"
 #include "spirv.h"
 
@@ -114,6 +115,21 @@ int exitCodeOf(CompileStatus s) {
   return s == CompileStatus::Ok ? kExitOk : s == CompileStatus::InputError ? kExitInput : kExitInternal;
 }
 
+// Sets options.passes from a comma-separated list; returns why the list cannot run, or "".
+std::string choosePasses(const std::string& list, CompileOptions& options) {
+  std::vector<std::string> names;
+  for (size_t start = 0; start <= list.size();) {
+    const size_t comma = std::min(list.find(',', start), list.size());
+    names.push_back(list.substr(start, comma - start));
+    start = comma + 1;
+  }
+  passes::PipelineOptions pipeline;
+  pipeline.staticLights = !options.lights.dynamic;
+  if (std::string why = passes::checkPassList(names, pipeline); !why.empty()) return why;
+  options.passes = std::move(names);
+  return "";
+}
+
 }  // namespace
 
 int runCompile(const CompileArgs& args) {
@@ -128,6 +144,13 @@ int runCompile(const CompileArgs& args) {
     options.lights.dynamic = false;
     for (const Light& l : scene->lights) options.lights.staticTypes.push_back(int(l.type));
   }
+  if (!args.passes.empty()) {
+    if (const std::string why = choosePasses(args.passes, options); !why.empty()) {
+      std::fprintf(stderr, "fenyx: --passes: %s\n", why.c_str());
+      return kExitUsage;
+    }
+  }
+  options.dumpIr = args.dumpIr;
   std::error_code ec;
   if (!std::filesystem::is_directory(args.outputDir, ec)) {
     std::fprintf(stderr, "fenyx: output directory '%s' %s\n", args.outputDir.c_str(),
@@ -194,6 +217,7 @@ int runCompile(const CompileArgs& args) {
           r.output.reset();
         }
       }
+      std::fputs(r.irDump.c_str(), stdout);
       std::fputs(r.diags.format().c_str(), stderr);
       if (r.output) {
         std::string error;

@@ -88,6 +88,11 @@ int main(int argc, char** argv) {
                          "reuse SPIR-V from this content-addressed cache directory (created when missing); "
                          "outputs already on disk with the same bytes are left untouched");
   compileCmd->add_flag("--no-optimize", compile.noOptimize, "skip the IR passes and spirv-opt");
+  compileCmd->add_option("--passes", compile.passes,
+                         "run these IR passes, comma-separated, instead of the default list "
+                         "(unroll-lights, fold-constants, cse, dce; unroll-lights first with --scene)");
+  compileCmd->add_flag("--dump-ir", compile.dumpIr,
+                       "print each graph's IR to standard output, as built and after each pass");
 
   std::vector<std::string> checkGraphs;
   CLI::App* checkCmd = app.add_subcommand("check", "validate graphs: print every diagnostic, write nothing");

@@ -7,6 +7,8 @@ add_library(fenyx_compiler STATIC
   graph_document.cpp
   ir.cpp
   ir_eval.cpp
+  ir_text.cpp
+  op_table.cpp
   json_dom.cpp
   layout.cpp
   node_library.cpp
@@ -18,6 +20,7 @@ add_library(fenyx_compiler STATIC
   passes/cse.cpp
   passes/dce.cpp
   passes/fold_constants.cpp
+  passes/pipeline.cpp
   passes/rewrite.cpp
   passes/unroll_lights.cpp
 )

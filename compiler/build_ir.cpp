@@ -7,6 +7,8 @@
 #include <map>
 #include <mutex>
 
+#include "op_table.h"
+
 namespace fenyx {
 
 using ir::Inst;
@@ -32,56 +34,12 @@ const GraphTyping& compoundTyping(const OpDef& op) {
 namespace {
 
 Op primitiveOp(const std::string& name) {
-  static const std::map<std::string, Op> kOps = {
-      {"texcoord", Op::Uv},
-      {"world_position", Op::WorldPosition},
-      {"interpolated_normal", Op::InterpolatedNormal},
-      {"face_normal", Op::FaceNormal},
-      {"barycentric", Op::Barycentric},
-      {"pixel_coord", Op::PixelCoord},
-      {"image_size", Op::ImageSize},
-      {"image_sample", Op::ImageSample},
-      {"eye_position", Op::EyePosition},
-      {"ambient_light", Op::AmbientLight},
-      {"light_field", Op::LightField},
-      {"negate", Op::Negate},
-      {"abs", Op::Abs},
-      {"saturate", Op::Saturate},
-      {"normalize", Op::Normalize},
-      {"sqrt", Op::Sqrt},
-      {"sin", Op::Sin},
-      {"cos", Op::Cos},
-      {"floor", Op::Floor},
-      {"fract", Op::Fract},
-      {"length", Op::Length},
-      {"add", Op::Add},
-      {"subtract", Op::Subtract},
-      {"multiply", Op::Multiply},
-      {"divide", Op::Divide},
-      {"min", Op::Min},
-      {"max", Op::Max},
-      {"pow", Op::Pow},
-      {"dot", Op::Dot},
-      {"cross", Op::Cross},
-      {"reflect", Op::Reflect},
-      {"step", Op::Step},
-      {"less_equal", Op::LessEqual},
-      {"equal", Op::Equal},
-      {"clamp", Op::Clamp},
-      {"lerp", Op::Lerp},
-      {"smoothstep", Op::Smoothstep},
-      {"select", Op::Select},
-      {"swizzle", Op::Swizzle},
-      {"combine", Op::Combine},
-      {"sample", Op::Sample},
-      {"light_sum", Op::LightSum},
-  };
-  auto it = kOps.find(name);
-  if (it == kOps.end()) {
+  const ir::OpInfo* info = ir::findPrimitive(name);
+  if (!info) {
     std::fprintf(stderr, "fenyx: internal error: primitive '%s' has no IR op\n", name.c_str());
     std::abort();
   }
-  return it->second;
+  return info->op;
 }
 
 class Builder {

@@ -132,9 +132,27 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
   pipeline.optimize = options.optimize;
   pipeline.staticLights = !options.lights.dynamic;
   pipeline.lightTypes = options.lights.staticTypes;
-  out.optimized = passes::runPipeline(material.module, pipeline);
-  if (material.displacement)
-    out.optimizedDisplacement = passes::runPipeline(*material.displacement, pipeline);
+  const std::vector<std::string> passNames =
+      options.passes ? *options.passes : passes::defaultPassNames(pipeline);
+  if (const std::string why = passes::checkPassList(passNames, pipeline); !why.empty()) {
+    result.diags.error(material.graph.file, "", why);
+    result.status = CompileStatus::InputError;
+    return result;
+  }
+  // Each module's IR as built and after each pass, headed by what it is, as SPIRV-Tools' --print-all.
+  auto dumping = [&](const std::string& what, const ir::Module& built) -> passes::PassObserver {
+    if (!options.dumpIr) return nullptr;
+    result.irDump += "; " + what + ": as built\n" + ir::dump(built);
+    return [&result, what](std::string_view pass, const ir::Module& m) {
+      result.irDump += "; " + what + ": after " + std::string(pass) + "\n" + ir::dump(m);
+    };
+  };
+  out.optimized =
+      passes::runPasses(material.module, passNames, pipeline, dumping("'" + out.name + "'", material.module));
+  if (material.displacement) {
+    auto observer = dumping("'" + out.name + "' displacement", *material.displacement);
+    out.optimizedDisplacement = passes::runPasses(*material.displacement, passNames, pipeline, observer);
+  }
   out.layout = decideLayout(out.optimized, options.lights,
                             out.optimizedDisplacement ? &*out.optimizedDisplacement : nullptr,
                             tessellationOf(material.graph), material.graph.spriteSize.value_or(0));

@@ -18,6 +18,10 @@ struct CompileOptions {
   LightConfig lights;    // dynamic (default, 8 lights) or static
   bool optimize = true;  // IR passes and spirv-opt
   bool spirv = true;     // compile the sources to SPIR-V (false: sources and layout only)
+  // The IR passes to run (passes::allPasses() names) instead of passes::defaultPassNames; the
+  // list must suit the lights (passes::checkPassList).
+  std::optional<std::vector<std::string>> passes;
+  bool dumpIr = false;  // CompileResult::irDump: the IR as built and after each pass
 };
 
 // A loaded, typed material and its unoptimized IR (the CPU reference interprets that one).
@@ -72,6 +76,7 @@ struct CompileResult {
   CompileStatus status = CompileStatus::Ok;
   DiagnosticList diags;
   std::optional<CompiledMaterial> output;
+  std::string irDump;  // with CompileOptions::dumpIr
 };
 
 CompileResult compileMaterial(const Material& material, const CompileOptions& options);

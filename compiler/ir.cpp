@@ -1,59 +1,14 @@
 #include "ir.h"
 
+#include <algorithm>
 #include <charconv>
+
+#include "op_table.h"
 
 namespace fenyx::ir {
 
 std::string_view opName(Op op) {
-  static constexpr std::string_view kNames[] = {"constant",
-                                                "parameter",
-                                                "texture",
-                                                "uv",
-                                                "world_position",
-                                                "interpolated_normal",
-                                                "face_normal",
-                                                "barycentric",
-                                                "pixel_coord",
-                                                "image_size",
-                                                "eye_position",
-                                                "ambient_light",
-                                                "light_field",
-                                                "light_uniform",
-                                                "splat",
-                                                "negate",
-                                                "abs",
-                                                "saturate",
-                                                "normalize",
-                                                "sqrt",
-                                                "sin",
-                                                "cos",
-                                                "floor",
-                                                "fract",
-                                                "length",
-                                                "add",
-                                                "subtract",
-                                                "multiply",
-                                                "divide",
-                                                "min",
-                                                "max",
-                                                "pow",
-                                                "dot",
-                                                "cross",
-                                                "reflect",
-                                                "step",
-                                                "less_equal",
-                                                "equal",
-                                                "clamp",
-                                                "lerp",
-                                                "smoothstep",
-                                                "select",
-                                                "swizzle",
-                                                "combine",
-                                                "sample",
-                                                "image_sample",
-                                                "light_sum"};
-  static_assert(std::size(kNames) == size_t(Op::Count_));
-  return kNames[size_t(op)];
+  return opInfo(op).name;
 }
 
 ValueId Module::emit(Inst inst, uint32_t block) {
@@ -85,7 +40,7 @@ void dumpBlock(const Module& m, uint32_t block, int depth, std::string& out) {
     for (int i = 0; i < inst.argc; ++i) out += (i ? ", %" : " %") + std::to_string(inst.args[i]);
     if (inst.op == Op::Constant) {
       out += " [";
-      for (int i = 0; i < componentCount(inst.type); ++i) {
+      for (int i = 0; i < std::max(1, componentCount(inst.type)); ++i) {  // a bool has one
         char buf[32];
         auto r = std::to_chars(buf, buf + sizeof buf, inst.value[i]);
         out += (i ? ", " : "") + std::string(buf, r.ptr);

@@ -43,6 +43,10 @@ enum class Op : uint8_t {
   Sqrt,
   Sin,
   Cos,
+  Atan2,  // args: y, x
+  Exp,
+  Log,  // natural
+  Sign,
   Floor,
   Fract,
   Length,
@@ -72,6 +76,13 @@ enum class Op : uint8_t {
 };
 
 std::string_view opName(Op op);
+
+// The interpolated values the stages pass to the fragment stage, by location (layout.h).
+enum class Varying : uint8_t { WorldPosition, WorldNormal, Uv, FaceNormal, Barycentric, Count };
+// Whether a varying is computed per triangle by a geometry stage (not by the vertex stage).
+inline bool fromGeometryStage(Varying v) {
+  return v == Varying::FaceNormal || v == Varying::Barycentric;
+}
 
 struct Inst {
   Op op = Op::Constant;

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "op_table.h"
+
 namespace fenyx {
 
 namespace {
@@ -97,15 +99,8 @@ std::string parameterSymbol(const std::string& name) {
 }
 
 LightFieldSlot lightFieldSlot(uint32_t field) {
-  const std::string name = lightFields()[field].name;
-  if (name == "type") return {"lightParams", ".x"};
-  if (name == "cos_outer") return {"lightParams", ".y"};
-  if (name == "cos_inner") return {"lightParams", ".z"};
-  if (name == "position") return {"lightPosition", ".xyz"};
-  if (name == "direction") return {"lightDirection", ".xyz"};
-  if (name == "diffuse") return {"lightDiffuse", ""};
-  if (name == "specular") return {"lightSpecular", ""};
-  return {"lightAttenuation", ".xyz"};
+  const LightFieldInfo& info = lightFields()[field];
+  return {info.member, info.swizzle};
 }
 
 Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Module* displacement,
@@ -130,34 +125,20 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
   bool usesFrame = false, usesLights = false;
   std::vector<bool> parameterUsed(m.parameters.size(), false);
   for (const ir::Inst& inst : m.insts) {
-    switch (inst.op) {
-      case ir::Op::EyePosition:
-      case ir::Op::AmbientLight:
+    const ir::OpInfo& info = ir::opInfo(inst.op);
+    switch (info.reads) {
+      case ir::Reads::Frame:
         usesFrame = true;
         break;
-      case ir::Op::LightField:
-      case ir::Op::LightUniform:
-      case ir::Op::LightSum:
+      case ir::Reads::Lights:
         usesLights = true;
         break;
-      case ir::Op::Parameter:
-      case ir::Op::Texture:
+      case ir::Reads::Parameter:
         parameterUsed[inst.index] = true;
         break;
-      case ir::Op::WorldPosition:
-        layout.varyings[0] = true;
-        break;
-      case ir::Op::InterpolatedNormal:
-        layout.varyings[1] = true;
-        break;
-      case ir::Op::Uv:
-        layout.varyings[2] = true;
-        break;
-      case ir::Op::FaceNormal:
-        layout.varyings[kFaceNormalVarying] = layout.geometry = true;
-        break;
-      case ir::Op::Barycentric:
-        layout.varyings[kBarycentricVarying] = layout.geometry = true;
+      case ir::Reads::Varying:
+        layout.varyings[int(info.varying)] = true;
+        layout.geometry |= ir::fromGeometryStage(info.varying);
         break;
       default:
         break;

@@ -86,8 +86,11 @@ struct LightConfig {
 };
 
 // Varying locations.
-inline constexpr int kWorldPositionVarying = 0, kWorldNormalVarying = 1, kUvVarying = 2,
-                     kFaceNormalVarying = 3, kBarycentricVarying = 4, kVaryingCount = 5;
+inline constexpr int kWorldPositionVarying = int(ir::Varying::WorldPosition),
+                     kWorldNormalVarying = int(ir::Varying::WorldNormal), kUvVarying = int(ir::Varying::Uv),
+                     kFaceNormalVarying = int(ir::Varying::FaceNormal),
+                     kBarycentricVarying = int(ir::Varying::Barycentric),
+                     kVaryingCount = int(ir::Varying::Count);
 
 struct Layout {
   std::string material;

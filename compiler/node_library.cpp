@@ -7,6 +7,7 @@
 
 #include "graph_document.h"
 #include "json_dom.h"
+#include "op_table.h"
 
 namespace fenyx {
 
@@ -70,9 +71,14 @@ const PortDef* OpDef::port(const std::string& portName) const {
 
 const std::vector<LightFieldInfo>& lightFields() {
   static const std::vector<LightFieldInfo> fields = {
-      {"type", Type::Float},      {"position", Type::Float3}, {"direction", Type::Float3},
-      {"diffuse", Type::Float4},  {"specular", Type::Float4}, {"attenuation", Type::Float3},
-      {"cos_outer", Type::Float}, {"cos_inner", Type::Float},
+      {"type", Type::Float, "lightParams", ".x"},
+      {"position", Type::Float3, "lightPosition", ".xyz"},
+      {"direction", Type::Float3, "lightDirection", ".xyz"},
+      {"diffuse", Type::Float4, "lightDiffuse", ""},
+      {"specular", Type::Float4, "lightSpecular", ""},
+      {"attenuation", Type::Float3, "lightAttenuation", ".xyz"},
+      {"cos_outer", Type::Float, "lightParams", ".y"},
+      {"cos_inner", Type::Float, "lightParams", ".z"},
   };
   return fields;
 }
@@ -94,6 +100,13 @@ std::vector<std::string> NodeLibrary::publicOpNames() const {
   for (const auto& [name, op] : ops_)
     if (!op->internal) names.push_back(name);
   std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::vector<std::string> NodeLibrary::primitiveNames() const {
+  std::vector<std::string> names;
+  for (const auto& [name, op] : ops_)
+    if (op->primitive) names.push_back(name);
   return names;
 }
 
@@ -238,6 +251,14 @@ const NodeLibrary& NodeLibrary::builtin() {
                    error.c_str());
       std::abort();
     }
+    // A primitive without an IR op could not be compiled: fail at the first graph, not at the
+    // first graph that happens to use it.
+    for (const std::string& name : lib->primitiveNames())
+      if (!ir::findPrimitive(name)) {
+        std::fprintf(stderr, "fenyx: internal error: primitive '%s' of the node library has no IR op\n",
+                     name.c_str());
+        std::abort();
+      }
     return lib;
   }();
   return *library;

@@ -72,6 +72,8 @@ class NodeLibrary {
   const OpDef* find(const std::string& name) const;
   // The ops a user graph may name, sorted by name.
   std::vector<std::string> publicOpNames() const;
+  // The primitives (public and internal), sorted by name: each has a row in the IR's op table.
+  std::vector<std::string> primitiveNames() const;
 
   // Builds a library from a document (tests use this on variations of nodes.json).
   static std::unique_ptr<NodeLibrary> fromJson(const std::string& text, std::string& error);
@@ -80,10 +82,25 @@ class NodeLibrary {
   std::map<std::string, std::unique_ptr<OpDef>> ops_;
 };
 
-// The light fields that light_field reads, with their types.
+// The light fields that light_field reads, in the order of lightFields() (an IR LightField's index).
+enum class LightField : uint8_t {
+  Type,
+  Position,
+  Direction,
+  Diffuse,
+  Specular,
+  Attenuation,
+  CosOuter,
+  CosInner
+};
+
+// A light field's name and type, and where the light block keeps it: a float4 array member and
+// the components of its element that hold the field (lightPosition[i].xyz).
 struct LightFieldInfo {
   const char* name;
   Type type;
+  const char* member;
+  const char* swizzle;
 };
 const std::vector<LightFieldInfo>& lightFields();
 std::optional<int> findLightField(const std::string& name);

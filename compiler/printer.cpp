@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "op_table.h"
 #include "syntax.h"
 
 namespace fenyx {
@@ -270,7 +271,7 @@ class FragmentPrinter {
   void printBlock(uint32_t block, const char* lightIndex) {
     for (ir::ValueId v : m_.blocks[block].insts) {
       const ir::Inst& inst = m_.insts[v];
-      if (isLeaf(inst.op)) {
+      if (ir::isLeaf(inst.op)) {
         names_[v] = leaf(inst, lightIndex);
         continue;
       }
@@ -336,28 +337,6 @@ class FragmentPrinter {
     return o.node >= 0 ? o.op : std::string(ir::opName(inst.op));
   }
 
-  static bool isLeaf(ir::Op op) {
-    switch (op) {
-      case ir::Op::Constant:
-      case ir::Op::Parameter:
-      case ir::Op::Texture:
-      case ir::Op::Uv:
-      case ir::Op::WorldPosition:
-      case ir::Op::InterpolatedNormal:
-      case ir::Op::FaceNormal:
-      case ir::Op::Barycentric:
-      case ir::Op::PixelCoord:
-      case ir::Op::ImageSize:
-      case ir::Op::EyePosition:
-      case ir::Op::AmbientLight:
-      case ir::Op::LightField:
-      case ir::Op::LightUniform:
-        return true;
-      default:
-        return false;
-    }
-  }
-
   std::string input(int varying) const {
     if (function_) return kVaryings[varying].hlslName;  // the function's parameters
     return syntax_.language == Language::Glsl ? kVaryings[varying].glslName
@@ -365,22 +344,14 @@ class FragmentPrinter {
   }
 
   std::string leaf(const ir::Inst& inst, const char* lightIndex) const {
+    const ir::OpInfo& info = ir::opInfo(inst.op);
+    if (info.reads == ir::Reads::Varying) return input(int(info.varying));
     switch (inst.op) {
       case ir::Op::Constant:
         return literal(inst);
       case ir::Op::Parameter:
       case ir::Op::Texture:
         return parameterSymbol(m_.parameters[inst.index].name);
-      case ir::Op::WorldPosition:
-        return input(0);
-      case ir::Op::InterpolatedNormal:
-        return input(1);
-      case ir::Op::Uv:
-        return input(2);
-      case ir::Op::FaceNormal:
-        return input(kFaceNormalVarying);
-      case ir::Op::Barycentric:
-        return input(kBarycentricVarying);
       case ir::Op::PixelCoord:
         return syntax_.language == Language::Glsl ? "(vec2(pixel) + 0.5)" : "(float2(pixel) + 0.5)";
       case ir::Op::ImageSize:
@@ -474,6 +445,10 @@ class FragmentPrinter {
 
   std::string statement(const ir::Inst& inst) const {
     using ir::Op;
+    const ir::OpInfo& info = ir::opInfo(inst.op);
+    const ir::Spelling& spelling = syntax_.language == Language::Glsl ? info.glsl : info.hlsl;
+    if (spelling.form == ir::Form::Call) return call(spelling.text, inst);
+    if (spelling.form == ir::Form::Infix) return binary(spelling.text, inst);
     switch (inst.op) {
       case Op::Splat:
         return syntax_.splat(inst.type, expr(inst.args[0]));
@@ -481,8 +456,6 @@ class FragmentPrinter {
         const std::string a = expr(inst.args[0]);
         return a[0] == '-' ? "-(" + a + ")" : "-" + a;
       }
-      case Op::Abs:
-        return call("abs", inst);
       case Op::Saturate:
         return syntax_.saturate(expr(inst.args[0]));
       case Op::Normalize:
@@ -491,53 +464,11 @@ class FragmentPrinter {
         if (syntax_.language == Language::Hlsl && componentCount(inst.type) == 1)
           return expr(inst.args[0]) + " / abs(" + expr(inst.args[0]) + ")";
         return call("normalize", inst);
-      case Op::Sqrt:
-        return call("sqrt", inst);
-      case Op::Sin:
-        return call("sin", inst);
-      case Op::Cos:
-        return call("cos", inst);
-      case Op::Floor:
-        return call("floor", inst);
-      case Op::Fract:
-        return call(syntax_.fract, inst);
-      case Op::Length:
-        return call("length", inst);
-      case Op::Add:
-        return binary("+", inst);
-      case Op::Subtract:
-        return binary("-", inst);
-      case Op::Multiply:
-        return binary("*", inst);
-      case Op::Divide:
-        return binary("/", inst);
-      case Op::Min:
-        return call("min", inst);
-      case Op::Max:
-        return call("max", inst);
-      case Op::Pow:
-        return call("pow", inst);
-      case Op::Dot:
-        return call("dot", inst);
-      case Op::Cross:
-        return call("cross", inst);
       case Op::Reflect:
         if (syntax_.language == Language::Hlsl && componentCount(inst.type) == 1)
           return expr(inst.args[0]) + " - 2.0 * " + expr(inst.args[1]) + " * " + expr(inst.args[0]) + " * " +
                  expr(inst.args[1]);
         return call("reflect", inst);
-      case Op::Step:
-        return call("step", inst);
-      case Op::LessEqual:
-        return binary("<=", inst);
-      case Op::Equal:
-        return binary("==", inst);
-      case Op::Clamp:
-        return call("clamp", inst);
-      case Op::Lerp:
-        return call(syntax_.lerp, inst);
-      case Op::Smoothstep:
-        return call("smoothstep", inst);
       case Op::Select:
         return expr(inst.args[0]) + " ? " + expr(inst.args[1]) + " : " + expr(inst.args[2]);
       case Op::Swizzle: {

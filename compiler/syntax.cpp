@@ -3,8 +3,8 @@
 namespace fenyx {
 
 namespace {
-const Syntax kGlsl{Language::Glsl, "vec2", "vec3", "vec4", "mix", "fract"};
-const Syntax kHlsl{Language::Hlsl, "float2", "float3", "float4", "lerp", "frac"};
+const Syntax kGlsl{Language::Glsl, "vec2", "vec3", "vec4"};
+const Syntax kHlsl{Language::Hlsl, "float2", "float3", "float4"};
 }  // namespace
 
 const Syntax& Syntax::of(Language language) {

@@ -1,5 +1,5 @@
 // Per-language spellings for the printers (MaterialX's Syntax idea): type names, literals and the
-// few operations whose names differ between GLSL and HLSL.
+// few operations whose shape differs between GLSL and HLSL. Op names are in the op table.
 #pragma once
 
 #include <string>
@@ -14,8 +14,6 @@ struct Syntax {
   const char* float2;
   const char* float3;
   const char* float4;
-  const char* lerp;
-  const char* fract;
 
   std::string typeName(Type t) const;
   std::string saturate(const std::string& x) const;

@@ -22,14 +22,4 @@ ir::Module eliminateDeadCode(const ir::Module& m) {
   return r.out;
 }
 
-ir::Module runPipeline(const ir::Module& m, const PipelineOptions& options) {
-  ir::Module current = options.staticLights ? unrollLights(m, options.lightTypes) : m;
-  if (options.optimize) {
-    current = foldConstants(current);
-    current = eliminateCommonSubexpressions(current);
-    current = foldConstants(current);
-  }
-  return eliminateDeadCode(current);
-}
-
 }  // namespace fenyx::passes

@@ -21,7 +21,7 @@ ir::Module unrollLights(const ir::Module& m, const std::vector<int>& lightTypes)
             ir::Inst c = m.insts[b];
             for (int a = 0; a < c.argc; ++a) c.args[a] = mapped(c.args[a]);
             if (c.op == ir::Op::LightField) {
-              if (lightFields()[c.index].name == std::string("type")) {
+              if (LightField(c.index) == LightField::Type) {
                 c.op = ir::Op::Constant;
                 c.value = {double(lightTypes[light]), 0, 0, 0};
               } else {

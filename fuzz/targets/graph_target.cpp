@@ -27,7 +27,8 @@ std::string checkSource(const std::string& what, const std::string& text) {
   return {};
 }
 
-// The CPU interpreter on one fragment, with a light of each type and 1x1 textures.
+// The CPU interpreter on one fragment, with a light of each type and 1x1 textures (and a 1x1
+// rendered image for a post-process graph's image_sample and image_size).
 void shadeOneFragment(const ir::Module& module) {
   static const Image kTexel = [] {
     Image img;
@@ -50,6 +51,7 @@ void shadeOneFragment(const ir::Module& module) {
     in.lights.push_back(l);
   }
   in.eyePosition = {0, 0, 5};
+  in.sourceImage = &kTexel;
   reference::Interpreter interpreter(in);
   reference::FragmentInputs f;
   f.worldPosition = {0.25, -0.5, 0};
@@ -98,21 +100,27 @@ std::string runGraphMode(const uint8_t* data, size_t size, int mode) {
   if (result.status != CompileStatus::Ok || !result.output)
     return "compileMaterial failed on an accepted graph:\n" + result.diags.format();
   const CompiledMaterial& out = *result.output;
-  for (const auto& [what, source] : {std::pair{"vertex GLSL", &out.vertexGlsl},
-                                     {"fragment GLSL", &out.fragmentGlsl},
-                                     {"vertex HLSL", &out.vertexHlsl},
-                                     {"fragment HLSL", &out.fragmentHlsl}})
-    if (std::string bad = checkSource(what, *source); !bad.empty()) return bad;
+  // Every stage the layout lists (vertex and fragment, or a post-process's compute stage, plus
+  // geometry and tessellation stages where the graph needs them).
+  const std::vector<StageCode> code = stageCode(out);
+  for (const StageCode& c : code) {
+    const std::string what =
+        std::string(stageInfo(c.stage).name) + (c.language == Language::Glsl ? " GLSL" : " HLSL");
+    if (std::string bad = checkSource(what, *c.source); !bad.empty()) return bad;
+    if (c.spirv->empty()) return "empty SPIR-V for the " + what + " stage";
+  }
   if (!parseJson(out.layoutJson).value) return "layout.json is not valid JSON";
-  if (out.glslFragmentSpirv.empty() || out.hlslFragmentSpirv.empty()) return "empty SPIR-V";
 
   // Determinism: the sources and layout again, without SPIR-V (cheap), must be byte-identical.
   CompileOptions again = options;
   again.spirv = false;
   CompileResult second = compileMaterial(material, again);
-  if (!second.output || second.output->fragmentGlsl != out.fragmentGlsl ||
-      second.output->fragmentHlsl != out.fragmentHlsl || second.output->layoutJson != out.layoutJson)
-    return "a second compile of the same graph gave different output";
+  if (!second.output || second.output->layoutJson != out.layoutJson)
+    return "a second compile of the same graph gave a different layout";
+  const std::vector<StageCode> secondCode = stageCode(*second.output);
+  for (size_t i = 0; i < code.size(); ++i)
+    if (*secondCode[i].source != *code[i].source)
+      return "a second compile of the same graph gave different sources";
   return {};
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "op_table.h"
 #include "reference/interpreter.h"
 #include "reference/raster.h"
 #include "reference/tessellate.h"
@@ -13,7 +14,8 @@ namespace {
 
 bool usesPerTriangleValues(const ir::Module& m) {
   for (const ir::Inst& inst : m.insts)
-    if (inst.op == ir::Op::FaceNormal || inst.op == ir::Op::Barycentric) return true;
+    if (ir::opInfo(inst.op).reads == ir::Reads::Varying && ir::fromGeometryStage(ir::opInfo(inst.op).varying))
+      return true;
   return false;
 }
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "op_table.h"
+
 namespace fenyx::reference {
 
 namespace {
@@ -88,15 +90,25 @@ ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const
     case ir::Op::LightField:
     case ir::Op::LightUniform: {
       const LightValues& l = inst.op == ir::Op::LightField ? *light : in_.lights[inst.index];
-      const std::string name = lightFields()[inst.op == ir::Op::LightField ? inst.index : inst.field].name;
-      if (name == "type") return scalar(l.type);
-      if (name == "position") return vec3(l.position);
-      if (name == "direction") return vec3(l.direction);
-      if (name == "diffuse") return vec4(l.diffuse);
-      if (name == "specular") return vec4(l.specular);
-      if (name == "attenuation") return vec3(l.attenuation);
-      if (name == "cos_outer") return scalar(l.cosOuter);
-      return scalar(l.cosInner);
+      switch (LightField(inst.op == ir::Op::LightField ? inst.index : inst.field)) {
+        case LightField::Type:
+          return scalar(l.type);
+        case LightField::Position:
+          return vec3(l.position);
+        case LightField::Direction:
+          return vec3(l.direction);
+        case LightField::Diffuse:
+          return vec4(l.diffuse);
+        case LightField::Specular:
+          return vec4(l.specular);
+        case LightField::Attenuation:
+          return vec3(l.attenuation);
+        case LightField::CosOuter:
+          return scalar(l.cosOuter);
+        case LightField::CosInner:
+          return scalar(l.cosInner);
+      }
+      return {};
     }
     default:
       return {};
@@ -141,7 +153,7 @@ void Interpreter::runBlock(uint32_t block, const FragmentInputs& f, const LightV
       values_[id] = r;
       continue;
     }
-    if (!ir::isPure(inst.op)) {
+    if (ir::isLeaf(inst.op)) {
       values_[id] = leaf(inst, f, light);
       continue;
     }

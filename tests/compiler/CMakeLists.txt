@@ -17,6 +17,8 @@ add_executable(compiler_tests
   post_process_test.cpp
   tessellation_test.cpp
   cache_test.cpp
+  op_table_test.cpp
+  passes_test.cpp
 )
 target_link_libraries(compiler_tests PRIVATE fenyx_compiler fenyx_test_support GTest::gtest_main)
 target_compile_definitions(compiler_tests PRIVATE

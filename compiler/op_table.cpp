@@ -1,0 +1,441 @@
+#include "op_table.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <numbers>
+
+namespace fenyx::ir {
+
+namespace {
+
+double saturate(double x) {
+  return std::min(1.0, std::max(0.0, x));
+}
+
+// GLSL/HLSL smoothstep: the cubic Hermite between the edges.
+double smoothstep(double low, double high, double x) {
+  const double t = saturate((x - low) / (high - low));
+  return t * t * (3.0 - 2.0 * t);
+}
+
+int width(Type t) {
+  return std::max(1, componentCount(t));
+}
+
+// The width of the first operand, for ops whose result is narrower (dot, length, comparisons).
+int operandWidth(const Inst& inst, const Module& m) {
+  return inst.argc ? width(m.insts[inst.args[0]].type) : 1;
+}
+
+double dot(const Value& a, const Value& b, int n) {
+  double s = 0.0;
+  for (int i = 0; i < n; ++i) s += a.v[i] * b.v[i];
+  return s;
+}
+
+void splat(const Inst& inst, const Value* a, const Module&, Value& out) {
+  for (int i = 0; i < width(inst.type); ++i) out.v[i] = a[0].v[0];
+}
+
+void normalize(const Inst& inst, const Value* a, const Module&, Value& out) {
+  const int n = width(inst.type);
+  const double len = std::sqrt(dot(a[0], a[0], n));
+  for (int i = 0; i < n; ++i) out.v[i] = a[0].v[i] / len;
+}
+
+void length(const Inst& inst, const Value* a, const Module& m, Value& out) {
+  out.v[0] = std::sqrt(dot(a[0], a[0], operandWidth(inst, m)));
+}
+
+void dotProduct(const Inst& inst, const Value* a, const Module& m, Value& out) {
+  out.v[0] = dot(a[0], a[1], operandWidth(inst, m));
+}
+
+void cross(const Inst&, const Value* a, const Module&, Value& out) {
+  out.v[0] = a[0].v[1] * a[1].v[2] - a[0].v[2] * a[1].v[1];
+  out.v[1] = a[0].v[2] * a[1].v[0] - a[0].v[0] * a[1].v[2];
+  out.v[2] = a[0].v[0] * a[1].v[1] - a[0].v[1] * a[1].v[0];
+}
+
+void reflect(const Inst& inst, const Value* a, const Module&, Value& out) {  // i - 2 dot(n, i) n
+  const int n = width(inst.type);
+  const double d = dot(a[1], a[0], n);
+  for (int i = 0; i < n; ++i) out.v[i] = a[0].v[i] - 2.0 * d * a[1].v[i];
+}
+
+void lessEqual(const Inst&, const Value* a, const Module&, Value& out) {
+  out.b = a[0].v[0] <= a[1].v[0];
+}
+
+void equal(const Inst&, const Value* a, const Module&, Value& out) {
+  out.b = a[0].v[0] == a[1].v[0];
+}
+
+void clamp(const Inst& inst, const Value* a, const Module&, Value& out) {
+  for (int i = 0; i < width(inst.type); ++i) out.v[i] = std::min(std::max(a[0].v[i], a[1].v[i]), a[2].v[i]);
+}
+
+void lerp(const Inst& inst, const Value* a, const Module&, Value& out) {
+  for (int i = 0; i < width(inst.type); ++i) out.v[i] = a[0].v[i] + (a[1].v[i] - a[0].v[i]) * a[2].v[i];
+}
+
+void smoothstepEach(const Inst& inst, const Value* a, const Module&, Value& out) {
+  for (int i = 0; i < width(inst.type); ++i) out.v[i] = smoothstep(a[0].v[i], a[1].v[i], a[2].v[i]);
+}
+
+void select(const Inst&, const Value* a, const Module&, Value& out) {
+  out = a[0].b ? a[1] : a[2];
+}
+
+void swizzle(const Inst& inst, const Value* a, const Module&, Value& out) {
+  for (int i = 0; i < width(inst.type); ++i) out.v[i] = a[0].v[swizzleComponent(inst.index, i)];
+}
+
+void combine(const Inst& inst, const Value* a, const Module& m, Value& out) {
+  int k = 0;
+  for (int arg = 0; arg < inst.argc; ++arg) {
+    const int w = componentCount(m.insts[inst.args[arg]].type);
+    for (int i = 0; i < w && k < 4; ++i) out.v[k++] = a[arg].v[i];
+  }
+}
+
+constexpr Spelling call(const char* name) {
+  return {Form::Call, name};
+}
+constexpr Spelling infix(const char* op) {
+  return {Form::Infix, op};
+}
+// Each row names only what its op has; the members it leaves out keep their defaults (no spelling,
+// no evaluator, reads nothing), which -Wmissing-field-initializers would flag on every row.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+
+// In Op order (checked below). Spellings: GLSL first, then HLSL.
+constexpr OpInfo kOps[] = {
+    // Leaves.
+    {.op = Op::Constant, .name = "constant", .primitive = "", .kind = OpKind::Leaf},
+    {.op = Op::Parameter,
+     .name = "parameter",
+     .primitive = "",
+     .kind = OpKind::Leaf,
+     .reads = Reads::Parameter},
+    {.op = Op::Texture, .name = "texture", .primitive = "", .kind = OpKind::Leaf, .reads = Reads::Parameter},
+    {.op = Op::Uv,
+     .name = "uv",
+     .primitive = "texcoord",
+     .kind = OpKind::Leaf,
+     .reads = Reads::Varying,
+     .varying = Varying::Uv},
+    {.op = Op::WorldPosition,
+     .name = "world_position",
+     .primitive = "world_position",
+     .kind = OpKind::Leaf,
+     .reads = Reads::Varying,
+     .varying = Varying::WorldPosition},
+    {.op = Op::InterpolatedNormal,
+     .name = "interpolated_normal",
+     .primitive = "interpolated_normal",
+     .kind = OpKind::Leaf,
+     .reads = Reads::Varying,
+     .varying = Varying::WorldNormal},
+    {.op = Op::FaceNormal,
+     .name = "face_normal",
+     .primitive = "face_normal",
+     .kind = OpKind::Leaf,
+     .reads = Reads::Varying,
+     .varying = Varying::FaceNormal},
+    {.op = Op::Barycentric,
+     .name = "barycentric",
+     .primitive = "barycentric",
+     .kind = OpKind::Leaf,
+     .reads = Reads::Varying,
+     .varying = Varying::Barycentric},
+    {.op = Op::PixelCoord,
+     .name = "pixel_coord",
+     .primitive = "pixel_coord",
+     .kind = OpKind::Leaf,
+     .reads = Reads::Image},
+    {.op = Op::ImageSize,
+     .name = "image_size",
+     .primitive = "image_size",
+     .kind = OpKind::Leaf,
+     .reads = Reads::Image},
+    {.op = Op::EyePosition,
+     .name = "eye_position",
+     .primitive = "eye_position",
+     .kind = OpKind::Leaf,
+     .reads = Reads::Frame},
+    {.op = Op::AmbientLight,
+     .name = "ambient_light",
+     .primitive = "ambient_light",
+     .kind = OpKind::Leaf,
+     .reads = Reads::Frame},
+    {.op = Op::LightField,
+     .name = "light_field",
+     .primitive = "light_field",
+     .kind = OpKind::Leaf,
+     .reads = Reads::Lights},
+    {.op = Op::LightUniform,
+     .name = "light_uniform",
+     .primitive = "",
+     .kind = OpKind::Leaf,
+     .reads = Reads::Lights},
+    // Conversion.
+    {.op = Op::Splat, .name = "splat", .primitive = "", .kind = OpKind::Pure, .evaluate = splat},
+    // Componentwise and geometric math.
+    {.op = Op::Negate,
+     .name = "negate",
+     .primitive = "negate",
+     .kind = OpKind::Pure,
+     .unary = [](double x) { return -x; }},
+    {.op = Op::Abs,
+     .name = "abs",
+     .primitive = "abs",
+     .kind = OpKind::Pure,
+     .glsl = call("abs"),
+     .hlsl = call("abs"),
+     .unary = [](double x) { return std::abs(x); }},
+    {.op = Op::Saturate,
+     .name = "saturate",
+     .primitive = "saturate",
+     .kind = OpKind::Pure,
+     .unary = saturate},
+    // HLSL has normalize and reflect for vectors only (glslang calls a float argument ambiguous):
+    // the printer writes them out for a float, as GLSL computes them.
+    {.op = Op::Normalize,
+     .name = "normalize",
+     .primitive = "normalize",
+     .kind = OpKind::Pure,
+     .evaluate = normalize},
+    {.op = Op::Sqrt,
+     .name = "sqrt",
+     .primitive = "sqrt",
+     .kind = OpKind::Pure,
+     .glsl = call("sqrt"),
+     .hlsl = call("sqrt"),
+     .unary = [](double x) { return std::sqrt(x); }},
+    {.op = Op::Sin,
+     .name = "sin",
+     .primitive = "sin",
+     .kind = OpKind::Pure,
+     .glsl = call("sin"),
+     .hlsl = call("sin"),
+     .unary = [](double x) { return std::sin(x); }},
+    {.op = Op::Cos,
+     .name = "cos",
+     .primitive = "cos",
+     .kind = OpKind::Pure,
+     .glsl = call("cos"),
+     .hlsl = call("cos"),
+     .unary = [](double x) { return std::cos(x); }},
+    // GLSL's atan(y, x) is HLSL's atan2(y, x): the angle of (x, y) in [-pi, pi].
+    {.op = Op::Atan2,
+     .name = "atan2",
+     .primitive = "atan2",
+     .kind = OpKind::Pure,
+     .glsl = call("atan"),
+     .hlsl = call("atan2"),
+     .binary = [](double y, double x) { return std::atan2(y, x); }},
+    {.op = Op::Exp,
+     .name = "exp",
+     .primitive = "exp",
+     .kind = OpKind::Pure,
+     .glsl = call("exp"),
+     .hlsl = call("exp"),
+     .unary = [](double x) { return std::exp(x); }},
+    {.op = Op::Log,
+     .name = "log",
+     .primitive = "log",
+     .kind = OpKind::Pure,
+     .glsl = call("log"),
+     .hlsl = call("log"),
+     .unary = [](double x) { return std::log(x); }},
+    {.op = Op::Sign,
+     .name = "sign",
+     .primitive = "sign",
+     .kind = OpKind::Pure,
+     .glsl = call("sign"),
+     .hlsl = call("sign"),
+     .unary = [](double x) { return x > 0   ? 1.0
+                                    : x < 0 ? -1.0
+                                            : 0.0; }},
+    {.op = Op::Floor,
+     .name = "floor",
+     .primitive = "floor",
+     .kind = OpKind::Pure,
+     .glsl = call("floor"),
+     .hlsl = call("floor"),
+     .unary = [](double x) { return std::floor(x); }},
+    {.op = Op::Fract,
+     .name = "fract",
+     .primitive = "fract",
+     .kind = OpKind::Pure,
+     .glsl = call("fract"),
+     .hlsl = call("frac"),
+     .unary = [](double x) { return x - std::floor(x); }},
+    {.op = Op::Length,
+     .name = "length",
+     .primitive = "length",
+     .kind = OpKind::Pure,
+     .glsl = call("length"),
+     .hlsl = call("length"),
+     .evaluate = length},
+    {.op = Op::Add,
+     .name = "add",
+     .primitive = "add",
+     .kind = OpKind::Pure,
+     .glsl = infix("+"),
+     .hlsl = infix("+"),
+     .binary = [](double a, double b) { return a + b; }},
+    {.op = Op::Subtract,
+     .name = "subtract",
+     .primitive = "subtract",
+     .kind = OpKind::Pure,
+     .glsl = infix("-"),
+     .hlsl = infix("-"),
+     .binary = [](double a, double b) { return a - b; }},
+    {.op = Op::Multiply,
+     .name = "multiply",
+     .primitive = "multiply",
+     .kind = OpKind::Pure,
+     .glsl = infix("*"),
+     .hlsl = infix("*"),
+     .binary = [](double a, double b) { return a * b; }},
+    {.op = Op::Divide,
+     .name = "divide",
+     .primitive = "divide",
+     .kind = OpKind::Pure,
+     .glsl = infix("/"),
+     .hlsl = infix("/"),
+     .binary = [](double a, double b) { return a / b; }},
+    {.op = Op::Min,
+     .name = "min",
+     .primitive = "min",
+     .kind = OpKind::Pure,
+     .glsl = call("min"),
+     .hlsl = call("min"),
+     .binary = [](double a, double b) { return std::min(a, b); }},
+    {.op = Op::Max,
+     .name = "max",
+     .primitive = "max",
+     .kind = OpKind::Pure,
+     .glsl = call("max"),
+     .hlsl = call("max"),
+     .binary = [](double a, double b) { return std::max(a, b); }},
+    {.op = Op::Pow,
+     .name = "pow",
+     .primitive = "pow",
+     .kind = OpKind::Pure,
+     .glsl = call("pow"),
+     .hlsl = call("pow"),
+     .binary = [](double a, double b) { return std::pow(a, b); }},
+    {.op = Op::Dot,
+     .name = "dot",
+     .primitive = "dot",
+     .kind = OpKind::Pure,
+     .glsl = call("dot"),
+     .hlsl = call("dot"),
+     .evaluate = dotProduct},
+    {.op = Op::Cross,
+     .name = "cross",
+     .primitive = "cross",
+     .kind = OpKind::Pure,
+     .glsl = call("cross"),
+     .hlsl = call("cross"),
+     .evaluate = cross},
+    {.op = Op::Reflect, .name = "reflect", .primitive = "reflect", .kind = OpKind::Pure, .evaluate = reflect},
+    {.op = Op::Step,
+     .name = "step",
+     .primitive = "step",
+     .kind = OpKind::Pure,
+     .glsl = call("step"),
+     .hlsl = call("step"),
+     .binary = [](double edge, double x) { return x < edge ? 0.0 : 1.0; }},
+    {.op = Op::LessEqual,
+     .name = "less_equal",
+     .primitive = "less_equal",
+     .kind = OpKind::Pure,
+     .glsl = infix("<="),
+     .hlsl = infix("<="),
+     .evaluate = lessEqual},
+    {.op = Op::Equal,
+     .name = "equal",
+     .primitive = "equal",
+     .kind = OpKind::Pure,
+     .glsl = infix("=="),
+     .hlsl = infix("=="),
+     .evaluate = equal},
+    {.op = Op::Clamp,
+     .name = "clamp",
+     .primitive = "clamp",
+     .kind = OpKind::Pure,
+     .glsl = call("clamp"),
+     .hlsl = call("clamp"),
+     .evaluate = clamp},
+    {.op = Op::Lerp,
+     .name = "lerp",
+     .primitive = "lerp",
+     .kind = OpKind::Pure,
+     .glsl = call("mix"),
+     .hlsl = call("lerp"),
+     .evaluate = lerp},
+    {.op = Op::Smoothstep,
+     .name = "smoothstep",
+     .primitive = "smoothstep",
+     .kind = OpKind::Pure,
+     .glsl = call("smoothstep"),
+     .hlsl = call("smoothstep"),
+     .evaluate = smoothstepEach},
+    {.op = Op::Select, .name = "select", .primitive = "select", .kind = OpKind::Pure, .evaluate = select},
+    {.op = Op::Swizzle, .name = "swizzle", .primitive = "swizzle", .kind = OpKind::Pure, .evaluate = swizzle},
+    {.op = Op::Combine, .name = "combine", .primitive = "combine", .kind = OpKind::Pure, .evaluate = combine},
+    {.op = Op::Sample, .name = "sample", .primitive = "sample", .kind = OpKind::Effect},
+    {.op = Op::ImageSample,
+     .name = "image_sample",
+     .primitive = "image_sample",
+     .kind = OpKind::Effect,
+     .reads = Reads::Image},
+    {.op = Op::LightSum,
+     .name = "light_sum",
+     .primitive = "light_sum",
+     .kind = OpKind::Effect,
+     .reads = Reads::Lights},
+};
+
+#pragma GCC diagnostic pop
+
+static_assert(std::size(kOps) == size_t(Op::Count_), "one row per op");
+
+constexpr bool inOpOrder() {
+  for (size_t i = 0; i < std::size(kOps); ++i)
+    if (kOps[i].op != Op(i)) return false;
+  return true;
+}
+static_assert(inOpOrder(), "the rows of kOps follow the order of enum Op");
+
+}  // namespace
+
+const OpInfo& opInfo(Op op) {
+  return kOps[size_t(op)];
+}
+
+std::span<const OpInfo> opTable() {
+  return kOps;
+}
+
+const OpInfo* findPrimitive(std::string_view stdlibName) {
+  static const std::map<std::string_view, const OpInfo*> byPrimitive = [] {
+    std::map<std::string_view, const OpInfo*> m;
+    for (const OpInfo& info : kOps)
+      if (!info.primitive.empty()) m.emplace(info.primitive, &info);
+    return m;
+  }();
+  auto it = byPrimitive.find(stdlibName);
+  return it == byPrimitive.end() ? nullptr : it->second;
+}
+
+}  // namespace fenyx::ir
