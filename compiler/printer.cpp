@@ -269,8 +269,10 @@ class FragmentPrinter {
 
  private:
   void printBlock(uint32_t block, const char* lightIndex) {
+    if (read_.empty()) findReadValues();
     for (ir::ValueId v : m_.blocks[block].insts) {
       const ir::Inst& inst = m_.insts[v];
+      if (!read_[v]) continue;  // nothing printed reads it (see findReadValues)
       if (ir::isLeaf(inst.op)) {
         names_[v] = leaf(inst, lightIndex);
         continue;
@@ -294,6 +296,21 @@ class FragmentPrinter {
       }
       w_.line(syntax_.typeName(inst.type) + " " + names_[v] + " = " + statement(inst) + ";",
               int(inst.origin));
+    }
+  }
+
+  // The values some printed statement reads. The IR's dead-code pass has already removed what the
+  // output does not need, but the printer writes some ops in another shape than the IR's (the copy
+  // with w replaced below reads v, not its swizzle v.xyz), so what it prints is checked again here:
+  // no statement is printed that nothing reads. Arguments precede their users in the arena.
+  void findReadValues() {
+    read_.assign(m_.insts.size(), 0);
+    read_[m_.output] = 1;
+    for (ir::ValueId v = ir::ValueId(m_.insts.size()); v-- > 0;) {
+      if (!read_[v]) continue;
+      const ir::Inst& inst = m_.insts[v];
+      const ir::ValueId whole = xyzSourceOf(inst);
+      for (int a = 0; a < inst.argc; ++a) read_[a == 0 && whole != ir::kNone ? whole : inst.args[a]] = 1;
     }
   }
 
@@ -521,6 +538,7 @@ class FragmentPrinter {
   const Layout& layout_;
   const Syntax& syntax_;
   std::vector<std::string> names_;
+  std::vector<char> read_;  // by value: whether a printed statement reads it
   Writer w_;
   int counter_ = 0;
   uint32_t lastOrigin_ = ~0u;

@@ -113,10 +113,8 @@ void main() {
   vec4 t40_ambient = vec4(0.05, 0.08, 0.12, 1.0) * ambientLight;
   // graph node #11 (phong: lit)
   vec4 t41_lit = t40_ambient + t3_direct;
-  // graph node #11 (phong: litRgb)
-  vec3 t42_litRgb = t41_lit.xyz;
   // graph node #11 (phong: color)
-  vec4 t43_color = t41_lit;
-  t43_color.w = 1.0;
-  fragColor = t43_color;
+  vec4 t42_color = t41_lit;
+  t42_color.w = 1.0;
+  fragColor = t42_color;
 }

@@ -114,10 +114,8 @@ float4 main(PixelInput input) : SV_Target0 {
   float4 t40_ambient = float4(0.05, 0.08, 0.12, 1.0) * ambientLight;
   // graph node #11 (phong: lit)
   float4 t41_lit = t40_ambient + t3_direct;
-  // graph node #11 (phong: litRgb)
-  float3 t42_litRgb = t41_lit.xyz;
   // graph node #11 (phong: color)
-  float4 t43_color = t41_lit;
-  t43_color.w = 1.0;
-  return t43_color;
+  float4 t42_color = t41_lit;
+  t42_color.w = 1.0;
+  return t42_color;
 }

@@ -64,10 +64,8 @@ void main() {
   vec4 t17_ambient = vec4(0.05, 0.08, 0.12, 1.0) * ambientLight;
   // graph node #11 (phong: lit)
   vec4 t18_lit = t17_ambient + t16_unattenuated;
-  // graph node #11 (phong: litRgb)
-  vec3 t19_litRgb = t18_lit.xyz;
   // graph node #11 (phong: color)
-  vec4 t20_color = t18_lit;
-  t20_color.w = 1.0;
-  fragColor = t20_color;
+  vec4 t19_color = t18_lit;
+  t19_color.w = 1.0;
+  fragColor = t19_color;
 }

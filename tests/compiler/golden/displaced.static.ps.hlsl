@@ -65,10 +65,8 @@ float4 main(PixelInput input) : SV_Target0 {
   float4 t17_ambient = float4(0.05, 0.08, 0.12, 1.0) * ambientLight;
   // graph node #11 (phong: lit)
   float4 t18_lit = t17_ambient + t16_unattenuated;
-  // graph node #11 (phong: litRgb)
-  float3 t19_litRgb = t18_lit.xyz;
   // graph node #11 (phong: color)
-  float4 t20_color = t18_lit;
-  t20_color.w = 1.0;
-  return t20_color;
+  float4 t19_color = t18_lit;
+  t19_color.w = 1.0;
+  return t19_color;
 }

@@ -118,12 +118,10 @@ float4 main(PixelInput input) : SV_Target0 {
   float4 t40_ambient = float4(0.15, 0.1, 0.05, 1.0) * ambientLight;
   // graph node #3 (phong: lit)
   float4 t41_lit = t40_ambient + t3_direct;
-  // graph node #3 (phong: litRgb)
-  float3 t42_litRgb = t41_lit.xyz;
   // graph node #3 (phong: alpha)
-  float t43_alpha = p_diffuseColor.w;
+  float t42_alpha = p_diffuseColor.w;
   // graph node #3 (phong: color)
-  float4 t44_color = t41_lit;
-  t44_color.w = t43_alpha;
-  return t44_color;
+  float4 t43_color = t41_lit;
+  t43_color.w = t42_alpha;
+  return t43_color;
 }

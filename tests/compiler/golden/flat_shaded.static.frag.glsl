@@ -124,12 +124,10 @@ void main() {
   vec4 t45_ambient = vec4(0.15, 0.1, 0.05, 1.0) * ambientLight;
   // graph node #3 (phong: lit)
   vec4 t46_lit = t45_ambient + t44_direct;
-  // graph node #3 (phong: litRgb)
-  vec3 t47_litRgb = t46_lit.xyz;
   // graph node #3 (phong: alpha)
-  float t48_alpha = p_diffuseColor.w;
+  float t47_alpha = p_diffuseColor.w;
   // graph node #3 (phong: color)
-  vec4 t49_color = t46_lit;
-  t49_color.w = t48_alpha;
-  fragColor = t49_color;
+  vec4 t48_color = t46_lit;
+  t48_color.w = t47_alpha;
+  fragColor = t48_color;
 }

@@ -125,12 +125,10 @@ float4 main(PixelInput input) : SV_Target0 {
   float4 t45_ambient = float4(0.15, 0.1, 0.05, 1.0) * ambientLight;
   // graph node #3 (phong: lit)
   float4 t46_lit = t45_ambient + t44_direct;
-  // graph node #3 (phong: litRgb)
-  float3 t47_litRgb = t46_lit.xyz;
   // graph node #3 (phong: alpha)
-  float t48_alpha = p_diffuseColor.w;
+  float t47_alpha = p_diffuseColor.w;
   // graph node #3 (phong: color)
-  float4 t49_color = t46_lit;
-  t49_color.w = t48_alpha;
-  return t49_color;
+  float4 t48_color = t46_lit;
+  t48_color.w = t47_alpha;
+  return t48_color;
 }

@@ -18,10 +18,8 @@ void main() {
   float t2_smoothstep = smoothstep(0.5, 0.1, t1_length);
   // graph node #5 (multiply)
   vec4 t3_multiply = p_tint * t2_smoothstep;
-  // graph node #6 (swizzle)
-  vec3 t4_swizzle = t3_multiply.xyz;
   // graph node #7 (combine)
-  vec4 t5_combine = t3_multiply;
-  t5_combine.w = 1.0;
-  fragColor = t5_combine;
+  vec4 t4_combine = t3_multiply;
+  t4_combine.w = 1.0;
+  fragColor = t4_combine;
 }

@@ -19,10 +19,8 @@ float4 main(PixelInput input) : SV_Target0 {
   float t2_smoothstep = smoothstep(0.5, 0.1, t1_length);
   // graph node #5 (multiply)
   float4 t3_multiply = p_tint * t2_smoothstep;
-  // graph node #6 (swizzle)
-  float3 t4_swizzle = t3_multiply.xyz;
   // graph node #7 (combine)
-  float4 t5_combine = t3_multiply;
-  t5_combine.w = 1.0;
-  return t5_combine;
+  float4 t4_combine = t3_multiply;
+  t4_combine.w = 1.0;
+  return t4_combine;
 }

@@ -151,12 +151,10 @@ void main() {
   vec4 t56_ambient = t15_multiply * ambientLight;
   // graph node #20 (phong: lit)
   vec4 t57_lit = t56_ambient + t19_direct;
-  // graph node #20 (phong: litRgb)
-  vec3 t58_litRgb = t57_lit.xyz;
   // graph node #20 (phong: alpha)
-  float t59_alpha = t14_multiply.w;
+  float t58_alpha = t14_multiply.w;
   // graph node #20 (phong: color)
-  vec4 t60_color = t57_lit;
-  t60_color.w = t59_alpha;
-  fragColor = t60_color;
+  vec4 t59_color = t57_lit;
+  t59_color.w = t58_alpha;
+  fragColor = t59_color;
 }

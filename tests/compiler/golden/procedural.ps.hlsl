@@ -152,12 +152,10 @@ float4 main(PixelInput input) : SV_Target0 {
   float4 t56_ambient = t15_multiply * ambientLight;
   // graph node #20 (phong: lit)
   float4 t57_lit = t56_ambient + t19_direct;
-  // graph node #20 (phong: litRgb)
-  float3 t58_litRgb = t57_lit.xyz;
   // graph node #20 (phong: alpha)
-  float t59_alpha = t14_multiply.w;
+  float t58_alpha = t14_multiply.w;
   // graph node #20 (phong: color)
-  float4 t60_color = t57_lit;
-  t60_color.w = t59_alpha;
-  return t60_color;
+  float4 t59_color = t57_lit;
+  t59_color.w = t58_alpha;
+  return t59_color;
 }

@@ -164,12 +164,10 @@ void main() {
   vec4 t64_ambient = t15_multiply * ambientLight;
   // graph node #20 (phong: lit)
   vec4 t65_lit = t64_ambient + t63_direct;
-  // graph node #20 (phong: litRgb)
-  vec3 t66_litRgb = t65_lit.xyz;
   // graph node #20 (phong: alpha)
-  float t67_alpha = t14_multiply.w;
+  float t66_alpha = t14_multiply.w;
   // graph node #20 (phong: color)
-  vec4 t68_color = t65_lit;
-  t68_color.w = t67_alpha;
-  fragColor = t68_color;
+  vec4 t67_color = t65_lit;
+  t67_color.w = t66_alpha;
+  fragColor = t67_color;
 }

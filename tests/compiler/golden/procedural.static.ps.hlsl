@@ -165,12 +165,10 @@ float4 main(PixelInput input) : SV_Target0 {
   float4 t64_ambient = t15_multiply * ambientLight;
   // graph node #20 (phong: lit)
   float4 t65_lit = t64_ambient + t63_direct;
-  // graph node #20 (phong: litRgb)
-  float3 t66_litRgb = t65_lit.xyz;
   // graph node #20 (phong: alpha)
-  float t67_alpha = t14_multiply.w;
+  float t66_alpha = t14_multiply.w;
   // graph node #20 (phong: color)
-  float4 t68_color = t65_lit;
-  t68_color.w = t67_alpha;
-  return t68_color;
+  float4 t67_color = t65_lit;
+  t67_color.w = t66_alpha;
+  return t67_color;
 }

@@ -70,12 +70,10 @@ void main() {
   vec4 t17_ambient = p_ambientColor * ambientLight;
   // graph node #4 (phong: lit)
   vec4 t18_lit = t17_ambient + t16_unattenuated;
-  // graph node #4 (phong: litRgb)
-  vec3 t19_litRgb = t18_lit.xyz;
   // graph node #4 (phong: alpha)
-  float t20_alpha = p_diffuseColor.w;
+  float t19_alpha = p_diffuseColor.w;
   // graph node #4 (phong: color)
-  vec4 t21_color = t18_lit;
-  t21_color.w = t20_alpha;
-  fragColor = t21_color;
+  vec4 t20_color = t18_lit;
+  t20_color.w = t19_alpha;
+  fragColor = t20_color;
 }

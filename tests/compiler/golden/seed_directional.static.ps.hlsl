@@ -71,12 +71,10 @@ float4 main(PixelInput input) : SV_Target0 {
   float4 t17_ambient = p_ambientColor * ambientLight;
   // graph node #4 (phong: lit)
   float4 t18_lit = t17_ambient + t16_unattenuated;
-  // graph node #4 (phong: litRgb)
-  float3 t19_litRgb = t18_lit.xyz;
   // graph node #4 (phong: alpha)
-  float t20_alpha = p_diffuseColor.w;
+  float t19_alpha = p_diffuseColor.w;
   // graph node #4 (phong: color)
-  float4 t21_color = t18_lit;
-  t21_color.w = t20_alpha;
-  return t21_color;
+  float4 t20_color = t18_lit;
+  t20_color.w = t19_alpha;
+  return t20_color;
 }

@@ -119,12 +119,10 @@ void main() {
   vec4 t40_ambient = p_ambientColor * ambientLight;
   // graph node #4 (phong: lit)
   vec4 t41_lit = t40_ambient + t3_direct;
-  // graph node #4 (phong: litRgb)
-  vec3 t42_litRgb = t41_lit.xyz;
   // graph node #4 (phong: alpha)
-  float t43_alpha = p_diffuseColor.w;
+  float t42_alpha = p_diffuseColor.w;
   // graph node #4 (phong: color)
-  vec4 t44_color = t41_lit;
-  t44_color.w = t43_alpha;
-  fragColor = t44_color;
+  vec4 t43_color = t41_lit;
+  t43_color.w = t42_alpha;
+  fragColor = t43_color;
 }

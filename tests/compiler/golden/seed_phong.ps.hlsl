@@ -120,12 +120,10 @@ float4 main(PixelInput input) : SV_Target0 {
   float4 t40_ambient = p_ambientColor * ambientLight;
   // graph node #4 (phong: lit)
   float4 t41_lit = t40_ambient + t3_direct;
-  // graph node #4 (phong: litRgb)
-  float3 t42_litRgb = t41_lit.xyz;
   // graph node #4 (phong: alpha)
-  float t43_alpha = p_diffuseColor.w;
+  float t42_alpha = p_diffuseColor.w;
   // graph node #4 (phong: color)
-  float4 t44_color = t41_lit;
-  t44_color.w = t43_alpha;
-  return t44_color;
+  float4 t43_color = t41_lit;
+  t43_color.w = t42_alpha;
+  return t43_color;
 }

@@ -96,12 +96,10 @@ void main() {
   vec4 t30_ambient = p_ambientColor * ambientLight;
   // graph node #4 (phong: lit)
   vec4 t31_lit = t30_ambient + t29_lightContribution;
-  // graph node #4 (phong: litRgb)
-  vec3 t32_litRgb = t31_lit.xyz;
   // graph node #4 (phong: alpha)
-  float t33_alpha = p_diffuseColor.w;
+  float t32_alpha = p_diffuseColor.w;
   // graph node #4 (phong: color)
-  vec4 t34_color = t31_lit;
-  t34_color.w = t33_alpha;
-  fragColor = t34_color;
+  vec4 t33_color = t31_lit;
+  t33_color.w = t32_alpha;
+  fragColor = t33_color;
 }

@@ -97,12 +97,10 @@ float4 main(PixelInput input) : SV_Target0 {
   float4 t30_ambient = p_ambientColor * ambientLight;
   // graph node #4 (phong: lit)
   float4 t31_lit = t30_ambient + t29_lightContribution;
-  // graph node #4 (phong: litRgb)
-  float3 t32_litRgb = t31_lit.xyz;
   // graph node #4 (phong: alpha)
-  float t33_alpha = p_diffuseColor.w;
+  float t32_alpha = p_diffuseColor.w;
   // graph node #4 (phong: color)
-  float4 t34_color = t31_lit;
-  t34_color.w = t33_alpha;
-  return t34_color;
+  float4 t33_color = t31_lit;
+  t33_color.w = t32_alpha;
+  return t33_color;
 }

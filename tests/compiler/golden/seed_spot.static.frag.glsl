@@ -102,12 +102,10 @@ void main() {
   vec4 t33_ambient = p_ambientColor * ambientLight;
   // graph node #4 (phong: lit)
   vec4 t34_lit = t33_ambient + t32_lightContribution;
-  // graph node #4 (phong: litRgb)
-  vec3 t35_litRgb = t34_lit.xyz;
   // graph node #4 (phong: alpha)
-  float t36_alpha = p_diffuseColor.w;
+  float t35_alpha = p_diffuseColor.w;
   // graph node #4 (phong: color)
-  vec4 t37_color = t34_lit;
-  t37_color.w = t36_alpha;
-  fragColor = t37_color;
+  vec4 t36_color = t34_lit;
+  t36_color.w = t35_alpha;
+  fragColor = t36_color;
 }

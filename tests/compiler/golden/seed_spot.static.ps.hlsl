@@ -103,12 +103,10 @@ float4 main(PixelInput input) : SV_Target0 {
   float4 t33_ambient = p_ambientColor * ambientLight;
   // graph node #4 (phong: lit)
   float4 t34_lit = t33_ambient + t32_lightContribution;
-  // graph node #4 (phong: litRgb)
-  float3 t35_litRgb = t34_lit.xyz;
   // graph node #4 (phong: alpha)
-  float t36_alpha = p_diffuseColor.w;
+  float t35_alpha = p_diffuseColor.w;
   // graph node #4 (phong: color)
-  float4 t37_color = t34_lit;
-  t37_color.w = t36_alpha;
-  return t37_color;
+  float4 t36_color = t34_lit;
+  t36_color.w = t35_alpha;
+  return t36_color;
 }

@@ -131,12 +131,10 @@ void main() {
   vec4 t44_ambient = t3_multiply * ambientLight;
   // graph node #9 (phong: lit)
   vec4 t45_lit = t44_ambient + t7_direct;
-  // graph node #9 (phong: litRgb)
-  vec3 t46_litRgb = t45_lit.xyz;
   // graph node #9 (phong: alpha)
-  float t47_alpha = t1_sample.w;
+  float t46_alpha = t1_sample.w;
   // graph node #9 (phong: color)
-  vec4 t48_color = t45_lit;
-  t48_color.w = t47_alpha;
-  fragColor = t48_color;
+  vec4 t47_color = t45_lit;
+  t47_color.w = t46_alpha;
+  fragColor = t47_color;
 }

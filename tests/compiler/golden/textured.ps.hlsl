@@ -132,12 +132,10 @@ float4 main(PixelInput input) : SV_Target0 {
   float4 t44_ambient = t3_multiply * ambientLight;
   // graph node #9 (phong: lit)
   float4 t45_lit = t44_ambient + t7_direct;
-  // graph node #9 (phong: litRgb)
-  float3 t46_litRgb = t45_lit.xyz;
   // graph node #9 (phong: alpha)
-  float t47_alpha = t1_sample.w;
+  float t46_alpha = t1_sample.w;
   // graph node #9 (phong: color)
-  float4 t48_color = t45_lit;
-  t48_color.w = t47_alpha;
-  return t48_color;
+  float4 t47_color = t45_lit;
+  t47_color.w = t46_alpha;
+  return t47_color;
 }

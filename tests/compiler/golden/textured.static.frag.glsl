@@ -138,12 +138,10 @@ void main() {
   vec4 t49_ambient = t3_multiply * ambientLight;
   // graph node #9 (phong: lit)
   vec4 t50_lit = t49_ambient + t48_direct;
-  // graph node #9 (phong: litRgb)
-  vec3 t51_litRgb = t50_lit.xyz;
   // graph node #9 (phong: alpha)
-  float t52_alpha = t1_sample.w;
+  float t51_alpha = t1_sample.w;
   // graph node #9 (phong: color)
-  vec4 t53_color = t50_lit;
-  t53_color.w = t52_alpha;
-  fragColor = t53_color;
+  vec4 t52_color = t50_lit;
+  t52_color.w = t51_alpha;
+  fragColor = t52_color;
 }

@@ -139,12 +139,10 @@ float4 main(PixelInput input) : SV_Target0 {
   float4 t49_ambient = t3_multiply * ambientLight;
   // graph node #9 (phong: lit)
   float4 t50_lit = t49_ambient + t48_direct;
-  // graph node #9 (phong: litRgb)
-  float3 t51_litRgb = t50_lit.xyz;
   // graph node #9 (phong: alpha)
-  float t52_alpha = t1_sample.w;
+  float t51_alpha = t1_sample.w;
   // graph node #9 (phong: color)
-  float4 t53_color = t50_lit;
-  t53_color.w = t52_alpha;
-  return t53_color;
+  float4 t52_color = t50_lit;
+  t52_color.w = t51_alpha;
+  return t52_color;
 }

@@ -66,10 +66,8 @@ void main() {
   vec4 t22_multiply = t21_divide * p_gain;
   // graph node #27 (add)
   vec4 t23_add = t22_multiply + p_lift;
-  // graph node #28 (swizzle)
-  vec3 t24_swizzle = t23_add.xyz;
   // graph node #29 (combine)
-  vec4 t25_combine = t23_add;
-  t25_combine.w = 1.0;
-  imageStore(targetImage, pixel, t25_combine);
+  vec4 t24_combine = t23_add;
+  t24_combine.w = 1.0;
+  imageStore(targetImage, pixel, t24_combine);
 }

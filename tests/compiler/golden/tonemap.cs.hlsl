@@ -67,10 +67,8 @@ void main(uint3 dispatchThread : SV_DispatchThreadID) {
   float4 t22_multiply = t21_divide * p_gain;
   // graph node #27 (add)
   float4 t23_add = t22_multiply + p_lift;
-  // graph node #28 (swizzle)
-  float3 t24_swizzle = t23_add.xyz;
   // graph node #29 (combine)
-  float4 t25_combine = t23_add;
-  t25_combine.w = 1.0;
-  targetImage[pixel] = t25_combine;
+  float4 t24_combine = t23_add;
+  t24_combine.w = 1.0;
+  targetImage[pixel] = t24_combine;
 }

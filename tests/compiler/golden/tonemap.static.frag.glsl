@@ -126,12 +126,10 @@ void main() {
   vec4 t45_ambient = p_ambientColor * ambientLight;
   // graph node #4 (phong: lit)
   vec4 t46_lit = t45_ambient + t44_direct;
-  // graph node #4 (phong: litRgb)
-  vec3 t47_litRgb = t46_lit.xyz;
   // graph node #4 (phong: alpha)
-  float t48_alpha = p_diffuseColor.w;
+  float t47_alpha = p_diffuseColor.w;
   // graph node #4 (phong: color)
-  vec4 t49_color = t46_lit;
-  t49_color.w = t48_alpha;
-  fragColor = t49_color;
+  vec4 t48_color = t46_lit;
+  t48_color.w = t47_alpha;
+  fragColor = t48_color;
 }

@@ -117,10 +117,8 @@ void main() {
   vec4 t40_add = t37_multiply + t38_multiply;
   // graph node #23 (add)
   vec4 t41_add = t40_add + t39_multiply;
-  // graph node #24 (swizzle)
-  vec3 t42_swizzle = t41_add.xyz;
   // graph node #25 (combine)
-  vec4 t43_combine = t41_add;
-  t43_combine.w = 1.0;
-  fragColor = t43_combine;
+  vec4 t42_combine = t41_add;
+  t42_combine.w = 1.0;
+  fragColor = t42_combine;
 }

@@ -118,10 +118,8 @@ float4 main(PixelInput input) : SV_Target0 {
   float4 t40_add = t37_multiply + t38_multiply;
   // graph node #23 (add)
   float4 t41_add = t40_add + t39_multiply;
-  // graph node #24 (swizzle)
-  float3 t42_swizzle = t41_add.xyz;
   // graph node #25 (combine)
-  float4 t43_combine = t41_add;
-  t43_combine.w = 1.0;
-  return t43_combine;
+  float4 t42_combine = t41_add;
+  t42_combine.w = 1.0;
+  return t42_combine;
 }

@@ -108,10 +108,8 @@ void main() {
   vec4 t37_add = t34_multiply + t35_multiply;
   // graph node #23 (add)
   vec4 t38_add = t37_add + t36_multiply;
-  // graph node #24 (swizzle)
-  vec3 t39_swizzle = t38_add.xyz;
   // graph node #25 (combine)
-  vec4 t40_combine = t38_add;
-  t40_combine.w = 1.0;
-  fragColor = t40_combine;
+  vec4 t39_combine = t38_add;
+  t39_combine.w = 1.0;
+  fragColor = t39_combine;
 }

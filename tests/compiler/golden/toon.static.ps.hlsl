@@ -109,10 +109,8 @@ float4 main(PixelInput input) : SV_Target0 {
   float4 t37_add = t34_multiply + t35_multiply;
   // graph node #23 (add)
   float4 t38_add = t37_add + t36_multiply;
-  // graph node #24 (swizzle)
-  float3 t39_swizzle = t38_add.xyz;
   // graph node #25 (combine)
-  float4 t40_combine = t38_add;
-  t40_combine.w = 1.0;
-  return t40_combine;
+  float4 t39_combine = t38_add;
+  t39_combine.w = 1.0;
+  return t39_combine;
 }

@@ -103,10 +103,8 @@ void main() {
   float t36_subtract = 1.0 - t35_smoothstep;
   // graph node #21 (lerp)
   vec4 t37_lerp = mix(t28_multiply, p_wireColor, vec4(t36_subtract));
-  // graph node #22 (swizzle)
-  vec3 t38_swizzle = t37_lerp.xyz;
   // graph node #23 (combine)
-  vec4 t39_combine = t37_lerp;
-  t39_combine.w = 1.0;
-  fragColor = t39_combine;
+  vec4 t38_combine = t37_lerp;
+  t38_combine.w = 1.0;
+  fragColor = t38_combine;
 }

@@ -104,10 +104,8 @@ float4 main(PixelInput input) : SV_Target0 {
   float t36_subtract = 1.0 - t35_smoothstep;
   // graph node #21 (lerp)
   float4 t37_lerp = lerp(t28_multiply, p_wireColor, ((float4)t36_subtract));
-  // graph node #22 (swizzle)
-  float3 t38_swizzle = t37_lerp.xyz;
   // graph node #23 (combine)
-  float4 t39_combine = t37_lerp;
-  t39_combine.w = 1.0;
-  return t39_combine;
+  float4 t38_combine = t37_lerp;
+  t38_combine.w = 1.0;
+  return t38_combine;
 }

@@ -53,10 +53,8 @@ void main() {
   float t13_subtract = 1.0 - t12_smoothstep;
   // graph node #21 (lerp)
   vec4 t14_lerp = mix(t5_multiply, p_wireColor, vec4(t13_subtract));
-  // graph node #22 (swizzle)
-  vec3 t15_swizzle = t14_lerp.xyz;
   // graph node #23 (combine)
-  vec4 t16_combine = t14_lerp;
-  t16_combine.w = 1.0;
-  fragColor = t16_combine;
+  vec4 t15_combine = t14_lerp;
+  t15_combine.w = 1.0;
+  fragColor = t15_combine;
 }

@@ -54,10 +54,8 @@ float4 main(PixelInput input) : SV_Target0 {
   float t13_subtract = 1.0 - t12_smoothstep;
   // graph node #21 (lerp)
   float4 t14_lerp = lerp(t5_multiply, p_wireColor, ((float4)t13_subtract));
-  // graph node #22 (swizzle)
-  float3 t15_swizzle = t14_lerp.xyz;
   // graph node #23 (combine)
-  float4 t16_combine = t14_lerp;
-  t16_combine.w = 1.0;
-  return t16_combine;
+  float4 t15_combine = t14_lerp;
+  t15_combine.w = 1.0;
+  return t15_combine;
 }
