@@ -4,7 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-bash scripts/build.sh
+# Only what this job runs: the fenyx executable (test-all.sh builds the tests).
+BUILD_TARGETS=fenyx bash scripts/build.sh
 mkdir -p out
 ./build/fenyx compile graphs/seed_phong.json -o out
 ./build/fenyx render graphs/seed_spot.scene.json -o out/seed_spot.png
