@@ -85,8 +85,8 @@ const Prepared& prepared() {
     p->compiled = std::move(*r.output);
     p->layout = nlohmann::ordered_json::parse(p->compiled.layoutJson);
     vk::DrawRequest& q = p->request;
-    q.vertexSpirv = &p->compiled.glslVertexSpirv;
-    q.fragmentSpirv = &p->compiled.glslFragmentSpirv;
+    q.vertexSpirv = &p->compiled.spirv(Stage::Vertex, Language::Glsl);
+    q.fragmentSpirv = &p->compiled.spirv(Stage::Fragment, Language::Glsl);
     q.layout = &p->layout;
     q.uniforms = sceneUniforms(p->compiled.layout, p->scene, *p->material, p->inputs);
     q.mesh = &p->scene.mesh;
@@ -100,8 +100,8 @@ const Prepared& prepared() {
         !vk::fillUniformBlocks(layout, q.uniforms, &blocks, &error))
       throw std::runtime_error(error);
     bench::MinimalDrawRequest& m = p->minimal;
-    m.vertexSpirv = p->compiled.glslVertexSpirv;
-    m.fragmentSpirv = p->compiled.glslFragmentSpirv;
+    m.vertexSpirv = p->compiled.spirv(Stage::Vertex, Language::Glsl);
+    m.fragmentSpirv = p->compiled.spirv(Stage::Fragment, Language::Glsl);
     m.vertexEntry = layout.vertexEntry;
     m.fragmentEntry = layout.fragmentEntry;
     for (size_t i = 0; i < layout.uniformBlocks.size(); ++i)

@@ -33,46 +33,41 @@ std::string spirvBytes(const std::vector<uint32_t>& words) {
 std::vector<OutputFile> outputsOf(const CompiledMaterial& m, const std::string& dir) {
   const std::string base = (std::filesystem::path(dir) / m.name).string();
   std::vector<OutputFile> files;
-  const std::vector<StageCode> code = stageCode(m);
-  for (const StageCode& c : code) {
-    const StageInfo& info = stageInfo(c.stage);
-    files.push_back({base + (c.language == Language::Glsl ? info.glslSource : info.hlslSource), *c.source});
+  for (const StageOutput& s : m.stages) {
+    const StageInfo& info = stageInfo(s.stage);
+    files.push_back({base + (s.language == Language::Glsl ? info.glslSource : info.hlslSource), s.source});
   }
-  for (const StageCode& c : code) {
-    const StageInfo& info = stageInfo(c.stage);
+  for (const StageOutput& s : m.stages) {
+    const StageInfo& info = stageInfo(s.stage);
     files.push_back(
-        {base + (c.language == Language::Glsl ? info.glslSpirv : info.hlslSpirv), spirvBytes(*c.spirv)});
+        {base + (s.language == Language::Glsl ? info.glslSpirv : info.hlslSpirv), spirvBytes(s.spirv)});
   }
   files.push_back({base + ".layout.json", m.layoutJson});
   return files;
 }
 
-// The SPIR-V of one graph's stages (stageCode order), filled in by whichever threads compile them.
+// The SPIR-V of one graph's stages (CompiledMaterial::stages order), filled in by whichever threads
+// compile them.
 struct Stages {
   std::vector<SpirvResult> results;
   std::atomic<int> remaining{0};
   std::promise<void> ready;
 };
 
-// Joins a graph's front end and its stages. A stage that failed is a compiler bug: compiling the
-// graph again the direct way gives the diagnostic that names the graph node at fault.
-void finish(const std::string& graph, const CompileOptions& options, CompileResult& r, Stages& s) {
+// Joins a graph's front end and its stages. A stage that failed is a compiler bug, reported at the
+// graph node whose statement glslang rejected.
+void finish(const std::string& graph, CompileResult& r, Stages& s) {
   if (!r.output) return;
-  for (const SpirvResult& stage : s.results)
-    if (!stage.ok) {
-      CompileResult direct = compileFile(graph, options);
-      if (direct.status == CompileStatus::Ok) {  // not reproducible: report the first log line
-        direct.status = CompileStatus::InternalError;
-        direct.output.reset();
-        direct.diags.error(graph, "",
-                           "internal compiler error: a generated stage does not compile: " +
-                               stage.log.substr(0, stage.log.find('\n')));
-      }
-      r = std::move(direct);
-      return;
+  CompiledMaterial& m = *r.output;
+  for (size_t k = 0; k < m.stages.size(); ++k) {
+    if (s.results[k].ok) {
+      m.stages[k].spirv = std::move(s.results[k].words);
+      continue;
     }
-  const std::vector<StageCode> code = stageCode(*r.output);
-  for (size_t k = 0; k < code.size(); ++k) *code[k].spirv = std::move(s.results[k].words);
+    reportRejection(m, m.stages[k], s.results[k], graph, r.diags);
+    r.status = CompileStatus::InternalError;
+  }
+  if (r.status != CompileStatus::Ok) r.output.reset();
 }
 
 // The helper process of StagePool (spirv.h) pays off only where a core is idle: its start and its
@@ -191,11 +186,11 @@ int runCompile(const CompileArgs& args) {
         results[i] = compileFile(args.graphs[i], frontEnd);
         if (!results[i].output) return stages[i].ready.set_value();
         if (!cache && threads >= 2) std::call_once(warm, [&] { pool.warmUp(); });
-        const std::vector<StageCode> code = stageCode(*results[i].output);
+        const std::vector<StageOutput>& code = results[i].output->stages;
         stages[i].results.resize(code.size());
         stages[i].remaining = int(code.size());
         for (size_t k = 0; k < code.size(); ++k) {
-          StageJob job{*code[k].source, code[k].stage, code[k].language, options.optimize};
+          StageJob job{code[k].source, code[k].stage, code[k].language, options.optimize};
           compiler.get(std::move(job), [&, i, k](const SpirvResult& r) {
             stages[i].results[k] = r;
             if (--stages[i].remaining == 0) stages[i].ready.set_value();
@@ -206,7 +201,7 @@ int runCompile(const CompileArgs& args) {
     for (size_t i = 0; i < results.size(); ++i) {
       stages[i].ready.get_future().wait();
       CompileResult& r = results[i];
-      finish(args.graphs[i], options, r, stages[i]);
+      finish(args.graphs[i], r, stages[i]);
       if (r.output) {
         auto [it, fresh] = producedBy.emplace(r.output->name, args.graphs[i]);
         if (!fresh) {

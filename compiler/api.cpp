@@ -299,18 +299,11 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
   if (options.spirv && !both) {
     const ::fenyx::Language language =
         options.targets.glsl ? ::fenyx::Language::Glsl : ::fenyx::Language::Hlsl;
-    for (const ::fenyx::StageCode& c : ::fenyx::stageCode(m)) {
-      if (c.language != language) continue;
-      ::fenyx::SpirvResult r = ::fenyx::compileToSpirv(*c.source, c.stage, language, options.optimize);
-      if (!r.ok) {
-        result.status = Status::InternalError;
-        result.diagnostics.push_back(
-            internalError(file, std::string("the generated ") + (options.targets.glsl ? "GLSL " : "HLSL ") +
-                                    ::fenyx::stageInfo(c.stage).name + " stage of '" + m.name +
-                                    "' does not compile: " + r.log.substr(0, r.log.find('\n'))));
-        return result;
-      }
-      *c.spirv = std::move(r.words);
+    ::fenyx::DiagnosticList rejected;
+    if (!::fenyx::compileStagesToSpirv(m, language, options.optimize, file, rejected)) {
+      result.status = Status::InternalError;
+      for (const Diagnostic& d : convert(rejected)) result.diagnostics.push_back(d);
+      return result;
     }
   }
 
@@ -321,7 +314,7 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
   for (TextureBinding& t : out.layout.textures)
     for (const ::fenyx::ir::Parameter& p : material.module.parameters)
       if (p.name == t.name) t.resolvedDefaultPath = p.textureDefault;
-  for (const ::fenyx::StageCode& c : ::fenyx::stageCode(m)) {
+  for (::fenyx::StageOutput& c : m.stages) {
     const bool glsl = c.language == ::fenyx::Language::Glsl;
     if (glsl ? !options.targets.glsl : !options.targets.hlsl) continue;
     const ::fenyx::StageInfo& info = ::fenyx::stageInfo(c.stage);
@@ -332,8 +325,8 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
                          : c.stage == ::fenyx::Stage::TessControl    ? pair.tessControl
                          : c.stage == ::fenyx::Stage::TessEvaluation ? pair.tessEvaluation
                                                                      : pair.fragment;
-    stage.source = std::move(*c.source);
-    stage.spirv = std::move(*c.spirv);
+    stage.source = std::move(c.source);
+    stage.spirv = std::move(c.spirv);
     stage.entryPoint = c.stage == ::fenyx::Stage::Vertex           ? out.layout.vertexEntryPoint
                        : c.stage == ::fenyx::Stage::Geometry       ? out.layout.geometryEntryPoint
                        : c.stage == ::fenyx::Stage::Compute        ? out.layout.computeEntryPoint

@@ -32,61 +32,82 @@ const char* languageName(Language l) {
   return l == Language::Glsl ? "GLSL" : "HLSL";
 }
 
-// glslang rejecting generated code is a compiler bug; name the graph node whose statement failed.
-void reportRejection(const CompiledMaterial& out, const ir::Module& m, const PrintedSource& printed,
-                     const SpirvResult& r, const char* stage, Language language, const std::string& file,
-                     DiagnosticList& diags) {
-  std::string pointer;
-  if (r.errorLine >= 1 && size_t(r.errorLine) <= printed.lineOrigins.size()) {
-    const int origin = printed.lineOrigins[size_t(r.errorLine) - 1];
-    if (origin >= 0) pointer = m.origins[size_t(origin)].pointer;
+PrintedSource printStage(const CompiledMaterial& out, Stage stage, Language language) {
+  switch (stage) {
+    case Stage::Vertex:
+      return printVertexStage(out.layout, language);
+    case Stage::Geometry:
+      return printGeometryStage(out.layout, language);
+    case Stage::Compute:
+      return printComputeStage(out.optimized, out.layout, language);
+    case Stage::TessControl:
+      return printTessControlStage(out.layout, language);
+    case Stage::TessEvaluation:
+      return printTessEvaluationStage(out.optimizedDisplacement ? &*out.optimizedDisplacement : nullptr,
+                                      out.layout, language);
+    case Stage::Fragment:
+      break;
   }
-  std::string first = r.log.substr(0, r.log.find('\n'));
-  diags.error(file, pointer,
-              std::string("internal compiler error: the generated ") + languageName(language) + " " + stage +
-                  " stage of '" + out.name + "' does not compile: " + first);
+  return printFragmentStage(out.optimized, out.layout, language);
 }
 
 }  // namespace
 
-std::vector<StageCode> stageCode(CompiledMaterial& m) {
-  std::vector<StageCode> out;
-  for (Language language : {Language::Glsl, Language::Hlsl}) {
-    const bool glsl = language == Language::Glsl;
-    for (Stage stage : m.layout.stages()) {
-      switch (stage) {
-        case Stage::Vertex:
-          out.push_back({stage, language, glsl ? &m.vertexGlsl : &m.vertexHlsl,
-                         glsl ? &m.glslVertexSpirv : &m.hlslVertexSpirv});
-          break;
-        case Stage::Geometry:
-          out.push_back({stage, language, glsl ? &m.geometryGlsl : &m.geometryHlsl,
-                         glsl ? &m.glslGeometrySpirv : &m.hlslGeometrySpirv});
-          break;
-        case Stage::Fragment:
-          out.push_back({stage, language, glsl ? &m.fragmentGlsl : &m.fragmentHlsl,
-                         glsl ? &m.glslFragmentSpirv : &m.hlslFragmentSpirv});
-          break;
-        case Stage::Compute:
-          out.push_back({stage, language, glsl ? &m.computeGlsl : &m.computeHlsl,
-                         glsl ? &m.glslComputeSpirv : &m.hlslComputeSpirv});
-          break;
-        case Stage::TessControl:
-          out.push_back({stage, language, glsl ? &m.tessControlGlsl : &m.tessControlHlsl,
-                         glsl ? &m.glslTessControlSpirv : &m.hlslTessControlSpirv});
-          break;
-        case Stage::TessEvaluation:
-          out.push_back({stage, language, glsl ? &m.tessEvaluationGlsl : &m.tessEvaluationHlsl,
-                         glsl ? &m.glslTessEvaluationSpirv : &m.hlslTessEvaluationSpirv});
-          break;
-      }
-    }
-  }
-  return out;
+const StageOutput* CompiledMaterial::find(Stage stage, Language language) const {
+  for (const StageOutput& s : stages)
+    if (s.stage == stage && s.language == language) return &s;
+  return nullptr;
 }
 
-std::vector<StageCode> stageCode(const CompiledMaterial& m) {
-  return stageCode(const_cast<CompiledMaterial&>(m));
+StageOutput* CompiledMaterial::find(Stage stage, Language language) {
+  for (StageOutput& s : stages)
+    if (s.stage == stage && s.language == language) return &s;
+  return nullptr;
+}
+
+const std::string& CompiledMaterial::source(Stage stage, Language language) const {
+  static const std::string kNone;
+  const StageOutput* s = find(stage, language);
+  return s ? s->source : kNone;
+}
+
+const std::vector<uint32_t>& CompiledMaterial::spirv(Stage stage, Language language) const {
+  static const std::vector<uint32_t> kNone;
+  const StageOutput* s = find(stage, language);
+  return s ? s->spirv : kNone;
+}
+
+void reportRejection(const CompiledMaterial& m, const StageOutput& stage, const SpirvResult& rejected,
+                     const std::string& file, DiagnosticList& diags) {
+  const ir::Module& printed =
+      stage.printsDisplacement && m.optimizedDisplacement ? *m.optimizedDisplacement : m.optimized;
+  std::string pointer;
+  if (rejected.errorLine >= 1 && size_t(rejected.errorLine) <= stage.lineOrigins.size()) {
+    const int origin = stage.lineOrigins[size_t(rejected.errorLine) - 1];
+    if (origin >= 0 && size_t(origin) < printed.origins.size())
+      pointer = printed.origins[size_t(origin)].pointer;
+  }
+  const std::string first = rejected.log.substr(0, rejected.log.find('\n'));
+  diags.error(file, pointer,
+              std::string("internal compiler error: the generated ") + languageName(stage.language) + " " +
+                  stageInfo(stage.stage).name + " stage of '" + m.name + "' does not compile: " + first);
+}
+
+bool compileStagesToSpirv(CompiledMaterial& m, std::optional<Language> language, bool optimize,
+                          const std::string& file, DiagnosticList& diags) {
+  bool ok = true;
+  for (StageOutput& s : m.stages) {
+    if (language && s.language != *language) continue;
+    const SpirvResult r = s.stage == Stage::Vertex ? cachedVertexSpirv(s.source, s.language, optimize)
+                                                   : compileToSpirv(s.source, s.stage, s.language, optimize);
+    if (!r.ok) {
+      reportRejection(m, s, r, file, diags);
+      ok = false;
+      continue;
+    }
+    s.spirv = r.words;
+  }
+  return ok;
 }
 
 TessellationConfig tessellationOf(const GraphDoc& graph) {
@@ -157,51 +178,20 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
                             out.optimizedDisplacement ? &*out.optimizedDisplacement : nullptr,
                             tessellationOf(material.graph), material.graph.spriteSize.value_or(0));
   out.layoutJson = layoutJson(out.layout, out.name);
-  // The printed sources (with their line origins, for error mapping), parallel to stageCode(out).
-  std::vector<PrintedSource> printed;
-  std::vector<StageCode> code = stageCode(out);
-  for (const StageCode& c : code) {
-    switch (c.stage) {
-      case Stage::Vertex:
-        printed.push_back(printVertexStage(out.layout, c.language));
-        break;
-      case Stage::Geometry:
-        printed.push_back(printGeometryStage(out.layout, c.language));
-        break;
-      case Stage::Compute:
-        printed.push_back(printComputeStage(out.optimized, out.layout, c.language));
-        break;
-      case Stage::TessControl:
-        printed.push_back(printTessControlStage(out.layout, c.language));
-        break;
-      case Stage::TessEvaluation:
-        printed.push_back(printTessEvaluationStage(
-            out.optimizedDisplacement ? &*out.optimizedDisplacement : nullptr, out.layout, c.language));
-        break;
-      default:
-        printed.push_back(printFragmentStage(out.optimized, out.layout, c.language));
-        break;
+  for (Language language : {Language::Glsl, Language::Hlsl})
+    for (Stage stage : out.layout.stages()) {
+      PrintedSource printed = printStage(out, stage, language);
+      out.stages.push_back({stage,
+                            language,
+                            std::move(printed.text),
+                            {},
+                            std::move(printed.lineOrigins),
+                            stage == Stage::TessEvaluation});
     }
-    *c.source = printed.back().text;
-  }
-  if (options.spirv) {
-    for (size_t i = 0; i < code.size(); ++i) {
-      const StageCode& c = code[i];
-      const SpirvResult r = c.stage == Stage::Vertex
-                                ? cachedVertexSpirv(*c.source, c.language, options.optimize)
-                                : compileToSpirv(*c.source, c.stage, c.language, options.optimize);
-      if (!r.ok) {
-        const ir::Module& printedModule = c.stage == Stage::TessEvaluation && out.optimizedDisplacement
-                                              ? *out.optimizedDisplacement
-                                              : out.optimized;
-        reportRejection(out, printedModule, printed[i], r, stageInfo(c.stage).name, c.language,
-                        material.graph.file, result.diags);
-        result.status = CompileStatus::InternalError;
-        continue;
-      }
-      *c.spirv = r.words;
-    }
-    if (result.status != CompileStatus::Ok) return result;
+  if (options.spirv &&
+      !compileStagesToSpirv(out, std::nullopt, options.optimize, material.graph.file, result.diags)) {
+    result.status = CompileStatus::InternalError;
+    return result;
   }
   result.output = std::move(out);
   return result;

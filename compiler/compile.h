@@ -10,6 +10,7 @@
 #include "ir.h"
 #include "layout.h"
 #include "printer.h"
+#include "spirv.h"
 #include "type_check.h"
 
 namespace fenyx {
@@ -40,35 +41,42 @@ Material makeMaterial(GraphDoc graph, GraphTyping typing);
 
 std::optional<Material> loadMaterial(const std::string& path, DiagnosticList& diags);
 
+// One stage of one language of a compiled material.
+struct StageOutput {
+  Stage stage = Stage::Vertex;
+  Language language = Language::Glsl;
+  std::string source;
+  std::vector<uint32_t> spirv;      // empty until compiled (CompileOptions::spirv)
+  std::vector<int> lineOrigins;     // per source line, the IR origin of its statement or -1 (printer.h)
+  bool printsDisplacement = false;  // its origins are the displacement module's
+};
+
 struct CompiledMaterial {
   std::string name;
   Layout layout;
   std::string layoutJson;
-  std::string vertexGlsl, fragmentGlsl, vertexHlsl, fragmentHlsl;
-  std::vector<uint32_t> glslVertexSpirv, glslFragmentSpirv, hlslVertexSpirv, hlslFragmentSpirv;
-  std::string geometryGlsl, geometryHlsl;  // empty when the layout has no geometry stage
-  std::vector<uint32_t> glslGeometrySpirv, hlslGeometrySpirv;
-  // A post-process graph has only these (and the vertex and fragment members stay empty).
-  std::string computeGlsl, computeHlsl;
-  std::vector<uint32_t> glslComputeSpirv, hlslComputeSpirv;
-  // A tessellated material: the control (hull) and evaluation (domain) stages.
-  std::string tessControlGlsl, tessControlHlsl, tessEvaluationGlsl, tessEvaluationHlsl;
-  std::vector<uint32_t> glslTessControlSpirv, hlslTessControlSpirv, glslTessEvaluationSpirv,
-      hlslTessEvaluationSpirv;
-  std::optional<ir::Module> optimizedDisplacement;
+  // The stages the layout lists (Layout::stages(), pipeline order), GLSL first, then HLSL.
+  std::vector<StageOutput> stages;
   ir::Module optimized;
+  std::optional<ir::Module> optimizedDisplacement;
+
+  // nullptr when the layout has no such stage.
+  const StageOutput* find(Stage stage, Language language) const;
+  StageOutput* find(Stage stage, Language language);
+  // The stage's source and SPIR-V; empty when the layout has no such stage.
+  const std::string& source(Stage stage, Language language) const;
+  const std::vector<uint32_t>& spirv(Stage stage, Language language) const;
 };
 
-// One stage of one language of a compiled material: where its source and SPIR-V live.
-struct StageCode {
-  Stage stage;
-  Language language;
-  std::string* source;
-  std::vector<uint32_t>* spirv;
-};
-// The stages the layout lists, in pipeline order, GLSL first, then HLSL.
-std::vector<StageCode> stageCode(CompiledMaterial& m);
-std::vector<StageCode> stageCode(const CompiledMaterial& m);  // the same; do not write through it
+// The diagnostic for glslang rejecting one of the generated stages (a compiler bug): it names the
+// graph node whose statement is on the line glslang reports. The one place such errors are mapped.
+void reportRejection(const CompiledMaterial& m, const StageOutput& stage, const SpirvResult& rejected,
+                     const std::string& file, DiagnosticList& diags);
+
+// Compiles the stages of `m` in `language` (both when nullopt) to SPIR-V; a rejection is reported
+// with reportRejection. Returns whether every one compiled.
+bool compileStagesToSpirv(CompiledMaterial& m, std::optional<Language> language, bool optimize,
+                          const std::string& file, DiagnosticList& diags);
 
 enum class CompileStatus { Ok = 0, InputError = 1, InternalError = 3 };
 

@@ -102,12 +102,11 @@ std::string runGraphMode(const uint8_t* data, size_t size, int mode) {
   const CompiledMaterial& out = *result.output;
   // Every stage the layout lists (vertex and fragment, or a post-process's compute stage, plus
   // geometry and tessellation stages where the graph needs them).
-  const std::vector<StageCode> code = stageCode(out);
-  for (const StageCode& c : code) {
+  for (const StageOutput& s : out.stages) {
     const std::string what =
-        std::string(stageInfo(c.stage).name) + (c.language == Language::Glsl ? " GLSL" : " HLSL");
-    if (std::string bad = checkSource(what, *c.source); !bad.empty()) return bad;
-    if (c.spirv->empty()) return "empty SPIR-V for the " + what + " stage";
+        std::string(stageInfo(s.stage).name) + (s.language == Language::Glsl ? " GLSL" : " HLSL");
+    if (std::string bad = checkSource(what, s.source); !bad.empty()) return bad;
+    if (s.spirv.empty()) return "empty SPIR-V for the " + what + " stage";
   }
   if (!parseJson(out.layoutJson).value) return "layout.json is not valid JSON";
 
@@ -117,9 +116,8 @@ std::string runGraphMode(const uint8_t* data, size_t size, int mode) {
   CompileResult second = compileMaterial(material, again);
   if (!second.output || second.output->layoutJson != out.layoutJson)
     return "a second compile of the same graph gave a different layout";
-  const std::vector<StageCode> secondCode = stageCode(*second.output);
-  for (size_t i = 0; i < code.size(); ++i)
-    if (*secondCode[i].source != *code[i].source)
+  for (size_t i = 0; i < out.stages.size(); ++i)
+    if (second.output->stages[i].source != out.stages[i].source)
       return "a second compile of the same graph gave different sources";
   return {};
 }

@@ -119,13 +119,13 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   const CompiledMaterial& out = *compiled.output;
   const nlohmann::ordered_json layout = nlohmann::ordered_json::parse(out.layoutJson);
   vk::DrawRequest request;
-  const bool glsl = options.via == RenderPath::Glsl;
-  request.vertexSpirv = glsl ? &out.glslVertexSpirv : &out.hlslVertexSpirv;
-  request.fragmentSpirv = glsl ? &out.glslFragmentSpirv : &out.hlslFragmentSpirv;
-  if (out.layout.geometry) request.geometrySpirv = glsl ? &out.glslGeometrySpirv : &out.hlslGeometrySpirv;
+  const Language language = options.via == RenderPath::Glsl ? Language::Glsl : Language::Hlsl;
+  request.vertexSpirv = &out.spirv(Stage::Vertex, language);
+  request.fragmentSpirv = &out.spirv(Stage::Fragment, language);
+  if (out.layout.geometry) request.geometrySpirv = &out.spirv(Stage::Geometry, language);
   if (out.layout.tessellation.enabled) {
-    request.tessControlSpirv = glsl ? &out.glslTessControlSpirv : &out.hlslTessControlSpirv;
-    request.tessEvaluationSpirv = glsl ? &out.glslTessEvaluationSpirv : &out.hlslTessEvaluationSpirv;
+    request.tessControlSpirv = &out.spirv(Stage::TessControl, language);
+    request.tessEvaluationSpirv = &out.spirv(Stage::TessEvaluation, language);
   }
   request.layout = &layout;
   request.uniforms = sceneUniforms(out.layout, *scene, *material, *inputs);
@@ -145,7 +145,7 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
     if (!postCompiled->output) return fail(RenderStatus::InternalError);
     const CompiledMaterial& p = *postCompiled->output;
     postLayout = nlohmann::ordered_json::parse(p.layoutJson);
-    postRequest.computeSpirv = glsl ? &p.glslComputeSpirv : &p.hlslComputeSpirv;
+    postRequest.computeSpirv = &p.spirv(Stage::Compute, language);
     postRequest.layout = &postLayout;
     postRequest.uniforms = materialUniforms(p.layout, *post, defaultInputs(*post));
     request.post = &postRequest;

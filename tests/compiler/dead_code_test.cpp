@@ -29,8 +29,8 @@ TEST_P(NoDeadStatement, EveryTemporaryIsRead) {
     options.lights = lights;
     CompileResult r = compileFile(GetParam().string(), options);
     ASSERT_TRUE(r.output) << r.diags.format();
-    for (const StageCode& c : stageCode(*r.output))
-      expectEveryTemporaryRead(GetParam().filename().string() + " " + stageInfo(c.stage).name, *c.source);
+    for (const StageOutput& s : r.output->stages)
+      expectEveryTemporaryRead(GetParam().filename().string() + " " + stageInfo(s.stage).name, s.source);
   }
 }
 

@@ -87,12 +87,17 @@ TEST(Determinism, InProcessRepeatsAndInterleaving) {
   for (size_t i = 1; i < materials.size(); ++i) compile(materials[i]);
   const CompileResult again = compile(materials[0]);
   ASSERT_TRUE(first.output && again.output);
-  EXPECT_EQ(first.output->fragmentGlsl, again.output->fragmentGlsl);
-  EXPECT_EQ(first.output->fragmentHlsl, again.output->fragmentHlsl);
+  EXPECT_EQ(first.output->source(Stage::Fragment, Language::Glsl),
+            again.output->source(Stage::Fragment, Language::Glsl));
+  EXPECT_EQ(first.output->source(Stage::Fragment, Language::Hlsl),
+            again.output->source(Stage::Fragment, Language::Hlsl));
   EXPECT_EQ(first.output->layoutJson, again.output->layoutJson);
-  EXPECT_EQ(first.output->glslFragmentSpirv, again.output->glslFragmentSpirv);
-  EXPECT_EQ(first.output->hlslFragmentSpirv, again.output->hlslFragmentSpirv);
-  EXPECT_EQ(first.output->glslVertexSpirv, again.output->glslVertexSpirv);
+  EXPECT_EQ(first.output->spirv(Stage::Fragment, Language::Glsl),
+            again.output->spirv(Stage::Fragment, Language::Glsl));
+  EXPECT_EQ(first.output->spirv(Stage::Fragment, Language::Hlsl),
+            again.output->spirv(Stage::Fragment, Language::Hlsl));
+  EXPECT_EQ(first.output->spirv(Stage::Vertex, Language::Glsl),
+            again.output->spirv(Stage::Vertex, Language::Glsl));
 }
 
 // --- Id independence.
@@ -139,10 +144,10 @@ std::map<std::string, std::string> outputsOf(const fs::path& graph, const LightC
     return std::string(reinterpret_cast<const char*>(w.data()), w.size() * 4);
   };
   auto files = sourcesOf(m);
-  files["glsl.vert.spv"] = bytes(m.glslVertexSpirv);
-  files["glsl.frag.spv"] = bytes(m.glslFragmentSpirv);
-  files["hlsl.vert.spv"] = bytes(m.hlslVertexSpirv);
-  files["hlsl.frag.spv"] = bytes(m.hlslFragmentSpirv);
+  files["glsl.vert.spv"] = bytes(m.spirv(Stage::Vertex, Language::Glsl));
+  files["glsl.frag.spv"] = bytes(m.spirv(Stage::Fragment, Language::Glsl));
+  files["hlsl.vert.spv"] = bytes(m.spirv(Stage::Vertex, Language::Hlsl));
+  files["hlsl.frag.spv"] = bytes(m.spirv(Stage::Fragment, Language::Hlsl));
   files["layout.json"] = m.layoutJson;
   files["name"] = m.name;
   return files;
@@ -256,8 +261,8 @@ void compileThroughBothPaths(const std::string& text, const std::string& file, C
     CompileResult r = compileFile((dir / file).string(), options);
     ASSERT_EQ(r.status, CompileStatus::Ok) << r.diags.format();
     ASSERT_TRUE(r.output);
-    EXPECT_FALSE(r.output->glslFragmentSpirv.empty());
-    EXPECT_FALSE(r.output->hlslFragmentSpirv.empty());
+    EXPECT_FALSE(r.output->spirv(Stage::Fragment, Language::Glsl).empty());
+    EXPECT_FALSE(r.output->spirv(Stage::Fragment, Language::Hlsl).empty());
     out = *r.output;
   }
   // And through the CLI, with every binding where layout.json says.
@@ -290,8 +295,8 @@ TEST(Keywords, AsParameterNames) {
   for (const std::string& k : kKeywords) {
     ASSERT_TRUE(symbols.count(k)) << k << " is not in the layout";
     EXPECT_EQ(symbols.at(k), "p_" + k);
-    EXPECT_NE(m.fragmentGlsl.find(" p_" + k), std::string::npos) << k;
-    EXPECT_NE(m.fragmentHlsl.find(" p_" + k), std::string::npos) << k;
+    EXPECT_NE(m.source(Stage::Fragment, Language::Glsl).find(" p_" + k), std::string::npos) << k;
+    EXPECT_NE(m.source(Stage::Fragment, Language::Hlsl).find(" p_" + k), std::string::npos) << k;
   }
   // Numeric members in document order.
   std::vector<std::string> order;
@@ -327,8 +332,8 @@ TEST(Keywords, AsNodeIds) {
   const std::string plain = renameNodes(keywordNodeGraph(), "node_", &renamed);
   CompiledMaterial p;
   compileThroughBothPaths(plain, "keyword_nodes.json", p);
-  EXPECT_EQ(m.fragmentGlsl, p.fragmentGlsl);
-  EXPECT_EQ(m.fragmentHlsl, p.fragmentHlsl);
+  EXPECT_EQ(m.source(Stage::Fragment, Language::Glsl), p.source(Stage::Fragment, Language::Glsl));
+  EXPECT_EQ(m.source(Stage::Fragment, Language::Hlsl), p.source(Stage::Fragment, Language::Hlsl));
   EXPECT_EQ(m.layoutJson, p.layoutJson);
 }
 

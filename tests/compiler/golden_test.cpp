@@ -37,8 +37,8 @@ std::map<std::string, std::string> expectedForScene(const fs::path& scene) {
   if (!r.output)
     throw std::runtime_error(lights.material.string() + " does not compile:\n" + r.diags.format());
   const std::string stem = exampleStem(scene);
-  return {{stem + ".static.frag.glsl", r.output->fragmentGlsl},
-          {stem + ".static.ps.hlsl", r.output->fragmentHlsl}};
+  return {{stem + ".static.frag.glsl", r.output->source(Stage::Fragment, Language::Glsl)},
+          {stem + ".static.ps.hlsl", r.output->source(Stage::Fragment, Language::Hlsl)}};
 }
 
 // The first differing line, for a readable failure.

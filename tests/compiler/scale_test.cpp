@@ -76,8 +76,8 @@ CompiledMaterial compileText(const std::string& text, const std::string& file, b
   CompileResult r = compileFile((dir / file).string(), options);
   EXPECT_EQ(r.status, CompileStatus::Ok) << r.diags.format().substr(0, 2000);
   if (!r.output) throw std::runtime_error("no output");
-  EXPECT_FALSE(r.output->glslFragmentSpirv.empty());
-  EXPECT_FALSE(r.output->hlslFragmentSpirv.empty());
+  EXPECT_FALSE(r.output->spirv(Stage::Fragment, Language::Glsl).empty());
+  EXPECT_FALSE(r.output->spirv(Stage::Fragment, Language::Hlsl).empty());
   return *r.output;
 }
 
@@ -91,26 +91,26 @@ TEST(Scale, ChainOf3000Nodes) {
   const auto start = std::chrono::steady_clock::now();
   const CompiledMaterial m = compileText(chainGraph(3000), "chain.json", true);
   // Every link survives (nothing folds: each reads a parameter), one statement each.
-  EXPECT_GE(count(m.fragmentGlsl, " + p_p;"), 3000u);
-  EXPECT_GE(count(m.fragmentHlsl, " + p_p;"), 3000u);
+  EXPECT_GE(count(m.source(Stage::Fragment, Language::Glsl), " + p_p;"), 3000u);
+  EXPECT_GE(count(m.source(Stage::Fragment, Language::Hlsl), " + p_p;"), 3000u);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_LT(seconds, 30.0);
 }
 
 TEST(Scale, ChainOf3000NodesUnoptimized) {
   const CompiledMaterial m = compileText(chainGraph(3000), "chain.json", false);
-  EXPECT_GE(count(m.fragmentGlsl, " + p_p;"), 3000u);
+  EXPECT_GE(count(m.source(Stage::Fragment, Language::Glsl), " + p_p;"), 3000u);
 }
 
 TEST(Scale, ChainOf3000NodesInsideALightSum) {
   const CompiledMaterial m = compileText(perLightChainGraph(3000), "light_chain.json", true);
-  EXPECT_GE(count(m.fragmentGlsl, " * p_k;"), 3000u);
+  EXPECT_GE(count(m.source(Stage::Fragment, Language::Glsl), " * p_k;"), 3000u);
 }
 
 TEST(Scale, WideGraph) {
   const CompiledMaterial m = compileText(wideGraph(1024), "wide.json", true);
-  EXPECT_EQ(count(m.fragmentGlsl, "= sin("), 1024u);
-  EXPECT_EQ(count(m.fragmentHlsl, "= sin("), 1024u);
+  EXPECT_EQ(count(m.source(Stage::Fragment, Language::Glsl), "= sin("), 1024u);
+  EXPECT_EQ(count(m.source(Stage::Fragment, Language::Hlsl), "= sin("), 1024u);
 }
 
 TEST(Scale, RingOf3000NodesIsOneCycle) {

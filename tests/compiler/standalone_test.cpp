@@ -93,14 +93,14 @@ TEST(Standalone, VertexStages) {
   std::set<std::string> glsl, hlsl;
   for (const fs::path& g : exampleMaterials()) {
     const CompiledMaterial m = sourcesFor(g, dynamicLights());
-    glsl.insert(m.vertexGlsl);
-    hlsl.insert(m.vertexHlsl);
+    glsl.insert(m.source(Stage::Vertex, Language::Glsl));
+    hlsl.insert(m.source(Stage::Vertex, Language::Hlsl));
   }
   for (const fs::path& s : exampleScenes()) {
     const SceneLights lights = readSceneLights(s);
     const CompiledMaterial m = sourcesFor(lights.material, staticLights(lights.types));
-    glsl.insert(m.vertexGlsl);
-    hlsl.insert(m.vertexHlsl);
+    glsl.insert(m.source(Stage::Vertex, Language::Glsl));
+    hlsl.insert(m.source(Stage::Vertex, Language::Hlsl));
   }
   EXPECT_LE(glsl.size(), 8u);
   EXPECT_EQ(glsl.size(), hlsl.size());
@@ -120,8 +120,10 @@ TEST(Standalone, VertexStages) {
 
 // The vertex sources the CLI wrote are the ones VertexStages compiled.
 void expectVertexSources(const fs::path& dir, const std::string& material, const CompiledMaterial& library) {
-  EXPECT_TRUE(readFile(dir / (material + ".vert.glsl")) == library.vertexGlsl) << material;
-  EXPECT_TRUE(readFile(dir / (material + ".vs.hlsl")) == library.vertexHlsl) << material;
+  EXPECT_TRUE(readFile(dir / (material + ".vert.glsl")) == library.source(Stage::Vertex, Language::Glsl))
+      << material;
+  EXPECT_TRUE(readFile(dir / (material + ".vs.hlsl")) == library.source(Stage::Vertex, Language::Hlsl))
+      << material;
 }
 
 class StandaloneMaterial : public ::testing::TestWithParam<fs::path> {};

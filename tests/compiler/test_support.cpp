@@ -99,9 +99,9 @@ std::string checkText(const std::string& text, const std::string& file, bool* ok
 
 std::map<std::string, std::string> sourcesOf(const CompiledMaterial& m) {
   std::map<std::string, std::string> out;
-  for (const StageCode& c : stageCode(m)) {
-    const StageInfo& info = stageInfo(c.stage);
-    out[(c.language == Language::Glsl ? info.glslSource : info.hlslSource) + 1] = *c.source;  // no '.'
+  for (const StageOutput& s : m.stages) {
+    const StageInfo& info = stageInfo(s.stage);
+    out[(s.language == Language::Glsl ? info.glslSource : info.hlslSource) + 1] = s.source;  // no '.'
   }
   return out;
 }

@@ -75,10 +75,10 @@ TEST(Batch, ConcurrentCompilesInOneProcess) {
     ASSERT_TRUE(results[i].output) << results[i].diags.format();
     const CompiledMaterial& a = *results[i].output;
     const CompiledMaterial& b = *results[i % graphs.size()].output;
-    EXPECT_EQ(a.fragmentGlsl, b.fragmentGlsl);
-    EXPECT_EQ(a.glslFragmentSpirv, b.glslFragmentSpirv);
-    EXPECT_EQ(a.hlslFragmentSpirv, b.hlslFragmentSpirv);
-    EXPECT_EQ(a.glslVertexSpirv, b.glslVertexSpirv);
+    EXPECT_EQ(a.source(Stage::Fragment, Language::Glsl), b.source(Stage::Fragment, Language::Glsl));
+    EXPECT_EQ(a.spirv(Stage::Fragment, Language::Glsl), b.spirv(Stage::Fragment, Language::Glsl));
+    EXPECT_EQ(a.spirv(Stage::Fragment, Language::Hlsl), b.spirv(Stage::Fragment, Language::Hlsl));
+    EXPECT_EQ(a.spirv(Stage::Vertex, Language::Glsl), b.spirv(Stage::Vertex, Language::Glsl));
     EXPECT_EQ(a.layoutJson, b.layoutJson);
   }
 }

@@ -25,9 +25,11 @@ std::string allOutputs(const CompiledMaterial& m) {
   auto bytes = [](const std::vector<uint32_t>& w) {
     return std::string(reinterpret_cast<const char*>(w.data()), w.size() * 4);
   };
-  return m.vertexGlsl + "\n--\n" + m.fragmentGlsl + "\n--\n" + m.vertexHlsl + "\n--\n" + m.fragmentHlsl +
-         "\n--\n" + m.layoutJson + "\n--\n" + bytes(m.glslVertexSpirv) + bytes(m.glslFragmentSpirv) +
-         bytes(m.hlslVertexSpirv) + bytes(m.hlslFragmentSpirv);
+  return m.source(Stage::Vertex, Language::Glsl) + "\n--\n" + m.source(Stage::Fragment, Language::Glsl) +
+         "\n--\n" + m.source(Stage::Vertex, Language::Hlsl) + "\n--\n" +
+         m.source(Stage::Fragment, Language::Hlsl) + "\n--\n" + m.layoutJson + "\n--\n" +
+         bytes(m.spirv(Stage::Vertex, Language::Glsl)) + bytes(m.spirv(Stage::Fragment, Language::Glsl)) +
+         bytes(m.spirv(Stage::Vertex, Language::Hlsl)) + bytes(m.spirv(Stage::Fragment, Language::Hlsl));
 }
 
 CompileResult compileText(const std::string& text, const std::string& path,
@@ -70,7 +72,9 @@ TEST(Injection, UserTextReachesNoSource) {
   CompileResult r = compileText(kNumbersGraph, "numbers.json", options);
   ASSERT_TRUE(r.output) << r.diags.format();
   for (const std::string* s :
-       {&r.output->vertexGlsl, &r.output->fragmentGlsl, &r.output->vertexHlsl, &r.output->fragmentHlsl}) {
+       {&r.output->source(Stage::Vertex, Language::Glsl), &r.output->source(Stage::Fragment, Language::Glsl),
+        &r.output->source(Stage::Vertex, Language::Hlsl),
+        &r.output->source(Stage::Fragment, Language::Hlsl)}) {
     EXPECT_EQ(s->find("injected"), std::string::npos) << *s;
     EXPECT_EQ(s->find("discard"), std::string::npos) << *s;
     for (char c : *s) EXPECT_TRUE(c == '\n' || (c >= 0x20 && c < 0x7f)) << int(c);
