@@ -51,12 +51,22 @@ struct Stages {
   std::vector<SpirvResult> results;
   std::atomic<int> remaining{0};
   std::promise<void> ready;
+  std::atomic<bool> outOfMemory{false};  // the front end or a stage ran out of memory
 };
+
+// One graph's file, the target of an out-of-memory line; fprintf allocates nothing, so the line
+// gets out even when the memory is still short.
+void reportOutOfMemory(const std::string& graph) {
+  std::fprintf(stderr, "%s: error: out of memory: this graph needs more memory than the process may use\n",
+               graph.c_str());
+}
 
 // Joins a graph's front end and its stages. A stage that failed is a compiler bug: compiling the
 // graph again the direct way gives the diagnostic that names the graph node at fault.
 void finish(const std::string& graph, const CompileOptions& options, CompileResult& r, Stages& s) {
   if (!r.output) return;
+  for (const SpirvResult& stage : s.results)
+    if (stage.outOfMemory) throw std::bad_alloc();  // reported (or retried) by the caller
   for (const SpirvResult& stage : s.results)
     if (!stage.ok) {
       CompileResult direct = compileFile(graph, options);
@@ -128,11 +138,18 @@ int runCompile(const CompileArgs& args) {
     options.lights.dynamic = false;
     for (const Light& l : scene->lights) options.lights.staticTypes.push_back(int(l.type));
   }
+  // A missing output directory is created with its parents (mkdir -p), as glslc, matc and cmake
+  // create what they are told to write into; a component that is a file is bad input (exit 1).
   std::error_code ec;
   if (!std::filesystem::is_directory(args.outputDir, ec)) {
-    std::fprintf(stderr, "fenyx: output directory '%s' %s\n", args.outputDir.c_str(),
-                 std::filesystem::exists(args.outputDir, ec) ? "is not a directory" : "does not exist");
-    return kExitInput;
+    std::filesystem::create_directories(args.outputDir, ec);
+    if (!std::filesystem::is_directory(args.outputDir)) {
+      const bool notDirectory = !ec || ec == std::errc::not_a_directory || ec == std::errc::file_exists;
+      std::fprintf(stderr, "fenyx: output directory '%s' %s%s\n", args.outputDir.c_str(),
+                   notDirectory ? "is not a directory" : "cannot be created: ",
+                   notDirectory ? "" : ec.message().c_str());
+      return notDirectory ? kExitInput : kExitInternal;
+    }
   }
   std::unique_ptr<SpirvCache> cache;
   if (!args.cacheDir.empty()) {
@@ -163,27 +180,77 @@ int runCompile(const CompileArgs& args) {
     std::once_flag warm;
     CompileOptions frontEnd = options;
     frontEnd.spirv = false;
+    std::vector<std::future<void>> ready;
+    for (Stages& s : stages) ready.push_back(s.ready.get_future());
+    // Memory running out is a failure of one graph (exit 3 for it), never of the batch: every
+    // std::bad_alloc of a graph's work is caught at the boundary of that work (here, in the
+    // stages' threads: compileToSpirvNoThrow, and in the writing loop below).
     for (size_t i = 0; i < args.graphs.size(); ++i)
       pool.run([&, i] {
-        results[i] = compileFile(args.graphs[i], frontEnd);
-        if (!results[i].output) return stages[i].ready.set_value();
+        std::vector<StageJob> jobs;
+        try {
+          results[i] = compileFile(args.graphs[i], frontEnd);
+          if (results[i].output) {
+            for (const StageCode& c : stageCode(*results[i].output))
+              jobs.push_back({*c.source, c.stage, c.language, options.optimize});
+            stages[i].results.resize(jobs.size());
+          }
+        } catch (const std::bad_alloc&) {
+          results[i] = CompileResult{};
+          stages[i].outOfMemory = true;
+          jobs.clear();
+        }
+        if (jobs.empty()) return stages[i].ready.set_value();
         if (!cache && threads >= 2) std::call_once(warm, [&] { pool.warmUp(); });
-        const std::vector<StageCode> code = stageCode(*results[i].output);
-        stages[i].results.resize(code.size());
-        stages[i].remaining = int(code.size());
-        for (size_t k = 0; k < code.size(); ++k) {
-          StageJob job{*code[k].source, code[k].stage, code[k].language, options.optimize};
-          compiler.get(std::move(job), [&, i, k](const SpirvResult& r) {
-            stages[i].results[k] = r;
-            if (--stages[i].remaining == 0) stages[i].ready.set_value();
-          });
+        stages[i].remaining = int(jobs.size());
+        auto stageDone = [&, i] {
+          if (--stages[i].remaining == 0) stages[i].ready.set_value();
+        };
+        for (size_t k = 0; k < jobs.size(); ++k) {
+          try {
+            compiler.get(std::move(jobs[k]), [&, i, k, stageDone](const SpirvResult& r) {
+              try {
+                stages[i].results[k] = r;
+              } catch (const std::bad_alloc&) {
+                stages[i].results[k].outOfMemory = true;
+              }
+              stageDone();
+            });
+          } catch (const std::bad_alloc&) {
+            stages[i].results[k].outOfMemory = true;
+            stageDone();
+          }
         }
       });
     std::map<std::string, std::string> producedBy;  // output name -> graph
     for (size_t i = 0; i < results.size(); ++i) {
-      stages[i].ready.get_future().wait();
+      ready[i].wait();
       CompileResult& r = results[i];
-      finish(args.graphs[i], options, r, stages[i]);
+      try {
+        if (stages[i].outOfMemory) throw std::bad_alloc();
+        finish(args.graphs[i], options, r, stages[i]);
+      } catch (const std::bad_alloc&) {
+        // Perhaps only because the graphs compiled beside it took the memory: once they are done,
+        // compile it again alone, on this thread (with one thread there is nothing to wait for).
+        r = CompileResult{};
+        stages[i].results.clear();
+        bool retried = false;
+        if (threads >= 2 && results.size() >= 2) {
+          for (size_t j = i + 1; j < results.size(); ++j) ready[j].wait();
+          try {
+            r = compileFile(args.graphs[i], options);
+            retried = true;
+          } catch (const std::bad_alloc&) {
+            r = CompileResult{};
+          }
+        }
+        if (!retried) {
+          reportOutOfMemory(args.graphs[i]);
+          r.status = CompileStatus::InternalError;
+          worst = std::max(worst, kExitInternal);
+          continue;
+        }
+      }
       if (r.output) {
         auto [it, fresh] = producedBy.emplace(r.output->name, args.graphs[i]);
         if (!fresh) {
@@ -194,15 +261,20 @@ int runCompile(const CompileArgs& args) {
           r.output.reset();
         }
       }
-      std::fputs(r.diags.format().c_str(), stderr);
-      if (r.output) {
-        std::string error;
-        std::vector<OutputFile> files = outputsOf(*r.output, args.outputDir);
-        if (cache) files = changedOnly(std::move(files));
-        if (!files.empty() && !writeFilesAtomically(files, error)) {
-          std::fprintf(stderr, "%s: error: %s\n", args.graphs[i].c_str(), error.c_str());
-          r.status = CompileStatus::InternalError;
+      try {
+        std::fputs(r.diags.format().c_str(), stderr);
+        if (r.output) {
+          std::string error;
+          std::vector<OutputFile> files = outputsOf(*r.output, args.outputDir);
+          if (cache) files = changedOnly(std::move(files));
+          if (!files.empty() && !writeFilesAtomically(files, error)) {
+            std::fprintf(stderr, "%s: error: %s\n", args.graphs[i].c_str(), error.c_str());
+            r.status = CompileStatus::InternalError;
+          }
         }
+      } catch (const std::bad_alloc&) {  // writeFilesAtomically leaves nothing behind when it throws
+        reportOutOfMemory(args.graphs[i]);
+        r.status = CompileStatus::InternalError;
       }
       worst = std::max(worst, exitCodeOf(r.status));
       r = CompileResult{};  // written: free it
@@ -225,10 +297,15 @@ int runCompile(const CompileArgs& args) {
 int runCheck(const std::vector<std::string>& graphs) {
   int worst = kExitOk;
   for (const std::string& g : graphs) {
-    DiagnosticList diags;
-    std::optional<Material> m = loadMaterial(g, diags);
-    std::fputs(diags.format().c_str(), stderr);
-    worst = std::max(worst, m ? kExitOk : kExitInput);
+    try {
+      DiagnosticList diags;
+      std::optional<Material> m = loadMaterial(g, diags);
+      std::fputs(diags.format().c_str(), stderr);
+      worst = std::max(worst, m ? kExitOk : kExitInput);
+    } catch (const std::bad_alloc&) {
+      reportOutOfMemory(g);
+      worst = kExitInternal;
+    }
   }
   return worst;
 }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <new>
 #include <string>
 
 #include "commands.h"
@@ -77,7 +78,14 @@ int main(int argc, char** argv) {
   // No ExistingFile check: a missing graph is a diagnostic (exit 1) for that graph, and the rest of
   // the batch still compiles.
   compileCmd->add_option("graphs", compile.graphs, "material graph files (JSON)")->required();
-  compileCmd->add_option("-o,--output", compile.outputDir, "output directory (default: .)");
+  // An empty name is a usage error (exit 2), never "the default".
+  const CLI::Validator notEmpty(
+      [](std::string& s) { return s.empty() ? std::string("the name is empty") : std::string(); },
+      "NONEMPTY");
+  compileCmd
+      ->add_option("-o,--output", compile.outputDir,
+                   "output directory (default: .), created with its parents when missing")
+      ->check(notEmpty);
   compileCmd->add_option("--scene", compile.scene, "specialize the shaders to this scene's lights")
       ->check(CLI::ExistingFile);
   compileCmd->add_option("--max-lights", compile.maxLights, "size of the dynamic light array (default 8)")
@@ -96,8 +104,10 @@ int main(int argc, char** argv) {
   RenderArgs render;
   CLI::App* renderCmd = app.add_subcommand("render", "render a scene to a PNG");
   renderCmd->add_option("scene", render.scene, "scene file (JSON)")->required();
-  renderCmd->add_option("-o,--output", render.output,
-                        "output PNG (default: the scene's name, x.scene.json -> x.png)");
+  renderCmd
+      ->add_option("-o,--output", render.output,
+                   "output PNG (default: the scene's name, x.scene.json -> x.png)")
+      ->check(notEmpty);
   renderCmd->add_option("--via", render.via, "glsl (default), hlsl or cpu")
       ->check(CLI::IsMember({"glsl", "hlsl", "cpu"}));
   renderCmd->add_option("--lights", render.lights, "static (default) or dynamic")
@@ -117,13 +127,20 @@ int main(int argc, char** argv) {
     app.exit(e);
     return kExitUsage;
   }
-  if (*compileCmd) {
-    // Only where glslang will build its tables: a run with a cache usually compiles nothing, and
-    // there the huge pages' first touches cost more than they save (bench/README.md).
-    if (compile.cacheDir.empty()) reserveHeap();
-    return runCompile(compile);
+  // The commands catch running out of memory per graph and per scene; this is the last line for
+  // what lies outside them (the batch's own bookkeeping): a message and exit 3, never an abort.
+  try {
+    if (*compileCmd) {
+      // Only where glslang will build its tables: a run with a cache usually compiles nothing, and
+      // there the huge pages' first touches cost more than they save (bench/README.md).
+      if (compile.cacheDir.empty()) reserveHeap();
+      return runCompile(compile);
+    }
+    if (*checkCmd) return runCheck(checkGraphs);
+    if (*renderCmd) return runRender(render);
+  } catch (const std::bad_alloc&) {
+    std::fputs("fenyx: error: out of memory\n", stderr);
+    return kExitInternal;
   }
-  if (*checkCmd) return runCheck(checkGraphs);
-  if (*renderCmd) return runRender(render);
   return kExitUsage;
 }

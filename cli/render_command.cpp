@@ -1,6 +1,8 @@
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <new>
 
 #include "commands.h"
 #include "image/png.h"
@@ -8,7 +10,46 @@
 
 namespace fenyx::cli {
 
+namespace {
+
+// fprintf allocates nothing, so the line gets out even when the memory is still short.
+void reportOutOfMemory(const std::string& scene) {
+  std::fprintf(stderr,
+               "%s: error: out of memory: rendering this scene needs more memory than the process may use\n",
+               scene.c_str());
+}
+
+int renderAndWrite(const RenderArgs& args);
+
+// For checks of the documented memory per pixel: this process's peak resident memory (VmHWM of
+// /proc/self/status: counted from exec, unlike getrusage's, which includes the parent's at fork).
+void printPeakMemory() {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return;
+  char line[256];
+  while (std::fgets(line, sizeof line, f))
+    if (std::strncmp(line, "VmHWM:", 6) == 0) std::fprintf(stderr, "fenyx: peak memory:%s", line + 6);
+  std::fclose(f);
+}
+
+}  // namespace
+
+// Running out of memory (a std::bad_alloc anywhere in loading, compiling, rendering or encoding)
+// is a resource failure of this scene: one line naming it, exit 3, no image written.
 int runRender(const RenderArgs& args) {
+  try {
+    const int status = renderAndWrite(args);
+    if (std::getenv("FENYX_STATS")) printPeakMemory();
+    return status;
+  } catch (const std::bad_alloc&) {
+    reportOutOfMemory(args.scene);
+    return kExitInternal;
+  }
+}
+
+namespace {
+
+int renderAndWrite(const RenderArgs& args) {
   RenderOptions options;
   options.via = args.via == "hlsl"  ? RenderPath::Hlsl
                 : args.via == "cpu" ? RenderPath::Cpu
@@ -40,5 +81,7 @@ int runRender(const RenderArgs& args) {
                  r.timings.instanceMs, r.timings.pipelineMs, r.timings.frameMs, r.timings.readbackMs);
   return renderer.validationMessages().empty() ? kExitOk : kExitInternal;
 }
+
+}  // namespace
 
 }  // namespace fenyx::cli

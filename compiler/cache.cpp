@@ -288,45 +288,60 @@ void StageCompiler::get(StageJob job, std::function<void(const SpirvResult&)> do
     std::unique_lock<std::mutex> lock(mutex_);
     auto [it, fresh] = memo_.try_emplace(memoKey);
     Entry& e = it->second;
-    if (!fresh) {
-      if (!e.ready) {
-        e.waiters.push_back(std::move(done));
-        return;
-      }
+    if (!fresh && e.ready) {
       lock.unlock();
       done(e.result);  // entries are never changed once ready
       return;
     }
-    e.waiters.push_back(std::move(done));
-  }
-  std::string key;
-  if (cache_) {
-    key = SpirvCache::keyOf(job);
-    if (std::optional<std::vector<uint32_t>> words = cache_->load(key)) {
-      SpirvResult r;
-      r.ok = true;
-      r.words = std::move(*words);
-      complete(memoKey, std::move(r));
-      return;
+    try {
+      e.waiters.push_back(std::move(done));
+    } catch (const std::bad_alloc&) {  // nothing registered: the caller sees the exception
+      if (fresh) memo_.erase(it);
+      throw;
     }
+    if (!fresh) return;
   }
-  ++compiled_;
-  pool_.compile(std::move(job), [this, memoKey = std::move(memoKey), key = std::move(key)](SpirvResult r) {
-    if (cache_ && r.ok) cache_->store(key, r.words);
+  // `done` is registered from here on: running out of memory is its result, never an exception
+  // (which would leave it and every later request of the same stage waiting forever).
+  try {
+    std::string key;
+    if (cache_) {
+      key = SpirvCache::keyOf(job);
+      if (std::optional<std::vector<uint32_t>> words = cache_->load(key)) {
+        SpirvResult r;
+        r.ok = true;
+        r.words = std::move(*words);
+        complete(memoKey, std::move(r));
+        return;
+      }
+    }
+    ++compiled_;
+    pool_.compile(std::move(job), [this, memoKey, key = std::move(key)](SpirvResult r) {
+      if (cache_ && r.ok) cache_->store(key, r.words);
+      complete(memoKey, std::move(r));
+    });
+  } catch (const std::bad_alloc&) {
+    SpirvResult r;
+    r.outOfMemory = true;
     complete(memoKey, std::move(r));
-  });
+  }
 }
 
 void StageCompiler::complete(const std::string& memoKey, SpirvResult result) {
   std::vector<std::function<void(const SpirvResult&)>> waiters;
-  const SpirvResult* r = nullptr;
+  const SpirvResult* r = &result;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    Entry& e = memo_.at(memoKey);
-    e.result = std::move(result);
-    e.ready = true;
+    auto it = memo_.find(memoKey);
+    Entry& e = it->second;
     waiters.swap(e.waiters);
-    r = &e.result;
+    if (result.outOfMemory) {
+      memo_.erase(it);  // not the stage's fault: a later request of it compiles it again
+    } else {
+      e.result = std::move(result);
+      e.ready = true;
+      r = &e.result;
+    }
   }
   for (auto& w : waiters) w(*r);
 }

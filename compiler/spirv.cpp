@@ -183,6 +183,16 @@ SpirvResult compileToSpirv(const std::string& source, Stage stage, Language lang
   return result;
 }
 
+SpirvResult compileToSpirvNoThrow(const std::string& source, Stage stage, Language language, bool optimize) {
+  try {
+    return compileToSpirv(source, stage, language, optimize);
+  } catch (const std::bad_alloc&) {
+    SpirvResult r;  // allocates nothing: the memory glslang held is already released
+    r.outOfMemory = true;
+    return r;
+  }
+}
+
 // ---- StagePool -----------------------------------------------------------------------------
 
 namespace {
@@ -219,7 +229,7 @@ struct RequestHeader {
 };
 struct ResponseHeader {
   uint64_t id;
-  uint8_t ok, pad[3];
+  uint8_t ok, outOfMemory, pad[2];
   int32_t errorLine;
   uint64_t logBytes;
   uint64_t wordCount;
@@ -235,6 +245,8 @@ bool sendRequest(int fd, uint64_t id, const StageJob& job) {
   return sendAll(fd, &h, sizeof h) && sendAll(fd, job.source.data(), job.source.size());
 }
 
+// False at the end of the stream, and when the source does not fit in memory: then the helper
+// exits and the pool compiles what it had sent in its own process (a failure it reports there).
 bool recvRequest(int fd, uint64_t& id, StageJob& job) {
   RequestHeader h{};
   if (!recvAll(fd, &h, sizeof h)) return false;
@@ -242,7 +254,11 @@ bool recvRequest(int fd, uint64_t& id, StageJob& job) {
   job.stage = Stage(h.stage);
   job.language = Language(h.language);
   job.optimize = h.optimize != 0;
-  job.source.resize(h.sourceBytes);
+  try {
+    job.source.resize(h.sourceBytes);
+  } catch (const std::bad_alloc&) {
+    return false;
+  }
   return recvAll(fd, job.source.data(), job.source.size());
 }
 
@@ -250,6 +266,7 @@ bool sendResponse(int fd, uint64_t id, const SpirvResult& r) {
   ResponseHeader h{};
   h.id = id;
   h.ok = r.ok;
+  h.outOfMemory = r.outOfMemory;
   h.errorLine = r.errorLine;
   h.logBytes = r.log.size();
   h.wordCount = r.words.size();
@@ -257,14 +274,21 @@ bool sendResponse(int fd, uint64_t id, const SpirvResult& r) {
          sendAll(fd, r.words.data(), r.words.size() * sizeof(uint32_t));
 }
 
+// False at the end of the stream, and when an answer does not fit in memory: then the pool takes
+// the helper for dead and compiles the stages still pending in its own process.
 bool recvResponse(int fd, uint64_t& id, SpirvResult& r) {
   ResponseHeader h{};
   if (!recvAll(fd, &h, sizeof h)) return false;
   id = h.id;
   r.ok = h.ok != 0;
+  r.outOfMemory = h.outOfMemory != 0;
   r.errorLine = h.errorLine;
-  r.log.resize(h.logBytes);
-  r.words.resize(h.wordCount);
+  try {
+    r.log.resize(h.logBytes);
+    r.words.resize(h.wordCount);
+  } catch (const std::bad_alloc&) {
+    return false;
+  }
   return recvAll(fd, r.log.data(), r.log.size()) &&
          recvAll(fd, r.words.data(), r.words.size() * sizeof(uint32_t));
 }
@@ -281,7 +305,8 @@ bool recvResponse(int fd, uint64_t& id, SpirvResult& r) {
       uint64_t id = 0;
       StageJob job;
       if (!recvRequest(fd, id, job)) _exit(0);
-      if (!sendResponse(fd, id, compileToSpirv(job.source, job.stage, job.language, job.optimize))) _exit(1);
+      if (!sendResponse(fd, id, compileToSpirvNoThrow(job.source, job.stage, job.language, job.optimize)))
+        _exit(1);
     }
   }
   std::mutex mutex, sendMutex;
@@ -298,7 +323,7 @@ bool recvResponse(int fd, uint64_t& id, SpirvResult& r) {
         auto [id, job] = std::move(queue.front());
         queue.pop_front();
         lock.unlock();
-        const SpirvResult r = compileToSpirv(job.source, job.stage, job.language, job.optimize);
+        const SpirvResult r = compileToSpirvNoThrow(job.source, job.stage, job.language, job.optimize);
         std::lock_guard<std::mutex> send(sendMutex);
         if (!sendResponse(fd, id, r)) _exit(1);
       }
@@ -308,7 +333,11 @@ bool recvResponse(int fd, uint64_t& id, SpirvResult& r) {
     StageJob job;
     if (!recvRequest(fd, id, job)) break;
     std::lock_guard<std::mutex> lock(mutex);
-    queue.emplace_back(id, std::move(job));
+    try {
+      queue.emplace_back(id, std::move(job));
+    } catch (const std::bad_alloc&) {
+      _exit(1);  // the pool compiles what is unanswered (see recvRequest)
+    }
     wake.notify_one();
   }
   {
@@ -417,7 +446,7 @@ void StagePool::compileHere(std::shared_ptr<const StageJob> job, std::function<v
   // Counted as outstanding by the caller.
   std::lock_guard<std::mutex> lock(mutex_);
   queue_.push_back([job = std::move(job), done = std::move(done)] {
-    done(compileToSpirv(job->source, job->stage, job->language, job->optimize));
+    done(compileToSpirvNoThrow(job->source, job->stage, job->language, job->optimize));
   });
   wake_.notify_one();
 }
@@ -426,13 +455,29 @@ void StagePool::compile(StageJob stage, std::function<void(SpirvResult)> done) {
   auto job = std::make_shared<const StageJob>(std::move(stage));
   std::unique_lock<std::mutex> lock(mutex_);
   ++outstanding_;
+  // A std::bad_alloc before the stage is queued or sent leaves nothing outstanding: it is the
+  // caller's to handle.
+  auto uncount = [&] {
+    if (!lock.owns_lock()) lock.lock();
+    if (--outstanding_ == 0) idle_.notify_all();
+  };
   if (job->language != Language::Hlsl || !helperAlive_) {
     lock.unlock();
-    compileHere(std::move(job), std::move(done));
+    try {
+      compileHere(std::move(job), std::move(done));
+    } catch (const std::bad_alloc&) {
+      uncount();
+      throw;
+    }
     return;
   }
   const uint64_t id = nextId_++;
-  inFlight_.emplace(id, Pending{job, std::move(done)});
+  try {
+    inFlight_.emplace(id, Pending{job, std::move(done)});
+  } catch (const std::bad_alloc&) {
+    uncount();
+    throw;
+  }
   lock.unlock();
   bool sent;
   {
@@ -481,7 +526,16 @@ void StagePool::helperDied() {
     helperAlive_ = false;
     orphans.swap(inFlight_);
   }
-  for (auto& [id, p] : orphans) compileHere(std::move(p.job), std::move(p.done));
+  for (auto& [id, p] : orphans) {
+    try {
+      compileHere(p.job, p.done);
+    } catch (const std::bad_alloc&) {  // not even queued: answer it here (it is still counted)
+      SpirvResult r;
+      r.outOfMemory = true;
+      p.done(std::move(r));
+      finished();
+    }
+  }
 }
 
 }  // namespace fenyx

@@ -26,6 +26,9 @@ struct SpirvResult {
   std::vector<uint32_t> words;
   std::string log;     // glslang's or SPIRV-Tools' messages when !ok
   int errorLine = -1;  // 1-based line of the source that glslang rejected, when it says
+  // The process ran out of memory compiling the stage (std::bad_alloc): not a property of the
+  // source, so never cached; the caller reports it as a resource failure (exit 3).
+  bool outOfMemory = false;
 };
 
 // Calls glslang::InitializeProcess once per process (thread-safe) and finalizes at exit.
@@ -35,6 +38,9 @@ void initializeGlslang();
 // of the module it returns. The module glslang produced is validated on its own only when the
 // optimized one fails, to say which tool is at fault.
 SpirvResult compileToSpirv(const std::string& source, Stage stage, Language language, bool optimize);
+// compileToSpirv for threads that have no caller to throw to (StagePool's workers and helper): an
+// exhausted memory is a result with outOfMemory set instead of a std::bad_alloc.
+SpirvResult compileToSpirvNoThrow(const std::string& source, Stage stage, Language language, bool optimize);
 
 // The steps of compileToSpirv, for benchmarks and for callers that schedule them.
 // glslang alone: parse, link and SPIR-V generation (neither validated nor optimized).

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -93,11 +94,21 @@ bool writeFileAtomic(const std::string& path, const void* data, size_t size, std
     error = "the output path names a directory";
     return false;
   }
-  // The temporary lives next to the target: rename is only atomic within one file system.
+  // The file is written in full to an anonymous file (O_TMPFILE) in the target's directory (rename
+  // is only atomic within one file system), so a process killed while writing leaves nothing;
+  // only when it is complete does it get a short hidden name, renamed over the target at once.
+  // Where the file system has no O_TMPFILE, a hidden named temporary (mkstemp) is written instead.
   std::filesystem::path dir = target.parent_path();
   if (dir.empty()) dir = ".";
-  std::string tmp = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
-  int fd = ::mkstemp(tmp.data());
+  static std::atomic<unsigned> counter{0};
+  const std::string hidden = (dir / (".fenyx-new-" + std::to_string(::getpid()) + "-")).string();
+  std::string tmp;  // the temporary's name, once it has one
+  int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
+  if (fd < 0 && (errno == EOPNOTSUPP || errno == EISDIR || errno == EINVAL)) {
+    tmp = hidden + "XXXXXX";
+    fd = ::mkstemp(tmp.data());
+    if (fd < 0) tmp.clear();
+  }
   if (fd < 0) {
     error = "cannot create a temporary file in '" + dir.string() + "': " + errnoText(errno);
     return false;
@@ -112,6 +123,20 @@ bool writeFileAtomic(const std::string& path, const void* data, size_t size, std
     ok = false;
     err = errno;
   }
+  const std::string fdPath = "/proc/self/fd/" + std::to_string(fd);
+  for (int attempt = 0; ok && tmp.empty() && attempt < 100; ++attempt) {
+    std::string name = hidden + std::to_string(counter++);
+    if (::linkat(AT_FDCWD, fdPath.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) == 0) {
+      tmp = std::move(name);
+    } else if (errno != EEXIST) {
+      ok = false;
+      err = errno;
+    }
+  }
+  if (ok && tmp.empty()) {
+    ok = false;
+    err = EEXIST;
+  }
   if (::close(fd) != 0 && ok) {
     ok = false;
     err = errno;
@@ -121,7 +146,7 @@ bool writeFileAtomic(const std::string& path, const void* data, size_t size, std
     err = errno;
   }
   if (!ok) {
-    ::unlink(tmp.c_str());
+    if (!tmp.empty()) ::unlink(tmp.c_str());
     error = "cannot write file: " + errnoText(err);
     return false;
   }

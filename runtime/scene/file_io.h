@@ -13,8 +13,9 @@ namespace fenyx {
 // memory before any validation can run.
 bool readFileCapped(const std::string& path, uint64_t maxBytes, std::string& out, std::string& error);
 
-// Writes `size` bytes to `path` through a temporary file in the same directory and a rename, so a
-// reader never sees a partial file and a failure leaves no file behind (formats-v1 section 4).
+// Writes `size` bytes to `path` through an anonymous (O_TMPFILE) file in the same directory, named
+// only when complete and renamed over the target, so a reader never sees a partial file, and
+// neither a failure nor a kill while writing leaves a file behind (formats-v1 section 4).
 bool writeFileAtomic(const std::string& path, const void* data, size_t size, std::string& error);
 
 // "16 MiB", "300 bytes": a size for messages.

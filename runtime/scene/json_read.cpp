@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -198,6 +199,8 @@ std::optional<Json> parseDocument(const std::string& text, const std::string& fi
   Builder builder;
   try {
     Json::sax_parse(text, &builder);
+  } catch (const std::bad_alloc&) {
+    throw;                             // not the document's fault: the caller's boundary reports it (exit 3)
   } catch (const std::exception& e) {  // not expected with a SAX handler; never let one escape
     builder.syntaxError = true;
     builder.errorPosition = 0;

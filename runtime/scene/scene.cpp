@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <new>
 
 #include "scene/file_io.h"
 #include "scene/json_read.h"
@@ -210,7 +211,9 @@ std::optional<Scene> parseScene(const std::string& text, const std::string& path
                                 const SceneLimits& limits) {
   try {
     return parse(text, path, diags, limits);
-  } catch (const std::exception& e) {  // e.g. out of memory: still a diagnostic, never a crash
+  } catch (const std::bad_alloc&) {
+    throw;                             // not the scene's fault: the command's boundary reports it (exit 3)
+  } catch (const std::exception& e) {  // never a crash
     diags.error(path, "", std::string("internal error while reading the scene: ") + e.what());
     return std::nullopt;
   }

@@ -107,13 +107,14 @@ TEST(Cli, InputErrorExitsWith1AndWritesNothing) {
   EXPECT_TRUE(filesIn(dir / "out").empty());
 }
 
-TEST(Cli, MissingOutputDirectoryIsAnInputError) {
+// As glslc, matc and cmake do: a missing output directory is created, with its parents
+// (docs/reliability.md section 8; Round2Cli.CompileCreatesTheOutputDirectory).
+TEST(Cli, MissingOutputDirectoryIsCreated) {
   TempDir dir;
   writeFile(dir / "good.json", kGood);
-  const ProcessResult r = fenyx({"compile", "good.json", "-o", "nowhere"}, dir.path());
-  EXPECT_EQ(r.exitCode, 1);
-  EXPECT_NE(r.err.find("nowhere"), std::string::npos) << r.err;
-  EXPECT_EQ(filesIn(dir.path()), std::set<std::string>{"good.json"});
+  const ProcessResult r = fenyx({"compile", "good.json", "-o", "nowhere/deeper"}, dir.path());
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(filesIn(dir / "nowhere" / "deeper"), outputsOf("good"));
 }
 
 TEST(Cli, BadSceneIsAnInputError) {

@@ -151,15 +151,13 @@ TEST(Failure, UnwritableOutputDirectory) {
   expectOneLine(r);
   EXPECT_NE(r.err.find("error: cannot create a file in '" + target.string() + "'"), std::string::npos)
       << r.err;
-  // Not a directory at all, or missing: exit 1 before anything is compiled.
+  // Not a directory at all (or a component of it): exit 1 before anything is compiled. A missing
+  // one is created (Round2Cli.CompileCreatesTheOutputDirectory).
   writeFile(dir / "file", "x");
   ChildResult notDir = run({kFenyx, "compile", kGraph, "-o", (dir / "file").string()});
   EXPECT_EQ(notDir.exitCode, 1) << notDir.err;
   expectOneLine(notDir);
   EXPECT_NE(notDir.err.find("is not a directory"), std::string::npos) << notDir.err;
-  ChildResult missing = run({kFenyx, "compile", kGraph, "-o", (dir / "missing").string()});
-  EXPECT_EQ(missing.exitCode, 1) << missing.err;
-  EXPECT_NE(missing.err.find("does not exist"), std::string::npos) << missing.err;
   // render's output likewise.
   ChildResult png = run({kFenyx, "render", kScene, "--via", "cpu", "-o", (target / "x.png").string()});
   EXPECT_NE(png.exitCode, 0);

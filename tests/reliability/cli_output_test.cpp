@@ -1,0 +1,67 @@
+// Round 2 (docs/reliability.md section 8): what the CLI writes where. `render` writes its PNG as
+// `compile` writes its files (an anonymous file, named only when complete), refuses an empty -o,
+// and `compile -o DIR` creates a missing DIR with its parents.
+#include <gtest/gtest.h>
+
+#include <csignal>
+
+#include "support.h"
+
+namespace fenyx::reliability {
+namespace {
+
+const std::string kGraph = (kSourceDir / "graphs" / "seed_phong.json").string();
+const std::string kScene = (kSourceDir / "graphs" / "seed_point.scene.json").string();
+
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// A render killed while it writes its PNG (by SIGXFSZ, which a write past RLIMIT_FSIZE raises:
+// a kill at exactly that moment) leaves nothing in the output folder: no partial PNG, and no
+// named temporary (it used to leave `.out.png.tmp-XXXXXX`).
+TEST(Round2Cli, RenderKilledWhileWritingLeavesNothing) {
+  TempDir dir;
+  const fs::path out = dir / "out", cwd = dir / "cwd";
+  fs::create_directory(out);
+  fs::create_directory(cwd);  // where a core file would go
+  ChildOptions o;
+  o.fileSizeLimit = 1000;  // the seed scene's PNG is larger
+  o.cwd = cwd;
+  ChildResult r = run({kFenyx, "render", kScene, "--via", "cpu", "-o", (out / "out.png").string()}, o);
+  EXPECT_EQ(r.signal, SIGXFSZ) << r.exitCode << " " << r.err;
+  EXPECT_EQ(entries(out), std::vector<std::string>{});
+}
+
+TEST(Round2Cli, EmptyOutputNameIsAUsageError) {
+  TempDir dir;
+  ChildOptions o;
+  o.cwd = dir.path();
+  ChildResult render = run({kFenyx, "render", kScene, "--via", "cpu", "-o", ""}, o);
+  EXPECT_EQ(render.exitCode, 2) << render.err;
+  EXPECT_NE(render.err.find("the name is empty"), std::string::npos) << render.err;
+  ChildResult compile = run({kFenyx, "compile", kGraph, "-o", ""}, o);
+  EXPECT_EQ(compile.exitCode, 2) << compile.err;
+  EXPECT_EQ(entries(dir.path()), std::vector<std::string>{});  // no default-named PNG, no outputs
+}
+
+TEST(Round2Cli, CompileCreatesTheOutputDirectory) {
+  TempDir dir;
+  const fs::path nested = dir / "a" / "b" / "c";
+  ChildResult r = run({kFenyx, "compile", kGraph, "-o", nested.string()});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(readDir(nested).size(), testcommon::compileOutputSuffixes(kGraph).size());
+  // A component that exists and is not a directory: exit 1, one line, nothing created.
+  writeFile(dir / "file", "x");
+  ChildResult notDir = run({kFenyx, "compile", kGraph, "-o", (dir / "file" / "sub").string()});
+  EXPECT_EQ(notDir.exitCode, 1) << notDir.err;
+  EXPECT_EQ(lines(notDir.err).size(), 1u) << notDir.err;
+  EXPECT_NE(notDir.err.find("is not a directory"), std::string::npos) << notDir.err;
+  EXPECT_EQ(readFile(dir / "file"), "x");
+}
+
+}  // namespace
+}  // namespace fenyx::reliability
