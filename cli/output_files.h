@@ -1,6 +1,8 @@
 // Writes a set of output files all or nothing: each goes to a temporary file in the target
-// directory first, and only when every one is complete are they renamed into place, so a failure
-// or a kill never leaves a partial file (rename is atomic within a file system).
+// directory first, and only when every one is complete are they renamed into place; when one
+// rename fails, the targets renamed so far get their previous files back. So a failure leaves the
+// targets as they were, and a kill never leaves a partial file (rename is atomic within a file
+// system). The hidden names used on the way are short, whatever the targets' names.
 #pragma once
 
 #include <string>
@@ -14,7 +16,7 @@ struct OutputFile {
   std::string contents;
 };
 
-// Returns false with a one-line reason; then nothing of this set is left behind.
+// Returns false with a one-line reason; then every target is as it was before the call.
 bool writeFilesAtomically(const std::vector<OutputFile>& files, std::string& error);
 
 }  // namespace fenyx::cli

@@ -476,18 +476,27 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
     }
   }
   if (const JsonValue* name = root.find("name")) {
+    const size_t maxName = std::min(limits.maxIdentifierLength, limits.maxMaterialNameLength);
     if (readString(*name, "/name", path, graph.name, diags) && !isIdentifier(graph.name))
       diags.error(path, "/name", "name '" + graph.name + "' is not an identifier ([A-Za-z_][A-Za-z0-9_]*)");
-    else if (graph.name.size() > limits.maxIdentifierLength)
+    else if (graph.name.size() > maxName)
       diags.error(path, "/name",
-                  "name is longer than " + std::to_string(limits.maxIdentifierLength) + " characters");
+                  "name is longer than " + std::to_string(maxName) +
+                      " characters (the limit of a material name: its output files' names, such as "
+                      "NAME.glsl.tese.spv, must fit in 255 bytes)");
   } else {
     // The file's stem, made an identifier.
     std::string stem = std::filesystem::path(path).stem().string();
     for (char& c : stem)
       if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) c = '_';
     if (stem.empty() || (stem[0] >= '0' && stem[0] <= '9')) stem = "_" + stem;
-    if (stem.size() > limits.maxIdentifierLength) stem.resize(limits.maxIdentifierLength);
+    // A name cut short could collide with another graph's; the user gives a shorter one instead.
+    const size_t maxName = std::min(limits.maxIdentifierLength, limits.maxMaterialNameLength);
+    if (stem.size() > maxName)
+      diags.error(path, "",
+                  "the material name taken from the file name is longer than " + std::to_string(maxName) +
+                      " characters (the limit of a material name: its output files' names, such as "
+                      "NAME.glsl.tese.spv, must fit in 255 bytes); give the graph a shorter \"name\"");
     graph.name = stem;
   }
   const JsonValue* nodes = root.find("nodes");

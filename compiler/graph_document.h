@@ -77,6 +77,9 @@ struct GraphLimits {
   size_t maxFileBytes = 64u << 20;
   size_t maxNodes = 200000;
   size_t maxIdentifierLength = 256;
+  // The material name names the output files: NAME + the longest suffix (".glsl.tese.spv", 14
+  // bytes, layout.cpp) must fit in a file name of 255 bytes (NAME_MAX), so 241.
+  size_t maxMaterialNameLength = 241;
 };
 
 bool isIdentifier(const std::string& s);

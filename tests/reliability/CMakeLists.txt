@@ -17,6 +17,7 @@ add_executable(reliability_tests
   failure_test.cpp
   batch_test.cpp
   injection_test.cpp
+  atomic_output_test.cpp
   cli_output_test.cpp
   ${_fuzz_dir}/graph_target.cpp
   ${_fuzz_dir}/scene_target.cpp

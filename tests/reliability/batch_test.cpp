@@ -83,11 +83,21 @@ TEST(Batch, ConcurrentCompilesInOneProcess) {
   }
 }
 
-// "NAME" for a temporary ".NAME.tmp-...", else "".
-std::string temporaryTarget(const std::string& file) {
-  const size_t tmp = file.find(".tmp-");
-  if (file.empty() || file[0] != '.' || tmp == std::string::npos) return {};
-  return file.substr(1, tmp - 1);
+// The hidden names of cli/output_files.cpp: a complete new file waiting for its rename
+// (".fenyx-new-PID-N"), or a target's previous file kept until every rename succeeded
+// (".fenyx-old-PID-N").
+bool isHiddenNew(const std::string& file) {
+  return file.starts_with(".fenyx-new-");
+}
+bool isHiddenOld(const std::string& file) {
+  return file.starts_with(".fenyx-old-");
+}
+
+template <typename Map>
+bool isOneOf(const std::string& contents, const Map& files) {
+  for (const auto& [name, c] : files)
+    if (c == contents) return true;
+  return false;
 }
 
 TEST(Batch, SigkillLeavesOnlyCompleteFiles) {
@@ -125,10 +135,14 @@ TEST(Batch, SigkillLeavesOnlyCompleteFiles) {
                  std::to_string(delay) + " s" + (killed ? "" : " (had finished)"));
     size_t fresh = 0;
     for (const auto& [name, contents] : readDir(out)) {
-      if (const std::string target = temporaryTarget(name); !target.empty()) {
+      if (isHiddenNew(name)) {
         // Only between naming a complete temporary and renaming it: complete, never partial.
-        ASSERT_TRUE(expected.count(target)) << name;
-        EXPECT_EQ(contents, expected.at(target)) << "a partial temporary " << name;
+        EXPECT_TRUE(isOneOf(contents, expected)) << "a partial temporary " << name;
+        continue;
+      }
+      if (isHiddenOld(name)) {
+        // Only while a material's renames run: a previous file, kept whole.
+        EXPECT_TRUE(withStale && isOneOf(contents, stale)) << "a backup that is no previous file " << name;
         continue;
       }
       ASSERT_TRUE(expected.count(name)) << "unexpected file " << name;

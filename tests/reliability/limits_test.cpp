@@ -79,9 +79,11 @@ TEST(Limits, InputsPerNodeAreTheOpsPorts) {
 
 TEST(Limits, IdentifierLength) {
   EXPECT_EQ(GraphLimits{}.maxIdentifierLength, 256u);
-  const std::string ok(256, 'a'), tooLong(257, 'a');
+  // Material names have a lower limit of their own (Round2Outputs.MaterialNameLimit).
+  EXPECT_EQ(GraphLimits{}.maxMaterialNameLength, 241u);
+  const std::string ok(256, 'a'), tooLong(257, 'a'), okName(241, 'a');
   DiagnosticList d1, d2, d3;
-  EXPECT_TRUE(parseGraph("{\"fenyx\":1,\"name\":\"" + ok + "\",\"nodes\":{\"" + ok +
+  EXPECT_TRUE(parseGraph("{\"fenyx\":1,\"name\":\"" + okName + "\",\"nodes\":{\"" + ok +
                              "\":{\"op\":\"texcoord\"}},"
                              "\"output\":\"" +
                              ok + "\"}",
@@ -91,7 +93,7 @@ TEST(Limits, IdentifierLength) {
                               "\",\"nodes\":{\"n0\":{\"op\":\"texcoord\"}},"
                               "\"output\":\"n0\"}",
                           "g.json", d2));
-  EXPECT_TRUE(hasError(d2, "/name", "longer than 256 characters")) << d2.format();
+  EXPECT_TRUE(hasError(d2, "/name", "longer than 241 characters")) << d2.format();
   EXPECT_FALSE(parseGraph(graphWith("\"" + tooLong + "\":{\"op\":\"texcoord\"}", tooLong), "g.json", d3));
   EXPECT_TRUE(hasError(d3, "/nodes/" + tooLong, "node id is longer than 256 characters")) << d3.format();
 }
