@@ -1,5 +1,6 @@
 add_library(fenyx_compiler STATIC
   api.cpp
+  budgets.cpp
   build_ir.cpp
   cache.cpp
   compile.cpp

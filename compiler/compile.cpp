@@ -3,6 +3,7 @@
 #include <map>
 #include <mutex>
 
+#include "budgets.h"
 #include "build_ir.h"
 #include "passes/passes.h"
 #include "printer.h"
@@ -108,7 +109,14 @@ std::optional<Material> loadMaterial(const std::string& path, DiagnosticList& di
   if (!graph) return std::nullopt;
   std::optional<GraphTyping> typing = typeCheck(*graph, diags);
   if (!typing) return std::nullopt;
-  return makeMaterial(std::move(*graph), std::move(*typing));
+  Material material = makeMaterial(std::move(*graph), std::move(*typing));
+  std::optional<std::string> over = budgets::irOverBudget(material.module);
+  if (!over && material.displacement) over = budgets::irOverBudget(*material.displacement);
+  if (over) {
+    diags.error(path, "", *over);
+    return std::nullopt;
+  }
+  return material;
 }
 
 Material makeMaterial(GraphDoc graph, GraphTyping typing) {
@@ -126,6 +134,11 @@ Material makeMaterial(GraphDoc graph, GraphTyping typing) {
 
 CompileResult compileMaterial(const Material& material, const CompileOptions& options) {
   CompileResult result;
+  if (const std::optional<std::string> over = budgets::unrolledOverBudget(material.module, options.lights)) {
+    result.diags.error(material.graph.file, "", *over);  // checked before anything is unrolled
+    result.status = CompileStatus::InputError;
+    return result;
+  }
   CompiledMaterial out;
   out.name = material.graph.name;
   passes::PipelineOptions pipeline;

@@ -5,9 +5,11 @@
 
 #include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <new>
 #include <system_error>
 #include <vector>
 
@@ -50,7 +52,8 @@ void appendBytes(void* context, void* data, int size) {
 
 }  // namespace
 
-bool readPng(const std::string& path, Image& out, std::string& error, uint32_t maxDimension) {
+bool readPng(const std::string& path, Image& out, std::string& error, uint32_t maxDimension,
+             uint64_t maxTexels) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (!std::filesystem::exists(status)) {
@@ -93,6 +96,12 @@ bool readPng(const std::string& path, Image& out, std::string& error, uint32_t m
             ", larger than the maximum dimension " + std::to_string(maxDimension);
     return false;
   }
+  if (uint64_t(headerW) * headerH > maxTexels) {
+    error = "png is " + std::to_string(headerW) + "x" + std::to_string(headerH) + " (" +
+            std::to_string(uint64_t(headerW) * headerH) + " texels), more than the " +
+            std::to_string(maxTexels) + " texels left of the scene's texture budget";
+    return false;
+  }
   std::rewind(file.get());
   int w = 0, h = 0, channels = 0;
   if (!stbi_info_from_file(file.get(), &w, &h, &channels) || uint32_t(w) != headerW ||
@@ -102,6 +111,15 @@ bool readPng(const std::string& path, Image& out, std::string& error, uint32_t m
   }
   std::unique_ptr<unsigned char, StbiFree> pixels(stbi_load_from_file(file.get(), &w, &h, &channels, 4));
   if (!pixels) {
+    // Out of memory is not the file's fault. stb_image says so for most of its allocations, but
+    // not for the first (the inflated data's guessed size, which returns without a reason): when
+    // even the decoded image's bytes cannot be had now, the failure is taken for that too.
+    const char* reason = stbi_failure_reason();
+    if (reason && std::strcmp(reason, "outofmem") == 0) throw std::bad_alloc();
+    if (void* probe = std::malloc(size_t(headerW) * headerH * 4 + headerH))
+      std::free(probe);
+    else
+      throw std::bad_alloc();
     error = "corrupt png" + stbReason();
     return false;
   }

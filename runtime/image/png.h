@@ -11,8 +11,11 @@ namespace fenyx {
 
 // Reads any PNG colour type (grey, grey+alpha, rgb, rgba, palette; 8 or 16 bits) as RGBA8; 16-bit
 // channels keep their high byte. The header is checked before decoding, so an image wider or taller
-// than maxDimension is refused without allocating its pixels. `out` is only written on success.
-bool readPng(const std::string& path, Image& out, std::string& error, uint32_t maxDimension = 16384);
+// than maxDimension, or with more than maxTexels texels, is refused without allocating its pixels.
+// `out` is only written on success. Running out of memory while decoding is a std::bad_alloc
+// (a resource failure for the caller's boundary to report), never a "corrupt png".
+bool readPng(const std::string& path, Image& out, std::string& error, uint32_t maxDimension = 16384,
+             uint64_t maxTexels = UINT64_MAX);
 
 // Writes an RGBA PNG atomically: a temporary file in the same directory, then a rename, so a
 // failure leaves neither a partial file nor a stale one under a temporary name.

@@ -65,16 +65,11 @@ struct ClipVertex {
 // A triangle after clipping, viewport transform and snapping, counter-clockwise in y-down terms
 // (positive area as computed by edgeFunction).
 struct SetupTriangle {
-  double z[3];     // framebuffer depth z/w
-  double invW[3];  // 1/w of the clip position, for perspective correction
-  size_t var;      // offset of 3 * varyingCount values varying_i / w_i in the varying store
-};
-
-// The depth pre-pass result of one pixel: the front-most fragment so far.
-struct Sample {
-  double depth = 1.0;         // the depth buffer is cleared to 1.0
-  double b1 = 0.0, b2 = 0.0;  // screen-space barycentrics of vertices 1 and 2; vertex 0 gets 1 - b1 - b2
-  uint32_t tri = kNoTriangle;
+  double z[3];         // framebuffer depth z/w
+  double invW[3];      // 1/w of the clip position, for perspective correction
+  size_t var;          // offset of 3 * varyingCount values varying_i / w_i in the varying store
+  int64_t x[3], y[3];  // the snapped vertices, for the barycentrics of the pixel that keeps it
+  double invArea;      // 1 / |twice its area| in fixed point
 };
 
 int64_t floorDiv(int64_t a, int64_t b) {
@@ -107,7 +102,8 @@ class Rasterizer {
       : target_(target),
         nv_(varyingCount),
         planes_(clipPlanes(target)),
-        samples_(size_t(target.width) * target.height) {}
+        depth_(size_t(target.width) * target.height, 1.0),  // the depth buffer is cleared to 1.0
+        front_(depth_.size(), kNoTriangle) {}
 
   // Clips one input triangle and depth-tests its pieces. Returns true if clipping changed or dropped it.
   bool drawTriangle(const RasterVertex* v[3]) {
@@ -166,22 +162,26 @@ class Rasterizer {
   // Shades each pixel's surviving fragment once, in row-major order.
   size_t resolve(const std::function<std::array<double, 4>(const Fragment&)>& shade, Image& color,
                  std::vector<uint8_t>* coverage) {
-    if (coverage) coverage->assign(samples_.size(), 0);
+    if (coverage) coverage->assign(front_.size(), 0);
     std::vector<double> varyings(nv_);
     size_t shaded = 0;
     for (uint32_t y = 0; y < target_.height; ++y)
       for (uint32_t x = 0; x < target_.width; ++x) {
         const size_t index = size_t(y) * target_.width + x;
-        const Sample& s = samples_[index];
-        if (s.tri == kNoTriangle) continue;
-        const SetupTriangle& t = triangles_[s.tri];
+        if (front_[index] == kNoTriangle) continue;
+        const SetupTriangle& t = triangles_[front_[index]];
+        // The screen-space barycentrics of vertices 1 and 2 as the depth test computed them (the
+        // same integer edge functions; vertex 0 gets 1 - b1 - b2).
+        const int64_t px = int64_t(x) * kOne + kHalf, py = int64_t(y) * kOne + kHalf;
+        const double b1 = double(edgeFunction(t.x[2], t.y[2], t.x[0], t.y[0], px, py)) * t.invArea;
+        const double b2 = double(edgeFunction(t.x[0], t.y[0], t.x[1], t.y[1], px, py)) * t.invArea;
         // "Barycentric Interpolation": f = sum(b_i f_i / w_i) / sum(b_i / w_i).
-        const double b[3] = {1.0 - s.b1 - s.b2, s.b1, s.b2};
+        const double b[3] = {1.0 - b1 - b2, b1, b2};
         const double invW = b[0] * t.invW[0] + b[1] * t.invW[1] + b[2] * t.invW[2];
         const double* vw = varyingStore_.data() + t.var;
         for (size_t k = 0; k < nv_; ++k)
           varyings[k] = (b[0] * vw[k] + b[1] * vw[nv_ + k] + b[2] * vw[2 * nv_ + k]) / invW;
-        const std::array<double, 4> rgba = shade(Fragment{x, y, s.depth, varyings.data(), nv_});
+        const std::array<double, 4> rgba = shade(Fragment{x, y, depth_[index], varyings.data(), nv_});
         uint8_t* out = color.pixel(x, y);
         for (int c = 0; c < 4; ++c) out[c] = toUnorm8(rgba[c]);
         if (coverage) (*coverage)[index] = 1;
@@ -234,11 +234,15 @@ class Rasterizer {
     const uint32_t id = static_cast<uint32_t>(triangles_.size());
     SetupTriangle s;
     s.var = varyingStore_.size();
+    const double invArea = 1.0 / double(std::abs(area));
     for (int i = 0; i < 3; ++i) {
       s.z[i] = t.z[order[i]];
       s.invW[i] = t.invW[order[i]];
+      s.x[i] = X[order[i]];
+      s.y[i] = Y[order[i]];
       for (size_t k = 0; k < nv_; ++k) varyingStore_.push_back(var[order[i]][k] * s.invW[i]);
     }
+    s.invArea = invArea;
     triangles_.push_back(s);
 
     // Edge i is opposite vertex i and runs from vertex i+1 to i+2; it is >= 0 inside. "Basic Polygon
@@ -258,18 +262,20 @@ class Rasterizer {
       stepX[i] = -dy * kOne;  // the edge function is linear, so walking the box is exact integer steps
       stepY[i] = dx * kOne;
     }
-    const double invArea = 1.0 / double(std::abs(area));
     for (int64_t py = y0; py <= y1; ++py) {
       int64_t e[3] = {rowE[0], rowE[1], rowE[2]};
-      Sample* row = &samples_[size_t(py) * target_.width];
+      double* depthRow = &depth_[size_t(py) * target_.width];
+      uint32_t* frontRow = &front_[size_t(py) * target_.width];
       for (int64_t px = x0; px <= x1; ++px) {
         if (((e[0] - bias[0]) | (e[1] - bias[1]) | (e[2] - bias[2])) >= 0) {
           // "Depth Test": z is interpolated linearly in screen space with the barycentrics edge / area;
           // clamped to [0,1] as for a unorm depth attachment (only rounding can leave that range).
           const double b0 = double(e[0]) * invArea, b1 = double(e[1]) * invArea, b2 = double(e[2]) * invArea;
           const double depth = std::clamp(b0 * s.z[0] + b1 * s.z[1] + b2 * s.z[2], 0.0, 1.0);
-          Sample& sample = row[px];
-          if (depth < sample.depth) sample = Sample{depth, b1, b2, id};  // LESS: ties keep the earlier one
+          if (depth < depthRow[px]) {  // LESS: ties keep the earlier one
+            depthRow[px] = depth;
+            frontRow[px] = id;
+          }
         }
         for (int i = 0; i < 3; ++i) e[i] += stepX[i];
       }
@@ -280,7 +286,10 @@ class Rasterizer {
   RasterTarget target_;
   size_t nv_;
   std::array<Plane, kPlaneCount> planes_;
-  std::vector<Sample> samples_;
+  // The depth pre-pass, per pixel: the front-most depth so far and its triangle (12 bytes; the
+  // barycentrics are recomputed for the one fragment shaded, not stored for every pixel).
+  std::vector<double> depth_;
+  std::vector<uint32_t> front_;
   std::vector<SetupTriangle> triangles_;
   std::vector<double> varyingStore_;
   std::vector<ClipVertex> poly_, next_;

@@ -3,6 +3,7 @@
 #include <cfloat>
 #include <cmath>
 
+#include "budgets.h"
 #include "image/png.h"
 
 namespace fenyx {
@@ -41,6 +42,7 @@ std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, co
   MaterialInputs inputs;
   inputs.numbers.resize(params.size());
   inputs.textures.resize(params.size());
+  uint64_t texels = 0;  // decoded so far
   std::vector<std::string> texturePaths(params.size());
   std::vector<std::pair<std::string, std::string>> textureSource(params.size());  // file, pointer
   for (size_t i = 0; i < params.size(); ++i) {
@@ -83,9 +85,18 @@ std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, co
           "texture parameter '" + params[i].name + "' has no default and the scene gives no PNG for it");
       continue;
     }
+    // The scene's textures share one budget of decoded texels (budgets.h), checked from each
+    // PNG's header before it is decoded.
     std::string error;
-    if (!readPng(texturePaths[i], inputs.textures[i], error, maxTextureDimension))
-      diags.error(textureSource[i].first, textureSource[i].second, error);
+    if (!readPng(texturePaths[i], inputs.textures[i], error, maxTextureDimension,
+                 budgets::kMaxSceneTexels - texels))
+      diags.error(
+          textureSource[i].first, textureSource[i].second,
+          error.ends_with("texture budget")
+              ? error + " (" + std::to_string(budgets::kMaxSceneTexels) + " texels for all its textures)"
+              : error);
+    else
+      texels += uint64_t(inputs.textures[i].width) * inputs.textures[i].height;
   }
   if (diags.errorCount() != errorsBefore) return std::nullopt;
   return inputs;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "budgets.h"
 #include "compile.h"
 #include "reference/cpu_renderer.h"
 #include "reference/post_process.h"
@@ -82,6 +83,12 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
                       scene->materialPath + "' is not one");
     return fail(RenderStatus::InputError);
   }
+  // Tessellation multiplies the mesh: refused before either path starts on it.
+  if (const std::optional<std::string> over = budgets::tessellationOverBudget(
+          tessellationOf(material->graph), scene->mesh.points ? 0 : scene->mesh.indices.size() / 3)) {
+    result.diags.error(scenePath, "/mesh", *over);
+    return fail(RenderStatus::InputError);
+  }
   std::optional<Material> post;
   if (!scene->postPath.empty()) {
     DiagnosticList postDiags;
@@ -115,7 +122,9 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   }
   CompileResult compiled = compileMaterial(*material, compile);
   result.diags.append(compiled.diags);
-  if (!compiled.output) return fail(RenderStatus::InternalError);
+  if (!compiled.output)  // a budget refused it (input), or a compiler bug
+    return fail(compiled.status == CompileStatus::InputError ? RenderStatus::InputError
+                                                             : RenderStatus::InternalError);
   const CompiledMaterial& out = *compiled.output;
   const nlohmann::ordered_json layout = nlohmann::ordered_json::parse(out.layoutJson);
   vk::DrawRequest request;

@@ -17,7 +17,9 @@ add_executable(reliability_tests
   failure_test.cpp
   batch_test.cpp
   injection_test.cpp
+  memory_test.cpp
   atomic_output_test.cpp
+  budget_test.cpp
   cli_output_test.cpp
   ${_fuzz_dir}/graph_target.cpp
   ${_fuzz_dir}/scene_target.cpp

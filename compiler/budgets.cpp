@@ -1,0 +1,65 @@
+#include "budgets.h"
+
+#include <cmath>
+#include <vector>
+
+namespace fenyx::budgets {
+
+namespace {
+
+uint64_t saturatingMultiply(uint64_t a, uint64_t b) {
+  if (a != 0 && b > UINT64_MAX / a) return UINT64_MAX;
+  return a * b;
+}
+
+uint64_t saturatingAdd(uint64_t a, uint64_t b) {
+  return b > UINT64_MAX - a ? UINT64_MAX : a + b;
+}
+
+}  // namespace
+
+uint64_t unrolledInstructionCount(const ir::Module& m, uint64_t lightCount) {
+  // A block's multiplier: one for the main block, the light count times its owner's block's for a
+  // light_sum block. Owners come before the blocks they own only by convention, so the chain is
+  // followed for each block (its depth is the nesting of light_sums, a handful at most).
+  uint64_t total = 0;
+  for (size_t b = 0; b < m.blocks.size(); ++b) {
+    uint64_t times = 1;
+    size_t block = b, steps = 0;
+    while (m.blocks[block].owner != ir::kNone && steps++ < m.blocks.size()) {
+      times = saturatingMultiply(times, lightCount);
+      block = m.at(m.blocks[block].owner).block;
+    }
+    total = saturatingAdd(total, saturatingMultiply(times, m.blocks[b].insts.size()));
+  }
+  return total;
+}
+
+std::optional<std::string> irOverBudget(const ir::Module& m) {
+  if (m.insts.size() <= kMaxIrInstructions) return std::nullopt;
+  return "the graph expands to " + std::to_string(m.insts.size()) +
+         " IR instructions (its nodes with the standard library's ops expanded), over the budget of " +
+         std::to_string(kMaxIrInstructions);
+}
+
+std::optional<std::string> unrolledOverBudget(const ir::Module& m, const LightConfig& lights) {
+  if (lights.dynamic) return std::nullopt;  // one loop over the light array: nothing is repeated
+  const uint64_t count = unrolledInstructionCount(m, lights.staticTypes.size());
+  if (count <= kMaxIrInstructions) return std::nullopt;
+  return "with " + std::to_string(lights.staticTypes.size()) +
+         " static lights, unrolling the light_sum blocks would make " + std::to_string(count) +
+         " IR instructions, over the budget of " + std::to_string(kMaxIrInstructions) +
+         "; use dynamic lights (compile without --scene, render --lights dynamic) or fewer lights";
+}
+
+std::optional<std::string> tessellationOverBudget(const TessellationConfig& t, uint64_t meshTriangles) {
+  if (!t.enabled) return std::nullopt;
+  const uint64_t n = uint64_t(std::ceil(std::max(1.0, t.lod ? t.maxFactor : t.factor)));
+  const uint64_t triangles = saturatingMultiply(meshTriangles, n * n);
+  if (triangles <= kMaxTessellatedTriangles) return std::nullopt;
+  return "tessellating the mesh's " + std::to_string(meshTriangles) + " triangles with factor " +
+         std::to_string(n) + " would make " + std::to_string(triangles) + " triangles, over the budget of " +
+         std::to_string(kMaxTessellatedTriangles) + "; use a lower factor or a smaller mesh";
+}
+
+}  // namespace fenyx::budgets

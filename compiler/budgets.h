@@ -1,0 +1,47 @@
+// Budgets: one per kind of work whose cost is not bounded by its input's size alone, each checked
+// before that work starts and refused with a diagnostic naming the budget (exit 1). Documented in
+// docs/reliability.md (section 3, Limits, and section 8); tests/reliability/budget_test.cpp.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "ir.h"
+#include "layout.h"
+
+namespace fenyx::budgets {
+
+// IR instructions of one module: after the standard library's ops are expanded (build_ir), and
+// after static lights are unrolled (each light_sum block once per light). The same figure as the
+// node limit: the passes, the printers, glslang and spirv-opt take time and memory in proportion.
+inline constexpr uint64_t kMaxIrInstructions = 200000;
+
+// Triangles the tessellation stages make: the mesh's triangles x N^2, N the largest factor the
+// graph allows (its factor, or its LOD max), rounded up. 2^22 is the built-in sphere (4,096
+// triangles) at factor 32; the CPU reference takes about 105 bytes and 7 microseconds per one.
+inline constexpr uint64_t kMaxTessellatedTriangles = uint64_t(1) << 22;
+
+// Decoded texels of all of a scene's textures together (RGBA8, 4 bytes each: 256 MiB), checked
+// from each PNG's IHDR before it is decoded. One 8192 x 8192 texture, or many smaller ones.
+inline constexpr uint64_t kMaxSceneTexels = uint64_t(1) << 26;
+
+// Peak memory of a CPU render per pixel of the image, as measured by
+// tests/reliability/budget_test.cpp (to within a quarter): the depth pre-pass's depth (8 bytes)
+// and front triangle (4), the image (4) and the coverage mask (1). The scene limits bound the
+// image (16384 x 16384 at most: 4.25 GiB), so this bounds a render's memory with the mesh's.
+inline constexpr uint64_t kCpuRenderBytesPerPixel = 17;
+
+// The instructions `m` has after static-light unrolling with `lightCount` lights: each light_sum
+// block's instructions once per light (nested blocks multiply), the others once. Saturates.
+uint64_t unrolledInstructionCount(const ir::Module& m, uint64_t lightCount);
+
+// A diagnostic message when `m` (straight from build_ir) is over kMaxIrInstructions.
+std::optional<std::string> irOverBudget(const ir::Module& m);
+// A diagnostic message when compiling `m` for `lights` would unroll it past kMaxIrInstructions.
+std::optional<std::string> unrolledOverBudget(const ir::Module& m, const LightConfig& lights);
+// A diagnostic message when `meshTriangles` tessellated by `t` are over kMaxTessellatedTriangles.
+std::optional<std::string> tessellationOverBudget(const TessellationConfig& t, uint64_t meshTriangles);
+
+}  // namespace fenyx::budgets

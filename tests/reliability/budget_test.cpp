@@ -1,0 +1,156 @@
+// Round 2 (docs/reliability.md sections 3 and 8): work whose cost grows faster than its input is
+// bounded by one budget per kind (compiler/budgets.h), checked before the work starts and refused
+// with a diagnostic that names the budget (exit 1); and the peak memory of a CPU render is what
+// the documentation says per pixel.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "budgets.h"
+#include "compile.h"
+#include "support.h"
+
+namespace fenyx::reliability {
+namespace {
+
+const fs::path kSeed = kSourceDir / "graphs" / "seed_phong.json";
+
+bool mentions(const std::string& err, const std::string& text) {
+  return err.find(text) != std::string::npos;
+}
+
+// `count` sin nodes inside a light_sum: each is repeated once per static light when unrolled.
+std::string perLightChain(size_t count) {
+  std::string s = R"({"fenyx":1,"name":"lit","nodes":{"d":{"op":"light_diffuse"})";
+  for (size_t i = 0; i < count; ++i)
+    s += ",\"s" + std::to_string(i) + "\":{\"op\":\"sin\",\"inputs\":{\"a\":\"" +
+         (i ? "s" + std::to_string(i - 1) : std::string("d")) + "\"}}";
+  s += ",\"sum\":{\"op\":\"light_sum\",\"inputs\":{\"value\":\"s" + std::to_string(count - 1) +
+       "\"}},\"u\":{\"op\":\"unlit\",\"inputs\":{\"color\":\"sum\"}}},\"output\":\"u\"}";
+  return s;
+}
+
+std::string sceneWithLights(const std::string& material, int lights, const std::string& extra = "") {
+  std::string s =
+      R"({"fenyx": 1, "material": ")" + material + R"(", "mesh": "plane", "width": 16, "height": 16)" +
+      R"(, "camera": {"eye": [0, 0, 4], "perspective": {"fov_y_deg": 45}})" + extra + R"(, "lights": [)";
+  for (int i = 0; i < lights; ++i)
+    s += std::string(i ? "," : "") + R"({"type": "directional", "direction": [0, 0, -1]})";
+  return s + "]}";
+}
+
+TEST(Round2Budgets, StaticLightUnrollingIsRefusedBeforeItStarts) {
+  TempDir dir;
+  writeFile(dir / "lit.json", perLightChain(4000));  // 4,000 x 64 lights: over 200,000
+  const std::string scene = (dir / "s.scene.json").string();
+  writeFile(scene, sceneWithLights("lit.json", 64));
+  ChildResult r =
+      run({kFenyx, "compile", (dir / "lit.json").string(), "--scene", scene, "-o", dir.path().string()});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
+  EXPECT_TRUE(mentions(r.err, "with 64 static lights")) << r.err;
+  EXPECT_TRUE(mentions(r.err, "over the budget of 200000")) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "lit.layout.json"));
+  ChildResult render = run({kFenyx, "render", scene, "--via", "glsl", "-o", (dir / "s.png").string()});
+  EXPECT_EQ(render.exitCode, 1) << render.err;
+  EXPECT_TRUE(mentions(render.err, "over the budget of 200000")) << render.err;
+
+  // The count itself: the light block once per light, the rest once.
+  DiagnosticList diags;
+  std::optional<Material> m = loadMaterial((dir / "lit.json").string(), diags);
+  ASSERT_TRUE(m) << diags.format();
+  const uint64_t one = budgets::unrolledInstructionCount(m->module, 1);
+  const uint64_t two = budgets::unrolledInstructionCount(m->module, 2);
+  EXPECT_EQ(one, m->module.insts.size());
+  EXPECT_GE(two - one, 4000u);
+  EXPECT_EQ(budgets::unrolledInstructionCount(m->module, 64), one + 63 * (two - one));
+}
+
+TEST(Round2Budgets, ExpandedIrIsBounded) {
+  // Nodes within the node limit whose standard-library expansion is not: each `view_direction`
+  // term is several instructions (world position, eye, subtract, normalize), added up in a chain.
+  const size_t terms = 60000;
+  std::string s = R"({"fenyx":1,"name":"wide","nodes":{"a0":{"op":"view_direction"})";
+  for (size_t i = 1; i < terms; ++i)
+    s += ",\"v" + std::to_string(i) + "\":{\"op\":\"view_direction\"},\"a" + std::to_string(i) +
+         "\":{\"op\":\"add\",\"inputs\":{\"a\":\"a" + std::to_string(i - 1) + "\",\"b\":\"v" +
+         std::to_string(i) + "\"}}";
+  s += ",\"c\":{\"op\":\"combine\",\"inputs\":{\"x\":\"a" + std::to_string(terms - 1) +
+       "\",\"y\":1}},\"u\":{\"op\":\"unlit\",\"inputs\":{\"color\":\"c\"}}},\"output\":\"u\"}";
+  TempDir dir;
+  writeFile(dir / "wide.json", s);
+  ChildResult r = run({kFenyx, "check", (dir / "wide.json").string()});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_TRUE(mentions(r.err, "IR instructions")) << r.err;
+  EXPECT_TRUE(mentions(r.err, "over the budget of 200000")) << r.err;
+}
+
+TEST(Round2Budgets, TessellationIsRefusedBeforeItStarts) {
+  TempDir dir;
+  std::string text = readFile(kSeed);
+  text.insert(text.rfind('}'), R"(, "tessellation": {"factor": 64})");
+  writeFile(dir / "t.json", text);
+  const std::string scene = (dir / "t.scene.json").string();
+  // The built-in sphere (4,096 triangles) at factor 64: 16.8 million triangles.
+  writeFile(scene, std::regex_replace(sceneWithLights("t.json", 1), std::regex("\"plane\""), "\"sphere\""));
+  for (const char* via : {"cpu", "glsl"}) {
+    ChildResult r = run({kFenyx, "render", scene, "--via", via, "-o", (dir / "t.png").string()});
+    EXPECT_EQ(r.exitCode, 1) << via << ": " << r.err;
+    EXPECT_TRUE(mentions(r.err, "/mesh: error: tessellating the mesh's")) << r.err;
+    EXPECT_TRUE(mentions(r.err, "over the budget of 4194304")) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "t.png"));
+  }
+}
+
+TEST(Round2Budgets, SceneTexelBudgetIsCheckedFromTheHeader) {
+  TempDir dir;
+  // A header declaring 16384 x 16384 (a gigabyte decoded) and no pixel data at all.
+  auto be32 = [](uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; };
+  std::string png = "\x89PNG\r\n\x1a\n";
+  png += be32(13) + "IHDR" + be32(16384) + be32(16384) + std::string("\x08\x06\x00\x00\x00", 5) + be32(0);
+  writeFile(dir / "huge.png", png);
+  writeFile(dir / "m.json", R"({"fenyx": 1, "name": "m", "nodes": {
+    "t": {"op": "parameter", "type": "texture2d", "default": "huge.png"},
+    "uv": {"op": "texcoord"}, "s": {"op": "sample", "inputs": {"texture": "t", "uv": "uv"}},
+    "u": {"op": "unlit", "inputs": {"color": "s"}}}, "output": "u"})");
+  const std::string scene = (dir / "s.scene.json").string();
+  writeFile(scene, sceneWithLights("m.json", 0));
+  ChildResult r = run({kFenyx, "render", scene, "--via", "cpu", "-o", (dir / "s.png").string()});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_TRUE(mentions(r.err, "texture budget (67108864 texels")) << r.err;
+  EXPECT_FALSE(mentions(r.err, "corrupt")) << r.err;
+}
+
+// The child's peak resident memory, as `fenyx render` reports it with FENYX_STATS (VmHWM:
+// counted from its exec; wait4's ru_maxrss would include this test process's memory at the fork).
+double peakBytes(const ChildResult& r) {
+  const std::string key = "fenyx: peak memory:";
+  const size_t at = r.err.find(key);
+  if (at == std::string::npos) return -1;
+  return double(std::stoull(r.err.substr(at + key.size()))) * 1024.0;  // "  123456 kB"
+}
+
+TEST(Round2Budgets, CpuRenderPeakMemoryPerPixel) {
+  if (builtWithSanitizer()) GTEST_SKIP() << "a sanitizer's allocator changes the figures";
+  TempDir dir;
+  auto renderAt = [&](uint32_t size) {
+    const std::string scene = (dir / ("s" + std::to_string(size) + ".scene.json")).string();
+    writeFile(scene, R"({"fenyx": 1, "material": ")" + kSeed.string() + R"(", "mesh": "plane", "width": )" +
+                         std::to_string(size) + R"(, "height": )" + std::to_string(size) +
+                         R"(, "camera": {"eye": [0, 0, 40], "perspective": {"fov_y_deg": 45}}, "lights": [{"type": "directional", "direction": [0, 0, -1]}]})");
+    ChildOptions o;
+    o.env = {{"FENYX_STATS", "1"}};
+    const ChildResult r = run({kFenyx, "render", scene, "--via", "cpu", "-o", (dir / "o.png").string()}, o);
+    EXPECT_EQ(r.exitCode, 0) << size << ": " << r.err;
+    EXPECT_GT(peakBytes(r), 0) << r.err;
+    return peakBytes(r);
+  };
+  const double small = renderAt(64), large = renderAt(2048);
+  const double perPixel = (large - small) / (2048.0 * 2048.0 - 64.0 * 64.0);
+  // Within a quarter of the documented figure, either way.
+  EXPECT_LT(perPixel, double(budgets::kCpuRenderBytesPerPixel) * 1.25) << perPixel << " bytes per pixel";
+  EXPECT_GT(perPixel, double(budgets::kCpuRenderBytesPerPixel) * 0.75) << perPixel << " bytes per pixel";
+}
+
+}  // namespace
+}  // namespace fenyx::reliability
