@@ -49,7 +49,8 @@ std::optional<std::string> unrolledOverBudget(const ir::Module& m, const LightCo
   return "with " + std::to_string(lights.staticTypes.size()) +
          " static lights, unrolling the light_sum blocks would make " + std::to_string(count) +
          " IR instructions, over the budget of " + std::to_string(kMaxIrInstructions) +
-         "; use dynamic lights (compile without --scene, render --lights dynamic) or fewer lights";
+         "; use dynamic lights (compile without --scene, render --via glsl|hlsl --lights dynamic) or "
+         "fewer lights";
 }
 
 std::optional<std::string> tessellationOverBudget(const TessellationConfig& t, uint64_t meshTriangles) {

@@ -109,6 +109,15 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   if (!inputs) return fail(RenderStatus::InputError);
 
   if (options.via == RenderPath::Cpu) {
+    // The CPU reference evaluates each light_sum block once per light of the scene: per pixel, the
+    // work of the unrolled shader, so the same budget bounds it.
+    LightConfig lights;
+    lights.dynamic = false;
+    lights.staticTypes.assign(scene->lights.size(), 0);
+    if (const std::optional<std::string> over = budgets::unrolledOverBudget(material->module, lights)) {
+      result.diags.error(material->graph.file, "", *over);
+      return fail(RenderStatus::InputError);
+    }
     result.image = reference::renderCpu(*scene, *material, *inputs, &result.coverage);
     if (post) result.image = reference::postProcessCpu(*result.image, *post, defaultInputs(*post).numbers);
     return result;

@@ -51,9 +51,14 @@ TEST(Round2Budgets, StaticLightUnrollingIsRefusedBeforeItStarts) {
   EXPECT_TRUE(mentions(r.err, "with 64 static lights")) << r.err;
   EXPECT_TRUE(mentions(r.err, "over the budget of 200000")) << r.err;
   EXPECT_FALSE(fs::exists(dir / "lit.layout.json"));
-  ChildResult render = run({kFenyx, "render", scene, "--via", "glsl", "-o", (dir / "s.png").string()});
-  EXPECT_EQ(render.exitCode, 1) << render.err;
-  EXPECT_TRUE(mentions(render.err, "over the budget of 200000")) << render.err;
+  // render --lights static compiles the same unrolled shader; the CPU reference does that work
+  // per pixel (each light_sum block once per light), so the same budget bounds it.
+  for (const char* via : {"glsl", "cpu"}) {
+    ChildResult render = run({kFenyx, "render", scene, "--via", via, "-o", (dir / "s.png").string()});
+    EXPECT_EQ(render.exitCode, 1) << via << ": " << render.err;
+    EXPECT_TRUE(mentions(render.err, "over the budget of 200000")) << render.err;
+    EXPECT_FALSE(fs::exists(dir / "s.png"));
+  }
 
   // The count itself: the light block once per light, the rest once.
   DiagnosticList diags;
@@ -135,9 +140,11 @@ TEST(Round2Budgets, CpuRenderPeakMemoryPerPixel) {
   TempDir dir;
   auto renderAt = [&](uint32_t size) {
     const std::string scene = (dir / ("s" + std::to_string(size) + ".scene.json")).string();
-    writeFile(scene, R"({"fenyx": 1, "material": ")" + kSeed.string() + R"(", "mesh": "plane", "width": )" +
-                         std::to_string(size) + R"(, "height": )" + std::to_string(size) +
-                         R"(, "camera": {"eye": [0, 0, 40], "perspective": {"fov_y_deg": 45}}, "lights": [{"type": "directional", "direction": [0, 0, -1]}]})");
+    writeFile(
+        scene,
+        R"({"fenyx": 1, "material": ")" + kSeed.string() + R"(", "mesh": "plane", "width": )" +
+            std::to_string(size) + R"(, "height": )" + std::to_string(size) +
+            R"(, "camera": {"eye": [0, 0, 40], "perspective": {"fov_y_deg": 45}}, "lights": [{"type": "directional", "direction": [0, 0, -1]}]})");
     ChildOptions o;
     o.env = {{"FENYX_STATS", "1"}};
     const ChildResult r = run({kFenyx, "render", scene, "--via", "cpu", "-o", (dir / "o.png").string()}, o);
