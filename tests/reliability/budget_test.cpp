@@ -74,7 +74,7 @@ TEST(Round2Budgets, StaticLightUnrollingIsRefusedBeforeItStarts) {
 TEST(Round2Budgets, ExpandedIrIsBounded) {
   // Nodes within the node limit whose standard-library expansion is not: each `view_direction`
   // term is several instructions (world position, eye, subtract, normalize), added up in a chain.
-  const size_t terms = 60000;
+  const size_t terms = 42000;  // 84,000 nodes; about 210,000 instructions
   std::string s = R"({"fenyx":1,"name":"wide","nodes":{"a0":{"op":"view_direction"})";
   for (size_t i = 1; i < terms; ++i)
     s += ",\"v" + std::to_string(i) + "\":{\"op\":\"view_direction\"},\"a" + std::to_string(i) +
