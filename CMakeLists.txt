@@ -35,6 +35,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(Vulkan REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
 
+add_subdirectory(base)
 add_subdirectory(stdlib)
 add_subdirectory(compiler)
 add_subdirectory(runtime)

@@ -4,13 +4,15 @@
 #include <string>
 #include <vector>
 
+#include "base/lights.h"
+
 namespace fenyx::cli {
 
 struct CompileArgs {
   std::vector<std::string> graphs;
   std::string outputDir = ".";
   std::string scene;
-  unsigned maxLights = 8;
+  unsigned maxLights = kDefaultMaxLights;
   unsigned jobs = 0;  // 0: one per hardware thread
   bool noOptimize = false;
   std::string cacheDir;  // empty: no compile cache

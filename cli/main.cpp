@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
   compileCmd->add_option("--scene", compile.scene, "specialize the shaders to this scene's lights")
       ->check(CLI::ExistingFile);
   compileCmd->add_option("--max-lights", compile.maxLights, "size of the dynamic light array (default 8)")
-      ->check(CLI::Range(1u, 64u));
+      ->check(CLI::Range(1u, fenyx::kMaxLights));
   compileCmd->add_option("-j,--jobs", compile.jobs, "threads compiling in parallel (default: one per CPU)")
       ->check(CLI::Range(1u, 256u));
   compileCmd->add_option("--cache", compile.cacheDir,

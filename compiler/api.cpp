@@ -5,13 +5,18 @@
 #include <new>
 #include <nlohmann/json.hpp>
 
+#include "base/diagnostics.h"
 #include "build_ir.h"
 #include "compile.h"
-#include "diagnostics.h"
 #include "fenyx/compiler.h"
 #include "spirv.h"
 
 namespace fenyx::api {
+
+// The public header stands alone, so it spells the light types again: their codes must agree.
+static_assert(int(LightType::Directional) == lightTypeCode(::fenyx::LightType::Directional) &&
+              int(LightType::Point) == lightTypeCode(::fenyx::LightType::Point) &&
+              int(LightType::Spot) == lightTypeCode(::fenyx::LightType::Spot));
 
 struct Graph::Impl {
   ::fenyx::Material material;
@@ -19,8 +24,6 @@ struct Graph::Impl {
 };
 
 namespace {
-
-constexpr uint32_t kMaxLights = 64;  // the CLI's --max-lights range and the scene's light limit
 
 std::vector<Diagnostic> convert(const ::fenyx::DiagnosticList& list) {
   std::vector<Diagnostic> out;
@@ -282,7 +285,8 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
   internal.optimize = options.optimize;
   internal.lights.dynamic = options.lights.dynamic;
   internal.lights.maxLights = options.lights.dynamic ? options.lights.maxLights : 8;
-  for (LightType t : options.lights.staticTypes) internal.lights.staticTypes.push_back(int(t));
+  for (LightType t : options.lights.staticTypes)
+    internal.lights.staticTypes.push_back(int(t));  // codes agree (below)
   // Both targets: the CLI's own path (SPIR-V of all four stages, vertex stages cached). One target:
   // sources only, then SPIR-V of that language's two stages here.
   const bool both = options.targets.glsl && options.targets.hlsl;

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <unordered_set>
 
-#include "diagnostics.h"
+#include "base/diagnostics.h"
 
 namespace fenyx {
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "base/lights.h"
 #include "ir.h"
 
 namespace fenyx {
@@ -80,8 +81,8 @@ struct TessellationConfig {
 
 struct LightConfig {
   bool dynamic = true;
-  uint32_t maxLights = 8;        // dynamic
-  std::vector<int> staticTypes;  // static: the scene's light types (passes::LightTypeCode)
+  uint32_t maxLights = kDefaultMaxLights;  // dynamic
+  std::vector<int> staticTypes;            // static: the scene's light types (lightTypeCode, base/lights.h)
   uint32_t arraySize() const { return dynamic ? maxLights : uint32_t(staticTypes.size()); }
 };
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "diagnostics.h"
+#include "base/diagnostics.h"
 #include "graph_document.h"
 
 namespace fenyx {

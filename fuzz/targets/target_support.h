@@ -4,8 +4,8 @@
 #include <optional>
 #include <string>
 
+#include "base/diagnostics.h"
 #include "compile.h"
-#include "diagnostics.h"
 
 namespace fenyx::fuzz {
 

@@ -6,8 +6,8 @@
 #include <optional>
 #include <vector>
 
+#include "base/diagnostics.h"
 #include "compile.h"
-#include "diagnostics.h"
 #include "image/image.h"
 #include "scene/scene.h"
 

@@ -16,7 +16,6 @@ namespace fenyx {
 namespace {
 
 constexpr uint32_t kCpuMaxImageDimension = 16384;
-constexpr uint32_t kDynamicLightsDefault = 8;
 
 }  // namespace
 
@@ -127,7 +126,7 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
     compile.lights.dynamic = false;
     for (const Light& l : scene->lights) compile.lights.staticTypes.push_back(lightTypeCode(l.type));
   } else {
-    compile.lights.maxLights = std::max<uint32_t>(kDynamicLightsDefault, uint32_t(scene->lights.size()));
+    compile.lights.maxLights = std::max<uint32_t>(kDefaultMaxLights, uint32_t(scene->lights.size()));
   }
   CompileResult compiled = compileMaterial(*material, compile);
   result.diags.append(compiled.diags);

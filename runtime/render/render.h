@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "diagnostics.h"
+#include "base/diagnostics.h"
 #include "image/image.h"
 #include "vulkan/renderer.h"
 

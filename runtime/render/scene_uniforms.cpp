@@ -2,10 +2,6 @@
 
 namespace fenyx {
 
-int lightTypeCode(LightType type) {
-  return type == LightType::Directional ? 0 : type == LightType::Point ? 1 : 2;
-}
-
 namespace {
 
 std::vector<double> matrix(const math::Mat4& m) {

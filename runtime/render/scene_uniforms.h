@@ -20,7 +20,4 @@ std::map<std::string, std::vector<double>> sceneUniforms(const Layout& layout, c
                                                          const Material& material,
                                                          const MaterialInputs& inputs);
 
-// Light type codes, as the compiler's light_field 'type' reads them.
-int lightTypeCode(LightType type);
-
 }  // namespace fenyx

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "diagnostics.h"
+#include "base/diagnostics.h"
 #include "math/linalg.h"
 
 namespace fenyx::json {

@@ -10,14 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "diagnostics.h"
+#include "base/diagnostics.h"
+#include "base/lights.h"
 #include "math/linalg.h"
 #include "scene/camera.h"
 #include "scene/mesh.h"
 
 namespace fenyx {
-
-enum class LightType { Directional, Point, Spot };
 
 struct Light {
   LightType type = LightType::Directional;
@@ -38,7 +37,7 @@ struct ParameterOverride {
 
 struct SceneLimits {
   uint32_t maxImageDimension = 16384;
-  uint32_t maxLights = 64;
+  uint32_t maxLights = kMaxLights;
 };
 
 struct Scene {

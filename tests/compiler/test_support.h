@@ -35,7 +35,7 @@ std::vector<fs::path> exampleScenes();
 std::string exampleStem(const fs::path& p);
 
 // A scene's material (resolved against the scene's folder) and its lights' type codes
-// (passes::LightTypeCode: directional 0, point 1, spot 2), read straight from the scene JSON.
+// (lightTypeCode in base/lights.h: directional 0, point 1, spot 2), read straight from the scene JSON.
 struct SceneLights {
   fs::path material;
   std::vector<int> types;
