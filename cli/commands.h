@@ -13,11 +13,12 @@ struct CompileArgs {
   unsigned maxLights = 8;
   unsigned jobs = 0;  // 0: one per hardware thread
   bool noOptimize = false;
-  std::string cacheDir;  // empty: no compile cache
+  std::string cacheDir;                 // empty: no compile cache
+  std::vector<std::string> allowPaths;  // --allow-path: folders documents may name files in
 };
 int runCompile(const CompileArgs& args);
 
-int runCheck(const std::vector<std::string>& graphs);
+int runCheck(const std::vector<std::string>& graphs, const std::vector<std::string>& allowPaths);
 
 struct RenderArgs {
   std::string scene;
@@ -26,6 +27,7 @@ struct RenderArgs {
   std::string lights = "static";
   bool validation = false;
   bool timings = false;
+  std::vector<std::string> allowPaths;  // --allow-path
 };
 int runRender(const RenderArgs& args);
 

@@ -17,6 +17,7 @@
 #include "cache.h"
 #include "commands.h"
 #include "compile.h"
+#include "diagnostics.h"
 #include "output_files.h"
 #include "scene/scene.h"
 #include "spirv.h"
@@ -88,7 +89,7 @@ bool wantHelperProcess(unsigned threads) {
 
 // True when path holds exactly these bytes (a regular file of the same size and contents).
 bool alreadyOnDisk(const std::string& path, const std::string& contents) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);  // a FIFO must not block
   if (fd < 0) return false;
   struct stat st {};
   bool same = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && size_t(st.st_size) == contents.size();
@@ -120,9 +121,12 @@ int runCompile(const CompileArgs& args) {
   CompileOptions options;
   options.optimize = !args.noOptimize;
   options.lights.maxLights = args.maxLights;
+  options.paths.allowedDirs = args.allowPaths;
   if (!args.scene.empty()) {
     DiagnosticList diags;
-    std::optional<Scene> scene = loadScene(args.scene, diags);
+    SceneLimits limits;
+    limits.paths = options.paths;
+    std::optional<Scene> scene = loadScene(args.scene, diags, limits);
     std::fputs(diags.format().c_str(), stderr);
     if (!scene) return kExitInput;
     options.lights.dynamic = false;
@@ -130,7 +134,7 @@ int runCompile(const CompileArgs& args) {
   }
   std::error_code ec;
   if (!std::filesystem::is_directory(args.outputDir, ec)) {
-    std::fprintf(stderr, "fenyx: output directory '%s' %s\n", args.outputDir.c_str(),
+    std::fprintf(stderr, "fenyx: output directory '%s' %s\n", escapeDiagnosticText(args.outputDir).c_str(),
                  std::filesystem::exists(args.outputDir, ec) ? "is not a directory" : "does not exist");
     return kExitInput;
   }
@@ -200,7 +204,8 @@ int runCompile(const CompileArgs& args) {
         std::vector<OutputFile> files = outputsOf(*r.output, args.outputDir);
         if (cache) files = changedOnly(std::move(files));
         if (!files.empty() && !writeFilesAtomically(files, error)) {
-          std::fprintf(stderr, "%s: error: %s\n", args.graphs[i].c_str(), error.c_str());
+          std::fprintf(stderr, "%s: error: %s\n", escapeDiagnosticText(args.graphs[i]).c_str(),
+                       escapeDiagnosticText(error).c_str());
           r.status = CompileStatus::InternalError;
         }
       }
@@ -222,11 +227,11 @@ int runCompile(const CompileArgs& args) {
   return worst;
 }
 
-int runCheck(const std::vector<std::string>& graphs) {
+int runCheck(const std::vector<std::string>& graphs, const std::vector<std::string>& allowPaths) {
   int worst = kExitOk;
   for (const std::string& g : graphs) {
     DiagnosticList diags;
-    std::optional<Material> m = loadMaterial(g, diags);
+    std::optional<Material> m = loadMaterial(g, diags, PathPolicy{allowPaths});
     std::fputs(diags.format().c_str(), stderr);
     worst = std::max(worst, m ? kExitOk : kExitInput);
   }

@@ -88,10 +88,21 @@ int main(int argc, char** argv) {
                          "reuse SPIR-V from this content-addressed cache directory (created when missing); "
                          "outputs already on disk with the same bytes are left untouched");
   compileCmd->add_flag("--no-optimize", compile.noOptimize, "skip the IR passes and spirv-opt");
+  const char* allowPathHelp =
+      "also allow files in this folder tree (repeatable): by default every path a document names (a "
+      "graph's texture defaults; a scene's material, mesh, textures and post) must stay inside that "
+      "document's own folder tree, symlinks resolved";
+  compileCmd->add_option("--allow-path", compile.allowPaths, allowPathHelp)
+      ->type_name("DIR")
+      ->allow_extra_args(false);
 
   std::vector<std::string> checkGraphs;
   CLI::App* checkCmd = app.add_subcommand("check", "validate graphs: print every diagnostic, write nothing");
   checkCmd->add_option("graphs", checkGraphs, "material graph files (JSON)")->required();
+  std::vector<std::string> checkAllowPaths;
+  checkCmd->add_option("--allow-path", checkAllowPaths, allowPathHelp)
+      ->type_name("DIR")
+      ->allow_extra_args(false);
 
   RenderArgs render;
   CLI::App* renderCmd = app.add_subcommand("render", "render a scene to a PNG");
@@ -104,6 +115,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"static", "dynamic"}));
   renderCmd->add_flag("--validation", render.validation, "enable the Vulkan validation layer when installed");
   renderCmd->add_flag("--timings", render.timings, "print instance, pipeline, frame and readback times");
+  renderCmd->add_option("--allow-path", render.allowPaths, allowPathHelp)
+      ->type_name("DIR")
+      ->allow_extra_args(false);
 
   try {
     app.parse(argc, argv);
@@ -123,7 +137,7 @@ int main(int argc, char** argv) {
     if (compile.cacheDir.empty()) reserveHeap();
     return runCompile(compile);
   }
-  if (*checkCmd) return runCheck(checkGraphs);
+  if (*checkCmd) return runCheck(checkGraphs, checkAllowPaths);
   if (*renderCmd) return runRender(render);
   return kExitUsage;
 }

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "commands.h"
+#include "diagnostics.h"
 #include "image/png.h"
 #include "render/render.h"
 
@@ -15,6 +16,7 @@ int runRender(const RenderArgs& args) {
                                     : RenderPath::Glsl;
   options.staticLights = args.lights != "dynamic";
   options.validation = args.validation;
+  options.paths.allowedDirs = args.allowPaths;
   Renderer renderer;
   RenderResult r = renderer.render(args.scene, options);
   std::fputs(r.diags.format().c_str(), stderr);
@@ -32,7 +34,8 @@ int runRender(const RenderArgs& args) {
   }
   std::string error;
   if (!writePng(output, *r.image, error)) {
-    std::fprintf(stderr, "%s: error: %s\n", output.c_str(), error.c_str());
+    std::fprintf(stderr, "%s: error: %s\n", escapeDiagnosticText(output).c_str(),
+                 escapeDiagnosticText(error).c_str());
     return kExitInput;
   }
   if (args.timings)

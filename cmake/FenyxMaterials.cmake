@@ -5,6 +5,7 @@
 #                       [SCENE <scene.json>]        # specialize the shaders to this scene's lights
 #                       [MAX_LIGHTS <n>]            # dynamic light array size (default 8; not with SCENE)
 #                       [NO_OPTIMIZE]               # skip the IR passes and spirv-opt
+#                       [ALLOW_PATHS <dir>...]      # folders graphs and the scene may name files in
 #                       [EMBED]                     # generate C++: SPIR-V arrays, entry points, block structs
 #                       [NAMESPACE <ns>]            # of the generated code (default fenyx::materials)
 #                       [OUTPUT_DIRECTORY <dir>])   # default ${CMAKE_CURRENT_BINARY_DIR}/fenyx/<target>
@@ -19,6 +20,10 @@
 # depfile the step writes) and the tools, so editing one graph or texture reruns that material's
 # step only, and a build with nothing changed runs nothing. Generated C++ is rewritten only when
 # its contents change, so touching a graph recompiles no C++.
+#
+# Every path a document names (a graph's texture defaults; the scene's material, mesh, textures,
+# post) must stay inside that document's folder tree, symlinks resolved; ALLOW_PATHS passes each
+# folder (relative ones against CMAKE_CURRENT_SOURCE_DIR) to `fenyx compile --allow-path`.
 #
 # After the call, <target> has the properties FENYX_MATERIAL_DIRECTORY (the output directory) and
 # FENYX_MATERIALS (the material names), and <target>_FENYX_MATERIAL_DIRECTORY is set in the caller.
@@ -68,7 +73,7 @@ endfunction()
 
 function(fenyx_add_materials)
   cmake_parse_arguments(PARSE_ARGV 0 ARG "EMBED;NO_OPTIMIZE" "TARGET;SCENE;MAX_LIGHTS;NAMESPACE;OUTPUT_DIRECTORY"
-                        "GRAPHS")
+                        "GRAPHS;ALLOW_PATHS")
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "fenyx_add_materials: unknown arguments: ${ARG_UNPARSED_ARGUMENTS}")
   endif()
@@ -126,6 +131,10 @@ function(fenyx_add_materials)
   if(DEFINED ARG_MAX_LIGHTS)
     list(APPEND _options --max-lights "${ARG_MAX_LIGHTS}")
   endif()
+  foreach(_allowed IN LISTS ARG_ALLOW_PATHS)
+    get_filename_component(_allowed "${_allowed}" ABSOLUTE)
+    list(APPEND _options --allow-path "${_allowed}")
+  endforeach()
   if(ARG_NO_OPTIMIZE)
     list(APPEND _options --no-optimize)
   endif()

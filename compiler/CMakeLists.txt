@@ -5,11 +5,13 @@ add_library(fenyx_compiler STATIC
   compile.cpp
   diagnostics.cpp
   graph_document.cpp
+  input_file.cpp
   ir.cpp
   ir_eval.cpp
   json_dom.cpp
   layout.cpp
   node_library.cpp
+  path_policy.cpp
   printer.cpp
   spirv.cpp
   syntax.cpp

@@ -378,17 +378,31 @@ const std::vector<Parameter>& Graph::parameters() const {
 }
 
 LoadResult loadGraph(const std::string& path) noexcept {
+  return loadGraph(path, LoadOptions{});
+}
+
+LoadResult loadGraph(const std::string& path, const LoadOptions& options) noexcept {
   return guarded<LoadResult>(path, [&] {
     ::fenyx::DiagnosticList diags;
-    std::optional<::fenyx::GraphDoc> doc = ::fenyx::loadGraphFile(path, diags);
+    ::fenyx::GraphLimits limits;
+    limits.paths.allowedDirs = options.allowedPaths;
+    std::optional<::fenyx::GraphDoc> doc =
+        ::fenyx::loadGraphFile(path, diags, ::fenyx::NodeLibrary::builtin(), limits);
     return makeLoadResult(std::move(doc), diags);
   });
 }
 
 LoadResult parseGraph(std::string_view json, const std::string& path) noexcept {
+  return parseGraph(json, path, LoadOptions{});
+}
+
+LoadResult parseGraph(std::string_view json, const std::string& path, const LoadOptions& options) noexcept {
   return guarded<LoadResult>(path, [&] {
     ::fenyx::DiagnosticList diags;
-    std::optional<::fenyx::GraphDoc> doc = ::fenyx::parseGraph(std::string(json), path, diags);
+    ::fenyx::GraphLimits limits;
+    limits.paths.allowedDirs = options.allowedPaths;
+    std::optional<::fenyx::GraphDoc> doc =
+        ::fenyx::parseGraph(std::string(json), path, diags, ::fenyx::NodeLibrary::builtin(), limits);
     return makeLoadResult(std::move(doc), diags);
   });
 }
@@ -457,7 +471,7 @@ CompileResult compile(const Graph& graph, const CompileOptions& options) noexcep
 
 CompileResult compileFile(const std::string& path, const CompileOptions& options) noexcept {
   return guarded<CompileResult>(path, [&] {
-    LoadResult loaded = loadGraph(path);
+    LoadResult loaded = loadGraph(path, LoadOptions{options.allowedPaths});
     if (!loaded.ok()) {
       CompileResult r;
       r.status = loaded.status;
@@ -473,7 +487,7 @@ CompileResult compileFile(const std::string& path, const CompileOptions& options
 CompileResult compileString(std::string_view json, const std::string& path,
                             const CompileOptions& options) noexcept {
   return guarded<CompileResult>(path, [&] {
-    LoadResult loaded = parseGraph(json, path);
+    LoadResult loaded = parseGraph(json, path, LoadOptions{options.allowedPaths});
     if (!loaded.ok()) {
       CompileResult r;
       r.status = loaded.status;

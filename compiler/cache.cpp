@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "fenyx/version.h"
+#include "input_file.h"
 
 namespace fenyx {
 
@@ -131,23 +132,11 @@ uint64_t headerChecksum(const EntryHeader& h) {
   return checksum(reinterpret_cast<const uint8_t*>(&h), offsetof(EntryHeader, headerChecksum));
 }
 
+// Through the one reader of input files (input_file.h): a FIFO or device planted in the cache folder
+// is a miss, not a hang. An entry is one stage's SPIR-V, far below the bound.
 bool readFile(const std::string& path, std::string& out) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return false;
-  struct stat st {};
-  bool ok = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
-  if (ok) {
-    out.resize(size_t(st.st_size));
-    size_t done = 0;
-    while (ok && done < out.size()) {
-      const ssize_t n = ::read(fd, out.data() + done, out.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      ok = n > 0;
-      if (ok) done += size_t(n);
-    }
-  }
-  ::close(fd);
-  return ok;
+  constexpr uint64_t kMaxEntryBytes = uint64_t(256) << 20;
+  return bool(readInputFile(path, kMaxEntryBytes, out));
 }
 
 bool writeAll(int fd, const char* p, size_t n) {

@@ -103,8 +103,12 @@ TessellationConfig tessellationOf(const GraphDoc& graph) {
   return c;
 }
 
-std::optional<Material> loadMaterial(const std::string& path, DiagnosticList& diags) {
-  std::optional<GraphDoc> graph = loadGraphFile(path, diags);
+std::optional<Material> loadMaterial(const std::string& path, DiagnosticList& diags, const PathPolicy& paths,
+                                     bool namedByDocument) {
+  GraphLimits limits;
+  limits.paths = paths;
+  limits.quoteInvalidText = !namedByDocument;
+  std::optional<GraphDoc> graph = loadGraphFile(path, diags, NodeLibrary::builtin(), limits);
   if (!graph) return std::nullopt;
   std::optional<GraphTyping> typing = typeCheck(*graph, diags);
   if (!typing) return std::nullopt;
@@ -191,7 +195,7 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
 
 CompileResult compileFile(const std::string& path, const CompileOptions& options) {
   CompileResult result;
-  std::optional<Material> material = loadMaterial(path, result.diags);
+  std::optional<Material> material = loadMaterial(path, result.diags, options.paths);
   if (!material) {
     result.status = CompileStatus::InputError;
     return result;

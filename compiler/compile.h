@@ -18,6 +18,7 @@ struct CompileOptions {
   LightConfig lights;    // dynamic (default, 8 lights) or static
   bool optimize = true;  // IR passes and spirv-opt
   bool spirv = true;     // compile the sources to SPIR-V (false: sources and layout only)
+  PathPolicy paths;      // compileFile: where the graph's texture defaults may lie (path_policy.h)
 };
 
 // A loaded, typed material and its unoptimized IR (the CPU reference interprets that one).
@@ -34,7 +35,10 @@ TessellationConfig tessellationOf(const GraphDoc& graph);
 // A loaded, typed graph with its IR built (and its displacement's).
 Material makeMaterial(GraphDoc graph, GraphTyping typing);
 
-std::optional<Material> loadMaterial(const std::string& path, DiagnosticList& diags);
+// `paths`: where the graph's texture defaults may lie besides its own folder (path_policy.h).
+// `namedByDocument`: another document (a scene) named the file, so no diagnostic quotes its bytes.
+std::optional<Material> loadMaterial(const std::string& path, DiagnosticList& diags,
+                                     const PathPolicy& paths = {}, bool namedByDocument = false);
 
 struct CompiledMaterial {
   std::string name;

@@ -21,6 +21,9 @@ struct Diagnostic {
 
 // Formats one diagnostic as the single line the spec prescribes.
 std::string formatDiagnostic(const Diagnostic& d);
+// User text as a diagnostic shows it: control characters and bytes that are not UTF-8 escaped
+// (`\n`, `\x1b`, `\u009b`, `\xff`), for messages printed without a Diagnostic.
+std::string escapeDiagnosticText(const std::string& text);
 
 class DiagnosticList {
  public:

@@ -7,12 +7,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <locale>
 #include <set>
 #include <sstream>
 
+#include "input_file.h"
 #include "json_dom.h"
+#include "path_policy.h"
 #include "type_check.h"
 
 namespace fenyx {
@@ -58,7 +59,10 @@ bool readFloat(const JsonValue& v, const std::string& pointer, const std::string
     return false;
   }
   if (!std::isfinite(v.number) || std::abs(v.number) > double(FLT_MAX)) {
-    diags.error(file, pointer, "number " + describeNumber(v.number) + " is out of range for float");
+    // As written: 3.402824e38 printed in six digits would read 3.40282e+38, which is in range.
+    diags.error(
+        file, pointer,
+        "number " + (v.string.empty() ? describeNumber(v.number) : v.string) + " is out of range for float");
     return false;
   }
   out = v.number;
@@ -443,7 +447,12 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
   }
   JsonParseResult parsed = parseJson(text);
   if (!parsed.value) {
-    diags.error(path, parsed.pointer, withoutExceptionId(parsed.error));
+    std::string message = withoutExceptionId(parsed.error);
+    // nlohmann's "...; last read: '<the bytes it read>'; expected ..." quotes the file.
+    if (const size_t quoted = message.find("; last read: ");
+        !limits.quoteInvalidText && quoted != std::string::npos)
+      message = message.substr(0, quoted) + " (the file is not a JSON document; its contents are not shown)";
+    diags.error(path, parsed.pointer, message);
     return std::nullopt;
   }
   const JsonValue& root = *parsed.value;
@@ -510,6 +519,11 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
                     "node id is longer than " + std::to_string(limits.maxIdentifierLength) + " characters");
     }
     readNodes(*nodes, "/nodes", path, /*libraryMode=*/false, &library, graph, diags);
+    // A texture default names a file: it must stay inside the graph's folder tree (path_policy.h).
+    for (const NodeDoc& node : graph.nodes)
+      if (!node.textureDefault.empty())
+        if (std::string outside = checkNamedPath(node.textureDefault, path, limits.paths); !outside.empty())
+          diags.error(path, node.pointer + "/default", outside);
     if (nodes->isObject()) {
       nodeTable = true;
       for (const auto& [id, node] : nodes->members) declared.insert(id);
@@ -629,29 +643,30 @@ TessellationDoc readTessellation(const JsonValue& t, const std::string& path, Di
 
 std::optional<GraphDoc> loadGraphFile(const std::string& path, DiagnosticList& diags,
                                       const NodeLibrary& library, const GraphLimits& limits) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    diags.error(path, "", std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
+  std::string text;
+  const InputFileResult read = readInputFile(path, limits.maxFileBytes, text);
+  if (!read) {
+    // The graph loader's own words for the common cases (the CLI's tests and users know them).
+    switch (read.error) {
+      case InputFileError::NotFound:
+        diags.error(path, "", "no such file");
+        break;
+      case InputFileError::Directory:
+        diags.error(path, "", "not a regular file");
+        break;
+      case InputFileError::TooLarge:
+        diags.error(path, "",
+                    "the document is larger than " + std::to_string(limits.maxFileBytes >> 20) + " MiB");
+        break;
+      case InputFileError::Unreadable:
+        diags.error(path, "", "cannot read the file: " + read.message.substr(read.message.find(": ") + 2));
+        break;
+      default:
+        diags.error(path, "", read.message);
+    }
     return std::nullopt;
   }
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > limits.maxFileBytes) {
-    diags.error(path, "",
-                "the document is larger than " + std::to_string(limits.maxFileBytes >> 20) + " MiB");
-    return std::nullopt;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diags.error(path, "", "cannot read the file");
-    return std::nullopt;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) {
-    diags.error(path, "", "cannot read the file");
-    return std::nullopt;
-  }
-  return parseGraph(text.str(), path, diags, library, limits);
+  return parseGraph(text, path, diags, library, limits);
 }
 
 }  // namespace fenyx

@@ -9,6 +9,7 @@
 
 #include "diagnostics.h"
 #include "node_library.h"
+#include "path_policy.h"
 #include "types.h"
 
 namespace fenyx {
@@ -77,6 +78,10 @@ struct GraphLimits {
   size_t maxFileBytes = 64u << 20;
   size_t maxNodes = 200000;
   size_t maxIdentifierLength = 256;
+  PathPolicy paths;  // where texture defaults may lie (path_policy.h); not a size limit, but checked as one
+  // False for a graph that another document named (a scene's material or post): the file may be
+  // anything (a secret, a PNG), so an invalid-JSON message quotes none of its bytes.
+  bool quoteInvalidText = true;
 };
 
 bool isIdentifier(const std::string& s);

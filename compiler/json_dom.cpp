@@ -56,6 +56,15 @@ std::string describePosition(std::string_view text, size_t offset) {
   return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
+// A number's text as the document has it. nlohmann hands over its token buffer, in which it has
+// replaced '.' by the C locale's decimal point (for strtod): under a decimal comma "1.5e39" comes as
+// "1,5e39". A JSON number has only digits, signs, 'e' and '.', so anything else was the point.
+std::string asWritten(std::string text) {
+  for (char& c : text)
+    if (!((c >= '0' && c <= '9') || c == '-' || c == '+' || c == 'e' || c == 'E' || c == '.')) c = '.';
+  return text;
+}
+
 class DomBuilder : public nlohmann::json_sax<nlohmann::json> {
  public:
   DomBuilder(std::string_view text, const JsonParseLimits& limits) : text_(text), limits_(limits) {}
@@ -67,9 +76,11 @@ class DomBuilder : public nlohmann::json_sax<nlohmann::json> {
     j.boolean = v;
     return put(std::move(j));
   }
-  bool number_integer(number_integer_t v) override { return putNumber(double(v), true); }
-  bool number_unsigned(number_unsigned_t v) override { return putNumber(double(v), true); }
-  bool number_float(number_float_t v, const string_t&) override { return putNumber(v, false); }
+  bool number_integer(number_integer_t v) override { return putNumber(double(v), true, std::to_string(v)); }
+  bool number_unsigned(number_unsigned_t v) override { return putNumber(double(v), true, std::to_string(v)); }
+  bool number_float(number_float_t v, const string_t& text) override {
+    return putNumber(v, false, asWritten(text));
+  }
   bool string(string_t& v) override {
     JsonValue j;
     j.kind = JsonValue::Kind::String;
@@ -140,10 +151,11 @@ class DomBuilder : public nlohmann::json_sax<nlohmann::json> {
     return p;
   }
 
-  bool putNumber(double v, bool integer) {
+  bool putNumber(double v, bool integer, std::string text) {
     JsonValue j;
     j.kind = JsonValue::Kind::Number;
     j.number = v;
+    j.string = std::move(text);
     j.isInteger = integer && std::abs(v) <= 9007199254740992.0;
     return put(std::move(j));
   }
@@ -209,6 +221,14 @@ JsonParseResult parseJson(std::string_view text, const JsonParseLimits& limits) 
   JsonParseResult result;
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
     result.error = "the document is empty";
+    return result;
+  }
+  // nlohmann's lexer takes a NUL byte for the end of the input, so whatever follows one would be
+  // ignored; no JSON text contains one (in a string it must be written \u0000).
+  if (const size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    result.error =
+        "invalid JSON at " + describePosition(text, nul) + ": a NUL byte (JSON text cannot contain one)" +
+        std::string(utf16ByteOrderMark(text) ? "; the file is UTF-16, and JSON documents must be UTF-8" : "");
     return result;
   }
   DomBuilder builder(text, limits);

@@ -27,9 +27,9 @@ struct JsonValue {
   Kind kind = Kind::Null;
   bool boolean = false;
   double number = 0.0;
-  bool isInteger = false;  // written without fraction or exponent, and representable exactly
-  std::string string;
-  std::vector<JsonValue> items;                            // Array
+  bool isInteger = false;        // written without fraction or exponent, and representable exactly
+  std::string string;            // String; for a Number, its text as written (for messages)
+  std::vector<JsonValue> items;  // Array
   std::vector<std::pair<std::string, JsonValue>> members;  // Object, in document order
 
   bool isObject() const { return kind == Kind::Object; }
@@ -53,5 +53,11 @@ struct JsonParseResult {
 };
 
 JsonParseResult parseJson(std::string_view text, const JsonParseLimits& limits = {});
+
+// True when the text starts with a UTF-16 byte order mark (FF FE or FE FF), for a clearer message.
+inline bool utf16ByteOrderMark(std::string_view text) {
+  return text.size() >= 2 &&
+         ((text[0] == '\xff' && text[1] == '\xfe') || (text[0] == '\xfe' && text[1] == '\xff'));
+}
 
 }  // namespace fenyx

@@ -98,12 +98,22 @@ struct LoadResult {
   std::string formattedDiagnostics() const { return formatDiagnostics(diagnostics); }
 };
 
+// Where the files a graph names (texture defaults) may lie. By default a path must stay inside the
+// graph file's folder tree, symlinks resolved (for parseGraph: the folder of `path`, the current
+// directory for "<string>"); a path elsewhere is an error at its JSON pointer. Each folder here
+// allows its tree too (`fenyx compile --allow-path DIR`).
+struct LoadOptions {
+  std::vector<std::string> allowedPaths;
+};
+
 // Reads and checks a graph file (structure, references, types, cycles, per-light rules).
 LoadResult loadGraph(const std::string& path) noexcept;
+LoadResult loadGraph(const std::string& path, const LoadOptions& options) noexcept;
 
 // The same from JSON text. `path` names the document in diagnostics, and its folder resolves
 // relative texture paths (default: "<string>", i.e. the current directory); it is not opened.
 LoadResult parseGraph(std::string_view json, const std::string& path = "<string>") noexcept;
+LoadResult parseGraph(std::string_view json, const std::string& path, const LoadOptions& options) noexcept;
 
 // ---------------------------------------------------------------------------------------------
 // Options
@@ -131,6 +141,8 @@ struct CompileOptions {
   LightOptions lights;   // default: dynamic, 8 lights (as `fenyx compile` without --scene)
   bool optimize = true;  // IR passes and spirv-opt (`--no-optimize` turns both off)
   bool spirv = true;     // false: sources and layout only (no glslang, much faster)
+  // compileFile and compileString: LoadOptions::allowedPaths for the graph they load.
+  std::vector<std::string> allowedPaths;
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -4,24 +4,21 @@
 #include <stb/stb_image_write.h>
 
 #include <climits>
-#include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <memory>
-#include <system_error>
 #include <vector>
 
+#include "input_file.h"
 #include "scene/file_io.h"
 
 namespace fenyx {
 namespace {
 
-constexpr unsigned char kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+// A PNG of the largest texture (16384 x 16384, 8-bit RGBA) compresses to far less than this; the
+// bound keeps a stray huge file from being read whole (and stb_image takes an int length).
+constexpr uint64_t kMaxPngFileBytes = uint64_t(1) << 30;
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
+constexpr unsigned char kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 
 struct StbiFree {
   void operator()(unsigned char* p) const { stbi_image_free(p); }
@@ -35,11 +32,33 @@ uint32_t bigEndian32(const unsigned char* p) {
 // chunk's type: "XXXX PNG chunk not known"), which can be newlines or terminal controls.
 std::string stbReason() {
   const char* reason = stbi_failure_reason();
-  if (!reason) return {};
+  if (!reason || !*reason) return {};
   std::string text = reason;
   for (char& c : text)
     if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
   return " (" + text + ")";
+}
+
+// Why a PNG that stb_image refused is corrupt, in words: first what the chunk structure shows (the
+// file ends inside a chunk, or has no IEND: a truncated file, for which stb_image's own reason is
+// often empty), else stb_image's reason, else a general phrase. Never empty, never "()".
+std::string failureReason(const unsigned char* bytes, size_t size) {
+  size_t at = sizeof kPngSignature;
+  bool sawEnd = false;
+  while (at + 8 <= size && !sawEnd) {
+    const uint64_t length = bigEndian32(bytes + at);
+    std::string type(reinterpret_cast<const char*>(bytes + at + 4), 4);
+    for (char& c : type)  // chunk types are ASCII letters; anything else is shown as '?'
+      if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'))) c = '?';
+    if (at + 12 + length > size)
+      return " (the file ends inside its " + type + " chunk: " + std::to_string(at + 12 + length - size) +
+             " bytes are missing; a truncated file?)";
+    sawEnd = type == "IEND";
+    at += 12 + length;
+  }
+  if (!sawEnd) return " (the file ends without an IEND chunk; a truncated file?)";
+  const std::string stb = stbReason();
+  return stb.empty() ? " (the image data cannot be decoded)" : stb;
 }
 
 void appendBytes(void* context, void* data, int size) {
@@ -51,39 +70,30 @@ void appendBytes(void* context, void* data, int size) {
 }  // namespace
 
 bool readPng(const std::string& path, Image& out, std::string& error, uint32_t maxDimension) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) {
-    error = "file not found";
+  std::string file;
+  const InputFileResult read = readInputFile(path, kMaxPngFileBytes, file);
+  if (!read) {
+    // A folder was "not a regular file" here before the common reader; keep the words.
+    error = read.error == InputFileError::Directory ? "not a regular file" : read.message;
     return false;
   }
-  if (!std::filesystem::is_regular_file(status)) {
-    error = "not a regular file";
-    return false;
-  }
-  FilePtr file(std::fopen(path.c_str(), "rb"));
-  if (!file) {
-    error = "cannot open file";
-    return false;
-  }
+  const auto* bytes = reinterpret_cast<const unsigned char*>(file.data());
   // The signature and the IHDR chunk's size fields come first in every PNG. Reading them here
   // rejects other formats (stb_image would decode JPEG or BMP too) and gives zero or oversized
   // dimensions a clear message before anything is decoded.
-  unsigned char header[24];
-  const size_t got = std::fread(header, 1, sizeof header, file.get());
-  if (got < sizeof kPngSignature || std::memcmp(header, kPngSignature, sizeof kPngSignature) != 0) {
+  if (file.size() < sizeof kPngSignature || std::memcmp(bytes, kPngSignature, sizeof kPngSignature) != 0) {
     error = "not a png file";
     return false;
   }
-  if (got < sizeof header) {
+  if (file.size() < 24) {
     error = "corrupt png (the file ends inside its header)";
     return false;
   }
-  if (std::memcmp(header + 12, "IHDR", 4) != 0) {
+  if (std::memcmp(bytes + 12, "IHDR", 4) != 0) {
     error = "corrupt png header (the first chunk is not IHDR)";
     return false;
   }
-  const uint32_t headerW = bigEndian32(header + 16), headerH = bigEndian32(header + 20);
+  const uint32_t headerW = bigEndian32(bytes + 16), headerH = bigEndian32(bytes + 20);
   if (headerW == 0 || headerH == 0) {
     error = "png has zero size (" + std::to_string(headerW) + "x" + std::to_string(headerH) + ")";
     return false;
@@ -93,16 +103,16 @@ bool readPng(const std::string& path, Image& out, std::string& error, uint32_t m
             ", larger than the maximum dimension " + std::to_string(maxDimension);
     return false;
   }
-  std::rewind(file.get());
+  const int length = int(file.size());  // kMaxPngFileBytes keeps it within int, as stb_image needs
   int w = 0, h = 0, channels = 0;
-  if (!stbi_info_from_file(file.get(), &w, &h, &channels) || uint32_t(w) != headerW ||
+  if (!stbi_info_from_memory(bytes, length, &w, &h, &channels) || uint32_t(w) != headerW ||
       uint32_t(h) != headerH) {
-    error = "corrupt png header" + stbReason();
+    error = "corrupt png header" + failureReason(bytes, file.size());
     return false;
   }
-  std::unique_ptr<unsigned char, StbiFree> pixels(stbi_load_from_file(file.get(), &w, &h, &channels, 4));
+  std::unique_ptr<unsigned char, StbiFree> pixels(stbi_load_from_memory(bytes, length, &w, &h, &channels, 4));
   if (!pixels) {
-    error = "corrupt png" + stbReason();
+    error = "corrupt png" + failureReason(bytes, file.size());
     return false;
   }
   out.width = uint32_t(w);

@@ -56,10 +56,12 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   }
   SceneLimits limits;
   limits.maxImageDimension = maxDimension;
+  limits.paths = options.paths;
   std::optional<Scene> scene = loadScene(scenePath, result.diags, limits);
   if (!scene) return fail(RenderStatus::InputError);
   DiagnosticList materialDiags;
-  std::optional<Material> material = loadMaterial(scene->materialPath, materialDiags);
+  std::optional<Material> material =
+      loadMaterial(scene->materialPath, materialDiags, options.paths, /*namedByDocument=*/true);
   result.diags.append(materialDiags);
   if (!material) {
     result.diags.error(scenePath, "/material", "the material '" + scene->materialPath + "' has errors");
@@ -85,7 +87,7 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   std::optional<Material> post;
   if (!scene->postPath.empty()) {
     DiagnosticList postDiags;
-    post = loadMaterial(scene->postPath, postDiags);
+    post = loadMaterial(scene->postPath, postDiags, options.paths, /*namedByDocument=*/true);
     result.diags.append(postDiags);
     if (!post) {
       result.diags.error(scenePath, "/post", "the post-process graph '" + scene->postPath + "' has errors");

@@ -9,6 +9,7 @@
 
 #include "diagnostics.h"
 #include "image/image.h"
+#include "path_policy.h"
 #include "vulkan/renderer.h"
 
 namespace fenyx {
@@ -19,6 +20,7 @@ struct RenderOptions {
   RenderPath via = RenderPath::Glsl;
   bool staticLights = true;  // shaders specialized to the scene's lights; false: the dynamic array
   bool validation = false;   // Vulkan validation layer, when installed
+  PathPolicy paths;          // folders the scene and its graphs may name files in besides their own
 };
 
 enum class RenderStatus { Ok = 0, InputError = 1, InternalError = 3 };

@@ -7,8 +7,9 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <system_error>
+
+#include "input_file.h"
 
 namespace fenyx {
 namespace {
@@ -38,53 +39,13 @@ bool writeAll(int fd, const void* data, size_t size, int& err) {
 }  // namespace
 
 std::string describeSize(uint64_t bytes) {
-  constexpr uint64_t kMiB = 1024 * 1024;
-  if (bytes >= kMiB && bytes % kMiB == 0) return std::to_string(bytes / kMiB) + " MiB";
-  return std::to_string(bytes) + " bytes";
+  return describeByteCount(bytes);
 }
 
 bool readFileCapped(const std::string& path, uint64_t maxBytes, std::string& out, std::string& error) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) {
-    error = "file not found";
-    return false;
-  }
-  if (std::filesystem::is_directory(status)) {
-    error = "is a directory, not a file";
-    return false;
-  }
-  // Refuse a regular file that is already too large before reading any of it; the chunked read
-  // below still caps what it reads from a pipe or a file that grows.
-  if (std::filesystem::is_regular_file(status)) {
-    const uintmax_t size = std::filesystem::file_size(path, ec);
-    if (!ec && size > maxBytes) {
-      error = "file is larger than " + describeSize(maxBytes);
-      return false;
-    }
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = "cannot open file: " + errnoText(errno);
-    return false;
-  }
-  // Read in chunks rather than trusting a size query, so pipes and growing files are capped too.
-  std::string data;
-  char chunk[65536];
-  while (in) {
-    in.read(chunk, sizeof chunk);
-    data.append(chunk, size_t(in.gcount()));
-    if (data.size() > maxBytes) {
-      error = "file is larger than " + describeSize(maxBytes);
-      return false;
-    }
-  }
-  if (in.bad()) {
-    error = "cannot read file";
-    return false;
-  }
-  out = std::move(data);
-  return true;
+  const InputFileResult read = readInputFile(path, maxBytes, out);
+  if (!read) error = read.message;
+  return bool(read);
 }
 
 bool writeFileAtomic(const std::string& path, const void* data, size_t size, std::string& error) {

@@ -8,9 +8,10 @@
 
 namespace fenyx {
 
-// Reads the whole file into `out`. Fails (leaving `out` untouched) when the file is missing, not a
-// regular file, unreadable, or larger than maxBytes; a cap keeps a stray huge file from exhausting
-// memory before any validation can run.
+// Reads the whole file into `out` through readInputFile (compiler/input_file.h, the one reader of
+// every input file). Fails (leaving `out` untouched) when the file is missing, not a regular file,
+// unreadable, or larger than maxBytes; a cap keeps a stray huge file from exhausting memory before
+// any validation can run.
 bool readFileCapped(const std::string& path, uint64_t maxBytes, std::string& out, std::string& error);
 
 // Writes `size` bytes to `path` through a temporary file in the same directory and a rename, so a

@@ -7,6 +7,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "json_dom.h"
+
 namespace fenyx::json {
 namespace {
 
@@ -195,6 +197,16 @@ std::string joined(std::initializer_list<std::string_view> words) {
 }  // namespace
 
 std::optional<Json> parseDocument(const std::string& text, const std::string& file, DiagnosticList& diags) {
+  // nlohmann's lexer takes a NUL byte for the end of the input, so whatever follows one would be
+  // ignored; no JSON text contains one (in a string it must be written \u0000).
+  if (const size_t nul = text.find('\0'); nul != std::string::npos) {
+    diags.error(
+        file, "",
+        "invalid JSON at " + location(text, nul + 1) + ": a NUL byte (JSON text cannot contain one)" +
+            std::string(utf16ByteOrderMark(text) ? "; the file is UTF-16, and JSON documents must be UTF-8"
+                                                 : ""));
+    return std::nullopt;
+  }
   Builder builder;
   try {
     Json::sax_parse(text, &builder);

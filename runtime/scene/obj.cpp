@@ -8,6 +8,7 @@
 #include "math/linalg.h"
 #include "scene/file_io.h"
 #include "scene/meshes.h"
+#include "scene/obj_text_check.h"
 
 namespace fenyx {
 
@@ -49,14 +50,58 @@ math::Vec3 faceNormal(const math::Vec3& p0, const math::Vec3& p1, const math::Ve
   return len > 0 && std::isfinite(len) ? n * (1.0 / len) : math::Vec3{0, 0, 1};
 }
 
+// Triangles of the faces, in face order: a triangle as it is; a quad split along its shorter
+// diagonal (what tinyobjloader did, so meshes of triangles and quads give the same triangles as
+// before); a larger polygon as a fan from its first corner, which is right for convex polygons
+// (tinyobjloader's ear clipping gave the same fan for the convex ones). False when a quad names a
+// vertex that does not exist (the other corners are checked by the caller).
+bool triangulate(const tinyobj::mesh_t& mesh, const tinyobj::attrib_t& attrib,
+                 std::vector<tinyobj::index_t>& out) {
+  const size_t numPositions = attrib.vertices.size() / 3;
+  size_t first = 0;
+  for (const unsigned int n : mesh.num_face_vertices) {
+    const tinyobj::index_t* c = mesh.indices.data() + first;
+    first += n;
+    if (n < 3) continue;
+    if (n == 4) {
+      for (int k = 0; k < 4; ++k)
+        if (c[k].vertex_index < 0 || size_t(c[k].vertex_index) >= numPositions) return false;
+      // In tinyobjloader's arithmetic (real_t), for the same choice.
+      auto sqr = [&](int a, int b) {
+        tinyobj::real_t s = 0;
+        for (int axis = 0; axis < 3; ++axis) {
+          const tinyobj::real_t d = attrib.vertices[3 * size_t(c[b].vertex_index) + size_t(axis)] -
+                                    attrib.vertices[3 * size_t(c[a].vertex_index) + size_t(axis)];
+          s += d * d;
+        }
+        return s;
+      };
+      if (sqr(0, 2) < sqr(1, 3))
+        out.insert(out.end(), {c[0], c[1], c[2], c[0], c[2], c[3]});
+      else
+        out.insert(out.end(), {c[0], c[1], c[3], c[1], c[2], c[3]});
+      continue;
+    }
+    for (unsigned int k = 1; k + 1 < n; ++k) out.insert(out.end(), {c[0], c[k], c[k + 1]});
+  }
+  return true;
+}
+
 }  // namespace
 
 bool loadObj(const std::string& path, Mesh& mesh, std::string& error) {
   std::string text;
   if (!readFileCapped(path, kMaxObjFileBytes, text, error)) return false;
+  if (std::string bad = checkObjText(text, path); !bad.empty()) {
+    error = std::move(bad);
+    return false;
+  }
 
   tinyobj::ObjReaderConfig config;
-  config.triangulate = true;
+  // Polygons are triangulated below, in linear time: tinyobjloader's ear clipping takes time
+  // quadratic (and worse) in a polygon's corners (a 100,000-corner polygon took 26 s). Its count of
+  // a face's corners is a byte, hence checkObjText's limit of 255 corners.
+  config.triangulate = false;
   config.vertex_color = false;
   tinyobj::ObjReader reader;
   // From a string with no material text: mtllib lines are ignored rather than opening other files.
@@ -77,8 +122,12 @@ bool loadObj(const std::string& path, Mesh& mesh, std::string& error) {
   const size_t numPositions = attrib.vertices.size() / 3, numNormals = attrib.normals.size() / 3,
                numUvs = attrib.texcoords.size() / 2;
 
+  std::vector<std::vector<tinyobj::index_t>> triangles;  // per shape, three corners each
   size_t corners = 0;
-  for (const tinyobj::shape_t& shape : reader.GetShapes()) corners += shape.mesh.indices.size();
+  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    for (const unsigned int n : shape.mesh.num_face_vertices)
+      if (n >= 3) corners += 3 * (size_t(n) - 2);
+  }
   if (corners == 0) {
     error = "the file has no faces";
     return false;
@@ -89,11 +138,17 @@ bool loadObj(const std::string& path, Mesh& mesh, std::string& error) {
     return false;
   }
 
+  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    if (!triangulate(shape.mesh, attrib, triangles.emplace_back())) {
+      error = "a face references a vertex that does not exist";
+      return false;
+    }
+  }
+
   Mesh result;
   result.vertices.reserve(corners);
   result.indices.reserve(corners);
-  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-    const std::vector<tinyobj::index_t>& idx = shape.mesh.indices;
+  for (const std::vector<tinyobj::index_t>& idx : triangles) {
     for (size_t t = 0; t + 2 < idx.size(); t += 3) {
       for (size_t k = 0; k < 3; ++k) {
         const tinyobj::index_t& c = idx[t + k];

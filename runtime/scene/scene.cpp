@@ -16,10 +16,23 @@ namespace {
 using json::Json;
 namespace fs = std::filesystem;
 
-// Relative paths are relative to the scene file's directory (formats-v1 section 2).
-std::string resolve(const fs::path& sceneDir, const std::string& relative) {
-  return (sceneDir / relative).lexically_normal().string();
-}
+// Relative paths are relative to the scene file's directory (formats-v1 section 2), and every path
+// the scene names must stay inside its folder tree or an allowed one (compiler/path_policy.h).
+struct PathResolver {
+  std::string scenePath;
+  fs::path dir;
+  const PathPolicy& policy;
+
+  std::optional<std::string> operator()(const std::string& written, const std::string& pointer,
+                                        json::Reporter& r) const {
+    std::string resolved = (dir / written).lexically_normal().string();
+    if (std::string outside = checkNamedPath(resolved, scenePath, policy); !outside.empty()) {
+      r.error(pointer, outside);
+      return std::nullopt;
+    }
+    return resolved;
+  }
+};
 
 bool isIdentifier(const std::string& s) {
   auto alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
@@ -47,7 +60,7 @@ std::optional<std::string> readPath(const Json& v, const std::string& pointer, j
 
 // A parameter value: a number, an array of 2 to 4 numbers, or a texture's PNG path. Whether the
 // graph has the parameter, and of which type, is for whoever loads the graph to check.
-void readParameters(const Json& v, const fs::path& dir, std::vector<ParameterOverride>& out,
+void readParameters(const Json& v, const PathResolver& resolve, std::vector<ParameterOverride>& out,
                     json::Reporter& r) {
   if (!v.is_object()) {
     r.error("/parameters", std::string("expected an object of parameter values, got ") + v.type_name());
@@ -74,8 +87,9 @@ void readParameters(const Json& v, const fs::path& dir, std::vector<ParameterOve
                              (value.size() == 1 ? " element" : " elements"));
     } else if (value.is_string()) {
       auto path = readPath(value, pointer, r);
+      if (path) path = resolve(*path, pointer, r);
       ok = path.has_value();
-      if (path) p.resolvedPath = resolve(dir, *path);
+      if (path) p.resolvedPath = *path;
     } else {
       r.error(pointer, std::string("expected a number, an array of 2 to 4 numbers or a png path, got ") +
                            value.type_name());
@@ -114,7 +128,7 @@ void readPoints(const Json& v, Scene& scene, json::Reporter& r) {
   scene.meshName = "points";
 }
 
-void readMesh(const Json& root, const fs::path& dir, Scene& scene, json::Reporter& r) {
+void readMesh(const Json& root, const PathResolver& resolve, Scene& scene, json::Reporter& r) {
   if (const Json* m = json::member(root, "mesh"); m && m->is_object()) return readPoints(*m, scene, r);
   auto name = json::optionalMember(root, "", "mesh", std::string("plane"), readPath, r);
   if (!name) return;
@@ -125,7 +139,9 @@ void readMesh(const Json& root, const fs::path& dir, Scene& scene, json::Reporte
   } else if (*name == "cube") {
     scene.mesh = makeCube();
   } else if (endsWithObj(*name)) {
-    const std::string path = resolve(dir, *name);
+    const std::optional<std::string> resolved = resolve(*name, "/mesh", r);
+    if (!resolved) return;
+    const std::string& path = *resolved;
     std::string error;
     if (!loadObj(path, scene.mesh, error)) {
       r.error("/mesh", "cannot load mesh " + json::quote(*name) + ": " + error);
@@ -158,7 +174,7 @@ std::optional<Scene> parse(const std::string& text, const std::string& path, Dia
   json::Reporter r(root, path);
   Scene scene;
   scene.path = path;
-  const fs::path dir = fs::path(path).parent_path();
+  const PathResolver resolve{path, fs::path(path).parent_path(), limits.paths};
 
   if (json::checkObject(root, "",
                         {"fenyx", "material", "parameters", "mesh", "world", "camera", "ambient", "lights",
@@ -166,11 +182,12 @@ std::optional<Scene> parse(const std::string& text, const std::string& path, Dia
                         r)) {
     if (const Json* v = json::required(root, "", "fenyx", r)) readVersion(*v, r);
     if (auto m = json::requiredMember(root, "", "material", readPath, r))
-      scene.materialPath = resolve(dir, *m);
-    if (const Json* v = json::member(root, "parameters")) readParameters(*v, dir, scene.parameters, r);
+      if (auto resolved = resolve(*m, "/material", r)) scene.materialPath = *resolved;
+    if (const Json* v = json::member(root, "parameters")) readParameters(*v, resolve, scene.parameters, r);
     if (const Json* v = json::member(root, "post"))
-      if (auto post = readPath(*v, "/post", r)) scene.postPath = resolve(dir, *post);
-    readMesh(root, dir, scene, r);
+      if (auto post = readPath(*v, "/post", r))
+        if (auto resolved = resolve(*post, "/post", r)) scene.postPath = *resolved;
+    readMesh(root, resolve, scene, r);
     if (const Json* v = json::member(root, "world")) {
       if (auto world = sceneio::readWorld(*v, r)) {
         scene.world = world->matrix;

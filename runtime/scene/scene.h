@@ -12,6 +12,7 @@
 
 #include "diagnostics.h"
 #include "math/linalg.h"
+#include "path_policy.h"
 #include "scene/camera.h"
 #include "scene/mesh.h"
 
@@ -39,6 +40,9 @@ struct ParameterOverride {
 struct SceneLimits {
   uint32_t maxImageDimension = 16384;
   uint32_t maxLights = 64;
+  // Where the files the scene names (material, mesh, textures, post) may lie: inside the scene's
+  // folder tree, or one of these (compiler/path_policy.h; the CLI's --allow-path).
+  PathPolicy paths;
 };
 
 struct Scene {

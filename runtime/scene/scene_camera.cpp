@@ -13,6 +13,12 @@ namespace {
 
 using json::Json;
 
+// Ranges that keep float precision meaningful on every path (docs/formats.md): beyond them the CPU
+// reference and the GPU paths, which round differently, drew images up to 255/255 apart.
+constexpr double kMinFovYDeg = 0.01, kMaxFovYDeg = 179;
+constexpr double kMinHalfHeight = 1e-6, kMaxHalfHeight = 1e6;
+constexpr double kMinNear = 1e-6, kMaxFarOverNear = 1e6;
+
 // The projection block, {"half_height": h} or {"fov_y_deg": f}; absent members keep Camera's
 // defaults (1 and 60 degrees), an extension of the spec.
 void readProjection(const Json& v, Camera& cam, json::Reporter& r) {
@@ -20,16 +26,16 @@ void readProjection(const Json& v, Camera& cam, json::Reporter& r) {
     const std::string p = "/camera/perspective";
     if (!json::checkObject(v, p, {"fov_y_deg"}, r)) return;
     auto fov = json::optionalMember(v, p, "fov_y_deg", cam.fovYDeg, json::readNumber, r);
-    if (fov && !(*fov > 0 && *fov < 180))
+    if (fov && !(*fov >= kMinFovYDeg && *fov <= kMaxFovYDeg))
       r.error(p + "/fov_y_deg",
-              "fov_y_deg must be between 0 and 180 (exclusive), got " + json::formatNumber(*fov));
+              "fov_y_deg must be from 0.01 to 179 degrees, got " + json::formatNumber(*fov));
     cam.fovYDeg = fov.value_or(cam.fovYDeg);
   } else {
     const std::string p = "/camera/orthographic";
     if (!json::checkObject(v, p, {"half_height"}, r)) return;
     auto h = json::optionalMember(v, p, "half_height", cam.halfHeight, json::readNumber, r);
-    if (h && !(*h > 0))
-      r.error(p + "/half_height", "half_height must be positive, got " + json::formatNumber(*h));
+    if (h && !(*h >= kMinHalfHeight && *h <= kMaxHalfHeight))
+      r.error(p + "/half_height", "half_height must be from 1e-6 to 1e6, got " + json::formatNumber(*h));
     cam.halfHeight = h.value_or(cam.halfHeight);
   }
 }
@@ -63,9 +69,15 @@ std::optional<Camera> readCamera(const Json& v, json::Reporter& r) {
   const bool nearValid = nearPlane && *nearPlane > 0;
   if (nearPlane && !nearValid)
     r.error(p + "/near", "near must be positive, got " + json::formatNumber(*nearPlane));
+  if (nearValid && *nearPlane < kMinNear)
+    r.error(p + "/near", "near must be at least 1e-6, got " + json::formatNumber(*nearPlane));
   if (nearValid && farPlane && !(*farPlane > *nearPlane))
     r.error(p + "/far", "far must be greater than near (" + json::formatNumber(*nearPlane) + "), got " +
                             json::formatNumber(*farPlane));
+  else if (nearValid && farPlane && *farPlane / *nearPlane > kMaxFarOverNear * (1 + 1e-9))
+    r.error(p + "/far", "far must be at most 1e6 times near (" + json::formatNumber(*nearPlane) + "), got " +
+                            json::formatNumber(*farPlane) +
+                            ": the depth buffer's float precision would be lost");
   const bool upValid = up && math::length(*up) >= 1e-9;
   if (up && !upValid) r.error(p + "/up", "up must not be zero");
   if (eye && target) {

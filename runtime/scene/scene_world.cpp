@@ -9,6 +9,30 @@ namespace {
 
 using json::Json;
 
+// Scale factors (the lengths of the 3x3 part's columns: how far a unit step along a model axis goes
+// in the world) from 1e-6 to 1e6, and translations up to 1e6: beyond them float precision is lost
+// (a world scale of 1e9 drew the CPU and GPU images 255/255 apart). A relative slack of 1e-9 keeps
+// a scale written as exactly 1e-6 or 1e6 inside whatever the rotation's rounding does to it.
+constexpr double kMinScale = 1e-6, kMaxScale = 1e6, kMaxTranslation = 1e6;
+
+bool withinPrecisionRange(const math::Mat4& m, const std::string& pointer, json::Reporter& r) {
+  for (int c = 0; c < 3; ++c) {
+    const double s = math::length({m.at(0, c), m.at(1, c), m.at(2, c)});
+    if (!(s >= kMinScale * (1 - 1e-9) && s <= kMaxScale * (1 + 1e-9))) {
+      r.error(pointer, "the transform scales model axis " + std::string(1, char('x' + c)) + " by " +
+                           json::formatNumber(s) + "; scale factors must be from 1e-6 to 1e6");
+      return false;
+    }
+  }
+  for (int row = 0; row < 3; ++row)
+    if (!(std::abs(m.at(row, 3)) <= kMaxTranslation)) {
+      r.error(pointer, "the transform translates by " + json::formatNumber(m.at(row, 3)) +
+                           "; translations must be at most 1e6 in magnitude");
+      return false;
+    }
+  return true;
+}
+
 // |det| against the product of the row lengths (Hadamard's bound): 1 for orthogonal rows, 0 for
 // dependent ones, and independent of scale, so a tiny but honest scale is not called singular.
 bool invertible3(const math::Mat4& m) {
@@ -46,6 +70,18 @@ std::optional<math::Mat4> readTrs(const Json& v, json::Reporter& r) {
       r.error(jsonPointerAppend("/world/scale", i), "scale must not be zero (normals would be undefined)");
       ok = false;
     }
+  for (size_t i = 0; i < 3 && ok; ++i) {
+    if (!(std::abs((*s)[i]) >= kMinScale && std::abs((*s)[i]) <= kMaxScale)) {
+      r.error(jsonPointerAppend("/world/scale", i),
+              "scale must be from 1e-6 to 1e6 in magnitude, got " + json::formatNumber((*s)[i]));
+      ok = false;
+    }
+    if (!(std::abs((*t)[i]) <= kMaxTranslation)) {
+      r.error(jsonPointerAppend("/world/translate", i),
+              "translate must be at most 1e6 in magnitude, got " + json::formatNumber((*t)[i]));
+      ok = false;
+    }
+  }
   if (!ok) return std::nullopt;
   const math::Mat4 m = trsMatrix(*t, *rot, *s);
   if (!invertible3(m)) {
@@ -72,6 +108,7 @@ std::optional<World> readWorld(const Json& v, json::Reporter& r) {
     m = readTrs(v, r);
   }
   if (!m) return std::nullopt;
+  if (json::member(v, "matrix") && !withinPrecisionRange(*m, "/world/matrix", r)) return std::nullopt;
   return World{*m, math::normalMatrix(*m)};
 }
 

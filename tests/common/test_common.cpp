@@ -65,7 +65,8 @@ TempDir::~TempDir() {
   // Make everything removable again (tests take permissions away).
   for (auto it = fs::recursive_directory_iterator(path_, ec); !ec && it != fs::recursive_directory_iterator();
        it.increment(ec))
-    if (it->is_directory()) fs::permissions(it->path(), fs::perms::owner_all, fs::perm_options::add, ec);
+    if (std::error_code entry; it->is_directory(entry))  // not throwing on a symlink loop the test made
+      fs::permissions(it->path(), fs::perms::owner_all, fs::perm_options::add, ec);
   fs::permissions(path_, fs::perms::owner_all, fs::perm_options::add, ec);
   fs::remove_all(path_, ec);
 }

@@ -346,8 +346,10 @@ TEST(LayoutParity, SceneWithoutLights) {
   writeFile(out / "dark.scene.json",
             R"({"fenyx": 1, "material": ")" + (graphsDir() / "toon.json").string() +
                 R"(", "camera": {"eye": [0, 0, 5], "orthographic": {"half_height": 1}}})");
-  const ProcessResult c = fenyx({"compile", (graphsDir() / "toon.json").string(), "--scene",
-                                 (out / "dark.scene.json").string(), "-o", out.path().string()});
+  // The scene lies in a temporary folder and names the material in graphs/: --allow-path.
+  const ProcessResult c =
+      fenyx({"compile", (graphsDir() / "toon.json").string(), "--scene", (out / "dark.scene.json").string(),
+             "--allow-path", graphsDir().string(), "-o", out.path().string()});
   ASSERT_EQ(c.exitCode, 0) << c.err;
   checkLayoutParity(out.path(), "toon");
   const json layout = json::parse(readFile(out / "toon.layout.json"));

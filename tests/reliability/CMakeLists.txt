@@ -17,6 +17,9 @@ add_executable(reliability_tests
   failure_test.cpp
   batch_test.cpp
   injection_test.cpp
+  hostile_files_test.cpp
+  hostile_input_test.cpp
+  hostile_paths_test.cpp
   ${_fuzz_dir}/graph_target.cpp
   ${_fuzz_dir}/scene_target.cpp
   ${_fuzz_dir}/mesh_image_target.cpp

@@ -203,7 +203,9 @@ void expectSame(const Outputs& a, const Outputs& b, const std::string& what) {
 TEST(Injection, NoLocaleDependence) {
   const Outputs classic = everything();
   ASSERT_FALSE(classic.sceneNumbers.empty()) << classic.diagnostics;
-  EXPECT_NE(classic.diagnostics.find("1.5e+39"), std::string::npos) << classic.diagnostics;
+  // As written in the document (docs/reliability.md section 7), whatever the locale.
+  EXPECT_NE(classic.diagnostics.find("number 1.5e39 is out of range"), std::string::npos)
+      << classic.diagnostics;
   EXPECT_NE(classic.diagnostics.find("the string '2.5' (write numbers without quotes)"), std::string::npos)
       << classic.diagnostics;
   // The C++ global locale (what new streams imbue) with a decimal comma and digit grouping.

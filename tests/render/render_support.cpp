@@ -39,6 +39,9 @@ RenderOptions options(RenderPath via, bool staticLights) {
   o.via = via;
   o.staticLights = staticLights;
   o.validation = validationWanted();
+  // The tests write scenes into temporary folders that name the graphs and textures of the source
+  // tree: allow that tree (scenes are otherwise confined to their own folder, path_policy.h).
+  o.paths.allowedDirs = {sourceDir()};
   return o;
 }
 

@@ -105,8 +105,10 @@ TEST_P(ObjErrors, AreReportedAndLeaveTheMeshAlone) {
   const BadObj& c = GetParam();
   Mesh m = makePlane();
   std::string error;
-  EXPECT_FALSE(loadObj(dir.write("bad.obj", c.text), m, error));
-  EXPECT_EQ(error, c.error);
+  const std::string path = dir.write("bad.obj", c.text);
+  EXPECT_FALSE(loadObj(path, m, error));
+  // An error that starts with ':' names a line of the file: "PATH:LINE: message".
+  EXPECT_EQ(error, c.error[0] == ':' ? path + c.error : std::string(c.error));
   EXPECT_EQ(m.vertices.size(), 4u);
 }
 
@@ -126,7 +128,7 @@ INSTANTIATE_TEST_SUITE_P(
                           "ZeroIndex", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n",
                           "invalid obj file: failed parse `f' line(e.g. zero value for face index. line 4.)"},
                       BadObj{"Infinity", "v 1e39 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
-                             "the file contains a non-finite or out-of-range number"},
+                             ":1: value 1 of the line is out of range (the largest is about 3.4e38)"},
                       BadObj{"NoFaces", "v 0 0 0\nv 1 0 0\n", "the file has no faces"},
                       BadObj{"Empty", "", "the file has no faces"},
                       BadObj{"Binary", "\x01\x02\x03\xff\xfe garbage\n", "the file has no faces"}),

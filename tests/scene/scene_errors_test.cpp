@@ -143,11 +143,11 @@ const Case kMemberCases[] = {
     member("CameraFarBeforeNear", R"("camera": {"eye": [0, 0, 5], "perspective": {}, "near": 2, "far": 2})",
            "s.json: /camera/far: error: far must be greater than near (2), got 2\n"),
     member("CameraFov", R"("camera": {"eye": [0, 0, 5], "perspective": {"fov_y_deg": 180}})",
-           "s.json: /camera/perspective/fov_y_deg: error: fov_y_deg must be between 0 and 180 (exclusive), got 180\n"),
+           "s.json: /camera/perspective/fov_y_deg: error: fov_y_deg must be from 0.01 to 179 degrees, got 180\n"),
     member("CameraFovZero", R"("camera": {"eye": [0, 0, 5], "perspective": {"fov_y_deg": 0}})",
-           "s.json: /camera/perspective/fov_y_deg: error: fov_y_deg must be between 0 and 180 (exclusive), got 0\n"),
+           "s.json: /camera/perspective/fov_y_deg: error: fov_y_deg must be from 0.01 to 179 degrees, got 0\n"),
     member("CameraHalfHeight", R"("camera": {"eye": [0, 0, 5], "orthographic": {"half_height": -1}})",
-           "s.json: /camera/orthographic/half_height: error: half_height must be positive, got -1\n"),
+           "s.json: /camera/orthographic/half_height: error: half_height must be from 1e-6 to 1e6, got -1\n"),
     member("CameraProjectionKeys", R"("camera": {"eye": [0, 0, 5], "orthographic": {"fov_y_deg": 60}})",
            "s.json: /camera/orthographic/fov_y_deg: error: unknown key 'fov_y_deg' (expected one of: half_height)\n"),
     member("CameraUnknownKey", R"("camera": {"eye": [0, 0, 5], "fov": 60, "perspective": {}})",
@@ -224,7 +224,8 @@ TEST(SceneErrors, IndependentErrorsAreAllReportedInDocumentOrder) {
   EXPECT_EQ(
       diagnose(text, "scenes/bad.json"),
       "scenes/bad.json: /camera/eye: error: eye must differ from target\n"
-      "scenes/bad.json: /camera/orthographic/half_height: error: half_height must be positive, got 0\n"
+      "scenes/bad.json: /camera/orthographic/half_height: error: half_height must be from 1e-6 to 1e6, got "
+      "0\n"
       "scenes/bad.json: /camera/near: error: near must be positive, got -1\n"
       "scenes/bad.json: /lights/0/cos_outer: error: cos_outer (0.99) must be less than cos_inner (0.5)\n"
       "scenes/bad.json: /lights/0/colour: error: unknown key 'colour' for a spot light (expected one of: "

@@ -23,9 +23,18 @@ std::string doc(const std::string& extra = "") {
          (extra.empty() ? "" : ", " + extra) + "}";
 }
 
+// These documents name files around the scene's folder ("../graphs/m.json") to test how paths
+// resolve; the path policy that confines them to the folder has its own tests (reliability_tests,
+// HostilePaths.*), so here every folder is allowed.
+SceneLimits anywhere() {
+  SceneLimits limits;
+  limits.paths.allowedDirs = {"/"};
+  return limits;
+}
+
 Scene parseOk(const std::string& text, const std::string& path = "scenes/s.json") {
   DiagnosticList diags;
-  auto s = parseScene(text, path, diags);
+  auto s = parseScene(text, path, diags, anywhere());
   EXPECT_TRUE(s.has_value());
   EXPECT_EQ(diags.format(), "");
   return s.value_or(Scene{});
@@ -124,7 +133,7 @@ TEST(Scene, ObjMeshRelativeToTheSceneFile) {
   dir.write("meshes/tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   const std::string path = dir.write("scenes/s.json", doc(R"("mesh": "../meshes/tri.obj")"));
   DiagnosticList diags;
-  auto s = loadScene(path, diags);
+  auto s = loadScene(path, diags, anywhere());
   ASSERT_TRUE(s) << diags.format();
   EXPECT_EQ(s->meshName, dir.file("meshes/tri.obj"));
   EXPECT_EQ(s->mesh.vertices.size(), 3u);
@@ -174,7 +183,7 @@ TEST(Scene, CommentAndDescriptionAreAllowedEverywhere) {
 }
 
 TEST(Scene, LimitsAreConfigurable) {
-  SceneLimits limits;
+  SceneLimits limits = anywhere();
   limits.maxImageDimension = 100000;
   limits.maxLights = 1;
   DiagnosticList diags;
@@ -245,7 +254,7 @@ TEST(Scene, LoadFromFile) {
   TempDir dir;
   const std::string path = dir.write("a/s.json", doc());
   DiagnosticList diags;
-  auto s = loadScene(path, diags);
+  auto s = loadScene(path, diags, anywhere());
   ASSERT_TRUE(s) << diags.format();
   EXPECT_EQ(s->path, path);
   EXPECT_EQ(s->materialPath, dir.file("graphs/m.json"));

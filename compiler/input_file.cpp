@@ -1,0 +1,92 @@
+#include "input_file.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace fenyx {
+namespace {
+
+// strerror's text, lower-cased so that it reads as part of a diagnostic message.
+std::string errnoText(int err) {
+  std::string s = std::strerror(err);
+  if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z') s[0] = char(s[0] - 'A' + 'a');
+  return s;
+}
+
+const char* kindOf(mode_t mode) {
+  if (S_ISFIFO(mode)) return "a fifo";
+  if (S_ISSOCK(mode)) return "a socket";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  return "not a plain file";
+}
+
+InputFileResult fail(InputFileError error, std::string message) {
+  return {error, std::move(message)};
+}
+
+InputFileResult openError(int err) {
+  switch (err) {
+    case ENOENT:
+    case ENOTDIR:
+      return fail(InputFileError::NotFound, "file not found");
+    case ELOOP:
+      return fail(InputFileError::SymlinkLoop, "too many levels of symbolic links (a symlink loop)");
+    case EISDIR:
+      return fail(InputFileError::Directory, "is a directory, not a file");
+    default:
+      return fail(InputFileError::Unreadable, "cannot open file: " + errnoText(err));
+  }
+}
+
+struct Fd {
+  int fd;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+}  // namespace
+
+std::string describeByteCount(uint64_t bytes) {
+  constexpr uint64_t kMiB = 1024 * 1024;
+  if (bytes >= kMiB && bytes % kMiB == 0) return std::to_string(bytes / kMiB) + " MiB";
+  return std::to_string(bytes) + " bytes";
+}
+
+InputFileResult readInputFile(const std::string& path, uint64_t maxBytes, std::string& out) {
+  // O_NONBLOCK: opening a FIFO for reading otherwise waits for a writer, forever. Regular files
+  // ignore the flag, and nothing but a regular file is read below.
+  Fd file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
+  if (file.fd < 0) return openError(errno);
+  struct stat st {};
+  if (::fstat(file.fd, &st) != 0)
+    return fail(InputFileError::Unreadable, "cannot read file: " + errnoText(errno));
+  if (S_ISDIR(st.st_mode)) return fail(InputFileError::Directory, "is a directory, not a file");
+  if (!S_ISREG(st.st_mode))
+    return fail(InputFileError::NotRegular, std::string("not a regular file (") + kindOf(st.st_mode) + ")");
+  const uint64_t size = uint64_t(st.st_size);
+  if (size > maxBytes)
+    return fail(InputFileError::TooLarge, "file is larger than " + describeByteCount(maxBytes));
+  // Read what fstat said and one byte more: a file that grew in between is refused rather than
+  // read without end (a file that shrank is read as it is now).
+  std::string data(size_t(size) + 1, '\0');
+  size_t done = 0;
+  while (done < data.size()) {
+    const ssize_t n = ::read(file.fd, data.data() + done, data.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return fail(InputFileError::Unreadable, "cannot read file: " + errnoText(errno));
+    if (n == 0) break;
+    done += size_t(n);
+  }
+  if (done > size) return fail(InputFileError::Changed, "the file grew while it was read");
+  data.resize(done);
+  out = std::move(data);
+  return {};
+}
+
+}  // namespace fenyx

@@ -1,0 +1,48 @@
+#include "path_policy.h"
+
+#include <filesystem>
+#include <system_error>
+
+namespace fenyx {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The path with every symlink of its existing part resolved, or empty when it cannot be resolved.
+fs::path resolved(const fs::path& p) {
+  std::error_code ec;
+  fs::path absolute = fs::absolute(p, ec);
+  if (ec) return {};
+  fs::path real = fs::weakly_canonical(absolute, ec);
+  return ec ? fs::path() : real;
+}
+
+// True when `path` is `root` or lies below it (both resolved, compared by components).
+bool inside(const fs::path& path, const fs::path& root) {
+  auto p = path.begin();
+  for (auto r = root.begin(); r != root.end(); ++r, ++p) {
+    if (r->empty()) continue;  // a trailing separator
+    if (p == path.end() || *p != *r) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string checkNamedPath(const std::string& path, const std::string& documentPath,
+                           const PathPolicy& policy) {
+  const fs::path target = resolved(path);
+  if (target.empty()) return {};
+  const fs::path documentDir = fs::path(documentPath).parent_path();
+  const fs::path root = resolved(documentDir.empty() ? fs::path(".") : documentDir);
+  if (!root.empty() && inside(target, root)) return {};
+  for (const std::string& dir : policy.allowedDirs) {
+    const fs::path allowed = resolved(dir);
+    if (!allowed.empty() && inside(target, allowed)) return {};
+  }
+  return "the path '" + path + "' is outside the document's folder" +
+         (root.empty() ? std::string() : " '" + root.string() + "'") +
+         " (symlinks resolved); name a file inside it, or allow another folder with --allow-path DIR";
+}
+
+}  // namespace fenyx

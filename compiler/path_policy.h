@@ -1,0 +1,26 @@
+// Where the files that a document names may lie. A scene names its material, mesh, textures and
+// post-process graph, a graph its texture defaults; such a document may come from anywhere, so by
+// default every path it names must stay inside the document's own folder tree, symlinks resolved
+// (no "../../etc/passwd", no absolute path elsewhere, no symlink out). `--allow-path DIR` (the CLI),
+// CompileOptions/LoadOptions::allowedPaths (include/fenyx/compiler.h) and fenyx_add_materials'
+// ALLOW_PATHS widen it by further folder trees.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace fenyx {
+
+struct PathPolicy {
+  std::vector<std::string> allowedDirs;  // folder trees allowed besides the document's own
+};
+
+// "" when `path` (as the document's reader resolved it: relative paths joined to the document's
+// folder) lies inside the folder of `documentPath` or of one of policy.allowedDirs, each resolved
+// with realpath (symlinks included; the part of `path` that does not exist yet is taken as
+// written). Otherwise a message for the diagnostic at the path's JSON pointer. A path that cannot
+// be resolved (a symlink loop, a folder that cannot be searched) passes here: opening it fails.
+std::string checkNamedPath(const std::string& path, const std::string& documentPath,
+                           const PathPolicy& policy);
+
+}  // namespace fenyx
