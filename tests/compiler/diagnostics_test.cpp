@@ -358,12 +358,12 @@ const std::vector<Case>& cases() {
        "light_sum\n"
        "bad.json: /nodes/sp: error: 'light_specular' is a per-light op: it can only be used inside a "
        "light_sum\n"},
-      // --- Numbers.
+      // --- Numbers (printed as written in the document).
       {"NumberTooLargeForFloat", graphWith(R"("c": {"op": "constant", "value": [1e39, 1, 1, 1]})", "c"),
-       "bad.json: /nodes/c/value/0: error: number 1e+39 is out of range for float\n"},
+       "bad.json: /nodes/c/value/0: error: number 1e39 is out of range for float\n"},
       {"NegativeNumberTooLargeForFloat",
        graphWith(R"("c": {"op": "add", "inputs": {"a": [1, 1, 1, 1], "b": -3.5e38}})", "c"),
-       "bad.json: /nodes/c/inputs/b: error: number -3.5e+38 is out of range for float\n"},
+       "bad.json: /nodes/c/inputs/b: error: number -3.5e38 is out of range for float\n"},
       {"NumberOverflowingDouble", graphWith(R"("c": {"op": "constant", "value": 1e400})", "c"),
        "bad.json: /nodes/c/value: error: invalid JSON at line 1, column 61: number overflow parsing "
        "'1e400'\n"},
@@ -371,7 +371,7 @@ const std::vector<Case>& cases() {
        graphWith(
            R"("p": {"op": "parameter", "type": "float", "default": 1e39}, "o": {"op": "combine", "inputs": {"x": "p", "y": [0, 0, 1]}})",
            "o"),
-       "bad.json: /nodes/p/default: error: number 1e+39 is out of range for float\n"},
+       "bad.json: /nodes/p/default: error: number 1e39 is out of range for float\n"},
       {"NumberAsStringInput",
        graphWith(R"("c": {"op": "add", "inputs": {"a": [1, 1, 1, 1], "b": "2"}})", "c"),
        "bad.json: /nodes/c/inputs/b: error: expected a number or a node reference, got the string '2' (write "
@@ -438,7 +438,7 @@ const std::vector<Case>& cases() {
            "o"),
        "bad.json: /nodes/a/op: error: unknown op 'blend'\n"
        "bad.json: /nodes/b/inputs/q: error: unknown input 'q' for op 'add' (inputs: a, b)\n"
-       "bad.json: /nodes/c/value: error: number 1e+39 is out of range for float\n"
+       "bad.json: /nodes/c/value: error: number 1e39 is out of range for float\n"
        "bad.json: /nodes/o/inputs/b: error: unknown node 'zz'\n"},
       {"SeveralTypeErrors",
        graphWith(
