@@ -18,10 +18,11 @@ struct CompileArgs {
   std::string cacheDir;  // empty: no compile cache
   std::string passes;    // comma-separated IR pass names; empty: the default pipeline
   bool dumpIr = false;
+  std::vector<std::string> allowPaths;  // --allow-path: folders documents may name files in
 };
 int runCompile(const CompileArgs& args);
 
-int runCheck(const std::vector<std::string>& graphs);
+int runCheck(const std::vector<std::string>& graphs, const std::vector<std::string>& allowPaths);
 
 struct RenderArgs {
   std::string scene;
@@ -30,6 +31,7 @@ struct RenderArgs {
   std::string lights = "static";
   bool validation = false;
   bool timings = false;
+  std::vector<std::string> allowPaths;  // --allow-path
 };
 int runRender(const RenderArgs& args);
 

@@ -101,10 +101,21 @@ int main(int argc, char** argv) {
                          "(unroll-lights, fold-constants, cse, dce; unroll-lights first with --scene)");
   compileCmd->add_flag("--dump-ir", compile.dumpIr,
                        "print each graph's IR to standard output, as built and after each pass");
+  const char* allowPathHelp =
+      "also allow files in this folder tree (repeatable): by default every path a document names (a "
+      "graph's texture defaults; a scene's material, mesh, textures and post) must stay inside that "
+      "document's own folder tree, symlinks resolved";
+  compileCmd->add_option("--allow-path", compile.allowPaths, allowPathHelp)
+      ->type_name("DIR")
+      ->allow_extra_args(false);
 
   std::vector<std::string> checkGraphs;
   CLI::App* checkCmd = app.add_subcommand("check", "validate graphs: print every diagnostic, write nothing");
   checkCmd->add_option("graphs", checkGraphs, "material graph files (JSON)")->required();
+  std::vector<std::string> checkAllowPaths;
+  checkCmd->add_option("--allow-path", checkAllowPaths, allowPathHelp)
+      ->type_name("DIR")
+      ->allow_extra_args(false);
 
   RenderArgs render;
   CLI::App* renderCmd = app.add_subcommand("render", "render a scene to a PNG");
@@ -119,6 +130,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"static", "dynamic"}));
   renderCmd->add_flag("--validation", render.validation, "enable the Vulkan validation layer when installed");
   renderCmd->add_flag("--timings", render.timings, "print instance, pipeline, frame and readback times");
+  renderCmd->add_option("--allow-path", render.allowPaths, allowPathHelp)
+      ->type_name("DIR")
+      ->allow_extra_args(false);
 
   try {
     app.parse(argc, argv);
@@ -141,7 +155,7 @@ int main(int argc, char** argv) {
       if (compile.cacheDir.empty()) reserveHeap();
       return runCompile(compile);
     }
-    if (*checkCmd) return runCheck(checkGraphs);
+    if (*checkCmd) return runCheck(checkGraphs, checkAllowPaths);
     if (*renderCmd) return runRender(render);
   } catch (const std::bad_alloc&) {
     std::fputs("fenyx: error: out of memory\n", stderr);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <new>
 
+#include "base/diagnostics.h"
 #include "commands.h"
 #include "image/png.h"
 #include "render/render.h"
@@ -56,6 +57,7 @@ int renderAndWrite(const RenderArgs& args) {
                                     : RenderPath::Glsl;
   options.staticLights = args.lights != "dynamic";
   options.validation = args.validation;
+  options.paths.allowedDirs = args.allowPaths;
   Renderer renderer;
   RenderResult r = renderer.render(args.scene, options);
   std::fputs(r.diags.format().c_str(), stderr);
@@ -73,7 +75,8 @@ int renderAndWrite(const RenderArgs& args) {
   }
   std::string error;
   if (!writePng(output, *r.image, error)) {
-    std::fprintf(stderr, "%s: error: %s\n", output.c_str(), error.c_str());
+    std::fprintf(stderr, "%s: error: %s\n", escapeDiagnosticText(output).c_str(),
+                 escapeDiagnosticText(error).c_str());
     return kExitInput;
   }
   if (args.timings)

@@ -23,6 +23,7 @@ struct CompileOptions {
   // list must suit the lights (passes::checkPassList).
   std::optional<std::vector<std::string>> passes;
   bool dumpIr = false;  // CompileResult::irDump: the IR as built and after each pass
+  PathPolicy paths;     // compileFile: where the graph's texture defaults may lie (path_policy.h)
 };
 
 // A loaded, typed material and its unoptimized IR (the CPU reference interprets that one).
@@ -39,7 +40,10 @@ TessellationConfig tessellationOf(const GraphDoc& graph);
 // A loaded, typed graph with its IR built (and its displacement's).
 Material makeMaterial(GraphDoc graph, GraphTyping typing);
 
-std::optional<Material> loadMaterial(const std::string& path, DiagnosticList& diags);
+// `paths`: where the graph's texture defaults may lie besides its own folder (path_policy.h).
+// `namedByDocument`: another document (a scene) named the file, so no diagnostic quotes its bytes.
+std::optional<Material> loadMaterial(const std::string& path, DiagnosticList& diags,
+                                     const PathPolicy& paths = {}, bool namedByDocument = false);
 
 // One stage of one language of a compiled material.
 struct StageOutput {

@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "base/text.h"
+
 namespace fenyx {
 
 struct JsonValue {
@@ -27,9 +29,9 @@ struct JsonValue {
   Kind kind = Kind::Null;
   bool boolean = false;
   double number = 0.0;
-  bool isInteger = false;  // written without fraction or exponent, and representable exactly
-  std::string string;
-  std::vector<JsonValue> items;                            // Array
+  bool isInteger = false;        // written without fraction or exponent, and representable exactly
+  std::string string;            // String; for a Number, its text as written (for messages)
+  std::vector<JsonValue> items;  // Array
   std::vector<std::pair<std::string, JsonValue>> members;  // Object, in document order
 
   bool isObject() const { return kind == Kind::Object; }

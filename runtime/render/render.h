@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "base/diagnostics.h"
+#include "base/path_policy.h"
 #include "image/image.h"
 #include "vulkan/renderer.h"
 
@@ -19,6 +20,7 @@ struct RenderOptions {
   RenderPath via = RenderPath::Glsl;
   bool staticLights = true;  // shaders specialized to the scene's lights; false: the dynamic array
   bool validation = false;   // Vulkan validation layer, when installed
+  PathPolicy paths;          // folders the scene and its graphs may name files in besides their own
 };
 
 enum class RenderStatus { Ok = 0, InputError = 1, InternalError = 3 };

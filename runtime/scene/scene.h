@@ -12,6 +12,7 @@
 
 #include "base/diagnostics.h"
 #include "base/lights.h"
+#include "base/path_policy.h"
 #include "math/linalg.h"
 #include "scene/camera.h"
 #include "scene/mesh.h"
@@ -38,6 +39,9 @@ struct ParameterOverride {
 struct SceneLimits {
   uint32_t maxImageDimension = 16384;
   uint32_t maxLights = kMaxLights;
+  // Where the files the scene names (material, mesh, textures, post) may lie: inside the scene's
+  // folder tree, or one of these (base/path_policy.h; the CLI's --allow-path).
+  PathPolicy paths;
 };
 
 struct Scene {

@@ -21,6 +21,9 @@ add_executable(reliability_tests
   atomic_output_test.cpp
   budget_test.cpp
   cli_output_test.cpp
+  hostile_files_test.cpp
+  hostile_input_test.cpp
+  hostile_paths_test.cpp
   ${_fuzz_dir}/graph_target.cpp
   ${_fuzz_dir}/scene_target.cpp
   ${_fuzz_dir}/mesh_image_target.cpp

@@ -147,7 +147,9 @@ TEST(Round2Budgets, CpuRenderPeakMemoryPerPixel) {
             R"(, "camera": {"eye": [0, 0, 40], "perspective": {"fov_y_deg": 45}}, "lights": [{"type": "directional", "direction": [0, 0, -1]}]})");
     ChildOptions o;
     o.env = {{"FENYX_STATS", "1"}};
-    const ChildResult r = run({kFenyx, "render", scene, "--via", "cpu", "-o", (dir / "o.png").string()}, o);
+    const ChildResult r = run({kFenyx, "render", scene, "--via", "cpu", "-o", (dir / "o.png").string(),
+                               "--allow-path", kSeed.parent_path().string()},
+                              o);
     EXPECT_EQ(r.exitCode, 0) << size << ": " << r.err;
     EXPECT_GT(peakBytes(r), 0) << r.err;
     return peakBytes(r);

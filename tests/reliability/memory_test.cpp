@@ -69,8 +69,9 @@ TEST(Round2Memory, CpuRenderOutOfMemoryIsExit3) {
                        "camera": {"eye": [0, 0, 4], "perspective": {"fov_y_deg": 45}},
                        "lights": [{"type": "directional", "direction": [0, 0, -1]}]})");
   const fs::path png = dir / "big.png";
-  ChildResult r =
-      run({kFenyx, "render", scene, "--via", "cpu", "-o", png.string()}, capped(1500000ull * 1024));
+  ChildResult r = run({kFenyx, "render", scene, "--via", "cpu", "-o", png.string(), "--allow-path",
+                       kSeed.parent_path().string()},
+                      capped(1500000ull * 1024));
   EXPECT_EQ(r.signal, 0) << r.err;
   EXPECT_EQ(r.exitCode, 3) << r.err;
   ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
