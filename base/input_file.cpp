@@ -10,13 +10,6 @@
 namespace fenyx {
 namespace {
 
-// strerror's text, lower-cased so that it reads as part of a diagnostic message.
-std::string errnoText(int err) {
-  std::string s = std::strerror(err);
-  if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z') s[0] = char(s[0] - 'A' + 'a');
-  return s;
-}
-
 const char* kindOf(mode_t mode) {
   if (S_ISFIFO(mode)) return "a fifo";
   if (S_ISSOCK(mode)) return "a socket";
@@ -51,6 +44,13 @@ struct Fd {
 };
 
 }  // namespace
+
+// strerror's text, lower-cased so that it reads as part of a diagnostic message.
+std::string errnoText(int err) {
+  std::string s = std::strerror(err);
+  if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z') s[0] = char(s[0] - 'A' + 'a');
+  return s;
+}
 
 std::string describeByteCount(uint64_t bytes) {
   constexpr uint64_t kMiB = 1024 * 1024;

@@ -34,4 +34,7 @@ InputFileResult readInputFile(const std::string& path, uint64_t maxBytes, std::s
 // "16 MiB", "300 bytes": a size for messages.
 std::string describeByteCount(uint64_t bytes);
 
+// strerror's text, lower-cased so that it reads as part of a diagnostic message.
+std::string errnoText(int err);
+
 }  // namespace fenyx

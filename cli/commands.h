@@ -1,10 +1,12 @@
 // The fenyx subcommands. Each returns the process exit code of formats-v1 section 4.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "base/lights.h"
+#include "base/status.h"
 
 namespace fenyx::cli {
 
@@ -15,8 +17,8 @@ struct CompileArgs {
   unsigned maxLights = kDefaultMaxLights;
   unsigned jobs = 0;  // 0: one per hardware thread
   bool noOptimize = false;
-  std::string cacheDir;  // empty: no compile cache
-  std::string passes;    // comma-separated IR pass names; empty: the default pipeline
+  std::string cacheDir;               // empty: no compile cache
+  std::optional<std::string> passes;  // comma-separated IR pass names; none: the default pipeline
   bool dumpIr = false;
   std::vector<std::string> allowPaths;  // --allow-path: folders documents may name files in
 };
@@ -35,7 +37,8 @@ struct RenderArgs {
 };
 int runRender(const RenderArgs& args);
 
-// Exit codes.
-inline constexpr int kExitOk = 0, kExitInput = 1, kExitUsage = 2, kExitInternal = 3;
+// Exit codes: a Status's (base/status.h), and 2 for a bad command line.
+inline constexpr int kExitOk = exitCode(Status::Ok), kExitInput = exitCode(Status::InputError),
+                     kExitUsage = 2, kExitInternal = exitCode(Status::InternalError);
 
 }  // namespace fenyx::cli

@@ -76,9 +76,9 @@ void finish(const std::string& graph, CompileResult& r, Stages& s) {
       continue;
     }
     reportRejection(m, m.stages[k], s.results[k], graph, r.diags);
-    r.status = CompileStatus::InternalError;
+    r.status = Status::InternalError;
   }
-  if (r.status != CompileStatus::Ok) r.output.reset();
+  if (r.status != Status::Ok) r.output.reset();
 }
 
 // The helper process of StagePool (spirv.h) pays off only where a core is idle: its start and its
@@ -117,10 +117,6 @@ std::vector<OutputFile> changedOnly(std::vector<OutputFile> files) {
   return files;
 }
 
-int exitCodeOf(CompileStatus s) {
-  return s == CompileStatus::Ok ? kExitOk : s == CompileStatus::InputError ? kExitInput : kExitInternal;
-}
-
 // Sets options.passes from a comma-separated list; returns why the list cannot run, or "".
 std::string choosePasses(const std::string& list, CompileOptions& options) {
   std::vector<std::string> names;
@@ -153,8 +149,8 @@ int runCompile(const CompileArgs& args) {
     options.lights.dynamic = false;
     for (const Light& l : scene->lights) options.lights.staticTypes.push_back(lightTypeCode(l.type));
   }
-  if (!args.passes.empty()) {
-    if (const std::string why = choosePasses(args.passes, options); !why.empty()) {
+  if (args.passes) {  // given, even as "": an empty list names no pass and is refused
+    if (const std::string why = choosePasses(*args.passes, options); !why.empty()) {
       std::fprintf(stderr, "fenyx: --passes: %s\n", why.c_str());
       return kExitUsage;
     }
@@ -269,7 +265,7 @@ int runCompile(const CompileArgs& args) {
         }
         if (!retried) {
           reportOutOfMemory(args.graphs[i]);
-          r.status = CompileStatus::InternalError;
+          r.status = Status::InternalError;
           worst = std::max(worst, kExitInternal);
           continue;
         }
@@ -280,7 +276,7 @@ int runCompile(const CompileArgs& args) {
           r.diags.error(args.graphs[i], "/name",
                         "material name '" + r.output->name + "' is also produced by '" + it->second +
                             "' in the same output directory");
-          r.status = CompileStatus::InputError;
+          r.status = Status::InputError;
           r.output.reset();
         }
       }
@@ -294,14 +290,14 @@ int runCompile(const CompileArgs& args) {
           if (!files.empty() && !writeFilesAtomically(files, error)) {
             std::fprintf(stderr, "%s: error: %s\n", escapeDiagnosticText(args.graphs[i]).c_str(),
                          escapeDiagnosticText(error).c_str());
-            r.status = CompileStatus::InternalError;
+            r.status = Status::InternalError;
           }
         }
       } catch (const std::bad_alloc&) {  // writeFilesAtomically leaves nothing behind when it throws
         reportOutOfMemory(args.graphs[i]);
-        r.status = CompileStatus::InternalError;
+        r.status = Status::InternalError;
       }
-      worst = std::max(worst, exitCodeOf(r.status));
+      worst = std::max(worst, exitCode(r.status));
       r = CompileResult{};  // written: free it
     }
     stagesRequested = compiler.requested();

@@ -95,10 +95,11 @@ int main(int argc, char** argv) {
   compileCmd->add_option("--cache", compile.cacheDir,
                          "reuse SPIR-V from this content-addressed cache directory (created when missing); "
                          "outputs already on disk with the same bytes are left untouched");
-  compileCmd->add_flag("--no-optimize", compile.noOptimize, "skip the IR passes and spirv-opt");
+  compileCmd->add_flag("--no-optimize", compile.noOptimize,
+                       "skip the optimizing IR passes (fold-constants, cse) and spirv-opt");
   compileCmd->add_option("--passes", compile.passes,
                          "run these IR passes, comma-separated, instead of the default list "
-                         "(unroll-lights, fold-constants, cse, dce; unroll-lights first with --scene)");
+                         "(fold-constants,cse,fold-constants,dce; with --scene, unroll-lights first)");
   compileCmd->add_flag("--dump-ir", compile.dumpIr,
                        "print each graph's IR to standard output, as built and after each pass");
   const char* allowPathHelp =

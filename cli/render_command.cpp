@@ -64,7 +64,7 @@ int renderAndWrite(const RenderArgs& args) {
   if (!r.deviceError.empty()) std::fprintf(stderr, "fenyx: error: %s\n", r.deviceError.c_str());
   for (const std::string& m : renderer.validationMessages())
     std::fprintf(stderr, "fenyx: validation: %s\n", m.c_str());
-  if (r.status != RenderStatus::Ok) return int(r.status);
+  if (r.status != Status::Ok) return exitCode(r.status);
   std::string output = args.output;
   if (output.empty()) {
     std::string stem = std::filesystem::path(args.scene).filename().string();

@@ -13,7 +13,10 @@
 
 namespace fenyx::api {
 
-// The public header stands alone, so it spells the light types again: their codes must agree.
+// The public header stands alone, so it spells the light types and statuses again: they must agree.
+static_assert(int(Status::Ok) == int(::fenyx::Status::Ok) &&
+              int(Status::InputError) == int(::fenyx::Status::InputError) &&
+              int(Status::InternalError) == int(::fenyx::Status::InternalError));
 static_assert(int(LightType::Directional) == lightTypeCode(::fenyx::LightType::Directional) &&
               int(LightType::Point) == lightTypeCode(::fenyx::LightType::Point) &&
               int(LightType::Spot) == lightTypeCode(::fenyx::LightType::Spot));
@@ -293,9 +296,9 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
   internal.spirv = options.spirv && both;
   ::fenyx::CompileResult compiled = ::fenyx::compileMaterial(material, internal);
   result.diagnostics = convert(compiled.diags);
-  if (compiled.status != ::fenyx::CompileStatus::Ok || !compiled.output) {
+  if (compiled.status != ::fenyx::Status::Ok || !compiled.output) {
     result.status =
-        compiled.status == ::fenyx::CompileStatus::InputError ? Status::InputError : Status::InternalError;
+        compiled.status == ::fenyx::Status::InputError ? Status::InputError : Status::InternalError;
     if (result.diagnostics.empty()) result.diagnostics.push_back(internalError(file, "compilation failed"));
     return result;
   }

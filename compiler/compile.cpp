@@ -161,7 +161,7 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
   CompileResult result;
   if (const std::optional<std::string> over = budgets::unrolledOverBudget(material.module, options.lights)) {
     result.diags.error(material.graph.file, "", *over);  // checked before anything is unrolled
-    result.status = CompileStatus::InputError;
+    result.status = Status::InputError;
     return result;
   }
   CompiledMaterial out;
@@ -174,7 +174,7 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
       options.passes ? *options.passes : passes::defaultPassNames(pipeline);
   if (const std::string why = passes::checkPassList(passNames, pipeline); !why.empty()) {
     result.diags.error(material.graph.file, "", why);
-    result.status = CompileStatus::InputError;
+    result.status = Status::InputError;
     return result;
   }
   // Each module's IR as built and after each pass, headed by what it is, as SPIRV-Tools' --print-all.
@@ -207,7 +207,7 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
     }
   if (options.spirv &&
       !compileStagesToSpirv(out, std::nullopt, options.optimize, material.graph.file, result.diags)) {
-    result.status = CompileStatus::InternalError;
+    result.status = Status::InternalError;
     return result;
   }
   result.output = std::move(out);
@@ -218,7 +218,7 @@ CompileResult compileFile(const std::string& path, const CompileOptions& options
   CompileResult result;
   std::optional<Material> material = loadMaterial(path, result.diags, options.paths);
   if (!material) {
-    result.status = CompileStatus::InputError;
+    result.status = Status::InputError;
     return result;
   }
   CompileResult compiled = compileMaterial(*material, options);

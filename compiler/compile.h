@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "base/diagnostics.h"
+#include "base/status.h"
 #include "graph_document.h"
 #include "ir.h"
 #include "layout.h"
@@ -82,10 +83,8 @@ void reportRejection(const CompiledMaterial& m, const StageOutput& stage, const 
 bool compileStagesToSpirv(CompiledMaterial& m, std::optional<Language> language, bool optimize,
                           const std::string& file, DiagnosticList& diags);
 
-enum class CompileStatus { Ok = 0, InputError = 1, InternalError = 3 };
-
 struct CompileResult {
-  CompileStatus status = CompileStatus::Ok;
+  Status status = Status::Ok;
   DiagnosticList diags;
   std::optional<CompiledMaterial> output;
   std::string irDump;  // with CompileOptions::dumpIr

@@ -608,11 +608,13 @@ TessellationDoc readTessellation(const JsonValue& t, const std::string& path, Di
   auto number = [&](const JsonValue& parent, const char* key, const std::string& pointer, double lo,
                     double hi, const char* range, double& value) {
     const JsonValue* v = parent.find(key);
-    if (!v) return;
-    if (!v->isNumber() || !(v->number >= lo && v->number <= hi))
+    if (!v) return true;  // the default stands
+    if (!v->isNumber() || !(v->number >= lo && v->number <= hi)) {
       diags.error(path, jsonPointerAppend(pointer, key), std::string("expected a number ") + range);
-    else
-      value = v->number;
+      return false;
+    }
+    value = v->number;
+    return true;
   };
   if (!t.isObject()) {
     diags.error(path, "/tessellation", "expected an object ({\"factor\": N} or {\"lod\": {...}})");
@@ -640,12 +642,16 @@ TessellationDoc readTessellation(const JsonValue& t, const std::string& path, Di
         diags.error(path, jsonPointerAppend("/tessellation/lod", key),
                     "unknown field '" + key + "' (fields: near, far, max, min)");
     }
-    number(*lod, "near", "/tessellation/lod", 0, 1e30, "of at least 0", out.near);
-    number(*lod, "far", "/tessellation/lod", 0, 1e30, "of at least 0", out.far);
-    number(*lod, "max", "/tessellation/lod", 1, 64, "from 1 to 64", out.maxFactor);
-    number(*lod, "min", "/tessellation/lod", 1, 64, "from 1 to 64", out.minFactor);
-    if (!(out.near < out.far)) diags.error(path, "/tessellation/lod", "near must be less than far");
-    if (out.minFactor > out.maxFactor) diags.error(path, "/tessellation/lod", "min must not exceed max");
+    // The relations are checked only between values that were read: a value out of its range has
+    // its own error, and comparing the default in its place would report a second, false one.
+    const bool distances = number(*lod, "near", "/tessellation/lod", 0, 1e30, "from 0 to 1e30", out.near) &
+                           number(*lod, "far", "/tessellation/lod", 0, 1e30, "from 0 to 1e30", out.far);
+    const bool factors = number(*lod, "max", "/tessellation/lod", 1, 64, "from 1 to 64", out.maxFactor) &
+                         number(*lod, "min", "/tessellation/lod", 1, 64, "from 1 to 64", out.minFactor);
+    if (distances && !(out.near < out.far))
+      diags.error(path, "/tessellation/lod", "near must be less than far");
+    if (factors && out.minFactor > out.maxFactor)
+      diags.error(path, "/tessellation/lod", "min must not exceed max");
   }
   return out;
 }

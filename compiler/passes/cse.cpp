@@ -1,3 +1,5 @@
+#include <bit>
+#include <cstdint>
 #include <map>
 #include <tuple>
 
@@ -8,11 +10,15 @@ namespace fenyx::passes {
 
 namespace {
 
-using Key = std::tuple<ir::Op, Type, std::array<ir::ValueId, 4>, std::array<double, 4>, uint32_t, uint32_t>;
+using Key = std::tuple<ir::Op, Type, std::array<ir::ValueId, 4>, std::array<uint64_t, 4>, uint32_t, uint32_t>;
 
+// Constants are the same value only when their bits are: 0 and -0 compare equal but differ under
+// division (1 / -0 is -inf), and a NaN equals nothing, not even itself.
 Key keyOf(const ir::Inst& inst) {
-  std::array<double, 4> value = inst.op == ir::Op::Constant ? inst.value : std::array<double, 4>{};
-  return {inst.op, inst.type, inst.args, value, inst.index, inst.field};
+  std::array<uint64_t, 4> bits{};
+  if (inst.op == ir::Op::Constant)
+    for (size_t i = 0; i < bits.size(); ++i) bits[i] = std::bit_cast<uint64_t>(inst.value[i]);
+  return {inst.op, inst.type, inst.args, bits, inst.index, inst.field};
 }
 
 }  // namespace

@@ -97,7 +97,7 @@ std::string runGraphMode(const uint8_t* data, size_t size, int mode) {
   }
   CompileResult result = compileMaterial(material, options);
   if (std::string bad = checkDiagnostics(result.diags); !bad.empty()) return bad;
-  if (result.status != CompileStatus::Ok || !result.output)
+  if (result.status != Status::Ok || !result.output)
     return "compileMaterial failed on an accepted graph:\n" + result.diags.format();
   const CompiledMaterial& out = *result.output;
   // Every stage the layout lists (vertex and fragment, or a post-process's compute stage, plus

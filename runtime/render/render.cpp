@@ -43,7 +43,7 @@ bool Renderer::validationEnabled() const {
 
 RenderResult Renderer::render(const std::string& scenePath, const RenderOptions& options) {
   RenderResult result;
-  auto fail = [&](RenderStatus s) {
+  auto fail = [&](Status s) {
     result.status = s;
     return std::move(result);
   };
@@ -51,27 +51,27 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   uint32_t maxDimension = kCpuMaxImageDimension;
   if (options.via != RenderPath::Cpu) {
     ctx = context(options.validation, result.deviceError);
-    if (!ctx) return fail(RenderStatus::InternalError);
+    if (!ctx) return fail(Status::InternalError);
     maxDimension = ctx->maxImageDimension2D();
   }
   SceneLimits limits;
   limits.maxImageDimension = maxDimension;
   limits.paths = options.paths;
   std::optional<Scene> scene = loadScene(scenePath, result.diags, limits);
-  if (!scene) return fail(RenderStatus::InputError);
+  if (!scene) return fail(Status::InputError);
   DiagnosticList materialDiags;
   std::optional<Material> material =
       loadMaterial(scene->materialPath, materialDiags, options.paths, /*namedByDocument=*/true);
   result.diags.append(materialDiags);
   if (!material) {
     result.diags.error(scenePath, "/material", "the material '" + scene->materialPath + "' has errors");
-    return fail(RenderStatus::InputError);
+    return fail(Status::InputError);
   }
   if (material->module.postProcess) {
     result.diags.error(
         scenePath, "/material",
         "'" + scene->materialPath + "' is a post-process graph; name it as \"post\", not as the material");
-    return fail(RenderStatus::InputError);
+    return fail(Status::InputError);
   }
   // A sprite material draws a points mesh, and a points mesh needs one.
   const bool sprites = material->graph.spriteSize.has_value();
@@ -82,13 +82,13 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
                       "' draws sprites (\"sprites\"): the mesh must be {\"points\": [...]}"
                 : "a points mesh is drawn by a sprite material (\"sprites\": {\"size\": S}), and '" +
                       scene->materialPath + "' is not one");
-    return fail(RenderStatus::InputError);
+    return fail(Status::InputError);
   }
   // Tessellation multiplies the mesh: refused before either path starts on it.
   if (const std::optional<std::string> over = budgets::tessellationOverBudget(
           tessellationOf(material->graph), scene->mesh.points ? 0 : scene->mesh.indices.size() / 3)) {
     result.diags.error(scenePath, "/mesh", *over);
-    return fail(RenderStatus::InputError);
+    return fail(Status::InputError);
   }
   std::optional<Material> post;
   if (!scene->postPath.empty()) {
@@ -97,17 +97,17 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
     result.diags.append(postDiags);
     if (!post) {
       result.diags.error(scenePath, "/post", "the post-process graph '" + scene->postPath + "' has errors");
-      return fail(RenderStatus::InputError);
+      return fail(Status::InputError);
     }
     if (!post->module.postProcess) {
       result.diags.error(
           scenePath, "/post",
           "'" + scene->postPath + "' is a material, not a post-process graph (\"kind\": \"post_process\")");
-      return fail(RenderStatus::InputError);
+      return fail(Status::InputError);
     }
   }
   std::optional<MaterialInputs> inputs = resolveMaterialInputs(*material, *scene, maxDimension, result.diags);
-  if (!inputs) return fail(RenderStatus::InputError);
+  if (!inputs) return fail(Status::InputError);
 
   if (options.via == RenderPath::Cpu) {
     // The CPU reference evaluates each light_sum block once per light of the scene: per pixel, the
@@ -117,7 +117,7 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
     lights.staticTypes.assign(scene->lights.size(), 0);
     if (const std::optional<std::string> over = budgets::unrolledOverBudget(material->module, lights)) {
       result.diags.error(material->graph.file, "", *over);
-      return fail(RenderStatus::InputError);
+      return fail(Status::InputError);
     }
     result.image = reference::renderCpu(*scene, *material, *inputs, &result.coverage);
     if (post) result.image = reference::postProcessCpu(*result.image, *post, defaultInputs(*post).numbers);
@@ -133,8 +133,7 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   CompileResult compiled = compileMaterial(*material, compile);
   result.diags.append(compiled.diags);
   if (!compiled.output)  // a budget refused it (input), or a compiler bug
-    return fail(compiled.status == CompileStatus::InputError ? RenderStatus::InputError
-                                                             : RenderStatus::InternalError);
+    return fail(compiled.status == Status::InputError ? Status::InputError : Status::InternalError);
   const CompiledMaterial& out = *compiled.output;
   const nlohmann::ordered_json layout = nlohmann::ordered_json::parse(out.layoutJson);
   vk::DrawRequest request;
@@ -161,7 +160,7 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   if (post) {
     postCompiled = compileMaterial(*post, CompileOptions{});
     result.diags.append(postCompiled->diags);
-    if (!postCompiled->output) return fail(RenderStatus::InternalError);
+    if (!postCompiled->output) return fail(Status::InternalError);
     const CompiledMaterial& p = *postCompiled->output;
     postLayout = nlohmann::ordered_json::parse(p.layoutJson);
     postRequest.computeSpirv = &p.spirv(Stage::Compute, language);
@@ -170,8 +169,7 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
     request.post = &postRequest;
   }
   Image image;
-  if (!ctx->draw(request, &image, &result.deviceError, &result.timings))
-    return fail(RenderStatus::InternalError);
+  if (!ctx->draw(request, &image, &result.deviceError, &result.timings)) return fail(Status::InternalError);
   result.image = std::move(image);
   return result;
 }

@@ -9,6 +9,7 @@
 
 #include "base/diagnostics.h"
 #include "base/path_policy.h"
+#include "base/status.h"
 #include "image/image.h"
 #include "vulkan/renderer.h"
 
@@ -23,10 +24,8 @@ struct RenderOptions {
   PathPolicy paths;          // folders the scene and its graphs may name files in besides their own
 };
 
-enum class RenderStatus { Ok = 0, InputError = 1, InternalError = 3 };
-
 struct RenderResult {
-  RenderStatus status = RenderStatus::Ok;
+  Status status = Status::Ok;
   DiagnosticList diags;     // input errors (and compiler bugs, as internal errors)
   std::string deviceError;  // one line, for device failures
   std::optional<Image> image;

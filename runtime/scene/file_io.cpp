@@ -15,13 +15,6 @@
 namespace fenyx {
 namespace {
 
-// strerror's text, lower-cased so that it reads as part of a diagnostic message.
-std::string errnoText(int err) {
-  std::string s = std::strerror(err);
-  if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z') s[0] = char(s[0] - 'A' + 'a');
-  return s;
-}
-
 bool writeAll(int fd, const void* data, size_t size, int& err) {
   const char* p = static_cast<const char*>(data);
   while (size > 0) {

@@ -259,7 +259,7 @@ void compileThroughBothPaths(const std::string& text, const std::string& file, C
     CompileOptions options;
     options.lights = lights;
     CompileResult r = compileFile((dir / file).string(), options);
-    ASSERT_EQ(r.status, CompileStatus::Ok) << r.diags.format();
+    ASSERT_EQ(r.status, Status::Ok) << r.diags.format();
     ASSERT_TRUE(r.output);
     EXPECT_FALSE(r.output->spirv(Stage::Fragment, Language::Glsl).empty());
     EXPECT_FALSE(r.output->spirv(Stage::Fragment, Language::Hlsl).empty());

@@ -628,7 +628,7 @@ TEST(DiagnosticsFiles, TypeErrorThroughLoadMaterial) {
       path + ": /nodes/surface/inputs/diffuseColor: error: expected float4, got float3 from node 'n'\n");
   // compileFile reports the same, as an input error.
   const CompileResult r = compileFile(path, {});
-  EXPECT_EQ(r.status, CompileStatus::InputError);
+  EXPECT_EQ(r.status, Status::InputError);
   EXPECT_FALSE(r.output);
   EXPECT_EQ(r.diags.format(), diags.format());
 }

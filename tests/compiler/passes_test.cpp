@@ -109,6 +109,19 @@ output %2
 )");
 }
 
+TEST(Cse, ConstantsAreTheSameOnlyWhenTheirBitsAre) {
+  // 1 / 0 is +inf and 1 / -0 is -inf: merging the zeros would change the result.
+  const std::string text = R"(%0: float = constant [0]
+%1: float = constant [-0]
+%2: float = constant [1]
+%3: float = divide %2, %0
+%4: float = divide %2, %1
+%5: float = subtract %3, %4
+output %5
+)";
+  EXPECT_EQ(run(text, {"cse"}), text);
+}
+
 TEST(Dce, KeepsOnlyWhatTheOutputNeeds) {
   EXPECT_EQ(run(R"(%0: float3 = world_position
 %1: float3 = normalize %0
@@ -194,6 +207,7 @@ TEST(PassesCli, AChosenListCompilesAndABadOneIsAUsageError) {
   TempDir empty;
   for (const std::vector<std::string>& extra :
        {std::vector<std::string>{"--passes", "fold-constants,bogus"},
+        {"--passes", ""},
         {"--passes", "unroll-lights"},
         {"--passes", "dce", "--scene", (graphsDir() / "seed_spot.scene.json").string()}}) {
     std::vector<std::string> args{"compile", graph, "-o", empty.path().string()};

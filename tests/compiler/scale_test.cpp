@@ -74,7 +74,7 @@ CompiledMaterial compileText(const std::string& text, const std::string& file, b
   CompileOptions options;
   options.optimize = optimize;
   CompileResult r = compileFile((dir / file).string(), options);
-  EXPECT_EQ(r.status, CompileStatus::Ok) << r.diags.format().substr(0, 2000);
+  EXPECT_EQ(r.status, Status::Ok) << r.diags.format().substr(0, 2000);
   if (!r.output) throw std::runtime_error("no output");
   EXPECT_FALSE(r.output->spirv(Stage::Fragment, Language::Glsl).empty());
   EXPECT_FALSE(r.output->spirv(Stage::Fragment, Language::Hlsl).empty());

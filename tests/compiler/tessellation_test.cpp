@@ -76,6 +76,9 @@ TEST(Tessellation, Diagnostics) {
             "g.json: /tessellation/factor: error: expected a number from 1 to 64\n");
   EXPECT_EQ(errorsOf(displaced("", "d", R"({"lod": {"near": 5, "far": 2}})")),
             "g.json: /tessellation/lod: error: near must be less than far\n");
+  // A distance out of its range is its own error, with the range; near and far are not compared.
+  EXPECT_EQ(errorsOf(displaced("", "d", R"({"lod": {"near": 1e20, "far": 1e31}})")),
+            "g.json: /tessellation/lod/far: error: expected a number from 0 to 1e30\n");
   EXPECT_EQ(errorsOf(displaced("", "nowhere", R"({"factor": 4})")).find("/displacement: error: "),
             8u);  // "g.json: " first
   // Per-light and geometry-stage values cannot feed it.

@@ -46,3 +46,12 @@ gtest_discover_tests(reliability_tests
   DISCOVERY_MODE PRE_TEST
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 120 LABELS reliability ENVIRONMENT "${reliability_test_env}")
+# The resource-exhaustion fuzzer's smoke run (fuzz/exhaustion.py, docs/reliability.md section 1):
+# 12 inputs under RLIMIT_AS caps; skipped (77) in a sanitizer build, where RLIMIT_AS does not work.
+# Caps of 300 and 600 MB only: below 150 MB, compiles with many threads can still deadlock or abort
+# inside glslang (the open findings of campaign E2, docs/reliability.md section 1), which this run must not
+# hit by chance.
+add_test(NAME exhaustion_smoke
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/fuzz/exhaustion.py --fenyx $<TARGET_FILE:fenyx> --max-inputs 12 --seed 1
+          --seconds 40 --caps 300,600 --skip-if-asan $<BOOL:${FENYX_SANITIZE}>)
+set_tests_properties(exhaustion_smoke PROPERTIES LABELS reliability TIMEOUT 120 SKIP_RETURN_CODE 77)

@@ -16,12 +16,6 @@
 namespace fenyx::reliability {
 namespace {
 
-bool hasError(const DiagnosticList& d, const std::string& pointer, const std::string& text) {
-  for (const Diagnostic& x : d.all())
-    if (x.pointer == pointer && x.message.find(text) != std::string::npos) return true;
-  return false;
-}
-
 // loadObj on `text`; returns the error ("" when it loaded).
 std::string objError(const std::string& text, Mesh* out = nullptr) {
   TempDir dir;

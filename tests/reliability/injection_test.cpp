@@ -39,7 +39,7 @@ CompileResult compileText(const std::string& text, const std::string& path,
   std::optional<GraphTyping> t;
   if (g) t = typeCheck(*g, r.diags);
   if (!t) {
-    r.status = CompileStatus::InputError;
+    r.status = Status::InputError;
     return r;
   }
   Material m = makeMaterial(std::move(*g), std::move(*t));

@@ -19,12 +19,6 @@
 namespace fenyx::reliability {
 namespace {
 
-bool hasError(const DiagnosticList& d, const std::string& pointer, const std::string& text) {
-  for (const Diagnostic& x : d.all())
-    if (x.pointer == pointer && x.message.find(text) != std::string::npos) return true;
-  return false;
-}
-
 std::string nodes(size_t count, const std::string& op = "texcoord") {
   std::string s;
   s.reserve(count * 32);

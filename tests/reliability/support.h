@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "base/diagnostics.h"
 #include "test_common.h"
 
 namespace fenyx::reliability {
@@ -43,5 +44,12 @@ std::vector<std::string> writeGraphCopies(const fs::path& dir, int copies);
 bool builtWithSanitizer();
 // True when running as root, for whom permission bits do not stop writes or reads.
 bool runningAsRoot();
+
+// Whether d has an error at `pointer` whose message contains `text`.
+inline bool hasError(const DiagnosticList& d, const std::string& pointer, const std::string& text) {
+  for (const Diagnostic& x : d.all())
+    if (x.pointer == pointer && x.message.find(text) != std::string::npos) return true;
+  return false;
+}
 
 }  // namespace fenyx::reliability

@@ -146,7 +146,7 @@ TEST_P(BadSceneTest, InputErrorWithPointerAndNoImage) {
   for (const PathCase& path : allPaths()) {
     SCOPED_TRACE(path.name);
     const RenderResult r = renderer().render(scene, path.options);
-    EXPECT_EQ(r.status, RenderStatus::InputError) << r.diags.format() << r.deviceError;
+    EXPECT_EQ(r.status, Status::InputError) << r.diags.format() << r.deviceError;
     EXPECT_FALSE(r.image.has_value());
     EXPECT_TRUE(r.deviceError.empty()) << r.deviceError;
     bool found = false;

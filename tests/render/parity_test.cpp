@@ -76,7 +76,7 @@ TEST_P(ParityTest, AllPathsAgreeWithGlsl) {
     RenderResult r = renderer().render(scene, p.options);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    ASSERT_EQ(r.status, RenderStatus::Ok) << p.name << ": " << r.diags.format() << r.deviceError;
+    ASSERT_EQ(r.status, Status::Ok) << p.name << ": " << r.diags.format() << r.deviceError;
     ASSERT_TRUE(r.image.has_value()) << p.name;
     std::printf("[render time] %-16s %-13s %7.1f ms wall (pipeline %.1f, frame %.1f, readback %.1f ms)\n",
                 stem.c_str(), p.name, ms, r.timings.pipelineMs, r.timings.frameMs, r.timings.readbackMs);

@@ -92,11 +92,11 @@ TEST_F(PostProcessTest, KindsMustMatchWhereTheSceneNamesThem) {
   const std::string wrongMaterial = dir.write("scene2.json", scene);
   for (const PathCase& p : allPaths()) {
     RenderResult r = renderer().render(wrongPost, p.options);
-    EXPECT_EQ(r.status, RenderStatus::InputError) << p.name;
+    EXPECT_EQ(r.status, Status::InputError) << p.name;
     EXPECT_NE(r.diags.format().find("scene.json: /post: error: '"), std::string::npos) << r.diags.format();
     EXPECT_NE(r.diags.format().find("is a material, not a post-process graph"), std::string::npos);
     r = renderer().render(wrongMaterial, p.options);
-    EXPECT_EQ(r.status, RenderStatus::InputError) << p.name;
+    EXPECT_EQ(r.status, Status::InputError) << p.name;
     EXPECT_NE(r.diags.format().find("scene2.json: /material: error: '"), std::string::npos)
         << r.diags.format();
     EXPECT_NE(r.diags.format().find("is a post-process graph"), std::string::npos);

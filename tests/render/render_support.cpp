@@ -128,7 +128,7 @@ void RenderFixture::TearDown() {
 RenderResult RenderFixture::renderOk(const std::string& scenePath, const PathCase& path, uint32_t width,
                                      uint32_t height) {
   RenderResult r = renderer().render(scenePath, path.options);
-  EXPECT_EQ(r.status, RenderStatus::Ok) << path.name << ": " << r.diags.format() << r.deviceError;
+  EXPECT_EQ(r.status, Status::Ok) << path.name << ": " << r.diags.format() << r.deviceError;
   if (!r.image) {
     ADD_FAILURE() << path.name << ": no image";
     r.image = Image{};

@@ -63,7 +63,7 @@ TEST_F(SpriteTest, MeshAndMaterialMustAgree) {
   PlaneScene s;
   const std::string plane = dir.write("scene.json", planeSceneJson(s));
   RenderResult r = renderer().render(plane, allPaths()[0].options);
-  EXPECT_EQ(r.status, RenderStatus::InputError);
+  EXPECT_EQ(r.status, Status::InputError);
   EXPECT_NE(r.diags.format().find("scene.json: /mesh: error: the material '"), std::string::npos)
       << r.diags.format();
   dir.write("material.json",
@@ -72,7 +72,7 @@ TEST_F(SpriteTest, MeshAndMaterialMustAgree) {
   scene["mesh"] = Json{{"points", {{0, 0, 0}}}};
   const std::string points = dir.write("points.json", scene);
   r = renderer().render(points, allPaths()[0].options);
-  EXPECT_EQ(r.status, RenderStatus::InputError);
+  EXPECT_EQ(r.status, Status::InputError);
   EXPECT_NE(r.diags.format().find("points.json: /mesh: error: a points mesh is drawn by a sprite material"),
             std::string::npos)
       << r.diags.format();
