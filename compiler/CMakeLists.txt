@@ -12,11 +12,19 @@ add_library(fenyx_compiler STATIC
   json_dom.cpp
   layout.cpp
   node_library.cpp
-  printer.cpp
   spirv.cpp
-  syntax.cpp
   type_check.cpp
   types.cpp
+  backend/compute_stage.cpp
+  backend/dialect.cpp
+  backend/expression_printer.cpp
+  backend/fragment_stage.cpp
+  backend/geometry_stage.cpp
+  backend/glsl_dialect.cpp
+  backend/hlsl_dialect.cpp
+  backend/tess_control_stage.cpp
+  backend/tess_evaluation_stage.cpp
+  backend/vertex_stage.cpp
   passes/cse.cpp
   passes/dce.cpp
   passes/fold_constants.cpp

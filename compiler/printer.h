@@ -1,7 +1,9 @@
-// The GLSL 450 (Vulkan) and HLSL (shader model 5 style) printers: one statement walk over the IR,
-// with a Syntax table per language for spellings. Output is deterministic and independent of node
-// ids: temporaries are numbered in statement order and named after the op or stdlib node; comments
-// name the user node by its position in the document.
+// The GLSL 450 (Vulkan) and HLSL (shader model 5 style) printers, one function per stage. They live
+// in backend/: one statement walk over the IR (expression_printer), one template per stage
+// (*_stage.cpp) and a dialect per language (glsl_dialect, hlsl_dialect) with every spelling and
+// declaration form. Output is deterministic and independent of node ids: temporaries are numbered
+// in statement order and named after the op or stdlib node; comments name the user node by its
+// position in the document.
 #pragma once
 
 #include <string>

@@ -1,0 +1,120 @@
+// What GLSL 450 and HLSL spell differently, behind one interface (MaterialX's Syntax classes, Tint's
+// per-backend printers): type names, literals and builtins, resource and varying declarations,
+// entry point signatures. The stage templates and the expression printer ask the dialect and never
+// branch on the language. Where the languages differ in structure, not just in spelling (HLSL
+// passes varyings in structs and returns them, GLSL declares globals and writes builtins), the
+// method names the job and each dialect writes its own lines.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "layout.h"
+#include "op_table.h"
+#include "printer.h"
+#include "types.h"
+#include "varyings.h"
+#include "writer.h"
+
+namespace fenyx {
+
+// The entry points whose signatures differ between the languages.
+enum class EntryPoint { Vertex, Fragment, Geometry, Sprite, TessEvaluation, Compute };
+
+class Dialect {
+ public:
+  virtual ~Dialect() = default;
+  static const Dialect& of(Language language);
+
+  // --- Spellings ---
+  virtual std::string vector(int components) const = 0;  // vec3, float3
+  virtual std::string intVector2() const = 0;            // ivec2, int2
+  virtual std::string intVector2Zero() const = 0;
+  std::string typeName(Type t) const;
+  // A vector constant; `same`: all its components are the same value (GLSL has a short form).
+  virtual std::string vectorConstant(Type t, const std::vector<std::string>& components, bool same) const = 0;
+  std::string zero(Type t) const;
+  // A float from its IEEE bits (`bits` is a uint literal): there is no infinity or NaN literal.
+  virtual std::string floatFromBits(const std::string& bits) const = 0;
+  // `{a, b, c}` as an initializer of an array of `element`.
+  virtual std::string arrayOf(const std::string& element, const std::vector<std::string>& items) const = 0;
+  virtual const ir::Spelling& spelling(const ir::OpInfo& info) const = 0;
+  virtual std::string splat(Type t, const std::string& x) const = 0;
+  virtual std::string saturate(const std::string& x) const = 0;
+  virtual std::string lerp() const = 0;  // the function's name
+  virtual std::string normalize(const std::string& x, int components) const = 0;
+  virtual std::string reflect(const std::string& i, const std::string& n, int components) const = 0;
+  // matrix * vector; `primary`: the result is followed by a swizzle, so it needs to be one term.
+  virtual std::string transform(const std::string& matrix, const std::string& vector, bool primary) const = 0;
+  virtual std::string sample(const std::string& texture, const std::string& sampler,
+                             const std::string& uv) const = 0;
+  // Outside the fragment stage there are no derivatives: mip level 0.
+  virtual std::string sampleLevelZero(const std::string& texture, const std::string& sampler,
+                                      const std::string& uv) const = 0;
+  virtual std::string imageLoad(const std::string& image, const std::string& at) const = 0;
+  virtual std::string imageStore(const std::string& image, const std::string& at,
+                                 const std::string& value) const = 0;  // a statement
+  // `for` over i = 0 .. count - 1, with the opening brace.
+  virtual std::string countedLoop(const char* i, int count) const = 0;
+
+  // --- Inputs and outputs of a stage ---
+  virtual std::string vertexAttribute(const std::string& name) const = 0;  // "position"
+  virtual std::string varyingIn(int varying) const = 0;                    // interpolated
+  virtual std::string varyingOut(int varying) const = 0;
+  // A varying of vertex `index` of the input primitive (geometry) or patch (tessellation).
+  virtual std::string primitiveInput(int varying, const std::string& index) const = 0;
+  virtual std::string patchInput(int varying, const std::string& index) const = 0;
+  virtual std::string clipPositionIn(const std::string& index) const = 0;
+  virtual std::string clipPositionOut() const = 0;
+  virtual std::string tessLevelOuter(int edge) const = 0;
+  virtual std::string tessLevelInner() const = 0;
+  virtual std::string tessLevelInnerIn() const = 0;  // the evaluation stage's view of it
+
+  // --- Declarations ---
+  // The comment at the top of every stage (and GLSL's #version).
+  void header(Writer& w, const std::string& material, const char* stage) const;
+  virtual void declareBlock(Writer& w, const UniformBlock& b) const = 0;
+  virtual void declareTexture(Writer& w, const TextureBinding& t) const = 0;
+  virtual void declareStorageImage(Writer& w, const StorageImage& s) const = 0;
+  // The per-vertex attributes of the mesh (position always).
+  virtual void declareVertexAttributes(Writer& w, bool normal, bool uv) const = 0;
+  // The varyings a stage reads (`arrayed`: one per vertex of its primitive) and writes; HLSL
+  // names a struct for each.
+  virtual void declareInputs(Writer& w, const char* structName, const VaryingMask& mask,
+                             bool arrayed) const = 0;
+  virtual void declareOutputs(Writer& w, const char* structName, const VaryingMask& mask) const = 0;
+  // The geometry stage's primitive types in and out.
+  virtual void declarePrimitives(Writer& w, const char* in, const char* out, int maxVertices) const = 0;
+  virtual void declareFragmentOutput(Writer& w) const = 0;
+  virtual void declareWorkgroupSize(Writer& w) const = 0;
+  // The hull's control points in and out, and the evaluation stage's patch, tessellation
+  // factors and outputs.
+  virtual void declareControlPointInterface(Writer& w, const VaryingMask& points) const = 0;
+  virtual void declareTessEvaluationInterface(Writer& w, const VaryingMask& points,
+                                              const VaryingMask& out) const = 0;
+
+  // --- Entry points ---
+  // The signature and its opening brace, indented into the body.
+  virtual void beginEntryPoint(Writer& w, EntryPoint e) const = 0;
+  // HLSL's output struct, declared in the body and returned at its end.
+  virtual void beginOutput(Writer& w, const char* structName) const = 0;
+  virtual void returnOutput(Writer& w) const = 0;
+  virtual std::string fragmentResult(const std::string& color) const = 0;  // a statement
+  virtual void emitVertex(Writer& w) const = 0;
+  virtual void endPrimitive(Writer& w) const = 0;
+  // The compute stage's `pixel` and the image's `size`, both integer vectors.
+  virtual void declarePixelAndSize(Writer& w, const std::string& image) const = 0;
+  // The barycentric coordinate the tessellator produced, as `b` (HLSL: a parameter already).
+  virtual void declareTessCoord(Writer& w) const = 0;
+  // The hull: control points passed through and the patch's factors, which `factors` writes
+  // with tessLevelOuter and tessLevelInner. Writes everything up to the closing brace.
+  virtual void tessControlEntryPoints(Writer& w, const VaryingMask& points,
+                                      const std::function<void(Writer&)>& factors) const = 0;
+
+ protected:
+  virtual const char* versionDirective() const = 0;  // empty: none
+  virtual const char* description() const = 0;
+};
+
+}  // namespace fenyx

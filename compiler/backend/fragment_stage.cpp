@@ -1,0 +1,31 @@
+// The fragment stage: the material's graph, shading one interpolated surface point.
+#include "dialect.h"
+#include "expression_printer.h"
+#include "printer.h"
+#include "varyings.h"
+
+namespace fenyx {
+
+PrintedSource printFragmentStage(const ir::Module& m, const Layout& layout, Language language) {
+  if (m.postProcess) return printComputeStage(m, layout, language);
+  const Dialect& d = Dialect::of(language);
+  Writer w;
+  d.header(w, layout.material, "Fragment");
+  for (const UniformBlock& b : layout.blocks)
+    if (b.fragment) {
+      d.declareBlock(w, b);
+      w.line();
+    }
+  for (const TextureBinding& t : layout.textures)
+    if (t.fragment) d.declareTexture(w, t);
+  if (!layout.textures.empty()) w.line();
+  d.declareInputs(w, "PixelInput", fragmentReads(layout), false);
+  d.declareFragmentOutput(w);
+  d.beginEntryPoint(w, EntryPoint::Fragment);
+  w.line(d.fragmentResult(printStatements(m, layout, d, w)));
+  w.dedent();
+  w.line("}");
+  return w.take();
+}
+
+}  // namespace fenyx

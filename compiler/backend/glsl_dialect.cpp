@@ -1,0 +1,215 @@
+// GLSL 450 for Vulkan: resources in descriptor sets by layout qualifiers, varyings and builtins
+// (gl_Position, gl_TessLevelOuter...) as globals, `void main()` for every stage.
+#include "dialect.h"
+
+namespace fenyx {
+
+namespace {
+
+std::string memberType(const std::string& t) {
+  if (t == "float2") return "vec2";
+  if (t == "float3") return "vec3";
+  if (t == "float4") return "vec4";
+  if (t == "float4x4") return "mat4";
+  return t;  // float, uint
+}
+
+// The per-vertex array a stage after the vertex stage reads: vWorldPosition -> inWorldPosition.
+std::string arrayedName(int varying) {
+  return "in" + std::string(kVaryings[varying].glslName).substr(1);
+}
+
+class GlslDialect final : public Dialect {
+ public:
+  std::string vector(int components) const override { return "vec" + std::to_string(components); }
+  std::string intVector2() const override { return "ivec2"; }
+  std::string intVector2Zero() const override { return "ivec2(0)"; }
+  std::string vectorConstant(Type t, const std::vector<std::string>& components, bool same) const override {
+    if (same) return typeName(t) + "(" + components[0] + ")";
+    std::string s = typeName(t) + "(";
+    for (size_t i = 0; i < components.size(); ++i) s += (i ? ", " : "") + components[i];
+    return s + ")";
+  }
+  std::string floatFromBits(const std::string& bits) const override {
+    return "uintBitsToFloat(" + bits + ")";
+  }
+  std::string arrayOf(const std::string& element, const std::vector<std::string>& items) const override {
+    std::string s = element + "[" + std::to_string(items.size()) + "](";
+    for (size_t i = 0; i < items.size(); ++i) s += (i ? ", " : "") + items[i];
+    return s + ")";
+  }
+  const ir::Spelling& spelling(const ir::OpInfo& info) const override { return info.glsl; }
+  std::string splat(Type t, const std::string& x) const override { return typeName(t) + "(" + x + ")"; }
+  std::string saturate(const std::string& x) const override { return "clamp(" + x + ", 0.0, 1.0)"; }
+  std::string lerp() const override { return "mix"; }
+  std::string normalize(const std::string& x, int) const override { return "normalize(" + x + ")"; }
+  std::string reflect(const std::string& i, const std::string& n, int) const override {
+    return "reflect(" + i + ", " + n + ")";
+  }
+  std::string transform(const std::string& matrix, const std::string& vector, bool primary) const override {
+    const std::string product = matrix + " * " + vector;
+    return primary ? "(" + product + ")" : product;
+  }
+  std::string sample(const std::string& texture, const std::string& sampler,
+                     const std::string& uv) const override {
+    return "texture(sampler2D(" + texture + ", " + sampler + "), " + uv + ")";
+  }
+  std::string sampleLevelZero(const std::string& texture, const std::string& sampler,
+                              const std::string& uv) const override {
+    return "textureLod(sampler2D(" + texture + ", " + sampler + "), " + uv + ", 0.0)";
+  }
+  std::string imageLoad(const std::string& image, const std::string& at) const override {
+    return "imageLoad(" + image + ", " + at + ")";
+  }
+  std::string imageStore(const std::string& image, const std::string& at,
+                         const std::string& value) const override {
+    return "imageStore(" + image + ", " + at + ", " + value + ");";
+  }
+  std::string countedLoop(const char* i, int count) const override {
+    const std::string n = std::to_string(count);
+    return std::string("for (int ") + i + " = 0; " + i + " < " + n + "; ++" + i + ") {";
+  }
+
+  std::string vertexAttribute(const std::string& name) const override {
+    return "in" + std::string(1, char(name[0] - 'a' + 'A')) + name.substr(1);
+  }
+  std::string varyingIn(int varying) const override { return kVaryings[varying].glslName; }
+  std::string varyingOut(int varying) const override { return kVaryings[varying].glslName; }
+  std::string primitiveInput(int varying, const std::string& index) const override {
+    return arrayedName(varying) + "[" + index + "]";
+  }
+  std::string patchInput(int varying, const std::string& index) const override {
+    return primitiveInput(varying, index);
+  }
+  std::string clipPositionIn(const std::string& index) const override {
+    return "gl_in[" + index + "].gl_Position";
+  }
+  std::string clipPositionOut() const override { return "gl_Position"; }
+  std::string tessLevelOuter(int edge) const override {
+    return "gl_TessLevelOuter[" + std::to_string(edge) + "]";
+  }
+  std::string tessLevelInner() const override { return "gl_TessLevelInner[0]"; }
+  std::string tessLevelInnerIn() const override { return tessLevelInner(); }
+
+  void declareBlock(Writer& w, const UniformBlock& b) const override {
+    w.line("layout(std140, set = " + std::to_string(b.set) + ", binding = " + std::to_string(b.binding) +
+           ") uniform " + b.name + " {");
+    w.indent();
+    for (const BlockMember& m : b.members) {
+      std::string q =
+          "layout(offset = " + std::to_string(m.offset) + (m.type == "float4x4" ? ", row_major" : "") + ") ";
+      w.line(q + memberType(m.type) + " " + m.symbol +
+             (m.arraySize ? "[" + std::to_string(m.arraySize) + "]" : "") + ";");
+    }
+    w.dedent();
+    w.line("};");
+  }
+  void declareTexture(Writer& w, const TextureBinding& t) const override {
+    const std::string set = std::to_string(t.set);
+    w.line("layout(set = " + set + ", binding = " + std::to_string(t.textureBinding) +
+           ") uniform texture2D " + t.symbol + ";");
+    w.line("layout(set = " + set + ", binding = " + std::to_string(t.samplerBinding) + ") uniform sampler " +
+           t.samplerSymbol + ";");
+  }
+  void declareStorageImage(Writer& w, const StorageImage& s) const override {
+    w.line("layout(set = " + std::to_string(s.set) + ", binding = " + std::to_string(s.binding) +
+           ", rgba8) uniform " + (s.write ? "writeonly" : "readonly") + " image2D " + s.symbol + ";");
+  }
+  void declareVertexAttributes(Writer& w, bool normal, bool uv) const override {
+    w.line("layout(location = 0) in vec3 inPosition;");
+    if (normal) w.line("layout(location = 1) in vec3 inNormal;");
+    if (uv) w.line("layout(location = 2) in vec2 inUv;");
+  }
+  void declareInputs(Writer& w, const char*, const VaryingMask& mask, bool arrayed) const override {
+    declareVaryings(w, mask, "in", arrayed);
+  }
+  void declareOutputs(Writer& w, const char*, const VaryingMask& mask) const override {
+    declareVaryings(w, mask, "out", false);
+  }
+  void declarePrimitives(Writer& w, const char* in, const char* out, int maxVertices) const override {
+    w.line(std::string("layout(") + in + ") in;");
+    w.line(std::string("layout(") + out + ", max_vertices = " + std::to_string(maxVertices) + ") out;");
+    w.line();
+  }
+  void declareFragmentOutput(Writer& w) const override {
+    w.line("layout(location = 0) out vec4 fragColor;");
+    w.line();
+  }
+  void declareWorkgroupSize(Writer& w) const override {
+    const std::string n = std::to_string(kPostLocalSize);
+    w.line("layout(local_size_x = " + n + ", local_size_y = " + n + ", local_size_z = 1) in;");
+  }
+  void declareControlPointInterface(Writer& w, const VaryingMask& points) const override {
+    w.line("layout(vertices = 3) out;");
+    w.line();
+    declareVaryings(w, points, "in", true);
+    for (int i = 0; i <= kUvVarying; ++i)
+      if (points[size_t(i)])
+        w.line("layout(location = " + std::to_string(i) + ") out " + memberType(kVaryings[i].type) + " tc" +
+               std::string(kVaryings[i].glslName).substr(1) + "[];");
+  }
+  void declareTessEvaluationInterface(Writer& w, const VaryingMask& points,
+                                      const VaryingMask& out) const override {
+    w.line("layout(triangles, equal_spacing, ccw) in;");
+    w.line();
+    declareVaryings(w, points, "in", true);
+    declareVaryings(w, out, "out", false);
+  }
+
+  void beginEntryPoint(Writer& w, EntryPoint) const override {
+    w.line("void main() {");
+    w.indent();
+  }
+  void beginOutput(Writer&, const char*) const override {}
+  void returnOutput(Writer&) const override {}
+  std::string fragmentResult(const std::string& color) const override { return "fragColor = " + color + ";"; }
+  void emitVertex(Writer& w) const override { w.line("EmitVertex();"); }
+  void endPrimitive(Writer& w) const override { w.line("EndPrimitive();"); }
+  void declarePixelAndSize(Writer& w, const std::string& image) const override {
+    w.line("ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);");
+    w.line("ivec2 size = imageSize(" + image + ");");
+  }
+  void declareTessCoord(Writer& w) const override { w.line("vec3 b = gl_TessCoord;"); }
+  void tessControlEntryPoints(Writer& w, const VaryingMask& points,
+                              const std::function<void(Writer&)>& factors) const override {
+    w.line("void main() {");
+    w.indent();
+    for (int i = 0; i <= kUvVarying; ++i) {
+      if (!points[size_t(i)]) continue;
+      const std::string n = std::string(kVaryings[i].glslName).substr(1);
+      w.line("tc" + n + "[gl_InvocationID] = in" + n + "[gl_InvocationID];");
+    }
+    w.line("gl_out[gl_InvocationID].gl_Position = gl_in[gl_InvocationID].gl_Position;");
+    w.line("if (gl_InvocationID == 0) {");
+    w.indent();
+    factors(w);
+    w.dedent();
+    w.line("}");
+    w.dedent();
+    w.line("}");
+  }
+
+ protected:
+  const char* versionDirective() const override { return "#version 450"; }
+  const char* description() const override { return "GLSL 450 for Vulkan"; }
+
+ private:
+  // `layout(location = i) [flat] in|out TYPE NAME[[]];` for each varying of mask.
+  static void declareVaryings(Writer& w, const VaryingMask& mask, const char* direction, bool arrayed) {
+    for (int i = 0; i < kVaryingCount; ++i) {
+      if (!mask[size_t(i)]) continue;
+      const std::string name = arrayed ? arrayedName(i) + "[]" : std::string(kVaryings[i].glslName);
+      w.line("layout(location = " + std::to_string(i) + ") " + (kVaryings[i].flat ? "flat " : "") +
+             direction + " " + memberType(kVaryings[i].type) + " " + name + ";");
+    }
+  }
+};
+
+}  // namespace
+
+const Dialect& glslDialect() {
+  static const GlslDialect dialect;
+  return dialect;
+}
+
+}  // namespace fenyx

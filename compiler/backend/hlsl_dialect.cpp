@@ -1,0 +1,245 @@
+// HLSL, shader model 5 style, for glslang's HLSL front end: registers next to Vulkan bindings,
+// varyings as struct members with semantics, each stage's entry point taking and returning them.
+#include "dialect.h"
+
+namespace fenyx {
+
+namespace {
+
+// `struct NAME { float4 clipPosition : SV_Position; ...the varyings of mask };`
+void declareVaryingStruct(Writer& w, const char* name, const VaryingMask& mask) {
+  w.line(std::string("struct ") + name + " {");
+  w.indent();
+  w.line("float4 clipPosition : SV_Position;");
+  for (int i = 0; i < kVaryingCount; ++i)
+    if (mask[size_t(i)])
+      w.line("[[vk::location(" + std::to_string(i) + ")]] " + (kVaryings[i].flat ? "nointerpolation " : "") +
+             kVaryings[i].type + " " + kVaryings[i].name + " : " + kVaryings[i].semantic + ";");
+  w.dedent();
+  w.line("};");
+}
+
+void declarePatchConstants(Writer& w) {
+  w.line("struct PatchConstants {");
+  w.indent();
+  w.line("float edges[3] : SV_TessFactor;");
+  w.line("float inside : SV_InsideTessFactor;");
+  w.dedent();
+  w.line("};");
+}
+
+std::string list(const std::vector<std::string>& items) {
+  std::string s;
+  for (size_t i = 0; i < items.size(); ++i) s += (i ? ", " : "") + items[i];
+  return s;
+}
+
+class HlslDialect final : public Dialect {
+ public:
+  std::string vector(int components) const override { return "float" + std::to_string(components); }
+  std::string intVector2() const override { return "int2"; }
+  std::string intVector2Zero() const override { return "int2(0, 0)"; }
+  std::string vectorConstant(Type t, const std::vector<std::string>& components, bool) const override {
+    return typeName(t) + "(" + list(components) + ")";
+  }
+  std::string floatFromBits(const std::string& bits) const override { return "asfloat(" + bits + ")"; }
+  std::string arrayOf(const std::string&, const std::vector<std::string>& items) const override {
+    return "{" + list(items) + "}";
+  }
+  const ir::Spelling& spelling(const ir::OpInfo& info) const override { return info.hlsl; }
+  std::string splat(Type t, const std::string& x) const override {
+    return "((" + typeName(t) + ")" + x + ")";
+  }
+  std::string saturate(const std::string& x) const override { return "saturate(" + x + ")"; }
+  std::string lerp() const override { return "lerp"; }
+  // HLSL has normalize and reflect for vectors only (glslang calls a scalar argument ambiguous):
+  // for a float they are written out, x / |x| and i - 2 n i n, as GLSL computes them.
+  std::string normalize(const std::string& x, int components) const override {
+    if (components == 1) return x + " / abs(" + x + ")";
+    return "normalize(" + x + ")";
+  }
+  std::string reflect(const std::string& i, const std::string& n, int components) const override {
+    if (components == 1) return i + " - 2.0 * " + n + " * " + i + " * " + n;
+    return "reflect(" + i + ", " + n + ")";
+  }
+  std::string transform(const std::string& matrix, const std::string& vector, bool) const override {
+    return "mul(" + matrix + ", " + vector + ")";
+  }
+  std::string sample(const std::string& texture, const std::string& sampler,
+                     const std::string& uv) const override {
+    return texture + ".Sample(" + sampler + ", " + uv + ")";
+  }
+  std::string sampleLevelZero(const std::string& texture, const std::string& sampler,
+                              const std::string& uv) const override {
+    return texture + ".SampleLevel(" + sampler + ", " + uv + ", 0.0)";
+  }
+  std::string imageLoad(const std::string& image, const std::string& at) const override {
+    return image + "[" + at + "]";
+  }
+  std::string imageStore(const std::string& image, const std::string& at,
+                         const std::string& value) const override {
+    return image + "[" + at + "] = " + value + ";";
+  }
+  std::string countedLoop(const char* i, int count) const override {
+    const std::string n = std::to_string(count) + "u";
+    return std::string("for (uint ") + i + " = 0u; " + i + " < " + n + "; ++" + i + ") {";
+  }
+
+  std::string vertexAttribute(const std::string& name) const override { return "input." + name; }
+  std::string varyingIn(int varying) const override {
+    return std::string("input.") + kVaryings[varying].name;
+  }
+  std::string varyingOut(int varying) const override {
+    return std::string("output.") + kVaryings[varying].name;
+  }
+  std::string primitiveInput(int varying, const std::string& index) const override {
+    return "input[" + index + "]." + kVaryings[varying].name;
+  }
+  std::string patchInput(int varying, const std::string& index) const override {
+    return "patch[" + index + "]." + kVaryings[varying].name;
+  }
+  std::string clipPositionIn(const std::string& index) const override {
+    return "input[" + index + "].clipPosition";
+  }
+  std::string clipPositionOut() const override { return "output.clipPosition"; }
+  std::string tessLevelOuter(int edge) const override { return "c.edges[" + std::to_string(edge) + "]"; }
+  std::string tessLevelInner() const override { return "c.inside"; }
+  std::string tessLevelInnerIn() const override { return "constants.inside"; }
+
+  void declareBlock(Writer& w, const UniformBlock& b) const override {
+    w.line("[[vk::binding(" + std::to_string(b.binding) + ", " + std::to_string(b.set) + ")]] cbuffer " +
+           b.name + " : register(b" + std::to_string(b.hlslRegister) + ") {");
+    w.indent();
+    for (const BlockMember& m : b.members) {
+      std::string type = m.type == "float4x4" ? "row_major float4x4" : m.type;
+      w.line(type + " " + m.symbol + (m.arraySize ? "[" + std::to_string(m.arraySize) + "]" : "") +
+             " : packoffset(c" + std::to_string(m.offset / 16) + ");");
+    }
+    w.dedent();
+    w.line("};");
+  }
+  void declareTexture(Writer& w, const TextureBinding& t) const override {
+    const std::string set = std::to_string(t.set), reg = std::to_string(t.hlslRegister);
+    w.line("[[vk::binding(" + std::to_string(t.textureBinding) + ", " + set + ")]] Texture2D<float4> " +
+           t.symbol + " : register(t" + reg + ");");
+    w.line("[[vk::binding(" + std::to_string(t.samplerBinding) + ", " + set + ")]] SamplerState " +
+           t.samplerSymbol + " : register(s" + reg + ");");
+  }
+  void declareStorageImage(Writer& w, const StorageImage& s) const override {
+    w.line("[[vk::binding(" + std::to_string(s.binding) + ", " + std::to_string(s.set) +
+           ")]] [[spv::format_rgba8]] RWTexture2D<float4> " + s.symbol + " : register(u" +
+           std::to_string(s.hlslRegister) + ");");
+  }
+  void declareVertexAttributes(Writer& w, bool normal, bool uv) const override {
+    w.line("struct VertexInput {");
+    w.indent();
+    w.line("[[vk::location(0)]] float3 position : POSITION;");
+    if (normal) w.line("[[vk::location(1)]] float3 normal : NORMAL;");
+    if (uv) w.line("[[vk::location(2)]] float2 uv : TEXCOORD0;");
+    w.dedent();
+    w.line("};");
+    w.line();
+  }
+  void declareInputs(Writer& w, const char* structName, const VaryingMask& mask, bool) const override {
+    declareVaryingStruct(w, structName, mask);
+    w.line();
+  }
+  void declareOutputs(Writer& w, const char* structName, const VaryingMask& mask) const override {
+    declareVaryingStruct(w, structName, mask);
+  }
+  void declarePrimitives(Writer&, const char*, const char*, int) const override {}  // in the signature
+  void declareFragmentOutput(Writer&) const override {}                             // the return value
+  void declareWorkgroupSize(Writer&) const override {}                              // [numthreads]
+  void declareControlPointInterface(Writer& w, const VaryingMask& points) const override {
+    declareVaryingStruct(w, "ControlPoint", points);
+    w.line();
+    declarePatchConstants(w);
+  }
+  void declareTessEvaluationInterface(Writer& w, const VaryingMask& points,
+                                      const VaryingMask& out) const override {
+    declareVaryingStruct(w, "ControlPoint", points);
+    w.line();
+    declarePatchConstants(w);
+    w.line();
+    declareVaryingStruct(w, "DomainOutput", out);
+  }
+
+  void beginEntryPoint(Writer& w, EntryPoint e) const override {
+    switch (e) {
+      case EntryPoint::Vertex:
+        w.line("VertexOutput main(VertexInput input) {");
+        break;
+      case EntryPoint::Fragment:
+        w.line("float4 main(PixelInput input) : SV_Target0 {");
+        break;
+      case EntryPoint::Geometry:
+        w.line("[maxvertexcount(3)]");
+        w.line("void main(triangle GeometryInput input[3], inout TriangleStream<GeometryOutput> stream) {");
+        break;
+      case EntryPoint::Sprite:
+        w.line("[maxvertexcount(4)]");
+        w.line("void main(point GeometryInput input[1], inout TriangleStream<GeometryOutput> stream) {");
+        break;
+      case EntryPoint::TessEvaluation:
+        w.line("[domain(\"tri\")]");
+        w.line("DomainOutput main(PatchConstants constants, float3 b : SV_DomainLocation,");
+        w.line("                  const OutputPatch<ControlPoint, 3> patch) {");
+        break;
+      case EntryPoint::Compute: {
+        const std::string n = std::to_string(kPostLocalSize);
+        w.line("[numthreads(" + n + ", " + n + ", 1)]");
+        w.line("void main(uint3 dispatchThread : SV_DispatchThreadID) {");
+        break;
+      }
+    }
+    w.indent();
+  }
+  void beginOutput(Writer& w, const char* structName) const override {
+    w.line(std::string(structName) + " output;");
+  }
+  void returnOutput(Writer& w) const override { w.line("return output;"); }
+  std::string fragmentResult(const std::string& color) const override { return "return " + color + ";"; }
+  void emitVertex(Writer& w) const override { w.line("stream.Append(output);"); }
+  void endPrimitive(Writer& w) const override { w.line("stream.RestartStrip();"); }
+  void declarePixelAndSize(Writer& w, const std::string& image) const override {
+    w.line("int2 pixel = int2(dispatchThread.xy);");
+    w.line("uint width, height;");
+    w.line(image + ".GetDimensions(width, height);");
+    w.line("int2 size = int2(width, height);");
+  }
+  void declareTessCoord(Writer&) const override {}  // the SV_DomainLocation parameter
+  void tessControlEntryPoints(Writer& w, const VaryingMask&,
+                              const std::function<void(Writer&)>& factors) const override {
+    w.line("PatchConstants patchConstants(InputPatch<ControlPoint, 3> patch) {");
+    w.indent();
+    w.line("PatchConstants c;");
+    factors(w);
+    w.line("return c;");
+    w.dedent();
+    w.line("}");
+    w.line();
+    w.line("[domain(\"tri\")]");
+    w.line("[partitioning(\"integer\")]");
+    w.line("[outputtopology(\"triangle_ccw\")]");
+    w.line("[outputcontrolpoints(3)]");
+    w.line("[patchconstantfunc(\"patchConstants\")]");
+    w.line("ControlPoint main(InputPatch<ControlPoint, 3> patch, uint id : SV_OutputControlPointID) {");
+    w.indent();
+    w.line("return patch[id];");
+    w.dedent();
+    w.line("}");
+  }
+
+ protected:
+  const char* versionDirective() const override { return ""; }
+  const char* description() const override { return "HLSL, shader model 5 style"; }
+};
+
+}  // namespace
+
+const Dialect& hlslDialect() {
+  static const HlslDialect dialect;
+  return dialect;
+}
+
+}  // namespace fenyx
