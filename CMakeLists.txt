@@ -36,6 +36,7 @@ find_package(Vulkan REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
 
 add_subdirectory(base)
+add_subdirectory(layout)
 add_subdirectory(stdlib)
 add_subdirectory(compiler)
 add_subdirectory(runtime)

@@ -47,12 +47,14 @@ function(_fenyx_export_includes target install_dir)
 endfunction()
 _fenyx_export_includes(fenyx_compiler "")
 _fenyx_export_includes(fenyx_base "")
+_fenyx_export_includes(fenyx_layout "")
 foreach(t fenyx_scene fenyx_vulkan fenyx_reference fenyx_runtime)
   _fenyx_export_includes(${t} "${FENYX_RUNTIME_INCLUDEDIR}")
 endforeach()
 
 set_target_properties(fenyx_compiler PROPERTIES EXPORT_NAME compiler)
 set_target_properties(fenyx_base PROPERTIES EXPORT_NAME base)
+set_target_properties(fenyx_layout PROPERTIES EXPORT_NAME layout)
 set_target_properties(fenyx_stdlib PROPERTIES EXPORT_NAME stdlib)
 set_target_properties(fenyx_scene PROPERTIES EXPORT_NAME scene)
 set_target_properties(fenyx_vulkan PROPERTIES EXPORT_NAME vulkan)
@@ -68,7 +70,7 @@ add_library(fenyx::headers ALIAS fenyx_headers)
 add_executable(fenyx::fenyx ALIAS fenyx)
 add_executable(fenyx::embed ALIAS fenyx-embed)
 
-install(TARGETS fenyx fenyx-embed fenyx_headers fenyx_base fenyx_compiler fenyx_stdlib fenyx_scene fenyx_vulkan
+install(TARGETS fenyx fenyx-embed fenyx_headers fenyx_base fenyx_layout fenyx_compiler fenyx_stdlib fenyx_scene fenyx_vulkan
                 fenyx_reference fenyx_runtime
   EXPORT fenyxTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

@@ -27,6 +27,6 @@ add_library(fenyx_compiler STATIC
 target_include_directories(fenyx_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(fenyx_compiler PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(fenyx_compiler
-  PUBLIC fenyx_base nlohmann_json::nlohmann_json
+  PUBLIC fenyx_base fenyx_layout nlohmann_json::nlohmann_json
   PRIVATE fenyx_stdlib glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           SPIRV-Tools-opt SPIRV-Tools-static Threads::Threads)

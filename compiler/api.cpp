@@ -1,14 +1,14 @@
 // The public library API (include/fenyx/compiler.h) over the internal compiler (compile.h).
-// Everything here converts: internal diagnostics to public ones, the layout text to public structs,
+// Everything here converts: internal diagnostics to public ones, the layout model to public structs,
 // and every exception an internal part might throw into a Status::InternalError value.
 #include <exception>
 #include <new>
-#include <nlohmann/json.hpp>
 
 #include "base/diagnostics.h"
 #include "build_ir.h"
 #include "compile.h"
 #include "fenyx/compiler.h"
+#include "layout/read_json.h"
 #include "spirv.h"
 
 namespace fenyx::api {
@@ -114,151 +114,72 @@ std::optional<ValueType> valueType(const std::string& name) {
   return std::nullopt;
 }
 
-// Throws std::runtime_error (caught by parseLayout) with the member that is wrong.
-struct LayoutReader {
-  using Json = nlohmann::json;
-  static const Json& at(const Json& j, const char* key, const std::string& where) {
-    if (!j.is_object() || !j.contains(key)) throw std::runtime_error(where + ": missing '" + key + "'");
-    return j.at(key);
+// The model (layout/model.h) as the public structs: what layout.json says, in the API's types.
+MaterialLayout publicLayout(const ::fenyx::Layout& layout) {
+  MaterialLayout out;
+  out.material = layout.material;
+  out.postProcess = layout.postProcess;
+  if (layout.postProcess) {
+    // no lights: a post-process has none
+  } else if (layout.lights.dynamic) {
+    out.lights = LightOptions::Dynamic(layout.lights.maxLights);
+  } else {
+    std::vector<LightType> types;
+    for (int code : layout.lights.staticTypes) types.push_back(LightType(code));  // codes agree (above)
+    out.lights = LightOptions::Static(std::move(types));
   }
-  static std::string str(const Json& j, const char* key, const std::string& where) {
-    const Json& v = at(j, key, where);
-    if (!v.is_string()) throw std::runtime_error(where + "/" + key + ": expected a string");
-    return v.get<std::string>();
+  for (::fenyx::Stage stage : layout.stages())
+    (stage == ::fenyx::Stage::Vertex           ? out.vertexEntryPoint
+     : stage == ::fenyx::Stage::Geometry       ? out.geometryEntryPoint
+     : stage == ::fenyx::Stage::Compute        ? out.computeEntryPoint
+     : stage == ::fenyx::Stage::TessControl    ? out.tessControlEntryPoint
+     : stage == ::fenyx::Stage::TessEvaluation ? out.tessEvaluationEntryPoint
+                                               : out.fragmentEntryPoint) = ::fenyx::kEntryPoint;
+  if (!layout.postProcess)
+    for (const ::fenyx::VertexInputInfo& v : ::fenyx::kVertexInputs)
+      out.vertexInputs.push_back({v.name, v.location, *valueType(v.type), v.semantic});
+  for (const ::fenyx::UniformBlock& b : layout.blocks) {
+    UniformBlock block;
+    block.name = b.name;
+    block.set = b.set;
+    block.binding = b.binding;
+    block.hlslRegister = "b" + std::to_string(b.hlslRegister);
+    block.size = b.size;
+    // Displaced and sprite materials' other stages: MaterialLayout does not list them per block.
+    block.vertex = b.vertex;
+    block.fragment = b.fragment;
+    block.compute = b.compute;
+    for (const ::fenyx::BlockMember& m : b.members) {
+      BlockMember member;
+      member.name = m.name;
+      member.symbol = m.symbol;
+      member.type = *valueType(m.type);
+      member.typeName = m.type;
+      member.offset = m.offset;
+      member.size = m.size;
+      member.arraySize = m.arraySize;
+      member.arrayStride = m.arrayStride;
+      member.rowMajor = m.type == "float4x4";  // the writer's matrix_layout
+      block.members.push_back(std::move(member));
+    }
+    out.uniformBlocks.push_back(std::move(block));
   }
-  static uint32_t u32(const Json& j, const char* key, const std::string& where) {
-    const Json& v = at(j, key, where);
-    if (!v.is_number_unsigned() || v.get<uint64_t>() > UINT32_MAX)
-      throw std::runtime_error(where + "/" + key + ": expected an unsigned integer");
-    return v.get<uint32_t>();
+  for (const ::fenyx::TextureBinding& t : layout.textures) {
+    TextureBinding tex;
+    tex.name = t.name;
+    tex.symbol = t.symbol;
+    tex.set = t.set;
+    tex.binding = t.textureBinding;
+    tex.hlslRegister = "t" + std::to_string(t.hlslRegister);
+    tex.samplerName = t.name + "_sampler";
+    tex.samplerBinding = t.samplerBinding;
+    tex.samplerHlslRegister = "s" + std::to_string(t.hlslRegister);
+    tex.fragment = t.fragment;
+    tex.defaultPath = t.defaultPath;
+    out.textures.push_back(std::move(tex));
   }
-  static ValueType type(const Json& j, const std::string& where) {
-    const std::string name = str(j, "type", where);
-    std::optional<ValueType> t = valueType(name);
-    if (!t) throw std::runtime_error(where + "/type: unknown type '" + name + "'");
-    return *t;
-  }
-  static void stages(const Json& j, const std::string& where, bool& vertex, bool& fragment) {
-    bool compute = false;
-    stages(j, where, vertex, fragment, compute);
-  }
-  static void stages(const Json& j, const std::string& where, bool& vertex, bool& fragment, bool& compute) {
-    const Json& s = at(j, "stages", where);
-    if (!s.is_array()) throw std::runtime_error(where + "/stages: expected an array");
-    for (const Json& e : s) {
-      if (e == "vertex")
-        vertex = true;
-      else if (e == "fragment")
-        fragment = true;
-      else if (e == "compute")
-        compute = true;
-      else if (e == "tessellation_control" || e == "tessellation_evaluation" || e == "geometry")
-        continue;  // displaced and sprite materials': MaterialLayout does not list these per block
-      else
-        throw std::runtime_error(where + "/stages: unknown stage");
-    }
-  }
-
-  static MaterialLayout read(const Json& j) {
-    MaterialLayout out;
-    if (!j.is_object()) throw std::runtime_error("expected a layout object");
-    if (at(j, "fenyx_layout", "") != 1)
-      throw std::runtime_error("/fenyx_layout: unsupported version (expected 1)");
-    out.material = str(j, "material", "");
-    out.postProcess = j.contains("kind") && j.at("kind") == "post_process";
-    if (out.postProcess) {
-      // no lights: a post-process has none
-    } else if (const Json& lights = at(j, "lights", ""); str(lights, "mode", "/lights") == "dynamic") {
-      out.lights = LightOptions::Dynamic(u32(lights, "max_lights", "/lights"));
-    } else {
-      std::vector<LightType> types;
-      for (const Json& t : at(at(j, "lights", ""), "types", "/lights")) {
-        if (t == "directional")
-          types.push_back(LightType::Directional);
-        else if (t == "point")
-          types.push_back(LightType::Point);
-        else if (t == "spot")
-          types.push_back(LightType::Spot);
-        else
-          throw std::runtime_error("/lights/types: unknown light type");
-      }
-      out.lights = LightOptions::Static(std::move(types));
-    }
-    for (const Json& s : at(j, "stages", "")) {
-      const std::string stage = str(s, "stage", "/stages");
-      if (stage == "vertex")
-        out.vertexEntryPoint = str(s, "entry_point", "/stages");
-      else if (stage == "fragment")
-        out.fragmentEntryPoint = str(s, "entry_point", "/stages");
-      else if (stage == "geometry")
-        out.geometryEntryPoint = str(s, "entry_point", "/stages");
-      else if (stage == "compute")
-        out.computeEntryPoint = str(s, "entry_point", "/stages");
-      else if (stage == "tessellation_control")
-        out.tessControlEntryPoint = str(s, "entry_point", "/stages");
-      else if (stage == "tessellation_evaluation")
-        out.tessEvaluationEntryPoint = str(s, "entry_point", "/stages");
-    }
-    for (const Json& v : at(j, "vertex_inputs", "")) {
-      const std::string where = "/vertex_inputs";
-      out.vertexInputs.push_back({str(v, "name", where), u32(v, "location", where), type(v, where),
-                                  v.value("semantic", std::string())});
-    }
-    for (const Json& b : at(j, "uniform_blocks", "")) {
-      UniformBlock block;
-      block.name = str(b, "name", "/uniform_blocks");
-      const std::string where = "/uniform_blocks/" + block.name;
-      block.set = u32(b, "set", where);
-      block.binding = u32(b, "binding", where);
-      block.hlslRegister = b.value("hlsl_register", std::string());
-      block.size = u32(b, "size", where);
-      stages(b, where, block.vertex, block.fragment, block.compute);
-      for (const Json& m : at(b, "members", where)) {
-        BlockMember member;
-        member.name = str(m, "name", where);
-        const std::string mwhere = where + "/" + member.name;
-        member.symbol = m.value("symbol", member.name);
-        member.type = type(m, mwhere);
-        member.typeName = str(m, "type", mwhere);
-        member.offset = u32(m, "offset", mwhere);
-        member.size = u32(m, "size", mwhere);
-        if (m.contains("array_size")) {
-          member.arraySize = u32(m, "array_size", mwhere);
-          member.arrayStride = u32(m, "array_stride", mwhere);
-        }
-        member.rowMajor = m.value("matrix_layout", std::string()) == "row_major";
-        if (uint64_t(member.offset) + member.size > block.size)
-          throw std::runtime_error(mwhere + ": the member ends past the block's size");
-        block.members.push_back(std::move(member));
-      }
-      out.uniformBlocks.push_back(std::move(block));
-    }
-    for (const Json& t : at(j, "textures", "")) {
-      TextureBinding tex;
-      tex.name = str(t, "name", "/textures");
-      const std::string where = "/textures/" + tex.name;
-      tex.symbol = t.value("symbol", tex.name);
-      tex.set = u32(t, "set", where);
-      tex.binding = u32(t, "binding", where);
-      tex.hlslRegister = t.value("hlsl_register", std::string());
-      bool vertex = false;
-      stages(t, where, vertex, tex.fragment);
-      tex.defaultPath = t.value("default", std::string());
-      out.textures.push_back(std::move(tex));
-    }
-    for (const Json& s : at(j, "samplers", "")) {
-      const std::string where = "/samplers";
-      const std::string texture = str(s, "texture", where);
-      for (TextureBinding& tex : out.textures)
-        if (tex.name == texture) {
-          tex.samplerName = str(s, "name", where);
-          tex.samplerBinding = u32(s, "binding", where);
-          tex.samplerHlslRegister = s.value("hlsl_register", std::string());
-        }
-    }
-    return out;
-  }
-};
+  return out;
+}
 
 std::string spirvBytes(const std::vector<uint32_t>& words) {
   return std::string(reinterpret_cast<const char*>(words.data()), words.size() * sizeof(uint32_t));
@@ -314,7 +235,7 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
   CompiledMaterial out;
   out.name = m.name;
   out.layoutJson = m.layoutJson;
-  out.layout = LayoutReader::read(nlohmann::json::parse(m.layoutJson));
+  out.layout = publicLayout(m.layout);
   for (TextureBinding& t : out.layout.textures)
     for (const ::fenyx::ir::Parameter& p : material.module.parameters)
       if (p.name == t.name) t.resolvedDefaultPath = p.textureDefault;
@@ -424,19 +345,13 @@ const TextureBinding* MaterialLayout::texture(std::string_view n) const {
 
 std::optional<MaterialLayout> parseLayout(std::string_view json, std::string* error) noexcept {
   try {
-    nlohmann::json j = nlohmann::json::parse(json.begin(), json.end(), nullptr, /*allow_exceptions=*/false);
-    if (j.is_discarded()) {
-      if (error) *error = "the layout is not valid JSON";
+    ::fenyx::LayoutReadResult read = ::fenyx::readLayoutJson(json);
+    if (!read.layout) {
+      if (error) *error = read.error;
       return std::nullopt;
     }
-    return LayoutReader::read(j);
-  } catch (const std::exception& e) {
-    try {
-      if (error) *error = e.what();
-    } catch (...) {
-    }
-    return std::nullopt;
-  } catch (...) {
+    return publicLayout(*read.layout);
+  } catch (...) {  // out of memory
     return std::nullopt;
   }
 }

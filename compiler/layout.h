@@ -1,134 +1,22 @@
-// The binding layout: every resource the shaders declare, decided once here and read by both
-// printers and by the layout.json writer, so the GLSL and HLSL paths cannot disagree. Every member
-// starts on a 16-byte boundary, where std140 and HLSL cbuffer packing agree.
+// The compiler's half of the binding layout: decideLayout chooses every resource the shaders
+// declare, once, and both printers and the layout.json writer (layout/model.h) read that one
+// choice, so the GLSL and HLSL paths cannot disagree.
 #pragma once
 
 #include <cstdint>
 #include <string>
-#include <vector>
 
-#include "base/lights.h"
 #include "ir.h"
+#include "layout/model.h"
 
 namespace fenyx {
 
-enum class Stage { Vertex, Fragment, Geometry, Compute, TessControl, TessEvaluation };
-
-// A stage's name in layout.json and the suffixes of the files `fenyx compile` writes for it.
-struct StageInfo {
-  const char* name;  // "vertex"...
-  const char* glslSource;
-  const char* hlslSource;
-  const char* glslSpirv;
-  const char* hlslSpirv;
-};
-const StageInfo& stageInfo(Stage stage);
-
-struct BlockMember {
-  std::string name;    // what an engine or a scene calls it (a parameter's name)
-  std::string symbol;  // the identifier in the generated code
-  std::string type;    // float, float2, float3, float4, float4x4, uint
-  uint32_t offset = 0;
-  uint32_t size = 0;
-  uint32_t arraySize = 0;  // 0: not an array
-  uint32_t arrayStride = 0;
-};
-
-struct UniformBlock {
-  std::string name;
-  uint32_t set = 0;
-  uint32_t binding = 0;
-  uint32_t hlslRegister = 0;  // b<N>
-  uint32_t size = 0;
-  std::vector<BlockMember> members;
-  bool vertex = false, fragment = false;             // the stages that declare it
-  bool compute = false;                              // post-process graphs
-  bool tessControl = false, tessEvaluation = false;  // displaced materials
-  bool geometry = false;                             // sprite materials
-};
-
-// A post-process's images: the rendered image it reads and the one it writes (rgba8 storage images).
-struct StorageImage {
-  std::string name, symbol;
-  uint32_t set = 0, binding = 0;
-  uint32_t hlslRegister = 0;  // u<N>
-  bool write = false;         // false: read only
-};
-
-// The compute stage's workgroup: 8 x 8 pixels.
-inline constexpr uint32_t kPostLocalSize = 8;
-
-struct TextureBinding {
-  std::string name;  // the parameter's name
-  std::string symbol, samplerSymbol;
-  uint32_t set = 0, textureBinding = 0, samplerBinding = 0;
-  uint32_t hlslRegister = 0;  // t<N> and s<N>
-  uint32_t parameter = 0;     // index into Module::parameters
-  std::string defaultPath;
-  bool fragment = false;
-  bool tessEvaluation = false;  // the displacement samples it
-};
-
-// A displaced material's tessellation (graph_document.h: TessellationDoc).
-struct TessellationConfig {
-  bool enabled = false;
-  bool lod = false;
-  double factor = 1;
-  double near = 1, far = 10, maxFactor = 16, minFactor = 1;
-  bool displaced = false;  // a displacement graph moves the surface (else: tessellation only)
-  bool displacementReadsUv = false;
-};
-
-struct LightConfig {
-  bool dynamic = true;
-  uint32_t maxLights = kDefaultMaxLights;  // dynamic
-  std::vector<int> staticTypes;            // static: the scene's light types (lightTypeCode, base/lights.h)
-  uint32_t arraySize() const { return dynamic ? maxLights : uint32_t(staticTypes.size()); }
-};
-
-// Varying locations.
-inline constexpr int kWorldPositionVarying = int(ir::Varying::WorldPosition),
-                     kWorldNormalVarying = int(ir::Varying::WorldNormal), kUvVarying = int(ir::Varying::Uv),
-                     kFaceNormalVarying = int(ir::Varying::FaceNormal),
-                     kBarycentricVarying = int(ir::Varying::Barycentric),
-                     kVaryingCount = int(ir::Varying::Count);
-
-struct Layout {
-  std::string material;
-  LightConfig lights;
-  std::vector<UniformBlock> blocks;  // frame, lights, material (those that exist)
-  // The varyings the fragment stage reads, by location: world position, world normal, uv (written
-  // by the vertex stage), face normal and barycentric coordinates (by the geometry stage).
-  bool varyings[kVaryingCount] = {};
-  // A geometry stage runs between vertex and fragment when the material reads a per-triangle value.
-  bool geometry = false;
-  // What the stage before the geometry or fragment stage (vertex, or tessellation evaluation)
-  // writes: what the next stage reads, so no output goes unconsumed. The geometry stage needs world
-  // positions and normals for the face normal.
-  bool surfaceWrites(int varying) const;
-  // What the vertex stage writes: surfaceWrites, or with tessellation what the evaluation stage
-  // reads to interpolate and displace the patch: positions always, normals for the displacement
-  // or the fragment stage, uvs for either.
-  bool vertexWrites(int varying) const;
-  // The stages in pipeline order.
-  std::vector<Stage> stages() const;
-  std::vector<TextureBinding> textures;
-  TessellationConfig tessellation;  // tessellation control and evaluation stages after the vertex stage
-  // A sprite material: the geometry stage expands each point of a points mesh into a square of
-  // spriteSize world units facing the camera.
-  bool sprites = false;
-  double spriteSize = 0;
-  // A post-process graph: one compute stage, no varyings, no frame or light blocks.
-  bool postProcess = false;
-  std::vector<StorageImage> storageImages;
-
-  const UniformBlock* block(const std::string& name) const;
-};
-
-// Names of the fixed blocks.
-inline constexpr const char* kFrameBlock = "FenyxFrame";
-inline constexpr const char* kLightsBlock = "FenyxLights";
-inline constexpr const char* kMaterialBlock = "FenyxMaterial";
+// The model numbers varyings by location without the IR; they must be the IR's.
+static_assert(kWorldPositionVarying == int(ir::Varying::WorldPosition) &&
+              kWorldNormalVarying == int(ir::Varying::WorldNormal) && kUvVarying == int(ir::Varying::Uv) &&
+              kFaceNormalVarying == int(ir::Varying::FaceNormal) &&
+              kBarycentricVarying == int(ir::Varying::Barycentric) &&
+              kVaryingCount == int(ir::Varying::Count));
 
 // The symbol of a parameter in generated code: a prefix keeps it clear of every keyword and
 // built-in of both languages.
@@ -145,8 +33,5 @@ struct LightFieldSlot {
   const char* swizzle;  // "" for a whole float4
 };
 LightFieldSlot lightFieldSlot(uint32_t field);
-
-// NAME.layout.json (formats-v1 section 3).
-std::string layoutJson(const Layout& layout, const std::string& name);
 
 }  // namespace fenyx

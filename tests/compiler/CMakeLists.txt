@@ -10,6 +10,7 @@ add_executable(compiler_tests
   golden_test.cpp
   standalone_test.cpp
   layout_parity_test.cpp
+  layout_read_test.cpp
   determinism_test.cpp
   scale_test.cpp
   cli_test.cpp

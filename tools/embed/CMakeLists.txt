@@ -2,4 +2,4 @@
 # and exported as fenyx::embed for fenyx_add_materials(... EMBED).
 add_executable(fenyx-embed main.cpp)
 target_compile_definitions(fenyx-embed PRIVATE FENYX_VERSION="${PROJECT_VERSION}")
-target_link_libraries(fenyx-embed PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(fenyx-embed PRIVATE fenyx_layout nlohmann_json::nlohmann_json)

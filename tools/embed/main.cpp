@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "layout/read_json.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -177,23 +179,6 @@ MemberType memberType(const std::string& type) {
   fail("unknown member type '" + type + "'");
 }
 
-uint32_t u32(const Json& j, const char* key, const std::string& where) {
-  if (!j.contains(key) || !j[key].is_number_unsigned()) fail(where + ": missing or invalid '" + key + "'");
-  return j[key].get<uint32_t>();
-}
-
-std::string str(const Json& j, const char* key, const std::string& where) {
-  if (!j.contains(key) || !j[key].is_string()) fail(where + ": missing or invalid '" + key + "'");
-  return j[key].get<std::string>();
-}
-
-bool hasStage(const Json& j, const char* stage) {
-  if (!j.contains("stages")) return false;
-  for (const Json& s : j["stages"])
-    if (s == stage) return true;
-  return false;
-}
-
 std::vector<uint32_t> readSpirv(const fs::path& path) {
   const std::string bytes = readFile(path);
   if (bytes.size() % 4 != 0 || bytes.size() < 20) fail("'" + path.string() + "' is not a SPIR-V module");
@@ -220,14 +205,12 @@ struct Generated {
 };
 
 // One uniform block: its member table, its struct and the struct's static_asserts.
-void emitBlock(const Json& block, std::string& h) {
-  const std::string name = str(block, "name", "/uniform_blocks");
+void emitBlock(const fenyx::UniformBlock& block, std::string& h) {
+  const std::string& name = block.name;
   const std::string where = "/uniform_blocks/" + name;
   if (!isIdentifier(name)) fail(where + ": the block name is not an identifier");
-  const uint32_t size = u32(block, "size", where);
-  const uint32_t set = u32(block, "set", where);
-  const uint32_t binding = u32(block, "binding", where);
-  const Json& members = block.at("members");
+  const uint32_t size = block.size, set = block.set, binding = block.binding;
+  const std::vector<fenyx::BlockMember>& members = block.members;
 
   std::set<std::string> taken = {name, "kName", "kSet", "kBinding", "kSize", "kBlock"};
   struct Field {
@@ -237,16 +220,13 @@ void emitBlock(const Json& block, std::string& h) {
   std::vector<Field> fields;
   std::string table;
   uint32_t at = 0;
-  for (const Json& m : members) {
-    const std::string mname = str(m, "name", where);
+  for (const fenyx::BlockMember& m : members) {
+    const std::string& mname = m.name;
     const std::string mwhere = where + "/" + mname;
-    const std::string type = str(m, "type", mwhere);
+    const std::string& type = m.type;
     const MemberType t = memberType(type);
-    const uint32_t offset = u32(m, "offset", mwhere);
-    const uint32_t msize = u32(m, "size", mwhere);
-    const uint32_t arraySize = m.contains("array_size") ? u32(m, "array_size", mwhere) : 0;
-    const uint32_t stride = arraySize ? u32(m, "array_stride", mwhere) : 0;
-    const bool rowMajor = m.value("matrix_layout", std::string()) == "row_major";
+    const uint32_t offset = m.offset, msize = m.size, arraySize = m.arraySize, stride = m.arrayStride;
+    const bool rowMajor = type == "float4x4";  // the layout's matrices are row major (layout/model.h)
     if (offset % 4 != 0) fail(mwhere + ": offset " + std::to_string(offset) + " is not a multiple of 4");
     if (offset < at) fail(mwhere + ": members overlap or are not in offset order");
     if (uint64_t(offset) + msize > size) fail(mwhere + ": the member ends past the block");
@@ -276,8 +256,8 @@ void emitBlock(const Json& block, std::string& h) {
     at = offset + msize;
     char row[512];
     std::snprintf(row, sizeof row, "    {%s, %s, fenyx::embed::Type::%s, %u, %u, %u, %u, %s},\n",
-                  cString(mname).c_str(), cString(m.value("symbol", mname)).c_str(), t.embedType, offset,
-                  msize, arraySize, stride, rowMajor ? "true" : "false");
+                  cString(mname).c_str(), cString(m.symbol).c_str(), t.embedType, offset, msize, arraySize,
+                  stride, rowMajor ? "true" : "false");
     table += row;
   }
   if (size % 4 != 0) fail(where + ": size " + std::to_string(size) + " is not a multiple of 4");
@@ -286,7 +266,7 @@ void emitBlock(const Json& block, std::string& h) {
                       "std::array<std::uint32_t, " + std::to_string((size - at) / 4) + ">", "", "", at,
                       size - at});
 
-  const bool vertex = hasStage(block, "vertex"), fragment = hasStage(block, "fragment");
+  const bool vertex = block.vertex, fragment = block.fragment;
   std::string stages = vertex && fragment ? "vertex and fragment"
                        : vertex           ? "vertex"
                        : fragment         ? "fragment"
@@ -335,17 +315,18 @@ std::string texturePath(const std::string& asWritten, const fs::path& graphDir) 
   return (p.is_absolute() ? p : fs::absolute(graphDir / p)).lexically_normal().string();
 }
 
-Generated generate(const Json& layout, const std::string& layoutText, const fs::path& dir,
-                   const fs::path& graphDir, const std::string& ns, const std::string& headerName) {
-  const std::string material = str(layout, "material", "");
+Generated generate(const fenyx::Layout& layout, const std::string& fileBase, const std::string& layoutText,
+                   const fs::path& dir, const fs::path& graphDir, const std::string& ns,
+                   const std::string& headerName) {
+  const std::string& material = layout.material;
   if (!isIdentifier(material)) fail("/material: '" + material + "' is not an identifier");
   std::map<std::string, std::string> entry;  // stage -> entry point
   std::map<std::string, std::vector<uint32_t>> spirv;
-  for (const Json& s : layout.at("stages")) {
-    const std::string stage = str(s, "stage", "/stages");
-    entry[stage] = str(s, "entry_point", "/stages");
-    spirv["glsl_" + stage] = readSpirv(dir / str(s, "spirv_glsl", "/stages"));
-    spirv["hlsl_" + stage] = readSpirv(dir / str(s, "spirv_hlsl", "/stages"));
+  for (fenyx::Stage s : layout.stages()) {
+    const fenyx::StageInfo& info = fenyx::stageInfo(s);
+    entry[info.name] = fenyx::kEntryPoint;
+    spirv["glsl_" + std::string(info.name)] = readSpirv(dir / (fileBase + info.glslSpirv));
+    spirv["hlsl_" + std::string(info.name)] = readSpirv(dir / (fileBase + info.hlslSpirv));
   }
   // <fenyx/embedded.h> describes a vertex + fragment pipeline; a stage it has no member for would be
   // dropped silently.
@@ -378,39 +359,34 @@ Generated generate(const Json& layout, const std::string& layoutText, const fs::
   // Vertex inputs.
   std::string inputs;
   size_t inputCount = 0;
-  for (const Json& v : layout.at("vertex_inputs")) {
-    const MemberType t = memberType(str(v, "type", "/vertex_inputs"));
-    inputs += "    {" + cString(str(v, "name", "/vertex_inputs")) + ", " +
-              std::to_string(u32(v, "location", "/vertex_inputs")) + ", fenyx::embed::Type::" + t.embedType +
-              ", " + cString(v.value("semantic", std::string())) + "},\n";
+  for (const fenyx::VertexInputInfo& v : fenyx::kVertexInputs) {
+    const MemberType t = memberType(v.type);
+    inputs += "    {" + cString(v.name) + ", " + std::to_string(v.location) +
+              ", fenyx::embed::Type::" + t.embedType + ", " + cString(v.semantic) + "},\n";
     ++inputCount;
   }
   h += "inline constexpr fenyx::embed::VertexInput vertexInputs[] = {\n" + inputs + "};\n\n";
 
   std::vector<std::string> blockNames;
-  for (const Json& b : layout.at("uniform_blocks")) {
+  for (const fenyx::UniformBlock& b : layout.blocks) {
     emitBlock(b, h);
-    blockNames.push_back(str(b, "name", "/uniform_blocks"));
+    blockNames.push_back(b.name);
   }
 
   // Textures and their samplers.
-  std::map<std::string, uint32_t> samplerBinding;
-  for (const Json& s : layout.at("samplers"))
-    samplerBinding[str(s, "texture", "/samplers")] = u32(s, "binding", "/samplers");
   std::string textures;
   std::vector<std::string> textureNames;
   h += "// One per texture parameter: the sampled image's binding, its sampler's, and the default PNG.\n";
   h += "namespace textures {\n";
   std::set<std::string> takenTextures;
-  for (const Json& t : layout.at("textures")) {
-    const std::string tname = str(t, "name", "/textures");
-    const std::string cpp = cppName(tname, takenTextures);
+  for (const fenyx::TextureBinding& t : layout.textures) {
+    const std::string cpp = cppName(t.name, takenTextures);
     takenTextures.insert(cpp);
-    const std::string path = texturePath(t.value("default", std::string()), graphDir);
-    h += "inline constexpr fenyx::embed::Texture " + cpp + "{" + cString(tname) + ", " +
-         std::to_string(u32(t, "set", "/textures")) + ", " + std::to_string(u32(t, "binding", "/textures")) +
-         ", " + std::to_string(samplerBinding.count(tname) ? samplerBinding[tname] : 0) + ", " +
-         (hasStage(t, "fragment") ? "true" : "false") + ", " + cString(path) + "};\n";
+    const std::string path = texturePath(t.defaultPath, graphDir);
+    h += "inline constexpr fenyx::embed::Texture " + cpp + "{" + cString(t.name) + ", " +
+         std::to_string(t.set) + ", " + std::to_string(t.textureBinding) + ", " +
+         std::to_string(t.samplerBinding) + ", " + (t.fragment ? "true" : "false") + ", " + cString(path) +
+         "};\n";
     textureNames.push_back(cpp);
   }
   h += "}  // namespace textures\n\n";
@@ -534,15 +510,15 @@ int main(int argc, char** argv) {
     }
     const fs::path layoutPath = a.layout;
     const std::string layoutText = readFile(layoutPath);
-    Json layout = Json::parse(layoutText, nullptr, /*allow_exceptions=*/false);
-    if (layout.is_discarded() || !layout.is_object()) fail("'" + a.layout + "' is not a layout document");
-    if (layout.value("fenyx_layout", 0) != 1) fail("'" + a.layout + "': unsupported fenyx_layout version");
+    const fenyx::LayoutReadResult read = fenyx::readLayoutJson(layoutText);
+    if (!read.layout) fail(read.error);
+    const fenyx::Layout& layout = *read.layout;
 
     // Texture paths in the layout are relative to the graph file (without --graph: to the layout).
     const fs::path graphDir =
         a.graph.empty() ? fs::absolute(layoutPath).parent_path() : fs::absolute(a.graph).parent_path();
     if (!a.header.empty()) {
-      Generated g = generate(layout, layoutText, layoutPath.parent_path(), graphDir, a.ns,
+      Generated g = generate(layout, read.fileBase, layoutText, layoutPath.parent_path(), graphDir, a.ns,
                              fs::path(a.header).filename().string());
       writeIfChanged(a.header, g.header);
       writeIfChanged(a.source, g.source);
@@ -551,10 +527,8 @@ int main(int argc, char** argv) {
       std::vector<std::string> deps;
       if (!a.graph.empty()) deps.push_back(fs::absolute(a.graph).lexically_normal().string());
       if (!a.scene.empty()) deps.push_back(fs::absolute(a.scene).lexically_normal().string());
-      if (layout.contains("textures"))
-        for (const Json& t : layout["textures"])
-          if (t.contains("default") && t["default"].is_string())
-            deps.push_back(texturePath(t["default"].get<std::string>(), graphDir));
+      for (const fenyx::TextureBinding& t : layout.textures)
+        if (!t.defaultPath.empty()) deps.push_back(texturePath(t.defaultPath, graphDir));
       std::string text = depfileEscape(fs::absolute(a.depfileTarget).lexically_normal().string()) + ":";
       for (const std::string& d : deps) text += " \\\n  " + depfileEscape(d);
       writeIfChanged(a.depfile, text + "\n");

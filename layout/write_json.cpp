@@ -1,0 +1,142 @@
+// The one writer of NAME.layout.json. Its bytes are the compiler's output (goldens and the layout
+// parity tests hold them): change the order or spelling of nothing here without a format version.
+#include <nlohmann/json.hpp>
+
+#include "layout/model.h"
+
+namespace fenyx {
+
+std::string layoutJson(const Layout& layout, const std::string& name) {
+  using nlohmann::ordered_json;
+  auto stages = [](bool vertex, bool fragment, bool compute = false, bool tessControl = false,
+                   bool tessEvaluation = false, bool geometry = false) {
+    ordered_json s = ordered_json::array();
+    if (vertex) s.push_back("vertex");
+    if (tessControl) s.push_back("tessellation_control");
+    if (tessEvaluation) s.push_back("tessellation_evaluation");
+    if (geometry) s.push_back("geometry");
+    if (fragment) s.push_back("fragment");
+    if (compute) s.push_back("compute");
+    return s;
+  };
+  ordered_json j;
+  j["fenyx_layout"] = 1;
+  j["kind"] = layout.postProcess ? "post_process" : "material";
+  j["material"] = layout.material;
+  if (layout.postProcess) {
+    // no lights
+  } else if (layout.lights.dynamic) {
+    j["lights"] = {{"mode", "dynamic"}, {"max_lights", layout.lights.maxLights}};
+  } else {
+    ordered_json types = ordered_json::array();
+    for (int t : layout.lights.staticTypes)
+      types.push_back(t == 0 ? "directional" : t == 1 ? "point" : "spot");
+    j["lights"] = {{"mode", "static"}, {"types", types}};
+  }
+  ordered_json stageList = ordered_json::array();
+  for (Stage stage : layout.stages()) {
+    const StageInfo& info = stageInfo(stage);
+    ordered_json s = {{"stage", info.name}, {"entry_point", kEntryPoint}};
+    if (stage == Stage::Compute) s["local_size"] = {kPostLocalSize, kPostLocalSize, 1};
+    s["glsl"] = name + info.glslSource;
+    s["hlsl"] = name + info.hlslSource;
+    s["spirv_glsl"] = name + info.glslSpirv;
+    s["spirv_hlsl"] = name + info.hlslSpirv;
+    stageList.push_back(s);
+  }
+  j["stages"] = stageList;
+  if (layout.sprites) j["sprites"] = {{"primitive", "points"}, {"size", layout.spriteSize}};
+  if (layout.tessellation.enabled) {
+    const TessellationConfig& t = layout.tessellation;
+    ordered_json tj = {{"patch", "triangles"}, {"control_points", 3}, {"partitioning", "integer"}};
+    if (t.lod)
+      tj["lod"] = {{"near", t.near}, {"far", t.far}, {"max", t.maxFactor}, {"min", t.minFactor}};
+    else
+      tj["factor"] = t.factor;
+    tj["displaced"] = t.displaced;
+    j["tessellation"] = tj;
+  }
+  ordered_json vertexInputs = ordered_json::array();
+  if (!layout.postProcess)
+    for (const VertexInputInfo& v : kVertexInputs)
+      vertexInputs.push_back(
+          {{"name", v.name}, {"location", v.location}, {"type", v.type}, {"semantic", v.semantic}});
+  j["vertex_inputs"] = vertexInputs;
+  ordered_json varyings = ordered_json::array();
+  for (int i = 0; i < kVaryingCount; ++i)
+    if (layout.varyings[i]) {
+      ordered_json v = {{"name", varyingName(i)}, {"location", i}, {"type", varyingType(i)}};
+      v["stage"] = i >= kFaceNormalVarying ? "geometry" : "vertex";  // the stage that writes it
+      if (i == kFaceNormalVarying) v["interpolation"] = "flat";
+      varyings.push_back(v);
+    }
+  j["varyings"] = varyings;
+  if (layout.geometry) {  // what the vertex stage writes for the geometry stage
+    ordered_json inputs = ordered_json::array();
+    for (int i = 0; i <= kUvVarying; ++i)
+      if (layout.surfaceWrites(i))
+        inputs.push_back({{"name", varyingName(i)}, {"location", i}, {"type", varyingType(i)}});
+    j["geometry_inputs"] = inputs;
+  }
+  ordered_json blocks = ordered_json::array();
+  for (const UniformBlock& b : layout.blocks) {
+    ordered_json members = ordered_json::array();
+    for (const BlockMember& m : b.members) {
+      ordered_json mj = {
+          {"name", m.name}, {"symbol", m.symbol}, {"type", m.type}, {"offset", m.offset}, {"size", m.size}};
+      if (m.type == "float4x4") mj["matrix_layout"] = "row_major";
+      if (m.arraySize) {
+        mj["array_size"] = m.arraySize;
+        mj["array_stride"] = m.arrayStride;
+      }
+      members.push_back(mj);
+    }
+    blocks.push_back(
+        {{"name", b.name},
+         {"set", b.set},
+         {"binding", b.binding},
+         {"hlsl_register", "b" + std::to_string(b.hlslRegister)},
+         {"size", b.size},
+         {"stages", stages(b.vertex, b.fragment, b.compute, b.tessControl, b.tessEvaluation, b.geometry)},
+         {"members", members}});
+  }
+  j["uniform_blocks"] = blocks;
+  if (layout.postProcess) {
+    ordered_json images = ordered_json::array();
+    for (const StorageImage& s : layout.storageImages)
+      images.push_back({{"name", s.name},
+                        {"symbol", s.symbol},
+                        {"set", s.set},
+                        {"binding", s.binding},
+                        {"hlsl_register", "u" + std::to_string(s.hlslRegister)},
+                        {"format", "rgba8"},
+                        {"access", s.write ? "write" : "read"},
+                        {"stages", stages(false, false, true)}});
+    j["storage_images"] = images;
+  }
+  ordered_json textures = ordered_json::array(), samplers = ordered_json::array();
+  for (const TextureBinding& t : layout.textures) {
+    ordered_json tj = {{"name", t.name},
+                       {"symbol", t.symbol},
+                       {"set", t.set},
+                       {"binding", t.textureBinding},
+                       {"hlsl_register", "t" + std::to_string(t.hlslRegister)},
+                       {"stages", stages(false, t.fragment, false, false, t.tessEvaluation)}};
+    if (!t.defaultPath.empty()) tj["default"] = t.defaultPath;
+    textures.push_back(tj);
+    samplers.push_back({{"name", t.name + "_sampler"},
+                        {"symbol", t.samplerSymbol},
+                        {"texture", t.name},
+                        {"set", t.set},
+                        {"binding", t.samplerBinding},
+                        {"hlsl_register", "s" + std::to_string(t.hlslRegister)},
+                        {"stages", stages(false, t.fragment, false, false, t.tessEvaluation)},
+                        {"filter", "linear"},
+                        {"address_mode", "repeat"}});
+  }
+  j["textures"] = textures;
+  j["samplers"] = samplers;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace fenyx

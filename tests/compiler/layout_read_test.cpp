@@ -1,0 +1,138 @@
+// The one layout reader (layout/read_json.h): every layout the compiler writes reads back to a
+// model that writes the same bytes, and a malformed document is one error at its JSON pointer.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "layout/read_json.h"
+#include "test_support.h"
+
+namespace fenyx::test {
+namespace {
+
+using nlohmann::ordered_json;
+
+CompiledMaterial compiled(const fs::path& graph, const LightConfig& lights = dynamicLights()) {
+  CompileOptions options;
+  options.lights = lights;
+  options.spirv = false;
+  CompileResult r = compileFile(graph.string(), options);
+  if (!r.output) throw std::runtime_error(graph.string() + ": " + r.diags.format());
+  return std::move(*r.output);
+}
+
+void expectRoundTrip(const CompiledMaterial& m) {
+  const LayoutReadResult read = readLayoutJson(m.layoutJson);
+  ASSERT_TRUE(read.layout) << read.error;
+  EXPECT_EQ(read.error, "");
+  EXPECT_EQ(read.fileBase, m.name);
+  EXPECT_EQ(layoutJson(*read.layout, read.fileBase), m.layoutJson);
+  EXPECT_EQ(read.layout->stages(), m.layout.stages());
+  ASSERT_EQ(read.layout->textures.size(), m.layout.textures.size());
+  for (size_t i = 0; i < m.layout.textures.size(); ++i)
+    EXPECT_EQ(read.layout->textures[i].samplerSymbol, m.layout.textures[i].samplerSymbol);
+}
+
+TEST(LayoutRead, EveryExampleReadsBackToTheSameBytes) {
+  for (const fs::path& g : exampleMaterials()) {
+    SCOPED_TRACE(g.string());
+    expectRoundTrip(compiled(g));
+  }
+  for (const fs::path& g : examplePostProcesses()) {
+    SCOPED_TRACE(g.string());
+    expectRoundTrip(compiled(g));
+  }
+  for (const fs::path& scene : exampleScenes()) {
+    SCOPED_TRACE(scene.string());
+    const SceneLights s = readSceneLights(scene);
+    expectRoundTrip(compiled(s.material, staticLights(s.types)));
+  }
+}
+
+// A compiled layout with one change, and the one error it must give.
+struct Broken {
+  const char* graph;
+  std::function<void(ordered_json&)> edit;
+  const char* error;
+};
+
+std::string readError(const fs::path& graph, const std::function<void(ordered_json&)>& edit) {
+  ordered_json doc = ordered_json::parse(compiled(graph).layoutJson);
+  edit(doc);
+  const LayoutReadResult read = readLayoutJson(doc.dump());
+  EXPECT_FALSE(read.layout);
+  EXPECT_EQ(read.fileBase, "");
+  return read.error;
+}
+
+TEST(LayoutRead, AMalformedDocumentIsOneErrorAtItsPointer) {
+  const Broken cases[] = {
+      {"seed_phong", [](ordered_json& j) { j = ordered_json::array(); }, "layout /: expected a JSON object"},
+      {"seed_phong", [](ordered_json& j) { j["fenyx_layout"] = 2; },
+       "layout /fenyx_layout: expected the integer 1"},
+      {"seed_phong", [](ordered_json& j) { j.erase("material"); },
+       "layout /material: missing required string"},
+      {"seed_phong", [](ordered_json& j) { j["kind"] = "shader"; },
+       "layout /kind: expected \"material\" or \"post_process\""},
+      {"seed_phong", [](ordered_json& j) { j["stages"] = 1; }, "layout /stages: expected an array"},
+      {"seed_phong", [](ordered_json& j) { j["stages"][0]["stage"] = "pixel"; },
+       "layout /stages/0/stage: unknown stage \"pixel\""},
+      {"seed_phong", [](ordered_json& j) { j["stages"][1] = j["stages"][0]; },
+       "layout /stages/1: a second vertex stage"},
+      {"seed_phong", [](ordered_json& j) { j["stages"].erase(1); },
+       "layout /stages: expected the stages vertex, fragment"},
+      {"seed_phong", [](ordered_json& j) { j["stages"][0]["entry_point"] = "vs_main"; },
+       "layout /stages/0/entry_point: expected \"main\""},
+      {"seed_phong", [](ordered_json& j) { j["stages"][1]["hlsl"] = "other.ps.hlsl"; },
+       "layout /stages/1/hlsl: expected \"seed_phong.ps.hlsl\""},
+      {"seed_phong", [](ordered_json& j) { j["lights"]["mode"] = "baked"; },
+       "layout /lights/mode: expected \"dynamic\" or \"static\""},
+      {"seed_phong", [](ordered_json& j) { j["lights"]["max_lights"] = -1; },
+       "layout /lights/max_lights: expected a non-negative integer"},
+      {"seed_phong", [](ordered_json& j) { j["vertex_inputs"][2]["type"] = "float3"; },
+       "layout /vertex_inputs/2/type: expected \"float2\""},
+      {"seed_phong", [](ordered_json& j) { j["varyings"][0]["location"] = 7; },
+       "layout /varyings/0/location: no varying has location 7"},
+      {"seed_phong", [](ordered_json& j) { j["uniform_blocks"][1] = j["uniform_blocks"][0]; },
+       "layout /uniform_blocks/1/name: uniform block 'FenyxFrame' appears twice"},
+      {"seed_phong", [](ordered_json& j) { j["uniform_blocks"][0]["hlsl_register"] = "t0"; },
+       "layout /uniform_blocks/0/hlsl_register: expected b<N>"},
+      {"seed_phong", [](ordered_json& j) { j["uniform_blocks"][0]["stages"][0] = "pixel"; },
+       "layout /uniform_blocks/0/stages/0: expected one of \"vertex\", \"tessellation_control\", "
+       "\"tessellation_evaluation\", \"geometry\", \"fragment\", \"compute\""},
+      {"seed_phong", [](ordered_json& j) { j["uniform_blocks"][0]["members"][0]["type"] = "double"; },
+       "layout /uniform_blocks/0/members/0/type: unsupported member type 'double' (float, float2, float3, "
+       "float4, float4x4, uint)"},
+      {"seed_phong",
+       [](ordered_json& j) { j["uniform_blocks"][0]["members"][0]["matrix_layout"] = "column_major"; },
+       "layout /uniform_blocks/0/members/0/matrix_layout: expected \"row_major\""},
+      {"seed_phong", [](ordered_json& j) { j["uniform_blocks"][0]["size"] = 16; },
+       "layout /uniform_blocks/0/members/0: member 'world' ends at byte 64, past the end of block "
+       "'FenyxFrame' (16 bytes)"},
+      {"seed_phong", [](ordered_json& j) { j["uniform_blocks"][0]["members"][1]["name"] = "world"; },
+       "layout /uniform_blocks/0/members/1/name: member 'world' appears twice"},
+      {"textured", [](ordered_json& j) { j["samplers"][0]["texture"] = "other"; },
+       "layout /samplers/0/texture: expected \"albedoMap\""},
+      {"textured", [](ordered_json& j) { j["samplers"][0]["filter"] = "nearest"; },
+       "layout /samplers/0/filter: expected \"linear\""},
+      {"textured", [](ordered_json& j) { j["samplers"] = ordered_json::array(); },
+       "layout /samplers: expected one sampler for each texture"},
+      {"textured", [](ordered_json& j) { j["textures"][0]["stages"] = ordered_json::array({"vertex"}); },
+       "layout /textures/0/stages/0: expected one of \"tessellation_evaluation\", \"fragment\""},
+  };
+  for (const Broken& c : cases) {
+    SCOPED_TRACE(c.error);
+    EXPECT_EQ(readError(graphsDir() / (std::string(c.graph) + ".json"), c.edit), c.error);
+  }
+}
+
+TEST(LayoutRead, NotJsonIsOneError) {
+  const LayoutReadResult read = readLayoutJson("{");
+  EXPECT_FALSE(read.layout);
+  EXPECT_EQ(read.error, "layout /: not valid JSON");
+}
+
+}  // namespace
+}  // namespace fenyx::test
