@@ -6,5 +6,7 @@ add_library(fenyx_base STATIC
   diagnostics.cpp
   input_file.cpp
   path_policy.cpp
+  stage.cpp
+  types.cpp
 )
 target_include_directories(fenyx_base PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -14,6 +14,12 @@ inline constexpr int lightTypeCode(LightType t) {
   return int(t);
 }
 
+// "directional", "point", "spot": the names scenes and layouts use.
+inline constexpr const char* lightTypeName(LightType t) {
+  return t == LightType::Directional ? "directional" : t == LightType::Point ? "point" : "spot";
+}
+inline constexpr LightType kLightTypes[] = {LightType::Directional, LightType::Point, LightType::Spot};
+
 // The size of the dynamic light array when none is asked for, and the most lights a scene, a
 // dynamic array or a static list may have.
 inline constexpr uint32_t kDefaultMaxLights = 8;

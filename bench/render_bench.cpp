@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vulkan/vulkan.h>
 
 #include <algorithm>
 #include <chrono>
@@ -17,7 +18,7 @@
 #include "render/render.h"
 #include "render/scene_uniforms.h"
 #include "scene/scene.h"
-#include "vulkan/layout.h"
+#include "vulkan/binding_plan.h"
 #include "vulkan/renderer.h"
 #include "vulkan/uniforms.h"
 
@@ -61,7 +62,6 @@ struct Prepared {
   std::optional<Material> material;
   MaterialInputs inputs;
   CompiledMaterial compiled;
-  nlohmann::ordered_json layout;
   vk::DrawRequest request;
   bench::MinimalDrawRequest minimal;
 };
@@ -79,35 +79,34 @@ const Prepared& prepared() {
     p->inputs = std::move(*inputs);
     CompileOptions options;
     options.lights.dynamic = false;
-    for (const Light& l : p->scene.lights) options.lights.staticTypes.push_back(lightTypeCode(l.type));
+    for (const Light& l : p->scene.lights) options.lights.staticTypes.push_back(l.type);
     CompileResult r = compileMaterial(*p->material, options);
     if (!r.output) throw std::runtime_error(r.diags.format());
     p->compiled = std::move(*r.output);
-    p->layout = nlohmann::ordered_json::parse(p->compiled.layoutJson);
     vk::DrawRequest& q = p->request;
-    q.vertexSpirv = &p->compiled.spirv(Stage::Vertex, Language::Glsl);
-    q.fragmentSpirv = &p->compiled.spirv(Stage::Fragment, Language::Glsl);
-    q.layout = &p->layout;
+    q.spirv[Stage::Vertex] = &p->compiled.spirv(Stage::Vertex, Language::Glsl);
+    q.spirv[Stage::Fragment] = &p->compiled.spirv(Stage::Fragment, Language::Glsl);
+    q.layout = &p->compiled.layout;
     q.uniforms = sceneUniforms(p->compiled.layout, p->scene, *p->material, p->inputs);
     q.mesh = &p->scene.mesh;
     q.width = p->scene.width;
     q.height = p->scene.height;
     // The same bytes for the minimal draw, from the same layout.
-    vk::MaterialLayout layout;
+    vk::MaterialPlan layout;
     std::vector<std::vector<uint8_t>> blocks;
     std::string error;
-    if (!vk::parseLayout(p->layout, &layout, &error) ||
+    if (!vk::planMaterial(p->compiled.layout, &layout, &error) ||
         !vk::fillUniformBlocks(layout, q.uniforms, &blocks, &error))
       throw std::runtime_error(error);
     bench::MinimalDrawRequest& m = p->minimal;
     m.vertexSpirv = p->compiled.spirv(Stage::Vertex, Language::Glsl);
     m.fragmentSpirv = p->compiled.spirv(Stage::Fragment, Language::Glsl);
-    m.vertexEntry = layout.vertexEntry;
-    m.fragmentEntry = layout.fragmentEntry;
+    m.vertexEntry = layout.entryPoint(Stage::Vertex);
+    m.fragmentEntry = layout.entryPoint(Stage::Fragment);
     for (size_t i = 0; i < layout.uniformBlocks.size(); ++i)
       m.uniforms.push_back({layout.uniformBlocks[i].binding,
-                            (layout.uniformBlocks[i].stages & vk::kStageVertex) != 0,
-                            (layout.uniformBlocks[i].stages & vk::kStageFragment) != 0, blocks[i]});
+                            (layout.uniformBlocks[i].stages & VK_SHADER_STAGE_VERTEX_BIT) != 0,
+                            (layout.uniformBlocks[i].stages & VK_SHADER_STAGE_FRAGMENT_BIT) != 0, blocks[i]});
     m.mesh = &p->scene.mesh;
     m.width = q.width;
     m.height = q.height;

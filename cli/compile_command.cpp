@@ -147,7 +147,7 @@ int runCompile(const CompileArgs& args) {
     std::fputs(diags.format().c_str(), stderr);
     if (!scene) return kExitInput;
     options.lights.dynamic = false;
-    for (const Light& l : scene->lights) options.lights.staticTypes.push_back(lightTypeCode(l.type));
+    for (const Light& l : scene->lights) options.lights.staticTypes.push_back(l.type);
   }
   if (args.passes) {  // given, even as "": an empty list names no pass and is refused
     if (const std::string why = choosePasses(*args.passes, options); !why.empty()) {

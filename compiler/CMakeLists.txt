@@ -14,7 +14,6 @@ add_library(fenyx_compiler STATIC
   node_library.cpp
   spirv.cpp
   type_check.cpp
-  types.cpp
   backend/compute_stage.cpp
   backend/dialect.cpp
   backend/expression_printer.cpp

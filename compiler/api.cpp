@@ -107,15 +107,13 @@ LoadResult makeLoadResult(std::optional<::fenyx::GraphDoc> doc, ::fenyx::Diagnos
   return result;
 }
 
-std::optional<ValueType> valueType(const std::string& name) {
-  if (name == "float") return ValueType::Float;
-  if (name == "float2") return ValueType::Float2;
-  if (name == "float3") return ValueType::Float3;
-  if (name == "float4") return ValueType::Float4;
-  if (name == "float4x4") return ValueType::Float4x4;
-  if (name == "uint") return ValueType::Uint;
-  return std::nullopt;
+// The public API's member type of a layout's (the enumerators are in the same order: checked below).
+ValueType valueType(::fenyx::Type t) {
+  return ValueType(int(t));
 }
+static_assert(int(ValueType::Float4x4) == int(::fenyx::Type::Float4x4) &&
+              int(ValueType::Uint) == int(::fenyx::Type::Uint) &&
+              int(ValueType::Float) == int(::fenyx::Type::Float));
 
 // The model (layout/model.h) as the public structs: what layout.json says, in the API's types.
 MaterialLayout publicLayout(const ::fenyx::Layout& layout) {
@@ -128,7 +126,7 @@ MaterialLayout publicLayout(const ::fenyx::Layout& layout) {
     out.lights = LightOptions::Dynamic(layout.lights.maxLights);
   } else {
     std::vector<LightType> types;
-    for (int code : layout.lights.staticTypes) types.push_back(LightType(code));  // codes agree (above)
+    for (::fenyx::LightType t : layout.lights.staticTypes) types.push_back(LightType(int(t)));  // codes agree
     out.lights = LightOptions::Static(std::move(types));
   }
   for (::fenyx::Stage stage : layout.stages())
@@ -137,10 +135,9 @@ MaterialLayout publicLayout(const ::fenyx::Layout& layout) {
      : stage == ::fenyx::Stage::Compute        ? out.computeEntryPoint
      : stage == ::fenyx::Stage::TessControl    ? out.tessControlEntryPoint
      : stage == ::fenyx::Stage::TessEvaluation ? out.tessEvaluationEntryPoint
-                                               : out.fragmentEntryPoint) = ::fenyx::kEntryPoint;
-  if (!layout.postProcess)
-    for (const ::fenyx::VertexInputInfo& v : ::fenyx::kVertexInputs)
-      out.vertexInputs.push_back({v.name, v.location, *valueType(v.type), v.semantic});
+                                               : out.fragmentEntryPoint) = layout.entryPoint(stage);
+  for (const ::fenyx::VertexInput& v : layout.vertexInputs)
+    out.vertexInputs.push_back({v.name, v.location, valueType(v.type), v.semantic});
   for (const ::fenyx::UniformBlock& b : layout.blocks) {
     UniformBlock block;
     block.name = b.name;
@@ -156,13 +153,13 @@ MaterialLayout publicLayout(const ::fenyx::Layout& layout) {
       BlockMember member;
       member.name = m.name;
       member.symbol = m.symbol;
-      member.type = *valueType(m.type);
-      member.typeName = m.type;
+      member.type = valueType(m.type);
+      member.typeName = std::string(typeName(m.type));
       member.offset = m.offset;
       member.size = m.size;
       member.arraySize = m.arraySize;
       member.arrayStride = m.arrayStride;
-      member.rowMajor = m.type == "float4x4";  // the writer's matrix_layout
+      member.rowMajor = m.type == ::fenyx::Type::Float4x4 && m.rowMajor;
       block.members.push_back(std::move(member));
     }
     out.uniformBlocks.push_back(std::move(block));
@@ -210,7 +207,7 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
   internal.lights.dynamic = options.lights.dynamic;
   internal.lights.maxLights = options.lights.dynamic ? options.lights.maxLights : 8;
   for (LightType t : options.lights.staticTypes)
-    internal.lights.staticTypes.push_back(int(t));  // codes agree (below)
+    internal.lights.staticTypes.push_back(::fenyx::LightType(int(t)));  // codes agree (below)
   // Both targets: the CLI's own path (SPIR-V of all four stages, vertex stages cached). One target:
   // sources only, then SPIR-V of that language's two stages here.
   const bool both = options.targets.glsl && options.targets.hlsl;

@@ -9,8 +9,8 @@
 
 #include "base/diagnostics.h"
 #include "base/path_policy.h"
+#include "base/types.h"
 #include "node_library.h"
-#include "types.h"
 
 namespace fenyx {
 

@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "base/types.h"
 #include "node_library.h"
-#include "types.h"
 
 namespace fenyx::ir {
 

@@ -6,12 +6,8 @@ namespace fenyx {
 
 namespace {
 
-uint32_t typeSize(const std::string& type) {
-  if (type == "float" || type == "uint") return 4;
-  if (type == "float2") return 8;
-  if (type == "float3") return 12;
-  if (type == "float4") return 16;
-  return 64;  // float4x4
+uint32_t typeSize(Type type) {
+  return 4 * uint32_t(memberComponents(type));
 }
 
 uint32_t alignUp(uint32_t v, uint32_t a) {
@@ -22,8 +18,7 @@ uint32_t alignUp(uint32_t v, uint32_t a) {
 class BlockBuilder {
  public:
   explicit BlockBuilder(UniformBlock& b) : block_(b) {}
-  void add(const std::string& name, const std::string& symbol, const std::string& type,
-           uint32_t arraySize = 0) {
+  void add(const std::string& name, const std::string& symbol, Type type, uint32_t arraySize = 0) {
     BlockMember m;
     m.name = name;
     m.symbol = symbol;
@@ -98,6 +93,7 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
         break;
     }
   }
+  if (!m.postProcess) layout.vertexInputs = meshVertexInputs();
   if (m.postProcess) {
     // set 0, bindings 0 and 1: the rendered image and the image written; binding 2: the parameters.
     layout.postProcess = true;
@@ -109,8 +105,7 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
     material.hlslRegister = 2;
     BlockBuilder mb(material);
     for (size_t i = 0; i < m.parameters.size(); ++i) {
-      mb.add(m.parameters[i].name, parameterSymbol(m.parameters[i].name),
-             std::string(typeName(m.parameters[i].type)));
+      mb.add(m.parameters[i].name, parameterSymbol(m.parameters[i].name), m.parameters[i].type);
       material.compute |= parameterUsed[i];
     }
     if (!material.members.empty()) layout.blocks.push_back(material);
@@ -129,15 +124,15 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
   frame.tessEvaluation = tessellation.enabled;
   (void)displacementReadsFrame;
   BlockBuilder fb(frame);
-  fb.add("world", "world", "float4x4");
-  fb.add("worldViewProjection", "worldViewProjection", "float4x4");
-  fb.add("normalMatrix", "normalMatrix", "float4x4");
-  fb.add("eyePosition", "eyePosition", "float3");
-  fb.add("ambientLight", "ambientLight", "float4");
-  if (tessellation.enabled || layout.sprites) fb.add("viewProjection", "viewProjection", "float4x4");
+  fb.add("world", "world", Type::Float4x4);
+  fb.add("worldViewProjection", "worldViewProjection", Type::Float4x4);
+  fb.add("normalMatrix", "normalMatrix", Type::Float4x4);
+  fb.add("eyePosition", "eyePosition", Type::Float3);
+  fb.add("ambientLight", "ambientLight", Type::Float4);
+  if (tessellation.enabled || layout.sprites) fb.add("viewProjection", "viewProjection", Type::Float4x4);
   if (layout.sprites) {  // the camera's axes in world space, for squares that face it
-    fb.add("cameraRight", "cameraRight", "float3");
-    fb.add("cameraUp", "cameraUp", "float3");
+    fb.add("cameraRight", "cameraRight", Type::Float3);
+    fb.add("cameraUp", "cameraUp", Type::Float3);
     frame.geometry = true;
   }
   layout.blocks.push_back(frame);
@@ -150,10 +145,10 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
     lb.hlslRegister = 1;
     lb.fragment = true;
     BlockBuilder b(lb);
-    b.add("lightCount", "lightCount", "uint");
+    b.add("lightCount", "lightCount", Type::Uint);
     for (const char* member : {"lightPosition", "lightDirection", "lightDiffuse", "lightSpecular",
                                "lightAttenuation", "lightParams"})
-      b.add(member, member, "float4", count);
+      b.add(member, member, Type::Float4, count);
     layout.blocks.push_back(lb);
   }
   // binding 2: numeric parameters in document order; every parameter is listed even when the
@@ -182,7 +177,7 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
       ++textureIndex;
       continue;
     }
-    mb.add(p.name, parameterSymbol(p.name), std::string(typeName(p.type)));
+    mb.add(p.name, parameterSymbol(p.name), p.type);
     material.fragment |= parameterUsed[i];
     material.tessEvaluation |= displacementUses[i];
   }

@@ -8,18 +8,6 @@ const UniformBlock* Layout::block(const std::string& name) const {
   return nullptr;
 }
 
-const StageInfo& stageInfo(Stage stage) {
-  static const StageInfo kInfo[] = {
-      {"vertex", ".vert.glsl", ".vs.hlsl", ".glsl.vert.spv", ".hlsl.vert.spv"},
-      {"fragment", ".frag.glsl", ".ps.hlsl", ".glsl.frag.spv", ".hlsl.frag.spv"},
-      {"geometry", ".geom.glsl", ".gs.hlsl", ".glsl.geom.spv", ".hlsl.geom.spv"},
-      {"compute", ".comp.glsl", ".cs.hlsl", ".glsl.comp.spv", ".hlsl.comp.spv"},
-      {"tessellation_control", ".tesc.glsl", ".hs.hlsl", ".glsl.tesc.spv", ".hlsl.tesc.spv"},
-      {"tessellation_evaluation", ".tese.glsl", ".ds.hlsl", ".glsl.tese.spv", ".hlsl.tese.spv"},
-  };
-  return kInfo[size_t(stage)];
-}
-
 std::vector<Stage> Layout::stages() const {
   if (postProcess) return {Stage::Compute};
   std::vector<Stage> s{Stage::Vertex};
@@ -44,6 +32,12 @@ bool Layout::surfaceWrites(int varying) const {
   if (sprites) return varying == kWorldPositionVarying;  // the point; the geometry stage makes the rest
   const bool forFaceNormal = varying == kWorldPositionVarying || varying == kWorldNormalVarying;
   return varyings[varying] || (forFaceNormal && varyings[kFaceNormalVarying]);
+}
+
+std::vector<VertexInput> meshVertexInputs() {
+  return {{"position", 0, Type::Float3, "POSITION"},
+          {"normal", 1, Type::Float3, "NORMAL"},
+          {"uv", 2, Type::Float2, "TEXCOORD0"}};
 }
 
 const char* varyingName(int varying) {

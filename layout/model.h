@@ -10,28 +10,18 @@
 #include <vector>
 
 #include "base/lights.h"
+#include "base/stage.h"
+#include "base/types.h"
 
 namespace fenyx {
 
-enum class Stage { Vertex, Fragment, Geometry, Compute, TessControl, TessEvaluation };
-
-// A stage's name in layout.json and the suffixes of the files `fenyx compile` writes for it.
-struct StageInfo {
-  const char* name;  // "vertex"...
-  const char* glslSource;
-  const char* hlslSource;
-  const char* glslSpirv;
-  const char* hlslSpirv;
-};
-const StageInfo& stageInfo(Stage stage);
-
-// Every stage's entry point.
-inline constexpr const char* kEntryPoint = "main";
-
 struct BlockMember {
-  std::string name;    // what an engine or a scene calls it (a parameter's name)
-  std::string symbol;  // the identifier in the generated code
-  std::string type;    // float, float2, float3, float4, float4x4 (row major), uint
+  std::string name;         // what an engine or a scene calls it (a parameter's name)
+  std::string symbol;       // the identifier in the generated code
+  Type type = Type::Float;  // Float..Float4, Float4x4 or Uint
+  // Float4x4: row r at offset + 16 * r (fenyx writes every matrix so); else column c at 16 * c, the
+  // default of GLSL and HLSL, which a layout written by hand may ask for.
+  bool rowMajor = true;
   uint32_t offset = 0;
   uint32_t size = 0;
   uint32_t arraySize = 0;  // 0: not an array
@@ -56,7 +46,8 @@ struct StorageImage {
   std::string name, symbol;
   uint32_t set = 0, binding = 0;
   uint32_t hlslRegister = 0;  // u<N>
-  bool write = false;         // false: read only
+  bool write = false;         // false: read only ("source"); true: "target", the result
+  bool compute = true;        // the compute stage declares it (its "stages")
 };
 
 // The compute stage's workgroup: 8 x 8 pixels.
@@ -86,7 +77,7 @@ struct TessellationConfig {
 struct LightConfig {
   bool dynamic = true;
   uint32_t maxLights = kDefaultMaxLights;  // dynamic
-  std::vector<int> staticTypes;            // static: the scene's light types (lightTypeCode, base/lights.h)
+  std::vector<LightType> staticTypes;      // static: the scene's light types, in order
   uint32_t arraySize() const { return dynamic ? maxLights : uint32_t(staticTypes.size()); }
 };
 
@@ -94,8 +85,23 @@ struct LightConfig {
 inline constexpr int kWorldPositionVarying = 0, kWorldNormalVarying = 1, kUvVarying = 2,
                      kFaceNormalVarying = 3, kBarycentricVarying = 4, kVaryingCount = 5;
 
+// One attribute the vertex stage reads: a field of the mesh's vertex (position, normal or uv) at a
+// location. fenyx's own layouts list meshVertexInputs() (below); one written by hand may list any of the
+// three, in any order, at any locations.
+struct VertexInput {
+  std::string name;
+  uint32_t location = 0;
+  Type type = Type::Float3;
+  std::string semantic;  // HLSL; "" when the layout gives none
+};
+
 struct Layout {
   std::string material;
+  // Each stage's entry point: kEntryPoint unless a layout written by hand names another.
+  std::string entryPoints[kStageCount] = {kEntryPoint, kEntryPoint, kEntryPoint,
+                                          kEntryPoint, kEntryPoint, kEntryPoint};
+  const std::string& entryPoint(Stage s) const { return entryPoints[size_t(s)]; }
+  std::vector<VertexInput> vertexInputs;  // none for a post-process
   LightConfig lights;
   std::vector<UniformBlock> blocks;  // frame, lights, material (those that exist)
   // The varyings the fragment stage reads, by location: world position, world normal, uv (written
@@ -122,6 +128,8 @@ struct Layout {
   // A post-process graph: one compute stage, no varyings, no frame or light blocks.
   bool postProcess = false;
   std::vector<StorageImage> storageImages;
+  // Its workgroup: kPostLocalSize x kPostLocalSize x 1 in what fenyx writes, each at least 1.
+  uint32_t localSize[3] = {kPostLocalSize, kPostLocalSize, 1};
 
   const UniformBlock* block(const std::string& name) const;
 };
@@ -131,17 +139,9 @@ inline constexpr const char* kFrameBlock = "FenyxFrame";
 inline constexpr const char* kLightsBlock = "FenyxLights";
 inline constexpr const char* kMaterialBlock = "FenyxMaterial";
 
-// A material's vertex inputs: what the mesh supplies, the same for every material (none for a
-// post-process).
-struct VertexInputInfo {
-  const char* name;
-  uint32_t location;
-  const char* type;
-  const char* semantic;  // HLSL
-};
-inline constexpr VertexInputInfo kVertexInputs[] = {{"position", 0, "float3", "POSITION"},
-                                                    {"normal", 1, "float3", "NORMAL"},
-                                                    {"uv", 2, "float2", "TEXCOORD0"}};
+// A material's vertex inputs as fenyx writes them: what the mesh supplies, the same for every
+// material (a post-process has none): position (location 0, float3), normal (1, float3), uv (2, float2).
+std::vector<VertexInput> meshVertexInputs();
 
 // The name and type of a varying location in layout.json.
 const char* varyingName(int varying);

@@ -1,6 +1,7 @@
 #include "layout/read_json.h"
 
 #include <iterator>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -80,8 +81,18 @@ bool boolean(const Json& parent, const char* key, const std::string& pointer) {
   return v.get<bool>();
 }
 
-// "b2", "t0"...: the letter of the register class and its number.
+// The optional fields: what fenyx writes always, a layout written by hand may leave out.
+std::string optionalString(const Json& parent, const char* key, const std::string& pointer,
+                           const std::string& absent) {
+  return parent.contains(key) ? string(parent, key, pointer) : absent;
+}
+uint32_t optionalInteger(const Json& parent, const char* key, const std::string& pointer, uint32_t absent) {
+  return parent.contains(key) ? integer(parent, key, pointer) : absent;
+}
+
+// "b2", "t0"...: the letter of the register class and its number (0 when absent).
 uint32_t hlslRegister(const Json& parent, const std::string& pointer, char letter) {
+  if (!parent.contains("hlsl_register")) return 0;
   const std::string r = string(parent, "hlsl_register", pointer);
   const bool digits =
       r.size() > 1 && r.size() <= 10 && r.find_first_not_of("0123456789", 1) == std::string::npos;
@@ -121,7 +132,9 @@ StageFlags stages(const Json& parent, const std::string& pointer, std::initializ
   return out;
 }
 
+// Absent: the default dynamic array (a layout written by hand for shaders without lights).
 void readLights(const Json& doc, Layout& layout) {
+  if (!doc.contains("lights")) return;
   const Json& lights = object(doc, "lights", "");
   const std::string mode = string(lights, "mode", "/lights");
   if (mode == "dynamic") {
@@ -131,13 +144,13 @@ void readLights(const Json& doc, Layout& layout) {
     layout.lights.dynamic = false;
     const Json& types = array(lights, "types", "/lights");
     for (size_t i = 0; i < types.size(); ++i) {
-      const Json& t = types[i];
-      const int code = t == "directional" ? lightTypeCode(LightType::Directional)
-                       : t == "point"     ? lightTypeCode(LightType::Point)
-                       : t == "spot"      ? lightTypeCode(LightType::Spot)
-                                          : -1;
-      if (code < 0) fail(at("/lights/types", i), "expected \"directional\", \"point\" or \"spot\"");
-      layout.lights.staticTypes.push_back(code);
+      bool known = false;
+      for (LightType t : kLightTypes)
+        if (types[i] == lightTypeName(t)) {
+          layout.lights.staticTypes.push_back(t);
+          known = true;
+        }
+      if (!known) fail(at("/lights/types", i), "expected \"directional\", \"point\" or \"spot\"");
     }
   } else {
     fail("/lights/mode", "expected \"dynamic\" or \"static\"");
@@ -165,17 +178,18 @@ void readTessellation(const Json& doc, Layout& layout) {
   config.displaced = boolean(t, "displaced", p);
 }
 
-// The stage list decides which stages run; it must be the list the model gives, each stage's files
-// named after the first one's.
+// The stage list decides which stages run, in pipeline order. Each stage names its entry point; the
+// file names are optional (a layout written by hand for SPIR-V of its own); where the first stage
+// names its GLSL file NAME.suffix, those given are checked to be named after NAME.
 void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
   const Json& list = array(doc, "stages", "");
-  bool seen[6] = {};
+  bool seen[kStageCount] = {};
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string p = at("/stages", i);
     requireObject(list[i], p);
     const std::string kind = string(list[i], "stage", p);
     bool known = false;
-    for (int s = 0; s < 6; ++s)
+    for (size_t s = 0; s < kStageCount; ++s)
       if (kind == stageInfo(Stage(s)).name) {
         if (seen[s]) fail(p, "a second " + kind + " stage");
         seen[s] = known = true;
@@ -189,13 +203,14 @@ void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
   std::string names;
   for (Stage s : expected) names += std::string(names.empty() ? "" : ", ") + stageInfo(s).name;
   if (list.size() != expected.size()) fail("/stages", "expected the stages " + names);
+  const bool named = list[0].contains("glsl");  // NAME is known
   for (size_t i = 0; i < expected.size(); ++i) {
     const std::string p = at("/stages", i);
     const StageInfo& info = stageInfo(expected[i]);
     if (list[i]["stage"] != info.name)
       fail(at(p, "stage"), "expected the stages " + names + ", in that order");
-    expectString(list[i], "entry_point", p, kEntryPoint);
-    if (i == 0) {
+    layout.entryPoints[size_t(expected[i])] = string(list[i], "entry_point", p);
+    if (i == 0 && named) {
       const std::string glsl = string(list[i], "glsl", p), suffix = info.glslSource;
       if (glsl.size() <= suffix.size() ||
           glsl.compare(glsl.size() - suffix.size(), suffix.size(), suffix) != 0)
@@ -204,37 +219,61 @@ void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
     }
     if (expected[i] == Stage::Compute) {
       const Json& size = array(list[i], "local_size", p);
-      if (size != Json::array({kPostLocalSize, kPostLocalSize, 1}))
-        fail(at(p, "local_size"),
-             "expected [" + std::to_string(kPostLocalSize) + ", " + std::to_string(kPostLocalSize) + ", 1]");
+      if (size.size() != 3) fail(at(p, "local_size"), "expected an array of 3 positive integers");
+      for (size_t k = 0; k < 3; ++k) {
+        const Json& n = size[k];
+        if (!n.is_number_unsigned() || n.get<uint64_t>() < 1 || n.get<uint64_t>() > UINT32_MAX)
+          fail(at(at(p, "local_size"), k), "expected a positive integer");
+        layout.localSize[k] = n.get<uint32_t>();
+      }
     }
-    expectString(list[i], "glsl", p, fileBase + info.glslSource);
-    expectString(list[i], "hlsl", p, fileBase + info.hlslSource);
-    expectString(list[i], "spirv_glsl", p, fileBase + info.glslSpirv);
-    expectString(list[i], "spirv_hlsl", p, fileBase + info.hlslSpirv);
+    // Each file name is optional; given, it is NAME and the stage's suffix.
+    const std::pair<const char*, const char*> files[] = {{"glsl", info.glslSource},
+                                                         {"hlsl", info.hlslSource},
+                                                         {"spirv_glsl", info.glslSpirv},
+                                                         {"spirv_hlsl", info.hlslSpirv}};
+    for (const auto& [key, suffix] : files)
+      if (named && list[i].contains(key)) expectString(list[i], key, p, fileBase + suffix);
   }
 }
 
-// A material's vertex inputs are the mesh's three fields, the same in every layout; a
-// post-process has none.
-void readVertexInputs(const Json& doc, const Layout& layout) {
+// A material's vertex inputs are fields of the mesh's vertex, each at most once, at locations of
+// their own, in any order (fenyx writes meshVertexInputs()); a post-process has none.
+void readVertexInputs(const Json& doc, Layout& layout) {
+  if (!doc.contains("vertex_inputs")) return;  // none
   const Json& list = array(doc, "vertex_inputs", "");
-  const size_t count = layout.postProcess ? 0 : std::size(kVertexInputs);
-  if (list.size() != count)
-    fail("/vertex_inputs", layout.postProcess ? "expected none" : "expected position, normal and uv");
-  for (size_t i = 0; i < count; ++i) {
+  if (layout.postProcess && !list.empty()) fail("/vertex_inputs", "expected none");
+  const std::vector<VertexInput> mesh = meshVertexInputs();
+  std::set<std::string> names;
+  std::set<uint32_t> locations;
+  for (size_t i = 0; i < list.size(); ++i) {
     const std::string p = at("/vertex_inputs", i);
-    const VertexInputInfo& v = kVertexInputs[i];
     requireObject(list[i], p);
-    expectString(list[i], "name", p, v.name);
-    if (integer(list[i], "location", p) != v.location)
-      fail(at(p, "location"), "expected " + std::to_string(v.location));
-    expectString(list[i], "type", p, v.type);
-    expectString(list[i], "semantic", p, v.semantic);
+    VertexInput v;
+    v.name = string(list[i], "name", p);
+    const VertexInput* field = nullptr;
+    for (const VertexInput& m : mesh)
+      if (m.name == v.name) field = &m;
+    if (!field)
+      fail(at(p, "name"),
+           "unknown vertex input '" + v.name + "' (the mesh provides position, normal and uv)");
+    v.location = integer(list[i], "location", p);
+    const std::string type = string(list[i], "type", p);
+    if (type != typeName(field->type))
+      fail(at(p, "type"),
+           "vertex input '" + v.name + "' must be " + std::string(typeName(field->type)) + ", got " + type);
+    v.type = field->type;
+    v.semantic = optionalString(list[i], "semantic", p, "");
+    if (!names.insert(v.name).second) fail(p, "vertex input '" + v.name + "' appears twice");
+    if (!locations.insert(v.location).second)
+      fail(at(p, "location"), "location " + std::to_string(v.location) + " is used twice");
+    layout.vertexInputs.push_back(std::move(v));
   }
 }
 
+// Optional: what the engine-facing description of the fragment stage's inputs says.
 void readVaryings(const Json& doc, Layout& layout) {
+  if (!doc.contains("varyings")) return;
   const Json& list = array(doc, "varyings", "");
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string p = at("/varyings", i);
@@ -251,23 +290,40 @@ void readVaryings(const Json& doc, Layout& layout) {
   if (layout.geometry) array(doc, "geometry_inputs", "");  // what surfaceWrites gives back
 }
 
+// A member's type, offset and array fix the bytes it takes; "size", where given, is at least that.
 void readMember(const Json& m, const std::string& p, const UniformBlock& block, BlockMember& out) {
   requireObject(m, p);
   out.name = string(m, "name", p);
-  out.symbol = string(m, "symbol", p);
-  out.type = string(m, "type", p);
-  static const std::set<std::string> kTypes = {"float", "float2", "float3", "float4", "float4x4", "uint"};
-  if (!kTypes.count(out.type))
+  out.symbol = optionalString(m, "symbol", p, out.name);
+  const std::string type = string(m, "type", p);
+  const std::optional<Type> parsed = parseMemberTypeName(type);
+  if (!parsed)
     fail(at(p, "type"),
-         "unsupported member type '" + out.type + "' (float, float2, float3, float4, float4x4, uint)");
+         "unsupported member type '" + type + "' (float, float2, float3, float4, float4x4, uint)");
+  out.type = *parsed;
   out.offset = integer(m, "offset", p);
-  out.size = integer(m, "size", p);
-  if (out.type == "float4x4") expectString(m, "matrix_layout", p, "row_major");
+  if (out.offset % 4 != 0) fail(at(p, "offset"), "offset is not a multiple of 4");
+  const uint32_t elementBytes = 4 * uint32_t(memberComponents(out.type));
   if (m.contains("array_size")) {
     out.arraySize = integer(m, "array_size", p);
     out.arrayStride = integer(m, "array_stride", p);
     if (out.arraySize == 0) fail(at(p, "array_size"), "array_size must be at least 1");
+    if (out.arrayStride < elementBytes || out.arrayStride % 4 != 0)
+      fail(at(p, "array_stride"),
+           "array_stride must be a multiple of 4 and at least " + std::to_string(elementBytes));
   }
+  if (out.type == Type::Float4x4) {
+    // GLSL and HLSL both default to column-major packing.
+    const std::string matrix = optionalString(m, "matrix_layout", p, "column_major");
+    if (matrix != "row_major" && matrix != "column_major")
+      fail(at(p, "matrix_layout"), "expected \"row_major\" or \"column_major\"");
+    out.rowMajor = matrix == "row_major";
+  }
+  const uint64_t footprint = uint64_t(out.arraySize ? out.arraySize - 1 : 0) * out.arrayStride + elementBytes;
+  out.size = m.contains("size") ? integer(m, "size", p) : uint32_t(std::min<uint64_t>(footprint, UINT32_MAX));
+  if (out.size < footprint)
+    fail(at(p, "size"), "size " + std::to_string(out.size) + " is smaller than the " +
+                            std::to_string(footprint) + " bytes its type takes");
   if (uint64_t(out.offset) + out.size > block.size)
     fail(p, "member '" + out.name + "' ends at byte " + std::to_string(uint64_t(out.offset) + out.size) +
                 ", past the end of block '" + block.name + "' (" + std::to_string(block.size) + " bytes)");
@@ -282,13 +338,17 @@ void readBlocks(const Json& doc, Layout& layout) {
     UniformBlock b;
     b.name = string(list[i], "name", p);
     if (!names.insert(b.name).second) fail(at(p, "name"), "uniform block '" + b.name + "' appears twice");
-    b.set = integer(list[i], "set", p);
+    b.set = optionalInteger(list[i], "set", p, 0);
     b.binding = integer(list[i], "binding", p);
     b.hlslRegister = hlslRegister(list[i], p, 'b');
     b.size = integer(list[i], "size", p);
-    const StageFlags s = stages(list[i], p,
-                                {Stage::Vertex, Stage::TessControl, Stage::TessEvaluation, Stage::Geometry,
-                                 Stage::Fragment, Stage::Compute});
+    if (b.size == 0) fail(at(p, "size"), "a uniform block cannot be empty");
+    // A post-process's blocks are its compute stage's; a material's are its graphics stages'.
+    const StageFlags s = layout.postProcess
+                             ? stages(list[i], p, {Stage::Compute})
+                             : stages(list[i], p,
+                                      {Stage::Vertex, Stage::TessControl, Stage::TessEvaluation,
+                                       Stage::Geometry, Stage::Fragment});
     b.vertex = s.vertex, b.fragment = s.fragment, b.compute = s.compute, b.tessControl = s.tessControl,
     b.tessEvaluation = s.tessEvaluation, b.geometry = s.geometry;
     const Json& members = array(list[i], "members", p);
@@ -304,23 +364,65 @@ void readBlocks(const Json& doc, Layout& layout) {
   }
 }
 
+// The two storage images, by name: what each is bound to is fixed (source = the rendered image,
+// target = the image read back), so the access each may have is fixed too.
 void readStorageImages(const Json& doc, Layout& layout) {
   const Json& list = array(doc, "storage_images", "");
+  bool have[2] = {};
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string p = at("/storage_images", i);
     requireObject(list[i], p);
     StorageImage s;
     s.name = string(list[i], "name", p);
-    s.symbol = string(list[i], "symbol", p);
-    s.set = integer(list[i], "set", p);
+    if (s.name != "source" && s.name != "target")
+      fail(at(p, "name"),
+           "unknown storage image '" + s.name + "' (a post-process reads 'source' and writes 'target')");
+    s.write = s.name == "target";
+    if (have[s.write]) fail(at(p, "name"), "storage image '" + s.name + "' appears twice");
+    have[s.write] = true;
+    s.symbol = optionalString(list[i], "symbol", p, s.name);
+    s.set = optionalInteger(list[i], "set", p, 0);
     s.binding = integer(list[i], "binding", p);
     s.hlslRegister = hlslRegister(list[i], p, 'u');
     expectString(list[i], "format", p, "rgba8");
-    const std::string access = string(list[i], "access", p);
-    if (access != "read" && access != "write") fail(at(p, "access"), "expected \"read\" or \"write\"");
-    s.write = access == "write";
-    stages(list[i], p, {Stage::Compute});
+    const std::string access = string(list[i], "access", p), expected = s.write ? "write" : "read";
+    if (access != expected)
+      fail(at(p, "access"),
+           "storage image '" + s.name + "' must be \"" + expected + "\", got \"" + access + "\"");
+    s.compute = stages(list[i], p, {Stage::Compute}).compute;
     layout.storageImages.push_back(std::move(s));
+  }
+  if (!have[0]) fail("/storage_images", "no 'source' storage image");
+  if (!have[1]) fail("/storage_images", "no 'target' storage image");
+}
+
+// Every resource a stage declares has a binding of its own in its set (what is declared by no stage
+// is listed but bound to nothing). Checked after reading, in document order of the kinds.
+void checkBindings(const Layout& layout) {
+  std::map<std::pair<uint32_t, uint32_t>, std::string> used;
+  auto claim = [&](bool bound, uint32_t set, uint32_t binding, const std::string& pointer) {
+    if (!bound) return;
+    auto [it, inserted] = used.emplace(std::make_pair(set, binding), pointer);
+    if (!inserted)
+      fail(at(pointer, "binding"),
+           "binding " + std::to_string(binding) + " is already used by " + it->second);
+  };
+  for (size_t i = 0; i < layout.blocks.size(); ++i) {
+    const UniformBlock& b = layout.blocks[i];
+    claim(b.vertex || b.fragment || b.compute || b.tessControl || b.tessEvaluation || b.geometry, b.set,
+          b.binding, at("/uniform_blocks", i));
+  }
+  for (size_t i = 0; i < layout.storageImages.size(); ++i) {
+    const StorageImage& s = layout.storageImages[i];
+    claim(s.compute, s.set, s.binding, at("/storage_images", i));
+  }
+  for (size_t i = 0; i < layout.textures.size(); ++i) {
+    const TextureBinding& t = layout.textures[i];
+    claim(t.fragment || t.tessEvaluation, t.set, t.textureBinding, at("/textures", i));
+  }
+  for (size_t i = 0; i < layout.textures.size(); ++i) {
+    const TextureBinding& t = layout.textures[i];
+    claim(t.fragment || t.tessEvaluation, t.set, t.samplerBinding, at("/samplers", i));
   }
 }
 
@@ -334,8 +436,8 @@ void readTextures(const Json& doc, Layout& layout) {
     TextureBinding t;
     t.name = string(list[i], "name", p);
     if (!names.insert(t.name).second) fail(at(p, "name"), "texture '" + t.name + "' appears twice");
-    t.symbol = string(list[i], "symbol", p);
-    t.set = integer(list[i], "set", p);
+    t.symbol = optionalString(list[i], "symbol", p, t.name);
+    t.set = optionalInteger(list[i], "set", p, 0);
     t.textureBinding = integer(list[i], "binding", p);
     t.hlslRegister = hlslRegister(list[i], p, 't');
     const StageFlags s = stages(list[i], p, {Stage::TessEvaluation, Stage::Fragment});
@@ -351,13 +453,17 @@ void readTextures(const Json& doc, Layout& layout) {
     TextureBinding& t = layout.textures[i];
     expectString(samplers[i], "texture", p, t.name);
     expectString(samplers[i], "name", p, t.name + "_sampler");
-    t.samplerSymbol = string(samplers[i], "symbol", p);
-    if (integer(samplers[i], "set", p) != t.set) fail(at(p, "set"), "expected its texture's set");
+    t.samplerSymbol = optionalString(samplers[i], "symbol", p, t.name + "_sampler");
+    if (optionalInteger(samplers[i], "set", p, 0) != t.set) fail(at(p, "set"), "expected its texture's set");
     t.samplerBinding = integer(samplers[i], "binding", p);
-    if (hlslRegister(samplers[i], p, 's') != t.hlslRegister)
+    if (samplers[i].contains("hlsl_register") && hlslRegister(samplers[i], p, 's') != t.hlslRegister)
       fail(at(p, "hlsl_register"), "expected s" + std::to_string(t.hlslRegister) + ", its texture's number");
-    expectString(samplers[i], "filter", p, "linear");
-    expectString(samplers[i], "address_mode", p, "repeat");
+    // Every sampler is linear + repeat (formats-v1 section 2); say so rather than ignore another.
+    if (optionalString(samplers[i], "filter", p, "linear") != "linear")
+      fail(at(p, "filter"), "unsupported filter '" + string(samplers[i], "filter", p) + "' (linear)");
+    if (optionalString(samplers[i], "address_mode", p, "repeat") != "repeat")
+      fail(at(p, "address_mode"),
+           "unsupported address mode '" + string(samplers[i], "address_mode", p) + "' (repeat)");
   }
 }
 
@@ -390,6 +496,7 @@ Layout readDocument(const Json& doc, std::string& fileBase) {
   readBlocks(doc, layout);
   if (layout.postProcess) readStorageImages(doc, layout);
   readTextures(doc, layout);
+  checkBindings(layout);
   return layout;
 }
 

@@ -29,14 +29,13 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
     j["lights"] = {{"mode", "dynamic"}, {"max_lights", layout.lights.maxLights}};
   } else {
     ordered_json types = ordered_json::array();
-    for (int t : layout.lights.staticTypes)
-      types.push_back(t == 0 ? "directional" : t == 1 ? "point" : "spot");
+    for (LightType t : layout.lights.staticTypes) types.push_back(lightTypeName(t));
     j["lights"] = {{"mode", "static"}, {"types", types}};
   }
   ordered_json stageList = ordered_json::array();
   for (Stage stage : layout.stages()) {
     const StageInfo& info = stageInfo(stage);
-    ordered_json s = {{"stage", info.name}, {"entry_point", kEntryPoint}};
+    ordered_json s = {{"stage", info.name}, {"entry_point", layout.entryPoint(stage)}};
     if (stage == Stage::Compute) s["local_size"] = {kPostLocalSize, kPostLocalSize, 1};
     s["glsl"] = name + info.glslSource;
     s["hlsl"] = name + info.hlslSource;
@@ -57,10 +56,11 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
     j["tessellation"] = tj;
   }
   ordered_json vertexInputs = ordered_json::array();
-  if (!layout.postProcess)
-    for (const VertexInputInfo& v : kVertexInputs)
-      vertexInputs.push_back(
-          {{"name", v.name}, {"location", v.location}, {"type", v.type}, {"semantic", v.semantic}});
+  for (const VertexInput& v : layout.vertexInputs) {
+    ordered_json vj = {{"name", v.name}, {"location", v.location}, {"type", typeName(v.type)}};
+    if (!v.semantic.empty()) vj["semantic"] = v.semantic;
+    vertexInputs.push_back(vj);
+  }
   j["vertex_inputs"] = vertexInputs;
   ordered_json varyings = ordered_json::array();
   for (int i = 0; i < kVaryingCount; ++i)
@@ -82,9 +82,12 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
   for (const UniformBlock& b : layout.blocks) {
     ordered_json members = ordered_json::array();
     for (const BlockMember& m : b.members) {
-      ordered_json mj = {
-          {"name", m.name}, {"symbol", m.symbol}, {"type", m.type}, {"offset", m.offset}, {"size", m.size}};
-      if (m.type == "float4x4") mj["matrix_layout"] = "row_major";
+      ordered_json mj = {{"name", m.name},
+                         {"symbol", m.symbol},
+                         {"type", typeName(m.type)},
+                         {"offset", m.offset},
+                         {"size", m.size}};
+      if (m.type == Type::Float4x4) mj["matrix_layout"] = m.rowMajor ? "row_major" : "column_major";
       if (m.arraySize) {
         mj["array_size"] = m.arraySize;
         mj["array_stride"] = m.arrayStride;

@@ -19,6 +19,10 @@ std::string Dialect::typeName(Type t) const {
       return vector(3);
     case Type::Float4:
       return vector(4);
+    case Type::Float4x4:
+      return matrix4();
+    case Type::Uint:
+      return "uint";
     case Type::Bool:
       return "bool";
     default:

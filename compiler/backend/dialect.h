@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "base/types.h"
 #include "layout.h"
 #include "op_table.h"
 #include "printer.h"
-#include "types.h"
 #include "varyings.h"
 #include "writer.h"
 
@@ -29,6 +29,7 @@ class Dialect {
 
   // --- Spellings ---
   virtual std::string vector(int components) const = 0;  // vec3, float3
+  virtual std::string matrix4() const = 0;               // mat4, float4x4
   virtual std::string intVector2() const = 0;            // ivec2, int2
   virtual std::string intVector2Zero() const = 0;
   std::string typeName(Type t) const;

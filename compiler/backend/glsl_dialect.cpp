@@ -10,7 +10,6 @@ std::string memberType(const std::string& t) {
   if (t == "float2") return "vec2";
   if (t == "float3") return "vec3";
   if (t == "float4") return "vec4";
-  if (t == "float4x4") return "mat4";
   return t;  // float, uint
 }
 
@@ -22,6 +21,7 @@ std::string arrayedName(int varying) {
 class GlslDialect final : public Dialect {
  public:
   std::string vector(int components) const override { return "vec" + std::to_string(components); }
+  std::string matrix4() const override { return "mat4"; }
   std::string intVector2() const override { return "ivec2"; }
   std::string intVector2Zero() const override { return "ivec2(0)"; }
   std::string vectorConstant(Type t, const std::vector<std::string>& components, bool same) const override {
@@ -96,9 +96,9 @@ class GlslDialect final : public Dialect {
            ") uniform " + b.name + " {");
     w.indent();
     for (const BlockMember& m : b.members) {
-      std::string q =
-          "layout(offset = " + std::to_string(m.offset) + (m.type == "float4x4" ? ", row_major" : "") + ") ";
-      w.line(q + memberType(m.type) + " " + m.symbol +
+      const bool rowMajor = m.type == Type::Float4x4 && m.rowMajor;
+      std::string q = "layout(offset = " + std::to_string(m.offset) + (rowMajor ? ", row_major" : "") + ") ";
+      w.line(q + typeName(m.type) + " " + m.symbol +
              (m.arraySize ? "[" + std::to_string(m.arraySize) + "]" : "") + ";");
     }
     w.dedent();

@@ -37,6 +37,7 @@ std::string list(const std::vector<std::string>& items) {
 class HlslDialect final : public Dialect {
  public:
   std::string vector(int components) const override { return "float" + std::to_string(components); }
+  std::string matrix4() const override { return "float4x4"; }
   std::string intVector2() const override { return "int2"; }
   std::string intVector2Zero() const override { return "int2(0, 0)"; }
   std::string vectorConstant(Type t, const std::vector<std::string>& components, bool) const override {
@@ -111,7 +112,8 @@ class HlslDialect final : public Dialect {
            b.name + " : register(b" + std::to_string(b.hlslRegister) + ") {");
     w.indent();
     for (const BlockMember& m : b.members) {
-      std::string type = m.type == "float4x4" ? "row_major float4x4" : m.type;
+      const std::string type =
+          (m.type == Type::Float4x4 && m.rowMajor ? "row_major " : "") + typeName(m.type);
       w.line(type + " " + m.symbol + (m.arraySize ? "[" + std::to_string(m.arraySize) + "]" : "") +
              " : packoffset(c" + std::to_string(m.offset / 16) + ");");
     }

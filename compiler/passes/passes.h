@@ -8,12 +8,13 @@
 #include <vector>
 
 #include "../ir.h"
+#include "base/lights.h"
 
 namespace fenyx::passes {
 
 // unroll-lights: replaces each light_sum by the sum over a fixed list of lights, reading
 // light #i's values from the light block and its type as a constant.
-ir::Module unrollLights(const ir::Module& m, const std::vector<int>& lightTypes);
+ir::Module unrollLights(const ir::Module& m, const std::vector<LightType>& lightTypes);
 // fold-constants: evaluates pure ops on constants, picks constant selects, and drops identities.
 ir::Module foldConstants(const ir::Module& m);
 // cse: one value per distinct (op, type, operands); a light block may reuse values of main.
@@ -24,7 +25,7 @@ ir::Module eliminateDeadCode(const ir::Module& m);
 struct PipelineOptions {
   bool optimize = true;
   bool staticLights = false;
-  std::vector<int> lightTypes;  // with staticLights: light #i's type code (LightType)
+  std::vector<LightType> lightTypes;  // with staticLights: light #i's type
 };
 
 // A named pass, as `fenyx compile --passes` and --dump-ir name it.

@@ -3,7 +3,7 @@
 
 namespace fenyx::passes {
 
-ir::Module unrollLights(const ir::Module& m, const std::vector<int>& lightTypes) {
+ir::Module unrollLights(const ir::Module& m, const std::vector<LightType>& lightTypes) {
   Rewrite r(m);
   // Light blocks are visited as part of the walk; clone them per light at the LightSum instead.
   // So: skip body instructions during the walk and unroll from the old module directly.
@@ -23,7 +23,7 @@ ir::Module unrollLights(const ir::Module& m, const std::vector<int>& lightTypes)
             if (c.op == ir::Op::LightField) {
               if (LightField(c.index) == LightField::Type) {
                 c.op = ir::Op::Constant;
-                c.value = {double(lightTypes[light]), 0, 0, 0};
+                c.value = {double(lightTypeCode(lightTypes[light])), 0, 0, 0};
               } else {
                 c.op = ir::Op::LightUniform;
                 c.field = c.index;

@@ -20,7 +20,8 @@
 
 #include "decal.h"      // generated from materials/decal.json
 #include "image/png.h"  // fenyx::runtime
-#include "lit.h"        // generated from materials/lit.json
+#include "layout/read_json.h"
+#include "lit.h"  // generated from materials/lit.json
 #include "scene/camera.h"
 #include "scene/meshes.h"
 #include "vulkan/renderer.h"
@@ -82,10 +83,15 @@ bool draw(fenyx::vk::Context& context, const fenyx::embed::Material& m, fenyx::v
           const fenyx::Mesh& mesh, fenyx::Image& image) {
   const std::vector<uint32_t> vertex(m.glslVertex.words, m.glslVertex.words + m.glslVertex.wordCount);
   const std::vector<uint32_t> fragment(m.glslFragment.words, m.glslFragment.words + m.glslFragment.wordCount);
-  const nlohmann::ordered_json layout = nlohmann::ordered_json::parse(m.layoutJson);
-  request.vertexSpirv = &vertex;
-  request.fragmentSpirv = &fragment;
-  request.layout = &layout;
+  // The embedded layout.json, read as a file from disk would be: by the one reader.
+  const fenyx::LayoutReadResult layout = fenyx::readLayoutJson(m.layoutJson);
+  if (!layout.layout) {
+    check(false, std::string("layout of ") + m.name + ": " + layout.error);
+    return false;
+  }
+  request.spirv[fenyx::Stage::Vertex] = &vertex;
+  request.spirv[fenyx::Stage::Fragment] = &fragment;
+  request.layout = &*layout.layout;
   request.mesh = &mesh;
   std::string error;
   if (!context.draw(request, &image, &error)) {

@@ -88,7 +88,8 @@ std::string runGraphMode(const uint8_t* data, size_t size, int mode) {
       break;  // dynamic lights (8), optimized
     case 1:
       options.lights.dynamic = false;
-      options.lights.staticTypes = {0, 1, 2, 1};
+      options.lights.staticTypes = {LightType::Directional, LightType::Point, LightType::Spot,
+                                    LightType::Point};
       break;
     case 2:
       options.optimize = false;

@@ -32,7 +32,7 @@ std::string runScene(const uint8_t* data, size_t size) {
   CompileOptions options;
   options.spirv = false;
   options.lights.dynamic = false;
-  for (const Light& l : scene->lights) options.lights.staticTypes.push_back(lightTypeCode(l.type));
+  for (const Light& l : scene->lights) options.lights.staticTypes.push_back(l.type);
   CompileResult compiled = compileMaterial(material, options);
   if (!compiled.output)
     return "the fixed material does not compile for this scene:\n" + compiled.diags.format();

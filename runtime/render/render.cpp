@@ -1,7 +1,6 @@
 #include "render/render.h"
 
 #include <algorithm>
-#include <nlohmann/json.hpp>
 
 #include "budgets.h"
 #include "compile.h"
@@ -114,7 +113,7 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
     // work of the unrolled shader, so the same budget bounds it.
     LightConfig lights;
     lights.dynamic = false;
-    lights.staticTypes.assign(scene->lights.size(), 0);
+    lights.staticTypes.assign(scene->lights.size(), LightType::Directional);
     if (const std::optional<std::string> over = budgets::unrolledOverBudget(material->module, lights)) {
       result.diags.error(material->graph.file, "", *over);
       return fail(Status::InputError);
@@ -126,7 +125,7 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   CompileOptions compile;
   if (options.staticLights) {
     compile.lights.dynamic = false;
-    for (const Light& l : scene->lights) compile.lights.staticTypes.push_back(lightTypeCode(l.type));
+    for (const Light& l : scene->lights) compile.lights.staticTypes.push_back(l.type);
   } else {
     compile.lights.maxLights = std::max<uint32_t>(kDefaultMaxLights, uint32_t(scene->lights.size()));
   }
@@ -135,17 +134,10 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   if (!compiled.output)  // a budget refused it (input), or a compiler bug
     return fail(compiled.status == Status::InputError ? Status::InputError : Status::InternalError);
   const CompiledMaterial& out = *compiled.output;
-  const nlohmann::ordered_json layout = nlohmann::ordered_json::parse(out.layoutJson);
   vk::DrawRequest request;
   const Language language = options.via == RenderPath::Glsl ? Language::Glsl : Language::Hlsl;
-  request.vertexSpirv = &out.spirv(Stage::Vertex, language);
-  request.fragmentSpirv = &out.spirv(Stage::Fragment, language);
-  if (out.layout.geometry) request.geometrySpirv = &out.spirv(Stage::Geometry, language);
-  if (out.layout.tessellation.enabled) {
-    request.tessControlSpirv = &out.spirv(Stage::TessControl, language);
-    request.tessEvaluationSpirv = &out.spirv(Stage::TessEvaluation, language);
-  }
-  request.layout = &layout;
+  for (Stage s : out.layout.stages()) request.spirv[s] = &out.spirv(s, language);
+  request.layout = &out.layout;
   request.uniforms = sceneUniforms(out.layout, *scene, *material, *inputs);
   for (const TextureBinding& t : out.layout.textures)
     request.textures[t.name] = &inputs->textures[t.parameter];
@@ -155,16 +147,14 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   for (int c = 0; c < 4; ++c) request.background[size_t(c)] = float(scene->background[size_t(c)]);
   // The post-process: its compute stage of the same language as the draw.
   std::optional<CompileResult> postCompiled;
-  nlohmann::ordered_json postLayout;
   vk::PostProcessRequest postRequest;
   if (post) {
     postCompiled = compileMaterial(*post, CompileOptions{});
     result.diags.append(postCompiled->diags);
     if (!postCompiled->output) return fail(Status::InternalError);
     const CompiledMaterial& p = *postCompiled->output;
-    postLayout = nlohmann::ordered_json::parse(p.layoutJson);
     postRequest.computeSpirv = &p.spirv(Stage::Compute, language);
-    postRequest.layout = &postLayout;
+    postRequest.layout = &p.layout;
     postRequest.uniforms = materialUniforms(p.layout, *post, defaultInputs(*post));
     request.post = &postRequest;
   }

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "layout.h"
+#include "layout/model.h"
 #include "render/material_inputs.h"
 #include "scene/scene.h"
 

@@ -65,12 +65,12 @@ bool createDescriptorSet(VkDevice device, VkDescriptorSetLayout setLayout,
   return check(vkAllocateDescriptorSets(device, &allocInfo, &out->set), "vkAllocateDescriptorSets", error);
 }
 
-void writeDescriptors(VkDevice device, const MaterialLayout& layout, const Bindings& b) {
+void writeDescriptors(VkDevice device, const MaterialPlan& layout, const Bindings& b) {
   // Reserved up front: the writes keep pointers into these vectors.
   std::vector<VkDescriptorBufferInfo> buffers;
   std::vector<VkDescriptorImageInfo> images;
   buffers.reserve(layout.uniformBlocks.size());
-  images.reserve(layout.textures.size() + layout.samplers.size());
+  images.reserve(2 * layout.textures.size());
   std::vector<VkWriteDescriptorSet> writes;
   auto write = [&](uint32_t binding, VkDescriptorType type, const VkDescriptorBufferInfo* buffer,
                    const VkDescriptorImageInfo* image) {
@@ -95,17 +95,17 @@ void writeDescriptors(VkDevice device, const MaterialLayout& layout, const Bindi
         {VK_NULL_HANDLE, b.textures[i].image.view.get(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
     write(layout.textures[i].binding, VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, nullptr, &images.back());
   }
-  for (size_t i = 0; i < layout.samplers.size(); ++i) {
-    if (layout.samplers[i].stages == 0) continue;
+  for (size_t i = 0; i < layout.textures.size(); ++i) {
+    if (layout.textures[i].stages == 0) continue;
     images.push_back({b.samplers[i].get(), VK_NULL_HANDLE, VK_IMAGE_LAYOUT_UNDEFINED});
-    write(layout.samplers[i].binding, VK_DESCRIPTOR_TYPE_SAMPLER, nullptr, &images.back());
+    write(layout.textures[i].samplerBinding, VK_DESCRIPTOR_TYPE_SAMPLER, nullptr, &images.back());
   }
   vkUpdateDescriptorSets(device, static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
 }
 
 }  // namespace
 
-bool checkTextures(const MaterialLayout& layout, const TextureMap& textures, uint32_t maxDimension,
+bool checkTextures(const MaterialPlan& layout, const TextureMap& textures, uint32_t maxDimension,
                    std::string* error) {
   for (const auto& [name, image] : textures) {
     bool declared = false;
@@ -137,7 +137,7 @@ bool checkTextures(const MaterialLayout& layout, const TextureMap& textures, uin
   return true;
 }
 
-bool createBindings(const VulkanDevice& gpu, const MaterialLayout& layout,
+bool createBindings(const VulkanDevice& gpu, const MaterialPlan& layout,
                     const std::vector<std::vector<uint8_t>>& blockBytes, const TextureMap& textures,
                     VkDescriptorSetLayout setLayout,
                     const std::vector<VkDescriptorSetLayoutBinding>& setBindings, Bindings* out,
@@ -163,9 +163,9 @@ bool createBindings(const VulkanDevice& gpu, const MaterialLayout& layout,
     if (layout.textures[i].stages == 0) continue;
     if (!uploadTexture(gpu, *textures.at(layout.textures[i].name), &out->textures[i], error)) return false;
   }
-  out->samplers.resize(layout.samplers.size());
-  for (size_t i = 0; i < layout.samplers.size(); ++i) {
-    if (layout.samplers[i].stages == 0) continue;
+  out->samplers.resize(layout.textures.size());
+  for (size_t i = 0; i < layout.textures.size(); ++i) {
+    if (layout.textures[i].stages == 0) continue;
     if (!createSampler(device, &out->samplers[i], error)) return false;
   }
   if (setBindings.empty()) return true;

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "binding_plan.h"
 #include "device.h"
 #include "handles.h"
 #include "image/image.h"
-#include "layout.h"
 #include "resources.h"
 
 namespace fenyx::vk {
@@ -21,7 +21,7 @@ using TextureMap = std::map<std::string, const Image*>;
 
 // Before anything is allocated: every bound layout texture is given, well-formed and within the
 // device's limits, and every given texture is one the layout declares.
-bool checkTextures(const MaterialLayout& layout, const TextureMap& textures, uint32_t maxDimension,
+bool checkTextures(const MaterialPlan& layout, const TextureMap& textures, uint32_t maxDimension,
                    std::string* error);
 
 struct UploadedTexture {
@@ -33,13 +33,13 @@ struct UploadedTexture {
 struct Bindings {
   std::vector<HostBuffer> uniformBuffers;  // parallel to layout.uniformBlocks (empty for unbound blocks)
   std::vector<UploadedTexture> textures;   // parallel to layout.textures
-  std::vector<SamplerHandle> samplers;     // parallel to layout.samplers
+  std::vector<SamplerHandle> samplers;     // parallel to layout.textures: each one's sampler
   DescriptorPoolHandle pool;               // frees the set with it
   VkDescriptorSet set = VK_NULL_HANDLE;    // null when the layout binds nothing
 };
 
 // blockBytes is parallel to layout.uniformBlocks (see fillUniformBlocks).
-bool createBindings(const VulkanDevice& gpu, const MaterialLayout& layout,
+bool createBindings(const VulkanDevice& gpu, const MaterialPlan& layout,
                     const std::vector<std::vector<uint8_t>>& blockBytes, const TextureMap& textures,
                     VkDescriptorSetLayout setLayout,
                     const std::vector<VkDescriptorSetLayoutBinding>& setBindings, Bindings* out,

@@ -12,24 +12,13 @@ static_assert(sizeof(Vertex) == 32, "the vertex stream is fenyx::Vertex, 32 byte
 
 namespace {
 
-VkShaderStageFlags stageFlags(uint32_t stages) {
-  VkShaderStageFlags flags = 0;
-  if (stages & kStageVertex) flags |= VK_SHADER_STAGE_VERTEX_BIT;
-  if (stages & kStageFragment) flags |= VK_SHADER_STAGE_FRAGMENT_BIT;
-  if (stages & kStageCompute) flags |= VK_SHADER_STAGE_COMPUTE_BIT;
-  if (stages & kStageTessControl) flags |= VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT;
-  if (stages & kStageTessEvaluation) flags |= VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT;
-  if (stages & kStageGeometry) flags |= VK_SHADER_STAGE_GEOMETRY_BIT;
-  return flags;
-}
-
 VkFormat attributeFormat(uint32_t components) {
   return components == 2 ? VK_FORMAT_R32G32_SFLOAT : VK_FORMAT_R32G32B32_SFLOAT;
 }
 
 // Attributes for the layout's vertex inputs that the shader reads. One it ignores is left out (Vulkan
 // allows it, but validation warns); one it reads that the layout lacks is an error, not garbage.
-bool vertexAttributes(const MaterialLayout& layout, const SpirvEntryPoint& shader, uint32_t maxAttributes,
+bool vertexAttributes(const MaterialPlan& layout, const SpirvEntryPoint& shader, uint32_t maxAttributes,
                       std::vector<VkVertexInputAttributeDescription>* out, std::string* error) {
   std::set<uint32_t> provided;
   for (const VertexInput& input : layout.vertexInputs) {
@@ -52,16 +41,16 @@ bool vertexAttributes(const MaterialLayout& layout, const SpirvEntryPoint& shade
   return true;
 }
 
-std::vector<VkDescriptorSetLayoutBinding> setBindings(const MaterialLayout& layout) {
+std::vector<VkDescriptorSetLayoutBinding> setBindings(const MaterialPlan& layout) {
   std::vector<VkDescriptorSetLayoutBinding> bindings;
   auto add = [&](uint32_t binding, VkDescriptorType type, uint32_t stages) {
     if (stages == 0) return;  // declared but used by no stage: nothing to bind
-    bindings.push_back({binding, type, 1, stageFlags(stages), nullptr});
+    bindings.push_back({binding, type, 1, stages, nullptr});
   };
   for (const UniformBlock& b : layout.uniformBlocks)
     add(b.binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, b.stages);
   for (const TextureBinding& t : layout.textures) add(t.binding, VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, t.stages);
-  for (const SamplerBinding& s : layout.samplers) add(s.binding, VK_DESCRIPTOR_TYPE_SAMPLER, s.stages);
+  for (const TextureBinding& t : layout.textures) add(t.samplerBinding, VK_DESCRIPTOR_TYPE_SAMPLER, t.stages);
   return bindings;
 }
 
@@ -137,24 +126,41 @@ bool createRenderPass(VkDevice device, RenderPassHandle* out, std::string* error
   return true;
 }
 
+VkShaderStageFlagBits vulkanStage(Stage s) {
+  switch (s) {
+    case Stage::Vertex:
+      return VK_SHADER_STAGE_VERTEX_BIT;
+    case Stage::Fragment:
+      return VK_SHADER_STAGE_FRAGMENT_BIT;
+    case Stage::Geometry:
+      return VK_SHADER_STAGE_GEOMETRY_BIT;
+    case Stage::Compute:
+      return VK_SHADER_STAGE_COMPUTE_BIT;
+    case Stage::TessControl:
+      return VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT;
+    case Stage::TessEvaluation:
+      return VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT;
+  }
+  return VK_SHADER_STAGE_VERTEX_BIT;
+}
+
 bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRenderPass renderPass,
-                            const MaterialLayout& layout, const std::vector<uint32_t>& vertexSpirv,
-                            const std::vector<uint32_t>& fragmentSpirv, const OptionalStages& optional,
-                            uint32_t width, uint32_t height, GraphicsPipeline* out, std::string* error) {
+                            const MaterialPlan& layout, const StageSpirv& spirv, uint32_t width,
+                            uint32_t height, GraphicsPipeline* out, std::string* error) {
   VkDevice device = gpu.device.get();
-  const std::vector<uint32_t>* geometrySpirv = optional.geometry;
-  const bool tessellated = optional.tessControl && optional.tessEvaluation;
-  SpirvEntryPoint vertexEntry, fragmentEntry, geometryEntry, controlEntry, evaluationEntry;
+  // The graphics stages the request brings (checkGeometryStage matched them to the layout).
+  std::vector<Stage> present;
+  for (Stage s : {Stage::Vertex, Stage::Fragment, Stage::Geometry, Stage::TessControl, Stage::TessEvaluation})
+    if (spirv[s]) present.push_back(s);
+  const bool tessellated = spirv[Stage::TessControl] && spirv[Stage::TessEvaluation];
+  SpirvEntryPoint vertexEntry;
+  for (Stage s : present) {
+    SpirvEntryPoint entry;
+    if (!reflectEntryPoint(*spirv[s], s, layout.entryPoint(s), &entry, error)) return false;
+    if (s == Stage::Vertex) vertexEntry = entry;
+  }
   std::vector<VkVertexInputAttributeDescription> attributes;
-  if (!reflectEntryPoint(vertexSpirv, SpirvStage::Vertex, layout.vertexEntry, &vertexEntry, error) ||
-      !reflectEntryPoint(fragmentSpirv, SpirvStage::Fragment, layout.fragmentEntry, &fragmentEntry, error) ||
-      (geometrySpirv && !reflectEntryPoint(*geometrySpirv, SpirvStage::Geometry, layout.geometryEntry,
-                                           &geometryEntry, error)) ||
-      (tessellated && !reflectEntryPoint(*optional.tessControl, SpirvStage::TessControl,
-                                         layout.tessControlEntry, &controlEntry, error)) ||
-      (tessellated && !reflectEntryPoint(*optional.tessEvaluation, SpirvStage::TessEvaluation,
-                                         layout.tessEvaluationEntry, &evaluationEntry, error)) ||
-      !vertexAttributes(layout, vertexEntry, gpu.properties.limits.maxVertexInputAttributes, &attributes,
+  if (!vertexAttributes(layout, vertexEntry, gpu.properties.limits.maxVertexInputAttributes, &attributes,
                         error))
     return false;
 
@@ -180,34 +186,14 @@ bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRe
   out->layout = PipelineLayoutHandle(device, pipelineLayout);
 
   // Modules are only needed while the pipeline is created.
-  ShaderModuleHandle vertexModule, fragmentModule, geometryModule, controlModule, evaluationModule;
-  if (!createShaderModule(device, vertexSpirv, &vertexModule, error) ||
-      !createShaderModule(device, fragmentSpirv, &fragmentModule, error) ||
-      (geometrySpirv && !createShaderModule(device, *geometrySpirv, &geometryModule, error)) ||
-      (tessellated && !createShaderModule(device, *optional.tessControl, &controlModule, error)) ||
-      (tessellated && !createShaderModule(device, *optional.tessEvaluation, &evaluationModule, error)))
-    return false;
-  VkPipelineShaderStageCreateInfo stages[5]{};
-  uint32_t stageCount = 2;
-  stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = vertexModule.get();
-  stages[0].pName = layout.vertexEntry.c_str();
-  stages[1] = stages[0];
-  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = fragmentModule.get();
-  stages[1].pName = layout.fragmentEntry.c_str();
-  auto addStage = [&](VkShaderStageFlagBits stage, VkShaderModule module, const std::string& entry) {
-    stages[stageCount] = stages[0];
-    stages[stageCount].stage = stage;
-    stages[stageCount].module = module;
-    stages[stageCount].pName = entry.c_str();
-    ++stageCount;
-  };
-  if (geometrySpirv) addStage(VK_SHADER_STAGE_GEOMETRY_BIT, geometryModule.get(), layout.geometryEntry);
-  if (tessellated) {
-    addStage(VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, controlModule.get(), layout.tessControlEntry);
-    addStage(VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, evaluationModule.get(), layout.tessEvaluationEntry);
+  std::vector<ShaderModuleHandle> modules(present.size());
+  std::vector<VkPipelineShaderStageCreateInfo> stages(present.size());
+  for (size_t i = 0; i < present.size(); ++i) {
+    if (!createShaderModule(device, *spirv[present[i]], &modules[i], error)) return false;
+    stages[i].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+    stages[i].stage = vulkanStage(present[i]);
+    stages[i].module = modules[i].get();
+    stages[i].pName = layout.entryPoint(present[i]).c_str();
   }
   // Triangle patches: the mesh's triangles, three control points each.
   VkPipelineTessellationStateCreateInfo tessellation{};
@@ -266,9 +252,9 @@ bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRe
 
   VkGraphicsPipelineCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
-  info.stageCount = stageCount;
+  info.stageCount = static_cast<uint32_t>(stages.size());
   if (tessellated) info.pTessellationState = &tessellation;
-  info.pStages = stages;
+  info.pStages = stages.data();
   info.pVertexInputState = &vertexInput;
   info.pInputAssemblyState = &assembly;
   info.pViewportState = &viewportState;

@@ -8,9 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "binding_plan.h"
 #include "device.h"
 #include "handles.h"
-#include "layout.h"
+#include "renderer.h"
 
 namespace fenyx::vk {
 
@@ -30,16 +31,10 @@ struct GraphicsPipeline {
 bool createShaderModule(VkDevice device, const std::vector<uint32_t>& code, ShaderModuleHandle* out,
                         std::string* error);
 
-// The stages beyond vertex and fragment, each null when the layout lists none.
-struct OptionalStages {
-  const std::vector<uint32_t>* geometry = nullptr;
-  const std::vector<uint32_t>* tessControl = nullptr;
-  const std::vector<uint32_t>* tessEvaluation = nullptr;
-};
-
+// The stages are those the request brings: vertex and fragment, and geometry or tessellation where
+// the layout lists them.
 bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRenderPass renderPass,
-                            const MaterialLayout& layout, const std::vector<uint32_t>& vertexSpirv,
-                            const std::vector<uint32_t>& fragmentSpirv, const OptionalStages& optional,
-                            uint32_t width, uint32_t height, GraphicsPipeline* out, std::string* error);
+                            const MaterialPlan& layout, const StageSpirv& spirv, uint32_t width,
+                            uint32_t height, GraphicsPipeline* out, std::string* error);
 
 }  // namespace fenyx::vk

@@ -15,7 +15,7 @@ std::string size3(const uint32_t* size) {
 
 // The layout's work group size, which the dispatch is counted in, must be one the device can run
 // and the one the shader declares: another would leave pixels unwritten.
-bool checkWorkGroup(const VulkanDevice& gpu, const PostProcessLayout& layout, const SpirvEntryPoint& entry,
+bool checkWorkGroup(const VulkanDevice& gpu, const PostProcessResources& layout, const SpirvEntryPoint& entry,
                     std::string* error) {
   const uint32_t* local = layout.localSize;
   const VkPhysicalDeviceLimits& limits = gpu.properties.limits;
@@ -37,7 +37,7 @@ bool checkWorkGroup(const VulkanDevice& gpu, const PostProcessLayout& layout, co
 }
 
 // One invocation per pixel: the shader returns early for those past the edge.
-bool countGroups(const VulkanDevice& gpu, const PostProcessLayout& layout, uint32_t width, uint32_t height,
+bool countGroups(const VulkanDevice& gpu, const PostProcessResources& layout, uint32_t width, uint32_t height,
                  uint32_t* groups, std::string* error) {
   const uint32_t* maxCount = gpu.properties.limits.maxComputeWorkGroupCount;
   groups[0] = (width + layout.localSize[0] - 1) / layout.localSize[0];
@@ -52,7 +52,7 @@ bool countGroups(const VulkanDevice& gpu, const PostProcessLayout& layout, uint3
   return true;
 }
 
-std::vector<VkDescriptorSetLayoutBinding> setBindings(const PostProcessLayout& layout) {
+std::vector<VkDescriptorSetLayoutBinding> setBindings(const PostProcessResources& layout) {
   std::vector<VkDescriptorSetLayoutBinding> bindings;
   auto add = [&](uint32_t binding, VkDescriptorType type, uint32_t stages) {
     if (stages == 0) return;  // declared but used by no stage: nothing to bind
@@ -81,10 +81,9 @@ bool planPostProcess(const VulkanDevice& gpu, const PostProcessRequest& request,
     return false;
   }
   SpirvEntryPoint entry;
-  if (!parsePostProcessLayout(*request.layout, &out->layout, error) ||
+  if (!planPostProcessResources(*request.layout, &out->layout, error) ||
       !fillUniformBlocks(out->layout.uniformBlocks, request.uniforms, &out->blocks, error) ||
-      !reflectEntryPoint(*request.computeSpirv, SpirvStage::Compute, out->layout.computeEntry, &entry,
-                         error) ||
+      !reflectEntryPoint(*request.computeSpirv, Stage::Compute, out->layout.computeEntry, &entry, error) ||
       !checkWorkGroup(gpu, out->layout, entry, error) ||
       !countGroups(gpu, out->layout, width, height, out->groups, error))
     return false;
@@ -143,7 +142,7 @@ bool createPostProcessResources(const VulkanDevice& gpu, const PostProcessPlan& 
     return false;
   // createBindings makes the uniform buffers, the pool (sized from every binding, the storage images
   // included) and the set, and writes the buffers; the storage images are written here.
-  MaterialLayout blocksOnly;
+  MaterialPlan blocksOnly;
   blocksOnly.uniformBlocks = plan.layout.uniformBlocks;
   if (!createBindings(gpu, blocksOnly, plan.blocks, {}, out->setLayout.get(), out->setBindings,
                       &out->bindings, error))

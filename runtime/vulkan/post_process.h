@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "binding_plan.h"
 #include "bindings.h"
 #include "device.h"
 #include "handles.h"
-#include "layout.h"
 #include "renderer.h"
 #include "resources.h"
 
@@ -21,7 +21,7 @@ namespace fenyx::vk {
 
 // A post-process request checked against the device: what the Vulkan side is built from.
 struct PostProcessPlan {
-  PostProcessLayout layout;
+  PostProcessResources layout;
   std::vector<std::vector<uint8_t>> blocks;  // parallel to layout.uniformBlocks (fillUniformBlocks)
   const std::vector<uint32_t>* spirv = nullptr;
   uint32_t groups[2] = {0, 0};  // work groups along x and y: the image size over local_size, rounded up

@@ -4,10 +4,10 @@
 
 #include <chrono>
 
+#include "binding_plan.h"
 #include "bindings.h"
 #include "device.h"
 #include "frame.h"
-#include "layout.h"
 #include "pipeline.h"
 #include "post_process.h"
 #include "uniforms.h"
@@ -44,9 +44,9 @@ struct Context::Impl {
 
   bool init(const ContextOptions& options, std::string* error);
   bool checkRequest(const DrawRequest& request, std::string* error) const;
-  bool checkGeometryStage(const DrawRequest& request, const MaterialLayout& layout, std::string* error) const;
+  bool checkGeometryStage(const DrawRequest& request, const MaterialPlan& layout, std::string* error) const;
   // post is null without a post-process.
-  bool drawChecked(const DrawRequest& request, const MaterialLayout& layout,
+  bool drawChecked(const DrawRequest& request, const MaterialPlan& layout,
                    const std::vector<std::vector<uint8_t>>& blocks, const PostProcessPlan* post, Image* out,
                    std::string* error, Timings* timings);
 };
@@ -97,8 +97,12 @@ bool Context::Impl::checkRequest(const DrawRequest& request, std::string* error)
     *error = "the Vulkan device was lost; create a new Context";
     return false;
   }
-  if (!request.vertexSpirv || !request.fragmentSpirv || !request.layout || !request.mesh) {
+  if (!request.spirv[Stage::Vertex] || !request.spirv[Stage::Fragment] || !request.layout || !request.mesh) {
     *error = "draw request lacks vertex SPIR-V, fragment SPIR-V, layout or mesh";
+    return false;
+  }
+  if (request.spirv[Stage::Compute]) {
+    *error = "a draw has no compute stage (a post-process's SPIR-V belongs in DrawRequest::post)";
     return false;
   }
   if (request.width == 0 || request.height == 0 || request.width > maxDimension ||
@@ -110,17 +114,17 @@ bool Context::Impl::checkRequest(const DrawRequest& request, std::string* error)
   return checkMesh(*request.mesh, error);
 }
 
-bool Context::Impl::checkGeometryStage(const DrawRequest& request, const MaterialLayout& layout,
+bool Context::Impl::checkGeometryStage(const DrawRequest& request, const MaterialPlan& layout,
                                        std::string* error) const {
-  const bool listed = !layout.geometryEntry.empty();
-  if (listed != (request.geometrySpirv != nullptr)) {
+  const bool listed = layout.listed(Stage::Geometry);
+  if (listed != (request.spirv[Stage::Geometry] != nullptr)) {
     *error = listed ? "the layout lists a geometry stage but the draw request has no geometry SPIR-V"
                     : "the draw request has geometry SPIR-V but the layout lists no geometry stage";
     return false;
   }
-  const bool tessellated = !layout.tessControlEntry.empty();
-  if (tessellated != (request.tessControlSpirv && request.tessEvaluationSpirv) ||
-      (!tessellated && (request.tessControlSpirv || request.tessEvaluationSpirv))) {
+  const bool tessellated = layout.listed(Stage::TessControl);
+  const bool control = request.spirv[Stage::TessControl], evaluation = request.spirv[Stage::TessEvaluation];
+  if (tessellated != (control && evaluation) || (!tessellated && (control || evaluation))) {
     *error = tessellated
                  ? "the layout lists tessellation stages but the draw request lacks their SPIR-V"
                  : "the draw request has tessellation SPIR-V but the layout lists no tessellation stages";
@@ -144,7 +148,7 @@ bool Context::Impl::checkGeometryStage(const DrawRequest& request, const Materia
   return true;
 }
 
-bool Context::Impl::drawChecked(const DrawRequest& request, const MaterialLayout& layout,
+bool Context::Impl::drawChecked(const DrawRequest& request, const MaterialPlan& layout,
                                 const std::vector<std::vector<uint8_t>>& blocks, const PostProcessPlan* post,
                                 Image* out, std::string* error, Timings* timings) {
   Timings t;
@@ -152,10 +156,8 @@ bool Context::Impl::drawChecked(const DrawRequest& request, const MaterialLayout
 
   Clock::time_point start = Clock::now();
   GraphicsPipeline pipeline;
-  if (!createGraphicsPipeline(
-          gpu, pipelineCache.get(), renderPass.get(), layout, *request.vertexSpirv, *request.fragmentSpirv,
-          OptionalStages{request.geometrySpirv, request.tessControlSpirv, request.tessEvaluationSpirv},
-          request.width, request.height, &pipeline, error))
+  if (!createGraphicsPipeline(gpu, pipelineCache.get(), renderPass.get(), layout, request.spirv,
+                              request.width, request.height, &pipeline, error))
     return false;
 
   // Declared after the pipeline, destroyed before it; all idle by then (every submit is waited for).
@@ -235,14 +237,14 @@ const std::vector<std::string>& Context::validationMessages() const {
 bool Context::draw(const DrawRequest& request, Image* out, std::string* error, Timings* timings) {
   std::string scratch;
   std::string* err = error ? error : &scratch;
-  MaterialLayout layout;
+  MaterialPlan layout;
   std::vector<std::vector<uint8_t>> blocks;
   PostProcessPlan post;
   if (!out) {
     *err = "draw needs an output image";
     return false;
   }
-  if (!impl_->checkRequest(request, err) || !parseLayout(*request.layout, &layout, err) ||
+  if (!impl_->checkRequest(request, err) || !planMaterial(*request.layout, &layout, err) ||
       !impl_->checkGeometryStage(request, layout, err) ||
       !fillUniformBlocks(layout, request.uniforms, &blocks, err) ||
       !checkTextures(layout, request.textures, maxImageDimension2D(), err) ||

@@ -9,11 +9,12 @@
 #include <cstdint>
 #include <map>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "base/stage.h"
 #include "image/image.h"
+#include "layout/model.h"
 #include "scene/mesh.h"
 
 namespace fenyx::vk {
@@ -34,22 +35,27 @@ struct Timings {
 };
 
 // A compute post-process run on the rendered image before readback: the compute SPIR-V of a
-// post-process graph and its NAME.layout.json ("kind": "post_process").
+// post-process graph and its layout (a post-process's: Layout::postProcess).
 struct PostProcessRequest {
   const std::vector<uint32_t>* computeSpirv = nullptr;
-  const nlohmann::ordered_json* layout = nullptr;
+  const Layout* layout = nullptr;
   std::map<std::string, std::vector<double>>
       uniforms;  // "BlockName.memberName" -> values, as DrawRequest::uniforms
 };
 
+// The SPIR-V of each stage of a draw, by stage: spirv[Stage::Vertex] = &words.
+struct StageSpirv {
+  const std::vector<uint32_t>*& operator[](Stage s) { return code[size_t(s)]; }
+  const std::vector<uint32_t>* operator[](Stage s) const { return code[size_t(s)]; }
+  std::array<const std::vector<uint32_t>*, kStageCount> code{};
+};
+
 struct DrawRequest {
-  const std::vector<uint32_t>* vertexSpirv = nullptr;
-  const std::vector<uint32_t>* fragmentSpirv = nullptr;
-  const std::vector<uint32_t>* geometrySpirv = nullptr;  // exactly when the layout lists a geometry stage
-  // Exactly when the layout lists tessellation stages (a displaced material).
-  const std::vector<uint32_t>* tessControlSpirv = nullptr;
-  const std::vector<uint32_t>* tessEvaluationSpirv = nullptr;
-  const nlohmann::ordered_json* layout = nullptr;       // a NAME.layout.json document
+  // Vertex and fragment always; geometry and tessellation exactly when the layout lists them.
+  StageSpirv spirv;
+  // A material's layout: what the compiler decided (CompiledMaterial::layout), or a NAME.layout.json
+  // read with readLayoutJson (layout/read_json.h).
+  const Layout* layout = nullptr;
   std::map<std::string, std::vector<double>> uniforms;  // "BlockName.memberName" -> values
   std::map<std::string, const Image*> textures;         // layout "textures"[].name -> image
   const Mesh* mesh = nullptr;

@@ -36,24 +36,24 @@ std::string literalString(const uint32_t* words, size_t available, size_t* used)
 
 }  // namespace
 
-bool reflectEntryPoint(const std::vector<uint32_t>& code, SpirvStage stage, const std::string& name,
+bool reflectEntryPoint(const std::vector<uint32_t>& code, Stage stage, const std::string& name,
                        SpirvEntryPoint* out, std::string* error) {
-  const char* stageName = stage == SpirvStage::Vertex           ? "vertex"
-                          : stage == SpirvStage::Geometry       ? "geometry"
-                          : stage == SpirvStage::Compute        ? "compute"
-                          : stage == SpirvStage::TessControl    ? "tessellation control"
-                          : stage == SpirvStage::TessEvaluation ? "tessellation evaluation"
-                                                                : "fragment";
+  const char* stageName = stage == Stage::Vertex           ? "vertex"
+                          : stage == Stage::Geometry       ? "geometry"
+                          : stage == Stage::Compute        ? "compute"
+                          : stage == Stage::TessControl    ? "tessellation control"
+                          : stage == Stage::TessEvaluation ? "tessellation evaluation"
+                                                           : "fragment";
   if (code.size() < kHeaderWords || code[0] != kMagic) {
     *error = std::string(stageName) + " shader is not SPIR-V (no magic number)";
     return false;
   }
-  const uint32_t model = stage == SpirvStage::Vertex           ? kExecutionModelVertex
-                         : stage == SpirvStage::Geometry       ? kExecutionModelGeometry
-                         : stage == SpirvStage::Compute        ? kExecutionModelCompute
-                         : stage == SpirvStage::TessControl    ? kExecutionModelTessControl
-                         : stage == SpirvStage::TessEvaluation ? kExecutionModelTessEvaluation
-                                                               : kExecutionModelFragment;
+  const uint32_t model = stage == Stage::Vertex           ? kExecutionModelVertex
+                         : stage == Stage::Geometry       ? kExecutionModelGeometry
+                         : stage == Stage::Compute        ? kExecutionModelCompute
+                         : stage == Stage::TessControl    ? kExecutionModelTessControl
+                         : stage == Stage::TessEvaluation ? kExecutionModelTessEvaluation
+                                                          : kExecutionModelFragment;
   bool found = false;
   uint32_t entryId = 0;
   std::vector<uint32_t> interface;

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-namespace fenyx::vk {
+#include "base/stage.h"
 
-enum class SpirvStage { Vertex, Fragment, Geometry, Compute, TessControl, TessEvaluation };
+namespace fenyx::vk {
 
 struct SpirvEntryPoint {
   std::set<uint32_t> inputLocations;  // Location decorations of the entry point's Input variables
@@ -23,7 +23,7 @@ struct SpirvEntryPoint {
 
 // Finds entry point `name` of the given stage; false with a one-line *error when the module is
 // malformed or lacks it.
-bool reflectEntryPoint(const std::vector<uint32_t>& code, SpirvStage stage, const std::string& name,
+bool reflectEntryPoint(const std::vector<uint32_t>& code, Stage stage, const std::string& name,
                        SpirvEntryPoint* out, std::string* error);
 
 }  // namespace fenyx::vk

@@ -18,14 +18,14 @@ std::string number(double value) {
 // Byte position of value k of one element, relative to the element's start. Values of a float4x4
 // come in row-major order (k = 4*row + column) whatever the memory layout.
 uint32_t componentOffset(const UniformMember& member, uint32_t k) {
-  if (member.type != MemberType::Float4x4) return 4 * k;
+  if (member.type != Type::Float4x4) return 4 * k;
   uint32_t row = k / 4, column = k % 4;
   return member.rowMajor ? 16 * row + 4 * column : 16 * column + 4 * row;
 }
 
 bool encode(const UniformMember& member, const std::string& key, double value, uint8_t bytes[4],
             std::string* error) {
-  if (member.type == MemberType::Uint) {
+  if (member.type == Type::Uint) {
     if (!(value >= 0 && value <= double(UINT32_MAX) && value == std::floor(value))) {
       *error = "uniform '" + key + "' is a uint and cannot hold " + number(value);
       return false;
@@ -46,7 +46,7 @@ bool encode(const UniformMember& member, const std::string& key, double value, u
 
 }  // namespace
 
-bool fillUniformBlocks(const MaterialLayout& layout, const UniformValues& values,
+bool fillUniformBlocks(const MaterialPlan& layout, const UniformValues& values,
                        std::vector<std::vector<uint8_t>>* blocks, std::string* error) {
   return fillUniformBlocks(layout.uniformBlocks, values, blocks, error);
 }
@@ -67,7 +67,7 @@ bool fillUniformBlocks(const std::vector<UniformBlock>& uniformBlocks, const Uni
       return false;
     }
     const UniformMember& member = *it->second.second;
-    const uint32_t perElement = componentCount(member.type);
+    const uint32_t perElement = uint32_t(memberComponents(member.type));
     const size_t capacity = size_t(member.elements()) * perElement;
     if (data.size() > capacity) {
       *error = "uniform '" + key + "' has " + std::to_string(data.size()) + " values, member " +
@@ -77,7 +77,7 @@ bool fillUniformBlocks(const std::vector<UniformBlock>& uniformBlocks, const Uni
     std::vector<uint8_t>& bytes = result[it->second.first];
     for (size_t i = 0; i < data.size(); ++i) {
       uint32_t element = static_cast<uint32_t>(i / perElement), k = static_cast<uint32_t>(i % perElement);
-      // parseLayout checked that offset + footprint fits in the block.
+      // readLayoutJson checked that offset + footprint fits in the block.
       size_t at = size_t(member.offset) + size_t(element) * member.arrayStride + componentOffset(member, k);
       if (!encode(member, key, data[i], &bytes[at], error)) return false;
     }

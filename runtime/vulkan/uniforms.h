@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "layout.h"
+#include "binding_plan.h"
 
 namespace fenyx::vk {
 
@@ -17,7 +17,7 @@ using UniformValues = std::map<std::string, std::vector<double>>;
 // (*blocks)[i] holds the bytes of layout.uniformBlocks[i]. A key that matches no member, more values
 // than a member takes, a non-integer or negative value for a uint, or a finite value outside the
 // float range is an error naming the member; missing values stay zero.
-bool fillUniformBlocks(const MaterialLayout& layout, const UniformValues& values,
+bool fillUniformBlocks(const MaterialPlan& layout, const UniformValues& values,
                        std::vector<std::vector<uint8_t>>* blocks, std::string* error);
 // The same for any list of blocks (a post-process layout's); (*blocks)[i] holds uniformBlocks[i].
 bool fillUniformBlocks(const std::vector<UniformBlock>& uniformBlocks, const UniformValues& values,

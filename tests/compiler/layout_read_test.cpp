@@ -51,6 +51,25 @@ TEST(LayoutRead, EveryExampleReadsBackToTheSameBytes) {
   }
 }
 
+// What fenyx does not write but a layout written by hand may say survives the model: entry points
+// of its own, column-major matrices, vertex inputs in another order.
+TEST(LayoutRead, WhatAHandWrittenLayoutSaysIsWrittenBack) {
+  ordered_json doc = ordered_json::parse(compiled(graphsDir() / "seed_phong.json").layoutJson);
+  doc["stages"][1]["entry_point"] = "psMain";
+  doc["uniform_blocks"][0]["members"][0]["matrix_layout"] = "column_major";
+  std::swap(doc["vertex_inputs"][0], doc["vertex_inputs"][2]);
+  doc["vertex_inputs"][0]["location"] = 5;
+  const LayoutReadResult read = readLayoutJson(doc.dump());
+  ASSERT_TRUE(read.layout) << read.error;
+  EXPECT_EQ(read.layout->entryPoint(Stage::Fragment), "psMain");
+  EXPECT_FALSE(read.layout->blocks[0].members[0].rowMajor);
+  EXPECT_TRUE(read.layout->blocks[0].members[1].rowMajor);
+  ASSERT_EQ(read.layout->vertexInputs.size(), 3u);
+  EXPECT_EQ(read.layout->vertexInputs[0].name, "uv");
+  EXPECT_EQ(read.layout->vertexInputs[0].location, 5u);
+  EXPECT_EQ(ordered_json::parse(layoutJson(*read.layout, read.fileBase)), doc);
+}
+
 // A compiled layout with one change, and the one error it must give.
 struct Broken {
   const char* graph;
@@ -83,8 +102,8 @@ TEST(LayoutRead, AMalformedDocumentIsOneErrorAtItsPointer) {
        "layout /stages/1: a second vertex stage"},
       {"seed_phong", [](ordered_json& j) { j["stages"].erase(1); },
        "layout /stages: expected the stages vertex, fragment"},
-      {"seed_phong", [](ordered_json& j) { j["stages"][0]["entry_point"] = "vs_main"; },
-       "layout /stages/0/entry_point: expected \"main\""},
+      {"seed_phong", [](ordered_json& j) { j["stages"][0]["entry_point"] = ""; },
+       "layout /stages/0/entry_point: expected a non-empty string"},
       {"seed_phong", [](ordered_json& j) { j["stages"][1]["hlsl"] = "other.ps.hlsl"; },
        "layout /stages/1/hlsl: expected \"seed_phong.ps.hlsl\""},
       {"seed_phong", [](ordered_json& j) { j["lights"]["mode"] = "baked"; },
@@ -92,7 +111,7 @@ TEST(LayoutRead, AMalformedDocumentIsOneErrorAtItsPointer) {
       {"seed_phong", [](ordered_json& j) { j["lights"]["max_lights"] = -1; },
        "layout /lights/max_lights: expected a non-negative integer"},
       {"seed_phong", [](ordered_json& j) { j["vertex_inputs"][2]["type"] = "float3"; },
-       "layout /vertex_inputs/2/type: expected \"float2\""},
+       "layout /vertex_inputs/2/type: vertex input 'uv' must be float2, got float3"},
       {"seed_phong", [](ordered_json& j) { j["varyings"][0]["location"] = 7; },
        "layout /varyings/0/location: no varying has location 7"},
       {"seed_phong", [](ordered_json& j) { j["uniform_blocks"][1] = j["uniform_blocks"][0]; },
@@ -101,13 +120,13 @@ TEST(LayoutRead, AMalformedDocumentIsOneErrorAtItsPointer) {
        "layout /uniform_blocks/0/hlsl_register: expected b<N>"},
       {"seed_phong", [](ordered_json& j) { j["uniform_blocks"][0]["stages"][0] = "pixel"; },
        "layout /uniform_blocks/0/stages/0: expected one of \"vertex\", \"tessellation_control\", "
-       "\"tessellation_evaluation\", \"geometry\", \"fragment\", \"compute\""},
+       "\"tessellation_evaluation\", \"geometry\", \"fragment\""},
       {"seed_phong", [](ordered_json& j) { j["uniform_blocks"][0]["members"][0]["type"] = "double"; },
        "layout /uniform_blocks/0/members/0/type: unsupported member type 'double' (float, float2, float3, "
        "float4, float4x4, uint)"},
       {"seed_phong",
-       [](ordered_json& j) { j["uniform_blocks"][0]["members"][0]["matrix_layout"] = "column_major"; },
-       "layout /uniform_blocks/0/members/0/matrix_layout: expected \"row_major\""},
+       [](ordered_json& j) { j["uniform_blocks"][0]["members"][0]["matrix_layout"] = "transposed"; },
+       "layout /uniform_blocks/0/members/0/matrix_layout: expected \"row_major\" or \"column_major\""},
       {"seed_phong", [](ordered_json& j) { j["uniform_blocks"][0]["size"] = 16; },
        "layout /uniform_blocks/0/members/0: member 'world' ends at byte 64, past the end of block "
        "'FenyxFrame' (16 bytes)"},
@@ -116,7 +135,7 @@ TEST(LayoutRead, AMalformedDocumentIsOneErrorAtItsPointer) {
       {"textured", [](ordered_json& j) { j["samplers"][0]["texture"] = "other"; },
        "layout /samplers/0/texture: expected \"albedoMap\""},
       {"textured", [](ordered_json& j) { j["samplers"][0]["filter"] = "nearest"; },
-       "layout /samplers/0/filter: expected \"linear\""},
+       "layout /samplers/0/filter: unsupported filter 'nearest' (linear)"},
       {"textured", [](ordered_json& j) { j["samplers"] = ordered_json::array(); },
        "layout /samplers: expected one sampler for each texture"},
       {"textured", [](ordered_json& j) { j["textures"][0]["stages"] = ordered_json::array({"vertex"}); },

@@ -139,7 +139,7 @@ output %1
 TEST(UnrollLights, OneCopyOfTheBlockPerLightWithItsTypeAsAConstant) {
   passes::PipelineOptions options;
   options.staticLights = true;
-  options.lightTypes = {2, 0};
+  options.lightTypes = {LightType::Spot, LightType::Directional};
   EXPECT_EQ(run(R"(%0: float = constant [1]
 %4: float = light_sum %3
   %1: float = light_field type

@@ -113,10 +113,10 @@ LightConfig dynamicLights(uint32_t maxLights) {
   return c;
 }
 
-LightConfig staticLights(const std::vector<int>& types) {
+LightConfig staticLights(const std::vector<int>& codes) {
   LightConfig c;
   c.dynamic = false;
-  c.staticTypes = types;
+  for (int code : codes) c.staticTypes.push_back(LightType(code));
   return c;
 }
 

@@ -68,6 +68,6 @@ void checkLayoutParity(const fs::path& dir, const std::string& material);
 
 // Light configurations.
 LightConfig dynamicLights(uint32_t maxLights = 8);
-LightConfig staticLights(const std::vector<int>& types);
+LightConfig staticLights(const std::vector<int>& codes);  // lightTypeCode values
 
 }  // namespace fenyx::test

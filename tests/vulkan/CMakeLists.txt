@@ -20,7 +20,7 @@ endforeach()
 add_executable(vulkan_tests
   main.cpp
   test_support.cpp
-  layout_test.cpp
+  hand_written_layout_test.cpp
   uniforms_test.cpp
   render_test.cpp
   spirv_reflect_test.cpp

@@ -75,17 +75,24 @@ TEST_F(Errors, LargerThanTheDeviceLimit) {
   expectError(makeRequest(uniformColorFrag(), layout, mesh, 16, huge), "is out of range");
 }
 
-TEST_F(Errors, UnknownVertexInput) {
-  layout["vertex_inputs"][0]["name"] = "tangent";
-  expectError(makeRequest(uniformColorFrag(), layout, mesh), "unknown vertex input 'tangent'");
+// A malformed layout never reaches the renderer: the one reader refuses it (layout_test.cpp has the
+// reader's cases). What the renderer asks beyond the format it refuses itself.
+TEST_F(Errors, DescriptorSetOtherThanZero) {
+  layout["uniform_blocks"][0]["set"] = 1;
+  expectError(makeRequest(uniformColorFrag(), layout, mesh),
+              "layout /uniform_blocks/0/set: only descriptor set 0 is supported, got 1");
 }
 
-TEST_F(Errors, MalformedLayout) {
-  layout["uniform_blocks"][0]["size"] = 32;
-  expectError(makeRequest(uniformColorFrag(), layout, mesh),
-              "layout /uniform_blocks/0/members/3: member 'unused3'");
-  Json notALayout = Json::parse(R"({"hello": "world"})");
-  expectError(makeRequest(uniformColorFrag(), notALayout, mesh), "layout /fenyx_layout");
+TEST_F(Errors, PostProcessLayoutAsTheMaterial) {
+  DrawRequest request = makeRequest(uniformColorFrag(), layout, mesh);
+  request.layout = &readLayout(postProcessLayout());
+  expectError(request, "layout /kind: a post-process layout, not a material's");
+}
+
+TEST_F(Errors, ComputeSpirvInADraw) {
+  DrawRequest request = makeRequest(uniformColorFrag(), layout, mesh);
+  request.spirv[Stage::Compute] = &quadVert();
+  expectError(request, "a draw has no compute stage");
 }
 
 TEST_F(Errors, MissingInputs) {
@@ -93,7 +100,10 @@ TEST_F(Errors, MissingInputs) {
   request.mesh = nullptr;
   expectError(request, "lacks");
   request = makeRequest(uniformColorFrag(), layout, mesh);
-  request.fragmentSpirv = nullptr;
+  request.spirv[Stage::Fragment] = nullptr;
+  expectError(request, "lacks");
+  request = makeRequest(uniformColorFrag(), layout, mesh);
+  request.layout = nullptr;
   expectError(request, "lacks");
   Image image;
   std::string error;
@@ -112,7 +122,7 @@ TEST_F(Errors, EntryPointTheShaderLacks) {
               "vertex shader has no vertex entry point named 'vsMain'");
   layout = uniformColorLayout();
   DrawRequest request = makeRequest(uniformColorFrag(), layout, mesh);
-  request.fragmentSpirv = &quadVert();  // a vertex module where the fragment one belongs
+  request.spirv[Stage::Fragment] = &quadVert();  // a vertex module where the fragment one belongs
   expectError(request, "fragment shader has no fragment entry point named 'main'");
 }
 

@@ -152,7 +152,7 @@ TEST_F(PostProcess, InvertGivesTheComplementOfThePlainDraw) {
   Json layout = noBlockLayout();
   PostProcessRequest post;
   post.computeSpirv = &invertGlsl();
-  post.layout = &layout;
+  post.layout = &readLayout(layout);
   Image plain = draw(32, 32, nullptr);
   expectInverted(plain, draw(32, 32, &post));
 }
@@ -161,7 +161,7 @@ TEST_F(PostProcess, SizesThatAreNotAMultipleOfTheWorkGroupCoverEveryPixel) {
   Json layout = noBlockLayout();
   PostProcessRequest post;
   post.computeSpirv = &invertGlsl();
-  post.layout = &layout;
+  post.layout = &readLayout(layout);
   for (auto [width, height] : {std::pair<uint32_t, uint32_t>{37, 21}, {1, 1}, {9, 8}, {8, 17}}) {
     Image plain = draw(width, height, nullptr);
     expectInverted(plain, draw(width, height, &post));
@@ -175,7 +175,7 @@ TEST_F(PostProcess, DispatchUsesTheLayoutsWorkGroupSize) {
   layout["stages"][0]["local_size"] = {16, 4, 1};
   PostProcessRequest post;
   post.computeSpirv = &code;
-  post.layout = &layout;
+  post.layout = &readLayout(layout);
   Image plain = draw(37, 21, nullptr);
   expectInverted(plain, draw(37, 21, &post));
 }
@@ -184,7 +184,7 @@ TEST_F(PostProcess, NeighbourShiftReadsTheRenderedImageWithAClampedEdge) {
   Json layout = postProcessLayout();
   PostProcessRequest post;
   post.computeSpirv = &shiftScaleGlsl();
-  post.layout = &layout;
+  post.layout = &readLayout(layout);
   post.uniforms["FenyxMaterial.exposure"] = {1};
   post.uniforms["FenyxMaterial.tint"] = {1, 1, 1, 1};
   Image plain = draw(37, 21, nullptr);
@@ -196,7 +196,7 @@ TEST_F(PostProcess, UniformValuesReachTheShader) {
   Json layout = postProcessLayout();
   PostProcessRequest post;
   post.computeSpirv = &shiftScaleGlsl();
-  post.layout = &layout;
+  post.layout = &readLayout(layout);
   const double exposure = 0.5, tint[4] = {1.0, 0.5, 0.25, 2.0};
   post.uniforms["FenyxMaterial.exposure"] = {exposure};
   post.uniforms["FenyxMaterial.tint"] = {tint[0], tint[1], tint[2], tint[3]};
@@ -217,7 +217,7 @@ TEST_F(PostProcess, UniformsNotGivenAreZero) {
   Json layout = postProcessLayout();
   PostProcessRequest post;
   post.computeSpirv = &shiftScaleGlsl();
-  post.layout = &layout;
+  post.layout = &readLayout(layout);
   Image plain = draw(9, 9, nullptr);
   expectPixels(plain, draw(9, 9, &post), [](uint32_t, uint32_t) { return Rgba{0, 0, 0, 0}; });
 }
@@ -227,7 +227,7 @@ TEST_F(PostProcess, HlslInvert) {
   layout["stages"][0].erase("glsl");
   PostProcessRequest post;
   post.computeSpirv = &invertHlsl();
-  post.layout = &layout;
+  post.layout = &readLayout(layout);
   Image plain = draw(37, 21, nullptr);
   // Alpha is 2 - a, at least 1: stored as 255.
   expectPixels(plain, draw(37, 21, &post), [&](uint32_t x, uint32_t y) {
@@ -244,7 +244,7 @@ TEST_F(PostProcess, BlockWithoutStagesIsNotBound) {
           "members": [{"name": "x", "type": "float", "offset": 0, "size": 4}]})"));
   PostProcessRequest post;
   post.computeSpirv = &shiftScaleGlsl();
-  post.layout = &layout;
+  post.layout = &readLayout(layout);
   post.uniforms["FenyxMaterial.exposure"] = {1};
   post.uniforms["FenyxMaterial.tint"] = {1, 1, 1, 1};
   post.uniforms["Unused.x"] = {3};
@@ -257,7 +257,7 @@ TEST_F(PostProcess, PlainDrawsBeforeAndAfterAreUnchanged) {
   Json layout = noBlockLayout();
   PostProcessRequest post;
   post.computeSpirv = &invertGlsl();
-  post.layout = &layout;
+  post.layout = &readLayout(layout);
   Image before = draw(16, 16, nullptr);
   Image inverted = draw(16, 16, &post);
   Image after = draw(16, 16, nullptr);
@@ -271,7 +271,7 @@ TEST_F(PostProcess, TimingsIncludeThePostProcess) {
   Json layout = noBlockLayout();
   PostProcessRequest post;
   post.computeSpirv = &invertGlsl();
-  post.layout = &layout;
+  post.layout = &readLayout(layout);
   Timings with, without;
   draw(64, 64, &post, &with);
   draw(64, 64, nullptr, &without);
@@ -304,7 +304,7 @@ class PostProcessErrors : public RenderTest {
   PostProcessRequest request() {
     PostProcessRequest post;
     post.computeSpirv = &shiftScaleGlsl();
-    post.layout = &layout_;
+    post.layout = &readLayout(layout_);
     return post;
   }
 
@@ -352,27 +352,41 @@ TEST_F(PostProcessErrors, WorkGroupOverTheDeviceLimit) {
   expectError(request(), "exceeds the device limits");
 }
 
-TEST_F(PostProcessErrors, MalformedLayouts) {
-  layout_["kind"] = "material";
-  expectError(request(), "layout /kind: expected \"post_process\"");
-  layout_ = postProcessLayout();
-  layout_["stages"][0]["local_size"] = {8, 0, 1};
-  expectError(request(), "layout /stages/0/local_size/1: expected a positive integer");
-  layout_ = postProcessLayout();
-  layout_["storage_images"][1]["format"] = "rgba16f";
-  expectError(request(), "layout /storage_images/1/format: unsupported format 'rgba16f' (rgba8)");
-  layout_ = postProcessLayout();
-  layout_["uniform_blocks"][0]["stages"] = {"fragment"};
-  expectError(request(), "layout /uniform_blocks/0/stages/0: expected \"compute\"");
-  layout_ = postProcessLayout();
-  layout_["uniform_blocks"][0]["binding"] = 1;
-  expectError(request(), "layout /uniform_blocks/0/binding: binding 1 is already used by /storage_images/1");
+// A malformed post-process layout is the one reader's to refuse (layout/read_json.h); these are the
+// ways a post-process's can be malformed, and the renderer never sees one.
+TEST(PostProcessLayouts, MalformedOnesAreRefusedByTheReader) {
+  Json layout = postProcessLayout();
+  layout["kind"] = "material";
+  EXPECT_EQ(layoutError(layout), "layout /stages: a compute stage in a material's layout");
+  layout = postProcessLayout();
+  layout["stages"][0]["local_size"] = {8, 0, 1};
+  EXPECT_EQ(layoutError(layout), "layout /stages/0/local_size/1: expected a positive integer");
+  layout = postProcessLayout();
+  layout["storage_images"][1]["format"] = "rgba16f";
+  EXPECT_EQ(layoutError(layout), "layout /storage_images/1/format: expected \"rgba8\"");
+  layout = postProcessLayout();
+  layout["uniform_blocks"][0]["stages"] = {"fragment"};
+  EXPECT_EQ(layoutError(layout), "layout /uniform_blocks/0/stages/0: expected one of \"compute\"");
+  layout = postProcessLayout();
+  layout["uniform_blocks"][0]["binding"] = 1;
+  EXPECT_EQ(layoutError(layout),
+            "layout /storage_images/1/binding: binding 1 is already used by /uniform_blocks/0");
+  layout = postProcessLayout();
+  layout["storage_images"][0]["access"] = "write";
+  EXPECT_EQ(layoutError(layout),
+            "layout /storage_images/0/access: storage image 'source' must be \"read\", got \"write\"");
+}
+
+TEST_F(PostProcessErrors, TargetUsedByNoStage) {
+  layout_["storage_images"][1]["stages"] = Json::array();
+  expectError(request(),
+              "layout /storage_images: the 'target' storage image is used by no stage; it is the result");
 }
 
 TEST_F(PostProcessErrors, MaterialAndPostProcessLayoutsAreNotInterchangeable) {
   PostProcessRequest post = request();
   Json material = uniformColorLayout();
-  post.layout = &material;
+  post.layout = &readLayout(material);
   expectError(post, "layout /kind: expected \"post_process\"");
   material_ = postProcessLayout();
   expectError(request(), "layout /kind: a post-process layout, not a material's");
@@ -385,7 +399,7 @@ TEST_F(PostProcessErrors, ContextStillDrawsAfterErrors) {
   Json layout = noBlockLayout();
   PostProcessRequest good;
   good.computeSpirv = &invertGlsl();
-  good.layout = &layout;
+  good.layout = &readLayout(layout);
   DrawRequest draw = makeRequest(uniformColorFrag(), material_, mesh_, 4, 4);
   draw.uniforms["Material.color"] = {0, 0, 1, 1};
   draw.post = &good;

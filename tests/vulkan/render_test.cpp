@@ -155,6 +155,8 @@ TEST_F(Render, EntriesWithoutStagesAreNotBound) {
       Json::parse(R"({"name": "Unused", "set": 0, "binding": 1, "size": 16, "stages": [], "members": []})"));
   layout["textures"].push_back(
       Json::parse(R"({"name": "unusedTexture", "set": 0, "binding": 2, "stages": []})"));
+  layout["samplers"].push_back(Json::parse(
+      R"({"name": "unusedTexture_sampler", "texture": "unusedTexture", "set": 0, "binding": 1, "stages": []})"));
   Mesh mesh = fullScreenQuad();
   DrawRequest request = makeRequest(uniformColorFrag(), layout, mesh, 4, 4);
   request.uniforms["Material.color"] = {0, 1, 0, 1};
@@ -166,7 +168,7 @@ TEST_F(Render, InputsTheShaderIgnoresAreLeftOut) {
   Json layout = quadLayout();
   Mesh mesh = fullScreenQuad();
   DrawRequest request = makeRequest(normalColorFrag(), layout, mesh, 4, 4);
-  request.vertexSpirv = &positionOnlyVert();
+  request.spirv[Stage::Vertex] = &positionOnlyVert();
   expectUniform(draw(request), {64, 128, 255, 255});
 }
 

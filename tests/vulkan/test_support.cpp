@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <deque>
 #include <memory>
 
 #include "shaders/normal_color_frag.h"
@@ -208,12 +209,24 @@ Mesh fullScreenQuad(float z) {
   return mesh;
 }
 
+const Layout& readLayout(const Json& document) {
+  static std::deque<Layout> kept;  // stable addresses
+  LayoutReadResult read = readLayoutJson(document.dump());
+  EXPECT_EQ(read.error, "") << document.dump(2);
+  kept.push_back(read.layout ? std::move(*read.layout) : Layout{});
+  return kept.back();
+}
+
+std::string layoutError(const Json& document) {
+  return readLayoutJson(document.dump()).error;
+}
+
 DrawRequest makeRequest(const std::vector<uint32_t>& fragment, const Json& layout, const Mesh& mesh,
                         uint32_t width, uint32_t height) {
   DrawRequest request;
-  request.vertexSpirv = &quadVert();
-  request.fragmentSpirv = &fragment;
-  request.layout = &layout;
+  request.spirv[Stage::Vertex] = &quadVert();
+  request.spirv[Stage::Fragment] = &fragment;
+  request.layout = &readLayout(layout);
   request.mesh = &mesh;
   request.width = width;
   request.height = height;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "layout/read_json.h"
 #include "vulkan/renderer.h"
 
 namespace fenyx::vk::test {
@@ -57,6 +58,12 @@ Json postProcessLayout();
 void addQuad(Mesh* mesh, float x0, float y0, float x1, float y1, float z, std::array<float, 3> normal,
              std::array<float, 2> uv0 = {0, 0}, std::array<float, 2> uv1 = {1, 1});
 Mesh fullScreenQuad(float z = 0.5f);
+
+// The document read as the one reader reads it (readLayoutJson), kept for the rest of the test
+// program so that requests may point at it. A document the reader refuses fails the test.
+const Layout& readLayout(const Json& document);
+// What readLayoutJson says of the document ("" when it reads).
+std::string layoutError(const Json& document);
 
 // A request for the given shaders and layout over a full-screen quad.
 DrawRequest makeRequest(const std::vector<uint32_t>& fragment, const Json& layout, const Mesh& mesh,

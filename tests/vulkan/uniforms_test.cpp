@@ -6,17 +6,17 @@
 #include <cstring>
 
 #include "test_support.h"
-#include "vulkan/layout.h"
+#include "vulkan/binding_plan.h"
 
 namespace fenyx::vk {
 namespace {
 
 using test::Json;
 
-MaterialLayout parse(const Json& document) {
-  MaterialLayout layout;
+MaterialPlan parse(const Json& document) {
+  MaterialPlan layout;
   std::string error;
-  EXPECT_TRUE(parseLayout(document, &layout, &error)) << error;
+  EXPECT_TRUE(planMaterial(test::readLayout(document), &layout, &error)) << error;
   return layout;
 }
 

@@ -163,20 +163,31 @@ std::string cStringLines(const std::string& s) {
   return out;
 }
 
-struct MemberType {
+// How the generated header spells a layout's value type: the boundary between fenyx::Type and the
+// embedding API's fenyx::embed::Type.
+struct EmbedSpelling {
   const char* embedType;  // fenyx::embed::Type enumerator
   const char* cppType;    // one element
   uint32_t size;          // bytes of one element
 };
 
-MemberType memberType(const std::string& type) {
-  if (type == "float") return {"Float", "float", 4};
-  if (type == "float2") return {"Float2", "std::array<float, 2>", 8};
-  if (type == "float3") return {"Float3", "std::array<float, 3>", 12};
-  if (type == "float4") return {"Float4", "std::array<float, 4>", 16};
-  if (type == "float4x4") return {"Float4x4", "std::array<float, 16>", 64};
-  if (type == "uint") return {"Uint", "std::uint32_t", 4};
-  fail("unknown member type '" + type + "'");
+EmbedSpelling embedSpelling(fenyx::Type type) {
+  switch (type) {
+    case fenyx::Type::Float:
+      return {"Float", "float", 4};
+    case fenyx::Type::Float2:
+      return {"Float2", "std::array<float, 2>", 8};
+    case fenyx::Type::Float3:
+      return {"Float3", "std::array<float, 3>", 12};
+    case fenyx::Type::Float4:
+      return {"Float4", "std::array<float, 4>", 16};
+    case fenyx::Type::Float4x4:
+      return {"Float4x4", "std::array<float, 16>", 64};
+    case fenyx::Type::Uint:
+      return {"Uint", "std::uint32_t", 4};
+    default:
+      fail("unknown member type '" + std::string(fenyx::typeName(type)) + "'");
+  }
 }
 
 std::vector<uint32_t> readSpirv(const fs::path& path) {
@@ -223,16 +234,17 @@ void emitBlock(const fenyx::UniformBlock& block, std::string& h) {
   for (const fenyx::BlockMember& m : members) {
     const std::string& mname = m.name;
     const std::string mwhere = where + "/" + mname;
-    const std::string& type = m.type;
-    const MemberType t = memberType(type);
+    const std::string type(fenyx::typeName(m.type));
+    const EmbedSpelling t = embedSpelling(m.type);
     const uint32_t offset = m.offset, msize = m.size, arraySize = m.arraySize, stride = m.arrayStride;
-    const bool rowMajor = type == "float4x4";  // the layout's matrices are row major (layout/model.h)
+    const bool rowMajor = m.rowMajor;
     if (offset % 4 != 0) fail(mwhere + ": offset " + std::to_string(offset) + " is not a multiple of 4");
     if (offset < at) fail(mwhere + ": members overlap or are not in offset order");
     if (uint64_t(offset) + msize > size) fail(mwhere + ": the member ends past the block");
     std::string cppType = t.cppType;
     std::string comment = "offset " + std::to_string(offset) + ": " + type;
-    if (type == "float4x4") comment += rowMajor ? ", row-major (element 4 * row + column)" : ", column-major";
+    if (m.type == fenyx::Type::Float4x4)
+      comment += rowMajor ? ", row-major (element 4 * row + column)" : ", column-major";
     if (arraySize) {
       if (stride < t.size || stride % 4 != 0)
         fail(mwhere + ": array stride " + std::to_string(stride) + " is invalid");
@@ -359,8 +371,8 @@ Generated generate(const fenyx::Layout& layout, const std::string& fileBase, con
   // Vertex inputs.
   std::string inputs;
   size_t inputCount = 0;
-  for (const fenyx::VertexInputInfo& v : fenyx::kVertexInputs) {
-    const MemberType t = memberType(v.type);
+  for (const fenyx::VertexInput& v : layout.vertexInputs) {
+    const EmbedSpelling t = embedSpelling(v.type);
     inputs += "    {" + cString(v.name) + ", " + std::to_string(v.location) +
               ", fenyx::embed::Type::" + t.embedType + ", " + cString(v.semantic) + "},\n";
     ++inputCount;
