@@ -13,10 +13,10 @@
 #include <fstream>
 
 #include "compile.h"
+#include "inputs/material_inputs.h"
+#include "inputs/scene_uniforms.h"
 #include "minimal_draw.h"
-#include "render/material_inputs.h"
 #include "render/render.h"
-#include "render/scene_uniforms.h"
 #include "scene/scene.h"
 #include "vulkan/binding_plan.h"
 #include "vulkan/renderer.h"

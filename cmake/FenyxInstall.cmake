@@ -48,7 +48,7 @@ endfunction()
 _fenyx_export_includes(fenyx_compiler "")
 _fenyx_export_includes(fenyx_base "")
 _fenyx_export_includes(fenyx_layout "")
-foreach(t fenyx_scene fenyx_vulkan fenyx_reference fenyx_runtime)
+foreach(t fenyx_scene fenyx_inputs fenyx_vulkan fenyx_reference fenyx_runtime)
   _fenyx_export_includes(${t} "${FENYX_RUNTIME_INCLUDEDIR}")
 endforeach()
 
@@ -58,6 +58,7 @@ set_target_properties(fenyx_layout PROPERTIES EXPORT_NAME layout)
 set_target_properties(fenyx_stdlib PROPERTIES EXPORT_NAME stdlib)
 set_target_properties(fenyx_scene PROPERTIES EXPORT_NAME scene)
 set_target_properties(fenyx_vulkan PROPERTIES EXPORT_NAME vulkan)
+set_target_properties(fenyx_inputs PROPERTIES EXPORT_NAME inputs)
 set_target_properties(fenyx_reference PROPERTIES EXPORT_NAME reference)
 set_target_properties(fenyx_runtime PROPERTIES EXPORT_NAME runtime)
 set_target_properties(fenyx PROPERTIES EXPORT_NAME fenyx)
@@ -71,7 +72,7 @@ add_executable(fenyx::fenyx ALIAS fenyx)
 add_executable(fenyx::embed ALIAS fenyx-embed)
 
 install(TARGETS fenyx fenyx-embed fenyx_headers fenyx_base fenyx_layout fenyx_compiler fenyx_stdlib fenyx_scene fenyx_vulkan
-                fenyx_reference fenyx_runtime
+                fenyx_inputs fenyx_reference fenyx_runtime
   EXPORT fenyxTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -84,10 +85,15 @@ install(FILES
   ${PROJECT_SOURCE_DIR}/include/fenyx/fenyx.h
   ${PROJECT_BINARY_DIR}/include/fenyx/version.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fenyx)
-# The runtime's public headers, with the relative paths they include each other by.
+# The runtime's public headers, with the relative paths they include each other by: the renderer's
+# request names the layout model (layout/, base/), which an engine reads layout.json into.
 foreach(h vulkan/renderer.h image/image.h image/png.h scene/mesh.h scene/meshes.h scene/camera.h math/linalg.h)
   get_filename_component(sub ${h} DIRECTORY)
   install(FILES ${PROJECT_SOURCE_DIR}/runtime/${h} DESTINATION ${FENYX_RUNTIME_INCLUDEDIR}/${sub})
+endforeach()
+foreach(h base/lights.h base/stage.h base/types.h layout/model.h layout/read_json.h)
+  get_filename_component(sub ${h} DIRECTORY)
+  install(FILES ${PROJECT_SOURCE_DIR}/${h} DESTINATION ${FENYX_RUNTIME_INCLUDEDIR}/${sub})
 endforeach()
 
 # --- The CMake package.

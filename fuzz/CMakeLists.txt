@@ -39,17 +39,13 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/compiler/spirv.cpp DIRECTORY $
                             PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 
 # The targets' bodies, shared with tests/reliability (which builds the same files without libFuzzer).
-# The runtime sources they use are compiled in directly rather than through fenyx_runtime, so that
-# this build needs no Vulkan renderer (fenyx_vulkan) at all.
+# They use the CPU reference (fenyx_reference), not fenyx_runtime, so that this build needs no Vulkan
+# renderer (fenyx_vulkan) at all.
 add_library(fenyx_fuzz_targets STATIC
   targets/graph_target.cpp
   targets/scene_target.cpp
   targets/mesh_image_target.cpp
   targets/target_support.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/reference/cpu_renderer.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/reference/interpreter.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/render/material_inputs.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/render/scene_uniforms.cpp
 )
 target_include_directories(fenyx_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/targets
                            ${PROJECT_SOURCE_DIR}/runtime)

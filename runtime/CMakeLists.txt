@@ -1,18 +1,18 @@
-# The runtime side: scene documents, meshes and PNG I/O (scene/), the Vulkan renderer (vulkan/),
-# the independent CPU reference renderer (reference/), and render/, which joins them to the
-# compiler: fenyx_runtime renders a scene file through any of the three paths.
+# The runtime side, in the order data flows:
+#   scene/      fenyx_scene: scene documents, meshes and PNG I/O
+#   inputs/     fenyx_inputs: what a scene gives a material (parameter values, textures, uniforms)
+#   reference/  fenyx_reference: the independent CPU reference renderer (no Vulkan)
+#   vulkan/     fenyx_vulkan: the headless Vulkan renderer (no compiler)
+#   render/     fenyx_runtime: renders a scene file through any of the three paths, compiling its
+#               material on the way
+# Each depends only on those above it (render/ on all of them), so no include goes back up.
 add_subdirectory(scene)
-add_subdirectory(vulkan)
+add_subdirectory(inputs)
 add_subdirectory(reference)
+add_subdirectory(vulkan)
 
 add_library(fenyx_runtime STATIC
-  reference/cpu_renderer.cpp
-  reference/post_process.cpp
-  reference/tessellate.cpp
-  reference/interpreter.cpp
-  render/material_inputs.cpp
   render/render.cpp
-  render/scene_uniforms.cpp
 )
 target_include_directories(fenyx_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fenyx_runtime PUBLIC fenyx_compiler fenyx_scene fenyx_vulkan fenyx_reference)
+target_link_libraries(fenyx_runtime PUBLIC fenyx_compiler fenyx_scene fenyx_inputs fenyx_vulkan fenyx_reference)

@@ -8,8 +8,8 @@
 
 #include "fuzz_targets.h"
 #include "image/png.h"
+#include "inputs/material_inputs.h"
 #include "reference/cpu_renderer.h"
-#include "render/material_inputs.h"
 #include "scene/camera.h"
 #include "scene/meshes.h"
 #include "scene/scene.h"

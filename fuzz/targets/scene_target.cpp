@@ -4,9 +4,9 @@
 
 #include "compile.h"
 #include "fuzz_targets.h"
+#include "inputs/material_inputs.h"
+#include "inputs/scene_uniforms.h"
 #include "reference/cpu_renderer.h"
-#include "render/material_inputs.h"
-#include "render/scene_uniforms.h"
 #include "scene/scene.h"
 #include "target_support.h"
 

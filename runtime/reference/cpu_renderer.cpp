@@ -2,11 +2,11 @@
 
 #include <cmath>
 
+#include "inputs/scene_uniforms.h"
 #include "op_table.h"
 #include "reference/interpreter.h"
 #include "reference/raster.h"
 #include "reference/tessellate.h"
-#include "render/scene_uniforms.h"
 
 namespace fenyx::reference {
 

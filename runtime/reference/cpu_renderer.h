@@ -6,7 +6,7 @@
 
 #include "compile.h"
 #include "image/image.h"
-#include "render/material_inputs.h"
+#include "inputs/material_inputs.h"
 #include "scene/scene.h"
 
 namespace fenyx::reference {

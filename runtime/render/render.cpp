@@ -4,10 +4,10 @@
 
 #include "budgets.h"
 #include "compile.h"
+#include "inputs/material_inputs.h"
+#include "inputs/scene_uniforms.h"
 #include "reference/cpu_renderer.h"
 #include "reference/post_process.h"
-#include "render/material_inputs.h"
-#include "render/scene_uniforms.h"
 #include "scene/scene.h"
 
 namespace fenyx {

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "inputs/material_inputs.h"
 #include "layout/model.h"
-#include "render/material_inputs.h"
 #include "scene/scene.h"
 
 namespace fenyx {

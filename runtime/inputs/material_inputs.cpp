@@ -1,4 +1,4 @@
-#include "render/material_inputs.h"
+#include "inputs/material_inputs.h"
 
 #include <cfloat>
 #include <cmath>

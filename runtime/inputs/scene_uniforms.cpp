@@ -1,4 +1,4 @@
-#include "render/scene_uniforms.h"
+#include "inputs/scene_uniforms.h"
 
 namespace fenyx {
 
