@@ -1,10 +1,16 @@
-# fenyx_base: what every part of fenyx shares and nothing else: diagnostics, the one reader of
-# input files, the path policy for files that documents name, and the constants of lights. No
-# glslang, no Vulkan, no JSON parser: the scene library and the compiler both build on it. Headers
-# are included as "base/NAME.h".
+# fenyx_base: what every part of fenyx shares and nothing else: diagnostics, the one JSON layer
+# (json.h: the document model and its parser), the one reader of input files, the one atomic
+# writer of output files (atomic_file.h), the path policy for files that documents name, the
+# naming rules (names.h: identifiers, material names) and the constants of lights. No glslang, no
+# Vulkan: the scene library and the compiler both build on it. nlohmann_json (header-only) is
+# used privately, for its SAX lexer. Headers are included as "base/NAME.h".
 add_library(fenyx_base STATIC
+  atomic_file.cpp
   diagnostics.cpp
   input_file.cpp
+  json.cpp
+  names.cpp
   path_policy.cpp
 )
 target_include_directories(fenyx_base PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(fenyx_base PRIVATE nlohmann_json::nlohmann_json)

@@ -1,4 +1,4 @@
-// Facts about a document's bytes that both JSON readers (graphs: compiler/json_dom, scenes:
+// Facts about a document's bytes that both JSON readers (graphs: base/json, scenes:
 // runtime/scene/json_read) state in their messages.
 #pragma once
 

@@ -88,7 +88,10 @@ int main(int argc, char** argv) {
       ->check(notEmpty);
   compileCmd->add_option("--scene", compile.scene, "specialize the shaders to this scene's lights")
       ->check(CLI::ExistingFile);
-  compileCmd->add_option("--max-lights", compile.maxLights, "size of the dynamic light array (default 8)")
+  compileCmd
+      ->add_option(
+          "--max-lights", compile.maxLights,
+          "size of the dynamic light array (default " + std::to_string(fenyx::kDefaultMaxLights) + ")")
       ->check(CLI::Range(1u, fenyx::kMaxLights));
   compileCmd->add_option("-j,--jobs", compile.jobs, "threads compiling in parallel (default: one per CPU)")
       ->check(CLI::Range(1u, 256u));

@@ -1,69 +1,31 @@
 #include "output_files.h"
 
-#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 
+#include "base/atomic_file.h"
+
 namespace fenyx::cli {
 
 namespace {
-
-bool writeAll(int fd, const std::string& data) {
-  size_t done = 0;
-  while (done < data.size()) {
-    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    done += size_t(n);
-  }
-  return true;
-}
 
 std::filesystem::path directoryOf(const std::filesystem::path& target) {
   return target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
 }
 
-// A hidden name in `dir` for a new file on its way (kind "new") or a target's previous file kept
-// until every rename has succeeded ("old"). Short whatever the target's name, so that an output
-// name of up to 255 bytes (NAME_MAX) always has room for it: `.fenyx-new-PID-N`.
-std::string hiddenName(const std::filesystem::path& dir, const char* kind) {
-  static std::atomic<unsigned> counter{0};
-  return (dir / (std::string(".fenyx-") + kind + "-" + std::to_string(::getpid()) + "-" +
-                 std::to_string(counter++)))
-      .string();
-}
-
 // One output on its way: its contents in a file of its own, then under a hidden name, then over
 // its target, whose previous file (if any) waits under a hidden name of its own.
 struct Pending {
-  int fd = -1;
-  std::string named;         // the new file's hidden name, while it has one
+  TempFile file;             // the new file; its hidden name while it has one (base/atomic_file.h)
   std::string backup;        // the target's previous file, while the commit runs
   bool backupMoved = false;  // the previous file was renamed away (no hard links): the target is gone
   bool replaced = false;     // the new file is under the target's name
 };
-
-// Gives an anonymous (O_TMPFILE) file a hidden name next to its target.
-bool nameAnonymous(Pending& p, const std::filesystem::path& dir) {
-  const std::string fdPath = "/proc/self/fd/" + std::to_string(p.fd);
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    std::string name = hiddenName(dir, "new");
-    if (::linkat(AT_FDCWD, fdPath.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) == 0) {
-      p.named = std::move(name);
-      return true;
-    }
-    if (errno != EEXIST) return false;
-  }
-  return false;
-}
 
 // Keeps the target's current file, if there is one, under a hidden name: a second hard link (the
 // target keeps its name, so a reader never finds it missing), or where the file system has no
@@ -106,8 +68,8 @@ void rollBack(const std::vector<OutputFile>& files, std::vector<Pending>& pendin
     } else if (p.replaced) {
       ::unlink(target);  // there was nothing before
     }
-    if (!p.named.empty()) ::unlink(p.named.c_str());
-    if (p.fd >= 0) ::close(p.fd);
+    if (!p.file.name.empty()) ::unlink(p.file.name.c_str());
+    if (p.file.fd >= 0) ::close(p.file.fd);
     p = Pending{};
   }
   errno = saved;
@@ -146,17 +108,11 @@ bool writeFilesAtomically(const std::vector<OutputFile>& files, std::string& err
   for (size_t i = 0; i < files.size(); ++i) {
     const std::filesystem::path dir = directoryOf(files[i].path);
     Pending& p = pending[i];
-    p.fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
-    if (p.fd < 0 && (errno == EOPNOTSUPP || errno == EISDIR || errno == EINVAL)) {
-      std::string tmpl = hiddenName(dir, "new") + "-XXXXXX";
-      p.fd = ::mkstemp(tmpl.data());
-      if (p.fd >= 0) p.named = std::move(tmpl);
-    }
-    if (p.fd < 0) {
+    if (!openTempFile(dir, p.file)) {
       error = "cannot create a file in '" + dir.string() + "': " + std::strerror(errno);
       return false;
     }
-    if (!writeAll(p.fd, files[i].contents) || ::fchmod(p.fd, 0644) != 0) {
+    if (!writeAllTo(p.file.fd, files[i].contents.data(), files[i].contents.size())) {
       error = "cannot write '" + files[i].path + "': " + std::strerror(errno);
       return false;
     }
@@ -165,7 +121,7 @@ bool writeFilesAtomically(const std::vector<OutputFile>& files, std::string& err
     Pending& p = pending[i];
     const std::string& target = files[i].path;
     const std::filesystem::path dir = directoryOf(target);
-    if (p.named.empty() && !nameAnonymous(p, dir)) {
+    if (!nameTempFile(p.file, dir)) {
       error = "cannot create '" + target + "': " + std::strerror(errno);
       return false;
     }
@@ -173,18 +129,18 @@ bool writeFilesAtomically(const std::vector<OutputFile>& files, std::string& err
       error = "cannot replace '" + target + "': " + std::strerror(errno);
       return false;
     }
-    if (std::rename(p.named.c_str(), target.c_str()) != 0) {
+    if (std::rename(p.file.name.c_str(), target.c_str()) != 0) {
       error = "cannot rename into '" + target + "': " + std::strerror(errno);
       return false;
     }
     p.replaced = true;
-    p.named.clear();
+    p.file.name.clear();
   }
   guard.committed();
   bool closed = true;
   for (Pending& p : pending) {
     if (!p.backup.empty()) ::unlink(p.backup.c_str());
-    if (::close(p.fd) != 0 && closed) {
+    if (::close(p.file.fd) != 0 && closed) {
       error = std::string("cannot close an output file: ") + std::strerror(errno);
       closed = false;
     }

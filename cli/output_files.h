@@ -2,7 +2,8 @@
 // directory first, and only when every one is complete are they renamed into place; when one
 // rename fails, the targets renamed so far get their previous files back. So a failure leaves the
 // targets as they were, and a kill never leaves a partial file (rename is atomic within a file
-// system). The hidden names used on the way are short, whatever the targets' names.
+// system). The hidden names used on the way are short, whatever the targets' names. Built on the
+// parts of the one atomic writer (base/atomic_file.h); the set and its restore are the CLI's.
 #pragma once
 
 #include <string>

@@ -9,7 +9,6 @@ add_library(fenyx_compiler STATIC
   ir_eval.cpp
   ir_text.cpp
   op_table.cpp
-  json_dom.cpp
   layout.cpp
   node_library.cpp
   spirv.cpp

@@ -200,15 +200,16 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
   if (!options.targets.glsl && !options.targets.hlsl)
     return inputError("no target selected (glsl, hlsl or both)");
   if (options.lights.dynamic && (options.lights.maxLights < 1 || options.lights.maxLights > kMaxLights))
-    return inputError("the dynamic light array takes 1 to 64 lights, not " +
+    return inputError("the dynamic light array takes 1 to " + std::to_string(kMaxLights) + " lights, not " +
                       std::to_string(options.lights.maxLights));
   if (!options.lights.dynamic && options.lights.staticTypes.size() > kMaxLights)
-    return inputError("at most 64 static lights, got " + std::to_string(options.lights.staticTypes.size()));
+    return inputError("at most " + std::to_string(kMaxLights) + " static lights, got " +
+                      std::to_string(options.lights.staticTypes.size()));
 
   ::fenyx::CompileOptions internal;
   internal.optimize = options.optimize;
   internal.lights.dynamic = options.lights.dynamic;
-  internal.lights.maxLights = options.lights.dynamic ? options.lights.maxLights : 8;
+  internal.lights.maxLights = options.lights.dynamic ? options.lights.maxLights : kDefaultMaxLights;
   for (LightType t : options.lights.staticTypes)
     internal.lights.staticTypes.push_back(int(t));  // codes agree (below)
   // Both targets: the CLI's own path (SPIR-V of all four stages, vertex stages cached). One target:

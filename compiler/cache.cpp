@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "base/atomic_file.h"
 #include "base/input_file.h"
 #include "fenyx/version.h"
 
@@ -139,17 +140,6 @@ bool readFile(const std::string& path, std::string& out) {
   return bool(readInputFile(path, kMaxEntryBytes, out));
 }
 
-bool writeAll(int fd, const char* p, size_t n) {
-  while (n > 0) {
-    const ssize_t w = ::write(fd, p, n);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) return false;
-    p += w;
-    n -= size_t(w);
-  }
-  return true;
-}
-
 }  // namespace
 
 std::string sha256Hex(std::string_view data) {
@@ -173,7 +163,7 @@ SpirvCache::SpirvCache(std::string dir) : dir_(std::move(dir)) {
     if (fd >= 0) {
       const char text[] =
           "Signature: 8a477f597d28d172789f06886806bc55\n# The fenyx compile cache (fenyx compile --cache).\n";
-      writeAll(fd, text, sizeof text - 1);
+      writeAllTo(fd, text, sizeof text - 1);
       ::close(fd);
     }
   }
@@ -239,19 +229,12 @@ bool SpirvCache::store(const std::string& key, const std::vector<uint32_t>& word
     ++storeFailures_;
     return false;
   }
-  std::string tmp = sub + "/." + key + ".tmp-XXXXXX";
-  const int fd = ::mkstemp(tmp.data());
-  if (fd < 0) {
-    ++storeFailures_;
-    return false;
-  }
-  bool ok = writeAll(fd, reinterpret_cast<const char*>(&h), sizeof h) &&
-            writeAll(fd, reinterpret_cast<const char*>(words.data()), words.size() * 4) &&
-            ::fchmod(fd, 0644) == 0;
-  ok = ::close(fd) == 0 && ok;
-  ok = ok && std::rename(tmp.c_str(), pathOf(key).c_str()) == 0;  // atomic: readers see old or new
-  if (!ok) {
-    std::remove(tmp.c_str());
+  // Through the one atomic writer (base/atomic_file.h): concurrent runs sharing the folder only
+  // ever see whole entries. No fsync: an entry is checksummed, and a torn one is a miss.
+  std::string entry(reinterpret_cast<const char*>(&h), sizeof h);
+  entry.append(reinterpret_cast<const char*>(words.data()), words.size() * 4);
+  std::string error;
+  if (!writeFileAtomic(pathOf(key), entry.data(), entry.size(), error, {.sync = false})) {
     ++storeFailures_;
     return false;
   }

@@ -12,8 +12,9 @@
 #include <sstream>
 
 #include "base/input_file.h"
+#include "base/json.h"
+#include "base/names.h"
 #include "base/path_policy.h"
-#include "json_dom.h"
 #include "type_check.h"
 
 namespace fenyx {
@@ -32,16 +33,6 @@ bool looksLikeNumber(const std::string& s) {
   double value = 0;
   const auto [end, ec] = std::from_chars(begin, s.c_str() + s.size(), value);
   return (ec == std::errc() || ec == std::errc::result_out_of_range) && end == s.c_str() + s.size();
-}
-
-// nlohmann's messages start with "[json.exception.parse_error.101] " or similar; users need none of it.
-std::string withoutExceptionId(std::string message) {
-  const size_t start = message.find("[json.exception.");
-  if (start == std::string::npos) return message;
-  const size_t end = message.find("] ", start);
-  if (end == std::string::npos) return message;
-  message.erase(start, end + 2 - start);
-  return message;
 }
 
 std::string describeNumber(double v) {
@@ -191,15 +182,6 @@ const InputValue* NodeDoc::input(const std::string& port) const {
   for (const auto& [name, value] : inputs)
     if (name == port) return &value;
   return nullptr;
-}
-
-bool isIdentifier(const std::string& s) {
-  if (s.empty()) return false;
-  auto head = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; };
-  if (!head(s[0])) return false;
-  for (char c : s)
-    if (!head(c) && !(c >= '0' && c <= '9')) return false;
-  return true;
 }
 
 bool readValue(const JsonValue& v, const std::string& pointer, const std::string& file, bool libraryMode,
@@ -447,7 +429,7 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
   }
   JsonParseResult parsed = parseJson(text);
   if (!parsed.value) {
-    std::string message = withoutExceptionId(parsed.error);
+    std::string message = parsed.error;
     // nlohmann's "...; last read: '<the bytes it read>'; expected ..." quotes the file.
     if (const size_t quoted = message.find("; last read: ");
         !limits.quoteInvalidText && quoted != std::string::npos)
@@ -494,11 +476,7 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
                       " characters (the limit of a material name: its output files' names, such as "
                       "NAME.glsl.tese.spv, must fit in 255 bytes)");
   } else {
-    // The file's stem, made an identifier.
-    std::string stem = std::filesystem::path(path).stem().string();
-    for (char& c : stem)
-      if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) c = '_';
-    if (stem.empty() || (stem[0] >= '0' && stem[0] <= '9')) stem = "_" + stem;
+    const std::string stem = identifierFromStem(std::filesystem::path(path).stem().string());
     // A name cut short could collide with another graph's; the user gives a shorter one instead.
     const size_t maxName = std::min(limits.maxIdentifierLength, limits.maxMaterialNameLength);
     if (stem.size() > maxName)

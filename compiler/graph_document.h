@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "base/diagnostics.h"
+#include "base/names.h"
 #include "base/path_policy.h"
 #include "node_library.h"
 #include "types.h"
@@ -78,16 +79,12 @@ struct GraphLimits {
   size_t maxFileBytes = 64u << 20;
   size_t maxNodes = 200000;
   size_t maxIdentifierLength = 256;
-  // The material name names the output files: NAME + the longest suffix (".glsl.tese.spv", 14
-  // bytes, layout.cpp) must fit in a file name of 255 bytes (NAME_MAX), so 241.
-  size_t maxMaterialNameLength = 241;
+  size_t maxMaterialNameLength = kMaxMaterialNameLength;  // base/names.h says why
   PathPolicy paths;  // where texture defaults may lie (path_policy.h); not a size limit, but checked as one
   // False for a graph that another document named (a scene's material or post): the file may be
   // anything (a secret, a PNG), so an invalid-JSON message quotes none of its bytes.
   bool quoteInvalidText = true;
 };
-
-bool isIdentifier(const std::string& s);
 
 // Loads and structurally checks a user graph. Returns nullopt when any error was reported.
 std::optional<GraphDoc> loadGraphFile(const std::string& path, DiagnosticList& diags,

@@ -5,8 +5,8 @@
 #include <functional>
 #include <set>
 
+#include "base/json.h"
 #include "graph_document.h"
-#include "json_dom.h"
 #include "op_table.h"
 
 namespace fenyx {

@@ -3,11 +3,11 @@
 #include <string>
 #include <vector>
 
+#include "base/json.h"
 #include "build_ir.h"
 #include "compile.h"
 #include "fuzz_targets.h"
 #include "graph_document.h"
-#include "json_dom.h"
 #include "reference/interpreter.h"
 #include "target_support.h"
 #include "type_check.h"

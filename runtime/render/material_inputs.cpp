@@ -10,22 +10,21 @@ namespace fenyx {
 
 namespace {
 
-bool readNumbers(const nlohmann::ordered_json& v, int width, std::array<double, 4>& out,
-                 std::string& problem) {
-  auto finite = [](const nlohmann::ordered_json& x) {
-    return x.is_number() && std::isfinite(x.get<double>()) && std::abs(x.get<double>()) <= double(FLT_MAX);
+bool readNumbers(const JsonValue& v, int width, std::array<double, 4>& out, std::string& problem) {
+  auto finite = [](const JsonValue& x) {
+    return x.isNumber() && std::isfinite(x.number) && std::abs(x.number) <= double(FLT_MAX);
   };
   if (finite(v)) {
-    out.fill(v.get<double>());
+    out.fill(v.number);
     return true;
   }
-  if (v.is_array() && int(v.size()) == width) {
+  if (v.isArray() && int(v.items.size()) == width) {
     for (int i = 0; i < width; ++i) {
-      if (!finite(v[size_t(i)])) {
+      if (!finite(v.items[size_t(i)])) {
         problem = "element " + std::to_string(i) + " is not a finite number";
         return false;
       }
-      out[size_t(i)] = v[size_t(i)].get<double>();
+      out[size_t(i)] = v.items[size_t(i)].number;
     }
     return true;
   }
@@ -64,7 +63,7 @@ std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, co
     }
     const ir::Parameter& p = params[index];
     if (p.type == Type::Texture2D) {
-      if (!o.value.is_string() || o.resolvedPath.empty()) {
+      if (!o.value.isString() || o.resolvedPath.empty()) {
         diags.error(scene.path, o.pointer, "'" + o.name + "' is a texture2d parameter: expected a PNG path");
         continue;
       }

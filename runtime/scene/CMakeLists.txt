@@ -23,6 +23,6 @@ add_library(fenyx_scene STATIC
 target_include_directories(fenyx_scene PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_include_directories(fenyx_scene PRIVATE ${FENYX_STB_INCLUDE_DIR})
 target_link_libraries(fenyx_scene
-  PUBLIC fenyx_base nlohmann_json::nlohmann_json
+  PUBLIC fenyx_base
   PRIVATE tinyobjloader::tinyobjloader ${FENYX_STB_LIBRARY}
 )

@@ -1,26 +1,26 @@
-// Internal to fenyx_scene: reading a JSON document into typed values with one diagnostic per user
-// error. Readers never throw and never stop at the first error; the Reporter puts the errors in
-// document order whatever order the schema code reads the fields in.
+// Internal to fenyx_scene: the scene schema's readers, on the one JSON layer (base/json.h): typed
+// values with one diagnostic per user error. Readers never throw and never stop at the first error; the
+// Reporter puts the errors in document order whatever order the schema code reads the fields in.
 #pragma once
 
 #include <cstdint>
 #include <initializer_list>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "base/diagnostics.h"
+#include "base/json.h"
 #include "math/linalg.h"
 
 namespace fenyx::json {
 
-using Json = nlohmann::ordered_json;  // ordered: members keep document order
+using Json = JsonValue;  // members in document order
 
-// Parses `text`. Invalid JSON (at pointer "", with line and column), duplicate keys and nesting
-// deeper than 64 levels (at their pointers) are reported and give nullopt: a document with a
-// duplicate key has no one meaning, so nothing more is checked.
+// Parses `text` with the one parser (base/json.h). An empty document, invalid JSON (with line and
+// column), every duplicate key and nesting deeper than 64 levels (at their pointers) are reported
+// and give nullopt: a document with a duplicate key has no one meaning, so nothing more is checked.
 std::optional<Json> parseDocument(const std::string& text, const std::string& file, DiagnosticList& diags);
 
 // Collects errors for one document and hands them on sorted by where they point in it.
@@ -52,7 +52,9 @@ class Reporter {
 inline constexpr double kMaxMagnitude = 1e9;
 
 // 'text' in single quotes, control characters escaped and long text cut, for messages.
-std::string quote(std::string_view text);
+inline std::string quote(std::string_view text) {
+  return quoteJsonText(text);
+}
 // The shortest decimal form that reads back as the same double.
 std::string formatNumber(double value);
 

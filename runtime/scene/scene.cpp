@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <new>
 
+#include "base/names.h"
 #include "scene/file_io.h"
 #include "scene/json_read.h"
 #include "scene/meshes.h"
@@ -35,19 +36,13 @@ struct PathResolver {
   }
 };
 
-bool isIdentifier(const std::string& s) {
-  auto alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
-  auto digit = [](char c) { return c >= '0' && c <= '9'; };
-  if (s.empty() || !alpha(s[0])) return false;
-  return std::all_of(s.begin(), s.end(), [&](char c) { return alpha(c) || digit(c); });
-}
-
 void readVersion(const Json& v, json::Reporter& r) {
-  if (v.is_number_integer() && !(v.is_number_unsigned() && v.get<uint64_t>() == 1))
-    r.error("/fenyx", "unsupported format version " + v.dump() + " (expected 1)");
-  else if (!v.is_number_integer())
-    r.error("/fenyx",
-            "expected the integer 1, got " + (v.is_number() ? v.dump() : std::string(v.type_name())));
+  const bool integer = v.isNumber() && v.integerToken;
+  if (integer && v.number != 1)
+    r.error("/fenyx", "unsupported format version " + jsonNumberText(v) + " (expected 1)");
+  else if (!integer)
+    r.error("/fenyx", "expected the integer 1, got " +
+                          (v.isNumber() ? jsonNumberText(v) : std::string(jsonKindName(v.kind))));
 }
 
 std::optional<std::string> readPath(const Json& v, const std::string& pointer, json::Reporter& r) {
@@ -63,37 +58,37 @@ std::optional<std::string> readPath(const Json& v, const std::string& pointer, j
 // graph has the parameter, and of which type, is for whoever loads the graph to check.
 void readParameters(const Json& v, const PathResolver& resolve, std::vector<ParameterOverride>& out,
                     json::Reporter& r) {
-  if (!v.is_object()) {
-    r.error("/parameters", std::string("expected an object of parameter values, got ") + v.type_name());
+  if (!v.isObject()) {
+    r.error("/parameters",
+            "expected an object of parameter values, got " + std::string(jsonKindName(v.kind)));
     return;
   }
-  for (auto it = v.begin(); it != v.end(); ++it) {
-    const std::string& name = it.key();
+  for (const auto& [name, value] : v.members) {
     if (name == "comment" || name == "description") continue;  // allowed everywhere, as elsewhere
     const std::string pointer = jsonPointerAppend("/parameters", name);
-    const Json& value = it.value();
     ParameterOverride p{name, value, pointer, {}};
     bool ok = true;
     if (!isIdentifier(name)) {
       r.error(pointer, "parameter name " + json::quote(name) + " is not an identifier");
       ok = false;
-    } else if (value.is_number()) {
+    } else if (value.isNumber()) {
       ok = json::readNumber(value, pointer, r).has_value();
-    } else if (value.is_array()) {
-      ok = value.size() >= 2 && value.size() <= 4;
+    } else if (value.isArray()) {
+      const size_t n = value.items.size();
+      ok = n >= 2 && n <= 4;
       if (ok)
-        ok = json::readNumbers(value, pointer, value.size(), r).has_value();
+        ok = json::readNumbers(value, pointer, n, r).has_value();
       else
-        r.error(pointer, "expected an array of 2 to 4 numbers, got " + std::to_string(value.size()) +
-                             (value.size() == 1 ? " element" : " elements"));
-    } else if (value.is_string()) {
+        r.error(pointer, "expected an array of 2 to 4 numbers, got " + std::to_string(n) +
+                             (n == 1 ? " element" : " elements"));
+    } else if (value.isString()) {
       auto path = readPath(value, pointer, r);
       if (path) path = resolve(*path, pointer, r);
       ok = path.has_value();
       if (path) p.resolvedPath = *path;
     } else {
-      r.error(pointer, std::string("expected a number, an array of 2 to 4 numbers or a png path, got ") +
-                           value.type_name());
+      r.error(pointer, "expected a number, an array of 2 to 4 numbers or a png path, got " +
+                           std::string(jsonKindName(value.kind)));
       ok = false;
     }
     if (ok) out.push_back(std::move(p));
@@ -112,14 +107,14 @@ void readPoints(const Json& v, Scene& scene, json::Reporter& r) {
   if (!json::checkObject(v, "/mesh", {"points"}, r)) return;
   const Json* points = json::required(v, "/mesh", "points", r);
   if (!points) return;
-  if (!points->is_array() || points->empty() || points->size() > kMaxPoints) {
+  if (!points->isArray() || points->items.empty() || points->items.size() > kMaxPoints) {
     r.error("/mesh/points", "expected an array of 1 to " + std::to_string(kMaxPoints) + " points [x, y, z]");
     return;
   }
   Mesh mesh;
   mesh.points = true;
-  for (size_t i = 0; i < points->size(); ++i) {
-    const auto p = json::readVec3((*points)[i], "/mesh/points/" + std::to_string(i), r);
+  for (size_t i = 0; i < points->items.size(); ++i) {
+    const auto p = json::readVec3(points->items[i], "/mesh/points/" + std::to_string(i), r);
     if (!p) continue;
     mesh.vertices.push_back(
         Vertex{{float((*p)[0]), float((*p)[1]), float((*p)[2])}, {0.0f, 0.0f, 1.0f}, {0.0f, 0.0f}});
@@ -130,7 +125,7 @@ void readPoints(const Json& v, Scene& scene, json::Reporter& r) {
 }
 
 void readMesh(const Json& root, const PathResolver& resolve, Scene& scene, json::Reporter& r) {
-  if (const Json* m = json::member(root, "mesh"); m && m->is_object()) return readPoints(*m, scene, r);
+  if (const Json* m = json::member(root, "mesh"); m && m->isObject()) return readPoints(*m, scene, r);
   auto name = json::optionalMember(root, "", "mesh", std::string("plane"), readPath, r);
   if (!name) return;
   if (*name == "plane") {
@@ -164,11 +159,6 @@ void readColorMember(const Json& root, const char* key, math::Vec4& out, json::R
 
 std::optional<Scene> parse(const std::string& text, const std::string& path, DiagnosticList& diags,
                            const SceneLimits& limits) {
-  if (std::all_of(text.begin(), text.end(),
-                  [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; })) {
-    diags.error(path, "", "the document is empty");
-    return std::nullopt;
-  }
   const std::optional<Json> doc = json::parseDocument(text, path, diags);
   if (!doc) return std::nullopt;
   const Json& root = *doc;

@@ -5,12 +5,12 @@
 #pragma once
 
 #include <cstdint>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "base/diagnostics.h"
+#include "base/json.h"
 #include "base/lights.h"
 #include "base/path_policy.h"
 #include "math/linalg.h"
@@ -31,9 +31,9 @@ struct Light {
 
 struct ParameterOverride {
   std::string name;
-  nlohmann::ordered_json value;  // a number, an array of 2 to 4 numbers, or a string (a PNG path)
-  std::string pointer;           // e.g. /parameters/kd
-  std::string resolvedPath;      // for a string value: the path resolved relative to the scene file
+  JsonValue value;           // a number, an array of 2 to 4 numbers, or a string (a PNG path)
+  std::string pointer;       // e.g. /parameters/kd
+  std::string resolvedPath;  // for a string value: the path resolved relative to the scene file
 };
 
 struct SceneLimits {

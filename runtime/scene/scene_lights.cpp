@@ -66,8 +66,8 @@ std::optional<double> readCosine(const Json& v, const std::string& pointer, json
 }
 
 std::optional<Light> readLight(const Json& v, const std::string& p, json::Reporter& r) {
-  if (!v.is_object()) {
-    r.error(p, std::string("expected a light object, got ") + v.type_name());
+  if (!v.isObject()) {
+    r.error(p, "expected a light object, got " + std::string(jsonKindName(v.kind)));
     return std::nullopt;
   }
   auto typeName = json::requiredMember(v, p, "type", json::readString, r);
@@ -115,17 +115,18 @@ std::optional<Light> readLight(const Json& v, const std::string& p, json::Report
 }  // namespace
 
 std::optional<std::vector<Light>> readLights(const Json& v, uint32_t maxLights, json::Reporter& r) {
-  if (!v.is_array()) {
-    r.error("/lights", std::string("expected an array of lights, got ") + v.type_name());
+  if (!v.isArray()) {
+    r.error("/lights", "expected an array of lights, got " + std::string(jsonKindName(v.kind)));
     return std::nullopt;
   }
   const size_t errorsBefore = r.errorCount();
-  if (v.size() > maxLights)
-    r.error("/lights", "too many lights: " + std::to_string(v.size()) + " (the limit is " +
+  if (v.items.size() > maxLights)
+    r.error("/lights", "too many lights: " + std::to_string(v.items.size()) + " (the limit is " +
                            std::to_string(maxLights) + ")");
   std::vector<Light> lights;
-  for (size_t i = 0; i < v.size(); ++i)
-    if (auto light = readLight(v[i], jsonPointerAppend("/lights", i), r)) lights.push_back(std::move(*light));
+  for (size_t i = 0; i < v.items.size(); ++i)
+    if (auto light = readLight(v.items[i], jsonPointerAppend("/lights", i), r))
+      lights.push_back(std::move(*light));
   if (r.errorCount() != errorsBefore) return std::nullopt;
   return lights;
 }

@@ -12,6 +12,7 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fault_layer/fenyx_fault_layer.j
 set(_fuzz_dir ${PROJECT_SOURCE_DIR}/fuzz/targets)
 add_executable(reliability_tests
   support.cpp
+  base_library_test.cpp
   fuzz_regression_test.cpp
   limits_test.cpp
   failure_test.cpp

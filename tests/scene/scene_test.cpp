@@ -110,14 +110,15 @@ TEST(Scene, ParametersInDocumentOrder) {
                                                  "tex": "../textures/checker.png", "comment": "ignored"})"));
   ASSERT_EQ(s.parameters.size(), 4u);
   EXPECT_EQ(s.parameters[0].name, "zeta");
-  EXPECT_EQ(s.parameters[0].value, 2);
+  EXPECT_EQ(s.parameters[0].value.number, 2);
   EXPECT_EQ(s.parameters[0].pointer, "/parameters/zeta");
   EXPECT_EQ(s.parameters[0].resolvedPath, "");
   EXPECT_EQ(s.parameters[1].name, "kd");
-  EXPECT_EQ(s.parameters[1].value, nlohmann::ordered_json::parse("[0.2, 0.6, 0.2, 1]"));
+  ASSERT_EQ(s.parameters[1].value.items.size(), 4u);
+  EXPECT_EQ(s.parameters[1].value.items[1].number, 0.6);
   EXPECT_EQ(s.parameters[2].name, "uv2");
   EXPECT_EQ(s.parameters[3].name, "tex");
-  EXPECT_EQ(s.parameters[3].value, "../textures/checker.png");
+  EXPECT_EQ(s.parameters[3].value.string, "../textures/checker.png");
   EXPECT_EQ(s.parameters[3].resolvedPath, "textures/checker.png");
 }
 

@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "base/atomic_file.h"
+#include "base/names.h"
 #include "layout/read_json.h"
 
 namespace {
@@ -51,7 +53,7 @@ std::string readFile(const fs::path& path) {
 }
 
 // Writes only when the contents differ, so that an unchanged result keeps its timestamp and
-// nothing that includes or compiles it is rebuilt. Writes to a temporary name, then renames.
+// nothing that includes or compiles it is rebuilt. Through the one atomic writer (base/atomic_file.h).
 void writeIfChanged(const fs::path& path, const std::string& contents) {
   std::error_code ec;
   if (fs::exists(path, ec)) {
@@ -60,27 +62,9 @@ void writeIfChanged(const fs::path& path, const std::string& contents) {
     s << in.rdbuf();
     if (in && s.str() == contents) return;
   }
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) fail("cannot write '" + tmp.string() + "'");
-    out << contents;
-    out.close();
-    if (!out) fail("cannot write '" + tmp.string() + "'");
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    fail("cannot write '" + path.string() + "'");
-  }
-}
-
-bool isIdentifier(const std::string& s) {
-  if (s.empty() || (s[0] >= '0' && s[0] <= '9')) return false;
-  for (char c : s)
-    if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'))
-      return false;
-  return true;
+  std::string error;
+  if (!writeFileAtomic(path.string(), contents.data(), contents.size(), error))
+    fail("cannot write '" + path.string() + "': " + error);
 }
 
 // The material name `fenyx compile` gives a graph (compiler/graph_document.cpp): its "name", else
@@ -91,11 +75,7 @@ std::string materialName(const fs::path& graph) {
   if (j.is_object() && j.contains("name") && j["name"].is_string() &&
       isIdentifier(j["name"].get<std::string>()))
     return j["name"].get<std::string>();
-  std::string stem = graph.stem().string();
-  for (char& c : stem)
-    if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) c = '_';
-  if (stem.empty() || (stem[0] >= '0' && stem[0] <= '9')) stem = "_" + stem;
-  return stem;
+  return identifierFromStem(graph.stem().string());
 }
 
 const std::set<std::string>& cppKeywords() {

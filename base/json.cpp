@@ -1,4 +1,4 @@
-#include "json_dom.h"
+#include "base/json.h"
 
 #include <cmath>
 #include <memory>
@@ -65,6 +65,17 @@ std::string asWritten(std::string text) {
   return text;
 }
 
+// nlohmann's message without what users need none of: its exception id ("[json.exception.
+// parse_error.101] ", "[json.exception.out_of_range.406] ") and its own position ("parse error at
+// line 1, column 2: "); the caller gives the position, counted the same way for every error.
+std::string withoutNlohmannPrefix(std::string message) {
+  if (message.rfind("[json.exception.", 0) == 0)
+    if (const size_t end = message.find("] "); end != std::string::npos) message.erase(0, end + 2);
+  if (message.rfind("parse error", 0) == 0)
+    if (const size_t colon = message.find(": "); colon != std::string::npos) message.erase(0, colon + 2);
+  return message;
+}
+
 class DomBuilder : public nlohmann::json_sax<nlohmann::json> {
  public:
   DomBuilder(std::string_view text, const JsonParseLimits& limits) : text_(text), limits_(limits) {}
@@ -109,7 +120,10 @@ class DomBuilder : public nlohmann::json_sax<nlohmann::json> {
         keys->insert(k);
       }
     }
-    if (duplicate) return fail("duplicate key '" + k + "'", jsonPointerAppend(pointer(), k));
+    // A duplicate is recorded and parsing goes on, to find the others; the document is refused.
+    if (duplicate)
+      record(duplicates_, "duplicate key " + (limits_.quoteKeysEscaped ? quoteJsonText(k) : "'" + k + "'"),
+             jsonPointerAppend(pointer(), k));
     pendingKey_ = std::move(k);
     keyPending_ = true;
     return true;
@@ -122,21 +136,32 @@ class DomBuilder : public nlohmann::json_sax<nlohmann::json> {
   }
   bool end_array() override { return close(); }
   bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
-    // nlohmann's message reads "[json.exception.parse_error.101] parse error at line 1, column 2: ...";
-    // keep only the part after the position, and give our own position.
-    std::string what = ex.what();
-    size_t colon = what.find(": ");
-    std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
-    error_ = "invalid JSON at " + describePosition(text_, position == 0 ? 0 : position - 1) + ": " + detail;
     // Where the parser was: the member whose value it was reading, else the innermost open
     // object or array (the whole document when none is open).
-    errorPointer_ = keyPending_ && !stack_.empty() ? jsonPointerAppend(pointer(), pendingKey_) : pointer();
+    record(syntax_,
+           "invalid JSON at " + describePosition(text_, position == 0 ? 0 : position - 1) + ": " +
+               withoutNlohmannPrefix(ex.what()),
+           keyPending_ && !stack_.empty() ? jsonPointerAppend(pointer(), pendingKey_) : pointer());
     return false;
   }
 
-  std::optional<JsonValue> take() { return std::move(root_); }
-  const std::string& error() const { return error_; }
-  const std::string& errorPointer() const { return errorPointer_; }
+  // The document, or why there is none.
+  JsonParseResult result() {
+    JsonParseResult r;
+    if (!first_) {
+      r.value = std::move(root_);
+      return r;
+    }
+    r.error = first_->message;
+    r.pointer = first_->pointer;
+    if (!syntax_.empty()) {
+      r.errors = std::move(syntax_);
+    } else {
+      r.errors = std::move(duplicates_);
+      r.errors.insert(r.errors.end(), depth_.begin(), depth_.end());
+    }
+    return r;
+  }
 
  private:
   std::string pointer() const {
@@ -156,6 +181,7 @@ class DomBuilder : public nlohmann::json_sax<nlohmann::json> {
     j.kind = JsonValue::Kind::Number;
     j.number = v;
     j.string = std::move(text);
+    j.integerToken = integer;
     j.isInteger = integer && std::abs(v) <= 9007199254740992.0;
     return put(std::move(j));
   }
@@ -182,8 +208,16 @@ class DomBuilder : public nlohmann::json_sax<nlohmann::json> {
   }
 
   bool open(JsonValue&& v) {
-    if (stack_.size() >= limits_.maxDepth)
-      return fail("nesting is deeper than " + std::to_string(limits_.maxDepth) + " levels", pointer());
+    if (stack_.size() >= limits_.maxDepth) {
+      std::string where = pointer();
+      if (limits_.depthErrorAtDeeperValue && !stack_.empty()) {
+        const JsonValue& parent = *stack_.back();
+        where = parent.isArray() ? jsonPointerAppend(where, parent.items.size())
+                                 : jsonPointerAppend(where, pendingKey_);
+      }
+      record(depth_, "nesting is deeper than " + std::to_string(limits_.maxDepth) + " levels", where);
+      return false;
+    }
     stack_.push_back(place(std::move(v)));
     keySets_.emplace_back();
     return true;
@@ -195,10 +229,14 @@ class DomBuilder : public nlohmann::json_sax<nlohmann::json> {
     return true;
   }
 
-  bool fail(std::string message, std::string where = {}) {
-    error_ = std::move(message);
-    errorPointer_ = std::move(where);
+  bool fail(std::string message) {
+    record(syntax_, std::move(message), pointer());
     return false;
+  }
+
+  void record(std::vector<JsonParseError>& list, std::string message, std::string where) {
+    list.push_back({std::move(where), std::move(message)});
+    if (!first_) first_ = list.back();
   }
 
   std::string_view text_;
@@ -211,37 +249,52 @@ class DomBuilder : public nlohmann::json_sax<nlohmann::json> {
   std::vector<std::unique_ptr<std::unordered_set<std::string>>> keySets_;  // per open container, or null
   std::string pendingKey_;
   bool keyPending_ = false;  // a key was read and its value not yet placed
-  std::string error_;
-  std::string errorPointer_;
+  std::vector<JsonParseError> syntax_, duplicates_, depth_;
+  std::optional<JsonParseError> first_;  // the first problem found, of any kind
 };
 
 }  // namespace
 
 JsonParseResult parseJson(std::string_view text, const JsonParseLimits& limits) {
-  JsonParseResult result;
-  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
-    result.error = "the document is empty";
+  auto refused = [](std::string message) {
+    JsonParseResult result;
+    result.error = message;
+    result.errors.push_back({"", std::move(message)});
     return result;
-  }
+  };
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) return refused("the document is empty");
   // nlohmann's lexer takes a NUL byte for the end of the input, so whatever follows one would be
   // ignored; no JSON text contains one (in a string it must be written \u0000).
-  if (const size_t nul = text.find('\0'); nul != std::string_view::npos) {
-    result.error =
+  if (const size_t nul = text.find('\0'); nul != std::string_view::npos)
+    return refused(
         "invalid JSON at " + describePosition(text, nul) + ": a NUL byte (JSON text cannot contain one)" +
-        std::string(utf16ByteOrderMark(text) ? "; the file is UTF-16, and JSON documents must be UTF-8" : "");
-    return result;
-  }
+        std::string(utf16ByteOrderMark(text) ? "; the file is UTF-16, and JSON documents must be UTF-8"
+                                             : ""));
   DomBuilder builder(text, limits);
-  bool ok =
+  const bool ok =
       nlohmann::json::sax_parse(text.begin(), text.end(), &builder, nlohmann::json::input_format_t::json,
                                 /*strict=*/true);
-  if (!ok) {
-    result.error = builder.error().empty() ? "invalid JSON" : builder.error();
-    result.pointer = builder.errorPointer();
-    return result;
+  JsonParseResult result = builder.result();
+  if (!ok && result.error.empty()) {  // stopped without saying why (not expected)
+    result.value.reset();
+    result.error = "invalid JSON";
+    result.errors.push_back({"", "invalid JSON"});
   }
-  result.value = builder.take();
   return result;
+}
+
+std::string jsonNumberText(const JsonValue& number) {
+  if (number.integerToken) return number.string;
+  return nlohmann::json(number.number).dump();
+}
+
+std::string quoteJsonText(std::string_view text) {
+  constexpr size_t kMaxShown = 64;
+  const std::string shown(text.substr(0, kMaxShown));
+  // dump() escapes quotes, backslashes and control characters, so a message stays one line.
+  std::string escaped = nlohmann::json(shown).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  escaped = escaped.substr(1, escaped.size() - 2);
+  return "'" + escaped + (text.size() > kMaxShown ? "..." : "") + "'";
 }
 
 }  // namespace fenyx

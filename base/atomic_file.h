@@ -1,0 +1,49 @@
+// The one atomic writer of output files. A file is written in full to an anonymous file
+// (O_TMPFILE) in its target's directory (rename is only atomic within one file system), so a
+// process killed while writing leaves nothing; only when it is complete does it get a short hidden
+// name (`.fenyx-new-PID-N`), which is renamed over the target. Where the file system has no
+// O_TMPFILE, a hidden named temporary (mkstemp) is written instead. The hidden names are short
+// whatever the target's name, so a target name of up to 255 bytes (NAME_MAX) always has room.
+//
+// writeFileAtomic is the whole step for one file (scene images, fenyx-embed's output, cache
+// entries); the CLI's all-or-nothing set of files (cli/output_files.h) is built on the parts.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+
+namespace fenyx {
+
+// A new file on its way: open, and under a hidden name once it has one.
+struct TempFile {
+  int fd = -1;
+  std::string name;  // the hidden name, once it has one (at once where there is no O_TMPFILE)
+};
+
+// A hidden name in `dir` for a new file on its way (kind "new") or a target's previous file kept
+// aside ("old"): `.fenyx-KIND-PID-N`, unique within the process.
+std::string hiddenName(const std::filesystem::path& dir, const char* kind);
+
+// Opens an anonymous file in `dir` (or a hidden named temporary). False with errno set.
+bool openTempFile(const std::filesystem::path& dir, TempFile& out);
+
+// Writes all `size` bytes, retrying after signals. False with errno set.
+bool writeAllTo(int fd, const void* data, size_t size);
+
+// Gives an anonymous file its hidden name in `dir` (a no-op when it has one). False with errno set.
+bool nameTempFile(TempFile& file, const std::filesystem::path& dir);
+
+struct AtomicWriteOptions {
+  // fsync before the rename, so that a crash of the machine cannot leave the new name on an empty
+  // file. Off for data that is checked when read back (the SPIR-V cache's checksummed entries).
+  bool sync = true;
+};
+
+// Writes `size` bytes to `path` atomically: a reader sees the old file or the new one, never a
+// part, and neither a failure nor a kill while writing leaves a file behind (formats-v1 section
+// 4). The file gets mode 0644. False with a lower-case phrase without the path in `error`.
+bool writeFileAtomic(const std::string& path, const void* data, size_t size, std::string& error,
+                     const AtomicWriteOptions& options = {});
+
+}  // namespace fenyx
