@@ -34,6 +34,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
+using fenyx::identifierFromStem;  // base/names.h
+using fenyx::isIdentifier;
+using fenyx::writeFileAtomic;  // base/atomic_file.h
 
 struct Failure {
   std::string message;
