@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <new>
 #include <string>
+#include <system_error>
 
 #include "commands.h"
 #include "spirv.h"
@@ -160,6 +161,9 @@ int main(int argc, char** argv) {
     if (*renderCmd) return runRender(render);
   } catch (const std::bad_alloc&) {
     std::fputs("fenyx: error: out of memory\n", stderr);
+    return kExitInternal;
+  } catch (const std::system_error& e) {  // a resource the system refused (a thread, say): exit 3
+    std::fprintf(stderr, "fenyx: error: %s\n", e.what());
     return kExitInternal;
   }
   return kExitUsage;

@@ -234,6 +234,7 @@ bool SpirvCache::store(const std::string& key, const std::vector<uint32_t>& word
   h.wordCount = words.size();
   h.payloadChecksum = checksum(reinterpret_cast<const uint8_t*>(words.data()), words.size() * 4);
   h.headerChecksum = headerChecksum(h);
+  const std::string target = pathOf(key);  // before the temporary: nothing may throw once it exists
   const std::string sub = dir_ + "/" + key.substr(0, 2);
   if (::mkdir(sub.c_str(), 0755) != 0 && errno != EEXIST) {
     ++storeFailures_;
@@ -249,7 +250,7 @@ bool SpirvCache::store(const std::string& key, const std::vector<uint32_t>& word
             writeAll(fd, reinterpret_cast<const char*>(words.data()), words.size() * 4) &&
             ::fchmod(fd, 0644) == 0;
   ok = ::close(fd) == 0 && ok;
-  ok = ok && std::rename(tmp.c_str(), pathOf(key).c_str()) == 0;  // atomic: readers see old or new
+  ok = ok && std::rename(tmp.c_str(), target.c_str()) == 0;  // atomic: readers see old or new
   if (!ok) {
     std::remove(tmp.c_str());
     ++storeFailures_;
@@ -306,7 +307,14 @@ void StageCompiler::get(StageJob job, std::function<void(const SpirvResult&)> do
     }
     ++compiled_;
     pool_.compile(std::move(job), [this, memoKey, key = std::move(key)](SpirvResult r) {
-      if (cache_ && r.ok) cache_->store(key, r.words);
+      // Runs on a pool thread, which no exception may leave (spirv.h): an entry that cannot be
+      // stored for want of memory is only a later run's miss.
+      if (cache_ && r.ok) {
+        try {
+          cache_->store(key, r.words);
+        } catch (const std::bad_alloc&) {
+        }
+      }
       complete(memoKey, std::move(r));
     });
   } catch (const std::bad_alloc&) {

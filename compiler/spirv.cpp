@@ -10,7 +10,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
@@ -34,12 +36,96 @@ int firstErrorLine(const std::string& log) {
 
 }  // namespace
 
-void initializeGlslang() {
-  static std::once_flag once;
-  std::call_once(once, [] {
+// ---- glslang's process-wide state ----------------------------------------------------------
+//
+// glslang keeps its built-in symbol tables in process-wide arrays, indexed by (version, SPIR-V and
+// Vulkan version, profile, source language) and holding every stage at once, and builds each
+// the first time a parse needs it, in SetupBuiltinSymbolTable, under its global lock gMutex,
+// which it takes and releases by hand (GetGlobalLock / ReleaseGlobalLock, no RAII; InitProcess,
+// ShInitialize and ShFinalize take it the same way). A std::bad_alloc thrown while a table is
+// being built leaves gMutex locked for good (every later parse on another thread then blocks on
+// it forever) and may leave a table half copied, which a later parse would take for complete.
+//
+// So fenyx never lets glslang build anything while another thread may be inside it, and never
+// calls it again once a build has failed:
+//  - prepareGlslang() initializes glslang and builds the two tables fenyx uses (GLSL `#version
+//    450` and HLSL 500, with the fixed environment of runGlslang) by parsing a minimal shader of
+//    each language, once per process, on the thread that asks first; the other threads wait on
+//    fenyx's own mutex and condition variable (released on every path) until it is done;
+//  - every parse goes through prepareGlslang() first, so from then on gMutex is only taken on
+//    SetupBuiltinSymbolTable's "already built" path, which allocates nothing while it holds the
+//    lock: a bad_alloc in a later compile cannot leave the lock held;
+//  - a GLSL source with another #version line (which would make glslang build a table under the
+//    lock during that compile) is refused before glslang sees it; fenyx prints only 450;
+//  - if the preparation throws (out of memory, or anything else), glslang is poisoned for the
+//    rest of the process: glslangToSpirv throws std::bad_alloc without calling it (the callers
+//    report every stage still to come as out of memory, exit 3), and FinalizeProcess is not
+//    called at exit (it would take gMutex, which a dead thread may hold).
+// A forked helper process inherits the state with the memory it describes (StagePool forks only
+// while single-threaded, so never in the middle of a preparation).
+
+namespace {
+
+enum class GlslangState { Unprepared, Preparing, Ready, Poisoned };
+
+std::mutex gGlslangMutex;
+std::condition_variable gGlslangChanged;
+std::atomic<GlslangState> gGlslangState{GlslangState::Unprepared};
+
+constexpr const char* kGlslVersionLine = "#version 450\n";
+constexpr const char* kPrepareGlsl =
+    "#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(0.0); }\n";
+constexpr const char* kPrepareHlsl = "float4 main() : SV_Target0 { return float4(0, 0, 0, 0); }\n";
+
+SpirvResult runGlslang(const std::string& source, Stage stage, Language language);
+
+// Returns whether both tables were built. Any exception is caught: the thread that prepares must
+// always come back and tell the others.
+bool buildGlslangTables() noexcept {
+  try {
     glslang::InitializeProcess();
-    std::atexit([] { glslang::FinalizeProcess(); });
-  });
+    // FENYX_FAULT=glslang-prepare (for tests, like the Vulkan fault layer's FENYX_FAULT): the
+    // tables fail to build as if memory had run out inside glslang.
+    if (const char* fault = std::getenv("FENYX_FAULT"); fault && std::strcmp(fault, "glslang-prepare") == 0)
+      throw std::bad_alloc();
+    static std::once_flag atExit;
+    std::call_once(atExit, [] {
+      std::atexit([] {
+        if (gGlslangState.load() == GlslangState::Ready) glslang::FinalizeProcess();
+      });
+    });
+    return runGlslang(kPrepareGlsl, Stage::Fragment, Language::Glsl).ok &&
+           runGlslang(kPrepareHlsl, Stage::Fragment, Language::Hlsl).ok;
+  } catch (...) {
+    return false;
+  }
+}
+
+}  // namespace
+
+bool prepareGlslang() {
+  GlslangState state = gGlslangState.load(std::memory_order_acquire);
+  if (state == GlslangState::Ready) return true;
+  if (state == GlslangState::Poisoned) return false;
+  std::unique_lock<std::mutex> lock(gGlslangMutex);
+  gGlslangChanged.wait(lock, [] { return gGlslangState.load() != GlslangState::Preparing; });
+  state = gGlslangState.load();
+  if (state != GlslangState::Unprepared) return state == GlslangState::Ready;
+  gGlslangState = GlslangState::Preparing;
+  lock.unlock();
+  const bool built = buildGlslangTables();
+  lock.lock();
+  gGlslangState.store(built ? GlslangState::Ready : GlslangState::Poisoned, std::memory_order_release);
+  gGlslangChanged.notify_all();
+  return built;
+}
+
+bool glslangPoisoned() {
+  return gGlslangState.load() == GlslangState::Poisoned;
+}
+
+void initializeGlslang() {
+  prepareGlslang();
 }
 
 std::string glslangVersion() {
@@ -61,7 +147,18 @@ bool validateSpirv(const std::vector<uint32_t>& words, std::string& log) {
 }
 
 SpirvResult glslangToSpirv(const std::string& source, Stage stage, Language language) {
-  initializeGlslang();
+  if (!prepareGlslang()) throw std::bad_alloc();  // poisoned: glslang must not be called again
+  if (language == Language::Glsl && source.compare(0, std::strlen(kGlslVersionLine), kGlslVersionLine) != 0) {
+    SpirvResult refused;
+    refused.log = "fenyx compiles GLSL '#version 450' only (the version glslang's tables were built for)";
+    return refused;
+  }
+  return runGlslang(source, stage, language);
+}
+
+namespace {
+
+SpirvResult runGlslang(const std::string& source, Stage stage, Language language) {
   SpirvResult result;
   const EShLanguage lang = stage == Stage::Vertex           ? EShLangVertex
                            : stage == Stage::Geometry       ? EShLangGeometry
@@ -100,6 +197,8 @@ SpirvResult glslangToSpirv(const std::string& source, Stage stage, Language lang
   result.ok = true;
   return result;
 }
+
+}  // namespace
 
 // The passes, in order. fenyx's generated code is straight-line SSA-like statements (plus the one
 // light loop of dynamic lights) that the IR passes have already folded and deduplicated, so most of
@@ -297,37 +396,51 @@ bool recvResponse(int fd, uint64_t& id, SpirvResult& r) {
 // more, this thread reads requests into a queue and the workers answer in any order. It ends as
 // soon as the pool closes its side and nothing is left to answer. It keeps no descriptor of the
 // parent's but its socket: whoever reads the parent's output must not wait for the helper too.
+// A stage the helper could not compile because its glslang is poisoned (prepareGlslang) is not
+// answered: the helper exits, and the pool compiles what it had sent in its own process.
+SpirvResult compileInHelper(const StageJob& job) {
+  SpirvResult r = compileToSpirvNoThrow(job.source, job.stage, job.language, job.optimize);
+  if (r.outOfMemory && glslangPoisoned()) _exit(1);
+  return r;
+}
+
 [[noreturn]] void helperMain(int fd, unsigned threads) {
   const int null = ::open("/dev/null", O_RDWR | O_CLOEXEC);
   for (int std = 0; std < 3; ++std) ::dup2(null, std);
-  if (threads <= 1) {
+  auto inTurn = [fd] {
     for (;;) {
       uint64_t id = 0;
       StageJob job;
       if (!recvRequest(fd, id, job)) _exit(0);
-      if (!sendResponse(fd, id, compileToSpirvNoThrow(job.source, job.stage, job.language, job.optimize)))
-        _exit(1);
+      if (!sendResponse(fd, id, compileInHelper(job))) _exit(1);
     }
-  }
+  };
+  if (threads <= 1) inTurn();
   std::mutex mutex, sendMutex;
   std::condition_variable wake;
   std::deque<std::pair<uint64_t, StageJob>> queue;
   bool end = false;
   std::vector<std::thread> workers;
-  for (unsigned t = 0; t < threads; ++t)
-    workers.emplace_back([&] {
-      for (;;) {
-        std::unique_lock<std::mutex> lock(mutex);
-        wake.wait(lock, [&] { return end || !queue.empty(); });
-        if (queue.empty()) return;
-        auto [id, job] = std::move(queue.front());
-        queue.pop_front();
-        lock.unlock();
-        const SpirvResult r = compileToSpirvNoThrow(job.source, job.stage, job.language, job.optimize);
-        std::lock_guard<std::mutex> send(sendMutex);
-        if (!sendResponse(fd, id, r)) _exit(1);
-      }
-    });
+  auto worker = [&] {
+    for (;;) {
+      std::unique_lock<std::mutex> lock(mutex);
+      wake.wait(lock, [&] { return end || !queue.empty(); });
+      if (queue.empty()) return;
+      auto [id, job] = std::move(queue.front());
+      queue.pop_front();
+      lock.unlock();
+      const SpirvResult r = compileInHelper(job);
+      std::lock_guard<std::mutex> send(sendMutex);
+      if (!sendResponse(fd, id, r)) _exit(1);
+    }
+  };
+  // As many workers as can be started (see StagePool); with none, this thread answers in turn.
+  try {
+    workers.reserve(threads);
+    for (unsigned t = 0; t < threads; ++t) workers.emplace_back(worker);
+  } catch (const std::exception&) {  // std::system_error (EAGAIN) or std::bad_alloc
+  }
+  if (workers.empty()) inTurn();
   for (;;) {
     uint64_t id = 0;
     StageJob job;
@@ -374,17 +487,32 @@ StagePool::StagePool(unsigned threads, bool helperProcess) {
       }
       ::close(fds[1]);
       if (pid > 0) {
-        helperPid_ = pid;
-        socket_ = fds[0];
-        helperAlive_ = true;
-        local = threads - threads / 2;
-        receiver_ = std::thread([this] { receive(); });
+        try {
+          receiver_ = std::thread([this] { receive(); });
+          helperPid_ = pid;
+          socket_ = fds[0];
+          helperAlive_ = true;
+          local = threads - threads / 2;
+        } catch (const std::exception&) {
+          // No thread to read its answers: send the helper away (it exits at the end of its
+          // socket, having been sent nothing) and work in this process.
+          ::close(fds[0]);
+          while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+          }
+        }
       } else {
         ::close(fds[0]);
       }
     }
   }
-  for (unsigned t = 0; t < local; ++t) threads_.emplace_back([this] { work(); });
+  // As many threads as can be started: std::thread throws std::system_error (EAGAIN) when the
+  // address space has no room for another stack. With none, run() and compile() do the work on
+  // the caller's thread.
+  try {
+    threads_.reserve(local);
+    for (unsigned t = 0; t < local; ++t) threads_.emplace_back([this] { work(); });
+  } catch (const std::exception&) {  // std::system_error, or std::bad_alloc for the thread's state
+  }
 }
 
 StagePool::~StagePool() {
@@ -403,29 +531,34 @@ StagePool::~StagePool() {
     receiver_.join();
     ::close(socket_);
     const pid_t pid = helperPid_;
-    if (::waitpid(pid, nullptr, WNOHANG) != pid)
-      std::thread([pid] {
-        while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
-        }
-      }).detach();
+    if (::waitpid(pid, nullptr, WNOHANG) != pid) {
+      try {
+        std::thread([pid] {
+          while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+          }
+        }).detach();
+      } catch (const std::exception&) {  // no thread: the helper stays a zombie until this process exits
+      }
+    }
   }
 }
 
-void StagePool::warmUp() {
+void StagePool::warmUp() noexcept {
   if (warmer_.joinable()) return;
-  static const char* const kGlsl =
-      "#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(0.0); }\n";
-  static const char* const kHlsl = "float4 main() : SV_Target0 { return float4(0, 0, 0, 0); }\n";
   bool remote = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     remote = helperAlive_;
   }
-  if (remote) compile({kHlsl, Stage::Fragment, Language::Hlsl, false}, [](SpirvResult) {});
-  warmer_ = std::thread([remote] {
-    glslangToSpirv(kGlsl, Stage::Fragment, Language::Glsl);
-    if (!remote) glslangToSpirv(kHlsl, Stage::Fragment, Language::Hlsl);
-  });
+  // Both are only a head start: without them the first stage prepares glslang (prepareGlslang).
+  try {
+    if (remote) compile({kPrepareHlsl, Stage::Fragment, Language::Hlsl, false}, [](SpirvResult) {});
+  } catch (const std::bad_alloc&) {  // nothing was counted or sent
+  }
+  try {
+    warmer_ = std::thread([] { prepareGlslang(); });
+  } catch (const std::exception&) {  // no thread to spare
+  }
 }
 
 void StagePool::finished() {
@@ -433,7 +566,33 @@ void StagePool::finished() {
   if (--outstanding_ == 0) idle_.notify_all();
 }
 
+namespace {
+
+// A task or callback that throws breaks the pool's contract (spirv.h): whoever waits for it would
+// wait forever, so the process ends, with one line and exit 3, the code of a resource failure.
+// fputs and _exit allocate nothing.
+template <class F>
+void runGuarded(F&& task) {
+  try {
+    task();
+  } catch (const std::bad_alloc&) {
+    std::fputs("fenyx: error: out of memory (in a worker thread)\n", stderr);
+    _exit(3);
+  } catch (const std::exception& e) {
+    std::fputs("fenyx: error: internal error in a worker thread: ", stderr);
+    std::fputs(e.what(), stderr);
+    std::fputs("\n", stderr);
+    _exit(3);
+  } catch (...) {
+    std::fputs("fenyx: error: internal error in a worker thread\n", stderr);
+    _exit(3);
+  }
+}
+
+}  // namespace
+
 void StagePool::run(std::function<void()> task) {
+  if (threads_.empty()) return runGuarded(task);  // no worker threads: here and now
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ++outstanding_;
@@ -444,10 +603,16 @@ void StagePool::run(std::function<void()> task) {
 
 void StagePool::compileHere(std::shared_ptr<const StageJob> job, std::function<void(SpirvResult)> done) {
   // Counted as outstanding by the caller.
-  std::lock_guard<std::mutex> lock(mutex_);
-  queue_.push_back([job = std::move(job), done = std::move(done)] {
+  std::function<void()> task = [job = std::move(job), done = std::move(done)] {
     done(compileToSpirvNoThrow(job->source, job->stage, job->language, job->optimize));
-  });
+  };
+  if (threads_.empty()) {  // no worker threads: here and now
+    runGuarded(task);
+    finished();
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  queue_.push_back(std::move(task));
   wake_.notify_one();
 }
 
@@ -495,7 +660,7 @@ void StagePool::work() {
     std::function<void()> task = std::move(queue_.front());
     queue_.pop_front();
     lock.unlock();
-    task();
+    runGuarded(task);
     finished();
   }
 }
@@ -513,7 +678,7 @@ void StagePool::receive() {
       p = std::move(it->second);
       inFlight_.erase(it);
     }
-    p.done(std::move(r));
+    runGuarded([&] { p.done(std::move(r)); });
     finished();
   }
   helperDied();
@@ -532,7 +697,7 @@ void StagePool::helperDied() {
     } catch (const std::bad_alloc&) {  // not even queued: answer it here (it is still counted)
       SpirvResult r;
       r.outOfMemory = true;
-      p.done(std::move(r));
+      runGuarded([&] { p.done(std::move(r)); });
       finished();
     }
   }

@@ -31,7 +31,14 @@ struct SpirvResult {
   bool outOfMemory = false;
 };
 
-// Calls glslang::InitializeProcess once per process (thread-safe) and finalizes at exit.
+// Initializes glslang and builds its built-in symbol tables for both languages, once per process,
+// while no other thread is inside glslang (spirv.cpp says why: glslang builds them under a lock it
+// never releases when an allocation fails). Thread-safe; every glslangToSpirv calls it first. False
+// when that preparation failed (out of memory): glslang is then never called again in this process
+// ("poisoned"), and every glslangToSpirv throws std::bad_alloc.
+bool prepareGlslang();
+bool glslangPoisoned();
+// prepareGlslang(), for callers that only want it done.
 void initializeGlslang();
 
 // The whole path for one stage: glslangToSpirv, then (optimize) optimizeSpirv, then validateSpirv
@@ -43,7 +50,8 @@ SpirvResult compileToSpirv(const std::string& source, Stage stage, Language lang
 SpirvResult compileToSpirvNoThrow(const std::string& source, Stage stage, Language language, bool optimize);
 
 // The steps of compileToSpirv, for benchmarks and for callers that schedule them.
-// glslang alone: parse, link and SPIR-V generation (neither validated nor optimized).
+// glslang alone: parse, link and SPIR-V generation (neither validated nor optimized). Throws
+// std::bad_alloc when memory runs out, or when glslang is poisoned (prepareGlslang).
 SpirvResult glslangToSpirv(const std::string& source, Stage stage, Language language);
 // SPIRV-Tools' optimizer with fenyx's pass list: `spirv-opt -O` cut down to the passes that change
 // fenyx's code (the same instruction counts, about a fifth less time; spirv.cpp says how the list
@@ -77,6 +85,14 @@ struct StageJob {
 // tasks run here: each process builds one language's tables, in parallel. Only a process with a
 // single thread can fork safely; in any other the pool works in-process. If the helper dies, its
 // pending stages are compiled here. Results do not depend on where a stage was compiled.
+//
+// Threads that cannot be started (std::thread's EAGAIN: no room for another stack) are done
+// without: the pool runs with the threads it got, and with none at all it runs every task and
+// stage on the thread that submits it, before run() or compile() returns. A helper whose reader
+// thread cannot be started is sent away; one whose glslang is poisoned exits, and the pool
+// compiles what it had sent. Tasks and `done` callbacks must not throw: they run on threads that
+// have no caller, and whoever waits for them would wait forever; one that throws anyway ends the
+// process with one line and exit 3 rather than a hang or an abort.
 class StagePool {
  public:
   StagePool(unsigned threads, bool helperProcess);
@@ -89,7 +105,7 @@ class StagePool {
   // so that they are ready when the first stages arrive: the batch's front ends overlap them.
   // Worth it only when stages will be compiled (not when a cache may already hold them all).
   // Call it once, from any thread.
-  void warmUp();
+  void warmUp() noexcept;
   // `done` is called once, on one of the pool's threads, with the result.
   void compile(StageJob job, std::function<void(SpirvResult)> done);
   bool usesHelperProcess() const { return helperPid_ > 0; }
@@ -110,7 +126,7 @@ class StagePool {
   std::deque<std::function<void()>> queue_;
   size_t outstanding_ = 0;  // tasks and stages submitted and not finished
   bool stopping_ = false;
-  std::vector<std::thread> threads_;
+  std::vector<std::thread> threads_;  // none: everything runs on the submitting thread
   // The helper process: a socket, the stages sent and not answered yet, and the thread that reads.
   pid_t helperPid_ = -1;
   int socket_ = -1;

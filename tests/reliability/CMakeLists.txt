@@ -24,6 +24,7 @@ add_executable(reliability_tests
   hostile_files_test.cpp
   hostile_input_test.cpp
   hostile_paths_test.cpp
+  round3_exhaustion_test.cpp
   ${_fuzz_dir}/graph_target.cpp
   ${_fuzz_dir}/scene_target.cpp
   ${_fuzz_dir}/mesh_image_target.cpp
@@ -48,9 +49,9 @@ gtest_discover_tests(reliability_tests
   PROPERTIES TIMEOUT 120 LABELS reliability ENVIRONMENT "${reliability_test_env}")
 # The resource-exhaustion fuzzer's smoke run (fuzz/exhaustion.py, docs/reliability.md section 1):
 # 12 inputs under RLIMIT_AS caps; skipped (77) in a sanitizer build, where RLIMIT_AS does not work.
-# Caps of 300 and 600 MB only: below 150 MB, compiles with many threads can still deadlock or abort
-# inside glslang (the open findings of campaign E2, docs/reliability.md section 1), which this run must not
-# hit by chance.
+# Caps of 300 and 600 MB only, to keep it short: under 150 MB and less compiles are 5 to 15 times
+# slower. Those caps are covered by Round3Exhaustion.* (round3_exhaustion_test.cpp), which replays
+# campaign E2's findings there (docs/reliability.md sections 1 and 9).
 add_test(NAME exhaustion_smoke
   COMMAND python3 ${PROJECT_SOURCE_DIR}/fuzz/exhaustion.py --fenyx $<TARGET_FILE:fenyx> --max-inputs 12 --seed 1
           --seconds 40 --caps 300,600 --skip-if-asan $<BOOL:${FENYX_SANITIZE}>)
