@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -58,10 +59,13 @@ std::string describeByteCount(uint64_t bytes) {
   return std::to_string(bytes) + " bytes";
 }
 
-InputFileResult readInputFile(const std::string& path, uint64_t maxBytes, std::string& out) {
+namespace {
+
+// Opens `path` and checks the descriptor: a regular file of at most maxBytes (its size in *size).
+InputFileResult openChecked(const std::string& path, uint64_t maxBytes, Fd& file, uint64_t& size) {
   // O_NONBLOCK: opening a FIFO for reading otherwise waits for a writer, forever. Regular files
   // ignore the flag, and nothing but a regular file is read below.
-  Fd file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
+  file.fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
   if (file.fd < 0) return openError(errno);
   struct stat st {};
   if (::fstat(file.fd, &st) != 0)
@@ -69,9 +73,37 @@ InputFileResult readInputFile(const std::string& path, uint64_t maxBytes, std::s
   if (S_ISDIR(st.st_mode)) return fail(InputFileError::Directory, "is a directory, not a file");
   if (!S_ISREG(st.st_mode))
     return fail(InputFileError::NotRegular, std::string("not a regular file (") + kindOf(st.st_mode) + ")");
-  const uint64_t size = uint64_t(st.st_size);
+  size = uint64_t(st.st_size);
   if (size > maxBytes)
     return fail(InputFileError::TooLarge, "file is larger than " + describeByteCount(maxBytes));
+  return {};
+}
+
+}  // namespace
+
+InputFileResult readInputFileHead(const std::string& path, uint64_t maxBytes, size_t headBytes,
+                                  std::string& out) {
+  Fd file{-1};
+  uint64_t size = 0;
+  if (InputFileResult opened = openChecked(path, maxBytes, file, size); !opened) return opened;
+  std::string data(size_t(std::min<uint64_t>(size, headBytes)), '\0');
+  size_t done = 0;
+  while (done < data.size()) {
+    const ssize_t n = ::read(file.fd, data.data() + done, data.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return fail(InputFileError::Unreadable, "cannot read file: " + errnoText(errno));
+    if (n == 0) break;
+    done += size_t(n);
+  }
+  data.resize(done);
+  out = std::move(data);
+  return {};
+}
+
+InputFileResult readInputFile(const std::string& path, uint64_t maxBytes, std::string& out) {
+  Fd file{-1};
+  uint64_t size = 0;
+  if (InputFileResult opened = openChecked(path, maxBytes, file, size); !opened) return opened;
   // Read what fstat said and one byte more: a file that grew in between is refused rather than
   // read without end (a file that shrank is read as it is now).
   std::string data(size_t(size) + 1, '\0');

@@ -4,6 +4,7 @@
 // never end, /dev/stdin would read the terminal, /dev/zero would be read up to the size limit.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -30,6 +31,11 @@ struct InputFileResult {
 // FIFO cannot block the open), O_CLOEXEC and O_NOCTTY; the opened descriptor is checked with fstat
 // (a regular file, no larger than maxBytes) and then read up to its size, never more.
 InputFileResult readInputFile(const std::string& path, uint64_t maxBytes, std::string& out);
+
+// The same checks as readInputFile (a regular file, at most maxBytes), then only its first
+// headBytes bytes (fewer when the file is shorter): for headers read before deciding to read more.
+InputFileResult readInputFileHead(const std::string& path, uint64_t maxBytes, size_t headBytes,
+                                  std::string& out);
 
 // "16 MiB", "300 bytes": a size for messages.
 std::string describeByteCount(uint64_t bytes);

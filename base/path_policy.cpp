@@ -29,8 +29,8 @@ bool inside(const fs::path& path, const fs::path& root) {
 
 }  // namespace
 
-std::string checkNamedPath(const std::string& path, const std::string& documentPath,
-                           const PathPolicy& policy) {
+std::string checkNamedPath(const std::string& path, const std::string& documentPath, const PathPolicy& policy,
+                           const std::string& written) {
   const fs::path target = resolved(path);
   if (target.empty()) return {};
   const fs::path documentDir = fs::path(documentPath).parent_path();
@@ -40,9 +40,12 @@ std::string checkNamedPath(const std::string& path, const std::string& documentP
     const fs::path allowed = resolved(dir);
     if (!allowed.empty() && inside(target, allowed)) return {};
   }
-  return "the path '" + path + "' is outside the document's folder" +
+  const std::string& asWritten = written.empty() ? path : written;
+  return "the path '" + asWritten + "' is outside the document's folder" +
          (root.empty() ? std::string() : " '" + root.string() + "'") +
-         " (symlinks resolved); name a file inside it, or allow another folder with --allow-path DIR";
+         (target.string() == asWritten ? std::string(" (symlinks resolved)")
+                                       : " (it resolves to '" + target.string() + "', symlinks resolved)") +
+         "; name a file inside it, or allow another folder with --allow-path DIR";
 }
 
 }  // namespace fenyx

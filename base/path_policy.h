@@ -20,7 +20,9 @@ struct PathPolicy {
 // with realpath (symlinks included; the part of `path` that does not exist yet is taken as
 // written). Otherwise a message for the diagnostic at the path's JSON pointer. A path that cannot
 // be resolved (a symlink loop, a folder that cannot be searched) passes here: opening it fails.
-std::string checkNamedPath(const std::string& path, const std::string& documentPath,
-                           const PathPolicy& policy);
+// The message quotes the path as the document wrote it (`written`; `path` when empty), and what
+// it resolves to when that differs.
+std::string checkNamedPath(const std::string& path, const std::string& documentPath, const PathPolicy& policy,
+                           const std::string& written = {});
 
 }  // namespace fenyx

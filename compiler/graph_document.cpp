@@ -531,7 +531,9 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
     // A texture default names a file: it must stay inside the graph's folder tree (path_policy.h).
     for (const NodeDoc& node : graph.nodes)
       if (!node.textureDefault.empty())
-        if (std::string outside = checkNamedPath(node.textureDefault, path, limits.paths); !outside.empty())
+        if (std::string outside =
+                checkNamedPath(node.textureDefault, path, limits.paths, node.textureDefaultAsWritten);
+            !outside.empty())
           diags.error(path, node.pointer + "/default", outside);
     if (nodes->isObject()) {
       nodeTable = true;

@@ -71,24 +71,25 @@ void appendBytes(void* context, void* data, int size) {
 
 }  // namespace
 
-bool readPng(const std::string& path, Image& out, std::string& error, uint32_t maxDimension,
-             uint64_t maxTexels) {
-  std::string file;
-  const InputFileResult read = readInputFile(path, kMaxPngFileBytes, file);
-  if (!read) {
-    // A folder was "not a regular file" here before the common reader; keep the words.
-    error = read.error == InputFileError::Directory ? "not a regular file" : read.message;
-    return false;
-  }
-  const auto* bytes = reinterpret_cast<const unsigned char*>(file.data());
-  // The signature and the IHDR chunk's size fields come first in every PNG. Reading them here
-  // rejects other formats (stb_image would decode JPEG or BMP too) and gives zero or oversized
-  // dimensions a clear message before anything is decoded.
-  if (file.size() < sizeof kPngSignature || std::memcmp(bytes, kPngSignature, sizeof kPngSignature) != 0) {
+namespace {
+
+constexpr size_t kPngHeaderBytes = 24;  // the signature, IHDR's length and type, width and height
+
+std::string readError(const InputFileResult& read) {
+  // A folder was "not a regular file" here before the common reader; keep the words.
+  return read.error == InputFileError::Directory ? "not a regular file" : read.message;
+}
+
+// The signature and the IHDR chunk's size fields come first in every PNG. Reading them first
+// rejects other formats (stb_image would decode JPEG or BMP too) and gives zero or oversized
+// dimensions a clear message before anything is decoded.
+bool checkHeader(const unsigned char* bytes, size_t size, uint32_t maxDimension, uint32_t& width,
+                 uint32_t& height, std::string& error) {
+  if (size < sizeof kPngSignature || std::memcmp(bytes, kPngSignature, sizeof kPngSignature) != 0) {
     error = "not a png file";
     return false;
   }
-  if (file.size() < 24) {
+  if (size < kPngHeaderBytes) {
     error = "corrupt png (the file ends inside its header)";
     return false;
   }
@@ -96,16 +97,45 @@ bool readPng(const std::string& path, Image& out, std::string& error, uint32_t m
     error = "corrupt png header (the first chunk is not IHDR)";
     return false;
   }
-  const uint32_t headerW = bigEndian32(bytes + 16), headerH = bigEndian32(bytes + 20);
-  if (headerW == 0 || headerH == 0) {
-    error = "png has zero size (" + std::to_string(headerW) + "x" + std::to_string(headerH) + ")";
+  width = bigEndian32(bytes + 16);
+  height = bigEndian32(bytes + 20);
+  if (width == 0 || height == 0) {
+    error = "png has zero size (" + std::to_string(width) + "x" + std::to_string(height) + ")";
     return false;
   }
-  if (headerW > maxDimension || headerH > maxDimension) {
-    error = "png is " + std::to_string(headerW) + "x" + std::to_string(headerH) +
+  if (width > maxDimension || height > maxDimension) {
+    error = "png is " + std::to_string(width) + "x" + std::to_string(height) +
             ", larger than the maximum dimension " + std::to_string(maxDimension);
     return false;
   }
+  return true;
+}
+
+}  // namespace
+
+bool readPngSize(const std::string& path, uint32_t& width, uint32_t& height, std::string& error,
+                 uint32_t maxDimension) {
+  std::string head;
+  const InputFileResult read = readInputFileHead(path, kMaxPngFileBytes, kPngHeaderBytes, head);
+  if (!read) {
+    error = readError(read);
+    return false;
+  }
+  return checkHeader(reinterpret_cast<const unsigned char*>(head.data()), head.size(), maxDimension, width,
+                     height, error);
+}
+
+bool readPng(const std::string& path, Image& out, std::string& error, uint32_t maxDimension,
+             uint64_t maxTexels) {
+  std::string file;
+  const InputFileResult read = readInputFile(path, kMaxPngFileBytes, file);
+  if (!read) {
+    error = readError(read);
+    return false;
+  }
+  const auto* bytes = reinterpret_cast<const unsigned char*>(file.data());
+  uint32_t headerW = 0, headerH = 0;
+  if (!checkHeader(bytes, file.size(), maxDimension, headerW, headerH, error)) return false;
   if (uint64_t(headerW) * headerH > maxTexels) {
     error = "png is " + std::to_string(headerW) + "x" + std::to_string(headerH) + " (" +
             std::to_string(uint64_t(headerW) * headerH) + " texels), more than the " +

@@ -17,6 +17,11 @@ namespace fenyx {
 bool readPng(const std::string& path, Image& out, std::string& error, uint32_t maxDimension = 16384,
              uint64_t maxTexels = UINT64_MAX);
 
+// The width and height a PNG's IHDR declares, read without decoding (only its first 24 bytes),
+// with readPng's checks and messages for everything up to the dimensions.
+bool readPngSize(const std::string& path, uint32_t& width, uint32_t& height, std::string& error,
+                 uint32_t maxDimension = 16384);
+
 // Writes an RGBA PNG atomically: a temporary file in the same directory, then a rename, so a
 // failure leaves neither a partial file nor a stale one under a temporary name.
 bool writePng(const std::string& path, const Image& img, std::string& error);

@@ -1,5 +1,6 @@
 #include "render/material_inputs.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 
@@ -33,6 +34,41 @@ bool readNumbers(const nlohmann::ordered_json& v, int width, std::array<double, 
   return false;
 }
 
+// Paths in messages are quoted as the document wrote them (docs/reliability.md section 9).
+std::string inQuotes(const std::string& written) {
+  return "'" + written + "'";
+}
+
+std::string cannotLoad(const std::string& written, const std::string& error) {
+  return "cannot load texture " + inQuotes(written) + ": " + error;
+}
+
+// A texture parameter's PNG as its header declares it.
+struct TextureSize {
+  size_t param;
+  uint32_t width, height;
+  uint64_t texels;
+};
+
+// The textures at fault when all of them together are over the scene's texel budget: the largest
+// ones (ties: in parameter order), as few as leave the rest within the budget. Empty when they fit.
+std::vector<size_t> texturesOverBudget(const std::vector<TextureSize>& textures) {
+  uint64_t total = 0;
+  for (const TextureSize& t : textures) total += t.texels;  // each at most 16384^2: no overflow
+  std::vector<size_t> order(textures.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return textures[a].texels > textures[b].texels; });
+  std::vector<size_t> blamed;
+  for (size_t k : order) {
+    if (total <= budgets::kMaxSceneTexels) break;
+    blamed.push_back(k);
+    total -= textures[k].texels;
+  }
+  std::sort(blamed.begin(), blamed.end());  // reported in the order of the parameters
+  return blamed;
+}
+
 }  // namespace
 
 std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, const Scene& scene,
@@ -42,12 +78,13 @@ std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, co
   MaterialInputs inputs;
   inputs.numbers.resize(params.size());
   inputs.textures.resize(params.size());
-  uint64_t texels = 0;  // decoded so far
   std::vector<std::string> texturePaths(params.size());
   std::vector<std::pair<std::string, std::string>> textureSource(params.size());  // file, pointer
+  std::vector<std::string> textureWritten(params.size());  // the path as the document wrote it
   for (size_t i = 0; i < params.size(); ++i) {
     inputs.numbers[i] = params[i].defaultValue.v;
     texturePaths[i] = params[i].textureDefault;
+    textureWritten[i] = params[i].textureDefaultAsWritten;
     textureSource[i] = {material.graph.file, params[i].pointer + "/default"};
   }
   for (const ParameterOverride& o : scene.parameters) {
@@ -69,6 +106,7 @@ std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, co
         continue;
       }
       texturePaths[index] = o.resolvedPath;
+      textureWritten[index] = o.value.get<std::string>();
       textureSource[index] = {scene.path, o.pointer};
       continue;
     }
@@ -77,6 +115,10 @@ std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, co
       diags.error(scene.path, o.pointer,
                   "'" + o.name + "' is a " + std::string(typeName(p.type)) + " parameter: " + problem);
   }
+  // The scene's textures share one budget of decoded texels (budgets.h). Every PNG's IHDR is read
+  // first, without decoding anything, so that the budget is judged on all of them together and
+  // blames the textures that make the sum too large, not whichever happens to be decoded last.
+  std::vector<TextureSize> textures;
   for (size_t i = 0; i < params.size(); ++i) {
     if (params[i].type != Type::Texture2D) continue;
     if (texturePaths[i].empty()) {
@@ -85,16 +127,44 @@ std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, co
           "texture parameter '" + params[i].name + "' has no default and the scene gives no PNG for it");
       continue;
     }
-    // The scene's textures share one budget of decoded texels (budgets.h), checked from each
-    // PNG's header before it is decoded.
+    uint32_t width = 0, height = 0;
+    std::string error;
+    if (!readPngSize(texturePaths[i], width, height, error, maxTextureDimension)) {
+      diags.error(textureSource[i].first, textureSource[i].second, cannotLoad(textureWritten[i], error));
+      continue;
+    }
+    textures.push_back({i, width, height, uint64_t(width) * height});
+  }
+  if (diags.errorCount() != errorsBefore) return std::nullopt;
+  if (const std::vector<size_t> blamed = texturesOverBudget(textures); !blamed.empty()) {
+    uint64_t total = 0;
+    for (const TextureSize& t : textures) total += t.texels;
+    for (size_t k : blamed) {
+      const TextureSize& t = textures[k];
+      const std::string budget = "the texture budget (" + std::to_string(budgets::kMaxSceneTexels) +
+                                 " texels for all of a scene's textures)";
+      std::string message = "texture " + inQuotes(textureWritten[t.param]) + ": png is " +
+                            std::to_string(t.width) + "x" + std::to_string(t.height) + " (" +
+                            std::to_string(t.texels) + " texels), ";
+      if (textures.size() == 1)
+        message += "over " + budget;
+      else
+        message +=
+            std::string(blamed.size() == 1 ? "the largest"
+                                           : "one of the " + std::to_string(blamed.size()) + " largest") +
+            " of the scene's " + std::to_string(textures.size()) + " textures, which have " +
+            std::to_string(total) + " texels together, over " + budget;
+      diags.error(textureSource[t.param].first, textureSource[t.param].second, message);
+    }
+    return std::nullopt;
+  }
+  uint64_t texels = 0;  // decoded so far
+  for (const TextureSize& t : textures) {
+    const size_t i = t.param;
     std::string error;
     if (!readPng(texturePaths[i], inputs.textures[i], error, maxTextureDimension,
-                 budgets::kMaxSceneTexels - texels))
-      diags.error(
-          textureSource[i].first, textureSource[i].second,
-          error.ends_with("texture budget")
-              ? error + " (" + std::to_string(budgets::kMaxSceneTexels) + " texels for all its textures)"
-              : error);
+                 budgets::kMaxSceneTexels - texels))  // a file that changed since its header was read
+      diags.error(textureSource[i].first, textureSource[i].second, cannotLoad(textureWritten[i], error));
     else
       texels += uint64_t(inputs.textures[i].width) * inputs.textures[i].height;
   }

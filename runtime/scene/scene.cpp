@@ -27,7 +27,7 @@ struct PathResolver {
   std::optional<std::string> operator()(const std::string& written, const std::string& pointer,
                                         json::Reporter& r) const {
     std::string resolved = (dir / written).lexically_normal().string();
-    if (std::string outside = checkNamedPath(resolved, scenePath, policy); !outside.empty()) {
+    if (std::string outside = checkNamedPath(resolved, scenePath, policy, written); !outside.empty()) {
       r.error(pointer, outside);
       return std::nullopt;
     }
