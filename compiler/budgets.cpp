@@ -53,10 +53,37 @@ std::optional<std::string> unrolledOverBudget(const ir::Module& m, const LightCo
          "fewer lights";
 }
 
+uint64_t tessellatedTriangles(const TessellationConfig& t, uint64_t meshTriangles) {
+  if (!t.enabled) return meshTriangles;
+  const uint64_t n = uint64_t(std::ceil(std::max(1.0, t.lod ? t.maxFactor : t.factor)));
+  return saturatingMultiply(meshTriangles, n * n);
+}
+
+uint64_t cpuRenderWork(const CpuRenderWork& w) {
+  const uint64_t perPixel = saturatingAdd(w.fragmentInstructions, w.postInstructions);
+  return saturatingAdd(saturatingMultiply(w.pixels, perPixel),
+                       saturatingMultiply(w.displacedVertices, w.displacementInstructions));
+}
+
+std::optional<std::string> cpuRenderOverBudget(const CpuRenderWork& w) {
+  const uint64_t work = cpuRenderWork(w);
+  if (work <= kMaxCpuRenderWork) return std::nullopt;
+  std::string parts = std::to_string(w.pixels) + " pixels x " + std::to_string(w.fragmentInstructions) +
+                      " fragment instructions";
+  if (w.postInstructions)
+    parts += " (+ " + std::to_string(w.postInstructions) + " of the post-process graph)";
+  if (w.displacedVertices)
+    parts += " + " + std::to_string(w.displacedVertices) + " tessellated vertices x " +
+             std::to_string(w.displacementInstructions) + " displacement instructions";
+  return "a CPU render of this scene would interpret " + std::to_string(work) + " IR instructions (" + parts +
+         "; light_sum blocks once per light), over the budget of " + std::to_string(kMaxCpuRenderWork) +
+         "; use a smaller image, a smaller graph or fewer lights, or render on the GPU (--via glsl)";
+}
+
 std::optional<std::string> tessellationOverBudget(const TessellationConfig& t, uint64_t meshTriangles) {
   if (!t.enabled) return std::nullopt;
   const uint64_t n = uint64_t(std::ceil(std::max(1.0, t.lod ? t.maxFactor : t.factor)));
-  const uint64_t triangles = saturatingMultiply(meshTriangles, n * n);
+  const uint64_t triangles = tessellatedTriangles(t, meshTriangles);
   if (triangles <= kMaxTessellatedTriangles) return std::nullopt;
   return "tessellating the mesh's " + std::to_string(meshTriangles) + " triangles with factor " +
          std::to_string(n) + " would make " + std::to_string(triangles) + " triangles, over the budget of " +

@@ -33,6 +33,29 @@ inline constexpr uint64_t kMaxSceneTexels = uint64_t(1) << 26;
 // image (16384 x 16384 at most: 4.25 GiB), so this bounds a render's memory with the mesh's.
 inline constexpr uint64_t kCpuRenderBytesPerPixel = 17;
 
+// Work of a CPU render (`render --via cpu`), in IR instructions interpreted: the material's
+// fragment instructions (each light_sum block once per light) for every pixel of the image (the
+// depth pre-pass shades each pixel's front fragment once, at most), the post-process graph's for
+// every pixel, and the displacement's for every vertex tessellation makes (3 per triangle at
+// most). 2^36 is a 16384 x 16384 image with 256 instructions a pixel; the interpreter does about
+// 40 million a second on the development machine, so that is some 30 minutes (the example scenes
+// need at most a few million, the largest test scene 18 billion).
+inline constexpr uint64_t kMaxCpuRenderWork = uint64_t(1) << 36;
+
+struct CpuRenderWork {
+  uint64_t pixels = 0;
+  uint64_t fragmentInstructions = 0;  // after unrolling the light_sum blocks for the scene's lights
+  uint64_t postInstructions = 0;      // 0 without a post-process graph
+  uint64_t displacedVertices = 0;     // 0 without displacement
+  uint64_t displacementInstructions = 0;
+};
+// The figure kMaxCpuRenderWork bounds (saturating).
+uint64_t cpuRenderWork(const CpuRenderWork& w);
+// A diagnostic message when a CPU render of `w` is over kMaxCpuRenderWork.
+std::optional<std::string> cpuRenderOverBudget(const CpuRenderWork& w);
+// Triangles after tessellating `meshTriangles` by `t` (the mesh's own without tessellation).
+uint64_t tessellatedTriangles(const TessellationConfig& t, uint64_t meshTriangles);
+
 // The instructions `m` has after static-light unrolling with `lightCount` lights: each light_sum
 // block's instructions once per light (nested blocks multiply), the others once. Saturates.
 uint64_t unrolledInstructionCount(const ir::Module& m, uint64_t lightCount);

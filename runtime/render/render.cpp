@@ -119,6 +119,21 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
       result.diags.error(material->graph.file, "", *over);
       return fail(Status::InputError);
     }
+    // The interpreter's work over the whole image: refused before the render starts (budgets.h).
+    budgets::CpuRenderWork work;
+    work.pixels = uint64_t(scene->width) * scene->height;
+    work.fragmentInstructions = budgets::unrolledInstructionCount(material->module, scene->lights.size());
+    work.postInstructions = post ? post->module.insts.size() : 0;
+    if (material->displacement) {
+      const uint64_t meshTriangles = scene->mesh.points ? 0 : scene->mesh.indices.size() / 3;
+      work.displacedVertices =
+          3 * budgets::tessellatedTriangles(tessellationOf(material->graph), meshTriangles);
+      work.displacementInstructions = material->displacement->insts.size();
+    }
+    if (const std::optional<std::string> over = budgets::cpuRenderOverBudget(work)) {
+      result.diags.error(scenePath, "", *over);
+      return fail(Status::InputError);
+    }
     result.image = reference::renderCpu(*scene, *material, *inputs, &result.coverage);
     if (post) result.image = reference::postProcessCpu(*result.image, *post, defaultInputs(*post).numbers);
     return result;
