@@ -7,10 +7,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <new>
 #include <string>
 #include <system_error>
 
+#include "base/diagnostics.h"
 #include "commands.h"
 #include "spirv.h"
 
@@ -103,12 +105,27 @@ int main(int argc, char** argv) {
                          "(fold-constants,cse,fold-constants,dce; with --scene, unroll-lights first)");
   compileCmd->add_flag("--dump-ir", compile.dumpIr,
                        "print each graph's IR to standard output, as built and after each pass");
+  // --allow-path names a folder tree that must exist: "" (which would allow the cwd by accident),
+  // a missing path (a typo would allow nothing and say nothing) and a file are usage errors.
+  const CLI::Validator existingFolder(
+      [](std::string& s) -> std::string {
+        if (s.empty()) return "the path is empty";
+        std::error_code ec;
+        const std::filesystem::file_status st = std::filesystem::status(s, ec);
+        if (!std::filesystem::exists(st))
+          return "'" + fenyx::escapeDiagnosticText(s) + "' does not exist (it must name a folder)";
+        if (!std::filesystem::is_directory(st))
+          return "'" + fenyx::escapeDiagnosticText(s) + "' is not a folder";
+        return std::string();
+      },
+      "DIR");
   const char* allowPathHelp =
       "also allow files in this folder tree (repeatable): by default every path a document names (a "
       "graph's texture defaults; a scene's material, mesh, textures and post) must stay inside that "
-      "document's own folder tree, symlinks resolved";
+      "document's own folder tree, symlinks resolved; DIR must be an existing folder";
   compileCmd->add_option("--allow-path", compile.allowPaths, allowPathHelp)
       ->type_name("DIR")
+      ->check(existingFolder)
       ->allow_extra_args(false);
 
   std::vector<std::string> checkGraphs;
@@ -117,6 +134,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> checkAllowPaths;
   checkCmd->add_option("--allow-path", checkAllowPaths, allowPathHelp)
       ->type_name("DIR")
+      ->check(existingFolder)
       ->allow_extra_args(false);
 
   RenderArgs render;
@@ -134,6 +152,7 @@ int main(int argc, char** argv) {
   renderCmd->add_flag("--timings", render.timings, "print instance, pipeline, frame and readback times");
   renderCmd->add_option("--allow-path", render.allowPaths, allowPathHelp)
       ->type_name("DIR")
+      ->check(existingFolder)
       ->allow_extra_args(false);
 
   try {

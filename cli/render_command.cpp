@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "image/png.h"
 #include "render/render.h"
+#include "scene/file_io.h"
 
 namespace fenyx::cli {
 
@@ -58,13 +59,6 @@ int renderAndWrite(const RenderArgs& args) {
   options.staticLights = args.lights != "dynamic";
   options.validation = args.validation;
   options.paths.allowedDirs = args.allowPaths;
-  Renderer renderer;
-  RenderResult r = renderer.render(args.scene, options);
-  std::fputs(r.diags.format().c_str(), stderr);
-  if (!r.deviceError.empty()) std::fprintf(stderr, "fenyx: error: %s\n", r.deviceError.c_str());
-  for (const std::string& m : renderer.validationMessages())
-    std::fprintf(stderr, "fenyx: validation: %s\n", m.c_str());
-  if (r.status != Status::Ok) return exitCode(r.status);
   std::string output = args.output;
   if (output.empty()) {
     std::string stem = std::filesystem::path(args.scene).filename().string();
@@ -73,7 +67,21 @@ int renderAndWrite(const RenderArgs& args) {
         stem.resize(stem.size() - std::strlen(suffix));
     output = stem + ".png";
   }
+  // A PNG that cannot be written (its folder missing, say) fails now, before the render, with the
+  // message and exit status the write would give at the end.
   std::string error;
+  if (!canWriteFileAtomic(output, error)) {
+    std::fprintf(stderr, "%s: error: %s\n", escapeDiagnosticText(output).c_str(),
+                 escapeDiagnosticText(error).c_str());
+    return kExitInput;
+  }
+  Renderer renderer;
+  RenderResult r = renderer.render(args.scene, options);
+  std::fputs(r.diags.format().c_str(), stderr);
+  if (!r.deviceError.empty()) std::fprintf(stderr, "fenyx: error: %s\n", r.deviceError.c_str());
+  for (const std::string& m : renderer.validationMessages())
+    std::fprintf(stderr, "fenyx: validation: %s\n", m.c_str());
+  if (r.status != Status::Ok) return exitCode(r.status);
   if (!writePng(output, *r.image, error)) {
     std::fprintf(stderr, "%s: error: %s\n", escapeDiagnosticText(output).c_str(),
                  escapeDiagnosticText(error).c_str());

@@ -42,31 +42,59 @@ bool readFileCapped(const std::string& path, uint64_t maxBytes, std::string& out
   return bool(read);
 }
 
-bool writeFileAtomic(const std::string& path, const void* data, size_t size, std::string& error) {
+namespace {
+
+// The first steps of writeFileAtomic: the target's folder and a temporary file in it, anonymous
+// (O_TMPFILE; `tmp` stays empty) or, where the file system has none, hidden and named (`tmp`).
+// Returns the descriptor, or -1 with `error`.
+int openTemporaryFor(const std::string& path, std::filesystem::path& dir, std::string& hidden,
+                     std::string& tmp, std::string& error) {
   const std::filesystem::path target(path);
   if (target.filename().empty()) {
     error = "the output path names a directory";
-    return false;
+    return -1;
   }
-  // The file is written in full to an anonymous file (O_TMPFILE) in the target's directory (rename
-  // is only atomic within one file system), so a process killed while writing leaves nothing;
-  // only when it is complete does it get a short hidden name, renamed over the target at once.
-  // Where the file system has no O_TMPFILE, a hidden named temporary (mkstemp) is written instead.
-  std::filesystem::path dir = target.parent_path();
+  dir = target.parent_path();
   if (dir.empty()) dir = ".";
-  static std::atomic<unsigned> counter{0};
-  const std::string hidden = (dir / (".fenyx-new-" + std::to_string(::getpid()) + "-")).string();
-  std::string tmp;  // the temporary's name, once it has one
+  hidden = (dir / (".fenyx-new-" + std::to_string(::getpid()) + "-")).string();
   int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
   if (fd < 0 && (errno == EOPNOTSUPP || errno == EISDIR || errno == EINVAL)) {
     tmp = hidden + "XXXXXX";
     fd = ::mkstemp(tmp.data());
     if (fd < 0) tmp.clear();
   }
-  if (fd < 0) {
-    error = "cannot create a temporary file in '" + dir.string() + "': " + errnoText(errno);
+  if (fd < 0) error = "cannot create a temporary file in '" + dir.string() + "': " + errnoText(errno);
+  return fd;
+}
+
+}  // namespace
+
+bool canWriteFileAtomic(const std::string& path, std::string& error) {
+  std::filesystem::path dir;
+  std::string hidden, tmp;
+  const int fd = openTemporaryFor(path, dir, hidden, tmp, error);
+  if (fd < 0) return false;
+  ::close(fd);
+  if (!tmp.empty()) ::unlink(tmp.c_str());
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {  // what the final rename would say
+    error = "cannot write file: " + errnoText(EISDIR);
     return false;
   }
+  return true;
+}
+
+bool writeFileAtomic(const std::string& path, const void* data, size_t size, std::string& error) {
+  // The file is written in full to an anonymous file (O_TMPFILE) in the target's directory (rename
+  // is only atomic within one file system), so a process killed while writing leaves nothing;
+  // only when it is complete does it get a short hidden name, renamed over the target at once.
+  // Where the file system has no O_TMPFILE, a hidden named temporary (mkstemp) is written instead.
+  static std::atomic<unsigned> counter{0};
+  std::filesystem::path dir;
+  std::string hidden;
+  std::string tmp;  // the temporary's name, once it has one
+  int fd = openTemporaryFor(path, dir, hidden, tmp, error);
+  if (fd < 0) return false;
   int err = 0;
   // mkstemp creates the file 0600; an output image is meant to be shared like any other file.
   bool ok = ::fchmod(fd, 0644) == 0;

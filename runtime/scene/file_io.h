@@ -19,6 +19,11 @@ bool readFileCapped(const std::string& path, uint64_t maxBytes, std::string& out
 // neither a failure nor a kill while writing leaves a file behind (formats-v1 section 4).
 bool writeFileAtomic(const std::string& path, const void* data, size_t size, std::string& error);
 
+// Whether writeFileAtomic(path, ...) can start: checks what it checks first, the same way and with
+// the same message (a path naming a folder; a temporary file in the target's folder, created and
+// closed at once, so nothing is left), for callers that check before hours of work.
+bool canWriteFileAtomic(const std::string& path, std::string& error);
+
 // "16 MiB", "300 bytes": a size for messages.
 std::string describeSize(uint64_t bytes);
 
