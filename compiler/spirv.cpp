@@ -487,15 +487,19 @@ StagePool::StagePool(unsigned threads, bool helperProcess) {
       }
       ::close(fds[1]);
       if (pid > 0) {
+        // Set before the reader starts: it reads them at once.
+        helperPid_ = pid;
+        socket_ = fds[0];
+        helperAlive_ = true;
         try {
           receiver_ = std::thread([this] { receive(); });
-          helperPid_ = pid;
-          socket_ = fds[0];
-          helperAlive_ = true;
           local = threads - threads / 2;
         } catch (const std::exception&) {
           // No thread to read its answers: send the helper away (it exits at the end of its
           // socket, having been sent nothing) and work in this process.
+          helperPid_ = -1;
+          socket_ = -1;
+          helperAlive_ = false;
           ::close(fds[0]);
           while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
           }
