@@ -141,8 +141,10 @@ int main(int argc, char** argv) {
   CLI::App* renderCmd = app.add_subcommand("render", "render a scene to a PNG");
   renderCmd->add_option("scene", render.scene, "scene file (JSON)")->required();
   renderCmd
-      ->add_option("-o,--output", render.output,
-                   "output PNG (default: the scene's name, x.scene.json -> x.png)")
+      ->add_option(
+          "-o,--output", render.output,
+          "output PNG (default: the scene's name, x.scene.json -> x.png); its folder must exist, checked "
+          "before rendering")
       ->check(notEmpty);
   renderCmd->add_option("--via", render.via, "glsl (default), hlsl or cpu")
       ->check(CLI::IsMember({"glsl", "hlsl", "cpu"}));

@@ -39,7 +39,8 @@ inline constexpr uint64_t kCpuRenderBytesPerPixel = 17;
 // every pixel, and the displacement's for every vertex tessellation makes (3 per triangle at
 // most). 2^36 is a 16384 x 16384 image with 256 instructions a pixel; the interpreter does about
 // 40 million a second on the development machine, so that is some 30 minutes (the example scenes
-// need at most a few million, the largest test scene 18 billion).
+// need at most a few tens of millions, the largest test scene, 16384 x 16384 with
+// the seed material and one light, about 24 billion).
 inline constexpr uint64_t kMaxCpuRenderWork = uint64_t(1) << 36;
 
 struct CpuRenderWork {
