@@ -145,6 +145,8 @@ void readMesh(const Json& root, const PathResolver& resolve, Scene& scene, json:
     const std::string& path = *resolved;
     std::string error;
     if (!loadObj(path, scene.mesh, error)) {
+      // The OBJ reader names the file it was given (FILE:LINE: ...): name it as the scene wrote it.
+      if (error.starts_with(path + ":")) error.replace(0, path.size(), *name);
       r.error("/mesh", "cannot load mesh " + json::quote(*name) + ": " + error);
       return;
     }

@@ -187,6 +187,17 @@ TEST(Round3Paths, MessagesQuoteThePathAsTheDocumentWroteIt) {
   EXPECT_TRUE(mentions(
       r.err, "scenes/in.scene.json: /mesh: error: cannot load mesh 'meshes/none.obj': file not found"))
       << r.err;
+  // An OBJ error's FILE:LINE names the file as written too.
+  fs::create_directories(dir / "scenes" / "meshes");
+  writeFile(dir / "scenes" / "meshes" / "bad.obj", "v nan 0 0\n");
+  writeFile(
+      dir / "scenes" / "obj.scene.json",
+      scene("m.json").replace(scene("m.json").find(R"("mesh": "plane")"), 15, R"("mesh": "meshes/bad.obj")"));
+  r = run({kFenyx, "render", "scenes/obj.scene.json", "--via", "cpu", "-o", "o.png"}, o);
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_TRUE(mentions(
+      r.err, "/mesh: error: cannot load mesh 'meshes/bad.obj': meshes/bad.obj:1: value 1 of the line"))
+      << r.err;
   writeFile(dir / "scenes" / "in.scene.json", scene("m.json", R"(, "parameters": {"a": "tex/none.png"})"));
   r = run({kFenyx, "render", "scenes/in.scene.json", "--via", "cpu", "-o", "o.png"}, o);
   EXPECT_TRUE(mentions(r.err,
