@@ -69,19 +69,44 @@ bool nameTempFile(TempFile& file, const std::filesystem::path& dir) {
   return false;
 }
 
-bool writeFileAtomic(const std::string& path, const void* data, size_t size, std::string& error,
-                     const AtomicWriteOptions& options) {
+namespace {
+
+// The first steps of writeFileAtomic: the target's folder and a new file on its way in it.
+bool openTempFor(const std::string& path, std::filesystem::path& dir, TempFile& file, std::string& error) {
   const std::filesystem::path target(path);
   if (target.filename().empty()) {
     error = "the output path names a directory";
     return false;
   }
-  const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
-  TempFile file;
+  dir = target.has_parent_path() ? target.parent_path() : ".";
   if (!openTempFile(dir, file)) {
     error = "cannot create a temporary file in '" + dir.string() + "': " + errnoText(errno);
     return false;
   }
+  return true;
+}
+
+}  // namespace
+
+bool canWriteFileAtomic(const std::string& path, std::string& error) {
+  std::filesystem::path dir;
+  TempFile file;
+  if (!openTempFor(path, dir, file, error)) return false;
+  ::close(file.fd);
+  if (!file.name.empty()) ::unlink(file.name.c_str());
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {  // what the final rename would say
+    error = "cannot write file: " + errnoText(EISDIR);
+    return false;
+  }
+  return true;
+}
+
+bool writeFileAtomic(const std::string& path, const void* data, size_t size, std::string& error,
+                     const AtomicWriteOptions& options) {
+  std::filesystem::path dir;
+  TempFile file;
+  if (!openTempFor(path, dir, file, error)) return false;
   bool ok =
       writeAllTo(file.fd, data, size) && (!options.sync || ::fsync(file.fd) == 0) && nameTempFile(file, dir);
   int err = ok ? 0 : errno;

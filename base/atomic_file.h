@@ -46,4 +46,9 @@ struct AtomicWriteOptions {
 bool writeFileAtomic(const std::string& path, const void* data, size_t size, std::string& error,
                      const AtomicWriteOptions& options = {});
 
+// Whether writeFileAtomic(path, ...) can start: checks what it checks first, the same way and with
+// the same message (a path naming a folder; a temporary file in the target's folder, created and
+// closed at once, so nothing is left), for callers that check before hours of work.
+bool canWriteFileAtomic(const std::string& path, std::string& error);
+
 }  // namespace fenyx

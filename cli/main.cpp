@@ -7,9 +7,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <new>
 #include <string>
+#include <system_error>
 
+#include "base/diagnostics.h"
 #include "commands.h"
 #include "spirv.h"
 
@@ -105,12 +108,27 @@ int main(int argc, char** argv) {
                          "(fold-constants,cse,fold-constants,dce; with --scene, unroll-lights first)");
   compileCmd->add_flag("--dump-ir", compile.dumpIr,
                        "print each graph's IR to standard output, as built and after each pass");
+  // --allow-path names a folder tree that must exist: "" (which would allow the cwd by accident),
+  // a missing path (a typo would allow nothing and say nothing) and a file are usage errors.
+  const CLI::Validator existingFolder(
+      [](std::string& s) -> std::string {
+        if (s.empty()) return "the path is empty";
+        std::error_code ec;
+        const std::filesystem::file_status st = std::filesystem::status(s, ec);
+        if (!std::filesystem::exists(st))
+          return "'" + fenyx::escapeDiagnosticText(s) + "' does not exist (it must name a folder)";
+        if (!std::filesystem::is_directory(st))
+          return "'" + fenyx::escapeDiagnosticText(s) + "' is not a folder";
+        return std::string();
+      },
+      "DIR");
   const char* allowPathHelp =
       "also allow files in this folder tree (repeatable): by default every path a document names (a "
       "graph's texture defaults; a scene's material, mesh, textures and post) must stay inside that "
-      "document's own folder tree, symlinks resolved";
+      "document's own folder tree, symlinks resolved; DIR must be an existing folder";
   compileCmd->add_option("--allow-path", compile.allowPaths, allowPathHelp)
       ->type_name("DIR")
+      ->check(existingFolder)
       ->allow_extra_args(false);
 
   std::vector<std::string> checkGraphs;
@@ -119,14 +137,17 @@ int main(int argc, char** argv) {
   std::vector<std::string> checkAllowPaths;
   checkCmd->add_option("--allow-path", checkAllowPaths, allowPathHelp)
       ->type_name("DIR")
+      ->check(existingFolder)
       ->allow_extra_args(false);
 
   RenderArgs render;
   CLI::App* renderCmd = app.add_subcommand("render", "render a scene to a PNG");
   renderCmd->add_option("scene", render.scene, "scene file (JSON)")->required();
   renderCmd
-      ->add_option("-o,--output", render.output,
-                   "output PNG (default: the scene's name, x.scene.json -> x.png)")
+      ->add_option(
+          "-o,--output", render.output,
+          "output PNG (default: the scene's name, x.scene.json -> x.png); its folder must exist, checked "
+          "before rendering")
       ->check(notEmpty);
   renderCmd->add_option("--via", render.via, "glsl (default), hlsl or cpu")
       ->check(CLI::IsMember({"glsl", "hlsl", "cpu"}));
@@ -136,6 +157,7 @@ int main(int argc, char** argv) {
   renderCmd->add_flag("--timings", render.timings, "print instance, pipeline, frame and readback times");
   renderCmd->add_option("--allow-path", render.allowPaths, allowPathHelp)
       ->type_name("DIR")
+      ->check(existingFolder)
       ->allow_extra_args(false);
 
   try {
@@ -163,6 +185,9 @@ int main(int argc, char** argv) {
     if (*renderCmd) return runRender(render);
   } catch (const std::bad_alloc&) {
     std::fputs("fenyx: error: out of memory\n", stderr);
+    return kExitInternal;
+  } catch (const std::system_error& e) {  // a resource the system refused (a thread, say): exit 3
+    std::fprintf(stderr, "fenyx: error: %s\n", e.what());
     return kExitInternal;
   }
   return kExitUsage;

@@ -224,6 +224,7 @@ bool SpirvCache::store(const std::string& key, const std::vector<uint32_t>& word
   h.wordCount = words.size();
   h.payloadChecksum = checksum(reinterpret_cast<const uint8_t*>(words.data()), words.size() * 4);
   h.headerChecksum = headerChecksum(h);
+  const std::string target = pathOf(key);  // before the temporary: nothing may throw once it exists
   const std::string sub = dir_ + "/" + key.substr(0, 2);
   if (::mkdir(sub.c_str(), 0755) != 0 && errno != EEXIST) {
     ++storeFailures_;
@@ -234,7 +235,7 @@ bool SpirvCache::store(const std::string& key, const std::vector<uint32_t>& word
   std::string entry(reinterpret_cast<const char*>(&h), sizeof h);
   entry.append(reinterpret_cast<const char*>(words.data()), words.size() * 4);
   std::string error;
-  if (!writeFileAtomic(pathOf(key), entry.data(), entry.size(), error, {.sync = false})) {
+  if (!writeFileAtomic(target, entry.data(), entry.size(), error, {.sync = false})) {
     ++storeFailures_;
     return false;
   }
@@ -289,7 +290,14 @@ void StageCompiler::get(StageJob job, std::function<void(const SpirvResult&)> do
     }
     ++compiled_;
     pool_.compile(std::move(job), [this, memoKey, key = std::move(key)](SpirvResult r) {
-      if (cache_ && r.ok) cache_->store(key, r.words);
+      // Runs on a pool thread, which no exception may leave (spirv.h): an entry that cannot be
+      // stored for want of memory is only a later run's miss.
+      if (cache_ && r.ok) {
+        try {
+          cache_->store(key, r.words);
+        } catch (const std::bad_alloc&) {
+        }
+      }
       complete(memoKey, std::move(r));
     });
   } catch (const std::bad_alloc&) {

@@ -28,7 +28,7 @@ struct PathResolver {
   std::optional<std::string> operator()(const std::string& written, const std::string& pointer,
                                         json::Reporter& r) const {
     std::string resolved = (dir / written).lexically_normal().string();
-    if (std::string outside = checkNamedPath(resolved, scenePath, policy); !outside.empty()) {
+    if (std::string outside = checkNamedPath(resolved, scenePath, policy, written); !outside.empty()) {
       r.error(pointer, outside);
       return std::nullopt;
     }
@@ -140,6 +140,8 @@ void readMesh(const Json& root, const PathResolver& resolve, Scene& scene, json:
     const std::string& path = *resolved;
     std::string error;
     if (!loadObj(path, scene.mesh, error)) {
+      // The OBJ reader names the file it was given (FILE:LINE: ...): name it as the scene wrote it.
+      if (error.starts_with(path + ":")) error.replace(0, path.size(), *name);
       r.error("/mesh", "cannot load mesh " + json::quote(*name) + ": " + error);
       return;
     }
