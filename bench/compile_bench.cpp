@@ -17,12 +17,12 @@
 #include <thread>
 
 #include "bench_graphs.h"
-#include "build_ir.h"
-#include "compile.h"
-#include "layout.h"
+#include "frontend/build_ir.h"
+#include "driver/compile.h"
+#include "backend/decide_layout.h"
 #include "passes/passes.h"
-#include "printer.h"
-#include "spirv.h"
+#include "backend/printer.h"
+#include "spirv/spirv.h"
 
 namespace fs = std::filesystem;
 using namespace fenyx;

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "compile.h"
+#include "driver/compile.h"
 #include "inputs/material_inputs.h"
 #include "inputs/scene_uniforms.h"
 #include "minimal_draw.h"

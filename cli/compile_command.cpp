@@ -15,13 +15,13 @@
 #include <thread>
 
 #include "base/diagnostics.h"
-#include "cache.h"
+#include "spirv/cache.h"
 #include "commands.h"
-#include "compile.h"
+#include "driver/compile.h"
 #include "output_files.h"
 #include "passes/passes.h"
 #include "scene/scene.h"
-#include "spirv.h"
+#include "spirv/spirv.h"
 
 namespace fenyx::cli {
 

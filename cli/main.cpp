@@ -14,7 +14,7 @@
 
 #include "base/diagnostics.h"
 #include "commands.h"
-#include "spirv.h"
+#include "spirv/spirv.h"
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define FENYX_SANITIZED 1

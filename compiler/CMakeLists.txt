@@ -1,19 +1,28 @@
+# fenyx_compiler, in the order a graph flows through it:
+#   frontend/  the graph document, the node library, type checking, and the IR built from them
+#   ir/        the IR, its op table (one row per op), its constant evaluator and its text form
+#   passes/    the named optimization pipeline over the IR
+#   backend/   the binding layout decided from the IR, and the GLSL and HLSL printers
+#   spirv/     glslang and SPIRV-Tools, and the cache of their output
+#   driver/    one compile of a material (compile.h), the budgets it is held to, and the public API
+# Headers are included by their folder: "ir/ir.h", "driver/compile.h".
 add_library(fenyx_compiler STATIC
-  api.cpp
-  budgets.cpp
-  build_ir.cpp
-  cache.cpp
-  compile.cpp
-  graph_document.cpp
-  ir.cpp
-  ir_eval.cpp
-  ir_text.cpp
-  op_table.cpp
-  layout.cpp
-  node_library.cpp
-  spirv.cpp
-  type_check.cpp
+  frontend/build_ir.cpp
+  frontend/graph_document.cpp
+  frontend/node_library.cpp
+  frontend/type_check.cpp
+  ir/ir.cpp
+  ir/ir_eval.cpp
+  ir/ir_text.cpp
+  ir/op_table.cpp
+  passes/cse.cpp
+  passes/dce.cpp
+  passes/fold_constants.cpp
+  passes/pipeline.cpp
+  passes/rewrite.cpp
+  passes/unroll_lights.cpp
   backend/compute_stage.cpp
+  backend/decide_layout.cpp
   backend/dialect.cpp
   backend/expression_printer.cpp
   backend/fragment_stage.cpp
@@ -23,12 +32,11 @@ add_library(fenyx_compiler STATIC
   backend/tess_control_stage.cpp
   backend/tess_evaluation_stage.cpp
   backend/vertex_stage.cpp
-  passes/cse.cpp
-  passes/dce.cpp
-  passes/fold_constants.cpp
-  passes/pipeline.cpp
-  passes/rewrite.cpp
-  passes/unroll_lights.cpp
+  spirv/cache.cpp
+  spirv/spirv.cpp
+  driver/api.cpp
+  driver/budgets.cpp
+  driver/compile.cpp
 )
 target_include_directories(fenyx_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(fenyx_compiler PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

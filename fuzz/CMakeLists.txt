@@ -35,7 +35,7 @@ foreach(t IN LISTS _fenyx_targets)
 endforeach()
 
 # glslang is built without RTTI: the vptr check cannot see its classes' typeinfo.
-set_source_files_properties(${PROJECT_SOURCE_DIR}/compiler/spirv.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/compiler
+set_source_files_properties(${PROJECT_SOURCE_DIR}/compiler/spirv/spirv.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/compiler
                             PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 
 # The targets' bodies, shared with tests/reliability (which builds the same files without libFuzzer).

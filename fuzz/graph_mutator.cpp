@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "node_library.h"
+#include "frontend/node_library.h"
 
 extern "C" size_t LLVMFuzzerMutate(uint8_t* data, size_t size, size_t maxSize);
 

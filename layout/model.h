@@ -1,5 +1,5 @@
 // The binding layout of a compiled material or post-process: every resource its shaders declare.
-// The compiler decides it (compiler/layout.h: decideLayout); layoutJson writes it as
+// The compiler decides it (compiler/backend/decide_layout.h: decideLayout); layoutJson writes it as
 // NAME.layout.json and readLayoutJson (layout/read_json.h) reads that file back, so every part of
 // fenyx that needs a layout takes this one type. Every member starts on a 16-byte boundary, where
 // std140 and HLSL cbuffer packing agree.
@@ -81,7 +81,7 @@ struct LightConfig {
   uint32_t arraySize() const { return dynamic ? maxLights : uint32_t(staticTypes.size()); }
 };
 
-// Varying locations (the compiler's ir::Varying, checked equal in compiler/layout.h).
+// Varying locations (the compiler's ir::Varying, checked equal in compiler/backend/decide_layout.h).
 inline constexpr int kWorldPositionVarying = 0, kWorldNormalVarying = 1, kUvVarying = 2,
                      kFaceNormalVarying = 3, kBarycentricVarying = 4, kVaryingCount = 5;
 

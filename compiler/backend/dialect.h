@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "base/types.h"
-#include "layout.h"
-#include "op_table.h"
-#include "printer.h"
+#include "backend/decide_layout.h"
+#include "ir/op_table.h"
+#include "backend/printer.h"
 #include "varyings.h"
 #include "writer.h"
 

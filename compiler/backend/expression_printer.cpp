@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "op_table.h"
+#include "ir/op_table.h"
 #include "varyings.h"
 
 namespace fenyx {

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "dialect.h"
-#include "ir.h"
-#include "layout.h"
+#include "ir/ir.h"
+#include "backend/decide_layout.h"
 #include "writer.h"
 
 namespace fenyx {

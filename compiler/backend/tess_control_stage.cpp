@@ -1,6 +1,6 @@
 // The tessellation control (hull) stage.
 #include "dialect.h"
-#include "printer.h"
+#include "backend/printer.h"
 #include "tessellation_resources.h"
 #include "varyings.h"
 

@@ -4,7 +4,7 @@
 
 #include <array>
 
-#include "layout.h"
+#include "backend/decide_layout.h"
 
 namespace fenyx {
 

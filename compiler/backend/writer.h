@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "printer.h"
+#include "backend/printer.h"
 
 namespace fenyx {
 

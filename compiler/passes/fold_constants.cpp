@@ -1,7 +1,7 @@
 #include <cfloat>
 #include <cmath>
 
-#include "../ir_eval.h"
+#include "ir/ir_eval.h"
 #include "passes.h"
 #include "rewrite.h"
 

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "../ir.h"
+#include "ir/ir.h"
 #include "base/lights.h"
 
 namespace fenyx::passes {

@@ -5,7 +5,7 @@
 
 #include <functional>
 
-#include "../ir.h"
+#include "ir/ir.h"
 
 namespace fenyx::passes {
 

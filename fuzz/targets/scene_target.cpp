@@ -2,7 +2,7 @@
 // small images, the CPU reference renderer.
 #include <string>
 
-#include "compile.h"
+#include "driver/compile.h"
 #include "fuzz_targets.h"
 #include "inputs/material_inputs.h"
 #include "inputs/scene_uniforms.h"

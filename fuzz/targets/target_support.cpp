@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "build_ir.h"
-#include "graph_document.h"
-#include "type_check.h"
+#include "frontend/build_ir.h"
+#include "frontend/graph_document.h"
+#include "frontend/type_check.h"
 
 namespace fenyx::fuzz {
 

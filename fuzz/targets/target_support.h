@@ -5,7 +5,7 @@
 #include <string>
 
 #include "base/diagnostics.h"
-#include "compile.h"
+#include "driver/compile.h"
 
 namespace fenyx::fuzz {
 

@@ -4,7 +4,7 @@
 #include <cfloat>
 #include <cmath>
 
-#include "budgets.h"
+#include "driver/budgets.h"
 #include "image/png.h"
 
 namespace fenyx {

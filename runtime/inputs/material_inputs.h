@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "base/diagnostics.h"
-#include "compile.h"
+#include "driver/compile.h"
 #include "image/image.h"
 #include "scene/scene.h"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "inputs/scene_uniforms.h"
-#include "op_table.h"
+#include "ir/op_table.h"
 #include "reference/interpreter.h"
 #include "reference/raster.h"
 #include "reference/tessellate.h"

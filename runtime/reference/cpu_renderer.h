@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "compile.h"
+#include "driver/compile.h"
 #include "image/image.h"
 #include "inputs/material_inputs.h"
 #include "scene/scene.h"

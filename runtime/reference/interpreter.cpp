@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "op_table.h"
+#include "ir/op_table.h"
 
 namespace fenyx::reference {
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "image/image.h"
-#include "ir.h"
-#include "ir_eval.h"
+#include "ir/ir.h"
+#include "ir/ir_eval.h"
 #include "math/linalg.h"
 
 namespace fenyx::reference {

@@ -7,7 +7,7 @@
 #include <array>
 #include <vector>
 
-#include "compile.h"
+#include "driver/compile.h"
 #include "image/image.h"
 
 namespace fenyx::reference {

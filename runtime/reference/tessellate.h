@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "compile.h"
+#include "driver/compile.h"
 #include "reference/interpreter.h"
 #include "reference/raster.h"
 #include "scene/scene.h"

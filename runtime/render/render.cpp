@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "budgets.h"
-#include "compile.h"
+#include "driver/budgets.h"
+#include "driver/compile.h"
 #include "inputs/material_inputs.h"
 #include "inputs/scene_uniforms.h"
 #include "reference/cpu_renderer.h"

@@ -1,4 +1,4 @@
-// The SPIR-V cache (`fenyx compile --cache DIR`, compiler/cache.h) with real processes: a warm
+// The SPIR-V cache (`fenyx compile --cache DIR`, compiler/spirv/cache.h) with real processes: a warm
 // rebuild is served from the cache alone and leaves unchanged outputs untouched; corrupt entries
 // are detected, ignored and replaced; concurrent runs sharing a cache agree; an unusable cache
 // directory is a warning, not a failure. FENYX_STATS=1 makes the CLI count what it did.

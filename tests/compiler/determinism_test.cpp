@@ -311,7 +311,7 @@ TEST(Keywords, AsParameterNames) {
 
 // A numeric parameter named like a texture's sampler ("albedo" and "albedo_sampler") must not
 // collide with it (once both were p_albedo_sampler and glslang rejected the fragment stage with
-// "redefinition"). Samplers now have their own prefix, s_ (compiler/layout.cpp).
+// "redefinition"). Samplers now have their own prefix, s_ (compiler/backend/decide_layout.cpp).
 TEST(Keywords, ParameterNamedLikeATexturesSampler) {
   const std::string graph = R"({"fenyx": 1, "nodes": {
     "albedo": {"op": "parameter", "type": "texture2d", "default": "a.png"},

@@ -1,7 +1,7 @@
 // The IR's op table against the node library (stdlib/nodes.json) and against itself: every
 // primitive has exactly one row and every row's primitive exists, so neither can miss an op; each
 // row carries what its kind needs (an evaluator for pure ops, a spelling or a printer hook).
-#include "op_table.h"
+#include "ir/op_table.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <numbers>
 #include <set>
 
-#include "ir_text.h"
-#include "node_library.h"
+#include "ir/ir_text.h"
+#include "frontend/node_library.h"
 #include "passes/passes.h"
 
 namespace fenyx::test {
@@ -20,7 +20,7 @@ TEST(OpTable, EveryPrimitiveOfTheLibraryHasARow) {
   const NodeLibrary& lib = NodeLibrary::builtin();
   for (const std::string& name : lib.primitiveNames()) {
     const ir::OpInfo* info = ir::findPrimitive(name);
-    ASSERT_NE(info, nullptr) << "stdlib primitive '" << name << "' has no row in compiler/op_table.cpp";
+    ASSERT_NE(info, nullptr) << "stdlib primitive '" << name << "' has no row in compiler/ir/op_table.cpp";
     EXPECT_EQ(info->primitive, name);
   }
 }

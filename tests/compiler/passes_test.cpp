@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "ir_text.h"
+#include "ir/ir_text.h"
 #include "test_support.h"
 
 namespace fenyx::test {

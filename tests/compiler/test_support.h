@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "compile.h"
+#include "driver/compile.h"
 #include "test_common.h"
 
 namespace fenyx::test {

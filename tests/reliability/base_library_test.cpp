@@ -11,9 +11,9 @@
 #include "base/json.h"
 #include "base/lights.h"
 #include "base/names.h"
-#include "cache.h"
+#include "spirv/cache.h"
 #include "fenyx/compiler.h"
-#include "graph_document.h"
+#include "frontend/graph_document.h"
 #include "scene/scene.h"
 #include "support.h"
 

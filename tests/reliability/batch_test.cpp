@@ -10,7 +10,7 @@
 #include <random>
 #include <thread>
 
-#include "compile.h"
+#include "driver/compile.h"
 #include "support.h"
 
 namespace fenyx::reliability {

@@ -1,13 +1,13 @@
 // Round 2 (docs/reliability.md sections 3 and 8): work whose cost grows faster than its input is
-// bounded by one budget per kind (compiler/budgets.h), checked before the work starts and refused
+// bounded by one budget per kind (compiler/driver/budgets.h), checked before the work starts and refused
 // with a diagnostic that names the budget (exit 1); and the peak memory of a CPU render is what
 // the documentation says per pixel.
 #include <gtest/gtest.h>
 
 #include <regex>
 
-#include "budgets.h"
-#include "compile.h"
+#include "driver/budgets.h"
+#include "driver/compile.h"
 #include "support.h"
 
 namespace fenyx::reliability {

@@ -7,7 +7,7 @@
 #include <algorithm>
 
 #include "base/diagnostics.h"
-#include "graph_document.h"
+#include "frontend/graph_document.h"
 #include "image/png.h"
 #include "scene/meshes.h"
 #include "scene/scene.h"

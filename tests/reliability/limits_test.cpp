@@ -7,14 +7,14 @@
 #include <chrono>
 #include <functional>
 
-#include "build_ir.h"
-#include "compile.h"
-#include "graph_document.h"
+#include "frontend/build_ir.h"
+#include "driver/compile.h"
+#include "frontend/graph_document.h"
 #include "image/png.h"
 #include "scene/meshes.h"
 #include "scene/scene.h"
 #include "support.h"
-#include "type_check.h"
+#include "frontend/type_check.h"
 
 namespace fenyx::reliability {
 namespace {

@@ -4,8 +4,8 @@
 // existing folder; render checks its output path before it renders.
 #include <gtest/gtest.h>
 
-#include "budgets.h"
-#include "compile.h"
+#include "driver/budgets.h"
+#include "driver/compile.h"
 #include "scene/file_io.h"
 #include "scene/scene.h"
 #include "support.h"

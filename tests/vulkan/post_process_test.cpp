@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-#include "spirv.h"
+#include "spirv/spirv.h"
 #include "test_support.h"
 
 namespace fenyx::vk::test {

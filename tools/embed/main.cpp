@@ -70,7 +70,7 @@ void writeIfChanged(const fs::path& path, const std::string& contents) {
     fail("cannot write '" + path.string() + "': " + error);
 }
 
-// The material name `fenyx compile` gives a graph (compiler/graph_document.cpp): its "name", else
+// The material name `fenyx compile` gives a graph (compiler/frontend/graph_document.cpp): its "name", else
 // its file stem made an identifier. Like fenyx_add_materials, a name that is not an identifier
 // (or a document that is not JSON) falls back to the stem: `fenyx compile` then reports the error.
 std::string materialName(const fs::path& graph) {

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "ir.h"
+#include "ir/ir.h"
 #include "layout/model.h"
 
 namespace fenyx {

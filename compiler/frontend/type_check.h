@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "base/diagnostics.h"
-#include "graph_document.h"
+#include "frontend/graph_document.h"
 
 namespace fenyx {
 

@@ -8,8 +8,8 @@
 #include <optional>
 #include <string>
 
-#include "ir.h"
-#include "layout.h"
+#include "ir/ir.h"
+#include "backend/decide_layout.h"
 
 namespace fenyx::budgets {
 

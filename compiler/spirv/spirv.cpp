@@ -1,4 +1,4 @@
-#include "spirv.h"
+#include "spirv/spirv.h"
 
 #include <dirent.h>
 #include <fcntl.h>

@@ -1,4 +1,4 @@
-#include "budgets.h"
+#include "driver/budgets.h"
 
 #include <cmath>
 #include <vector>

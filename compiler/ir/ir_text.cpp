@@ -1,11 +1,11 @@
-#include "ir_text.h"
+#include "ir/ir_text.h"
 
 #include <algorithm>
 #include <charconv>
 #include <sstream>
 #include <vector>
 
-#include "op_table.h"
+#include "ir/op_table.h"
 
 namespace fenyx::ir {
 

@@ -4,7 +4,7 @@
 
 #include <array>
 
-#include "ir.h"
+#include "ir/ir.h"
 
 namespace fenyx::ir {
 

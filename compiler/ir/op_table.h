@@ -9,8 +9,8 @@
 #include <span>
 #include <string_view>
 
-#include "ir.h"
-#include "ir_eval.h"
+#include "ir/ir.h"
+#include "ir/ir_eval.h"
 
 namespace fenyx::ir {
 

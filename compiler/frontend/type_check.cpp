@@ -1,4 +1,4 @@
-#include "type_check.h"
+#include "frontend/type_check.h"
 
 #include <algorithm>
 #include <functional>

@@ -17,7 +17,7 @@
 #include <optional>
 #include <string>
 
-#include "ir.h"
+#include "ir/ir.h"
 
 namespace fenyx::ir {
 

@@ -1,4 +1,4 @@
-#include "cache.h"
+#include "spirv/cache.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

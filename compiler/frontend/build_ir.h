@@ -2,9 +2,9 @@
 // per-light nodes placed in the block of the light_sum that consumes them.
 #pragma once
 
-#include "graph_document.h"
-#include "ir.h"
-#include "type_check.h"
+#include "frontend/graph_document.h"
+#include "ir/ir.h"
+#include "frontend/type_check.h"
 
 namespace fenyx {
 

@@ -1,6 +1,6 @@
-#include "layout.h"
+#include "backend/decide_layout.h"
 
-#include "op_table.h"
+#include "ir/op_table.h"
 
 namespace fenyx {
 

@@ -7,12 +7,12 @@
 
 #include "base/diagnostics.h"
 #include "base/status.h"
-#include "graph_document.h"
-#include "ir.h"
-#include "layout.h"
-#include "printer.h"
-#include "spirv.h"
-#include "type_check.h"
+#include "frontend/graph_document.h"
+#include "ir/ir.h"
+#include "backend/decide_layout.h"
+#include "backend/printer.h"
+#include "spirv/spirv.h"
+#include "frontend/type_check.h"
 
 namespace fenyx {
 

@@ -1,4 +1,4 @@
-#include "graph_document.h"
+#include "frontend/graph_document.h"
 
 #include <algorithm>
 #include <cctype>
@@ -15,7 +15,7 @@
 #include "base/json.h"
 #include "base/names.h"
 #include "base/path_policy.h"
-#include "type_check.h"
+#include "frontend/type_check.h"
 
 namespace fenyx {
 

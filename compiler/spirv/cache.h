@@ -21,7 +21,7 @@
 #include <string_view>
 #include <vector>
 
-#include "spirv.h"
+#include "spirv/spirv.h"
 
 namespace fenyx {
 

@@ -5,11 +5,11 @@
 #include <new>
 
 #include "base/diagnostics.h"
-#include "build_ir.h"
-#include "compile.h"
+#include "frontend/build_ir.h"
+#include "driver/compile.h"
 #include "fenyx/compiler.h"
 #include "layout/read_json.h"
-#include "spirv.h"
+#include "spirv/spirv.h"
 
 namespace fenyx::api {
 

@@ -1,4 +1,4 @@
-#include "node_library.h"
+#include "frontend/node_library.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -6,8 +6,8 @@
 #include <set>
 
 #include "base/json.h"
-#include "graph_document.h"
-#include "op_table.h"
+#include "frontend/graph_document.h"
+#include "ir/op_table.h"
 
 namespace fenyx {
 

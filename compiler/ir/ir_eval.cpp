@@ -1,8 +1,8 @@
-#include "ir_eval.h"
+#include "ir/ir_eval.h"
 
 #include <algorithm>
 
-#include "op_table.h"
+#include "ir/op_table.h"
 
 namespace fenyx::ir {
 

@@ -1,4 +1,4 @@
-#include "build_ir.h"
+#include "frontend/build_ir.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -7,7 +7,7 @@
 #include <map>
 #include <mutex>
 
-#include "op_table.h"
+#include "ir/op_table.h"
 
 namespace fenyx {
 

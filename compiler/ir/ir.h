@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "base/types.h"
-#include "node_library.h"
+#include "frontend/node_library.h"
 
 namespace fenyx::ir {
 

@@ -1,13 +1,13 @@
-#include "compile.h"
+#include "driver/compile.h"
 
 #include <map>
 #include <mutex>
 
-#include "budgets.h"
-#include "build_ir.h"
+#include "driver/budgets.h"
+#include "frontend/build_ir.h"
 #include "passes/passes.h"
-#include "printer.h"
-#include "spirv.h"
+#include "backend/printer.h"
+#include "spirv/spirv.h"
 
 namespace fenyx {
 

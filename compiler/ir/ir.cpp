@@ -1,9 +1,9 @@
-#include "ir.h"
+#include "ir/ir.h"
 
 #include <algorithm>
 #include <charconv>
 
-#include "op_table.h"
+#include "ir/op_table.h"
 
 namespace fenyx::ir {
 

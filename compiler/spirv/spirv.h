@@ -16,8 +16,8 @@
 #include <thread>
 #include <vector>
 
-#include "layout.h"
-#include "printer.h"
+#include "backend/decide_layout.h"
+#include "backend/printer.h"
 
 namespace fenyx {
 

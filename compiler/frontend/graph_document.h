@@ -11,7 +11,7 @@
 #include "base/names.h"
 #include "base/path_policy.h"
 #include "base/types.h"
-#include "node_library.h"
+#include "frontend/node_library.h"
 
 namespace fenyx {
 
