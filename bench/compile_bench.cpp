@@ -16,12 +16,12 @@
 #include <map>
 #include <thread>
 
-#include "bench_graphs.h"
-#include "frontend/build_ir.h"
-#include "driver/compile.h"
 #include "backend/decide_layout.h"
-#include "passes/passes.h"
 #include "backend/printer.h"
+#include "bench_graphs.h"
+#include "driver/compile.h"
+#include "frontend/build_ir.h"
+#include "passes/passes.h"
 #include "spirv/spirv.h"
 
 namespace fs = std::filesystem;

@@ -15,12 +15,12 @@
 #include <thread>
 
 #include "base/diagnostics.h"
-#include "spirv/cache.h"
 #include "commands.h"
 #include "driver/compile.h"
 #include "output_files.h"
 #include "passes/passes.h"
 #include "scene/scene.h"
+#include "spirv/cache.h"
 #include "spirv/spirv.h"
 
 namespace fenyx::cli {

@@ -1,7 +1,7 @@
 // A post-process graph's compute stage: one invocation shades one pixel of the rendered image.
+#include "backend/printer.h"
 #include "dialect.h"
 #include "expression_printer.h"
-#include "backend/printer.h"
 
 namespace fenyx {
 

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "base/types.h"
 #include "backend/decide_layout.h"
-#include "ir/op_table.h"
 #include "backend/printer.h"
+#include "base/types.h"
+#include "ir/op_table.h"
 #include "varyings.h"
 #include "writer.h"
 

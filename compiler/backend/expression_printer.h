@@ -6,9 +6,9 @@
 
 #include <string>
 
+#include "backend/decide_layout.h"
 #include "dialect.h"
 #include "ir/ir.h"
-#include "backend/decide_layout.h"
 #include "writer.h"
 
 namespace fenyx {

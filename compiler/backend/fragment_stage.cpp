@@ -1,7 +1,7 @@
 // The fragment stage: the material's graph, shading one interpolated surface point.
+#include "backend/printer.h"
 #include "dialect.h"
 #include "expression_printer.h"
-#include "backend/printer.h"
 #include "varyings.h"
 
 namespace fenyx {

@@ -1,6 +1,6 @@
 // The geometry stage: per-triangle values for the fragment stage, or a sprite's quad per point.
-#include "dialect.h"
 #include "backend/printer.h"
+#include "dialect.h"
 #include "varyings.h"
 
 namespace fenyx {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "ir/ir.h"
 #include "backend/decide_layout.h"
+#include "ir/ir.h"
 
 namespace fenyx {
 

@@ -1,6 +1,6 @@
 // The tessellation control (hull) stage.
-#include "dialect.h"
 #include "backend/printer.h"
+#include "dialect.h"
 #include "tessellation_resources.h"
 #include "varyings.h"
 

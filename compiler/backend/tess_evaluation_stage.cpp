@@ -1,7 +1,7 @@
 // The tessellation evaluation (domain) stage.
+#include "backend/printer.h"
 #include "dialect.h"
 #include "expression_printer.h"
-#include "backend/printer.h"
 #include "tessellation_resources.h"
 #include "varyings.h"
 

@@ -1,6 +1,6 @@
 // The vertex stage: the mesh's vertex in world and clip space, and the varyings the later stages read.
-#include "dialect.h"
 #include "backend/printer.h"
+#include "dialect.h"
 #include "varyings.h"
 
 namespace fenyx {

@@ -5,9 +5,9 @@
 #include <new>
 
 #include "base/diagnostics.h"
-#include "frontend/build_ir.h"
 #include "driver/compile.h"
 #include "fenyx/compiler.h"
+#include "frontend/build_ir.h"
 #include "layout/read_json.h"
 #include "spirv/spirv.h"
 

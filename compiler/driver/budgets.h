@@ -8,8 +8,8 @@
 #include <optional>
 #include <string>
 
-#include "ir/ir.h"
 #include "backend/decide_layout.h"
+#include "ir/ir.h"
 
 namespace fenyx::budgets {
 

@@ -3,10 +3,10 @@
 #include <map>
 #include <mutex>
 
+#include "backend/printer.h"
 #include "driver/budgets.h"
 #include "frontend/build_ir.h"
 #include "passes/passes.h"
-#include "backend/printer.h"
 #include "spirv/spirv.h"
 
 namespace fenyx {

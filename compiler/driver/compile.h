@@ -5,14 +5,14 @@
 #include <string>
 #include <vector>
 
+#include "backend/decide_layout.h"
+#include "backend/printer.h"
 #include "base/diagnostics.h"
 #include "base/status.h"
 #include "frontend/graph_document.h"
-#include "ir/ir.h"
-#include "backend/decide_layout.h"
-#include "backend/printer.h"
-#include "spirv/spirv.h"
 #include "frontend/type_check.h"
+#include "ir/ir.h"
+#include "spirv/spirv.h"
 
 namespace fenyx {
 

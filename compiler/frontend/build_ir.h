@@ -3,8 +3,8 @@
 #pragma once
 
 #include "frontend/graph_document.h"
-#include "ir/ir.h"
 #include "frontend/type_check.h"
+#include "ir/ir.h"
 
 namespace fenyx {
 

@@ -7,8 +7,8 @@
 #include <string_view>
 #include <vector>
 
-#include "ir/ir.h"
 #include "base/lights.h"
+#include "ir/ir.h"
 
 namespace fenyx::passes {
 

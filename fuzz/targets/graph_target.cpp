@@ -4,13 +4,13 @@
 #include <vector>
 
 #include "base/json.h"
-#include "frontend/build_ir.h"
 #include "driver/compile.h"
-#include "fuzz_targets.h"
+#include "frontend/build_ir.h"
 #include "frontend/graph_document.h"
+#include "frontend/type_check.h"
+#include "fuzz_targets.h"
 #include "reference/interpreter.h"
 #include "target_support.h"
-#include "frontend/type_check.h"
 
 namespace fenyx::fuzz {
 

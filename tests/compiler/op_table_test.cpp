@@ -9,8 +9,8 @@
 #include <numbers>
 #include <set>
 
-#include "ir/ir_text.h"
 #include "frontend/node_library.h"
+#include "ir/ir_text.h"
 #include "passes/passes.h"
 
 namespace fenyx::test {

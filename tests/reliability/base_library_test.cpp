@@ -11,10 +11,10 @@
 #include "base/json.h"
 #include "base/lights.h"
 #include "base/names.h"
-#include "spirv/cache.h"
 #include "fenyx/compiler.h"
 #include "frontend/graph_document.h"
 #include "scene/scene.h"
+#include "spirv/cache.h"
 #include "support.h"
 
 namespace fenyx::reliability {

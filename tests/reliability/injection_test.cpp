@@ -10,13 +10,13 @@
 #include <locale>
 #include <random>
 
-#include "frontend/build_ir.h"
-#include "driver/compile.h"
-#include "frontend/graph_document.h"
 #include "backend/printer.h"
+#include "driver/compile.h"
+#include "frontend/build_ir.h"
+#include "frontend/graph_document.h"
+#include "frontend/type_check.h"
 #include "scene/scene.h"
 #include "support.h"
-#include "frontend/type_check.h"
 
 namespace fenyx::reliability {
 namespace {

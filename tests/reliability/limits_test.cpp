@@ -7,14 +7,14 @@
 #include <chrono>
 #include <functional>
 
-#include "frontend/build_ir.h"
 #include "driver/compile.h"
+#include "frontend/build_ir.h"
 #include "frontend/graph_document.h"
+#include "frontend/type_check.h"
 #include "image/png.h"
 #include "scene/meshes.h"
 #include "scene/scene.h"
 #include "support.h"
-#include "frontend/type_check.h"
 
 namespace fenyx::reliability {
 namespace {
