@@ -79,6 +79,18 @@ InputFileResult openChecked(const std::string& path, uint64_t maxBytes, Fd& file
   return {};
 }
 
+// Reads into all of `data` or up to the end of the file, retrying after signals; `done` bytes read.
+InputFileResult readUpTo(const Fd& file, std::string& data, size_t& done) {
+  while (done < data.size()) {
+    const ssize_t n = ::read(file.fd, data.data() + done, data.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return fail(InputFileError::Unreadable, "cannot read file: " + errnoText(errno));
+    if (n == 0) break;
+    done += size_t(n);
+  }
+  return {};
+}
+
 }  // namespace
 
 InputFileResult readInputFileHead(const std::string& path, uint64_t maxBytes, size_t headBytes,
@@ -88,13 +100,7 @@ InputFileResult readInputFileHead(const std::string& path, uint64_t maxBytes, si
   if (InputFileResult opened = openChecked(path, maxBytes, file, size); !opened) return opened;
   std::string data(size_t(std::min<uint64_t>(size, headBytes)), '\0');
   size_t done = 0;
-  while (done < data.size()) {
-    const ssize_t n = ::read(file.fd, data.data() + done, data.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) return fail(InputFileError::Unreadable, "cannot read file: " + errnoText(errno));
-    if (n == 0) break;
-    done += size_t(n);
-  }
+  if (InputFileResult read = readUpTo(file, data, done); !read) return read;
   data.resize(done);
   out = std::move(data);
   return {};
@@ -108,13 +114,7 @@ InputFileResult readInputFile(const std::string& path, uint64_t maxBytes, std::s
   // read without end (a file that shrank is read as it is now).
   std::string data(size_t(size) + 1, '\0');
   size_t done = 0;
-  while (done < data.size()) {
-    const ssize_t n = ::read(file.fd, data.data() + done, data.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) return fail(InputFileError::Unreadable, "cannot read file: " + errnoText(errno));
-    if (n == 0) break;
-    done += size_t(n);
-  }
+  if (InputFileResult read = readUpTo(file, data, done); !read) return read;
   if (done > size) return fail(InputFileError::Changed, "the file grew while it was read");
   data.resize(done);
   out = std::move(data);

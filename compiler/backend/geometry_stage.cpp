@@ -7,6 +7,18 @@ namespace fenyx {
 
 namespace {
 
+// Emits the vertex the loop body wrote, closes the loop over the primitive's vertices, ends the
+// primitive and the entry point: how both geometry stages end.
+PrintedSource finishPrimitive(Writer& w, const Dialect& d) {
+  d.emitVertex(w);
+  w.dedent();
+  w.line("}");
+  d.endPrimitive(w);
+  w.dedent();
+  w.line("}");
+  return w.take();
+}
+
 // A sprite material's geometry stage: each point becomes a square of spriteSize world units facing
 // the camera (a strip of two triangles), with uv (0, 0) at its top-left corner as on the plane and
 // the normal towards the camera.
@@ -36,13 +48,7 @@ PrintedSource printSpriteStage(const Layout& layout, const Dialect& d) {
   if (out[kWorldPositionVarying]) w.line(d.varyingOut(kWorldPositionVarying) + " = position;");
   if (out[kWorldNormalVarying]) w.line(d.varyingOut(kWorldNormalVarying) + " = towardsCamera;");
   if (out[kUvVarying]) w.line(d.varyingOut(kUvVarying) + " = corners[i];");
-  d.emitVertex(w);
-  w.dedent();
-  w.line("}");
-  d.endPrimitive(w);
-  w.dedent();
-  w.line("}");
-  return w.take();
+  return finishPrimitive(w, d);
 }
 
 }  // namespace
@@ -83,13 +89,7 @@ PrintedSource printGeometryStage(const Layout& layout, Language language) {
     if (out[size_t(v)]) w.line(d.varyingOut(v) + " = " + at(v, "i") + ";");
   if (faceNormal) w.line(d.varyingOut(kFaceNormalVarying) + " = faceNormal;");
   if (barycentric) w.line(d.varyingOut(kBarycentricVarying) + " = corners[i];");
-  d.emitVertex(w);
-  w.dedent();
-  w.line("}");
-  d.endPrimitive(w);
-  w.dedent();
-  w.line("}");
-  return w.take();
+  return finishPrimitive(w, d);
 }
 
 }  // namespace fenyx

@@ -382,34 +382,32 @@ CompileResult compile(const Graph& graph, const CompileOptions& options) noexcep
   return guarded<CompileResult>(file, [&] { return compileGraph(graph, options); });
 }
 
-CompileResult compileFile(const std::string& path, const CompileOptions& options) noexcept {
-  return guarded<CompileResult>(path, [&] {
-    LoadResult loaded = loadGraph(path, LoadOptions{options.allowedPaths});
-    if (!loaded.ok()) {
-      CompileResult r;
-      r.status = loaded.status;
-      r.diagnostics = std::move(loaded.diagnostics);
-      return r;
-    }
-    CompileResult r = compile(*loaded.graph, options);
-    r.diagnostics.insert(r.diagnostics.begin(), loaded.diagnostics.begin(), loaded.diagnostics.end());
+namespace {
+
+// A loaded graph compiled, the load's diagnostics (warnings) first; a failed load as it is.
+CompileResult compileLoaded(LoadResult loaded, const CompileOptions& options) {
+  if (!loaded.ok()) {
+    CompileResult r;
+    r.status = loaded.status;
+    r.diagnostics = std::move(loaded.diagnostics);
     return r;
-  });
+  }
+  CompileResult r = compile(*loaded.graph, options);
+  r.diagnostics.insert(r.diagnostics.begin(), loaded.diagnostics.begin(), loaded.diagnostics.end());
+  return r;
+}
+
+}  // namespace
+
+CompileResult compileFile(const std::string& path, const CompileOptions& options) noexcept {
+  return guarded<CompileResult>(
+      path, [&] { return compileLoaded(loadGraph(path, LoadOptions{options.allowedPaths}), options); });
 }
 
 CompileResult compileString(std::string_view json, const std::string& path,
                             const CompileOptions& options) noexcept {
   return guarded<CompileResult>(path, [&] {
-    LoadResult loaded = parseGraph(json, path, LoadOptions{options.allowedPaths});
-    if (!loaded.ok()) {
-      CompileResult r;
-      r.status = loaded.status;
-      r.diagnostics = std::move(loaded.diagnostics);
-      return r;
-    }
-    CompileResult r = compile(*loaded.graph, options);
-    r.diagnostics.insert(r.diagnostics.begin(), loaded.diagnostics.begin(), loaded.diagnostics.end());
-    return r;
+    return compileLoaded(parseGraph(json, path, LoadOptions{options.allowedPaths}), options);
   });
 }
 
