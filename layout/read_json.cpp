@@ -2,14 +2,15 @@
 
 #include <iterator>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <set>
+
+#include "base/json.h"
 
 namespace fenyx {
 
 namespace {
 
-using Json = nlohmann::json;
+using Json = JsonValue;
 
 // Thrown by Reader::fail and caught by readLayoutJson alone: the document is read top-down and
 // stops at its first problem, so each check stays one line instead of a chain of returns.
@@ -29,32 +30,45 @@ std::string at(const std::string& pointer, size_t index) {
 }
 
 const Json& field(const Json& object, const char* key, const std::string& pointer, const char* what) {
-  auto it = object.find(key);
-  if (it == object.end()) fail(at(pointer, key), std::string("missing required ") + what);
-  return *it;
+  const Json* v = object.find(key);
+  if (!v) fail(at(pointer, key), std::string("missing required ") + what);
+  return *v;
+}
+
+bool has(const Json& object, std::string_view key) {
+  return object.find(key) != nullptr;
+}
+
+// A value that is this string (false for a value of any other kind).
+bool is(const Json& v, std::string_view text) {
+  return v.isString() && v.string == text;
+}
+
+// A JSON number written as an integer, within [low, UINT32_MAX].
+bool isUint32(const Json& v, double low = 0) {
+  return v.isNumber() && v.isInteger && v.number >= low && v.number <= double(UINT32_MAX);
 }
 
 const Json& object(const Json& parent, const char* key, const std::string& pointer) {
   const Json& v = field(parent, key, pointer, "object");
-  if (!v.is_object()) fail(at(pointer, key), "expected an object");
+  if (!v.isObject()) fail(at(pointer, key), "expected an object");
   return v;
 }
 
 const Json& array(const Json& parent, const char* key, const std::string& pointer) {
   const Json& v = field(parent, key, pointer, "array");
-  if (!v.is_array()) fail(at(pointer, key), "expected an array");
+  if (!v.isArray()) fail(at(pointer, key), "expected an array");
   return v;
 }
 
 void requireObject(const Json& v, const std::string& pointer) {
-  if (!v.is_object()) fail(pointer, "expected an object");
+  if (!v.isObject()) fail(pointer, "expected an object");
 }
 
 std::string string(const Json& parent, const char* key, const std::string& pointer) {
   const Json& v = field(parent, key, pointer, "string");
-  if (!v.is_string() || v.get_ref<const std::string&>().empty())
-    fail(at(pointer, key), "expected a non-empty string");
-  return v.get<std::string>();
+  if (!v.isString() || v.string.empty()) fail(at(pointer, key), "expected a non-empty string");
+  return v.string;
 }
 
 void expectString(const Json& parent, const char* key, const std::string& pointer,
@@ -64,35 +78,34 @@ void expectString(const Json& parent, const char* key, const std::string& pointe
 
 uint32_t integer(const Json& parent, const char* key, const std::string& pointer) {
   const Json& v = field(parent, key, pointer, "integer");
-  if (!v.is_number_unsigned() || v.get<uint64_t>() > UINT32_MAX)
-    fail(at(pointer, key), "expected a non-negative integer");
-  return v.get<uint32_t>();
+  if (!isUint32(v)) fail(at(pointer, key), "expected a non-negative integer");
+  return uint32_t(v.number);
 }
 
 double number(const Json& parent, const char* key, const std::string& pointer) {
   const Json& v = field(parent, key, pointer, "number");
-  if (!v.is_number()) fail(at(pointer, key), "expected a number");
-  return v.get<double>();
+  if (!v.isNumber()) fail(at(pointer, key), "expected a number");
+  return v.number;
 }
 
 bool boolean(const Json& parent, const char* key, const std::string& pointer) {
   const Json& v = field(parent, key, pointer, "boolean");
-  if (!v.is_boolean()) fail(at(pointer, key), "expected true or false");
-  return v.get<bool>();
+  if (v.kind != Json::Kind::Bool) fail(at(pointer, key), "expected true or false");
+  return v.boolean;
 }
 
 // The optional fields: what fenyx writes always, a layout written by hand may leave out.
 std::string optionalString(const Json& parent, const char* key, const std::string& pointer,
                            const std::string& absent) {
-  return parent.contains(key) ? string(parent, key, pointer) : absent;
+  return has(parent, key) ? string(parent, key, pointer) : absent;
 }
 uint32_t optionalInteger(const Json& parent, const char* key, const std::string& pointer, uint32_t absent) {
-  return parent.contains(key) ? integer(parent, key, pointer) : absent;
+  return has(parent, key) ? integer(parent, key, pointer) : absent;
 }
 
 // "b2", "t0"...: the letter of the register class and its number (0 when absent).
 uint32_t hlslRegister(const Json& parent, const std::string& pointer, char letter) {
-  if (!parent.contains("hlsl_register")) return 0;
+  if (!has(parent, "hlsl_register")) return 0;
   const std::string r = string(parent, "hlsl_register", pointer);
   const bool digits =
       r.size() > 1 && r.size() <= 10 && r.find_first_not_of("0123456789", 1) == std::string::npos;
@@ -109,11 +122,11 @@ struct StageFlags {
 StageFlags stages(const Json& parent, const std::string& pointer, std::initializer_list<Stage> allowed) {
   const Json& list = array(parent, "stages", pointer);
   StageFlags out;
-  for (size_t i = 0; i < list.size(); ++i) {
-    const Json& s = list[i];
+  for (size_t i = 0; i < list.items.size(); ++i) {
+    const Json& s = list.items[i];
     bool known = false;
     for (Stage stage : allowed) {
-      if (s != stageInfo(stage).name) continue;
+      if (!is(s, stageInfo(stage).name)) continue;
       known = true;
       (stage == Stage::Vertex           ? out.vertex
        : stage == Stage::Fragment       ? out.fragment
@@ -134,7 +147,7 @@ StageFlags stages(const Json& parent, const std::string& pointer, std::initializ
 
 // Absent: the default dynamic array (a layout written by hand for shaders without lights).
 void readLights(const Json& doc, Layout& layout) {
-  if (!doc.contains("lights")) return;
+  if (!has(doc, "lights")) return;
   const Json& lights = object(doc, "lights", "");
   const std::string mode = string(lights, "mode", "/lights");
   if (mode == "dynamic") {
@@ -143,10 +156,10 @@ void readLights(const Json& doc, Layout& layout) {
   } else if (mode == "static") {
     layout.lights.dynamic = false;
     const Json& types = array(lights, "types", "/lights");
-    for (size_t i = 0; i < types.size(); ++i) {
+    for (size_t i = 0; i < types.items.size(); ++i) {
       bool known = false;
       for (LightType t : kLightTypes)
-        if (types[i] == lightTypeName(t)) {
+        if (is(types.items[i], lightTypeName(t))) {
           layout.lights.staticTypes.push_back(t);
           known = true;
         }
@@ -165,7 +178,7 @@ void readTessellation(const Json& doc, Layout& layout) {
   expectString(t, "patch", p, "triangles");
   if (integer(t, "control_points", p) != 3) fail(at(p, "control_points"), "expected 3");
   expectString(t, "partitioning", p, "integer");
-  config.lod = t.contains("lod");
+  config.lod = has(t, "lod");
   if (config.lod) {
     const Json& lod = object(t, "lod", p);
     config.near = number(lod, "near", p + "/lod");
@@ -184,10 +197,10 @@ void readTessellation(const Json& doc, Layout& layout) {
 void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
   const Json& list = array(doc, "stages", "");
   bool seen[kStageCount] = {};
-  for (size_t i = 0; i < list.size(); ++i) {
+  for (size_t i = 0; i < list.items.size(); ++i) {
     const std::string p = at("/stages", i);
-    requireObject(list[i], p);
-    const std::string kind = string(list[i], "stage", p);
+    requireObject(list.items[i], p);
+    const std::string kind = string(list.items[i], "stage", p);
     bool known = false;
     for (size_t s = 0; s < kStageCount; ++s)
       if (kind == stageInfo(Stage(s)).name) {
@@ -202,29 +215,28 @@ void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
   const std::vector<Stage> expected = layout.stages();
   std::string names;
   for (Stage s : expected) names += std::string(names.empty() ? "" : ", ") + stageInfo(s).name;
-  if (list.size() != expected.size()) fail("/stages", "expected the stages " + names);
-  const bool named = list[0].contains("glsl");  // NAME is known
+  if (list.items.size() != expected.size()) fail("/stages", "expected the stages " + names);
+  const bool named = has(list.items[0], "glsl");  // NAME is known
   for (size_t i = 0; i < expected.size(); ++i) {
     const std::string p = at("/stages", i);
     const StageInfo& info = stageInfo(expected[i]);
-    if (list[i]["stage"] != info.name)
+    if (string(list.items[i], "stage", p) != info.name)
       fail(at(p, "stage"), "expected the stages " + names + ", in that order");
-    layout.entryPoints[size_t(expected[i])] = string(list[i], "entry_point", p);
+    layout.entryPoints[size_t(expected[i])] = string(list.items[i], "entry_point", p);
     if (i == 0 && named) {
-      const std::string glsl = string(list[i], "glsl", p), suffix = info.glslSource;
+      const std::string glsl = string(list.items[i], "glsl", p), suffix = info.glslSource;
       if (glsl.size() <= suffix.size() ||
           glsl.compare(glsl.size() - suffix.size(), suffix.size(), suffix) != 0)
         fail(at(p, "glsl"), "expected NAME" + suffix);
       fileBase = glsl.substr(0, glsl.size() - suffix.size());
     }
     if (expected[i] == Stage::Compute) {
-      const Json& size = array(list[i], "local_size", p);
-      if (size.size() != 3) fail(at(p, "local_size"), "expected an array of 3 positive integers");
+      const Json& size = array(list.items[i], "local_size", p);
+      if (size.items.size() != 3) fail(at(p, "local_size"), "expected an array of 3 positive integers");
       for (size_t k = 0; k < 3; ++k) {
-        const Json& n = size[k];
-        if (!n.is_number_unsigned() || n.get<uint64_t>() < 1 || n.get<uint64_t>() > UINT32_MAX)
-          fail(at(at(p, "local_size"), k), "expected a positive integer");
-        layout.localSize[k] = n.get<uint32_t>();
+        const Json& n = size.items[k];
+        if (!isUint32(n, 1)) fail(at(at(p, "local_size"), k), "expected a positive integer");
+        layout.localSize[k] = uint32_t(n.number);
       }
     }
     // Each file name is optional; given, it is NAME and the stage's suffix.
@@ -233,37 +245,37 @@ void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
                                                          {"spirv_glsl", info.glslSpirv},
                                                          {"spirv_hlsl", info.hlslSpirv}};
     for (const auto& [key, suffix] : files)
-      if (named && list[i].contains(key)) expectString(list[i], key, p, fileBase + suffix);
+      if (named && has(list.items[i], key)) expectString(list.items[i], key, p, fileBase + suffix);
   }
 }
 
 // A material's vertex inputs are fields of the mesh's vertex, each at most once, at locations of
 // their own, in any order (fenyx writes meshVertexInputs()); a post-process has none.
 void readVertexInputs(const Json& doc, Layout& layout) {
-  if (!doc.contains("vertex_inputs")) return;  // none
+  if (!has(doc, "vertex_inputs")) return;  // none
   const Json& list = array(doc, "vertex_inputs", "");
-  if (layout.postProcess && !list.empty()) fail("/vertex_inputs", "expected none");
+  if (layout.postProcess && !list.items.empty()) fail("/vertex_inputs", "expected none");
   const std::vector<VertexInput> mesh = meshVertexInputs();
   std::set<std::string> names;
   std::set<uint32_t> locations;
-  for (size_t i = 0; i < list.size(); ++i) {
+  for (size_t i = 0; i < list.items.size(); ++i) {
     const std::string p = at("/vertex_inputs", i);
-    requireObject(list[i], p);
+    requireObject(list.items[i], p);
     VertexInput v;
-    v.name = string(list[i], "name", p);
+    v.name = string(list.items[i], "name", p);
     const VertexInput* field = nullptr;
     for (const VertexInput& m : mesh)
       if (m.name == v.name) field = &m;
     if (!field)
       fail(at(p, "name"),
            "unknown vertex input '" + v.name + "' (the mesh provides position, normal and uv)");
-    v.location = integer(list[i], "location", p);
-    const std::string type = string(list[i], "type", p);
+    v.location = integer(list.items[i], "location", p);
+    const std::string type = string(list.items[i], "type", p);
     if (type != typeName(field->type))
       fail(at(p, "type"),
            "vertex input '" + v.name + "' must be " + std::string(typeName(field->type)) + ", got " + type);
     v.type = field->type;
-    v.semantic = optionalString(list[i], "semantic", p, "");
+    v.semantic = optionalString(list.items[i], "semantic", p, "");
     if (!names.insert(v.name).second) fail(p, "vertex input '" + v.name + "' appears twice");
     if (!locations.insert(v.location).second)
       fail(at(p, "location"), "location " + std::to_string(v.location) + " is used twice");
@@ -273,18 +285,18 @@ void readVertexInputs(const Json& doc, Layout& layout) {
 
 // Optional: what the engine-facing description of the fragment stage's inputs says.
 void readVaryings(const Json& doc, Layout& layout) {
-  if (!doc.contains("varyings")) return;
+  if (!has(doc, "varyings")) return;
   const Json& list = array(doc, "varyings", "");
-  for (size_t i = 0; i < list.size(); ++i) {
+  for (size_t i = 0; i < list.items.size(); ++i) {
     const std::string p = at("/varyings", i);
-    requireObject(list[i], p);
-    const uint32_t location = integer(list[i], "location", p);
+    requireObject(list.items[i], p);
+    const uint32_t location = integer(list.items[i], "location", p);
     if (location >= uint32_t(kVaryingCount))
       fail(at(p, "location"), "no varying has location " + std::to_string(location));
     if (layout.varyings[location])
       fail(at(p, "location"), "location " + std::to_string(location) + " is used twice");
-    expectString(list[i], "name", p, varyingName(int(location)));
-    expectString(list[i], "type", p, varyingType(int(location)));
+    expectString(list.items[i], "name", p, varyingName(int(location)));
+    expectString(list.items[i], "type", p, varyingType(int(location)));
     layout.varyings[location] = true;
   }
   if (layout.geometry) array(doc, "geometry_inputs", "");  // what surfaceWrites gives back
@@ -304,7 +316,7 @@ void readMember(const Json& m, const std::string& p, const UniformBlock& block, 
   out.offset = integer(m, "offset", p);
   if (out.offset % 4 != 0) fail(at(p, "offset"), "offset is not a multiple of 4");
   const uint32_t elementBytes = 4 * uint32_t(memberComponents(out.type));
-  if (m.contains("array_size")) {
+  if (has(m, "array_size")) {
     out.arraySize = integer(m, "array_size", p);
     out.arrayStride = integer(m, "array_stride", p);
     if (out.arraySize == 0) fail(at(p, "array_size"), "array_size must be at least 1");
@@ -320,7 +332,7 @@ void readMember(const Json& m, const std::string& p, const UniformBlock& block, 
     out.rowMajor = matrix == "row_major";
   }
   const uint64_t footprint = uint64_t(out.arraySize ? out.arraySize - 1 : 0) * out.arrayStride + elementBytes;
-  out.size = m.contains("size") ? integer(m, "size", p) : uint32_t(std::min<uint64_t>(footprint, UINT32_MAX));
+  out.size = has(m, "size") ? integer(m, "size", p) : uint32_t(std::min<uint64_t>(footprint, UINT32_MAX));
   if (out.size < footprint)
     fail(at(p, "size"), "size " + std::to_string(out.size) + " is smaller than the " +
                             std::to_string(footprint) + " bytes its type takes");
@@ -332,31 +344,31 @@ void readMember(const Json& m, const std::string& p, const UniformBlock& block, 
 void readBlocks(const Json& doc, Layout& layout) {
   const Json& list = array(doc, "uniform_blocks", "");
   std::set<std::string> names;
-  for (size_t i = 0; i < list.size(); ++i) {
+  for (size_t i = 0; i < list.items.size(); ++i) {
     const std::string p = at("/uniform_blocks", i);
-    requireObject(list[i], p);
+    requireObject(list.items[i], p);
     UniformBlock b;
-    b.name = string(list[i], "name", p);
+    b.name = string(list.items[i], "name", p);
     if (!names.insert(b.name).second) fail(at(p, "name"), "uniform block '" + b.name + "' appears twice");
-    b.set = optionalInteger(list[i], "set", p, 0);
-    b.binding = integer(list[i], "binding", p);
-    b.hlslRegister = hlslRegister(list[i], p, 'b');
-    b.size = integer(list[i], "size", p);
+    b.set = optionalInteger(list.items[i], "set", p, 0);
+    b.binding = integer(list.items[i], "binding", p);
+    b.hlslRegister = hlslRegister(list.items[i], p, 'b');
+    b.size = integer(list.items[i], "size", p);
     if (b.size == 0) fail(at(p, "size"), "a uniform block cannot be empty");
     // A post-process's blocks are its compute stage's; a material's are its graphics stages'.
     const StageFlags s = layout.postProcess
-                             ? stages(list[i], p, {Stage::Compute})
-                             : stages(list[i], p,
+                             ? stages(list.items[i], p, {Stage::Compute})
+                             : stages(list.items[i], p,
                                       {Stage::Vertex, Stage::TessControl, Stage::TessEvaluation,
                                        Stage::Geometry, Stage::Fragment});
     b.vertex = s.vertex, b.fragment = s.fragment, b.compute = s.compute, b.tessControl = s.tessControl,
     b.tessEvaluation = s.tessEvaluation, b.geometry = s.geometry;
-    const Json& members = array(list[i], "members", p);
+    const Json& members = array(list.items[i], "members", p);
     std::set<std::string> memberNames;
-    for (size_t j = 0; j < members.size(); ++j) {
+    for (size_t j = 0; j < members.items.size(); ++j) {
       const std::string mp = at(at(p, "members"), j);
       BlockMember m;
-      readMember(members[j], mp, b, m);
+      readMember(members.items[j], mp, b, m);
       if (!memberNames.insert(m.name).second) fail(at(mp, "name"), "member '" + m.name + "' appears twice");
       b.members.push_back(std::move(m));
     }
@@ -369,27 +381,27 @@ void readBlocks(const Json& doc, Layout& layout) {
 void readStorageImages(const Json& doc, Layout& layout) {
   const Json& list = array(doc, "storage_images", "");
   bool have[2] = {};
-  for (size_t i = 0; i < list.size(); ++i) {
+  for (size_t i = 0; i < list.items.size(); ++i) {
     const std::string p = at("/storage_images", i);
-    requireObject(list[i], p);
+    requireObject(list.items[i], p);
     StorageImage s;
-    s.name = string(list[i], "name", p);
+    s.name = string(list.items[i], "name", p);
     if (s.name != "source" && s.name != "target")
       fail(at(p, "name"),
            "unknown storage image '" + s.name + "' (a post-process reads 'source' and writes 'target')");
     s.write = s.name == "target";
     if (have[s.write]) fail(at(p, "name"), "storage image '" + s.name + "' appears twice");
     have[s.write] = true;
-    s.symbol = optionalString(list[i], "symbol", p, s.name);
-    s.set = optionalInteger(list[i], "set", p, 0);
-    s.binding = integer(list[i], "binding", p);
-    s.hlslRegister = hlslRegister(list[i], p, 'u');
-    expectString(list[i], "format", p, "rgba8");
-    const std::string access = string(list[i], "access", p), expected = s.write ? "write" : "read";
+    s.symbol = optionalString(list.items[i], "symbol", p, s.name);
+    s.set = optionalInteger(list.items[i], "set", p, 0);
+    s.binding = integer(list.items[i], "binding", p);
+    s.hlslRegister = hlslRegister(list.items[i], p, 'u');
+    expectString(list.items[i], "format", p, "rgba8");
+    const std::string access = string(list.items[i], "access", p), expected = s.write ? "write" : "read";
     if (access != expected)
       fail(at(p, "access"),
            "storage image '" + s.name + "' must be \"" + expected + "\", got \"" + access + "\"");
-    s.compute = stages(list[i], p, {Stage::Compute}).compute;
+    s.compute = stages(list.items[i], p, {Stage::Compute}).compute;
     layout.storageImages.push_back(std::move(s));
   }
   if (!have[0]) fail("/storage_images", "no 'source' storage image");
@@ -430,51 +442,53 @@ void checkBindings(const Layout& layout) {
 void readTextures(const Json& doc, Layout& layout) {
   const Json& list = array(doc, "textures", "");
   std::set<std::string> names;
-  for (size_t i = 0; i < list.size(); ++i) {
+  for (size_t i = 0; i < list.items.size(); ++i) {
     const std::string p = at("/textures", i);
-    requireObject(list[i], p);
+    requireObject(list.items[i], p);
     TextureBinding t;
-    t.name = string(list[i], "name", p);
+    t.name = string(list.items[i], "name", p);
     if (!names.insert(t.name).second) fail(at(p, "name"), "texture '" + t.name + "' appears twice");
-    t.symbol = optionalString(list[i], "symbol", p, t.name);
-    t.set = optionalInteger(list[i], "set", p, 0);
-    t.textureBinding = integer(list[i], "binding", p);
-    t.hlslRegister = hlslRegister(list[i], p, 't');
-    const StageFlags s = stages(list[i], p, {Stage::TessEvaluation, Stage::Fragment});
+    t.symbol = optionalString(list.items[i], "symbol", p, t.name);
+    t.set = optionalInteger(list.items[i], "set", p, 0);
+    t.textureBinding = integer(list.items[i], "binding", p);
+    t.hlslRegister = hlslRegister(list.items[i], p, 't');
+    const StageFlags s = stages(list.items[i], p, {Stage::TessEvaluation, Stage::Fragment});
     t.fragment = s.fragment, t.tessEvaluation = s.tessEvaluation;
-    if (list[i].contains("default")) t.defaultPath = string(list[i], "default", p);
+    if (has(list.items[i], "default")) t.defaultPath = string(list.items[i], "default", p);
     layout.textures.push_back(std::move(t));
   }
   const Json& samplers = array(doc, "samplers", "");
-  if (samplers.size() != layout.textures.size()) fail("/samplers", "expected one sampler for each texture");
-  for (size_t i = 0; i < samplers.size(); ++i) {
+  if (samplers.items.size() != layout.textures.size())
+    fail("/samplers", "expected one sampler for each texture");
+  for (size_t i = 0; i < samplers.items.size(); ++i) {
     const std::string p = at("/samplers", i);
-    requireObject(samplers[i], p);
+    requireObject(samplers.items[i], p);
     TextureBinding& t = layout.textures[i];
-    expectString(samplers[i], "texture", p, t.name);
-    expectString(samplers[i], "name", p, t.name + "_sampler");
-    t.samplerSymbol = optionalString(samplers[i], "symbol", p, t.name + "_sampler");
-    if (optionalInteger(samplers[i], "set", p, 0) != t.set) fail(at(p, "set"), "expected its texture's set");
-    t.samplerBinding = integer(samplers[i], "binding", p);
-    if (samplers[i].contains("hlsl_register") && hlslRegister(samplers[i], p, 's') != t.hlslRegister)
+    expectString(samplers.items[i], "texture", p, t.name);
+    expectString(samplers.items[i], "name", p, t.name + "_sampler");
+    t.samplerSymbol = optionalString(samplers.items[i], "symbol", p, t.name + "_sampler");
+    if (optionalInteger(samplers.items[i], "set", p, 0) != t.set)
+      fail(at(p, "set"), "expected its texture's set");
+    t.samplerBinding = integer(samplers.items[i], "binding", p);
+    if (has(samplers.items[i], "hlsl_register") && hlslRegister(samplers.items[i], p, 's') != t.hlslRegister)
       fail(at(p, "hlsl_register"), "expected s" + std::to_string(t.hlslRegister) + ", its texture's number");
     // Every sampler is linear + repeat (formats-v1 section 2); say so rather than ignore another.
-    if (optionalString(samplers[i], "filter", p, "linear") != "linear")
-      fail(at(p, "filter"), "unsupported filter '" + string(samplers[i], "filter", p) + "' (linear)");
-    if (optionalString(samplers[i], "address_mode", p, "repeat") != "repeat")
+    if (optionalString(samplers.items[i], "filter", p, "linear") != "linear")
+      fail(at(p, "filter"), "unsupported filter '" + string(samplers.items[i], "filter", p) + "' (linear)");
+    if (optionalString(samplers.items[i], "address_mode", p, "repeat") != "repeat")
       fail(at(p, "address_mode"),
-           "unsupported address mode '" + string(samplers[i], "address_mode", p) + "' (repeat)");
+           "unsupported address mode '" + string(samplers.items[i], "address_mode", p) + "' (repeat)");
   }
 }
 
 Layout readDocument(const Json& doc, std::string& fileBase) {
-  if (!doc.is_object()) fail("", "expected a JSON object");
-  auto version = doc.find("fenyx_layout");
-  if (version == doc.end() || !version->is_number_unsigned() || *version != 1)
+  if (!doc.isObject()) fail("", "expected a JSON object");
+  const Json* version = doc.find("fenyx_layout");
+  if (!version || !isUint32(*version) || version->number != 1)
     fail("/fenyx_layout", "expected the integer 1");
   Layout layout;
   // The readers this one replaced took a layout without "kind" as a material's; so does this one.
-  const std::string kind = doc.contains("kind") ? string(doc, "kind", "") : "material";
+  const std::string kind = has(doc, "kind") ? string(doc, "kind", "") : "material";
   if (kind != "material" && kind != "post_process")
     fail("/kind", "expected \"material\" or \"post_process\"");
   layout.material = string(doc, "material", "");
@@ -483,7 +497,7 @@ Layout readDocument(const Json& doc, std::string& fileBase) {
     fail("/stages", layout.postProcess ? "a compute stage in a material's layout"
                                        : "a post-process has exactly one stage, compute");
   if (!layout.postProcess) readLights(doc, layout);
-  if (doc.contains("sprites")) {
+  if (has(doc, "sprites")) {
     const Json& sprites = object(doc, "sprites", "");
     expectString(sprites, "primitive", "/sprites", "points");
     layout.sprites = true;
@@ -504,13 +518,16 @@ Layout readDocument(const Json& doc, std::string& fileBase) {
 
 LayoutReadResult readLayoutJson(std::string_view text) {
   LayoutReadResult result;
-  const Json doc = Json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
-  if (doc.is_discarded()) {
-    result.error = "layout /: not valid JSON";
+  // The one JSON parser: a duplicate key, a NUL byte or nesting past its bound is an error here as
+  // in every other document, not a value silently dropped.
+  const JsonParseResult parsed = parseJson(text);
+  if (!parsed.value) {
+    result.error =
+        "layout " + (parsed.pointer.empty() ? std::string("/") : parsed.pointer) + ": " + parsed.error;
     return result;
   }
   try {
-    result.layout = readDocument(doc, result.fileBase);
+    result.layout = readDocument(*parsed.value, result.fileBase);
   } catch (const ReadFailure& f) {
     result.error = f.message;
     result.fileBase.clear();

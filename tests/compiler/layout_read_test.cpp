@@ -147,10 +147,15 @@ TEST(LayoutRead, AMalformedDocumentIsOneErrorAtItsPointer) {
   }
 }
 
+// Read with the one JSON parser (base/json.h): what it refuses in a graph it refuses here.
 TEST(LayoutRead, NotJsonIsOneError) {
   const LayoutReadResult read = readLayoutJson("{");
   EXPECT_FALSE(read.layout);
-  EXPECT_EQ(read.error, "layout /: not valid JSON");
+  EXPECT_EQ(read.error.rfind("layout /: invalid JSON at line 1, column 2", 0), 0u) << read.error;
+  const LayoutReadResult twice = readLayoutJson(R"({"fenyx_layout": 1, "fenyx_layout": 1})");
+  EXPECT_FALSE(twice.layout);
+  EXPECT_EQ(twice.error.rfind("layout /fenyx_layout: ", 0), 0u) << twice.error;
+  EXPECT_NE(twice.error.find("duplicate"), std::string::npos) << twice.error;
 }
 
 }  // namespace
