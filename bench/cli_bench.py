@@ -80,6 +80,9 @@ def main():
     j = lambda *p: os.path.join(work, *p)
     subprocess.run([gen, work, '--batch', str(args.batch), '--scale', '10000', '--scale', '20000'], check=True)
     batch = sorted(j('batch', f) for f in os.listdir(j('batch')))
+    # The generated graphs name the repository's textures, outside their own folder: allowed
+    # explicitly, as the path policy asks of any document (docs/reliability.md).
+    batch += ['--allow-path', os.path.join(ROOT, 'graphs', 'textures')]
     seed = os.path.join(ROOT, 'graphs', 'seed_phong.json')
     for d in ('one', 'gv', 'b1', 'b2', 'bc', 'bw', 's'):
         os.makedirs(j(d), exist_ok=True)

@@ -17,6 +17,7 @@
 #include <cstring>
 #include <mutex>
 #include <regex>
+#include <shared_mutex>
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
@@ -48,13 +49,16 @@ int firstErrorLine(const std::string& log) {
 //
 // So fenyx never lets glslang build anything while another thread may be inside it, and never
 // calls it again once a build has failed:
-//  - prepareGlslang() initializes glslang and builds the two tables fenyx uses (GLSL `#version
-//    450` and HLSL 500, with the fixed environment of runGlslang) by parsing a minimal shader of
-//    each language, once per process, on the thread that asks first; the other threads wait on
-//    fenyx's own mutex and condition variable (released on every path) until it is done;
-//  - every parse goes through prepareGlslang() first, so from then on gMutex is only taken on
-//    SetupBuiltinSymbolTable's "already built" path, which allocates nothing while it holds the
-//    lock: a bad_alloc in a later compile cannot leave the lock held;
+//  - prepareGlslang(language) initializes glslang and builds the table of one language fenyx uses
+//    (GLSL `#version 450` or HLSL 500, with the fixed environment of runGlslang) by parsing a
+//    minimal shader of it, once per process and language, when it is first needed (a process whose
+//    HLSL stages go to a helper process never builds the HLSL table): it holds gGlslangUse
+//    exclusively meanwhile, so it waits for every parse in progress to end and no parse starts
+//    until it is done (a std::shared_mutex, released on every path);
+//  - every parse goes through prepareGlslang(language) first and runs holding gGlslangUse shared,
+//    so from then on gMutex is only taken on SetupBuiltinSymbolTable's "already built" path, which
+//    allocates nothing while it holds the lock: a bad_alloc in a later compile cannot leave the
+//    lock held;
 //  - a GLSL source with another #version line (which would make glslang build a table under the
 //    lock during that compile) is refused before glslang sees it; fenyx prints only 450;
 //  - if the preparation throws (out of memory, or anything else), glslang is poisoned for the
@@ -66,11 +70,15 @@ int firstErrorLine(const std::string& log) {
 
 namespace {
 
-enum class GlslangState { Unprepared, Preparing, Ready, Poisoned };
+// Held shared by every parse, exclusively while a table is built.
+std::shared_mutex gGlslangUse;
+std::atomic<bool> gTableReady[2] = {false, false};  // by language: GLSL, HLSL
+std::atomic<bool> gGlslangPoisoned{false};
+bool gGlslangInitialized = false;  // under gGlslangUse, exclusively
 
-std::mutex gGlslangMutex;
-std::condition_variable gGlslangChanged;
-std::atomic<GlslangState> gGlslangState{GlslangState::Unprepared};
+int languageIndex(Language language) {
+  return language == Language::Hlsl ? 1 : 0;
+}
 
 constexpr const char* kGlslVersionLine = "#version 450\n";
 constexpr const char* kPrepareGlsl =
@@ -79,11 +87,14 @@ constexpr const char* kPrepareHlsl = "float4 main() : SV_Target0 { return float4
 
 SpirvResult runGlslang(const std::string& source, Stage stage, Language language);
 
-// Returns whether both tables were built. Any exception is caught: the thread that prepares must
-// always come back and tell the others.
-bool buildGlslangTables() noexcept {
+// Returns whether the language's table was built. Any exception is caught: the thread that
+// prepares must always come back and tell the others. Called holding gGlslangUse exclusively.
+bool buildGlslangTable(Language language) noexcept {
   try {
-    glslang::InitializeProcess();
+    if (!gGlslangInitialized) {
+      glslang::InitializeProcess();
+      gGlslangInitialized = true;
+    }
     // FENYX_FAULT=glslang-prepare (for tests, like the Vulkan fault layer's FENYX_FAULT): the
     // tables fail to build as if memory had run out inside glslang.
     if (const char* fault = std::getenv("FENYX_FAULT"); fault && std::strcmp(fault, "glslang-prepare") == 0)
@@ -91,11 +102,11 @@ bool buildGlslangTables() noexcept {
     static std::once_flag atExit;
     std::call_once(atExit, [] {
       std::atexit([] {
-        if (gGlslangState.load() == GlslangState::Ready) glslang::FinalizeProcess();
+        if (!gGlslangPoisoned.load()) glslang::FinalizeProcess();
       });
     });
-    return runGlslang(kPrepareGlsl, Stage::Fragment, Language::Glsl).ok &&
-           runGlslang(kPrepareHlsl, Stage::Fragment, Language::Hlsl).ok;
+    return language == Language::Hlsl ? runGlslang(kPrepareHlsl, Stage::Fragment, Language::Hlsl).ok
+                                      : runGlslang(kPrepareGlsl, Stage::Fragment, Language::Glsl).ok;
   } catch (...) {
     return false;
   }
@@ -103,25 +114,24 @@ bool buildGlslangTables() noexcept {
 
 }  // namespace
 
-bool prepareGlslang() {
-  GlslangState state = gGlslangState.load(std::memory_order_acquire);
-  if (state == GlslangState::Ready) return true;
-  if (state == GlslangState::Poisoned) return false;
-  std::unique_lock<std::mutex> lock(gGlslangMutex);
-  gGlslangChanged.wait(lock, [] { return gGlslangState.load() != GlslangState::Preparing; });
-  state = gGlslangState.load();
-  if (state != GlslangState::Unprepared) return state == GlslangState::Ready;
-  gGlslangState = GlslangState::Preparing;
-  lock.unlock();
-  const bool built = buildGlslangTables();
-  lock.lock();
-  gGlslangState.store(built ? GlslangState::Ready : GlslangState::Poisoned, std::memory_order_release);
-  gGlslangChanged.notify_all();
+bool prepareGlslang(Language language) {
+  std::atomic<bool>& ready = gTableReady[languageIndex(language)];
+  if (gGlslangPoisoned.load(std::memory_order_acquire)) return false;
+  if (ready.load(std::memory_order_acquire)) return true;
+  const std::unique_lock<std::shared_mutex> lock(gGlslangUse);  // no parse runs meanwhile
+  if (gGlslangPoisoned.load()) return false;
+  if (ready.load()) return true;
+  const bool built = buildGlslangTable(language);
+  (built ? ready : gGlslangPoisoned).store(true, std::memory_order_release);
   return built;
 }
 
+bool prepareGlslang() {
+  return prepareGlslang(Language::Glsl) && prepareGlslang(Language::Hlsl);
+}
+
 bool glslangPoisoned() {
-  return gGlslangState.load() == GlslangState::Poisoned;
+  return gGlslangPoisoned.load();
 }
 
 void initializeGlslang() {
@@ -147,12 +157,14 @@ bool validateSpirv(const std::vector<uint32_t>& words, std::string& log) {
 }
 
 SpirvResult glslangToSpirv(const std::string& source, Stage stage, Language language) {
-  if (!prepareGlslang()) throw std::bad_alloc();  // poisoned: glslang must not be called again
+  if (!prepareGlslang(language)) throw std::bad_alloc();  // poisoned: glslang must not be called again
   if (language == Language::Glsl && source.compare(0, std::strlen(kGlslVersionLine), kGlslVersionLine) != 0) {
     SpirvResult refused;
     refused.log = "fenyx compiles GLSL '#version 450' only (the version glslang's tables were built for)";
     return refused;
   }
+  const std::shared_lock<std::shared_mutex> use(gGlslangUse);
+  if (gGlslangPoisoned.load()) throw std::bad_alloc();  // poisoned while this waited
   return runGlslang(source, stage, language);
 }
 
@@ -560,7 +572,10 @@ void StagePool::warmUp() noexcept {
   } catch (const std::bad_alloc&) {  // nothing was counted or sent
   }
   try {
-    warmer_ = std::thread([] { prepareGlslang(); });
+    // The HLSL table only where this process compiles HLSL itself (no helper).
+    warmer_ = std::thread([remote] {
+      if (prepareGlslang(Language::Glsl) && !remote) prepareGlslang(Language::Hlsl);
+    });
   } catch (const std::exception&) {  // no thread to spare
   }
 }

@@ -31,11 +31,13 @@ struct SpirvResult {
   bool outOfMemory = false;
 };
 
-// Initializes glslang and builds its built-in symbol tables for both languages, once per process,
-// while no other thread is inside glslang (spirv.cpp says why: glslang builds them under a lock it
-// never releases when an allocation fails). Thread-safe; every glslangToSpirv calls it first. False
-// when that preparation failed (out of memory): glslang is then never called again in this process
-// ("poisoned"), and every glslangToSpirv throws std::bad_alloc.
+// Initializes glslang and builds its built-in symbol table for the language, once per process and
+// language, while no other thread is inside glslang (spirv.cpp says why: glslang builds them under
+// a lock it never releases when an allocation fails). Thread-safe; every glslangToSpirv calls it
+// first for its language. False when a preparation failed (out of memory): glslang is then never
+// called again in this process ("poisoned"), and every glslangToSpirv throws std::bad_alloc.
+bool prepareGlslang(Language language);
+// Both languages' tables.
 bool prepareGlslang();
 bool glslangPoisoned();
 // prepareGlslang(), for callers that only want it done.
