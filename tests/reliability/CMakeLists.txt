@@ -38,8 +38,9 @@ target_link_libraries(reliability_tests PRIVATE fenyx_runtime fenyx_compiler fen
 target_compile_definitions(reliability_tests PRIVATE
   FENYX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FENYX_BINARY="$<TARGET_FILE:fenyx>"
+  FENYX_EMBED_BINARY="$<TARGET_FILE:fenyx-embed>"
   FENYX_FAULT_LAYER_DIR="${CMAKE_CURRENT_BINARY_DIR}/fault_layer")
-add_dependencies(reliability_tests fenyx fenyx_fault_layer)
+add_dependencies(reliability_tests fenyx fenyx-embed fenyx_fault_layer)
 # Under ASan, leak detection stays on with lsan.supp (one glibc setlocale leak, nothing of fenyx's).
 set(reliability_test_env "")
 if(FENYX_SANITIZE)

@@ -180,5 +180,20 @@ TEST(HostileFiles, SymlinkLoopIsNamedAsSuch) {
                 "/mesh: error: cannot load mesh 'n1.obj': too many levels of symbolic links");
 }
 
+// fenyx-embed reads its layout and SPIR-V through the same reader: a special file is refused at
+// once, never read without end or waited on.
+TEST(HostileFiles, EmbedRefusesWhatIsNotARegularFile) {
+  TempDir dir;
+  makeFifo(dir / "fifo.layout.json");
+  for (const std::string& layout : {(dir / "fifo.layout.json").string(), std::string("/dev/zero")}) {
+    const ChildResult r = run({"/usr/bin/timeout", "60", kFenyxEmbed, "--layout", layout, "--header",
+                               (dir / "m.h").string(), "--source", (dir / "m.cpp").string()});
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "m.h"));
+    EXPECT_FALSE(fs::exists(dir / "m.cpp"));
+  }
+}
+
 }  // namespace
 }  // namespace fenyx::reliability

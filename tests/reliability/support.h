@@ -19,6 +19,7 @@ namespace fs = std::filesystem;
 
 inline const fs::path kSourceDir = FENYX_SOURCE_DIR;
 inline const std::string kFenyx = FENYX_BINARY;
+inline const std::string kFenyxEmbed = FENYX_EMBED_BINARY;
 
 // Files, temporary folders and child processes: tests/common.
 using testcommon::lines;

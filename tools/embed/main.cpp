@@ -27,6 +27,8 @@
 #include <vector>
 
 #include "base/atomic_file.h"
+#include "base/diagnostics.h"
+#include "base/input_file.h"
 #include "base/names.h"
 #include "layout/read_json.h"
 
@@ -46,13 +48,16 @@ struct Failure {
   throw Failure{message};
 }
 
+// Through fenyx's one reader of input files (base/input_file.h): a FIFO, a device or a file past
+// the bound is refused at once, never read without end. The bound is far past any layout, graph or
+// SPIR-V module fenyx writes.
+constexpr uint64_t kMaxInputBytes = uint64_t(256) << 20;
+
 std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail("cannot read '" + path.string() + "'");
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) fail("cannot read '" + path.string() + "'");
-  return s.str();
+  std::string out;
+  if (const fenyx::InputFileResult r = fenyx::readInputFile(path.string(), kMaxInputBytes, out); !r)
+    fail("cannot read '" + path.string() + "': " + r.message);
+  return out;
 }
 
 // Writes only when the contents differ, so that an unchanged result keeps its timestamp and
@@ -530,7 +535,8 @@ int main(int argc, char** argv) {
     }
   } catch (const Failure& f) {
     std::fprintf(stderr, "fenyx-embed: %s: error: %s\n",
-                 a.layout.empty() ? a.graph.c_str() : a.layout.c_str(), f.message.c_str());
+                 fenyx::escapeDiagnosticText(a.layout.empty() ? a.graph : a.layout).c_str(),
+                 fenyx::escapeDiagnosticText(f.message).c_str());
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fenyx-embed: error: %s\n", e.what());
