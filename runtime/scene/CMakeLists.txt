@@ -12,6 +12,7 @@ add_library(fenyx_scene STATIC
   json_read.cpp
   meshes.cpp
   obj.cpp
+  tangents.cpp
   obj_text_check.cpp
   scene.cpp
   scene_camera.cpp

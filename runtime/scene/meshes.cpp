@@ -7,8 +7,13 @@
 namespace fenyx {
 namespace {
 
-Vertex makeVertex(double px, double py, double pz, double nx, double ny, double nz, double u, double v) {
-  return Vertex{{float(px), float(py), float(pz)}, {float(nx), float(ny), float(nz)}, {float(u), float(v)}};
+// The built-in meshes' tangents are exact: the unit direction of increasing u, handedness +1 (the
+// texture's up, decreasing v, is cross(normal, tangent) on all three). uv1 repeats uv.
+Vertex makeVertex(double px, double py, double pz, double nx, double ny, double nz, double u, double v,
+                  double tx, double ty, double tz) {
+  return Vertex{
+      {float(px), float(py), float(pz)},       {float(nx), float(ny), float(nz)}, {float(u), float(v)},
+      {float(tx), float(ty), float(tz), 1.0f}, {1.0f, 1.0f, 1.0f, 1.0f},          {float(u), float(v)}};
 }
 
 }  // namespace
@@ -16,7 +21,7 @@ Vertex makeVertex(double px, double py, double pz, double nx, double ny, double 
 Mesh makePlane() {
   Mesh mesh;
   for (auto [x, y] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}})
-    mesh.vertices.push_back(makeVertex(x, y, 0, 0, 0, 1, (x + 1) / 2, (1 - y) / 2));
+    mesh.vertices.push_back(makeVertex(x, y, 0, 0, 0, 1, (x + 1) / 2, (1 - y) / 2, 1, 0, 0));
   mesh.indices = {0, 1, 2, 0, 2, 3};
   return mesh;
 }
@@ -36,7 +41,8 @@ Mesh makeSphere(uint32_t segments, uint32_t rings) {
       // The seam column reuses column 0's angle so both copies have the same position bit for bit.
       const double phi = (j == segments ? 0.0 : u) * 2.0 * std::numbers::pi;
       const double x = -std::cos(phi) * sinTheta, y = cosTheta, z = std::sin(phi) * sinTheta;
-      mesh.vertices.push_back(makeVertex(x, y, z, x, y, z, u, v));
+      // d(position)/d(phi) is (sin(phi), 0, cos(phi)) sin(theta): the same direction at the poles.
+      mesh.vertices.push_back(makeVertex(x, y, z, x, y, z, u, v, std::sin(phi), 0, std::cos(phi)));
     }
   }
   // Seen from outside, row i+1 lies below row i and column j+1 right of column j.
@@ -69,7 +75,8 @@ Mesh makeCube() {
     for (auto [s, t] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}}) {
       double p[3];
       for (int k = 0; k < 3; ++k) p[k] = f.n[k] + s * r[k] + t * f.up[k];
-      mesh.vertices.push_back(makeVertex(p[0], p[1], p[2], f.n[0], f.n[1], f.n[2], (s + 1) / 2, (1 - t) / 2));
+      mesh.vertices.push_back(
+          makeVertex(p[0], p[1], p[2], f.n[0], f.n[1], f.n[2], (s + 1) / 2, (1 - t) / 2, r[0], r[1], r[2]));
     }
     mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
   }

@@ -9,6 +9,7 @@
 #include "scene/file_io.h"
 #include "scene/meshes.h"
 #include "scene/obj_text_check.h"
+#include "scene/tangents.h"
 
 namespace fenyx {
 
@@ -102,7 +103,8 @@ bool loadObj(const std::string& path, Mesh& mesh, std::string& error) {
   // quadratic (and worse) in a polygon's corners (a 100,000-corner polygon took 26 s). Its count of
   // a face's corners is a byte, hence checkObjText's limit of 255 corners.
   config.triangulate = false;
-  config.vertex_color = false;
+  // The widespread `v x y z r g b` extension; a vertex without colour reads white.
+  config.vertex_color = true;
   tinyobj::ObjReader reader;
   // From a string with no material text: mtllib lines are ignored rather than opening other files.
   if (!reader.ParseFromString(text, "", config)) {
@@ -115,7 +117,8 @@ bool loadObj(const std::string& path, Mesh& mesh, std::string& error) {
     return false;
   }
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
-  if (!allFinite(attrib.vertices) || !allFinite(attrib.normals) || !allFinite(attrib.texcoords)) {
+  if (!allFinite(attrib.vertices) || !allFinite(attrib.normals) || !allFinite(attrib.texcoords) ||
+      !allFinite(attrib.colors)) {
     error = "the file contains a non-finite or out-of-range number";
     return false;
   }
@@ -174,11 +177,14 @@ bool loadObj(const std::string& path, Mesh& mesh, std::string& error) {
           v.uv[0] = float(attrib.texcoords[2 * size_t(c.texcoord_index)]);
           v.uv[1] = float(1.0 - attrib.texcoords[2 * size_t(c.texcoord_index) + 1]);
         }
+        if (attrib.colors.size() == attrib.vertices.size())
+          for (int a = 0; a < 3; ++a) v.color[a] = float(attrib.colors[3 * size_t(c.vertex_index) + a]);
         result.indices.push_back(uint32_t(result.vertices.size()));
         result.vertices.push_back(v);
       }
     }
   }
+  generateTangents(result);
   mesh = std::move(result);
   return true;
 }

@@ -8,7 +8,7 @@
 
 namespace fenyx::vk {
 
-static_assert(sizeof(Vertex) == 32, "the vertex stream is fenyx::Vertex, 32 bytes interleaved");
+static_assert(sizeof(Vertex) == 72, "the vertex stream is fenyx::Vertex, 72 bytes interleaved");
 
 namespace {
 

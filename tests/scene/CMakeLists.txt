@@ -6,6 +6,7 @@ add_executable(scene_tests
   png_test.cpp
   scene_errors_test.cpp
   scene_test.cpp
+  tangents_test.cpp
 )
 # stb directly as well: the PNG tests write grey images that writePng never produces.
 target_include_directories(scene_tests PRIVATE ${FENYX_STB_INCLUDE_DIR})
