@@ -22,32 +22,54 @@ bool Layout::vertexWrites(int varying) const {
     if (varying == kWorldPositionVarying) return true;
     if (varying == kWorldNormalVarying) return tessellation.displaced || surfaceWrites(varying);
     if (varying == kUvVarying) return tessellation.displacementReadsUv || surfaceWrites(varying);
-    return false;
+    return surfaceWrites(varying);  // the other attributes: interpolated over the patch as they are
   }
   return surfaceWrites(varying);
 }
 
 bool Layout::surfaceWrites(int varying) const {
-  if (varying > kUvVarying) return false;
+  if (!isVertexVarying(varying)) return false;
   if (sprites) return varying == kWorldPositionVarying;  // the point; the geometry stage makes the rest
   const bool forFaceNormal = varying == kWorldPositionVarying || varying == kWorldNormalVarying;
   return varyings[varying] || (forFaceNormal && varyings[kFaceNormalVarying]);
 }
 
-std::vector<VertexInput> meshVertexInputs() {
-  return {{"position", 0, Type::Float3, "POSITION"},
-          {"normal", 1, Type::Float3, "NORMAL"},
-          {"uv", 2, Type::Float2, "TEXCOORD0"}};
+const std::vector<VertexInput>& meshAttributes() {
+  static const std::vector<VertexInput> kAttributes = {
+      {"position", 0, Type::Float3, "POSITION"}, {"normal", 1, Type::Float3, "NORMAL"},
+      {"uv", 2, Type::Float2, "TEXCOORD0"},      {"tangent", 3, Type::Float4, "TANGENT"},
+      {"color", 4, Type::Float4, "COLOR0"},      {"uv1", 5, Type::Float2, "TEXCOORD1"}};
+  return kAttributes;
+}
+
+int varyingOfAttribute(const std::string& attribute) {
+  if (attribute == "normal") return kWorldNormalVarying;
+  if (attribute == "uv") return kUvVarying;
+  if (attribute == "tangent") return kWorldTangentVarying;
+  if (attribute == "color") return kColorVarying;
+  if (attribute == "uv1") return kUv1Varying;
+  return -1;
+}
+
+std::vector<VertexInput> meshVertexInputs(const Layout& layout) {
+  std::vector<VertexInput> inputs;
+  for (const VertexInput& a : meshAttributes()) {
+    const int varying = varyingOfAttribute(a.name);
+    if (a.location <= 2 || layout.vertexWrites(varying)) inputs.push_back(a);
+  }
+  return inputs;
 }
 
 const char* varyingName(int varying) {
-  static const char* const kNames[kVaryingCount] = {"worldPosition", "worldNormal", "uv", "faceNormal",
-                                                    "barycentric"};
+  static const char* const kNames[kVaryingCount] = {"worldPosition", "worldNormal",  "uv",    "faceNormal",
+                                                    "barycentric",   "worldTangent", "color", "uv1"};
   return kNames[varying];
 }
 
 const char* varyingType(int varying) {
-  return varying == kUvVarying ? "float2" : "float3";
+  static const char* const kTypes[kVaryingCount] = {"float3", "float3", "float2", "float3",
+                                                    "float3", "float4", "float4", "float2"};
+  return kTypes[varying];
 }
 
 }  // namespace fenyx

@@ -83,11 +83,18 @@ struct LightConfig {
 
 // Varying locations (the compiler's ir::Varying, checked equal in compiler/backend/decide_layout.h).
 inline constexpr int kWorldPositionVarying = 0, kWorldNormalVarying = 1, kUvVarying = 2,
-                     kFaceNormalVarying = 3, kBarycentricVarying = 4, kVaryingCount = 5;
+                     kFaceNormalVarying = 3, kBarycentricVarying = 4, kWorldTangentVarying = 5,
+                     kColorVarying = 6, kUv1Varying = 7, kVaryingCount = 8;
 
-// One attribute the vertex stage reads: a field of the mesh's vertex (position, normal or uv) at a
-// location. fenyx's own layouts list meshVertexInputs() (below); one written by hand may list any of the
-// three, in any order, at any locations.
+// Whether the vertex stage writes a varying from a mesh attribute (and tessellation interpolates it and
+// a geometry stage passes it on), rather than a geometry stage computing it per triangle.
+constexpr bool isVertexVarying(int varying) {
+  return varying != kFaceNormalVarying && varying != kBarycentricVarying;
+}
+
+// One attribute the vertex stage reads: a field of the mesh's vertex (meshAttributes(): position,
+// normal, uv, tangent, color, uv1) at a location. fenyx's own layouts list meshVertexInputs() (below);
+// one written by hand may list any of them, in any order, at any locations.
 struct VertexInput {
   std::string name;
   uint32_t location = 0;
@@ -106,7 +113,7 @@ struct Layout {
   std::vector<UniformBlock> blocks;  // frame, lights, material (those that exist)
   // The varyings the fragment stage reads, by location: world position, world normal, uv (written
   // by the vertex stage), face normal and barycentric coordinates (by the geometry stage).
-  bool varyings[kVaryingCount] = {};
+  bool varyings[kVaryingCount] = {};  // by location
   // A geometry stage runs between vertex and fragment when the material reads a per-triangle value.
   bool geometry = false;
   // What the stage before the geometry or fragment stage (vertex, or tessellation evaluation)
@@ -139,9 +146,17 @@ inline constexpr const char* kFrameBlock = "FenyxFrame";
 inline constexpr const char* kLightsBlock = "FenyxLights";
 inline constexpr const char* kMaterialBlock = "FenyxMaterial";
 
-// A material's vertex inputs as fenyx writes them: what the mesh supplies, the same for every
-// material (a post-process has none): position (location 0, float3), normal (1, float3), uv (2, float2).
-std::vector<VertexInput> meshVertexInputs();
+// Every attribute a mesh supplies, at the location fenyx gives it: position (0, float3), normal (1,
+// float3), uv (2, float2), tangent (3, float4), color (4, float4), uv1 (5, float2).
+const std::vector<VertexInput>& meshAttributes();
+
+// A material's vertex inputs as fenyx writes them (a post-process has none): position, normal and uv
+// always, as every material had them before the others existed; tangent, color and uv1 where the
+// layout's varyings say the material reads them.
+std::vector<VertexInput> meshVertexInputs(const Layout& layout);
+
+// The varying a vertex attribute feeds; -1 for position.
+int varyingOfAttribute(const std::string& attribute);
 
 // The name and type of a varying location in layout.json.
 const char* varyingName(int varying);

@@ -250,12 +250,12 @@ void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
 }
 
 // A material's vertex inputs are fields of the mesh's vertex, each at most once, at locations of
-// their own, in any order (fenyx writes meshVertexInputs()); a post-process has none.
+// their own, in any order (fenyx writes meshVertexInputs(layout)); a post-process has none.
 void readVertexInputs(const Json& doc, Layout& layout) {
   if (!has(doc, "vertex_inputs")) return;  // none
   const Json& list = array(doc, "vertex_inputs", "");
   if (layout.postProcess && !list.items.empty()) fail("/vertex_inputs", "expected none");
-  const std::vector<VertexInput> mesh = meshVertexInputs();
+  const std::vector<VertexInput>& mesh = meshAttributes();
   std::set<std::string> names;
   std::set<uint32_t> locations;
   for (size_t i = 0; i < list.items.size(); ++i) {
@@ -267,8 +267,8 @@ void readVertexInputs(const Json& doc, Layout& layout) {
     for (const VertexInput& m : mesh)
       if (m.name == v.name) field = &m;
     if (!field)
-      fail(at(p, "name"),
-           "unknown vertex input '" + v.name + "' (the mesh provides position, normal and uv)");
+      fail(at(p, "name"), "unknown vertex input '" + v.name +
+                              "' (the mesh provides position, normal, uv, tangent, color and uv1)");
     v.location = integer(list.items[i], "location", p);
     const std::string type = string(list.items[i], "type", p);
     if (type != typeName(field->type))

@@ -66,14 +66,14 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
   for (int i = 0; i < kVaryingCount; ++i)
     if (layout.varyings[i]) {
       ordered_json v = {{"name", varyingName(i)}, {"location", i}, {"type", varyingType(i)}};
-      v["stage"] = i >= kFaceNormalVarying ? "geometry" : "vertex";  // the stage that writes it
+      v["stage"] = isVertexVarying(i) ? "vertex" : "geometry";  // the stage that writes it
       if (i == kFaceNormalVarying) v["interpolation"] = "flat";
       varyings.push_back(v);
     }
   j["varyings"] = varyings;
   if (layout.geometry) {  // what the vertex stage writes for the geometry stage
     ordered_json inputs = ordered_json::array();
-    for (int i = 0; i <= kUvVarying; ++i)
+    for (int i = 0; i < kVaryingCount; ++i)
       if (layout.surfaceWrites(i))
         inputs.push_back({{"name", varyingName(i)}, {"location", i}, {"type", varyingType(i)}});
     j["geometry_inputs"] = inputs;

@@ -93,7 +93,7 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
         break;
     }
   }
-  if (!m.postProcess) layout.vertexInputs = meshVertexInputs();
+  if (!m.postProcess) layout.vertexInputs = meshVertexInputs(layout);
   if (m.postProcess) {
     // set 0, bindings 0 and 1: the rendered image and the image written; binding 2: the parameters.
     layout.postProcess = true;

@@ -16,6 +16,8 @@ static_assert(kWorldPositionVarying == int(ir::Varying::WorldPosition) &&
               kWorldNormalVarying == int(ir::Varying::WorldNormal) && kUvVarying == int(ir::Varying::Uv) &&
               kFaceNormalVarying == int(ir::Varying::FaceNormal) &&
               kBarycentricVarying == int(ir::Varying::Barycentric) &&
+              kWorldTangentVarying == int(ir::Varying::WorldTangent) &&
+              kColorVarying == int(ir::Varying::Color) && kUv1Varying == int(ir::Varying::Uv1) &&
               kVaryingCount == int(ir::Varying::Count));
 
 // The symbol of a parameter in generated code: a prefix keeps it clear of every keyword and

@@ -48,6 +48,8 @@ class Dialect {
   virtual std::string reflect(const std::string& i, const std::string& n, int components) const = 0;
   // matrix * vector; `primary`: the result is followed by a swizzle, so it needs to be one term.
   virtual std::string transform(const std::string& matrix, const std::string& vector, bool primary) const = 0;
+  // The upper-left 3x3 of a float4x4 (a primary expression).
+  virtual std::string upper3x3(const std::string& matrix) const = 0;
   virtual std::string sample(const std::string& texture, const std::string& sampler,
                              const std::string& uv) const = 0;
   // Outside the fragment stage there are no derivatives: mip level 0.
@@ -79,7 +81,8 @@ class Dialect {
   virtual void declareTexture(Writer& w, const TextureBinding& t) const = 0;
   virtual void declareStorageImage(Writer& w, const StorageImage& s) const = 0;
   // The per-vertex attributes of the mesh (position always).
-  virtual void declareVertexAttributes(Writer& w, bool normal, bool uv) const = 0;
+  // The mesh attributes the vertex stage reads, at their layout locations.
+  virtual void declareVertexAttributes(Writer& w, const std::vector<VertexInput>& inputs) const = 0;
   // The varyings a stage reads (`arrayed`: one per vertex of its primitive) and writes; HLSL
   // names a struct for each.
   virtual void declareInputs(Writer& w, const char* structName, const VaryingMask& mask,

@@ -85,8 +85,8 @@ PrintedSource printGeometryStage(const Layout& layout, Language language) {
   w.indent();
   d.beginOutput(w, "GeometryOutput");
   w.line(d.clipPositionOut() + " = " + d.clipPositionIn("i") + ";");
-  for (int v = 0; v <= kUvVarying; ++v)
-    if (out[size_t(v)]) w.line(d.varyingOut(v) + " = " + at(v, "i") + ";");
+  for (int v = 0; v < kVaryingCount; ++v)
+    if (isVertexVarying(v) && out[size_t(v)]) w.line(d.varyingOut(v) + " = " + at(v, "i") + ";");
   if (faceNormal) w.line(d.varyingOut(kFaceNormalVarying) + " = faceNormal;");
   if (barycentric) w.line(d.varyingOut(kBarycentricVarying) + " = corners[i];");
   return finishPrimitive(w, d);

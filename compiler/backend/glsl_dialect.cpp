@@ -50,6 +50,7 @@ class GlslDialect final : public Dialect {
     const std::string product = matrix + " * " + vector;
     return primary ? "(" + product + ")" : product;
   }
+  std::string upper3x3(const std::string& matrix) const override { return "mat3(" + matrix + ")"; }
   std::string sample(const std::string& texture, const std::string& sampler,
                      const std::string& uv) const override {
     return "texture(sampler2D(" + texture + ", " + sampler + "), " + uv + ")";
@@ -115,10 +116,10 @@ class GlslDialect final : public Dialect {
     w.line("layout(set = " + std::to_string(s.set) + ", binding = " + std::to_string(s.binding) +
            ", rgba8) uniform " + (s.write ? "writeonly" : "readonly") + " image2D " + s.symbol + ";");
   }
-  void declareVertexAttributes(Writer& w, bool normal, bool uv) const override {
-    w.line("layout(location = 0) in vec3 inPosition;");
-    if (normal) w.line("layout(location = 1) in vec3 inNormal;");
-    if (uv) w.line("layout(location = 2) in vec2 inUv;");
+  void declareVertexAttributes(Writer& w, const std::vector<VertexInput>& inputs) const override {
+    for (const VertexInput& v : inputs)
+      w.line("layout(location = " + std::to_string(v.location) + ") in " + typeName(v.type) + " " +
+             vertexAttribute(v.name) + ";");
   }
   void declareInputs(Writer& w, const char*, const VaryingMask& mask, bool arrayed) const override {
     declareVaryings(w, mask, "in", arrayed);
@@ -143,7 +144,7 @@ class GlslDialect final : public Dialect {
     w.line("layout(vertices = 3) out;");
     w.line();
     declareVaryings(w, points, "in", true);
-    for (int i = 0; i <= kUvVarying; ++i)
+    for (int i = 0; i < kVaryingCount; ++i)
       if (points[size_t(i)])
         w.line("layout(location = " + std::to_string(i) + ") out " + memberType(kVaryings[i].type) + " tc" +
                std::string(kVaryings[i].glslName).substr(1) + "[];");
@@ -174,7 +175,7 @@ class GlslDialect final : public Dialect {
                               const std::function<void(Writer&)>& factors) const override {
     w.line("void main() {");
     w.indent();
-    for (int i = 0; i <= kUvVarying; ++i) {
+    for (int i = 0; i < kVaryingCount; ++i) {
       if (!points[size_t(i)]) continue;
       const std::string n = std::string(kVaryings[i].glslName).substr(1);
       w.line("tc" + n + "[gl_InvocationID] = in" + n + "[gl_InvocationID];");

@@ -66,6 +66,7 @@ class HlslDialect final : public Dialect {
   std::string transform(const std::string& matrix, const std::string& vector, bool) const override {
     return "mul(" + matrix + ", " + vector + ")";
   }
+  std::string upper3x3(const std::string& matrix) const override { return "((float3x3)" + matrix + ")"; }
   std::string sample(const std::string& texture, const std::string& sampler,
                      const std::string& uv) const override {
     return texture + ".Sample(" + sampler + ", " + uv + ")";
@@ -132,12 +133,12 @@ class HlslDialect final : public Dialect {
            ")]] [[spv::format_rgba8]] RWTexture2D<float4> " + s.symbol + " : register(u" +
            std::to_string(s.hlslRegister) + ");");
   }
-  void declareVertexAttributes(Writer& w, bool normal, bool uv) const override {
+  void declareVertexAttributes(Writer& w, const std::vector<VertexInput>& inputs) const override {
     w.line("struct VertexInput {");
     w.indent();
-    w.line("[[vk::location(0)]] float3 position : POSITION;");
-    if (normal) w.line("[[vk::location(1)]] float3 normal : NORMAL;");
-    if (uv) w.line("[[vk::location(2)]] float2 uv : TEXCOORD0;");
+    for (const VertexInput& v : inputs)
+      w.line("[[vk::location(" + std::to_string(v.location) + ")]] " + typeName(v.type) + " " + v.name +
+             " : " + v.semantic + ";");
     w.dedent();
     w.line("};");
     w.line();

@@ -84,6 +84,12 @@ PrintedSource printTessEvaluationStage(const ir::Module* displacement, const Lay
   if (out[kWorldPositionVarying]) w.line(d.varyingOut(kWorldPositionVarying) + " = position;");
   if (out[kWorldNormalVarying]) w.line(d.varyingOut(kWorldNormalVarying) + " = normal;");
   if (out[kUvVarying]) w.line(d.varyingOut(kUvVarying) + " = b.x * uvs[0] + b.y * uvs[1] + b.z * uvs[2];");
+  // The other mesh attributes are interpolated over the patch as they are (the displacement does not
+  // move them).
+  for (int v : {kWorldTangentVarying, kColorVarying, kUv1Varying})
+    if (out[size_t(v)])
+      w.line(d.varyingOut(v) + " = b.x * " + d.patchInput(v, "0") + " + b.y * " + d.patchInput(v, "1") +
+             " + b.z * " + d.patchInput(v, "2") + ";");
   d.returnOutput(w);
   w.dedent();
   w.line("}");

@@ -21,6 +21,9 @@ inline constexpr Varying kVaryings[kVaryingCount] = {
     {"vUv", "uv", "float2", "TEXCOORD2", false},
     {"vFaceNormal", "faceNormal", "float3", "TEXCOORD3", true},
     {"vBarycentric", "barycentric", "float3", "TEXCOORD4", false},
+    {"vWorldTangent", "worldTangent", "float4", "TEXCOORD5", false},
+    {"vColor", "color", "float4", "TEXCOORD6", false},
+    {"vUv1", "uv1", "float2", "TEXCOORD7", false},
 };
 
 using VaryingMask = std::array<bool, kVaryingCount>;
@@ -46,7 +49,7 @@ inline VaryingMask surfaceWrites(const Layout& layout) {
 // The hull's control points: what the vertex stage writes (and the evaluation stage reads).
 inline VaryingMask controlPoints(const Layout& layout) {
   VaryingMask m{};
-  for (int i = 0; i <= kUvVarying; ++i) m[size_t(i)] = layout.vertexWrites(i);
+  for (int i = 0; i < kVaryingCount; ++i) m[size_t(i)] = isVertexVarying(i) && layout.vertexWrites(i);
   return m;
 }
 

@@ -12,9 +12,12 @@ PrintedSource printVertexStage(const Layout& layout, Language language) {
   d.declareBlock(w, *layout.block(kFrameBlock));
   w.line();
   const VaryingMask writes = vertexWrites(layout);
-  const bool position = writes[kWorldPositionVarying], normal = writes[kWorldNormalVarying],
-             uv = writes[kUvVarying];
-  d.declareVertexAttributes(w, normal, uv);
+  const bool position = writes[kWorldPositionVarying], normal = writes[kWorldNormalVarying];
+  // The attributes read: position, and those whose varying this stage writes.
+  std::vector<VertexInput> reads;
+  for (const VertexInput& v : layout.vertexInputs)
+    if (v.name == "position" || writes[size_t(varyingOfAttribute(v.name))]) reads.push_back(v);
+  d.declareVertexAttributes(w, reads);
   d.declareOutputs(w, "VertexOutput", writes);
   w.line();
   d.beginEntryPoint(w, EntryPoint::Vertex);
@@ -31,7 +34,19 @@ PrintedSource printVertexStage(const Layout& layout, Language language) {
            d.transform("normalMatrix", d.vector(4) + "(" + d.vertexAttribute("normal") + ", 0.0)", true) +
            ".xyz;");
   }
-  if (uv) w.line(d.varyingOut(kUvVarying) + " = " + d.vertexAttribute("uv") + ";");
+  if (writes[kWorldTangentVarying]) {
+    const std::string tangent = d.vertexAttribute("tangent");
+    w.line("// The tangent is a direction on the surface: World carries it. A mirroring World (negative");
+    w.line("// determinant) turns the bitangent, w * cross(normal, tangent), around: w follows.");
+    w.line(d.varyingOut(kWorldTangentVarying) + " = " + d.vector(4) + "(" +
+           d.transform("world", d.vector(4) + "(" + tangent + ".xyz, 0.0)", true) + ".xyz, " + tangent +
+           ".w * (determinant(" + d.upper3x3("world") + ") < 0.0 ? -1.0 : 1.0));");
+  }
+  for (int v : {kUvVarying, kColorVarying, kUv1Varying})
+    if (writes[size_t(v)]) {
+      const char* attribute = v == kUvVarying ? "uv" : v == kColorVarying ? "color" : "uv1";
+      w.line(d.varyingOut(v) + " = " + d.vertexAttribute(attribute) + ";");
+    }
   d.returnOutput(w);
   w.dedent();
   w.line("}");

@@ -132,6 +132,16 @@ std::unique_ptr<NodeLibrary> NodeLibrary::fromJson(const std::string& text, std:
     op->internal = internal && internal->boolean;
     const JsonValue* perLight = def.find("per_light");
     op->perLight = perLight && perLight->boolean;
+    if (const JsonValue* meshData = def.find("mesh_data")) {
+      if (meshData->isString() && meshData->string == "triangles")
+        op->meshData = MeshData::Triangles;
+      else if (meshData->isString() && meshData->string == "attributes")
+        op->meshData = MeshData::Attributes;
+      else {
+        error = "op '" + name + "' has an unknown mesh_data (triangles, attributes)";
+        return nullptr;
+      }
+    }
     if (const JsonValue* domain = def.find("domain")) {
       if (domain->isString() && domain->string == "surface")
         op->domain = OpDomain::Surface;
@@ -239,6 +249,14 @@ std::unique_ptr<NodeLibrary> NodeLibrary::fromJson(const std::string& text, std:
     return OpDomain::Any;
   };
   for (auto& [name, op] : lib->ops_) op->domain = domainOf(*op);
+  std::function<MeshData(const OpDef&)> meshDataOf = [&](const OpDef& op) -> MeshData {
+    if (op.primitive || !op.body) return op.meshData;
+    for (const NodeDoc& n : op.body->nodes)
+      if (n.def && n.def != &op)
+        if (const MeshData d = meshDataOf(*n.def); d != MeshData::None) return d;
+    return MeshData::None;
+  };
+  for (auto& [name, op] : lib->ops_) op->meshData = meshDataOf(*op);
   return lib;
 }
 

@@ -49,12 +49,17 @@ enum class OutputRule {
 // varyings, lights), or only in a post-process (a pixel of the rendered image).
 enum class OpDomain { Any, Surface, PostProcess };
 
+// What of the mesh an op reads besides positions, normals and uvs: what the tessellation stages do
+// not carry into a displacement, and what a sprite material's points do not have.
+enum class MeshData { None, Triangles, Attributes };
+
 struct OpDef {
   std::string name;
   OpDomain domain = OpDomain::Any;  // compounds: the domain of the ops their body uses
   bool primitive = false;
-  bool internal = false;  // only the stdlib may use it
-  bool perLight = false;  // its value differs per light (it must end up inside a light_sum)
+  bool internal = false;               // only the stdlib may use it
+  bool perLight = false;               // its value differs per light (it must end up inside a light_sum)
+  MeshData meshData = MeshData::None;  // compounds: the first their body reads
   std::vector<PortDef> inputs;
   OutputRule outputRule = OutputRule::Concrete;
   Type outputType = Type::Float;

@@ -300,11 +300,16 @@ void checkDisplacement(const GraphDoc& graph, const GraphTyping& typing, Diagnos
   for (size_t i = 0; i < graph.nodes.size(); ++i) {
     const NodeDoc& n = graph.nodes[i];
     if (!feeds[i] || !n.def) continue;
-    if (n.op == "face_normal" || n.op == "barycentric" || n.op == "light_sum" || n.def->perLight)
+    if (n.def->meshData == MeshData::Triangles || n.op == "light_sum" || n.def->perLight)
       diags.error(graph.file, n.pointer,
                   "'" + n.op +
                       "' cannot feed the displacement: it is evaluated per vertex of the tessellated "
                       "surface, before the lights and the geometry stage");
+    else if (n.def->meshData == MeshData::Attributes)
+      diags.error(graph.file, n.pointer,
+                  "'" + n.op +
+                      "' cannot feed the displacement: it reads a mesh attribute (tangent, color or uv1) "
+                      "that the tessellation stages interpolate only after displacing");
   }
   // Displacement moves the surface along its normal and recomputes the normal for lighting; an unlit
   // output that reads no normal would show none of it but the silhouette.
@@ -382,10 +387,17 @@ std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diag
   }
   if (!compound && graph.displacement) checkDisplacement(graph, result, diags);
   if (!compound && graph.spriteSize)  // the sprite geometry stage makes squares, not the mesh's triangles
-    for (const NodeDoc& n : graph.nodes)
-      if (n.op == "face_normal" || n.op == "barycentric")
+    for (const NodeDoc& n : graph.nodes) {
+      if (!n.def) continue;
+      if (n.def->meshData == MeshData::Triangles)
         diags.error(graph.file, n.pointer,
                     "'" + n.op + "' reads the mesh's triangles, and a sprite material draws points");
+      else if (n.def->meshData == MeshData::Attributes)
+        diags.error(graph.file, n.pointer,
+                    "'" + n.op +
+                        "' reads a mesh attribute (tangent, color or uv1), and a sprite material's "
+                        "points have none");
+    }
   if (diags.errorCount() != errorsBefore) return std::nullopt;
   return result;
 }

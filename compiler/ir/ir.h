@@ -19,16 +19,19 @@ constexpr ValueId kNone = ~0u;
 
 enum class Op : uint8_t {
   // Leaves.
-  Constant,            // value
-  Parameter,           // index: parameter index
-  Texture,             // index: parameter index (a texture2d parameter)
-  Uv,                  // the interpolated uv0
-  WorldPosition,       // the interpolated world position
-  InterpolatedNormal,  // the interpolated world normal, not renormalized
-  FaceNormal,          // the triangle's unit world normal (a geometry stage computes it)
-  Barycentric,         // the pixel's barycentric coordinates in its triangle (geometry stage)
-  PixelCoord,          // post-process: the pixel's centre in pixels
-  ImageSize,           // post-process: the image's size in pixels
+  Constant,             // value
+  Parameter,            // index: parameter index
+  Texture,              // index: parameter index (a texture2d parameter)
+  Uv,                   // the interpolated uv0
+  WorldPosition,        // the interpolated world position
+  InterpolatedNormal,   // the interpolated world normal, not renormalized
+  FaceNormal,           // the triangle's unit world normal (a geometry stage computes it)
+  Barycentric,          // the pixel's barycentric coordinates in its triangle (geometry stage)
+  InterpolatedTangent,  // the interpolated world tangent (xyz not renormalized) and handedness (w)
+  VertexColor,          // the interpolated vertex colour
+  Uv1,                  // the interpolated second uv set
+  PixelCoord,           // post-process: the pixel's centre in pixels
+  ImageSize,            // post-process: the image's size in pixels
   EyePosition,
   AmbientLight,
   LightField,    // index: field of the light being summed (inside a light_sum block)
@@ -78,7 +81,17 @@ enum class Op : uint8_t {
 std::string_view opName(Op op);
 
 // The interpolated values the stages pass to the fragment stage, by location (layout.h).
-enum class Varying : uint8_t { WorldPosition, WorldNormal, Uv, FaceNormal, Barycentric, Count };
+enum class Varying : uint8_t {
+  WorldPosition,
+  WorldNormal,
+  Uv,
+  FaceNormal,
+  Barycentric,
+  WorldTangent,
+  Color,
+  Uv1,
+  Count
+};
 // Whether a varying is computed per triangle by a geometry stage (not by the vertex stage).
 inline bool fromGeometryStage(Varying v) {
   return v == Varying::FaceNormal || v == Varying::Barycentric;

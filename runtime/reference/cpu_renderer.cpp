@@ -12,6 +12,10 @@ namespace fenyx::reference {
 
 namespace {
 
+// A RasterVertex's varyings: world position (3), world normal (3), uv (2), world tangent (4), colour
+// (4), uv1 (2); then, where a geometry stage would run, the face normal (3) and barycentric (3).
+constexpr size_t kVertexVaryings = 18;
+
 bool usesPerTriangleValues(const ir::Module& m) {
   for (const ir::Inst& inst : m.insts)
     if (ir::opInfo(inst.op).reads == ir::Reads::Varying && ir::fromGeometryStage(ir::opInfo(inst.op).varying))
@@ -54,6 +58,8 @@ void expandSprites(const Scene& scene, double size, std::vector<RasterVertex>& v
       RasterVertex r;
       r.clip = scene.viewProjection * Vec4{p[0], p[1], p[2], 1.0};
       r.varyings = {p[0], p[1], p[2], towardsCamera[0], towardsCamera[1], towardsCamera[2], c[0], c[1]};
+      r.varyings.resize(kVertexVaryings,
+                        0.0);  // sprites have no other attributes (the compiler refuses them)
       out.push_back(std::move(r));
     }
     outIndices.insert(outIndices.end(), {base, base + 1, base + 2, base + 2, base + 1, base + 3});
@@ -68,6 +74,8 @@ Image renderCpu(const Scene& scene, const Material& material, const MaterialInpu
                 std::vector<uint8_t>* coverage) {
   // Vertex stage: what the generated vertex shader computes, in double precision.
   const math::Mat4 worldViewProjection = scene.viewProjection * scene.world;
+  // As the vertex stage: a mirroring world matrix flips the tangent frame's handedness.
+  const double handedness = math::determinant3(scene.world) < 0 ? -1.0 : 1.0;
   std::vector<RasterVertex> vertices;
   vertices.reserve(scene.mesh.vertices.size());
   for (const Vertex& v : scene.mesh.vertices) {
@@ -77,7 +85,11 @@ Image renderCpu(const Scene& scene, const Material& material, const MaterialInpu
     r.clip = worldViewProjection * math::Vec4{p[0], p[1], p[2], 1.0};
     const math::Vec3 wp = math::transformPoint(scene.world, p);
     const math::Vec3 wn = math::transformDirection(scene.normalMatrix, n);
-    r.varyings = {wp[0], wp[1], wp[2], wn[0], wn[1], wn[2], v.uv[0], v.uv[1]};
+    const math::Vec3 wt =
+        math::transformDirection(scene.world, math::Vec3{v.tangent[0], v.tangent[1], v.tangent[2]});
+    r.varyings = {wp[0],      wp[1],      wp[2],      wn[0],      wn[1],    wn[2],
+                  v.uv[0],    v.uv[1],    wt[0],      wt[1],      wt[2],    v.tangent[3] * handedness,
+                  v.color[0], v.color[1], v.color[2], v.color[3], v.uv1[0], v.uv1[1]};
     vertices.push_back(std::move(r));
   }
   // A geometry stage's values: every triangle gets its own three vertices, carrying its face normal
@@ -146,9 +158,12 @@ Image renderCpu(const Scene& scene, const Material& material, const MaterialInpu
     in.worldPosition = {f.varyings[0], f.varyings[1], f.varyings[2]};
     in.worldNormal = {f.varyings[3], f.varyings[4], f.varyings[5]};
     in.uv = {f.varyings[6], f.varyings[7]};
-    if (f.varyingCount >= 14) {
-      in.faceNormal = {f.varyings[8], f.varyings[9], f.varyings[10]};
-      in.barycentric = {f.varyings[11], f.varyings[12], f.varyings[13]};
+    in.worldTangent = {f.varyings[8], f.varyings[9], f.varyings[10], f.varyings[11]};
+    in.color = {f.varyings[12], f.varyings[13], f.varyings[14], f.varyings[15]};
+    in.uv1 = {f.varyings[16], f.varyings[17]};
+    if (f.varyingCount >= kVertexVaryings + 6) {
+      in.faceNormal = {f.varyings[18], f.varyings[19], f.varyings[20]};
+      in.barycentric = {f.varyings[21], f.varyings[22], f.varyings[23]};
     }
     return interpreter.shade(in);
   };

@@ -79,6 +79,12 @@ ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const
       return vec3(f.faceNormal);
     case ir::Op::Barycentric:
       return vec3(f.barycentric);
+    case ir::Op::InterpolatedTangent:
+      return vec4(f.worldTangent);
+    case ir::Op::VertexColor:
+      return vec4(f.color);
+    case ir::Op::Uv1:
+      return ir::Value{{f.uv1[0], f.uv1[1], 0, 0}, false};
     case ir::Op::PixelCoord:
       return ir::Value{{f.pixelX + 0.5, f.pixelY + 0.5, 0, 0}, false};
     case ir::Op::ImageSize:

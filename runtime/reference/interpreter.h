@@ -36,6 +36,9 @@ struct FragmentInputs {
   math::Vec3 worldPosition{}, worldNormal{};
   math::Vec3 faceNormal{}, barycentric{};  // per triangle (what a geometry stage computes)
   std::array<double, 2> uv{};
+  math::Vec4 worldTangent{1, 0, 0, 1};  // xyz as interpolated, w the handedness (mirroring included)
+  math::Vec4 color{1, 1, 1, 1};
+  std::array<double, 2> uv1{};
   uint32_t pixelX = 0, pixelY = 0;  // post-process: the pixel shaded
 };
 

@@ -80,8 +80,10 @@ void tessellate(const TessellationConfig& t, const ShadingInputs* displacement,
   for (size_t k = 0; k + 2 < indices.size(); k += 3) {
     Patch patch{};
     patch.displacement = interpreter ? &*interpreter : nullptr;
+    const RasterVertex* corner[3];
     for (int i = 0; i < 3; ++i) {
       const RasterVertex& v = vertices.at(indices[k + size_t(i)]);
+      corner[i] = &v;
       patch.position[i] = at(v, 0);
       patch.normal[i] = at(v, 3);
       patch.uv[i][0] = v.varyings[6];
@@ -109,6 +111,11 @@ void tessellate(const TessellationConfig& t, const ShadingInputs* displacement,
         RasterVertex r;
         r.clip = viewProjection * math::Vec4{p[0], p[1], p[2], 1.0};
         r.varyings = {p[0], p[1], p[2], normal[0], normal[1], normal[2], uv[0], uv[1]};
+        // The other attributes (tangent, colour, uv1): interpolated as they are, as the evaluation stage
+        // does.
+        for (size_t k = r.varyings.size(); k < corner[0]->varyings.size(); ++k)
+          r.varyings.push_back(b[0] * corner[0]->varyings[k] + b[1] * corner[1]->varyings[k] +
+                               b[2] * corner[2]->varyings[k]);
         out.push_back(std::move(r));
       }
     for (uint32_t i = 0; i < n; ++i)

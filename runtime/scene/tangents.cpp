@@ -17,7 +17,9 @@ using math::operator*;
 
 namespace {
 
-math::Vec3 vec3(const float* f) { return {f[0], f[1], f[2]}; }
+math::Vec3 vec3(const float* f) {
+  return {f[0], f[1], f[2]};
+}
 
 // The vertices that share position, normal and uv bit for bit: one smooth-shading vertex.
 std::vector<uint32_t> groupsOf(const Mesh& mesh) {

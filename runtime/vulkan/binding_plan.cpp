@@ -69,7 +69,10 @@ bool planMaterial(const Layout& layout, MaterialPlan* out, std::string* error) {
   };
   static constexpr Field kFields[] = {{"position", offsetof(Vertex, position), 3},
                                       {"normal", offsetof(Vertex, normal), 3},
-                                      {"uv", offsetof(Vertex, uv), 2}};
+                                      {"uv", offsetof(Vertex, uv), 2},
+                                      {"tangent", offsetof(Vertex, tangent), 4},
+                                      {"color", offsetof(Vertex, color), 4},
+                                      {"uv1", offsetof(Vertex, uv1), 2}};
   for (const fenyx::VertexInput& v : layout.vertexInputs)
     for (const Field& f : kFields)
       if (v.name == f.name) out->vertexInputs.push_back({v.name, v.location, f.offset, f.components});

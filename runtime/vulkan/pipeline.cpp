@@ -13,7 +13,9 @@ static_assert(sizeof(Vertex) == 72, "the vertex stream is fenyx::Vertex, 72 byte
 namespace {
 
 VkFormat attributeFormat(uint32_t components) {
-  return components == 2 ? VK_FORMAT_R32G32_SFLOAT : VK_FORMAT_R32G32B32_SFLOAT;
+  return components == 2   ? VK_FORMAT_R32G32_SFLOAT
+         : components == 3 ? VK_FORMAT_R32G32B32_SFLOAT
+                           : VK_FORMAT_R32G32B32A32_SFLOAT;
 }
 
 // Attributes for the layout's vertex inputs that the shader reads. One it ignores is left out (Vulkan

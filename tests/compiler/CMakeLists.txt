@@ -15,6 +15,7 @@ add_executable(compiler_tests
   scale_test.cpp
   cli_test.cpp
   geometry_stage_test.cpp
+  mesh_attributes_test.cpp
   post_process_test.cpp
   tessellation_test.cpp
   cache_test.cpp

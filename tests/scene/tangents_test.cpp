@@ -1,11 +1,12 @@
 // Tangent frames: exact on the built-in meshes, generated for OBJ files; OBJ vertex colours.
+#include "scene/tangents.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "math/linalg.h"
 #include "scene/meshes.h"
-#include "scene/tangents.h"
 #include "test_support.h"
 
 namespace fenyx {
@@ -14,7 +15,9 @@ namespace {
 using math::operator-;
 using math::operator*;
 
-math::Vec3 vec3(const float* f) { return {f[0], f[1], f[2]}; }
+math::Vec3 vec3(const float* f) {
+  return {f[0], f[1], f[2]};
+}
 
 // Each triangle's dP/du and dP/dv from its edges, as a test of the convention: the tangent must
 // point along dP/du and w * cross(n, t) along -dP/dv (the texture's up).
@@ -69,7 +72,8 @@ TEST(Tangents, GeneratedFramesMatchTheBuiltInOnesAndMirroredUvsFlipW) {
     const Mesh exact = mesh;
     generateTangents(mesh);
     for (size_t i = 0; i < mesh.vertices.size(); ++i)
-      for (int k = 0; k < 4; ++k) EXPECT_NEAR(mesh.vertices[i].tangent[k], exact.vertices[i].tangent[k], 1e-6);
+      for (int k = 0; k < 4; ++k)
+        EXPECT_NEAR(mesh.vertices[i].tangent[k], exact.vertices[i].tangent[k], 1e-6);
   }
   // A sphere's smooth frame (shared vertices stored once) agrees with the exact one away from the poles.
   Mesh sphere = makeSphere(32, 16);

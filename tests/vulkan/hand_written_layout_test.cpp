@@ -93,11 +93,14 @@ TEST(HandWrittenLayout, DocumentAndStages) {
 
 TEST(HandWrittenLayout, VertexInputs) {
   Json document = test::quadLayout();
+  document["vertex_inputs"][1]["name"] = "bitangent";
+  EXPECT_EQ(layoutError(document),
+            "layout /vertex_inputs/1/name: unknown vertex input 'bitangent' (the mesh provides position, "
+            "normal, uv, tangent, color and uv1)");
+  document = test::quadLayout();
   document["vertex_inputs"][1]["name"] = "tangent";
-  EXPECT_EQ(
-      layoutError(document),
-      "layout /vertex_inputs/1/name: unknown vertex input 'tangent' (the mesh provides position, normal "
-      "and uv)");
+  EXPECT_EQ(layoutError(document),
+            "layout /vertex_inputs/1/type: vertex input 'tangent' must be float4, got float3");
   document = test::quadLayout();
   document["vertex_inputs"][0]["type"] = "float3";
   EXPECT_EQ(layoutError(document),
