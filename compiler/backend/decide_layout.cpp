@@ -68,9 +68,18 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
   if (displacement)
     for (const ir::Inst& inst : displacement->insts) {
       if (inst.op == ir::Op::Parameter || inst.op == ir::Op::Texture) displacementUses[inst.index] = true;
-      if (inst.op == ir::Op::EyePosition) displacementReadsFrame = true;
+      if (ir::opInfo(inst.op).reads == ir::Reads::Frame) displacementReadsFrame = true;
       if (inst.op == ir::Op::Uv) layout.tessellation.displacementReadsUv = true;
     }
+  // The frame values only some materials read, each a member only where one of them does.
+  bool readsViewportSize = false, readsCameraForward = false, readsTime = false;
+  for (const ir::Module* module : {&m, displacement})
+    if (module)
+      for (const ir::Inst& inst : module->insts) {
+        readsViewportSize |= inst.op == ir::Op::ViewportSize;
+        readsCameraForward |= inst.op == ir::Op::CameraForward;
+        readsTime |= inst.op == ir::Op::Time;
+      }
   bool usesFrame = false, usesLights = false;
   std::vector<bool> parameterUsed(m.parameters.size(), false);
   for (const ir::Inst& inst : m.insts) {
@@ -135,6 +144,9 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
     fb.add("cameraUp", "cameraUp", Type::Float3);
     frame.geometry = true;
   }
+  if (readsViewportSize) fb.add("viewportSize", "viewportSize", Type::Float2);
+  if (readsCameraForward) fb.add("cameraForward", "cameraForward", Type::Float3);
+  if (readsTime) fb.add("time", "time", Type::Float);
   layout.blocks.push_back(frame);
   // binding 1: the lights, as parallel float4 arrays (one stride for every field in both languages).
   const uint32_t count = lights.arraySize();

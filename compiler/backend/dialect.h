@@ -48,6 +48,11 @@ class Dialect {
   virtual std::string reflect(const std::string& i, const std::string& n, int components) const = 0;
   // matrix * vector; `primary`: the result is followed by a swizzle, so it needs to be one term.
   virtual std::string transform(const std::string& matrix, const std::string& vector, bool primary) const = 0;
+  // Fragment-stage builtins: the pixel centre (float2) and 1.0 / 0.0 for a front / back face.
+  virtual std::string fragCoord() const = 0;
+  virtual std::string frontFacing() const = 0;
+  // The fragment stage's inputs: the varyings of mask and, where it reads it, the front-facing flag.
+  virtual void declarePixelInputs(Writer& w, const VaryingMask& mask, bool frontFacing) const = 0;
   // The upper-left 3x3 of a float4x4 (a primary expression).
   virtual std::string upper3x3(const std::string& matrix) const = 0;
   virtual std::string sample(const std::string& texture, const std::string& sampler,

@@ -137,6 +137,16 @@ class ExpressionPrinter {
         return "eyePosition";
       case ir::Op::AmbientLight:
         return "ambientLight";
+      case ir::Op::FragCoord:
+        return dialect_.fragCoord();
+      case ir::Op::FrontFacing:
+        return dialect_.frontFacing();
+      case ir::Op::ViewportSize:
+        return "viewportSize";
+      case ir::Op::CameraForward:
+        return "cameraForward";
+      case ir::Op::Time:
+        return "time";
       case ir::Op::LightField: {
         const LightFieldSlot s = lightFieldSlot(inst.index);
         return std::string(s.member) + "[" + (lightIndex ? lightIndex : "0") + "]" + s.swizzle;

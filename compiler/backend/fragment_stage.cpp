@@ -19,7 +19,9 @@ PrintedSource printFragmentStage(const ir::Module& m, const Layout& layout, Lang
   for (const TextureBinding& t : layout.textures)
     if (t.fragment) d.declareTexture(w, t);
   if (!layout.textures.empty()) w.line();
-  d.declareInputs(w, "PixelInput", fragmentReads(layout), false);
+  bool frontFacing = false;
+  for (const ir::Inst& inst : m.insts) frontFacing |= inst.op == ir::Op::FrontFacing;
+  d.declarePixelInputs(w, fragmentReads(layout), frontFacing);
   d.declareFragmentOutput(w);
   d.beginEntryPoint(w, EntryPoint::Fragment);
   w.line(d.fragmentResult(printStatements(m, layout, d, w)));

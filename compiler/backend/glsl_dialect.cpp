@@ -51,6 +51,11 @@ class GlslDialect final : public Dialect {
     return primary ? "(" + product + ")" : product;
   }
   std::string upper3x3(const std::string& matrix) const override { return "mat3(" + matrix + ")"; }
+  std::string fragCoord() const override { return "gl_FragCoord.xy"; }
+  std::string frontFacing() const override { return "(gl_FrontFacing ? 1.0 : 0.0)"; }
+  void declarePixelInputs(Writer& w, const VaryingMask& mask, bool) const override {
+    declareVaryings(w, mask, "in", false);
+  }
   std::string sample(const std::string& texture, const std::string& sampler,
                      const std::string& uv) const override {
     return "texture(sampler2D(" + texture + ", " + sampler + "), " + uv + ")";

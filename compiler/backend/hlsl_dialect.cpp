@@ -7,10 +7,11 @@ namespace fenyx {
 namespace {
 
 // `struct NAME { float4 clipPosition : SV_Position; ...the varyings of mask };`
-void declareVaryingStruct(Writer& w, const char* name, const VaryingMask& mask) {
+void declareVaryingStruct(Writer& w, const char* name, const VaryingMask& mask, bool frontFacing = false) {
   w.line(std::string("struct ") + name + " {");
   w.indent();
   w.line("float4 clipPosition : SV_Position;");
+  if (frontFacing) w.line("bool frontFacing : SV_IsFrontFace;");
   for (int i = 0; i < kVaryingCount; ++i)
     if (mask[size_t(i)])
       w.line("[[vk::location(" + std::to_string(i) + ")]] " + (kVaryings[i].flat ? "nointerpolation " : "") +
@@ -67,6 +68,12 @@ class HlslDialect final : public Dialect {
     return "mul(" + matrix + ", " + vector + ")";
   }
   std::string upper3x3(const std::string& matrix) const override { return "((float3x3)" + matrix + ")"; }
+  std::string fragCoord() const override { return "input.clipPosition.xy"; }
+  std::string frontFacing() const override { return "(input.frontFacing ? 1.0 : 0.0)"; }
+  void declarePixelInputs(Writer& w, const VaryingMask& mask, bool frontFacing) const override {
+    declareVaryingStruct(w, "PixelInput", mask, frontFacing);
+    w.line();
+  }
   std::string sample(const std::string& texture, const std::string& sampler,
                      const std::string& uv) const override {
     return texture + ".Sample(" + sampler + ", " + uv + ")";

@@ -132,6 +132,8 @@ std::unique_ptr<NodeLibrary> NodeLibrary::fromJson(const std::string& text, std:
     op->internal = internal && internal->boolean;
     const JsonValue* perLight = def.find("per_light");
     op->perLight = perLight && perLight->boolean;
+    const JsonValue* fragmentOnly = def.find("fragment_only");
+    op->fragmentOnly = fragmentOnly && fragmentOnly->boolean;
     if (const JsonValue* meshData = def.find("mesh_data")) {
       if (meshData->isString() && meshData->string == "triangles")
         op->meshData = MeshData::Triangles;
@@ -257,6 +259,13 @@ std::unique_ptr<NodeLibrary> NodeLibrary::fromJson(const std::string& text, std:
     return MeshData::None;
   };
   for (auto& [name, op] : lib->ops_) op->meshData = meshDataOf(*op);
+  std::function<bool(const OpDef&)> fragmentOnlyOf = [&](const OpDef& op) -> bool {
+    if (op.primitive || !op.body) return op.fragmentOnly;
+    for (const NodeDoc& n : op.body->nodes)
+      if (n.def && n.def != &op && fragmentOnlyOf(*n.def)) return true;
+    return false;
+  };
+  for (auto& [name, op] : lib->ops_) op->fragmentOnly = fragmentOnlyOf(*op);
   return lib;
 }
 

@@ -60,6 +60,7 @@ struct OpDef {
   bool internal = false;               // only the stdlib may use it
   bool perLight = false;               // its value differs per light (it must end up inside a light_sum)
   MeshData meshData = MeshData::None;  // compounds: the first their body reads
+  bool fragmentOnly = false;           // a fragment-stage builtin (compounds: their body uses one)
   std::vector<PortDef> inputs;
   OutputRule outputRule = OutputRule::Concrete;
   Type outputType = Type::Float;

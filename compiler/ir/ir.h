@@ -34,8 +34,13 @@ enum class Op : uint8_t {
   ImageSize,            // post-process: the image's size in pixels
   EyePosition,
   AmbientLight,
-  LightField,    // index: field of the light being summed (inside a light_sum block)
-  LightUniform,  // index: light number, field: field (static lights, after unrolling)
+  FragCoord,      // the fragment's pixel centre in pixels
+  FrontFacing,    // 1 on a front face, 0 on a back face (a float)
+  ViewportSize,   // the render target's width and height in pixels (a frame uniform)
+  CameraForward,  // the unit direction the camera looks along, world space (a frame uniform)
+  Time,           // seconds (a frame uniform)
+  LightField,     // index: field of the light being summed (inside a light_sum block)
+  LightUniform,   // index: light number, field: field (static lights, after unrolling)
   // Conversion.
   Splat,  // a float broadcast to `type`
   // Componentwise and geometric math.

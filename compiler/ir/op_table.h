@@ -22,7 +22,7 @@ enum class OpKind : uint8_t {
 
 // What an op reads beyond its arguments, which decides the resources and varyings the layout
 // declares for it.
-enum class Reads : uint8_t { Nothing, Parameter, Frame, Lights, Varying, Image };
+enum class Reads : uint8_t { Nothing, Parameter, Frame, Lights, Varying, Image, FragmentBuiltin };
 
 // How a printer writes an op.
 enum class Form : uint8_t {

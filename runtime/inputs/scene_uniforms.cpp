@@ -26,6 +26,16 @@ std::map<std::string, std::vector<double>> sceneUniforms(const Layout& layout, c
     u[frame + "cameraRight"] = {scene.view.at(0, 0), scene.view.at(0, 1), scene.view.at(0, 2)};
     u[frame + "cameraUp"] = {scene.view.at(1, 0), scene.view.at(1, 1), scene.view.at(1, 2)};
   }
+  // The frame values only some materials read (layout/model.h decides which).
+  if (const UniformBlock* f = layout.block(kFrameBlock)) {
+    for (const BlockMember& m : f->members) {
+      if (m.name == "viewportSize") u[frame + m.name] = {double(scene.width), double(scene.height)};
+      if (m.name == "cameraForward") {  // the view matrix's third row is the camera's backward axis
+        u[frame + m.name] = {-scene.view.at(2, 0), -scene.view.at(2, 1), -scene.view.at(2, 2)};
+      }
+      if (m.name == "time") u[frame + m.name] = {scene.time};
+    }
+  }
   if (layout.block(kLightsBlock)) {
     const std::string lights = std::string(kLightsBlock) + ".";
     u[lights + "lightCount"] = {double(scene.lights.size())};

@@ -114,6 +114,9 @@ Image renderCpu(const Scene& scene, const Material& material, const MaterialInpu
   }
   shading.eyePosition = scene.camera.eye;
   shading.ambientLight = scene.ambient;
+  shading.viewportSize = {double(scene.width), double(scene.height)};
+  shading.cameraForward = {-scene.view.at(2, 0), -scene.view.at(2, 1), -scene.view.at(2, 2)};
+  shading.time = scene.time;
   std::vector<uint32_t> indices = scene.mesh.indices;
   if (material.graph.spriteSize) expandSprites(scene, *material.graph.spriteSize, vertices, indices);
   const TessellationConfig tessellation = tessellationOf(material.graph);
@@ -158,6 +161,9 @@ Image renderCpu(const Scene& scene, const Material& material, const MaterialInpu
     in.worldPosition = {f.varyings[0], f.varyings[1], f.varyings[2]};
     in.worldNormal = {f.varyings[3], f.varyings[4], f.varyings[5]};
     in.uv = {f.varyings[6], f.varyings[7]};
+    in.pixelX = f.x;
+    in.pixelY = f.y;
+    in.frontFacing = f.frontFacing;
     in.worldTangent = {f.varyings[8], f.varyings[9], f.varyings[10], f.varyings[11]};
     in.color = {f.varyings[12], f.varyings[13], f.varyings[14], f.varyings[15]};
     in.uv1 = {f.varyings[16], f.varyings[17]};

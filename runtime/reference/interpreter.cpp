@@ -93,6 +93,16 @@ ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const
       return vec3(in_.eyePosition);
     case ir::Op::AmbientLight:
       return vec4(in_.ambientLight);
+    case ir::Op::FragCoord:
+      return ir::Value{{f.pixelX + 0.5, f.pixelY + 0.5, 0, 0}, false};
+    case ir::Op::FrontFacing:
+      return scalar(f.frontFacing ? 1.0 : 0.0);
+    case ir::Op::ViewportSize:
+      return ir::Value{{in_.viewportSize[0], in_.viewportSize[1], 0, 0}, false};
+    case ir::Op::CameraForward:
+      return vec3(in_.cameraForward);
+    case ir::Op::Time:
+      return scalar(in_.time);
     case ir::Op::LightField:
     case ir::Op::LightUniform: {
       const LightValues& l = inst.op == ir::Op::LightField ? *light : in_.lights[inst.index];

@@ -29,6 +29,9 @@ struct ShadingInputs {
   std::vector<LightValues> lights;
   math::Vec3 eyePosition{};
   math::Vec4 ambientLight{0, 0, 0, 1};
+  std::array<double, 2> viewportSize{};
+  math::Vec3 cameraForward{0, 0, -1};
+  double time = 0;
   const Image* sourceImage = nullptr;  // post-process: the rendered image
 };
 
@@ -39,7 +42,8 @@ struct FragmentInputs {
   math::Vec4 worldTangent{1, 0, 0, 1};  // xyz as interpolated, w the handedness (mirroring included)
   math::Vec4 color{1, 1, 1, 1};
   std::array<double, 2> uv1{};
-  uint32_t pixelX = 0, pixelY = 0;  // post-process: the pixel shaded
+  uint32_t pixelX = 0, pixelY = 0;  // the pixel shaded (a material's fragment or a post-process's)
+  bool frontFacing = true;
 };
 
 class Interpreter {

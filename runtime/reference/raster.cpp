@@ -70,7 +70,16 @@ struct SetupTriangle {
   size_t var;          // offset of 3 * varyingCount values varying_i / w_i in the varying store
   int64_t x[3], y[3];  // the snapped vertices, for the barycentrics of the pixel that keeps it
   double invArea;      // 1 / |twice its area| in fixed point
+  bool frontFacing;    // see Fragment
 };
+
+// "Basic Polygon Rasterization": a = -1/2 sum(x_i y_(i+1) - x_(i+1) y_i) in framebuffer coordinates is
+// positive for a counter-clockwise polygon, the front face under VK_FRONT_FACE_COUNTER_CLOCKWISE. The
+// sum is edgeFunction(v0, v1, v2), so a > 0 where it is negative (the render suite's front_facing test
+// checks this against lavapipe).
+bool frontFacingArea(int64_t area) {
+  return area < 0;
+}
 
 int64_t floorDiv(int64_t a, int64_t b) {
   return a / b - ((a % b != 0) && ((a < 0) != (b < 0)));
@@ -181,7 +190,8 @@ class Rasterizer {
         const double* vw = varyingStore_.data() + t.var;
         for (size_t k = 0; k < nv_; ++k)
           varyings[k] = (b[0] * vw[k] + b[1] * vw[nv_ + k] + b[2] * vw[2 * nv_ + k]) / invW;
-        const std::array<double, 4> rgba = shade(Fragment{x, y, depth_[index], varyings.data(), nv_});
+        const std::array<double, 4> rgba =
+            shade(Fragment{x, y, depth_[index], varyings.data(), nv_, t.frontFacing});
         uint8_t* out = color.pixel(x, y);
         for (int c = 0; c < 4; ++c) out[c] = toUnorm8(rgba[c]);
         if (coverage) (*coverage)[index] = 1;
@@ -243,6 +253,7 @@ class Rasterizer {
       for (size_t k = 0; k < nv_; ++k) varyingStore_.push_back(var[order[i]][k] * s.invW[i]);
     }
     s.invArea = invArea;
+    s.frontFacing = frontFacingArea(area);
     triangles_.push_back(s);
 
     // Edge i is opposite vertex i and runs from vertex i+1 to i+2; it is >= 0 inside. "Basic Polygon

@@ -27,6 +27,9 @@ struct Fragment {
   double depth;   // framebuffer depth in [0, 1]
   const double* varyings;
   size_t varyingCount;
+  // Whether its triangle is counter-clockwise in framebuffer coordinates (y down), the front face of
+  // a pipeline with VK_FRONT_FACE_COUNTER_CLOCKWISE.
+  bool frontFacing;
 };
 
 struct RasterTarget {

@@ -3,6 +3,7 @@
 #include "scene/scene.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <new>
 
@@ -171,7 +172,7 @@ std::optional<Scene> parse(const std::string& text, const std::string& path, Dia
 
   if (json::checkObject(root, "",
                         {"fenyx", "material", "parameters", "mesh", "world", "camera", "ambient", "lights",
-                         "width", "height", "background", "post"},
+                         "width", "height", "background", "post", "time"},
                         r)) {
     if (const Json* v = json::required(root, "", "fenyx", r)) readVersion(*v, r);
     if (auto m = json::requiredMember(root, "", "material", readPath, r))
@@ -203,6 +204,14 @@ std::optional<Scene> parse(const std::string& text, const std::string& path, Dia
     dimension("width", scene.width);
     dimension("height", scene.height);
     readColorMember(root, "background", scene.background, r);
+    if (const Json* v = json::member(root, "time"))
+      if (auto t = json::readNumber(*v, "/time", r)) {
+        // Float time loses milliseconds past about 16,000 s; beyond a million seconds, whole ones.
+        if (std::abs(*t) > kMaxSceneTime)
+          r.error("/time", "expected seconds from -1e6 to 1e6, got " + jsonNumberText(*v));
+        else
+          scene.time = *t;
+      }
   }
   if (r.errorCount() > 0) {
     r.flush(diags);

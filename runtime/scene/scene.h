@@ -61,7 +61,11 @@ struct Scene {
   std::vector<Light> lights;
   uint32_t width = 256, height = 256;
   math::Vec4 background{0, 0, 0, 1};
+  double time = 0;  // seconds: what the `time` op reads
 };
+
+// The largest |time| a scene may give, in seconds.
+inline constexpr double kMaxSceneTime = 1e6;
 
 // The most points a `"mesh": {"points": [...]}` may list.
 inline constexpr size_t kMaxPoints = 1u << 20;

@@ -14,7 +14,8 @@ namespace {
 using nlohmann::json;
 
 std::string unlitOf(const std::string& nodes, const std::string& output, const std::string& extra = "") {
-  return R"({"fenyx": 1, "name": "g", "nodes": {)" + nodes + R"(}, "output": ")" + output + "\"" + extra + "}";
+  return R"({"fenyx": 1, "name": "g", "nodes": {)" + nodes + R"(}, "output": ")" + output + "\"" + extra +
+         "}";
 }
 
 api::CompiledMaterial compiled(const std::string& graph) {
@@ -87,18 +88,28 @@ TEST(MeshAttributes, StagesThatCannotCarryThemSayWhy) {
   const std::string displaced = unlitOf(R"("c": {"op": "color"}, "r": {"op": "swizzle", "components": "x",
       "inputs": {"a": "c"}}, "lit": {"op": "phong"})",
                                         "lit", R"(, "displacement": "r", "tessellation": {"factor": 2})");
-  EXPECT_EQ(errorsOf(displaced),
-            "g.json: /nodes/c: error: 'color' cannot feed the displacement: it reads a mesh attribute (tangent, "
-            "color or uv1) that the tessellation stages interpolate only after displacing\n");
+  EXPECT_EQ(
+      errorsOf(displaced),
+      "g.json: /nodes/c: error: 'color' cannot feed the displacement: it reads a mesh attribute (tangent, "
+      "color or uv1) that the tessellation stages interpolate only after displacing\n");
+  // A fragment builtin, through a compound: screen_uv reads frag_coord.
+  EXPECT_EQ(
+      errorsOf(unlitOf(R"("s": {"op": "screen_uv"}, "r": {"op": "swizzle", "components": "x",
+      "inputs": {"a": "s"}}, "lit": {"op": "phong"})",
+                       "lit", R"(, "displacement": "r", "tessellation": {"factor": 2})")),
+      "g.json: /nodes/s: error: 'screen_uv' cannot feed the displacement: it exists only in the fragment "
+      "stage\n");
   // Through a compound too: normal_map reads the tangent.
-  const std::string sprite = unlitOf(R"("t": {"op": "parameter", "type": "texture2d"}, "uv": {"op": "texcoord"},
+  const std::string sprite =
+      unlitOf(R"("t": {"op": "parameter", "type": "texture2d"}, "uv": {"op": "texcoord"},
       "s": {"op": "sample", "inputs": {"texture": "t", "uv": "uv"}},
       "n": {"op": "normal_map", "inputs": {"texel": "s"}},
       "c": {"op": "combine", "inputs": {"x": "n", "w": 1}})",
-                                     "c", R"(, "sprites": {"size": 1})");
-  EXPECT_EQ(errorsOf(sprite),
-            "g.json: /nodes/n: error: 'normal_map' reads a mesh attribute (tangent, color or uv1), and a sprite "
-            "material's points have none\n");
+              "c", R"(, "sprites": {"size": 1})");
+  EXPECT_EQ(
+      errorsOf(sprite),
+      "g.json: /nodes/n: error: 'normal_map' reads a mesh attribute (tangent, color or uv1), and a sprite "
+      "material's points have none\n");
 }
 
 }  // namespace

@@ -22,6 +22,7 @@ add_executable(render_tests
   sprite_test.cpp
   math_ops_test.cpp
   mesh_attributes_test.cpp
+  screen_inputs_test.cpp
 )
 target_link_libraries(render_tests PRIVATE fenyx_runtime fenyx_test_support GTest::gtest_main Vulkan::Vulkan ${CMAKE_DL_LIBS})
 target_compile_definitions(render_tests PRIVATE

@@ -97,11 +97,13 @@ TEST_F(MeshAttributesTest, VertexColoursInterpolateOverEachTriangle) {
     const double wc = ((b[0] - a[0]) * (p[1] - a[1]) - (p[0] - a[0]) * (b[1] - a[1])) / area;
     const double wa = 1 - wb - wc;
     V4 r{};
-    for (int k = 0; k < 4; ++k) r[k] = wa * colour[tri[0]][k] + wb * colour[tri[1]][k] + wc * colour[tri[2]][k];
+    for (int k = 0; k < 4; ++k)
+      r[k] = wa * colour[tri[0]][k] + wb * colour[tri[1]][k] + wc * colour[tri[2]][k];
     return r;
   };
   const std::vector<Image> images = renderAndCheck(
-      scene, s.width, s.height, {{2, 61, expected(2, 61), "near the red corner"}, {40, 20, expected(40, 20), "upper right"}},
+      scene, s.width, s.height,
+      {{2, 61, expected(2, 61), "near the red corner"}, {40, 20, expected(40, 20), "upper right"}},
       allPaths());
   // Pixels whose centre lies on the shared diagonal may belong to either triangle: both agree there.
   for (size_t i = 0; i < images.size(); ++i) checkEveryPixel(images[i], allPaths()[i].name, expected);
@@ -207,7 +209,11 @@ TEST_F(MeshAttributesTest, NormalMapOfKnownSlopeLitAtAKnownAngle) {
   const Case cases[] = {
       {"identity", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, 1, {1, 0, 0}, {0, 1, 0}},
       {"half strength", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, 0.5, {1, 0, 0}, {0, 1, 0}},
-      {"rotated 90 degrees about z", {0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, 1, {0, 1, 0}, {-1, 0, 0}},
+      {"rotated 90 degrees about z",
+       {0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1},
+       1,
+       {0, 1, 0},
+       {-1, 0, 0}},
       // Mirrored: +u now runs along -x; the texture's up stays +y, so the frame is left-handed.
       {"mirrored in x", {-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, 1, {-1, 0, 0}, {0, 1, 0}},
   };
@@ -222,8 +228,9 @@ TEST_F(MeshAttributesTest, NormalMapOfKnownSlopeLitAtAKnownAngle) {
     Json doc = planeSceneJson(s);
     doc["parameters"] = {{"strength", c.strength}};
     const std::string scene = dir.write("scene.json", doc);
-    const V3 n = norm3(add(add(scale(c.tangent, decoded[0] * c.strength), scale(c.bitangent, decoded[1] * c.strength)),
-                           V3{0, 0, decoded[2]}));
+    const V3 n =
+        norm3(add(add(scale(c.tangent, decoded[0] * c.strength), scale(c.bitangent, decoded[1] * c.strength)),
+                  V3{0, 0, decoded[2]}));
     PhongMaterial m;
     const V4 expected = phongRef(m, s.ambientLight, s.lights, {0, 0, 0}, n, {0, 0, s.eyeZ});
     const std::vector<Image> images =

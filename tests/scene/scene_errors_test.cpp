@@ -72,7 +72,7 @@ const Case kMemberCases[] = {
     member("VersionString", R"("fenyx": "1")", "s.json: /fenyx: error: expected the integer 1, got string\n"),
     member("UnknownKey", R"("lihgts": [])",
            "s.json: /lihgts: error: unknown key 'lihgts' (expected one of: fenyx, material, parameters, mesh, world, "
-           "camera, ambient, lights, width, height, background, post)\n"),
+           "camera, ambient, lights, width, height, background, post, time)\n"),
     member("MaterialNotString", R"("material": 3)", "s.json: /material: error: expected a string, got number\n"),
     member("MaterialEmpty", R"("material": "")", "s.json: /material: error: expected a path, got an empty string\n"),
     member("WidthString", R"("width": "256")", "s.json: /width: error: expected a positive integer, got string\n"),
@@ -93,6 +93,9 @@ const Case kMemberCases[] = {
     member("ColorElement", R"("background": [0, "red", 0, null])",
            "s.json: /background/1: error: expected a number, got string\n"
            "s.json: /background/3: error: expected a number, got null\n"),
+    member("TimeString", R"("time": "noon")", "s.json: /time: error: expected a number, got string\n"),
+    member("TimeTooLarge", R"("time": 1234567.5)",
+           "s.json: /time: error: expected seconds from -1e6 to 1e6, got 1234567.5\n"),
     member("AbsurdNumber", R"("ambient": [1e10, 0, 0])",
            "s.json: /ambient/0: error: number out of range: 1e+10 (the magnitude limit is 1e9)\n"),
     // parameters
@@ -241,7 +244,7 @@ TEST(SceneErrors, IndependentErrorsAreAllReportedInDocumentOrder) {
       "scenes/bad.json: /height: error: height 100000 is larger than the maximum 16384\n"
       "scenes/bad.json: /extra: error: unknown key 'extra' (expected one of: fenyx, material, parameters, "
       "mesh, "
-      "world, camera, ambient, lights, width, height, background, post)\n");
+      "world, camera, ambient, lights, width, height, background, post, time)\n");
 }
 
 TEST(SceneErrors, TooManyLightsAndLargeImagesAgainstLimits) {
@@ -267,7 +270,7 @@ TEST(SceneErrors, MessagesStayOnOneLine) {
   EXPECT_EQ(
       diags.all()[0].message,
       "unknown key 'bad\\nkey\\u0001' (expected one of: fenyx, material, parameters, mesh, world, camera, "
-      "ambient, lights, width, height, background, post)");
+      "ambient, lights, width, height, background, post, time)");
   const std::string line = diags.format();
   EXPECT_EQ(line.find('\n'), line.size() - 1) << line;
   // Long text is cut.
