@@ -3,6 +3,7 @@
 # are included as "layout/NAME.h".
 add_library(fenyx_layout STATIC
   model.cpp
+  render_state.cpp
   read_json.cpp
   write_json.cpp
 )

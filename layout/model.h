@@ -6,12 +6,14 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "base/lights.h"
 #include "base/stage.h"
 #include "base/types.h"
+#include "layout/render_state.h"
 
 namespace fenyx {
 
@@ -132,6 +134,9 @@ struct Layout {
   // spriteSize world units facing the camera.
   bool sprites = false;
   double spriteSize = 0;
+  // The material's blending, culling and depth state; absent (not in layout.json): the defaults.
+  std::optional<RenderState> renderState;
+  RenderState state() const { return renderState.value_or(RenderState{}); }
   // A post-process graph: one compute stage, no varyings, no frame or light blocks.
   bool postProcess = false;
   std::vector<StorageImage> storageImages;

@@ -249,6 +249,44 @@ void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
   }
 }
 
+// The render state: blend and cull by name (the factors fenyx writes beside them follow from the
+// name and are checked to agree, so a hand-edited factor is not silently ignored), the flags optional.
+void readRenderState(const Json& doc, Layout& layout) {
+  if (!has(doc, "render_state")) return;
+  if (layout.postProcess) fail("/render_state", "a post-process has no render state");
+  const Json& r = object(doc, "render_state", "");
+  const std::string p = "/render_state";
+  RenderState state;
+  const std::optional<BlendMode> blend = parseBlendMode(string(r, "blend", p));
+  if (!blend) fail(at(p, "blend"), "expected \"opaque\", \"masked\", \"blend\" or \"additive\"");
+  state.blend = *blend;
+  state.depthWrite = !state.blends();
+  if (has(r, "premultiplied")) state.premultiplied = boolean(r, "premultiplied", p);
+  if (has(r, "alpha_cutoff")) {
+    state.alphaCutoff = number(r, "alpha_cutoff", p);
+    if (!(state.alphaCutoff >= 0 && state.alphaCutoff <= 1)) fail(at(p, "alpha_cutoff"), "expected 0 to 1");
+  }
+  if (has(r, "cull")) {
+    const std::optional<CullMode> cull = parseCullMode(string(r, "cull", p));
+    if (!cull) fail(at(p, "cull"), "expected \"none\", \"back\" or \"front\"");
+    state.cull = *cull;
+  }
+  if (has(r, "front_face")) expectString(r, "front_face", p, "counter_clockwise");
+  if (has(r, "depth_compare")) expectString(r, "depth_compare", p, "less");
+  if (has(r, "double_sided")) state.doubleSided = boolean(r, "double_sided", p);
+  if (has(r, "depth_test")) state.depthTest = boolean(r, "depth_test", p);
+  if (has(r, "depth_write")) state.depthWrite = boolean(r, "depth_write", p);
+  for (const char* key : {"color_blend", "alpha_blend"}) {
+    if (!has(r, key)) continue;
+    const BlendEquation e = std::string_view(key) == "color_blend" ? state.color() : state.alpha();
+    const Json& eq = object(r, key, p);
+    expectString(eq, "src", at(p, key), std::string(blendFactorName(e.src)));
+    expectString(eq, "dst", at(p, key), std::string(blendFactorName(e.dst)));
+    if (has(eq, "op")) expectString(eq, "op", at(p, key), "add");
+  }
+  layout.renderState = state;
+}
+
 // A material's vertex inputs are fields of the mesh's vertex, each at most once, at locations of
 // their own, in any order (fenyx writes meshVertexInputs(layout)); a post-process has none.
 void readVertexInputs(const Json& doc, Layout& layout) {
@@ -505,6 +543,7 @@ Layout readDocument(const Json& doc, std::string& fileBase) {
     if (!layout.geometry) fail("/sprites", "sprites need a geometry stage");
   }
   if (layout.tessellation.enabled) readTessellation(doc, layout);
+  readRenderState(doc, layout);
   readVertexInputs(doc, layout);
   readVaryings(doc, layout);
   readBlocks(doc, layout);

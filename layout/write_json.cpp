@@ -55,6 +55,24 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
     tj["displaced"] = t.displaced;
     j["tessellation"] = tj;
   }
+  if (layout.renderState) {
+    const RenderState& r = *layout.renderState;
+    ordered_json rj = {{"blend", blendModeName(r.blend)}};
+    if (r.blend == BlendMode::Blend) rj["premultiplied"] = r.premultiplied;
+    if (r.blend == BlendMode::Masked) rj["alpha_cutoff"] = r.alphaCutoff;
+    if (r.blends()) {  // the attachment's equations, op add: result = src * source + dst * destination
+      const BlendEquation c = r.color(), a = r.alpha();
+      rj["color_blend"] = {{"src", blendFactorName(c.src)}, {"dst", blendFactorName(c.dst)}, {"op", "add"}};
+      rj["alpha_blend"] = {{"src", blendFactorName(a.src)}, {"dst", blendFactorName(a.dst)}, {"op", "add"}};
+    }
+    rj["cull"] = cullModeName(r.cull);
+    rj["front_face"] = "counter_clockwise";
+    rj["double_sided"] = r.doubleSided;
+    rj["depth_test"] = r.depthTest;
+    rj["depth_compare"] = "less";
+    rj["depth_write"] = r.depthWrite;
+    j["render_state"] = rj;
+  }
   ordered_json vertexInputs = ordered_json::array();
   for (const VertexInput& v : layout.vertexInputs) {
     ordered_json vj = {{"name", v.name}, {"location", v.location}, {"type", typeName(v.type)}};

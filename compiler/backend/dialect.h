@@ -51,6 +51,7 @@ class Dialect {
   // Fragment-stage builtins: the pixel centre (float2) and 1.0 / 0.0 for a front / back face.
   virtual std::string fragCoord() const = 0;
   virtual std::string frontFacing() const = 0;
+  virtual std::string frontFacingBool() const = 0;  // a bool expression
   // The fragment stage's inputs: the varyings of mask and, where it reads it, the front-facing flag.
   virtual void declarePixelInputs(Writer& w, const VaryingMask& mask, bool frontFacing) const = 0;
   // The upper-left 3x3 of a float4x4 (a primary expression).

@@ -122,7 +122,17 @@ class ExpressionPrinter {
 
   std::string leaf(const ir::Inst& inst, const char* lightIndex) const {
     const ir::OpInfo& info = ir::opInfo(inst.op);
-    if (info.reads == ir::Reads::Varying) return input(int(info.varying));
+    if (info.reads == ir::Reads::Varying) {
+      // A double-sided material's back faces are lit from behind: the normal and the whole tangent
+      // frame turn around (the tangent's w too, so that the bitangent w * cross(n, t) does).
+      const bool turns = inst.op == ir::Op::InterpolatedNormal || inst.op == ir::Op::FaceNormal ||
+                         inst.op == ir::Op::InterpolatedTangent;
+      if (turns && !function_ && layout_.state().doubleSided) {
+        const std::string v = input(int(info.varying));
+        return "(" + dialect_.frontFacingBool() + " ? " + v + " : -" + v + ")";
+      }
+      return input(int(info.varying));
+    }
     switch (inst.op) {
       case ir::Op::Constant:
         return literal(inst);

@@ -19,12 +19,19 @@ PrintedSource printFragmentStage(const ir::Module& m, const Layout& layout, Lang
   for (const TextureBinding& t : layout.textures)
     if (t.fragment) d.declareTexture(w, t);
   if (!layout.textures.empty()) w.line();
-  bool frontFacing = false;
+  const RenderState state = layout.state();
+  bool frontFacing = state.doubleSided;
   for (const ir::Inst& inst : m.insts) frontFacing |= inst.op == ir::Op::FrontFacing;
   d.declarePixelInputs(w, fragmentReads(layout), frontFacing);
   d.declareFragmentOutput(w);
   d.beginEntryPoint(w, EntryPoint::Fragment);
-  w.line(d.fragmentResult(printStatements(m, layout, d, w)));
+  const std::string color = printStatements(m, layout, d, w);
+  if (state.blend == BlendMode::Masked) {
+    // Alpha cut-out: the fragment is not written at all (colour or depth) below the cutoff.
+    w.line("// render_state: masked, alpha_cutoff " + floatLiteral(state.alphaCutoff) + ".");
+    w.line("if ((" + color + ").a < " + floatLiteral(state.alphaCutoff) + ") discard;");
+  }
+  w.line(d.fragmentResult(color));
   w.dedent();
   w.line("}");
   return w.take();

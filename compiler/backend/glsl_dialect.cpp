@@ -53,6 +53,7 @@ class GlslDialect final : public Dialect {
   std::string upper3x3(const std::string& matrix) const override { return "mat3(" + matrix + ")"; }
   std::string fragCoord() const override { return "gl_FragCoord.xy"; }
   std::string frontFacing() const override { return "(gl_FrontFacing ? 1.0 : 0.0)"; }
+  std::string frontFacingBool() const override { return "gl_FrontFacing"; }
   void declarePixelInputs(Writer& w, const VaryingMask& mask, bool) const override {
     declareVaryings(w, mask, "in", false);
   }

@@ -138,6 +138,19 @@ MaterialLayout publicLayout(const ::fenyx::Layout& layout) {
                                                : out.fragmentEntryPoint) = layout.entryPoint(stage);
   for (const ::fenyx::VertexInput& v : layout.vertexInputs)
     out.vertexInputs.push_back({v.name, v.location, valueType(v.type), v.semantic});
+  const ::fenyx::RenderState state = layout.state();
+  RenderState& rs = out.renderState;
+  rs.blend = std::string(blendModeName(state.blend));
+  rs.premultiplied = state.premultiplied;
+  rs.alphaCutoff = state.alphaCutoff;
+  rs.cull = std::string(cullModeName(state.cull));
+  rs.doubleSided = state.doubleSided;
+  rs.depthTest = state.depthTest;
+  rs.depthWrite = state.depthWrite;
+  rs.colorSrc = std::string(blendFactorName(state.color().src));
+  rs.colorDst = std::string(blendFactorName(state.color().dst));
+  rs.alphaSrc = std::string(blendFactorName(state.alpha().src));
+  rs.alphaDst = std::string(blendFactorName(state.alpha().dst));
   for (const ::fenyx::UniformBlock& b : layout.blocks) {
     UniformBlock block;
     block.name = b.name;

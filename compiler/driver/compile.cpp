@@ -194,6 +194,7 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
   out.layout = decideLayout(out.optimized, options.lights,
                             out.optimizedDisplacement ? &*out.optimizedDisplacement : nullptr,
                             tessellationOf(material.graph), material.graph.spriteSize.value_or(0));
+  out.layout.renderState = material.graph.renderState;
   out.layoutJson = layoutJson(out.layout, out.name);
   for (Language language : {Language::Glsl, Language::Hlsl})
     for (Stage stage : out.layout.stages()) {

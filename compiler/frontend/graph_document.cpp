@@ -15,6 +15,7 @@
 #include "base/json.h"
 #include "base/names.h"
 #include "base/path_policy.h"
+#include "frontend/render_state_doc.h"
 #include "frontend/type_check.h"
 
 namespace fenyx {
@@ -445,11 +446,12 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
   for (const auto& [key, value] : root.members) {
     (void)value;
     if (key != "fenyx" && key != "name" && key != "kind" && key != "nodes" && key != "output" &&
-        key != "displacement" && key != "tessellation" && key != "sprites" && !isReservedField(key))
+        key != "displacement" && key != "tessellation" && key != "sprites" && key != "render_state" &&
+        !isReservedField(key))
       diags.error(path, jsonPointerAppend("", key),
                   "unknown field '" + key +
                       "' (fields: fenyx, name, kind, nodes, output, displacement, tessellation, sprites, "
-                      "comment, description)");
+                      "render_state, comment, description)");
   }
   const JsonValue* version = root.find("fenyx");
   if (!version) {
@@ -567,6 +569,13 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
     else if (root.find("tessellation"))
       diags.error(path, "/sprites",
                   "sprites cannot be tessellated or displaced (drop 'tessellation' or 'sprites')");
+  }
+  if (const JsonValue* state = root.find("render_state")) {
+    if (graph.kind == GraphKind::PostProcess)
+      diags.error(path, "/render_state",
+                  "a post-process graph writes every pixel once: it has no render state");
+    else
+      graph.renderState = readRenderState(*state, path, diags);
   }
   if (graph.displacement && !root.find("tessellation"))
     diags.error(path, "/displacement",

@@ -12,6 +12,7 @@
 #include "base/path_policy.h"
 #include "base/types.h"
 #include "frontend/node_library.h"
+#include "layout/render_state.h"
 
 namespace fenyx {
 
@@ -68,6 +69,8 @@ struct GraphDoc {
   // A particle material ("sprites": {"size": s}): drawn from a points mesh, each point expanded by a
   // geometry stage into a camera-facing square of s world units whose uv covers [0, 1]^2.
   std::optional<double> spriteSize;
+  // "render_state": blending, culling and depth (layout/render_state.h); absent: the defaults.
+  std::optional<RenderState> renderState;
   std::string directory;
   std::string name;
   std::vector<NodeDoc> nodes;  // in document order

@@ -198,8 +198,24 @@ struct VertexInput {
   std::string semantic;  // HLSL: POSITION, NORMAL, TEXCOORD0
 };
 
+// How the material's fragments are blended and culled, and its depth use (docs/formats.md, "Render
+// state"): what an engine sets in the pipeline that draws it.
+struct RenderState {
+  std::string blend = "opaque";  // opaque | masked | blend | additive
+  bool premultiplied = false;    // blend: rgb already multiplied by alpha
+  double alphaCutoff = 0.5;      // masked: discarded below it
+  std::string cull = "none";     // none | back | front (front faces: counter-clockwise)
+  bool doubleSided = false;
+  bool depthTest = true;  // LESS
+  bool depthWrite = true;
+  // The attachment's equations where blend is blend or additive: result = src * source + dst *
+  // destination, factors spelled as Vulkan's without the prefix ("src_alpha", "one_minus_src_alpha").
+  std::string colorSrc = "one", colorDst = "zero", alphaSrc = "one", alphaDst = "zero";
+};
+
 struct MaterialLayout {
   std::string material;
+  RenderState renderState;
   LightOptions lights;
   std::string vertexEntryPoint = "main", fragmentEntryPoint = "main";
   std::string geometryEntryPoint;                               // "" when the material has no geometry stage

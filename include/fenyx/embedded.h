@@ -95,8 +95,24 @@ struct Texture {
   const char* defaultPath;  // the graph's default PNG, absolute, as resolved at build time ("" if none)
 };
 
+// The material's render state (docs/formats.md, "Render state"): how to build its pipeline.
+enum class BlendMode { Opaque, Masked, Blend, Additive };
+enum class CullMode { None, Back, Front };  // front faces are counter-clockwise
+enum class BlendFactor { Zero, One, SrcAlpha, OneMinusSrcAlpha };
+struct RenderState {
+  BlendMode blend;
+  bool premultiplied;
+  float alphaCutoff;  // Masked: the fragment shader discards below it
+  CullMode cull;
+  bool doubleSided;
+  bool depthTest;  // compare LESS
+  bool depthWrite;
+  bool blendEnable;  // Blend and Additive: result = src * source + dst * destination, op add
+  BlendFactor srcColor, dstColor, srcAlpha, dstAlpha;
+};
+
 struct VertexInput {
-  const char* name;  // position, normal, uv
+  const char* name;  // position, normal, uv, tangent, color, uv1
   std::uint32_t location;
   Type type;
   const char* semantic;  // HLSL

@@ -63,6 +63,7 @@ bool planMaterial(const Layout& layout, MaterialPlan* out, std::string* error) {
     return fail(error, "/kind", "a post-process layout, not a material's (it belongs in DrawRequest::post)");
   for (Stage s : layout.stages()) out->entryPoints[size_t(s)] = layout.entryPoint(s);
   out->points = layout.sprites;
+  out->renderState = layout.state();
   struct Field {
     const char* name;
     uint32_t offset, components;

@@ -40,10 +40,10 @@ struct TextureBinding {
 };
 
 struct VertexInput {
-  std::string name;  // position | normal | uv
+  std::string name;  // position | normal | uv | tangent | color | uv1
   uint32_t location = 0;
   uint32_t offset = 0;      // into fenyx::Vertex
-  uint32_t components = 0;  // 3 or 2 floats
+  uint32_t components = 0;  // 2, 3 or 4 floats
 };
 
 struct MaterialPlan {
@@ -54,6 +54,7 @@ struct MaterialPlan {
   std::vector<VertexInput> vertexInputs;
   std::vector<UniformBlock> uniformBlocks;
   std::vector<TextureBinding> textures;
+  RenderState renderState;
 };
 
 bool planMaterial(const Layout& layout, MaterialPlan* out, std::string* error);

@@ -12,6 +12,20 @@ static_assert(sizeof(Vertex) == 72, "the vertex stream is fenyx::Vertex, 72 byte
 
 namespace {
 
+VkBlendFactor vkBlendFactor(BlendFactor f) {
+  switch (f) {
+    case BlendFactor::Zero:
+      return VK_BLEND_FACTOR_ZERO;
+    case BlendFactor::One:
+      return VK_BLEND_FACTOR_ONE;
+    case BlendFactor::SrcAlpha:
+      return VK_BLEND_FACTOR_SRC_ALPHA;
+    case BlendFactor::OneMinusSrcAlpha:
+      return VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+  }
+  return VK_BLEND_FACTOR_ONE;
+}
+
 VkFormat attributeFormat(uint32_t components) {
   return components == 2   ? VK_FORMAT_R32G32_SFLOAT
          : components == 3 ? VK_FORMAT_R32G32B32_SFLOAT
@@ -229,7 +243,10 @@ bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRe
   VkPipelineRasterizationStateCreateInfo raster{};
   raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
   raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = VK_CULL_MODE_NONE;
+  const RenderState& state = layout.renderState;
+  raster.cullMode = state.cull == CullMode::Back    ? VK_CULL_MODE_BACK_BIT
+                    : state.cull == CullMode::Front ? VK_CULL_MODE_FRONT_BIT
+                                                    : VK_CULL_MODE_NONE;
   raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   raster.lineWidth = 1.0f;
 
@@ -239,12 +256,19 @@ bool createGraphicsPipeline(const VulkanDevice& gpu, VkPipelineCache cache, VkRe
 
   VkPipelineDepthStencilStateCreateInfo depth{};
   depth.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO;
-  depth.depthTestEnable = VK_TRUE;
-  depth.depthWriteEnable = VK_TRUE;
+  depth.depthTestEnable = state.depthTest ? VK_TRUE : VK_FALSE;
+  depth.depthWriteEnable = state.depthWrite ? VK_TRUE : VK_FALSE;
   depth.depthCompareOp = VK_COMPARE_OP_LESS;
 
   VkPipelineColorBlendAttachmentState blendAttachment{};
-  blendAttachment.blendEnable = VK_FALSE;
+  blendAttachment.blendEnable = state.blends() ? VK_TRUE : VK_FALSE;
+  const BlendEquation color = state.color(), alpha = state.alpha();
+  blendAttachment.srcColorBlendFactor = vkBlendFactor(color.src);
+  blendAttachment.dstColorBlendFactor = vkBlendFactor(color.dst);
+  blendAttachment.colorBlendOp = VK_BLEND_OP_ADD;
+  blendAttachment.srcAlphaBlendFactor = vkBlendFactor(alpha.src);
+  blendAttachment.dstAlphaBlendFactor = vkBlendFactor(alpha.dst);
+  blendAttachment.alphaBlendOp = VK_BLEND_OP_ADD;
   blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                    VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
   VkPipelineColorBlendStateCreateInfo blend{};

@@ -24,9 +24,9 @@ TEST_F(ScreenInputsTest, FragCoordAndScreenUvAreThePixelCentre) {
   auto expected = [&](uint32_t x, uint32_t y) -> V4 {
     return {(x + 0.5) / 100, (y + 0.5) / 100, (x + 0.5) / s.width, (y + 0.5) / s.height};
   };
-  const std::vector<Image> images =
-      renderAndCheck(scene, s.width, s.height, {{0, 0, expected(0, 0), "top-left"}, {47, 31, expected(47, 31), "bottom-right"}},
-                     allPaths());
+  const std::vector<Image> images = renderAndCheck(
+      scene, s.width, s.height,
+      {{0, 0, expected(0, 0), "top-left"}, {47, 31, expected(47, 31), "bottom-right"}}, allPaths());
   for (size_t i = 0; i < images.size(); ++i) checkEveryPixel(images[i], allPaths()[i].name, expected);
 }
 

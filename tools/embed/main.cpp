@@ -14,6 +14,7 @@
 //
 // Exit codes: 0 success, 1 bad input (a message on stderr), 2 bad command line.
 #include <array>
+#include <charconv>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -114,6 +115,42 @@ std::string cppName(const std::string& name, const std::set<std::string>& taken)
   };
   while (bad(n)) n += "_";
   return n;
+}
+
+// `inline constexpr fenyx::embed::RenderState renderState{...};` for the header.
+std::string renderStateText(const fenyx::RenderState& r) {
+  auto floatText = [](double v) {  // the shortest text that reads back as the same float
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, float(v)).ptr;
+    std::string text(buffer, end);
+    if (text.find_first_of(".e") == std::string::npos) text += ".0";
+    return text;
+  };
+  auto camel = [](std::string_view name) {  // "one_minus_src_alpha" -> "OneMinusSrcAlpha"
+    std::string out;
+    bool upper = true;
+    for (char ch : name) {
+      if (ch == '_') {
+        upper = true;
+        continue;
+      }
+      out += upper ? char(ch - 'a' + 'A') : ch;
+      upper = false;
+    }
+    return out;
+  };
+  auto factor = [&](fenyx::BlendFactor f) {
+    return "fenyx::embed::BlendFactor::" + camel(blendFactorName(f));
+  };
+  const fenyx::BlendEquation c = r.color(), a = r.alpha();
+  std::string t = "// The pipeline state the material needs (blending, culling, depth).\n";
+  t += "inline constexpr fenyx::embed::RenderState renderState{fenyx::embed::BlendMode::" +
+       camel(blendModeName(r.blend)) + ", " + (r.premultiplied ? "true" : "false") + ", " +
+       floatText(r.alphaCutoff) + "f, fenyx::embed::CullMode::" + camel(cullModeName(r.cull)) + ", " +
+       (r.doubleSided ? "true" : "false") + ", " + (r.depthTest ? "true" : "false") + ", " +
+       (r.depthWrite ? "true" : "false") + ", " + (r.blends() ? "true" : "false") + ", " + factor(c.src) +
+       ", " + factor(c.dst) + ", " + factor(a.src) + ", " + factor(a.dst) + "};\n\n";
+  return t;
 }
 
 std::string cString(const std::string& s) {
@@ -366,6 +403,7 @@ Generated generate(const fenyx::Layout& layout, const std::string& fileBase, con
     ++inputCount;
   }
   h += "inline constexpr fenyx::embed::VertexInput vertexInputs[] = {\n" + inputs + "};\n\n";
+  h += renderStateText(layout.state());
 
   std::vector<std::string> blockNames;
   for (const fenyx::UniformBlock& b : layout.blocks) {
