@@ -34,6 +34,8 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Vulkan REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
+# Debian ships tinygltf as a shared library with a CMake package (README.Debian).
+find_package(TinyGLTF CONFIG REQUIRED)
 
 add_subdirectory(base)
 add_subdirectory(layout)

@@ -110,8 +110,8 @@ install(FILES
   ${CMAKE_CURRENT_LIST_DIR}/FenyxMaterials.cmake
   DESTINATION ${FENYX_INSTALL_CMAKEDIR})
 
-# --- pkg-config (fenyx.pc): the static libraries in link order; glslang, SPIRV-Tools, Vulkan and
-# tinyobjloader come from their own .pc files (Requires).
+# --- pkg-config (fenyx.pc): the static libraries in link order; glslang, SPIRV-Tools, Vulkan,
+# tinyobjloader and tinygltf come from their own .pc files (Requires).
 # The prefix is found relative to the .pc file, so the install stays relocatable
 # (cmake --install --prefix P decides the prefix after configuring).
 file(RELATIVE_PATH FENYX_PC_PREFIX_FROM_PCDIR "/fenyx-prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/fenyx-prefix")

@@ -4,11 +4,12 @@ set -euo pipefail
 packages=(
   build-essential cmake git pkg-config ninja-build
   glslang-dev glslang-tools spirv-tools spirv-cross
-  nlohmann-json3-dev libcli11-dev libstb-dev libtinyobjloader-dev
+  nlohmann-json3-dev libcli11-dev libstb-dev libtinyobjloader-dev libtinygltf-dev
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   libgtest-dev libgmock-dev libbenchmark-dev
   clang clang-format libclang-rt-14-dev
   python3 python3-jsonschema
+  assimp-testmodels
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,4 +1,4 @@
-# fenyx_scene: scene documents (formats-v1 section 2), built-in and OBJ meshes, and PNG in and out.
+# fenyx_scene: scene documents (formats-v1 section 2), built-in, OBJ and glTF meshes, and PNG in and out.
 # The PNG code lives in ../image but is built here: runtime/CMakeLists.txt adds no image/ folder.
 # Consumers include "scene/scene.h", "image/png.h", "math/linalg.h" (the include root is runtime/).
 
@@ -9,6 +9,9 @@ find_library(FENYX_STB_LIBRARY stb REQUIRED)
 add_library(fenyx_scene STATIC
   camera.cpp
   file_io.cpp
+  gltf.cpp
+  gltf_accessors.cpp
+  gltf_files.cpp
   json_read.cpp
   meshes.cpp
   obj.cpp
@@ -25,5 +28,5 @@ target_include_directories(fenyx_scene PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_include_directories(fenyx_scene PRIVATE ${FENYX_STB_INCLUDE_DIR})
 target_link_libraries(fenyx_scene
   PUBLIC fenyx_base
-  PRIVATE tinyobjloader::tinyobjloader ${FENYX_STB_LIBRARY}
+  PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF ${FENYX_STB_LIBRARY}
 )

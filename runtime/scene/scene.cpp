@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <filesystem>
 #include <new>
+#include <string_view>
 
 #include "base/names.h"
 #include "scene/file_io.h"
+#include "scene/gltf.h"
 #include "scene/json_read.h"
 #include "scene/meshes.h"
 #include "scene/scene_sections.h"
@@ -95,11 +97,13 @@ void readParameters(const Json& v, const PathResolver& resolve, std::vector<Para
   }
 }
 
-bool endsWithObj(const std::string& s) {
-  if (s.size() < 4) return false;
-  std::string ext = s.substr(s.size() - 4);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext == ".obj";
+// Whether `s` ends in `ext` (lower case), in any case.
+bool endsWith(const std::string& s, std::string_view ext) {
+  if (s.size() < ext.size()) return false;
+  std::string tail = s.substr(s.size() - ext.size());
+  std::transform(tail.begin(), tail.end(), tail.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return tail == ext;
 }
 
 // {"points": [[x, y, z], ...]}: a point list for sprite materials (model space, as any mesh).
@@ -134,12 +138,17 @@ void readMesh(const Json& root, const PathResolver& resolve, Scene& scene, json:
     scene.mesh = makeSphere();
   } else if (*name == "cube") {
     scene.mesh = makeCube();
-  } else if (endsWithObj(*name)) {
+  } else if (const bool gltf = endsWith(*name, ".gltf") || endsWith(*name, ".glb");
+             gltf || endsWith(*name, ".obj")) {
     const std::optional<std::string> resolved = resolve(*name, "/mesh", r);
     if (!resolved) return;
     const std::string& path = *resolved;
     std::string error;
-    if (!loadObj(path, scene.mesh, error)) {
+    // A glTF's buffers are held to the scene's path policy, as the scene's own paths are.
+    const bool loaded =
+        gltf ? loadGltf(path, GltfOptions{resolve.scenePath, resolve.policy}, scene.mesh, error)
+             : loadObj(path, scene.mesh, error);
+    if (!loaded) {
       // The OBJ reader names the file it was given (FILE:LINE: ...): name it as the scene wrote it.
       if (error.starts_with(path + ":")) error.replace(0, path.size(), *name);
       r.error("/mesh", "cannot load mesh " + json::quote(*name) + ": " + error);
@@ -149,7 +158,7 @@ void readMesh(const Json& root, const PathResolver& resolve, Scene& scene, json:
     return;
   } else {
     r.error("/mesh", "unknown mesh " + json::quote(*name) +
-                         " (expected plane, sphere, cube or a path to a .obj file)");
+                         " (expected plane, sphere, cube or a path to a .obj, .gltf or .glb file)");
     return;
   }
   scene.meshName = *name;

@@ -81,7 +81,7 @@ const Case kMemberCases[] = {
     member("WidthTooLarge", R"("width": 20000)", "s.json: /width: error: width 20000 is larger than the maximum 16384\n"),
     member("HeightNegative", R"("height": -3)", "s.json: /height: error: expected a positive integer, got -3\n"),
     member("UnknownMesh", R"("mesh": "torus")",
-           "s.json: /mesh: error: unknown mesh 'torus' (expected plane, sphere, cube or a path to a .obj file)\n"),
+           "s.json: /mesh: error: unknown mesh 'torus' (expected plane, sphere, cube or a path to a .obj, .gltf or .glb file)\n"),
     member("MissingObj", R"("mesh": "meshes/none.obj")",
            "s.json: /mesh: error: cannot load mesh 'meshes/none.obj': file not found\n"),
     member("MeshNotString", R"("mesh": 3)", "s.json: /mesh: error: expected a string, got number\n"),
@@ -234,8 +234,7 @@ TEST(SceneErrors, IndependentErrorsAreAllReportedInDocumentOrder) {
       "scenes/bad.json: /lights/1/direction: error: direction must not be zero\n"
       "scenes/bad.json: /material: error: expected a string, got number\n"
       "scenes/bad.json: /mesh: error: unknown mesh 'teapot' (expected plane, sphere, cube or a path to a "
-      ".obj "
-      "file)\n"
+      ".obj, .gltf or .glb file)\n"
       "scenes/bad.json: /world/scale/0: error: scale must not be zero (normals would be undefined)\n"
       "scenes/bad.json: /width: error: expected a positive integer, got 0\n"
       "scenes/bad.json: /height: error: height 100000 is larger than the maximum 16384\n"

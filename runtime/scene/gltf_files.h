@@ -1,0 +1,38 @@
+// Internal to gltf.cpp: the file access tinygltf is given (its FsCallbacks). Every file a glTF
+// names goes through fenyx's one reader of input files (base/input_file.h: regular files only,
+// bounded) and the scene's path policy (base/path_policy.h), and nothing else is opened: no search
+// of the working directory, no `~` or `$VAR` expansion, no writes.
+#pragma once
+
+#include <tiny_gltf.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scene/gltf.h"
+
+namespace fenyx::gltfio {
+
+struct FileReads {
+  GltfOptions policy;
+  std::string gltfPath;    // the .gltf or .glb, whose folder its relative URIs are resolved against
+  uint64_t bytesLeft = 0;  // of kMaxGltfTotalBytes, after the files read so far
+  // Each failed read: the path tinygltf asked for and why, to name the file tinygltf fails on.
+  struct Failure {
+    std::string path, message;
+  };
+  std::vector<Failure> failures;
+};
+
+// The callbacks; `reads` is their user data and must outlive the load.
+tinygltf::FsCallbacks fileCallbacks(FileReads& reads);
+
+// The folder tinygltf joins relative URIs to: the glTF file's own, "." for a bare file name.
+std::string baseDirOf(const std::string& gltfPath);
+
+// tinygltf's error text made into one diagnostic phrase: the read failure it reports (with the
+// reason fenyx's reader gave), else its first line, lower-cased, without a trailing period.
+std::string describeLoadError(const std::string& tinygltfError, const FileReads& reads);
+
+}  // namespace fenyx::gltfio
