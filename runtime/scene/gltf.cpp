@@ -388,6 +388,11 @@ bool load(const std::string& path, const GltfOptions& options, Mesh& mesh, std::
   const std::string base = gltfio::baseDirOf(path);
   // The content decides, not the name: a .glb starts with the magic "glTF".
   const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+  if (std::string bad = gltfio::checkJsonText(binary ? gltfio::glbJsonChunk(bytes) : std::string_view(bytes));
+      !bad.empty()) {
+    error = std::move(bad);
+    return false;
+  }
   const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn,
                                                        reinterpret_cast<const unsigned char*>(bytes.data()),
                                                        static_cast<unsigned int>(bytes.size()), base)

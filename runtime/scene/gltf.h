@@ -19,6 +19,10 @@ inline constexpr size_t kMaxGltfVertices = kMaxObjVertices;
 // never decodes) is at most this large, and all of them together at most kMaxGltfTotalBytes.
 inline constexpr uint64_t kMaxGltfFileBytes = uint64_t(256) << 20;
 inline constexpr uint64_t kMaxGltfTotalBytes = uint64_t(512) << 20;
+// The JSON of a .gltf (or a .glb's JSON chunk) is held as a tree by tinygltf: at most 64 MiB, as
+// a graph, and nested at most 64 deep, as graphs and scenes.
+inline constexpr uint64_t kMaxGltfJsonBytes = uint64_t(64) << 20;
+inline constexpr size_t kMaxGltfJsonDepth = 64;
 
 struct GltfOptions {
   // Where the files a glTF names may lie: the same rule as for the scene's own paths

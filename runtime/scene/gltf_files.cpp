@@ -1,6 +1,7 @@
 #include "scene/gltf_files.h"
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 
 #include "base/input_file.h"
@@ -70,10 +71,46 @@ std::string firstLine(std::string s) {
   // one-line diagnostic.
   for (char& c : s)
     if ((unsigned char)c < 0x20 || c == 0x7f) c = '?';
+  // It also quotes a whole data URI it cannot decode: megabytes of base64 are no diagnostic.
+  constexpr size_t kMaxQuoted = 160;
+  if (s.size() > kMaxQuoted) s = s.substr(0, kMaxQuoted) + "...";
   return s;
 }
 
 }  // namespace
+
+std::string checkJsonText(std::string_view json) {
+  if (json.size() > kMaxGltfJsonBytes)
+    return "the gltf's JSON is " + describeByteCount(json.size()) + ", more than the limit of " +
+           describeByteCount(kMaxGltfJsonBytes);
+  // Brackets outside strings; whether the text is valid JSON is for the parser to say.
+  size_t depth = 0;
+  bool inString = false;
+  for (size_t i = 0; i < json.size(); ++i) {
+    const char c = json[i];
+    if (inString) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxGltfJsonDepth)
+        return "the gltf's JSON is nested deeper than " + std::to_string(kMaxGltfJsonDepth) + " levels";
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return "";
+}
+
+std::string_view glbJsonChunk(std::string_view glb) {
+  if (glb.size() < 20) return {};
+  uint32_t length;
+  std::memcpy(&length, glb.data() + 12, 4);  // little-endian, as x86 and ARM Linux are
+  return glb.substr(20, length);
+}
 
 tinygltf::FsCallbacks fileCallbacks(FileReads& reads) {
   return tinygltf::FsCallbacks{&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &reads};

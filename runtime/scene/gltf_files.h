@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scene/gltf.h"
@@ -30,6 +31,14 @@ tinygltf::FsCallbacks fileCallbacks(FileReads& reads);
 
 // The folder tinygltf joins relative URIs to: the glTF file's own, "." for a bare file name.
 std::string baseDirOf(const std::string& gltfPath);
+
+// The JSON text of a .gltf, or of a .glb's JSON chunk: "" when it may go to tinygltf, else why
+// not. Over kMaxGltfJsonBytes, or nested deeper than kMaxGltfJsonDepth (tinygltf converts `extras`
+// and `extensions` recursively: 200,000 nested arrays overflowed the stack).
+std::string checkJsonText(std::string_view json);
+
+// The JSON chunk of a .glb, as its header gives it (cut to the file), for checkJsonText.
+std::string_view glbJsonChunk(std::string_view glb);
 
 // tinygltf's error text made into one diagnostic phrase: the read failure it reports (with the
 // reason fenyx's reader gave), else its first line, lower-cased, without a trailing period.

@@ -175,13 +175,8 @@ TEST(GltfFiles, BufferThatIsADirectory) {
   TempDir dir;
   std::filesystem::create_directories(dir.path() / "m.bin");
   dir.write("m.gltf", goodTriangle().externalGltf("m.bin"));
-  const std::string out = diagnose(dir, "m.gltf");
-  EXPECT_EQ(
-      out.rfind(
-          dir.file("s.json") + ": /mesh: error: cannot load mesh 'm.gltf': cannot read buffer 'm.bin': ", 0),
-      0u)
-      << out;
-  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+  EXPECT_EQ(diagnose(dir, "m.gltf"),
+            expected(dir, "m.gltf", "cannot read buffer 'm.bin': is a directory, not a file"));
 }
 
 // A buffer outside the scene's folder tree is refused by the scene's path policy, and accepted
@@ -222,6 +217,23 @@ TEST(GltfFiles, GlbTruncatedOrWithBadMagic) {
   EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
 }
 
+// tinygltf quotes the whole data URI it cannot decode: the diagnostic is cut short.
+TEST(GltfFiles, UndecodableDataUriIsNotQuotedWhole) {
+  TempDir dir;
+  GltfWriter w = goodTriangle();
+  w.bin = std::string(30000, 'x');
+  std::string text = w.dataUriGltf();
+  text.replace(text.find(";base64,") + 8, 4, "!!!!");
+  dir.write("m.gltf", text);
+  const std::string out = diagnose(dir, "m.gltf");
+  EXPECT_NE(
+      out.find("cannot load mesh 'm.gltf': invalid gltf file: failed to decode 'uri' : data:application/"),
+      std::string::npos)
+      << out;
+  EXPECT_LT(out.size(), 400u) << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+}
+
 TEST(GltfFiles, InvalidJson) {
   TempDir dir;
   dir.write("m.gltf", "{\"asset\": ");
@@ -230,6 +242,44 @@ TEST(GltfFiles, InvalidJson) {
       out.rfind(dir.file("s.json") + ": /mesh: error: cannot load mesh 'm.gltf': invalid gltf file: ", 0), 0u)
       << out;
   EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+}
+
+// tinygltf converts `extras` recursively: 200,000 nested arrays overflowed its stack. The text is
+// checked first, in a .gltf and in a .glb's JSON chunk.
+TEST(GltfFiles, DeepNestingIsRefusedBeforeTinygltf) {
+  TempDir dir;
+  GltfWriter w = goodTriangle();
+  w.doc["extras"] = "@";
+  const std::string deep = std::string(200000, '[') + std::string(200000, ']');
+  std::string text = w.dataUriGltf();
+  text.replace(text.find("\"@\""), 3, deep);
+  dir.write("deep.gltf", text);
+  const std::string message = "the gltf's JSON is nested deeper than 64 levels";
+  EXPECT_EQ(diagnose(dir, "deep.gltf"), expected(dir, "deep.gltf", message));
+  std::string glb = w.glb();
+  const size_t at = glb.find("\"@\"");
+  glb.replace(at, 3, deep + " ");  // 200,001 bytes for 3: the JSON chunk stays a multiple of 4 long
+  uint32_t jsonLength;
+  std::memcpy(&jsonLength, &glb[12], 4);
+  jsonLength += uint32_t(deep.size() + 1 - 3);
+  std::memcpy(&glb[12], &jsonLength, 4);
+  dir.write("deep.glb", glb);
+  EXPECT_EQ(diagnose(dir, "deep.glb"), expected(dir, "deep.glb", message));
+  // Brackets inside strings are text, not nesting.
+  w.doc["extras"] = std::string(1000, '[');
+  dir.write("strings.gltf", w.dataUriGltf());
+  DiagnosticList diags;
+  EXPECT_TRUE(parseScene(sceneText("strings.gltf"), dir.file("s.json"), diags).has_value()) << diags.format();
+}
+
+TEST(GltfFiles, JsonOverItsLimit) {
+  TempDir dir;
+  std::string text = goodTriangle().dataUriGltf();
+  text.insert(1, size_t(kMaxGltfJsonBytes), ' ');
+  dir.write("big.gltf", text);
+  EXPECT_EQ(diagnose(dir, "big.gltf"), expected(dir, "big.gltf",
+                                                "the gltf's JSON is " + std::to_string(text.size()) +
+                                                    " bytes, more than the limit of 64 MiB"));
 }
 
 TEST(GltfFiles, MissingFile) {
