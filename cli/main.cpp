@@ -124,7 +124,8 @@ int main(int argc, char** argv) {
       "DIR");
   const char* allowPathHelp =
       "also allow files in this folder tree (repeatable): by default every path a document names (a "
-      "graph's texture defaults; a scene's material, mesh, textures and post) must stay inside that "
+      "graph's texture defaults; a scene's material, mesh (and a glTF mesh's buffers), textures and post) "
+      "must stay inside that "
       "document's own folder tree, symlinks resolved; DIR must be an existing folder";
   compileCmd->add_option("--allow-path", compile.allowPaths, allowPathHelp)
       ->type_name("DIR")
@@ -142,7 +143,10 @@ int main(int argc, char** argv) {
 
   RenderArgs render;
   CLI::App* renderCmd = app.add_subcommand("render", "render a scene to a PNG");
-  renderCmd->add_option("scene", render.scene, "scene file (JSON)")->required();
+  renderCmd
+      ->add_option("scene", render.scene,
+                   "scene file (JSON; its mesh is plane, sphere, cube, an .obj or a glTF 2.0 .gltf or .glb)")
+      ->required();
   renderCmd
       ->add_option(
           "-o,--output", render.output,
