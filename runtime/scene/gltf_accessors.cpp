@@ -142,7 +142,7 @@ std::string checkAccessor(const tinygltf::Model& model, int index, const Accesso
   const tinygltf::Accessor& a = model.accessors[size_t(index)];
   const std::string what = "accessor " + std::to_string(index) + " (" + name + ")";
   if (a.sparse.isSparse) return what + " is sparse, and sparse accessors are not supported";
-  if (a.type != rule.type && a.type != rule.altType)
+  if (a.type != rule.type && (rule.altType < 0 || a.type != rule.altType))
     return what + " has type " + typeName(a.type) + ", expected " + allowedTypes(rule);
   if (!componentAllowed(rule, a.componentType, a.normalized))
     return what + " has " + (a.normalized ? "normalized " : "") + componentName(a.componentType) +

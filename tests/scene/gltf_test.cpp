@@ -173,6 +173,34 @@ TEST(Gltf, AbsentAttributesGetTheirDefaults) {
   }
 }
 
+// The other allowed encodings: COLOR_0 as float VEC3 (alpha 1), TEXCOORD_0 as normalized unsigned
+// bytes, COLOR_0 as normalized unsigned shorts.
+TEST(Gltf, OtherColourAndUvEncodings) {
+  TempDir dir;
+  GltfWriter w;
+  const std::vector<float> p{0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const std::vector<float> rgb{0.25f, 0.5f, 0.75f, 1, 0, 0, 0, 1, 0};
+  const std::vector<uint8_t> uv8{0, 255, 51, 102, 255, 0};
+  const std::vector<uint16_t> rgba16{65535, 0, 13107, 32768, 0, 65535, 0, 65535, 1, 2, 3, 4};
+  const int pos = w.floats(p, "VEC3");
+  w.scene({w.node({{"attributes",
+                    {{"POSITION", pos},
+                     {"COLOR_0", w.floats(rgb, "VEC3")},
+                     {"TEXCOORD_0", w.accessor(uv8, "VEC2", kUByte, true)}}}}),
+           w.node({{"attributes",
+                    {{"POSITION", pos}, {"COLOR_0", w.accessor(rgba16, "VEC4", kUShort, true)}}}})});
+  const Mesh m = load(dir.write("enc.gltf", w.dataUriGltf()));
+  ASSERT_EQ(m.vertices.size(), 6u);
+  for (size_t i = 0; i < 3; ++i) {
+    const Vertex& v = m.vertices[i];
+    for (int k = 0; k < 3; ++k) EXPECT_FLOAT_EQ(v.color[k], rgb[3 * i + size_t(k)]);
+    EXPECT_EQ(v.color[3], 1.0f);
+    for (int k = 0; k < 2; ++k) EXPECT_FLOAT_EQ(v.uv[k], float(uv8[2 * i + size_t(k)] / 255.0));
+    const Vertex& u = m.vertices[3 + i];
+    for (int k = 0; k < 4; ++k) EXPECT_FLOAT_EQ(u.color[k], float(rgba16[4 * i + size_t(k)] / 65535.0));
+  }
+}
+
 // Five vertices zig-zagging along +x in the z = 0 plane; every triangle of the strip faces +z.
 TEST(Gltf, StripsAndFansBecomeTriangleLists) {
   TempDir dir;
