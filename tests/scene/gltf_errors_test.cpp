@@ -1,6 +1,7 @@
 // Broken glTF files, written here, each refused with one diagnostic through the scene's usual mesh
 // error (`FILE: /mesh: error: cannot load mesh 'm.gltf': ...`) and no Scene.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <functional>
 #include <limits>
@@ -177,6 +178,15 @@ TEST(GltfFiles, BufferThatIsADirectory) {
   dir.write("m.gltf", goodTriangle().externalGltf("m.bin"));
   EXPECT_EQ(diagnose(dir, "m.gltf"),
             expected(dir, "m.gltf", "cannot read buffer 'm.bin': is a directory, not a file"));
+}
+
+// A FIFO as a buffer would block tinygltf's own reader forever: fenyx's reader refuses it at once.
+TEST(GltfFiles, BufferThatIsAFifoDoesNotBlock) {
+  TempDir dir;
+  ASSERT_EQ(::mkfifo(dir.file("m.bin").c_str(), 0600), 0);
+  dir.write("m.gltf", goodTriangle().externalGltf("m.bin"));
+  EXPECT_EQ(diagnose(dir, "m.gltf"),
+            expected(dir, "m.gltf", "cannot read buffer 'm.bin': not a regular file (a fifo)"));
 }
 
 // A buffer outside the scene's folder tree is refused by the scene's path policy, and accepted
