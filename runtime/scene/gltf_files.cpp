@@ -20,8 +20,8 @@ bool fileExists(const std::string&, void*) {
   return true;
 }
 
-// tinygltf's own expansion runs wordexp on POSIX (`~`, `$HOME`, command substitution was once
-// possible): a URI is a path as written, nothing more.
+// tinygltf releases before 2.6 expanded paths with wordexp (`~`, `$HOME`, even command
+// substitution); 2.7's is a no-op. Either way, here a URI is a path as written, nothing more.
 std::string expandFilePath(const std::string& path, void*) {
   return path;
 }
