@@ -180,6 +180,17 @@ TEST(GltfFiles, BufferThatIsADirectory) {
             expected(dir, "m.gltf", "cannot read buffer 'm.bin': is a directory, not a file"));
 }
 
+// A buffer over kMaxGltfFileBytes is refused on its size, before a byte of it is read (the file
+// is sparse: it costs no disk).
+TEST(GltfFiles, BufferOverTheSizeLimitIsNotRead) {
+  TempDir dir;
+  dir.write("m.bin", "");
+  std::filesystem::resize_file(dir.file("m.bin"), kMaxGltfFileBytes + 1);
+  dir.write("m.gltf", goodTriangle().externalGltf("m.bin"));
+  EXPECT_EQ(diagnose(dir, "m.gltf"),
+            expected(dir, "m.gltf", "cannot read buffer 'm.bin': file is larger than 256 MiB"));
+}
+
 // A FIFO as a buffer would block tinygltf's own reader forever: fenyx's reader refuses it at once.
 TEST(GltfFiles, BufferThatIsAFifoDoesNotBlock) {
   TempDir dir;
