@@ -32,6 +32,28 @@ def main():
     # A 4x4 texture with distinct texels, for 1:1 texel-to-pixel tests.
     write_png(os.path.join(out, "texels4.png"), 4, 4,
               lambda x, y: (x * 60 + 15, y * 60 + 15, (x + y) * 25 + 10, 255))
+    # Bricks: a tangent-space normal map (glTF's convention: +x along u, +y the texture's up) of a
+    # height field, bricks of 32 x 16 texels in rows offset by half a brick, 2-texel mortar joints
+    # and a 3-texel bevel, tiling seamlessly.
+    write_png(os.path.join(out, "brick_normal.png"), 64, 64, brick_normal)
+
+
+def brick_height(x, y):
+    row = (y // 16) % 4
+    bx = (x + (16 if row % 2 else 0)) % 32
+    by = y % 16
+    edge = min(bx, 31 - bx, by, 15 - by) - 1  # distance into the brick from its joint
+    return 0.0 if edge < 0 else min(1.0, edge / 3.0)
+
+
+def brick_normal(x, y):
+    h = lambda u, v: brick_height(u % 64, v % 64)
+    strength = 2.0
+    du = (h(x + 1, y) - h(x - 1, y)) / 2
+    dup = (h(x, y - 1) - h(x, y + 1)) / 2  # rows grow downwards; the texture's up is -y
+    n = (-strength * du, -strength * dup, 1.0)
+    length = sum(c * c for c in n) ** 0.5
+    return tuple(int(round((c / length + 1) / 2 * 255)) for c in n) + (255,)
 
 
 if __name__ == "__main__":

@@ -8,8 +8,9 @@ RenderState readRenderState(const JsonValue& value, const std::string& path, Dia
   RenderState state;
   const std::string base = "/render_state";
   if (!value.isObject()) {
-    diags.error(path, base, "expected an object (fields: blend, premultiplied, alpha_cutoff, cull, "
-                            "double_sided, depth_test, depth_write)");
+    diags.error(path, base,
+                "expected an object (fields: blend, premultiplied, alpha_cutoff, cull, "
+                "double_sided, depth_test, depth_write)");
     return state;
   }
   static const std::set<std::string> kFields = {"blend",        "premultiplied", "alpha_cutoff", "cull",
@@ -17,9 +18,10 @@ RenderState readRenderState(const JsonValue& value, const std::string& path, Dia
   for (const auto& [key, member] : value.members) {
     (void)member;
     if (!kFields.count(key))
-      diags.error(path, jsonPointerAppend(base, key),
-                  "unknown field '" + key +
-                      "' (fields: blend, premultiplied, alpha_cutoff, cull, double_sided, depth_test, depth_write)");
+      diags.error(
+          path, jsonPointerAppend(base, key),
+          "unknown field '" + key +
+              "' (fields: blend, premultiplied, alpha_cutoff, cull, double_sided, depth_test, depth_write)");
   }
   auto name = [&](const char* key, auto parse, const char* choices, auto& out) {
     const JsonValue* v = value.find(key);

@@ -117,6 +117,8 @@ Image renderCpu(const Scene& scene, const Material& material, const MaterialInpu
   shading.viewportSize = {double(scene.width), double(scene.height)};
   shading.cameraForward = {-scene.view.at(2, 0), -scene.view.at(2, 1), -scene.view.at(2, 2)};
   shading.time = scene.time;
+  const RenderState state = material.graph.renderState.value_or(RenderState{});
+  shading.doubleSided = state.doubleSided;
   std::vector<uint32_t> indices = scene.mesh.indices;
   if (material.graph.spriteSize) expandSprites(scene, *material.graph.spriteSize, vertices, indices);
   const TessellationConfig tessellation = tessellationOf(material.graph);
@@ -173,7 +175,7 @@ Image renderCpu(const Scene& scene, const Material& material, const MaterialInpu
     }
     return interpreter.shade(in);
   };
-  rasterize(vertices, indices, RasterTarget{scene.width, scene.height}, shade, image, coverage);
+  rasterize(vertices, indices, RasterTarget{scene.width, scene.height}, shade, image, coverage, state);
   return image;
 }
 

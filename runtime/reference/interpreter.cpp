@@ -54,6 +54,14 @@ std::array<double, 4> sampleBilinearRepeat(const Image& image, double u, double 
 
 Interpreter::Interpreter(const ShadingInputs& inputs) : in_(inputs), values_(inputs.module->insts.size()) {}
 
+// As the generated fragment stage: a double-sided material's back faces see these negated.
+template <typename Vector>
+Vector Interpreter::turned(const FragmentInputs& f, Vector v) const {
+  if (in_.doubleSided && !f.frontFacing)
+    for (double& c : v) c = -c;
+  return v;
+}
+
 ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const LightValues* light) const {
   switch (inst.op) {
     case ir::Op::Constant: {
@@ -74,13 +82,13 @@ ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const
     case ir::Op::WorldPosition:
       return vec3(f.worldPosition);
     case ir::Op::InterpolatedNormal:
-      return vec3(f.worldNormal);
+      return vec3(turned(f, f.worldNormal));
     case ir::Op::FaceNormal:
-      return vec3(f.faceNormal);
+      return vec3(turned(f, f.faceNormal));
     case ir::Op::Barycentric:
       return vec3(f.barycentric);
     case ir::Op::InterpolatedTangent:
-      return vec4(f.worldTangent);
+      return vec4(turned(f, f.worldTangent));
     case ir::Op::VertexColor:
       return vec4(f.color);
     case ir::Op::Uv1:

@@ -32,6 +32,8 @@ struct ShadingInputs {
   std::array<double, 2> viewportSize{};
   math::Vec3 cameraForward{0, 0, -1};
   double time = 0;
+  // A double-sided material: on back faces the normal and the tangent frame turn around.
+  bool doubleSided = false;
   const Image* sourceImage = nullptr;  // post-process: the rendered image
 };
 
@@ -54,6 +56,8 @@ class Interpreter {
  private:
   void runBlock(uint32_t block, const FragmentInputs& f, const LightValues* light);
   ir::Value leaf(const ir::Inst& inst, const FragmentInputs& f, const LightValues* light) const;
+  template <typename Vector>
+  Vector turned(const FragmentInputs& f, Vector v) const;
 
   const ShadingInputs& in_;
   std::vector<ir::Value> values_;

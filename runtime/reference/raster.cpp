@@ -103,16 +103,53 @@ uint8_t toUnorm8(double c) {
   return static_cast<uint8_t>(std::floor(clamped * 255.0 + 0.5));
 }
 
+void writePixel(const RenderState& state, const std::array<double, 4>& rgba, uint8_t* pixel) {
+  if (!state.blends()) {
+    for (int c = 0; c < 4; ++c) pixel[c] = toUnorm8(rgba[c]);
+    return;
+  }
+  auto clamp01 = [](double c) { return c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0; };  // NaN as 0
+  const double srcAlpha = clamp01(rgba[3]);
+  auto factor = [&](BlendFactor f) {
+    switch (f) {
+      case BlendFactor::Zero:
+        return 0.0;
+      case BlendFactor::One:
+        return 1.0;
+      case BlendFactor::SrcAlpha:
+        return srcAlpha;
+      case BlendFactor::OneMinusSrcAlpha:
+        return 1.0 - srcAlpha;
+    }
+    return 1.0;
+  };
+  const BlendEquation color = state.color(), alpha = state.alpha();
+  for (int c = 0; c < 4; ++c) {
+    const BlendEquation& e = c < 3 ? color : alpha;
+    pixel[c] = toUnorm8(clamp01(rgba[c]) * factor(e.src) + pixel[c] / 255.0 * factor(e.dst));
+  }
+}
+
 namespace {
 
 class Rasterizer {
  public:
-  Rasterizer(const RasterTarget& target, size_t varyingCount)
+  using Shader = std::function<std::array<double, 4>(const Fragment&)>;
+  Rasterizer(const RasterTarget& target, size_t varyingCount, const RenderState& state, const Shader& shade,
+             Image& color, std::vector<uint8_t>* coverage)
       : target_(target),
         nv_(varyingCount),
         planes_(clipPlanes(target)),
         depth_(size_t(target.width) * target.height, 1.0),  // the depth buffer is cleared to 1.0
-        front_(depth_.size(), kNoTriangle) {}
+        front_(depth_.size(), kNoTriangle),
+        state_(state),
+        ordered_(state.blend != BlendMode::Opaque || !state.depthTest || !state.depthWrite),
+        shade_(shade),
+        color_(color),
+        coverage_(coverage) {}
+
+  bool ordered() const { return ordered_; }
+  size_t orderedShaded() const { return orderedShaded_; }
 
   // Clips one input triangle and depth-tests its pieces. Returns true if clipping changed or dropped it.
   bool drawTriangle(const RasterVertex* v[3]) {
@@ -201,6 +238,28 @@ class Rasterizer {
   }
 
  private:
+  // Ordered mode: shades the fragment now and writes it as the render state says.
+  void orderedFragment(const SetupTriangle& t, uint32_t x, uint32_t y, double depth) {
+    orderedVaryings_.resize(nv_);
+    const int64_t px = int64_t(x) * kOne + kHalf, py = int64_t(y) * kOne + kHalf;
+    const double b1 = double(edgeFunction(t.x[2], t.y[2], t.x[0], t.y[0], px, py)) * t.invArea;
+    const double b2 = double(edgeFunction(t.x[0], t.y[0], t.x[1], t.y[1], px, py)) * t.invArea;
+    const double b[3] = {1.0 - b1 - b2, b1, b2};
+    const double invW = b[0] * t.invW[0] + b[1] * t.invW[1] + b[2] * t.invW[2];
+    const double* vw = varyingStore_.data() + t.var;
+    for (size_t k = 0; k < nv_; ++k)
+      orderedVaryings_[k] = (b[0] * vw[k] + b[1] * vw[nv_ + k] + b[2] * vw[2 * nv_ + k]) / invW;
+    const std::array<double, 4> rgba =
+        shade_(Fragment{x, y, depth, orderedVaryings_.data(), nv_, t.frontFacing});
+    ++orderedShaded_;
+    // A masked material's discard: neither colour nor depth is written (NaN alpha is discarded too).
+    if (state_.blend == BlendMode::Masked && !(rgba[3] >= state_.alphaCutoff)) return;
+    const size_t index = size_t(y) * target_.width + x;
+    if (state_.depthWrite) depth_[index] = depth;
+    writePixel(state_, rgba, color_.pixel(x, y));
+    if (coverage_) (*coverage_)[index] = 1;
+  }
+
   ClipVertex intersect(const ClipVertex& in, const ClipVertex& out, double dIn, double dOut) {
     // "Primitive Clipping": positions and varyings are interpolated linearly in clip space.
     const double t = dIn / (dIn - dOut);
@@ -230,7 +289,10 @@ class Rasterizer {
     int order[3] = {0, 1, 2};
     const int64_t area = edgeFunction(X[0], Y[0], X[1], Y[1], X[2], Y[2]);
     if (area == 0) return;  // "Basic Polygon Rasterization": zero-area polygons produce no fragments
-    if (area < 0) std::swap(order[1], order[2]);  // no culling: normalize the winding instead
+    const bool frontFacing = frontFacingArea(area);
+    if ((state_.cull == CullMode::Back && !frontFacing) || (state_.cull == CullMode::Front && frontFacing))
+      return;
+    if (area < 0) std::swap(order[1], order[2]);  // normalize the winding
 
     // Bounding box of the pixels whose centre kOne*px + kHalf can be covered, clamped to the target.
     const int64_t minX = std::min({X[0], X[1], X[2]}), maxX = std::max({X[0], X[1], X[2]});
@@ -253,7 +315,7 @@ class Rasterizer {
       for (size_t k = 0; k < nv_; ++k) varyingStore_.push_back(var[order[i]][k] * s.invW[i]);
     }
     s.invArea = invArea;
-    s.frontFacing = frontFacingArea(area);
+    s.frontFacing = frontFacing;
     triangles_.push_back(s);
 
     // Edge i is opposite vertex i and runs from vertex i+1 to i+2; it is >= 0 inside. "Basic Polygon
@@ -283,7 +345,10 @@ class Rasterizer {
           // clamped to [0,1] as for a unorm depth attachment (only rounding can leave that range).
           const double b0 = double(e[0]) * invArea, b1 = double(e[1]) * invArea, b2 = double(e[2]) * invArea;
           const double depth = std::clamp(b0 * s.z[0] + b1 * s.z[1] + b2 * s.z[2], 0.0, 1.0);
-          if (depth < depthRow[px]) {  // LESS: ties keep the earlier one
+          if (ordered_) {
+            if (!state_.depthTest || depth < depthRow[px])
+              orderedFragment(s, uint32_t(px), uint32_t(py), depth);
+          } else if (depth < depthRow[px]) {  // LESS: ties keep the earlier one
             depthRow[px] = depth;
             frontRow[px] = id;
           }
@@ -305,6 +370,13 @@ class Rasterizer {
   std::vector<double> varyingStore_;
   std::vector<ClipVertex> poly_, next_;
   std::vector<double> clipVaryings_;
+  const RenderState& state_;
+  const bool ordered_;
+  const Shader& shade_;
+  Image& color_;
+  std::vector<uint8_t>* coverage_;
+  std::vector<double> orderedVaryings_;
+  size_t orderedShaded_ = 0;
 };
 
 }  // namespace
@@ -312,7 +384,7 @@ class Rasterizer {
 RasterStats rasterize(const std::vector<RasterVertex>& vertices, const std::vector<uint32_t>& indices,
                       const RasterTarget& target,
                       const std::function<std::array<double, 4>(const Fragment&)>& shade, Image& color,
-                      std::vector<uint8_t>* coverage) {
+                      std::vector<uint8_t>* coverage, const RenderState& state) {
   if (target.width > kMaxTargetSize || target.height > kMaxTargetSize)
     throw std::invalid_argument("rasterize: target larger than kMaxTargetSize");
   if (color.width != target.width || color.height != target.height ||
@@ -332,12 +404,14 @@ RasterStats rasterize(const std::vector<RasterVertex>& vertices, const std::vect
     if (coverage) coverage->clear();
     return stats;
   }
-  Rasterizer rasterizer(target, varyingCount);
+  if (coverage) coverage->assign(size_t(target.width) * target.height, 0);
+  Rasterizer rasterizer(target, varyingCount, state, shade, color, coverage);
   for (size_t i = 0; i < indices.size(); i += 3) {
     const RasterVertex* v[3] = {&vertices[indices[i]], &vertices[indices[i + 1]], &vertices[indices[i + 2]]};
     if (rasterizer.drawTriangle(v)) ++stats.trianglesClipped;
   }
-  stats.fragmentsShaded = rasterizer.resolve(shade, color, coverage);
+  stats.fragmentsShaded =
+      rasterizer.ordered() ? rasterizer.orderedShaded() : rasterizer.resolve(shade, color, coverage);
   return stats;
 }
 

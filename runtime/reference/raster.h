@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "image/image.h"
+#include "layout/render_state.h"
 #include "math/linalg.h"
 
 namespace fenyx::reference {
@@ -56,9 +57,19 @@ inline constexpr uint32_t kMaxTargetSize = 1u << 16;
 // Triangles with a non-finite clip coordinate are dropped. Pixels are shaded in row-major order.
 // Throws std::invalid_argument if `color` does not match `target`, the target is too large, the index count
 // is not a multiple of 3 or the varying counts differ, and std::out_of_range for an index past the vertices.
+//
+// `state` (a material's render state, layout/render_state.h) culls back or front faces (front:
+// counter-clockwise in framebuffer coordinates), and where the material is not plain opaque with
+// depth test and write, every fragment is shaded in primitive order as the GPU does: depth-tested
+// (LESS) if depthTest, dropped where a masked material's alpha is below the cutoff, blended with the
+// stored pixel by the state's equations (source clamped to [0,1], destination byte / 255, as for a
+// unorm attachment) and its depth stored if depthWrite.
 RasterStats rasterize(const std::vector<RasterVertex>& vertices, const std::vector<uint32_t>& indices,
                       const RasterTarget& target,
                       const std::function<std::array<double, 4>(const Fragment&)>& shade, Image& color,
-                      std::vector<uint8_t>* coverage = nullptr);
+                      std::vector<uint8_t>* coverage = nullptr, const RenderState& state = {});
+
+// The stored pixel after a fragment of colour `rgba` (any range) is written with `state`.
+void writePixel(const RenderState& state, const std::array<double, 4>& rgba, uint8_t* pixel);
 
 }  // namespace fenyx::reference

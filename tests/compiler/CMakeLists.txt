@@ -16,6 +16,7 @@ add_executable(compiler_tests
   cli_test.cpp
   geometry_stage_test.cpp
   mesh_attributes_test.cpp
+  render_state_test.cpp
   post_process_test.cpp
   tessellation_test.cpp
   cache_test.cpp

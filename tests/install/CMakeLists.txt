@@ -14,7 +14,8 @@ target_link_libraries(embed_tests PRIVATE fenyx_compiler GTest::gtest_main)
 target_compile_definitions(embed_tests PRIVATE FENYX_SOURCE_DIR="${FENYX_SOURCE_DIR}")
 fenyx_add_materials(TARGET embed_tests EMBED NAMESPACE fenyx_test_materials
   GRAPHS ${FENYX_SOURCE_DIR}/graphs/seed_phong.json ${FENYX_SOURCE_DIR}/graphs/textured.json
-         ${FENYX_SOURCE_DIR}/graphs/toon.json ${FENYX_SOURCE_DIR}/graphs/procedural.json)
+         ${FENYX_SOURCE_DIR}/graphs/toon.json ${FENYX_SOURCE_DIR}/graphs/procedural.json
+         ${FENYX_SOURCE_DIR}/graphs/leaf.json)
 fenyx_add_materials(TARGET embed_tests EMBED NAMESPACE fenyx_static
   GRAPHS ${FENYX_SOURCE_DIR}/graphs/toon.json SCENE ${FENYX_SOURCE_DIR}/graphs/toon.scene.json
   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fenyx/embed_tests/static_toon)

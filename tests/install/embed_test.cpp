@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fenyx/compiler.h"
+#include "leaf.h"
 #include "procedural.h"
 #include "seed_phong.h"
 #include "static_toon/toon.h"
@@ -71,6 +72,28 @@ TEST(Embed, GeneratedCodeMatchesTheCompiler) {
   api::CompileOptions toonScene;  // graphs/toon.scene.json: a directional and a point light
   toonScene.lights = api::LightOptions::Static({api::LightType::Directional, api::LightType::Point});
   expectMatches(fenyx_static::toon::material, "toon.json", toonScene);
+}
+
+// The render state an engine builds the pipeline from, as the API reports it: masked and
+// double-sided for the leaf, the defaults (opaque, no culling, depth test and write) for the others.
+TEST(Embed, RenderStateMatchesTheLayout) {
+  api::CompileResult r = api::compileFile(graphPath("leaf.json"), {});
+  ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
+  const api::RenderState& expected = r.material->layout.renderState;
+  EXPECT_EQ(expected.blend, "masked");
+  const fenyx::embed::RenderState& leaf = m::leaf::renderState;
+  EXPECT_EQ(leaf.blend, fenyx::embed::BlendMode::Masked);
+  EXPECT_FLOAT_EQ(leaf.alphaCutoff, float(expected.alphaCutoff));
+  EXPECT_EQ(leaf.doubleSided, expected.doubleSided);
+  EXPECT_TRUE(leaf.doubleSided);
+  EXPECT_EQ(leaf.cull, fenyx::embed::CullMode::None);
+  EXPECT_TRUE(leaf.depthTest && leaf.depthWrite);
+  EXPECT_FALSE(leaf.blendEnable);
+  const fenyx::embed::RenderState& phong = m::seed_phong::renderState;
+  EXPECT_EQ(phong.blend, fenyx::embed::BlendMode::Opaque);
+  EXPECT_FALSE(phong.doubleSided);
+  EXPECT_EQ(phong.srcColor, fenyx::embed::BlendFactor::One);
+  EXPECT_EQ(phong.dstColor, fenyx::embed::BlendFactor::Zero);
 }
 
 TEST(Embed, StructsFillBuffersByAssignment) {

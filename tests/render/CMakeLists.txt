@@ -23,6 +23,7 @@ add_executable(render_tests
   math_ops_test.cpp
   mesh_attributes_test.cpp
   screen_inputs_test.cpp
+  render_state_test.cpp
   gltf_render_test.cpp
 )
 target_link_libraries(render_tests PRIVATE fenyx_runtime fenyx_test_support GTest::gtest_main Vulkan::Vulkan ${CMAKE_DL_LIBS})
