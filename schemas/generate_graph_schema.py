@@ -207,6 +207,21 @@ def build(nodes):
                         "required": ["size"], "additionalProperties": False,
                         "description": "a particle material: each point of a points mesh drawn as a camera-facing "
                                        "square of `size` world units whose uv covers it"},
+            "render_state": {
+                "type": "object",
+                "properties": {
+                    "blend": {"enum": ["opaque", "masked", "blend", "additive"]},
+                    "premultiplied": {"type": "boolean", "description": "blend only: rgb already multiplied by alpha"},
+                    "alpha_cutoff": {"type": "number", "minimum": 0, "maximum": 1,
+                                     "description": "masked only: discarded below it (default 0.5)"},
+                    "cull": {"enum": ["none", "back", "front"]},
+                    "double_sided": {"type": "boolean"},
+                    "depth_test": {"type": "boolean"},
+                    "depth_write": {"type": "boolean",
+                                    "description": "default: true for opaque and masked, false for blend and additive"},
+                },
+                "additionalProperties": False,
+                "description": "blending, culling and depth (docs/formats.md, \"Render state\")"},
             "comment": {}, "description": {},
         },
         "required": ["fenyx", "nodes", "output"],
