@@ -13,6 +13,7 @@ add_library(fenyx_base STATIC
   names.cpp
   path_policy.cpp
   stage.cpp
+  texture_sampling.cpp
   types.cpp
 )
 target_include_directories(fenyx_base PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

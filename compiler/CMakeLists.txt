@@ -9,6 +9,7 @@
 add_library(fenyx_compiler STATIC
   frontend/build_ir.cpp
   frontend/graph_document.cpp
+  frontend/sampler_fields.cpp
   frontend/node_library.cpp
   frontend/type_check.cpp
   ir/ir.cpp

@@ -11,6 +11,7 @@
 
 #include "base/lights.h"
 #include "base/stage.h"
+#include "base/texture_sampling.h"
 #include "base/types.h"
 
 namespace fenyx {
@@ -62,6 +63,7 @@ struct TextureBinding {
   std::string defaultPath;
   bool fragment = false;
   bool tessEvaluation = false;  // the displacement samples it
+  TextureSampling sampling;     // the sampler's state and the texture's colour space
 };
 
 // A displaced material's tessellation (graph_document.h: TessellationDoc).

@@ -438,6 +438,30 @@ void checkBindings(const Layout& layout) {
   }
 }
 
+// A sampler's filter, address_mode (one mode, or a pair [u, v]) and mipmaps; absent ones take
+// formats-v1's defaults (linear, repeat, no mipmaps), as a layout written before them says.
+void readSamplerState(const Json& s, const std::string& p, TextureSampling& out) {
+  const std::string filter = optionalString(s, "filter", p, "linear");
+  const auto f = parseTextureFilter(filter);
+  if (!f) fail(at(p, "filter"), "unsupported filter '" + filter + "' (linear or nearest)");
+  out.filter = *f;
+  auto wrap = [](const Json& v, const std::string& pointer) {
+    const auto w = v.isString() ? parseTextureWrap(v.string) : std::nullopt;
+    if (!w) fail(pointer, "expected an address mode (repeat, clamp or mirror)");
+    return *w;
+  };
+  if (const Json* mode = s.find("address_mode")) {
+    if (mode->isArray()) {
+      if (mode->items.size() != 2) fail(at(p, "address_mode"), "expected one address mode or a pair [u, v]");
+      out.wrapU = wrap(mode->items[0], at(at(p, "address_mode"), 0));
+      out.wrapV = wrap(mode->items[1], at(at(p, "address_mode"), 1));
+    } else {
+      out.wrapU = out.wrapV = wrap(*mode, at(p, "address_mode"));
+    }
+  }
+  if (has(s, "mipmaps")) out.mipmaps = boolean(s, "mipmaps", p);
+}
+
 // Each texture has its sampler (NAME_sampler) in "samplers"; the model holds the pair as one.
 void readTextures(const Json& doc, Layout& layout) {
   const Json& list = array(doc, "textures", "");
@@ -455,6 +479,12 @@ void readTextures(const Json& doc, Layout& layout) {
     const StageFlags s = stages(list.items[i], p, {Stage::TessEvaluation, Stage::Fragment});
     t.fragment = s.fragment, t.tessEvaluation = s.tessEvaluation;
     if (has(list.items[i], "default")) t.defaultPath = string(list.items[i], "default", p);
+    if (has(list.items[i], "color_space")) {
+      const std::string cs = string(list.items[i], "color_space", p);
+      const auto c = parseColorSpace(cs);
+      if (!c) fail(at(p, "color_space"), "unsupported colour space '" + cs + "' (linear or srgb)");
+      t.sampling.colorSpace = *c;
+    }
     layout.textures.push_back(std::move(t));
   }
   const Json& samplers = array(doc, "samplers", "");
@@ -472,12 +502,7 @@ void readTextures(const Json& doc, Layout& layout) {
     t.samplerBinding = integer(samplers.items[i], "binding", p);
     if (has(samplers.items[i], "hlsl_register") && hlslRegister(samplers.items[i], p, 's') != t.hlslRegister)
       fail(at(p, "hlsl_register"), "expected s" + std::to_string(t.hlslRegister) + ", its texture's number");
-    // Every sampler is linear + repeat (formats-v1 section 2); say so rather than ignore another.
-    if (optionalString(samplers.items[i], "filter", p, "linear") != "linear")
-      fail(at(p, "filter"), "unsupported filter '" + string(samplers.items[i], "filter", p) + "' (linear)");
-    if (optionalString(samplers.items[i], "address_mode", p, "repeat") != "repeat")
-      fail(at(p, "address_mode"),
-           "unsupported address mode '" + string(samplers.items[i], "address_mode", p) + "' (repeat)");
+    readSamplerState(samplers.items[i], p, t.sampling);
   }
 }
 

@@ -126,16 +126,25 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
                        {"hlsl_register", "t" + std::to_string(t.hlslRegister)},
                        {"stages", stages(false, t.fragment, false, false, t.tessEvaluation)}};
     if (!t.defaultPath.empty()) tj["default"] = t.defaultPath;
+    // The sampling fields beyond formats-v1's are written only when they differ from its defaults,
+    // so a layout without them keeps its bytes (docs/formats.md, "Texture sampling").
+    const TextureSampling& ts = t.sampling;
+    if (ts.colorSpace != ColorSpace::Linear) tj["color_space"] = colorSpaceName(ts.colorSpace);
     textures.push_back(tj);
-    samplers.push_back({{"name", t.name + "_sampler"},
-                        {"symbol", t.samplerSymbol},
-                        {"texture", t.name},
-                        {"set", t.set},
-                        {"binding", t.samplerBinding},
-                        {"hlsl_register", "s" + std::to_string(t.hlslRegister)},
-                        {"stages", stages(false, t.fragment, false, false, t.tessEvaluation)},
-                        {"filter", "linear"},
-                        {"address_mode", "repeat"}});
+    ordered_json sampler = {{"name", t.name + "_sampler"},
+                            {"symbol", t.samplerSymbol},
+                            {"texture", t.name},
+                            {"set", t.set},
+                            {"binding", t.samplerBinding},
+                            {"hlsl_register", "s" + std::to_string(t.hlslRegister)},
+                            {"stages", stages(false, t.fragment, false, false, t.tessEvaluation)},
+                            {"filter", textureFilterName(ts.filter)}};
+    if (ts.wrapU == ts.wrapV)
+      sampler["address_mode"] = textureWrapName(ts.wrapU);
+    else
+      sampler["address_mode"] = {textureWrapName(ts.wrapU), textureWrapName(ts.wrapV)};
+    if (ts.mipmaps) sampler["mipmaps"] = true;
+    samplers.push_back(sampler);
   }
   j["textures"] = textures;
   j["samplers"] = samplers;

@@ -104,12 +104,32 @@ def parameter_schema():
     defaults.append({"if": {"properties": {"type": {"const": "texture2d"}}},
                      "then": {"properties": {"default": {"type": "string", "minLength": 1,
                                                          "description": "a PNG path, relative to the graph file"}}}})
+    # "sampler" and "color_space" belong to texture2d parameters only (docs/formats.md, "Texture sampling").
+    defaults.append({"if": {"properties": {"type": {"enum": NUMERIC}}},
+                     "then": {"not": {"anyOf": [{"required": ["sampler"]}, {"required": ["color_space"]}]}}})
+    wrap = {"enum": ["repeat", "clamp", "mirror"]}
     return {
         "type": "object",
         "properties": {
             "op": {"const": "parameter"},
             "type": {"enum": NUMERIC + ["texture2d"], "description": "the parameter's type"},
             "default": {"description": "the default value: numbers for a numeric type, a PNG path for texture2d"},
+            "sampler": {
+                "type": "object",
+                "description": "texture2d only: how it is sampled (default: linear, no mipmaps, repeat)",
+                "properties": {
+                    "filter": {"enum": ["nearest", "linear"], "description": "texel filter (default linear)"},
+                    "mipmaps": {"type": "boolean",
+                                "description": "generate the mip chain at upload and filter trilinearly "
+                                               "(default false: level 0 only)"},
+                    "wrap": {"anyOf": [wrap, {"type": "array", "items": wrap, "minItems": 2, "maxItems": 2}],
+                             "description": "address mode for u and v, or a pair [u, v] (default repeat)"},
+                },
+                "additionalProperties": False,
+            },
+            "color_space": {"enum": ["linear", "srgb"],
+                            "description": "texture2d only: srgb texels are decoded to linear before filtering "
+                                           "(default linear: read as they are)"},
             "comment": {}, "description": {},
         },
         "required": ["op", "type"],

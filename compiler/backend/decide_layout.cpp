@@ -171,6 +171,7 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
       t.hlslRegister = textureIndex;
       t.parameter = uint32_t(i);
       t.defaultPath = p.textureDefaultAsWritten;  // relative to the graph: the same from any directory
+      t.sampling = p.sampling;
       t.fragment = parameterUsed[i];
       t.tessEvaluation = displacementUses[i];
       layout.textures.push_back(t);

@@ -176,6 +176,18 @@ MaterialLayout publicLayout(const ::fenyx::Layout& layout) {
     tex.samplerHlslRegister = "s" + std::to_string(t.hlslRegister);
     tex.fragment = t.fragment;
     tex.defaultPath = t.defaultPath;
+    tex.filter =
+        t.sampling.filter == ::fenyx::TextureFilter::Nearest ? TextureFilter::Nearest : TextureFilter::Linear;
+    tex.mipmaps = t.sampling.mipmaps;
+    auto wrap = [](::fenyx::TextureWrap w) {
+      return w == ::fenyx::TextureWrap::Clamp    ? TextureWrap::Clamp
+             : w == ::fenyx::TextureWrap::Mirror ? TextureWrap::Mirror
+                                                 : TextureWrap::Repeat;
+    };
+    tex.wrapU = wrap(t.sampling.wrapU);
+    tex.wrapV = wrap(t.sampling.wrapV);
+    tex.colorSpace =
+        t.sampling.colorSpace == ::fenyx::ColorSpace::Srgb ? ColorSpace::Srgb : ColorSpace::Linear;
     out.textures.push_back(std::move(tex));
   }
   return out;

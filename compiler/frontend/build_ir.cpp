@@ -139,6 +139,7 @@ class Builder {
       p.defaultValue.width = std::max(1, componentCount(p.type));
       p.textureDefault = node.textureDefault;
       p.textureDefaultAsWritten = node.textureDefaultAsWritten;
+      p.sampling = node.sampling;
       p.pointer = node.pointer;
       m_.parameters.push_back(p);
       Inst inst;

@@ -15,6 +15,7 @@
 #include "base/json.h"
 #include "base/names.h"
 #include "base/path_policy.h"
+#include "frontend/sampler_fields.h"
 #include "frontend/type_check.h"
 
 namespace fenyx {
@@ -97,7 +98,7 @@ bool readString(const JsonValue& v, const std::string& pointer, const std::strin
 
 // The fields an op allows besides op, inputs, comment and description.
 std::vector<std::string> allowedFields(const std::string& op) {
-  if (op == "parameter") return {"type", "default"};
+  if (op == "parameter") return {"type", "default", "sampler", "color_space"};
   if (op == "constant") return {"value", "type"};
   if (op == "swizzle") return {"components"};
   if (op == "light_field") return {"field"};
@@ -144,8 +145,9 @@ bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file,
     return false;
   }
   doc.parameterType = t;
+  ok &= readSamplerFields(node, doc.pointer, *t == Type::Texture2D, file, doc.sampling, diags);
   const JsonValue* def = node.find("default");
-  if (!def) return true;
+  if (!def) return ok;
   const std::string defPointer = doc.pointer + "/default";
   if (*t == Type::Texture2D) {
     std::string path;
@@ -158,7 +160,7 @@ bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file,
     doc.textureDefaultAsWritten = path;
     doc.textureDefault =
         p.is_absolute() ? path : (std::filesystem::path(directory) / p).lexically_normal().string();
-    return true;
+    return ok;
   }
   ConstValue c;
   if (!readConstant(*def, defPointer, file, c, diags)) return false;

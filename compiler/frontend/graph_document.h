@@ -10,6 +10,7 @@
 #include "base/diagnostics.h"
 #include "base/names.h"
 #include "base/path_policy.h"
+#include "base/texture_sampling.h"
 #include "base/types.h"
 #include "frontend/node_library.h"
 
@@ -36,6 +37,7 @@ struct NodeDoc {
   std::optional<ConstValue> numberDefault;  // parameter (numeric)
   std::string textureDefault;               // parameter (texture2d): resolved against the graph's folder
   std::string textureDefaultAsWritten;      // parameter (texture2d): relative to the graph file
+  TextureSampling sampling;                 // parameter (texture2d): "sampler" and "color_space"
   std::optional<ConstValue> constant;       // constant
   std::string components;                   // swizzle
   int lightField = -1;                      // light_field

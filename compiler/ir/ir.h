@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "base/texture_sampling.h"
 #include "base/types.h"
 #include "frontend/node_library.h"
 
@@ -115,6 +116,7 @@ struct Parameter {
   ConstValue defaultValue;              // numeric parameters
   std::string textureDefault;           // texture parameters: a PNG path (resolved), possibly empty
   std::string textureDefaultAsWritten;  // the same path relative to the graph file, as written
+  TextureSampling sampling;             // texture parameters: sampler state and colour space
   std::string pointer;
 };
 

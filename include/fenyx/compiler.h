@@ -66,6 +66,11 @@ enum class Status { Ok = 0, InputError = 1, InternalError = 3 };
 
 enum class ParameterType { Float, Float2, Float3, Float4, Texture2D };
 
+// A texture parameter's sampler state and colour space (docs/formats.md, "Texture sampling").
+enum class TextureFilter { Linear, Nearest };      // Vulkan VK_FILTER_*, D3D MIN_MAG_MIP_POINT/LINEAR
+enum class TextureWrap { Repeat, Clamp, Mirror };  // REPEAT, CLAMP_TO_EDGE, MIRRORED_REPEAT
+enum class ColorSpace { Linear, Srgb };            // Srgb: an _SRGB format view, decoded before filtering
+
 // A material parameter as the graph declares it (a uniform member, or a texture and its sampler).
 struct Parameter {
   std::string name;
@@ -189,6 +194,12 @@ struct TextureBinding {
                                     // graph file (as written there), or ""
   std::string resolvedDefaultPath;  // compile results only: that path joined to the graph's
                                     // folder, so it opens from the current directory
+  // The sampler an engine creates for it and how its texels are read (docs/formats.md, "Texture
+  // sampling"); the defaults are formats-v1's: linear, repeat, no mipmaps, linear colour space.
+  TextureFilter filter = TextureFilter::Linear;
+  bool mipmaps = false;  // generate the full chain at upload and filter trilinearly
+  TextureWrap wrapU = TextureWrap::Repeat, wrapV = TextureWrap::Repeat;
+  ColorSpace colorSpace = ColorSpace::Linear;  // srgb: sample through an sRGB format (decoded to linear)
 };
 
 struct VertexInput {

@@ -87,12 +87,25 @@ struct Block {
   std::size_t memberCount;
 };
 
+// The sampler to create for a texture (docs/formats.md, "Texture sampling"), so an engine samples
+// as fenyx's renderers do. Filter: Vulkan VK_FILTER_NEAREST/LINEAR for min and mag, D3D POINT/LINEAR.
+// Wrap: VK_SAMPLER_ADDRESS_MODE_REPEAT / CLAMP_TO_EDGE / MIRRORED_REPEAT, D3D WRAP / CLAMP / MIRROR.
+// mipmaps: upload the full chain (2x2 box filter, see the docs) and use mipmapMode LINEAR with
+// maxLod = VK_LOD_CLAMP_NONE; without it, level 0 only (maxLod 0). srgb: create the image view with
+// VK_FORMAT_R8G8B8A8_SRGB (DXGI_FORMAT_R8G8B8A8_UNORM_SRGB) so texels are decoded before filtering.
+enum class Filter : std::uint8_t { Linear, Nearest };
+enum class Wrap : std::uint8_t { Repeat, Clamp, Mirror };
+
 struct Texture {
   const char* name;            // the parameter's name
   std::uint32_t set, binding;  // the sampled image
   std::uint32_t samplerBinding;
   bool fragment;            // false when the optimizer removed every use
   const char* defaultPath;  // the graph's default PNG, absolute, as resolved at build time ("" if none)
+  Filter filter = Filter::Linear;
+  Wrap wrapU = Wrap::Repeat, wrapV = Wrap::Repeat;
+  bool mipmaps = false;
+  bool srgb = false;  // colour space srgb (false: linear, texels read as they are)
 };
 
 struct VertexInput {

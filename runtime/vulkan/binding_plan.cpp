@@ -78,7 +78,7 @@ bool planMaterial(const Layout& layout, MaterialPlan* out, std::string* error) {
     const fenyx::TextureBinding& t = layout.textures[i];
     const uint32_t stages = stageFlags(false, t.fragment, false, false, t.tessEvaluation, false);
     if (!setZero(t.set, stages, at("/textures", i), error)) return false;
-    out->textures.push_back({t.name, t.textureBinding, t.samplerBinding, stages});
+    out->textures.push_back({t.name, t.textureBinding, t.samplerBinding, stages, t.sampling});
   }
   return true;
 }

@@ -36,7 +36,8 @@ struct UniformBlock {
 struct TextureBinding {
   std::string name;
   uint32_t binding = 0, samplerBinding = 0;
-  uint32_t stages = 0;  // of the texture and its sampler
+  uint32_t stages = 0;       // of the texture and its sampler
+  TextureSampling sampling;  // the sampler's state, mipmaps and the image view's colour space
 };
 
 struct VertexInput {

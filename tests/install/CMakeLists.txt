@@ -1,7 +1,7 @@
 # The embedding surface: the library API (api_tests) and fenyx_add_materials(... EMBED) used inside
 # this build (embed_tests). scripts/test-install.sh checks the installed package from outside.
-add_executable(api_tests api_test.cpp)
-target_link_libraries(api_tests PRIVATE fenyx_compiler GTest::gtest_main Threads::Threads)
+add_executable(api_tests api_test.cpp sampler_api_test.cpp)
+target_link_libraries(api_tests PRIVATE fenyx_compiler nlohmann_json::nlohmann_json GTest::gtest_main Threads::Threads)
 target_compile_definitions(api_tests PRIVATE FENYX_SOURCE_DIR="${FENYX_SOURCE_DIR}" FENYX_BINARY="$<TARGET_FILE:fenyx>")
 add_dependencies(api_tests fenyx)
 gtest_discover_tests(api_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
@@ -9,12 +9,13 @@ gtest_discover_tests(api_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 # The build-time compiler, in-tree: the same function the package ships, with the tools built here
 # (fenyx::fenyx and fenyx::embed are aliases in this tree).
 include(${PROJECT_SOURCE_DIR}/cmake/FenyxMaterials.cmake)
-add_executable(embed_tests embed_test.cpp)
+add_executable(embed_tests embed_test.cpp sampler_embed_test.cpp)
 target_link_libraries(embed_tests PRIVATE fenyx_compiler GTest::gtest_main)
 target_compile_definitions(embed_tests PRIVATE FENYX_SOURCE_DIR="${FENYX_SOURCE_DIR}")
 fenyx_add_materials(TARGET embed_tests EMBED NAMESPACE fenyx_test_materials
   GRAPHS ${FENYX_SOURCE_DIR}/graphs/seed_phong.json ${FENYX_SOURCE_DIR}/graphs/textured.json
-         ${FENYX_SOURCE_DIR}/graphs/toon.json ${FENYX_SOURCE_DIR}/graphs/procedural.json)
+         ${FENYX_SOURCE_DIR}/graphs/toon.json ${FENYX_SOURCE_DIR}/graphs/procedural.json
+         ${CMAKE_CURRENT_SOURCE_DIR}/graphs/sampled.json)
 fenyx_add_materials(TARGET embed_tests EMBED NAMESPACE fenyx_static
   GRAPHS ${FENYX_SOURCE_DIR}/graphs/toon.json SCENE ${FENYX_SOURCE_DIR}/graphs/toon.scene.json
   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fenyx/embed_tests/static_toon)

@@ -27,6 +27,7 @@ add_executable(reliability_tests
   hostile_paths_test.cpp
   round3_exhaustion_test.cpp
   round3_inputs_test.cpp
+  sampler_input_test.cpp
   ${_fuzz_dir}/graph_target.cpp
   ${_fuzz_dir}/scene_target.cpp
   ${_fuzz_dir}/mesh_image_target.cpp

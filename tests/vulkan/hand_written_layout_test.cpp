@@ -183,13 +183,26 @@ TEST(HandWrittenLayout, UnboundEntriesMayShareBindingsAndSets) {
 }
 
 TEST(HandWrittenLayout, Samplers) {
+  // The sampler state of docs/formats.md ("Texture sampling") reaches the plan; other values do not.
   Json document = test::texturedLayout();
   document["samplers"][0]["filter"] = "nearest";
-  EXPECT_EQ(layoutError(document), "layout /samplers/0/filter: unsupported filter 'nearest' (linear)");
+  document["samplers"][0]["address_mode"] = Json::array({"clamp", "mirror"});
+  document["samplers"][0]["mipmaps"] = true;
+  document["textures"][0]["color_space"] = "srgb";
+  EXPECT_EQ(layoutError(document), "");
+  const TextureSampling s = plan(document).textures[0].sampling;
+  EXPECT_EQ(s.filter, TextureFilter::Nearest);
+  EXPECT_EQ(s.wrapU, TextureWrap::Clamp);
+  EXPECT_EQ(s.wrapV, TextureWrap::Mirror);
+  EXPECT_TRUE(s.mipmaps);
+  EXPECT_EQ(s.colorSpace, ColorSpace::Srgb);
   document = test::texturedLayout();
-  document["samplers"][0]["address_mode"] = "clamp";
+  document["samplers"][0]["filter"] = "cubic";
+  EXPECT_EQ(layoutError(document), "layout /samplers/0/filter: unsupported filter 'cubic' (linear or nearest)");
+  document = test::texturedLayout();
+  document["samplers"][0]["address_mode"] = "border";
   EXPECT_EQ(layoutError(document),
-            "layout /samplers/0/address_mode: unsupported address mode 'clamp' (repeat)");
+            "layout /samplers/0/address_mode: expected an address mode (repeat, clamp or mirror)");
   document = test::texturedLayout();
   document["samplers"][0]["texture"] = "normalMap";
   EXPECT_EQ(layoutError(document), "layout /samplers/0/texture: expected \"albedo\"");

@@ -308,6 +308,19 @@ void emitBlock(const fenyx::UniformBlock& block, std::string& h) {
        cString("layout: " + name + " is " + std::to_string(size) + " bytes") + ");\n\n";
 }
 
+// The sampler members of a fenyx::embed::Texture initializer, in declaration order.
+std::string samplerFields(const fenyx::TextureSampling& s) {
+  auto wrap = [](fenyx::TextureWrap w) {
+    return std::string(w == fenyx::TextureWrap::Clamp    ? "fenyx::embed::Wrap::Clamp"
+                       : w == fenyx::TextureWrap::Mirror ? "fenyx::embed::Wrap::Mirror"
+                                                         : "fenyx::embed::Wrap::Repeat");
+  };
+  return std::string(s.filter == fenyx::TextureFilter::Nearest ? "fenyx::embed::Filter::Nearest"
+                                                               : "fenyx::embed::Filter::Linear") +
+         ", " + wrap(s.wrapU) + ", " + wrap(s.wrapV) + ", " + (s.mipmaps ? "true" : "false") + ", " +
+         (s.colorSpace == fenyx::ColorSpace::Srgb ? "true" : "false");
+}
+
 // A texture's default as the layout gives it (relative to the graph file) made absolute.
 std::string texturePath(const std::string& asWritten, const fs::path& graphDir) {
   if (asWritten.empty()) return asWritten;
@@ -386,7 +399,7 @@ Generated generate(const fenyx::Layout& layout, const std::string& fileBase, con
     h += "inline constexpr fenyx::embed::Texture " + cpp + "{" + cString(t.name) + ", " +
          std::to_string(t.set) + ", " + std::to_string(t.textureBinding) + ", " +
          std::to_string(t.samplerBinding) + ", " + (t.fragment ? "true" : "false") + ", " + cString(path) +
-         "};\n";
+         ", " + samplerFields(t.sampling) + "};\n";
     textureNames.push_back(cpp);
   }
   h += "}  // namespace textures\n\n";
