@@ -2,7 +2,8 @@
 // the colour space of its texels. One value carried from the graph document through the IR and the
 // binding layout to both renderers, so the Vulkan sampler, the CPU reference and an engine's own
 // sampler (the generated C++) all read the same fields. The defaults are formats-v1's behaviour:
-// linear filtering, repeat, mip level 0 only, texels read as linear values.
+// linear filtering, repeat, mip level 0 only, texels read as linear values. Installed with the
+// layout model (the runtime's headers), so it stays C++17.
 #pragma once
 
 #include <optional>
@@ -19,8 +20,6 @@ struct TextureSampling {
   bool mipmaps = false;  // a full chain generated at upload, trilinear filtering
   TextureWrap wrapU = TextureWrap::Repeat, wrapV = TextureWrap::Repeat;
   ColorSpace colorSpace = ColorSpace::Linear;
-
-  bool operator==(const TextureSampling&) const = default;
 };
 
 std::string_view textureFilterName(TextureFilter f);  // "linear", "nearest"

@@ -198,7 +198,8 @@ TEST(HandWrittenLayout, Samplers) {
   EXPECT_EQ(s.colorSpace, ColorSpace::Srgb);
   document = test::texturedLayout();
   document["samplers"][0]["filter"] = "cubic";
-  EXPECT_EQ(layoutError(document), "layout /samplers/0/filter: unsupported filter 'cubic' (linear or nearest)");
+  EXPECT_EQ(layoutError(document),
+            "layout /samplers/0/filter: unsupported filter 'cubic' (linear or nearest)");
   document = test::texturedLayout();
   document["samplers"][0]["address_mode"] = "border";
   EXPECT_EQ(layoutError(document),
