@@ -48,7 +48,7 @@ endfunction()
 _fenyx_export_includes(fenyx_compiler "")
 _fenyx_export_includes(fenyx_base "")
 _fenyx_export_includes(fenyx_layout "")
-foreach(t fenyx_scene fenyx_inputs fenyx_vulkan fenyx_reference fenyx_runtime)
+foreach(t fenyx_scene fenyx_inputs fenyx_vulkan fenyx_reference fenyx_runtime fenyx_texels)
   _fenyx_export_includes(${t} "${FENYX_RUNTIME_INCLUDEDIR}")
 endforeach()
 
@@ -72,7 +72,7 @@ add_executable(fenyx::fenyx ALIAS fenyx)
 add_executable(fenyx::embed ALIAS fenyx-embed)
 
 install(TARGETS fenyx fenyx-embed fenyx_headers fenyx_base fenyx_layout fenyx_compiler fenyx_stdlib fenyx_scene fenyx_vulkan
-                fenyx_inputs fenyx_reference fenyx_runtime
+                fenyx_inputs fenyx_reference fenyx_runtime fenyx_texels
   EXPORT fenyxTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -6,6 +6,11 @@
 #   render/     fenyx_runtime: renders a scene file through any of the three paths, compiling its
 #               material on the way
 # Each depends only on those above it (render/ on all of them), so no include goes back up.
+# fenyx_texels: what both renderers do to a texture's texels (image/mip_chain.h: the sRGB transfer
+# functions and the mip chain), one library so the two paths sample identical values.
+add_library(fenyx_texels STATIC image/mip_chain.cpp)
+target_include_directories(fenyx_texels PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
+
 add_subdirectory(scene)
 add_subdirectory(inputs)
 add_subdirectory(reference)

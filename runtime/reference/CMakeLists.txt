@@ -10,6 +10,7 @@ add_library(fenyx_reference STATIC
   post_process.cpp
   raster.cpp
   tessellate.cpp
+  texture_sampler.cpp
 )
 target_include_directories(fenyx_reference PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
-target_link_libraries(fenyx_reference PUBLIC fenyx_compiler fenyx_inputs fenyx_scene)
+target_link_libraries(fenyx_reference PUBLIC fenyx_compiler fenyx_inputs fenyx_scene fenyx_texels)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "image/mip_chain.h"
 #include "inputs/scene_uniforms.h"
 #include "ir/op_table.h"
 #include "reference/interpreter.h"
@@ -137,22 +138,37 @@ Image renderCpu(const Scene& scene, const Material& material, const MaterialInpu
   image.height = scene.height;
   image.rgba.resize(size_t(scene.width) * scene.height * 4);
   uint8_t background[4];
-  for (int c = 0; c < 4; ++c)
-    background[c] = uint8_t(std::lround(std::min(1.0, std::max(0.0, scene.background[c])) * 255.0));
+  // With an sRGB output the clear colour is encoded too, as a clear of an _SRGB attachment is.
+  // (With a post-process the draw stays linear and render.cpp encodes the final image.)
+  const bool srgb = scene.srgbOutput && scene.postPath.empty();
+  for (int c = 0; c < 4; ++c) {
+    const double b = std::min(1.0, std::max(0.0, scene.background[c]));
+    background[c] = srgb && c < 3 ? toUnorm8(linearToSrgb(b)) : uint8_t(std::lround(b * 255.0));
+  }
   for (size_t i = 0; i < image.rgba.size(); i += 4)
     for (int c = 0; c < 4; ++c) image.rgba[i + c] = background[c];
-  auto shade = [&](const Fragment& f) {
-    FragmentInputs in;
-    in.worldPosition = {f.varyings[0], f.varyings[1], f.varyings[2]};
-    in.worldNormal = {f.varyings[3], f.varyings[4], f.varyings[5]};
-    in.uv = {f.varyings[6], f.varyings[7]};
-    if (f.varyingCount >= 14) {
-      in.faceNormal = {f.varyings[8], f.varyings[9], f.varyings[10]};
-      in.barycentric = {f.varyings[11], f.varyings[12], f.varyings[13]};
+  // Shaded by 2x2 quads, as a GPU does, so that `sample` has uv derivatives (interpreter.h).
+  auto shade = [&](const FragmentQuad& quad) {
+    std::array<FragmentInputs, kQuadLanes> lanes;
+    for (size_t l = 0; l < kQuadLanes; ++l) {
+      const double* v = quad.varyings[l];
+      FragmentInputs& in = lanes[l];
+      in.worldPosition = {v[0], v[1], v[2]};
+      in.worldNormal = {v[3], v[4], v[5]};
+      in.uv = {v[6], v[7]};
+      if (quad.varyingCount >= 14) {
+        in.faceNormal = {v[8], v[9], v[10]};
+        in.barycentric = {v[11], v[12], v[13]};
+      }
     }
-    return interpreter.shade(in);
+    QuadColors colors = interpreter.shadeQuad(lanes);
+    // An sRGB output: the exact OETF before the rasterizer quantizes, as an _SRGB attachment does.
+    if (srgb)
+      for (std::array<double, 4>& c : colors)
+        for (size_t i = 0; i < 3; ++i) c[i] = linearToSrgb(c[i]);
+    return colors;
   };
-  rasterize(vertices, indices, RasterTarget{scene.width, scene.height}, shade, image, coverage);
+  rasterizeQuads(vertices, indices, RasterTarget{scene.width, scene.height}, shade, image, coverage);
   return image;
 }
 

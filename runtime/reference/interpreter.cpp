@@ -28,31 +28,18 @@ ir::Value scalar(double x) {
 
 }  // namespace
 
-std::array<double, 4> sampleBilinearRepeat(const Image& image, double u, double v) {
-  // A non-finite coordinate (uv / 0, or one too large to scale) has no texel; GPUs return an
-  // unspecified one, the reference takes the texture's origin. Casting NaN to an integer is UB.
-  double x = u * image.width - 0.5, y = v * image.height - 0.5;
-  if (!std::isfinite(x)) x = -0.5;
-  if (!std::isfinite(y)) y = -0.5;
-  const double fx = std::floor(x), fy = std::floor(y);
-  const double ax = x - fx, ay = y - fy;
-  auto wrap = [](double i, uint32_t n) {
-    const long long m = (long long)(std::fmod(i, double(n)));
-    return uint32_t(m < 0 ? m + n : m) % n;
-  };
-  const uint32_t x0 = wrap(fx, image.width), x1 = wrap(fx + 1, image.width);
-  const uint32_t y0 = wrap(fy, image.height), y1 = wrap(fy + 1, image.height);
-  std::array<double, 4> out{};
-  for (int c = 0; c < 4; ++c) {
-    const double t00 = image.pixel(x0, y0)[c], t10 = image.pixel(x1, y0)[c];
-    const double t01 = image.pixel(x0, y1)[c], t11 = image.pixel(x1, y1)[c];
-    const double top = t00 + (t10 - t00) * ax, bottom = t01 + (t11 - t01) * ax;
-    out[c] = (top + (bottom - top) * ay) / 255.0;
-  }
-  return out;
+Interpreter::Interpreter(const ShadingInputs& inputs) : in_(inputs) {
+  for (std::vector<ir::Value>& lane : values_) lane.resize(inputs.module->insts.size());
+  // One texture unit per texture parameter, with its mip chain built once per render.
+  const std::vector<ir::Parameter>& params = inputs.module->parameters;
+  samplerOf_.assign(params.size(), 0);
+  samplers_.reserve(params.size());
+  for (size_t i = 0; i < params.size() && i < inputs.textures.size(); ++i)
+    if (inputs.textures[i] != nullptr) {
+      samplerOf_[i] = samplers_.size();
+      samplers_.emplace_back(*inputs.textures[i], params[i].sampling);
+    }
 }
-
-Interpreter::Interpreter(const ShadingInputs& inputs) : in_(inputs), values_(inputs.module->insts.size()) {}
 
 ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const LightValues* light) const {
   switch (inst.op) {
@@ -115,57 +102,87 @@ ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const
   }
 }
 
-void Interpreter::runBlock(uint32_t block, const FragmentInputs& f, const LightValues* light) {
+void Interpreter::sample(const ir::Inst& inst, ir::ValueId id) {
+  const ir::Inst& tex = in_.module->insts[inst.args[0]];
+  const std::vector<ir::Value>* uv = values_.data();
+  UvDerivatives d;
+  if (laneCount_ == kQuadLanes) {
+    const ir::Value &a = uv[0][inst.args[1]], &right = uv[1][inst.args[1]], &below = uv[2][inst.args[1]];
+    d = {right.v[0] - a.v[0], right.v[1] - a.v[1], below.v[0] - a.v[0], below.v[1] - a.v[1]};
+  }
+  const TextureSampler& sampler = samplers_[samplerOf_[tex.index]];
+  for (size_t l = 0; l < laneCount_; ++l) {
+    const ir::Value& at = uv[l][inst.args[1]];
+    ir::Value r;
+    r.v = sampler.sample(at.v[0], at.v[1], d);
+    values_[l][id] = r;
+  }
+}
+
+void Interpreter::runBlock(uint32_t block, const LightValues* light) {
   const ir::Module& m = *in_.module;
   for (ir::ValueId id : m.blocks[block].insts) {
     const ir::Inst& inst = m.insts[id];
     if (inst.op == ir::Op::LightSum) {
-      ir::Value sum;
+      std::array<ir::Value, kQuadLanes> sum{};
       for (const LightValues& l : in_.lights) {
-        runBlock(inst.index, f, &l);
-        const ir::Value& v = values_[inst.args[0]];
-        for (int c = 0; c < 4; ++c) sum.v[c] += v.v[c];
+        runBlock(inst.index, &l);
+        for (size_t lane = 0; lane < laneCount_; ++lane) {
+          const ir::Value& v = values_[lane][inst.args[0]];
+          for (int c = 0; c < 4; ++c) sum[lane].v[c] += v.v[c];
+        }
       }
-      values_[id] = sum;
-      continue;
-    }
-    if (inst.op == ir::Op::ImageSample) {
-      // The nearest pixel to pixel + offset (floor(offset + 0.5)), clamped to the image's edge, read
-      // as the GPU reads an rgba8 storage image: byte / 255.
-      const Image& image = *in_.sourceImage;
-      const ir::Value& offset = values_[inst.args[0]];
-      auto at = [](double pixel, double shift, uint32_t size) {
-        const double p = pixel + std::floor(shift + 0.5);  // NaN and far shifts clamp too
-        return uint32_t(!(p > 0) ? 0.0 : p > double(size - 1) ? double(size - 1) : p);
-      };
-      const uint8_t* texel =
-          image.pixel(at(f.pixelX, offset.v[0], image.width), at(f.pixelY, offset.v[1], image.height));
-      ir::Value r;
-      for (int c = 0; c < 4; ++c) r.v[size_t(c)] = texel[c] / 255.0;
-      values_[id] = r;
+      for (size_t lane = 0; lane < laneCount_; ++lane) values_[lane][id] = sum[lane];
       continue;
     }
     if (inst.op == ir::Op::Sample) {
-      const ir::Inst& tex = m.insts[inst.args[0]];
-      const ir::Value& uv = values_[inst.args[1]];
-      ir::Value r;
-      r.v = sampleBilinearRepeat(*in_.textures[tex.index], uv.v[0], uv.v[1]);
-      values_[id] = r;
+      sample(inst, id);
       continue;
     }
-    if (ir::isLeaf(inst.op)) {
-      values_[id] = leaf(inst, f, light);
-      continue;
+    for (size_t lane = 0; lane < laneCount_; ++lane) {
+      const FragmentInputs& f = lanes_[lane];
+      std::vector<ir::Value>& values = values_[lane];
+      if (inst.op == ir::Op::ImageSample) {
+        // The nearest pixel to pixel + offset (floor(offset + 0.5)), clamped to the image's edge, read
+        // as the GPU reads an rgba8 storage image: byte / 255.
+        const Image& image = *in_.sourceImage;
+        const ir::Value& offset = values[inst.args[0]];
+        auto at = [](double pixel, double shift, uint32_t size) {
+          const double p = pixel + std::floor(shift + 0.5);  // NaN and far shifts clamp too
+          return uint32_t(!(p > 0) ? 0.0 : p > double(size - 1) ? double(size - 1) : p);
+        };
+        const uint8_t* texel =
+            image.pixel(at(f.pixelX, offset.v[0], image.width), at(f.pixelY, offset.v[1], image.height));
+        ir::Value r;
+        for (int c = 0; c < 4; ++c) r.v[size_t(c)] = texel[c] / 255.0;
+        values[id] = r;
+        continue;
+      }
+      if (ir::isLeaf(inst.op)) {
+        values[id] = leaf(inst, f, light);
+        continue;
+      }
+      ir::Value args[4];
+      for (int a = 0; a < inst.argc; ++a) args[a] = values[inst.args[a]];
+      ir::evaluate(inst, args, m, values[id]);
     }
-    ir::Value args[4];
-    for (int a = 0; a < inst.argc; ++a) args[a] = values_[inst.args[a]];
-    ir::evaluate(inst, args, m, values_[id]);
   }
 }
 
 std::array<double, 4> Interpreter::shade(const FragmentInputs& fragment) {
-  runBlock(0, fragment, nullptr);
-  return values_[in_.module->output].v;
+  laneCount_ = 1;
+  lanes_ = &fragment;
+  runBlock(0, nullptr);
+  return values_[0][in_.module->output].v;
+}
+
+QuadColors Interpreter::shadeQuad(const std::array<FragmentInputs, kQuadLanes>& lanes) {
+  laneCount_ = kQuadLanes;
+  lanes_ = lanes.data();
+  runBlock(0, nullptr);
+  QuadColors out;
+  for (size_t l = 0; l < kQuadLanes; ++l) out[l] = values_[l][in_.module->output].v;
+  return out;
 }
 
 }  // namespace fenyx::reference

@@ -11,6 +11,7 @@
 #include "ir/ir.h"
 #include "ir/ir_eval.h"
 #include "math/linalg.h"
+#include "reference/texture_sampler.h"
 
 namespace fenyx::reference {
 
@@ -39,21 +40,34 @@ struct FragmentInputs {
   uint32_t pixelX = 0, pixelY = 0;  // post-process: the pixel shaded
 };
 
+// A 2x2 quad of fragments as a GPU shades them, lanes in the order (x, y), (x+1, y), (x, y+1),
+// (x+1, y+1); helper lanes (outside the triangle or the target) are shaded but not written.
+inline constexpr size_t kQuadLanes = 4;
+using QuadColors = std::array<std::array<double, 4>, kQuadLanes>;
+
 class Interpreter {
  public:
   explicit Interpreter(const ShadingInputs& inputs);
+  // One fragment with no neighbours: a `sample` sees zero uv derivatives (mip level 0), as in a
+  // displacement or a post-process.
   std::array<double, 4> shade(const FragmentInputs& fragment);
+  // The four lanes of a quad evaluated in lockstep, each instruction on every lane before the next,
+  // so that `sample` can take its uv derivatives across the quad: coarse, one pair per quad, from
+  // lane 0 (d/dx = lane 1 - lane 0, d/dy = lane 2 - lane 0), as lavapipe (llvmpipe) computes the
+  // level of detail once per quad from its top-left pixel.
+  QuadColors shadeQuad(const std::array<FragmentInputs, kQuadLanes>& lanes);
 
  private:
-  void runBlock(uint32_t block, const FragmentInputs& f, const LightValues* light);
+  void runBlock(uint32_t block, const LightValues* light);
   ir::Value leaf(const ir::Inst& inst, const FragmentInputs& f, const LightValues* light) const;
+  void sample(const ir::Inst& inst, ir::ValueId id);
 
   const ShadingInputs& in_;
-  std::vector<ir::Value> values_;
+  std::vector<TextureSampler> samplers_;  // by parameter index (textures only; others unused)
+  std::vector<size_t> samplerOf_;         // parameter index -> samplers_ index
+  size_t laneCount_ = 1;
+  const FragmentInputs* lanes_ = nullptr;
+  std::array<std::vector<ir::Value>, kQuadLanes> values_;
 };
-
-// Bilinear filtering with repeat wrapping at mip level 0, as Vulkan samples with a linear
-// sampler: texel centres at (i + 0.5) / size, RGBA8 unorm read as byte / 255.
-std::array<double, 4> sampleBilinearRepeat(const Image& image, double u, double v);
 
 }  // namespace fenyx::reference

@@ -169,18 +169,7 @@ class Rasterizer {
       for (uint32_t x = 0; x < target_.width; ++x) {
         const size_t index = size_t(y) * target_.width + x;
         if (front_[index] == kNoTriangle) continue;
-        const SetupTriangle& t = triangles_[front_[index]];
-        // The screen-space barycentrics of vertices 1 and 2 as the depth test computed them (the
-        // same integer edge functions; vertex 0 gets 1 - b1 - b2).
-        const int64_t px = int64_t(x) * kOne + kHalf, py = int64_t(y) * kOne + kHalf;
-        const double b1 = double(edgeFunction(t.x[2], t.y[2], t.x[0], t.y[0], px, py)) * t.invArea;
-        const double b2 = double(edgeFunction(t.x[0], t.y[0], t.x[1], t.y[1], px, py)) * t.invArea;
-        // "Barycentric Interpolation": f = sum(b_i f_i / w_i) / sum(b_i / w_i).
-        const double b[3] = {1.0 - b1 - b2, b1, b2};
-        const double invW = b[0] * t.invW[0] + b[1] * t.invW[1] + b[2] * t.invW[2];
-        const double* vw = varyingStore_.data() + t.var;
-        for (size_t k = 0; k < nv_; ++k)
-          varyings[k] = (b[0] * vw[k] + b[1] * vw[nv_ + k] + b[2] * vw[2 * nv_ + k]) / invW;
+        interpolate(triangles_[front_[index]], x, y, varyings.data());
         const std::array<double, 4> rgba = shade(Fragment{x, y, depth_[index], varyings.data(), nv_});
         uint8_t* out = color.pixel(x, y);
         for (int c = 0; c < 4; ++c) out[c] = toUnorm8(rgba[c]);
@@ -190,7 +179,69 @@ class Rasterizer {
     return shaded;
   }
 
+  // As resolve(), by quads (rasterizeQuads in raster.h).
+  size_t resolveQuads(const QuadShader& shade, Image& color, std::vector<uint8_t>* coverage) {
+    if (coverage) coverage->assign(front_.size(), 0);
+    std::vector<double> varyings(4 * nv_);
+    size_t shaded = 0;
+    for (uint32_t qy = 0; qy < target_.height; qy += 2)
+      for (uint32_t qx = 0; qx < target_.width; qx += 2) {
+        // The triangle owning each lane's pixel (kNoTriangle for none or off the target).
+        uint32_t owner[4];
+        for (uint32_t l = 0; l < 4; ++l) {
+          const uint32_t x = qx + (l & 1), y = qy + (l >> 1);
+          owner[l] =
+              x < target_.width && y < target_.height ? front_[size_t(y) * target_.width + x] : kNoTriangle;
+        }
+        for (uint32_t l = 0; l < 4; ++l) {
+          const uint32_t id = owner[l];
+          bool first = id != kNoTriangle;
+          for (uint32_t k = 0; k < l && first; ++k) first = owner[k] != id;
+          if (!first) continue;
+          const SetupTriangle& t = triangles_[id];
+          FragmentQuad quad{qx, qy, 0, {}, {}, nv_};
+          for (uint32_t k = 0; k < 4; ++k) {
+            const uint32_t x = qx + (k & 1), y = qy + (k >> 1);
+            quad.depth[k] = interpolate(t, x, y, varyings.data() + k * nv_);
+            quad.varyings[k] = varyings.data() + k * nv_;
+            if (owner[k] == id) {
+              quad.mask |= 1u << k;
+              quad.depth[k] = depth_[size_t(y) * target_.width + x];
+            }
+          }
+          const std::array<std::array<double, 4>, 4> rgba = shade(quad);
+          for (uint32_t k = 0; k < 4; ++k) {
+            if (!(quad.mask & (1u << k))) continue;
+            const uint32_t x = qx + (k & 1), y = qy + (k >> 1);
+            uint8_t* out = color.pixel(x, y);
+            for (int c = 0; c < 4; ++c) out[c] = toUnorm8(rgba[k][c]);
+            if (coverage) (*coverage)[size_t(y) * target_.width + x] = 1;
+            ++shaded;
+          }
+        }
+      }
+    return shaded;
+  }
+
  private:
+  // The perspective-correct varyings of triangle t at pixel (x, y)'s centre into out (nv_ values);
+  // returns its screen-space depth (unclamped). Outside the triangle the barycentrics are negative:
+  // the same plane equations, extrapolated, as a GPU's helper lanes get.
+  double interpolate(const SetupTriangle& t, uint32_t x, uint32_t y, double* out) const {
+    // The screen-space barycentrics of vertices 1 and 2 as the depth test computed them (the
+    // same integer edge functions; vertex 0 gets 1 - b1 - b2).
+    const int64_t px = int64_t(x) * kOne + kHalf, py = int64_t(y) * kOne + kHalf;
+    const double b1 = double(edgeFunction(t.x[2], t.y[2], t.x[0], t.y[0], px, py)) * t.invArea;
+    const double b2 = double(edgeFunction(t.x[0], t.y[0], t.x[1], t.y[1], px, py)) * t.invArea;
+    // "Barycentric Interpolation": f = sum(b_i f_i / w_i) / sum(b_i / w_i).
+    const double b[3] = {1.0 - b1 - b2, b1, b2};
+    const double invW = b[0] * t.invW[0] + b[1] * t.invW[1] + b[2] * t.invW[2];
+    const double* vw = varyingStore_.data() + t.var;
+    for (size_t k = 0; k < nv_; ++k)
+      out[k] = (b[0] * vw[k] + b[1] * vw[nv_ + k] + b[2] * vw[2 * nv_ + k]) / invW;
+    return b[0] * t.z[0] + b[1] * t.z[1] + b[2] * t.z[2];
+  }
+
   ClipVertex intersect(const ClipVertex& in, const ClipVertex& out, double dIn, double dOut) {
     // "Primitive Clipping": positions and varyings are interpolated linearly in clip space.
     const double t = dIn / (dIn - dOut);
@@ -298,10 +349,14 @@ class Rasterizer {
 
 }  // namespace
 
-RasterStats rasterize(const std::vector<RasterVertex>& vertices, const std::vector<uint32_t>& indices,
-                      const RasterTarget& target,
-                      const std::function<std::array<double, 4>(const Fragment&)>& shade, Image& color,
-                      std::vector<uint8_t>* coverage) {
+namespace {
+
+// Checks the arguments, runs the depth pre-pass over every triangle and hands the rasterizer to
+// `resolve` for the shading.
+template <typename Resolve>
+RasterStats rasterizeWith(const std::vector<RasterVertex>& vertices, const std::vector<uint32_t>& indices,
+                          const RasterTarget& target, Image& color, std::vector<uint8_t>* coverage,
+                          const Resolve& resolve) {
   if (target.width > kMaxTargetSize || target.height > kMaxTargetSize)
     throw std::invalid_argument("rasterize: target larger than kMaxTargetSize");
   if (color.width != target.width || color.height != target.height ||
@@ -326,8 +381,25 @@ RasterStats rasterize(const std::vector<RasterVertex>& vertices, const std::vect
     const RasterVertex* v[3] = {&vertices[indices[i]], &vertices[indices[i + 1]], &vertices[indices[i + 2]]};
     if (rasterizer.drawTriangle(v)) ++stats.trianglesClipped;
   }
-  stats.fragmentsShaded = rasterizer.resolve(shade, color, coverage);
+  stats.fragmentsShaded = resolve(rasterizer);
   return stats;
+}
+
+}  // namespace
+
+RasterStats rasterize(const std::vector<RasterVertex>& vertices, const std::vector<uint32_t>& indices,
+                      const RasterTarget& target,
+                      const std::function<std::array<double, 4>(const Fragment&)>& shade, Image& color,
+                      std::vector<uint8_t>* coverage) {
+  return rasterizeWith(vertices, indices, target, color, coverage,
+                       [&](Rasterizer& r) { return r.resolve(shade, color, coverage); });
+}
+
+RasterStats rasterizeQuads(const std::vector<RasterVertex>& vertices, const std::vector<uint32_t>& indices,
+                           const RasterTarget& target, const QuadShader& shade, Image& color,
+                           std::vector<uint8_t>* coverage) {
+  return rasterizeWith(vertices, indices, target, color, coverage,
+                       [&](Rasterizer& r) { return r.resolveQuads(shade, color, coverage); });
 }
 
 }  // namespace fenyx::reference

@@ -58,4 +58,26 @@ RasterStats rasterize(const std::vector<RasterVertex>& vertices, const std::vect
                       const std::function<std::array<double, 4>(const Fragment&)>& shade, Image& color,
                       std::vector<uint8_t>* coverage = nullptr);
 
+// A triangle's 2x2 quad, as GPUs shade fragments (for derivatives): pixels (x, y), (x+1, y), (x, y+1),
+// (x+1, y+1) with x and y even. `mask` bit i is set where lane i's pixel is visible and belongs to this
+// triangle (it is written); the other lanes are helpers: their varyings are the same triangle's plane
+// equations evaluated at their pixel centres (extrapolated, perspective-correct), also for a pixel
+// past the target's edge. Valid only during the shade call.
+struct FragmentQuad {
+  uint32_t x, y;
+  unsigned mask;
+  std::array<double, 4> depth;            // framebuffer depth of each lane (helpers: extrapolated)
+  std::array<const double*, 4> varyings;  // each lane's varyingCount values
+  size_t varyingCount;
+};
+using QuadShader = std::function<std::array<std::array<double, 4>, 4>(const FragmentQuad&)>;
+
+// rasterize() with the visible fragments shaded by quads: the same depth test, so every visible pixel
+// is written once, by the same triangle and with the same varyings as rasterize() gives it. For each
+// quad in row-major order, each triangle owning one of its pixels (in lane order of first ownership)
+// shades the quad once; only the lanes in its mask are stored. fragmentsShaded counts written pixels.
+RasterStats rasterizeQuads(const std::vector<RasterVertex>& vertices, const std::vector<uint32_t>& indices,
+                           const RasterTarget& target, const QuadShader& shade, Image& color,
+                           std::vector<uint8_t>* coverage = nullptr);
+
 }  // namespace fenyx::reference

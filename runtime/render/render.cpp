@@ -4,6 +4,7 @@
 
 #include "driver/budgets.h"
 #include "driver/compile.h"
+#include "image/mip_chain.h"
 #include "inputs/material_inputs.h"
 #include "inputs/scene_uniforms.h"
 #include "reference/cpu_renderer.h"
@@ -135,6 +136,9 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
     }
     result.image = reference::renderCpu(*scene, *material, *inputs, &result.coverage);
     if (post) result.image = reference::postProcessCpu(*result.image, *post, defaultInputs(*post).numbers);
+    // With a post-process the draw and the post-process run on linear values and the 8-bit result
+    // is encoded here, the same on every path (docs/formats.md, "Texture sampling").
+    if (post && scene->srgbOutput) encodeSrgbBytes(*result.image);
     return result;
   }
   CompileOptions compile;
@@ -160,6 +164,7 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   request.width = scene->width;
   request.height = scene->height;
   for (int c = 0; c < 4; ++c) request.background[size_t(c)] = float(scene->background[size_t(c)]);
+  request.srgbTarget = scene->srgbOutput;  // without a post-process: an _SRGB attachment
   // The post-process: its compute stage of the same language as the draw.
   std::optional<CompileResult> postCompiled;
   vk::PostProcessRequest postRequest;
@@ -175,6 +180,7 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   }
   Image image;
   if (!ctx->draw(request, &image, &result.deviceError, &result.timings)) return fail(Status::InternalError);
+  if (post && scene->srgbOutput) encodeSrgbBytes(image);  // as on the CPU path above
   result.image = std::move(image);
   return result;
 }

@@ -171,7 +171,7 @@ std::optional<Scene> parse(const std::string& text, const std::string& path, Dia
 
   if (json::checkObject(root, "",
                         {"fenyx", "material", "parameters", "mesh", "world", "camera", "ambient", "lights",
-                         "width", "height", "background", "post"},
+                         "width", "height", "background", "post", "output_encoding"},
                         r)) {
     if (const Json* v = json::required(root, "", "fenyx", r)) readVersion(*v, r);
     if (auto m = json::requiredMember(root, "", "material", readPath, r))
@@ -203,6 +203,14 @@ std::optional<Scene> parse(const std::string& text, const std::string& path, Dia
     dimension("width", scene.width);
     dimension("height", scene.height);
     readColorMember(root, "background", scene.background, r);
+    if (const Json* v = json::member(root, "output_encoding"))
+      if (auto encoding = json::readString(*v, "/output_encoding", r)) {
+        if (*encoding == "srgb" || *encoding == "linear")
+          scene.srgbOutput = *encoding == "srgb";
+        else
+          r.error("/output_encoding",
+                  "unknown output encoding '" + *encoding + "' (expected linear or srgb)");
+      }
   }
   if (r.errorCount() > 0) {
     r.flush(diags);

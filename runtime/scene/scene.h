@@ -61,6 +61,9 @@ struct Scene {
   std::vector<Light> lights;
   uint32_t width = 256, height = 256;
   math::Vec4 background{0, 0, 0, 1};
+  // "output_encoding": "srgb" writes the image sRGB-encoded, as a swapchain would (docs/formats.md,
+  // "Texture sampling"); false (linear, the default) writes the shaded values as they are.
+  bool srgbOutput = false;
 };
 
 // The most points a `"mesh": {"points": [...]}` may list.

@@ -19,4 +19,4 @@ target_include_directories(fenyx_vulkan PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 # included, starts without any Vulkan installed. VK_NO_PROTOTYPES keeps every call on loader.h's
 # pointers; code that calls Vulkan itself (tests, benchmarks) links Vulkan::Vulkan as well.
 target_compile_definitions(fenyx_vulkan PRIVATE VK_NO_PROTOTYPES)
-target_link_libraries(fenyx_vulkan PUBLIC Vulkan::Headers fenyx_layout PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(fenyx_vulkan PUBLIC Vulkan::Headers fenyx_layout PRIVATE fenyx_texels ${CMAKE_DL_LIBS})

@@ -2,26 +2,36 @@
 
 #include <cstring>
 
+#include "image/mip_chain.h"
 #include "vk_check.h"
 
 namespace fenyx::vk {
 
 namespace {
 
-bool createSampler(VkDevice device, SamplerHandle* out, std::string* error) {
-  // formats-v1 section 2: linear, repeat, mip level 0 only.
+VkSamplerAddressMode addressMode(TextureWrap w) {
+  return w == TextureWrap::Clamp    ? VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE
+         : w == TextureWrap::Mirror ? VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT
+                                    : VK_SAMPLER_ADDRESS_MODE_REPEAT;
+}
+
+// The texture's sampler (docs/formats.md, "Texture sampling"); the defaults are formats-v1's
+// linear, repeat, mip level 0 only. With mipmaps: trilinear (mipmapMode linear) over the chain.
+bool createSampler(VkDevice device, const TextureSampling& s, uint32_t levels, SamplerHandle* out,
+                   std::string* error) {
   VkSamplerCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
-  info.magFilter = VK_FILTER_LINEAR;
-  info.minFilter = VK_FILTER_LINEAR;
-  info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-  info.addressModeU = VK_SAMPLER_ADDRESS_MODE_REPEAT;
-  info.addressModeV = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+  const VkFilter filter = s.filter == TextureFilter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
+  info.magFilter = filter;
+  info.minFilter = filter;
+  info.mipmapMode = s.mipmaps ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  info.addressModeU = addressMode(s.wrapU);
+  info.addressModeV = addressMode(s.wrapV);
   info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
   info.anisotropyEnable = VK_FALSE;
   info.maxAnisotropy = 1.0f;
   info.minLod = 0.0f;
-  info.maxLod = 0.0f;
+  info.maxLod = s.mipmaps ? float(levels) : 0.0f;
   info.unnormalizedCoordinates = VK_FALSE;
   VkSampler sampler = VK_NULL_HANDLE;
   if (!check(vkCreateSampler(device, &info, nullptr, &sampler), "vkCreateSampler", error)) return false;
@@ -29,13 +39,32 @@ bool createSampler(VkDevice device, SamplerHandle* out, std::string* error) {
   return true;
 }
 
-bool uploadTexture(const VulkanDevice& gpu, const Image& image, UploadedTexture* out, std::string* error) {
-  if (!createDeviceImage(gpu, image.width, image.height, VK_FORMAT_R8G8B8A8_UNORM,
+// The image in an sRGB format when its colour space is srgb (the sampler decodes texels to linear
+// before filtering, as hardware does), with the whole mip chain (image/mip_chain.h, the one the CPU
+// reference builds) when the sampler has mipmaps.
+bool uploadTexture(const VulkanDevice& gpu, const Image& image, const TextureSampling& s,
+                   UploadedTexture* out, std::string* error) {
+  const bool srgb = s.colorSpace == ColorSpace::Srgb;
+  const std::vector<Image> chain = s.mipmaps ? buildMipChain(image, srgb) : std::vector<Image>{image};
+  VkDeviceSize bytes = 0;
+  for (const Image& level : chain) bytes += level.rgba.size();
+  if (!createDeviceImage(gpu, image.width, image.height,
+                         srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM,
                          VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                         VK_IMAGE_ASPECT_COLOR_BIT, &out->image, error) ||
-      !createHostBuffer(gpu, image.rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, &out->staging, error))
+                         VK_IMAGE_ASPECT_COLOR_BIT, &out->image, error, uint32_t(chain.size())) ||
+      !createHostBuffer(gpu, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, &out->staging, error))
     return false;
-  std::memcpy(out->staging.mapped, image.rgba.data(), image.rgba.size());
+  VkDeviceSize offset = 0;
+  for (uint32_t level = 0; level < chain.size(); ++level) {
+    const Image& l = chain[level];
+    std::memcpy(static_cast<uint8_t*>(out->staging.mapped) + offset, l.rgba.data(), l.rgba.size());
+    VkBufferImageCopy region{};
+    region.bufferOffset = offset;
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+    region.imageExtent = {l.width, l.height, 1};
+    out->levels.push_back(region);
+    offset += l.rgba.size();
+  }
   out->width = image.width;
   out->height = image.height;
   return true;
@@ -161,12 +190,16 @@ bool createBindings(const VulkanDevice& gpu, const MaterialPlan& layout,
   out->textures.resize(layout.textures.size());
   for (size_t i = 0; i < layout.textures.size(); ++i) {
     if (layout.textures[i].stages == 0) continue;
-    if (!uploadTexture(gpu, *textures.at(layout.textures[i].name), &out->textures[i], error)) return false;
+    if (!uploadTexture(gpu, *textures.at(layout.textures[i].name), layout.textures[i].sampling,
+                       &out->textures[i], error))
+      return false;
   }
   out->samplers.resize(layout.textures.size());
   for (size_t i = 0; i < layout.textures.size(); ++i) {
     if (layout.textures[i].stages == 0) continue;
-    if (!createSampler(device, &out->samplers[i], error)) return false;
+    if (!createSampler(device, layout.textures[i].sampling, uint32_t(out->textures[i].levels.size()),
+                       &out->samplers[i], error))
+      return false;
   }
   if (setBindings.empty()) return true;
   if (!createDescriptorSet(device, setLayout, setBindings, out, error)) return false;
@@ -180,19 +213,17 @@ bool recordTextureUploads(VkCommandBuffer cmd, const Bindings& bindings) {
     if (!t.image.image) continue;
     any = true;
     VkImage image = t.image.image.get();
+    const uint32_t levels = uint32_t(t.levels.size());
     imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0,
-                 VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {t.width, t.height, 1};
-    vkCmdCopyBufferToImage(cmd, t.staging.buffer.get(), image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                           &region);
+                 VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, levels);
+    vkCmdCopyBufferToImage(cmd, t.staging.buffer.get(), image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, levels,
+                           t.levels.data());
     imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
                  VK_ACCESS_TRANSFER_WRITE_BIT,
                  VK_PIPELINE_STAGE_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
-                 VK_ACCESS_SHADER_READ_BIT);
+                 VK_ACCESS_SHADER_READ_BIT, levels);
   }
   return any;
 }

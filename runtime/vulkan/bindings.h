@@ -28,6 +28,7 @@ struct UploadedTexture {
   DeviceImage image;
   HostBuffer staging;  // kept until the upload has been waited for
   uint32_t width = 0, height = 0;
+  std::vector<VkBufferImageCopy> levels;  // one copy from the staging buffer per mip level
 };
 
 struct Bindings {

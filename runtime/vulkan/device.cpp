@@ -222,10 +222,12 @@ bool createVulkanDevice(bool wantValidation, MessageLog* log, VulkanDevice* out,
       VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT |
       VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT |
       VK_FORMAT_FEATURE_TRANSFER_DST_BIT;
+  // R8G8B8A8_SRGB: srgb textures and sRGB-encoded outputs (both required of every device).
   if (!formatSupports(out->physical, VK_FORMAT_R8G8B8A8_UNORM, colorFeatures) ||
+      !formatSupports(out->physical, VK_FORMAT_R8G8B8A8_SRGB, colorFeatures) ||
       !formatSupports(out->physical, VK_FORMAT_D32_SFLOAT, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT)) {
     *error = std::string("Vulkan device '") + out->properties.deviceName +
-             "' lacks R8G8B8A8_UNORM colour/sampling or D32_SFLOAT depth support";
+             "' lacks R8G8B8A8_UNORM or _SRGB colour/sampling or D32_SFLOAT depth support";
     return false;
   }
   // Every Vulkan device supports this (a required format feature), so a draw checks it rather than

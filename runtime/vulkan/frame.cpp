@@ -7,10 +7,11 @@
 namespace fenyx::vk {
 
 bool createRenderTarget(const VulkanDevice& gpu, VkRenderPass renderPass, uint32_t width, uint32_t height,
-                        VkImageUsageFlags extraColorUsage, RenderTarget* out, std::string* error) {
+                        VkImageUsageFlags extraColorUsage, RenderTarget* out, std::string* error,
+                        VkFormat colorFormat) {
   VkDevice device = gpu.device.get();
   if (!createDeviceImage(
-          gpu, width, height, kColorFormat,
+          gpu, width, height, colorFormat,
           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | extraColorUsage,
           VK_IMAGE_ASPECT_COLOR_BIT, &out->color, error) ||
       !createDeviceImage(gpu, width, height, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,

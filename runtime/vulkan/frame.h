@@ -26,8 +26,10 @@ struct RenderTarget {
 
 // extraColorUsage: added to the colour image's usage (STORAGE when a post-process reads it); 0 keeps
 // the image exactly as a plain draw has it.
+// colorFormat: kColorFormat, or kSrgbColorFormat with a render pass made for it.
 bool createRenderTarget(const VulkanDevice& gpu, VkRenderPass renderPass, uint32_t width, uint32_t height,
-                        VkImageUsageFlags extraColorUsage, RenderTarget* out, std::string* error);
+                        VkImageUsageFlags extraColorUsage, RenderTarget* out, std::string* error,
+                        VkFormat colorFormat = kColorFormat);
 
 // A triangle list whose every index names a vertex; checked before anything is allocated.
 bool checkMesh(const Mesh& mesh, std::string* error);

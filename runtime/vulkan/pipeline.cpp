@@ -69,9 +69,9 @@ bool createShaderModule(VkDevice device, const std::vector<uint32_t>& code, Shad
   return true;
 }
 
-bool createRenderPass(VkDevice device, RenderPassHandle* out, std::string* error) {
+bool createRenderPass(VkDevice device, RenderPassHandle* out, std::string* error, VkFormat colorFormat) {
   VkAttachmentDescription attachments[2]{};
-  attachments[0].format = kColorFormat;
+  attachments[0].format = colorFormat;
   attachments[0].samples = VK_SAMPLE_COUNT_1_BIT;
   attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
   attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;

@@ -19,7 +19,10 @@ constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
 // Colour cleared and left in TRANSFER_SRC_OPTIMAL for readback; depth cleared to 1 and discarded.
-bool createRenderPass(VkDevice device, RenderPassHandle* out, std::string* error);
+bool createRenderPass(VkDevice device, RenderPassHandle* out, std::string* error,
+                      VkFormat colorFormat = kColorFormat);
+// The colour format of an sRGB-encoded output (DrawRequest::srgbTarget).
+constexpr VkFormat kSrgbColorFormat = VK_FORMAT_R8G8B8A8_SRGB;
 
 struct GraphicsPipeline {
   DescriptorSetLayoutHandle setLayout;

@@ -32,7 +32,8 @@ struct Context::Impl {
   VulkanDevice gpu;
   PipelineCacheHandle pipelineCache;
   RenderPassHandle renderPass;
-  CommandPoolHandle commandPool;  // frees commandBuffer with it
+  RenderPassHandle srgbRenderPass;  // for DrawRequest::srgbTarget
+  CommandPoolHandle commandPool;    // frees commandBuffer with it
   FenceHandle fence;
   VkCommandBuffer commandBuffer = VK_NULL_HANDLE;
   double instanceMs = 0;
@@ -65,6 +66,7 @@ bool Context::Impl::init(const ContextOptions& options, std::string* error) {
   pipelineCache = PipelineCacheHandle(device, cache);
 
   if (!createRenderPass(device, &renderPass, error)) return false;
+  if (!createRenderPass(device, &srgbRenderPass, error, kSrgbColorFormat)) return false;
 
   VkCommandPoolCreateInfo poolInfo{};
   poolInfo.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO;
@@ -155,9 +157,12 @@ bool Context::Impl::drawChecked(const DrawRequest& request, const MaterialPlan& 
   t.instanceMs = instanceMs;
 
   Clock::time_point start = Clock::now();
+  // An sRGB-encoded output draws into an _SRGB attachment (never with a post-process: see renderer.h).
+  const bool srgb = request.srgbTarget && !post;
+  VkRenderPass pass = srgb ? srgbRenderPass.get() : renderPass.get();
   GraphicsPipeline pipeline;
-  if (!createGraphicsPipeline(gpu, pipelineCache.get(), renderPass.get(), layout, request.spirv,
-                              request.width, request.height, &pipeline, error))
+  if (!createGraphicsPipeline(gpu, pipelineCache.get(), pass, layout, request.spirv, request.width,
+                              request.height, &pipeline, error))
     return false;
 
   // Declared after the pipeline, destroyed before it; all idle by then (every submit is waited for).
@@ -171,8 +176,8 @@ bool Context::Impl::drawChecked(const DrawRequest& request, const MaterialPlan& 
 
   // Only a post-process reads the colour target as a storage image: a plain draw's stays as it was.
   const VkImageUsageFlags extraColorUsage = post ? VK_IMAGE_USAGE_STORAGE_BIT : 0;
-  if (!createRenderTarget(gpu, renderPass.get(), request.width, request.height, extraColorUsage, &target,
-                          error) ||
+  if (!createRenderTarget(gpu, pass, request.width, request.height, extraColorUsage, &target, error,
+                          srgb ? kSrgbColorFormat : kColorFormat) ||
       !createMeshBuffers(gpu, *request.mesh, &mesh, error) ||
       !createBindings(gpu, layout, blocks, request.textures, pipeline.setLayout.get(), pipeline.bindings,
                       &bindings, error) ||
@@ -187,7 +192,7 @@ bool Context::Impl::drawChecked(const DrawRequest& request, const MaterialPlan& 
   }
 
   start = Clock::now();
-  recordFrame(commandBuffer, renderPass.get(), target, pipeline, bindings, mesh, request.background);
+  recordFrame(commandBuffer, pass, target, pipeline, bindings, mesh, request.background);
   if (!submitAndWait(gpu, commandBuffer, fence.get(), error)) return false;
   t.frameMs = millisecondsSince(start);
 

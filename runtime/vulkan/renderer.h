@@ -64,6 +64,10 @@ struct DrawRequest {
   // The shader reads the rendered image ("source") and writes every pixel of a new image of the
   // same size ("target"), which is what *out receives.
   const PostProcessRequest* post = nullptr;  // null: no post-process
+  // Draw into an R8G8B8A8_SRGB colour attachment: the shaded (and the clear) values are encoded
+  // with the sRGB OETF before they are quantized, as a swapchain image is. Not with a post-process,
+  // whose source and target are unorm storage images (render.h says what the runtime does then).
+  bool srgbTarget = false;
 };
 
 class Context {

@@ -68,14 +68,14 @@ bool createHostBuffer(const VulkanDevice& gpu, VkDeviceSize size, VkBufferUsageF
 
 bool createDeviceImage(const VulkanDevice& gpu, uint32_t width, uint32_t height, VkFormat format,
                        VkImageUsageFlags usage, VkImageAspectFlags aspect, DeviceImage* out,
-                       std::string* error) {
+                       std::string* error, uint32_t mipLevels) {
   VkDevice device = gpu.device.get();
   VkImageCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO;
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = format;
   info.extent = {width, height, 1};
-  info.mipLevels = 1;
+  info.mipLevels = mipLevels;
   info.arrayLayers = 1;
   info.samples = VK_SAMPLE_COUNT_1_BIT;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -96,7 +96,7 @@ bool createDeviceImage(const VulkanDevice& gpu, uint32_t width, uint32_t height,
   viewInfo.image = image;
   viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
   viewInfo.format = format;
-  viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
+  viewInfo.subresourceRange = {aspect, 0, mipLevels, 0, 1};
   VkImageView view = VK_NULL_HANDLE;
   if (!check(vkCreateImageView(device, &viewInfo, nullptr, &view), "vkCreateImageView", error)) return false;
   out->view = ImageViewHandle(device, view);
@@ -105,7 +105,7 @@ bool createDeviceImage(const VulkanDevice& gpu, uint32_t width, uint32_t height,
 
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
                   VkImageLayout to, VkPipelineStageFlags srcStage, VkAccessFlags srcAccess,
-                  VkPipelineStageFlags dstStage, VkAccessFlags dstAccess) {
+                  VkPipelineStageFlags dstStage, VkAccessFlags dstAccess, uint32_t mipLevels) {
   VkImageMemoryBarrier barrier{};
   barrier.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
   barrier.srcAccessMask = srcAccess;
@@ -115,7 +115,7 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
   barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   barrier.image = image;
-  barrier.subresourceRange = {aspect, 0, 1, 0, 1};
+  barrier.subresourceRange = {aspect, 0, mipLevels, 0, 1};
   vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &barrier);
 }
 

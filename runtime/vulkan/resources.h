@@ -27,14 +27,15 @@ struct DeviceImage {
   ImageViewHandle view;
 };
 
+// `mipLevels` levels (a texture's chain; 1 for everything else), one layer; the view covers them all.
 bool createDeviceImage(const VulkanDevice& gpu, uint32_t width, uint32_t height, VkFormat format,
                        VkImageUsageFlags usage, VkImageAspectFlags aspect, DeviceImage* out,
-                       std::string* error);
+                       std::string* error, uint32_t mipLevels = 1);
 
-// One image memory barrier covering the whole (single-mip, single-layer) image.
+// One image memory barrier covering the whole (single-layer) image: its first `mipLevels` levels.
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
                   VkImageLayout to, VkPipelineStageFlags srcStage, VkAccessFlags srcAccess,
-                  VkPipelineStageFlags dstStage, VkAccessFlags dstAccess);
+                  VkPipelineStageFlags dstStage, VkAccessFlags dstAccess, uint32_t mipLevels = 1);
 
 // Resets and begins cmd for one submission.
 bool beginCommands(VkCommandBuffer cmd, std::string* error);

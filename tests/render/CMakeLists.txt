@@ -21,6 +21,8 @@ add_executable(render_tests
   tessellation_test.cpp
   sprite_test.cpp
   math_ops_test.cpp
+  sampler_test.cpp
+  output_encoding_test.cpp
 )
 target_link_libraries(render_tests PRIVATE fenyx_runtime fenyx_test_support GTest::gtest_main Vulkan::Vulkan ${CMAKE_DL_LIBS})
 target_compile_definitions(render_tests PRIVATE
