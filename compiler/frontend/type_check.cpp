@@ -258,7 +258,13 @@ void checkDomain(const GraphDoc& graph, const NodeDoc& n, const NodeTyping& type
         graph.file, n.pointer,
         "'" + n.op +
             "' works on the rendered image: only a post-process graph (\"kind\": \"post_process\") has one");
-  if (post && n.def->domain == OpDomain::Surface)
+  const bool derivative = n.op == "ddx" || n.op == "ddy" || n.op == "fwidth";
+  if (post && derivative)
+    diags.error(graph.file, n.pointer,
+                "'" + n.op +
+                    "' is a screen-space derivative, which only the fragment stage has; a post-process "
+                    "runs in a compute stage");
+  else if (post && n.def->domain == OpDomain::Surface)
     diags.error(
         graph.file, n.pointer,
         "'" + n.op + "' reads a surface (its varyings or lights), which a post-process graph does not have");
@@ -305,6 +311,11 @@ void checkDisplacement(const GraphDoc& graph, const GraphTyping& typing, Diagnos
                   "'" + n.op +
                       "' cannot feed the displacement: it is evaluated per vertex of the tessellated "
                       "surface, before the lights and the geometry stage");
+    else if (n.op == "ddx" || n.op == "ddy" || n.op == "fwidth")
+      diags.error(graph.file, n.pointer,
+                  "'" + n.op +
+                      "' cannot feed the displacement: screen-space derivatives exist only in the "
+                      "fragment stage, and the displacement is evaluated per vertex");
   }
   // Displacement moves the surface along its normal and recomputes the normal for lighting; an unlit
   // output that reads no normal would show none of it but the silhouette.

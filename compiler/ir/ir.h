@@ -50,6 +50,9 @@ enum class Op : uint8_t {
   Sign,
   Floor,
   Fract,
+  Ddx,  // screen-space derivatives across the 2x2 quad: fragment stage only
+  Ddy,
+  Fwidth,  // |ddx| + |ddy|
   Length,
   Add,
   Subtract,

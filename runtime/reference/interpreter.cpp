@@ -119,6 +119,36 @@ void Interpreter::sample(const ir::Inst& inst, ir::ValueId id) {
   }
 }
 
+void Interpreter::derivative(const ir::Inst& inst, ir::ValueId id) {
+  // Fine derivatives: d/dx within each row of the quad (lane 1 - lane 0 for the top row, 3 - 2 for
+  // the bottom), d/dy within each column (2 - 0, 3 - 1), both lanes of a pair getting the same
+  // difference. A single fragment (no quad) has none: 0.
+  if (laneCount_ != kQuadLanes) {
+    values_[0][id] = ir::Value{};
+    return;
+  }
+  const ir::ValueId a = inst.args[0];
+  std::array<ir::Value, kQuadLanes> dx{}, dy{};
+  for (size_t c = 0; c < 4; ++c) {
+    const double top = values_[1][a].v[c] - values_[0][a].v[c],
+                 bottom = values_[3][a].v[c] - values_[2][a].v[c];
+    const double left = values_[2][a].v[c] - values_[0][a].v[c],
+                 right = values_[3][a].v[c] - values_[1][a].v[c];
+    dx[0].v[c] = dx[1].v[c] = top;
+    dx[2].v[c] = dx[3].v[c] = bottom;
+    dy[0].v[c] = dy[2].v[c] = left;
+    dy[1].v[c] = dy[3].v[c] = right;
+  }
+  for (size_t l = 0; l < kQuadLanes; ++l) {
+    ir::Value r;
+    for (size_t c = 0; c < 4; ++c)
+      r.v[c] = inst.op == ir::Op::Ddx   ? dx[l].v[c]
+               : inst.op == ir::Op::Ddy ? dy[l].v[c]
+                                        : std::abs(dx[l].v[c]) + std::abs(dy[l].v[c]);
+    values_[l][id] = r;
+  }
+}
+
 void Interpreter::runBlock(uint32_t block, const LightValues* light) {
   const ir::Module& m = *in_.module;
   for (ir::ValueId id : m.blocks[block].insts) {
@@ -137,6 +167,10 @@ void Interpreter::runBlock(uint32_t block, const LightValues* light) {
     }
     if (inst.op == ir::Op::Sample) {
       sample(inst, id);
+      continue;
+    }
+    if (inst.op == ir::Op::Ddx || inst.op == ir::Op::Ddy || inst.op == ir::Op::Fwidth) {
+      derivative(inst, id);
       continue;
     }
     for (size_t lane = 0; lane < laneCount_; ++lane) {

@@ -61,6 +61,7 @@ class Interpreter {
   void runBlock(uint32_t block, const LightValues* light);
   ir::Value leaf(const ir::Inst& inst, const FragmentInputs& f, const LightValues* light) const;
   void sample(const ir::Inst& inst, ir::ValueId id);
+  void derivative(const ir::Inst& inst, ir::ValueId id);  // ddx, ddy, fwidth
 
   const ShadingInputs& in_;
   std::vector<TextureSampler> samplers_;  // by parameter index (textures only; others unused)
