@@ -12,6 +12,7 @@
 
 #include "base/lights.h"
 #include "base/stage.h"
+#include "base/texture_sampling.h"
 #include "base/types.h"
 #include "layout/render_state.h"
 
@@ -64,6 +65,7 @@ struct TextureBinding {
   std::string defaultPath;
   bool fragment = false;
   bool tessEvaluation = false;  // the displacement samples it
+  TextureSampling sampling;     // the sampler's state and the texture's colour space
 };
 
 // A displaced material's tessellation (graph_document.h: TessellationDoc).

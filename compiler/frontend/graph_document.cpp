@@ -16,6 +16,7 @@
 #include "base/names.h"
 #include "base/path_policy.h"
 #include "frontend/render_state_doc.h"
+#include "frontend/sampler_fields.h"
 #include "frontend/type_check.h"
 
 namespace fenyx {
@@ -98,7 +99,7 @@ bool readString(const JsonValue& v, const std::string& pointer, const std::strin
 
 // The fields an op allows besides op, inputs, comment and description.
 std::vector<std::string> allowedFields(const std::string& op) {
-  if (op == "parameter") return {"type", "default"};
+  if (op == "parameter") return {"type", "default", "sampler", "color_space"};
   if (op == "constant") return {"value", "type"};
   if (op == "swizzle") return {"components"};
   if (op == "light_field") return {"field"};
@@ -145,8 +146,9 @@ bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file,
     return false;
   }
   doc.parameterType = t;
+  ok &= readSamplerFields(node, doc.pointer, *t == Type::Texture2D, file, doc.sampling, diags);
   const JsonValue* def = node.find("default");
-  if (!def) return true;
+  if (!def) return ok;
   const std::string defPointer = doc.pointer + "/default";
   if (*t == Type::Texture2D) {
     std::string path;
@@ -159,7 +161,7 @@ bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file,
     doc.textureDefaultAsWritten = path;
     doc.textureDefault =
         p.is_absolute() ? path : (std::filesystem::path(directory) / p).lexically_normal().string();
-    return true;
+    return ok;
   }
   ConstValue c;
   if (!readConstant(*def, defPointer, file, c, diags)) return false;

@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "image/mip_chain.h"
+
 namespace fenyx::reference {
 namespace {
 
@@ -103,9 +105,12 @@ uint8_t toUnorm8(double c) {
   return static_cast<uint8_t>(std::floor(clamped * 255.0 + 0.5));
 }
 
-void writePixel(const RenderState& state, const std::array<double, 4>& rgba, uint8_t* pixel) {
+void writePixel(const RenderState& state, const std::array<double, 4>& rgba, uint8_t* pixel,
+                bool srgbTarget) {
+  auto encode = [&](int c, double v) { return srgbTarget && c < 3 ? linearToSrgb(v) : v; };
+  auto decode = [&](int c, double v) { return srgbTarget && c < 3 ? srgbToLinear(v) : v; };
   if (!state.blends()) {
-    for (int c = 0; c < 4; ++c) pixel[c] = toUnorm8(rgba[c]);
+    for (int c = 0; c < 4; ++c) pixel[c] = toUnorm8(encode(c, rgba[c]));
     return;
   }
   auto clamp01 = [](double c) { return c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0; };  // NaN as 0
@@ -126,7 +131,8 @@ void writePixel(const RenderState& state, const std::array<double, 4>& rgba, uin
   const BlendEquation color = state.color(), alpha = state.alpha();
   for (int c = 0; c < 4; ++c) {
     const BlendEquation& e = c < 3 ? color : alpha;
-    pixel[c] = toUnorm8(clamp01(rgba[c]) * factor(e.src) + pixel[c] / 255.0 * factor(e.dst));
+    const double blended = clamp01(rgba[c]) * factor(e.src) + decode(c, pixel[c] / 255.0) * factor(e.dst);
+    pixel[c] = toUnorm8(encode(c, clamp01(blended)));
   }
 }
 
@@ -134,21 +140,22 @@ namespace {
 
 class Rasterizer {
  public:
-  using Shader = std::function<std::array<double, 4>(const Fragment&)>;
-  Rasterizer(const RasterTarget& target, size_t varyingCount, const RenderState& state, const Shader& shade,
-             Image& color, std::vector<uint8_t>* coverage)
+  // `ordered`: shade in primitive order with `state` (rasterizeQuads in raster.h); else a depth
+  // pre-pass that resolve() or resolveQuads() shades.
+  Rasterizer(const RasterTarget& target, size_t varyingCount, const RenderState& state,
+             const QuadShader* ordered, bool srgbTarget, Image& color, std::vector<uint8_t>* coverage)
       : target_(target),
         nv_(varyingCount),
         planes_(clipPlanes(target)),
         depth_(size_t(target.width) * target.height, 1.0),  // the depth buffer is cleared to 1.0
         front_(depth_.size(), kNoTriangle),
         state_(state),
-        ordered_(state.blend != BlendMode::Opaque || !state.depthTest || !state.depthWrite),
-        shade_(shade),
+        ordered_(ordered),
+        srgbTarget_(srgbTarget),
         color_(color),
         coverage_(coverage) {}
 
-  bool ordered() const { return ordered_; }
+  bool ordered() const { return ordered_ != nullptr; }
   size_t orderedShaded() const { return orderedShaded_; }
 
   // Clips one input triangle and depth-tests its pieces. Returns true if clipping changed or dropped it.
@@ -216,17 +223,7 @@ class Rasterizer {
         const size_t index = size_t(y) * target_.width + x;
         if (front_[index] == kNoTriangle) continue;
         const SetupTriangle& t = triangles_[front_[index]];
-        // The screen-space barycentrics of vertices 1 and 2 as the depth test computed them (the
-        // same integer edge functions; vertex 0 gets 1 - b1 - b2).
-        const int64_t px = int64_t(x) * kOne + kHalf, py = int64_t(y) * kOne + kHalf;
-        const double b1 = double(edgeFunction(t.x[2], t.y[2], t.x[0], t.y[0], px, py)) * t.invArea;
-        const double b2 = double(edgeFunction(t.x[0], t.y[0], t.x[1], t.y[1], px, py)) * t.invArea;
-        // "Barycentric Interpolation": f = sum(b_i f_i / w_i) / sum(b_i / w_i).
-        const double b[3] = {1.0 - b1 - b2, b1, b2};
-        const double invW = b[0] * t.invW[0] + b[1] * t.invW[1] + b[2] * t.invW[2];
-        const double* vw = varyingStore_.data() + t.var;
-        for (size_t k = 0; k < nv_; ++k)
-          varyings[k] = (b[0] * vw[k] + b[1] * vw[nv_ + k] + b[2] * vw[2 * nv_ + k]) / invW;
+        interpolate(t, x, y, varyings.data());
         const std::array<double, 4> rgba =
             shade(Fragment{x, y, depth_[index], varyings.data(), nv_, t.frontFacing});
         uint8_t* out = color.pixel(x, y);
@@ -237,27 +234,111 @@ class Rasterizer {
     return shaded;
   }
 
+  // As resolve(), by quads (rasterizeQuads in raster.h).
+  size_t resolveQuads(const QuadShader& shade, Image& color, std::vector<uint8_t>* coverage) {
+    if (coverage) coverage->assign(front_.size(), 0);
+    std::vector<double> varyings(4 * nv_);
+    size_t shaded = 0;
+    for (uint32_t qy = 0; qy < target_.height; qy += 2)
+      for (uint32_t qx = 0; qx < target_.width; qx += 2) {
+        // The triangle owning each lane's pixel (kNoTriangle for none or off the target).
+        uint32_t owner[4];
+        for (uint32_t l = 0; l < 4; ++l) {
+          const uint32_t x = qx + (l & 1), y = qy + (l >> 1);
+          owner[l] =
+              x < target_.width && y < target_.height ? front_[size_t(y) * target_.width + x] : kNoTriangle;
+        }
+        for (uint32_t l = 0; l < 4; ++l) {
+          const uint32_t id = owner[l];
+          bool first = id != kNoTriangle;
+          for (uint32_t k = 0; k < l && first; ++k) first = owner[k] != id;
+          if (!first) continue;
+          const SetupTriangle& t = triangles_[id];
+          FragmentQuad quad{qx, qy, 0, {}, {}, nv_, t.frontFacing};
+          for (uint32_t k = 0; k < 4; ++k) {
+            const uint32_t x = qx + (k & 1), y = qy + (k >> 1);
+            quad.depth[k] = interpolate(t, x, y, varyings.data() + k * nv_);
+            quad.varyings[k] = varyings.data() + k * nv_;
+            if (owner[k] == id) {
+              quad.mask |= 1u << k;
+              quad.depth[k] = depth_[size_t(y) * target_.width + x];
+            }
+          }
+          const std::array<std::array<double, 4>, 4> rgba = shade(quad);
+          for (uint32_t k = 0; k < 4; ++k) {
+            if (!(quad.mask & (1u << k))) continue;
+            const uint32_t x = qx + (k & 1), y = qy + (k >> 1);
+            uint8_t* out = color.pixel(x, y);
+            for (int c = 0; c < 4; ++c) out[c] = toUnorm8(rgba[k][c]);
+            if (coverage) (*coverage)[size_t(y) * target_.width + x] = 1;
+            ++shaded;
+          }
+        }
+      }
+    return shaded;
+  }
+
  private:
-  // Ordered mode: shades the fragment now and writes it as the render state says.
-  void orderedFragment(const SetupTriangle& t, uint32_t x, uint32_t y, double depth) {
-    orderedVaryings_.resize(nv_);
+  // Ordered mode: the triangle's quads, shaded now. A lane is written where the triangle covers its
+  // pixel (the same edge functions and top-left rule as the pre-pass) and it passes the depth test;
+  // a masked material's lane below the cutoff is discarded (no colour, no depth).
+  void shadeInOrder(const SetupTriangle& t, const int64_t bias[3], int64_t x0, int64_t x1, int64_t y0,
+                    int64_t y1) {
+    orderedVaryings_.resize(4 * nv_);
+    auto covers = [&](int64_t x, int64_t y) {
+      const int64_t px = x * kOne + kHalf, py = y * kOne + kHalf;
+      for (int i = 0; i < 3; ++i) {
+        const int a = (i + 1) % 3, b = (i + 2) % 3;
+        if (edgeFunction(t.x[a], t.y[a], t.x[b], t.y[b], px, py) - bias[i] < 0) return false;
+      }
+      return true;
+    };
+    for (int64_t qy = y0 & ~int64_t(1); qy <= y1; qy += 2)
+      for (int64_t qx = x0 & ~int64_t(1); qx <= x1; qx += 2) {
+        FragmentQuad quad{uint32_t(qx), uint32_t(qy), 0, {}, {}, nv_, t.frontFacing};
+        for (uint32_t k = 0; k < 4; ++k) {
+          const int64_t x = qx + (k & 1), y = qy + (k >> 1);
+          quad.varyings[k] = orderedVaryings_.data() + k * nv_;
+          quad.depth[k] = interpolate(t, uint32_t(x), uint32_t(y), orderedVaryings_.data() + k * nv_);
+          if (x < x0 || x > x1 || y < y0 || y > y1 || !covers(x, y)) continue;
+          // "Depth Test": clamped to [0,1] as for a unorm depth attachment.
+          const double depth = std::clamp(quad.depth[k], 0.0, 1.0);
+          if (state_.depthTest && !(depth < depth_[size_t(y) * target_.width + size_t(x)])) continue;
+          quad.depth[k] = depth;
+          quad.mask |= 1u << k;
+        }
+        if (!quad.mask) continue;
+        const std::array<std::array<double, 4>, 4> rgba = (*ordered_)(quad);
+        for (uint32_t k = 0; k < 4; ++k) {
+          if (!(quad.mask & (1u << k))) continue;
+          ++orderedShaded_;
+          // NaN alpha is below every cutoff.
+          if (state_.blend == BlendMode::Masked && !(rgba[k][3] >= state_.alphaCutoff)) continue;
+          const uint32_t x = uint32_t(qx) + (k & 1), y = uint32_t(qy) + (k >> 1);
+          const size_t index = size_t(y) * target_.width + x;
+          if (state_.depthWrite) depth_[index] = quad.depth[k];
+          writePixel(state_, rgba[k], color_.pixel(x, y), srgbTarget_);
+          if (coverage_) (*coverage_)[index] = 1;
+        }
+      }
+  }
+
+  // The perspective-correct varyings of triangle t at pixel (x, y)'s centre into out (nv_ values);
+  // returns its screen-space depth (unclamped). Outside the triangle the barycentrics are negative:
+  // the same plane equations, extrapolated, as a GPU's helper lanes get.
+  double interpolate(const SetupTriangle& t, uint32_t x, uint32_t y, double* out) const {
+    // The screen-space barycentrics of vertices 1 and 2 as the depth test computed them (the
+    // same integer edge functions; vertex 0 gets 1 - b1 - b2).
     const int64_t px = int64_t(x) * kOne + kHalf, py = int64_t(y) * kOne + kHalf;
     const double b1 = double(edgeFunction(t.x[2], t.y[2], t.x[0], t.y[0], px, py)) * t.invArea;
     const double b2 = double(edgeFunction(t.x[0], t.y[0], t.x[1], t.y[1], px, py)) * t.invArea;
+    // "Barycentric Interpolation": f = sum(b_i f_i / w_i) / sum(b_i / w_i).
     const double b[3] = {1.0 - b1 - b2, b1, b2};
     const double invW = b[0] * t.invW[0] + b[1] * t.invW[1] + b[2] * t.invW[2];
     const double* vw = varyingStore_.data() + t.var;
     for (size_t k = 0; k < nv_; ++k)
-      orderedVaryings_[k] = (b[0] * vw[k] + b[1] * vw[nv_ + k] + b[2] * vw[2 * nv_ + k]) / invW;
-    const std::array<double, 4> rgba =
-        shade_(Fragment{x, y, depth, orderedVaryings_.data(), nv_, t.frontFacing});
-    ++orderedShaded_;
-    // A masked material's discard: neither colour nor depth is written (NaN alpha is discarded too).
-    if (state_.blend == BlendMode::Masked && !(rgba[3] >= state_.alphaCutoff)) return;
-    const size_t index = size_t(y) * target_.width + x;
-    if (state_.depthWrite) depth_[index] = depth;
-    writePixel(state_, rgba, color_.pixel(x, y));
-    if (coverage_) (*coverage_)[index] = 1;
+      out[k] = (b[0] * vw[k] + b[1] * vw[nv_ + k] + b[2] * vw[2 * nv_ + k]) / invW;
+    return b[0] * t.z[0] + b[1] * t.z[1] + b[2] * t.z[2];
   }
 
   ClipVertex intersect(const ClipVertex& in, const ClipVertex& out, double dIn, double dOut) {
@@ -335,6 +416,10 @@ class Rasterizer {
       stepX[i] = -dy * kOne;  // the edge function is linear, so walking the box is exact integer steps
       stepY[i] = dx * kOne;
     }
+    if (ordered_) {
+      shadeInOrder(s, bias, x0, x1, y0, y1);
+      return;
+    }
     for (int64_t py = y0; py <= y1; ++py) {
       int64_t e[3] = {rowE[0], rowE[1], rowE[2]};
       double* depthRow = &depth_[size_t(py) * target_.width];
@@ -345,10 +430,7 @@ class Rasterizer {
           // clamped to [0,1] as for a unorm depth attachment (only rounding can leave that range).
           const double b0 = double(e[0]) * invArea, b1 = double(e[1]) * invArea, b2 = double(e[2]) * invArea;
           const double depth = std::clamp(b0 * s.z[0] + b1 * s.z[1] + b2 * s.z[2], 0.0, 1.0);
-          if (ordered_) {
-            if (!state_.depthTest || depth < depthRow[px])
-              orderedFragment(s, uint32_t(px), uint32_t(py), depth);
-          } else if (depth < depthRow[px]) {  // LESS: ties keep the earlier one
+          if (depth < depthRow[px]) {  // LESS: ties keep the earlier one
             depthRow[px] = depth;
             frontRow[px] = id;
           }
@@ -371,8 +453,8 @@ class Rasterizer {
   std::vector<ClipVertex> poly_, next_;
   std::vector<double> clipVaryings_;
   const RenderState& state_;
-  const bool ordered_;
-  const Shader& shade_;
+  const QuadShader* ordered_;
+  const bool srgbTarget_;
   Image& color_;
   std::vector<uint8_t>* coverage_;
   std::vector<double> orderedVaryings_;
@@ -381,10 +463,15 @@ class Rasterizer {
 
 }  // namespace
 
-RasterStats rasterize(const std::vector<RasterVertex>& vertices, const std::vector<uint32_t>& indices,
-                      const RasterTarget& target,
-                      const std::function<std::array<double, 4>(const Fragment&)>& shade, Image& color,
-                      std::vector<uint8_t>* coverage, const RenderState& state) {
+namespace {
+
+// Checks the arguments, runs the depth pre-pass over every triangle and hands the rasterizer to
+// `resolve` for the shading.
+template <typename Resolve>
+RasterStats rasterizeWith(const std::vector<RasterVertex>& vertices, const std::vector<uint32_t>& indices,
+                          const RasterTarget& target, Image& color, std::vector<uint8_t>* coverage,
+                          const RenderState& state, const QuadShader* ordered, bool srgbTarget,
+                          const Resolve& resolve) {
   if (target.width > kMaxTargetSize || target.height > kMaxTargetSize)
     throw std::invalid_argument("rasterize: target larger than kMaxTargetSize");
   if (color.width != target.width || color.height != target.height ||
@@ -405,14 +492,32 @@ RasterStats rasterize(const std::vector<RasterVertex>& vertices, const std::vect
     return stats;
   }
   if (coverage) coverage->assign(size_t(target.width) * target.height, 0);
-  Rasterizer rasterizer(target, varyingCount, state, shade, color, coverage);
+  Rasterizer rasterizer(target, varyingCount, state, ordered, srgbTarget, color, coverage);
   for (size_t i = 0; i < indices.size(); i += 3) {
     const RasterVertex* v[3] = {&vertices[indices[i]], &vertices[indices[i + 1]], &vertices[indices[i + 2]]};
     if (rasterizer.drawTriangle(v)) ++stats.trianglesClipped;
   }
-  stats.fragmentsShaded =
-      rasterizer.ordered() ? rasterizer.orderedShaded() : rasterizer.resolve(shade, color, coverage);
+  stats.fragmentsShaded = rasterizer.ordered() ? rasterizer.orderedShaded() : resolve(rasterizer);
   return stats;
+}
+
+}  // namespace
+
+RasterStats rasterize(const std::vector<RasterVertex>& vertices, const std::vector<uint32_t>& indices,
+                      const RasterTarget& target,
+                      const std::function<std::array<double, 4>(const Fragment&)>& shade, Image& color,
+                      std::vector<uint8_t>* coverage) {
+  return rasterizeWith(vertices, indices, target, color, coverage, RenderState{}, nullptr, false,
+                       [&](Rasterizer& r) { return r.resolve(shade, color, coverage); });
+}
+
+RasterStats rasterizeQuads(const std::vector<RasterVertex>& vertices, const std::vector<uint32_t>& indices,
+                           const RasterTarget& target, const QuadShader& shade, Image& color,
+                           std::vector<uint8_t>* coverage, const RenderState& state, bool srgbTarget) {
+  // Only plain opaque drawing with depth test and write may resolve visibility first.
+  const bool ordered = state.blend != BlendMode::Opaque || !state.depthTest || !state.depthWrite;
+  return rasterizeWith(vertices, indices, target, color, coverage, state, ordered ? &shade : nullptr,
+                       srgbTarget, [&](Rasterizer& r) { return r.resolveQuads(shade, color, coverage); });
 }
 
 }  // namespace fenyx::reference

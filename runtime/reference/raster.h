@@ -57,19 +57,48 @@ inline constexpr uint32_t kMaxTargetSize = 1u << 16;
 // Triangles with a non-finite clip coordinate are dropped. Pixels are shaded in row-major order.
 // Throws std::invalid_argument if `color` does not match `target`, the target is too large, the index count
 // is not a multiple of 3 or the varying counts differ, and std::out_of_range for an index past the vertices.
-//
-// `state` (a material's render state, layout/render_state.h) culls back or front faces (front:
-// counter-clockwise in framebuffer coordinates), and where the material is not plain opaque with
-// depth test and write, every fragment is shaded in primitive order as the GPU does: depth-tested
-// (LESS) if depthTest, dropped where a masked material's alpha is below the cutoff, blended with the
-// stored pixel by the state's equations (source clamped to [0,1], destination byte / 255, as for a
-// unorm attachment) and its depth stored if depthWrite.
 RasterStats rasterize(const std::vector<RasterVertex>& vertices, const std::vector<uint32_t>& indices,
                       const RasterTarget& target,
                       const std::function<std::array<double, 4>(const Fragment&)>& shade, Image& color,
-                      std::vector<uint8_t>* coverage = nullptr, const RenderState& state = {});
+                      std::vector<uint8_t>* coverage = nullptr);
 
-// The stored pixel after a fragment of colour `rgba` (any range) is written with `state`.
-void writePixel(const RenderState& state, const std::array<double, 4>& rgba, uint8_t* pixel);
+// The stored pixel after a fragment of colour `rgba` (any range) is written with `state`. An
+// `srgbTarget` stores r, g and b sRGB-encoded: the stored value is decoded before blending and the
+// result encoded, as an _SRGB attachment does (rgba itself is linear).
+void writePixel(const RenderState& state, const std::array<double, 4>& rgba, uint8_t* pixel,
+                bool srgbTarget = false);
+
+// A triangle's 2x2 quad, as GPUs shade fragments (for derivatives): pixels (x, y), (x+1, y), (x, y+1),
+// (x+1, y+1) with x and y even. `mask` bit i is set where lane i's pixel is visible and belongs to this
+// triangle (it is written); the other lanes are helpers: their varyings are the same triangle's plane
+// equations evaluated at their pixel centres (extrapolated, perspective-correct), also for a pixel
+// past the target's edge. Valid only during the shade call.
+struct FragmentQuad {
+  uint32_t x, y;
+  unsigned mask;
+  std::array<double, 4> depth;            // framebuffer depth of each lane (helpers: extrapolated)
+  std::array<const double*, 4> varyings;  // each lane's varyingCount values
+  size_t varyingCount;
+  bool frontFacing;  // the triangle's (see Fragment)
+};
+using QuadShader = std::function<std::array<std::array<double, 4>, 4>(const FragmentQuad&)>;
+
+// rasterize() with the visible fragments shaded by quads: the same depth test, so every visible pixel
+// is written once, by the same triangle and with the same varyings as rasterize() gives it. For each
+// quad in row-major order, each triangle owning one of its pixels (in lane order of first ownership)
+// shades the quad once; only the lanes in its mask are stored. fragmentsShaded counts written pixels.
+//
+// `state` (a material's render state, layout/render_state.h) culls back or front faces (front:
+// counter-clockwise in framebuffer coordinates). Where it is not plain opaque with depth test and
+// write, each triangle's quads are shaded as the triangle is drawn, in primitive order as the GPU
+// does: a lane is written where the triangle covers it and it passes the depth test (LESS, if
+// depthTest), unless a masked material's alpha is below the cutoff; it is blended with the stored
+// pixel by the state's equations (writePixel) and its depth stored if depthWrite. fragmentsShaded
+// then counts the lanes that passed the depth test. `srgbTarget`: see writePixel (blending only; for
+// the others the shader encodes).
+RasterStats rasterizeQuads(const std::vector<RasterVertex>& vertices, const std::vector<uint32_t>& indices,
+                           const RasterTarget& target, const QuadShader& shade, Image& color,
+                           std::vector<uint8_t>* coverage = nullptr, const RenderState& state = {},
+                           bool srgbTarget = false);
 
 }  // namespace fenyx::reference

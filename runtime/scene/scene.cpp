@@ -181,7 +181,7 @@ std::optional<Scene> parse(const std::string& text, const std::string& path, Dia
 
   if (json::checkObject(root, "",
                         {"fenyx", "material", "parameters", "mesh", "world", "camera", "ambient", "lights",
-                         "width", "height", "background", "post", "time"},
+                         "width", "height", "background", "post", "time", "output_encoding"},
                         r)) {
     if (const Json* v = json::required(root, "", "fenyx", r)) readVersion(*v, r);
     if (auto m = json::requiredMember(root, "", "material", readPath, r))
@@ -220,6 +220,14 @@ std::optional<Scene> parse(const std::string& text, const std::string& path, Dia
           r.error("/time", "expected seconds from -1e6 to 1e6, got " + jsonNumberText(*v));
         else
           scene.time = *t;
+      }
+    if (const Json* v = json::member(root, "output_encoding"))
+      if (auto encoding = json::readString(*v, "/output_encoding", r)) {
+        if (*encoding == "srgb" || *encoding == "linear")
+          scene.srgbOutput = *encoding == "srgb";
+        else
+          r.error("/output_encoding",
+                  "unknown output encoding '" + *encoding + "' (expected linear or srgb)");
       }
   }
   if (r.errorCount() > 0) {

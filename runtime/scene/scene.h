@@ -62,6 +62,9 @@ struct Scene {
   uint32_t width = 256, height = 256;
   math::Vec4 background{0, 0, 0, 1};
   double time = 0;  // seconds: what the `time` op reads
+  // "output_encoding": "srgb" writes the image sRGB-encoded, as a swapchain would (docs/formats.md,
+  // "Texture sampling"); false (linear, the default) writes the shaded values as they are.
+  bool srgbOutput = false;
 };
 
 // The largest |time| a scene may give, in seconds.

@@ -23,8 +23,7 @@ TEST(RenderState, LayoutCarriesItWithTheBlendEquations) {
   api::CompileResult r = api::compileString(graphWith(R"({"blend": "blend", "cull": "back"})"), "g.json");
   ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
   const json layout = json::parse(r.material->layoutJson);
-  EXPECT_EQ(layout.at("render_state"),
-            json::parse(R"({"blend": "blend", "premultiplied": false,
+  EXPECT_EQ(layout.at("render_state"), json::parse(R"({"blend": "blend", "premultiplied": false,
                 "color_blend": {"src": "src_alpha", "dst": "one_minus_src_alpha", "op": "add"},
                 "alpha_blend": {"src": "one", "dst": "one_minus_src_alpha", "op": "add"},
                 "cull": "back", "front_face": "counter_clockwise", "double_sided": false,
@@ -53,7 +52,8 @@ TEST(RenderState, LayoutCarriesItWithTheBlendEquations) {
 }
 
 TEST(RenderState, MaskedDiscardsBelowTheCutoffInBothLanguages) {
-  api::CompileResult r = api::compileString(graphWith(R"({"blend": "masked", "alpha_cutoff": 0.25})"), "g.json");
+  api::CompileResult r =
+      api::compileString(graphWith(R"({"blend": "masked", "alpha_cutoff": 0.25})"), "g.json");
   ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
   EXPECT_NE(r.material->glsl.fragment.source.find(".a < 0.25) discard;"), std::string::npos);
   EXPECT_NE(r.material->hlsl.fragment.source.find(".a < 0.25) discard;"), std::string::npos);
@@ -64,13 +64,14 @@ TEST(RenderState, BadValuesAreOneDiagnosticEachAtTheirPointer) {
       graphWith(R"({"blend": "glass", "cull": 1, "depth_write": "no", "alpha_cutoff": 0.5, "stencil": 1})"),
       "g.json");
   EXPECT_EQ(r.status, api::Status::InputError);
-  EXPECT_EQ(r.formattedDiagnostics(),
-            "g.json: /render_state/stencil: error: unknown field 'stencil' (fields: blend, premultiplied, "
-            "alpha_cutoff, cull, double_sided, depth_test, depth_write)\n"
-            "g.json: /render_state/blend: error: expected one of \"opaque\", \"masked\", \"blend\", \"additive\"\n"
-            "g.json: /render_state/cull: error: expected one of \"none\", \"back\", \"front\"\n"
-            "g.json: /render_state/depth_write: error: expected true or false\n"
-            "g.json: /render_state/alpha_cutoff: error: only \"blend\": \"masked\" has an alpha cutoff\n");
+  EXPECT_EQ(
+      r.formattedDiagnostics(),
+      "g.json: /render_state/stencil: error: unknown field 'stencil' (fields: blend, premultiplied, "
+      "alpha_cutoff, cull, double_sided, depth_test, depth_write)\n"
+      "g.json: /render_state/blend: error: expected one of \"opaque\", \"masked\", \"blend\", \"additive\"\n"
+      "g.json: /render_state/cull: error: expected one of \"none\", \"back\", \"front\"\n"
+      "g.json: /render_state/depth_write: error: expected true or false\n"
+      "g.json: /render_state/alpha_cutoff: error: only \"blend\": \"masked\" has an alpha cutoff\n");
   const api::CompileResult post = api::compileString(
       R"({"fenyx": 1, "kind": "post_process", "nodes": {"c": {"op": "image"}}, "output": "c",
           "render_state": {"blend": "blend"}})",

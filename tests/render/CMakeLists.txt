@@ -25,6 +25,9 @@ add_executable(render_tests
   screen_inputs_test.cpp
   render_state_test.cpp
   gltf_render_test.cpp
+  sampler_test.cpp
+  output_encoding_test.cpp
+  derivatives_test.cpp
 )
 target_link_libraries(render_tests PRIVATE fenyx_runtime fenyx_test_support GTest::gtest_main Vulkan::Vulkan ${CMAKE_DL_LIBS})
 target_compile_definitions(render_tests PRIVATE

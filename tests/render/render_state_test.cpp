@@ -59,6 +59,32 @@ TEST_F(RenderStateTest, EachBlendModeOverAKnownBackground) {
   }
 }
 
+// With "output_encoding": "srgb" the attachment is sRGB: the stored background is decoded, blended
+// in linear and the result encoded again.
+TEST_F(RenderStateTest, BlendingIntoAnSrgbImageBlendsInLinear) {
+  TempDir dir;
+  const V4 src = {0.8, 0.4, 0.2, 0.6}, bg = {0.1, 0.3, 0.5, 1};
+  auto toSrgb = [](double l) { return l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1 / 2.4) - 0.055; };
+  auto toLinear = [](double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); };
+  V4 expected;
+  for (int k = 0; k < 3; ++k) {
+    const double stored = std::round(toSrgb(bg[k]) * 255) / 255;  // the background as the image holds it
+    expected[k] = toSrgb(src[k] * src[3] + toLinear(stored) * (1 - src[3]));
+  }
+  expected[3] = src[3] + bg[3] * (1 - src[3]);
+  dir.write("material.json", unlitMaterial(src, R"({"blend": "blend"})"));
+  PlaneScene s;
+  s.halfHeight = 0.5;
+  s.background = bg;
+  Json doc = planeSceneJson(s);
+  doc["output_encoding"] = "srgb";
+  const std::string scene = dir.write("scene.json", doc);
+  const std::vector<Image> images =
+      renderAndCheck(scene, s.width, s.height, {{32, 32, expected, "blended"}}, allPaths());
+  for (size_t i = 0; i < images.size(); ++i)
+    checkEveryPixel(images[i], allPaths()[i].name, [&](uint32_t, uint32_t) { return expected; });
+}
+
 TEST_F(RenderStateTest, MaskedCutsOutBelowTheCutoff) {
   TempDir dir;
   // alpha = u: the left part of the plane is cut away.
@@ -73,9 +99,9 @@ TEST_F(RenderStateTest, MaskedCutsOutBelowTheCutoff) {
   auto expected = [&](uint32_t x, uint32_t) -> V4 {
     return u(x) >= 0.4 ? V4{1, 0.5, 0.25, u(x)} : V4{0, 0, 1, 1};
   };
-  const std::vector<Image> images = renderAndCheck(
-      scene, s.width, s.height, {{10, 5, expected(10, 5), "cut out"}, {40, 5, expected(40, 5), "kept"}},
-      allPaths());
+  const std::vector<Image> images =
+      renderAndCheck(scene, s.width, s.height,
+                     {{10, 5, expected(10, 5), "cut out"}, {40, 5, expected(40, 5), "kept"}}, allPaths());
   // No pixel centre lies within 1/1000 of the cutoff ((x + 0.5) / 64 misses 0.4), so float rounding
   // cannot move a pixel across it.
   for (size_t i = 0; i < images.size(); ++i) checkEveryPixel(images[i], allPaths()[i].name, expected);
@@ -89,8 +115,8 @@ TEST_F(RenderStateTest, CullingDropsTheFacesItNames) {
     double eyeZ;  // +5 sees the plane's front, -5 its back
     bool drawn;
   };
-  const Case cases[] = {{"back", 5, true}, {"back", -5, false}, {"front", 5, false}, {"front", -5, true},
-                        {"none", -5, true}};
+  const Case cases[] = {
+      {"back", 5, true}, {"back", -5, false}, {"front", 5, false}, {"front", -5, true}, {"none", -5, true}};
   for (const Case& c : cases) {
     SCOPED_TRACE(std::string(c.cull) + (c.eyeZ > 0 ? " from the front" : " from behind"));
     dir.write("material.json", unlitMaterial(red, std::string(R"({"cull": ")") + c.cull + "\"}"));
@@ -137,7 +163,8 @@ TEST_F(RenderStateTest, WithoutDepthTestOrWriteTheLastTriangleWins) {
   TempDir dir;
   // The cube's faces in index order +x, -x, +y, -y, +z, -z, coloured by their flat normal: seen from
   // +z, the +z face is in front, and the -z face is drawn last.
-  const char* nodes = R"({ "n": { "op": "world_normal" }, "h": { "op": "multiply", "inputs": { "a": "n", "b": 0.5 } },
+  const char* nodes =
+      R"({ "n": { "op": "world_normal" }, "h": { "op": "multiply", "inputs": { "a": "n", "b": 0.5 } },
       "rgb": { "op": "add", "inputs": { "a": "h", "b": 0.5 } }, "c": { "op": "combine", "inputs": { "x": "rgb", "w": 1 } } })";
   struct Case {
     const char* state;
