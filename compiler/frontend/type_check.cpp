@@ -316,14 +316,14 @@ void checkDisplacement(const GraphDoc& graph, const GraphTyping& typing, Diagnos
                   "'" + n.op +
                       "' cannot feed the displacement: it reads a mesh attribute (tangent, color or uv1) "
                       "that the tessellation stages interpolate only after displacing");
-    else if (n.def->fragmentOnly)
-      diags.error(graph.file, n.pointer,
-                  "'" + n.op + "' cannot feed the displacement: it exists only in the fragment stage");
     else if (n.op == "ddx" || n.op == "ddy" || n.op == "fwidth")
       diags.error(graph.file, n.pointer,
                   "'" + n.op +
                       "' cannot feed the displacement: screen-space derivatives exist only in the "
                       "fragment stage, and the displacement is evaluated per vertex");
+    else if (n.def->fragmentOnly)  // frag_coord, front_facing, and compounds over them or derivatives
+      diags.error(graph.file, n.pointer,
+                  "'" + n.op + "' cannot feed the displacement: it exists only in the fragment stage");
   }
   // Displacement moves the surface along its normal and recomputes the normal for lighting; an unlit
   // output that reads no normal would show none of it but the silhouette.

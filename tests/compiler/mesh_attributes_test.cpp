@@ -99,6 +99,12 @@ TEST(MeshAttributes, StagesThatCannotCarryThemSayWhy) {
                        "lit", R"(, "displacement": "r", "tessellation": {"factor": 2})")),
       "g.json: /nodes/s: error: 'screen_uv' cannot feed the displacement: it exists only in the fragment "
       "stage\n");
+  // bump takes derivatives.
+  EXPECT_EQ(
+      errorsOf(unlitOf(R"("h": {"op": "constant", "value": 0}, "b": {"op": "bump", "inputs": {"height": "h"}},
+      "r": {"op": "swizzle", "components": "x", "inputs": {"a": "b"}}, "lit": {"op": "phong"})",
+                       "lit", R"(, "displacement": "r", "tessellation": {"factor": 2})")),
+      "g.json: /nodes/b: error: 'bump' cannot feed the displacement: it exists only in the fragment stage\n");
   // Through a compound too: normal_map reads the tangent.
   const std::string sprite =
       unlitOf(R"("t": {"op": "parameter", "type": "texture2d"}, "uv": {"op": "texcoord"},

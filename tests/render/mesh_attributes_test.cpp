@@ -76,6 +76,22 @@ f 1//1 2//1 3//1
 f 1//1 3//1 4//1
 )";
 
+// The colour kColouredObj's triangles give point p of the square: with the orthographic camera,
+// interpolation is affine, so it is the barycentric blend of its triangle's corner colours.
+V4 colouredQuadAt(const V3& p) {
+  const V3 corner[4] = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  const V4 colour[4] = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {0.25, 0.5, 0.75, 1}};
+  const int tri[3] = {0, p[1] <= p[0] ? 1 : 2, p[1] <= p[0] ? 2 : 3};
+  const V3 &a = corner[tri[0]], &b = corner[tri[1]], &c = corner[tri[2]];
+  const double area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+  const double wb = ((p[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (p[1] - a[1])) / area;
+  const double wc = ((b[0] - a[0]) * (p[1] - a[1]) - (p[0] - a[0]) * (b[1] - a[1])) / area;
+  V4 r{};
+  for (int k = 0; k < 4; ++k)
+    r[k] = (1 - wb - wc) * colour[tri[0]][k] + wb * colour[tri[1]][k] + wc * colour[tri[2]][k];
+  return r;
+}
+
 TEST_F(MeshAttributesTest, VertexColoursInterpolateOverEachTriangle) {
   TempDir dir;
   dir.write("quad.obj", kColouredObj);
@@ -85,22 +101,7 @@ TEST_F(MeshAttributesTest, VertexColoursInterpolateOverEachTriangle) {
   Json doc = planeSceneJson(s);
   doc["mesh"] = "quad.obj";
   const std::string scene = dir.write("scene.json", doc);
-  const V3 corner[4] = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
-  const V4 colour[4] = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {0.25, 0.5, 0.75, 1}};
-  // The orthographic camera makes interpolation affine: the barycentric coordinates of the point.
-  auto expected = [&](uint32_t px, uint32_t py) -> V4 {
-    const V3 p = planePoint(s, px, py);
-    const int tri[3] = {0, p[1] <= p[0] ? 1 : 2, p[1] <= p[0] ? 2 : 3};
-    const V3 &a = corner[tri[0]], &b = corner[tri[1]], &c = corner[tri[2]];
-    const double area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
-    const double wb = ((p[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (p[1] - a[1])) / area;
-    const double wc = ((b[0] - a[0]) * (p[1] - a[1]) - (p[0] - a[0]) * (b[1] - a[1])) / area;
-    const double wa = 1 - wb - wc;
-    V4 r{};
-    for (int k = 0; k < 4; ++k)
-      r[k] = wa * colour[tri[0]][k] + wb * colour[tri[1]][k] + wc * colour[tri[2]][k];
-    return r;
-  };
+  const auto expected = [&](uint32_t px, uint32_t py) { return colouredQuadAt(planePoint(s, px, py)); };
   const std::vector<Image> images = renderAndCheck(
       scene, s.width, s.height,
       {{2, 61, expected(2, 61), "near the red corner"}, {40, 20, expected(40, 20), "upper right"}},
@@ -124,8 +125,6 @@ TEST_F(MeshAttributesTest, VertexColoursPassThroughGeometryAndTessellationStages
                "n": { "op": "world_normal" }, "nz": { "op": "swizzle", "components": "z", "inputs": { "a": "n" } },
                "out": { "op": "multiply", "inputs": { "a": "c", "b": "nz" } } },
     "output": "out", "displacement": "zero", "tessellation": { "factor": 4 } })");
-  const V3 corner[4] = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
-  const V4 colour[4] = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {0.25, 0.5, 0.75, 1}};
   for (const char* material : {"geometry.json", "tessellated.json"}) {
     SCOPED_TRACE(material);
     PlaneScene s;
@@ -133,18 +132,7 @@ TEST_F(MeshAttributesTest, VertexColoursPassThroughGeometryAndTessellationStages
     Json doc = planeSceneJson(s);
     doc["mesh"] = "quad.obj";
     const std::string scene = dir.write("scene.json", doc);
-    auto expected = [&](uint32_t px, uint32_t py) -> V4 {
-      const V3 p = planePoint(s, px, py);
-      const int tri[3] = {0, p[1] <= p[0] ? 1 : 2, p[1] <= p[0] ? 2 : 3};
-      const V3 &a = corner[tri[0]], &b = corner[tri[1]], &c = corner[tri[2]];
-      const double area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
-      const double wb = ((p[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (p[1] - a[1])) / area;
-      const double wc = ((b[0] - a[0]) * (p[1] - a[1]) - (p[0] - a[0]) * (b[1] - a[1])) / area;
-      V4 r{};
-      for (int k = 0; k < 4; ++k)
-        r[k] = (1 - wb - wc) * colour[tri[0]][k] + wb * colour[tri[1]][k] + wc * colour[tri[2]][k];
-      return r;
-    };
+    const auto expected = [&](uint32_t px, uint32_t py) { return colouredQuadAt(planePoint(s, px, py)); };
     const std::vector<Image> images =
         renderAndCheck(scene, s.width, s.height, {{40, 20, expected(40, 20), "upper right"}}, allPaths());
     for (size_t i = 0; i < images.size(); ++i) checkEveryPixel(images[i], allPaths()[i].name, expected);
@@ -244,6 +232,38 @@ TEST_F(MeshAttributesTest, NormalMapOfKnownSlopeLitAtAKnownAngle) {
   const V3 tilted = norm3(V3{decoded[0], decoded[1], decoded[2]});
   const V4 mapped = phongRef(m, {0, 0, 0, 1}, {light}, {0, 0, 0}, tilted, {0, 0, 5});
   EXPECT_GT(std::abs(flat[0] - mapped[0]) * 255, 10.0);
+}
+
+// bump: a height that is a plane of known slopes, h = kx x + ky y, tilts the normal to the normal of
+// the surface z = h, normalize(-kx, -ky, 1) (exactly: the height and the position are linear, so
+// every derivative is), lit by a directional light at a known angle; no tangents involved.
+TEST_F(MeshAttributesTest, BumpFromAHeightOfKnownSlope) {
+  TempDir dir;
+  const double kx = 0.6, ky = -0.3;
+  Json graph = Json::parse(R"({ "fenyx": 1, "name": "bumped", "nodes": {
+      "p": { "op": "world_position" }, "px": { "op": "swizzle", "components": "x", "inputs": { "a": "p" } },
+      "py": { "op": "swizzle", "components": "y", "inputs": { "a": "p" } },
+      "hx": { "op": "multiply", "inputs": { "a": "px", "b": 0.6 } },
+      "hy": { "op": "multiply", "inputs": { "a": "py", "b": -0.3 } },
+      "h": { "op": "add", "inputs": { "a": "hx", "b": "hy" } },
+      "n": { "op": "bump", "inputs": { "height": "h" } },
+      "lit": { "op": "phong", "inputs": { "diffuseColor": [1, 1, 1, 1], "normal": "n" } } }, "output": "lit" })");
+  dir.write("material.json", graph);
+  PlaneScene s;
+  LightDesc light;
+  light.direction = {-0.5, 0.2, -1};
+  s.lights = {light};
+  const std::string scene = dir.write("scene.json", planeSceneJson(s));
+  PhongMaterial m;
+  const V4 expected =
+      phongRef(m, s.ambientLight, s.lights, {0, 0, 0}, norm3(V3{-kx, -ky, 1}), {0, 0, s.eyeZ});
+  const std::vector<Image> images =
+      renderAndCheck(scene, s.width, s.height, {{32, 32, expected, "centre"}}, allPaths());
+  for (size_t i = 0; i < images.size(); ++i)
+    checkEveryPixel(images[i], allPaths()[i].name, [&](uint32_t, uint32_t) { return expected; });
+  // The flat plane would be another colour: the test sees the bump.
+  const V4 flat = phongRef(m, s.ambientLight, s.lights, {0, 0, 0}, {0, 0, 1}, {0, 0, s.eyeZ});
+  EXPECT_GT(std::abs(flat[0] - expected[0]) * 255, 10.0);
 }
 
 }  // namespace
