@@ -36,6 +36,27 @@ def main():
     # height field, bricks of 32 x 16 texels in rows offset by half a brick, 2-texel mortar joints
     # and a 3-texel bevel, tiling seamlessly.
     write_png(os.path.join(out, "brick_normal.png"), 64, 64, brick_normal)
+    # Their albedo (sRGB-encoded, as painted colour textures are): each brick a slightly different
+    # red-brown, grey mortar; and a linear specular mask (data): bricks dull, joints duller still.
+    write_png(os.path.join(out, "brick_albedo.png"), 64, 64, brick_albedo)
+    write_png(os.path.join(out, "brick_specular.png"), 64, 64, brick_specular)
+
+
+def brick_index(x, y):
+    row = y // 16
+    return row * 2 + (x + (16 if row % 2 else 0)) // 32
+
+
+def brick_albedo(x, y):
+    if brick_height(x, y) == 0.0:
+        return (150, 145, 135, 255)
+    shade = (brick_index(x, y) * 37) % 7 - 3  # a stable variation per brick
+    return (178 + 6 * shade, 86 + 3 * shade, 62 + 2 * shade, 255)
+
+
+def brick_specular(x, y):
+    v = 20 if brick_height(x, y) == 0.0 else 70 + ((brick_index(x, y) * 53) % 5) * 8
+    return (v, v, v, 255)
 
 
 def brick_height(x, y):

@@ -25,8 +25,12 @@ layout(std140, set = 0, binding = 2) uniform FenyxMaterial {
   layout(offset = 16) float p_bumpStrength;
 };
 
-layout(set = 0, binding = 3) uniform texture2D p_normalMap;
-layout(set = 0, binding = 4) uniform sampler s_normalMap;
+layout(set = 0, binding = 3) uniform texture2D p_albedoMap;
+layout(set = 0, binding = 4) uniform sampler s_albedoMap;
+layout(set = 0, binding = 5) uniform texture2D p_normalMap;
+layout(set = 0, binding = 6) uniform sampler s_normalMap;
+layout(set = 0, binding = 7) uniform texture2D p_specularMap;
+layout(set = 0, binding = 8) uniform sampler s_specularMap;
 
 layout(location = 0) in vec3 vWorldPosition;
 layout(location = 1) in vec3 vWorldNormal;
@@ -35,151 +39,159 @@ layout(location = 5) in vec4 vWorldTangent;
 layout(location = 0) out vec4 fragColor;
 
 void main() {
-  // graph node #4 (multiply)
+  // graph node #6 (multiply)
   vec2 t0_multiply = vUv * p_tiling;
-  // graph node #5 (sample)
-  vec4 t1_sample = texture(sampler2D(p_normalMap, s_normalMap), t0_multiply);
-  // graph node #6 (normal_map: normal.worldNormal)
-  vec3 t2_worldNormal = normalize(vWorldNormal);
-  // graph node #6 (normal_map: t.rawDirection)
-  vec3 t3_rawDirection = vWorldTangent.xyz;
-  // graph node #6 (normal_map: t.direction)
-  vec3 t4_direction = normalize(t3_rawDirection);
-  // graph node #6 (normal_map: t.handedness)
-  float t5_handedness = vWorldTangent.w;
-  // graph node #6 (normal_map: t.worldTangent)
-  vec4 t6_worldTangent = vec4(t4_direction, t5_handedness);
-  // graph node #6 (normal_map: tangentDirection)
-  vec3 t7_tangentDirection = t6_worldTangent.xyz;
-  // graph node #6 (normal_map: handedness)
-  float t8_handedness = t6_worldTangent.w;
-  // graph node #6 (normal_map: alongNormal)
-  float t9_alongNormal = dot(t2_worldNormal, t7_tangentDirection);
-  // graph node #6 (normal_map: normalPart)
-  vec3 t10_normalPart = t2_worldNormal * t9_alongNormal;
-  // graph node #6 (normal_map: perpendicular)
-  vec3 t11_perpendicular = t7_tangentDirection - t10_normalPart;
-  // graph node #6 (normal_map: frameTangent)
-  vec3 t12_frameTangent = normalize(t11_perpendicular);
-  // graph node #6 (normal_map: unsignedBitangent)
-  vec3 t13_unsignedBitangent = cross(t2_worldNormal, t12_frameTangent);
-  // graph node #6 (normal_map: frameBitangent)
-  vec3 t14_frameBitangent = t13_unsignedBitangent * t8_handedness;
-  // graph node #6 (normal_map: encoded)
-  vec3 t15_encoded = t1_sample.xyz;
-  // graph node #6 (normal_map: doubled)
-  vec3 t16_doubled = t15_encoded * vec3(2.0);
-  // graph node #6 (normal_map: decoded)
-  vec3 t17_decoded = t16_doubled - vec3(1.0);
-  // graph node #6 (normal_map: scale)
-  vec3 t18_scale = vec3(p_bumpStrength, p_bumpStrength, 1.0);
-  // graph node #6 (normal_map: tangentSpace)
-  vec3 t19_tangentSpace = t17_decoded * t18_scale;
-  // graph node #6 (normal_map: x)
-  float t20_x = t19_tangentSpace.x;
-  // graph node #6 (normal_map: y)
-  float t21_y = t19_tangentSpace.y;
-  // graph node #6 (normal_map: z)
-  float t22_z = t19_tangentSpace.z;
-  // graph node #6 (normal_map: alongTangent)
-  vec3 t23_alongTangent = t12_frameTangent * t20_x;
-  // graph node #6 (normal_map: alongBitangent)
-  vec3 t24_alongBitangent = t14_frameBitangent * t21_y;
-  // graph node #6 (normal_map: outward)
-  vec3 t25_outward = t2_worldNormal * t22_z;
-  // graph node #6 (normal_map: inPlane)
-  vec3 t26_inPlane = t23_alongTangent + t24_alongBitangent;
-  // graph node #6 (normal_map: perturbed)
-  vec3 t27_perturbed = t26_inPlane + t25_outward;
-  // graph node #6 (normal_map: mappedNormal)
-  vec3 t28_mappedNormal = normalize(t27_perturbed);
-  // graph node #7 (phong: v.toEye)
-  vec3 t29_toEye = eyePosition - vWorldPosition;
-  // graph node #7 (phong: v.viewDirection)
-  vec3 t30_viewDirection = normalize(t29_toEye);
-  // graph node #7 (phong: direct)
-  vec4 t31_direct = vec4(0.0);
+  // graph node #7 (sample)
+  vec4 t1_sample = texture(sampler2D(p_albedoMap, s_albedoMap), t0_multiply);
+  // graph node #8 (sample)
+  vec4 t2_sample = texture(sampler2D(p_normalMap, s_normalMap), t0_multiply);
+  // graph node #9 (sample)
+  vec4 t3_sample = texture(sampler2D(p_specularMap, s_specularMap), t0_multiply);
+  // graph node #10 (normal_map: normal.worldNormal)
+  vec3 t4_worldNormal = normalize(vWorldNormal);
+  // graph node #10 (normal_map: t.rawDirection)
+  vec3 t5_rawDirection = vWorldTangent.xyz;
+  // graph node #10 (normal_map: t.direction)
+  vec3 t6_direction = normalize(t5_rawDirection);
+  // graph node #10 (normal_map: t.handedness)
+  float t7_handedness = vWorldTangent.w;
+  // graph node #10 (normal_map: t.worldTangent)
+  vec4 t8_worldTangent = vec4(t6_direction, t7_handedness);
+  // graph node #10 (normal_map: tangentDirection)
+  vec3 t9_tangentDirection = t8_worldTangent.xyz;
+  // graph node #10 (normal_map: handedness)
+  float t10_handedness = t8_worldTangent.w;
+  // graph node #10 (normal_map: alongNormal)
+  float t11_alongNormal = dot(t4_worldNormal, t9_tangentDirection);
+  // graph node #10 (normal_map: normalPart)
+  vec3 t12_normalPart = t4_worldNormal * t11_alongNormal;
+  // graph node #10 (normal_map: perpendicular)
+  vec3 t13_perpendicular = t9_tangentDirection - t12_normalPart;
+  // graph node #10 (normal_map: frameTangent)
+  vec3 t14_frameTangent = normalize(t13_perpendicular);
+  // graph node #10 (normal_map: unsignedBitangent)
+  vec3 t15_unsignedBitangent = cross(t4_worldNormal, t14_frameTangent);
+  // graph node #10 (normal_map: frameBitangent)
+  vec3 t16_frameBitangent = t15_unsignedBitangent * t10_handedness;
+  // graph node #10 (normal_map: encoded)
+  vec3 t17_encoded = t2_sample.xyz;
+  // graph node #10 (normal_map: doubled)
+  vec3 t18_doubled = t17_encoded * vec3(2.0);
+  // graph node #10 (normal_map: decoded)
+  vec3 t19_decoded = t18_doubled - vec3(1.0);
+  // graph node #10 (normal_map: scale)
+  vec3 t20_scale = vec3(p_bumpStrength, p_bumpStrength, 1.0);
+  // graph node #10 (normal_map: tangentSpace)
+  vec3 t21_tangentSpace = t19_decoded * t20_scale;
+  // graph node #10 (normal_map: x)
+  float t22_x = t21_tangentSpace.x;
+  // graph node #10 (normal_map: y)
+  float t23_y = t21_tangentSpace.y;
+  // graph node #10 (normal_map: z)
+  float t24_z = t21_tangentSpace.z;
+  // graph node #10 (normal_map: alongTangent)
+  vec3 t25_alongTangent = t14_frameTangent * t22_x;
+  // graph node #10 (normal_map: alongBitangent)
+  vec3 t26_alongBitangent = t16_frameBitangent * t23_y;
+  // graph node #10 (normal_map: outward)
+  vec3 t27_outward = t4_worldNormal * t24_z;
+  // graph node #10 (normal_map: inPlane)
+  vec3 t28_inPlane = t25_alongTangent + t26_alongBitangent;
+  // graph node #10 (normal_map: perturbed)
+  vec3 t29_perturbed = t28_inPlane + t27_outward;
+  // graph node #10 (normal_map: mappedNormal)
+  vec3 t30_mappedNormal = normalize(t29_perturbed);
+  // graph node #11 (multiply)
+  vec4 t31_multiply = t1_sample * vec4(0.1);
+  // graph node #12 (phong: v.toEye)
+  vec3 t32_toEye = eyePosition - vWorldPosition;
+  // graph node #12 (phong: v.viewDirection)
+  vec3 t33_viewDirection = normalize(t32_toEye);
+  // graph node #12 (phong: direct)
+  vec4 t34_direct = vec4(0.0);
   for (uint li = 0u; li < min(lightCount, 8u); ++li) {
-    // graph node #7 (phong: toLight.isDirectional)
-    bool t32_isDirectional = lightParams[li].x == 0.0;
-    // graph node #7 (phong: toLight.reversedDirection)
-    vec3 t33_reversedDirection = -lightDirection[li].xyz;
-    // graph node #7 (phong: toLight.surfaceToLight)
-    vec3 t34_surfaceToLight = lightPosition[li].xyz - vWorldPosition;
-    // graph node #7 (phong: toLight.towardsPosition)
-    vec3 t35_towardsPosition = normalize(t34_surfaceToLight);
-    // graph node #7 (phong: toLight.toLight)
-    vec3 t36_toLight = t32_isDirectional ? t33_reversedDirection : t35_towardsPosition;
-    // graph node #7 (phong: cosTheta)
-    float t37_cosTheta = dot(t28_mappedNormal, t36_toLight);
-    // graph node #7 (phong: diffuseIntensity)
-    float t38_diffuseIntensity = clamp(t37_cosTheta, 0.0, 1.0);
-    // graph node #7 (phong: reversedToLight)
-    vec3 t39_reversedToLight = -t36_toLight;
-    // graph node #7 (phong: reflection)
-    vec3 t40_reflection = reflect(t39_reversedToLight, t28_mappedNormal);
-    // graph node #7 (phong: cosPhi)
-    float t41_cosPhi = dot(t40_reflection, t30_viewDirection);
-    // graph node #7 (phong: specularBase)
-    float t42_specularBase = clamp(t41_cosPhi, 0.0, 1.0);
-    // graph node #7 (phong: specularPowered)
-    float t43_specularPowered = pow(t42_specularBase, 20.0);
-    // graph node #7 (phong: unlitSide)
-    bool t44_unlitSide = t38_diffuseIntensity <= 0.0;
-    // graph node #7 (phong: specularIntensity)
-    float t45_specularIntensity = t44_unlitSide ? 0.0 : t43_specularPowered;
-    // graph node #7 (phong: diffuseSurface)
-    vec4 t46_diffuseSurface = t38_diffuseIntensity * vec4(0.66, 0.3, 0.2, 1.0);
-    // graph node #7 (phong: diffuseTerm)
-    vec4 t47_diffuseTerm = t46_diffuseSurface * lightDiffuse[li];
-    // graph node #7 (phong: specularSurface)
-    vec4 t48_specularSurface = t45_specularIntensity * vec4(0.25, 0.25, 0.25, 1.0);
-    // graph node #7 (phong: specularTerm)
-    vec4 t49_specularTerm = t48_specularSurface * lightSpecular[li];
-    // graph node #7 (phong: unattenuated)
-    vec4 t50_unattenuated = t47_diffuseTerm + t49_specularTerm;
-    // graph node #7 (phong: lightFactor.isSpot)
-    bool t51_isSpot = lightParams[li].x == 2.0;
-    // graph node #7 (phong: lightFactor.distance)
-    float t52_distance = length(t34_surfaceToLight);
-    // graph node #7 (phong: lightFactor.constantTerm)
-    float t53_constantTerm = lightAttenuation[li].x;
-    // graph node #7 (phong: lightFactor.linearCoefficient)
-    float t54_linearCoefficient = lightAttenuation[li].y;
-    // graph node #7 (phong: lightFactor.quadraticCoefficient)
-    float t55_quadraticCoefficient = lightAttenuation[li].z;
-    // graph node #7 (phong: lightFactor.linearTerm)
-    float t56_linearTerm = t54_linearCoefficient * t52_distance;
-    // graph node #7 (phong: lightFactor.distanceSquared)
-    float t57_distanceSquared = t52_distance * t52_distance;
-    // graph node #7 (phong: lightFactor.quadraticTerm)
-    float t58_quadraticTerm = t55_quadraticCoefficient * t57_distanceSquared;
-    // graph node #7 (phong: lightFactor.falloff)
-    float t59_falloff = t53_constantTerm + t56_linearTerm;
-    // graph node #7 (phong: lightFactor.falloffTotal)
-    float t60_falloffTotal = t59_falloff + t58_quadraticTerm;
-    // graph node #7 (phong: lightFactor.attenuation)
-    float t61_attenuation = 1.0 / t60_falloffTotal;
-    // graph node #7 (phong: lightFactor.spotCosine)
-    float t62_spotCosine = dot(lightDirection[li].xyz, t39_reversedToLight);
-    // graph node #7 (phong: lightFactor.cone)
-    float t63_cone = smoothstep(lightParams[li].y, lightParams[li].z, t62_spotCosine);
-    // graph node #7 (phong: lightFactor.spotFactor)
-    float t64_spotFactor = t51_isSpot ? t63_cone : 1.0;
-    // graph node #7 (phong: lightFactor.distanceFactor)
-    float t65_distanceFactor = t32_isDirectional ? 1.0 : t61_attenuation;
-    // graph node #7 (phong: lightFactor.lightFactor)
-    float t66_lightFactor = t64_spotFactor * t65_distanceFactor;
-    // graph node #7 (phong: lightContribution)
-    vec4 t67_lightContribution = t66_lightFactor * t50_unattenuated;
-    t31_direct += t67_lightContribution;
+    // graph node #12 (phong: toLight.isDirectional)
+    bool t35_isDirectional = lightParams[li].x == 0.0;
+    // graph node #12 (phong: toLight.reversedDirection)
+    vec3 t36_reversedDirection = -lightDirection[li].xyz;
+    // graph node #12 (phong: toLight.surfaceToLight)
+    vec3 t37_surfaceToLight = lightPosition[li].xyz - vWorldPosition;
+    // graph node #12 (phong: toLight.towardsPosition)
+    vec3 t38_towardsPosition = normalize(t37_surfaceToLight);
+    // graph node #12 (phong: toLight.toLight)
+    vec3 t39_toLight = t35_isDirectional ? t36_reversedDirection : t38_towardsPosition;
+    // graph node #12 (phong: cosTheta)
+    float t40_cosTheta = dot(t30_mappedNormal, t39_toLight);
+    // graph node #12 (phong: diffuseIntensity)
+    float t41_diffuseIntensity = clamp(t40_cosTheta, 0.0, 1.0);
+    // graph node #12 (phong: reversedToLight)
+    vec3 t42_reversedToLight = -t39_toLight;
+    // graph node #12 (phong: reflection)
+    vec3 t43_reflection = reflect(t42_reversedToLight, t30_mappedNormal);
+    // graph node #12 (phong: cosPhi)
+    float t44_cosPhi = dot(t43_reflection, t33_viewDirection);
+    // graph node #12 (phong: specularBase)
+    float t45_specularBase = clamp(t44_cosPhi, 0.0, 1.0);
+    // graph node #12 (phong: specularPowered)
+    float t46_specularPowered = pow(t45_specularBase, 20.0);
+    // graph node #12 (phong: unlitSide)
+    bool t47_unlitSide = t41_diffuseIntensity <= 0.0;
+    // graph node #12 (phong: specularIntensity)
+    float t48_specularIntensity = t47_unlitSide ? 0.0 : t46_specularPowered;
+    // graph node #12 (phong: diffuseSurface)
+    vec4 t49_diffuseSurface = t41_diffuseIntensity * t1_sample;
+    // graph node #12 (phong: diffuseTerm)
+    vec4 t50_diffuseTerm = t49_diffuseSurface * lightDiffuse[li];
+    // graph node #12 (phong: specularSurface)
+    vec4 t51_specularSurface = t48_specularIntensity * t3_sample;
+    // graph node #12 (phong: specularTerm)
+    vec4 t52_specularTerm = t51_specularSurface * lightSpecular[li];
+    // graph node #12 (phong: unattenuated)
+    vec4 t53_unattenuated = t50_diffuseTerm + t52_specularTerm;
+    // graph node #12 (phong: lightFactor.isSpot)
+    bool t54_isSpot = lightParams[li].x == 2.0;
+    // graph node #12 (phong: lightFactor.distance)
+    float t55_distance = length(t37_surfaceToLight);
+    // graph node #12 (phong: lightFactor.constantTerm)
+    float t56_constantTerm = lightAttenuation[li].x;
+    // graph node #12 (phong: lightFactor.linearCoefficient)
+    float t57_linearCoefficient = lightAttenuation[li].y;
+    // graph node #12 (phong: lightFactor.quadraticCoefficient)
+    float t58_quadraticCoefficient = lightAttenuation[li].z;
+    // graph node #12 (phong: lightFactor.linearTerm)
+    float t59_linearTerm = t57_linearCoefficient * t55_distance;
+    // graph node #12 (phong: lightFactor.distanceSquared)
+    float t60_distanceSquared = t55_distance * t55_distance;
+    // graph node #12 (phong: lightFactor.quadraticTerm)
+    float t61_quadraticTerm = t58_quadraticCoefficient * t60_distanceSquared;
+    // graph node #12 (phong: lightFactor.falloff)
+    float t62_falloff = t56_constantTerm + t59_linearTerm;
+    // graph node #12 (phong: lightFactor.falloffTotal)
+    float t63_falloffTotal = t62_falloff + t61_quadraticTerm;
+    // graph node #12 (phong: lightFactor.attenuation)
+    float t64_attenuation = 1.0 / t63_falloffTotal;
+    // graph node #12 (phong: lightFactor.spotCosine)
+    float t65_spotCosine = dot(lightDirection[li].xyz, t42_reversedToLight);
+    // graph node #12 (phong: lightFactor.cone)
+    float t66_cone = smoothstep(lightParams[li].y, lightParams[li].z, t65_spotCosine);
+    // graph node #12 (phong: lightFactor.spotFactor)
+    float t67_spotFactor = t54_isSpot ? t66_cone : 1.0;
+    // graph node #12 (phong: lightFactor.distanceFactor)
+    float t68_distanceFactor = t35_isDirectional ? 1.0 : t64_attenuation;
+    // graph node #12 (phong: lightFactor.lightFactor)
+    float t69_lightFactor = t67_spotFactor * t68_distanceFactor;
+    // graph node #12 (phong: lightContribution)
+    vec4 t70_lightContribution = t69_lightFactor * t53_unattenuated;
+    t34_direct += t70_lightContribution;
   }
-  // graph node #7 (phong: ambient)
-  vec4 t68_ambient = vec4(0.06, 0.04, 0.03, 1.0) * ambientLight;
-  // graph node #7 (phong: lit)
-  vec4 t69_lit = t68_ambient + t31_direct;
-  // graph node #7 (phong: color)
-  vec4 t70_color = t69_lit;
-  t70_color.w = 1.0;
-  fragColor = t70_color;
+  // graph node #12 (phong: ambient)
+  vec4 t71_ambient = t31_multiply * ambientLight;
+  // graph node #12 (phong: lit)
+  vec4 t72_lit = t71_ambient + t34_direct;
+  // graph node #12 (phong: alpha)
+  float t73_alpha = t1_sample.w;
+  // graph node #12 (phong: color)
+  vec4 t74_color = t72_lit;
+  t74_color.w = t73_alpha;
+  fragColor = t74_color;
 }

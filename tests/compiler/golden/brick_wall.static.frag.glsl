@@ -25,8 +25,12 @@ layout(std140, set = 0, binding = 2) uniform FenyxMaterial {
   layout(offset = 16) float p_bumpStrength;
 };
 
-layout(set = 0, binding = 3) uniform texture2D p_normalMap;
-layout(set = 0, binding = 4) uniform sampler s_normalMap;
+layout(set = 0, binding = 3) uniform texture2D p_albedoMap;
+layout(set = 0, binding = 4) uniform sampler s_albedoMap;
+layout(set = 0, binding = 5) uniform texture2D p_normalMap;
+layout(set = 0, binding = 6) uniform sampler s_normalMap;
+layout(set = 0, binding = 7) uniform texture2D p_specularMap;
+layout(set = 0, binding = 8) uniform sampler s_specularMap;
 
 layout(location = 0) in vec3 vWorldPosition;
 layout(location = 1) in vec3 vWorldNormal;
@@ -35,158 +39,166 @@ layout(location = 5) in vec4 vWorldTangent;
 layout(location = 0) out vec4 fragColor;
 
 void main() {
-  // graph node #4 (multiply)
+  // graph node #6 (multiply)
   vec2 t0_multiply = vUv * p_tiling;
-  // graph node #5 (sample)
-  vec4 t1_sample = texture(sampler2D(p_normalMap, s_normalMap), t0_multiply);
-  // graph node #6 (normal_map: normal.worldNormal)
-  vec3 t2_worldNormal = normalize(vWorldNormal);
-  // graph node #6 (normal_map: t.rawDirection)
-  vec3 t3_rawDirection = vWorldTangent.xyz;
-  // graph node #6 (normal_map: t.direction)
-  vec3 t4_direction = normalize(t3_rawDirection);
-  // graph node #6 (normal_map: t.handedness)
-  float t5_handedness = vWorldTangent.w;
-  // graph node #6 (normal_map: t.worldTangent)
-  vec4 t6_worldTangent = vec4(t4_direction, t5_handedness);
-  // graph node #6 (normal_map: tangentDirection)
-  vec3 t7_tangentDirection = t6_worldTangent.xyz;
-  // graph node #6 (normal_map: handedness)
-  float t8_handedness = t6_worldTangent.w;
-  // graph node #6 (normal_map: alongNormal)
-  float t9_alongNormal = dot(t2_worldNormal, t7_tangentDirection);
-  // graph node #6 (normal_map: normalPart)
-  vec3 t10_normalPart = t2_worldNormal * t9_alongNormal;
-  // graph node #6 (normal_map: perpendicular)
-  vec3 t11_perpendicular = t7_tangentDirection - t10_normalPart;
-  // graph node #6 (normal_map: frameTangent)
-  vec3 t12_frameTangent = normalize(t11_perpendicular);
-  // graph node #6 (normal_map: unsignedBitangent)
-  vec3 t13_unsignedBitangent = cross(t2_worldNormal, t12_frameTangent);
-  // graph node #6 (normal_map: frameBitangent)
-  vec3 t14_frameBitangent = t13_unsignedBitangent * t8_handedness;
-  // graph node #6 (normal_map: encoded)
-  vec3 t15_encoded = t1_sample.xyz;
-  // graph node #6 (normal_map: doubled)
-  vec3 t16_doubled = t15_encoded * vec3(2.0);
-  // graph node #6 (normal_map: decoded)
-  vec3 t17_decoded = t16_doubled - vec3(1.0);
-  // graph node #6 (normal_map: scale)
-  vec3 t18_scale = vec3(p_bumpStrength, p_bumpStrength, 1.0);
-  // graph node #6 (normal_map: tangentSpace)
-  vec3 t19_tangentSpace = t17_decoded * t18_scale;
-  // graph node #6 (normal_map: x)
-  float t20_x = t19_tangentSpace.x;
-  // graph node #6 (normal_map: y)
-  float t21_y = t19_tangentSpace.y;
-  // graph node #6 (normal_map: z)
-  float t22_z = t19_tangentSpace.z;
-  // graph node #6 (normal_map: alongTangent)
-  vec3 t23_alongTangent = t12_frameTangent * t20_x;
-  // graph node #6 (normal_map: alongBitangent)
-  vec3 t24_alongBitangent = t14_frameBitangent * t21_y;
-  // graph node #6 (normal_map: outward)
-  vec3 t25_outward = t2_worldNormal * t22_z;
-  // graph node #6 (normal_map: inPlane)
-  vec3 t26_inPlane = t23_alongTangent + t24_alongBitangent;
-  // graph node #6 (normal_map: perturbed)
-  vec3 t27_perturbed = t26_inPlane + t25_outward;
-  // graph node #6 (normal_map: mappedNormal)
-  vec3 t28_mappedNormal = normalize(t27_perturbed);
-  // graph node #7 (phong: v.toEye)
-  vec3 t29_toEye = eyePosition - vWorldPosition;
-  // graph node #7 (phong: v.viewDirection)
-  vec3 t30_viewDirection = normalize(t29_toEye);
-  // graph node #7 (phong: toLight.surfaceToLight)
-  vec3 t31_surfaceToLight = lightPosition[0].xyz - vWorldPosition;
-  // graph node #7 (phong: toLight.towardsPosition)
-  vec3 t32_towardsPosition = normalize(t31_surfaceToLight);
-  // graph node #7 (phong: cosTheta)
-  float t33_cosTheta = dot(t28_mappedNormal, t32_towardsPosition);
-  // graph node #7 (phong: diffuseIntensity)
-  float t34_diffuseIntensity = clamp(t33_cosTheta, 0.0, 1.0);
-  // graph node #7 (phong: reversedToLight)
-  vec3 t35_reversedToLight = -t32_towardsPosition;
-  // graph node #7 (phong: reflection)
-  vec3 t36_reflection = reflect(t35_reversedToLight, t28_mappedNormal);
-  // graph node #7 (phong: cosPhi)
-  float t37_cosPhi = dot(t36_reflection, t30_viewDirection);
-  // graph node #7 (phong: specularBase)
-  float t38_specularBase = clamp(t37_cosPhi, 0.0, 1.0);
-  // graph node #7 (phong: specularPowered)
-  float t39_specularPowered = pow(t38_specularBase, 20.0);
-  // graph node #7 (phong: unlitSide)
-  bool t40_unlitSide = t34_diffuseIntensity <= 0.0;
-  // graph node #7 (phong: specularIntensity)
-  float t41_specularIntensity = t40_unlitSide ? 0.0 : t39_specularPowered;
-  // graph node #7 (phong: diffuseSurface)
-  vec4 t42_diffuseSurface = t34_diffuseIntensity * vec4(0.66, 0.3, 0.2, 1.0);
-  // graph node #7 (phong: diffuseTerm)
-  vec4 t43_diffuseTerm = t42_diffuseSurface * lightDiffuse[0];
-  // graph node #7 (phong: specularSurface)
-  vec4 t44_specularSurface = t41_specularIntensity * vec4(0.25, 0.25, 0.25, 1.0);
-  // graph node #7 (phong: specularTerm)
-  vec4 t45_specularTerm = t44_specularSurface * lightSpecular[0];
-  // graph node #7 (phong: unattenuated)
-  vec4 t46_unattenuated = t43_diffuseTerm + t45_specularTerm;
-  // graph node #7 (phong: lightFactor.distance)
-  float t47_distance = length(t31_surfaceToLight);
-  // graph node #7 (phong: lightFactor.constantTerm)
-  float t48_constantTerm = lightAttenuation[0].x;
-  // graph node #7 (phong: lightFactor.linearCoefficient)
-  float t49_linearCoefficient = lightAttenuation[0].y;
-  // graph node #7 (phong: lightFactor.quadraticCoefficient)
-  float t50_quadraticCoefficient = lightAttenuation[0].z;
-  // graph node #7 (phong: lightFactor.linearTerm)
-  float t51_linearTerm = t49_linearCoefficient * t47_distance;
-  // graph node #7 (phong: lightFactor.distanceSquared)
-  float t52_distanceSquared = t47_distance * t47_distance;
-  // graph node #7 (phong: lightFactor.quadraticTerm)
-  float t53_quadraticTerm = t50_quadraticCoefficient * t52_distanceSquared;
-  // graph node #7 (phong: lightFactor.falloff)
-  float t54_falloff = t48_constantTerm + t51_linearTerm;
-  // graph node #7 (phong: lightFactor.falloffTotal)
-  float t55_falloffTotal = t54_falloff + t53_quadraticTerm;
-  // graph node #7 (phong: lightFactor.attenuation)
-  float t56_attenuation = 1.0 / t55_falloffTotal;
-  // graph node #7 (phong: lightContribution)
-  vec4 t57_lightContribution = t56_attenuation * t46_unattenuated;
-  // graph node #7 (phong: toLight.reversedDirection)
-  vec3 t58_reversedDirection = -lightDirection[1].xyz;
-  // graph node #7 (phong: cosTheta)
-  float t59_cosTheta = dot(t28_mappedNormal, t58_reversedDirection);
-  // graph node #7 (phong: diffuseIntensity)
-  float t60_diffuseIntensity = clamp(t59_cosTheta, 0.0, 1.0);
-  // graph node #7 (phong: reflection)
-  vec3 t61_reflection = reflect(lightDirection[1].xyz, t28_mappedNormal);
-  // graph node #7 (phong: cosPhi)
-  float t62_cosPhi = dot(t61_reflection, t30_viewDirection);
-  // graph node #7 (phong: specularBase)
-  float t63_specularBase = clamp(t62_cosPhi, 0.0, 1.0);
-  // graph node #7 (phong: specularPowered)
-  float t64_specularPowered = pow(t63_specularBase, 20.0);
-  // graph node #7 (phong: unlitSide)
-  bool t65_unlitSide = t60_diffuseIntensity <= 0.0;
-  // graph node #7 (phong: specularIntensity)
-  float t66_specularIntensity = t65_unlitSide ? 0.0 : t64_specularPowered;
-  // graph node #7 (phong: diffuseSurface)
-  vec4 t67_diffuseSurface = t60_diffuseIntensity * vec4(0.66, 0.3, 0.2, 1.0);
-  // graph node #7 (phong: diffuseTerm)
-  vec4 t68_diffuseTerm = t67_diffuseSurface * lightDiffuse[1];
-  // graph node #7 (phong: specularSurface)
-  vec4 t69_specularSurface = t66_specularIntensity * vec4(0.25, 0.25, 0.25, 1.0);
-  // graph node #7 (phong: specularTerm)
-  vec4 t70_specularTerm = t69_specularSurface * lightSpecular[1];
-  // graph node #7 (phong: unattenuated)
-  vec4 t71_unattenuated = t68_diffuseTerm + t70_specularTerm;
-  // graph node #7 (phong: direct)
-  vec4 t72_direct = t57_lightContribution + t71_unattenuated;
-  // graph node #7 (phong: ambient)
-  vec4 t73_ambient = vec4(0.06, 0.04, 0.03, 1.0) * ambientLight;
-  // graph node #7 (phong: lit)
-  vec4 t74_lit = t73_ambient + t72_direct;
-  // graph node #7 (phong: color)
-  vec4 t75_color = t74_lit;
-  t75_color.w = 1.0;
-  fragColor = t75_color;
+  // graph node #7 (sample)
+  vec4 t1_sample = texture(sampler2D(p_albedoMap, s_albedoMap), t0_multiply);
+  // graph node #8 (sample)
+  vec4 t2_sample = texture(sampler2D(p_normalMap, s_normalMap), t0_multiply);
+  // graph node #9 (sample)
+  vec4 t3_sample = texture(sampler2D(p_specularMap, s_specularMap), t0_multiply);
+  // graph node #10 (normal_map: normal.worldNormal)
+  vec3 t4_worldNormal = normalize(vWorldNormal);
+  // graph node #10 (normal_map: t.rawDirection)
+  vec3 t5_rawDirection = vWorldTangent.xyz;
+  // graph node #10 (normal_map: t.direction)
+  vec3 t6_direction = normalize(t5_rawDirection);
+  // graph node #10 (normal_map: t.handedness)
+  float t7_handedness = vWorldTangent.w;
+  // graph node #10 (normal_map: t.worldTangent)
+  vec4 t8_worldTangent = vec4(t6_direction, t7_handedness);
+  // graph node #10 (normal_map: tangentDirection)
+  vec3 t9_tangentDirection = t8_worldTangent.xyz;
+  // graph node #10 (normal_map: handedness)
+  float t10_handedness = t8_worldTangent.w;
+  // graph node #10 (normal_map: alongNormal)
+  float t11_alongNormal = dot(t4_worldNormal, t9_tangentDirection);
+  // graph node #10 (normal_map: normalPart)
+  vec3 t12_normalPart = t4_worldNormal * t11_alongNormal;
+  // graph node #10 (normal_map: perpendicular)
+  vec3 t13_perpendicular = t9_tangentDirection - t12_normalPart;
+  // graph node #10 (normal_map: frameTangent)
+  vec3 t14_frameTangent = normalize(t13_perpendicular);
+  // graph node #10 (normal_map: unsignedBitangent)
+  vec3 t15_unsignedBitangent = cross(t4_worldNormal, t14_frameTangent);
+  // graph node #10 (normal_map: frameBitangent)
+  vec3 t16_frameBitangent = t15_unsignedBitangent * t10_handedness;
+  // graph node #10 (normal_map: encoded)
+  vec3 t17_encoded = t2_sample.xyz;
+  // graph node #10 (normal_map: doubled)
+  vec3 t18_doubled = t17_encoded * vec3(2.0);
+  // graph node #10 (normal_map: decoded)
+  vec3 t19_decoded = t18_doubled - vec3(1.0);
+  // graph node #10 (normal_map: scale)
+  vec3 t20_scale = vec3(p_bumpStrength, p_bumpStrength, 1.0);
+  // graph node #10 (normal_map: tangentSpace)
+  vec3 t21_tangentSpace = t19_decoded * t20_scale;
+  // graph node #10 (normal_map: x)
+  float t22_x = t21_tangentSpace.x;
+  // graph node #10 (normal_map: y)
+  float t23_y = t21_tangentSpace.y;
+  // graph node #10 (normal_map: z)
+  float t24_z = t21_tangentSpace.z;
+  // graph node #10 (normal_map: alongTangent)
+  vec3 t25_alongTangent = t14_frameTangent * t22_x;
+  // graph node #10 (normal_map: alongBitangent)
+  vec3 t26_alongBitangent = t16_frameBitangent * t23_y;
+  // graph node #10 (normal_map: outward)
+  vec3 t27_outward = t4_worldNormal * t24_z;
+  // graph node #10 (normal_map: inPlane)
+  vec3 t28_inPlane = t25_alongTangent + t26_alongBitangent;
+  // graph node #10 (normal_map: perturbed)
+  vec3 t29_perturbed = t28_inPlane + t27_outward;
+  // graph node #10 (normal_map: mappedNormal)
+  vec3 t30_mappedNormal = normalize(t29_perturbed);
+  // graph node #11 (multiply)
+  vec4 t31_multiply = t1_sample * vec4(0.1);
+  // graph node #12 (phong: v.toEye)
+  vec3 t32_toEye = eyePosition - vWorldPosition;
+  // graph node #12 (phong: v.viewDirection)
+  vec3 t33_viewDirection = normalize(t32_toEye);
+  // graph node #12 (phong: toLight.surfaceToLight)
+  vec3 t34_surfaceToLight = lightPosition[0].xyz - vWorldPosition;
+  // graph node #12 (phong: toLight.towardsPosition)
+  vec3 t35_towardsPosition = normalize(t34_surfaceToLight);
+  // graph node #12 (phong: cosTheta)
+  float t36_cosTheta = dot(t30_mappedNormal, t35_towardsPosition);
+  // graph node #12 (phong: diffuseIntensity)
+  float t37_diffuseIntensity = clamp(t36_cosTheta, 0.0, 1.0);
+  // graph node #12 (phong: reversedToLight)
+  vec3 t38_reversedToLight = -t35_towardsPosition;
+  // graph node #12 (phong: reflection)
+  vec3 t39_reflection = reflect(t38_reversedToLight, t30_mappedNormal);
+  // graph node #12 (phong: cosPhi)
+  float t40_cosPhi = dot(t39_reflection, t33_viewDirection);
+  // graph node #12 (phong: specularBase)
+  float t41_specularBase = clamp(t40_cosPhi, 0.0, 1.0);
+  // graph node #12 (phong: specularPowered)
+  float t42_specularPowered = pow(t41_specularBase, 20.0);
+  // graph node #12 (phong: unlitSide)
+  bool t43_unlitSide = t37_diffuseIntensity <= 0.0;
+  // graph node #12 (phong: specularIntensity)
+  float t44_specularIntensity = t43_unlitSide ? 0.0 : t42_specularPowered;
+  // graph node #12 (phong: diffuseSurface)
+  vec4 t45_diffuseSurface = t37_diffuseIntensity * t1_sample;
+  // graph node #12 (phong: diffuseTerm)
+  vec4 t46_diffuseTerm = t45_diffuseSurface * lightDiffuse[0];
+  // graph node #12 (phong: specularSurface)
+  vec4 t47_specularSurface = t44_specularIntensity * t3_sample;
+  // graph node #12 (phong: specularTerm)
+  vec4 t48_specularTerm = t47_specularSurface * lightSpecular[0];
+  // graph node #12 (phong: unattenuated)
+  vec4 t49_unattenuated = t46_diffuseTerm + t48_specularTerm;
+  // graph node #12 (phong: lightFactor.distance)
+  float t50_distance = length(t34_surfaceToLight);
+  // graph node #12 (phong: lightFactor.constantTerm)
+  float t51_constantTerm = lightAttenuation[0].x;
+  // graph node #12 (phong: lightFactor.linearCoefficient)
+  float t52_linearCoefficient = lightAttenuation[0].y;
+  // graph node #12 (phong: lightFactor.quadraticCoefficient)
+  float t53_quadraticCoefficient = lightAttenuation[0].z;
+  // graph node #12 (phong: lightFactor.linearTerm)
+  float t54_linearTerm = t52_linearCoefficient * t50_distance;
+  // graph node #12 (phong: lightFactor.distanceSquared)
+  float t55_distanceSquared = t50_distance * t50_distance;
+  // graph node #12 (phong: lightFactor.quadraticTerm)
+  float t56_quadraticTerm = t53_quadraticCoefficient * t55_distanceSquared;
+  // graph node #12 (phong: lightFactor.falloff)
+  float t57_falloff = t51_constantTerm + t54_linearTerm;
+  // graph node #12 (phong: lightFactor.falloffTotal)
+  float t58_falloffTotal = t57_falloff + t56_quadraticTerm;
+  // graph node #12 (phong: lightFactor.attenuation)
+  float t59_attenuation = 1.0 / t58_falloffTotal;
+  // graph node #12 (phong: lightContribution)
+  vec4 t60_lightContribution = t59_attenuation * t49_unattenuated;
+  // graph node #12 (phong: toLight.reversedDirection)
+  vec3 t61_reversedDirection = -lightDirection[1].xyz;
+  // graph node #12 (phong: cosTheta)
+  float t62_cosTheta = dot(t30_mappedNormal, t61_reversedDirection);
+  // graph node #12 (phong: diffuseIntensity)
+  float t63_diffuseIntensity = clamp(t62_cosTheta, 0.0, 1.0);
+  // graph node #12 (phong: reflection)
+  vec3 t64_reflection = reflect(lightDirection[1].xyz, t30_mappedNormal);
+  // graph node #12 (phong: cosPhi)
+  float t65_cosPhi = dot(t64_reflection, t33_viewDirection);
+  // graph node #12 (phong: specularBase)
+  float t66_specularBase = clamp(t65_cosPhi, 0.0, 1.0);
+  // graph node #12 (phong: specularPowered)
+  float t67_specularPowered = pow(t66_specularBase, 20.0);
+  // graph node #12 (phong: unlitSide)
+  bool t68_unlitSide = t63_diffuseIntensity <= 0.0;
+  // graph node #12 (phong: specularIntensity)
+  float t69_specularIntensity = t68_unlitSide ? 0.0 : t67_specularPowered;
+  // graph node #12 (phong: diffuseSurface)
+  vec4 t70_diffuseSurface = t63_diffuseIntensity * t1_sample;
+  // graph node #12 (phong: diffuseTerm)
+  vec4 t71_diffuseTerm = t70_diffuseSurface * lightDiffuse[1];
+  // graph node #12 (phong: specularSurface)
+  vec4 t72_specularSurface = t69_specularIntensity * t3_sample;
+  // graph node #12 (phong: specularTerm)
+  vec4 t73_specularTerm = t72_specularSurface * lightSpecular[1];
+  // graph node #12 (phong: unattenuated)
+  vec4 t74_unattenuated = t71_diffuseTerm + t73_specularTerm;
+  // graph node #12 (phong: direct)
+  vec4 t75_direct = t60_lightContribution + t74_unattenuated;
+  // graph node #12 (phong: ambient)
+  vec4 t76_ambient = t31_multiply * ambientLight;
+  // graph node #12 (phong: lit)
+  vec4 t77_lit = t76_ambient + t75_direct;
+  // graph node #12 (phong: alpha)
+  float t78_alpha = t1_sample.w;
+  // graph node #12 (phong: color)
+  vec4 t79_color = t77_lit;
+  t79_color.w = t78_alpha;
+  fragColor = t79_color;
 }
