@@ -60,7 +60,10 @@ def main():
             os.makedirs(out)
             cmd = [args.fenyx, 'compile', graph, '-o', out] + (['--scene', scene] if scene else [])
             sh(cmd)
-            name = json.load(open(os.path.join(out, [f for f in os.listdir(out) if f.endswith('.layout.json')][0])))['material']
+            layout = json.load(open(os.path.join(out, [f for f in os.listdir(out) if f.endswith('.layout.json')][0])))
+            if layout.get('kind') == 'post_process':
+                continue  # a compute stage, not a fragment shader: nothing to compare with the seed's
+            name = layout['material']
             g = os.path.join(out, name + '.glsl.frag.spv')
             h = os.path.join(out, name + '.hlsl.frag.spv')
             again = [os.path.join(out, 'again_glsl.spv'), os.path.join(out, 'again_hlsl.spv')]
