@@ -37,7 +37,6 @@ struct RenderState {
   // The colour and alpha equations of the attachment; meaningful where blends().
   BlendEquation color() const;
   BlendEquation alpha() const;
-  bool operator==(const RenderState&) const = default;
 };
 
 std::string_view blendModeName(BlendMode b);
