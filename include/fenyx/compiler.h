@@ -203,7 +203,7 @@ struct TextureBinding {
 };
 
 struct VertexInput {
-  std::string name;  // position, normal, uv
+  std::string name;  // position, normal, uv; tangent, color, uv1 where the material reads them
   uint32_t location = 0;
   ValueType type = ValueType::Float3;
   std::string semantic;  // HLSL: POSITION, NORMAL, TEXCOORD0
