@@ -259,8 +259,7 @@ void readRenderState(const Json& doc, Layout& layout) {
   RenderState state;
   const std::optional<BlendMode> blend = parseBlendMode(string(r, "blend", p));
   if (!blend) fail(at(p, "blend"), "expected \"opaque\", \"masked\", \"blend\" or \"additive\"");
-  state.blend = *blend;
-  state.depthWrite = !state.blends();
+  state.setBlend(*blend);
   if (has(r, "premultiplied")) state.premultiplied = boolean(r, "premultiplied", p);
   if (has(r, "alpha_cutoff")) {
     state.alphaCutoff = number(r, "alpha_cutoff", p);

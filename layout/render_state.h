@@ -34,6 +34,11 @@ struct RenderState {
   bool depthWrite = true;    // default: true for opaque and masked, false for blend and additive
 
   bool blends() const { return blend == BlendMode::Blend || blend == BlendMode::Additive; }
+  // Sets the blend mode and the depth write that goes with it by default (false where it blends).
+  void setBlend(BlendMode b) {
+    blend = b;
+    depthWrite = !blends();
+  }
   // The colour and alpha equations of the attachment; meaningful where blends().
   BlendEquation color() const;
   BlendEquation alpha() const;

@@ -42,11 +42,10 @@ PrintedSource printVertexStage(const Layout& layout, Language language) {
            d.transform("world", d.vector(4) + "(" + tangent + ".xyz, 0.0)", true) + ".xyz, " + tangent +
            ".w * (determinant(" + d.upper3x3("world") + ") < 0.0 ? -1.0 : 1.0));");
   }
-  for (int v : {kUvVarying, kColorVarying, kUv1Varying})
-    if (writes[size_t(v)]) {
-      const char* attribute = v == kUvVarying ? "uv" : v == kColorVarying ? "color" : "uv1";
-      w.line(d.varyingOut(v) + " = " + d.vertexAttribute(attribute) + ";");
-    }
+  // The attributes that pass through as they are.
+  for (const VertexInput& v : reads)
+    if (v.name == "uv" || v.name == "color" || v.name == "uv1")
+      w.line(d.varyingOut(varyingOfAttribute(v.name)) + " = " + d.vertexAttribute(v.name) + ";");
   d.returnOutput(w);
   w.dedent();
   w.line("}");

@@ -41,10 +41,11 @@ RenderState readRenderState(const JsonValue& value, const std::string& path, Dia
       out = v->boolean;
     return true;
   };
-  name("blend", parseBlendMode, "\"opaque\", \"masked\", \"blend\", \"additive\"", state.blend);
-  name("cull", parseCullMode, "\"none\", \"back\", \"front\"", state.cull);
+  BlendMode blend = BlendMode::Opaque;
+  name("blend", parseBlendMode, "\"opaque\", \"masked\", \"blend\", \"additive\"", blend);
   // Transparent surfaces do not hide what is drawn after them, as engines default.
-  state.depthWrite = !state.blends();
+  state.setBlend(blend);
+  name("cull", parseCullMode, "\"none\", \"back\", \"front\"", state.cull);
   flag("depth_write", state.depthWrite);
   flag("depth_test", state.depthTest);
   flag("double_sided", state.doubleSided);
