@@ -73,8 +73,9 @@ const Prepared& prepared() {
     std::optional<Scene> scene = loadScene(sphereScene(), diags);
     if (!scene) throw std::runtime_error(diags.format());
     p->scene = std::move(*scene);
-    p->material = loadMaterial(p->scene.materialPath, diags);
-    std::optional<MaterialInputs> inputs = resolveMaterialInputs(*p->material, p->scene, 16384, diags);
+    p->material = loadMaterial(p->scene.objects.at(0).materialPath, diags);
+    std::optional<MaterialInputs> inputs =
+        resolveMaterialInputs(*p->material, p->scene, p->scene.objects.at(0), 16384, diags);
     if (!p->material || !inputs) throw std::runtime_error(diags.format());
     p->inputs = std::move(*inputs);
     CompileOptions options;
@@ -87,8 +88,8 @@ const Prepared& prepared() {
     q.spirv[Stage::Vertex] = &p->compiled.spirv(Stage::Vertex, Language::Glsl);
     q.spirv[Stage::Fragment] = &p->compiled.spirv(Stage::Fragment, Language::Glsl);
     q.layout = &p->compiled.layout;
-    q.uniforms = sceneUniforms(p->compiled.layout, p->scene, *p->material, p->inputs);
-    q.mesh = &p->scene.mesh;
+    q.uniforms = sceneUniforms(p->compiled.layout, p->scene, p->scene.objects.at(0), *p->material, p->inputs);
+    q.mesh = p->scene.objects.at(0).mesh.get();
     q.width = p->scene.width;
     q.height = p->scene.height;
     // The same bytes for the minimal draw, from the same layout.
@@ -107,7 +108,7 @@ const Prepared& prepared() {
       m.uniforms.push_back({layout.uniformBlocks[i].binding,
                             (layout.uniformBlocks[i].stages & VK_SHADER_STAGE_VERTEX_BIT) != 0,
                             (layout.uniformBlocks[i].stages & VK_SHADER_STAGE_FRAGMENT_BIT) != 0, blocks[i]});
-    m.mesh = &p->scene.mesh;
+    m.mesh = p->scene.objects.at(0).mesh.get();
     m.width = q.width;
     m.height = q.height;
     return p;

@@ -56,7 +56,8 @@ bool isLowerPhrase(const std::string& error) {
 
 std::string rasterize(const Mesh& mesh) {
   Scene scene;
-  scene.mesh = mesh;
+  SceneObject& object = scene.objects.emplace_back();
+  object.mesh = std::make_shared<const Mesh>(mesh);
   scene.width = scene.height = 32;
   scene.camera.eye = {0.5, 1.0, 4.0};
   scene.camera.perspective = true;
@@ -66,7 +67,7 @@ std::string rasterize(const Mesh& mesh) {
   scene.viewProjection = scene.projection * scene.view;
   const Material& material = fixedMaterial();
   DiagnosticList diags;
-  std::optional<MaterialInputs> inputs = resolveMaterialInputs(material, scene, 16, diags);
+  std::optional<MaterialInputs> inputs = resolveMaterialInputs(material, scene, object, 16, diags);
   if (!inputs) return "the fixed material has no inputs:\n" + diags.format();
   Image image = reference::renderCpu(scene, material, *inputs);
   if (image.rgba.size() != 32 * 32 * 4) return "the CPU render has the wrong size";

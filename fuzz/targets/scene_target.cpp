@@ -25,10 +25,6 @@ std::string runScene(const uint8_t* data, size_t size) {
     return "an accepted scene is outside the limits";
 
   const Material& material = fixedMaterial();
-  DiagnosticList inputDiags;
-  std::optional<MaterialInputs> inputs = resolveMaterialInputs(material, *scene, 16, inputDiags);
-  if (std::string bad = checkDiagnostics(inputDiags); !bad.empty()) return bad;
-  if (!inputs) return {};
   CompileOptions options;
   options.spirv = false;
   options.lights.dynamic = false;
@@ -36,9 +32,20 @@ std::string runScene(const uint8_t* data, size_t size) {
   CompileResult compiled = compileMaterial(material, options);
   if (!compiled.output)
     return "the fixed material does not compile for this scene:\n" + compiled.diags.format();
-  (void)sceneUniforms(compiled.output->layout, *scene, material, *inputs);
+  // Every object with the fixed material: its inputs, its uniforms, and all of them in one CPU frame.
+  std::vector<MaterialInputs> inputs;
+  for (const SceneObject& object : scene->objects) {
+    DiagnosticList inputDiags;
+    std::optional<MaterialInputs> in = resolveMaterialInputs(material, *scene, object, 16, inputDiags);
+    if (std::string bad = checkDiagnostics(inputDiags); !bad.empty()) return bad;
+    if (!in) return {};
+    (void)sceneUniforms(compiled.output->layout, *scene, object, material, *in);
+    inputs.push_back(std::move(*in));
+  }
   if (uint64_t(scene->width) * scene->height <= 4096) {
-    Image image = reference::renderCpu(*scene, material, *inputs);
+    std::vector<reference::CpuObject> objects;
+    for (size_t i = 0; i < inputs.size(); ++i) objects.push_back({&scene->objects[i], &material, &inputs[i]});
+    Image image = reference::renderCpu(*scene, objects);
     if (image.rgba.size() != size_t(scene->width) * scene->height * 4)
       return "the CPU render has the wrong size";
   }

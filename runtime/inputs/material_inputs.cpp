@@ -71,7 +71,8 @@ std::vector<size_t> texturesOverBudget(const std::vector<TextureSize>& textures)
 }  // namespace
 
 std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, const Scene& scene,
-                                                    uint32_t maxTextureDimension, DiagnosticList& diags) {
+                                                    const SceneObject& object, uint32_t maxTextureDimension,
+                                                    DiagnosticList& diags) {
   const size_t errorsBefore = diags.errorCount();
   const auto& params = material.module.parameters;
   MaterialInputs inputs;
@@ -86,7 +87,7 @@ std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, co
     textureWritten[i] = params[i].textureDefaultAsWritten;
     textureSource[i] = {material.graph.file, params[i].pointer + "/default"};
   }
-  for (const ParameterOverride& o : scene.parameters) {
+  for (const ParameterOverride& o : object.parameters) {
     size_t index = params.size();
     for (size_t i = 0; i < params.size(); ++i)
       if (params[i].name == o.name) index = i;

@@ -23,7 +23,9 @@ struct MaterialInputs {
 // The graph's defaults alone (a post-process graph's parameters: a scene does not override them).
 MaterialInputs defaultInputs(const Material& material);
 
+// `object` (one of scene's) gives the overrides; the scene names the document in diagnostics.
 std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, const Scene& scene,
-                                                    uint32_t maxTextureDimension, DiagnosticList& diags);
+                                                    const SceneObject& object, uint32_t maxTextureDimension,
+                                                    DiagnosticList& diags);
 
 }  // namespace fenyx

@@ -11,13 +11,13 @@ std::vector<double> matrix(const math::Mat4& m) {
 }  // namespace
 
 std::map<std::string, std::vector<double>> sceneUniforms(const Layout& layout, const Scene& scene,
-                                                         const Material& material,
+                                                         const SceneObject& object, const Material& material,
                                                          const MaterialInputs& inputs) {
   std::map<std::string, std::vector<double>> u;
   const std::string frame = std::string(kFrameBlock) + ".";
-  u[frame + "world"] = matrix(scene.world);
-  u[frame + "worldViewProjection"] = matrix(scene.viewProjection * scene.world);
-  u[frame + "normalMatrix"] = matrix(scene.normalMatrix);
+  u[frame + "world"] = matrix(object.world);
+  u[frame + "worldViewProjection"] = matrix(scene.viewProjection * object.world);
+  u[frame + "normalMatrix"] = matrix(object.normalMatrix);
   u[frame + "eyePosition"] = {scene.camera.eye[0], scene.camera.eye[1], scene.camera.eye[2]};
   u[frame + "ambientLight"] = {scene.ambient[0], scene.ambient[1], scene.ambient[2], scene.ambient[3]};
   if (layout.tessellation.enabled || layout.sprites)

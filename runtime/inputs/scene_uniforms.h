@@ -16,8 +16,9 @@ namespace fenyx {
 std::map<std::string, std::vector<double>> materialUniforms(const Layout& layout, const Material& material,
                                                             const MaterialInputs& inputs);
 
+// `object` (one of scene's) gives the world transform.
 std::map<std::string, std::vector<double>> sceneUniforms(const Layout& layout, const Scene& scene,
-                                                         const Material& material,
+                                                         const SceneObject& object, const Material& material,
                                                          const MaterialInputs& inputs);
 
 }  // namespace fenyx

@@ -69,25 +69,38 @@ void expandSprites(const Scene& scene, double size, std::vector<RasterVertex>& v
   indices = std::move(outIndices);
 }
 
-}  // namespace
+// The colour the frame is cleared to, as stored.
+std::array<uint8_t, 4> clearColor(const Scene& scene, bool srgb) {
+  std::array<uint8_t, 4> background;
+  // With an sRGB output the clear colour is encoded too, as a clear of an _SRGB attachment is.
+  for (size_t c = 0; c < 4; ++c) {
+    const double b = std::min(1.0, std::max(0.0, scene.background[c]));
+    background[c] = srgb && c < 3 ? toUnorm8(linearToSrgb(b)) : uint8_t(std::lround(b * 255.0));
+  }
+  return background;
+}
 
-Image renderCpu(const Scene& scene, const Material& material, const MaterialInputs& inputs,
-                std::vector<uint8_t>* coverage) {
+// Draws one object into `image` over `depth`; `coverage` as renderCpu's, for this object alone.
+void drawObject(const Scene& scene, const CpuObject& draw, bool srgb, Image& image,
+                std::vector<double>& depth, std::vector<uint8_t>* coverage) {
+  const SceneObject& object = *draw.object;
+  const Material& material = *draw.material;
+  const MaterialInputs& inputs = *draw.inputs;
   // Vertex stage: what the generated vertex shader computes, in double precision.
-  const math::Mat4 worldViewProjection = scene.viewProjection * scene.world;
+  const math::Mat4 worldViewProjection = scene.viewProjection * object.world;
   // As the vertex stage: a mirroring world matrix flips the tangent frame's handedness.
-  const double handedness = math::determinant3(scene.world) < 0 ? -1.0 : 1.0;
+  const double handedness = math::determinant3(object.world) < 0 ? -1.0 : 1.0;
   std::vector<RasterVertex> vertices;
-  vertices.reserve(scene.mesh.vertices.size());
-  for (const Vertex& v : scene.mesh.vertices) {
+  vertices.reserve(object.mesh->vertices.size());
+  for (const Vertex& v : object.mesh->vertices) {
     const math::Vec3 p{v.position[0], v.position[1], v.position[2]};
     const math::Vec3 n{v.normal[0], v.normal[1], v.normal[2]};
     RasterVertex r;
     r.clip = worldViewProjection * math::Vec4{p[0], p[1], p[2], 1.0};
-    const math::Vec3 wp = math::transformPoint(scene.world, p);
-    const math::Vec3 wn = math::transformDirection(scene.normalMatrix, n);
+    const math::Vec3 wp = math::transformPoint(object.world, p);
+    const math::Vec3 wn = math::transformDirection(object.normalMatrix, n);
     const math::Vec3 wt =
-        math::transformDirection(scene.world, math::Vec3{v.tangent[0], v.tangent[1], v.tangent[2]});
+        math::transformDirection(object.world, math::Vec3{v.tangent[0], v.tangent[1], v.tangent[2]});
     r.varyings = {wp[0],      wp[1],      wp[2],      wn[0],      wn[1],    wn[2],
                   v.uv[0],    v.uv[1],    wt[0],      wt[1],      wt[2],    v.tangent[3] * handedness,
                   v.color[0], v.color[1], v.color[2], v.color[3], v.uv1[0], v.uv1[1]};
@@ -120,7 +133,7 @@ Image renderCpu(const Scene& scene, const Material& material, const MaterialInpu
   shading.time = scene.time;
   const RenderState state = material.graph.renderState.value_or(RenderState{});
   shading.doubleSided = state.doubleSided;
-  std::vector<uint32_t> indices = scene.mesh.indices;
+  std::vector<uint32_t> indices = object.mesh->indices;
   if (material.graph.spriteSize) expandSprites(scene, *material.graph.spriteSize, vertices, indices);
   const TessellationConfig tessellation = tessellationOf(material.graph);
   if (tessellation.enabled) {
@@ -150,20 +163,6 @@ Image renderCpu(const Scene& scene, const Material& material, const MaterialInpu
   }
   Interpreter interpreter(shading);
 
-  Image image;
-  image.width = scene.width;
-  image.height = scene.height;
-  image.rgba.resize(size_t(scene.width) * scene.height * 4);
-  uint8_t background[4];
-  // With an sRGB output the clear colour is encoded too, as a clear of an _SRGB attachment is.
-  // (With a post-process the draw stays linear and render.cpp encodes the final image.)
-  const bool srgb = scene.srgbOutput && scene.postPath.empty();
-  for (int c = 0; c < 4; ++c) {
-    const double b = std::min(1.0, std::max(0.0, scene.background[c]));
-    background[c] = srgb && c < 3 ? toUnorm8(linearToSrgb(b)) : uint8_t(std::lround(b * 255.0));
-  }
-  for (size_t i = 0; i < image.rgba.size(); i += 4)
-    for (int c = 0; c < 4; ++c) image.rgba[i + c] = background[c];
   // Shaded by 2x2 quads, as a GPU does, so that `sample` has uv derivatives (interpreter.h).
   auto shade = [&](const FragmentQuad& quad) {
     std::array<FragmentInputs, kQuadLanes> lanes;
@@ -192,9 +191,36 @@ Image renderCpu(const Scene& scene, const Material& material, const MaterialInpu
         for (size_t i = 0; i < 3; ++i) c[i] = linearToSrgb(c[i]);
     return colors;
   };
-  rasterizeQuads(vertices, indices, RasterTarget{scene.width, scene.height}, shade, image, coverage, state,
-                 srgb && state.blends());
+  rasterizeQuads(vertices, indices, RasterTarget{scene.width, scene.height, &depth}, shade, image, coverage,
+                 state, srgb && state.blends());
+}
+
+}  // namespace
+
+Image renderCpu(const Scene& scene, const std::vector<CpuObject>& objects, std::vector<uint8_t>* coverage) {
+  // With a post-process the draw stays linear and render.cpp encodes the final image.
+  const bool srgb = scene.srgbOutput && scene.postPath.empty();
+  Image image;
+  image.width = scene.width;
+  image.height = scene.height;
+  image.rgba.resize(size_t(scene.width) * scene.height * 4);
+  const std::array<uint8_t, 4> background = clearColor(scene, srgb);
+  for (size_t i = 0; i < image.rgba.size(); i += 4)
+    for (size_t c = 0; c < 4; ++c) image.rgba[i + c] = background[c];
+  std::vector<double> depth(size_t(scene.width) * scene.height, 1.0);  // cleared as the GPU paths clear it
+  if (coverage) coverage->assign(depth.size(), 0);
+  std::vector<uint8_t> covered;
+  for (const CpuObject& object : objects) {
+    drawObject(scene, object, srgb, image, depth, coverage ? &covered : nullptr);
+    if (coverage)
+      for (size_t i = 0; i < covered.size(); ++i) (*coverage)[i] |= covered[i];
+  }
   return image;
+}
+
+Image renderCpu(const Scene& scene, const Material& material, const MaterialInputs& inputs,
+                std::vector<uint8_t>* coverage) {
+  return renderCpu(scene, {CpuObject{&scene.objects.at(0), &material, &inputs}}, coverage);
 }
 
 }  // namespace fenyx::reference

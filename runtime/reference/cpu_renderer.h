@@ -11,7 +11,21 @@
 
 namespace fenyx::reference {
 
-// Renders `scene` with `material`; `coverage` (optional) gets 1 where the mesh covers a pixel.
+// One object as the CPU reference draws it: the scene's object, its material and that material's
+// inputs in this object.
+struct CpuObject {
+  const SceneObject* object = nullptr;
+  const Material* material = nullptr;
+  const MaterialInputs* inputs = nullptr;
+};
+
+// Renders `objects` in the order given (render.h orders a scene's: opaque ones first) into one
+// image over one depth buffer, as one render pass of the GPU paths; `coverage` (optional) gets 1
+// where any object covers a pixel.
+Image renderCpu(const Scene& scene, const std::vector<CpuObject>& objects,
+                std::vector<uint8_t>* coverage = nullptr);
+
+// A scene's first object alone (a scene of the single-object form).
 Image renderCpu(const Scene& scene, const Material& material, const MaterialInputs& inputs,
                 std::vector<uint8_t>* coverage = nullptr);
 

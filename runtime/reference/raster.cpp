@@ -142,12 +142,14 @@ class Rasterizer {
  public:
   // `ordered`: shade in primitive order with `state` (rasterizeQuads in raster.h); else a depth
   // pre-pass that resolve() or resolveQuads() shades.
-  Rasterizer(const RasterTarget& target, size_t varyingCount, const RenderState& state,
-             const QuadShader* ordered, bool srgbTarget, Image& color, std::vector<uint8_t>* coverage)
+  // `depth`: the depth buffer, width * height values (RasterTarget::depth, or the draw's own).
+  Rasterizer(const RasterTarget& target, size_t varyingCount, std::vector<double>& depth,
+             const RenderState& state, const QuadShader* ordered, bool srgbTarget, Image& color,
+             std::vector<uint8_t>* coverage)
       : target_(target),
         nv_(varyingCount),
         planes_(clipPlanes(target)),
-        depth_(size_t(target.width) * target.height, 1.0),  // the depth buffer is cleared to 1.0
+        depth_(depth),
         front_(depth_.size(), kNoTriangle),
         state_(state),
         ordered_(ordered),
@@ -446,7 +448,7 @@ class Rasterizer {
   std::array<Plane, kPlaneCount> planes_;
   // The depth pre-pass, per pixel: the front-most depth so far and its triangle (12 bytes; the
   // barycentrics are recomputed for the one fragment shaded, not stored for every pixel).
-  std::vector<double> depth_;
+  std::vector<double>& depth_;
   std::vector<uint32_t> front_;
   std::vector<SetupTriangle> triangles_;
   std::vector<double> varyingStore_;
@@ -478,6 +480,8 @@ RasterStats rasterizeWith(const std::vector<RasterVertex>& vertices, const std::
       color.rgba.size() != size_t(target.width) * target.height * 4)
     throw std::invalid_argument("rasterize: color image does not match the target");
   if (indices.size() % 3 != 0) throw std::invalid_argument("rasterize: index count is not a multiple of 3");
+  if (target.depth && target.depth->size() != size_t(target.width) * target.height)
+    throw std::invalid_argument("rasterize: depth buffer does not match the target");
   const size_t varyingCount = vertices.empty() ? 0 : vertices[0].varyings.size();
   for (const RasterVertex& v : vertices)
     if (v.varyings.size() != varyingCount)
@@ -492,7 +496,11 @@ RasterStats rasterizeWith(const std::vector<RasterVertex>& vertices, const std::
     return stats;
   }
   if (coverage) coverage->assign(size_t(target.width) * target.height, 0);
-  Rasterizer rasterizer(target, varyingCount, state, ordered, srgbTarget, color, coverage);
+  // The depth buffer: the frame's so far, or the draw's own cleared to 1.0.
+  std::vector<double> ownDepth;
+  if (!target.depth) ownDepth.assign(size_t(target.width) * target.height, 1.0);
+  Rasterizer rasterizer(target, varyingCount, target.depth ? *target.depth : ownDepth, state, ordered,
+                        srgbTarget, color, coverage);
   for (size_t i = 0; i < indices.size(); i += 3) {
     const RasterVertex* v[3] = {&vertices[indices[i]], &vertices[indices[i + 1]], &vertices[indices[i + 2]]};
     if (rasterizer.drawTriangle(v)) ++stats.trianglesClipped;

@@ -35,6 +35,9 @@ struct Fragment {
 
 struct RasterTarget {
   uint32_t width, height;  // each at most kMaxTargetSize
+  // The depth attachment, width * height values row by row: null for one of the draw's own, cleared
+  // to 1.0; else the depth the draw starts from (earlier draws of the frame) and receives at its end.
+  std::vector<double>* depth = nullptr;
 };
 
 struct RasterStats {

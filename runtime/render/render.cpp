@@ -1,6 +1,7 @@
 #include "render/render.h"
 
 #include <algorithm>
+#include <cstdint>
 
 #include "driver/budgets.h"
 #include "driver/compile.h"
@@ -9,6 +10,7 @@
 #include "inputs/scene_uniforms.h"
 #include "reference/cpu_renderer.h"
 #include "reference/post_process.h"
+#include "render/draw_order.h"
 #include "scene/scene.h"
 
 namespace fenyx {
@@ -41,6 +43,129 @@ bool Renderer::validationEnabled() const {
   return context_ && context_->validationEnabled();
 }
 
+namespace {
+
+// A material the scene names, loaded once however many objects draw with it.
+struct SceneMaterial {
+  std::string path;
+  Material material;
+  std::optional<CompileResult> compiled;  // the GPU paths': compiled once as well
+};
+
+// Loads the material of every object (each distinct one once) and checks that it suits its object.
+// materialOf[i] is object i's index into the result; nullopt after reporting an error.
+std::optional<std::vector<SceneMaterial>> loadSceneMaterials(const Scene& scene, const RenderOptions& options,
+                                                             std::vector<size_t>& materialOf,
+                                                             DiagnosticList& diags) {
+  std::vector<SceneMaterial> materials;
+  bool ok = true;
+  for (const SceneObject& object : scene.objects) {
+    size_t index = 0;
+    while (index < materials.size() && materials[index].path != object.materialPath) ++index;
+    materialOf.push_back(index);
+    if (index < materials.size()) continue;
+    DiagnosticList materialDiags;
+    std::optional<Material> loaded =
+        loadMaterial(object.materialPath, materialDiags, options.paths, /*namedByDocument=*/true);
+    diags.append(materialDiags);
+    if (!loaded) {
+      diags.error(scene.path, object.pointer + "/material",
+                  "the material '" + object.materialPath + "' has errors");
+      return std::nullopt;
+    }
+    materials.push_back(SceneMaterial{object.materialPath, std::move(*loaded), std::nullopt});
+  }
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const SceneObject& object = scene.objects[i];
+    const Material& material = materials[materialOf[i]].material;
+    if (material.module.postProcess) {
+      diags.error(
+          scene.path, object.pointer + "/material",
+          "'" + object.materialPath + "' is a post-process graph; name it as \"post\", not as the material");
+      ok = false;
+      continue;
+    }
+    // A sprite material draws a points mesh, and a points mesh needs one.
+    const bool sprites = material.graph.spriteSize.has_value();
+    if (sprites != object.mesh->points) {
+      diags.error(scene.path, object.pointer + "/mesh",
+                  sprites
+                      ? "the material '" + object.materialPath +
+                            "' draws sprites (\"sprites\"): the mesh must be {\"points\": [...]}"
+                      : "a points mesh is drawn by a sprite material (\"sprites\": {\"size\": S}), and '" +
+                            object.materialPath + "' is not one");
+      ok = false;
+      continue;
+    }
+    // Tessellation multiplies the mesh: refused before either path starts on it.
+    if (const std::optional<std::string> over = budgets::tessellationOverBudget(
+            tessellationOf(material.graph), object.mesh->points ? 0 : object.mesh->indices.size() / 3)) {
+      diags.error(scene.path, object.pointer + "/mesh", *over);
+      ok = false;
+    }
+  }
+  if (!ok) return std::nullopt;
+  return materials;
+}
+
+std::optional<Material> loadPostProcess(const Scene& scene, const RenderOptions& options,
+                                        DiagnosticList& diags, bool& failed) {
+  failed = false;
+  if (scene.postPath.empty()) return std::nullopt;
+  DiagnosticList postDiags;
+  std::optional<Material> post =
+      loadMaterial(scene.postPath, postDiags, options.paths, /*namedByDocument=*/true);
+  diags.append(postDiags);
+  if (!post) {
+    diags.error(scene.path, "/post", "the post-process graph '" + scene.postPath + "' has errors");
+    failed = true;
+  } else if (!post->module.postProcess) {
+    diags.error(
+        scene.path, "/post",
+        "'" + scene.postPath + "' is a material, not a post-process graph (\"kind\": \"post_process\")");
+    failed = true;
+  }
+  return failed ? std::nullopt : post;
+}
+
+// The CPU reference's work, refused before the render starts when over the budgets (budgets.h):
+// summed over the objects, each of which may cover every pixel.
+std::optional<std::string> cpuOverBudget(const Scene& scene, const std::vector<SceneMaterial>& materials,
+                                         const std::vector<size_t>& materialOf, const Material* post,
+                                         std::string& file) {
+  // The CPU reference evaluates each light_sum block once per light of the scene: per pixel, the
+  // work of the unrolled shader, so the same budget bounds it.
+  LightConfig lights;
+  lights.dynamic = false;
+  lights.staticTypes.assign(scene.lights.size(), LightType::Directional);
+  for (const SceneMaterial& m : materials)
+    if (const std::optional<std::string> over = budgets::unrolledOverBudget(m.material.module, lights)) {
+      file = m.material.graph.file;
+      return over;
+    }
+  file = scene.path;
+  budgets::CpuRenderWork work;
+  work.pixels = uint64_t(scene.width) * scene.height;
+  work.postInstructions = post ? post->module.insts.size() : 0;
+  auto add = [](uint64_t& total, uint64_t n) { total = n > UINT64_MAX - total ? UINT64_MAX : total + n; };
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const SceneObject& object = scene.objects[i];
+    const Material& material = materials[materialOf[i]].material;
+    add(work.fragmentInstructions, budgets::unrolledInstructionCount(material.module, scene.lights.size()));
+    if (material.displacement) {
+      const uint64_t meshTriangles = object.mesh->points ? 0 : object.mesh->indices.size() / 3;
+      add(work.displacedVertices,
+          3 * budgets::tessellatedTriangles(tessellationOf(material.graph), meshTriangles));
+      // An upper bound: every displaced vertex at the costliest displacement of the scene.
+      work.displacementInstructions =
+          std::max<uint64_t>(work.displacementInstructions, material.displacement->insts.size());
+    }
+  }
+  return budgets::cpuRenderOverBudget(work);
+}
+
+}  // namespace
+
 RenderResult Renderer::render(const std::string& scenePath, const RenderOptions& options) {
   RenderResult result;
   auto fail = [&](Status s) {
@@ -59,82 +184,39 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   limits.paths = options.paths;
   std::optional<Scene> scene = loadScene(scenePath, result.diags, limits);
   if (!scene) return fail(Status::InputError);
-  DiagnosticList materialDiags;
-  std::optional<Material> material =
-      loadMaterial(scene->materialPath, materialDiags, options.paths, /*namedByDocument=*/true);
-  result.diags.append(materialDiags);
-  if (!material) {
-    result.diags.error(scenePath, "/material", "the material '" + scene->materialPath + "' has errors");
-    return fail(Status::InputError);
+  std::vector<size_t> materialOf;
+  std::optional<std::vector<SceneMaterial>> materials =
+      loadSceneMaterials(*scene, options, materialOf, result.diags);
+  if (!materials) return fail(Status::InputError);
+  bool postFailed = false;
+  std::optional<Material> post = loadPostProcess(*scene, options, result.diags, postFailed);
+  if (postFailed) return fail(Status::InputError);
+  // Every object's inputs (its parameters and textures), each object's errors reported.
+  std::vector<MaterialInputs> inputs;
+  bool inputsOk = true;
+  for (size_t i = 0; i < scene->objects.size(); ++i) {
+    std::optional<MaterialInputs> in = resolveMaterialInputs((*materials)[materialOf[i]].material, *scene,
+                                                             scene->objects[i], maxDimension, result.diags);
+    inputsOk = inputsOk && in.has_value();
+    inputs.push_back(in ? std::move(*in) : MaterialInputs{});
   }
-  if (material->module.postProcess) {
-    result.diags.error(
-        scenePath, "/material",
-        "'" + scene->materialPath + "' is a post-process graph; name it as \"post\", not as the material");
-    return fail(Status::InputError);
-  }
-  // A sprite material draws a points mesh, and a points mesh needs one.
-  const bool sprites = material->graph.spriteSize.has_value();
-  if (sprites != scene->mesh.points) {
-    result.diags.error(
-        scenePath, "/mesh",
-        sprites ? "the material '" + scene->materialPath +
-                      "' draws sprites (\"sprites\"): the mesh must be {\"points\": [...]}"
-                : "a points mesh is drawn by a sprite material (\"sprites\": {\"size\": S}), and '" +
-                      scene->materialPath + "' is not one");
-    return fail(Status::InputError);
-  }
-  // Tessellation multiplies the mesh: refused before either path starts on it.
-  if (const std::optional<std::string> over = budgets::tessellationOverBudget(
-          tessellationOf(material->graph), scene->mesh.points ? 0 : scene->mesh.indices.size() / 3)) {
-    result.diags.error(scenePath, "/mesh", *over);
-    return fail(Status::InputError);
-  }
-  std::optional<Material> post;
-  if (!scene->postPath.empty()) {
-    DiagnosticList postDiags;
-    post = loadMaterial(scene->postPath, postDiags, options.paths, /*namedByDocument=*/true);
-    result.diags.append(postDiags);
-    if (!post) {
-      result.diags.error(scenePath, "/post", "the post-process graph '" + scene->postPath + "' has errors");
-      return fail(Status::InputError);
-    }
-    if (!post->module.postProcess) {
-      result.diags.error(
-          scenePath, "/post",
-          "'" + scene->postPath + "' is a material, not a post-process graph (\"kind\": \"post_process\")");
-      return fail(Status::InputError);
-    }
-  }
-  std::optional<MaterialInputs> inputs = resolveMaterialInputs(*material, *scene, maxDimension, result.diags);
-  if (!inputs) return fail(Status::InputError);
+  if (!inputsOk) return fail(Status::InputError);
+  std::vector<bool> blends;
+  for (size_t m : materialOf)
+    blends.push_back((*materials)[m].material.graph.renderState.value_or(RenderState{}).blends());
+  const std::vector<size_t> order = drawOrder(*scene, blends);
 
   if (options.via == RenderPath::Cpu) {
-    // The CPU reference evaluates each light_sum block once per light of the scene: per pixel, the
-    // work of the unrolled shader, so the same budget bounds it.
-    LightConfig lights;
-    lights.dynamic = false;
-    lights.staticTypes.assign(scene->lights.size(), LightType::Directional);
-    if (const std::optional<std::string> over = budgets::unrolledOverBudget(material->module, lights)) {
-      result.diags.error(material->graph.file, "", *over);
+    std::string budgetFile;
+    if (const std::optional<std::string> over =
+            cpuOverBudget(*scene, *materials, materialOf, post ? &*post : nullptr, budgetFile)) {
+      result.diags.error(budgetFile, "", *over);
       return fail(Status::InputError);
     }
-    // The interpreter's work over the whole image: refused before the render starts (budgets.h).
-    budgets::CpuRenderWork work;
-    work.pixels = uint64_t(scene->width) * scene->height;
-    work.fragmentInstructions = budgets::unrolledInstructionCount(material->module, scene->lights.size());
-    work.postInstructions = post ? post->module.insts.size() : 0;
-    if (material->displacement) {
-      const uint64_t meshTriangles = scene->mesh.points ? 0 : scene->mesh.indices.size() / 3;
-      work.displacedVertices =
-          3 * budgets::tessellatedTriangles(tessellationOf(material->graph), meshTriangles);
-      work.displacementInstructions = material->displacement->insts.size();
-    }
-    if (const std::optional<std::string> over = budgets::cpuRenderOverBudget(work)) {
-      result.diags.error(scenePath, "", *over);
-      return fail(Status::InputError);
-    }
-    result.image = reference::renderCpu(*scene, *material, *inputs, &result.coverage);
+    std::vector<reference::CpuObject> objects;
+    for (size_t i : order)
+      objects.push_back({&scene->objects[i], &(*materials)[materialOf[i]].material, &inputs[i]});
+    result.image = reference::renderCpu(*scene, objects, &result.coverage);
     if (post) result.image = reference::postProcessCpu(*result.image, *post, defaultInputs(*post).numbers);
     // With a post-process the draw and the post-process run on linear values and the 8-bit result
     // is encoded here, the same on every path (docs/formats.md, "Texture sampling").
@@ -148,19 +230,27 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   } else {
     compile.lights.maxLights = std::max<uint32_t>(kDefaultMaxLights, uint32_t(scene->lights.size()));
   }
-  CompileResult compiled = compileMaterial(*material, compile);
-  result.diags.append(compiled.diags);
-  if (!compiled.output)  // a budget refused it (input), or a compiler bug
-    return fail(compiled.status == Status::InputError ? Status::InputError : Status::InternalError);
-  const CompiledMaterial& out = *compiled.output;
-  vk::DrawRequest request;
+  for (SceneMaterial& m : *materials) {
+    m.compiled = compileMaterial(m.material, compile);
+    result.diags.append(m.compiled->diags);
+    if (!m.compiled->output)  // a budget refused it (input), or a compiler bug
+      return fail(m.compiled->status == Status::InputError ? Status::InputError : Status::InternalError);
+    ++result.compiledMaterials;
+  }
   const Language language = options.via == RenderPath::Glsl ? Language::Glsl : Language::Hlsl;
-  for (Stage s : out.layout.stages()) request.spirv[s] = &out.spirv(s, language);
-  request.layout = &out.layout;
-  request.uniforms = sceneUniforms(out.layout, *scene, *material, *inputs);
-  for (const TextureBinding& t : out.layout.textures)
-    request.textures[t.name] = &inputs->textures[t.parameter];
-  request.mesh = &scene->mesh;
+  vk::DrawRequest request;
+  for (size_t k = 0; k < order.size(); ++k) {
+    const size_t i = order[k];
+    const SceneMaterial& m = (*materials)[materialOf[i]];
+    const CompiledMaterial& out = *m.compiled->output;
+    vk::ObjectDraw& draw = k == 0 ? request : request.moreObjects.emplace_back();
+    for (Stage s : out.layout.stages()) draw.spirv[s] = &out.spirv(s, language);
+    draw.layout = &out.layout;
+    draw.uniforms = sceneUniforms(out.layout, *scene, scene->objects[i], m.material, inputs[i]);
+    for (const TextureBinding& t : out.layout.textures)
+      draw.textures[t.name] = &inputs[i].textures[t.parameter];
+    draw.mesh = scene->objects[i].mesh.get();
+  }
   request.width = scene->width;
   request.height = scene->height;
   for (int c = 0; c < 4; ++c) request.background[size_t(c)] = float(scene->background[size_t(c)]);

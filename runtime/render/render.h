@@ -1,5 +1,7 @@
 // `fenyx render` as a library: a scene file to an image through the GLSL path, the HLSL path
-// (both on Vulkan/lavapipe with the compiler's SPIR-V and layout) or the CPU reference.
+// (both on Vulkan/lavapipe with the compiler's SPIR-V and layout) or the CPU reference. A scene's
+// objects are drawn in one frame in the order of render/draw_order.h, each distinct material
+// loaded and compiled once.
 #pragma once
 
 #include <memory>
@@ -29,8 +31,9 @@ struct RenderResult {
   DiagnosticList diags;     // input errors (and compiler bugs, as internal errors)
   std::string deviceError;  // one line, for device failures
   std::optional<Image> image;
-  std::vector<uint8_t> coverage;  // CPU path: 1 where the mesh covers a pixel
+  std::vector<uint8_t> coverage;  // CPU path: 1 where any object covers a pixel
   vk::Timings timings;
+  size_t compiledMaterials = 0;  // GPU paths: materials compiled, one per distinct material of the scene
 };
 
 // Keeps one Vulkan context for all the scenes it renders (created on first GPU use).

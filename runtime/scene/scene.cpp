@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <new>
 #include <string_view>
 
@@ -59,16 +61,15 @@ std::optional<std::string> readPath(const Json& v, const std::string& pointer, j
 
 // A parameter value: a number, an array of 2 to 4 numbers, or a texture's PNG path. Whether the
 // graph has the parameter, and of which type, is for whoever loads the graph to check.
-void readParameters(const Json& v, const PathResolver& resolve, std::vector<ParameterOverride>& out,
-                    json::Reporter& r) {
+void readParameters(const Json& v, const std::string& at, const PathResolver& resolve,
+                    std::vector<ParameterOverride>& out, json::Reporter& r) {
   if (!v.isObject()) {
-    r.error("/parameters",
-            "expected an object of parameter values, got " + std::string(jsonKindName(v.kind)));
+    r.error(at, "expected an object of parameter values, got " + std::string(jsonKindName(v.kind)));
     return;
   }
   for (const auto& [name, value] : v.members) {
     if (name == "comment" || name == "description") continue;  // allowed everywhere, as elsewhere
-    const std::string pointer = jsonPointerAppend("/parameters", name);
+    const std::string pointer = jsonPointerAppend(at, name);
     ParameterOverride p{name, value, pointer, {}};
     bool ok = true;
     if (!isIdentifier(name)) {
@@ -108,61 +109,134 @@ bool endsWith(const std::string& s, std::string_view ext) {
 }
 
 // {"points": [[x, y, z], ...]}: a point list for sprite materials (model space, as any mesh).
-void readPoints(const Json& v, Scene& scene, json::Reporter& r) {
-  if (!json::checkObject(v, "/mesh", {"points"}, r)) return;
-  const Json* points = json::required(v, "/mesh", "points", r);
-  if (!points) return;
+// `at`: the mesh member's place.
+std::shared_ptr<const Mesh> readPoints(const Json& v, const std::string& at, json::Reporter& r) {
+  if (!json::checkObject(v, at, {"points"}, r)) return nullptr;
+  const Json* points = json::required(v, at, "points", r);
+  if (!points) return nullptr;
   if (!points->isArray() || points->items.empty() || points->items.size() > kMaxPoints) {
-    r.error("/mesh/points", "expected an array of 1 to " + std::to_string(kMaxPoints) + " points [x, y, z]");
-    return;
+    r.error(at + "/points", "expected an array of 1 to " + std::to_string(kMaxPoints) + " points [x, y, z]");
+    return nullptr;
   }
-  Mesh mesh;
-  mesh.points = true;
+  auto mesh = std::make_shared<Mesh>();
+  mesh->points = true;
   for (size_t i = 0; i < points->items.size(); ++i) {
-    const auto p = json::readVec3(points->items[i], "/mesh/points/" + std::to_string(i), r);
+    const auto p = json::readVec3(points->items[i], at + "/points/" + std::to_string(i), r);
     if (!p) continue;
-    mesh.vertices.push_back(
+    mesh->vertices.push_back(
         Vertex{{float((*p)[0]), float((*p)[1]), float((*p)[2])}, {0.0f, 0.0f, 1.0f}, {0.0f, 0.0f}});
-    mesh.indices.push_back(uint32_t(mesh.indices.size()));
+    mesh->indices.push_back(uint32_t(mesh->indices.size()));
   }
-  scene.mesh = std::move(mesh);
-  scene.meshName = "points";
+  return mesh;
 }
 
-void readMesh(const Json& root, const PathResolver& resolve, Scene& scene, json::Reporter& r) {
-  if (const Json* m = json::member(root, "mesh"); m && m->isObject()) return readPoints(*m, scene, r);
-  auto name = json::optionalMember(root, "", "mesh", std::string("plane"), readPath, r);
-  if (!name) return;
-  if (*name == "plane") {
-    scene.mesh = makePlane();
-  } else if (*name == "sphere") {
-    scene.mesh = makeSphere();
-  } else if (*name == "cube") {
-    scene.mesh = makeCube();
-  } else if (const bool gltf = endsWith(*name, ".gltf") || endsWith(*name, ".glb");
-             gltf || endsWith(*name, ".obj")) {
-    const std::optional<std::string> resolved = resolve(*name, "/mesh", r);
-    if (!resolved) return;
-    const std::string& path = *resolved;
-    std::string error;
-    // A glTF's buffers are held to the scene's path policy, as the scene's own paths are.
-    const bool loaded =
-        gltf ? loadGltf(path, GltfOptions{resolve.scenePath, resolve.policy}, scene.mesh, error)
-             : loadObj(path, scene.mesh, error);
-    if (!loaded) {
-      // The OBJ reader names the file it was given (FILE:LINE: ...): name it as the scene wrote it.
-      if (error.starts_with(path + ":")) error.replace(0, path.size(), *name);
-      r.error("/mesh", "cannot load mesh " + json::quote(*name) + ": " + error);
-      return;
-    }
-    scene.meshName = path;
+// The meshes a scene has loaded, by resolved name: objects that name the same mesh share it, so a
+// scene's memory grows with its distinct meshes, not with its objects.
+using MeshCache = std::map<std::string, std::shared_ptr<const Mesh>>;
+
+// An object's "mesh" member (`object` holds it; `at` is the object's place, "" or "/objects/N").
+void readMesh(const Json& object, const std::string& at, const PathResolver& resolve, MeshCache& cache,
+              SceneObject& out, json::Reporter& r) {
+  const std::string pointer = at + "/mesh";
+  if (const Json* m = json::member(object, "mesh"); m && m->isObject()) {
+    out.mesh = readPoints(*m, pointer, r);
+    out.meshName = "points";
     return;
-  } else {
-    r.error("/mesh", "unknown mesh " + json::quote(*name) +
+  }
+  auto name = json::optionalMember(object, at, "mesh", std::string("plane"), readPath, r);
+  if (!name) return;
+  const bool builtIn = *name == "plane" || *name == "sphere" || *name == "cube";
+  const bool gltf = endsWith(*name, ".gltf") || endsWith(*name, ".glb");
+  if (!builtIn && !gltf && !endsWith(*name, ".obj")) {
+    r.error(pointer, "unknown mesh " + json::quote(*name) +
                          " (expected plane, sphere, cube or a path to a .obj, .gltf or .glb file)");
     return;
   }
-  scene.meshName = *name;
+  std::string key = *name;
+  if (!builtIn) {
+    const std::optional<std::string> resolved = resolve(*name, pointer, r);
+    if (!resolved) return;
+    key = *resolved;
+  }
+  out.meshName = key;
+  if (auto cached = cache.find(key); cached != cache.end()) {
+    out.mesh = cached->second;
+    return;
+  }
+  auto mesh = std::make_shared<Mesh>();
+  if (*name == "plane") {
+    *mesh = makePlane();
+  } else if (*name == "sphere") {
+    *mesh = makeSphere();
+  } else if (*name == "cube") {
+    *mesh = makeCube();
+  } else {
+    std::string error;
+    // A glTF's buffers are held to the scene's path policy, as the scene's own paths are.
+    const bool loaded = gltf ? loadGltf(key, GltfOptions{resolve.scenePath, resolve.policy}, *mesh, error)
+                             : loadObj(key, *mesh, error);
+    if (!loaded) {
+      // The OBJ reader names the file it was given (FILE:LINE: ...): name it as the scene wrote it.
+      if (error.starts_with(key + ":")) error.replace(0, key.size(), *name);
+      r.error(pointer, "cannot load mesh " + json::quote(*name) + ": " + error);
+      return;
+    }
+  }
+  out.mesh = mesh;
+  cache.emplace(key, std::move(mesh));
+}
+
+// The members of one object, at `at` in `v` (the document's root for the single-object form).
+std::optional<SceneObject> readObject(const Json& v, const std::string& at, const PathResolver& resolve,
+                                      MeshCache& meshes, json::Reporter& r) {
+  const size_t errorsBefore = r.errorCount();
+  SceneObject object;
+  object.pointer = at;
+  if (auto m = json::requiredMember(v, at, "material", readPath, r))
+    if (auto resolved = resolve(*m, at + "/material", r)) object.materialPath = *resolved;
+  if (const Json* p = json::member(v, "parameters"))
+    readParameters(*p, at + "/parameters", resolve, object.parameters, r);
+  readMesh(v, at, resolve, meshes, object, r);
+  if (const Json* w = json::member(v, "world")) {
+    if (auto world = sceneio::readWorld(*w, at + "/world", r)) {
+      object.world = world->matrix;
+      object.normalMatrix = world->normalMatrix;
+    }
+  }
+  if (r.errorCount() > errorsBefore) return std::nullopt;
+  return object;
+}
+
+// The members an object holds, which the objects form gives per object and never at the top level.
+constexpr std::string_view kObjectMembers[] = {"material", "parameters", "mesh", "world"};
+
+void readObjects(const Json& root, const PathResolver& resolve, Scene& scene, json::Reporter& r) {
+  MeshCache meshes;
+  const Json* list = json::member(root, "objects");
+  if (!list) {  // the single-object form of formats-v1
+    if (auto object = readObject(root, "", resolve, meshes, r)) scene.objects.push_back(std::move(*object));
+    return;
+  }
+  for (std::string_view key : kObjectMembers)
+    if (json::member(root, key))
+      r.error("/" + std::string(key),
+              "a scene with \"objects\" gives each object its own material, "
+              "parameters, mesh and world; move '" +
+                  std::string(key) + "' into the objects");
+  if (!list->isArray() || list->items.empty() || list->items.size() > kMaxSceneObjects) {
+    r.error("/objects", "expected an array of 1 to " + std::to_string(kMaxSceneObjects) + " objects, got " +
+                            (list->isArray() ? std::to_string(list->items.size()) + " elements"
+                                             : std::string(jsonKindName(list->kind))));
+    return;
+  }
+  for (size_t i = 0; i < list->items.size(); ++i) {
+    const std::string at = "/objects/" + std::to_string(i);
+    if (!json::checkObject(list->items[i], at, {"material", "parameters", "mesh", "world"}, r,
+                           "a scene object"))
+      continue;
+    if (auto object = readObject(list->items[i], at, resolve, meshes, r))
+      scene.objects.push_back(std::move(*object));
+  }
 }
 
 void readColorMember(const Json& root, const char* key, math::Vec4& out, json::Reporter& r) {
@@ -180,23 +254,14 @@ std::optional<Scene> parse(const std::string& text, const std::string& path, Dia
   const PathResolver resolve{path, fs::path(path).parent_path(), limits.paths};
 
   if (json::checkObject(root, "",
-                        {"fenyx", "material", "parameters", "mesh", "world", "camera", "ambient", "lights",
-                         "width", "height", "background", "post", "time", "output_encoding"},
+                        {"fenyx", "material", "parameters", "mesh", "world", "objects", "camera", "ambient",
+                         "lights", "width", "height", "background", "post", "time", "output_encoding"},
                         r)) {
     if (const Json* v = json::required(root, "", "fenyx", r)) readVersion(*v, r);
-    if (auto m = json::requiredMember(root, "", "material", readPath, r))
-      if (auto resolved = resolve(*m, "/material", r)) scene.materialPath = *resolved;
-    if (const Json* v = json::member(root, "parameters")) readParameters(*v, resolve, scene.parameters, r);
+    readObjects(root, resolve, scene, r);
     if (const Json* v = json::member(root, "post"))
       if (auto post = readPath(*v, "/post", r))
         if (auto resolved = resolve(*post, "/post", r)) scene.postPath = *resolved;
-    readMesh(root, resolve, scene, r);
-    if (const Json* v = json::member(root, "world")) {
-      if (auto world = sceneio::readWorld(*v, r)) {
-        scene.world = world->matrix;
-        scene.normalMatrix = world->normalMatrix;
-      }
-    }
     if (const Json* v = json::required(root, "", "camera", r)) {
       if (auto camera = sceneio::readCamera(*v, r)) scene.camera = *camera;
     }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,15 +45,23 @@ struct SceneLimits {
   PathPolicy paths;
 };
 
-struct Scene {
-  std::string path;                           // as given
+// One thing a scene draws: a material on a mesh under a world transform. The single-object form of
+// formats-v1 (material, parameters, mesh and world at the top level) is one object with pointer "";
+// `"objects": [...]` lists several (docs/formats.md, "Scenes of several objects").
+struct SceneObject {
+  std::string pointer;                        // where its members are: "" or "/objects/2"
   std::string materialPath;                   // resolved relative to the scene file's directory
-  std::string postPath;                       // a post-process graph, resolved likewise; "" for none
   std::vector<ParameterOverride> parameters;  // in document order
-  std::string meshName;                       // "plane" | "sphere" | "cube" | resolved OBJ path
-  Mesh mesh;
+  std::string meshName;                       // "plane" | "sphere" | "cube" | "points" | resolved path
+  std::shared_ptr<const Mesh> mesh;           // shared by the objects that name the same mesh file
   math::Mat4 world = math::Mat4::identity();
   math::Mat4 normalMatrix = math::Mat4::identity();  // inverse-transpose of world's upper 3x3
+};
+
+struct Scene {
+  std::string path;                  // as given
+  std::string postPath;              // a post-process graph, resolved relative to the scene; "" for none
+  std::vector<SceneObject> objects;  // at least one, in document order
   Camera camera;
   // Vulkan clip conventions (camera.h): y down, depth in [0, 1]. viewProjection = projection * view.
   math::Mat4 view = math::Mat4::identity(), projection = math::Mat4::identity(),
@@ -69,6 +78,9 @@ struct Scene {
 
 // The largest |time| a scene may give, in seconds.
 inline constexpr double kMaxSceneTime = 1e6;
+
+// The most objects a scene may list (each is one draw with its own material inputs).
+inline constexpr size_t kMaxSceneObjects = 256;
 
 // The most points a `"mesh": {"points": [...]}` may list.
 inline constexpr size_t kMaxPoints = 1u << 20;

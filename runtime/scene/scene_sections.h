@@ -14,7 +14,8 @@ struct World {
   math::Mat4 matrix, normalMatrix;
 };
 
-std::optional<World> readWorld(const json::Json& v, json::Reporter& r);    // "/world"
+// `pointer`: the member's place, "/world" or "/objects/N/world".
+std::optional<World> readWorld(const json::Json& v, const std::string& pointer, json::Reporter& r);
 std::optional<Camera> readCamera(const json::Json& v, json::Reporter& r);  // "/camera"
 std::optional<std::vector<Light>> readLights(const json::Json& v, uint32_t maxLights,
                                              json::Reporter& r);  // "/lights"

@@ -1,4 +1,4 @@
-// "/world": a row-major matrix or translate / rotate_deg / scale (M = T * Rz * Ry * Rx * S).
+// A "world" member: a row-major matrix or translate / rotate_deg / scale (M = T * Rz * Ry * Rx * S).
 #include <cmath>
 
 #include "scene/scene_sections.h"
@@ -59,25 +59,26 @@ std::optional<math::Mat4> readMatrix(const Json& v, const std::string& pointer, 
   return m;
 }
 
-std::optional<math::Mat4> readTrs(const Json& v, json::Reporter& r) {
-  auto t = json::optionalMember(v, "/world", "translate", math::Vec3{0, 0, 0}, json::readVec3, r);
-  auto rot = json::optionalMember(v, "/world", "rotate_deg", math::Vec3{0, 0, 0}, json::readVec3, r);
-  auto s = json::optionalMember(v, "/world", "scale", math::Vec3{1, 1, 1}, json::readVec3, r);
+std::optional<math::Mat4> readTrs(const Json& v, const std::string& pointer, json::Reporter& r) {
+  auto t = json::optionalMember(v, pointer, "translate", math::Vec3{0, 0, 0}, json::readVec3, r);
+  auto rot = json::optionalMember(v, pointer, "rotate_deg", math::Vec3{0, 0, 0}, json::readVec3, r);
+  auto s = json::optionalMember(v, pointer, "scale", math::Vec3{1, 1, 1}, json::readVec3, r);
   if (!t || !rot || !s) return std::nullopt;
   bool ok = true;
   for (size_t i = 0; i < 3; ++i)
     if ((*s)[i] == 0) {
-      r.error(jsonPointerAppend("/world/scale", i), "scale must not be zero (normals would be undefined)");
+      r.error(jsonPointerAppend(pointer + "/scale", i),
+              "scale must not be zero (normals would be undefined)");
       ok = false;
     }
   for (size_t i = 0; i < 3 && ok; ++i) {
     if (!(std::abs((*s)[i]) >= kMinScale && std::abs((*s)[i]) <= kMaxScale)) {
-      r.error(jsonPointerAppend("/world/scale", i),
+      r.error(jsonPointerAppend(pointer + "/scale", i),
               "scale must be from 1e-6 to 1e6 in magnitude, got " + json::formatNumber((*s)[i]));
       ok = false;
     }
     if (!(std::abs((*t)[i]) <= kMaxTranslation)) {
-      r.error(jsonPointerAppend("/world/translate", i),
+      r.error(jsonPointerAppend(pointer + "/translate", i),
               "translate must be at most 1e6 in magnitude, got " + json::formatNumber((*t)[i]));
       ok = false;
     }
@@ -85,7 +86,7 @@ std::optional<math::Mat4> readTrs(const Json& v, json::Reporter& r) {
   if (!ok) return std::nullopt;
   const math::Mat4 m = trsMatrix(*t, *rot, *s);
   if (!invertible3(m)) {
-    r.error("/world/scale", "the transform is singular, so normals are undefined");
+    r.error(pointer + "/scale", "the transform is singular, so normals are undefined");
     return std::nullopt;
   }
   return m;
@@ -93,22 +94,22 @@ std::optional<math::Mat4> readTrs(const Json& v, json::Reporter& r) {
 
 }  // namespace
 
-std::optional<World> readWorld(const Json& v, json::Reporter& r) {
-  if (!json::checkObject(v, "/world", {"matrix", "translate", "rotate_deg", "scale"}, r)) return std::nullopt;
+std::optional<World> readWorld(const Json& v, const std::string& pointer, json::Reporter& r) {
+  if (!json::checkObject(v, pointer, {"matrix", "translate", "rotate_deg", "scale"}, r)) return std::nullopt;
   std::optional<math::Mat4> m;
   if (const Json* matrix = json::member(v, "matrix")) {
     const bool mixed =
         json::member(v, "translate") || json::member(v, "rotate_deg") || json::member(v, "scale");
-    m = readMatrix(*matrix, "/world/matrix", r);
+    m = readMatrix(*matrix, pointer + "/matrix", r);
     if (mixed) {
-      r.error("/world", "'matrix' cannot be combined with translate, rotate_deg or scale");
+      r.error(pointer, "'matrix' cannot be combined with translate, rotate_deg or scale");
       return std::nullopt;
     }
   } else {
-    m = readTrs(v, r);
+    m = readTrs(v, pointer, r);
   }
   if (!m) return std::nullopt;
-  if (json::member(v, "matrix") && !withinPrecisionRange(*m, "/world/matrix", r)) return std::nullopt;
+  if (json::member(v, "matrix") && !withinPrecisionRange(*m, pointer + "/matrix", r)) return std::nullopt;
   return World{*m, math::normalMatrix(*m)};
 }
 

@@ -70,8 +70,7 @@ bool createMeshBuffers(const VulkanDevice& gpu, const Mesh& mesh, MeshBuffers* o
 }
 
 void recordFrame(VkCommandBuffer cmd, VkRenderPass renderPass, const RenderTarget& target,
-                 const GraphicsPipeline& pipeline, const Bindings& bindings, const MeshBuffers& mesh,
-                 const std::array<float, 4>& background) {
+                 const std::vector<FrameDraw>& draws, const std::array<float, 4>& background) {
   VkClearValue clears[2]{};
   for (int i = 0; i < 4; ++i) clears[0].color.float32[i] = background[i];
   clears[1].depthStencil = {1.0f, 0};
@@ -83,16 +82,17 @@ void recordFrame(VkCommandBuffer cmd, VkRenderPass renderPass, const RenderTarge
   begin.clearValueCount = 2;
   begin.pClearValues = clears;
   vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-  if (mesh.indexCount > 0) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline.get());
-    if (bindings.set != VK_NULL_HANDLE)
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout.get(), 0, 1,
-                              &bindings.set, 0, nullptr);
-    VkBuffer vertexBuffer = mesh.vertices.buffer.get();
+  for (const FrameDraw& draw : draws) {
+    if (draw.mesh->indexCount == 0) continue;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline->pipeline.get());
+    if (draw.bindings->set != VK_NULL_HANDLE)
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline->layout.get(), 0, 1,
+                              &draw.bindings->set, 0, nullptr);
+    VkBuffer vertexBuffer = draw.mesh->vertices.buffer.get();
     VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
-    vkCmdBindIndexBuffer(cmd, mesh.indices.buffer.get(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, mesh.indexCount, 1, 0, 0, 0);
+    vkCmdBindIndexBuffer(cmd, draw.mesh->indices.buffer.get(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, draw.mesh->indexCount, 1, 0, 0, 0);
   }
   vkCmdEndRenderPass(cmd);
 }

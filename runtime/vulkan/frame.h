@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "bindings.h"
 #include "device.h"
@@ -41,9 +42,16 @@ struct MeshBuffers {
 
 bool createMeshBuffers(const VulkanDevice& gpu, const Mesh& mesh, MeshBuffers* out, std::string* error);
 
+// One draw of a frame: what one object binds and draws.
+struct FrameDraw {
+  const GraphicsPipeline* pipeline = nullptr;
+  const Bindings* bindings = nullptr;
+  const MeshBuffers* mesh = nullptr;
+};
+
+// One render pass: clears the target to `background` and depth 1, then records `draws` in order.
 void recordFrame(VkCommandBuffer cmd, VkRenderPass renderPass, const RenderTarget& target,
-                 const GraphicsPipeline& pipeline, const Bindings& bindings, const MeshBuffers& mesh,
-                 const std::array<float, 4>& background);
+                 const std::vector<FrameDraw>& draws, const std::array<float, 4>& background);
 
 // The colour target (TRANSFER_SRC_OPTIMAL after the render pass) into the readback buffer, made
 // visible to the host.

@@ -1,5 +1,5 @@
 // Context: the long-lived Vulkan objects, and draw(), which checks a request completely on the CPU
-// before it allocates anything, then builds, submits and reads back one frame.
+// before it allocates anything, then builds, submits and reads back one frame of its objects.
 #include "renderer.h"
 
 #include <chrono>
@@ -23,6 +23,18 @@ double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// An object of the frame after its checks: the request's part and what the CPU made of it.
+struct PlannedObject {
+  const ObjectDraw* draw = nullptr;
+  MaterialPlan plan;
+  std::vector<std::vector<uint8_t>> blocks;  // parallel to plan.uniformBlocks
+};
+
+// Whether two objects draw with the same pipeline: the same layout and the same SPIR-V objects.
+bool samePipeline(const ObjectDraw& a, const ObjectDraw& b) {
+  return a.layout == b.layout && a.spirv.code == b.spirv.code;
+}
+
 }  // namespace
 
 struct Context::Impl {
@@ -44,12 +56,13 @@ struct Context::Impl {
   }
 
   bool init(const ContextOptions& options, std::string* error);
-  bool checkRequest(const DrawRequest& request, std::string* error) const;
-  bool checkGeometryStage(const DrawRequest& request, const MaterialPlan& layout, std::string* error) const;
+  bool checkFrame(const DrawRequest& request, std::string* error) const;
+  bool checkObject(const ObjectDraw& object, std::string* error) const;
+  bool checkGeometryStage(const ObjectDraw& object, const MaterialPlan& layout, std::string* error) const;
+  bool planObject(const ObjectDraw& object, PlannedObject* out, std::string* error) const;
   // post is null without a post-process.
-  bool drawChecked(const DrawRequest& request, const MaterialPlan& layout,
-                   const std::vector<std::vector<uint8_t>>& blocks, const PostProcessPlan* post, Image* out,
-                   std::string* error, Timings* timings);
+  bool drawChecked(const DrawRequest& request, const std::vector<PlannedObject>& objects,
+                   const PostProcessPlan* post, Image* out, std::string* error, Timings* timings);
 };
 
 bool Context::Impl::init(const ContextOptions& options, std::string* error) {
@@ -93,18 +106,10 @@ bool Context::Impl::init(const ContextOptions& options, std::string* error) {
   return true;
 }
 
-bool Context::Impl::checkRequest(const DrawRequest& request, std::string* error) const {
+bool Context::Impl::checkFrame(const DrawRequest& request, std::string* error) const {
   const uint32_t maxDimension = gpu.properties.limits.maxImageDimension2D;
   if (deviceLost) {
     *error = "the Vulkan device was lost; create a new Context";
-    return false;
-  }
-  if (!request.spirv[Stage::Vertex] || !request.spirv[Stage::Fragment] || !request.layout || !request.mesh) {
-    *error = "draw request lacks vertex SPIR-V, fragment SPIR-V, layout or mesh";
-    return false;
-  }
-  if (request.spirv[Stage::Compute]) {
-    *error = "a draw has no compute stage (a post-process's SPIR-V belongs in DrawRequest::post)";
     return false;
   }
   if (request.width == 0 || request.height == 0 || request.width > maxDimension ||
@@ -113,10 +118,30 @@ bool Context::Impl::checkRequest(const DrawRequest& request, std::string* error)
              " is out of range: each side must be 1 to " + std::to_string(maxDimension);
     return false;
   }
-  return checkMesh(*request.mesh, error);
+  return true;
 }
 
-bool Context::Impl::checkGeometryStage(const DrawRequest& request, const MaterialPlan& layout,
+bool Context::Impl::checkObject(const ObjectDraw& object, std::string* error) const {
+  if (!object.spirv[Stage::Vertex] || !object.spirv[Stage::Fragment] || !object.layout || !object.mesh) {
+    *error = "draw request lacks vertex SPIR-V, fragment SPIR-V, layout or mesh";
+    return false;
+  }
+  if (object.spirv[Stage::Compute]) {
+    *error = "a draw has no compute stage (a post-process's SPIR-V belongs in DrawRequest::post)";
+    return false;
+  }
+  return checkMesh(*object.mesh, error);
+}
+
+bool Context::Impl::planObject(const ObjectDraw& object, PlannedObject* out, std::string* error) const {
+  out->draw = &object;
+  return checkObject(object, error) && planMaterial(*object.layout, &out->plan, error) &&
+         checkGeometryStage(object, out->plan, error) &&
+         fillUniformBlocks(out->plan, object.uniforms, &out->blocks, error) &&
+         checkTextures(out->plan, object.textures, gpu.properties.limits.maxImageDimension2D, error);
+}
+
+bool Context::Impl::checkGeometryStage(const ObjectDraw& request, const MaterialPlan& layout,
                                        std::string* error) const {
   const bool listed = layout.listed(Stage::Geometry);
   if (listed != (request.spirv[Stage::Geometry] != nullptr)) {
@@ -150,9 +175,9 @@ bool Context::Impl::checkGeometryStage(const DrawRequest& request, const Materia
   return true;
 }
 
-bool Context::Impl::drawChecked(const DrawRequest& request, const MaterialPlan& layout,
-                                const std::vector<std::vector<uint8_t>>& blocks, const PostProcessPlan* post,
-                                Image* out, std::string* error, Timings* timings) {
+bool Context::Impl::drawChecked(const DrawRequest& request, const std::vector<PlannedObject>& objects,
+                                const PostProcessPlan* post, Image* out, std::string* error,
+                                Timings* timings) {
   Timings t;
   t.instanceMs = instanceMs;
 
@@ -160,16 +185,28 @@ bool Context::Impl::drawChecked(const DrawRequest& request, const MaterialPlan& 
   // An sRGB-encoded output draws into an _SRGB attachment (never with a post-process: see renderer.h).
   const bool srgb = request.srgbTarget && !post;
   VkRenderPass pass = srgb ? srgbRenderPass.get() : renderPass.get();
-  GraphicsPipeline pipeline;
-  if (!createGraphicsPipeline(gpu, pipelineCache.get(), pass, layout, request.spirv, request.width,
-                              request.height, &pipeline, error))
-    return false;
+  // One pipeline per distinct material of the frame; pipelineOf[i] is object i's.
+  std::vector<GraphicsPipeline> pipelines;
+  std::vector<size_t> pipelineOf;
+  pipelines.reserve(objects.size());
+  for (size_t i = 0; i < objects.size(); ++i) {
+    size_t same = 0;
+    while (same < i && !samePipeline(*objects[same].draw, *objects[i].draw)) ++same;
+    if (same < i) {
+      pipelineOf.push_back(pipelineOf[same]);
+      continue;
+    }
+    pipelineOf.push_back(pipelines.size());
+    if (!createGraphicsPipeline(gpu, pipelineCache.get(), pass, objects[i].plan, objects[i].draw->spirv,
+                                request.width, request.height, &pipelines.emplace_back(), error))
+      return false;
+  }
 
-  // Declared after the pipeline, destroyed before it; all idle by then (every submit is waited for).
-  // The post-process goes first: its descriptor set points at the colour target's view.
+  // Declared after the pipelines, destroyed before them; all idle by then (every submit is waited
+  // for). The post-process goes first: its descriptor set points at the colour target's view.
   RenderTarget target;
-  MeshBuffers mesh;
-  Bindings bindings;
+  std::vector<MeshBuffers> meshes;
+  std::vector<Bindings> bindings;
   PostProcess postProcess;
   if (post && !createPostProcessPipeline(gpu, pipelineCache.get(), *post, &postProcess, error)) return false;
   t.pipelineMs = millisecondsSince(start);
@@ -178,21 +215,42 @@ bool Context::Impl::drawChecked(const DrawRequest& request, const MaterialPlan& 
   const VkImageUsageFlags extraColorUsage = post ? VK_IMAGE_USAGE_STORAGE_BIT : 0;
   if (!createRenderTarget(gpu, pass, request.width, request.height, extraColorUsage, &target, error,
                           srgb ? kSrgbColorFormat : kColorFormat) ||
-      !createMeshBuffers(gpu, *request.mesh, &mesh, error) ||
-      !createBindings(gpu, layout, blocks, request.textures, pipeline.setLayout.get(), pipeline.bindings,
-                      &bindings, error) ||
       (post && !createPostProcessResources(gpu, *post, target.color.view.get(), request.width, request.height,
                                            &postProcess, error)))
     return false;
+  // Buffers once per distinct mesh, bindings once per object (each has its own inputs).
+  std::vector<size_t> meshOf;
+  meshes.reserve(objects.size());
+  bindings.reserve(objects.size());
+  for (size_t i = 0; i < objects.size(); ++i) {
+    const ObjectDraw& draw = *objects[i].draw;
+    size_t same = 0;
+    while (same < i && objects[same].draw->mesh != draw.mesh) ++same;
+    if (same < i) {
+      meshOf.push_back(meshOf[same]);
+    } else {
+      meshOf.push_back(meshes.size());
+      if (!createMeshBuffers(gpu, *draw.mesh, &meshes.emplace_back(), error)) return false;
+    }
+    const GraphicsPipeline& pipeline = pipelines[pipelineOf[i]];
+    if (!createBindings(gpu, objects[i].plan, objects[i].blocks, draw.textures, pipeline.setLayout.get(),
+                        pipeline.bindings, &bindings.emplace_back(), error))
+      return false;
+  }
 
   if (!beginCommands(commandBuffer, error)) return false;
-  if (recordTextureUploads(commandBuffer, bindings)) {
+  bool uploads = false;
+  for (const Bindings& b : bindings) uploads = recordTextureUploads(commandBuffer, b) || uploads;
+  if (uploads) {
     if (!submitAndWait(gpu, commandBuffer, fence.get(), error)) return false;
     if (!beginCommands(commandBuffer, error)) return false;
   }
 
   start = Clock::now();
-  recordFrame(commandBuffer, pass, target, pipeline, bindings, mesh, request.background);
+  std::vector<FrameDraw> draws;
+  for (size_t i = 0; i < objects.size(); ++i)
+    draws.push_back(FrameDraw{&pipelines[pipelineOf[i]], &bindings[i], &meshes[meshOf[i]]});
+  recordFrame(commandBuffer, pass, target, draws, request.background);
   if (!submitAndWait(gpu, commandBuffer, fence.get(), error)) return false;
   t.frameMs = millisecondsSince(start);
 
@@ -242,23 +300,26 @@ const std::vector<std::string>& Context::validationMessages() const {
 bool Context::draw(const DrawRequest& request, Image* out, std::string* error, Timings* timings) {
   std::string scratch;
   std::string* err = error ? error : &scratch;
-  MaterialPlan layout;
-  std::vector<std::vector<uint8_t>> blocks;
-  PostProcessPlan post;
   if (!out) {
     *err = "draw needs an output image";
     return false;
   }
-  if (!impl_->checkRequest(request, err) || !planMaterial(*request.layout, &layout, err) ||
-      !impl_->checkGeometryStage(request, layout, err) ||
-      !fillUniformBlocks(layout, request.uniforms, &blocks, err) ||
-      !checkTextures(layout, request.textures, maxImageDimension2D(), err) ||
-      (request.post &&
-       !planPostProcess(impl_->gpu, *request.post, request.width, request.height, &post, err)))
+  if (!impl_->checkFrame(request, err)) return false;
+  std::vector<PlannedObject> objects(1 + request.moreObjects.size());
+  for (size_t i = 0; i < objects.size(); ++i) {
+    const ObjectDraw& object = i == 0 ? request : request.moreObjects[i - 1];
+    if (!impl_->planObject(object, &objects[i], err)) {
+      // A frame of several objects says which one is wrong.
+      if (objects.size() > 1) *err = "object " + std::to_string(i) + ": " + *err;
+      return false;
+    }
+  }
+  PostProcessPlan post;
+  if (request.post && !planPostProcess(impl_->gpu, *request.post, request.width, request.height, &post, err))
     return false;
 
   Image result;  // *out is left untouched on failure
-  if (!impl_->drawChecked(request, layout, blocks, request.post ? &post : nullptr, &result, err, timings)) {
+  if (!impl_->drawChecked(request, objects, request.post ? &post : nullptr, &result, err, timings)) {
     // A lost device reports itself through the fence; from then on every draw fails at once.
     if (vkGetFenceStatus(impl_->gpu.device.get(), impl_->fence.get()) == VK_ERROR_DEVICE_LOST)
       impl_->deviceLost = true;

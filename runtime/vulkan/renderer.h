@@ -1,4 +1,4 @@
-// fenyx::vk: a small headless Vulkan renderer on Mesa lavapipe. It draws one mesh with the SPIR-V
+// fenyx::vk: a small headless Vulkan renderer on Mesa lavapipe. It draws meshes with the SPIR-V
 // and the NAME.layout.json the compiler wrote, filling every buffer from the layout alone, and
 // reads the result back as an RGBA8 image, optionally after a compute post-process over it. Create
 // one Context per process and reuse it; a Context
@@ -50,7 +50,8 @@ struct StageSpirv {
   std::array<const std::vector<uint32_t>*, kStageCount> code{};
 };
 
-struct DrawRequest {
+// One object of a frame: a material's stages, layout and inputs, and the mesh it is drawn on.
+struct ObjectDraw {
   // Vertex and fragment always; geometry and tessellation exactly when the layout lists them.
   StageSpirv spirv;
   // A material's layout: what the compiler decided (CompiledMaterial::layout), or a NAME.layout.json
@@ -59,6 +60,13 @@ struct DrawRequest {
   std::map<std::string, std::vector<double>> uniforms;  // "BlockName.memberName" -> values
   std::map<std::string, const Image*> textures;         // layout "textures"[].name -> image
   const Mesh* mesh = nullptr;
+};
+
+// A frame: its first object (the ObjectDraw members, as a one-object frame has always had them),
+// then `moreObjects`, each drawn in the order given into the same colour and depth attachments with
+// its own layout's render state. The caller decides the order (render.h: opaque objects first).
+struct DrawRequest : ObjectDraw {
+  std::vector<ObjectDraw> moreObjects;
   uint32_t width = 256, height = 256;
   std::array<float, 4> background{0, 0, 0, 1};
   // The shader reads the rendered image ("source") and writes every pixel of a new image of the

@@ -87,10 +87,10 @@ TEST(BaseJson, SceneNumbersReadFromTheOneDocumentModel) {
   DiagnosticList diags;
   const auto scene = parseScene(head + R"("parameters": {"kd": [0.25, 0.5, 1], "ks": 2}})", "g.json", diags);
   ASSERT_TRUE(scene) << diags.format();
-  ASSERT_EQ(scene->parameters.size(), 2u);
-  ASSERT_TRUE(scene->parameters[0].value.isArray());
-  EXPECT_EQ(scene->parameters[0].value.items[1].number, 0.5);
-  EXPECT_EQ(scene->parameters[1].value.number, 2.0);
+  ASSERT_EQ(scene->objects[0].parameters.size(), 2u);
+  ASSERT_TRUE(scene->objects[0].parameters[0].value.isArray());
+  EXPECT_EQ(scene->objects[0].parameters[0].value.items[1].number, 0.5);
+  EXPECT_EQ(scene->objects[0].parameters[1].value.number, 2.0);
 }
 
 // Each document keeps where its nesting error points and how it quotes a key.

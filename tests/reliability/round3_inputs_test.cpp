@@ -148,7 +148,7 @@ TEST(Round3CpuBudget, ExampleScenesAreFarBelowIt) {
     DiagnosticList diags;
     const std::optional<Scene> s = loadScene(e.path().string(), diags);
     ASSERT_TRUE(s) << diags.format();
-    const std::optional<Material> m = loadMaterial(s->materialPath, diags);
+    const std::optional<Material> m = loadMaterial(s->objects[0].materialPath, diags);
     ASSERT_TRUE(m) << diags.format();
     budgets::CpuRenderWork w;
     w.pixels = uint64_t(s->width) * s->height;

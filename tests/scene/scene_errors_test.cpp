@@ -72,7 +72,7 @@ const Case kMemberCases[] = {
     member("VersionString", R"("fenyx": "1")", "s.json: /fenyx: error: expected the integer 1, got string\n"),
     member("UnknownKey", R"("lihgts": [])",
            "s.json: /lihgts: error: unknown key 'lihgts' (expected one of: fenyx, material, parameters, mesh, world, "
-           "camera, ambient, lights, width, height, background, post, time, output_encoding)\n"),
+           "objects, camera, ambient, lights, width, height, background, post, time, output_encoding)\n"),
     member("MaterialNotString", R"("material": 3)", "s.json: /material: error: expected a string, got number\n"),
     member("MaterialEmpty", R"("material": "")", "s.json: /material: error: expected a path, got an empty string\n"),
     member("WidthString", R"("width": "256")", "s.json: /width: error: expected a positive integer, got string\n"),
@@ -243,7 +243,7 @@ TEST(SceneErrors, IndependentErrorsAreAllReportedInDocumentOrder) {
       "scenes/bad.json: /height: error: height 100000 is larger than the maximum 16384\n"
       "scenes/bad.json: /extra: error: unknown key 'extra' (expected one of: fenyx, material, parameters, "
       "mesh, "
-      "world, camera, ambient, lights, width, height, background, post, time, output_encoding)\n");
+      "world, objects, camera, ambient, lights, width, height, background, post, time, output_encoding)\n");
 }
 
 TEST(SceneErrors, TooManyLightsAndLargeImagesAgainstLimits) {
@@ -266,10 +266,10 @@ TEST(SceneErrors, MessagesStayOnOneLine) {
   EXPECT_FALSE(parseScene(withMembers("\"bad\\nkey\\u0001\": 1"), "s.json", diags));
   ASSERT_EQ(diags.all().size(), 1u);
   EXPECT_EQ(diags.all()[0].pointer, "/bad\nkey\x01");
-  EXPECT_EQ(
-      diags.all()[0].message,
-      "unknown key 'bad\\nkey\\u0001' (expected one of: fenyx, material, parameters, mesh, world, camera, "
-      "ambient, lights, width, height, background, post, time, output_encoding)");
+  EXPECT_EQ(diags.all()[0].message,
+            "unknown key 'bad\\nkey\\u0001' (expected one of: fenyx, material, parameters, mesh, world, "
+            "objects, camera, "
+            "ambient, lights, width, height, background, post, time, output_encoding)");
   const std::string line = diags.format();
   EXPECT_EQ(line.find('\n'), line.size() - 1) << line;
   // Long text is cut.

@@ -51,12 +51,12 @@ void expectVec(const Vec3& a, const Vec3& b, double tol = 1e-12) {
 TEST(Scene, Defaults) {
   const Scene s = parseOk(doc());
   EXPECT_EQ(s.path, "scenes/s.json");
-  EXPECT_EQ(s.materialPath, "graphs/m.json") << "relative to the scene file's directory";
-  EXPECT_TRUE(s.parameters.empty());
-  EXPECT_EQ(s.meshName, "plane");
-  EXPECT_EQ(s.mesh.vertices.size(), makePlane().vertices.size());
-  expectMat(s.world, math::Mat4::identity());
-  expectMat(s.normalMatrix, math::Mat4::identity());
+  EXPECT_EQ(s.objects[0].materialPath, "graphs/m.json") << "relative to the scene file's directory";
+  EXPECT_TRUE(s.objects[0].parameters.empty());
+  EXPECT_EQ(s.objects[0].meshName, "plane");
+  EXPECT_EQ(s.objects[0].mesh->vertices.size(), makePlane().vertices.size());
+  expectMat(s.objects[0].world, math::Mat4::identity());
+  expectMat(s.objects[0].normalMatrix, math::Mat4::identity());
   EXPECT_EQ(s.camera.eye, (Vec3{0, 0, 5}));
   EXPECT_EQ(s.camera.target, (Vec3{0, 0, 0}));
   EXPECT_EQ(s.camera.up, (Vec3{0, 1, 0}));
@@ -72,9 +72,10 @@ TEST(Scene, Defaults) {
 }
 
 TEST(Scene, PathsResolveAgainstTheSceneDirectory) {
-  EXPECT_EQ(parseOk(doc(), "s.json").materialPath, "../graphs/m.json");
-  EXPECT_EQ(parseOk(doc(), "/abs/dir/s.json").materialPath, "/abs/graphs/m.json");
+  EXPECT_EQ(parseOk(doc(), "s.json").objects[0].materialPath, "../graphs/m.json");
+  EXPECT_EQ(parseOk(doc(), "/abs/dir/s.json").objects[0].materialPath, "/abs/graphs/m.json");
   EXPECT_EQ(parseOk(R"({"fenyx": 1, "material": "/x/m.json", )" + std::string(kCamera) + "}", "a/s.json")
+                .objects[0]
                 .materialPath,
             "/x/m.json");
 }
@@ -97,7 +98,7 @@ TEST(Scene, FullDocumentFromTheSpec) {
   "width": 256, "height": 256,
   "background": [0, 0, 0, 1]
 })");
-  EXPECT_EQ(s.materialPath, "graphs/red_spot.json");
+  EXPECT_EQ(s.objects[0].materialPath, "graphs/red_spot.json");
   ASSERT_EQ(s.lights.size(), 3u);
   EXPECT_EQ(s.ambient, (Vec4{0.1, 0.1, 0.1, 1}));
   EXPECT_EQ(s.lights[2].type, LightType::Spot);
@@ -108,25 +109,26 @@ TEST(Scene, FullDocumentFromTheSpec) {
 TEST(Scene, ParametersInDocumentOrder) {
   const Scene s = parseOk(doc(R"("parameters": {"zeta": 2, "kd": [0.2, 0.6, 0.2, 1], "uv2": [1, 2],
                                                  "tex": "../textures/checker.png", "comment": "ignored"})"));
-  ASSERT_EQ(s.parameters.size(), 4u);
-  EXPECT_EQ(s.parameters[0].name, "zeta");
-  EXPECT_EQ(s.parameters[0].value.number, 2);
-  EXPECT_EQ(s.parameters[0].pointer, "/parameters/zeta");
-  EXPECT_EQ(s.parameters[0].resolvedPath, "");
-  EXPECT_EQ(s.parameters[1].name, "kd");
-  ASSERT_EQ(s.parameters[1].value.items.size(), 4u);
-  EXPECT_EQ(s.parameters[1].value.items[1].number, 0.6);
-  EXPECT_EQ(s.parameters[2].name, "uv2");
-  EXPECT_EQ(s.parameters[3].name, "tex");
-  EXPECT_EQ(s.parameters[3].value.string, "../textures/checker.png");
-  EXPECT_EQ(s.parameters[3].resolvedPath, "textures/checker.png");
+  ASSERT_EQ(s.objects[0].parameters.size(), 4u);
+  EXPECT_EQ(s.objects[0].parameters[0].name, "zeta");
+  EXPECT_EQ(s.objects[0].parameters[0].value.number, 2);
+  EXPECT_EQ(s.objects[0].parameters[0].pointer, "/parameters/zeta");
+  EXPECT_EQ(s.objects[0].parameters[0].resolvedPath, "");
+  EXPECT_EQ(s.objects[0].parameters[1].name, "kd");
+  ASSERT_EQ(s.objects[0].parameters[1].value.items.size(), 4u);
+  EXPECT_EQ(s.objects[0].parameters[1].value.items[1].number, 0.6);
+  EXPECT_EQ(s.objects[0].parameters[2].name, "uv2");
+  EXPECT_EQ(s.objects[0].parameters[3].name, "tex");
+  EXPECT_EQ(s.objects[0].parameters[3].value.string, "../textures/checker.png");
+  EXPECT_EQ(s.objects[0].parameters[3].resolvedPath, "textures/checker.png");
 }
 
 TEST(Scene, BuiltInMeshes) {
-  EXPECT_EQ(parseOk(doc(R"("mesh": "sphere")")).mesh.vertices.size(), makeSphere().vertices.size());
-  EXPECT_EQ(parseOk(doc(R"("mesh": "sphere")")).meshName, "sphere");
-  EXPECT_EQ(parseOk(doc(R"("mesh": "cube")")).mesh.vertices.size(), 24u);
-  EXPECT_EQ(parseOk(doc(R"("mesh": "cube")")).meshName, "cube");
+  EXPECT_EQ(parseOk(doc(R"("mesh": "sphere")")).objects[0].mesh->vertices.size(),
+            makeSphere().vertices.size());
+  EXPECT_EQ(parseOk(doc(R"("mesh": "sphere")")).objects[0].meshName, "sphere");
+  EXPECT_EQ(parseOk(doc(R"("mesh": "cube")")).objects[0].mesh->vertices.size(), 24u);
+  EXPECT_EQ(parseOk(doc(R"("mesh": "cube")")).objects[0].meshName, "cube");
 }
 
 TEST(Scene, ObjMeshRelativeToTheSceneFile) {
@@ -136,8 +138,8 @@ TEST(Scene, ObjMeshRelativeToTheSceneFile) {
   DiagnosticList diags;
   auto s = loadScene(path, diags, anywhere());
   ASSERT_TRUE(s) << diags.format();
-  EXPECT_EQ(s->meshName, dir.file("meshes/tri.obj"));
-  EXPECT_EQ(s->mesh.vertices.size(), 3u);
+  EXPECT_EQ(s->objects[0].meshName, dir.file("meshes/tri.obj"));
+  EXPECT_EQ(s->objects[0].mesh->vertices.size(), 3u);
 }
 
 TEST(Scene, Lights) {
@@ -200,22 +202,22 @@ TEST(World, TrsOrderIsTranslateRzRyRxScale) {
   const Scene s =
       parseOk(doc(R"("world": {"translate": [1, 2, 3], "rotate_deg": [90, 90, 90], "scale": [2, 3, 4]})"));
   // (1,1,1) -S-> (2,3,4) -Rx-> (2,-4,3) -Ry-> (3,-4,-2) -Rz-> (4,3,-2) -T-> (5,5,1)
-  expectVec(math::transformPoint(s.world, {1, 1, 1}), {5, 5, 1});
+  expectVec(math::transformPoint(s.objects[0].world, {1, 1, 1}), {5, 5, 1});
   // Rotations are right-handed: +x turns to +y about z.
   const Scene rz = parseOk(doc(R"("world": {"rotate_deg": [0, 0, 90]})"));
-  expectVec(math::transformPoint(rz.world, {1, 0, 0}), {0, 1, 0});
+  expectVec(math::transformPoint(rz.objects[0].world, {1, 0, 0}), {0, 1, 0});
   // Arbitrary angles agree with the matrix product written out.
   const Scene a = parseOk(doc(R"("world": {"rotate_deg": [30, 0, 0]})"));
-  expectVec(math::transformPoint(a.world, {0, 1, 0}),
+  expectVec(math::transformPoint(a.objects[0].world, {0, 1, 0}),
             {0, std::cos(std::numbers::pi / 6), std::sin(std::numbers::pi / 6)});
 }
 
 TEST(World, MatrixIsRowMajorWithTranslationInElements3_7_11) {
   const Scene s =
       parseOk(doc(R"("world": {"matrix": [0, -1, 0, 10,  1, 0, 0, 20,  0, 0, 1, 30,  0, 0, 0, 1]})"));
-  expectVec(math::transformPoint(s.world, {1, 2, 3}), {8, 21, 33});
-  EXPECT_EQ(s.world.at(0, 3), 10);
-  EXPECT_EQ(s.world.at(1, 0), 1);
+  expectVec(math::transformPoint(s.objects[0].world, {1, 2, 3}), {8, 21, 33});
+  EXPECT_EQ(s.objects[0].world.at(0, 3), 10);
+  EXPECT_EQ(s.objects[0].world.at(1, 0), 1);
 }
 
 // The normal matrix keeps normals perpendicular to surfaces under shear and non-uniform scale.
@@ -226,8 +228,8 @@ void expectNormalsStayPerpendicular(const Scene& s) {
     const Vec3& tangent = pair[0];
     const Vec3& normal = pair[1];
     ASSERT_EQ(math::dot(tangent, normal), 0);
-    const Vec3 t = math::transformDirection(s.world, tangent);
-    const Vec3 n = math::transformDirection(s.normalMatrix, normal);
+    const Vec3 t = math::transformDirection(s.objects[0].world, tangent);
+    const Vec3 n = math::transformDirection(s.objects[0].normalMatrix, normal);
     EXPECT_NEAR(math::dot(t, n), 0, 1e-12);
     EXPECT_GT(math::length(n), 0.1);
   }
@@ -237,7 +239,7 @@ TEST(World, NormalMatrixUnderShearAndNonUniformScale) {
   const Scene shear =
       parseOk(doc(R"("world": {"matrix": [1, 2, 0, 5,  0, 1, 0, 0,  0.5, 0, 3, 0,  0, 0, 0, 1]})"));
   expectNormalsStayPerpendicular(shear);
-  EXPECT_EQ(shear.normalMatrix.at(0, 3), 0) << "no translation";
+  EXPECT_EQ(shear.objects[0].normalMatrix.at(0, 3), 0) << "no translation";
   const Scene scaled = parseOk(doc(R"("world": {"rotate_deg": [10, 20, 30], "scale": [1, 4, 0.5]})"));
   expectNormalsStayPerpendicular(scaled);
   // A mirror is fine too: only singular transforms are refused.
@@ -258,7 +260,7 @@ TEST(Scene, LoadFromFile) {
   auto s = loadScene(path, diags, anywhere());
   ASSERT_TRUE(s) << diags.format();
   EXPECT_EQ(s->path, path);
-  EXPECT_EQ(s->materialPath, dir.file("graphs/m.json"));
+  EXPECT_EQ(s->objects[0].materialPath, dir.file("graphs/m.json"));
 }
 
 }  // namespace
