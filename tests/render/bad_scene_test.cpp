@@ -76,6 +76,18 @@ Json spot(double cosInner, double cosOuter) {
   return Json::array({lightJson(l)});
 }
 
+// The scene as two objects of the tex material, the second changed by `change`.
+std::function<void(Json&)> inSecondObject(std::function<void(Json&)> change) {
+  return [change](Json& s) {
+    Json first = {{"material", s["material"]}, {"mesh", s["mesh"]}};
+    Json second = first;
+    second["world"] = {{"translate", {0, 0, 0.5}}};
+    change(second);
+    for (const char* key : {"material", "mesh"}) s.erase(key);
+    s["objects"] = Json::array({first, second});
+  };
+}
+
 const std::vector<BadCase>& badCases() {
   static const std::vector<BadCase> cases = {
       {"SpotOuterAboveInner", [](Json& s) { s["lights"] = spot(0.9, 0.95); }, "/lights/0/cos_outer"},
@@ -130,6 +142,22 @@ const std::vector<BadCase>& badCases() {
        },
        "/lights/0/type"},
       {"UnknownMesh", [](Json& s) { s["mesh"] = "teapot"; }, "/mesh"},
+      // The same through an object of a scene of several: the pointer names the object.
+      {"ObjectMissingTexture", inSecondObject([](Json& o) {
+         o["parameters"] = {{"tex", "missing.png"}};
+       }),
+       "/objects/1/parameters/tex"},
+      {"ObjectUnknownParameter", inSecondObject([](Json& o) {
+         o["parameters"] = {{"nosuch", 1}};
+       }),
+       "/objects/1/parameters/nosuch"},
+      {"ObjectMissingMaterial", inSecondObject([](Json& o) { o["material"] = "no_such_material.json"; }),
+       "/objects/1/material"},
+      {"ObjectPointsForAMeshMaterial", inSecondObject([](Json& o) {
+         o["mesh"] = {{"points", Json::array({Json::array({0, 0, 0})})}};
+       }),
+       "/objects/1/mesh"},
+      {"ObjectCorruptObj", inSecondObject([](Json& o) { o["mesh"] = "bad_index.obj"; }), "/objects/1/mesh"},
   };
   return cases;
 }

@@ -8,6 +8,7 @@ add_executable(scene_tests
   obj_test.cpp
   png_test.cpp
   scene_errors_test.cpp
+  scene_objects_test.cpp
   scene_test.cpp
   tangents_test.cpp
 )

@@ -26,6 +26,17 @@ class Errors : public RenderTest {
   Mesh mesh = fullScreenQuad();
 };
 
+TEST_F(Errors, AnObjectAfterTheFirstIsNamed) {
+  DrawRequest request = makeRequest(uniformColorFrag(), layout, mesh);
+  request.moreObjects.push_back(request);  // a copy of the first object, fine as it is
+  request.moreObjects.push_back(request);
+  request.moreObjects[1].mesh = nullptr;
+  expectError(request, "object 2: draw request lacks vertex SPIR-V, fragment SPIR-V, layout or mesh");
+  request.moreObjects[1] = request.moreObjects[0];
+  request.moreObjects[1].uniforms["Material.colour"] = {1, 0, 0, 1};
+  expectError(request, "object 2: uniform 'Material.colour' matches no member of the layout");
+}
+
 TEST_F(Errors, UniformKeyMatchingNothing) {
   DrawRequest request = makeRequest(uniformColorFrag(), layout, mesh);
   request.uniforms["Material.colour"] = {1, 0, 0, 1};
