@@ -51,7 +51,9 @@ def main():
         cases = [(os.path.basename(g)[:-5], g, None)
                  for g in sorted(glob.glob(os.path.join(ROOT, 'graphs', '*.json'))) if not g.endswith('.scene.json')]
         for scene in sorted(glob.glob(os.path.join(ROOT, 'graphs', '*.scene.json'))):
-            material = os.path.join(os.path.dirname(scene), json.load(open(scene))['material'])
+            doc = json.load(open(scene))
+            first = doc['objects'][0] if 'objects' in doc else doc  # a scene of several: its first object
+            material = os.path.join(os.path.dirname(scene), first['material'])
             cases.append((os.path.basename(scene)[:-11] + ' (static)', material, scene))
         print(f'{"graph":28} {"lights":22} {"GLSL":>5} {"HLSL":>5} {"-O again":>9} {"/ hand":>7} {"/ slides":>8}')
         met = None

@@ -60,7 +60,8 @@ std::string exampleStem(const fs::path& p) {
 SceneLights readSceneLights(const fs::path& scene) {
   const nlohmann::json j = nlohmann::json::parse(readFile(scene));
   SceneLights out;
-  out.material = (scene.parent_path() / j.at("material").get<std::string>()).lexically_normal();
+  const nlohmann::json& first = j.contains("objects") ? j.at("objects").at(0) : j;
+  out.material = (scene.parent_path() / first.at("material").get<std::string>()).lexically_normal();
   if (j.contains("lights"))
     for (const auto& l : j.at("lights")) {
       const std::string type = l.at("type").get<std::string>();

@@ -34,7 +34,8 @@ std::vector<fs::path> exampleScenes();
 // "seed_phong" for graphs/seed_phong.json, "seed_spot" for graphs/seed_spot.scene.json.
 std::string exampleStem(const fs::path& p);
 
-// A scene's material (resolved against the scene's folder) and its lights' type codes
+// A scene's material (resolved against the scene's folder; a scene of several objects: the first
+// object's, the others have scenes or dynamic goldens of their own) and its lights' type codes
 // (lightTypeCode in base/lights.h: directional 0, point 1, spot 2), read straight from the scene JSON.
 struct SceneLights {
   fs::path material;

@@ -71,6 +71,34 @@ TEST(Round2Budgets, StaticLightUnrollingIsRefusedBeforeItStarts) {
   EXPECT_EQ(budgets::unrolledInstructionCount(m->module, 64), one + 63 * (two - one));
 }
 
+// Each object of a scene may cover every pixel: the CPU budget adds up their work, so two objects
+// of a material that one object's render stays under are refused before the render starts.
+TEST(Round2Budgets, CpuWorkIsSummedOverTheObjects) {
+  TempDir dir;
+  writeFile(dir / "lit.json", perLightChain(2000));
+  DiagnosticList diags;
+  std::optional<Material> m = loadMaterial((dir / "lit.json").string(), diags);
+  ASSERT_TRUE(m) << diags.format();
+  const uint64_t perPixel = budgets::unrolledInstructionCount(m->module, 1);
+  const uint64_t width = 16384, height = budgets::kMaxCpuRenderWork / (width * perPixel);
+  ASSERT_GE(height, 1u);
+  budgets::CpuRenderWork one;
+  one.pixels = width * height;
+  one.fragmentInstructions = perPixel;
+  ASSERT_FALSE(budgets::cpuRenderOverBudget(one)) << "one object is within the budget";
+  const std::string object = R"({"material": "lit.json", "mesh": "plane"})";
+  const std::string scene = (dir / "s.scene.json").string();
+  writeFile(scene, R"({"fenyx": 1, "objects": [)" + object + ", " + object + R"(], "width": )" +
+                       std::to_string(width) + R"(, "height": )" + std::to_string(height) +
+                       R"(, "camera": {"eye": [0, 0, 4], "perspective": {"fov_y_deg": 45}},)" +
+                       R"( "lights": [{"type": "directional", "direction": [0, 0, -1]}]})");
+  ChildResult r = run({kFenyx, "render", scene, "--via", "cpu", "-o", (dir / "s.png").string()});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_TRUE(mentions(r.err, std::to_string(2 * perPixel) + " fragment instructions")) << r.err;
+  EXPECT_TRUE(mentions(r.err, "over the budget of")) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "s.png"));
+}
+
 TEST(Round2Budgets, ExpandedIrIsBounded) {
   // Nodes within the node limit whose standard-library expansion is not: each `view_direction`
   // term is several instructions (world position, eye, subtract, normalize), added up in a chain.

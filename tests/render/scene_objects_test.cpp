@@ -15,8 +15,9 @@ constexpr uint32_t kSize = 64;
 
 // An unlit material of one colour, or of its float4 parameter `c` when `colour` is empty.
 Json unlitMaterial(const std::optional<V4>& colour, const std::string& blend = "opaque") {
-  Json c = colour ? Json{{"op", "constant"}, {"value", {(*colour)[0], (*colour)[1], (*colour)[2], (*colour)[3]}}}
-                  : Json{{"op", "parameter"}, {"type", "float4"}, {"default", {1, 1, 1, 1}}};
+  Json c = colour
+               ? Json{{"op", "constant"}, {"value", {(*colour)[0], (*colour)[1], (*colour)[2], (*colour)[3]}}}
+               : Json{{"op", "parameter"}, {"type", "float4"}, {"default", {1, 1, 1, 1}}};
   return {{"fenyx", 1},
           {"name", "flat"},
           {"nodes", {{"c", c}}},
@@ -110,12 +111,12 @@ TEST_F(SceneObjectsTest, BlendedObjectsAreDrawnBackToFront) {
   dir.write("near.json", unlitMaterial(nearColour, "blend"));
   dir.write("far.json", unlitMaterial(farColour, "blend"));
   // The near pane first in the document: sorted by view depth, the far one is drawn first.
-  const Json objects = Json::array(
-      {planeObject("near.json", 1, 1, 0, 0, 1), planeObject("far.json", 1, 1, 0, 0, -1)});
+  const Json objects =
+      Json::array({planeObject("near.json", 1, 1, 0, 0, 1), planeObject("far.json", 1, 1, 0, 0, -1)});
   const std::string scene = dir.write("scene.json", sceneOf(objects, bg));
   const V4 expected = over(nearColour, quantized(over(farColour, quantized(bg))));
-  const std::vector<Image> images =
-      renderAndCheck(scene, kSize, kSize, {{32, 32, expected, "near over far over the background"}}, allPaths());
+  const std::vector<Image> images = renderAndCheck(
+      scene, kSize, kSize, {{32, 32, expected, "near over far over the background"}}, allPaths());
   for (size_t i = 0; i < images.size(); ++i)
     checkEveryPixel(images[i], allPaths()[i].name, [&](uint32_t, uint32_t) { return expected; });
 }
@@ -124,15 +125,16 @@ TEST_F(SceneObjectsTest, OneMaterialDrawnTwiceWithItsOwnParametersIsCompiledOnce
   TempDir dir;
   dir.write("flat.json", unlitMaterial(std::nullopt));
   const V4 a = {0.9, 0.5, 0.1, 1}, b = {0.1, 0.5, 0.9, 1};
-  Json left = planeObject("flat.json", 0.5, 1, -0.5, 0, 0), right = planeObject("flat.json", 0.5, 1, 0.5, 0, 0);
+  Json left = planeObject("flat.json", 0.5, 1, -0.5, 0, 0),
+       right = planeObject("flat.json", 0.5, 1, 0.5, 0, 0);
   left["parameters"] = {{"c", {a[0], a[1], a[2], a[3]}}};
   right["parameters"] = {{"c", {b[0], b[1], b[2], b[3]}}};
   const std::string scene = dir.write("scene.json", sceneOf(Json::array({left, right})));
-  const std::vector<Image> images =
-      renderAndCheck(scene, kSize, kSize, {{8, 32, a, "the left object's c"}, {56, 32, b, "the right one's"}},
-                     allPaths());
+  const std::vector<Image> images = renderAndCheck(
+      scene, kSize, kSize, {{8, 32, a, "the left object's c"}, {56, 32, b, "the right one's"}}, allPaths());
   for (size_t i = 0; i < images.size(); ++i)
-    checkEveryPixel(images[i], allPaths()[i].name, [&](uint32_t x, uint32_t) { return x < kSize / 2 ? a : b; });
+    checkEveryPixel(images[i], allPaths()[i].name,
+                    [&](uint32_t x, uint32_t) { return x < kSize / 2 ? a : b; });
   const RenderResult glsl = renderOk(scene, allPaths()[0], kSize, kSize);
   EXPECT_EQ(glsl.compiledMaterials, 1u);
 }

@@ -65,22 +65,23 @@ TEST(SceneObjects, TheSingleObjectFormIsObjectZero) {
 }
 
 TEST(SceneObjects, ErrorsNameTheirObject) {
-  EXPECT_EQ(diagnose(doc(R"("objects": [
+  EXPECT_EQ(
+      diagnose(doc(R"("objects": [
       {"material": "a.json", "world": {"scale": [0, 1, 1]}},
       {"mesh": "teapot", "colour": [1, 0, 0, 1]},
       {"material": "a.json", "parameters": {"bad name": 1, "kd": "x.png", "ks": true}},
       "not an object"])")),
-            "scenes/s.json: /objects/0/world/scale/0: error: scale must not be zero (normals would be undefined)\n"
-            "scenes/s.json: /objects/1/mesh: error: unknown mesh 'teapot' (expected plane, sphere, cube or a path "
-            "to a .obj, .gltf or .glb file)\n"
-            "scenes/s.json: /objects/1/colour: error: unknown key 'colour' for a scene object (expected one of: "
-            "material, parameters, mesh, world)\n"
-            "scenes/s.json: /objects/1/material: error: missing required key 'material'\n"
-            "scenes/s.json: /objects/2/parameters/bad name: error: parameter name 'bad name' is not an "
-            "identifier\n"
-            "scenes/s.json: /objects/2/parameters/ks: error: expected a number, an array of 2 to 4 numbers or a "
-            "png path, got boolean\n"
-            "scenes/s.json: /objects/3: error: expected an object, got string\n");
+      "scenes/s.json: /objects/0/world/scale/0: error: scale must not be zero (normals would be undefined)\n"
+      "scenes/s.json: /objects/1/mesh: error: unknown mesh 'teapot' (expected plane, sphere, cube or a path "
+      "to a .obj, .gltf or .glb file)\n"
+      "scenes/s.json: /objects/1/colour: error: unknown key 'colour' for a scene object (expected one of: "
+      "material, parameters, mesh, world)\n"
+      "scenes/s.json: /objects/1/material: error: missing required key 'material'\n"
+      "scenes/s.json: /objects/2/parameters/bad name: error: parameter name 'bad name' is not an "
+      "identifier\n"
+      "scenes/s.json: /objects/2/parameters/ks: error: expected a number, an array of 2 to 4 numbers or a "
+      "png path, got boolean\n"
+      "scenes/s.json: /objects/3: error: expected an object, got string\n");
 }
 
 TEST(SceneObjects, ObjectsAndTheTopLevelObjectMembersExcludeEachOther) {
@@ -97,7 +98,8 @@ TEST(SceneObjects, TheListHoldsOneToTheLimitOfObjects) {
   EXPECT_EQ(diagnose(doc(R"("objects": {"material": "a.json"})")),
             "scenes/s.json: /objects: error: expected an array of 1 to 256 objects, got object\n");
   std::string many;
-  for (size_t i = 0; i <= kMaxSceneObjects; ++i) many += std::string(i ? ", " : "") + R"({"material": "a.json"})";
+  for (size_t i = 0; i <= kMaxSceneObjects; ++i)
+    many += std::string(i ? ", " : "") + R"({"material": "a.json"})";
   EXPECT_EQ(diagnose(doc(R"("objects": [)" + many + "]")),
             "scenes/s.json: /objects: error: expected an array of 1 to 256 objects, got 257 elements\n");
 }
