@@ -132,6 +132,32 @@ std::string choosePasses(const std::string& list, CompileOptions& options) {
   return "";
 }
 
+// Why `dir` can be neither used nor created as the output directory ("is not a directory"), or ""
+// when it is a directory or its nearest existing ancestor is one.
+std::string outputDirProblem(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::path p = std::filesystem::absolute(dir, ec);
+  if (ec) return "cannot be resolved: " + ec.message();
+  for (; !p.empty(); p = p.parent_path()) {
+    const std::filesystem::file_status status = std::filesystem::status(p, ec);
+    if (std::filesystem::exists(status))
+      return std::filesystem::is_directory(status) ? "" : "is not a directory";
+    if (p == p.parent_path()) break;
+  }
+  return "";
+}
+
+// Creates the output directory with its parents when it is missing; false with *error when it
+// cannot be made (a permission, a file put in the way since the run began).
+bool createOutputDir(const std::string& dir, std::string& error) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(dir, ec)) return true;
+  std::filesystem::create_directories(dir, ec);
+  if (std::filesystem::is_directory(dir, ec)) return true;
+  error = "output directory '" + dir + "' cannot be created" + (ec ? ": " + ec.message() : std::string());
+  return false;
+}
+
 }  // namespace
 
 int runCompile(const CompileArgs& args) {
@@ -157,19 +183,15 @@ int runCompile(const CompileArgs& args) {
   }
   options.dumpIr = args.dumpIr;
   // A missing output directory is created with its parents (mkdir -p), as glslc, matc and cmake
-  // create what they are told to write into; a component that is a file is bad input (exit 1).
-  std::error_code ec;
-  if (!std::filesystem::is_directory(args.outputDir, ec)) {
-    std::filesystem::create_directories(args.outputDir, ec);
-    if (!std::filesystem::is_directory(args.outputDir)) {
-      const bool notDirectory = !ec || ec == std::errc::not_a_directory || ec == std::errc::file_exists;
-      std::fprintf(stderr, "fenyx: output directory '%s' %s%s\n",
-                   escapeDiagnosticText(args.outputDir).c_str(),
-                   notDirectory ? "is not a directory" : "cannot be created: ",
-                   notDirectory ? "" : ec.message().c_str());
-      return notDirectory ? kExitInput : kExitInternal;
-    }
+  // create what they are told to write into, but only when there is something to write: a run
+  // whose every graph has errors leaves nothing behind. A component that is a file is bad input
+  // (exit 1), found before anything is compiled.
+  if (const std::string bad = outputDirProblem(args.outputDir); !bad.empty()) {
+    std::fprintf(stderr, "fenyx: output directory '%s' %s\n", escapeDiagnosticText(args.outputDir).c_str(),
+                 bad.c_str());
+    return kExitInput;
   }
+  bool outputDirReady = false;
   std::unique_ptr<SpirvCache> cache;
   if (!args.cacheDir.empty()) {
     cache = std::make_unique<SpirvCache>(args.cacheDir);
@@ -287,7 +309,8 @@ int runCompile(const CompileArgs& args) {
           std::string error;
           std::vector<OutputFile> files = outputsOf(*r.output, args.outputDir);
           if (cache) files = changedOnly(std::move(files));
-          if (!files.empty() && !writeFilesAtomically(files, error)) {
+          if (!files.empty() && !outputDirReady) outputDirReady = createOutputDir(args.outputDir, error);
+          if (!files.empty() && (!outputDirReady || !writeFilesAtomically(files, error))) {
             std::fprintf(stderr, "%s: error: %s\n", escapeDiagnosticText(args.graphs[i]).c_str(),
                          escapeDiagnosticText(error).c_str());
             r.status = Status::InternalError;

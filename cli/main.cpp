@@ -86,8 +86,9 @@ int main(int argc, char** argv) {
       [](std::string& s) { return s.empty() ? std::string("the name is empty") : std::string(); },
       "NONEMPTY");
   compileCmd
-      ->add_option("-o,--output", compile.outputDir,
-                   "output directory (default: .), created with its parents when missing")
+      ->add_option(
+          "-o,--output", compile.outputDir,
+          "output directory (default: .), created with its parents when missing and there are files to write")
       ->check(notEmpty);
   compileCmd->add_option("--scene", compile.scene, "specialize the shaders to this scene's lights")
       ->check(CLI::ExistingFile);

@@ -63,5 +63,20 @@ TEST(Round2Cli, CompileCreatesTheOutputDirectory) {
   EXPECT_EQ(readFile(dir / "file"), "x");
 }
 
+// Nothing written means no directory either: a run whose graphs all have errors creates none.
+TEST(Round2Cli, ACompileWithErrorsCreatesNoOutputDirectory) {
+  TempDir dir;
+  writeFile(dir / "bad.json", R"({"fenyx": 1, "nodes": {}})");
+  const fs::path nested = dir / "out" / "sub";
+  ChildResult r = run({kFenyx, "compile", (dir / "bad.json").string(), "-o", nested.string()});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("/output: error:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  // With a good graph beside it, the directory is made for the good one's files alone.
+  ChildResult mixed = run({kFenyx, "compile", (dir / "bad.json").string(), kGraph, "-o", nested.string()});
+  EXPECT_EQ(mixed.exitCode, 1) << mixed.err;
+  EXPECT_EQ(readDir(nested).size(), testcommon::compileOutputSuffixes(kGraph).size());
+}
+
 }  // namespace
 }  // namespace fenyx::reliability
