@@ -106,7 +106,7 @@ TEST(Round3Exhaustion, PoisonedGlslangFailsEveryGraphWithoutWaiting) {
           (std::vector<std::string>{
               a.string() + ": error: out of memory: this graph needs more memory than the process may use",
               b.string() + ": error: out of memory: this graph needs more memory than the process may use"}));
-      EXPECT_TRUE(readDir(out).empty());
+      EXPECT_FALSE(fs::exists(out)) << "nothing to write, so no output directory";
     }
 }
 
