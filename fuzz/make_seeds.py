@@ -136,7 +136,7 @@ write(graph_seeds / "constants.json", '{"fenyx":1,"nodes":{"k":{"op":"constant",
       '{"a":"k","b":"t"}},"u":{"op":"unlit","inputs":{"color":"a"}}},"output":"u"}')
 
 # ---- scene documents ------------------------------------------------------------------------
-scene_keys = ["fenyx", "material", "parameters", "mesh", "world", "camera", "ambient", "lights", "width",
+scene_keys = ["fenyx", "material", "parameters", "mesh", "world", "objects", "camera", "ambient", "lights", "width",
               "height", "background", "matrix", "translate", "rotate_deg", "scale", "eye", "target", "up",
               "orthographic", "perspective", "half_height", "fov_y_deg", "near", "far", "type", "direction",
               "position", "diffuse", "specular", "attenuation", "cos_inner", "cos_outer", "comment",
@@ -160,6 +160,13 @@ write(scene_seeds / "small_all_lights.json", json.dumps(small, indent=1))
 small2 = dict(small, mesh="cube", world={"matrix": [1, 0, 0, 0, 0, 1, 0.5, 0, 0, 0, 1, 0, 0, 0, 0, 1]},
               camera={"eye": [3, 3, 3], "orthographic": {"half_height": 2}}, width=8, height=8)
 write(scene_seeds / "small_matrix_ortho.json", json.dumps(small2, indent=1))
+objects = {k: v for k, v in small.items() if k not in ("material", "parameters", "mesh", "world")}
+objects["objects"] = [
+    {"material": "seed_phong.json", "mesh": "sphere", "world": {"translate": [0, 0, -1]}},
+    {"material": "seed_phong.json", "parameters": {"specularPower": 4}, "mesh": "plane",
+     "world": {"rotate_deg": [-90, 0, 0], "translate": [0, -1, 0], "scale": [2, 2, 2]}},
+    {"material": "seed_phong.json", "mesh": "sphere"}]
+write(scene_seeds / "small_objects.json", json.dumps(objects, indent=1))
 write(scene_seeds / "errors.json", '{"fenyx":1.5,"mesh":"x.obj","camera":{"eye":[0,0,0]},"lights":'
       '[{"type":"spot","cos_inner":0.5,"cos_outer":0.9}],"width":0,"height":100000,"bogus":1}')
 
