@@ -15,20 +15,20 @@ using ir::Inst;
 using ir::Op;
 using ir::ValueId;
 
-const GraphTyping& compoundTyping(const OpDef& op) {
+const GraphTyping& compoundTyping(const OpDef& op, Type generic) {
   static std::mutex mutex;
-  static std::map<const OpDef*, GraphTyping> cache;
+  static std::map<std::pair<const OpDef*, Type>, GraphTyping> cache;
   std::lock_guard<std::mutex> lock(mutex);
-  auto it = cache.find(&op);
+  auto it = cache.find({&op, generic});
   if (it != cache.end()) return it->second;
   DiagnosticList diags;
-  std::optional<GraphTyping> typing = typeCheck(*op.body, diags, &op);
+  std::optional<GraphTyping> typing = typeCheck(*op.body, diags, &op, generic);
   if (!typing) {
-    std::fprintf(stderr, "fenyx: internal error: stdlib op '%s' does not type-check:\n%s", op.name.c_str(),
-                 diags.format().c_str());
+    std::fprintf(stderr, "fenyx: internal error: stdlib op '%s' does not type-check at %s:\n%s",
+                 op.name.c_str(), std::string(typeName(generic)).c_str(), diags.format().c_str());
     std::abort();
   }
-  return cache.emplace(&op, std::move(*typing)).first->second;
+  return cache.emplace(std::pair{&op, generic}, std::move(*typing)).first->second;
 }
 
 namespace {
@@ -230,7 +230,15 @@ class Builder {
                    args.size(), op.inputs.size());
       std::abort();
     }
-    return instantiate(*op.body, compoundTyping(op), &op, args, block, userNode, path);
+    // The generic ports' arguments were all converted to the node's generic type: the first of
+    // them says which (a compound without generic ports is typed at float).
+    Type generic = Type::Float;
+    for (size_t p = 0; p < op.inputs.size(); ++p)
+      if (op.inputs[p].kind == PortKind::Generic) {
+        generic = m_.insts[args[p]].type;
+        break;
+      }
+    return instantiate(*op.body, compoundTyping(op, generic), &op, args, block, userNode, path);
   }
 
   const GraphDoc& user_;

@@ -10,8 +10,9 @@ namespace fenyx {
 
 ir::Module buildIr(const GraphDoc& graph, const GraphTyping& typing);
 
-// The typing of a compound's body, computed once per op (thread-safe). An error there is a bug
-// in the node library: it aborts with the diagnostics.
-const GraphTyping& compoundTyping(const OpDef& op);
+// The typing of a compound's body with its generic ("T") ports of type `generic`, computed once per
+// op and type (thread-safe): a compound over T (mod, remap...) is typed anew for each width it is
+// used at. An error there is a bug in the node library: it aborts with the diagnostics.
+const GraphTyping& compoundTyping(const OpDef& op, Type generic = Type::Float);
 
 }  // namespace fenyx

@@ -89,8 +89,8 @@ bool topologicalOrder(const GraphDoc& graph, std::vector<int>& order, Diagnostic
 
 class Checker {
  public:
-  Checker(const GraphDoc& graph, DiagnosticList& diags, const OpDef* compound)
-      : graph_(graph), diags_(diags), compound_(compound) {}
+  Checker(const GraphDoc& graph, DiagnosticList& diags, const OpDef* compound, Type generic)
+      : graph_(graph), diags_(diags), compound_(compound), generic_(generic) {}
 
   NodeTyping check(const NodeDoc& node, const std::vector<NodeTyping>& typed) {
     NodeTyping t;
@@ -235,7 +235,7 @@ class Checker {
       case InputValue::Kind::Port: {
         const PortDef* p = compound_ ? compound_->port(v.port) : nullptr;
         if (!p) return std::nullopt;
-        return p->type;
+        return p->kind == PortKind::Generic ? generic_ : p->type;
       }
     }
     return std::nullopt;
@@ -244,6 +244,7 @@ class Checker {
   const GraphDoc& graph_;
   DiagnosticList& diags_;
   const OpDef* compound_;
+  Type generic_;  // the type of the compound's generic ports in this instance
 };
 
 // An op of the wrong domain for the graph's kind (formats: post-process graphs): a material has no
@@ -343,7 +344,8 @@ void checkDisplacement(const GraphDoc& graph, const GraphTyping& typing, Diagnos
 
 }  // namespace
 
-std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diags, const OpDef* compound) {
+std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diags, const OpDef* compound,
+                                     Type generic) {
   const size_t errorsBefore = diags.errorCount();
   GraphTyping result;
   if (!topologicalOrder(graph, result.order, diags)) return std::nullopt;
@@ -351,7 +353,7 @@ std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diag
   // Type in topological order, but report in document order.
   std::vector<DiagnosticList> perNode(graph.nodes.size());
   for (int i : result.order) {
-    Checker checker(graph, perNode[i], compound);
+    Checker checker(graph, perNode[i], compound, generic);
     result.nodes[i] = checker.check(graph.nodes[i], result.nodes);
     if (!compound) checkDomain(graph, graph.nodes[i], result.nodes[i], perNode[i]);
   }

@@ -31,8 +31,9 @@ struct GraphTyping {
   Type outputType = Type::Surface;
 };
 
-// Types `graph`. `interface` gives the types of "$port" values (compound bodies only).
+// Types `graph`. `compound` gives the types of "$port" values (compound bodies only); its generic
+// ("T") ports have the type `generic`, the one this instance of the compound is expanded at.
 std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diags,
-                                     const OpDef* compound = nullptr);
+                                     const OpDef* compound = nullptr, Type generic = Type::Float);
 
 }  // namespace fenyx
