@@ -58,6 +58,16 @@ enum class Op : uint8_t {
   Sign,
   Floor,
   Fract,
+  // The math library's primitives (issue 14): componentwise, as their GLSL/HLSL namesakes.
+  Tan,
+  Asin,
+  Acos,
+  Atan,  // of one argument: (-pi/2, pi/2)
+  Exp2,
+  Log2,
+  Ceil,
+  Round,  // halves to even (GLSL roundEven, HLSL round)
+  Trunc,
   Ddx,  // screen-space derivatives across the 2x2 quad: fragment stage only
   Ddy,
   Fwidth,  // |ddx| + |ddy|
