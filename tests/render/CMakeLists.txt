@@ -28,6 +28,9 @@ add_executable(render_tests
   sampler_test.cpp
   output_encoding_test.cpp
   derivatives_test.cpp
+  op_cells.cpp
+  math_library_test.cpp
+  color_ops_test.cpp
 )
 target_link_libraries(render_tests PRIVATE fenyx_runtime fenyx_test_support GTest::gtest_main Vulkan::Vulkan ${CMAKE_DL_LIBS})
 target_compile_definitions(render_tests PRIVATE

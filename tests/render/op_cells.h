@@ -1,0 +1,38 @@
+// Table tests of ops at chosen inputs on every path: a row of cells side by side on the plane, each
+// cell one op applied to parameters (uniforms, so the compiler cannot fold the op: the GPU computes
+// it), its value shown as (value + offset) * scale in the four channels. The test gives each cell's
+// expected value, computed from the op's formula, and every pixel of the cell is checked against it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "term_support.h"
+
+namespace fenyx::rtest {
+
+// One input of a cell's op: a parameter of `type` (float, float2, float3 or float4) with `value`.
+struct CellInput {
+  std::string port;
+  std::string type;
+  std::vector<double> value;
+};
+
+struct OpCell {
+  std::string op;
+  std::vector<CellInput> inputs;  // ports left out take the op's default
+  V4 expected;                    // the op's value, its components beyond the output's width 0
+  int width = 4;                  // of the op's output: a float broadcasts; float2 and float3 get zeros
+  V4 offset{0, 0, 0, 0};
+  V4 scale{1, 1, 1, 1};
+  std::string what;  // for failure messages
+};
+
+class OpCellTest : public TermTest {
+ protected:
+  // Renders the cells (8 pixels square each) on GLSL, HLSL and the CPU reference and checks every
+  // pixel of each against its cell's (expected + offset) * scale.
+  void checkCells(const std::vector<OpCell>& cells);
+};
+
+}  // namespace fenyx::rtest
