@@ -57,6 +57,9 @@ def value_schema(port_type):
         return {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector%d" % w}, ref]}
     if port_type == "texture2d":
         return ref
+    if port_type == "color":  # a float3 or float4 colour, or a float that broadcasts
+        return {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector3"},
+                          {"$ref": "#/definitions/vector4"}, ref]}
     return {"$ref": "#/definitions/value"}  # T, N: any numeric type
 
 
@@ -73,7 +76,11 @@ def op_schema(name, op):
     for port, spec in op.get("inputs", {}).items():
         ptype, req = port_spec(spec)
         s = dict(value_schema(ptype))
-        s["description"] = "%s input '%s'%s" % (ptype if ptype in WIDTH or ptype == "texture2d" else "numeric",
+        if ptype == "color":
+            kind = "float3 or float4 colour"
+        else:
+            kind = ptype if ptype in WIDTH or ptype == "texture2d" else "numeric"
+        s["description"] = "%s input '%s'%s" % (kind,
                                                port, "" if req else " (optional)")
         inputs[port] = s
         if req:

@@ -238,7 +238,34 @@ class Builder {
         generic = m_.insts[args[p]].type;
         break;
       }
-    return instantiate(*op.body, compoundTyping(op, generic), &op, args, block, userNode, path);
+    // The body reads a float4 colour: a float3 one gets alpha 1 here, and a colour result loses it.
+    std::vector<ValueId> ports = args;
+    bool narrow = false;
+    const uint32_t org = origin(userNode, path);
+    for (size_t p = 0; p < op.inputs.size(); ++p)
+      if (op.inputs[p].kind == PortKind::Color && m_.insts[args[p]].type == Type::Float3) {
+        Inst widen;
+        widen.op = Op::Combine;
+        widen.type = Type::Float4;
+        widen.argc = 2;
+        widen.args[0] = args[p];
+        widen.args[1] = constant(ConstValue{1, {1, 0, 0, 0}}, block, org);
+        widen.origin = org;
+        ports[p] = m_.emit(widen, block);
+        narrow = true;
+      }
+    const ValueId result =
+        instantiate(*op.body, compoundTyping(op, generic), &op, ports, block, userNode, path);
+    if (!narrow || op.outputRule != OutputRule::Color) return result;
+    Inst rgb;
+    rgb.op = Op::Swizzle;
+    rgb.type = Type::Float3;
+    rgb.argc = 1;
+    rgb.args[0] = result;
+    rgb.index = ir::packSwizzle("xyz");
+    rgb.field = 3;
+    rgb.origin = org;
+    return m_.emit(rgb, block);
   }
 
   const GraphDoc& user_;

@@ -31,6 +31,11 @@ bool parsePortSpec(const std::string& spec, PortDef& port) {
     port.kind = PortKind::AnyNumeric;
     return true;
   }
+  if (s == "color") {
+    port.kind = PortKind::Color;
+    port.type = Type::Float4;  // what the compound's body reads
+    return true;
+  }
   if (s == "bool") {
     port.kind = PortKind::Concrete;
     port.type = Type::Bool;
@@ -52,6 +57,8 @@ bool parseOutputSpec(const std::string& spec, OpDef& op) {
     op.outputRule = OutputRule::Concat;
   else if (spec == "light_field")
     op.outputRule = OutputRule::LightField;
+  else if (spec == "color")
+    op.outputRule = OutputRule::Color;
   else if (spec == "bool")
     op.outputType = Type::Bool;
   else if (std::optional<Type> t = parseTypeName(spec))

@@ -21,6 +21,9 @@ enum class PortKind {
   Generic,     // "T": one numeric type shared by every Generic port of the op; scalars broadcast
   AnyNumeric,  // "N": any numeric type, independent of the other ports
   Concrete,    // a fixed type; a float broadcasts into a vector type
+  // "color": a float3 or a float4 colour (a float broadcasts to a float4). The compound's body sees
+  // a float4: a float3 is given alpha 1 on the way in and loses it again on the way out.
+  Color,
 };
 
 struct ConstValue {
@@ -43,6 +46,7 @@ enum class OutputRule {
   Swizzle,     // as many components as the `components` field names
   Concat,      // the inputs' components concatenated
   LightField,  // the type of the `field` it reads
+  Color,       // "color": the width of the op's colour port (float3 or float4)
 };
 
 // Where an op can be evaluated: anywhere, only on a surface (a material's fragment: interpolated

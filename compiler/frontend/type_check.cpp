@@ -164,6 +164,14 @@ class Checker {
           }
           pt.target = pt.actual;
           break;
+        case PortKind::Color:
+          if (pt.actual != Type::Float && pt.actual != Type::Float3 && pt.actual != Type::Float4) {
+            diags_.error(graph_.file, where,
+                         "expected a float3 or float4 colour, got " + typeText(pt.actual) + from);
+            ok = false;
+          }
+          pt.target = pt.actual == Type::Float3 ? Type::Float3 : Type::Float4;
+          break;
         case PortKind::Concrete:
           if (pt.actual != pt.port->type && !(pt.actual == Type::Float && isNumeric(pt.port->type))) {
             diags_.error(graph_.file, where,
@@ -184,6 +192,14 @@ class Checker {
         break;
       case OutputRule::LightField:
         t.result = lightFields()[node.lightField].type;
+        break;
+      case OutputRule::Color:
+        t.result = Type::Float4;
+        for (const PortTyping& pt : t.ports)
+          if (pt.port->kind == PortKind::Color) {
+            t.result = pt.target;
+            break;
+          }
         break;
       case OutputRule::Swizzle: {
         const int width = componentCount(t.ports[0].actual);

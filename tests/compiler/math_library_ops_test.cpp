@@ -36,16 +36,19 @@ const std::vector<std::pair<std::string, std::vector<std::string>>> kGenericOps 
     {"inverse_lerp", {"a", "b", "x"}},
     {"remap", {"x", "inLow", "inHigh", "outLow", "outHigh"}},
 };
-// The new ops with concrete ports: refract's eta is a float, the colour ops read a float4.
-const std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::string>>>> kColorOps = {
-    {"luminance", {{"color", "float4"}}},
-    {"rgb_to_hsv", {{"color", "float4"}}},
-    {"hsv_to_rgb", {{"hsv", "float4"}}},
-    {"srgb_to_linear", {{"color", "float4"}}},
-    {"linear_to_srgb", {{"color", "float4"}}},
-    {"saturation", {{"color", "float4"}, {"amount", "float"}}},
-    {"contrast", {{"color", "float4"}, {"amount", "float"}, {"pivot", "float"}}},
-};
+// The colour ops at a colour width (float3 or float4); amount and pivot are floats.
+std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::string>>>> colorOps(
+    const char* width) {
+  return {
+      {"luminance", {{"color", width}}},
+      {"rgb_to_hsv", {{"color", width}}},
+      {"hsv_to_rgb", {{"hsv", width}}},
+      {"srgb_to_linear", {{"color", width}}},
+      {"linear_to_srgb", {{"color", width}}},
+      {"saturation", {{"color", width}, {"amount", "float"}}},
+      {"contrast", {{"color", width}, {"amount", "float"}, {"pivot", "float"}}},
+  };
+}
 
 const char* const kWidths[] = {"float", "float2", "float3", "float4"};
 
@@ -103,10 +106,35 @@ TEST(MathLibraryOps, EveryNewOpCompilesThroughGlslangInBothLanguagesAtEveryWidth
       EXPECT_FALSE(pair->vertex.spirv.empty());
     }
   }
-  const api::CompileResult r = api::compileString(graphOf(kColorOps), "colors.json");
-  ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
-  EXPECT_FALSE(r.material->glsl.fragment.spirv.empty());
-  EXPECT_FALSE(r.material->hlsl.fragment.spirv.empty());
+  // A colour op's output has its colour's width: graphOf pads a float3 result, which would not
+  // type-check were it a float4.
+  for (const char* width : {"float3", "float4"}) {
+    SCOPED_TRACE(width);
+    const api::CompileResult r = api::compileString(graphOf(colorOps(width)), "colors.json");
+    ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
+    EXPECT_FALSE(r.material->glsl.fragment.spirv.empty());
+    EXPECT_FALSE(r.material->hlsl.fragment.spirv.empty());
+  }
+}
+
+// A float3 colour stays a float3 (cross takes it), a float4 one a float4 (cross refuses it), and a
+// float broadcasts to a float4.
+TEST(MathLibraryOps, AColourOpKeepsTheWidthOfItsColour) {
+  bool ok = false;
+  checkText(R"({"fenyx": 1, "nodes": {"c": {"op": "parameter", "type": "float3"},
+      "l": {"op": "srgb_to_linear", "inputs": {"color": "c"}},
+      "h": {"op": "rgb_to_hsv", "inputs": {"color": "l"}},
+      "x": {"op": "cross", "inputs": {"a": "h", "b": "c"}},
+      "out": {"op": "combine", "inputs": {"x": "x", "w": 1}}}, "output": "out"})",
+            "g.json", &ok);
+  EXPECT_TRUE(ok);
+  EXPECT_EQ(checkText(R"({"fenyx": 1, "nodes": {"c": {"op": "parameter", "type": "float4"},
+      "l": {"op": "contrast", "inputs": {"color": "c"}},
+      "x": {"op": "cross", "inputs": {"a": "l", "b": [0, 0, 1]}},
+      "g": {"op": "saturation", "inputs": {"color": 0.5}},
+      "out": {"op": "add", "inputs": {"a": "g", "b": "c"}}}, "output": "out"})",
+                      "g.json"),
+            "g.json: /nodes/x/inputs/a: error: expected float3, got float4 from node 'l'\n");
 }
 
 // A compound over T is typed anew at the width of each use: each compound of the library must
@@ -213,7 +241,7 @@ TEST(MathLibraryOps, BadInputToANewOpIsDiagnosedAtItsPointer) {
     "p": {"op": "world_position"},
     "uv": {"op": "texcoord"},
     "m": {"op": "mod", "inputs": {"x": "p", "y": "uv"}},
-    "l": {"op": "luminance", "inputs": {"color": "p"}},
+    "l": {"op": "luminance", "inputs": {"color": "uv"}},
     "h": {"op": "hsv_to_rgb", "inputs": {}},
     "c": {"op": "constant", "value": [0, 0, 0, 1]}
   }, "output": "c"})";
@@ -223,7 +251,8 @@ TEST(MathLibraryOps, BadInputToANewOpIsDiagnosedAtItsPointer) {
   EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
   EXPECT_EQ(r.err,
             "bad.json: /nodes/m/inputs/y: error: expected float3, got float2 from node 'uv'\n"
-            "bad.json: /nodes/l/inputs/color: error: expected float4, got float3 from node 'p'\n"
+            "bad.json: /nodes/l/inputs/color: error: expected a float3 or float4 colour, got float2 from "
+            "node 'uv'\n"
             "bad.json: /nodes/h/inputs/hsv: error: missing input 'hsv' of op 'hsv_to_rgb'\n");
   EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out));
 }

@@ -1,7 +1,8 @@
 // The colour ops of issue 14 (luminance, rgb_to_hsv, hsv_to_rgb, srgb_to_linear, linear_to_srgb,
 // saturation, contrast) on the GLSL path, the HLSL path and the CPU reference, against the textbook
 // definitions evaluated here in double precision: grey, black and the pure hues, the sRGB curves on
-// both sides of their knees, alpha passing through (op_cells.h), and a sweep of hues at every pixel.
+// both sides of their knees, alpha passing through, float3 colours (op_cells.h), and a sweep of hues
+// at every pixel.
 #include <algorithm>
 #include <cmath>
 
@@ -152,6 +153,42 @@ TEST_F(ColorOpsTest, SrgbCurvesAtTheirKneesAndTheAdjustments) {
            contrasted(0.5, 0.2), "around pivot 0.2"),
   };
   checkCells(cells);
+}
+
+// A float3 colour: the same values in r, g and b, and a float3 result (shown with alpha 0); luminance
+// of a float3 is a float.
+TEST_F(ColorOpsTest, AFloat3ColourGivesTheSameRgbAsAFloat4) {
+  const V4 c{0.2, 0.4, 0.8, 0}, hsv{0.55, 0.7, 0.9, 0};
+  auto rgb = [](const V4& v) { return std::vector<double>{v[0], v[1], v[2]}; };
+  auto noAlpha = [](V4 v) {
+    v[3] = 0;
+    return v;
+  };
+  const double grey = luminance(c);
+  V4 saturated = c, contrasted = c;
+  for (int k = 0; k < 3; ++k) {
+    saturated[k] = grey + (c[k] - grey) * 0.5;
+    contrasted[k] = (c[k] - 0.5) * 1.5 + 0.5;
+  }
+  auto cell3 = [](const std::string& op, std::vector<CellInput> in, const V4& expected,
+                  const std::string& what) {
+    return OpCell{op, std::move(in), expected, 3, {0, 0, 0, 0}, {1, 1, 1, 1}, what};
+  };
+  checkCells({
+      cell3("srgb_to_linear", {{"color", "float3", rgb(c)}}, noAlpha(perChannel(c, decode)), "float3"),
+      cell3("linear_to_srgb", {{"color", "float3", rgb(c)}}, noAlpha(perChannel(c, encode)), "float3"),
+      cell3("rgb_to_hsv", {{"color", "float3", rgb(c)}}, noAlpha(rgbToHsv(c)), "float3"),
+      cell3("hsv_to_rgb", {{"hsv", "float3", rgb(hsv)}}, noAlpha(hsvToRgb(hsv)), "float3"),
+      cell3("saturation", {{"color", "float3", rgb(c)}, {"amount", "float", {0.5}}}, saturated, "float3"),
+      cell3("contrast", {{"color", "float3", rgb(c)}, {"amount", "float", {1.5}}}, contrasted, "float3"),
+      OpCell{"luminance",
+             {{"color", "float3", rgb(c)}},
+             V4{grey, grey, grey, grey},
+             1,
+             {0, 0, 0, 0},
+             {1, 1, 1, 1},
+             "of a float3: a float"},
+  });
 }
 
 constexpr const char* kHueSweep = R"({
