@@ -241,9 +241,10 @@ class Builder {
     // The body reads a float4 colour: a float3 one gets alpha 1 here, and a colour result loses it.
     std::vector<ValueId> ports = args;
     bool narrow = false;
-    const uint32_t org = origin(userNode, path);
+    uint32_t org = 0;
     for (size_t p = 0; p < op.inputs.size(); ++p)
       if (op.inputs[p].kind == PortKind::Color && m_.insts[args[p]].type == Type::Float3) {
+        org = origin(userNode, path);  // only here: an origin nothing uses would still be listed
         Inst widen;
         widen.op = Op::Combine;
         widen.type = Type::Float4;
