@@ -89,8 +89,8 @@ bool topologicalOrder(const GraphDoc& graph, std::vector<int>& order, Diagnostic
 
 class Checker {
  public:
-  Checker(const GraphDoc& graph, DiagnosticList& diags, const OpDef* compound)
-      : graph_(graph), diags_(diags), compound_(compound) {}
+  Checker(const GraphDoc& graph, DiagnosticList& diags, const OpDef* compound, Type generic)
+      : graph_(graph), diags_(diags), compound_(compound), generic_(generic) {}
 
   NodeTyping check(const NodeDoc& node, const std::vector<NodeTyping>& typed) {
     NodeTyping t;
@@ -164,6 +164,14 @@ class Checker {
           }
           pt.target = pt.actual;
           break;
+        case PortKind::Color:
+          if (pt.actual != Type::Float && pt.actual != Type::Float3 && pt.actual != Type::Float4) {
+            diags_.error(graph_.file, where,
+                         "expected a float3 or float4 colour, got " + typeText(pt.actual) + from);
+            ok = false;
+          }
+          pt.target = pt.actual == Type::Float3 ? Type::Float3 : Type::Float4;
+          break;
         case PortKind::Concrete:
           if (pt.actual != pt.port->type && !(pt.actual == Type::Float && isNumeric(pt.port->type))) {
             diags_.error(graph_.file, where,
@@ -184,6 +192,14 @@ class Checker {
         break;
       case OutputRule::LightField:
         t.result = lightFields()[node.lightField].type;
+        break;
+      case OutputRule::Color:
+        t.result = Type::Float4;
+        for (const PortTyping& pt : t.ports)
+          if (pt.port->kind == PortKind::Color) {
+            t.result = pt.target;
+            break;
+          }
         break;
       case OutputRule::Swizzle: {
         const int width = componentCount(t.ports[0].actual);
@@ -235,7 +251,7 @@ class Checker {
       case InputValue::Kind::Port: {
         const PortDef* p = compound_ ? compound_->port(v.port) : nullptr;
         if (!p) return std::nullopt;
-        return p->type;
+        return p->kind == PortKind::Generic ? generic_ : p->type;
       }
     }
     return std::nullopt;
@@ -244,6 +260,7 @@ class Checker {
   const GraphDoc& graph_;
   DiagnosticList& diags_;
   const OpDef* compound_;
+  Type generic_;  // the type of the compound's generic ports in this instance
 };
 
 // An op of the wrong domain for the graph's kind (formats: post-process graphs): a material has no
@@ -343,7 +360,8 @@ void checkDisplacement(const GraphDoc& graph, const GraphTyping& typing, Diagnos
 
 }  // namespace
 
-std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diags, const OpDef* compound) {
+std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diags, const OpDef* compound,
+                                     Type generic) {
   const size_t errorsBefore = diags.errorCount();
   GraphTyping result;
   if (!topologicalOrder(graph, result.order, diags)) return std::nullopt;
@@ -351,7 +369,7 @@ std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diag
   // Type in topological order, but report in document order.
   std::vector<DiagnosticList> perNode(graph.nodes.size());
   for (int i : result.order) {
-    Checker checker(graph, perNode[i], compound);
+    Checker checker(graph, perNode[i], compound, generic);
     result.nodes[i] = checker.check(graph.nodes[i], result.nodes);
     if (!compound) checkDomain(graph, graph.nodes[i], result.nodes[i], perNode[i]);
   }
