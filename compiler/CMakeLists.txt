@@ -11,12 +11,14 @@ add_library(fenyx_compiler STATIC
   frontend/graph_document.cpp
   frontend/render_state_doc.cpp
   frontend/sampler_fields.cpp
+  frontend/fbm_fields.cpp
   frontend/node_library.cpp
   frontend/type_check.cpp
   ir/ir.cpp
   ir/ir_eval.cpp
   ir/ir_text.cpp
   ir/op_table.cpp
+  ir/noise.cpp
   passes/cse.cpp
   passes/dce.cpp
   passes/fold_constants.cpp
@@ -34,6 +36,7 @@ add_library(fenyx_compiler STATIC
   backend/tess_control_stage.cpp
   backend/tess_evaluation_stage.cpp
   backend/vertex_stage.cpp
+  backend/noise_helpers.cpp
   spirv/cache.cpp
   spirv/spirv.cpp
   driver/api.cpp

@@ -40,7 +40,7 @@ ports = sorted({p for op in OPS.values() for p in (op.get("inputs") or {})})
 json_tokens = ['{', '}', '[', ']', ':', ',', '"', 'true', 'false', 'null', '0', '1', '-1', '0.5', '1e38',
                '1e39', '-0', '3.4028235e38', '1e-45', '\\u0000', '\\n', '\\"']
 graph_keys = ["fenyx", "name", "nodes", "output", "op", "inputs", "type", "default", "value", "components",
-              "comment", "description", "field"]
+              "comment", "description", "field", "octaves", "noise"]
 types = ["float", "float2", "float3", "float4", "texture2d", "surface", "bool"]
 swizzles = ["x", "xy", "xyz", "xyzw", "wzyx", "rgba", "r", "bgr", "xyzx", "xr"]
 write_dict("graph", json_tokens + ['"%s"' % k for k in graph_keys] + ['"%s"' % t for t in types] +
@@ -60,7 +60,7 @@ def port_value(kind):
         return "p2"
     if kind == "texture2d":
         return "tex"
-    if kind == "N" or kind == "N?":
+    if kind == "N" or kind == "N?" or kind == "float2|float3":
         return "p3"
     if isinstance(kind, dict):
         return {"float4": "p4", "float": "p1", "float3": "p3"}.get(kind.get("type"), "p4")
@@ -87,6 +87,9 @@ def op_graph(name, op):
         node["inputs"] = inputs
     if name == "swizzle":
         node["components"] = "zyx"
+    if name == "fbm":
+        node["octaves"] = 3
+        node["noise"] = "perlin"
     nodes["n"] = node
     out = op.get("output")
     if out == "surface":

@@ -57,6 +57,8 @@ def value_schema(port_type):
         return {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector%d" % w}, ref]}
     if port_type == "texture2d":
         return ref
+    if port_type == "float2|float3":  # a noise op's point: 2D or 3D, no scalar broadcast
+        return {"anyOf": [{"$ref": "#/definitions/vector2"}, {"$ref": "#/definitions/vector3"}, ref]}
     return {"$ref": "#/definitions/value"}  # T, N: any numeric type
 
 
@@ -73,7 +75,8 @@ def op_schema(name, op):
     for port, spec in op.get("inputs", {}).items():
         ptype, req = port_spec(spec)
         s = dict(value_schema(ptype))
-        s["description"] = "%s input '%s'%s" % (ptype if ptype in WIDTH or ptype == "texture2d" else "numeric",
+        known = ptype in WIDTH or ptype in ("texture2d", "float2|float3")
+        s["description"] = "%s input '%s'%s" % (ptype if known else "numeric",
                                                port, "" if req else " (optional)")
         inputs[port] = s
         if req:
@@ -92,6 +95,11 @@ def op_schema(name, op):
         props["components"] = {"type": "string", "pattern": "^([xyzw]{1,4}|[rgba]{1,4})$",
                                "description": "1 to 4 letters, all of xyzw or all of rgba"}
         schema["required"] = ["op", "inputs", "components"]
+    if name == "fbm":
+        props["octaves"] = {"type": "integer", "minimum": 1, "maximum": 8,
+                            "description": "how many octaves of the noise are summed (1 to 8)"}
+        props["noise"] = {"enum": ["value", "perlin", "cellular"], "description": "the noise that is summed"}
+        schema["required"] = ["op", "inputs", "octaves", "noise"]
     return schema
 
 

@@ -270,6 +270,11 @@ class ExpressionPrinter {
       }
       case Op::Combine:
         return call(dialect_.typeName(inst.type).c_str(), inst);
+      case Op::Fbm: {  // a helper per noise (noise_helpers.cpp); the octave count is a constant
+        static constexpr const char* kFbm[] = {"fenyx_fbm_value", "fenyx_fbm_perlin", "fenyx_fbm_cellular"};
+        const std::string c = call(kFbm[inst.field], inst);
+        return c.substr(0, c.size() - 1) + ", " + std::to_string(inst.index) + ")";
+      }
       case Op::ImageSample: {
         // The nearest pixel to pixel + offset, clamped to the image: floor(offset + 0.5) rounds
         // halves up, the same on every backend.

@@ -2,6 +2,7 @@
 #include "backend/printer.h"
 #include "dialect.h"
 #include "expression_printer.h"
+#include "noise_helpers.h"
 #include "varyings.h"
 
 namespace fenyx {
@@ -24,6 +25,7 @@ PrintedSource printFragmentStage(const ir::Module& m, const Layout& layout, Lang
   for (const ir::Inst& inst : m.insts) frontFacing |= inst.op == ir::Op::FrontFacing;
   d.declarePixelInputs(w, fragmentReads(layout), frontFacing);
   d.declareFragmentOutput(w);
+  declareNoiseHelpers(w, m, d);
   d.beginEntryPoint(w, EntryPoint::Fragment);
   const std::string color = printStatements(m, layout, d, w);
   if (state.blend == BlendMode::Masked) {

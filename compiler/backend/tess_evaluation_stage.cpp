@@ -2,6 +2,7 @@
 #include "backend/printer.h"
 #include "dialect.h"
 #include "expression_printer.h"
+#include "noise_helpers.h"
 #include "tessellation_resources.h"
 #include "varyings.h"
 
@@ -21,6 +22,7 @@ PrintedSource printTessEvaluationStage(const ir::Module* displacement, const Lay
   w.line();
   declareTessellationResources(w, layout, d, false);
   if (displacement) {
+    declareNoiseHelpers(w, *displacement, d);
     w.line("// The displacement graph: a distance along the normal at a point of the undisplaced surface.");
     w.line("float displacementAt(" + f3 + " worldPosition, " + f3 + " worldNormal, " + f2 + " uv) {");
     w.indent();

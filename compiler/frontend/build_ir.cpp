@@ -217,6 +217,9 @@ class Builder {
       inst.field = uint32_t(node.components.size());
     } else if (inst.op == Op::LightField) {
       inst.index = uint32_t(node.lightField);
+    } else if (inst.op == Op::Fbm) {
+      inst.index = uint32_t(node.octaves);
+      inst.field = uint32_t(node.noise);
     }
     return m_.emit(inst, block);
   }

@@ -15,6 +15,7 @@
 #include "base/json.h"
 #include "base/names.h"
 #include "base/path_policy.h"
+#include "frontend/fbm_fields.h"
 #include "frontend/render_state_doc.h"
 #include "frontend/sampler_fields.h"
 #include "frontend/type_check.h"
@@ -103,6 +104,7 @@ std::vector<std::string> allowedFields(const std::string& op) {
   if (op == "constant") return {"value", "type"};
   if (op == "swizzle") return {"components"};
   if (op == "light_field") return {"field"};
+  if (op == "fbm") return {"octaves", "noise"};
   return {};
 }
 
@@ -408,6 +410,8 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
       } else {
         doc.lightField = *findLightField(name);
       }
+    } else if (doc.op == "fbm") {
+      ok &= readFbmFields(node, doc, file, diags);
     }
     if (!ok) continue;
     graph.index.emplace(doc.id, int(graph.nodes.size()));

@@ -42,6 +42,8 @@ struct NodeDoc {
   std::optional<ConstValue> constant;       // constant
   std::string components;                   // swizzle
   int lightField = -1;                      // light_field
+  int octaves = 0;                          // fbm: 1 to 8 (frontend/fbm_fields.h)
+  int noise = 0;                            // fbm: the ir::NoiseKind it sums
 
   const InputValue* input(const std::string& port) const;
 };

@@ -31,6 +31,10 @@ bool parsePortSpec(const std::string& spec, PortDef& port) {
     port.kind = PortKind::AnyNumeric;
     return true;
   }
+  if (s == "float2|float3") {
+    port.kind = PortKind::Point;
+    return true;
+  }
   if (s == "bool") {
     port.kind = PortKind::Concrete;
     port.type = Type::Bool;

@@ -21,6 +21,7 @@ enum class PortKind {
   Generic,     // "T": one numeric type shared by every Generic port of the op; scalars broadcast
   AnyNumeric,  // "N": any numeric type, independent of the other ports
   Concrete,    // a fixed type; a float broadcasts into a vector type
+  Point,       // "float2|float3": a 2D or a 3D point, independent of the other ports (noise)
 };
 
 struct ConstValue {

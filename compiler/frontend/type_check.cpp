@@ -157,6 +157,13 @@ class Checker {
           }
           pt.target = generic;
           break;
+        case PortKind::Point:
+          if (pt.actual != Type::Float2 && pt.actual != Type::Float3) {
+            diags_.error(graph_.file, where, "expected float2 or float3, got " + typeText(pt.actual) + from);
+            ok = false;
+          }
+          pt.target = pt.actual;
+          break;
         case PortKind::AnyNumeric:
           if (!isNumeric(pt.actual)) {
             diags_.error(graph_.file, where, "expected a numeric value, got " + typeText(pt.actual) + from);

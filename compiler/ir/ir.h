@@ -84,6 +84,11 @@ enum class Op : uint8_t {
   Sample,       // args: texture, uv
   ImageSample,  // post-process: args[0] a float2 offset in pixels; the rendered image there
   LightSum,     // args[0]: the per-light value in block `index`; the sum over all lights
+  // Noise (ir/noise.h): args[0] is a float2 or float3 point; the result a float.
+  ValueNoise,
+  PerlinNoise,
+  CellularNoise,
+  Fbm,  // args: p, lacunarity, gain; index: the octave count; field: the NoiseKind it sums
   Count_
 };
 

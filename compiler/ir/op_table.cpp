@@ -8,6 +8,8 @@
 #include <map>
 #include <numbers>
 
+#include "ir/noise.h"
+
 namespace fenyx::ir {
 
 namespace {
@@ -467,6 +469,30 @@ constexpr OpInfo kOps[] = {
      .primitive = "light_sum",
      .kind = OpKind::Effect,
      .reads = Reads::Lights},
+    // Noise: helper functions in the generated source (backend/noise_helpers.cpp), overloaded on the
+    // width of p; fbm's octave count is printed by the expression printer.
+    {.op = Op::ValueNoise,
+     .name = "value_noise",
+     .primitive = "value_noise",
+     .kind = OpKind::Pure,
+     .glsl = call("fenyx_value_noise"),
+     .hlsl = call("fenyx_value_noise"),
+     .evaluate = evaluateValueNoise},
+    {.op = Op::PerlinNoise,
+     .name = "perlin_noise",
+     .primitive = "perlin_noise",
+     .kind = OpKind::Pure,
+     .glsl = call("fenyx_perlin_noise"),
+     .hlsl = call("fenyx_perlin_noise"),
+     .evaluate = evaluatePerlinNoise},
+    {.op = Op::CellularNoise,
+     .name = "cellular_noise",
+     .primitive = "cellular_noise",
+     .kind = OpKind::Pure,
+     .glsl = call("fenyx_cellular_noise"),
+     .hlsl = call("fenyx_cellular_noise"),
+     .evaluate = evaluateCellularNoise},
+    {.op = Op::Fbm, .name = "fbm", .primitive = "fbm", .kind = OpKind::Pure, .evaluate = evaluateFbm},
 };
 
 #pragma GCC diagnostic pop

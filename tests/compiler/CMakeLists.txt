@@ -23,6 +23,7 @@ add_executable(compiler_tests
   op_table_test.cpp
   passes_test.cpp
   dead_code_test.cpp
+  noise_ops_test.cpp
 )
 target_link_libraries(compiler_tests PRIVATE fenyx_compiler fenyx_test_support GTest::gtest_main)
 target_compile_definitions(compiler_tests PRIVATE

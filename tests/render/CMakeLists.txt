@@ -29,6 +29,7 @@ add_executable(render_tests
   output_encoding_test.cpp
   derivatives_test.cpp
   scene_objects_test.cpp
+  noise_test.cpp
 )
 target_link_libraries(render_tests PRIVATE fenyx_runtime fenyx_test_support GTest::gtest_main Vulkan::Vulkan ${CMAKE_DL_LIBS})
 target_compile_definitions(render_tests PRIVATE
