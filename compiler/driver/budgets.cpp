@@ -3,6 +3,8 @@
 #include <cmath>
 #include <vector>
 
+#include "ir/noise.h"
+
 namespace fenyx::budgets {
 
 namespace {
@@ -18,7 +20,11 @@ uint64_t saturatingAdd(uint64_t a, uint64_t b) {
 
 }  // namespace
 
-uint64_t unrolledInstructionCount(const ir::Module& m, uint64_t lightCount) {
+namespace {
+
+// Sums weigh(instruction) over `m`, each light_sum block's once per light.
+template <typename Weigh>
+uint64_t unrolledSum(const ir::Module& m, uint64_t lightCount, Weigh weigh) {
   // A block's multiplier: one for the main block, the light count times its owner's block's for a
   // light_sum block. Owners come before the blocks they own only by convention, so the chain is
   // followed for each block (its depth is the nesting of light_sums, a handful at most).
@@ -30,9 +36,21 @@ uint64_t unrolledInstructionCount(const ir::Module& m, uint64_t lightCount) {
       times = saturatingMultiply(times, lightCount);
       block = m.at(m.blocks[block].owner).block;
     }
-    total = saturatingAdd(total, saturatingMultiply(times, m.blocks[b].insts.size()));
+    uint64_t weight = 0;
+    for (ir::ValueId v : m.blocks[b].insts) weight = saturatingAdd(weight, weigh(m.at(v)));
+    total = saturatingAdd(total, saturatingMultiply(times, weight));
   }
   return total;
+}
+
+}  // namespace
+
+uint64_t unrolledInstructionCount(const ir::Module& m, uint64_t lightCount) {
+  return unrolledSum(m, lightCount, [](const ir::Inst&) { return uint64_t(1); });
+}
+
+uint64_t unrolledCpuWork(const ir::Module& m, uint64_t lightCount) {
+  return unrolledSum(m, lightCount, [&](const ir::Inst& inst) { return ir::interpretationCost(inst, m); });
 }
 
 std::optional<std::string> irOverBudget(const ir::Module& m) {

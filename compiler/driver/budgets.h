@@ -60,6 +60,10 @@ uint64_t tessellatedTriangles(const TessellationConfig& t, uint64_t meshTriangle
 // The instructions `m` has after static-light unrolling with `lightCount` lights: each light_sum
 // block's instructions once per light (nested blocks multiply), the others once. Saturates.
 uint64_t unrolledInstructionCount(const ir::Module& m, uint64_t lightCount);
+// The same count with each instruction weighed by what the CPU interpreter spends on it
+// (ir::interpretationCost: 1 but for the noise ops, which run a lattice loop): the figure
+// CpuRenderWork's instruction counts take.
+uint64_t unrolledCpuWork(const ir::Module& m, uint64_t lightCount);
 
 // A diagnostic message when `m` (straight from build_ir) is over kMaxIrInstructions.
 std::optional<std::string> irOverBudget(const ir::Module& m);

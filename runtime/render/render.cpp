@@ -146,19 +146,19 @@ std::optional<std::string> cpuOverBudget(const Scene& scene, const std::vector<S
   file = scene.path;
   budgets::CpuRenderWork work;
   work.pixels = uint64_t(scene.width) * scene.height;
-  work.postInstructions = post ? post->module.insts.size() : 0;
+  work.postInstructions = post ? budgets::unrolledCpuWork(post->module, 0) : 0;
   auto add = [](uint64_t& total, uint64_t n) { total = n > UINT64_MAX - total ? UINT64_MAX : total + n; };
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& object = scene.objects[i];
     const Material& material = materials[materialOf[i]].material;
-    add(work.fragmentInstructions, budgets::unrolledInstructionCount(material.module, scene.lights.size()));
+    add(work.fragmentInstructions, budgets::unrolledCpuWork(material.module, scene.lights.size()));
     if (material.displacement) {
       const uint64_t meshTriangles = object.mesh->points ? 0 : object.mesh->indices.size() / 3;
       add(work.displacedVertices,
           3 * budgets::tessellatedTriangles(tessellationOf(material.graph), meshTriangles));
       // An upper bound: every displaced vertex at the costliest displacement of the scene.
-      work.displacementInstructions =
-          std::max<uint64_t>(work.displacementInstructions, material.displacement->insts.size());
+      work.displacementInstructions = std::max<uint64_t>(work.displacementInstructions,
+                                                         budgets::unrolledCpuWork(*material.displacement, 0));
     }
   }
   return budgets::cpuRenderOverBudget(work);

@@ -21,6 +21,7 @@ add_executable(reliability_tests
   memory_test.cpp
   atomic_output_test.cpp
   budget_test.cpp
+  noise_budget_test.cpp
   cli_output_test.cpp
   hostile_files_test.cpp
   hostile_input_test.cpp
