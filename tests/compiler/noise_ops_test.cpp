@@ -148,6 +148,36 @@ TEST(NoiseOps, OnlyTheHelpersAnOpNeeds) {
   EXPECT_EQ(count(text, "fenyx_cellular"), 0u);
 }
 
+// The helpers go to whichever stage evaluates the graph: a displacement's to the tessellation
+// evaluation stage (not the fragment stage, whose graph has no noise), a post-process's to its
+// compute stage; glslang compiles both languages.
+TEST(NoiseOps, DisplacementAndPostProcessStagesDeclareTheirHelpers) {
+  const CompiledMaterial displaced = compileText(
+      R"({"fenyx": 1, "nodes": {"p": {"op": "world_position"},
+          "n": {"op": "perlin_noise", "inputs": {"p": "p"}},
+          "h": {"op": "multiply", "inputs": {"a": "n", "b": 0.1}},
+          "s": {"op": "phong", "inputs": {"diffuseColor": [0.5, 0.5, 0.5, 1]}}},
+          "output": "s", "displacement": "h", "tessellation": {"factor": 4}})",
+      {});
+  const CompiledMaterial post = compileText(
+      R"({"fenyx": 1, "kind": "post_process", "nodes": {"c": {"op": "image"}, "x": {"op": "pixel_coord"},
+          "q": {"op": "multiply", "inputs": {"a": "x", "b": 0.1}},
+          "n": {"op": "fbm", "octaves": 2, "noise": "value", "inputs": {"p": "q"}},
+          "o": {"op": "multiply", "inputs": {"a": "c", "b": "n"}}}, "output": "o"})",
+      {});
+  for (Language language : {Language::Glsl, Language::Hlsl}) {
+    const std::string v3 = language == Language::Glsl ? "vec3" : "float3";
+    const std::string v2 = language == Language::Glsl ? "vec2" : "float2";
+    EXPECT_FALSE(displaced.spirv(Stage::TessEvaluation, language).empty());
+    EXPECT_EQ(
+        count(displaced.source(Stage::TessEvaluation, language), "float fenyx_perlin_noise(" + v3 + " p) {"),
+        1u);
+    EXPECT_EQ(count(displaced.source(Stage::Fragment, language), "fenyx_"), 0u);
+    EXPECT_FALSE(post.spirv(Stage::Compute, language).empty());
+    EXPECT_EQ(count(post.source(Stage::Compute, language), "float fenyx_fbm_value(" + v2 + " p,"), 1u);
+  }
+}
+
 uint32_t lowbias32(uint32_t x) {
   x ^= x >> 16;
   x *= 0x7feb352du;
