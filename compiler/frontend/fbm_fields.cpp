@@ -20,16 +20,13 @@ bool readFbmFields(const JsonValue& node, NodeDoc& doc, const std::string& file,
     doc.octaves = int(octaves->number);
   }
   const JsonValue* noise = node.find("noise");
-  static constexpr const char* kNames[] = {"value", "perlin", "cellular"};
-  int kind = -1;
-  if (noise && noise->isString())
-    for (int k = 0; k < 3; ++k)
-      if (noise->string == kNames[k]) kind = k;
-  if (kind < 0) {
+  const std::optional<ir::NoiseKind> kind =
+      noise && noise->isString() ? ir::findNoiseKind(noise->string) : std::nullopt;
+  if (!kind) {
     diags.error(file, doc.pointer + "/noise", "fbm needs 'noise': \"value\", \"perlin\" or \"cellular\"");
     ok = false;
   } else {
-    doc.noise = kind;
+    doc.noise = int(*kind);
   }
   return ok;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 
+#include "ir/noise.h"
 #include "ir/op_table.h"
 
 namespace fenyx::ir {
@@ -55,6 +56,8 @@ void dumpBlock(const Module& m, uint32_t block, int depth, std::string& out) {
     } else if (inst.op == Op::Swizzle) {
       out += " ";
       for (uint32_t i = 0; i < inst.field; ++i) out += "xyzw"[swizzleComponent(inst.index, int(i))];
+    } else if (inst.op == Op::Fbm) {  // "octaves 4 perlin"
+      out += " octaves " + std::to_string(inst.index) + " " + noiseKindName(NoiseKind(inst.field));
     }
     out += "\n";
     if (inst.op == Op::LightSum) dumpBlock(m, inst.index, depth + 1, out);

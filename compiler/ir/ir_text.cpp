@@ -5,6 +5,7 @@
 #include <sstream>
 #include <vector>
 
+#include "ir/noise.h"
 #include "ir/op_table.h"
 
 namespace fenyx::ir {
@@ -195,6 +196,15 @@ class Parser {
         inst.index = packSwizzle(extra[0]);
         inst.field = uint32_t(extra[0].size());
         return true;
+      case Op::Fbm: {  // octaves N KIND
+        if (extra.size() != 3 || extra[0] != "octaves") break;
+        const uint32_t octaves = parseUnsigned(extra[1]).value_or(0);
+        const std::optional<NoiseKind> kind = findNoiseKind(extra[2]);
+        if (octaves < 1 || octaves > uint32_t(kMaxFbmOctaves) || !kind) break;
+        inst.index = octaves;
+        inst.field = uint32_t(*kind);
+        return true;
+      }
       default:
         if (extra.empty()) return true;
         break;

@@ -11,7 +11,8 @@
 //
 // Value numbers must be 0..N-1, each defined once, the arena order of the module (a light_sum
 // comes after its block's values). Parameters are declared by use (`parameter NAME`, type from the
-// line); light_uniform reads `lightK.FIELD`, swizzle its components, light_field its field.
+// line); light_uniform reads `lightK.FIELD`, swizzle its components, light_field its field, fbm its
+// octave count and noise (`octaves 4 perlin`).
 #pragma once
 
 #include <optional>

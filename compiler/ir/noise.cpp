@@ -5,6 +5,20 @@
 
 namespace fenyx::ir {
 
+namespace {
+constexpr const char* kNoiseKindNames[] = {"value", "perlin", "cellular"};
+}  // namespace
+
+const char* noiseKindName(NoiseKind kind) {
+  return kNoiseKindNames[std::min<uint32_t>(uint32_t(kind), 2)];
+}
+
+std::optional<NoiseKind> findNoiseKind(std::string_view name) {
+  for (uint32_t k = 0; k < 3; ++k)
+    if (name == kNoiseKindNames[k]) return NoiseKind(k);
+  return std::nullopt;
+}
+
 uint32_t noiseHash(uint32_t x) {
   x ^= x >> 16;
   x *= 0x7feb352du;

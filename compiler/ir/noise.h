@@ -6,6 +6,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string_view>
 
 #include "ir/ir.h"
 #include "ir/ir_eval.h"
@@ -15,6 +17,9 @@ namespace fenyx::ir {
 // Which noise an fbm sums (Inst::field of an Fbm).
 enum class NoiseKind : uint32_t { Value, Perlin, Cellular };
 inline constexpr int kMaxFbmOctaves = 8;
+// "value", "perlin", "cellular": an fbm node's "noise" field, and its IR text.
+const char* noiseKindName(NoiseKind kind);
+std::optional<NoiseKind> findNoiseKind(std::string_view name);
 
 // lowbias32 (Chris Wellons' integer finalizer) and its chains over 2 and 3 lattice coordinates.
 uint32_t noiseHash(uint32_t x);

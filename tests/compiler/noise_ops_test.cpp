@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <random>
 
+#include "ir/ir_text.h"
 #include "ir/noise.h"
 #include "test_support.h"
 
@@ -175,6 +176,27 @@ TEST(NoiseOps, DisplacementAndPostProcessStagesDeclareTheirHelpers) {
     EXPECT_EQ(count(displaced.source(Stage::Fragment, language), "fenyx_"), 0u);
     EXPECT_FALSE(post.spirv(Stage::Compute, language).empty());
     EXPECT_EQ(count(post.source(Stage::Compute, language), "float fenyx_fbm_value(" + v2 + " p,"), 1u);
+  }
+}
+
+// fbm's octave count and noise are in the IR text (--dump-ir) and read back from it.
+TEST(NoiseOps, FbmInTheIrText) {
+  const std::string text =
+      "%0: float2 = uv\n%1: float = constant [2]\n%2: float = constant [0.5]\n"
+      "%3: float = fbm %0, %1, %2 octaves 4 cellular\n%4: float4 = splat %3\noutput %4\n";
+  std::string error;
+  const std::optional<ir::Module> m = ir::parseIr(text, error);
+  ASSERT_TRUE(m) << error;
+  EXPECT_EQ(m->insts[3].index, 4u);
+  EXPECT_EQ(m->insts[3].field, uint32_t(ir::NoiseKind::Cellular));
+  const std::string dumped = ir::dump(*m);
+  EXPECT_NE(dumped.find("fbm %0, %1, %2 octaves 4 cellular"), std::string::npos) << dumped;
+  std::string again;
+  EXPECT_TRUE(ir::parseIr(dumped, again)) << again;
+  for (const char* bad : {"octaves 9 cellular", "octaves 4 simplex", "4 cellular", ""}) {
+    std::string badText = text;
+    badText.replace(badText.find("octaves 4 cellular"), 18, bad);
+    EXPECT_FALSE(ir::parseIr(badText, error)) << bad;
   }
 }
 
