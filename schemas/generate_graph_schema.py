@@ -60,6 +60,8 @@ def value_schema(port_type):
     if port_type == "color":  # a float3 or float4 colour, or a float that broadcasts
         return {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector3"},
                           {"$ref": "#/definitions/vector4"}, ref]}
+    if port_type == "float2|float3":  # a noise op's point: 2D or 3D, no scalar broadcast
+        return {"anyOf": [{"$ref": "#/definitions/vector2"}, {"$ref": "#/definitions/vector3"}, ref]}
     return {"$ref": "#/definitions/value"}  # T, N: any numeric type
 
 
@@ -79,7 +81,7 @@ def op_schema(name, op):
         if ptype == "color":
             kind = "float3 or float4 colour"
         else:
-            kind = ptype if ptype in WIDTH or ptype == "texture2d" else "numeric"
+            kind = ptype if ptype in WIDTH or ptype in ("texture2d", "float2|float3") else "numeric"
         s["description"] = "%s input '%s'%s" % (kind,
                                                port, "" if req else " (optional)")
         inputs[port] = s
@@ -99,6 +101,11 @@ def op_schema(name, op):
         props["components"] = {"type": "string", "pattern": "^([xyzw]{1,4}|[rgba]{1,4})$",
                                "description": "1 to 4 letters, all of xyzw or all of rgba"}
         schema["required"] = ["op", "inputs", "components"]
+    if name == "fbm":
+        props["octaves"] = {"type": "integer", "minimum": 1, "maximum": 8,
+                            "description": "how many octaves of the noise are summed (1 to 8)"}
+        props["noise"] = {"enum": ["value", "perlin", "cellular"], "description": "the noise that is summed"}
+        schema["required"] = ["op", "inputs", "octaves", "noise"]
     return schema
 
 

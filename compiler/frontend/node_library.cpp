@@ -36,6 +36,10 @@ bool parsePortSpec(const std::string& spec, PortDef& port) {
     port.type = Type::Float4;  // what the compound's body reads
     return true;
   }
+  if (s == "float2|float3") {
+    port.kind = PortKind::Point;
+    return true;
+  }
   if (s == "bool") {
     port.kind = PortKind::Concrete;
     port.type = Type::Bool;
