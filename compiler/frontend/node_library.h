@@ -24,7 +24,7 @@ enum class PortKind {
   // "color": a float3 or a float4 colour (a float broadcasts to a float4). The compound's body sees
   // a float4: a float3 is given alpha 1 on the way in and loses it again on the way out.
   Color,
-  Point,       // "float2|float3": a 2D or a 3D point, independent of the other ports (noise)
+  Point,  // "float2|float3": a 2D or a 3D point, independent of the other ports (noise)
 };
 
 struct ConstValue {
