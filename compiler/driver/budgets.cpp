@@ -7,15 +7,15 @@
 
 namespace fenyx::budgets {
 
+uint64_t saturatingAdd(uint64_t a, uint64_t b) {
+  return b > UINT64_MAX - a ? UINT64_MAX : a + b;
+}
+
 namespace {
 
 uint64_t saturatingMultiply(uint64_t a, uint64_t b) {
   if (a != 0 && b > UINT64_MAX / a) return UINT64_MAX;
   return a * b;
-}
-
-uint64_t saturatingAdd(uint64_t a, uint64_t b) {
-  return b > UINT64_MAX - a ? UINT64_MAX : a + b;
 }
 
 }  // namespace

@@ -43,6 +43,9 @@ inline constexpr uint64_t kCpuRenderBytesPerPixel = 17;
 // the seed material and one light, about 24 billion).
 inline constexpr uint64_t kMaxCpuRenderWork = uint64_t(1) << 36;
 
+// a + b, or UINT64_MAX where that overflows: how work figures add up.
+uint64_t saturatingAdd(uint64_t a, uint64_t b);
+
 struct CpuRenderWork {
   uint64_t pixels = 0;
   uint64_t fragmentInstructions = 0;  // after unrolling the light_sum blocks for the scene's lights

@@ -147,14 +147,15 @@ std::optional<std::string> cpuOverBudget(const Scene& scene, const std::vector<S
   budgets::CpuRenderWork work;
   work.pixels = uint64_t(scene.width) * scene.height;
   work.postInstructions = post ? budgets::unrolledCpuWork(post->module, 0) : 0;
-  auto add = [](uint64_t& total, uint64_t n) { total = n > UINT64_MAX - total ? UINT64_MAX : total + n; };
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& object = scene.objects[i];
     const Material& material = materials[materialOf[i]].material;
-    add(work.fragmentInstructions, budgets::unrolledCpuWork(material.module, scene.lights.size()));
+    work.fragmentInstructions = budgets::saturatingAdd(
+        work.fragmentInstructions, budgets::unrolledCpuWork(material.module, scene.lights.size()));
     if (material.displacement) {
       const uint64_t meshTriangles = object.mesh->points ? 0 : object.mesh->indices.size() / 3;
-      add(work.displacedVertices,
+      work.displacedVertices = budgets::saturatingAdd(
+          work.displacedVertices,
           3 * budgets::tessellatedTriangles(tessellationOf(material.graph), meshTriangles));
       // An upper bound: every displaced vertex at the costliest displacement of the scene.
       work.displacementInstructions = std::max<uint64_t>(work.displacementInstructions,

@@ -208,7 +208,7 @@ std::optional<SceneObject> readObject(const Json& v, const std::string& at, cons
 }
 
 // The members an object holds, which the objects form gives per object and never at the top level.
-constexpr std::string_view kObjectMembers[] = {"material", "parameters", "mesh", "world"};
+const std::initializer_list<std::string_view> kObjectMembers = {"material", "parameters", "mesh", "world"};
 
 void readObjects(const Json& root, const PathResolver& resolve, Scene& scene, json::Reporter& r) {
   MeshCache meshes;
@@ -231,9 +231,7 @@ void readObjects(const Json& root, const PathResolver& resolve, Scene& scene, js
   }
   for (size_t i = 0; i < list->items.size(); ++i) {
     const std::string at = "/objects/" + std::to_string(i);
-    if (!json::checkObject(list->items[i], at, {"material", "parameters", "mesh", "world"}, r,
-                           "a scene object"))
-      continue;
+    if (!json::checkObject(list->items[i], at, kObjectMembers, r, "a scene object")) continue;
     if (auto object = readObject(list->items[i], at, resolve, meshes, r))
       scene.objects.push_back(std::move(*object));
   }
