@@ -161,7 +161,16 @@ class Builder {
         v = constant(*pt.port->defaultConstant, where, org);
       } else {
         const OpDef* def = NodeLibrary::builtin().find(pt.port->defaultOp);
-        v = expand(*def, {}, where, owner, here.empty() ? pt.port->name : here + "." + pt.port->name);
+        if (def->primitive) {
+          // A builtin input such as ambient_light: no ports, a fixed type.
+          Inst input;
+          input.op = primitiveOp(def->name);
+          input.type = def->outputType;
+          input.origin = org;
+          v = m_.emit(input, where);
+        } else {
+          v = expand(*def, {}, where, owner, here.empty() ? pt.port->name : here + "." + pt.port->name);
+        }
       }
       return convert(v, pt.target, where, org);
     };

@@ -126,7 +126,9 @@ class Checker {
       } else if (port.defaultConstant) {
         pt.actual = numericType(port.defaultConstant->width);
       } else if (!port.defaultOp.empty()) {
-        pt.actual = port.type;
+        // The default op's own type: a colour port's default may be a float4 input.
+        const OpDef* def = NodeLibrary::builtin().find(port.defaultOp);
+        pt.actual = def && def->outputRule == OutputRule::Concrete ? def->outputType : port.type;
       } else {
         continue;  // an absent optional port (combine)
       }
