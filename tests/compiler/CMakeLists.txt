@@ -24,6 +24,7 @@ add_executable(compiler_tests
   passes_test.cpp
   dead_code_test.cpp
   math_library_ops_test.cpp
+  lighting_models_ops_test.cpp
   noise_ops_test.cpp
 )
 target_link_libraries(compiler_tests PRIVATE fenyx_compiler fenyx_test_support GTest::gtest_main)

@@ -33,6 +33,7 @@ add_executable(render_tests
   math_library_test.cpp
   color_ops_test.cpp
   noise_test.cpp
+  lighting_models_test.cpp
 )
 target_link_libraries(render_tests PRIVATE fenyx_runtime fenyx_test_support GTest::gtest_main Vulkan::Vulkan ${CMAKE_DL_LIBS})
 target_compile_definitions(render_tests PRIVATE

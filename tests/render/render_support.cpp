@@ -260,6 +260,19 @@ V3 planePoint(const PlaneScene& s, uint32_t px, uint32_t py) {
   return {x, y, 0.0};
 }
 
+LightAtPoint lightAt(const LightDesc& l, const V3& worldPos) {
+  const V3 dir = norm3(l.direction);
+  LightAtPoint at{l.type == LightDesc::Directional ? scale(dir, -1.0) : norm3(sub(l.position, worldPos)),
+                  1.0};
+  if (l.type != LightDesc::Directional) {
+    const double d = len3(sub(l.position, worldPos));
+    at.factor = 1.0 / (l.attenuation[0] + l.attenuation[1] * d + l.attenuation[2] * d * d);
+    if (l.type == LightDesc::Spot)
+      at.factor *= smoothstepRef(l.cosOuter, l.cosInner, dot3(dir, scale(at.toLight, -1.0)));
+  }
+  return at;
+}
+
 V4 phongRef(const PhongMaterial& m, const V4& ambientLight, const std::vector<LightDesc>& lights,
             const V3& worldPos, const V3& normal, const V3& eye, bool ignoreUnlitSideRule) {
   const V3 n = norm3(normal);
@@ -267,15 +280,7 @@ V4 phongRef(const PhongMaterial& m, const V4& ambientLight, const std::vector<Li
   V4 c{};
   for (int k = 0; k < 4; ++k) c[k] = m.ambient[k] * ambientLight[k];
   for (const LightDesc& l : lights) {
-    const V3 dir = norm3(l.direction);
-    const V3 toLight = l.type == LightDesc::Directional ? scale(dir, -1.0) : norm3(sub(l.position, worldPos));
-    double factor = 1.0;
-    if (l.type != LightDesc::Directional) {
-      const double d = len3(sub(l.position, worldPos));
-      factor = 1.0 / (l.attenuation[0] + l.attenuation[1] * d + l.attenuation[2] * d * d);
-      if (l.type == LightDesc::Spot)
-        factor *= smoothstepRef(l.cosOuter, l.cosInner, dot3(dir, scale(toLight, -1.0)));
-    }
+    const auto [toLight, factor] = lightAt(l, worldPos);
     const double diffuseIntensity = saturate(dot3(n, toLight));
     double specularIntensity = std::pow(saturate(dot3(reflect3(scale(toLight, -1.0), n), v)), m.power);
     if (diffuseIntensity <= 0 && !ignoreUnlitSideRule) specularIntensity = 0;

@@ -132,6 +132,14 @@ double smoothstepRef(double lo, double hi, double x);  // cubic Hermite 3t^2 - 2
 // * h.
 V3 planePoint(const PlaneScene& s, uint32_t px, uint32_t py);
 
+// What a light gives a surface point: the unit vector towards it and light_factor (the spot cone times
+// the distance attenuation; 1 for a directional light), as formats-v1 section 1 defines them.
+struct LightAtPoint {
+  V3 toLight;
+  double factor;
+};
+LightAtPoint lightAt(const LightDesc& l, const V3& worldPos);
+
 // The seed's Phong model, evaluated in double precision for one surface point: ambientColor *
 // ambientLight plus, per light, light_factor * (diffuseIntensity * kd * Ld + specularIntensity * ks * Ls)
 // with the diffuseIntensity <= 0 rule; alpha = kd.a. `ignoreUnlitSideRule` drops that rule (for
