@@ -5,7 +5,9 @@ OpFunction and OpFunctionEnd, those two excluded; no debug instructions are emit
     compiled with glslangValidator and optimized with `spirv-opt -O` (the target: fenyx <= it);
   - bench/seed_spot_slides.hlsl, the slides' shader without attenuation (a smaller model);
   - `spirv-opt -O` run once more on fenyx's own output (what is left to gain).
-for every example graph with dynamic lights and every example scene with its static lights.
+for every example graph with dynamic lights and every example scene with its static lights; and each
+lighting model of stdlib/ with one static light against a shader of the same model written by hand
+(MODELS below: bench/seed_spot.hlsl, bench/blinn_phong_spot.hlsl, bench/pbr_point.glsl).
 
   bench/code_quality.py [--fenyx build/fenyx]
 """
@@ -31,6 +33,47 @@ def body_instructions(path):
 def sh(cmd):
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0: sys.exit(f'{" ".join(cmd)}:\n{r.stdout}{r.stderr}')
+
+
+# Each lighting model with one static light: (label, hand-written shader, its glslangValidator
+# arguments, fenyx graph, scene giving the light).
+MODELS = [
+    ('phong, spot', 'seed_spot.hlsl', ['-D', '-e', 'LightingPS'], 'graphs/seed_phong.json', 'graphs/seed_spot.scene.json'),
+    ('blinn_phong, spot', 'blinn_phong_spot.hlsl', ['-D', '-e', 'LightingPS'], 'graphs/blinn_phong.json',
+     'bench/blinn_phong_spot.scene.json'),
+    ('pbr_metallic_roughness, point', 'pbr_point.glsl', [], 'graphs/pbr.json', 'bench/pbr_point.scene.json'),
+]
+
+
+def hand_written(tmp, name, extra):
+    raw, opt = os.path.join(tmp, name + '.spv'), os.path.join(tmp, name + '.O.spv')
+    sh(['glslangValidator', '-V', '--target-env', 'vulkan1.1'] + extra + ['-S', 'frag', os.path.join(ROOT, 'bench', name),
+                                                                          '-o', raw])
+    sh(['spirv-opt', '-O', raw, '-o', opt])
+    return body_instructions(opt)
+
+
+def fenyx_fragments(fenyx, tmp, label, graph, scene):
+    """Compiles graph (with scene's static lights) and returns (GLSL, HLSL) fragment instructions."""
+    out = os.path.join(tmp, 'model_' + ''.join(c if c.isalnum() else '_' for c in label))
+    os.makedirs(out)
+    sh([fenyx, 'compile', os.path.join(ROOT, graph), '--scene', os.path.join(ROOT, scene), '--allow-path',
+        os.path.join(ROOT, 'graphs'), '-o', out])
+    name = json.load(open(os.path.join(out, [f for f in os.listdir(out) if f.endswith('.layout.json')][0])))['material']
+    return (body_instructions(os.path.join(out, name + '.glsl.frag.spv')),
+            body_instructions(os.path.join(out, name + '.hlsl.frag.spv')))
+
+
+def models_table(fenyx, tmp):
+    print(f'\n{"lighting model, one static light":32} {"hand":>5} {"GLSL":>5} {"HLSL":>5}  fenyx <= hand')
+    all_met = True
+    for label, hand, extra, graph, scene in MODELS:
+        n = hand_written(tmp, hand, extra)
+        g, h = fenyx_fragments(fenyx, tmp, label, graph, scene)
+        met = max(g, h) <= n
+        all_met &= met
+        print(f'{label:32} {n:5} {g:5} {h:5}  {"yes" if met else "NO"} (bench/{hand})')
+    print(f'target: every model <= its hand-written shader on both paths: {"met" if all_met else "NOT met"}')
 
 
 def main():
@@ -79,6 +122,7 @@ def main():
             if label == 'seed_spot (static)': met = max(ng, nh) <= hand['seed_spot']
         print(f'\ntarget: seed_phong with one spot light (seed_spot, static) <= the hand-written shader: '
               f'{"met" if met else "NOT met"}')
+        models_table(args.fenyx, tmp)
 
 
 if __name__ == '__main__':
