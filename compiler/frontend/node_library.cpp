@@ -231,6 +231,17 @@ std::unique_ptr<NodeLibrary> NodeLibrary::fromJson(const std::string& text, std:
     }
     op.body = std::move(body);
   }
+  // A port's default op is instantiated with no arguments: it must exist and take no inputs.
+  for (const auto& [name, op] : lib->ops_)
+    for (const PortDef& port : op->inputs)
+      if (!port.defaultOp.empty()) {
+        const auto it = lib->ops_.find(port.defaultOp);
+        if (it == lib->ops_.end() || !it->second->inputs.empty()) {
+          error = "op '" + name + "': the default of input '" + port.name +
+                  "' must be an op without inputs, not '" + port.defaultOp + "'";
+          return nullptr;
+        }
+      }
   // Pass 3: an op is per-light when its body reads a per-light op outside any light_sum.
   std::set<std::string> visiting;
   std::function<bool(OpDef&)> resolvePerLight = [&](OpDef& op) -> bool {

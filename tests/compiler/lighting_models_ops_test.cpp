@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "fenyx/compiler.h"
+#include "frontend/node_library.h"
 #include "test_support.h"
 
 namespace fenyx::test {
@@ -24,13 +25,15 @@ TEST(LightingModelOps, BadInputToAModelIsDiagnosedAtItsPointer) {
   EXPECT_NE(r.err.find("bad.json: /nodes/g/inputs/nDotH: error: expected float, got float2 from node 'uv'\n"),
             std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find("bad.json: /nodes/surface/inputs/metallic: error: expected float, got float2 from node "
-                       "'uv'\n"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("bad.json: /nodes/surface/inputs/metallic: error: expected float, got float2 from node "
+                 "'uv'\n"),
+      std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find("bad.json: /nodes/surface/inputs/ambient: error: expected a float3 or float4 colour, got "
-                       "float2 from node 'uv'\n"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("bad.json: /nodes/surface/inputs/ambient: error: expected a float3 or float4 colour, got "
+                 "float2 from node 'uv'\n"),
+      std::string::npos)
       << r.err;
   EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out));
 
@@ -71,6 +74,24 @@ TEST(LightingModelOps, PbrAmbientTakesAFloat3OrDefaultsToTheSceneAmbient) {
   // Occlusion 1 and emission 0 are constants: no statement multiplies by the one or adds the other.
   EXPECT_EQ(b.material->glsl.fragment.source.find("ambientTerm"), std::string::npos)
       << b.material->glsl.fragment.source;
+}
+
+// A default op is instantiated with no arguments (pbr_metallic_roughness's ambient_light, phong's
+// world_normal): a library whose default op takes inputs, or names no op, is refused when loaded.
+TEST(LightingModelOps, ALibraryDefaultOpMustTakeNoInputs) {
+  auto library = [](const std::string& defaultOp) {
+    return R"({"fenyx_stdlib": 1, "ops": {
+      "add": {"primitive": true, "inputs": {"a": "T", "b": "T"}, "output": "T"},
+      "ambient_light": {"primitive": true, "domain": "surface", "inputs": {}, "output": "float4"},
+      "shade": {"inputs": {"c": {"type": "float4", "default": {"op": ")" +
+           defaultOp + R"("}}}, "output": "float4", "nodes": {}, "result": "$c"}}})";
+  };
+  std::string error;
+  EXPECT_NE(NodeLibrary::fromJson(library("ambient_light"), error), nullptr) << error;
+  EXPECT_EQ(NodeLibrary::fromJson(library("add"), error), nullptr);
+  EXPECT_EQ(error, "op 'shade': the default of input 'c' must be an op without inputs, not 'add'");
+  EXPECT_EQ(NodeLibrary::fromJson(library("nothing"), error), nullptr);
+  EXPECT_EQ(error, "op 'shade': the default of input 'c' must be an op without inputs, not 'nothing'");
 }
 
 }  // namespace
