@@ -42,6 +42,7 @@ add_subdirectory(layout)
 add_subdirectory(stdlib)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
+add_subdirectory(tools/import)
 add_subdirectory(cli)
 
 if(FENYX_BUILD_TESTS)

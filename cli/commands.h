@@ -37,6 +37,13 @@ struct RenderArgs {
 };
 int runRender(const RenderArgs& args);
 
+struct ImportArgs {
+  std::string file;  // a .gltf or .glb
+  std::string outputDir = ".";
+  std::vector<std::string> allowPaths;  // --allow-path: folders the glTF's files may lie in
+};
+int runImport(const ImportArgs& args);
+
 // Exit codes: a Status's (base/status.h), and 2 for a bad command line.
 inline constexpr int kExitOk = exitCode(Status::Ok), kExitInput = exitCode(Status::InputError),
                      kExitUsage = 2, kExitInternal = exitCode(Status::InternalError);

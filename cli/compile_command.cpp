@@ -132,32 +132,6 @@ std::string choosePasses(const std::string& list, CompileOptions& options) {
   return "";
 }
 
-// Why `dir` can be neither used nor created as the output directory ("is not a directory"), or ""
-// when it is a directory or its nearest existing ancestor is one.
-std::string outputDirProblem(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::path p = std::filesystem::absolute(dir, ec);
-  if (ec) return "cannot be resolved: " + ec.message();
-  for (; !p.empty(); p = p.parent_path()) {
-    const std::filesystem::file_status status = std::filesystem::status(p, ec);
-    if (std::filesystem::exists(status))
-      return std::filesystem::is_directory(status) ? "" : "is not a directory";
-    if (p == p.parent_path()) break;
-  }
-  return "";
-}
-
-// Creates the output directory with its parents when it is missing; false with *error when it
-// cannot be made (a permission, a file put in the way since the run began).
-bool createOutputDir(const std::string& dir, std::string& error) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(dir, ec)) return true;
-  std::filesystem::create_directories(dir, ec);
-  if (std::filesystem::is_directory(dir, ec)) return true;
-  error = "output directory '" + dir + "' cannot be created" + (ec ? ": " + ec.message() : std::string());
-  return false;
-}
-
 }  // namespace
 
 int runCompile(const CompileArgs& args) {

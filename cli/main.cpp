@@ -165,6 +165,19 @@ int main(int argc, char** argv) {
       ->check(existingFolder)
       ->allow_extra_args(false);
 
+  ImportArgs importArgs;
+  CLI::App* importCmd = app.add_subcommand(
+      "import", "import a glTF 2.0 file's materials as graphs and its scenes as scenes (docs/formats.md)");
+  importCmd->add_option("file", importArgs.file, "a .gltf or .glb file")->required();
+  importCmd
+      ->add_option("-o,--output", importArgs.outputDir,
+                   "output directory (default: .), created with its parents when there is something to write")
+      ->check(notEmpty);
+  importCmd->add_option("--allow-path", importArgs.allowPaths, allowPathHelp)
+      ->type_name("DIR")
+      ->check(existingFolder)
+      ->allow_extra_args(false);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -188,6 +201,7 @@ int main(int argc, char** argv) {
     }
     if (*checkCmd) return runCheck(checkGraphs, checkAllowPaths);
     if (*renderCmd) return runRender(render);
+    if (*importCmd) return runImport(importArgs);
   } catch (const std::bad_alloc&) {
     std::fputs("fenyx: error: out of memory\n", stderr);
     return kExitInternal;

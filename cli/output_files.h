@@ -20,4 +20,12 @@ struct OutputFile {
 // Returns false with a one-line reason; then every target is as it was before the call.
 bool writeFilesAtomically(const std::vector<OutputFile>& files, std::string& error);
 
+// Why `dir` can be neither used nor created as an output directory ("is not a directory"), or ""
+// when it is a directory or its nearest existing ancestor is one.
+std::string outputDirProblem(const std::string& dir);
+
+// Creates the output directory with its parents when it is missing; false with *error when it
+// cannot be made (a permission, a file put in the way since the run began).
+bool createOutputDir(const std::string& dir, std::string& error);
+
 }  // namespace fenyx::cli

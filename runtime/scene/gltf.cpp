@@ -274,7 +274,7 @@ std::string Builder::addPrimitive(const tinygltf::Primitive& prim, const math::M
 
 // The nodes to draw from: the default scene's, else scene 0's, else every node without a parent.
 // Checks the whole hierarchy first: children in range, one parent each, no cycles.
-std::string rootNodes(const tinygltf::Model& model, std::vector<int>& roots) {
+std::string rootNodes(const tinygltf::Model& model, int chosenScene, std::vector<int>& roots) {
   const size_t count = model.nodes.size();
   std::vector<int> parent(count, -1);
   for (size_t i = 0; i < count; ++i)
@@ -304,10 +304,10 @@ std::string rootNodes(const tinygltf::Model& model, std::vector<int>& roots) {
     }
   }
 
-  int scene = model.defaultScene;
+  int scene = chosenScene >= 0 ? chosenScene : model.defaultScene;
   if (scene >= 0 && size_t(scene) >= model.scenes.size())
-    return "the default scene " + std::to_string(scene) + " does not exist (the file has " +
-           std::to_string(model.scenes.size()) + " scenes)";
+    return std::string(chosenScene >= 0 ? "scene " : "the default scene ") + std::to_string(scene) +
+           " does not exist (the file has " + std::to_string(model.scenes.size()) + " scenes)";
   if (scene < 0 && !model.scenes.empty()) scene = 0;
   roots.clear();
   if (scene < 0) {
@@ -330,16 +330,12 @@ std::string rootNodes(const tinygltf::Model& model, std::vector<int>& roots) {
   return "";
 }
 
-std::string bake(const tinygltf::Model& model, size_t maxVertices, Mesh& mesh) {
-  if (!model.asset.version.starts_with("2."))
-    return "unsupported gltf version " + quoteJsonText(model.asset.version) + " (expected 2.0)";
-  for (const std::string& ext : model.extensionsRequired)
-    for (std::string_view geometry : kGeometryExtensions)
-      if (ext == geometry) return "required extension " + quoteJsonText(ext) + " is not supported";
-  std::vector<int> roots;
-  if (std::string bad = rootNodes(model, roots); !bad.empty()) return bad;
+}  // namespace
 
-  Builder builder{model, maxVertices, {}};
+std::string gltfio::visitNodes(const tinygltf::Model& model, int scene,
+                               const std::function<std::string(int, const math::Mat4&)>& visit) {
+  std::vector<int> roots;
+  if (std::string bad = rootNodes(model, scene, roots); !bad.empty()) return bad;
   // Depth first with an explicit stack (a hierarchy may be deeper than the C++ stack); the checks
   // above make it a forest, so every node is visited once.
   std::vector<std::pair<int, math::Mat4>> stack;
@@ -354,55 +350,88 @@ std::string bake(const tinygltf::Model& model, size_t maxVertices, Mesh& mesh) {
     const math::Mat4 world = parentWorld * local;
     for (double v : world.m)
       if (!std::isfinite(v)) return where + ": its world transform is not finite";
-    // A node scaled to nothing (a common way to hide one) covers no pixel: its meshes are left out.
-    if (node.mesh >= 0 && !singular(world)) {
-      if (size_t(node.mesh) >= model.meshes.size())
-        return where + " names mesh " + std::to_string(node.mesh) + ", but the file has " +
-               std::to_string(model.meshes.size()) + " meshes";
-      const tinygltf::Mesh& m = model.meshes[size_t(node.mesh)];
-      for (size_t p = 0; p < m.primitives.size(); ++p) {
-        const std::string primWhere = "mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(p);
-        if (std::string bad = builder.addPrimitive(m.primitives[p], world, primWhere); !bad.empty())
-          return bad;
-      }
-    }
+    if (std::string bad = visit(index, world); !bad.empty()) return bad;
     for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back({*it, world});
   }
-  if (builder.out.indices.empty()) return "the default scene has no triangles";
+  return "";
+}
+
+std::string gltfio::checkVersion(const tinygltf::Model& model) {
+  if (!model.asset.version.starts_with("2."))
+    return "unsupported gltf version " + quoteJsonText(model.asset.version) + " (expected 2.0)";
+  for (const std::string& ext : model.extensionsRequired)
+    for (std::string_view geometry : kGeometryExtensions)
+      if (ext == geometry) return "required extension " + quoteJsonText(ext) + " is not supported";
+  return "";
+}
+
+namespace {
+
+std::string bake(const tinygltf::Model& model, const GltfOptions& options, Mesh& mesh) {
+  if (std::string bad = gltfio::checkVersion(model); !bad.empty()) return bad;
+  Builder builder{model, options.maxVertices, {}};
+  const std::string visited =
+      gltfio::visitNodes(model, options.scene, [&](int index, const math::Mat4& world) {
+        const tinygltf::Node& node = model.nodes[size_t(index)];
+        const std::string where = "node " + std::to_string(index);
+        // A node scaled to nothing (a common way to hide one) covers no pixel: its meshes are left out.
+        if (node.mesh < 0 || singular(world)) return std::string();
+        if (size_t(node.mesh) >= model.meshes.size())
+          return where + " names mesh " + std::to_string(node.mesh) + ", but the file has " +
+                 std::to_string(model.meshes.size()) + " meshes";
+        const tinygltf::Mesh& m = model.meshes[size_t(node.mesh)];
+        for (size_t p = 0; p < m.primitives.size(); ++p) {
+          if (options.material && m.primitives[p].material != *options.material) continue;
+          const std::string primWhere =
+              "mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(p);
+          if (std::string bad = builder.addPrimitive(m.primitives[p], world, primWhere); !bad.empty())
+            return bad;
+        }
+        return std::string();
+      });
+  if (!visited.empty()) return visited;
+  if (builder.out.indices.empty())
+    return options.material ? "the scene has no triangles of material " + std::to_string(*options.material)
+                            : std::string("the default scene has no triangles");
   mesh = std::move(builder.out);
   return "";
 }
 
-bool load(const std::string& path, const GltfOptions& options, Mesh& mesh, std::string& error) {
+}  // namespace
+
+std::string gltfio::readModel(const std::string& path, const GltfOptions& options, tinygltf::Model& model,
+                              tinygltf::LoadImageDataFunction images, void* imageData) {
   std::string bytes;
-  if (const InputFileResult read = readInputFile(path, kMaxGltfFileBytes, bytes); !read) {
-    error = read.message;
-    return false;
-  }
+  if (const InputFileResult read = readInputFile(path, kMaxGltfFileBytes, bytes); !read) return read.message;
   gltfio::FileReads reads{options, path, kMaxGltfTotalBytes - bytes.size(), {}};
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks(gltfio::fileCallbacks(reads));
-  loader.SetImageLoader(&skipImage, nullptr);
-  tinygltf::Model model;
+  loader.SetImageLoader(images ? images : &skipImage, imageData);
   std::string err, warn;
   const std::string base = gltfio::baseDirOf(path);
   // The content decides, not the name: a .glb starts with the magic "glTF".
   const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
   if (std::string bad = gltfio::checkJsonText(binary ? gltfio::glbJsonChunk(bytes) : std::string_view(bytes));
-      !bad.empty()) {
-    error = std::move(bad);
-    return false;
-  }
+      !bad.empty())
+    return bad;
   const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn,
                                                        reinterpret_cast<const unsigned char*>(bytes.data()),
                                                        static_cast<unsigned int>(bytes.size()), base)
                          : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
                                                       static_cast<unsigned int>(bytes.size()), base);
-  if (!ok) {
-    error = gltfio::describeLoadError(err, reads);
+  if (!ok) return gltfio::describeLoadError(err, reads);
+  return gltfio::checkVersion(model);
+}
+
+namespace {
+
+bool load(const std::string& path, const GltfOptions& options, Mesh& mesh, std::string& error) {
+  tinygltf::Model model;
+  if (std::string bad = gltfio::readModel(path, options, model, nullptr, nullptr); !bad.empty()) {
+    error = std::move(bad);
     return false;
   }
-  if (std::string bad = bake(model, options.maxVertices, mesh); !bad.empty()) {
+  if (std::string bad = bake(model, options, mesh); !bad.empty()) {
     error = std::move(bad);
     return false;
   }

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "base/path_policy.h"
@@ -31,6 +32,11 @@ struct GltfOptions {
   std::string documentPath;
   PathPolicy paths;
   size_t maxVertices = kMaxGltfVertices;  // and triangle corners; tests lower it
+  // Which primitives to bake: those under the nodes of `scene` (-1: the default scene, else scene
+  // 0, else every root node), and, when `material` is set, only those whose material it is (-1: the
+  // primitives that name none). `fenyx import` draws each glTF material as an object of its own.
+  int scene = -1;
+  std::optional<int> material;
 };
 
 // Loads `path` (.gltf: JSON with external or data-URI buffers; .glb: binary). On failure `error`

@@ -7,10 +7,12 @@
 #include <tiny_gltf.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "math/linalg.h"
 #include "scene/gltf.h"
 
 namespace fenyx::gltfio {
@@ -43,5 +45,20 @@ std::string_view glbJsonChunk(std::string_view glb);
 // tinygltf's error text made into one diagnostic phrase: the read failure it reports (with the
 // reason fenyx's reader gave), else its first line, lower-cased, without a trailing period.
 std::string describeLoadError(const std::string& tinygltfError, const FileReads& reads);
+
+// Reads the glTF at `path` into `model` under options' policy and limits, with `images` deciding
+// what becomes of each image's bytes (nullptr: they are dropped, as for meshes); checks the version
+// and the geometry extensions required. "" on success, else one diagnostic phrase.
+std::string readModel(const std::string& path, const GltfOptions& options, tinygltf::Model& model,
+                      tinygltf::LoadImageDataFunction images, void* imageData);
+
+// "" when the file is glTF 2.x and needs no geometry extension fenyx lacks.
+std::string checkVersion(const tinygltf::Model& model);
+
+// Visits every node under `scene` (-1: the default scene, as GltfOptions says), parents before
+// children, with its world transform; the hierarchy is checked first (children in range, one
+// parent each, no cycles). Stops at the first non-empty string `visit` returns and returns it.
+std::string visitNodes(const tinygltf::Model& model, int scene,
+                       const std::function<std::string(int, const math::Mat4&)>& visit);
 
 }  // namespace fenyx::gltfio

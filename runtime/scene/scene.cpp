@@ -135,15 +135,53 @@ std::shared_ptr<const Mesh> readPoints(const Json& v, const std::string& at, jso
 using MeshCache = std::map<std::string, std::shared_ptr<const Mesh>>;
 
 // An object's "mesh" member (`object` holds it; `at` is the object's place, "" or "/objects/N").
+// An integer from `min` to 1,000,000 (a glTF index: -1 only where "none" is meant).
+std::optional<int> readGltfIndex(const Json& v, const std::string& pointer, int min, json::Reporter& r) {
+  if (!v.isNumber() || !v.integerToken || v.number < min || v.number > 1e6) {
+    r.error(pointer, "expected an integer from " + std::to_string(min) + " to 1000000, got " +
+                         (v.isNumber() ? jsonNumberText(v) : std::string(jsonKindName(v.kind))));
+    return std::nullopt;
+  }
+  return int(v.number);
+}
+
+// {"gltf": "model.gltf", "scene": S, "material": M}: part of a glTF, the primitives of scene S
+// (default: the file's default scene) whose material is M (-1: those with none; default: all).
+bool readGltfSelection(const Json& v, const std::string& at, std::string& name, GltfOptions& options,
+                       json::Reporter& r) {
+  if (!json::checkObject(v, at, {"gltf", "scene", "material"}, r, "a glTF mesh selection")) return false;
+  const size_t errorsBefore = r.errorCount();
+  if (auto path = json::requiredMember(v, at, "gltf", readPath, r)) name = *path;
+  if (const Json* s = json::member(v, "scene"))
+    if (auto scene = readGltfIndex(*s, at + "/scene", 0, r)) options.scene = *scene;
+  if (const Json* m = json::member(v, "material"))
+    if (auto material = readGltfIndex(*m, at + "/material", -1, r)) options.material = *material;
+  if (r.errorCount() > errorsBefore) return false;
+  if (!endsWith(name, ".gltf") && !endsWith(name, ".glb")) {
+    r.error(at + "/gltf", "expected a path to a .gltf or .glb file, got " + json::quote(name));
+    return false;
+  }
+  return true;
+}
+
 void readMesh(const Json& object, const std::string& at, const PathResolver& resolve, MeshCache& cache,
               SceneObject& out, json::Reporter& r) {
   const std::string pointer = at + "/mesh";
+  GltfOptions selection;
+  std::optional<std::string> name;
+  std::string pathPointer = pointer;  // where the file's name is
   if (const Json* m = json::member(object, "mesh"); m && m->isObject()) {
-    out.mesh = readPoints(*m, pointer, r);
-    out.meshName = "points";
-    return;
+    if (!json::member(*m, "gltf")) {
+      out.mesh = readPoints(*m, pointer, r);
+      out.meshName = "points";
+      return;
+    }
+    name.emplace();
+    pathPointer = pointer + "/gltf";
+    if (!readGltfSelection(*m, pointer, *name, selection, r)) return;
+  } else {
+    name = json::optionalMember(object, at, "mesh", std::string("plane"), readPath, r);
   }
-  auto name = json::optionalMember(object, at, "mesh", std::string("plane"), readPath, r);
   if (!name) return;
   const bool builtIn = *name == "plane" || *name == "sphere" || *name == "cube";
   const bool gltf = endsWith(*name, ".gltf") || endsWith(*name, ".glb");
@@ -154,10 +192,13 @@ void readMesh(const Json& object, const std::string& at, const PathResolver& res
   }
   std::string key = *name;
   if (!builtIn) {
-    const std::optional<std::string> resolved = resolve(*name, pointer, r);
+    const std::optional<std::string> resolved = resolve(*name, pathPointer, r);
     if (!resolved) return;
     key = *resolved;
   }
+  std::string file = key;
+  if (selection.scene >= 0) key += "#scene=" + std::to_string(selection.scene);
+  if (selection.material) key += "#material=" + std::to_string(*selection.material);
   out.meshName = key;
   if (auto cached = cache.find(key); cached != cache.end()) {
     out.mesh = cached->second;
@@ -173,11 +214,12 @@ void readMesh(const Json& object, const std::string& at, const PathResolver& res
   } else {
     std::string error;
     // A glTF's buffers are held to the scene's path policy, as the scene's own paths are.
-    const bool loaded = gltf ? loadGltf(key, GltfOptions{resolve.scenePath, resolve.policy}, *mesh, error)
-                             : loadObj(key, *mesh, error);
+    selection.documentPath = resolve.scenePath;
+    selection.paths = resolve.policy;
+    const bool loaded = gltf ? loadGltf(file, selection, *mesh, error) : loadObj(file, *mesh, error);
     if (!loaded) {
       // The OBJ reader names the file it was given (FILE:LINE: ...): name it as the scene wrote it.
-      if (error.starts_with(key + ":")) error.replace(0, key.size(), *name);
+      if (error.starts_with(file + ":")) error.replace(0, file.size(), *name);
       r.error(pointer, "cannot load mesh " + json::quote(*name) + ": " + error);
       return;
     }

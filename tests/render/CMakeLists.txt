@@ -34,6 +34,8 @@ add_executable(render_tests
   color_ops_test.cpp
   noise_test.cpp
   lighting_models_test.cpp
+  path_parity.cpp
+  gltf_import_test.cpp
 )
 target_link_libraries(render_tests PRIVATE fenyx_runtime fenyx_test_support GTest::gtest_main Vulkan::Vulkan ${CMAKE_DL_LIBS})
 target_compile_definitions(render_tests PRIVATE

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "path_parity.h"
 #include "render_support.h"
 #include "scene/gltf.h"
 
@@ -15,8 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kChannelTolerance = 5;
-constexpr double kFailingFraction = 0.001;
 constexpr uint32_t kSize = 96;
 
 const fs::path kModels = "/usr/share/assimp/models";
@@ -67,21 +66,6 @@ Json framingScene(const Mesh& mesh, const std::string& modelPath) {
   return j;
 }
 
-// 1 for pixels where the CPU coverage differs from one of the 8 neighbours (as parity_test.cpp).
-std::vector<uint8_t> silhouette(const std::vector<uint8_t>& coverage, uint32_t w, uint32_t h) {
-  std::vector<uint8_t> edge(coverage.size(), 0);
-  for (uint32_t y = 0; y < h; ++y)
-    for (uint32_t x = 0; x < w; ++x)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int nx = int(x) + dx, ny = int(y) + dy;
-          if (nx < 0 || ny < 0 || nx >= int(w) || ny >= int(h)) continue;
-          if (coverage[size_t(ny) * w + size_t(nx)] != coverage[size_t(y) * w + x])
-            edge[size_t(y) * w + x] = 1;
-        }
-  return edge;
-}
-
 class GltfModels : public RenderFixture, public ::testing::WithParamInterface<Model> {};
 
 TEST_P(GltfModels, AllPathsAgree) {
@@ -118,36 +102,12 @@ TEST_P(GltfModels, AllPathsAgree) {
   for (size_t i = 0; i < results.size(); ++i)
     if (allPaths()[i].options.via == RenderPath::Cpu) cpu = &results[i];
   ASSERT_NE(cpu, nullptr);
-  const Image& reference = *results[0].image;  // GLSL
   ASSERT_EQ(cpu->coverage.size(), size_t(kSize) * kSize);
   const size_t covered = size_t(std::count(cpu->coverage.begin(), cpu->coverage.end(), uint8_t(1)));
   EXPECT_GT(covered, size_t(kSize) * kSize / 10) << "the model covers under 10% of the image";
   for (size_t i = 0; i < results.size(); ++i)
     EXPECT_GE(distinctColors(*results[i].image), 8u) << allPaths()[i].name << ": a flat image proves nothing";
-
-  const std::vector<uint8_t> edge = silhouette(cpu->coverage, kSize, kSize);
-  const size_t compared = size_t(std::count(edge.begin(), edge.end(), uint8_t(0)));
-  for (size_t i = 1; i < results.size(); ++i) {
-    const Image& img = *results[i].image;
-    size_t failing = 0;
-    int maxDiff = 0;
-    for (uint32_t y = 0; y < kSize; ++y)
-      for (uint32_t x = 0; x < kSize; ++x) {
-        if (edge[size_t(y) * kSize + x]) continue;
-        int d = 0;
-        for (int k = 0; k < 4; ++k)
-          d = std::max(d, std::abs(int(reference.pixel(x, y)[k]) - int(img.pixel(x, y)[k])));
-        maxDiff = std::max(maxDiff, d);
-        if (d > kChannelTolerance) ++failing;
-      }
-    std::printf("[gltf parity] %-18s glsl vs %-4s max %3d/255, %zu of %zu compared pixels over %d/255\n",
-                model.name, allPaths()[i].name, maxDiff, failing, compared, kChannelTolerance);
-    if (double(failing) > kFailingFraction * double(compared))
-      ADD_FAILURE() << model.name << ": glsl vs " << allPaths()[i].name << ": " << failing << " of "
-                    << compared << " pixels differ by more than " << kChannelTolerance << "/255 (max "
-                    << maxDiff << "); images: "
-                    << writeFailureImages(std::string("gltf_") + model.name, reference, img, edge);
-  }
+  expectPathsAgree(results, allPaths(), std::string("gltf_") + model.name);
 }
 
 INSTANTIATE_TEST_SUITE_P(AssimpTestModels, GltfModels, ::testing::ValuesIn(kRealModels),

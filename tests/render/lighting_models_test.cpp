@@ -8,63 +8,10 @@
 #include <cmath>
 
 #include "op_cells.h"
+#include "pbr_reference.h"
 
 namespace fenyx::rtest {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-// ---- The formulas ------------------------------------------------------------------------------
-
-double squared(double x) {
-  return x * x;
-}
-// glTF's alpha: the perceptual roughness (clamped as docs/formats.md says) squared.
-double alphaOf(double roughness) {
-  return squared(std::clamp(roughness, 0.045, 1.0));
-}
-double fresnelRef(double f0, double cosTheta) {
-  return f0 + (1 - f0) * std::pow(1 - saturate(cosTheta), 5);
-}
-double ggxRef(double nDotH, double roughness) {
-  const double a2 = squared(alphaOf(roughness));
-  return nDotH <= 0 ? 0 : a2 / (kPi * squared(nDotH * nDotH * (a2 - 1) + 1));
-}
-double smithRef(double nDotL, double nDotV, double roughness) {
-  const double a2 = squared(alphaOf(roughness));
-  const double d = nDotL * std::sqrt(nDotV * nDotV * (1 - a2) + a2) + nDotV * std::sqrt(nDotL * nDotL * (1 - a2) + a2);
-  return d <= 0 ? 0 : 0.5 / d;
-}
-
-struct PbrMaterial {
-  V4 baseColor{1, 1, 1, 1};
-  double metallic = 1, roughness = 1, occlusion = 1;
-  V3 emissive{0, 0, 0};
-};
-
-// The metallic-roughness BRDF times the light, summed over the lights, plus emissive and the ambient
-// light's diffuse share.
-V4 pbrRef(const PbrMaterial& m, const V4& ambientLight, const std::vector<LightDesc>& lights, const V3& p,
-          const V3& normal, const V3& eye) {
-  const V3 n = norm3(normal), v = norm3(sub(eye, p));
-  const double nDotV = saturate(dot3(n, v));
-  V4 c{};
-  for (int k = 0; k < 3; ++k)
-    c[k] = m.emissive[k] + ambientLight[k] * m.baseColor[k] * (1 - m.metallic) * m.occlusion;
-  for (const LightDesc& l : lights) {
-    const auto [toLight, factor] = lightAt(l, p);
-    const V3 h = norm3(add(toLight, v));
-    const double nDotL = saturate(dot3(n, toLight)), nDotH = saturate(dot3(n, h)), vDotH = saturate(dot3(v, h));
-    const double microfacet = ggxRef(nDotH, m.roughness) * smithRef(nDotL, nDotV, m.roughness);
-    for (int k = 0; k < 3; ++k) {
-      const double f = fresnelRef(0.04 + (m.baseColor[k] - 0.04) * m.metallic, vDotH);
-      const double diffuse = (1 - f) * m.baseColor[k] * (1 - m.metallic) / kPi;
-      c[k] += factor * nDotL * (diffuse * l.diffuse[k] + f * microfacet * l.specular[k]);
-    }
-  }
-  c[3] = m.baseColor[3];
-  return c;
-}
 
 // Phong with Blinn's half vector normalize(l + v) in place of the reflection.
 V4 blinnPhongRef(const PhongMaterial& m, const V4& ambientLight, const std::vector<LightDesc>& lights,
@@ -130,7 +77,8 @@ LightDesc pointLight(const V3& position, const V4& diffuse, const V4& specular, 
   return l;
 }
 
-LightDesc spotLight(const V3& position, const V3& direction, const V4& color, double cosInner, double cosOuter) {
+LightDesc spotLight(const V3& position, const V3& direction, const V4& color, double cosInner,
+                    double cosOuter) {
   LightDesc l;
   l.type = LightDesc::Spot;
   l.position = position;
@@ -152,7 +100,9 @@ class LightingModelTest : public TermTest {
     TempDir dir;
     dir.write("material.json", graph);
     const std::string scene = dir.write("scene.json", planeSceneJson(s));
-    auto at = [&](uint32_t x, uint32_t y) { return expected(planePoint(s, x, y), {0, 0, 1}, {0, 0, s.eyeZ}); };
+    auto at = [&](uint32_t x, uint32_t y) {
+      return expected(planePoint(s, x, y), {0, 0, 1}, {0, 0, s.eyeZ});
+    };
     const uint32_t mid = s.width / 2;
     const std::vector<Image> images =
         renderAndCheck(scene, s.width, s.height, {{mid, mid, at(mid, mid), "centre"}}, paths);
@@ -168,8 +118,13 @@ TEST_F(LightingTermsTest, FresnelSchlickIsF0AtNormalIncidenceAndOneAtGrazing) {
   const V3 f0{0.04, 0.5, 0.9};
   auto at = [&](double c) { return V4{fresnelRef(f0[0], c), fresnelRef(f0[1], c), fresnelRef(f0[2], c), 0}; };
   auto cell = [&](double c, const std::string& what) {
-    return OpCell{"fresnel_schlick", {{"f0", "float3", v3(f0)}, {"cosTheta", "float", {c}}}, at(c), 3,
-                  {0, 0, 0, 0},      {1, 1, 1, 1},                                               what};
+    return OpCell{"fresnel_schlick",
+                  {{"f0", "float3", v3(f0)}, {"cosTheta", "float", {c}}},
+                  at(c),
+                  3,
+                  {0, 0, 0, 0},
+                  {1, 1, 1, 1},
+                  what};
   };
   checkCells({
       cell(1, "normal incidence: f0"),
@@ -190,9 +145,12 @@ TEST_F(LightingTermsTest, FresnelSchlickIsF0AtNormalIncidenceAndOneAtGrazing) {
 TEST_F(LightingTermsTest, GgxDistributionAtKnownAngles) {
   auto cell = [](double nDotH, double roughness, double scale, const std::string& what) {
     const double d = ggxRef(nDotH, roughness);
-    return OpCell{"ggx_distribution", {{"nDotH", "float", {nDotH}}, {"roughness", "float", {roughness}}},
-                  V4{d, d, d, d},     1,
-                  {0, 0, 0, 0},       {scale, scale, scale, scale},
+    return OpCell{"ggx_distribution",
+                  {{"nDotH", "float", {nDotH}}, {"roughness", "float", {roughness}}},
+                  V4{d, d, d, d},
+                  1,
+                  {0, 0, 0, 0},
+                  {scale, scale, scale, scale},
                   what};
   };
   // At the peak D = 1 / (pi a^2); roughness 1 makes D = 1 / pi whatever the angle.
@@ -211,13 +169,14 @@ TEST_F(LightingTermsTest, GgxDistributionAtKnownAngles) {
 TEST_F(LightingTermsTest, SmithVisibilityAtKnownAngles) {
   auto cell = [](double nDotL, double nDotV, double roughness, const std::string& what) {
     const double v = smithRef(nDotL, nDotV, roughness);
-    return OpCell{"smith_visibility",
-                  {{"nDotL", "float", {nDotL}}, {"nDotV", "float", {nDotV}}, {"roughness", "float", {roughness}}},
-                  V4{v, v, v, v},
-                  1,
-                  {0, 0, 0, 0},
-                  {1, 1, 1, 1},
-                  what};
+    return OpCell{
+        "smith_visibility",
+        {{"nDotL", "float", {nDotL}}, {"nDotV", "float", {nDotV}}, {"roughness", "float", {roughness}}},
+        V4{v, v, v, v},
+        1,
+        {0, 0, 0, 0},
+        {1, 1, 1, 1},
+        what};
   };
   ASSERT_NEAR(smithRef(1, 1, 0.3), 0.25, 1e-12);  // head on: G = 1, so 1 / (4 * 1 * 1)
   ASSERT_NEAR(smithRef(0, 1, 1), 0.5, 1e-12);
@@ -271,8 +230,8 @@ TEST_F(LightingModelTest, LambertUnderAPointAndADirectionalLight) {
   sun.direction = {1, 0.5, -2};
   sun.diffuse = {0.3, 0.2, 0.1, 1};
   s.lights.push_back(sun);
-  const Json graph = modelGraph("lambert", {{"ambientColor", "float4", v4(m.ambient)},
-                                            {"diffuseColor", "float4", v4(m.diffuse)}});
+  const Json graph = modelGraph(
+      "lambert", {{"ambientColor", "float4", v4(m.ambient)}, {"diffuseColor", "float4", v4(m.diffuse)}});
   checkPlane(graph, s, [&](const V3& p, const V3& n, const V3& eye) {
     return phongRef(m, s.ambientLight, s.lights, p, n, eye);
   });
@@ -296,7 +255,8 @@ TEST_F(LightingModelTest, BlinnPhongHighlightFollowsTheHalfVector) {
       const V3 p = planePoint(s, x, y), eye{0, 0, s.eyeZ};
       const V4 blinn = blinnPhongRef(m, s.ambientLight, s.lights, p, {0, 0, 1}, eye);
       const V4 phong = phongRef(m, s.ambientLight, s.lights, p, {0, 0, 1}, eye);
-      for (int k = 0; k < 3; ++k) largestDifference = std::max(largestDifference, std::abs(blinn[k] - phong[k]));
+      for (int k = 0; k < 3; ++k)
+        largestDifference = std::max(largestDifference, std::abs(blinn[k] - phong[k]));
     }
   ASSERT_GT(largestDifference, 20.0 / 255) << "the scene must tell Blinn-Phong from Phong";
   checkPlane(phongFamilyGraph("blinn_phong", m), s, [&](const V3& p, const V3& n, const V3& eye) {
@@ -336,7 +296,8 @@ TEST_F(LightingModelTest, PbrWithoutLightsIsEmissivePlusOccludedAmbient) {
   PbrMaterial m{{0.8, 0.6, 0.4, 0.7}, 0.25, 0.5, 0.5, {0.1, 0.2, 0.05}};
   PlaneScene s;
   s.ambientLight = {0.5, 0.4, 0.3, 1};
-  const V4 expected{0.1 + 0.5 * 0.8 * 0.75 * 0.5, 0.2 + 0.4 * 0.6 * 0.75 * 0.5, 0.05 + 0.3 * 0.4 * 0.75 * 0.5, 0.7};
+  const V4 expected{0.1 + 0.5 * 0.8 * 0.75 * 0.5, 0.2 + 0.4 * 0.6 * 0.75 * 0.5, 0.05 + 0.3 * 0.4 * 0.75 * 0.5,
+                    0.7};
   const V4 ref = pbrRef(m, s.ambientLight, {}, {0, 0, 0}, {0, 0, 1}, {0, 0, 5});
   for (int k = 0; k < 4; ++k) ASSERT_NEAR(ref[k], expected[k], 1e-12);
   checkPlane(pbrGraph(m), s, [&](const V3&, const V3&, const V3&) { return expected; });
@@ -353,7 +314,8 @@ TEST_F(LightingModelTest, PbrReflectsNoMoreThanAWhiteFurnaceGives) {
   s.width = s.height = 16;
   s.eyeZ = 50;  // the view is along the normal to within 1.2 degrees at every pixel
   for (int i = 0; i < kRings; ++i) {
-    const double theta = (i + 0.5) / kRings * kPi / 2, weight = 2 * kPi * std::sin(theta) * (kPi / 2 / kRings);
+    const double theta = (i + 0.5) / kRings * kPi / 2,
+                 weight = 2 * kPi * std::sin(theta) * (kPi / 2 / kRings);
     LightDesc l;
     l.direction = {-std::sin(theta), 0, -std::cos(theta)};
     l.diffuse = l.specular = {weight, weight, weight, 1};
@@ -390,7 +352,9 @@ TEST_F(LightingModelTest, PbrReflectsNoMoreThanAWhiteFurnaceGives) {
     EXPECT_LE(rings, 1.0 + kTermTolerance / 255);
     checkPlane(
         pbrGraph(m), s,
-        [&](const V3& p, const V3& n, const V3& eye) { return pbrRef(m, {0, 0, 0, 1}, s.lights, p, n, eye); },
+        [&](const V3& p, const V3& n, const V3& eye) {
+          return pbrRef(m, {0, 0, 0, 1}, s.lights, p, n, eye);
+        },
         allPaths());
   }
 }

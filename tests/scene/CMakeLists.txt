@@ -3,6 +3,7 @@ add_executable(scene_tests
   camera_test.cpp
   gltf_corpus_test.cpp
   gltf_errors_test.cpp
+  gltf_selection_test.cpp
   gltf_test.cpp
   meshes_test.cpp
   obj_test.cpp

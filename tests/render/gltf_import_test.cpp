@@ -1,0 +1,230 @@
+// `fenyx import` (tools/import): the glTF files of Debian's assimp-testmodels that use materials
+// are imported and their scenes rendered alike on GLSL, HLSL and the CPU reference (the parity
+// rule of path_parity.h), with what the importer wrote checked against the glTF (texture, colour
+// space, sampler, texture transform, camera); a glTF written here with known factors, a
+// KHR_lights_punctual light and a camera renders the metallic-roughness formula at every pixel;
+// unsupported features are warnings naming them; bad input is exit 1 with nothing written.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "../scene/gltf_writer.h"
+#include "path_parity.h"
+#include "pbr_reference.h"
+#include "term_support.h"
+
+namespace fenyx::rtest {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kModels = "/usr/share/assimp/models/glTF2";
+constexpr uint32_t kSize = 96;
+
+Json readJson(const fs::path& p) {
+  std::ifstream in(p);
+  return Json::parse(in);
+}
+
+// Imports `gltf` into `out` with the CLI; returns its result.
+testcommon::ProcessResult importGltf(const fs::path& gltf, const fs::path& out) {
+  return testcommon::run({fenyxCli(), "import", gltf.string(), "-o", out.string()});
+}
+
+// The scene file an import wrote (the only *.scene.json), made kSize square to keep the CPU path cheap.
+std::string smallScene(const fs::path& dir) {
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().string().ends_with(".scene.json")) {
+      Json scene = readJson(entry.path());
+      scene["width"] = kSize;
+      scene["height"] = kSize;
+      std::ofstream(entry.path()) << scene.dump(2);
+      return entry.path().string();
+    }
+  ADD_FAILURE() << "no scene written in " << dir;
+  return "";
+}
+
+struct AssimpModel {
+  const char* name;
+  const char* path;  // under kModels
+};
+
+const AssimpModel kModelsWithMaterials[] = {
+    {"BoxTextured", "BoxTextured-glTF/BoxTextured.gltf"},                // an external image and .bin
+    {"BoxTexturedBinary", "BoxTextured-glTF-Binary/BoxTextured.glb"},    // the image in a buffer view
+    {"BoxTexturedEmbedded", "BoxTextured-glTF-Embedded/BoxTextured.gltf"},  // data URIs
+    {"TextureTransform", "textureTransform/TextureTransformTest.gltf"},  // KHR_texture_transform
+    {"Cameras", "cameras/Cameras.gltf"},                                 // a perspective camera
+};
+
+class GltfImportModels : public RenderFixture, public ::testing::WithParamInterface<AssimpModel> {};
+
+TEST_P(GltfImportModels, ImportAndRenderAlikeOnEveryPath) {
+  const fs::path file = kModels / GetParam().path;
+  if (!fs::exists(file)) GTEST_SKIP() << file << " is absent: install Debian's assimp-testmodels";
+  TempDir dir;
+  const fs::path out = dir.path() / "imported";
+  const testcommon::ProcessResult r = importGltf(file, out);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string scene = smallScene(out);
+  std::vector<RenderResult> results;
+  for (const PathCase& p : allPaths()) results.push_back(renderOk(scene, p, kSize, kSize));
+  for (size_t i = 0; i < results.size(); ++i)
+    if (results[i].image) {
+      EXPECT_GE(distinctColors(*results[i].image), 8u) << allPaths()[i].name;
+    }
+  expectPathsAgree(results, allPaths(), std::string("import_") + GetParam().name);
+}
+
+INSTANTIATE_TEST_SUITE_P(AssimpTestModels, GltfImportModels, ::testing::ValuesIn(kModelsWithMaterials),
+                         [](const ::testing::TestParamInfo<AssimpModel>& info) {
+                           return std::string(info.param.name);
+                         });
+
+using GltfImportTest = TermTest;
+
+// What the importer wrote for BoxTextured: the base colour texture decoded from sRGB, the glTF
+// sampler's filters and wraps (LINEAR / NEAREST_MIPMAP_LINEAR, MIRRORED_REPEAT / CLAMP_TO_EDGE), the
+// image as a PNG beside the graph, the model copied, glTF's metallic and roughness factors, and the
+// one warning the sampler needs (fenyx filters magnification and minification alike).
+TEST_F(GltfImportTest, BoxTexturedCarriesItsTextureSamplerAndFactors) {
+  const fs::path file = kModels / "BoxTextured-glTF/BoxTextured.gltf";
+  if (!fs::exists(file)) GTEST_SKIP() << file << " is absent: install Debian's assimp-testmodels";
+  TempDir dir;
+  const fs::path out = dir.path() / "imported";
+  const testcommon::ProcessResult r = importGltf(file, out);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err,
+            "BoxTextured.gltf: /samplers/0: warning: fenyx filters magnification and minification alike: the "
+            "magnification filter (linear) is used for both\n");
+  const Json graph = readJson(out / "BoxTextured_Texture.json");
+  const Json& texture = graph["nodes"]["baseColorTexture"];
+  EXPECT_EQ(texture["color_space"], "srgb");
+  EXPECT_EQ(texture["sampler"], Json({{"filter", "linear"}, {"mipmaps", true}, {"wrap", {"mirror", "clamp"}}}));
+  EXPECT_TRUE(fs::is_regular_file(out / texture["default"].get<std::string>()));
+  EXPECT_EQ(graph["nodes"]["metallicFactor"]["default"], 0.0);
+  EXPECT_EQ(graph["nodes"]["roughnessFactor"]["default"], 1.0);
+  EXPECT_EQ(graph["render_state"], Json({{"cull", "back"}}));
+  EXPECT_EQ(fs::file_size(out / "BoxTextured0.bin"), fs::file_size(file.parent_path() / "BoxTextured0.bin"));
+  const Json scene = readJson(out / "BoxTextured.scene.json");
+  EXPECT_EQ(scene["objects"][0]["mesh"], Json({{"gltf", "BoxTextured.gltf"}, {"scene", 0}, {"material", 0}}));
+  EXPECT_EQ(scene["lights"].size(), 2u) << "the default rig";
+}
+
+// KHR_texture_transform's "All" material: scale, then rotate, then offset the uv.
+TEST_F(GltfImportTest, TextureTransformBecomesUvNodes) {
+  const fs::path file = kModels / "textureTransform/TextureTransformTest.gltf";
+  if (!fs::exists(file)) GTEST_SKIP() << file << " is absent: install Debian's assimp-testmodels";
+  TempDir dir;
+  const fs::path out = dir.path() / "imported";
+  ASSERT_EQ(importGltf(file, out).exitCode, 0);
+  const Json source = readJson(file);
+  int all = -1;
+  for (size_t m = 0; m < source["materials"].size(); ++m)
+    if (source["materials"][m]["name"] == "All") all = int(m);
+  ASSERT_GE(all, 0);
+  const Json& t = source["materials"][size_t(all)]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]
+                        ["KHR_texture_transform"];
+  const Json nodes = readJson(out / "TextureTransformTest_All.json")["nodes"];
+  const double rotation = t.value("rotation", 0.0);
+  EXPECT_EQ(nodes["baseColorUvScaled"]["inputs"]["b"], t["scale"]);
+  EXPECT_NEAR(nodes["baseColorUvU"]["inputs"]["b"][1].get<double>(), std::sin(rotation), 1e-12);
+  EXPECT_NEAR(nodes["baseColorUvV"]["inputs"]["b"][0].get<double>(), -std::sin(rotation), 1e-12);
+  EXPECT_EQ(nodes["baseColorUv"]["inputs"]["b"], t["offset"]);
+  EXPECT_EQ(nodes["baseColorSample"]["inputs"]["uv"], "baseColorUv");
+}
+
+// A 2 x 2 quad at z = 0 facing +z under glTF's orthographic camera at (0, 0, 5) (ymag 1: the quad
+// fills the image as PlaneScene's plane does) and a KHR_lights_punctual point light, with known
+// factors, emission (KHR_materials_emissive_strength), alpha mode MASK and double-sidedness: every
+// pixel is the metallic-roughness formula for what docs/formats.md says the import means (the
+// light's colour times intensity, falling off with the inverse square), on every path.
+TEST_F(GltfImportTest, FactorsLightAndCameraFollowTheFormula) {
+  test::GltfWriter w;
+  const int pos = w.floats({-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}, "VEC3");
+  w.doc["accessors"][size_t(pos)]["min"] = {-1, -1, 0};
+  w.doc["accessors"][size_t(pos)]["max"] = {1, 1, 0};
+  const int nrm = w.floats({0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3");
+  const int idx = w.accessor(std::vector<uint16_t>{0, 1, 2, 0, 2, 3}, "SCALAR", 5123);
+  const int quad = w.node({{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}}, {"indices", idx}, {"material", 0}});
+  w.doc["materials"] = Json::array({{{"name", "painted"},
+                                     {"pbrMetallicRoughness",
+                                      {{"baseColorFactor", {0.8, 0.4, 0.2, 0.8}},
+                                       {"metallicFactor", 0.3},
+                                       {"roughnessFactor", 0.55}}},
+                                     {"emissiveFactor", {0.1, 0.05, 0}},
+                                     {"alphaMode", "MASK"},
+                                     {"alphaCutoff", 0.25},
+                                     {"doubleSided", true},
+                                     {"extensions",
+                                      {{"KHR_materials_emissive_strength", {{"emissiveStrength", 2}}},
+                                       {"KHR_materials_clearcoat", {{"clearcoatFactor", 1}}}}}}});
+  w.doc["cameras"] = Json::array(
+      {{{"type", "orthographic"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}}});
+  w.doc["nodes"].push_back({{"translation", {0, 0, 5}}, {"camera", 0}});
+  w.doc["extensionsUsed"] = {"KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_clearcoat"};
+  w.doc["extensions"] = {
+      {"KHR_lights_punctual",
+       {{"lights", {{{"type", "point"}, {"color", {1, 0.9, 0.8}}, {"intensity", 2.5}}}}}}};
+  w.doc["nodes"].push_back({{"translation", {0.3, 0.2, 1.5}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  w.scene({quad, 1, 2});
+  TempDir dir;
+  const fs::path gltf = dir.path() / "model.gltf";
+  std::ofstream(gltf) << w.dataUriGltf();
+  const fs::path out = dir.path() / "imported";
+  const testcommon::ProcessResult r = importGltf(gltf, out);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err,
+            "model.gltf: /materials/0/extensions/KHR_materials_clearcoat: warning: material extension "
+            "KHR_materials_clearcoat is not supported; ignored\n");
+  const Json graph = readJson(out / "model_painted.json");
+  EXPECT_EQ(graph["render_state"], Json({{"blend", "masked"}, {"alpha_cutoff", 0.25}, {"double_sided", true}}));
+
+  const std::string scene = smallScene(out);
+  PbrMaterial m{{0.8, 0.4, 0.2, 0.8}, 0.3, 0.55, 1, {0.2, 0.1, 0}};
+  LightDesc light;
+  light.type = LightDesc::Point;
+  light.position = {0.3, 0.2, 1.5};
+  light.diffuse = light.specular = {2.5, 2.25, 2.0, 1};
+  light.attenuation = {0, 0, 1};
+  PlaneScene plane;  // the same camera and image: planePoint gives each pixel's point
+  plane.width = plane.height = kSize;
+  auto expected = [&](uint32_t x, uint32_t y) {
+    return pbrRef(m, {0, 0, 0, 1}, {light}, planePoint(plane, x, y), {0, 0, 1}, {0, 0, 5});
+  };
+  const std::vector<Image> images =
+      renderAndCheck(scene, kSize, kSize, {{kSize / 2, kSize / 2, expected(kSize / 2, kSize / 2), "centre"}}, allPaths());
+  for (size_t i = 0; i < images.size(); ++i) checkEveryPixel(images[i], allPaths()[i].name, expected);
+}
+
+// Bad input: one diagnostic naming the file, exit 1, and no output folder.
+TEST(GltfImportCli, BadInputExitsOneAndWritesNothing) {
+  TempDir dir;
+  const fs::path out = dir.path() / "imported";
+  // The message starts with `message` and is one line.
+  auto expectRefused = [&](const fs::path& file, const std::string& message) {
+    const testcommon::ProcessResult r = importGltf(file, out);
+    EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
+    EXPECT_EQ(r.err.rfind(file.string() + ": error: " + message, 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  };
+  expectRefused(dir.path() / "missing.gltf", "file not found");
+  dir.write("broken.gltf", "{\"asset\": ");
+  expectRefused(dir.path() / "broken.gltf", "invalid gltf file: ");
+  test::GltfWriter w;
+  w.floats({0, 0, 0}, "VEC3");
+  w.doc["asset"]["version"] = "1.0";
+  dir.write("old.gltf", w.dataUriGltf());
+  expectRefused(dir.path() / "old.gltf", "unsupported gltf version '1.0' (expected 2.0)");
+  test::GltfWriter outside;
+  const int pos = outside.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+  outside.node({{"attributes", {{"POSITION", pos}}}});
+  outside.scene({0});
+  dir.write("outside.gltf", outside.externalGltf("../elsewhere.bin"));
+  expectRefused(dir.path() / "outside.gltf", "cannot read buffer '../elsewhere.bin': the path '../elsewhere.bin' is outside");
+}
+
+}  // namespace
+}  // namespace fenyx::rtest
