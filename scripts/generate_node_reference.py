@@ -1,0 +1,240 @@
+#!/usr/bin/env python3
+"""Writes docs/nodes.md, the node reference, from the node library (stdlib/nodes.json): every op a
+graph may name, grouped by its "category", with its inputs (name, type, default), output type,
+"formula", "comment" and "example" (a node using the op, and "example_value", what it gives, where
+its inputs are constants). The library is the one truth: the page is never edited by hand.
+
+A public op without a category, formula or example is an error (nothing is written, exit 1), so
+that a new op cannot land without its reference entry. --check compares docs/nodes.md with what
+would be written instead (exit 1 when it differs); tests/schema/check_node_reference.py runs it and
+evaluates every example with the fenyx binary.
+
+usage: python3 scripts/generate_node_reference.py [--check] [NODES_JSON] [OUT]
+"""
+import json
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+# The order of the sections; a category not listed here comes after them, alphabetically.
+CATEGORY_ORDER = ["surface inputs", "post-process inputs", "math", "vector", "colour", "texture and normals",
+                  "derivatives", "noise", "lighting", "surfaces"]
+
+PORT_TYPES = {
+    "T": "T",
+    "N": "N",
+    "color": "colour (float3 or float4)",
+    "float2|float3": "float2 or float3",
+}
+OUTPUT_TYPES = {
+    "T": "T",
+    "swizzle": "float to float4: one component per letter of `components`",
+    "concat": "float2 to float4: the inputs' components concatenated",
+    "color": "colour: the width of the colour input",
+    "surface": "surface (a graph's output)",
+}
+
+
+def public_ops(nodes):
+    return {name: op for name, op in nodes["ops"].items() if not op.get("internal")}
+
+
+def problems(nodes):
+    """What keeps the reference from being written: one line per missing or malformed field, as
+    'stdlib/nodes.json: /ops/NAME/FIELD: error: ...'."""
+    out = []
+
+    def bad(name, field, message):
+        out.append("stdlib/nodes.json: /ops/%s/%s: error: %s" % (name, field, message))
+
+    for name, op in public_ops(nodes).items():
+        for field in ("category", "formula"):
+            if not isinstance(op.get(field), str) or not op[field].strip():
+                bad(name, field, "a public op needs a '%s' (a non-empty string) for docs/nodes.md" % field)
+        example = op.get("example")
+        if not isinstance(example, dict) or example.get("op") != name:
+            bad(name, "example", "a public op needs an 'example': a node object whose op is '%s'" % name)
+        helpers = op.get("example_nodes", {})
+        if not isinstance(helpers, dict) or not all(isinstance(n, dict) and "op" in n for n in helpers.values()):
+            bad(name, "example_nodes", "must be an object of node objects (id -> node)")
+        if "example_value" in op:
+            value = op["example_value"]
+            if (not isinstance(value, list) or not 1 <= len(value) <= 4 or
+                    not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)):
+                bad(name, "example_value", "must be a list of 1 to 4 numbers (the example's value)")
+    return out
+
+
+def fmt_json(value):
+    return json.dumps(value, separators=(", ", ": "))
+
+
+def port_rows(op):
+    rows = []
+    for port, spec in op.get("inputs", {}).items():
+        default = None
+        if isinstance(spec, dict):
+            ptype = spec.get("type", "T")
+            if "default" in spec:
+                d = spec["default"]
+                default = ("default: the `%s` node" % d["op"] if isinstance(d, dict) and "op" in d
+                           else "default `%s`" % fmt_json(d))
+        else:
+            ptype = spec
+        optional = ptype.endswith("?")
+        ptype = ptype.rstrip("?")
+        if optional and default is None:
+            default = "optional (left out)"
+        rows.append((port, PORT_TYPES.get(ptype, ptype), default or "required"))
+    return rows
+
+
+class Library:
+    """Properties a compound has through the ops of its body (as compiler/frontend/node_library.cpp
+    derives them): its domain, whether it is per-light, fragment-only, and what mesh data it needs."""
+
+    def __init__(self, nodes):
+        self.ops = nodes["ops"]
+
+    def body_ops(self, name):
+        return [n["op"] for n in self.ops[name].get("nodes", {}).values() if n.get("op") in self.ops]
+
+    def derived(self, name, field, seen=None):
+        op = self.ops[name]
+        if op.get(field) or op.get("primitive"):
+            return op.get(field)
+        seen = (seen or set()) | {name}
+        for inner in self.body_ops(name):
+            if inner not in seen:
+                value = self.derived(inner, field, seen)
+                if value:
+                    return value
+        return None
+
+    def per_light(self, name):
+        op = self.ops[name]
+        if op.get("primitive"):
+            return bool(op.get("per_light"))
+        body = self.body_ops(name)
+        return "light_sum" not in body and any(self.per_light(inner) for inner in body if inner != name)
+
+
+def notes(lib, name):
+    out = []
+    domain = lib.derived(name, "domain")
+    if domain == "post_process":
+        out.append("post-process graphs only (`\"kind\": \"post_process\"`)")
+    elif domain == "surface":
+        out.append("material graphs only")
+    if lib.per_light(name):
+        out.append("per light: only inside a `light_sum`")
+    if lib.derived(name, "fragment_only"):
+        out.append("fragment stage only (not in a displacement)")
+    mesh = lib.derived(name, "mesh_data")
+    if mesh == "triangles":
+        out.append("needs a triangle mesh (a geometry stage)")
+    elif mesh == "attributes":
+        out.append("reads a mesh attribute")
+    out.append("primitive (each backend implements it)" if lib.ops[name].get("primitive")
+               else "compound (a graph of other ops in stdlib/nodes.json)")
+    return out
+
+
+def anchor(text):
+    return "".join(c for c in text.lower().replace(" ", "-") if c.isalnum() or c in "-_")
+
+
+def render(nodes):
+    ops = public_ops(nodes)
+    lib = Library(nodes)
+    categories = sorted({op["category"] for op in ops.values()},
+                        key=lambda c: (CATEGORY_ORDER.index(c) if c in CATEGORY_ORDER else len(CATEGORY_ORDER), c))
+    lines = [
+        "# fenyx node reference",
+        "",
+        "<!-- Generated from stdlib/nodes.json by scripts/generate_node_reference.py: do not edit. -->",
+        "",
+        "Every op a graph may name, from the node library `stdlib/nodes.json`; what the graph format "
+        "itself says (nodes, `parameter`, `constant`, references) is in formats-v1 section 1 and "
+        "[formats.md](formats.md). The longer accounts of the math and colour ops and of noise (edges, "
+        "precision, tolerances across the GLSL, HLSL and CPU paths) are in formats.md, "
+        "[Math and colour library](formats.md#math-and-colour-library-tan--refract-luminance--contrast) "
+        "and [Noise](formats.md#noise-value_noise-perlin_noise-cellular_noise-fbm).",
+        "",
+        "Types: `T` is one numeric type (float, float2, float3 or float4) shared by all of an op's T "
+        "ports and its T output, a float broadcasting into it; `N` is any numeric type; a colour is a "
+        "float3 or a float4 (alpha passes through unless said otherwise). Ops are componentwise over T "
+        "unless said otherwise. An example's value is what the node gives with its constant inputs "
+        "(tests/schema/check_node_reference.py checks every example with `fenyx check` and draws every "
+        "value on the CPU reference and on the GLSL and HLSL paths).",
+        "",
+        "%d ops in %d groups:" % (len(ops), len(categories)),
+        "",
+    ]
+    for category in categories:
+        names = sorted(n for n, op in ops.items() if op["category"] == category)
+        lines.append("- **%s**: %s" % (category, ", ".join("[`%s`](#%s)" % (n, anchor(n)) for n in names)))
+    for category in categories:
+        lines += ["", "## %s" % category[0].upper() + category[1:]]
+        for name in sorted(n for n, op in ops.items() if op["category"] == category):
+            op = ops[name]
+            lines += ["", "### %s" % name, ""]
+            rows = port_rows(op)
+            if rows:
+                lines.append("- Inputs: " + "; ".join("`%s`: %s, %s" % r for r in rows))
+            else:
+                lines.append("- Inputs: none")
+            output = op.get("output", "")
+            lines.append("- Output: " + OUTPUT_TYPES.get(output, output))
+            lines.append("- Formula: " + op["formula"])
+            comment = op.get("comment")
+            if comment and comment != op["formula"]:
+                lines.append("- Notes: " + comment)
+            lines.append("- Kind: " + "; ".join(notes(lib, name)))
+            lines.append("- Example: `%s`" % fmt_json(op["example"]))
+            helpers = op.get("example_nodes")
+            if helpers:
+                lines.append("  reading " + ", ".join("`%s` = `%s`" % (k, fmt_json(v)) for k, v in helpers.items()))
+            if "example_value" in op:
+                lines.append("  gives `%s`" % fmt_json(op["example_value"]))
+            else:
+                lines.append("  (its value depends on the mesh, the scene or the pixel)")
+    internal = sorted(n for n, op in nodes["ops"].items() if op.get("internal"))
+    lines += ["", "## Internal ops", "",
+              "The library's compounds use these; a graph cannot name them: %s." %
+              ", ".join("`%s`" % n for n in internal), ""]
+    return "\n".join(lines)
+
+
+def main(argv):
+    check = "--check" in argv
+    args = [a for a in argv if a != "--check"]
+    nodes_path = args[0] if args else os.path.join(ROOT, "stdlib", "nodes.json")
+    out_path = args[1] if len(args) > 1 else os.path.join(ROOT, "docs", "nodes.md")
+    with open(nodes_path) as f:
+        nodes = json.load(f)
+    errors = problems(nodes)
+    if errors:
+        for line in errors:
+            print(line, file=sys.stderr)
+        return 1
+    text = render(nodes)
+    if check:
+        try:
+            with open(out_path) as f:
+                current = f.read()
+        except OSError:
+            current = None
+        if current != text:
+            print("%s is out of date: run python3 scripts/generate_node_reference.py" % out_path, file=sys.stderr)
+            return 1
+        return 0
+    with open(out_path, "w") as f:
+        f.write(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
