@@ -2,3 +2,9 @@
 # documents (invalid/), which `fenyx check` must reject too. Needs python3-jsonschema.
 add_test(NAME schema_validation
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_schemas.py --root ${PROJECT_SOURCE_DIR} --fenyx $<TARGET_FILE:fenyx>)
+
+# The node reference (docs/nodes.md): generated from stdlib/nodes.json and up to date, every public
+# op with a formula and an example, every example accepted by `fenyx check` and every example_value
+# drawn by the CPU reference. Standard library Python only.
+add_test(NAME node_reference
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_node_reference.py --root ${PROJECT_SOURCE_DIR} --fenyx $<TARGET_FILE:fenyx>)

@@ -1,0 +1,235 @@
+#!/usr/bin/env python3
+"""The node reference (docs/nodes.md) against the node library (stdlib/nodes.json) and the fenyx
+binary:
+  (a) docs/nodes.md is what scripts/generate_node_reference.py writes now, so an op added to the
+      library without regenerating the page fails;
+  (b) every public op has a category, a formula and an example (the generator's own rule, asked
+      here too so that the failure names the op);
+  (c) every example, wrapped in a tiny graph (a material, or a post-process for post-process ops;
+      inside a light_sum for per-light ops), passes `fenyx check`; and every example_value is what
+      fenyx draws: all valued examples are planes of one scene, one cell each, drawn on the CPU
+      reference with the example's constants as written (which the compiler folds), and on the CPU
+      reference, the GLSL path and the HLSL path (lavapipe) with each constant turned into a
+      parameter (a uniform, so the op itself is evaluated); the pixel at each cell's centre must
+      equal the value within 1/255 after the affine map that brings the example's values into
+      [0, 1] (identity where they are in it already).
+
+usage: check_node_reference.py --root SOURCE_DIR --fenyx PATH_TO_FENYX
+"""
+import argparse
+import importlib.util
+import json
+import os
+import struct
+import subprocess
+import sys
+import tempfile
+import zlib
+
+CELL = 4  # pixels per cell side; the centre pixel (2, 2) is well inside the plane
+EXAMPLE_ID = "reference_example"
+
+
+def load_generator(root):
+    spec = importlib.util.spec_from_file_location(
+        "generate_node_reference", os.path.join(root, "scripts", "generate_node_reference.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def read_png_rgba(path):
+    """The pixels of an 8-bit RGBA, non-interlaced PNG (what fenyx render writes), as rows of bytes."""
+    with open(path, "rb") as f:
+        data = f.read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+    pos, idat, width, height = 8, b"", 0, 0
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b"IHDR":
+            width, height, depth, colour, _, _, interlace = struct.unpack(">IIBBBBB", body)
+            assert depth == 8 and colour == 6 and interlace == 0, "expected 8-bit RGBA, not interlaced"
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + length
+    raw, stride, rows, prev = zlib.decompress(idat), width * 4, [], bytearray(width * 4)
+    for y in range(height):
+        filt, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - 4] if i >= 4 else 0
+            b = prev[i]
+            c = prev[i - 4] if i >= 4 else 0
+            if filt == 1:
+                line[i] = (line[i] + a) & 255
+            elif filt == 2:
+                line[i] = (line[i] + b) & 255
+            elif filt == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif filt == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(line)
+        prev = line
+    return width, height, rows
+
+
+def value_map(value):
+    """(scale, offset) that bring every component of the value into [0, 1]: identity when they are."""
+    low, high = min(0.0, min(value)), max(1.0, max(value))
+    return 1.0 / (high - low), -low / (high - low)
+
+
+def as_parameters(example, nodes):
+    """The example with each constant input (a number or a list of numbers) replaced by a parameter
+    node holding it, added to nodes: the GPU or CPU then computes the op, not the constant folder."""
+    out = dict(example)
+    inputs = {}
+    for port, value in example.get("inputs", {}).items():
+        if isinstance(value, (int, float)) or isinstance(value, list):
+            width = 1 if not isinstance(value, list) else len(value)
+            pid = "param_" + port
+            nodes[pid] = {"op": "parameter", "type": "float" if width == 1 else "float%d" % width, "default": value}
+            inputs[port] = pid
+        else:
+            inputs[port] = value
+    if "inputs" in example:
+        out["inputs"] = inputs
+    return out
+
+
+def example_graph(name, op, lib, parameters=False):
+    """A graph whose output shows the op's example: (value * scale + offset) in the colour channels
+    where an example_value is given, else the value's first component broadcast."""
+    nodes = {k: dict(v) for k, v in op.get("example_nodes", {}).items()}
+    example = op["example"]
+    nodes[EXAMPLE_ID] = as_parameters(example, nodes) if parameters else example
+    result = EXAMPLE_ID
+    if lib.per_light(name):
+        nodes["summed"] = {"op": "light_sum", "inputs": {"value": result}}
+        result = "summed"
+    graph = {"fenyx": 1, "name": "example_" + name, "nodes": nodes}
+    if lib.derived(name, "domain") == "post_process":
+        graph["kind"] = "post_process"
+    if op.get("output") == "surface":
+        graph["output"] = result
+        return graph
+    value = op.get("example_value")
+    if value is None:
+        nodes["first"] = {"op": "swizzle", "components": "x", "inputs": {"a": result}}
+        nodes["shown"] = {"op": "swizzle", "components": "xxxx", "inputs": {"a": "first"}}
+        graph["output"] = "shown"
+        return graph
+    scale, offset = value_map(value)
+    nodes["scaled"] = {"op": "multiply", "inputs": {"a": result, "b": scale}}
+    nodes["mapped"] = {"op": "add", "inputs": {"a": "scaled", "b": offset}}
+    shown = {1: {"x": "mapped", "y": "mapped", "z": "mapped", "w": 1}, 2: {"x": "mapped", "z": 0, "w": 1},
+             3: {"x": "mapped", "w": 1}}.get(len(value))
+    if shown:
+        nodes["shown"] = {"op": "combine", "inputs": shown}
+        graph["output"] = "shown"
+    else:
+        graph["output"] = "mapped"
+    return graph
+
+
+def run(cmd):
+    return subprocess.run(cmd, capture_output=True, text=True)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--root", required=True)
+    ap.add_argument("--fenyx", required=True)
+    args = ap.parse_args()
+    root = os.path.abspath(args.root)
+    gen = load_generator(root)
+    failed = []
+
+    def check(ok, what):
+        if not ok:
+            failed.append(what)
+            print("FAIL: " + what, file=sys.stderr)
+
+    with open(os.path.join(root, "stdlib", "nodes.json")) as f:
+        nodes = json.load(f)
+
+    # (a) and (b)
+    up_to_date = run([sys.executable, os.path.join(root, "scripts", "generate_node_reference.py"), "--check"])
+    check(up_to_date.returncode == 0, "docs/nodes.md is what scripts/generate_node_reference.py writes: " +
+          up_to_date.stderr.strip())
+    for line in gen.problems(nodes):
+        check(False, line)
+    ops = {n: op for n, op in gen.public_ops(nodes).items() if isinstance(op.get("example"), dict)}
+    check(len(ops) >= 90, "found the public ops with examples (%d)" % len(ops))
+    lib = gen.Library(nodes)
+
+    with tempfile.TemporaryDirectory() as tmp:
+        # (c) every example passes `fenyx check`, all in one run (a diagnostic names its file).
+        paths = {}
+        for name, op in sorted(ops.items()):
+            paths[name] = os.path.join(tmp, "example_%s.json" % name)
+            with open(paths[name], "w") as f:
+                json.dump(example_graph(name, op, lib), f)
+        checked = run([args.fenyx, "check"] + list(paths.values()))
+        for name, path in paths.items():
+            lines = [l for l in checked.stderr.splitlines() if l.startswith(path + ":")]
+            check(not lines, "the example of '%s' passes fenyx check: %s" % (name, "; ".join(lines)))
+        check(checked.returncode == 0, "fenyx check of the examples exits 0 (got %d: %s)" %
+              (checked.returncode, checked.stderr.strip()[:2000]))
+
+        # (c) example_value: one scene, a plane per valued example, on the CPU reference.
+        valued = sorted(n for n, op in ops.items() if "example_value" in op)
+        check(len(valued) >= 50, "found the examples with a value (%d)" % len(valued))
+        cols = 8
+        rows = (len(valued) + cols - 1) // cols
+        for parameters, via in ((False, "cpu"), (True, "cpu"), (True, "glsl"), (True, "hlsl")):
+            objects = []
+            for i, name in enumerate(valued):
+                material = os.path.join(tmp, "valued_%s_%d.json" % (name, parameters))
+                with open(material, "w") as f:
+                    json.dump(example_graph(name, ops[name], lib, parameters), f)
+                c, r = i % cols, i // cols
+                objects.append({"material": os.path.basename(material), "mesh": "plane",
+                                "world": {"translate": [2 * c - cols + 1, rows - 1 - 2 * r, 0],
+                                          "scale": [0.9, 0.9, 1]}})
+            scene = {"fenyx": 1, "objects": objects, "width": cols * CELL, "height": rows * CELL,
+                     "camera": {"eye": [0, 0, 5], "target": [0, 0, 0], "up": [0, 1, 0],
+                                "orthographic": {"half_height": rows}},
+                     "ambient": [0, 0, 0, 1], "lights": [], "background": [0, 0, 0, 0]}
+            scene_path = os.path.join(tmp, "valued_%d_%s.scene.json" % (parameters, via))
+            with open(scene_path, "w") as f:
+                json.dump(scene, f)
+            png = os.path.join(tmp, "valued_%d_%s.png" % (parameters, via))
+            drawn = run([args.fenyx, "render", scene_path, "--via", via, "-o", png])
+            how = "%s, %s" % (via, "as parameters" if parameters else "as constants")
+            check(drawn.returncode == 0, "the valued examples render (%s): %s" % (how, drawn.stderr.strip()[:2000]))
+            if drawn.returncode != 0:
+                continue
+            width, height, pixels = read_png_rgba(png)
+            check((width, height) == (cols * CELL, rows * CELL), "the image has the scene's size")
+            for i, name in enumerate(valued):
+                value = ops[name]["example_value"]
+                scale, offset = value_map(value)
+                c, r = i % cols, i // cols
+                pixel = pixels[r * CELL + CELL // 2][(c * CELL + CELL // 2) * 4:(c * CELL + CELL // 2) * 4 + 4]
+                channels = range(3) if len(value) == 1 else range(len(value))
+                for ch in channels:
+                    want = value[0 if len(value) == 1 else ch] * scale + offset
+                    got = pixel[ch] / 255.0
+                    check(abs(got - want) <= 1.0 / 255 + 1e-9,
+                          "'%s' (%s): component %d is %.6g, its example_value says %.6g (pixel %d/255, expected "
+                          "%.2f/255)" % (name, how, ch, (got - offset) / scale, value[0 if len(value) == 1 else ch],
+                                         pixel[ch], want * 255))
+
+    if failed:
+        print("%d failures" % len(failed), file=sys.stderr)
+        return 1
+    print("node reference: %d ops, %d examples checked, %d values drawn 4 times (cpu folded, cpu, glsl, hlsl)" %
+          (len(gen.public_ops(nodes)), len(ops), len(valued)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
