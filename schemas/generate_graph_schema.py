@@ -188,9 +188,12 @@ def build(nodes):
             s = op_schema(name, ops[name])
             definitions["op." + name] = s
         help_text = HELP.get(name, "")
-        comment = ops.get(name, {}).get("comment")
-        if comment and comment not in help_text:
-            help_text = (help_text + "; " if help_text else "") + comment
+        # The op's comment; where neither HELP nor a comment says anything, the formula of the node
+        # reference (docs/nodes.md).
+        op = ops.get(name, {})
+        text = op.get("comment") or (None if help_text else op.get("formula"))
+        if text and text not in help_text:
+            help_text = (help_text + "; " if help_text else "") + text
         if help_text:
             definitions["op." + name]["description"] = help_text
         branches.append({"if": {"properties": {"op": {"const": name}}, "required": ["op"]},
