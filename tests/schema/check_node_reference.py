@@ -6,13 +6,14 @@ binary:
   (b) every public op has a category, a formula and an example (the generator's own rule, asked
       here too so that the failure names the op);
   (c) every example, wrapped in a tiny graph (a material, or a post-process for post-process ops;
-      inside a light_sum for per-light ops), passes `fenyx check`; and every example_value is what
-      fenyx draws: all valued examples are planes of one scene, one cell each, drawn on the CPU
-      reference with the example's constants as written (which the compiler folds), and on the CPU
-      reference, the GLSL path and the HLSL path (lavapipe) with each constant turned into a
-      parameter (a uniform, so the op itself is evaluated); the pixel at each cell's centre must
-      equal the value within 1/255 after the affine map that brings the example's values into
-      [0, 1] (identity where they are in it already).
+      inside a light_sum for per-light ops), passes `fenyx check`; every example_value is what
+      its example folds to (`fenyx compile --dump-ir`: the compiler evaluates constants in double
+      precision), to float precision; and it is what fenyx draws: all valued examples are planes
+      of one scene, one cell each, drawn on the CPU reference with the example's constants as
+      written, and on the CPU reference, the GLSL path and the HLSL path (lavapipe) with each
+      constant turned into a parameter (a uniform, so the op itself is evaluated); the pixel at
+      each cell's centre must equal the value within 1/255 after the affine map that brings the
+      example's values into [0, 1] (identity where they are in it already).
 
 usage: check_node_reference.py --root SOURCE_DIR --fenyx PATH_TO_FENYX
 """
@@ -134,6 +135,27 @@ def example_graph(name, op, lib, parameters=False):
     return graph
 
 
+def folded_constant(dump, graph_name):
+    """The components of the constant that graph_name's output is after its last IR pass, from
+    `fenyx compile --dump-ir` (blocks headed "; 'NAME': after PASS"), or None when it is not one."""
+    block = None
+    for part in dump.split("\n; '")[1:]:
+        head, _, body = part.partition("\n")
+        if head.startswith(graph_name + "': after "):
+            block = body  # the last one wins: the IR after the last pass
+    if block is None:
+        return None
+    insts = {}
+    output = None
+    for line in block.splitlines():
+        if line.startswith("output %"):
+            output = line.split("%", 1)[1].strip()
+        elif line.startswith("%") and " = constant [" in line:
+            ident, _, rest = line.partition(":")
+            insts[ident[1:]] = [float(x) for x in rest.split("[", 1)[1].rstrip("]").split(",")]
+    return insts.get(output)
+
+
 def run(cmd):
     return subprocess.run(cmd, capture_output=True, text=True)
 
@@ -179,9 +201,31 @@ def main():
         check(checked.returncode == 0, "fenyx check of the examples exits 0 (got %d: %s)" %
               (checked.returncode, checked.stderr.strip()[:2000]))
 
-        # (c) example_value: one scene, a plane per valued example, on the CPU reference.
         valued = sorted(n for n, op in ops.items() if "example_value" in op)
         check(len(valued) >= 50, "found the examples with a value (%d)" % len(valued))
+
+        # (c) example_value, to float precision: the examples' constants fold to one constant (the
+        # compiler evaluates in double precision), read from the IR after the last pass.
+        folded_paths = []
+        for name in valued:
+            folded_paths.append(os.path.join(tmp, "folded_%s.json" % name))
+            with open(folded_paths[-1], "w") as f:
+                json.dump(example_graph(name, ops[name], lib), f)
+        compiled = run([args.fenyx, "compile", "--dump-ir", "-o", os.path.join(tmp, "folded")] + folded_paths)
+        check(compiled.returncode == 0, "the valued examples compile: " + compiled.stderr.strip()[:2000])
+        for name in valued:
+            folded = folded_constant(compiled.stdout, "example_" + name)
+            check(folded is not None, "the example of '%s' folds to one constant" % name)
+            if folded is None:
+                continue
+            value = ops[name]["example_value"]
+            scale, offset = value_map(value)
+            for ch in range(len(value)):
+                got = (folded[ch] - offset) / scale
+                check(abs(got - value[ch]) <= 2e-6 * max(1.0, abs(value[ch])),
+                      "'%s' folded: component %d is %r, its example_value says %r" % (name, ch, got, value[ch]))
+
+        # (c) example_value as drawn: one scene, a plane per valued example, one cell each.
         cols = 8
         rows = (len(valued) + cols - 1) // cols
         for parameters, via in ((False, "cpu"), (True, "cpu"), (True, "glsl"), (True, "hlsl")):
@@ -226,7 +270,7 @@ def main():
     if failed:
         print("%d failures" % len(failed), file=sys.stderr)
         return 1
-    print("node reference: %d ops, %d examples checked, %d values drawn 4 times (cpu folded, cpu, glsl, hlsl)" %
+    print("node reference: %d ops, %d examples checked, %d values folded and drawn 4 times (cpu folded, cpu, glsl, hlsl)" %
           (len(gen.public_ops(nodes)), len(ops), len(valued)))
     return 0
 
