@@ -186,6 +186,9 @@ def render(nodes):
                 lines.append("- Inputs: " + "; ".join("`%s`: %s, %s" % r for r in rows))
             else:
                 lines.append("- Inputs: none")
+            fields = [k for k in op["example"] if k not in ("op", "inputs", "comment", "description")]
+            if fields:  # members of the node besides its inputs, as the example shows them
+                lines.append("- Fields: " + ", ".join("`%s` (as in the example)" % k for k in fields))
             output = op.get("output", "")
             lines.append("- Output: " + OUTPUT_TYPES.get(output, output))
             lines.append("- Formula: " + op["formula"])
@@ -196,11 +199,12 @@ def render(nodes):
             lines.append("- Example: `%s`" % fmt_json(op["example"]))
             helpers = op.get("example_nodes")
             if helpers:
-                lines.append("  reading " + ", ".join("`%s` = `%s`" % (k, fmt_json(v)) for k, v in helpers.items()))
+                lines.append("- The nodes it reads: " +
+                             ", ".join("`%s` = `%s`" % (k, fmt_json(v)) for k, v in helpers.items()))
             if "example_value" in op:
-                lines.append("  gives `%s`" % fmt_json(op["example_value"]))
+                lines.append("- Its value: `%s`" % fmt_json(op["example_value"]))
             else:
-                lines.append("  (its value depends on the mesh, the scene or the pixel)")
+                lines.append("- Its value: depends on the mesh, the scene or the pixel")
     internal = sorted(n for n, op in nodes["ops"].items() if op.get("internal"))
     lines += ["", "## Internal ops", "",
               "The library's compounds use these; a graph cannot name them: %s." %
