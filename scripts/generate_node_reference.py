@@ -22,6 +22,23 @@ ROOT = os.path.dirname(HERE)
 CATEGORY_ORDER = ["surface inputs", "post-process inputs", "math", "vector", "colour", "texture and normals",
                   "derivatives", "noise", "lighting", "surfaces"]
 
+# Where docs/formats.md says more about a group's ops (headings of formats.md; the test checks that
+# each exists).
+MATH = "Math and colour library (`tan` ... `refract`, `luminance` ... `contrast`)"
+CATEGORY_DOCS = {
+    "surface inputs": ["Screen and time inputs", "Geometry stage: `face_normal` and `barycentric`",
+                       "Mesh attributes: `tangent`, `color`, `uv1`, and `normal_map`"],
+    "post-process inputs": ["Post-process graphs (`\"kind\": \"post_process\"`)"],
+    "math": ["Graph documents", MATH],
+    "vector": [MATH],
+    "colour": [MATH],
+    "texture and normals": ["Texture sampling (`\"sampler\"`, `\"color_space\"`, `\"output_encoding\"`)",
+                            "Mesh attributes: `tangent`, `color`, `uv1`, and `normal_map`"],
+    "derivatives": ["Graph documents"],
+    "noise": ["Noise: `value_noise`, `perlin_noise`, `cellular_noise`, `fbm`"],
+    "lighting": ["Light uniforms"],
+}
+
 PORT_TYPES = {
     "T": "T",
     "N": "N",
@@ -143,7 +160,12 @@ def notes(lib, name):
 
 
 def anchor(text):
+    """GitHub's anchor of a heading: lower case, spaces to hyphens, other punctuation dropped."""
     return "".join(c for c in text.lower().replace(" ", "-") if c.isalnum() or c in "-_")
+
+
+def heading_link(heading):
+    return "[%s](formats.md#%s)" % (heading.replace("`", "").replace("\\", ""), anchor(heading))
 
 
 def render(nodes):
@@ -160,8 +182,7 @@ def render(nodes):
         "itself says (nodes, `parameter`, `constant`, references) is in formats-v1 section 1 and "
         "[formats.md](formats.md). The longer accounts of the math and colour ops and of noise (edges, "
         "precision, tolerances across the GLSL, HLSL and CPU paths) are in formats.md, "
-        "[Math and colour library](formats.md#math-and-colour-library-tan--refract-luminance--contrast) "
-        "and [Noise](formats.md#noise-value_noise-perlin_noise-cellular_noise-fbm).",
+        "%s and %s." % (heading_link(MATH), heading_link(CATEGORY_DOCS["noise"][0])),
         "",
         "Types: `T` is one numeric type (float, float2, float3 or float4) shared by all of an op's T "
         "ports and its T output, a float broadcasting into it; `N` is any numeric type; a colour is a "
@@ -178,6 +199,8 @@ def render(nodes):
         lines.append("- **%s**: %s" % (category, ", ".join("[`%s`](#%s)" % (n, anchor(n)) for n in names)))
     for category in categories:
         lines += ["", "## %s" % category[0].upper() + category[1:]]
+        if category in CATEGORY_DOCS:
+            lines += ["", "More in formats.md: " + ", ".join(heading_link(h) for h in CATEGORY_DOCS[category]) + "."]
         for name in sorted(n for n, op in ops.items() if op["category"] == category):
             op = ops[name]
             lines += ["", "### %s" % name, ""]

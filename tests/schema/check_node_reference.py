@@ -13,7 +13,8 @@ binary:
       written, and on the CPU reference, the GLSL path and the HLSL path (lavapipe) with each
       constant turned into a parameter (a uniform, so the op itself is evaluated); the pixel at
       each cell's centre must equal the value within 1/255 after the affine map that brings the
-      example's values into [0, 1] (identity where they are in it already).
+      example's values into [0, 1] (identity where they are in it already);
+  (d) the page's links into docs/formats.md name headings that exist there.
 
 usage: check_node_reference.py --root SOURCE_DIR --fenyx PATH_TO_FENYX
 """
@@ -21,6 +22,7 @@ import argparse
 import importlib.util
 import json
 import os
+import re
 import struct
 import subprocess
 import sys
@@ -183,6 +185,14 @@ def main():
           up_to_date.stderr.strip())
     for line in gen.problems(nodes):
         check(False, line)
+    # The page's links into docs/formats.md name headings that exist (GitHub's anchors).
+    with open(os.path.join(root, "docs", "formats.md")) as f:
+        anchors = {gen.anchor(line.lstrip("#").strip()) for line in f if line.startswith("#")}
+    page = gen.render(nodes) if not gen.problems(nodes) else ""
+    links = re.findall(r"\(formats\.md#([^)]+)\)", page)
+    check(not page or len(links) >= 5, "docs/nodes.md links into docs/formats.md")
+    for target in sorted(set(links)):
+        check(target in anchors, "docs/nodes.md's link formats.md#%s names a heading of docs/formats.md" % target)
     ops = {n: op for n, op in gen.public_ops(nodes).items() if isinstance(op.get("example"), dict)}
     check(len(ops) >= 90, "found the public ops with examples (%d)" % len(ops))
     lib = gen.Library(nodes)
