@@ -158,8 +158,16 @@ def folded_constant(dump, graph_name):
     return insts.get(output)
 
 
-def run(cmd):
-    return subprocess.run(cmd, capture_output=True, text=True)
+def run(cmd, gpu=False):
+    env = None
+    if gpu:
+        # In a sanitizer build, lavapipe leaks and is unloaded before LeakSanitizer runs, so its leaks
+        # cannot be suppressed by module and would replace fenyx's exit code (as in render_tests'
+        # bad_scene_test.cpp and reliability's failure_test.cpp): no leak check for Vulkan renders;
+        # the CPU runs keep it. Without ASan the variable is ignored.
+        env = dict(os.environ)
+        env["ASAN_OPTIONS"] = (env["ASAN_OPTIONS"] + ":" if env.get("ASAN_OPTIONS") else "") + "detect_leaks=0"
+    return subprocess.run(cmd, capture_output=True, text=True, env=env)
 
 
 def main():
@@ -256,7 +264,7 @@ def main():
             with open(scene_path, "w") as f:
                 json.dump(scene, f)
             png = os.path.join(tmp, "valued_%d_%s.png" % (parameters, via))
-            drawn = run([args.fenyx, "render", scene_path, "--via", via, "-o", png])
+            drawn = run([args.fenyx, "render", scene_path, "--via", via, "-o", png], gpu=via != "cpu")
             how = "%s, %s" % (via, "as parameters" if parameters else "as constants")
             check(drawn.returncode == 0, "the valued examples render (%s): %s" % (how, drawn.stderr.strip()[:2000]))
             if drawn.returncode != 0:
