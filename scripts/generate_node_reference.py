@@ -19,7 +19,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 
 # The order of the sections; a category not listed here comes after them, alphabetically.
-CATEGORY_ORDER = ["surface inputs", "post-process inputs", "math", "vector", "colour", "texture and normals",
+CATEGORY_ORDER = ["graph basics", "surface inputs", "post-process inputs", "math", "vector", "colour", "texture and normals",
                   "derivatives", "noise", "lighting", "surfaces"]
 
 # Where docs/formats.md says more about a group's ops (headings of formats.md; the test checks that
@@ -29,6 +29,7 @@ CATEGORY_DOCS = {
     "surface inputs": ["Screen and time inputs", "Geometry stage: `face_normal` and `barycentric`",
                        "Mesh attributes: `tangent`, `color`, `uv1`, and `normal_map`"],
     "post-process inputs": ["Post-process graphs (`\"kind\": \"post_process\"`)"],
+    "graph basics": ["Graph documents"],
     "math": ["Graph documents", MATH],
     "vector": [MATH],
     "colour": [MATH],
@@ -37,6 +38,24 @@ CATEGORY_DOCS = {
     "derivatives": ["Graph documents"],
     "noise": ["Noise: `value_noise`, `perlin_noise`, `cellular_noise`, `fbm`"],
     "lighting": ["Light uniforms"],
+}
+
+# The two ops of the graph format itself (formats-v1 section 1), which the library does not hold;
+# listed with the library's so that the page has every op a graph may name.
+GRAPH_OPS = {
+    "constant": {
+        "category": "graph basics", "inputs": {}, "output": "value",
+        "formula": "its field value: a number or 2 to 4 numbers (a float to float4); with the optional field type, "
+                   "a number broadcast to that type",
+        "example": {"op": "constant", "type": "float3", "value": 0.5}, "example_value": [0.5, 0.5, 0.5],
+    },
+    "parameter": {
+        "category": "graph basics", "inputs": {}, "output": "parameter",
+        "formula": "a material uniform named by the node's id, of its field type (float to float4, or texture2d); "
+                   "its field default (zeros when left out; a texture2d takes a PNG path, relative to the graph "
+                   "file) unless the scene or the engine sets it",
+        "example": {"op": "parameter", "type": "float2", "default": [0.25, 0.75]}, "example_value": [0.25, 0.75],
+    },
 }
 
 PORT_TYPES = {
@@ -51,11 +70,18 @@ OUTPUT_TYPES = {
     "concat": "float2 to float4: the inputs' components concatenated",
     "color": "colour: the width of the colour input",
     "surface": "surface (a graph's output)",
+    "value": "the type of its value (or its field type)",
+    "parameter": "its field type",
 }
 
 
 def public_ops(nodes):
     return {name: op for name, op in nodes["ops"].items() if not op.get("internal")}
+
+
+def reference_ops(nodes):
+    """What the page lists: the library's public ops and the graph format's own two."""
+    return dict(public_ops(nodes), **GRAPH_OPS)
 
 
 def problems(nodes):
@@ -113,7 +139,7 @@ class Library:
     derives them): its domain, whether it is per-light, fragment-only, and what mesh data it needs."""
 
     def __init__(self, nodes):
-        self.ops = nodes["ops"]
+        self.ops = dict(nodes["ops"], **GRAPH_OPS)
 
     def body_ops(self, name):
         return [n["op"] for n in self.ops[name].get("nodes", {}).values() if n.get("op") in self.ops]
@@ -154,8 +180,12 @@ def notes(lib, name):
         out.append("needs a triangle mesh (a geometry stage)")
     elif mesh == "attributes":
         out.append("reads a mesh attribute")
-    out.append("primitive (each backend implements it)" if lib.ops[name].get("primitive")
-               else "compound (a graph of other ops in stdlib/nodes.json)")
+    if name in GRAPH_OPS:
+        out.append("the graph format's own (formats-v1 section 1)")
+    elif lib.ops[name].get("primitive"):
+        out.append("primitive (each backend implements it)")
+    else:
+        out.append("compound (a graph of other ops in stdlib/nodes.json)")
     return out
 
 
@@ -169,7 +199,7 @@ def heading_link(heading):
 
 
 def render(nodes):
-    ops = public_ops(nodes)
+    ops = reference_ops(nodes)
     lib = Library(nodes)
     categories = sorted({op["category"] for op in ops.values()},
                         key=lambda c: (CATEGORY_ORDER.index(c) if c in CATEGORY_ORDER else len(CATEGORY_ORDER), c))
@@ -178,9 +208,9 @@ def render(nodes):
         "",
         "<!-- Generated from stdlib/nodes.json by scripts/generate_node_reference.py: do not edit. -->",
         "",
-        "Every op a graph may name, from the node library `stdlib/nodes.json`; what the graph format "
-        "itself says (nodes, `parameter`, `constant`, references) is in formats-v1 section 1 and "
-        "[formats.md](formats.md). The longer accounts of the math and colour ops and of noise (edges, "
+        "Every op a graph may name: the node library `stdlib/nodes.json`'s and the graph format's own "
+        "`constant` and `parameter`; what the graph format says about nodes, references and fields is "
+        "in formats-v1 section 1 and [formats.md](formats.md). The longer accounts of the math and colour ops and of noise (edges, "
         "precision, tolerances across the GLSL, HLSL and CPU paths) are in formats.md, "
         "%s and %s." % (heading_link(MATH), heading_link(CATEGORY_DOCS["noise"][0])),
         "",

@@ -201,8 +201,9 @@ def main():
     check(not page or len(links) >= 5, "docs/nodes.md links into docs/formats.md")
     for target in sorted(set(links)):
         check(target in anchors, "docs/nodes.md's link formats.md#%s names a heading of docs/formats.md" % target)
-    ops = {n: op for n, op in gen.public_ops(nodes).items() if isinstance(op.get("example"), dict)}
-    check(len(ops) >= 90, "found the public ops with examples (%d)" % len(ops))
+    # The library's public ops and the graph format's constant and parameter.
+    ops = {n: op for n, op in gen.reference_ops(nodes).items() if isinstance(op.get("example"), dict)}
+    check(len(ops) >= 92, "found the public ops with examples (%d)" % len(ops))
     lib = gen.Library(nodes)
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -225,13 +226,14 @@ def main():
         # (c) example_value, to float precision: the examples' constants fold to one constant (the
         # compiler evaluates in double precision), read from the IR after the last pass.
         folded_paths = []
-        for name in valued:
+        foldable = [n for n in valued if n != "parameter"]  # a parameter is a uniform: never folded
+        for name in foldable:
             folded_paths.append(os.path.join(tmp, "folded_%s.json" % name))
             with open(folded_paths[-1], "w") as f:
                 json.dump(example_graph(name, ops[name], lib), f)
         compiled = run([args.fenyx, "compile", "--dump-ir", "-o", os.path.join(tmp, "folded")] + folded_paths)
         check(compiled.returncode == 0, "the valued examples compile: " + compiled.stderr.strip()[:2000])
-        for name in valued:
+        for name in foldable:
             folded = folded_constant(compiled.stdout, "example_" + name)
             check(folded is not None, "the example of '%s' folds to one constant" % name)
             if folded is None:
@@ -289,7 +291,7 @@ def main():
         print("%d failures" % len(failed), file=sys.stderr)
         return 1
     print("node reference: %d ops, %d examples checked, %d values folded and drawn 4 times (cpu folded, cpu, glsl, hlsl)" %
-          (len(gen.public_ops(nodes)), len(ops), len(valued)))
+          (len(gen.reference_ops(nodes)), len(ops), len(valued)))
     return 0
 
 
