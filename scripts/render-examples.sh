@@ -10,3 +10,12 @@ for scene in graphs/*.scene.json; do
   "$fenyx" render "$scene" -o "docs/images/$name.png" --via glsl
   echo "docs/images/$name.png"
 done
+# A glTF model imported (fenyx import) and rendered, when Debian's assimp-testmodels is installed.
+model=/usr/share/assimp/models/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb
+if [ -f "$model" ]; then
+  imported=$(mktemp -d)
+  "$fenyx" import "$model" -o "$imported" >/dev/null
+  "$fenyx" render "$imported/BoxTextured.scene.json" -o docs/images/imported_box.png --via glsl
+  rm -rf "$imported"
+  echo "docs/images/imported_box.png"
+fi

@@ -95,7 +95,7 @@ Json sceneDocument(const SceneSource& source, int scene, const SceneContents& co
   doc["objects"] = std::move(objects);
 
   // The camera: the first in the scene (depth first), looking down its node's -z with +y up.
-  uint32_t width = 512, height = 512;
+  uint32_t width = 256, height = 256;
   const math::Vec3 centre = (contents.boundsMin + contents.boundsMax) * 0.5;
   const double radius = std::max(1e-3, math::length(contents.boundsMax - contents.boundsMin) * 0.5);
   if (contents.hasCamera) {
