@@ -17,6 +17,7 @@
 #include "base/diagnostics.h"
 #include "commands.h"
 #include "driver/compile.h"
+#include "http_cache_store.h"
 #include "output_files.h"
 #include "passes/passes.h"
 #include "scene/scene.h"
@@ -167,7 +168,11 @@ int runCompile(const CompileArgs& args) {
   }
   bool outputDirReady = false;
   std::unique_ptr<SpirvCache> cache;
-  if (!args.cacheDir.empty()) {
+  if (isCacheUrl(args.cacheDir)) {
+    long timeoutMs = 5000;
+    if (const char* t = std::getenv("FENYX_REMOTE_CACHE_TIMEOUT_MS")) timeoutMs = std::max(1L, std::atol(t));
+    cache = std::make_unique<SpirvCache>(std::make_unique<HttpCacheStore>(args.cacheDir, timeoutMs));
+  } else if (!args.cacheDir.empty()) {
     cache = std::make_unique<SpirvCache>(args.cacheDir);
     if (!cache->ok()) {
       std::fprintf(stderr, "fenyx: warning: %s; compiling without a cache\n", cache->error().c_str());

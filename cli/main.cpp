@@ -99,9 +99,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1u, fenyx::kMaxLights));
   compileCmd->add_option("-j,--jobs", compile.jobs, "threads compiling in parallel (default: one per CPU)")
       ->check(CLI::Range(1u, 256u));
-  compileCmd->add_option("--cache", compile.cacheDir,
-                         "reuse SPIR-V from this content-addressed cache directory (created when missing); "
-                         "outputs already on disk with the same bytes are left untouched");
+  compileCmd->add_option(
+      "--cache", compile.cacheDir,
+      "reuse SPIR-V from this content-addressed cache directory (created when missing), or from an HTTP "
+      "cache server (http://HOST:PORT/PREFIX: GET/PUT of PREFIX/ac/KEY, as Bazel's remote cache); "
+      "outputs already on disk with the same bytes are left untouched");
   compileCmd->add_flag("--no-optimize", compile.noOptimize,
                        "skip the optimizing IR passes (fold-constants, cse) and spirv-opt");
   compileCmd->add_option("--passes", compile.passes,

@@ -10,6 +10,7 @@ packages=(
   clang clang-format libclang-rt-14-dev
   python3 python3-jsonschema
   assimp-testmodels
+  libcurl4-openssl-dev nginx-light
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -149,25 +149,66 @@ std::string sha256Hex(std::string_view data) {
   return hex(digest.data(), digest.size());
 }
 
-SpirvCache::SpirvCache(std::string dir) : dir_(std::move(dir)) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir_, ec);
-  if (!std::filesystem::is_directory(dir_, ec)) {
-    error_ = "cache directory '" + dir_ + "' cannot be created" + (ec ? ": " + ec.message() : std::string());
-    return;
-  }
-  // Tell backup and archiving tools that this is a cache (https://bford.info/cachedir/).
-  const std::string tag = dir_ + "/CACHEDIR.TAG";
-  if (::access(tag.c_str(), F_OK) != 0) {
-    const int fd = ::open(tag.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (fd >= 0) {
-      const char text[] =
-          "Signature: 8a477f597d28d172789f06886806bc55\n# The fenyx compile cache (fenyx compile --cache).\n";
-      writeAllTo(fd, text, sizeof text - 1);
-      ::close(fd);
+namespace {
+
+// The entries as files: DIR/<2 hex digits>/<64 hex digits>, written atomically.
+class FolderStore : public CacheStore {
+ public:
+  explicit FolderStore(std::string dir) : dir_(std::move(dir)) {}
+
+  // "" when the folder is usable (created when missing), else why not.
+  std::string open() {
+    std::error_code ec;
+    std::filesystem::create_directories(dir_, ec);
+    if (!std::filesystem::is_directory(dir_, ec))
+      return "cache directory '" + dir_ + "' cannot be created" + (ec ? ": " + ec.message() : std::string());
+    // Tell backup and archiving tools that this is a cache (https://bford.info/cachedir/).
+    const std::string tag = dir_ + "/CACHEDIR.TAG";
+    if (::access(tag.c_str(), F_OK) != 0) {
+      const int fd = ::open(tag.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+      if (fd >= 0) {
+        const char text[] =
+            "Signature: 8a477f597d28d172789f06886806bc55\n# The fenyx compile cache (fenyx compile "
+            "--cache).\n";
+        writeAllTo(fd, text, sizeof text - 1);
+        ::close(fd);
+      }
     }
+    return "";
   }
+
+  std::optional<std::string> get(const std::string& key) override {
+    std::string bytes;
+    if (!readFile(pathOf(key), bytes)) return std::nullopt;
+    return bytes;
+  }
+
+  bool put(const std::string& key, const std::string& bytes) override {
+    const std::string target = pathOf(key);  // before the temporary: nothing may throw once it exists
+    const std::string sub = dir_ + "/" + key.substr(0, 2);
+    if (::mkdir(sub.c_str(), 0755) != 0 && errno != EEXIST) return false;
+    // Through the one atomic writer (base/atomic_file.h): concurrent runs sharing the folder only
+    // ever see whole entries. No fsync: an entry is checksummed, and a torn one is a miss.
+    std::string error;
+    return writeFileAtomic(target, bytes.data(), bytes.size(), error, {.sync = false});
+  }
+
+ private:
+  std::string pathOf(const std::string& key) const { return dir_ + "/" + key.substr(0, 2) + "/" + key; }
+  std::string dir_;
+};
+
+}  // namespace
+
+SpirvCache::SpirvCache(std::string dir) {
+  auto folder = std::make_unique<FolderStore>(std::move(dir));
+  error_ = folder->open();
+  store_ = std::move(folder);
 }
+
+SpirvCache::SpirvCache(std::unique_ptr<CacheStore> store) : store_(std::move(store)) {}
+
+SpirvCache::~SpirvCache() = default;
 
 std::string SpirvCache::keyOf(const StageJob& job) {
   Sha256 h;
@@ -182,16 +223,13 @@ std::string SpirvCache::keyOf(const StageJob& job) {
   return hex(digest.data(), digest.size());
 }
 
-std::string SpirvCache::pathOf(const std::string& key) const {
-  return dir_ + "/" + key.substr(0, 2) + "/" + key;
-}
-
 std::optional<std::vector<uint32_t>> SpirvCache::load(const std::string& key) {
-  std::string bytes;
-  if (!readFile(pathOf(key), bytes)) {
+  std::optional<std::string> stored = store_->get(key);
+  if (!stored) {
     ++misses_;
     return std::nullopt;
   }
+  const std::string& bytes = *stored;
   EntryHeader h{};
   bool ok = bytes.size() >= sizeof h;
   if (ok) {
@@ -224,18 +262,9 @@ bool SpirvCache::store(const std::string& key, const std::vector<uint32_t>& word
   h.wordCount = words.size();
   h.payloadChecksum = checksum(reinterpret_cast<const uint8_t*>(words.data()), words.size() * 4);
   h.headerChecksum = headerChecksum(h);
-  const std::string target = pathOf(key);  // before the temporary: nothing may throw once it exists
-  const std::string sub = dir_ + "/" + key.substr(0, 2);
-  if (::mkdir(sub.c_str(), 0755) != 0 && errno != EEXIST) {
-    ++storeFailures_;
-    return false;
-  }
-  // Through the one atomic writer (base/atomic_file.h): concurrent runs sharing the folder only
-  // ever see whole entries. No fsync: an entry is checksummed, and a torn one is a miss.
   std::string entry(reinterpret_cast<const char*>(&h), sizeof h);
   entry.append(reinterpret_cast<const char*>(words.data()), words.size() * 4);
-  std::string error;
-  if (!writeFileAtomic(target, entry.data(), entry.size(), error, {.sync = false})) {
+  if (!store_->put(key, entry)) {
     ++storeFailures_;
     return false;
   }

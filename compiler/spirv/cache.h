@@ -8,13 +8,16 @@
 // and the payload's size and checksum, then the module. Entries are written to a temporary file
 // in the same directory and renamed into place, so concurrent runs sharing DIR only ever see whole
 // entries; one that fails any check (a torn, truncated or edited file) is ignored, compiled again
-// and replaced. Nothing is ever deleted: remove DIR to empty the cache.
+// and replaced. Nothing is ever deleted: remove DIR to empty the cache. The same entries may live
+// in another store (CacheStore): `--cache http://...` keeps them on a server, as a build farm shares
+// them, and checks each one it reads just as a file's.
 #pragma once
 
 #include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -28,10 +31,25 @@ namespace fenyx {
 // SHA-256 of data, as 64 lowercase hex digits.
 std::string sha256Hex(std::string_view data);
 
+// Where a cache's entries live: a folder (SpirvCache(dir)), or a store the caller provides (the
+// CLI's HTTP store for `--cache http://...`, cli/http_cache_store.h). Entries are opaque bytes to a
+// store; SpirvCache writes and checks them. Both calls may come from any thread at once.
+class CacheStore {
+ public:
+  virtual ~CacheStore() = default;
+  // The bytes stored under key; nothing when there are none, or the store cannot say.
+  virtual std::optional<std::string> get(const std::string& key) = 0;
+  // Stores (or replaces) key's bytes; false when they were not stored.
+  virtual bool put(const std::string& key, const std::string& bytes) = 0;
+};
+
 class SpirvCache {
  public:
   // Creates dir when missing; ok() is false (with a one-line reason) when it cannot be used.
   explicit SpirvCache(std::string dir);
+  // Entries in another store.
+  explicit SpirvCache(std::unique_ptr<CacheStore> store);
+  ~SpirvCache();
   bool ok() const { return error_.empty(); }
   const std::string& error() const { return error_; }
 
@@ -47,8 +65,8 @@ class SpirvCache {
   Stats stats() const;
 
  private:
-  std::string pathOf(const std::string& key) const;
-  std::string dir_, error_;
+  std::unique_ptr<CacheStore> store_;
+  std::string error_;
   std::atomic<size_t> hits_{0}, misses_{0}, corrupt_{0}, stored_{0}, storeFailures_{0};
 };
 

@@ -20,6 +20,7 @@ add_executable(compiler_tests
   post_process_test.cpp
   tessellation_test.cpp
   cache_test.cpp
+  remote_cache_test.cpp
   op_table_test.cpp
   passes_test.cpp
   dead_code_test.cpp

@@ -1,0 +1,127 @@
+#include "http_cache_store.h"
+
+#include <curl/curl.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "base/diagnostics.h"
+
+namespace fenyx::cli {
+namespace {
+
+// An entry is one stage's SPIR-V: a response larger than this is not one (as the folder's bound).
+constexpr curl_off_t kMaxEntryBytes = curl_off_t(256) << 20;
+
+struct Body {
+  std::string bytes;
+  bool tooLarge = false;
+};
+
+size_t receive(char* data, size_t size, size_t count, void* user) {
+  auto* body = static_cast<Body*>(user);
+  const size_t n = size * count;
+  if (curl_off_t(body->bytes.size() + n) > kMaxEntryBytes) {
+    body->tooLarge = true;
+    return 0;  // aborts the transfer
+  }
+  body->bytes.append(data, n);
+  return n;
+}
+
+struct Upload {
+  const std::string& bytes;
+  size_t sent = 0;
+};
+
+size_t send(char* buffer, size_t size, size_t count, void* user) {
+  auto* upload = static_cast<Upload*>(user);
+  const size_t n = std::min(size * count, upload->bytes.size() - upload->sent);
+  std::copy_n(upload->bytes.data() + upload->sent, n, buffer);
+  upload->sent += n;
+  return n;
+}
+
+using Handle = std::unique_ptr<CURL, void (*)(CURL*)>;
+
+Handle handleFor(const std::string& url, long timeoutMs) {
+  Handle h(curl_easy_init(), curl_easy_cleanup);
+  if (!h) return h;
+  curl_easy_setopt(h.get(), CURLOPT_URL, url.c_str());
+  curl_easy_setopt(h.get(), CURLOPT_TIMEOUT_MS, timeoutMs);
+  curl_easy_setopt(h.get(), CURLOPT_CONNECTTIMEOUT_MS, timeoutMs);
+  curl_easy_setopt(h.get(), CURLOPT_NOSIGNAL, 1L);  // threads: no SIGALRM for timeouts
+  curl_easy_setopt(h.get(), CURLOPT_PROTOCOLS_STR, "http,https");
+  curl_easy_setopt(h.get(), CURLOPT_FOLLOWLOCATION, 0L);
+  return h;
+}
+
+}  // namespace
+
+bool isCacheUrl(const std::string& arg) {
+  return arg.starts_with("http://") || arg.starts_with("https://");
+}
+
+HttpCacheStore::HttpCacheStore(std::string baseUrl, long timeoutMs)
+    : base_(std::move(baseUrl)), timeoutMs_(timeoutMs) {
+  while (!base_.empty() && base_.back() == '/') base_.pop_back();
+  // Once, before any thread asks (the CLI builds the store before compiling).
+  curl_global_init(CURL_GLOBAL_DEFAULT);
+}
+
+HttpCacheStore::~HttpCacheStore() {
+  curl_global_cleanup();
+}
+
+std::string HttpCacheStore::urlOf(const std::string& key) const {
+  return base_ + "/ac/" + key;
+}
+
+void HttpCacheStore::fail(const std::string& what) {
+  if (off_.exchange(true)) return;
+  std::lock_guard<std::mutex> lock(warnMutex_);
+  std::fprintf(stderr, "fenyx: warning: remote cache %s: %s; compiling without it\n",
+               escapeDiagnosticText(base_).c_str(), escapeDiagnosticText(what).c_str());
+}
+
+std::optional<std::string> HttpCacheStore::get(const std::string& key) {
+  if (off_) return std::nullopt;
+  Handle h = handleFor(urlOf(key), timeoutMs_);
+  if (!h) return std::nullopt;
+  Body body;
+  curl_easy_setopt(h.get(), CURLOPT_WRITEFUNCTION, &receive);
+  curl_easy_setopt(h.get(), CURLOPT_WRITEDATA, &body);
+  curl_easy_setopt(h.get(), CURLOPT_MAXFILESIZE_LARGE, kMaxEntryBytes);
+  const CURLcode rc = curl_easy_perform(h.get());
+  long status = 0;
+  curl_easy_getinfo(h.get(), CURLINFO_RESPONSE_CODE, &status);
+  if (rc == CURLE_OK && status == 200) return std::move(body.bytes);
+  if (rc == CURLE_OK && status == 404) return std::nullopt;  // a miss
+  if (body.tooLarge || rc == CURLE_FILESIZE_EXCEEDED) return std::nullopt;  // not an entry: a miss
+  fail(rc != CURLE_OK ? std::string("GET failed: ") + curl_easy_strerror(rc)
+                      : "GET answered HTTP " + std::to_string(status));
+  return std::nullopt;
+}
+
+bool HttpCacheStore::put(const std::string& key, const std::string& bytes) {
+  if (off_) return false;
+  Handle h = handleFor(urlOf(key), timeoutMs_);
+  if (!h) return false;
+  Upload upload{bytes};
+  Body ignored;
+  curl_easy_setopt(h.get(), CURLOPT_UPLOAD, 1L);
+  curl_easy_setopt(h.get(), CURLOPT_READFUNCTION, &send);
+  curl_easy_setopt(h.get(), CURLOPT_READDATA, &upload);
+  curl_easy_setopt(h.get(), CURLOPT_INFILESIZE_LARGE, curl_off_t(bytes.size()));
+  curl_easy_setopt(h.get(), CURLOPT_WRITEFUNCTION, &receive);
+  curl_easy_setopt(h.get(), CURLOPT_WRITEDATA, &ignored);
+  const CURLcode rc = curl_easy_perform(h.get());
+  long status = 0;
+  curl_easy_getinfo(h.get(), CURLINFO_RESPONSE_CODE, &status);
+  if (rc == CURLE_OK && status >= 200 && status < 300) return true;
+  fail(rc != CURLE_OK ? std::string("PUT failed: ") + curl_easy_strerror(rc)
+                      : "PUT answered HTTP " + std::to_string(status));
+  return false;
+}
+
+}  // namespace fenyx::cli
