@@ -5,6 +5,8 @@
 #                       [SCENE <scene.json>]        # specialize the shaders to this scene's lights
 #                       [MAX_LIGHTS <n>]            # dynamic light array size (default 8; not with SCENE)
 #                       [NO_OPTIMIZE]               # skip the IR passes and spirv-opt
+#                       [CACHE <dir-or-url>]        # fenyx compile --cache: a folder, or an http:// cache
+#                                                   # server a build farm shares (docs/embedding.md)
 #                       [ALLOW_PATHS <dir>...]      # folders graphs and the scene may name files in
 #                       [EMBED]                     # generate C++: SPIR-V arrays, entry points, block structs
 #                       [NAMESPACE <ns>]            # of the generated code (default fenyx::materials)
@@ -72,7 +74,7 @@ function(_fenyx_material_name graph out_var)
 endfunction()
 
 function(fenyx_add_materials)
-  cmake_parse_arguments(PARSE_ARGV 0 ARG "EMBED;NO_OPTIMIZE" "TARGET;SCENE;MAX_LIGHTS;NAMESPACE;OUTPUT_DIRECTORY"
+  cmake_parse_arguments(PARSE_ARGV 0 ARG "EMBED;NO_OPTIMIZE" "TARGET;SCENE;MAX_LIGHTS;NAMESPACE;OUTPUT_DIRECTORY;CACHE"
                         "GRAPHS;ALLOW_PATHS")
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "fenyx_add_materials: unknown arguments: ${ARG_UNPARSED_ARGUMENTS}")
@@ -137,6 +139,14 @@ function(fenyx_add_materials)
   endforeach()
   if(ARG_NO_OPTIMIZE)
     list(APPEND _options --no-optimize)
+  endif()
+  if(ARG_CACHE)
+    # A content-addressed cache is no input of the step: a hit gives the bytes a compile would.
+    set(_cache "${ARG_CACHE}")
+    if(NOT _cache MATCHES "^https?://")
+      get_filename_component(_cache "${_cache}" ABSOLUTE BASE_DIR "${CMAKE_BINARY_DIR}")
+    endif()
+    list(APPEND _options --cache "${_cache}")
   endif()
 
   get_target_property(_names "${ARG_TARGET}" FENYX_MATERIALS)

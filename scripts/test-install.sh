@@ -54,7 +54,8 @@ cp -r examples/engine "$tmp/engine"
 rm -rf "$tmp/engine/build"
 eb=$tmp/engine-build
 cmake -S "$tmp/engine" -B "$eb" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFENYX_WERROR="$werror" \
-  -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF > "$tmp/configure.log" \
+  -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF \
+  -DFENYX_EXAMPLE_CACHE="$tmp/material-cache" > "$tmp/configure.log" \
   || { cat "$tmp/configure.log"; fail "configure"; }
 grep -q "fenyx_DIR:PATH=$prefix/lib/cmake/fenyx" "$eb/CMakeCache.txt" || fail "fenyx was not found in $prefix"
 
@@ -62,6 +63,11 @@ step "building examples/engine"
 cmake --build "$eb" -j "$(nproc)"
 step "running examples/engine"
 ctest --test-dir "$eb" --output-on-failure
+# fenyx_add_materials(... CACHE): the steps filled the shared compile cache (two materials, their
+# GLSL and HLSL fragment stages and the vertex stages they share).
+entries=$(find "$tmp/material-cache" -type f ! -name CACHEDIR.TAG | wc -l)
+[[ "$entries" -ge 4 ]] || fail "fenyx_add_materials CACHE: $entries cache entries, expected at least 4"
+echo "ok: fenyx_add_materials CACHE stored $entries entries"
 
 # --- The rebuild test.
 ninja_out() { ninja -C "$eb" "$@" 2>&1; }

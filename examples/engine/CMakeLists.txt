@@ -26,7 +26,13 @@ target_compile_definitions(engine_example PRIVATE EXAMPLE_MATERIALS_DIR="${CMAKE
 # Build-time compilation: one step per graph (reruns only when that graph, a texture it names or
 # the fenyx tools change); EMBED adds lit.cpp/decal.cpp to the target and lit.h/decal.h to its
 # include path.
-fenyx_add_materials(TARGET engine_example EMBED
+# FENYX_EXAMPLE_CACHE: a compile cache the steps share (a folder, or an http:// server).
+set(FENYX_EXAMPLE_CACHE "" CACHE STRING "fenyx compile cache for the materials (folder or http:// URL)")
+set(_cache)
+if(FENYX_EXAMPLE_CACHE)
+  list(APPEND _cache CACHE "${FENYX_EXAMPLE_CACHE}")
+endif()
+fenyx_add_materials(TARGET engine_example EMBED ${_cache}
   GRAPHS materials/lit.json materials/decal.json)
 
 enable_testing()
