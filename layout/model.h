@@ -60,8 +60,9 @@ struct TextureBinding {
   std::string name;  // the parameter's name
   std::string symbol, samplerSymbol;
   uint32_t set = 0, textureBinding = 0, samplerBinding = 0;
-  uint32_t hlslRegister = 0;  // t<N> and s<N>
-  uint32_t parameter = 0;     // index into Module::parameters (the compiler's; not in layout.json)
+  uint32_t hlslRegister = 0;         // t<N>
+  uint32_t samplerHlslRegister = 0;  // s<N>
+  uint32_t parameter = 0;            // index into Module::parameters (the compiler's; not in layout.json)
   std::string defaultPath;
   bool fragment = false;
   bool tessEvaluation = false;  // the displacement samples it

@@ -537,8 +537,7 @@ void readTextures(const Json& doc, Layout& layout) {
     if (optionalInteger(samplers.items[i], "set", p, 0) != t.set)
       fail(at(p, "set"), "expected its texture's set");
     t.samplerBinding = integer(samplers.items[i], "binding", p);
-    if (has(samplers.items[i], "hlsl_register") && hlslRegister(samplers.items[i], p, 's') != t.hlslRegister)
-      fail(at(p, "hlsl_register"), "expected s" + std::to_string(t.hlslRegister) + ", its texture's number");
+    t.samplerHlslRegister = hlslRegister(samplers.items[i], p, 's');
     readSamplerState(samplers.items[i], p, t.sampling);
   }
 }

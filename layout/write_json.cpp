@@ -154,7 +154,7 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
                             {"texture", t.name},
                             {"set", t.set},
                             {"binding", t.samplerBinding},
-                            {"hlsl_register", "s" + std::to_string(t.hlslRegister)},
+                            {"hlsl_register", "s" + std::to_string(t.samplerHlslRegister)},
                             {"stages", stages(false, t.fragment, false, false, t.tessEvaluation)},
                             {"filter", textureFilterName(ts.filter)}};
     if (ts.wrapU == ts.wrapV)

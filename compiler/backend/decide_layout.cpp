@@ -180,7 +180,9 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
       t.samplerSymbol = "s_" + p.name;  // its own prefix: no parameter symbol (p_...) can equal it
       t.textureBinding = 3 + 2 * textureIndex;
       t.samplerBinding = 4 + 2 * textureIndex;
-      t.hlslRegister = textureIndex;
+      // Registers are the bindings (glslang's default HLSL mapping): no attribute needed.
+      t.hlslRegister = t.textureBinding;
+      t.samplerHlslRegister = t.samplerBinding;
       t.parameter = uint32_t(i);
       t.defaultPath = p.textureDefaultAsWritten;  // relative to the graph: the same from any directory
       t.sampling = p.sampling;

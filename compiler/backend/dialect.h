@@ -125,6 +125,8 @@ class Dialect {
  protected:
   virtual const char* versionDirective() const = 0;  // empty: none
   virtual const char* description() const = 0;
+  // Lines after the header comment (HLSL: the macros that guard glslang-only attributes).
+  virtual void prelude(Writer&) const {}
 };
 
 }  // namespace fenyx

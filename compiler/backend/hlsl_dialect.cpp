@@ -1,10 +1,39 @@
-// HLSL, shader model 5 style, for glslang's HLSL front end: registers next to Vulkan bindings,
-// varyings as struct members with semantics, each stage's entry point taking and returning them.
+// HLSL, shader model 5 style, that FXC (D3D11), DXC and glslang's HLSL front end all parse: every
+// resource's register is its Vulkan binding (glslang's default mapping: binding = register number,
+// set = space), varyings are struct members with semantics, each stage's entry point taking and
+// returning them. The two things only SPIR-V needs, a location declaration order cannot give and
+// the storage image's format, are attributes behind `#ifdef __spirv__` (docs/formats.md, "HLSL for
+// D3D compilers").
 #include "dialect.h"
 
 namespace fenyx {
 
 namespace {
+
+// `register(t3)`, or `register(t3, space1)` outside set 0.
+std::string registerOf(char letter, uint32_t number, uint32_t set) {
+  return "register(" + std::string(1, letter) + std::to_string(number) +
+         (set ? ", space" + std::to_string(set) : "") + ")";
+}
+
+// glslang numbers the stage inputs (and outputs) that have no location in declaration order, from
+// 0, skipping those that have one. So the members whose location is the count of unattributed ones
+// before them need nothing; the others (after a gap: a varying the stage does not pass) get
+// FENYX_LOCATION, which is [[vk::location(N)]] under __spirv__ and nothing for D3D, whose
+// compilers link stages by semantic.
+class LocationAttributes {
+ public:
+  std::string operator()(uint32_t location) {
+    if (location == implicit_) {
+      ++implicit_;
+      return "";
+    }
+    return "FENYX_LOCATION(" + std::to_string(location) + ") ";
+  }
+
+ private:
+  uint32_t implicit_ = 0;
+};
 
 // `struct NAME { float4 clipPosition : SV_Position; ...the varyings of mask };`
 void declareVaryingStruct(Writer& w, const char* name, const VaryingMask& mask, bool frontFacing = false) {
@@ -12,10 +41,11 @@ void declareVaryingStruct(Writer& w, const char* name, const VaryingMask& mask, 
   w.indent();
   w.line("float4 clipPosition : SV_Position;");
   if (frontFacing) w.line("bool frontFacing : SV_IsFrontFace;");
+  LocationAttributes location;
   for (int i = 0; i < kVaryingCount; ++i)
     if (mask[size_t(i)])
-      w.line("[[vk::location(" + std::to_string(i) + ")]] " + (kVaryings[i].flat ? "nointerpolation " : "") +
-             kVaryings[i].type + " " + kVaryings[i].name + " : " + kVaryings[i].semantic + ";");
+      w.line(location(uint32_t(i)) + (kVaryings[i].flat ? "nointerpolation " : "") + kVaryings[i].type + " " +
+             kVaryings[i].name + " : " + kVaryings[i].semantic + ";");
   w.dedent();
   w.line("};");
 }
@@ -117,8 +147,7 @@ class HlslDialect final : public Dialect {
   std::string tessLevelInnerIn() const override { return "constants.inside"; }
 
   void declareBlock(Writer& w, const UniformBlock& b) const override {
-    w.line("[[vk::binding(" + std::to_string(b.binding) + ", " + std::to_string(b.set) + ")]] cbuffer " +
-           b.name + " : register(b" + std::to_string(b.hlslRegister) + ") {");
+    w.line("cbuffer " + b.name + " : " + registerOf('b', b.hlslRegister, b.set) + " {");
     w.indent();
     for (const BlockMember& m : b.members) {
       const std::string type =
@@ -130,23 +159,20 @@ class HlslDialect final : public Dialect {
     w.line("};");
   }
   void declareTexture(Writer& w, const TextureBinding& t) const override {
-    const std::string set = std::to_string(t.set), reg = std::to_string(t.hlslRegister);
-    w.line("[[vk::binding(" + std::to_string(t.textureBinding) + ", " + set + ")]] Texture2D<float4> " +
-           t.symbol + " : register(t" + reg + ");");
-    w.line("[[vk::binding(" + std::to_string(t.samplerBinding) + ", " + set + ")]] SamplerState " +
-           t.samplerSymbol + " : register(s" + reg + ");");
+    w.line("Texture2D<float4> " + t.symbol + " : " + registerOf('t', t.hlslRegister, t.set) + ";");
+    w.line("SamplerState " + t.samplerSymbol + " : " + registerOf('s', t.samplerHlslRegister, t.set) + ";");
   }
   void declareStorageImage(Writer& w, const StorageImage& s) const override {
-    w.line("[[vk::binding(" + std::to_string(s.binding) + ", " + std::to_string(s.set) +
-           ")]] [[spv::format_rgba8]] RWTexture2D<float4> " + s.symbol + " : register(u" +
-           std::to_string(s.hlslRegister) + ");");
+    // Without the format glslang would take float4's, rgba32f; the image is rgba8.
+    w.line("FENYX_FORMAT_RGBA8 RWTexture2D<float4> " + s.symbol + " : " +
+           registerOf('u', s.hlslRegister, s.set) + ";");
   }
   void declareVertexAttributes(Writer& w, const std::vector<VertexInput>& inputs) const override {
     w.line("struct VertexInput {");
     w.indent();
+    LocationAttributes location;
     for (const VertexInput& v : inputs)
-      w.line("[[vk::location(" + std::to_string(v.location) + ")]] " + typeName(v.type) + " " + v.name +
-             " : " + v.semantic + ";");
+      w.line(location(v.location) + typeName(v.type) + " " + v.name + " : " + v.semantic + ";");
     w.dedent();
     w.line("};");
     w.line();
@@ -244,6 +270,18 @@ class HlslDialect final : public Dialect {
  protected:
   const char* versionDirective() const override { return ""; }
   const char* description() const override { return "HLSL, shader model 5 style"; }
+  void prelude(Writer& w) const override {
+    w.line("// SPIR-V only (glslang, and DXC with -spirv, define __spirv__): locations that declaration");
+    w.line("// order does not give, and the storage format. D3D links stages by semantic.");
+    w.line("#ifdef __spirv__");
+    w.line("#define FENYX_LOCATION(n) [[vk::location(n)]]");
+    w.line("#define FENYX_FORMAT_RGBA8 [[spv::format_rgba8]]");
+    w.line("#else");
+    w.line("#define FENYX_LOCATION(n)");
+    w.line("#define FENYX_FORMAT_RGBA8");
+    w.line("#endif");
+    w.line();
+  }
 };
 
 }  // namespace

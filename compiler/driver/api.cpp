@@ -186,7 +186,7 @@ MaterialLayout publicLayout(const ::fenyx::Layout& layout) {
     tex.hlslRegister = "t" + std::to_string(t.hlslRegister);
     tex.samplerName = t.name + "_sampler";
     tex.samplerBinding = t.samplerBinding;
-    tex.samplerHlslRegister = "s" + std::to_string(t.hlslRegister);
+    tex.samplerHlslRegister = "s" + std::to_string(t.samplerHlslRegister);
     tex.fragment = t.fragment;
     tex.defaultPath = t.defaultPath;
     tex.filter =

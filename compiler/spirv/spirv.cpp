@@ -184,6 +184,10 @@ SpirvResult runGlslang(const std::string& source, Stage stage, Language language
   shader.setEntryPoint("main");
   shader.setSourceEntryPoint("main");
   const bool hlsl = language == Language::Hlsl;
+  // fenyx's HLSL guards what only SPIR-V needs (locations after a gap, the storage image's format)
+  // with __spirv__, as DXC defines it when it targets SPIR-V. Bindings come from the registers by
+  // glslang's default mapping (no auto-mapping, no shifts: binding = register number, set = space).
+  if (hlsl) shader.setPreamble("#define __spirv__ 1\n");
   shader.setEnvInput(hlsl ? glslang::EShSourceHlsl : glslang::EShSourceGlsl, lang, glslang::EShClientVulkan,
                      100);
   shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_1);

@@ -185,10 +185,10 @@ struct TextureBinding {
   std::string symbol;  // the identifier in the generated code
   uint32_t set = 0;
   uint32_t binding = 0;      // the sampled image (a separate image and sampler, as in HLSL)
-  std::string hlslRegister;  // "t0"...
+  std::string hlslRegister;  // "t3"...: the binding (docs/formats.md, "HLSL for D3D compilers")
   std::string samplerName;   // NAME_sampler
   uint32_t samplerBinding = 0;
-  std::string samplerHlslRegister;  // "s0"...
+  std::string samplerHlslRegister;  // "s4"...: the sampler's binding
   bool fragment = false;            // false when the optimizer removed every use
   std::string defaultPath;          // the graph's default PNG as the layout gives it: relative to the
                                     // graph file (as written there), or ""

@@ -25,6 +25,7 @@ add_executable(compiler_tests
   dead_code_test.cpp
   math_library_ops_test.cpp
   noise_ops_test.cpp
+  hlsl_portability_test.cpp
 )
 target_link_libraries(compiler_tests PRIVATE fenyx_compiler fenyx_test_support GTest::gtest_main)
 target_compile_definitions(compiler_tests PRIVATE

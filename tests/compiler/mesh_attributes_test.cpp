@@ -63,8 +63,10 @@ TEST(MeshAttributes, VertexInputsAndVaryingsListOnlyWhatIsRead) {
   EXPECT_NE(vertex.find("layout(location = 5) in vec2 inUv1;"), std::string::npos) << vertex;
   EXPECT_NE(vertex.find("determinant(mat3(world)) < 0.0 ? -1.0 : 1.0"), std::string::npos) << vertex;
   const std::string& hlsl = all.hlsl.vertex.source;
-  EXPECT_NE(hlsl.find("[[vk::location(3)]] float4 tangent : TANGENT;"), std::string::npos) << hlsl;
-  EXPECT_NE(hlsl.find("[[vk::location(4)]] float4 color : COLOR0;"), std::string::npos) << hlsl;
+  // Position at 0, then a gap: the locations past it are stated (for SPIR-V only, docs/formats.md
+  // "HLSL for D3D compilers").
+  EXPECT_NE(hlsl.find("FENYX_LOCATION(3) float4 tangent : TANGENT;"), std::string::npos) << hlsl;
+  EXPECT_NE(hlsl.find("FENYX_LOCATION(4) float4 color : COLOR0;"), std::string::npos) << hlsl;
   EXPECT_NE(hlsl.find("determinant(((float3x3)world)) < 0.0 ? -1.0 : 1.0"), std::string::npos) << hlsl;
   // Only one of them: only its input.
   EXPECT_EQ(inputNames(compiled(unlitOf(R"("c": {"op": "color"})", "c"))),
