@@ -21,6 +21,7 @@ struct CompileArgs {
   std::optional<std::string> passes;  // comma-separated IR pass names; none: the default pipeline
   bool dumpIr = false;
   std::vector<std::string> allowPaths;  // --allow-path: folders documents may name files in
+  std::optional<std::string> targets;   // --target: comma-separated glsl, hlsl; none: both
 };
 int runCompile(const CompileArgs& args);
 

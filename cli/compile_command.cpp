@@ -132,6 +132,22 @@ std::string choosePasses(const std::string& list, CompileOptions& options) {
   return "";
 }
 
+// Sets options.targets from --target's comma-separated list; returns why the list is wrong, or "".
+std::string chooseTargets(const std::string& list, LanguageTargets& targets) {
+  targets = {false, false};
+  for (size_t start = 0; start <= list.size();) {
+    const size_t comma = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, comma - start);
+    start = comma + 1;
+    bool* chosen = name == "glsl" ? &targets.glsl : name == "hlsl" ? &targets.hlsl : nullptr;
+    if (name.empty()) return "an empty target in '" + escapeDiagnosticText(list) + "' (targets: glsl, hlsl)";
+    if (!chosen) return "unknown target '" + escapeDiagnosticText(name) + "' (targets: glsl, hlsl)";
+    if (*chosen) return "'" + name + "' is named twice";
+    *chosen = true;
+  }
+  return "";
+}
+
 // Why `dir` can be neither used nor created as the output directory ("is not a directory"), or ""
 // when it is a directory or its nearest existing ancestor is one.
 std::string outputDirProblem(const std::string& dir) {
@@ -178,6 +194,12 @@ int runCompile(const CompileArgs& args) {
   if (args.passes) {  // given, even as "": an empty list names no pass and is refused
     if (const std::string why = choosePasses(*args.passes, options); !why.empty()) {
       std::fprintf(stderr, "fenyx: --passes: %s\n", why.c_str());
+      return kExitUsage;
+    }
+  }
+  if (args.targets) {  // given, even as "": an empty list names no target and is refused
+    if (const std::string why = chooseTargets(*args.targets, options.targets); !why.empty()) {
+      std::fprintf(stderr, "fenyx: --target: %s\n", why.c_str());
       return kExitUsage;
     }
   }

@@ -107,6 +107,12 @@ int main(int argc, char** argv) {
   compileCmd->add_option("--passes", compile.passes,
                          "run these IR passes, comma-separated, instead of the default list "
                          "(fold-constants,cse,fold-constants,dce; with --scene, unroll-lights first)");
+  compileCmd
+      ->add_option("--target", compile.targets,
+                   "the languages to write, comma-separated: glsl (NAME.*.glsl and NAME.glsl.*.spv), hlsl "
+                   "(NAME.*.hlsl and NAME.hlsl.*.spv) or glsl,hlsl (default: both); the layout lists "
+                   "the files of these only")
+      ->type_name("LIST");
   compileCmd->add_flag("--dump-ir", compile.dumpIr,
                        "print each graph's IR to standard output, as built and after each pass");
   // --allow-path names a folder tree that must exist: "" (which would allow the cwd by accident),

@@ -5,6 +5,7 @@
 #                       [SCENE <scene.json>]        # specialize the shaders to this scene's lights
 #                       [MAX_LIGHTS <n>]            # dynamic light array size (default 8; not with SCENE)
 #                       [NO_OPTIMIZE]               # skip the IR passes and spirv-opt
+#                       [SHADER_TARGETS <lang>...]  # glsl and/or hlsl (default both): `fenyx compile --target`
 #                       [ALLOW_PATHS <dir>...]      # folders graphs and the scene may name files in
 #                       [EMBED]                     # generate C++: SPIR-V arrays, entry points, block structs
 #                       [NAMESPACE <ns>]            # of the generated code (default fenyx::materials)
@@ -18,7 +19,8 @@
 #   #include "NAME.h"
 # works. The step depends on the graph, the scene, every texture the graph names (read from a
 # depfile the step writes) and the tools, so editing one graph or texture reruns that material's
-# step only, and a build with nothing changed runs nothing. Generated C++ is rewritten only when
+# step only, and a build with nothing changed runs nothing. SHADER_TARGETS glsl (or hlsl) writes that
+# language's sources and SPIR-V only (the layout lists those); EMBED needs both. Generated C++ is rewritten only when
 # its contents change, so touching a graph recompiles no C++.
 #
 # Every path a document names (a graph's texture defaults; the scene's material, mesh, textures,
@@ -73,7 +75,7 @@ endfunction()
 
 function(fenyx_add_materials)
   cmake_parse_arguments(PARSE_ARGV 0 ARG "EMBED;NO_OPTIMIZE" "TARGET;SCENE;MAX_LIGHTS;NAMESPACE;OUTPUT_DIRECTORY"
-                        "GRAPHS;ALLOW_PATHS")
+                        "GRAPHS;ALLOW_PATHS;SHADER_TARGETS")
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "fenyx_add_materials: unknown arguments: ${ARG_UNPARSED_ARGUMENTS}")
   endif()
@@ -91,6 +93,29 @@ function(fenyx_add_materials)
   endif()
   if(DEFINED ARG_MAX_LIGHTS AND NOT ARG_MAX_LIGHTS MATCHES "^[1-9][0-9]*$")
     message(FATAL_ERROR "fenyx_add_materials: MAX_LIGHTS must be a positive integer")
+  endif()
+
+  set(_shader_targets glsl hlsl)
+  if(DEFINED ARG_SHADER_TARGETS OR "SHADER_TARGETS" IN_LIST ARG_KEYWORDS_MISSING_VALUES)
+    set(_shader_targets ${ARG_SHADER_TARGETS})
+    if(NOT _shader_targets)
+      message(FATAL_ERROR "fenyx_add_materials: SHADER_TARGETS needs glsl, hlsl or both")
+    endif()
+    set(_seen)
+    foreach(_t IN LISTS _shader_targets)
+      if(NOT _t MATCHES "^(glsl|hlsl)$")
+        message(FATAL_ERROR "fenyx_add_materials: unknown SHADER_TARGETS '${_t}' (glsl, hlsl)")
+      endif()
+      if(_t IN_LIST _seen)
+        message(FATAL_ERROR "fenyx_add_materials: SHADER_TARGETS names '${_t}' twice")
+      endif()
+      list(APPEND _seen "${_t}")
+    endforeach()
+    list(LENGTH _shader_targets _target_count)
+    if(ARG_EMBED AND NOT _target_count EQUAL 2)
+      message(FATAL_ERROR "fenyx_add_materials: EMBED needs both SHADER_TARGETS (the generated C++ holds "
+                          "the SPIR-V of both)")
+    endif()
   endif()
 
   set(_compiler_tool fenyx::fenyx)
@@ -138,6 +163,8 @@ function(fenyx_add_materials)
   if(ARG_NO_OPTIMIZE)
     list(APPEND _options --no-optimize)
   endif()
+  list(JOIN _shader_targets "," _target_list)
+  list(APPEND _options --target "${_target_list}")
 
   get_target_property(_names "${ARG_TARGET}" FENYX_MATERIALS)
   if(NOT _names)
@@ -164,11 +191,20 @@ function(fenyx_add_materials)
     # compute stage only; a material vertex and fragment, tessellation control and evaluation with
     # "tessellation", a geometry stage where a node is face_normal or barycentric.
     _fenyx_material_stages("${_graph}" _stages)
+    list(LENGTH _stages _stage_count)
     set(_outputs "${_base}.layout.json")
     foreach(_stage IN LISTS _stages)
-      list(APPEND _outputs "${_base}.${_stage}")
+      # A language's files: NAME.*.glsl and NAME.glsl.*.spv (hlsl alike).
+      string(REGEX MATCH "(^glsl[.]|[.]glsl$)" _is_glsl "${_stage}")
+      if(_is_glsl)
+        set(_language glsl)
+      else()
+        set(_language hlsl)
+      endif()
+      if(_language IN_LIST _shader_targets)
+        list(APPEND _outputs "${_base}.${_stage}")
+      endif()
     endforeach()
-    list(LENGTH _stages _stage_count)
     if(ARG_EMBED AND NOT _stage_count EQUAL 8)
       message(FATAL_ERROR "fenyx_add_materials: EMBED cannot embed '${_graph_arg}' yet: it has stages other "
                           "than vertex and fragment (bind the .spv files its layout lists)")

@@ -107,8 +107,15 @@ struct VertexInput {
   std::string semantic;  // HLSL; "" when the layout gives none
 };
 
+// The languages a compile writes (`fenyx compile --target`): each one's sources and SPIR-V, and
+// the layout's stages list the files of those only.
+struct LanguageTargets {
+  bool glsl = true, hlsl = true;
+};
+
 struct Layout {
   std::string material;
+  LanguageTargets targets;  // the compiler's; written as the stages' file names
   // Each stage's entry point: kEntryPoint unless a layout written by hand names another.
   std::string entryPoints[kStageCount] = {kEntryPoint, kEntryPoint, kEntryPoint,
                                           kEntryPoint, kEntryPoint, kEntryPoint};

@@ -216,7 +216,22 @@ void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
   std::string names;
   for (Stage s : expected) names += std::string(names.empty() ? "" : ", ") + stageInfo(s).name;
   if (list.items.size() != expected.size()) fail("/stages", "expected the stages " + names);
-  const bool named = has(list.items[0], "glsl");  // NAME is known
+  // NAME is known from the first file name the first stage gives (a layout of one target lists
+  // that target's files only).
+  const StageInfo& first = stageInfo(expected[0]);
+  const std::pair<const char*, const char*> firstFiles[] = {{"glsl", first.glslSource},
+                                                            {"hlsl", first.hlslSource},
+                                                            {"spirv_glsl", first.glslSpirv},
+                                                            {"spirv_hlsl", first.hlslSpirv}};
+  const char* nameKey = nullptr;
+  const char* nameSuffix = nullptr;
+  for (const auto& [key, suffix] : firstFiles)
+    if (!nameKey && has(list.items[0], key)) nameKey = key, nameSuffix = suffix;
+  const bool named = nameKey != nullptr;
+  if (named) {  // the targets whose files are listed (so that layoutJson writes the same bytes again)
+    layout.targets.glsl = has(list.items[0], "glsl") || has(list.items[0], "spirv_glsl");
+    layout.targets.hlsl = has(list.items[0], "hlsl") || has(list.items[0], "spirv_hlsl");
+  }
   for (size_t i = 0; i < expected.size(); ++i) {
     const std::string p = at("/stages", i);
     const StageInfo& info = stageInfo(expected[i]);
@@ -224,11 +239,11 @@ void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
       fail(at(p, "stage"), "expected the stages " + names + ", in that order");
     layout.entryPoints[size_t(expected[i])] = string(list.items[i], "entry_point", p);
     if (i == 0 && named) {
-      const std::string glsl = string(list.items[i], "glsl", p), suffix = info.glslSource;
-      if (glsl.size() <= suffix.size() ||
-          glsl.compare(glsl.size() - suffix.size(), suffix.size(), suffix) != 0)
-        fail(at(p, "glsl"), "expected NAME" + suffix);
-      fileBase = glsl.substr(0, glsl.size() - suffix.size());
+      const std::string file = string(list.items[i], nameKey, p), suffix = nameSuffix;
+      if (file.size() <= suffix.size() ||
+          file.compare(file.size() - suffix.size(), suffix.size(), suffix) != 0)
+        fail(at(p, nameKey), "expected NAME" + suffix);
+      fileBase = file.substr(0, file.size() - suffix.size());
     }
     if (expected[i] == Stage::Compute) {
       const Json& size = array(list.items[i], "local_size", p);

@@ -37,10 +37,10 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
     const StageInfo& info = stageInfo(stage);
     ordered_json s = {{"stage", info.name}, {"entry_point", layout.entryPoint(stage)}};
     if (stage == Stage::Compute) s["local_size"] = {kPostLocalSize, kPostLocalSize, 1};
-    s["glsl"] = name + info.glslSource;
-    s["hlsl"] = name + info.hlslSource;
-    s["spirv_glsl"] = name + info.glslSpirv;
-    s["spirv_hlsl"] = name + info.hlslSpirv;
+    if (layout.targets.glsl) s["glsl"] = name + info.glslSource;
+    if (layout.targets.hlsl) s["hlsl"] = name + info.hlslSource;
+    if (layout.targets.glsl) s["spirv_glsl"] = name + info.glslSpirv;
+    if (layout.targets.hlsl) s["spirv_hlsl"] = name + info.hlslSpirv;
     stageList.push_back(s);
   }
   j["stages"] = stageList;

@@ -234,10 +234,10 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
   internal.lights.maxLights = options.lights.dynamic ? options.lights.maxLights : kDefaultMaxLights;
   for (LightType t : options.lights.staticTypes)
     internal.lights.staticTypes.push_back(::fenyx::LightType(int(t)));  // codes agree (below)
-  // Both targets: the CLI's own path (SPIR-V of all four stages, vertex stages cached). One target:
-  // sources only, then SPIR-V of that language's two stages here.
-  const bool both = options.targets.glsl && options.targets.hlsl;
-  internal.spirv = options.spirv && both;
+  // Only the targets' stages are printed and compiled, and the layout lists only their files.
+  internal.targets.glsl = options.targets.glsl;
+  internal.targets.hlsl = options.targets.hlsl;
+  internal.spirv = options.spirv;
   ::fenyx::CompileResult compiled = ::fenyx::compileMaterial(material, internal);
   result.diagnostics = convert(compiled.diags);
   if (compiled.status != ::fenyx::Status::Ok || !compiled.output) {
@@ -247,16 +247,6 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
     return result;
   }
   ::fenyx::CompiledMaterial& m = *compiled.output;
-  if (options.spirv && !both) {
-    const ::fenyx::Language language =
-        options.targets.glsl ? ::fenyx::Language::Glsl : ::fenyx::Language::Hlsl;
-    ::fenyx::DiagnosticList rejected;
-    if (!::fenyx::compileStagesToSpirv(m, language, options.optimize, file, rejected)) {
-      result.status = Status::InternalError;
-      for (const Diagnostic& d : convert(rejected)) result.diagnostics.push_back(d);
-      return result;
-    }
-  }
 
   CompiledMaterial out;
   out.name = m.name;

@@ -195,9 +195,11 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
                             out.optimizedDisplacement ? &*out.optimizedDisplacement : nullptr,
                             tessellationOf(material.graph), material.graph.spriteSize.value_or(0));
   out.layout.renderState = material.graph.renderState;
+  out.layout.targets = options.targets;
   out.layoutJson = layoutJson(out.layout, out.name);
   for (Language language : {Language::Glsl, Language::Hlsl})
     for (Stage stage : out.layout.stages()) {
+      if (!(language == Language::Glsl ? options.targets.glsl : options.targets.hlsl)) continue;
       PrintedSource printed = printStage(out, stage, language);
       out.stages.push_back({stage,
                             language,

@@ -23,8 +23,9 @@ struct CompileOptions {
   // The IR passes to run (passes::allPasses() names) instead of passes::defaultPassNames; the
   // list must suit the lights (passes::checkPassList).
   std::optional<std::vector<std::string>> passes;
-  bool dumpIr = false;  // CompileResult::irDump: the IR as built and after each pass
-  PathPolicy paths;     // compileFile: where the graph's texture defaults may lie (path_policy.h)
+  bool dumpIr = false;      // CompileResult::irDump: the IR as built and after each pass
+  PathPolicy paths;         // compileFile: where the graph's texture defaults may lie (path_policy.h)
+  LanguageTargets targets;  // the languages printed and compiled (at least one)
 };
 
 // A loaded, typed material and its unoptimized IR (the CPU reference interprets that one).

@@ -278,7 +278,8 @@ struct OutputFile {
 struct CompiledMaterial {
   std::string name;
   MaterialLayout layout;
-  std::string layoutJson;  // NAME.layout.json, byte-identical to what `fenyx compile` writes
+  std::string layoutJson;  // NAME.layout.json, byte-identical to what `fenyx compile --target` (the same
+                           // targets) writes
   ShaderPair glsl, hlsl;
 
   // The files `fenyx compile` would write for the targets compiled, layout last.

@@ -20,3 +20,16 @@ fenyx_add_materials(TARGET embed_tests EMBED NAMESPACE fenyx_static
   GRAPHS ${FENYX_SOURCE_DIR}/graphs/toon.json SCENE ${FENYX_SOURCE_DIR}/graphs/toon.scene.json
   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fenyx/embed_tests/static_toon)
 gtest_discover_tests(embed_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+
+# --target / SHADER_TARGETS (compile_targets_test.cpp): the CLI and the API, and one
+# fenyx_add_materials call that compiles for HLSL only.
+add_executable(compile_targets_tests compile_targets_test.cpp)
+target_link_libraries(compile_targets_tests PRIVATE fenyx_compiler fenyx_test_support nlohmann_json::nlohmann_json
+                                                    GTest::gtest_main)
+set(FENYX_HLSL_ONLY_DIR ${CMAKE_CURRENT_BINARY_DIR}/fenyx/compile_targets_tests/hlsl_only)
+target_compile_definitions(compile_targets_tests PRIVATE FENYX_SOURCE_DIR="${FENYX_SOURCE_DIR}"
+  FENYX_BINARY="$<TARGET_FILE:fenyx>" FENYX_HLSL_ONLY_DIR="${FENYX_HLSL_ONLY_DIR}")
+add_dependencies(compile_targets_tests fenyx)
+fenyx_add_materials(TARGET compile_targets_tests SHADER_TARGETS hlsl
+  GRAPHS ${FENYX_SOURCE_DIR}/graphs/seed_phong.json OUTPUT_DIRECTORY ${FENYX_HLSL_ONLY_DIR})
+gtest_discover_tests(compile_targets_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)

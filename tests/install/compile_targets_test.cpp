@@ -1,0 +1,186 @@
+// Targets chosen by the user (issue 16 item 4): `fenyx compile --target glsl|hlsl|glsl,hlsl`, the
+// API's CompileOptions::targets and fenyx_add_materials(SHADER_TARGETS ...) write each chosen
+// language's sources and SPIR-V, nothing of the other, and the layout lists exactly those files;
+// a bad list is a usage error (exit 2) that writes nothing.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "fenyx/compiler.h"
+#include "layout/read_json.h"
+#include "test_common.h"
+
+namespace fs = std::filesystem;
+namespace api = fenyx::api;
+using fenyx::testcommon::ProcessResult;
+using fenyx::testcommon::readFile;
+using fenyx::testcommon::TempDir;
+using nlohmann::json;
+
+namespace {
+
+std::string graphPath(const std::string& name) {
+  return std::string(FENYX_SOURCE_DIR) + "/graphs/" + name;
+}
+
+ProcessResult fenyx(const std::vector<std::string>& args) {
+  std::vector<std::string> argv{FENYX_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return fenyx::testcommon::run(argv);
+}
+
+// File name -> bytes of everything in dir.
+std::map<std::string, std::string> filesIn(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir))
+    files[e.path().filename().string()] = readFile(e.path());
+  return files;
+}
+
+// The file names the layout's stages list, and the language each belongs to (by its key).
+std::set<std::string> listedFiles(const json& layout, bool glsl, bool hlsl) {
+  std::set<std::string> out;
+  for (const json& s : layout.at("stages")) {
+    for (const char* key : {"glsl", "spirv_glsl"}) {
+      EXPECT_EQ(s.contains(key), glsl) << key << " in " << s.dump();
+      if (s.contains(key)) out.insert(s.at(key).get<std::string>());
+    }
+    for (const char* key : {"hlsl", "spirv_hlsl"}) {
+      EXPECT_EQ(s.contains(key), hlsl) << key << " in " << s.dump();
+      if (s.contains(key)) out.insert(s.at(key).get<std::string>());
+    }
+  }
+  return out;
+}
+
+struct TargetCase {
+  std::string list;
+  bool glsl, hlsl;
+};
+
+// A material with a geometry stage (three stages) and the post-process (one compute stage).
+TEST(CompileTargets, EachTargetWritesItsFilesOnlyAndTheLayoutListsThem) {
+  for (const char* graph : {"flat_shaded.json", "tonemap.json"}) {
+    SCOPED_TRACE(graph);
+    TempDir all;
+    ASSERT_EQ(fenyx({"compile", graphPath(graph), "-o", all.path().string()}).exitCode, 0);
+    const std::map<std::string, std::string> everything = filesIn(all.path());
+    const std::string stem = fs::path(graph).stem().string();
+    for (const TargetCase& c : {TargetCase{"glsl", true, false}, TargetCase{"hlsl", false, true},
+                                TargetCase{"hlsl,glsl", true, true}}) {
+      SCOPED_TRACE(c.list);
+      TempDir out;
+      const ProcessResult r =
+          fenyx({"compile", graphPath(graph), "--target", c.list, "-o", out.path().string()});
+      ASSERT_EQ(r.exitCode, 0) << r.err;
+      const std::map<std::string, std::string> files = filesIn(out.path());
+      const json layout = json::parse(files.at(stem + ".layout.json"));
+      std::set<std::string> expected = listedFiles(layout, c.glsl, c.hlsl);
+      ASSERT_FALSE(expected.empty());
+      expected.insert(stem + ".layout.json");
+      std::set<std::string> written;
+      for (const auto& [name, bytes] : files) written.insert(name);
+      EXPECT_EQ(written, expected);
+      // Each file is the one the default run writes (the other language changes none of its bytes),
+      // and the files are those of the chosen language by their names.
+      for (const auto& [name, bytes] : files) {
+        if (name.ends_with(".layout.json")) continue;
+        const bool isGlsl = name.find(".glsl") != std::string::npos;
+        EXPECT_TRUE(isGlsl ? c.glsl : c.hlsl) << name;
+        ASSERT_TRUE(everything.count(name)) << name;
+        EXPECT_EQ(bytes, everything.at(name)) << name;
+      }
+      if (c.glsl && c.hlsl) {
+        EXPECT_EQ(files, everything);  // both: the default, byte for byte
+      }
+    }
+  }
+}
+
+TEST(CompileTargets, ABadListIsAUsageErrorAndWritesNothing) {
+  for (const auto& [list, message] : std::vector<std::pair<std::string, std::string>>{
+           {"", "fenyx: --target: an empty target in '' (targets: glsl, hlsl)"},
+           {"metal", "fenyx: --target: unknown target 'metal' (targets: glsl, hlsl)"},
+           {"GLSL", "fenyx: --target: unknown target 'GLSL' (targets: glsl, hlsl)"},
+           {"glsl,", "fenyx: --target: an empty target in 'glsl,' (targets: glsl, hlsl)"},
+           {"glsl,,hlsl", "fenyx: --target: an empty target in 'glsl,,hlsl' (targets: glsl, hlsl)"},
+           {"hlsl,hlsl", "fenyx: --target: 'hlsl' is named twice"}}) {
+    SCOPED_TRACE(list);
+    TempDir out;
+    const fs::path dir = out.path() / "made";
+    const ProcessResult r =
+        fenyx({"compile", graphPath("seed_phong.json"), "--target", list, "-o", dir.string()});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.err, message + "\n");
+    EXPECT_FALSE(fs::exists(dir));
+  }
+}
+
+// The API with one target gives what the CLI writes with it: the same files, the same layout bytes.
+TEST(CompileTargets, TheApiGivesWhatTheCliWrites) {
+  for (const auto& [list, glsl, hlsl] : {TargetCase{"glsl", true, false}, TargetCase{"hlsl", false, true}}) {
+    SCOPED_TRACE(list);
+    TempDir out;
+    ASSERT_EQ(fenyx({"compile", graphPath("brick_wall.json"), "--target", list, "-o", out.path().string()})
+                  .exitCode,
+              0);
+    api::CompileOptions options;
+    options.targets = {glsl, hlsl};
+    const api::CompileResult r = api::compileFile(graphPath("brick_wall.json"), options);
+    ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
+    std::map<std::string, std::string> files;
+    for (const api::OutputFile& f : r.material->files()) files[f.name] = f.contents;
+    EXPECT_EQ(files, filesIn(out.path()));
+    const json layout = json::parse(r.material->layoutJson);
+    EXPECT_EQ(listedFiles(layout, glsl, hlsl).size(), 4u);  // two stages, a source and a .spv each
+    std::string error;
+    EXPECT_TRUE(api::parseLayout(r.material->layoutJson, &error)) << error;
+  }
+}
+
+// A layout of one target reads back (NAME from the first file it lists) and writes the same bytes.
+TEST(CompileTargets, AOneTargetLayoutReadsBackAndWritesTheSameBytes) {
+  for (const auto& [glsl, hlsl] : {std::pair{true, false}, std::pair{false, true}}) {
+    api::CompileOptions options;
+    options.targets = {glsl, hlsl};
+    options.spirv = false;
+    const api::CompileResult r = api::compileFile(graphPath("displaced.json"), options);
+    ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
+    const fenyx::LayoutReadResult back = fenyx::readLayoutJson(r.material->layoutJson);
+    ASSERT_TRUE(back.layout) << back.error;
+    EXPECT_EQ(back.fileBase, "displaced");
+    EXPECT_EQ(back.layout->targets.glsl, glsl);
+    EXPECT_EQ(back.layout->targets.hlsl, hlsl);
+    EXPECT_EQ(fenyx::layoutJson(*back.layout, back.fileBase), r.material->layoutJson);
+  }
+  // A file named after another NAME than the first stage's is refused, whichever key names it.
+  api::CompileOptions hlslOnly;
+  hlslOnly.targets = {false, true};
+  hlslOnly.spirv = false;
+  const api::CompileResult r = api::compileFile(graphPath("seed_phong.json"), hlslOnly);
+  ASSERT_TRUE(r.ok());
+  json j = json::parse(r.material->layoutJson);
+  j["stages"][1]["hlsl"] = "other.ps.hlsl";
+  const fenyx::LayoutReadResult bad = fenyx::readLayoutJson(j.dump());
+  EXPECT_FALSE(bad.layout);
+  EXPECT_NE(bad.error.find("/stages/1/hlsl: expected \"seed_phong.ps.hlsl\""), std::string::npos)
+      << bad.error;
+}
+
+// fenyx_add_materials(SHADER_TARGETS hlsl ...) in tests/install/CMakeLists.txt: the build step
+// wrote the HLSL files, the layout and its depfile, and no GLSL.
+TEST(CompileTargets, FenyxAddMaterialsWritesTheChosenTargetOnly) {
+  const fs::path dir = FENYX_HLSL_ONLY_DIR;
+  const std::map<std::string, std::string> files = filesIn(dir);
+  ASSERT_TRUE(files.count("seed_phong.layout.json"));
+  std::set<std::string> expected = listedFiles(json::parse(files.at("seed_phong.layout.json")), false, true);
+  expected.insert({"seed_phong.layout.json", "seed_phong.d"});
+  std::set<std::string> written;
+  for (const auto& [name, bytes] : files) written.insert(name);
+  EXPECT_EQ(written, expected);
+}
+
+}  // namespace
