@@ -35,6 +35,12 @@ class LocationAttributes {
   uint32_t implicit_ = 0;
 };
 
+// FXC (shader model 5.0) has samplers s0-s15 and textures t0-t127. A material with more than 6
+// texture parameters has samplers past s15 (docs/formats.md, "HLSL for D3D compilers"): the line
+// says so, for whoever feeds the file to FXC; glslang, DXC and Vulkan take such registers.
+constexpr uint32_t kFxcSamplers = 16, kFxcTextures = 128;
+constexpr const char* kPastFxc = "  // past FXC's range (shader model 5.0); DXC, glslang and Vulkan take it";
+
 // `struct NAME { float4 clipPosition : SV_Position; ...the varyings of mask };`
 void declareVaryingStruct(Writer& w, const char* name, const VaryingMask& mask, bool frontFacing = false) {
   w.line(std::string("struct ") + name + " {");
@@ -159,8 +165,10 @@ class HlslDialect final : public Dialect {
     w.line("};");
   }
   void declareTexture(Writer& w, const TextureBinding& t) const override {
-    w.line("Texture2D<float4> " + t.symbol + " : " + registerOf('t', t.hlslRegister, t.set) + ";");
-    w.line("SamplerState " + t.samplerSymbol + " : " + registerOf('s', t.samplerHlslRegister, t.set) + ";");
+    w.line("Texture2D<float4> " + t.symbol + " : " + registerOf('t', t.hlslRegister, t.set) + ";" +
+           (t.hlslRegister >= kFxcTextures ? kPastFxc : ""));
+    w.line("SamplerState " + t.samplerSymbol + " : " + registerOf('s', t.samplerHlslRegister, t.set) + ";" +
+           (t.samplerHlslRegister >= kFxcSamplers ? kPastFxc : ""));
   }
   void declareStorageImage(Writer& w, const StorageImage& s) const override {
     // Without the format glslang would take float4's, rgba32f; the image is rgba8.

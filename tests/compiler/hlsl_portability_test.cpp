@@ -187,6 +187,46 @@ TEST(HlslPortability, EveryRegisterIsItsBinding) {
     }
 }
 
+// FXC's samplers end at s15: texture parameter k's sampler is s(4 + 2k), so the seventh (k = 6,
+// s16) is past it, and its line says so; the sixth's (s14) is not. The file still compiles.
+TEST(HlslPortability, SamplersPastFxcsRangeAreMarked) {
+  TempDir dir;
+  fs::copy_file(graphsDir() / "textures" / "checker.png", dir.path() / "checker.png");
+  const int kTextures = 7;
+  std::string nodes = R"("uv": { "op": "texcoord" })", sum;
+  for (int k = 0; k < kTextures; ++k) {
+    const std::string t = "t" + std::to_string(k), s = "s" + std::to_string(k);
+    nodes += ",\n\"" + t + R"(": { "op": "parameter", "type": "texture2d", "default": "checker.png" })";
+    nodes += ",\n\"" + s + R"(": { "op": "sample", "inputs": { "texture": ")" + t + R"(", "uv": "uv" } })";
+    if (k == 0) {
+      sum = s;
+    } else {
+      const std::string a = "a" + std::to_string(k);
+      nodes +=
+          ",\n\"" + a + R"(": { "op": "add", "inputs": { "a": ")" + sum + R"(", "b": ")" + s + R"(" } })";
+      sum = a;
+    }
+  }
+  writeFile(dir.path() / "many.json",
+            R"({"fenyx": 1, "name": "many", "nodes": {)" + nodes + R"(}, "output": ")" + sum + R"("})");
+  const ProcessResult c = fenyx({"compile", (dir.path() / "many.json").string(), "-o", dir.path().string()});
+  ASSERT_EQ(c.exitCode, 0) << c.err;
+  const std::string ps = readFile(dir.path() / "many.ps.hlsl");
+  for (int k = 0; k < kTextures; ++k) {
+    const uint32_t sampler = 4 + 2 * uint32_t(k);
+    const std::string line =
+        "SamplerState s_t" + std::to_string(k) + " : register(s" + std::to_string(sampler) + ");";
+    const size_t at = ps.find(line);
+    ASSERT_NE(at, std::string::npos) << line << "\n" << ps;
+    const std::string rest = ps.substr(at + line.size(), ps.find('\n', at) - at - line.size());
+    EXPECT_EQ(rest.find("past FXC's range") != std::string::npos, sampler > 15) << line << rest;
+  }
+  ASSERT_NO_FATAL_FAILURE(
+      compileHlsl(dir.path() / "many.ps.hlsl", kHlslStages[1], true, dir.path() / "a.spv"));
+  ASSERT_NO_FATAL_FAILURE(
+      compileHlsl(dir.path() / "many.ps.hlsl", kHlslStages[1], false, dir.path() / "b.spv"));
+}
+
 std::vector<fs::path> allExamples() {
   std::vector<fs::path> all = exampleMaterials();
   for (const fs::path& p : examplePostProcesses()) all.push_back(p);
