@@ -20,7 +20,7 @@
 # works. The step depends on the graph, the scene, every texture the graph names (read from a
 # depfile the step writes) and the tools, so editing one graph or texture reruns that material's
 # step only, and a build with nothing changed runs nothing. SHADER_TARGETS glsl (or hlsl) writes that
-# language's sources and SPIR-V only (the layout lists those); EMBED needs both. Generated C++ is rewritten only when
+# language's sources and SPIR-V only (the layout lists those; EMBED embeds those only). Generated C++ is rewritten only when
 # its contents change, so touching a graph recompiles no C++.
 #
 # Every path a document names (a graph's texture defaults; the scene's material, mesh, textures,
@@ -111,11 +111,6 @@ function(fenyx_add_materials)
       endif()
       list(APPEND _seen "${_t}")
     endforeach()
-    list(LENGTH _shader_targets _target_count)
-    if(ARG_EMBED AND NOT _target_count EQUAL 2)
-      message(FATAL_ERROR "fenyx_add_materials: EMBED needs both SHADER_TARGETS (the generated C++ holds "
-                          "the SPIR-V of both)")
-    endif()
   endif()
 
   set(_compiler_tool fenyx::fenyx)
@@ -205,7 +200,7 @@ function(fenyx_add_materials)
         list(APPEND _outputs "${_base}.${_stage}")
       endif()
     endforeach()
-    if(ARG_EMBED AND NOT _stage_count EQUAL 8)
+    if(ARG_EMBED AND NOT _stage_count EQUAL 8)  # counted over both languages
       message(FATAL_ERROR "fenyx_add_materials: EMBED cannot embed '${_graph_arg}' yet: it has stages other "
                           "than vertex and fragment (bind the .spv files its layout lists)")
     endif()

@@ -16,7 +16,9 @@
 //     are explicit `_pad_OFFSET` members. Each struct also has static constexpr kName, kSet,
 //     kBinding, kSize and kBlock (a fenyx::embed::Block describing it).
 //   - the SPIR-V of the four stages as uint32_t arrays (glslVertexSpirv, glslFragmentSpirv,
-//     hlslVertexSpirv, hlslFragmentSpirv; std::size() gives the word count), the entry points
+//     hlslVertexSpirv, hlslFragmentSpirv; std::size() gives the word count; only the languages
+//     compiled: with fenyx_add_materials(SHADER_TARGETS glsl) there are no hlsl arrays, and
+//     material.hlslVertex / hlslFragment are {nullptr, 0, entry point}), the entry points
 //     (vertexEntryPoint, fragmentEntryPoint), the layout text (layoutJson), the textures
 //     (namespace textures: one fenyx::embed::Texture per texture parameter) and `material`, a
 //     fenyx::embed::Material that ties it all together for generic code.

@@ -32,4 +32,9 @@ target_compile_definitions(compile_targets_tests PRIVATE FENYX_SOURCE_DIR="${FEN
 add_dependencies(compile_targets_tests fenyx)
 fenyx_add_materials(TARGET compile_targets_tests SHADER_TARGETS hlsl
   GRAPHS ${FENYX_SOURCE_DIR}/graphs/seed_phong.json OUTPUT_DIRECTORY ${FENYX_HLSL_ONLY_DIR})
+# And the generated C++ of a GLSL-only material (EMBED): the GLSL arrays only.
+set(FENYX_GLSL_EMBED_DIR ${CMAKE_CURRENT_BINARY_DIR}/fenyx/compile_targets_tests/glsl_embed)
+target_compile_definitions(compile_targets_tests PRIVATE FENYX_GLSL_EMBED_DIR="${FENYX_GLSL_EMBED_DIR}")
+fenyx_add_materials(TARGET compile_targets_tests EMBED SHADER_TARGETS glsl NAMESPACE fenyx_glsl_only
+  GRAPHS ${FENYX_SOURCE_DIR}/graphs/seed_phong.json OUTPUT_DIRECTORY ${FENYX_GLSL_EMBED_DIR})
 gtest_discover_tests(compile_targets_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)

@@ -4,6 +4,7 @@
 // a bad list is a usage error (exit 2) that writes nothing.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -11,6 +12,7 @@
 
 #include "fenyx/compiler.h"
 #include "layout/read_json.h"
+#include "seed_phong.h"  // fenyx_add_materials(EMBED SHADER_TARGETS glsl) in CMakeLists.txt
 #include "test_common.h"
 
 namespace fs = std::filesystem;
@@ -181,6 +183,26 @@ TEST(CompileTargets, FenyxAddMaterialsWritesTheChosenTargetOnly) {
   std::set<std::string> written;
   for (const auto& [name, bytes] : files) written.insert(name);
   EXPECT_EQ(written, expected);
+}
+
+// The generated C++ of a GLSL-only material holds the GLSL SPIR-V the step wrote, and no HLSL.
+TEST(CompileTargets, EmbeddingOneTargetHoldsThatLanguagesSpirvOnly) {
+  namespace m = fenyx_glsl_only::seed_phong;
+  const fs::path dir = FENYX_GLSL_EMBED_DIR;
+  for (const auto& [spirv, file] : {std::pair{m::material.glslVertex, "seed_phong.glsl.vert.spv"},
+                                    std::pair{m::material.glslFragment, "seed_phong.glsl.frag.spv"}}) {
+    const std::string bytes = readFile(dir / file);
+    ASSERT_EQ(spirv.wordCount * 4, bytes.size()) << file;
+    EXPECT_EQ(std::memcmp(spirv.words, bytes.data(), bytes.size()), 0) << file;
+    EXPECT_STREQ(spirv.entryPoint, "main");
+  }
+  EXPECT_EQ(std::size(m::glslVertexSpirv), m::material.glslVertex.wordCount);
+  for (const fenyx::embed::Spirv& absent : {m::material.hlslVertex, m::material.hlslFragment}) {
+    EXPECT_EQ(absent.words, nullptr);
+    EXPECT_EQ(absent.wordCount, 0u);
+  }
+  EXPECT_FALSE(fs::exists(dir / "seed_phong.hlsl.vert.spv"));
+  EXPECT_EQ(std::string(m::layoutJson), readFile(dir / "seed_phong.layout.json"));
 }
 
 }  // namespace
