@@ -96,7 +96,7 @@ std::optional<std::string> HttpCacheStore::get(const std::string& key) {
   long status = 0;
   curl_easy_getinfo(h.get(), CURLINFO_RESPONSE_CODE, &status);
   if (rc == CURLE_OK && status == 200) return std::move(body.bytes);
-  if (rc == CURLE_OK && status == 404) return std::nullopt;  // a miss
+  if (rc == CURLE_OK && status == 404) return std::nullopt;                 // a miss
   if (body.tooLarge || rc == CURLE_FILESIZE_EXCEEDED) return std::nullopt;  // not an entry: a miss
   fail(rc != CURLE_OK ? std::string("GET failed: ") + curl_easy_strerror(rc)
                       : "GET answered HTTP " + std::to_string(status));

@@ -4,11 +4,11 @@
 // is compiled and stored again; a server that is down, never answers, or refuses writes costs one
 // warning and the run's outputs are those of a run without a cache (exit 0).
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
-#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -61,7 +61,8 @@ class Nginx {
                   "/root;\n    location / { dav_methods PUT; create_full_put_path on; client_max_body_size "
                   "256m; }\n    location /readonly/ { limit_except GET { deny all; } }\n  }\n}\n");
     pid_ = testcommon::start({kNginx.string(), "-c", (dir / "nginx.conf").string(), "-p", d});
-    for (int i = 0; i < 100 && !accepts(port_); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    for (int i = 0; i < 100 && !accepts(port_); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   ~Nginx() {
     ::kill(pid_, SIGQUIT);
@@ -85,8 +86,12 @@ struct CompileRun {
 };
 
 CompileRun compileWith(const fs::path& out, const std::vector<std::string>& extra, long timeoutMs = 5000) {
-  std::vector<std::string> argv{kFenyx, "compile", (kSourceDir / "graphs/seed_phong.json").string(),
-                                (kSourceDir / "graphs/textured.json").string(), "-o", out.string()};
+  std::vector<std::string> argv{kFenyx,
+                                "compile",
+                                (kSourceDir / "graphs/seed_phong.json").string(),
+                                (kSourceDir / "graphs/textured.json").string(),
+                                "-o",
+                                out.string()};
   argv.insert(argv.end(), extra.begin(), extra.end());
   testcommon::ProcessOptions options;
   options.env = {{"FENYX_STATS", "1"}, {"FENYX_REMOTE_CACHE_TIMEOUT_MS", std::to_string(timeoutMs)}};
@@ -123,12 +128,14 @@ TEST_F(RemoteCache, TheSecondRunCompilesNothingAndWritesTheSameBytes) {
   ASSERT_TRUE(server.up()) << readFile(dir_.path() / "server/error.log");
   const CompileRun first = compileWith(dir_.path() / "first", {"--cache", server.url("farm")});
   ASSERT_EQ(first.result.exitCode, 0) << first.result.err;
-  EXPECT_EQ(statsLine(first.result.err, "fenyx: cache:"), "fenyx: cache: 0 hits, 8 misses, 0 corrupt, 8 stored, 0 not stored");
+  EXPECT_EQ(statsLine(first.result.err, "fenyx: cache:"),
+            "fenyx: cache: 0 hits, 8 misses, 0 corrupt, 8 stored, 0 not stored");
   EXPECT_EQ(std::distance(fs::directory_iterator(server.root() / "farm/ac"), fs::directory_iterator()), 8);
   const CompileRun second = compileWith(dir_.path() / "second", {"--cache", server.url("farm")});
   ASSERT_EQ(second.result.exitCode, 0) << second.result.err;
   EXPECT_EQ(statsLine(second.result.err, "fenyx: stages:"), "fenyx: stages: 8 requested, 0 compiled");
-  EXPECT_EQ(statsLine(second.result.err, "fenyx: cache:"), "fenyx: cache: 8 hits, 0 misses, 0 corrupt, 0 stored, 0 not stored");
+  EXPECT_EQ(statsLine(second.result.err, "fenyx: cache:"),
+            "fenyx: cache: 8 hits, 0 misses, 0 corrupt, 0 stored, 0 not stored");
   EXPECT_EQ(first.outputs, reference_.outputs);
   EXPECT_EQ(second.outputs, reference_.outputs);
 }
@@ -145,7 +152,8 @@ TEST_F(RemoteCache, AnEntryCorruptedOnTheServerIsCompiledAgainAndReplaced) {
   writeFile(victim, bytes);
   const CompileRun second = compileWith(dir_.path() / "second", {"--cache", server.url("farm")});
   ASSERT_EQ(second.result.exitCode, 0) << second.result.err;
-  EXPECT_EQ(statsLine(second.result.err, "fenyx: cache:"), "fenyx: cache: 7 hits, 0 misses, 1 corrupt, 1 stored, 0 not stored");
+  EXPECT_EQ(statsLine(second.result.err, "fenyx: cache:"),
+            "fenyx: cache: 7 hits, 0 misses, 1 corrupt, 1 stored, 0 not stored");
   EXPECT_EQ(second.outputs, reference_.outputs);
   EXPECT_NE(readFile(victim), bytes) << "replaced by a good entry";
 }
@@ -153,10 +161,12 @@ TEST_F(RemoteCache, AnEntryCorruptedOnTheServerIsCompiledAgainAndReplaced) {
 // Down (nothing listens), silent (accepts but never answers), refusing writes (HTTP 403): one warning
 // each, the outputs of a run without a cache, exit 0.
 TEST_F(RemoteCache, AServerThatIsDownSilentOrRefusingCostsOneWarning) {
-  const CompileRun down = compileWith(dir_.path() / "down", {"--cache", "http://127.0.0.1:" + std::to_string(freePort())});
+  const CompileRun down =
+      compileWith(dir_.path() / "down", {"--cache", "http://127.0.0.1:" + std::to_string(freePort())});
   EXPECT_EQ(down.result.exitCode, 0) << down.result.err;
   EXPECT_EQ(lines(down.result.err, "warning: remote cache"), 1u) << down.result.err;
-  EXPECT_NE(down.result.err.find("GET failed: Couldn't connect to server; compiling without it"), std::string::npos)
+  EXPECT_NE(down.result.err.find("GET failed: Couldn't connect to server; compiling without it"),
+            std::string::npos)
       << down.result.err;
   EXPECT_EQ(down.outputs, reference_.outputs);
 
@@ -169,8 +179,8 @@ TEST_F(RemoteCache, AServerThatIsDownSilentOrRefusingCostsOneWarning) {
   ASSERT_EQ(::listen(silent, 64), 0);
   socklen_t n = sizeof a;
   ::getsockname(silent, reinterpret_cast<sockaddr*>(&a), &n);
-  const CompileRun slow =
-      compileWith(dir_.path() / "slow", {"--cache", "http://127.0.0.1:" + std::to_string(ntohs(a.sin_port))}, 300);
+  const CompileRun slow = compileWith(
+      dir_.path() / "slow", {"--cache", "http://127.0.0.1:" + std::to_string(ntohs(a.sin_port))}, 300);
   ::close(silent);
   EXPECT_EQ(slow.result.exitCode, 0) << slow.result.err;
   EXPECT_EQ(lines(slow.result.err, "warning: remote cache"), 1u) << slow.result.err;

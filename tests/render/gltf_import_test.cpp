@@ -51,11 +51,11 @@ struct AssimpModel {
 };
 
 const AssimpModel kModelsWithMaterials[] = {
-    {"BoxTextured", "BoxTextured-glTF/BoxTextured.gltf"},                // an external image and .bin
-    {"BoxTexturedBinary", "BoxTextured-glTF-Binary/BoxTextured.glb"},    // the image in a buffer view
+    {"BoxTextured", "BoxTextured-glTF/BoxTextured.gltf"},                   // an external image and .bin
+    {"BoxTexturedBinary", "BoxTextured-glTF-Binary/BoxTextured.glb"},       // the image in a buffer view
     {"BoxTexturedEmbedded", "BoxTextured-glTF-Embedded/BoxTextured.gltf"},  // data URIs
-    {"TextureTransform", "textureTransform/TextureTransformTest.gltf"},  // KHR_texture_transform
-    {"Cameras", "cameras/Cameras.gltf"},                                 // a perspective camera
+    {"TextureTransform", "textureTransform/TextureTransformTest.gltf"},     // KHR_texture_transform
+    {"Cameras", "cameras/Cameras.gltf"},                                    // a perspective camera
 };
 
 class GltfImportModels : public RenderFixture, public ::testing::WithParamInterface<AssimpModel> {};
@@ -101,7 +101,8 @@ TEST_F(GltfImportTest, BoxTexturedCarriesItsTextureSamplerAndFactors) {
   const Json graph = readJson(out / "BoxTextured_Texture.json");
   const Json& texture = graph["nodes"]["baseColorTexture"];
   EXPECT_EQ(texture["color_space"], "srgb");
-  EXPECT_EQ(texture["sampler"], Json({{"filter", "linear"}, {"mipmaps", true}, {"wrap", {"mirror", "clamp"}}}));
+  EXPECT_EQ(texture["sampler"],
+            Json({{"filter", "linear"}, {"mipmaps", true}, {"wrap", {"mirror", "clamp"}}}));
   EXPECT_TRUE(fs::is_regular_file(out / texture["default"].get<std::string>()));
   EXPECT_EQ(graph["nodes"]["metallicFactor"]["default"], 0.0);
   EXPECT_EQ(graph["nodes"]["roughnessFactor"]["default"], 1.0);
@@ -147,27 +148,29 @@ TEST_F(GltfImportTest, FactorsLightAndCameraFollowTheFormula) {
   w.doc["accessors"][size_t(pos)]["max"] = {1, 1, 0};
   const int nrm = w.floats({0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3");
   const int idx = w.accessor(std::vector<uint16_t>{0, 1, 2, 0, 2, 3}, "SCALAR", 5123);
-  const int quad = w.node({{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}}, {"indices", idx}, {"material", 0}});
-  w.doc["materials"] = Json::array({{{"name", "painted"},
-                                     {"pbrMetallicRoughness",
-                                      {{"baseColorFactor", {0.8, 0.4, 0.2, 0.8}},
-                                       {"metallicFactor", 0.3},
-                                       {"roughnessFactor", 0.55}}},
-                                     {"emissiveFactor", {0.1, 0.05, 0}},
-                                     {"alphaMode", "MASK"},
-                                     {"alphaCutoff", 0.25},
-                                     {"doubleSided", true},
-                                     {"extensions",
-                                      {{"KHR_materials_emissive_strength", {{"emissiveStrength", 2}}},
-                                       {"KHR_materials_clearcoat", {{"clearcoatFactor", 1}}}}}}});
-  w.doc["cameras"] = Json::array(
-      {{{"type", "orthographic"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}}});
+  const int quad =
+      w.node({{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}}, {"indices", idx}, {"material", 0}});
+  w.doc["materials"] = Json::array(
+      {{{"name", "painted"},
+        {"pbrMetallicRoughness",
+         {{"baseColorFactor", {0.8, 0.4, 0.2, 0.8}}, {"metallicFactor", 0.3}, {"roughnessFactor", 0.55}}},
+        {"emissiveFactor", {0.1, 0.05, 0}},
+        {"alphaMode", "MASK"},
+        {"alphaCutoff", 0.25},
+        {"doubleSided", true},
+        {"extensions",
+         {{"KHR_materials_emissive_strength", {{"emissiveStrength", 2}}},
+          {"KHR_materials_clearcoat", {{"clearcoatFactor", 1}}}}}}});
+  w.doc["cameras"] =
+      Json::array({{{"type", "orthographic"},
+                    {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}}});
   w.doc["nodes"].push_back({{"translation", {0, 0, 5}}, {"camera", 0}});
-  w.doc["extensionsUsed"] = {"KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_clearcoat"};
-  w.doc["extensions"] = {
-      {"KHR_lights_punctual",
-       {{"lights", {{{"type", "point"}, {"color", {1, 0.9, 0.8}}, {"intensity", 2.5}}}}}}};
-  w.doc["nodes"].push_back({{"translation", {0.3, 0.2, 1.5}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  w.doc["extensionsUsed"] = {"KHR_lights_punctual", "KHR_materials_emissive_strength",
+                             "KHR_materials_clearcoat"};
+  w.doc["extensions"] = {{"KHR_lights_punctual",
+                          {{"lights", {{{"type", "point"}, {"color", {1, 0.9, 0.8}}, {"intensity", 2.5}}}}}}};
+  w.doc["nodes"].push_back(
+      {{"translation", {0.3, 0.2, 1.5}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
   w.scene({quad, 1, 2});
   TempDir dir;
   const fs::path gltf = dir.path() / "model.gltf";
@@ -179,7 +182,8 @@ TEST_F(GltfImportTest, FactorsLightAndCameraFollowTheFormula) {
             "model.gltf: /materials/0/extensions/KHR_materials_clearcoat: warning: material extension "
             "KHR_materials_clearcoat is not supported; ignored\n");
   const Json graph = readJson(out / "model_painted.json");
-  EXPECT_EQ(graph["render_state"], Json({{"blend", "masked"}, {"alpha_cutoff", 0.25}, {"double_sided", true}}));
+  EXPECT_EQ(graph["render_state"],
+            Json({{"blend", "masked"}, {"alpha_cutoff", 0.25}, {"double_sided", true}}));
 
   const std::string scene = smallScene(out);
   PbrMaterial m{{0.8, 0.4, 0.2, 0.8}, 0.3, 0.55, 1, {0.2, 0.1, 0}};
@@ -193,8 +197,8 @@ TEST_F(GltfImportTest, FactorsLightAndCameraFollowTheFormula) {
   auto expected = [&](uint32_t x, uint32_t y) {
     return pbrRef(m, {0, 0, 0, 1}, {light}, planePoint(plane, x, y), {0, 0, 1}, {0, 0, 5});
   };
-  const std::vector<Image> images =
-      renderAndCheck(scene, kSize, kSize, {{kSize / 2, kSize / 2, expected(kSize / 2, kSize / 2), "centre"}}, allPaths());
+  const std::vector<Image> images = renderAndCheck(
+      scene, kSize, kSize, {{kSize / 2, kSize / 2, expected(kSize / 2, kSize / 2), "centre"}}, allPaths());
   for (size_t i = 0; i < images.size(); ++i) checkEveryPixel(images[i], allPaths()[i].name, expected);
 }
 
@@ -223,7 +227,8 @@ TEST(GltfImportCli, BadInputExitsOneAndWritesNothing) {
   outside.node({{"attributes", {{"POSITION", pos}}}});
   outside.scene({0});
   dir.write("outside.gltf", outside.externalGltf("../elsewhere.bin"));
-  expectRefused(dir.path() / "outside.gltf", "cannot read buffer '../elsewhere.bin': the path '../elsewhere.bin' is outside");
+  expectRefused(dir.path() / "outside.gltf",
+                "cannot read buffer '../elsewhere.bin': the path '../elsewhere.bin' is outside");
 }
 
 }  // namespace

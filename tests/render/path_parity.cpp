@@ -49,8 +49,8 @@ void expectPathsAgree(const std::vector<RenderResult>& results, const std::vecto
         maxDiff = std::max(maxDiff, d);
         if (d > kParityChannelTolerance) ++failing;
       }
-    std::printf("[parity] %-24s glsl vs %-4s max %3d/255, %zu of %zu compared pixels over %d/255\n", name.c_str(),
-                paths[i].name, maxDiff, failing, compared, kParityChannelTolerance);
+    std::printf("[parity] %-24s glsl vs %-4s max %3d/255, %zu of %zu compared pixels over %d/255\n",
+                name.c_str(), paths[i].name, maxDiff, failing, compared, kParityChannelTolerance);
     if (double(failing) > kParityFailingFraction * double(compared))
       ADD_FAILURE() << name << ": glsl vs " << paths[i].name << ": " << failing << " of " << compared
                     << " pixels differ by more than " << kParityChannelTolerance << "/255 (max " << maxDiff

@@ -42,8 +42,8 @@ struct PbrMaterial {
 
 // The metallic-roughness BRDF times the light, summed over the lights, plus emissive and the ambient
 // light's diffuse share.
-inline V4 pbrRef(const PbrMaterial& m, const V4& ambientLight, const std::vector<LightDesc>& lights, const V3& p,
-          const V3& normal, const V3& eye) {
+inline V4 pbrRef(const PbrMaterial& m, const V4& ambientLight, const std::vector<LightDesc>& lights,
+                 const V3& p, const V3& normal, const V3& eye) {
   const V3 n = norm3(normal), v = norm3(sub(eye, p));
   const double nDotV = saturate(dot3(n, v));
   V4 c{};

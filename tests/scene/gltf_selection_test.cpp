@@ -37,7 +37,8 @@ std::string writeModel(const fs::path& dir) {
 }
 
 std::string sceneText(const std::string& objects) {
-  return R"({"fenyx": 1, "camera": {"eye": [0, 0, 5], "perspective": {"fov_y_deg": 40}}, "objects": [)" + objects + "]}";
+  return R"({"fenyx": 1, "camera": {"eye": [0, 0, 5], "perspective": {"fov_y_deg": 40}}, "objects": [)" +
+         objects + "]}";
 }
 
 TEST(GltfSelection, EachSelectionDrawsOnlyItsPrimitives) {
@@ -71,14 +72,19 @@ TEST(GltfSelection, BadMembersAreErrorsAtTheirPointers) {
             path + ": /objects/0/mesh/material: error: expected an integer from -1 to 1000000, got -2\n");
   EXPECT_EQ(diagnose(R"({"gltf": "model.gltf", "scene": 0.5})"),
             path + ": /objects/0/mesh/scene: error: expected an integer from 0 to 1000000, got 0.5\n");
-  EXPECT_EQ(diagnose(R"({"gltf": "model.obj"})"),
-            path + ": /objects/0/mesh/gltf: error: expected a path to a .gltf or .glb file, got 'model.obj'\n");
-  EXPECT_EQ(diagnose(R"({"gltf": "model.gltf", "scene": 7})"),
-            path + ": /objects/0/mesh: error: cannot load mesh 'model.gltf': scene 7 does not exist (the file has 2 "
-                   "scenes)\n");
-  EXPECT_EQ(diagnose(R"({"gltf": "model.gltf", "material": 5})"),
-            path + ": /objects/0/mesh: error: cannot load mesh 'model.gltf': the scene has no triangles of material "
-                   "5\n");
+  EXPECT_EQ(
+      diagnose(R"({"gltf": "model.obj"})"),
+      path + ": /objects/0/mesh/gltf: error: expected a path to a .gltf or .glb file, got 'model.obj'\n");
+  EXPECT_EQ(
+      diagnose(R"({"gltf": "model.gltf", "scene": 7})"),
+      path +
+          ": /objects/0/mesh: error: cannot load mesh 'model.gltf': scene 7 does not exist (the file has 2 "
+          "scenes)\n");
+  EXPECT_EQ(
+      diagnose(R"({"gltf": "model.gltf", "material": 5})"),
+      path +
+          ": /objects/0/mesh: error: cannot load mesh 'model.gltf': the scene has no triangles of material "
+          "5\n");
   EXPECT_NE(diagnose(R"({"gltf": "model.gltf", "materials": 0})").find("/objects/0/mesh/materials: error:"),
             std::string::npos);
 }

@@ -29,8 +29,8 @@ const std::set<std::string> kHandledExtensions = {"KHR_texture_transform", "KHR_
 
 // Keeps each image's encoded bytes as tinygltf read them (file, data URI or buffer view): the
 // importer writes them out as PNG files, decoding only what is not PNG already.
-bool keepImageBytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes,
-                    int size, void*) {
+bool keepImageBytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                    const unsigned char* bytes, int size, void*) {
   image->image.assign(bytes, bytes + size);
   return true;
 }
@@ -73,7 +73,8 @@ std::string pngBytes(const std::vector<unsigned char>& bytes) {
 
 // A buffer's relative URI as a safe path inside the output folder, or "" when it is not one.
 std::string relativeUri(const std::string& uri) {
-  if (uri.empty() || uri.find(':') != std::string::npos || uri[0] == '/' || uri.find('\\') != std::string::npos)
+  if (uri.empty() || uri.find(':') != std::string::npos || uri[0] == '/' ||
+      uri.find('\\') != std::string::npos)
     return "";
   std::string decoded;
   for (size_t i = 0; i < uri.size(); ++i) {
@@ -91,7 +92,8 @@ std::string relativeUri(const std::string& uri) {
 }
 
 // Warnings for what the importer does not carry over at the level of the whole file.
-void warnFileFeatures(const tinygltf::Model& model, const std::string& gltfName, std::vector<std::string>& warnings) {
+void warnFileFeatures(const tinygltf::Model& model, const std::string& gltfName,
+                      std::vector<std::string>& warnings) {
   auto warn = [&](const std::string& at, const std::string& message) {
     warnings.push_back(gltfName + ": " + at + ": warning: " + message);
   };
@@ -104,7 +106,8 @@ void warnFileFeatures(const tinygltf::Model& model, const std::string& gltfName,
     warn("/animations", std::to_string(model.animations.size()) +
                             " animation(s) are not imported: the scenes show the nodes at rest");
   if (!model.skins.empty())
-    warn("/skins", std::to_string(model.skins.size()) + " skin(s) are not imported: meshes are drawn unskinned");
+    warn("/skins",
+         std::to_string(model.skins.size()) + " skin(s) are not imported: meshes are drawn unskinned");
   for (size_t m = 0; m < model.meshes.size(); ++m)
     for (size_t p = 0; p < model.meshes[m].primitives.size(); ++p)
       if (!model.meshes[m].primitives[p].targets.empty()) {
@@ -126,7 +129,8 @@ std::string import(const std::string& path, const PathPolicy& policy, ImportResu
   options.documentPath = path;  // the glTF's files lie beside it (or where --allow-path says)
   options.paths = policy;
   tinygltf::Model model;
-  if (std::string bad = gltfio::readModel(path, options, model, &keepImageBytes, nullptr); !bad.empty()) return bad;
+  if (std::string bad = gltfio::readModel(path, options, model, &keepImageBytes, nullptr); !bad.empty())
+    return bad;
   if (model.materials.size() > kMaxImportedMaterials)
     return "the file has " + std::to_string(model.materials.size()) + " materials; fenyx imports at most " +
            std::to_string(kMaxImportedMaterials);
@@ -139,7 +143,8 @@ std::string import(const std::string& path, const PathPolicy& policy, ImportResu
 
   // The model and its external buffers, copied as they are (the scenes draw the copy).
   std::string modelBytes;
-  if (const InputFileResult read = readInputFile(path, kMaxGltfFileBytes, modelBytes); !read) return read.message;
+  if (const InputFileResult read = readInputFile(path, kMaxGltfFileBytes, modelBytes); !read)
+    return read.message;
   out.files.push_back({gltfName, std::move(modelBytes)});
   const std::string folder = fs::path(path).parent_path().string();
   for (size_t b = 0; b < model.buffers.size(); ++b) {
@@ -165,13 +170,14 @@ std::string import(const std::string& path, const PathPolicy& policy, ImportResu
     const std::string at = "/images/" + std::to_string(image);
     std::string png = pngBytes(img.image);
     if (png.empty()) {
-      out.warnings.push_back(gltfName + ": " + at + ": warning: " +
-                             (img.image.empty() ? "the image could not be read" : "the image could not be decoded") +
-                             "; the textures using it are left out and their factors kept");
+      out.warnings.push_back(
+          gltfName + ": " + at + ": warning: " +
+          (img.image.empty() ? "the image could not be read" : "the image could not be decoded") +
+          "; the textures using it are left out and their factors kept");
       return imageFiles[image] = "";
     }
-    const std::string name = stem + "_textures/" + identifier(img.name, "image" + std::to_string(image)) + "_" +
-                             std::to_string(image) + ".png";
+    const std::string name = stem + "_textures/" + identifier(img.name, "image" + std::to_string(image)) +
+                             "_" + std::to_string(image) + ".png";
     out.files.push_back({name, std::move(png)});
     return imageFiles[image] = name;
   };
@@ -185,8 +191,9 @@ std::string import(const std::string& path, const PathPolicy& policy, ImportResu
   for (size_t i = 0; i < sceneIndices.size(); ++i) {
     if (std::string bad = gatherScene(model, sceneIndices[i], contents[i]); !bad.empty()) return bad;
     for (int m : contents[i].materials) {
-      if (m >= int(model.materials.size())) return "a primitive names material " + std::to_string(m) +
-                                                    ", but the file has " + std::to_string(model.materials.size());
+      if (m >= int(model.materials.size()))
+        return "a primitive names material " + std::to_string(m) + ", but the file has " +
+               std::to_string(model.materials.size());
       defaultMaterial |= m < 0;
     }
   }
@@ -197,18 +204,21 @@ std::string import(const std::string& path, const PathPolicy& policy, ImportResu
   MaterialSource source{model, gltfName, imageFile, out.warnings};
   for (int m = defaultMaterial ? -1 : 0; m < int(model.materials.size()); ++m) {
     std::string name =
-        stem + "_" + (m < 0 ? "default" : identifier(model.materials[size_t(m)].name, "material" + std::to_string(m)));
+        stem + "_" +
+        (m < 0 ? "default" : identifier(model.materials[size_t(m)].name, "material" + std::to_string(m)));
     for (int k = 2; taken.count(name); ++k) name = stem + "_" + std::to_string(m) + "_" + std::to_string(k);
     taken.insert(name);
     materialFiles[m] = name + ".json";
-    out.files.push_back({name + ".json", documentText(materialGraph(source, m, name, usesVertexColors(model, m)))});
+    out.files.push_back(
+        {name + ".json", documentText(materialGraph(source, m, name, usesVertexColors(model, m)))});
   }
 
   for (size_t i = 0; i < sceneIndices.size(); ++i) {
     const int s = sceneIndices[i];
     const std::string at = s >= 0 ? "/scenes/" + std::to_string(s) : std::string("/nodes");
     if (contents[i].materials.empty()) {
-      out.warnings.push_back(gltfName + ": " + at + ": warning: the scene draws no mesh; no scene file is written");
+      out.warnings.push_back(gltfName + ": " + at +
+                             ": warning: the scene draws no mesh; no scene file is written");
       continue;
     }
     std::vector<std::string> files;

@@ -21,7 +21,8 @@ bool inlineText(const Json& v, std::string& out) {
   bool first = true;
   for (auto it = v.begin(); it != v.end(); ++it) {
     std::string item;
-    if (!inlineText(*it, item) || (v.is_object() && it->is_object() && !it->empty() && it->size() > 2)) return false;
+    if (!inlineText(*it, item) || (v.is_object() && it->is_object() && !it->empty() && it->size() > 2))
+      return false;
     text += (first ? "" : ", ") + (v.is_object() ? Json(it.key()).dump() + ": " : "") + item;
     first = false;
   }

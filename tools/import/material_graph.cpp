@@ -39,12 +39,13 @@ class GraphBuilder {
 
   // The sample of a texture slot (a TextureInfo's index, texCoord and extensions), or "" when the
   // slot is empty or its texture cannot be used. `srgb`: colour data (base colour, emissive).
-  std::string sample(const std::string& slot, int textureIndex, int texCoord, const tinygltf::ExtensionMap& extensions,
-                     const std::string& at, bool srgb) {
+  std::string sample(const std::string& slot, int textureIndex, int texCoord,
+                     const tinygltf::ExtensionMap& extensions, const std::string& at, bool srgb) {
     if (textureIndex < 0) return "";
     const tinygltf::Model& model = source_.model;
     if (size_t(textureIndex) >= model.textures.size()) {
-      warn(at + "/index", "texture " + std::to_string(textureIndex) + " does not exist; the texture is left out");
+      warn(at + "/index",
+           "texture " + std::to_string(textureIndex) + " does not exist; the texture is left out");
       return "";
     }
     const tinygltf::Texture& texture = model.textures[size_t(textureIndex)];
@@ -89,11 +90,14 @@ class GraphBuilder {
                    std::string(magNearest ? "nearest" : "linear") + ") is used for both");
     const bool nearest = g.magFilter >= 0 ? magNearest : minNearest;
     s["filter"] = nearest ? "nearest" : "linear";
-    s["mipmaps"] = g.minFilter < 0 || g.minFilter == kNearestMipmapNearest || g.minFilter == kLinearMipmapNearest ||
-                   g.minFilter == kNearestMipmapLinear || g.minFilter == kLinearMipmapLinear;
+    s["mipmaps"] = g.minFilter < 0 || g.minFilter == kNearestMipmapNearest ||
+                   g.minFilter == kLinearMipmapNearest || g.minFilter == kNearestMipmapLinear ||
+                   g.minFilter == kLinearMipmapLinear;
     if (g.minFilter == kNearestMipmapNearest || g.minFilter == kLinearMipmapNearest)
       warn(at, "mipmaps are always blended linearly between levels (the filter names a nearest level)");
-    auto wrap = [](int mode) { return mode == kClampToEdge ? "clamp" : mode == kMirroredRepeat ? "mirror" : "repeat"; };
+    auto wrap = [](int mode) {
+      return mode == kClampToEdge ? "clamp" : mode == kMirroredRepeat ? "mirror" : "repeat";
+    };
     s["wrap"] = g.wrapS == g.wrapT ? Json(wrap(g.wrapS)) : Json::array({wrap(g.wrapS), wrap(g.wrapT)});
     (void)kLinear;
     return s;
@@ -121,10 +125,12 @@ class GraphBuilder {
       pair("scale", scale);
       if (value.Has("rotation") && value.Get("rotation").IsNumber())
         rotation = value.Get("rotation").GetNumberAsDouble();
-      if (value.Has("texCoord") && value.Get("texCoord").IsInt()) texCoord = value.Get("texCoord").GetNumberAsInt();
+      if (value.Has("texCoord") && value.Get("texCoord").IsInt())
+        texCoord = value.Get("texCoord").GetNumberAsInt();
     }
     if (texCoord != 0 && texCoord != 1) {
-      warn(at + "/texCoord", "TEXCOORD_" + std::to_string(texCoord) + " is not read (fenyx meshes carry TEXCOORD_0 and " +
+      warn(at + "/texCoord", "TEXCOORD_" + std::to_string(texCoord) +
+                                 " is not read (fenyx meshes carry TEXCOORD_0 and " +
                                  "_1): TEXCOORD_0 is used");
       texCoord = 0;
     }
@@ -165,13 +171,15 @@ Json materialGraph(const MaterialSource& source, int index, const std::string& g
   const std::string pbrAt = at + "/pbrMetallicRoughness";
   // Base colour: factor * texture (sRGB) * vertex colour.
   std::string baseColor = g.parameter("baseColorFactor", "float4", numbers(pbr.baseColorFactor, 4, 1));
-  const std::string baseSample = g.sample("baseColor", pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
-                                          pbr.baseColorTexture.extensions, pbrAt + "/baseColorTexture", true);
+  const std::string baseSample =
+      g.sample("baseColor", pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+               pbr.baseColorTexture.extensions, pbrAt + "/baseColorTexture", true);
   if (!baseSample.empty())
     baseColor = g.node("baseColor", {{"op", "multiply"}, {"inputs", {{"a", baseColor}, {"b", baseSample}}}});
   if (vertexColors) {
     g.node("vertexColor", {{"op", "color"}});
-    baseColor = g.node("coloredBase", {{"op", "multiply"}, {"inputs", {{"a", baseColor}, {"b", "vertexColor"}}}});
+    baseColor =
+        g.node("coloredBase", {{"op", "multiply"}, {"inputs", {{"a", baseColor}, {"b", "vertexColor"}}}});
   }
   if (m.alphaMode != "MASK" && m.alphaMode != "BLEND") {  // OPAQUE: alpha is ignored, the output opaque
     g.node("baseRgb", {{"op", "swizzle"}, {"components", "xyz"}, {"inputs", {{"a", baseColor}}}});
@@ -180,14 +188,16 @@ Json materialGraph(const MaterialSource& source, int index, const std::string& g
   // Metallic (b) and roughness (g) of one texture, times their factors.
   std::string metallic = g.parameter("metallicFactor", "float", pbr.metallicFactor);
   std::string roughness = g.parameter("roughnessFactor", "float", pbr.roughnessFactor);
-  const std::string mr = g.sample("metallicRoughness", pbr.metallicRoughnessTexture.index,
-                                  pbr.metallicRoughnessTexture.texCoord, pbr.metallicRoughnessTexture.extensions,
-                                  pbrAt + "/metallicRoughnessTexture", false);
+  const std::string mr =
+      g.sample("metallicRoughness", pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+               pbr.metallicRoughnessTexture.extensions, pbrAt + "/metallicRoughnessTexture", false);
   if (!mr.empty()) {
     g.node("metallicTexel", {{"op", "swizzle"}, {"components", "z"}, {"inputs", {{"a", mr}}}});
     g.node("roughnessTexel", {{"op", "swizzle"}, {"components", "y"}, {"inputs", {{"a", mr}}}});
-    metallic = g.node("metallic", {{"op", "multiply"}, {"inputs", {{"a", metallic}, {"b", "metallicTexel"}}}});
-    roughness = g.node("roughness", {{"op", "multiply"}, {"inputs", {{"a", roughness}, {"b", "roughnessTexel"}}}});
+    metallic =
+        g.node("metallic", {{"op", "multiply"}, {"inputs", {{"a", metallic}, {"b", "metallicTexel"}}}});
+    roughness =
+        g.node("roughness", {{"op", "multiply"}, {"inputs", {{"a", roughness}, {"b", "roughnessTexel"}}}});
   }
   Json surface = {{"op", "pbr_metallic_roughness"},
                   {"inputs", {{"baseColor", baseColor}, {"metallic", metallic}, {"roughness", roughness}}}};
@@ -205,8 +215,9 @@ Json materialGraph(const MaterialSource& source, int index, const std::string& g
   if (!occlusion.empty()) {
     g.parameter("occlusionStrength", "float", m.occlusionTexture.strength);
     g.node("occlusionTexel", {{"op", "swizzle"}, {"components", "x"}, {"inputs", {{"a", occlusion}}}});
-    surface["inputs"]["occlusion"] = g.node(
-        "occlusion", {{"op", "lerp"}, {"inputs", {{"a", 1}, {"b", "occlusionTexel"}, {"t", "occlusionStrength"}}}});
+    surface["inputs"]["occlusion"] =
+        g.node("occlusion",
+               {{"op", "lerp"}, {"inputs", {{"a", 1}, {"b", "occlusionTexel"}, {"t", "occlusionStrength"}}}});
   }
   // Emission: factor * texture (sRGB) * KHR_materials_emissive_strength.
   double strength = 1;
@@ -216,14 +227,17 @@ Json materialGraph(const MaterialSource& source, int index, const std::string& g
   Json emissiveFactor = numbers(m.emissiveFactor, 3, 0);
   for (auto& c : emissiveFactor) c = c.get<double>() * strength;
   const bool emits = emissiveFactor != Json::array({0.0, 0.0, 0.0});
-  const std::string emissiveSample = emits ? g.sample("emissive", m.emissiveTexture.index, m.emissiveTexture.texCoord,
-                                                      m.emissiveTexture.extensions, at + "/emissiveTexture", true)
-                                           : "";
+  const std::string emissiveSample =
+      emits ? g.sample("emissive", m.emissiveTexture.index, m.emissiveTexture.texCoord,
+                       m.emissiveTexture.extensions, at + "/emissiveTexture", true)
+            : "";
   if (emits) {
     std::string emissive = g.parameter("emissiveFactor", "float3", emissiveFactor);
     if (!emissiveSample.empty()) {
-      g.node("emissiveTexel", {{"op", "swizzle"}, {"components", "xyz"}, {"inputs", {{"a", emissiveSample}}}});
-      emissive = g.node("emissive", {{"op", "multiply"}, {"inputs", {{"a", emissive}, {"b", "emissiveTexel"}}}});
+      g.node("emissiveTexel",
+             {{"op", "swizzle"}, {"components", "xyz"}, {"inputs", {{"a", emissiveSample}}}});
+      emissive =
+          g.node("emissive", {{"op", "multiply"}, {"inputs", {{"a", emissive}, {"b", "emissiveTexel"}}}});
     }
     surface["inputs"]["emissive"] = emissive;
   }

@@ -57,7 +57,8 @@ std::string gatherScene(const tinygltf::Model& model, int scene, SceneContents& 
       const tinygltf::Accessor& a = model.accessors[size_t(position->second)];
       if (a.minValues.size() != 3 || a.maxValues.size() != 3) continue;
       for (int corner = 0; corner < 8; ++corner) {
-        const math::Vec3 c{(corner & 1 ? a.maxValues : a.minValues)[0], (corner & 2 ? a.maxValues : a.minValues)[1],
+        const math::Vec3 c{(corner & 1 ? a.maxValues : a.minValues)[0],
+                           (corner & 2 ? a.maxValues : a.minValues)[1],
                            (corner & 4 ? a.maxValues : a.minValues)[2]};
         const math::Vec3 w = math::transformPoint(world, c);
         for (int k = 0; k < 3; ++k) {
@@ -84,7 +85,8 @@ Json sceneDocument(const SceneSource& source, int scene, const SceneContents& co
   };
   Json doc = {{"fenyx", 1}};
   doc["description"] = "Imported from " + source.gltfName +
-                       (scene >= 0 ? ", scene " + std::to_string(scene) : std::string()) + ", by fenyx import.";
+                       (scene >= 0 ? ", scene " + std::to_string(scene) : std::string()) +
+                       ", by fenyx import.";
   Json objects = Json::array();
   for (size_t i = 0; i < contents.materials.size(); ++i) {
     Json mesh = {{"gltf", source.modelFile}};
@@ -107,7 +109,8 @@ Json sceneDocument(const SceneSource& source, int scene, const SceneContents& co
     if (c.type == "orthographic") {
       camera["orthographic"] = {{"half_height", std::max(1e-6, c.orthographic.ymag)}};
       if (c.orthographic.xmag > 0 && c.orthographic.ymag > 0)
-        width = uint32_t(std::clamp(std::lround(height * c.orthographic.xmag / c.orthographic.ymag), 1L, 4096L));
+        width =
+            uint32_t(std::clamp(std::lround(height * c.orthographic.xmag / c.orthographic.ymag), 1L, 4096L));
       camera["near"] = std::max(1e-4, c.orthographic.znear);
       if (c.orthographic.zfar > c.orthographic.znear) camera["far"] = c.orthographic.zfar;
     } else {
@@ -136,7 +139,8 @@ Json sceneDocument(const SceneSource& source, int scene, const SceneContents& co
     const tinygltf::Light& l = model.lights[size_t(placed.light)];
     const std::string at = "/extensions/KHR_lights_punctual/lights/" + std::to_string(placed.light);
     if (lights.size() == kMaxLights) {
-      warn(at, "a scene has at most " + std::to_string(kMaxLights) + " lights; this one and later ones are left out");
+      warn(at, "a scene has at most " + std::to_string(kMaxLights) +
+                   " lights; this one and later ones are left out");
       break;
     }
     Json color = Json::array();
@@ -151,12 +155,15 @@ Json sceneDocument(const SceneSource& source, int scene, const SceneContents& co
     light["specular"] = color;
     if (l.type != "directional") {
       light["attenuation"] = {0, 0, 1};
-      if (l.range > 0) warn(at + "/range", "range is not supported: the light falls off with the inverse square to any distance");
+      if (l.range > 0)
+        warn(at + "/range",
+             "range is not supported: the light falls off with the inverse square to any distance");
     }
     if (l.type == "spot") {
       double inner = std::cos(l.spot.innerConeAngle), outer = std::cos(l.spot.outerConeAngle);
       if (!(outer < inner)) {
-        warn(at + "/spot", "the cone's inner angle is not below its outer angle: the inner one is moved inside it");
+        warn(at + "/spot",
+             "the cone's inner angle is not below its outer angle: the inner one is moved inside it");
         inner = std::min(1.0, outer + 1e-3);
       }
       light["cos_inner"] = inner;
