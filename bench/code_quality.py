@@ -7,7 +7,8 @@ OpFunction and OpFunctionEnd, those two excluded; no debug instructions are emit
   - `spirv-opt -O` run once more on fenyx's own output (what is left to gain).
 for every example graph with dynamic lights and every example scene with its static lights; and each
 lighting model of stdlib/ with one static light against a shader of the same model written by hand
-(MODELS below: bench/seed_spot.hlsl, bench/blinn_phong_spot.hlsl, bench/pbr_point.glsl).
+(MODELS below: bench/seed_spot.hlsl, bench/blinn_phong_spot.hlsl, bench/pbr_point.glsl), and the
+dynamic light loop against a loop written by hand (bench/seed_dynamic.glsl).
 
   bench/code_quality.py [--fenyx build/fenyx]
 """
@@ -42,7 +43,10 @@ MODELS = [
     ('blinn_phong, spot', 'blinn_phong_spot.hlsl', ['-D', '-e', 'LightingPS'], 'graphs/blinn_phong.json',
      'bench/blinn_phong_spot.scene.json'),
     ('pbr_metallic_roughness, point', 'pbr_point.glsl', [], 'graphs/pbr.json', 'bench/pbr_point.scene.json'),
+    # No scene: the dynamic light loop (8 slots); the target allows 1.3x a hand-written loop.
+    ('phong, dynamic loop (8)', 'seed_dynamic.glsl', [], 'graphs/seed_phong.json', None),
 ]
+DYNAMIC_ALLOWANCE = 1.3
 
 
 def hand_written(tmp, name, extra):
@@ -57,23 +61,26 @@ def fenyx_fragments(fenyx, tmp, label, graph, scene):
     """Compiles graph (with scene's static lights) and returns (GLSL, HLSL) fragment instructions."""
     out = os.path.join(tmp, 'model_' + ''.join(c if c.isalnum() else '_' for c in label))
     os.makedirs(out)
-    sh([fenyx, 'compile', os.path.join(ROOT, graph), '--scene', os.path.join(ROOT, scene), '--allow-path',
-        os.path.join(ROOT, 'graphs'), '-o', out])
+    lights = ['--scene', os.path.join(ROOT, scene), '--allow-path', os.path.join(ROOT, 'graphs')] if scene else []
+    sh([fenyx, 'compile', os.path.join(ROOT, graph), '-o', out] + lights)
     name = json.load(open(os.path.join(out, [f for f in os.listdir(out) if f.endswith('.layout.json')][0])))['material']
     return (body_instructions(os.path.join(out, name + '.glsl.frag.spv')),
             body_instructions(os.path.join(out, name + '.hlsl.frag.spv')))
 
 
 def models_table(fenyx, tmp):
-    print(f'\n{"lighting model, one static light":32} {"hand":>5} {"GLSL":>5} {"HLSL":>5}  fenyx <= hand')
+    print(f'\n{"lighting model, lights":32} {"hand":>5} {"GLSL":>5} {"HLSL":>5}  fenyx / hand (target)')
     all_met = True
     for label, hand, extra, graph, scene in MODELS:
         n = hand_written(tmp, hand, extra)
         g, h = fenyx_fragments(fenyx, tmp, label, graph, scene)
-        met = max(g, h) <= n
+        allowance = 1.0 if scene else DYNAMIC_ALLOWANCE
+        met = max(g, h) <= allowance * n
         all_met &= met
-        print(f'{label:32} {n:5} {g:5} {h:5}  {"yes" if met else "NO"} (bench/{hand})')
-    print(f'target: every model <= its hand-written shader on both paths: {"met" if all_met else "NOT met"}')
+        print(f'{label:32} {n:5} {g:5} {h:5}  {max(g, h) / n:.3f} (<= {allowance}) {"yes" if met else "NO"} '
+              f'(bench/{hand})')
+    print(f'target: every static model <= its hand-written shader, the dynamic loop <= {DYNAMIC_ALLOWANCE}x, '
+          f'on both paths: {"met" if all_met else "NOT met"}')
 
 
 def main():
