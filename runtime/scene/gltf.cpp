@@ -423,6 +423,10 @@ std::string gltfio::readModel(const std::string& path, const GltfOptions& option
   return gltfio::checkVersion(model);
 }
 
+std::string gltfio::bakeModel(const tinygltf::Model& model, const GltfOptions& options, Mesh& mesh) {
+  return bake(model, options, mesh);
+}
+
 namespace {
 
 bool load(const std::string& path, const GltfOptions& options, Mesh& mesh, std::string& error) {

@@ -14,6 +14,7 @@
 
 #include "math/linalg.h"
 #include "scene/gltf.h"
+#include "scene/mesh.h"
 
 namespace fenyx::gltfio {
 
@@ -51,6 +52,10 @@ std::string describeLoadError(const std::string& tinygltfError, const FileReads&
 // and the geometry extensions required. "" on success, else one diagnostic phrase.
 std::string readModel(const std::string& path, const GltfOptions& options, tinygltf::Model& model,
                       tinygltf::LoadImageDataFunction images, void* imageData);
+
+// Bakes the primitives `options` selects (scene, material, maxVertices) of an already read model
+// into `mesh`, as loadGltf does: "" on success, else the phrase loadGltf would give.
+std::string bakeModel(const tinygltf::Model& model, const GltfOptions& options, Mesh& mesh);
 
 // "" when the file is glTF 2.x and needs no geometry extension fenyx lacks.
 std::string checkVersion(const tinygltf::Model& model);

@@ -11,6 +11,7 @@
 #include "../scene/gltf_writer.h"
 #include "path_parity.h"
 #include "pbr_reference.h"
+#include "scene/scene.h"
 #include "term_support.h"
 
 namespace fenyx::rtest {
@@ -229,6 +230,88 @@ TEST(GltfImportCli, BadInputExitsOneAndWritesNothing) {
   dir.write("outside.gltf", outside.externalGltf("../elsewhere.bin"));
   expectRefused(dir.path() / "outside.gltf",
                 "cannot read buffer '../elsewhere.bin': the path '../elsewhere.bin' is outside");
+  // A primitive the mesh reader refuses (lines): the import says so, never writes a scene that
+  // cannot render.
+  test::GltfWriter lines;
+  const int lp = lines.floats({0, 0, 0, 1, 0, 0}, "VEC3");
+  lines.node({{"attributes", {{"POSITION", lp}}}, {"mode", 1}});
+  lines.scene({0});
+  dir.write("lines.gltf", lines.dataUriGltf());
+  expectRefused(dir.path() / "lines.gltf",
+                "scene 0, material -1: mesh 0 primitive 0: primitive mode 1 (lines) is not supported");
+}
+
+// What the scene reader would refuse is brought in with a warning: a camera whose far plane is over
+// 1e6 times its near one, a light whose node scales it to nothing (the default rig then lights the
+// scene).
+TEST(GltfImportCli, CameraAndLightsTheSceneReaderWouldRefuseAreAdjustedWithWarnings) {
+  test::GltfWriter w;
+  const int pos = w.floats({-1, -1, 0, 1, -1, 0, 0, 1, 0}, "VEC3");
+  const int tri = w.node({{"attributes", {{"POSITION", pos}}}});
+  w.doc["cameras"] = Json::array(
+      {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.05}, {"zfar", 1e7}}}}});
+  w.doc["nodes"].push_back({{"translation", {0, 0, 3}}, {"camera", 0}});
+  w.doc["extensionsUsed"] = {"KHR_lights_punctual"};
+  w.doc["extensions"] = {{"KHR_lights_punctual", {{"lights", {{{"type", "directional"}}}}}}};
+  w.doc["nodes"].push_back({{"scale", {0, 0, 0}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  w.scene({tri, 1, 2});
+  TempDir dir;
+  dir.write("model.gltf", w.dataUriGltf());
+  const fs::path out = dir.path() / "imported";
+  const testcommon::ProcessResult r = importGltf(dir.path() / "model.gltf", out);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("model.gltf: /cameras/0/perspective/zfar: warning: zfar is more than 1e6 times znear"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("model.gltf: /nodes/2: warning: the light's node scales it to nothing"),
+            std::string::npos)
+      << r.err;
+  const Json scene = readJson(out / "model.scene.json");
+  EXPECT_NEAR(scene["camera"]["far"].get<double>(), 0.05 * 0.999e6, 1e-6);
+  EXPECT_EQ(scene["lights"].size(), 2u) << "the default rig";
+  DiagnosticList diags;
+  EXPECT_TRUE(loadScene((out / "model.scene.json").string(), diags)) << diags.format();
+}
+// Every glTF 2.0 file of assimp-testmodels (broken ones included: bad normals, infinities, indices
+// out of range, lines and points, missing buffers, cycles, Draco) is either imported into graphs
+// that `fenyx check` accepts and scenes that load, or refused with exit 1: never a crash, never an
+// output that does not read back.
+TEST(GltfImportCli, EveryAssimpGltfImportsIntoDocumentsThatLoadOrIsRefused) {
+  if (!fs::exists(kModels)) GTEST_SKIP() << kModels << " is absent: install Debian's assimp-testmodels";
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::recursive_directory_iterator(kModels))
+    if (entry.path().extension() == ".gltf" || entry.path().extension() == ".glb")
+      files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 30u);
+  size_t imported = 0;
+  for (size_t i = 0; i < files.size(); ++i) {
+    SCOPED_TRACE(files[i].string());
+    TempDir dir;
+    const fs::path out = dir.path() / "imported";
+    const testcommon::ProcessResult r = importGltf(files[i], out);
+    ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 1) << r.exitCode << " " << r.err;
+    if (r.exitCode == 1) {
+      EXPECT_FALSE(fs::exists(out));
+      continue;
+    }
+    ++imported;
+    std::vector<std::string> graphs = {"check"};
+    for (const auto& entry : fs::directory_iterator(out)) {
+      const std::string name = entry.path().string();
+      if (name.ends_with(".scene.json")) {
+        DiagnosticList diags;
+        EXPECT_TRUE(loadScene(name, diags)) << diags.format();
+      } else if (name.ends_with(".json")) {
+        graphs.push_back(name);
+      }
+    }
+    EXPECT_GE(graphs.size(), 2u) << "an import writes at least one graph";
+    graphs.insert(graphs.begin(), fenyxCli());
+    const testcommon::ProcessResult check = testcommon::run(graphs);
+    EXPECT_EQ(check.exitCode, 0) << check.err;
+  }
+  EXPECT_GE(imported, 20u);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <stb/stb_image_write.h>
 #include <tiny_gltf.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -116,6 +118,19 @@ void warnFileFeatures(const tinygltf::Model& model, const std::string& gltfName,
       }
 }
 
+// The JSON pointer of the first number in v that is not finite (a factor times a strength that
+// overflows), or "" when there is none: such a document would not read back.
+std::string nonFinite(const Json& v, const std::string& at = "") {
+  if (v.is_number_float() && !std::isfinite(v.get<double>())) return at.empty() ? "/" : at;
+  if (v.is_object())
+    for (auto it = v.begin(); it != v.end(); ++it)
+      if (std::string bad = nonFinite(*it, at + "/" + it.key()); !bad.empty()) return bad;
+  if (v.is_array())
+    for (size_t i = 0; i < v.size(); ++i)
+      if (std::string bad = nonFinite(v[i], at + "/" + std::to_string(i)); !bad.empty()) return bad;
+  return "";
+}
+
 // Whether some primitive drawn with `material` has COLOR_0.
 bool usesVertexColors(const tinygltf::Model& model, int material) {
   for (const tinygltf::Mesh& mesh : model.meshes)
@@ -191,11 +206,39 @@ std::string import(const std::string& path, const PathPolicy& policy, ImportResu
   for (size_t i = 0; i < sceneIndices.size(); ++i) {
     if (std::string bad = gatherScene(model, sceneIndices[i], contents[i]); !bad.empty()) return bad;
     for (int m : contents[i].materials) {
-      if (m >= int(model.materials.size()))
+      if (m < -1 || m >= int(model.materials.size()))
         return "a primitive names material " + std::to_string(m) + ", but the file has " +
                std::to_string(model.materials.size());
       defaultMaterial |= m < 0;
     }
+    // Each object's mesh, baked as `fenyx render` will bake it: a selection the mesh reader refuses
+    // (lines, an index out of range, ...) is the import's error, never a scene that cannot render.
+    // The baked vertices give the scene's bounds for the default camera.
+    math::Vec3 lo{0, 0, 0}, hi{0, 0, 0};
+    bool any = false;
+    std::vector<int> drawn;
+    for (int m : contents[i].materials) {
+      GltfOptions selection = options;
+      selection.scene = sceneIndices[i];
+      selection.material = m;
+      Mesh mesh;
+      const std::string bad = gltfio::bakeModel(model, selection, mesh);
+      if (bad.starts_with("the scene has no triangles")) continue;  // only on nodes scaled to nothing
+      if (!bad.empty())
+        return (sceneIndices[i] >= 0 ? "scene " + std::to_string(sceneIndices[i]) + ", " : std::string()) +
+               "material " + std::to_string(m) + ": " + bad;
+      drawn.push_back(m);
+      for (const Vertex& v : mesh.vertices) {
+        for (size_t k = 0; k < 3; ++k) {
+          lo[k] = any ? std::min(lo[k], double(v.position[k])) : double(v.position[k]);
+          hi[k] = any ? std::max(hi[k], double(v.position[k])) : double(v.position[k]);
+        }
+        any = true;
+      }
+    }
+    contents[i].materials = std::move(drawn);
+    contents[i].boundsMin = lo;
+    contents[i].boundsMax = hi;
   }
 
   // One graph per material (and one for glTF's default material where a primitive names none).
@@ -209,8 +252,11 @@ std::string import(const std::string& path, const PathPolicy& policy, ImportResu
     for (int k = 2; taken.count(name); ++k) name = stem + "_" + std::to_string(m) + "_" + std::to_string(k);
     taken.insert(name);
     materialFiles[m] = name + ".json";
-    out.files.push_back(
-        {name + ".json", documentText(materialGraph(source, m, name, usesVertexColors(model, m)))});
+    const Json graph = materialGraph(source, m, name, usesVertexColors(model, m));
+    if (std::string bad = nonFinite(graph); !bad.empty())
+      return "material " + std::to_string(m) + ": its graph would hold a value that is not finite (at " +
+             bad + "): a factor overflows";
+    out.files.push_back({name + ".json", documentText(graph)});
   }
 
   for (size_t i = 0; i < sceneIndices.size(); ++i) {
@@ -225,9 +271,15 @@ std::string import(const std::string& path, const PathPolicy& policy, ImportResu
     for (int m : contents[i].materials) files.push_back(materialFiles.at(m));
     SceneSource sceneSource{model, gltfName, gltfName, out.warnings};
     const std::string name = sceneIndices.size() == 1 ? stem : stem + "_scene" + std::to_string(s);
-    out.files.push_back(
-        {name + ".scene.json", documentText(sceneDocument(sceneSource, s, contents[i], files))});
+    const Json scene = sceneDocument(sceneSource, s, contents[i], files);
+    if (std::string bad = nonFinite(scene); !bad.empty())
+      return at.substr(1) + ": its scene would hold a value that is not finite (at " + bad + ")";
+    out.files.push_back({name + ".scene.json", documentText(scene)});
   }
+  if (materialFiles.empty() && !std::any_of(out.files.begin(), out.files.end(), [](const ImportedFile& f) {
+        return f.name.ends_with(".scene.json");
+      }))
+    return "nothing to import: the file has no material and no scene that draws a mesh";
   return "";
 }
 

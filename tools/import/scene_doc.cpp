@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "base/lights.h"
 #include "scene/gltf_files.h"
@@ -17,6 +16,9 @@ using math::operator-;
 using math::operator*;
 
 constexpr double kPi = 3.14159265358979323846;
+// A camera's far plane is at most this many times its near one (the scene reader's rule), kept a
+// little inside it.
+constexpr double kMaxDepthRatio = 0.999e6;
 
 Json vec(const math::Vec3& v) {
   return Json::array({v[0], v[1], v[2]});
@@ -32,10 +34,7 @@ int nodeLight(const tinygltf::Node& node) {
 }  // namespace
 
 std::string gatherScene(const tinygltf::Model& model, int scene, SceneContents& out) {
-  math::Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
-                std::numeric_limits<double>::max()};
-  math::Vec3 hi{-lo[0], -lo[1], -lo[2]};
-  const std::string bad = gltfio::visitNodes(model, scene, [&](int index, const math::Mat4& world) {
+  return gltfio::visitNodes(model, scene, [&](int index, const math::Mat4& world) {
     const tinygltf::Node& node = model.nodes[size_t(index)];
     if (node.camera >= 0 && !out.hasCamera && size_t(node.camera) < model.cameras.size()) {
       out.hasCamera = true;
@@ -45,36 +44,11 @@ std::string gatherScene(const tinygltf::Model& model, int scene, SceneContents& 
     if (const int light = nodeLight(node); light >= 0 && size_t(light) < model.lights.size())
       out.lights.push_back({light, world, index});
     if (node.mesh < 0 || size_t(node.mesh) >= model.meshes.size()) return std::string();
-    for (const tinygltf::Primitive& p : model.meshes[size_t(node.mesh)].primitives) {
+    for (const tinygltf::Primitive& p : model.meshes[size_t(node.mesh)].primitives)
       if (std::find(out.materials.begin(), out.materials.end(), p.material) == out.materials.end())
         out.materials.push_back(p.material);
-      // POSITION's accessor carries its min and max (glTF 2.0 requires them): the corners of that
-      // box under the node's transform bound what the mesh loader bakes.
-      const auto position = p.attributes.find("POSITION");
-      if (position == p.attributes.end() || position->second < 0 ||
-          size_t(position->second) >= model.accessors.size())
-        continue;
-      const tinygltf::Accessor& a = model.accessors[size_t(position->second)];
-      if (a.minValues.size() != 3 || a.maxValues.size() != 3) continue;
-      for (int corner = 0; corner < 8; ++corner) {
-        const math::Vec3 c{(corner & 1 ? a.maxValues : a.minValues)[0],
-                           (corner & 2 ? a.maxValues : a.minValues)[1],
-                           (corner & 4 ? a.maxValues : a.minValues)[2]};
-        const math::Vec3 w = math::transformPoint(world, c);
-        for (int k = 0; k < 3; ++k) {
-          lo[size_t(k)] = std::min(lo[size_t(k)], w[size_t(k)]);
-          hi[size_t(k)] = std::max(hi[size_t(k)], w[size_t(k)]);
-        }
-      }
-    }
     return std::string();
   });
-  if (!bad.empty()) return bad;
-  if (lo[0] <= hi[0]) {
-    out.boundsMin = lo;
-    out.boundsMax = hi;
-  }
-  return "";
 }
 
 Json sceneDocument(const SceneSource& source, int scene, const SceneContents& contents,
@@ -100,7 +74,14 @@ Json sceneDocument(const SceneSource& source, int scene, const SceneContents& co
   uint32_t width = 256, height = 256;
   const math::Vec3 centre = (contents.boundsMin + contents.boundsMax) * 0.5;
   const double radius = std::max(1e-3, math::length(contents.boundsMax - contents.boundsMin) * 0.5);
-  if (contents.hasCamera) {
+  bool useCamera = contents.hasCamera;
+  if (useCamera && (math::length(math::transformDirection(contents.cameraWorld, {0, 0, -1})) == 0 ||
+                    math::length(math::transformDirection(contents.cameraWorld, {0, 1, 0})) == 0)) {
+    warn("/cameras/" + std::to_string(contents.camera),
+         "the camera's node scales it to nothing; the default camera is used");
+    useCamera = false;
+  }
+  if (useCamera) {
     const tinygltf::Camera& c = model.cameras[size_t(contents.camera)];
     const math::Vec3 eye = math::transformPoint(contents.cameraWorld, {0, 0, 0});
     const math::Vec3 forward = math::normalize(math::transformDirection(contents.cameraWorld, {0, 0, -1}));
@@ -111,14 +92,23 @@ Json sceneDocument(const SceneSource& source, int scene, const SceneContents& co
       if (c.orthographic.xmag > 0 && c.orthographic.ymag > 0)
         width =
             uint32_t(std::clamp(std::lround(height * c.orthographic.xmag / c.orthographic.ymag), 1L, 4096L));
-      camera["near"] = std::max(1e-4, c.orthographic.znear);
-      if (c.orthographic.zfar > c.orthographic.znear) camera["far"] = c.orthographic.zfar;
+      const double near = std::max(1e-4, c.orthographic.znear);
+      camera["near"] = near;
+      if (c.orthographic.zfar > c.orthographic.znear)
+        camera["far"] = std::min(c.orthographic.zfar, near * kMaxDepthRatio);
     } else {
       camera["perspective"] = {{"fov_y_deg", std::clamp(c.perspective.yfov * 180 / kPi, 0.01, 179.0)}};
       if (c.perspective.aspectRatio > 0)
         width = uint32_t(std::clamp(std::lround(height * c.perspective.aspectRatio), 1L, 4096L));
       if (c.perspective.znear > 0) camera["near"] = c.perspective.znear;
       if (c.perspective.zfar > c.perspective.znear) camera["far"] = c.perspective.zfar;
+      if (c.perspective.znear > 0 && c.perspective.zfar > c.perspective.znear * kMaxDepthRatio) {
+        // fenyx keeps the depth buffer's precision: far at most 1e6 times near (the scene's rule).
+        camera["far"] = c.perspective.znear * kMaxDepthRatio;
+        warn("/cameras/" + std::to_string(contents.camera) + "/perspective/zfar",
+             "zfar is more than 1e6 times znear; it is brought in to " +
+                 std::to_string(c.perspective.znear * kMaxDepthRatio));
+      }
     }
     doc["camera"] = std::move(camera);
   } else {
@@ -148,7 +138,17 @@ Json sceneDocument(const SceneSource& source, int scene, const SceneContents& co
     color.push_back(1);
     Json light = {{"type", l.type}};
     const math::Vec3 position = math::transformPoint(placed.world, {0, 0, 0});
-    const math::Vec3 direction = math::normalize(math::transformDirection(placed.world, {0, 0, -1}));
+    const math::Vec3 axis = math::transformDirection(placed.world, {0, 0, -1});
+    bool finite = math::length(axis) > 0 && std::isfinite(l.intensity);
+    for (double c : l.color) finite &= std::isfinite(c * l.intensity);
+    for (double c : position) finite &= std::isfinite(c);
+    if (!finite) {
+      warn("/nodes/" + std::to_string(placed.node),
+           "the light's node scales it to nothing or its colour times "
+           "intensity is not finite; the light is left out");
+      continue;
+    }
+    const math::Vec3 direction = math::normalize(axis);
     if (l.type != "directional") light["position"] = vec(position);
     if (l.type != "point") light["direction"] = vec(direction);
     light["diffuse"] = color;
@@ -175,7 +175,7 @@ Json sceneDocument(const SceneSource& source, int scene, const SceneContents& co
     }
     lights.push_back(std::move(light));
   }
-  if (contents.lights.empty()) {
+  if (lights.empty()) {
     // The default rig: a key light from above the camera's right shoulder and a dim fill from the
     // left, colours about pi (the BRDF's 1/pi), and a little ambient.
     doc["ambient"] = {0.15, 0.15, 0.15, 1};

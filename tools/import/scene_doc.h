@@ -23,7 +23,7 @@ struct SceneContents {
     int node;
   };
   std::vector<PlacedLight> lights;
-  math::Vec3 boundsMin{0, 0, 0}, boundsMax{0, 0, 0};  // of the vertices drawn, in world space
+  math::Vec3 boundsMin{0, 0, 0}, boundsMax{0, 0, 0};  // of the vertices drawn, in world space (the caller's)
 };
 
 // Walks scene `scene` (-1: the default one, as the mesh loader chooses). "" on success.
