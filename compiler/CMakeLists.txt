@@ -14,8 +14,10 @@ add_library(fenyx_compiler STATIC
   frontend/fbm_fields.cpp
   frontend/node_library.cpp
   frontend/type_check.cpp
+  frontend/generic_type.cpp
   ir/ir.cpp
   ir/ir_eval.cpp
+  ir/integer_math.cpp
   ir/ir_text.cpp
   ir/op_table.cpp
   ir/noise.cpp
@@ -37,6 +39,7 @@ add_library(fenyx_compiler STATIC
   backend/tess_evaluation_stage.cpp
   backend/vertex_stage.cpp
   backend/noise_helpers.cpp
+  backend/integer_helpers.cpp
   spirv/cache.cpp
   spirv/spirv.cpp
   driver/api.cpp

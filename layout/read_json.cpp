@@ -362,8 +362,8 @@ void readMember(const Json& m, const std::string& p, const UniformBlock& block, 
   const std::string type = string(m, "type", p);
   const std::optional<Type> parsed = parseMemberTypeName(type);
   if (!parsed)
-    fail(at(p, "type"),
-         "unsupported member type '" + type + "' (float, float2, float3, float4, float4x4, uint)");
+    fail(at(p, "type"), "unsupported member type '" + type +
+                            "' (float, int, uint or bool scalars and 2-4 vectors, or float4x4)");
   out.type = *parsed;
   out.offset = integer(m, "offset", p);
   if (out.offset % 4 != 0) fail(at(p, "offset"), "offset is not a multiple of 4");

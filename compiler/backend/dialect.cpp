@@ -10,30 +10,17 @@ const Dialect& Dialect::of(Language language) {
 }
 
 std::string Dialect::typeName(Type t) const {
-  switch (t) {
-    case Type::Float:
-      return "float";
-    case Type::Float2:
-      return vector(2);
-    case Type::Float3:
-      return vector(3);
-    case Type::Float4:
-      return vector(4);
-    case Type::Float4x4:
-      return matrix4();
-    case Type::Uint:
-      return "uint";
-    case Type::Bool:
-      return "bool";
-    default:
-      return "float4";
-  }
+  if (t == Type::Float4x4) return matrix4();
+  if (isValue(t)) return vectorName(scalarOf(t), widthOf(t));
+  return vector(4);
 }
 
 std::string Dialect::zero(Type t) const {
-  const int n = componentCount(t);
-  if (n == 1) return "0.0";
-  return vectorConstant(t, std::vector<std::string>(size_t(n), "0.0"), true);
+  const int n = widthOf(t);
+  const Scalar s = scalarOf(t);
+  const char* zero = s == Scalar::Int ? "0" : s == Scalar::Uint ? "0u" : s == Scalar::Bool ? "false" : "0.0";
+  if (n <= 1) return zero;
+  return vectorConstant(t, std::vector<std::string>(size_t(n), zero), true);
 }
 
 // The vertex stage names no material: it is the same for all of them, so it compiles once.

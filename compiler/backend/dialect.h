@@ -31,6 +31,8 @@ class Dialect {
   virtual std::string vector(int components) const = 0;  // vec3, float3
   virtual std::string matrix4() const = 0;               // mat4, float4x4
   virtual std::string intVector2() const = 0;            // ivec2, int2
+  // A scalar or vector of any element: int, ivec3, uint3, bool2.
+  virtual std::string vectorName(Scalar s, int components) const = 0;
   virtual std::string intVector2Zero() const = 0;
   std::string typeName(Type t) const;
   // A vector constant; `same`: all its components are the same value (GLSL has a short form).
@@ -46,6 +48,19 @@ class Dialect {
   virtual std::string lerp() const = 0;  // the function's name
   virtual std::string normalize(const std::string& x, int components) const = 0;
   virtual std::string reflect(const std::string& i, const std::string& n, int components) const = 0;
+  // a < b and the other comparisons (`infix` is the operator), componentwise: a bool as wide as
+  // the operands (GLSL compares vectors with lessThan and its kin).
+  virtual std::string compare(const char* infix, const std::string& a, const std::string& b,
+                              int components) const = 0;
+  // a and b, a or b (`infix` "&&" or "||") of bools or bool vectors, componentwise.
+  virtual std::string logical(const char* infix, const std::string& a, const std::string& b,
+                              int components) const = 0;
+  virtual std::string logicalNot(const std::string& a, int components) const = 0;
+  // a where condition, else b, per component of a bool vector condition.
+  virtual std::string selectEach(const std::string& condition, const std::string& a,
+                                 const std::string& b) const = 0;
+  // The bits of a (of element `from`) read as `to` (as_float, as_int, as_uint).
+  virtual std::string bitcast(Scalar from, Type to, const std::string& a) const = 0;
   // matrix * vector; `primary`: the result is followed by a swizzle, so it needs to be one term.
   virtual std::string transform(const std::string& matrix, const std::string& vector, bool primary) const = 0;
   // Fragment-stage builtins: the pixel centre (float2) and 1.0 / 0.0 for a front / back face.

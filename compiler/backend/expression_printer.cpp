@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "integer_helpers.h"
 #include "ir/op_table.h"
 #include "varyings.h"
 
@@ -180,15 +181,29 @@ class ExpressionPrinter {
     return floatLiteral(v);
   }
 
+  // One component of a constant of element s.
+  std::string scalarLiteral(Scalar s, double v) const {
+    switch (s) {
+      case Scalar::Bool:
+        return v != 0.0 ? "true" : "false";
+      case Scalar::Int:  // 2147483648 is no int literal: the minimum is written as a difference
+        return v == -2147483648.0 ? "(-2147483647 - 1)" : std::to_string(int64_t(v));
+      case Scalar::Uint:
+        return std::to_string(uint64_t(v)) + "u";
+      default:
+        return number(v);
+    }
+  }
+
   std::string literal(const ir::Inst& c) const {
-    if (c.type == Type::Bool) return c.value[0] != 0.0 ? "true" : "false";
-    const int n = componentCount(c.type);
-    if (n == 1) return number(c.value[0]);
+    const int n = std::max(1, widthOf(c.type));
+    const Scalar s = scalarOf(c.type);
+    if (n == 1) return scalarLiteral(s, c.value[0]);
     bool same = true;
     for (int i = 1; i < n; ++i)
       same &= c.value[i] == c.value[0] && std::signbit(c.value[i]) == std::signbit(c.value[0]);
     std::vector<std::string> components;
-    for (int i = 0; i < n; ++i) components.push_back(number(c.value[i]));
+    for (int i = 0; i < n; ++i) components.push_back(scalarLiteral(s, c.value[i]));
     return dialect_.vectorConstant(c.type, components, same);
   }
 
@@ -238,9 +253,80 @@ class ExpressionPrinter {
     return a + " " + op + " " + b;
   }
 
+  // The components of v, for helpers that take scalars: a broadcast is its scalar n times.
+  std::vector<std::string> components(ir::ValueId v) const {
+    const ir::Inst& a = m_.insts[v];
+    const int n = std::max(1, widthOf(a.type));
+    if (n == 1) return {expr(v)};
+    std::vector<std::string> out;
+    for (int i = 0; i < n; ++i)
+      out.push_back(a.op == ir::Op::Splat      ? expr(a.args[0])
+                    : a.op == ir::Op::Constant ? scalarLiteral(scalarOf(a.type), a.value[i])
+                                               : componentOf(expr(v), i));
+    return out;
+  }
+
+  int operandWidth(const ir::Inst& inst) const { return std::max(1, widthOf(m_.insts[inst.args[0]].type)); }
+
+  // The integer and boolean ops, which are written the same way whatever the op table says.
+  std::string integerOrBoolean(const ir::Inst& inst) const {
+    using ir::Op;
+    const std::string a = expr(inst.args[0]);
+    const std::string b = inst.argc > 1 ? expr(inst.args[1]) : std::string();
+    switch (inst.op) {
+      case Op::Less:
+        return dialect_.compare("<", a, b, operandWidth(inst));
+      case Op::LessEqual:
+        return dialect_.compare("<=", a, b, operandWidth(inst));
+      case Op::Greater:
+        return dialect_.compare(">", a, b, operandWidth(inst));
+      case Op::GreaterEqual:
+        return dialect_.compare(">=", a, b, operandWidth(inst));
+      case Op::Equal:
+        return dialect_.compare("==", a, b, operandWidth(inst));
+      case Op::NotEqual:
+        return dialect_.compare("!=", a, b, operandWidth(inst));
+      case Op::And:
+        return dialect_.logical("&&", a, b, operandWidth(inst));
+      case Op::Or:
+        return dialect_.logical("||", a, b, operandWidth(inst));
+      case Op::Not:
+        return dialect_.logicalNot(a, operandWidth(inst));
+      case Op::All:
+      case Op::Any:  // of one bool: the bool itself (GLSL has no all(bool))
+        return operandWidth(inst) == 1 ? a : std::string(inst.op == Op::All ? "all(" : "any(") + a + ")";
+      case Op::Mod:
+        if (!isInteger(inst.type)) return a + " - " + b + " * floor(" + a + " / " + b + ")";
+        return integerHelperCall(dialect_, "fenyx_mod", inst.type, components(inst.args[0]),
+                                 components(inst.args[1]));
+      case Op::Divide:
+        return integerHelperCall(dialect_, "fenyx_div", inst.type, components(inst.args[0]),
+                                 components(inst.args[1]));
+      case Op::BitNot:
+        return "~" + a;
+      case Op::ShiftLeft:
+      case Op::ShiftRight: {  // the amount modulo 32: GLSL and HLSL leave larger shifts undefined
+        const char* mask = scalarOf(inst.type) == Scalar::Uint ? "31u" : "31";
+        return a + (inst.op == Op::ShiftLeft ? " << (" : " >> (") + b + " & " + mask + ")";
+      }
+      case Op::ToFloat:
+      case Op::ToInt:
+      case Op::ToUint:
+        return dialect_.typeName(inst.type) + "(" + a + ")";
+      case Op::AsFloat:
+      case Op::AsInt:
+      case Op::AsUint:
+        return dialect_.bitcast(scalarOf(m_.insts[inst.args[0]].type), inst.type, a);
+      default:
+        return {};
+    }
+  }
+
   std::string statement(const ir::Inst& inst) const {
     using ir::Op;
     const ir::OpInfo& info = ir::opInfo(inst.op);
+    if (inst.op != Op::Divide || isInteger(inst.type))
+      if (std::string s = integerOrBoolean(inst); !s.empty()) return s;
     const ir::Spelling& spelling = dialect_.spelling(info);
     if (spelling.form == ir::Form::Call) return call(spelling.text, inst);
     if (spelling.form == ir::Form::Infix) return binary(spelling.text, inst);
@@ -258,10 +344,12 @@ class ExpressionPrinter {
       case Op::Reflect:
         return dialect_.reflect(expr(inst.args[0]), expr(inst.args[1]), componentCount(inst.type));
       case Op::Select:
+        if (m_.insts[inst.args[0]].type != Type::Bool)  // a bool vector picks per component
+          return dialect_.selectEach(expr(inst.args[0]), expr(inst.args[1]), expr(inst.args[2]));
         return expr(inst.args[0]) + " ? " + expr(inst.args[1]) + " : " + expr(inst.args[2]);
       case Op::Swizzle: {
         const ir::Inst& a = m_.insts[inst.args[0]];
-        if (componentCount(a.type) == 1)  // a scalar has only x: no swizzle syntax needed
+        if (widthOf(a.type) == 1)  // a scalar has only x: no swizzle syntax needed
           return inst.field == 1 ? expr(inst.args[0]) : dialect_.splat(inst.type, expr(inst.args[0]));
         std::string components;
         for (uint32_t i = 0; i < inst.field; ++i)

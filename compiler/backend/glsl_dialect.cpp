@@ -23,6 +23,44 @@ class GlslDialect final : public Dialect {
   std::string vector(int components) const override { return "vec" + std::to_string(components); }
   std::string matrix4() const override { return "mat4"; }
   std::string intVector2() const override { return "ivec2"; }
+  std::string vectorName(Scalar s, int n) const override {
+    static constexpr const char* kScalar[] = {"float", "int", "uint", "bool"};
+    static constexpr const char* kPrefix[] = {"vec", "ivec", "uvec", "bvec"};
+    if (n <= 1) return kScalar[int(s)];
+    return kPrefix[int(s)] + std::to_string(n);
+  }
+  std::string compare(const char* infix, const std::string& a, const std::string& b, int n) const override {
+    if (n <= 1) return a + " " + infix + " " + b;
+    const std::string op = infix;
+    const char* fn = op == "<"    ? "lessThan"
+                     : op == "<=" ? "lessThanEqual"
+                     : op == ">"  ? "greaterThan"
+                     : op == ">=" ? "greaterThanEqual"
+                     : op == "==" ? "equal"
+                                  : "notEqual";
+    return std::string(fn) + "(" + a + ", " + b + ")";
+  }
+  // GLSL's && and || take scalars only: bool vectors go through uint's bitwise & and |.
+  std::string logical(const char* infix, const std::string& a, const std::string& b, int n) const override {
+    if (n <= 1) return a + " " + infix + " " + b;
+    const std::string u = vectorName(Scalar::Uint, n), bv = vectorName(Scalar::Bool, n);
+    return bv + "(" + u + "(" + a + ") " + infix[0] + " " + u + "(" + b + "))";
+  }
+  std::string logicalNot(const std::string& a, int n) const override {
+    return n <= 1 ? "!" + a : "not(" + a + ")";
+  }
+  std::string selectEach(const std::string& condition, const std::string& a,
+                         const std::string& b) const override {
+    return "mix(" + b + ", " + a + ", " + condition + ")";  // mix picks its second argument where true
+  }
+  std::string bitcast(Scalar from, Type to, const std::string& a) const override {
+    const Scalar s = scalarOf(to);
+    if (from != Scalar::Float && s != Scalar::Float)
+      return typeName(to) + "(" + a + ")";  // int <-> uint: bits kept
+    if (s == Scalar::Float)
+      return std::string(from == Scalar::Int ? "intBitsToFloat(" : "uintBitsToFloat(") + a + ")";
+    return std::string(s == Scalar::Int ? "floatBitsToInt(" : "floatBitsToUint(") + a + ")";
+  }
   std::string intVector2Zero() const override { return "ivec2(0)"; }
   std::string vectorConstant(Type t, const std::vector<std::string>& components, bool same) const override {
     if (same) return typeName(t) + "(" + components[0] + ")";

@@ -76,6 +76,25 @@ class HlslDialect final : public Dialect {
   std::string vector(int components) const override { return "float" + std::to_string(components); }
   std::string matrix4() const override { return "float4x4"; }
   std::string intVector2() const override { return "int2"; }
+  std::string vectorName(Scalar s, int n) const override {
+    static constexpr const char* kScalar[] = {"float", "int", "uint", "bool"};
+    return kScalar[int(s)] + (n <= 1 ? std::string() : std::to_string(n));
+  }
+  std::string compare(const char* infix, const std::string& a, const std::string& b, int) const override {
+    return a + " " + infix + " " + b;
+  }
+  std::string logical(const char* infix, const std::string& a, const std::string& b, int) const override {
+    return a + " " + infix + " " + b;
+  }
+  std::string logicalNot(const std::string& a, int) const override { return "!" + a; }
+  std::string selectEach(const std::string& condition, const std::string& a,
+                         const std::string& b) const override {
+    return condition + " ? " + a + " : " + b;
+  }
+  std::string bitcast(Scalar, Type to, const std::string& a) const override {
+    const Scalar s = scalarOf(to);
+    return std::string(s == Scalar::Float ? "asfloat(" : s == Scalar::Int ? "asint(" : "asuint(") + a + ")";
+  }
   std::string intVector2Zero() const override { return "int2(0, 0)"; }
   std::string vectorConstant(Type t, const std::vector<std::string>& components, bool) const override {
     return typeName(t) + "(" + list(components) + ")";

@@ -1,6 +1,7 @@
 // The public library API (include/fenyx/compiler.h) over the internal compiler (compile.h).
 // Everything here converts: internal diagnostics to public ones, the layout model to public structs,
 // and every exception an internal part might throw into a Status::InternalError value.
+#include <algorithm>
 #include <exception>
 #include <new>
 
@@ -65,17 +66,18 @@ Result guarded(const std::string& file, F&& f) noexcept {
 }
 
 ParameterType parameterType(::fenyx::Type t) {
-  switch (t) {
-    case ::fenyx::Type::Float2:
-      return ParameterType::Float2;
-    case ::fenyx::Type::Float3:
-      return ParameterType::Float3;
-    case ::fenyx::Type::Float4:
-      return ParameterType::Float4;
-    case ::fenyx::Type::Texture2D:
-      return ParameterType::Texture2D;
+  using ::fenyx::Scalar;
+  if (t == ::fenyx::Type::Texture2D) return ParameterType::Texture2D;
+  const int n = std::max(1, ::fenyx::widthOf(t));
+  switch (::fenyx::scalarOf(t)) {
+    case Scalar::Int:
+      return ParameterType(int(ParameterType::Int) + n - 1);
+    case Scalar::Uint:
+      return ParameterType(int(ParameterType::Uint) + n - 1);
+    case Scalar::Bool:
+      return ParameterType(int(ParameterType::Bool) + n - 1);
     default:
-      return ParameterType::Float;
+      return n == 1 ? ParameterType::Float : ParameterType(int(ParameterType::Float2) + n - 2);
   }
 }
 
@@ -97,7 +99,7 @@ LoadResult makeLoadResult(std::optional<::fenyx::GraphDoc> doc, ::fenyx::Diagnos
     if (p.type == ::fenyx::Type::Texture2D) {
       out.defaultTexture = p.textureDefault;
     } else {
-      const int n = ::fenyx::componentCount(p.type);
+      const int n = ::fenyx::widthOf(p.type);
       for (int i = 0; i < n; ++i) out.defaultValue.push_back(p.defaultValue.v[i]);
     }
     impl->parameters.push_back(std::move(out));
@@ -109,7 +111,18 @@ LoadResult makeLoadResult(std::optional<::fenyx::GraphDoc> doc, ::fenyx::Diagnos
 
 // The public API's member type of a layout's (the enumerators are in the same order: checked below).
 ValueType valueType(::fenyx::Type t) {
-  return ValueType(int(t));
+  if (int(t) <= int(::fenyx::Type::Uint)) return ValueType(int(t));  // Float..Uint in the same order
+  const int n = std::max(1, ::fenyx::widthOf(t));
+  switch (::fenyx::scalarOf(t)) {
+    case ::fenyx::Scalar::Int:
+      return ValueType(int(ValueType::Int) + n - 1);
+    case ::fenyx::Scalar::Uint:
+      return ValueType(int(ValueType::Uint2) + n - 2);
+    case ::fenyx::Scalar::Bool:
+      return ValueType(int(ValueType::Bool) + n - 1);
+    default:
+      return ValueType::Float;
+  }
 }
 static_assert(int(ValueType::Float4x4) == int(::fenyx::Type::Float4x4) &&
               int(ValueType::Uint) == int(::fenyx::Type::Uint) &&

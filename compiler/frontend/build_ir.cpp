@@ -7,6 +7,7 @@
 #include <map>
 #include <mutex>
 
+#include "frontend/generic_type.h"
 #include "ir/op_table.h"
 
 namespace fenyx {
@@ -86,17 +87,18 @@ class Builder {
     return id;
   }
 
-  ValueId constant(const ConstValue& c, uint32_t block, uint32_t org) {
+  // `as`: the element a number literal takes (an int or uint T), else the constant's own.
+  ValueId constant(const ConstValue& c, uint32_t block, uint32_t org, Scalar as = Scalar::None) {
     Inst inst;
     inst.op = Op::Constant;
-    inst.type = numericType(c.width);
+    inst.type = vectorType(as == Scalar::None ? c.scalar : as, c.width);
     inst.value = c.v;
     inst.origin = org;
     return m_.emit(inst, block);
   }
 
   ValueId convert(ValueId v, Type target, uint32_t block, uint32_t org) {
-    if (m_.insts[v].type == target || !isNumeric(target)) return v;
+    if (m_.insts[v].type == target || !isValue(target) || widthOf(m_.insts[v].type) != 1) return v;
     Inst inst;
     inst.op = Op::Splat;
     inst.type = target;
@@ -136,7 +138,8 @@ class Builder {
       p.name = node.id;
       p.type = *node.parameterType;
       if (node.numberDefault) p.defaultValue = *node.numberDefault;
-      p.defaultValue.width = std::max(1, componentCount(p.type));
+      p.defaultValue.width = std::max(1, widthOf(p.type));
+      p.defaultValue.scalar = scalarOf(p.type);
       p.textureDefault = node.textureDefault;
       p.textureDefaultAsWritten = node.textureDefaultAsWritten;
       p.sampling = node.sampling;
@@ -155,10 +158,14 @@ class Builder {
     std::vector<ValueId> args;
     auto argFor = [&](const PortTyping& pt, const std::function<ValueId(int)>& look, uint32_t where) {
       ValueId v;
-      if (pt.value) {
+      const Scalar literalAs =
+          isNumberLiteral(pt) && isInteger(pt.target) ? scalarOf(pt.target) : Scalar::None;
+      if (pt.value && pt.value->kind == InputValue::Kind::Constant) {
+        v = constant(pt.value->constant, where, org, literalAs);
+      } else if (pt.value) {
         v = inputValue(*pt.value, iface, compound, look, where, org);
       } else if (pt.port->defaultConstant) {
-        v = constant(*pt.port->defaultConstant, where, org);
+        v = constant(*pt.port->defaultConstant, where, org, literalAs);
       } else {
         const OpDef* def = NodeLibrary::builtin().find(pt.port->defaultOp);
         if (def->primitive) {

@@ -66,6 +66,33 @@ bool readFloat(const JsonValue& v, const std::string& pointer, const std::string
 // A number or an array of 2..4 numbers.
 bool readConstant(const JsonValue& v, const std::string& pointer, const std::string& file, ConstValue& out,
                   DiagnosticList& diags) {
+  // true, false, or an array of 2 to 4 of them: a bool constant.
+  const bool boolean = v.kind == JsonValue::Kind::Bool ||
+                       (v.isArray() && !v.items.empty() && v.items[0].kind == JsonValue::Kind::Bool);
+  if (boolean) {
+    out.scalar = Scalar::Bool;
+    if (!v.isArray()) {
+      out.width = 1;
+      out.v[0] = v.boolean ? 1.0 : 0.0;
+      return true;
+    }
+    if (v.items.size() < 2 || v.items.size() > 4) {
+      diags.error(file, pointer,
+                  "expected an array of 2 to 4 booleans, got " + std::to_string(v.items.size()));
+      return false;
+    }
+    out.width = int(v.items.size());
+    for (size_t i = 0; i < v.items.size(); ++i) {
+      if (v.items[i].kind != JsonValue::Kind::Bool) {
+        diags.error(file, jsonPointerAppend(pointer, i),
+                    "expected true or false (the array's first element is a boolean), got " +
+                        std::string(jsonKindName(v.items[i].kind)));
+        return false;
+      }
+      out.v[i] = v.items[i].boolean ? 1.0 : 0.0;
+    }
+    return true;
+  }
   if (v.isNumber()) {
     out.width = 1;
     return readFloat(v, pointer, file, out.v[0], diags);
@@ -86,6 +113,46 @@ bool readConstant(const JsonValue& v, const std::string& pointer, const std::str
   diags.error(file, pointer,
               "expected a number or an array of 2 to 4 numbers, got " + std::string(jsonKindName(v.kind)));
   return false;
+}
+
+// The scalar and vector types a parameter or constant may have, for diagnostics.
+constexpr const char* kValueTypes = "float, float2-4, int, int2-4, uint, uint2-4, bool, bool2-4";
+
+// Gives constant c (as read by readConstant) the type t, broadcasting a scalar: an int or uint
+// takes whole numbers within its range, a bool takes true and false, a float takes numbers.
+bool giveType(ConstValue& c, Type t, const std::string& pointer, const std::string& file,
+              DiagnosticList& diags) {
+  const std::string name(typeName(t));
+  const int want = widthOf(t);
+  if (c.width != 1 && c.width != want) {
+    diags.error(file, pointer,
+                "expected " + std::to_string(want) +
+                    (scalarOf(t) == Scalar::Bool ? " booleans" : " numbers") + " for " + name + ", got " +
+                    std::to_string(c.width));
+    return false;
+  }
+  const Scalar s = scalarOf(t);
+  if ((s == Scalar::Bool) != (c.scalar == Scalar::Bool)) {
+    diags.error(file, pointer,
+                s == Scalar::Bool ? "expected true or false for " + name + ", got a number"
+                                  : "expected a number for " + name + ", got a boolean");
+    return false;
+  }
+  if (s == Scalar::Int || s == Scalar::Uint) {
+    const double low = s == Scalar::Int ? -2147483648.0 : 0.0;
+    const double high = s == Scalar::Int ? 2147483647.0 : 4294967295.0;
+    for (int i = 0; i < c.width; ++i)
+      if (!(c.v[i] == std::floor(c.v[i]) && c.v[i] >= low && c.v[i] <= high)) {
+        diags.error(file, c.width == 1 ? pointer : jsonPointerAppend(pointer, size_t(i)),
+                    "expected a whole number from " + std::to_string(int64_t(low)) + " to " +
+                        std::to_string(int64_t(high)) + " for " + name + ", got " + describeNumber(c.v[i]));
+        return false;
+      }
+  }
+  for (int i = c.width; i < want; ++i) c.v[i] = c.v[0];
+  c.width = want;
+  c.scalar = s;
+  return true;
 }
 
 bool readString(const JsonValue& v, const std::string& pointer, const std::string& file, std::string& out,
@@ -134,7 +201,7 @@ bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file,
   const JsonValue* type = node.find("type");
   if (!type) {
     diags.error(file, doc.pointer + "/type",
-                "parameter needs a 'type' (float, float2, float3, float4 or texture2d)");
+                "parameter needs a 'type' (" + std::string(kValueTypes) + " or texture2d)");
     return false;
   }
   const std::string typePointer = doc.pointer + "/type";
@@ -142,9 +209,8 @@ bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file,
   if (!readString(*type, typePointer, file, typeText, diags)) return false;
   std::optional<Type> t = parseTypeName(typeText);
   if (!t || *t == Type::Surface) {
-    diags.error(
-        file, typePointer,
-        "unknown parameter type '" + typeText + "' (expected float, float2, float3, float4 or texture2d)");
+    diags.error(file, typePointer,
+                "unknown parameter type '" + typeText + "' (expected " + kValueTypes + " or texture2d)");
     return false;
   }
   doc.parameterType = t;
@@ -167,16 +233,7 @@ bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file,
   }
   ConstValue c;
   if (!readConstant(*def, defPointer, file, c, diags)) return false;
-  const int want = componentCount(*t);
-  if (c.width != 1 && c.width != want) {
-    diags.error(file, defPointer,
-                "expected " + std::to_string(want) + " numbers for " + std::string(typeName(*t)) + ", got " +
-                    std::to_string(c.width));
-    ok = false;
-  }
-  if (c.width == 1)
-    for (int i = 1; i < want; ++i) c.v[i] = c.v[0];
-  c.width = want;
+  if (!giveType(c, *t, defPointer, file, diags)) return false;
   doc.numberDefault = c;
   return ok;
 }
@@ -203,7 +260,7 @@ bool readValue(const JsonValue& v, const std::string& pointer, const std::string
     out.nodeId = s;
     return true;
   }
-  if (v.isNumber() || v.isArray()) {
+  if (v.isNumber() || v.isArray() || v.kind == JsonValue::Kind::Bool) {
     out.kind = InputValue::Kind::Constant;
     return readConstant(v, pointer, file, out.constant, diags);
   }
@@ -366,18 +423,11 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
             std::string typeText;
             std::optional<Type> t;
             if (readString(*type, doc.pointer + "/type", file, typeText, diags)) t = parseTypeName(typeText);
-            if (!t || !isNumeric(*t)) {
-              diags.error(file, doc.pointer + "/type",
-                          "constant type must be float, float2, float3 or float4");
+            if (!t || !isValue(*t)) {
+              diags.error(file, doc.pointer + "/type", "constant type must be " + std::string(kValueTypes));
               ok = false;
-            } else if (c.width != 1 && c.width != componentCount(*t)) {
-              diags.error(file, doc.pointer + "/value",
-                          "expected " + std::to_string(componentCount(*t)) + " numbers for " + typeText +
-                              ", got " + std::to_string(c.width));
+            } else if (!giveType(c, *t, doc.pointer + "/value", file, diags)) {
               ok = false;
-            } else {
-              for (int i = c.width; i < componentCount(*t); ++i) c.v[i] = c.v[0];
-              c.width = componentCount(*t);
             }
           }
           doc.constant = c;

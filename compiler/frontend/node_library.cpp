@@ -31,6 +31,14 @@ bool parsePortSpec(const std::string& spec, PortDef& port) {
     port.kind = PortKind::AnyNumeric;
     return true;
   }
+  if (s == "B") {
+    port.kind = PortKind::Condition;
+    return true;
+  }
+  if (s == "A") {
+    port.kind = PortKind::AnyValue;
+    return true;
+  }
   if (s == "color") {
     port.kind = PortKind::Color;
     port.type = Type::Float4;  // what the compound's body reads
@@ -38,11 +46,6 @@ bool parsePortSpec(const std::string& spec, PortDef& port) {
   }
   if (s == "float2|float3") {
     port.kind = PortKind::Point;
-    return true;
-  }
-  if (s == "bool") {
-    port.kind = PortKind::Concrete;
-    port.type = Type::Bool;
     return true;
   }
   std::optional<Type> t = parseTypeName(s);
@@ -63,9 +66,12 @@ bool parseOutputSpec(const std::string& spec, OpDef& op) {
     op.outputRule = OutputRule::LightField;
   else if (spec == "color")
     op.outputRule = OutputRule::Color;
-  else if (spec == "bool")
-    op.outputType = Type::Bool;
-  else if (std::optional<Type> t = parseTypeName(spec))
+  else if (spec == "bool_T")
+    op.outputRule = OutputRule::BoolOfGeneric;
+  else if (spec == "float_A" || spec == "int_A" || spec == "uint_A") {
+    op.outputRule = OutputRule::Convert;
+    op.outputScalar = spec[0] == 'f' ? Scalar::Float : spec[0] == 'i' ? Scalar::Int : Scalar::Uint;
+  } else if (std::optional<Type> t = parseTypeName(spec))
     op.outputType = *t;
   else
     return false;
@@ -162,6 +168,21 @@ std::unique_ptr<NodeLibrary> NodeLibrary::fromJson(const std::string& text, std:
         op->domain = OpDomain::PostProcess;
       else {
         error = "op '" + name + "' has an unknown domain (domains: surface, post_process)";
+        return nullptr;
+      }
+    }
+    if (const JsonValue* types = def.find("types")) {
+      op->genericScalars.clear();
+      for (const JsonValue& t : types->isArray() ? types->items : std::vector<JsonValue>{}) {
+        const std::optional<Type> scalar = t.isString() ? parseTypeName(t.string) : std::nullopt;
+        if (!scalar || widthOf(*scalar) != 1) {
+          error = "op '" + name + "': 'types' lists scalar type names (float, int, uint, bool)";
+          return nullptr;
+        }
+        op->genericScalars.push_back(scalarOf(*scalar));
+      }
+      if (op->genericScalars.empty()) {
+        error = "op '" + name + "': 'types' must be a non-empty array";
         return nullptr;
       }
     }

@@ -18,8 +18,12 @@ struct GraphDoc;
 
 // How a port's type is constrained.
 enum class PortKind {
-  Generic,     // "T": one numeric type shared by every Generic port of the op; scalars broadcast
-  AnyNumeric,  // "N": any numeric type, independent of the other ports
+  // "T": one type shared by every Generic port of the op, its element one of the op's "types"
+  // (float unless it says); scalars broadcast
+  Generic,
+  AnyNumeric,  // "N": any scalar or vector, independent of the other ports
+  Condition,   // "B": a bool, or a bool vector as wide as T (select's condition)
+  AnyValue,    // "A": any scalar or vector, whose width the output keeps (conversions)
   Concrete,    // a fixed type; a float broadcasts into a vector type
   // "color": a float3 or a float4 colour (a float broadcasts to a float4). The compound's body sees
   // a float4: a float3 is given alpha 1 on the way in and loses it again on the way out.
@@ -30,6 +34,9 @@ enum class PortKind {
 struct ConstValue {
   int width = 1;  // 1..4 components
   std::array<double, 4> v{};
+  // Float for numbers (an integral one may still become an int or uint where T is one), Bool for
+  // true and false, Int or Uint for a constant node or parameter default of that type.
+  Scalar scalar = Scalar::Float;
 };
 
 struct PortDef {
@@ -42,12 +49,14 @@ struct PortDef {
 };
 
 enum class OutputRule {
-  Generic,     // the unified type of the Generic ports
-  Concrete,    // outputType
-  Swizzle,     // as many components as the `components` field names
-  Concat,      // the inputs' components concatenated
-  LightField,  // the type of the `field` it reads
-  Color,       // "color": the width of the op's colour port (float3 or float4)
+  Generic,        // the unified type of the Generic ports
+  Concrete,       // outputType
+  Swizzle,        // as many components as the `components` field names
+  Concat,         // the inputs' components concatenated
+  LightField,     // the type of the `field` it reads
+  Color,          // "color": the width of the op's colour port (float3 or float4)
+  BoolOfGeneric,  // "bool_T": a bool vector as wide as T (comparisons)
+  Convert,        // "float_A", "int_A", "uint_A": the A port's width, of outputScalar
 };
 
 // Where an op can be evaluated: anywhere, only on a surface (a material's fragment: interpolated
@@ -69,8 +78,10 @@ struct OpDef {
   std::vector<PortDef> inputs;
   OutputRule outputRule = OutputRule::Concrete;
   Type outputType = Type::Float;
-  std::shared_ptr<const GraphDoc> body;  // compounds only
-  std::string result;                    // compounds: a node id of body, or "$port"
+  Scalar outputScalar = Scalar::Float;                // OutputRule::Convert
+  std::vector<Scalar> genericScalars{Scalar::Float};  // what T's element may be ("types")
+  std::shared_ptr<const GraphDoc> body;               // compounds only
+  std::string result;                                 // compounds: a node id of body, or "$port"
 
   const PortDef* port(const std::string& portName) const;
 };

@@ -4,6 +4,8 @@
 #include <functional>
 #include <queue>
 
+#include "frontend/generic_type.h"
+
 namespace fenyx {
 
 namespace {
@@ -101,7 +103,7 @@ class Checker {
     }
     if (node.op == "constant") {
       t.ok = true;
-      t.result = numericType(node.constant->width);
+      t.result = vectorType(node.constant->scalar, node.constant->width);
       return t;
     }
     const OpDef& op = *node.def;
@@ -124,7 +126,7 @@ class Checker {
         ok = false;
         continue;
       } else if (port.defaultConstant) {
-        pt.actual = numericType(port.defaultConstant->width);
+        pt.actual = vectorType(port.defaultConstant->scalar, port.defaultConstant->width);
       } else if (!port.defaultOp.empty()) {
         // The default op's own type: a colour port's default may be a float4 input.
         const OpDef* def = NodeLibrary::builtin().find(port.defaultOp);
@@ -137,27 +139,50 @@ class Checker {
     // With an input of unknown type (an upstream error) or a missing one, the other ports are still
     // checked where that needs no generic type: their errors are independent of the unknown one.
     const bool partial = !upstreamOk || !ok;
-    // The generic type T: the first vector among the generic ports, else float.
-    Type generic = Type::Float;
-    for (const PortTyping& pt : t.ports)
-      if (pt.port->kind == PortKind::Generic && componentCount(pt.actual) > 1) {
-        generic = pt.actual;
-        break;
-      }
+    // The generic type T (generic_type.h's rule): its element from the first generic input that
+    // is not a number literal, its width from the first vector among them.
+    const Type generic = genericType(op, t.ports);
+    const Scalar genericScalar = scalarOf(generic);
+    const bool scalarAllowed = std::find(op.genericScalars.begin(), op.genericScalars.end(), genericScalar) !=
+                               op.genericScalars.end();
+    bool reportedScalar = false;
     for (PortTyping& pt : t.ports) {
       const std::string where = pt.value ? pt.value->pointer : node.pointer;
       const std::string from = pt.value ? source(graph_, *pt.value) : std::string(" (default)");
       switch (pt.port->kind) {
         case PortKind::Generic:
-          if (!isNumeric(pt.actual)) {
+          pt.target = generic;
+          if (!isValue(pt.actual)) {
             diags_.error(graph_.file, where, "expected a numeric value, got " + typeText(pt.actual) + from);
             ok = false;
-          } else if (!partial && pt.actual != Type::Float && pt.actual != generic) {
+            break;
+          }
+          if (partial) break;  // T is not known: the other inputs' errors are reported alone
+          if (!scalarAllowed) {
+            if (!reportedScalar)
+              diags_.error(graph_.file, where,
+                           "'" + op.name + "' takes " + scalarList(op.genericScalars) + " values, got " +
+                               typeText(pt.actual) + from);
+            reportedScalar = true;
+            ok = false;
+          } else if (const std::string problem = literalProblem(pt, generic); !problem.empty()) {
+            diags_.error(graph_.file, where, problem);
+            ok = false;
+          } else if (const Type as = adoptedType(pt, generic);
+                     as != generic && !(widthOf(as) == 1 && scalarOf(as) == genericScalar)) {
             diags_.error(graph_.file, where,
                          "expected " + typeText(generic) + ", got " + typeText(pt.actual) + from);
             ok = false;
           }
-          pt.target = generic;
+          break;
+        case PortKind::Condition:
+          if (pt.actual != Type::Bool && pt.actual != vectorType(Scalar::Bool, widthOf(generic))) {
+            diags_.error(graph_.file, where,
+                         "expected bool or " + typeText(vectorType(Scalar::Bool, widthOf(generic))) +
+                             ", got " + typeText(pt.actual) + from);
+            ok = false;
+          }
+          pt.target = pt.actual;
           break;
         case PortKind::Point:
           if (pt.actual != Type::Float2 && pt.actual != Type::Float3) {
@@ -167,7 +192,8 @@ class Checker {
           pt.target = pt.actual;
           break;
         case PortKind::AnyNumeric:
-          if (!isNumeric(pt.actual)) {
+        case PortKind::AnyValue:
+          if (!isValue(pt.actual)) {
             diags_.error(graph_.file, where, "expected a numeric value, got " + typeText(pt.actual) + from);
             ok = false;
           }
@@ -199,6 +225,12 @@ class Checker {
       case OutputRule::Concrete:
         t.result = op.outputType;
         break;
+      case OutputRule::BoolOfGeneric:
+        t.result = vectorType(Scalar::Bool, widthOf(generic));
+        break;
+      case OutputRule::Convert:
+        t.result = vectorType(op.outputScalar, widthOf(t.ports[0].actual));
+        break;
       case OutputRule::LightField:
         t.result = lightFields()[node.lightField].type;
         break;
@@ -211,7 +243,7 @@ class Checker {
           }
         break;
       case OutputRule::Swizzle: {
-        const int width = componentCount(t.ports[0].actual);
+        const int width = widthOf(t.ports[0].actual);
         for (char c : node.components) {
           const int index = c == 'x' || c == 'r'   ? 0
                             : c == 'y' || c == 'g' ? 1
@@ -224,12 +256,12 @@ class Checker {
             return t;
           }
         }
-        t.result = numericType(int(node.components.size()));
+        t.result = vectorType(scalarOf(t.ports[0].actual), int(node.components.size()));
         break;
       }
       case OutputRule::Concat: {
         int width = 0;
-        for (const PortTyping& pt : t.ports) width += componentCount(pt.actual);
+        for (const PortTyping& pt : t.ports) width += widthOf(pt.actual);
         if (t.ports.empty()) {
           diags_.error(graph_.file, node.pointer, "combine needs at least one of the inputs x, y, z, w");
           return t;
@@ -240,7 +272,27 @@ class Checker {
                            (width == 1 ? " component" : " components") + "; it needs 2 to 4");
           return t;
         }
-        t.result = numericType(width);
+        // The element of the first input that is not a number literal: literals adopt it.
+        Scalar element = Scalar::Float;
+        for (const PortTyping& pt : t.ports)
+          if (!isNumberLiteral(pt)) {
+            element = scalarOf(pt.actual);
+            break;
+          }
+        for (const PortTyping& pt : t.ports) {
+          const std::string problem = literalProblem(pt, vectorType(element, 1));
+          const bool literal = isNumberLiteral(pt) && problem.empty();
+          if (!problem.empty() || (!literal && scalarOf(pt.actual) != element)) {
+            diags_.error(graph_.file, pt.value ? pt.value->pointer : node.pointer,
+                         !problem.empty() ? problem
+                                          : "combine's inputs share one element type: expected " +
+                                                std::string(scalarName(element)) + " components, got " +
+                                                typeText(pt.actual) + source(graph_, *pt.value));
+            return t;
+          }
+        }
+        for (PortTyping& pt : t.ports) pt.target = vectorType(element, widthOf(pt.actual));
+        t.result = vectorType(element, width);
         break;
       }
     }
@@ -252,7 +304,7 @@ class Checker {
   std::optional<Type> valueType(const InputValue& v, const std::vector<NodeTyping>& typed) {
     switch (v.kind) {
       case InputValue::Kind::Constant:
-        return numericType(v.constant.width);
+        return vectorType(v.constant.scalar, v.constant.width);
       case InputValue::Kind::Node:
         // An unresolved reference (already reported by the loader) has no type, like an erroneous node.
         if (v.node < 0 || !typed[v.node].ok) return std::nullopt;

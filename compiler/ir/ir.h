@@ -84,7 +84,7 @@ enum class Op : uint8_t {
   Reflect,
   Step,
   LessEqual,
-  Equal,  // float comparisons giving bool
+  Equal,  // comparisons giving a bool as wide as their operands (the others below)
   Clamp,
   Lerp,
   Smoothstep,
@@ -99,6 +99,30 @@ enum class Op : uint8_t {
   PerlinNoise,
   CellularNoise,
   Fbm,  // args: p, lacunarity, gain; index: the octave count; field: the NoiseKind it sums
+  // Integer and boolean ops (docs/formats.md "Integer and boolean types"). On int and uint, Add,
+  // Subtract, Multiply and Negate wrap; Divide and Mod are defined at 0 (ir/integer_math.h).
+  Less,
+  Greater,
+  GreaterEqual,
+  NotEqual,
+  And,
+  Or,
+  Not,
+  All,
+  Any,
+  Mod,  // x - y * floor(x / y); the floored remainder on int and uint
+  BitAnd,
+  BitOr,
+  BitXor,
+  BitNot,
+  ShiftLeft,  // by n & 31
+  ShiftRight,
+  ToFloat,
+  ToInt,
+  ToUint,
+  AsFloat,  // bit casts
+  AsInt,
+  AsUint,
   Count_
 };
 

@@ -8,9 +8,10 @@
 
 namespace fenyx::ir {
 
+// A value of any scalar or vector type: floats in double precision, an int or uint as its exact
+// value (-2^31..2^31-1, 0..2^32-1), a bool as 1 or 0.
 struct Value {
   std::array<double, 4> v{};
-  bool b = false;  // Bool values
 };
 
 // Evaluates a pure op (everything but leaves, Sample and LightSum) whose operands are `args`

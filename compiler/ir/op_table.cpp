@@ -8,6 +8,7 @@
 #include <map>
 #include <numbers>
 
+#include "ir/integer_math.h"
 #include "ir/noise.h"
 
 namespace fenyx::ir {
@@ -25,7 +26,7 @@ double smoothstep(double low, double high, double x) {
 }
 
 int width(Type t) {
-  return std::max(1, componentCount(t));
+  return std::max(1, widthOf(t));
 }
 
 // The width of the first operand, for ops whose result is narrower (dot, length, comparisons).
@@ -69,12 +70,58 @@ void reflect(const Inst& inst, const Value* a, const Module&, Value& out) {  // 
   for (int i = 0; i < n; ++i) out.v[i] = a[0].v[i] - 2.0 * d * a[1].v[i];
 }
 
-void lessEqual(const Inst&, const Value* a, const Module&, Value& out) {
-  out.b = a[0].v[0] <= a[1].v[0];
+// A comparison per component of the operands: a bool (1 or 0) as wide as they are. Ints and
+// uints compare exactly as doubles.
+template <bool (*holds)(double, double)>
+void compare(const Inst& inst, const Value* a, const Module& m, Value& out) {
+  for (int i = 0; i < operandWidth(inst, m); ++i) out.v[i] = holds(a[0].v[i], a[1].v[i]) ? 1.0 : 0.0;
+}
+bool isLess(double a, double b) {
+  return a < b;
+}
+bool isLessEqual(double a, double b) {
+  return a <= b;
+}
+bool isGreater(double a, double b) {
+  return a > b;
+}
+bool isGreaterEqual(double a, double b) {
+  return a >= b;
+}
+bool isEqual(double a, double b) {
+  return a == b;
+}
+bool isNotEqual(double a, double b) {
+  return a != b;
 }
 
-void equal(const Inst&, const Value* a, const Module&, Value& out) {
-  out.b = a[0].v[0] == a[1].v[0];
+void all(const Inst& inst, const Value* a, const Module& m, Value& out) {
+  out.v[0] = 1.0;
+  for (int i = 0; i < operandWidth(inst, m); ++i) out.v[0] = a[0].v[i] != 0.0 ? out.v[0] : 0.0;
+}
+
+void any(const Inst& inst, const Value* a, const Module& m, Value& out) {
+  for (int i = 0; i < operandWidth(inst, m); ++i) out.v[0] = a[0].v[i] != 0.0 ? 1.0 : out.v[0];
+}
+
+// The ops that only int and uint have (bit operations, shifts): ir_eval computes them on the bits
+// before it looks here, so this only runs for an operand of another type, which type_check refuses.
+void integerOnly(const Inst& inst, const Value* a, const Module& m, Value& out) {
+  const Scalar s = scalarOf(m.insts[inst.args[0]].type);
+  for (int i = 0; i < width(inst.type); ++i)
+    integerOp(inst.op, s, a[0].v[i], inst.argc > 1 ? a[1].v[i] : 0.0, out.v[i]);
+}
+
+// to_float, to_int, to_uint.
+void convert(const Inst& inst, const Value* a, const Module& m, Value& out) {
+  const Scalar from = scalarOf(m.insts[inst.args[0]].type), to = scalarOf(inst.type);
+  for (int i = 0; i < width(inst.type); ++i) out.v[i] = convertScalar(a[0].v[i], from, to);
+}
+
+// as_float, as_int, as_uint.
+void reinterpret(const Inst& inst, const Value* a, const Module& m, Value& out) {
+  const Scalar from = scalarOf(m.insts[inst.args[0]].type), to = scalarOf(inst.type);
+  for (int i = 0; i < width(inst.type); ++i) out.v[i] = reinterpretBits(a[0].v[i], from, to);
 }
 
 void clamp(const Inst& inst, const Value* a, const Module&, Value& out) {
@@ -89,8 +136,10 @@ void smoothstepEach(const Inst& inst, const Value* a, const Module&, Value& out)
   for (int i = 0; i < width(inst.type); ++i) out.v[i] = smoothstep(a[0].v[i], a[1].v[i], a[2].v[i]);
 }
 
-void select(const Inst&, const Value* a, const Module&, Value& out) {
-  out = a[0].b ? a[1] : a[2];
+// A bool condition picks a whole value, a bool vector one component each.
+void select(const Inst& inst, const Value* a, const Module& m, Value& out) {
+  const bool whole = m.insts[inst.args[0]].type == Type::Bool;
+  for (int i = 0; i < width(inst.type); ++i) out.v[i] = a[0].v[whole ? 0 : i] != 0.0 ? a[1].v[i] : a[2].v[i];
 }
 
 void swizzle(const Inst& inst, const Value* a, const Module&, Value& out) {
@@ -486,20 +535,17 @@ constexpr OpInfo kOps[] = {
      .glsl = call("step"),
      .hlsl = call("step"),
      .binary = [](double edge, double x) { return x < edge ? 0.0 : 1.0; }},
+    // Comparisons: GLSL compares vectors with functions (lessThanEqual), HLSL with its operators.
     {.op = Op::LessEqual,
      .name = "less_equal",
      .primitive = "less_equal",
      .kind = OpKind::Pure,
-     .glsl = infix("<="),
-     .hlsl = infix("<="),
-     .evaluate = lessEqual},
+     .evaluate = compare<isLessEqual>},
     {.op = Op::Equal,
      .name = "equal",
      .primitive = "equal",
      .kind = OpKind::Pure,
-     .glsl = infix("=="),
-     .hlsl = infix("=="),
-     .evaluate = equal},
+     .evaluate = compare<isEqual>},
     {.op = Op::Clamp,
      .name = "clamp",
      .primitive = "clamp",
@@ -559,6 +605,99 @@ constexpr OpInfo kOps[] = {
      .hlsl = call("fenyx_cellular_noise"),
      .evaluate = evaluateCellularNoise},
     {.op = Op::Fbm, .name = "fbm", .primitive = "fbm", .kind = OpKind::Pure, .evaluate = evaluateFbm},
+    // Integer and boolean ops. Their int and uint forms compute in ir/integer_math.cpp.
+    {.op = Op::Less, .name = "less", .primitive = "less", .kind = OpKind::Pure, .evaluate = compare<isLess>},
+    {.op = Op::Greater,
+     .name = "greater",
+     .primitive = "greater",
+     .kind = OpKind::Pure,
+     .evaluate = compare<isGreater>},
+    {.op = Op::GreaterEqual,
+     .name = "greater_equal",
+     .primitive = "greater_equal",
+     .kind = OpKind::Pure,
+     .evaluate = compare<isGreaterEqual>},
+    {.op = Op::NotEqual,
+     .name = "not_equal",
+     .primitive = "not_equal",
+     .kind = OpKind::Pure,
+     .evaluate = compare<isNotEqual>},
+    {.op = Op::And,
+     .name = "and",
+     .primitive = "and",
+     .kind = OpKind::Pure,
+     .binary = [](double a, double b) { return a != 0.0 && b != 0.0 ? 1.0 : 0.0; }},
+    {.op = Op::Or,
+     .name = "or",
+     .primitive = "or",
+     .kind = OpKind::Pure,
+     .binary = [](double a, double b) { return a != 0.0 || b != 0.0 ? 1.0 : 0.0; }},
+    {.op = Op::Not,
+     .name = "not",
+     .primitive = "not",
+     .kind = OpKind::Pure,
+     .unary = [](double a) { return a != 0.0 ? 0.0 : 1.0; }},
+    {.op = Op::All, .name = "all", .primitive = "all", .kind = OpKind::Pure, .evaluate = all},
+    {.op = Op::Any, .name = "any", .primitive = "any", .kind = OpKind::Pure, .evaluate = any},
+    {.op = Op::Mod,
+     .name = "mod",
+     .primitive = "mod",
+     .kind = OpKind::Pure,
+     .binary = [](double x, double y) { return x - y * std::floor(x / y); }},
+    {.op = Op::BitAnd,
+     .name = "bit_and",
+     .primitive = "bit_and",
+     .kind = OpKind::Pure,
+     .glsl = infix("&"),
+     .hlsl = infix("&"),
+     .evaluate = integerOnly},
+    {.op = Op::BitOr,
+     .name = "bit_or",
+     .primitive = "bit_or",
+     .kind = OpKind::Pure,
+     .glsl = infix("|"),
+     .hlsl = infix("|"),
+     .evaluate = integerOnly},
+    {.op = Op::BitXor,
+     .name = "bit_xor",
+     .primitive = "bit_xor",
+     .kind = OpKind::Pure,
+     .glsl = infix("^"),
+     .hlsl = infix("^"),
+     .evaluate = integerOnly},
+    {.op = Op::BitNot,
+     .name = "bit_not",
+     .primitive = "bit_not",
+     .kind = OpKind::Pure,
+     .evaluate = integerOnly},
+    {.op = Op::ShiftLeft,
+     .name = "shift_left",
+     .primitive = "shift_left",
+     .kind = OpKind::Pure,
+     .evaluate = integerOnly},
+    {.op = Op::ShiftRight,
+     .name = "shift_right",
+     .primitive = "shift_right",
+     .kind = OpKind::Pure,
+     .evaluate = integerOnly},
+    {.op = Op::ToFloat,
+     .name = "to_float",
+     .primitive = "to_float",
+     .kind = OpKind::Pure,
+     .evaluate = convert},
+    {.op = Op::ToInt, .name = "to_int", .primitive = "to_int", .kind = OpKind::Pure, .evaluate = convert},
+    {.op = Op::ToUint, .name = "to_uint", .primitive = "to_uint", .kind = OpKind::Pure, .evaluate = convert},
+    {.op = Op::AsFloat,
+     .name = "as_float",
+     .primitive = "as_float",
+     .kind = OpKind::Pure,
+     .evaluate = reinterpret},
+    {.op = Op::AsInt, .name = "as_int", .primitive = "as_int", .kind = OpKind::Pure, .evaluate = reinterpret},
+    {.op = Op::AsUint,
+     .name = "as_uint",
+     .primitive = "as_uint",
+     .kind = OpKind::Pure,
+     .evaluate = reinterpret},
 };
 
 #pragma GCC diagnostic pop

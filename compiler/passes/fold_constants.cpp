@@ -17,7 +17,7 @@ bool isConstant(const ir::Module& m, ir::ValueId v) {
 bool isSplatOf(const ir::Module& m, ir::ValueId v, double x) {
   const ir::Inst& c = m.insts[v];
   if (c.op != ir::Op::Constant) return false;
-  for (int i = 0; i < std::max(1, componentCount(c.type)); ++i)
+  for (int i = 0; i < std::max(1, widthOf(c.type)); ++i)
     if (c.value[i] != x) return false;
   return true;
 }
@@ -28,7 +28,9 @@ ir::Module foldConstants(const ir::Module& m) {
   Rewrite r(m);
   r.run([&](ir::ValueId, ir::Inst inst, uint32_t block) -> ir::ValueId {
     const ir::Module& out = r.out;
-    if (inst.op == ir::Op::Select && isConstant(out, inst.args[0]))
+    // A bool condition picks a whole value; a bool vector's is folded below, per component.
+    if (inst.op == ir::Op::Select && isConstant(out, inst.args[0]) &&
+        out.insts[inst.args[0]].type == Type::Bool)
       return out.insts[inst.args[0]].value[0] != 0.0 ? inst.args[1] : inst.args[2];
     // x * 1, 1 * x, x + 0, 0 + x, x - 0, x / 1: the other operand, when it has the result's type.
     auto same = [&](ir::ValueId v) { return out.insts[v].type == inst.type; };
@@ -63,17 +65,16 @@ ir::Module foldConstants(const ir::Module& m) {
       const ir::Inst& arg = out.insts[inst.args[a]];
       if (arg.op != ir::Op::Constant) return r.emit(inst, block);
       args[a].v = arg.value;
-      args[a].b = arg.value[0] != 0.0;
     }
     ir::Value result;
     if (!ir::evaluate(inst, args, out, result)) return r.emit(inst, block);
-    for (int i = 0; i < std::max(1, componentCount(inst.type)); ++i)
+    for (int i = 0; i < std::max(1, widthOf(inst.type)); ++i)
       // Leave NaN, inf and values beyond float's range to the GPU's rules: they have no literal.
       if (!std::isfinite(result.v[i]) || std::abs(result.v[i]) > double(FLT_MAX)) return r.emit(inst, block);
     ir::Inst c;
     c.op = ir::Op::Constant;
     c.type = inst.type;
-    c.value = inst.type == Type::Bool ? std::array<double, 4>{result.b ? 1.0 : 0.0, 0, 0, 0} : result.v;
+    c.value = result.v;
     c.origin = inst.origin;
     return r.emit(c, block);
   });

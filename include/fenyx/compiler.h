@@ -64,7 +64,26 @@ enum class Status { Ok = 0, InputError = 1, InternalError = 3 };
 // ---------------------------------------------------------------------------------------------
 // Loading
 
-enum class ParameterType { Float, Float2, Float3, Float4, Texture2D };
+// Int..Bool4: docs/formats.md "Integer and boolean types" (a bool's default is 1 or 0).
+enum class ParameterType {
+  Float,
+  Float2,
+  Float3,
+  Float4,
+  Texture2D,
+  Int,
+  Int2,
+  Int3,
+  Int4,
+  Uint,
+  Uint2,
+  Uint3,
+  Uint4,
+  Bool,
+  Bool2,
+  Bool3,
+  Bool4
+};
 
 // A texture parameter's sampler state and colour space (docs/formats.md, "Texture sampling").
 enum class TextureFilter { Linear, Nearest };      // Vulkan VK_FILTER_*, D3D MIN_MAG_MIP_POINT/LINEAR
@@ -153,13 +172,32 @@ struct CompileOptions {
 // ---------------------------------------------------------------------------------------------
 // The binding layout (NAME.layout.json, formats-v1 section 3). The same for both targets.
 
-enum class ValueType { Float, Float2, Float3, Float4, Float4x4, Uint };
+// Int..Bool4 hold 32-bit values each (a bool as 1 or 0, as std140 and cbuffers store it).
+enum class ValueType {
+  Float,
+  Float2,
+  Float3,
+  Float4,
+  Float4x4,
+  Uint,
+  Int,
+  Int2,
+  Int3,
+  Int4,
+  Uint2,
+  Uint3,
+  Uint4,
+  Bool,
+  Bool2,
+  Bool3,
+  Bool4
+};
 
 struct BlockMember {
   std::string name;    // what an engine or a scene calls it (a parameter's name)
   std::string symbol;  // the identifier in the generated code
   ValueType type = ValueType::Float;
-  std::string typeName;      // "float", "float2", "float3", "float4", "float4x4", "uint"
+  std::string typeName;      // "float", "float2", "float3", "float4", "float4x4", "int3", "uint", "bool2"...
   uint32_t offset = 0;       // bytes from the start of the block
   uint32_t size = 0;         // bytes (arrays: arraySize * arrayStride)
   uint32_t arraySize = 0;    // 0: not an array

@@ -35,25 +35,59 @@
 
 namespace fenyx::embed {
 
-enum class Type : std::uint8_t { Float, Float2, Float3, Float4, Float4x4, Uint };
+// Int..Bool4: 32-bit values each; a bool is stored as a uint 1 or 0, as std140 and cbuffers do.
+enum class Type : std::uint8_t {
+  Float,
+  Float2,
+  Float3,
+  Float4,
+  Float4x4,
+  Uint,
+  Int,
+  Int2,
+  Int3,
+  Int4,
+  Uint2,
+  Uint3,
+  Uint4,
+  Bool,
+  Bool2,
+  Bool3,
+  Bool4
+};
 
-// Values of one element: 1, 2, 3, 4, 16 or 1.
+// Values of one element: 1 to 4, or 16 for a Float4x4.
 constexpr std::uint32_t componentCount(Type t) {
   switch (t) {
-    case Type::Float:
-      return 1;
-    case Type::Float2:
-      return 2;
-    case Type::Float3:
-      return 3;
-    case Type::Float4:
-      return 4;
     case Type::Float4x4:
       return 16;
-    case Type::Uint:
+    case Type::Float2:
+    case Type::Int2:
+    case Type::Uint2:
+    case Type::Bool2:
+      return 2;
+    case Type::Float3:
+    case Type::Int3:
+    case Type::Uint3:
+    case Type::Bool3:
+      return 3;
+    case Type::Float4:
+    case Type::Int4:
+    case Type::Uint4:
+    case Type::Bool4:
+      return 4;
+    default:
       return 1;
   }
-  return 1;
+}
+
+// Whether the element's values are signed 32-bit integers, unsigned ones (bools too), or floats.
+constexpr bool isSignedInteger(Type t) {
+  return t == Type::Int || t == Type::Int2 || t == Type::Int3 || t == Type::Int4;
+}
+constexpr bool isUnsignedInteger(Type t) {
+  return t == Type::Uint || t == Type::Uint2 || t == Type::Uint3 || t == Type::Uint4 || t == Type::Bool ||
+         t == Type::Bool2 || t == Type::Bool3 || t == Type::Bool4;
 }
 
 // An array element followed by padding up to the array's stride (e.g. a float 16 bytes apart).
@@ -171,10 +205,14 @@ inline std::map<std::string, std::vector<double>> uniformValues(const Block& blo
         else
           at += 4 * k;
         if (std::size_t(at) + 4 > size) return out;
-        if (m.type == Type::Uint) {
+        if (isUnsignedInteger(m.type)) {
           std::uint32_t u;
           std::memcpy(&u, base + at, 4);
           values.push_back(double(u));
+        } else if (isSignedInteger(m.type)) {
+          std::int32_t v;
+          std::memcpy(&v, base + at, 4);
+          values.push_back(double(v));
         } else {
           float f;
           std::memcpy(&f, base + at, 4);

@@ -11,26 +11,49 @@ namespace fenyx {
 
 namespace {
 
-bool readNumbers(const JsonValue& v, int width, std::array<double, 4>& out, std::string& problem) {
-  auto finite = [](const JsonValue& x) {
-    return x.isNumber() && std::isfinite(x.number) && std::abs(x.number) <= double(FLT_MAX);
-  };
-  if (finite(v)) {
-    out.fill(v.number);
-    return true;
-  }
-  if (v.isArray() && int(v.items.size()) == width) {
-    for (int i = 0; i < width; ++i) {
-      if (!finite(v.items[size_t(i)])) {
-        problem = "element " + std::to_string(i) + " is not a finite number";
-        return false;
-      }
-      out[size_t(i)] = v.items[size_t(i)].number;
+// A scene's value for a parameter of type t: a number or t's width of them (true or false for a
+// bool; a whole number within range for an int or uint), a scalar broadcasting.
+bool readNumbers(const JsonValue& v, Type t, std::array<double, 4>& out, std::string& problem) {
+  const int width = widthOf(t);
+  const Scalar scalar = scalarOf(t);
+  auto element = [&](const JsonValue& x, double& value) {
+    if (scalar == Scalar::Bool) {
+      if (x.kind != JsonValue::Kind::Bool) return false;
+      value = x.boolean ? 1.0 : 0.0;
+      return true;
     }
+    if (!x.isNumber() || !std::isfinite(x.number) || std::abs(x.number) > double(FLT_MAX)) return false;
+    if (scalar == Scalar::Int || scalar == Scalar::Uint) {
+      const double low = scalar == Scalar::Int ? -2147483648.0 : 0.0;
+      const double high = scalar == Scalar::Int ? 2147483647.0 : 4294967295.0;
+      if (x.number != std::floor(x.number) || x.number < low || x.number > high) return false;
+    }
+    value = x.number;
+    return true;
+  };
+  const char* what = scalar == Scalar::Bool   ? "true or false"
+                     : scalar == Scalar::Int  ? "a whole number from -2147483648 to 2147483647"
+                     : scalar == Scalar::Uint ? "a whole number from 0 to 4294967295"
+                                              : "a finite number";
+  if (!v.isArray()) {
+    if (!element(v, out[0])) {
+      problem =
+          "expected " + std::string(what) + (width > 1 ? " or " + std::to_string(width) + " of them" : "");
+      return false;
+    }
+    out.fill(out[0]);
     return true;
   }
-  problem = "expected a number or " + std::to_string(width) + " numbers";
-  return false;
+  if (int(v.items.size()) != width) {
+    problem = "expected " + std::string(what) + " or " + std::to_string(width) + " of them";
+    return false;
+  }
+  for (int i = 0; i < width; ++i)
+    if (!element(v.items[size_t(i)], out[size_t(i)])) {
+      problem = "element " + std::to_string(i) + " is not " + what;
+      return false;
+    }
+  return true;
 }
 
 // Paths in messages are quoted as the document wrote them (docs/reliability.md section 9).
@@ -111,7 +134,7 @@ std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, co
       continue;
     }
     std::string problem;
-    if (!readNumbers(o.value, componentCount(p.type), inputs.numbers[index], problem))
+    if (!readNumbers(o.value, p.type, inputs.numbers[index], problem))
       diags.error(scene.path, o.pointer,
                   "'" + o.name + "' is a " + std::string(typeName(p.type)) + " parameter: " + problem);
   }

@@ -68,7 +68,7 @@ std::map<std::string, std::vector<double>> materialUniforms(const Layout& layout
         if (parameters[i].name == m.name) {
           const auto& v = inputs.numbers[i];
           u[std::string(kMaterialBlock) + "." + m.name] =
-              std::vector<double>(v.begin(), v.begin() + componentCount(parameters[i].type));
+              std::vector<double>(v.begin(), v.begin() + widthOf(parameters[i].type));
         }
   }
   return u;

@@ -54,7 +54,6 @@ ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const
     case ir::Op::Constant: {
       ir::Value r;
       r.v = inst.value;
-      r.b = inst.value[0] != 0.0;
       return r;
     }
     case ir::Op::Parameter: {
@@ -65,7 +64,7 @@ ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const
     case ir::Op::Texture:
       return {};
     case ir::Op::Uv:
-      return ir::Value{{f.uv[0], f.uv[1], 0, 0}, false};
+      return ir::Value{{f.uv[0], f.uv[1], 0, 0}};
     case ir::Op::WorldPosition:
       return vec3(f.worldPosition);
     case ir::Op::InterpolatedNormal:
@@ -79,21 +78,21 @@ ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const
     case ir::Op::VertexColor:
       return vec4(f.color);
     case ir::Op::Uv1:
-      return ir::Value{{f.uv1[0], f.uv1[1], 0, 0}, false};
+      return ir::Value{{f.uv1[0], f.uv1[1], 0, 0}};
     case ir::Op::PixelCoord:
-      return ir::Value{{f.pixelX + 0.5, f.pixelY + 0.5, 0, 0}, false};
+      return ir::Value{{f.pixelX + 0.5, f.pixelY + 0.5, 0, 0}};
     case ir::Op::ImageSize:
-      return ir::Value{{double(in_.sourceImage->width), double(in_.sourceImage->height), 0, 0}, false};
+      return ir::Value{{double(in_.sourceImage->width), double(in_.sourceImage->height), 0, 0}};
     case ir::Op::EyePosition:
       return vec3(in_.eyePosition);
     case ir::Op::AmbientLight:
       return vec4(in_.ambientLight);
     case ir::Op::FragCoord:
-      return ir::Value{{f.pixelX + 0.5, f.pixelY + 0.5, 0, 0}, false};
+      return ir::Value{{f.pixelX + 0.5, f.pixelY + 0.5, 0, 0}};
     case ir::Op::FrontFacing:
       return scalar(f.frontFacing ? 1.0 : 0.0);
     case ir::Op::ViewportSize:
-      return ir::Value{{in_.viewportSize[0], in_.viewportSize[1], 0, 0}, false};
+      return ir::Value{{in_.viewportSize[0], in_.viewportSize[1], 0, 0}};
     case ir::Op::CameraForward:
       return vec3(in_.cameraForward);
     case ir::Op::Time:

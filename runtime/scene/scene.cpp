@@ -59,8 +59,9 @@ std::optional<std::string> readPath(const Json& v, const std::string& pointer, j
   return s;
 }
 
-// A parameter value: a number, an array of 2 to 4 numbers, or a texture's PNG path. Whether the
-// graph has the parameter, and of which type, is for whoever loads the graph to check.
+// A parameter value: a number, an array of 2 to 4 numbers, true or false (or an array of 2 to 4 of
+// them), or a texture's PNG path. Whether the graph has the parameter, and of which type (whole
+// numbers for an int, booleans for a bool), is for whoever loads the graph to check.
 void readParameters(const Json& v, const std::string& at, const PathResolver& resolve,
                     std::vector<ParameterOverride>& out, json::Reporter& r) {
   if (!v.isObject()) {
@@ -77,6 +78,19 @@ void readParameters(const Json& v, const std::string& at, const PathResolver& re
       ok = false;
     } else if (value.isNumber()) {
       ok = json::readNumber(value, pointer, r).has_value();
+    } else if (value.kind == JsonValue::Kind::Bool) {
+    } else if (value.isArray() && !value.items.empty() && value.items[0].kind == JsonValue::Kind::Bool) {
+      const size_t n = value.items.size();
+      ok = n >= 2 && n <= 4;
+      if (!ok) r.error(pointer, "expected an array of 2 to 4 booleans, got " + std::to_string(n));
+      for (size_t i = 0; ok && i < n; ++i)
+        if (value.items[i].kind != JsonValue::Kind::Bool) {
+          r.error(jsonPointerAppend(pointer, i),
+                  "expected true or false (the array's first element is a "
+                  "boolean), got " +
+                      std::string(jsonKindName(value.items[i].kind)));
+          ok = false;
+        }
     } else if (value.isArray()) {
       const size_t n = value.items.size();
       ok = n >= 2 && n <= 4;
@@ -91,7 +105,7 @@ void readParameters(const Json& v, const std::string& at, const PathResolver& re
       ok = path.has_value();
       if (path) p.resolvedPath = *path;
     } else {
-      r.error(pointer, "expected a number, an array of 2 to 4 numbers or a png path, got " +
+      r.error(pointer, "expected a number, an array of 2 to 4 numbers, a boolean or a png path, got " +
                            std::string(jsonKindName(value.kind)));
       ok = false;
     }

@@ -25,12 +25,21 @@ uint32_t componentOffset(const UniformMember& member, uint32_t k) {
 
 bool encode(const UniformMember& member, const std::string& key, double value, uint8_t bytes[4],
             std::string* error) {
-  if (member.type == Type::Uint) {
-    if (!(value >= 0 && value <= double(UINT32_MAX) && value == std::floor(value))) {
-      *error = "uniform '" + key + "' is a uint and cannot hold " + number(value);
+  const Scalar scalar = scalarOf(member.type);
+  if (scalar == Scalar::Uint || scalar == Scalar::Int || scalar == Scalar::Bool) {
+    // A bool is stored as a 32-bit 1 or 0 (std140 and cbuffers give it 4 bytes), an int in two's
+    // complement.
+    const double low = scalar == Scalar::Int ? double(INT32_MIN) : 0.0;
+    const double high = scalar == Scalar::Int    ? double(INT32_MAX)
+                        : scalar == Scalar::Bool ? 1.0
+                                                 : double(UINT32_MAX);
+    if (!(value >= low && value <= high && value == std::floor(value))) {
+      *error = "uniform '" + key + "' is a" + (scalar == Scalar::Int ? "n " : " ") +
+               std::string(scalarName(scalar)) + " and cannot hold " + number(value);
       return false;
     }
-    uint32_t u = static_cast<uint32_t>(value);
+    const uint32_t u = scalar == Scalar::Int ? static_cast<uint32_t>(static_cast<int32_t>(value))
+                                             : static_cast<uint32_t>(value);
     std::memcpy(bytes, &u, 4);
     return true;
   }

@@ -210,6 +210,29 @@ EmbedSpelling embedSpelling(fenyx::Type type) {
       return {"Float4x4", "std::array<float, 16>", 64};
     case fenyx::Type::Uint:
       return {"Uint", "std::uint32_t", 4};
+    case fenyx::Type::Int:
+      return {"Int", "std::int32_t", 4};
+    case fenyx::Type::Int2:
+      return {"Int2", "std::array<std::int32_t, 2>", 8};
+    case fenyx::Type::Int3:
+      return {"Int3", "std::array<std::int32_t, 3>", 12};
+    case fenyx::Type::Int4:
+      return {"Int4", "std::array<std::int32_t, 4>", 16};
+    case fenyx::Type::Uint2:
+      return {"Uint2", "std::array<std::uint32_t, 2>", 8};
+    case fenyx::Type::Uint3:
+      return {"Uint3", "std::array<std::uint32_t, 3>", 12};
+    case fenyx::Type::Uint4:
+      return {"Uint4", "std::array<std::uint32_t, 4>", 16};
+    // A bool is 4 bytes in std140 and in a cbuffer: 1 or 0.
+    case fenyx::Type::Bool:
+      return {"Bool", "std::uint32_t", 4};
+    case fenyx::Type::Bool2:
+      return {"Bool2", "std::array<std::uint32_t, 2>", 8};
+    case fenyx::Type::Bool3:
+      return {"Bool3", "std::array<std::uint32_t, 3>", 12};
+    case fenyx::Type::Bool4:
+      return {"Bool4", "std::array<std::uint32_t, 4>", 16};
     default:
       fail("unknown member type '" + std::string(fenyx::typeName(type)) + "'");
   }
