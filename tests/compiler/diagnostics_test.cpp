@@ -114,16 +114,15 @@ const std::vector<Case>& cases() {
        "bad.json: /nodes/c/op: error: unknown op 'blend'\n"},
       {"InternalOpLightField", graphWith(R"("c": {"op": "light_field", "field": "diffuse"})", "c"),
        "bad.json: /nodes/c/op: error: unknown op 'light_field'\n"},
-      {"InternalOpSelect", graphWith(R"("c": {"op": "select", "inputs": {"a": 1, "b": 2}})", "c"),
-       "bad.json: /nodes/c/op: error: unknown op 'select'\n"},
+      {"SelectWithoutCondition", graphWith(R"("c": {"op": "select", "inputs": {"a": 1, "b": 2}})", "c"),
+       "bad.json: /nodes/c/inputs/condition: error: missing input 'condition' of op 'select'\n"},
       {"InternalOpInterpolatedNormal", graphWith(R"("c": {"op": "interpolated_normal"})", "c"),
        "bad.json: /nodes/c/op: error: unknown op 'interpolated_normal'\n"},
-      {"InternalOpComparisons",
+      {"AComparisonIsNoColour",
        graphWith(
            R"("a": {"op": "less_equal", "inputs": {"a": 1, "b": 2}}, "b": {"op": "equal", "inputs": {"a": 1, "b": 2}})",
            "a"),
-       "bad.json: /nodes/a/op: error: unknown op 'less_equal'\n"
-       "bad.json: /nodes/b/op: error: unknown op 'equal'\n"},
+       "bad.json: /output: error: expected a surface or a float4, got bool from node 'a'\n"},
       {"UnknownInputPort", graphWith(R"("c": {"op": "add", "inputs": {"a": 1, "c": 2}})", "c"),
        "bad.json: /nodes/c/inputs/c: error: unknown input 'c' for op 'add' (inputs: a, b)\n"},
       {"InputOnAnOpWithoutInputs", graphWith(R"("c": {"op": "texcoord", "inputs": {"a": 1}})", "c"),
@@ -143,16 +142,17 @@ const std::vector<Case>& cases() {
        "bad.json: /nodes/c/inputs/low: error: missing input 'low' of op 'clamp'\n"
        "bad.json: /nodes/c/inputs/high: error: missing input 'high' of op 'clamp'\n"},
       {"ParameterWithoutType", graphWith(R"("p": {"op": "parameter"})", "p"),
-       "bad.json: /nodes/p/type: error: parameter needs a 'type' (float, float2, float3, float4 or "
-       "texture2d)\n"},
+       "bad.json: /nodes/p/type: error: parameter needs a 'type' (float, float2-4, int, int2-4, uint, "
+       "uint2-4, "
+       "bool, bool2-4 or texture2d)\n"},
       {"ParameterOfTypeSurface", graphWith(R"("p": {"op": "parameter", "type": "surface"})", "p"),
-       "bad.json: /nodes/p/type: error: unknown parameter type 'surface' (expected float, float2, float3, "
-       "float4 or "
-       "texture2d)\n"},
+       "bad.json: /nodes/p/type: error: unknown parameter type 'surface' (expected float, float2-4, int, "
+       "int2-4, "
+       "uint, uint2-4, bool, bool2-4 or texture2d)\n"},
       {"ParameterOfUnknownType", graphWith(R"("p": {"op": "parameter", "type": "vec4"})", "p"),
-       "bad.json: /nodes/p/type: error: unknown parameter type 'vec4' (expected float, float2, float3, "
-       "float4 or "
-       "texture2d)\n"},
+       "bad.json: /nodes/p/type: error: unknown parameter type 'vec4' (expected float, float2-4, int, "
+       "int2-4, "
+       "uint, uint2-4, bool, bool2-4 or texture2d)\n"},
       {"ParameterDefaultWidth",
        graphWith(R"("p": {"op": "parameter", "type": "float3", "default": [1, 2]})", "p"),
        "bad.json: /nodes/p/default: error: expected 3 numbers for float3, got 2\n"},
@@ -165,7 +165,9 @@ const std::vector<Case>& cases() {
        graphWith(R"("c": {"op": "constant", "type": "float4", "value": [1, 1]})", "c"),
        "bad.json: /nodes/c/value: error: expected 4 numbers for float4, got 2\n"},
       {"ConstantOfTypeTexture", graphWith(R"("c": {"op": "constant", "type": "texture2d", "value": 1})", "c"),
-       "bad.json: /nodes/c/type: error: constant type must be float, float2, float3 or float4\n"},
+       "bad.json: /nodes/c/type: error: constant type must be float, float2-4, int, int2-4, uint, uint2-4, "
+       "bool, "
+       "bool2-4\n"},
       // --- Types (section 1: a scalar broadcasts; every other mismatch names both types).
       {"TypeMismatchSpecExample",
        graphWith(
@@ -416,8 +418,7 @@ const std::vector<Case>& cases() {
        "bad.json: /nodes/c/inputs/b: error: expected a number, an array of 2 to 4 numbers or a node "
        "reference, got null\n"},
       {"InputBoolean", graphWith(R"("c": {"op": "add", "inputs": {"a": true, "b": 1}})", "c"),
-       "bad.json: /nodes/c/inputs/a: error: expected a number, an array of 2 to 4 numbers or a node "
-       "reference, got boolean\n"},
+       "bad.json: /nodes/c/inputs/a: error: 'add' takes float, int or uint values, got bool (constant)\n"},
       {"ParameterTypeArray", graphWith(R"("c": {"op": "parameter", "type": ["float"]})", "c"),
        "bad.json: /nodes/c/type: error: expected a string, got array\n"},
       {"VectorOfArrays", graphWith(R"("c": {"op": "constant", "value": [[1], 2]})", "c"),
@@ -425,7 +426,7 @@ const std::vector<Case>& cases() {
       {"VectorOfObjects", graphWith(R"("c": {"op": "constant", "value": [{"x": 1}, 2]})", "c"),
        "bad.json: /nodes/c/value/0: error: expected a number, got object\n"},
       {"ConstantBoolean", graphWith(R"("c": {"op": "constant", "value": true})", "c"),
-       "bad.json: /nodes/c/value: error: expected a number or an array of 2 to 4 numbers, got boolean\n"},
+       "bad.json: /output: error: expected a surface or a float4, got bool from node 'c'\n"},
       {"ConstantObject", graphWith(R"("c": {"op": "constant", "value": {"r": 1}})", "c"),
        "bad.json: /nodes/c/value: error: expected a number or an array of 2 to 4 numbers, got object\n"},
       {"TextureDefaultNumber",

@@ -122,8 +122,8 @@ TEST(LayoutRead, AMalformedDocumentIsOneErrorAtItsPointer) {
        "layout /uniform_blocks/0/stages/0: expected one of \"vertex\", \"tessellation_control\", "
        "\"tessellation_evaluation\", \"geometry\", \"fragment\""},
       {"seed_phong", [](ordered_json& j) { j["uniform_blocks"][0]["members"][0]["type"] = "double"; },
-       "layout /uniform_blocks/0/members/0/type: unsupported member type 'double' (float, float2, float3, "
-       "float4, float4x4, uint)"},
+       "layout /uniform_blocks/0/members/0/type: unsupported member type 'double' (float, int, uint or bool "
+       "scalars and 2-4 vectors, or float4x4)"},
       {"seed_phong",
        [](ordered_json& j) { j["uniform_blocks"][0]["members"][0]["matrix_layout"] = "transposed"; },
        "layout /uniform_blocks/0/members/0/matrix_layout: expected \"row_major\" or \"column_major\""},

@@ -155,7 +155,7 @@ TEST(MathLibraryOps, EveryCompoundTypeChecksAtEveryWidthOfItsGenericPorts) {
                                                                   << diags.format();
     }
   }
-  EXPECT_GE(generic, 6) << "mod, remap, inverse_lerp, distance, faceforward and refract are compounds over T";
+  EXPECT_GE(generic, 5) << "remap, inverse_lerp, distance, faceforward and refract are compounds over T";
 }
 
 // The SPIR-V GLSL.std.450 instructions a module's OpExtInst use (their numbers).

@@ -17,6 +17,17 @@ Json numbers(const V4& v) {
   return numbers(std::vector<double>(v.begin(), v.end()));
 }
 
+// A parameter node holding a cell's input (a bool type's values written as true and false).
+Json parameter(const CellInput& in) {
+  Json value = numbers(in.value);
+  if (in.type.rfind("bool", 0) == 0) {
+    value = Json::array();
+    for (double x : in.value) value.push_back(x != 0.0);
+    if (in.value.size() == 1) value = in.value[0] != 0.0;
+  }
+  return {{"op", "parameter"}, {"type", in.type}, {"default", value}};
+}
+
 // Cell i shows its value where the world x lies in [-1 + 2i/N, -1 + 2(i+1)/N): a chain of lerps
 // whose weights are steps of x, each exactly 0 or 1 (no internal op such as select is needed).
 Json cellsGraph(const std::vector<OpCell>& cells) {
@@ -29,14 +40,28 @@ Json cellsGraph(const std::vector<OpCell>& cells) {
     const std::string id = "c" + std::to_string(i);
     Json inputs = Json::object();
     for (const CellInput& in : c.inputs) {
-      nodes[id + in.port] = {{"op", "parameter"}, {"type", in.type}, {"default", numbers(in.value)}};
+      if (in.type.empty()) {  // a literal written in the graph
+        inputs[in.port] = numbers(in.value);
+        continue;
+      }
+      nodes[id + in.port] = parameter(in);
       inputs[in.port] = id + in.port;
     }
     nodes[id] = {{"op", c.op}, {"inputs", inputs}};
     std::string value = id;
+    if (c.equals) {
+      nodes[id + "expected"] = parameter(*c.equals);
+      nodes[id + "eq"] = {{"op", "equal"}, {"inputs", {{"a", id}, {"b", id + "expected"}}}};
+      nodes[id + "all"] = {{"op", "all"}, {"inputs", {{"a", id + "eq"}}}};
+      value = id + "all";
+    }
+    if (c.toFloat || c.equals) {
+      nodes[id + "f"] = {{"op", "to_float"}, {"inputs", {{"a", value}}}};
+      value = id + "f";
+    }
     if (c.width == 2 || c.width == 3) {  // widened with zeros to a float4
       nodes[id + "w"] = {{"op", "combine"},
-                         {"inputs", {{"x", id}, {"y", c.width == 2 ? Json({0, 0}) : Json(0)}}}};
+                         {"inputs", {{"x", value}, {"y", c.width == 2 ? Json({0, 0}) : Json(0)}}}};
       value = id + "w";
     }
     nodes[id + "o"] = {{"op", "add"}, {"inputs", {{"a", value}, {"b", numbers(c.offset)}}}};

@@ -4,6 +4,7 @@
 // expected value, computed from the op's formula, and every pixel of the cell is checked against it.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,8 @@
 
 namespace fenyx::rtest {
 
-// One input of a cell's op: a parameter of `type` (float, float2, float3 or float4) with `value`.
+// One input of a cell's op: a parameter of `type` (float..float4, int.., uint.., bool..: a bool's
+// value 1 or 0) with `value`; an empty type writes the value into the graph as a literal.
 struct CellInput {
   std::string port;
   std::string type;
@@ -25,7 +27,10 @@ struct OpCell {
   int width = 4;                  // of the op's output: a float broadcasts; float2 and float3 get zeros
   V4 offset{0, 0, 0, 0};
   V4 scale{1, 1, 1, 1};
-  std::string what;  // for failure messages
+  std::string what;      // for failure messages
+  bool toFloat = false;  // the op gives an int, uint or bool: the cell shows to_float of it
+  // Exact: the cell shows to_float(all(equal(op, equals))), which `expected` should say is 1.
+  std::optional<CellInput> equals = std::nullopt;
 };
 
 class OpCellTest : public TermTest {

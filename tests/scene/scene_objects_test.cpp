@@ -69,7 +69,7 @@ TEST(SceneObjects, ErrorsNameTheirObject) {
       diagnose(doc(R"("objects": [
       {"material": "a.json", "world": {"scale": [0, 1, 1]}},
       {"mesh": "teapot", "colour": [1, 0, 0, 1]},
-      {"material": "a.json", "parameters": {"bad name": 1, "kd": "x.png", "ks": true}},
+      {"material": "a.json", "parameters": {"bad name": 1, "kd": "x.png", "ks": null}},
       "not an object"])")),
       "scenes/s.json: /objects/0/world/scale/0: error: scale must not be zero (normals would be undefined)\n"
       "scenes/s.json: /objects/1/mesh: error: unknown mesh 'teapot' (expected plane, sphere, cube or a path "
@@ -79,8 +79,8 @@ TEST(SceneObjects, ErrorsNameTheirObject) {
       "scenes/s.json: /objects/1/material: error: missing required key 'material'\n"
       "scenes/s.json: /objects/2/parameters/bad name: error: parameter name 'bad name' is not an "
       "identifier\n"
-      "scenes/s.json: /objects/2/parameters/ks: error: expected a number, an array of 2 to 4 numbers or a "
-      "png path, got boolean\n"
+      "scenes/s.json: /objects/2/parameters/ks: error: expected a number, an array of 2 to 4 numbers, a "
+      "boolean or a png path, got null\n"
       "scenes/s.json: /objects/3: error: expected an object, got string\n");
 }
 

@@ -84,7 +84,20 @@ def value_map(value):
     return 1.0 / (high - low), -low / (high - low)
 
 
-def as_parameters(example, nodes):
+def literal_element(value, op, nodes):
+    """The element type a literal input takes: bool for true and false; for an op that takes no
+    float, the integer type of the example's constant nodes (a number literal adopts it)."""
+    first = value[0] if isinstance(value, list) else value
+    if isinstance(first, bool):
+        return "bool"
+    if "float" not in op.get("types", ["float"]):
+        for node in nodes.values():
+            if node.get("op") == "constant" and "type" in node:
+                return node["type"].rstrip("234")
+    return "float"
+
+
+def as_parameters(example, nodes, op):
     """The example with each constant input (a number or a list of numbers) replaced by a parameter
     node holding it, added to nodes: the GPU or CPU then computes the op, not the constant folder."""
     out = dict(example)
@@ -93,7 +106,9 @@ def as_parameters(example, nodes):
         if isinstance(value, (int, float)) or isinstance(value, list):
             width = 1 if not isinstance(value, list) else len(value)
             pid = "param_" + port
-            nodes[pid] = {"op": "parameter", "type": "float" if width == 1 else "float%d" % width, "default": value}
+            element = literal_element(value, op, nodes)
+            nodes[pid] = {"op": "parameter", "type": element if width == 1 else "%s%d" % (element, width),
+                          "default": value}
             inputs[port] = pid
         else:
             inputs[port] = value
@@ -107,8 +122,13 @@ def example_graph(name, op, lib, parameters=False):
     where an example_value is given, else the value's first component broadcast."""
     nodes = {k: dict(v) for k, v in op.get("example_nodes", {}).items()}
     example = op["example"]
-    nodes[EXAMPLE_ID] = as_parameters(example, nodes) if parameters else example
+    nodes[EXAMPLE_ID] = as_parameters(example, nodes, op) if parameters else example
     result = EXAMPLE_ID
+    # An int, uint or bool result is shown through to_float (exact for the examples' small values).
+    output = op.get("output", "")
+    if output in ("bool", "bool_T", "int_A", "uint_A") or (output == "T" and "float" not in op.get("types", ["float"])):
+        nodes["as_float"] = {"op": "to_float", "inputs": {"a": result}}
+        result = "as_float"
     if lib.per_light(name):
         nodes["summed"] = {"op": "light_sum", "inputs": {"value": result}}
         result = "summed"

@@ -119,8 +119,8 @@ TEST(HandWrittenLayout, Members) {
   document["uniform_blocks"][0]["members"][4]["type"] = "float5";
   EXPECT_EQ(
       layoutError(document),
-      "layout /uniform_blocks/0/members/4/type: unsupported member type 'float5' (float, float2, float3, "
-      "float4, float4x4, uint)");
+      "layout /uniform_blocks/0/members/4/type: unsupported member type 'float5' (float, int, uint or bool "
+      "scalars and 2-4 vectors, or float4x4)");
   document = test::uniformColorLayout();
   document["uniform_blocks"][0]["members"][4]["offset"] = 52;
   EXPECT_EQ(layoutError(document),
