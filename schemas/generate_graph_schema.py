@@ -15,6 +15,15 @@ ROOT = os.path.dirname(HERE)
 IDENTIFIER = "^[A-Za-z_][A-Za-z0-9_]*$"
 NUMERIC = ["float", "float2", "float3", "float4"]
 WIDTH = {"float": 1, "float2": 2, "float3": 3, "float4": 4}
+# The integer and boolean types (docs/formats.md "Integer and boolean types"): parameters and
+# constants may have them; their values are whole numbers or booleans.
+INTEGER = [s + w for s in ("int", "uint") for w in ("", "2", "3", "4")]
+BOOLEAN = ["bool" + w for w in ("", "2", "3", "4")]
+VALUE_TYPES = NUMERIC + INTEGER + BOOLEAN
+
+
+def width_of(t):
+    return int(t[-1]) if t[-1].isdigit() else 1
 
 # Hover help for the ops of formats-v1 section 1 (the library's own comments are added after).
 HELP = {
@@ -62,7 +71,7 @@ def value_schema(port_type):
                           {"$ref": "#/definitions/vector4"}, ref]}
     if port_type == "float2|float3":  # a noise op's point: 2D or 3D, no scalar broadcast
         return {"anyOf": [{"$ref": "#/definitions/vector2"}, {"$ref": "#/definitions/vector3"}, ref]}
-    return {"$ref": "#/definitions/value"}  # T, N: any numeric type
+    return {"$ref": "#/definitions/value"}  # T, N, A, B: any scalar or vector
 
 
 def port_spec(spec):
@@ -109,25 +118,40 @@ def op_schema(name, op):
     return schema
 
 
+def typed_value(t):
+    """The JSON a parameter default or a constant value of type t takes (a scalar broadcasts)."""
+    w = width_of(t)
+    if t in BOOLEAN:
+        item = {"type": "boolean"}
+    elif t in INTEGER:
+        item = {"type": "integer", "minimum": -2147483648 if t.startswith("int") else 0,
+                "maximum": 2147483647 if t.startswith("int") else 4294967295}
+    else:
+        item = {"type": "number"}
+    if w == 1:
+        return item
+    return {"anyOf": [item, {"type": "array", "items": item, "minItems": w, "maxItems": w}]}
+
+
 def parameter_schema():
     defaults = []
-    for t in NUMERIC:
-        w = WIDTH[t]
-        d = {"type": "number"} if w == 1 else {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector%d" % w}]}
-        defaults.append({"if": {"properties": {"type": {"const": t}}}, "then": {"properties": {"default": d}}})
+    for t in VALUE_TYPES:
+        defaults.append({"if": {"properties": {"type": {"const": t}}},
+                         "then": {"properties": {"default": typed_value(t)}}})
     defaults.append({"if": {"properties": {"type": {"const": "texture2d"}}},
                      "then": {"properties": {"default": {"type": "string", "minLength": 1,
                                                          "description": "a PNG path, relative to the graph file"}}}})
     # "sampler" and "color_space" belong to texture2d parameters only (docs/formats.md, "Texture sampling").
-    defaults.append({"if": {"properties": {"type": {"enum": NUMERIC}}},
+    defaults.append({"if": {"properties": {"type": {"enum": VALUE_TYPES}}},
                      "then": {"not": {"anyOf": [{"required": ["sampler"]}, {"required": ["color_space"]}]}}})
     wrap = {"enum": ["repeat", "clamp", "mirror"]}
     return {
         "type": "object",
         "properties": {
             "op": {"const": "parameter"},
-            "type": {"enum": NUMERIC + ["texture2d"], "description": "the parameter's type"},
-            "default": {"description": "the default value: numbers for a numeric type, a PNG path for texture2d"},
+            "type": {"enum": VALUE_TYPES + ["texture2d"], "description": "the parameter's type"},
+            "default": {"description": "the default value: numbers for a numeric type (whole ones for int and "
+                                       "uint), true or false for bool, a PNG path for texture2d"},
             "sampler": {
                 "type": "object",
                 "description": "texture2d only: how it is sampled (default: linear, no mipmaps, repeat)",
@@ -153,16 +177,20 @@ def parameter_schema():
 
 
 def constant_schema():
+    typed = [{"if": {"properties": {"type": {"const": t}}, "required": ["type"]},
+              "then": {"properties": {"value": typed_value(t)}}} for t in INTEGER + BOOLEAN]
     return {
         "type": "object",
         "properties": {
             "op": {"const": "constant"},
-            "value": {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector"}]},
-            "type": {"enum": NUMERIC, "description": "optional: the constant's type (a scalar value broadcasts)"},
+            "value": {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector"}, {"type": "boolean"},
+                                {"$ref": "#/definitions/booleans"}]},
+            "type": {"enum": VALUE_TYPES, "description": "optional: the constant's type (a scalar value broadcasts)"},
             "comment": {}, "description": {},
         },
         "required": ["op", "value"],
         "additionalProperties": False,
+        "allOf": typed,
     }
 
 
@@ -177,8 +205,11 @@ def build(nodes):
         "vector2": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2},
         "vector3": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
         "vector4": {"type": "array", "items": {"type": "number"}, "minItems": 4, "maxItems": 4},
-        "value": {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector"}, {"$ref": "#/definitions/reference"}],
-                  "description": "a number, an array of 2 to 4 numbers, or a node reference"},
+        "booleans": {"type": "array", "items": {"type": "boolean"}, "minItems": 2, "maxItems": 4},
+        "value": {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector"}, {"type": "boolean"},
+                            {"$ref": "#/definitions/booleans"}, {"$ref": "#/definitions/reference"}],
+                  "description": "a number, an array of 2 to 4 numbers, true or false (or 2 to 4 of them), or a "
+                                 "node reference"},
         "op.parameter": parameter_schema(),
         "op.constant": constant_schema(),
     }

@@ -25,12 +25,16 @@ CATEGORY_ORDER = ["graph basics", "surface inputs", "post-process inputs", "math
 # Where docs/formats.md says more about a group's ops (headings of formats.md; the test checks that
 # each exists).
 MATH = "Math and colour library (`tan` ... `refract`, `luminance` ... `contrast`)"
+INTEGER = "Integer and boolean types (`int`, `uint`, `bool`)"
 CATEGORY_DOCS = {
     "surface inputs": ["Screen and time inputs", "Geometry stage: `face_normal` and `barycentric`",
                        "Mesh attributes: `tangent`, `color`, `uv1`, and `normal_map`"],
     "post-process inputs": ["Post-process graphs (`\"kind\": \"post_process\"`)"],
     "graph basics": ["Graph documents"],
-    "math": ["Graph documents", MATH],
+    "math": ["Graph documents", MATH, INTEGER],
+    "logic": [INTEGER],
+    "integer": [INTEGER],
+    "conversion": [INTEGER],
     "vector": [MATH],
     "colour": [MATH],
     "texture and normals": ["Texture sampling (`\"sampler\"`, `\"color_space\"`, `\"output_encoding\"`)",
@@ -46,13 +50,15 @@ CATEGORY_DOCS = {
 GRAPH_OPS = {
     "constant": {
         "category": "graph basics", "inputs": {}, "output": "value",
-        "formula": "its field value: a number or 2 to 4 numbers (a float to float4); with the optional field type, "
-                   "a number broadcast to that type",
+        "formula": "its field value: a number or 2 to 4 numbers (a float to float4), or true and false (bool to "
+                   "bool4); with the optional field type (any scalar or vector: float, int, uint or bool), the value "
+                   "as that type, a scalar broadcast",
         "example": {"op": "constant", "type": "float3", "value": 0.5}, "example_value": [0.5, 0.5, 0.5],
     },
     "parameter": {
         "category": "graph basics", "inputs": {}, "output": "parameter",
-        "formula": "a material uniform named by the node's id, of its field type (float to float4, or texture2d); "
+        "formula": "a material uniform named by the node's id, of its field type (float, int, uint or bool scalars and "
+                   "vectors, or texture2d); "
                    "its field default (zeros when left out; a texture2d takes a PNG path, relative to the graph "
                    "file) unless the scene or the engine sets it",
         "example": {"op": "parameter", "type": "float2", "default": [0.25, 0.75]}, "example_value": [0.25, 0.75],
@@ -62,11 +68,18 @@ GRAPH_OPS = {
 PORT_TYPES = {
     "T": "T",
     "N": "N",
+    "A": "A",
+    "B": "bool, or a bool vector as wide as T",
     "color": "colour (float3 or float4)",
     "float2|float3": "float2 or float3",
 }
 OUTPUT_TYPES = {
     "T": "T",
+    "bool": "bool",
+    "bool_T": "a bool as wide as T",
+    "float_A": "a float as wide as its input",
+    "int_A": "an int as wide as its input",
+    "uint_A": "a uint as wide as its input",
     "swizzle": "float to float4: one component per letter of `components`",
     "concat": "float2 to float4: the inputs' components concatenated",
     "color": "colour: the width of the colour input",
@@ -215,8 +228,10 @@ def render(nodes):
         "precision, tolerances across the GLSL, HLSL and CPU paths) are in formats.md, "
         "%s and %s." % (heading_link(MATH), heading_link(CATEGORY_DOCS["noise"][0])),
         "",
-        "Types: `T` is one numeric type (float, float2, float3 or float4) shared by all of an op's T "
-        "ports and its T output, a float broadcasting into it; `N` is any numeric type; a colour is a "
+        "Types: `T` is one type shared by all of an op's T ports and its T output, a scalar broadcasting "
+        "into it: a float to float4 unless the op's \"Types\" line lists int, uint or bool (see " +
+        heading_link(INTEGER) + "); `N` and "
+        "`A` are any scalar or vector; a colour is a "
         "float3 or a float4 (alpha passes through unless said otherwise). Ops are componentwise over T "
         "unless said otherwise. An example's value is what the node gives with its constant inputs "
         "(tests/schema/check_node_reference.py checks every example with `fenyx check` and draws every "
@@ -243,6 +258,8 @@ def render(nodes):
             fields = [k for k in op["example"] if k not in ("op", "inputs", "comment", "description")]
             if fields:  # members of the node besides its inputs, as the example shows them
                 lines.append("- Fields: " + ", ".join("`%s` (as in the example)" % k for k in fields))
+            if "types" in op:
+                lines.append("- Types: T's element is " + ", ".join(op["types"]) + " (scalars and 2 to 4 vectors)")
             output = op.get("output", "")
             lines.append("- Output: " + OUTPUT_TYPES.get(output, output))
             lines.append("- Formula: " + op["formula"])
