@@ -26,7 +26,7 @@ int runImport(const ImportArgs& args) {
                  escapeDiagnosticText(error).c_str());
     return kExitInput;
   }
-  for (const std::string& w : result.warnings) std::fprintf(stderr, "%s\n", escapeDiagnosticText(w).c_str());
+  std::fputs(result.warnings.format().c_str(), stderr);
   std::vector<OutputFile> files;
   std::set<std::filesystem::path> folders;
   for (import::ImportedFile& f : result.files) {

@@ -94,10 +94,9 @@ std::string relativeUri(const std::string& uri) {
 }
 
 // Warnings for what the importer does not carry over at the level of the whole file.
-void warnFileFeatures(const tinygltf::Model& model, const std::string& gltfName,
-                      std::vector<std::string>& warnings) {
+void warnFileFeatures(const tinygltf::Model& model, const std::string& gltfName, DiagnosticList& warnings) {
   auto warn = [&](const std::string& at, const std::string& message) {
-    warnings.push_back(gltfName + ": " + at + ": warning: " + message);
+    warnings.warning(gltfName, at, message);
   };
   for (size_t i = 0; i < model.extensionsUsed.size(); ++i) {
     const std::string& ext = model.extensionsUsed[i];
@@ -185,10 +184,10 @@ std::string import(const std::string& path, const PathPolicy& policy, ImportResu
     const std::string at = "/images/" + std::to_string(image);
     std::string png = pngBytes(img.image);
     if (png.empty()) {
-      out.warnings.push_back(
-          gltfName + ": " + at + ": warning: " +
-          (img.image.empty() ? "the image could not be read" : "the image could not be decoded") +
-          "; the textures using it are left out and their factors kept");
+      out.warnings.warning(
+          gltfName, at,
+          std::string(img.image.empty() ? "the image could not be read" : "the image could not be decoded") +
+              "; the textures using it are left out and their factors kept");
       return imageFiles[image] = "";
     }
     const std::string name = stem + "_textures/" + identifier(img.name, "image" + std::to_string(image)) +
@@ -263,8 +262,7 @@ std::string import(const std::string& path, const PathPolicy& policy, ImportResu
     const int s = sceneIndices[i];
     const std::string at = s >= 0 ? "/scenes/" + std::to_string(s) : std::string("/nodes");
     if (contents[i].materials.empty()) {
-      out.warnings.push_back(gltfName + ": " + at +
-                             ": warning: the scene draws no mesh; no scene file is written");
+      out.warnings.warning(gltfName, at, "the scene draws no mesh; no scene file is written");
       continue;
     }
     std::vector<std::string> files;

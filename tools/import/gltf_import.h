@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "base/diagnostics.h"
 #include "base/path_policy.h"
 
 namespace fenyx::import {
@@ -20,8 +21,8 @@ struct ImportedFile {
 };
 
 struct ImportResult {
-  std::vector<ImportedFile> files;    // everything to write, in a stable order
-  std::vector<std::string> warnings;  // "FILE: /json/pointer: warning: ..." lines
+  std::vector<ImportedFile> files;  // everything to write, in a stable order
+  DiagnosticList warnings;          // at pointers into the glTF, which they name by its file name
 };
 
 // At most this many materials (and so objects per scene) and scenes are imported.

@@ -24,7 +24,7 @@ class GraphBuilder {
   Json nodes = Json::object();
 
   void warn(const std::string& at, const std::string& message) const {
-    source_.warnings.push_back(source_.gltfName + ": " + at + ": warning: " + message);
+    source_.warnings.warning(source_.gltfName, at, message);
   }
 
   // A constant parameter node (so an engine or a scene may change it), returning its id.

@@ -6,7 +6,8 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <vector>
+
+#include "base/diagnostics.h"
 
 namespace fenyx::import {
 
@@ -16,7 +17,7 @@ struct MaterialSource {
   // The output file (relative to the graph) holding image i as a PNG, or "" when it cannot be
   // used (the caller has warned why): the texture is then left out and its factor kept.
   std::function<std::string(int image)> imageFile;
-  std::vector<std::string>& warnings;
+  DiagnosticList& warnings;
 };
 
 // The graph of material `index` (-1: glTF's default material, for primitives that name none),

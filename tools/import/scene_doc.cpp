@@ -55,7 +55,7 @@ Json sceneDocument(const SceneSource& source, int scene, const SceneContents& co
                    const std::vector<std::string>& materialFiles) {
   const tinygltf::Model& model = source.model;
   auto warn = [&](const std::string& at, const std::string& message) {
-    source.warnings.push_back(source.gltfName + ": " + at + ": warning: " + message);
+    source.warnings.warning(source.gltfName, at, message);
   };
   Json doc = {{"fenyx", 1}};
   doc["description"] = "Imported from " + source.gltfName +

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "base/diagnostics.h"
 #include "math/linalg.h"
 
 namespace fenyx::import {
@@ -33,7 +34,7 @@ struct SceneSource {
   const tinygltf::Model& model;
   std::string gltfName;   // as warnings name it
   std::string modelFile;  // the copied model, relative to the scene: "model.gltf"
-  std::vector<std::string>& warnings;
+  DiagnosticList& warnings;
 };
 
 // The scene document: an object per material (materialFiles[i] draws contents.materials[i]).
