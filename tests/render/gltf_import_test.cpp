@@ -272,6 +272,27 @@ TEST(GltfImportCli, CameraAndLightsTheSceneReaderWouldRefuseAreAdjustedWithWarni
   DiagnosticList diags;
   EXPECT_TRUE(loadScene((out / "model.scene.json").string(), diags)) << diags.format();
 }
+
+// A warning quotes the glTF's names as fenyx's diagnostics do: control characters escaped (one line
+// that cannot drive the terminal), and a name in the pointer escaped as RFC 6901 says ('/' as ~1,
+// '~' as ~0).
+TEST(GltfImportCli, WarningsEscapeTheNamesTheyQuote) {
+  test::GltfWriter w;
+  const int pos = w.floats({-1, -1, 0, 1, -1, 0, 0, 1, 0}, "VEC3");
+  const int tri = w.node({{"attributes", {{"POSITION", pos}}}, {"material", 0}});
+  w.doc["materials"] = Json::array({{{"extensions", {{"KHR_materials_a/b~c\n", Json::object()}}}}});
+  w.doc["extensionsUsed"] = {"EXT_odd\x1b[2J"};
+  w.scene({tri});
+  TempDir dir;
+  dir.write("model.gltf", w.dataUriGltf());
+  const testcommon::ProcessResult r = importGltf(dir.path() / "model.gltf", dir.path() / "imported");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err,
+            "model.gltf: /extensionsUsed/0: warning: extension EXT_odd\\x1b[2J is not supported; ignored\n"
+            "model.gltf: /materials/0/extensions/KHR_materials_a~1b~0c\\n: warning: material extension "
+            "KHR_materials_a/b~c\\n is not supported; ignored\n");
+}
+
 // Every glTF 2.0 file of assimp-testmodels (broken ones included: bad normals, infinities, indices
 // out of range, lines and points, missing buffers, cycles, Draco) is either imported into graphs
 // that `fenyx check` accepts and scenes that load, or refused with exit 1: never a crash, never an

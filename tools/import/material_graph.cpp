@@ -50,7 +50,7 @@ class GraphBuilder {
     }
     const tinygltf::Texture& texture = model.textures[size_t(textureIndex)];
     for (const auto& [name, value] : texture.extensions)
-      warn("/textures/" + std::to_string(textureIndex) + "/extensions/" + name,
+      warn(jsonPointerAppend("/textures/" + std::to_string(textureIndex) + "/extensions", name),
            "texture extension " + name + " is not supported; the texture's source image is used");
     if (texture.source < 0 || size_t(texture.source) >= model.images.size()) {
       warn("/textures/" + std::to_string(textureIndex), "the texture has no image; it is left out");
@@ -111,7 +111,8 @@ class GraphBuilder {
     bool transformed = false;
     for (const auto& [name, value] : extensions) {
       if (name != "KHR_texture_transform") {
-        warn(at + "/extensions/" + name, "texture extension " + name + " is not supported; ignored");
+        warn(jsonPointerAppend(at + "/extensions", name),
+             "texture extension " + name + " is not supported; ignored");
         continue;
       }
       transformed = true;
@@ -165,7 +166,8 @@ Json materialGraph(const MaterialSource& source, int index, const std::string& g
   GraphBuilder g(source, at);
   for (const auto& [name, value] : m.extensions)
     if (!kReadMaterialExtensions.count(name))
-      g.warn(at + "/extensions/" + name, "material extension " + name + " is not supported; ignored");
+      g.warn(jsonPointerAppend(at + "/extensions", name),
+             "material extension " + name + " is not supported; ignored");
 
   const tinygltf::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
   const std::string pbrAt = at + "/pbrMetallicRoughness";
