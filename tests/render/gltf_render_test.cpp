@@ -98,9 +98,7 @@ TEST_P(GltfModels, AllPathsAgree) {
     ASSERT_TRUE(r.image.has_value()) << p.name;
     results.push_back(std::move(r));
   }
-  const RenderResult* cpu = nullptr;
-  for (size_t i = 0; i < results.size(); ++i)
-    if (allPaths()[i].options.via == RenderPath::Cpu) cpu = &results[i];
+  const RenderResult* cpu = cpuResult(results, allPaths());
   ASSERT_NE(cpu, nullptr);
   ASSERT_EQ(cpu->coverage.size(), size_t(kSize) * kSize);
   const size_t covered = size_t(std::count(cpu->coverage.begin(), cpu->coverage.end(), uint8_t(1)));

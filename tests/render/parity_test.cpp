@@ -1,15 +1,15 @@
 // Parity: every example scene (graphs/*.scene.json) rendered through the GLSL path, the HLSL path and
 // the CPU reference (static lights), and through GLSL and HLSL with the dynamic light array, agrees
-// with the GLSL static render: at most 5/255 per channel, at most 0.1% of the compared pixels over
-// that, silhouette pixels (where the CPU coverage differs from any 8-neighbour) left out, since the
-// rasterizers may round a pixel centre on an edge either way. A failure leaves the two images and a
-// diff under failureDir() and names them.
+// with the GLSL static render by path_parity.h's rule: at most 5/255 per channel, at most 0.1% of
+// the compared pixels over that, silhouette pixels (where the CPU coverage differs from any
+// 8-neighbour) left out. A failure leaves the two images and a diff under failureDir() and names them.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 
 #include "image/png.h"
+#include "path_parity.h"
 #include "render_support.h"
 
 namespace fenyx::rtest {
@@ -17,8 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kChannelTolerance = 5;
-constexpr double kFailingFraction = 0.001;
 constexpr size_t kMinDistinctColors = 32;
 
 std::vector<std::string> exampleScenes() {
@@ -39,22 +37,6 @@ std::string sceneStem(const std::string& path) {
   for (char& c : stem)
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   return stem;
-}
-
-// 1 for pixels on the silhouette: the CPU coverage differs from one of the 8 neighbours.
-std::vector<uint8_t> silhouette(const std::vector<uint8_t>& coverage, uint32_t w, uint32_t h) {
-  std::vector<uint8_t> edge(coverage.size(), 0);
-  for (uint32_t y = 0; y < h; ++y)
-    for (uint32_t x = 0; x < w; ++x) {
-      const uint8_t c = coverage[size_t(y) * w + x];
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int nx = int(x) + dx, ny = int(y) + dy;
-          if (nx < 0 || ny < 0 || nx >= int(w) || ny >= int(h)) continue;
-          if (coverage[size_t(ny) * w + size_t(nx)] != c) edge[size_t(y) * w + x] = 1;
-        }
-    }
-  return edge;
 }
 
 class ParityTest : public RenderFixture, public ::testing::WithParamInterface<std::string> {};
@@ -82,9 +64,7 @@ TEST_P(ParityTest, AllPathsAgreeWithGlsl) {
                 stem.c_str(), p.name, ms, r.timings.pipelineMs, r.timings.frameMs, r.timings.readbackMs);
     results.push_back(std::move(r));
   }
-  const RenderResult* cpu = nullptr;
-  for (size_t i = 0; i < results.size(); ++i)
-    if (allPathsDynamic()[i].options.via == RenderPath::Cpu) cpu = &results[i];
+  const RenderResult* cpu = cpuResult(results, allPathsDynamic());
   ASSERT_NE(cpu, nullptr);
   const Image& reference = *results[0].image;  // GLSL, static lights
   const uint32_t w = reference.width, h = reference.height;
@@ -99,54 +79,7 @@ TEST_P(ParityTest, AllPathsAgreeWithGlsl) {
     EXPECT_GE(colours, kMinDistinctColors)
         << allPathsDynamic()[i].name << ": only " << colours << " distinct colours";
   }
-
-  const std::vector<uint8_t> edge = silhouette(cpu->coverage, w, h);
-  const size_t excluded = size_t(std::count(edge.begin(), edge.end(), uint8_t(1)));
-  const size_t compared = size_t(w) * h - excluded;
-  for (size_t i = 1; i < results.size(); ++i) {
-    const PathCase& path = allPathsDynamic()[i];
-    const Image& img = *results[i].image;
-    ASSERT_EQ(img.width, w) << path.name;
-    ASSERT_EQ(img.height, h) << path.name;
-    size_t failing = 0, differing = 0;
-    int maxDiff = 0, maxDiffX = -1, maxDiffY = -1;
-    std::string overTolerance;  // the first few pixels over the tolerance, for the log
-    for (uint32_t y = 0; y < h; ++y)
-      for (uint32_t x = 0; x < w; ++x) {
-        if (edge[size_t(y) * w + x]) continue;
-        int d = 0;
-        for (int k = 0; k < 4; ++k)
-          d = std::max(d, std::abs(int(reference.pixel(x, y)[k]) - int(img.pixel(x, y)[k])));
-        if (d > 0) ++differing;
-        if (d > kChannelTolerance && ++failing <= 5)
-          overTolerance += " (" + std::to_string(x) + ", " + std::to_string(y) + "): glsl " +
-                           describe(px(reference, x, y)) + " " + path.name + " " + describe(px(img, x, y)) +
-                           ";";
-        if (d > maxDiff) {
-          maxDiff = d;
-          maxDiffX = int(x);
-          maxDiffY = int(y);
-        }
-      }
-    std::printf(
-        "[parity] %-16s glsl vs %-13s max %3d/255 at (%d, %d); %zu differing, %zu over %d/255 of %zu "
-        "compared "
-        "(%zu silhouette pixels excluded)\n",
-        stem.c_str(), path.name, maxDiff, maxDiffX, maxDiffY, differing, failing, kChannelTolerance, compared,
-        excluded);
-    if (!overTolerance.empty())
-      std::printf("[parity]   over %d/255:%s\n", kChannelTolerance, overTolerance.c_str());
-    if (double(failing) > kFailingFraction * double(compared)) {
-      const std::string diff = writeFailureImages(stem + "_glsl_vs_" + path.name, reference, img, edge);
-      ADD_FAILURE() << stem << ": glsl vs " << path.name << ": " << failing << " of " << compared
-                    << " pixels differ by more than " << kChannelTolerance << "/255 (allowed "
-                    << size_t(kFailingFraction * double(compared)) << "); max " << maxDiff << "/255 at ("
-                    << maxDiffX << ", " << maxDiffY << "): glsl "
-                    << describe(px(reference, uint32_t(maxDiffX), uint32_t(maxDiffY))) << ", " << path.name
-                    << " " << describe(px(img, uint32_t(maxDiffX), uint32_t(maxDiffY)))
-                    << "; images: " << diff << " (and _reference.png, _actual.png beside it)";
-    }
-  }
+  expectPathsAgree(results, allPathsDynamic(), stem);
 }
 
 // The failure images themselves: the diff marks differences per channel (x16), excluded pixels blue.
