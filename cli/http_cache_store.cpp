@@ -63,7 +63,7 @@ bool isCacheUrl(const std::string& arg) {
 }
 
 HttpCacheStore::HttpCacheStore(std::string baseUrl, long timeoutMs)
-    : base_(std::move(baseUrl)), timeoutMs_(timeoutMs) {
+    : url_(std::move(baseUrl)), base_(url_), timeoutMs_(timeoutMs) {
   while (!base_.empty() && base_.back() == '/') base_.pop_back();
   // Once, before any thread asks (the CLI builds the store before compiling).
   curl_global_init(CURL_GLOBAL_DEFAULT);
@@ -81,7 +81,7 @@ void HttpCacheStore::fail(const std::string& what) {
   if (off_.exchange(true)) return;
   std::lock_guard<std::mutex> lock(warnMutex_);
   std::fprintf(stderr, "fenyx: warning: remote cache %s: %s; compiling without it\n",
-               escapeDiagnosticText(base_).c_str(), escapeDiagnosticText(what).c_str());
+               escapeDiagnosticText(url_).c_str(), escapeDiagnosticText(what).c_str());
 }
 
 std::optional<std::string> HttpCacheStore::get(const std::string& key) {

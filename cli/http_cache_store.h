@@ -33,7 +33,8 @@ class HttpCacheStore : public CacheStore {
   void fail(const std::string& what);
   std::string urlOf(const std::string& key) const;
 
-  std::string base_;
+  std::string url_;   // as the user gave it, for the warning
+  std::string base_;  // url_ less its trailing slashes, for the entries' URLs
   long timeoutMs_;
   std::atomic<bool> off_{false};
   std::mutex warnMutex_;

@@ -196,5 +196,21 @@ TEST_F(RemoteCache, AServerThatIsDownSilentOrRefusingCostsOneWarning) {
   EXPECT_EQ(refused.outputs, reference_.outputs);
 }
 
+// The warning names the server as the user gave it: trailing slashes are dropped only from the
+// entries' URLs, so `--cache http://` is named `http://`, not `http:`. No server is needed.
+TEST(RemoteCacheWarning, NamesTheUrlAsGiven) {
+  TempDir dir;
+  const std::string port = std::to_string(freePort());
+  for (const std::string& url :
+       {std::string("http://"), "http://127.0.0.1:" + port + "/", "http://127.0.0.1:" + port + "//"}) {
+    const CompileRun run = compileWith(dir.path() / std::to_string(url.size()), {"--cache", url});
+    EXPECT_EQ(run.result.exitCode, 0) << url << ": " << run.result.err;
+    EXPECT_EQ(lines(run.result.err, "warning: remote cache"), 1u) << run.result.err;
+    EXPECT_NE(run.result.err.find("fenyx: warning: remote cache " + url + ": GET failed: "),
+              std::string::npos)
+        << run.result.err;
+  }
+}
+
 }  // namespace
 }  // namespace fenyx::test
