@@ -24,6 +24,8 @@ std::string_view typeName(Type t) {
       return "surface";
     case Type::Bool:
       return "bool";
+    case Type::Float3x3:
+      return "float3x3";
   }
   return "?";
 }
@@ -39,13 +41,13 @@ std::optional<Type> parseOneOf(std::string_view name, std::initializer_list<Type
 }  // namespace
 
 std::optional<Type> parseTypeName(std::string_view name) {
-  return parseOneOf(name,
-                    {Type::Float, Type::Float2, Type::Float3, Type::Float4, Type::Texture2D, Type::Surface});
+  return parseOneOf(name, {Type::Float, Type::Float2, Type::Float3, Type::Float4, Type::Float3x3,
+                           Type::Float4x4, Type::Texture2D, Type::Surface});
 }
 
 std::optional<Type> parseMemberTypeName(std::string_view name) {
-  return parseOneOf(name,
-                    {Type::Float, Type::Float2, Type::Float3, Type::Float4, Type::Float4x4, Type::Uint});
+  return parseOneOf(name, {Type::Float, Type::Float2, Type::Float3, Type::Float4, Type::Float3x3,
+                           Type::Float4x4, Type::Uint});
 }
 
 }  // namespace fenyx

@@ -12,6 +12,8 @@ add_library(fenyx_compiler STATIC
   frontend/render_state_doc.cpp
   frontend/sampler_fields.cpp
   frontend/fbm_fields.cpp
+  frontend/matrix_fields.cpp
+  frontend/matrix_rules.cpp
   frontend/node_library.cpp
   frontend/type_check.cpp
   ir/ir.cpp
@@ -19,6 +21,7 @@ add_library(fenyx_compiler STATIC
   ir/ir_text.cpp
   ir/op_table.cpp
   ir/noise.cpp
+  ir/matrix_ops.cpp
   passes/cse.cpp
   passes/dce.cpp
   passes/fold_constants.cpp
@@ -37,6 +40,7 @@ add_library(fenyx_compiler STATIC
   backend/tess_evaluation_stage.cpp
   backend/vertex_stage.cpp
   backend/noise_helpers.cpp
+  backend/matrix_helpers.cpp
   spirv/cache.cpp
   spirv/spirv.cpp
   driver/api.cpp

@@ -21,8 +21,8 @@ namespace fenyx {
 struct BlockMember {
   std::string name;         // what an engine or a scene calls it (a parameter's name)
   std::string symbol;       // the identifier in the generated code
-  Type type = Type::Float;  // Float..Float4, Float4x4 or Uint
-  // Float4x4: row r at offset + 16 * r (fenyx writes every matrix so); else column c at 16 * c, the
+  Type type = Type::Float;  // Float..Float4, Float3x3, Float4x4 or Uint
+  // A matrix: row r at offset + 16 * r (fenyx writes every matrix so); else column c at 16 * c, the
   // default of GLSL and HLSL, which a layout written by hand may ask for.
   bool rowMajor = true;
   uint32_t offset = 0;

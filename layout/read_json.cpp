@@ -363,11 +363,11 @@ void readMember(const Json& m, const std::string& p, const UniformBlock& block, 
   const std::optional<Type> parsed = parseMemberTypeName(type);
   if (!parsed)
     fail(at(p, "type"),
-         "unsupported member type '" + type + "' (float, float2, float3, float4, float4x4, uint)");
+         "unsupported member type '" + type + "' (float, float2, float3, float4, float3x3, float4x4, uint)");
   out.type = *parsed;
   out.offset = integer(m, "offset", p);
   if (out.offset % 4 != 0) fail(at(p, "offset"), "offset is not a multiple of 4");
-  const uint32_t elementBytes = 4 * uint32_t(memberComponents(out.type));
+  const uint32_t elementBytes = uint32_t(memberBytes(out.type));
   if (has(m, "array_size")) {
     out.arraySize = integer(m, "array_size", p);
     out.arrayStride = integer(m, "array_stride", p);
@@ -376,7 +376,7 @@ void readMember(const Json& m, const std::string& p, const UniformBlock& block, 
       fail(at(p, "array_stride"),
            "array_stride must be a multiple of 4 and at least " + std::to_string(elementBytes));
   }
-  if (out.type == Type::Float4x4) {
+  if (isMatrix(out.type)) {
     // GLSL and HLSL both default to column-major packing.
     const std::string matrix = optionalString(m, "matrix_layout", p, "column_major");
     if (matrix != "row_major" && matrix != "column_major")

@@ -105,7 +105,7 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
                          {"type", typeName(m.type)},
                          {"offset", m.offset},
                          {"size", m.size}};
-      if (m.type == Type::Float4x4) mj["matrix_layout"] = m.rowMajor ? "row_major" : "column_major";
+      if (isMatrix(m.type)) mj["matrix_layout"] = m.rowMajor ? "row_major" : "column_major";
       if (m.arraySize) {
         mj["array_size"] = m.arraySize;
         mj["array_stride"] = m.arrayStride;

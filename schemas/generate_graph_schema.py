@@ -15,6 +15,9 @@ ROOT = os.path.dirname(HERE)
 IDENTIFIER = "^[A-Za-z_][A-Za-z0-9_]*$"
 NUMERIC = ["float", "float2", "float3", "float4"]
 WIDTH = {"float": 1, "float2": 2, "float3": 3, "float4": 4}
+# Matrices (docs/formats.md, "Matrices and spaces"): their numbers, in column order; a matrix port
+# takes a node reference only (no constant broadcasts into a matrix).
+MATRIX = {"float3x3": 9, "float4x4": 16}
 
 # Hover help for the ops of formats-v1 section 1 (the library's own comments are added after).
 HELP = {
@@ -60,6 +63,10 @@ def value_schema(port_type):
     if port_type == "color":  # a float3 or float4 colour, or a float that broadcasts
         return {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector3"},
                           {"$ref": "#/definitions/vector4"}, ref]}
+    if port_type in ("matrix", "matrix|vector"):  # a matrix op's operand: a matrix is never a constant
+        if port_type == "matrix":
+            return ref
+        return {"anyOf": [{"$ref": "#/definitions/vector3"}, {"$ref": "#/definitions/vector4"}, ref]}
     if port_type == "float2|float3":  # a noise op's point: 2D or 3D, no scalar broadcast
         return {"anyOf": [{"$ref": "#/definitions/vector2"}, {"$ref": "#/definitions/vector3"}, ref]}
     return {"$ref": "#/definitions/value"}  # T, N: any numeric type
@@ -80,6 +87,10 @@ def op_schema(name, op):
         s = dict(value_schema(ptype))
         if ptype == "color":
             kind = "float3 or float4 colour"
+        elif ptype == "matrix":
+            kind = "float3x3 or float4x4"
+        elif ptype == "matrix|vector":
+            kind = "float3x3, float4x4, float3 or float4"
         else:
             kind = ptype if ptype in WIDTH or ptype in ("texture2d", "float2|float3") else "numeric"
         s["description"] = "%s input '%s'%s" % (kind,
@@ -106,7 +117,17 @@ def op_schema(name, op):
                             "description": "how many octaves of the noise are summed (1 to 8)"}
         props["noise"] = {"enum": ["value", "perlin", "cellular"], "description": "the noise that is summed"}
         schema["required"] = ["op", "inputs", "octaves", "noise"]
+    if name == "matrix_column":
+        props["column"] = {"type": "integer", "minimum": 0, "maximum": 3,
+                           "description": "which column (from 0; below 3 for a float3x3)"}
+        schema["required"] = ["op", "inputs", "column"]
     return schema
+
+
+def matrix_value(t):
+    n = MATRIX[t]
+    return {"type": "array", "items": {"type": "number"}, "minItems": n, "maxItems": n,
+            "description": "%d numbers: the columns one after another" % n}
 
 
 def parameter_schema():
@@ -115,19 +136,23 @@ def parameter_schema():
         w = WIDTH[t]
         d = {"type": "number"} if w == 1 else {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector%d" % w}]}
         defaults.append({"if": {"properties": {"type": {"const": t}}}, "then": {"properties": {"default": d}}})
+    for t in MATRIX:
+        defaults.append({"if": {"properties": {"type": {"const": t}}},
+                         "then": {"properties": {"default": matrix_value(t)}}})
     defaults.append({"if": {"properties": {"type": {"const": "texture2d"}}},
                      "then": {"properties": {"default": {"type": "string", "minLength": 1,
                                                          "description": "a PNG path, relative to the graph file"}}}})
     # "sampler" and "color_space" belong to texture2d parameters only (docs/formats.md, "Texture sampling").
-    defaults.append({"if": {"properties": {"type": {"enum": NUMERIC}}},
+    defaults.append({"if": {"properties": {"type": {"enum": NUMERIC + list(MATRIX)}}},
                      "then": {"not": {"anyOf": [{"required": ["sampler"]}, {"required": ["color_space"]}]}}})
     wrap = {"enum": ["repeat", "clamp", "mirror"]}
     return {
         "type": "object",
         "properties": {
             "op": {"const": "parameter"},
-            "type": {"enum": NUMERIC + ["texture2d"], "description": "the parameter's type"},
-            "default": {"description": "the default value: numbers for a numeric type, a PNG path for texture2d"},
+            "type": {"enum": NUMERIC + list(MATRIX) + ["texture2d"], "description": "the parameter's type"},
+            "default": {"description": "the default value: numbers for a numeric type (a matrix's columns one "
+                                       "after another; the identity when left out), a PNG path for texture2d"},
             "sampler": {
                 "type": "object",
                 "description": "texture2d only: how it is sampled (default: linear, no mipmaps, repeat)",
@@ -157,12 +182,19 @@ def constant_schema():
         "type": "object",
         "properties": {
             "op": {"const": "constant"},
-            "value": {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector"}]},
-            "type": {"enum": NUMERIC, "description": "optional: the constant's type (a scalar value broadcasts)"},
+            "value": {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector"},
+                                matrix_value("float3x3"), matrix_value("float4x4")]},
+            "type": {"enum": NUMERIC + list(MATRIX),
+                     "description": "optional: the constant's type (a scalar value broadcasts to a vector); "
+                                    "required for a matrix"},
             "comment": {}, "description": {},
         },
         "required": ["op", "value"],
         "additionalProperties": False,
+        "allOf": [{"if": {"properties": {"type": {"const": t}}, "required": ["type"]},
+                   "then": {"properties": {"value": matrix_value(t)}}} for t in MATRIX] +
+                 [{"if": {"properties": {"value": {"type": "array", "minItems": 5}}, "required": ["value"]},
+                   "then": {"required": ["type"]}}],
     }
 
 

@@ -2,7 +2,7 @@
 """Writes docs/nodes.md, the node reference, from the node library (stdlib/nodes.json): every op a
 graph may name, grouped by its "category", with its inputs (name, type, default), output type,
 "formula", "comment" and "example" (a node using the op, and "example_value", what it gives, where
-its inputs are constants). The library is the one truth: the page is never edited by hand.
+its inputs are constants; of an op whose value is a matrix, its column 0). The library is the one truth: the page is never edited by hand.
 
 A public op without a category, formula or example is an error (nothing is written, exit 1), so
 that a new op cannot land without its reference entry. --check compares docs/nodes.md with what
@@ -20,7 +20,7 @@ ROOT = os.path.dirname(HERE)
 
 # The order of the sections; a category not listed here comes after them, alphabetically.
 CATEGORY_ORDER = ["graph basics", "surface inputs", "post-process inputs", "math", "vector", "colour", "texture and normals",
-                  "derivatives", "noise", "lighting", "surfaces"]
+                  "derivatives", "noise", "matrix", "lighting", "surfaces"]
 
 # Where docs/formats.md says more about a group's ops (headings of formats.md; the test checks that
 # each exists).
@@ -37,6 +37,7 @@ CATEGORY_DOCS = {
                             "Mesh attributes: `tangent`, `color`, `uv1`, and `normal_map`"],
     "derivatives": ["Graph documents"],
     "noise": ["Noise: `value_noise`, `perlin_noise`, `cellular_noise`, `fbm`"],
+    "matrix": ["Matrices and spaces"],
     "lighting": ["Light uniforms", "Lighting models: `lambert`, `blinn_phong`, `pbr_metallic_roughness`"],
     "surfaces": ["Lighting models: `lambert`, `blinn_phong`, `pbr_metallic_roughness`"],
 }
@@ -47,13 +48,15 @@ GRAPH_OPS = {
     "constant": {
         "category": "graph basics", "inputs": {}, "output": "value",
         "formula": "its field value: a number or 2 to 4 numbers (a float to float4); with the optional field type, "
-                   "a number broadcast to that type",
+                   "a number broadcast to that type, or 9 or 16 numbers, a float3x3 or float4x4 in column order "
+                   "(type required)",
         "example": {"op": "constant", "type": "float3", "value": 0.5}, "example_value": [0.5, 0.5, 0.5],
     },
     "parameter": {
         "category": "graph basics", "inputs": {}, "output": "parameter",
-        "formula": "a material uniform named by the node's id, of its field type (float to float4, or texture2d); "
-                   "its field default (zeros when left out; a texture2d takes a PNG path, relative to the graph "
+        "formula": "a material uniform named by the node's id, of its field type (float to float4, float3x3, "
+                   "float4x4 or texture2d); its field default (zeros when left out, the identity for a matrix, whose "
+                   "numbers are its columns one after another; a texture2d takes a PNG path, relative to the graph "
                    "file) unless the scene or the engine sets it",
         "example": {"op": "parameter", "type": "float2", "default": [0.25, 0.75]}, "example_value": [0.25, 0.75],
     },
@@ -64,12 +67,18 @@ PORT_TYPES = {
     "N": "N",
     "color": "colour (float3 or float4)",
     "float2|float3": "float2 or float3",
+    "matrix": "float3x3 or float4x4",
+    "matrix|vector": "float3x3, float4x4, float3 or float4",
 }
 OUTPUT_TYPES = {
     "T": "T",
     "swizzle": "float to float4: one component per letter of `components`",
     "concat": "float2 to float4: the inputs' components concatenated",
     "color": "colour: the width of the colour input",
+    "mul": "a matrix times a matrix: that matrix type; a matrix times a vector: the vector's type",
+    "matrix": "the type of the matrix a",
+    "columns": "float3x3 (three float3 columns) or float4x4 (four float4 columns)",
+    "column": "float3 of a float3x3, float4 of a float4x4",
     "surface": "surface (a graph's output)",
     "value": "the type of its value (or its field type)",
     "parameter": "its field type",

@@ -2,6 +2,7 @@
 #include "backend/printer.h"
 #include "dialect.h"
 #include "expression_printer.h"
+#include "matrix_helpers.h"
 #include "noise_helpers.h"
 
 namespace fenyx {
@@ -20,6 +21,7 @@ PrintedSource printComputeStage(const ir::Module& m, const Layout& layout, Langu
       w.line();
     }
   declareNoiseHelpers(w, m, d);
+  declareMatrixHelpers(w, m, d);
   d.beginEntryPoint(w, EntryPoint::Compute);
   d.declarePixelAndSize(w, "sourceImage");
   const std::string n = std::to_string(kPostLocalSize);

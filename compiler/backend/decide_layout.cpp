@@ -7,7 +7,7 @@ namespace fenyx {
 namespace {
 
 uint32_t typeSize(Type type) {
-  return 4 * uint32_t(memberComponents(type));
+  return uint32_t(memberBytes(type));
 }
 
 uint32_t alignUp(uint32_t v, uint32_t a) {

@@ -21,6 +21,8 @@ std::string Dialect::typeName(Type t) const {
       return vector(4);
     case Type::Float4x4:
       return matrix4();
+    case Type::Float3x3:
+      return matrix3();
     case Type::Uint:
       return "uint";
     case Type::Bool:

@@ -30,6 +30,7 @@ class Dialect {
   // --- Spellings ---
   virtual std::string vector(int components) const = 0;  // vec3, float3
   virtual std::string matrix4() const = 0;               // mat4, float4x4
+  virtual std::string matrix3() const = 0;               // mat3, float3x3
   virtual std::string intVector2() const = 0;            // ivec2, int2
   virtual std::string intVector2Zero() const = 0;
   std::string typeName(Type t) const;
@@ -48,6 +49,12 @@ class Dialect {
   virtual std::string reflect(const std::string& i, const std::string& n, int components) const = 0;
   // matrix * vector; `primary`: the result is followed by a swizzle, so it needs to be one term.
   virtual std::string transform(const std::string& matrix, const std::string& vector, bool primary) const = 0;
+  // The matrices of docs/formats.md, "Matrices and spaces": the same matrix in both languages
+  // (HLSL's constructor takes rows, GLSL's columns). A matrix of its columns, and column i of one.
+  virtual std::string matrixFromColumns(Type matrix, const std::vector<std::string>& columns) const = 0;
+  virtual std::string matrixColumn(const std::string& matrix, int column) const = 0;
+  // Whether the language has inverse() (HLSL does not: backend/matrix_helpers.cpp writes one).
+  virtual bool hasInverse() const = 0;
   // Fragment-stage builtins: the pixel centre (float2) and 1.0 / 0.0 for a front / back face.
   virtual std::string fragCoord() const = 0;
   virtual std::string frontFacing() const = 0;

@@ -270,6 +270,15 @@ class ExpressionPrinter {
       }
       case Op::Combine:
         return call(dialect_.typeName(inst.type).c_str(), inst);
+      case Op::MatrixFromColumns: {
+        std::vector<std::string> columns;
+        for (int a = 0; a < inst.argc; ++a) columns.push_back(expr(inst.args[a]));
+        return dialect_.matrixFromColumns(inst.type, columns);
+      }
+      case Op::Mul:
+        return dialect_.transform(expr(inst.args[0]), expr(inst.args[1]), false);
+      case Op::MatrixColumn:
+        return dialect_.matrixColumn(expr(inst.args[0]), int(inst.index));
       case Op::Fbm: {  // a helper per noise (noise_helpers.cpp); the octave count is a constant
         static constexpr const char* kFbm[] = {"fenyx_fbm_value", "fenyx_fbm_perlin", "fenyx_fbm_cellular"};
         const std::string c = call(kFbm[inst.field], inst);

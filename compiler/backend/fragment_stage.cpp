@@ -2,6 +2,7 @@
 #include "backend/printer.h"
 #include "dialect.h"
 #include "expression_printer.h"
+#include "matrix_helpers.h"
 #include "noise_helpers.h"
 #include "varyings.h"
 
@@ -26,6 +27,7 @@ PrintedSource printFragmentStage(const ir::Module& m, const Layout& layout, Lang
   d.declarePixelInputs(w, fragmentReads(layout), frontFacing);
   d.declareFragmentOutput(w);
   declareNoiseHelpers(w, m, d);
+  declareMatrixHelpers(w, m, d);
   d.beginEntryPoint(w, EntryPoint::Fragment);
   const std::string color = printStatements(m, layout, d, w);
   if (state.blend == BlendMode::Masked) {

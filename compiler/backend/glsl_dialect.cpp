@@ -22,6 +22,7 @@ class GlslDialect final : public Dialect {
  public:
   std::string vector(int components) const override { return "vec" + std::to_string(components); }
   std::string matrix4() const override { return "mat4"; }
+  std::string matrix3() const override { return "mat3"; }
   std::string intVector2() const override { return "ivec2"; }
   std::string intVector2Zero() const override { return "ivec2(0)"; }
   std::string vectorConstant(Type t, const std::vector<std::string>& components, bool same) const override {
@@ -51,6 +52,15 @@ class GlslDialect final : public Dialect {
     return primary ? "(" + product + ")" : product;
   }
   std::string upper3x3(const std::string& matrix) const override { return "mat3(" + matrix + ")"; }
+  std::string matrixFromColumns(Type matrix, const std::vector<std::string>& columns) const override {
+    std::string s = typeName(matrix) + "(";
+    for (size_t i = 0; i < columns.size(); ++i) s += (i ? ", " : "") + columns[i];
+    return s + ")";
+  }
+  std::string matrixColumn(const std::string& matrix, int column) const override {
+    return matrix + "[" + std::to_string(column) + "]";
+  }
+  bool hasInverse() const override { return true; }
   std::string fragCoord() const override { return "gl_FragCoord.xy"; }
   std::string frontFacing() const override { return "(gl_FrontFacing ? 1.0 : 0.0)"; }
   std::string frontFacingBool() const override { return "gl_FrontFacing"; }
@@ -103,7 +113,7 @@ class GlslDialect final : public Dialect {
            ") uniform " + b.name + " {");
     w.indent();
     for (const BlockMember& m : b.members) {
-      const bool rowMajor = m.type == Type::Float4x4 && m.rowMajor;
+      const bool rowMajor = isMatrix(m.type) && m.rowMajor;
       std::string q = "layout(offset = " + std::to_string(m.offset) + (rowMajor ? ", row_major" : "") + ") ";
       w.line(q + typeName(m.type) + " " + m.symbol +
              (m.arraySize ? "[" + std::to_string(m.arraySize) + "]" : "") + ";");

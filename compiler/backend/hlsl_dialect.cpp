@@ -75,6 +75,7 @@ class HlslDialect final : public Dialect {
  public:
   std::string vector(int components) const override { return "float" + std::to_string(components); }
   std::string matrix4() const override { return "float4x4"; }
+  std::string matrix3() const override { return "float3x3"; }
   std::string intVector2() const override { return "int2"; }
   std::string intVector2Zero() const override { return "int2(0, 0)"; }
   std::string vectorConstant(Type t, const std::vector<std::string>& components, bool) const override {
@@ -104,6 +105,14 @@ class HlslDialect final : public Dialect {
     return "mul(" + matrix + ", " + vector + ")";
   }
   std::string upper3x3(const std::string& matrix) const override { return "((float3x3)" + matrix + ")"; }
+  // The constructor's arguments are rows: the columns make the transpose.
+  std::string matrixFromColumns(Type matrix, const std::vector<std::string>& columns) const override {
+    return "transpose(" + typeName(matrix) + "(" + list(columns) + "))";
+  }
+  std::string matrixColumn(const std::string& matrix, int column) const override {
+    return "transpose(" + matrix + ")[" + std::to_string(column) + "]";
+  }
+  bool hasInverse() const override { return false; }
   std::string fragCoord() const override { return "input.clipPosition.xy"; }
   std::string frontFacing() const override { return "(input.frontFacing ? 1.0 : 0.0)"; }
   std::string frontFacingBool() const override { return "input.frontFacing"; }
@@ -156,8 +165,7 @@ class HlslDialect final : public Dialect {
     w.line("cbuffer " + b.name + " : " + registerOf('b', b.hlslRegister, b.set) + " {");
     w.indent();
     for (const BlockMember& m : b.members) {
-      const std::string type =
-          (m.type == Type::Float4x4 && m.rowMajor ? "row_major " : "") + typeName(m.type);
+      const std::string type = (isMatrix(m.type) && m.rowMajor ? "row_major " : "") + typeName(m.type);
       w.line(type + " " + m.symbol + (m.arraySize ? "[" + std::to_string(m.arraySize) + "]" : "") +
              " : packoffset(c" + std::to_string(m.offset / 16) + ");");
     }

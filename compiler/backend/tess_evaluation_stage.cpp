@@ -2,6 +2,7 @@
 #include "backend/printer.h"
 #include "dialect.h"
 #include "expression_printer.h"
+#include "matrix_helpers.h"
 #include "noise_helpers.h"
 #include "tessellation_resources.h"
 #include "varyings.h"
@@ -23,6 +24,7 @@ PrintedSource printTessEvaluationStage(const ir::Module* displacement, const Lay
   declareTessellationResources(w, layout, d, false);
   if (displacement) {
     declareNoiseHelpers(w, *displacement, d);
+    declareMatrixHelpers(w, *displacement, d);
     w.line("// The displacement graph: a distance along the normal at a point of the undisplaced surface.");
     w.line("float displacementAt(" + f3 + " worldPosition, " + f3 + " worldNormal, " + f2 + " uv) {");
     w.indent();

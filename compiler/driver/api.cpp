@@ -72,6 +72,10 @@ ParameterType parameterType(::fenyx::Type t) {
       return ParameterType::Float3;
     case ::fenyx::Type::Float4:
       return ParameterType::Float4;
+    case ::fenyx::Type::Float3x3:
+      return ParameterType::Float3x3;
+    case ::fenyx::Type::Float4x4:
+      return ParameterType::Float4x4;
     case ::fenyx::Type::Texture2D:
       return ParameterType::Texture2D;
     default:
@@ -97,8 +101,8 @@ LoadResult makeLoadResult(std::optional<::fenyx::GraphDoc> doc, ::fenyx::Diagnos
     if (p.type == ::fenyx::Type::Texture2D) {
       out.defaultTexture = p.textureDefault;
     } else {
-      const int n = ::fenyx::componentCount(p.type);
-      for (int i = 0; i < n; ++i) out.defaultValue.push_back(p.defaultValue.v[i]);
+      const int n = ::fenyx::valueComponents(p.type);
+      for (int i = 0; i < n; ++i) out.defaultValue.push_back(p.defaultValue.v[size_t(i)]);
     }
     impl->parameters.push_back(std::move(out));
   }
@@ -107,9 +111,10 @@ LoadResult makeLoadResult(std::optional<::fenyx::GraphDoc> doc, ::fenyx::Diagnos
   return result;
 }
 
-// The public API's member type of a layout's (the enumerators are in the same order: checked below).
+// The public API's member type of a layout's (the enumerators up to Uint are in the same order:
+// checked below; the internal enum has graph-only types between Uint and Float3x3).
 ValueType valueType(::fenyx::Type t) {
-  return ValueType(int(t));
+  return t == ::fenyx::Type::Float3x3 ? ValueType::Float3x3 : ValueType(int(t));
 }
 static_assert(int(ValueType::Float4x4) == int(::fenyx::Type::Float4x4) &&
               int(ValueType::Uint) == int(::fenyx::Type::Uint) &&
@@ -172,7 +177,7 @@ MaterialLayout publicLayout(const ::fenyx::Layout& layout) {
       member.size = m.size;
       member.arraySize = m.arraySize;
       member.arrayStride = m.arrayStride;
-      member.rowMajor = m.type == ::fenyx::Type::Float4x4 && m.rowMajor;
+      member.rowMajor = isMatrix(m.type) && m.rowMajor;
       block.members.push_back(std::move(member));
     }
     out.uniformBlocks.push_back(std::move(block));

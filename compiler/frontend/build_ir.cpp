@@ -87,10 +87,29 @@ class Builder {
   }
 
   ValueId constant(const ConstValue& c, uint32_t block, uint32_t org) {
+    const Type type = constantType(c);
+    if (isMatrix(type)) return matrixConstant(c, type, block, org);
     Inst inst;
     inst.op = Op::Constant;
-    inst.type = numericType(c.width);
-    inst.value = c.v;
+    inst.type = type;
+    std::copy_n(c.v.begin(), inst.value.size(), inst.value.begin());
+    inst.origin = org;
+    return m_.emit(inst, block);
+  }
+
+  // An IR constant holds a vector: a matrix constant is built from its constant columns.
+  ValueId matrixConstant(const ConstValue& c, Type type, uint32_t block, uint32_t org) {
+    const int n = matrixSize(type);
+    Inst inst;
+    inst.op = Op::MatrixFromColumns;
+    inst.type = type;
+    inst.argc = uint8_t(n);
+    for (int k = 0; k < n; ++k) {
+      ConstValue column;
+      column.width = n;
+      std::copy_n(c.v.begin() + k * n, n, column.v.begin());
+      inst.args[size_t(k)] = constant(column, block, org);
+    }
     inst.origin = org;
     return m_.emit(inst, block);
   }
@@ -136,7 +155,7 @@ class Builder {
       p.name = node.id;
       p.type = *node.parameterType;
       if (node.numberDefault) p.defaultValue = *node.numberDefault;
-      p.defaultValue.width = std::max(1, componentCount(p.type));
+      p.defaultValue.width = std::max(1, valueComponents(p.type));
       p.textureDefault = node.textureDefault;
       p.textureDefaultAsWritten = node.textureDefaultAsWritten;
       p.sampling = node.sampling;
@@ -229,6 +248,8 @@ class Builder {
     } else if (inst.op == Op::Fbm) {
       inst.index = uint32_t(node.octaves);
       inst.field = uint32_t(node.noise);
+    } else if (inst.op == Op::MatrixColumn) {
+      inst.index = uint32_t(node.column);
     }
     return m_.emit(inst, block);
   }

@@ -16,6 +16,7 @@
 #include "base/names.h"
 #include "base/path_policy.h"
 #include "frontend/fbm_fields.h"
+#include "frontend/matrix_fields.h"
 #include "frontend/render_state_doc.h"
 #include "frontend/sampler_fields.h"
 #include "frontend/type_check.h"
@@ -105,6 +106,7 @@ std::vector<std::string> allowedFields(const std::string& op) {
   if (op == "swizzle") return {"components"};
   if (op == "light_field") return {"field"};
   if (op == "fbm") return {"octaves", "noise"};
+  if (op == "matrix_column") return {"column"};
   return {};
 }
 
@@ -134,7 +136,7 @@ bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file,
   const JsonValue* type = node.find("type");
   if (!type) {
     diags.error(file, doc.pointer + "/type",
-                "parameter needs a 'type' (float, float2, float3, float4 or texture2d)");
+                "parameter needs a 'type' (float, float2, float3, float4, float3x3, float4x4 or texture2d)");
     return false;
   }
   const std::string typePointer = doc.pointer + "/type";
@@ -142,14 +144,20 @@ bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file,
   if (!readString(*type, typePointer, file, typeText, diags)) return false;
   std::optional<Type> t = parseTypeName(typeText);
   if (!t || *t == Type::Surface) {
-    diags.error(
-        file, typePointer,
-        "unknown parameter type '" + typeText + "' (expected float, float2, float3, float4 or texture2d)");
+    diags.error(file, typePointer,
+                "unknown parameter type '" + typeText +
+                    "' (expected float, float2, float3, float4, float3x3, float4x4 or texture2d)");
     return false;
   }
   doc.parameterType = t;
   ok &= readSamplerFields(node, doc.pointer, *t == Type::Texture2D, file, doc.sampling, diags);
   const JsonValue* def = node.find("default");
+  if (isMatrix(*t)) {
+    ConstValue m = identityMatrix(*t);
+    if (def && !readMatrixValue(*def, *t, doc.pointer + "/default", file, m, diags)) return false;
+    doc.numberDefault = m;
+    return ok;
+  }
   if (!def) return ok;
   const std::string defPointer = doc.pointer + "/default";
   if (*t == Type::Texture2D) {
@@ -361,14 +369,20 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
         ok = false;
       } else {
         ConstValue c;
-        if (readConstant(*value, doc.pointer + "/value", file, c, diags)) {
-          if (const JsonValue* type = node.find("type")) {
+        const JsonValue* type = node.find("type");
+        const std::optional<Type> matrix =
+            type && type->isString() ? parseTypeName(type->string) : std::optional<Type>();
+        if (matrix && isMatrix(*matrix)) {
+          ok &= readMatrixValue(*value, *matrix, doc.pointer + "/value", file, c, diags);
+          doc.constant = c;
+        } else if (readConstant(*value, doc.pointer + "/value", file, c, diags)) {
+          if (type) {
             std::string typeText;
             std::optional<Type> t;
             if (readString(*type, doc.pointer + "/type", file, typeText, diags)) t = parseTypeName(typeText);
             if (!t || !isNumeric(*t)) {
               diags.error(file, doc.pointer + "/type",
-                          "constant type must be float, float2, float3 or float4");
+                          "constant type must be float, float2, float3, float4, float3x3 or float4x4");
               ok = false;
             } else if (c.width != 1 && c.width != componentCount(*t)) {
               diags.error(file, doc.pointer + "/value",
@@ -412,6 +426,8 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
       }
     } else if (doc.op == "fbm") {
       ok &= readFbmFields(node, doc, file, diags);
+    } else if (doc.op == "matrix_column") {
+      ok &= readMatrixColumnField(node, doc, file, diags);
     }
     if (!ok) continue;
     graph.index.emplace(doc.id, int(graph.nodes.size()));

@@ -44,6 +44,7 @@ struct NodeDoc {
   int lightField = -1;                      // light_field
   int octaves = 0;                          // fbm: 1 to 8 (frontend/fbm_fields.h)
   int noise = 0;                            // fbm: the ir::NoiseKind it sums
+  int column = -1;                          // matrix_column: 0 to 3
 
   const InputValue* input(const std::string& port) const;
 };

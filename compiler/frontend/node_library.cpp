@@ -40,6 +40,14 @@ bool parsePortSpec(const std::string& spec, PortDef& port) {
     port.kind = PortKind::Point;
     return true;
   }
+  if (s == "matrix") {
+    port.kind = PortKind::Matrix;
+    return true;
+  }
+  if (s == "matrix|vector") {
+    port.kind = PortKind::MatrixOperand;
+    return true;
+  }
   if (s == "bool") {
     port.kind = PortKind::Concrete;
     port.type = Type::Bool;
@@ -63,6 +71,14 @@ bool parseOutputSpec(const std::string& spec, OpDef& op) {
     op.outputRule = OutputRule::LightField;
   else if (spec == "color")
     op.outputRule = OutputRule::Color;
+  else if (spec == "mul")
+    op.outputRule = OutputRule::MatrixProduct;
+  else if (spec == "matrix")
+    op.outputRule = OutputRule::SameMatrix;
+  else if (spec == "columns")
+    op.outputRule = OutputRule::MatrixColumns;
+  else if (spec == "column")
+    op.outputRule = OutputRule::MatrixColumn;
   else if (spec == "bool")
     op.outputType = Type::Bool;
   else if (std::optional<Type> t = parseTypeName(spec))

@@ -24,13 +24,20 @@ enum class PortKind {
   // "color": a float3 or a float4 colour (a float broadcasts to a float4). The compound's body sees
   // a float4: a float3 is given alpha 1 on the way in and loses it again on the way out.
   Color,
-  Point,  // "float2|float3": a 2D or a 3D point, independent of the other ports (noise)
+  Point,          // "float2|float3": a 2D or a 3D point, independent of the other ports (noise)
+  Matrix,         // "matrix": a float3x3 or a float4x4, independent of the other ports
+  MatrixOperand,  // "matrix|vector": a matrix, a float3 or a float4 (mul's right-hand side)
 };
 
 struct ConstValue {
-  int width = 1;  // 1..4 components
-  std::array<double, 4> v{};
+  int width = 1;  // 1..4 components; 9 or 16 for a float3x3 or float4x4, its columns one after another
+  std::array<double, kMaxValueComponents> v{};
 };
+
+// A constant's type: its width names it (9 and 16 values are the matrices).
+inline Type constantType(const ConstValue& c) {
+  return c.width == 9 ? Type::Float3x3 : c.width == 16 ? Type::Float4x4 : numericType(c.width);
+}
 
 struct PortDef {
   std::string name;
@@ -48,6 +55,11 @@ enum class OutputRule {
   Concat,      // the inputs' components concatenated
   LightField,  // the type of the `field` it reads
   Color,       // "color": the width of the op's colour port (float3 or float4)
+  // Matrices (matrix_rules.cpp checks them):
+  MatrixProduct,  // "mul": a matrix times a matrix of its type, or times a vector of its width
+  SameMatrix,     // "matrix": the type of the op's first (matrix) port
+  MatrixColumns,  // "columns": three float3 or four float4 columns make a float3x3 or float4x4
+  MatrixColumn,   // "column": a column of the matrix, the one the `column` field names
 };
 
 // Where an op can be evaluated: anywhere, only on a surface (a material's fragment: interpolated

@@ -4,6 +4,8 @@
 #include <functional>
 #include <queue>
 
+#include "frontend/matrix_rules.h"
+
 namespace fenyx {
 
 namespace {
@@ -101,7 +103,7 @@ class Checker {
     }
     if (node.op == "constant") {
       t.ok = true;
-      t.result = numericType(node.constant->width);
+      t.result = constantType(*node.constant);
       return t;
     }
     const OpDef& op = *node.def;
@@ -181,6 +183,10 @@ class Checker {
           }
           pt.target = pt.actual == Type::Float3 ? Type::Float3 : Type::Float4;
           break;
+        case PortKind::Matrix:
+        case PortKind::MatrixOperand:
+          ok &= checkMatrixPort(graph_, pt, where, from, diags_);
+          break;
         case PortKind::Concrete:
           if (pt.actual != pt.port->type && !(pt.actual == Type::Float && isNumeric(pt.port->type))) {
             diags_.error(graph_.file, where,
@@ -241,6 +247,15 @@ class Checker {
           return t;
         }
         t.result = numericType(width);
+        break;
+      }
+      case OutputRule::MatrixProduct:
+      case OutputRule::SameMatrix:
+      case OutputRule::MatrixColumns:
+      case OutputRule::MatrixColumn: {
+        std::optional<Type> result = matrixResult(graph_, node, op.outputRule, t.ports, diags_);
+        if (!result) return t;
+        t.result = *result;
         break;
       }
     }

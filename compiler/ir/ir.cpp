@@ -58,6 +58,8 @@ void dumpBlock(const Module& m, uint32_t block, int depth, std::string& out) {
       for (uint32_t i = 0; i < inst.field; ++i) out += "xyzw"[swizzleComponent(inst.index, int(i))];
     } else if (inst.op == Op::Fbm) {  // "octaves 4 perlin"
       out += " octaves " + std::to_string(inst.index) + " " + noiseKindName(NoiseKind(inst.field));
+    } else if (inst.op == Op::MatrixColumn) {  // "column 2"
+      out += " column " + std::to_string(inst.index);
     }
     out += "\n";
     if (inst.op == Op::LightSum) dumpBlock(m, inst.index, depth + 1, out);

@@ -99,6 +99,13 @@ enum class Op : uint8_t {
   PerlinNoise,
   CellularNoise,
   Fbm,  // args: p, lacunarity, gain; index: the octave count; field: the NoiseKind it sums
+  // Matrices (ir/matrix_ops.h): a matrix value holds its columns one after another.
+  MatrixFromColumns,  // args: the 3 or 4 columns
+  MatrixColumn,       // index: which column
+  Mul,                // matrix * matrix, or matrix * column vector
+  Transpose,
+  Inverse,  // GLSL's inverse(); HLSL a helper (backend/matrix_helpers.cpp)
+  Determinant,
   Count_
 };
 

@@ -9,8 +9,8 @@
 namespace fenyx::ir {
 
 struct Value {
-  std::array<double, 4> v{};
-  bool b = false;  // Bool values
+  std::array<double, kMaxValueComponents> v{};  // a matrix's columns one after another
+  bool b = false;                               // Bool values
 };
 
 // Evaluates a pure op (everything but leaves, Sample and LightSum) whose operands are `args`

@@ -205,6 +205,13 @@ class Parser {
         inst.field = uint32_t(*kind);
         return true;
       }
+      case Op::MatrixColumn: {  // column N
+        if (extra.size() != 2 || extra[0] != "column") break;
+        const std::optional<uint32_t> column = parseUnsigned(extra[1]);
+        if (!column || *column > 3) break;
+        inst.index = *column;
+        return true;
+      }
       default:
         if (extra.empty()) return true;
         break;
@@ -219,7 +226,7 @@ class Parser {
     Parameter p;
     p.name = name;
     p.type = type;
-    p.defaultValue.width = std::max(1, componentCount(type));
+    p.defaultValue.width = std::max(1, valueComponents(type));
     m_.parameters.push_back(p);
     return uint32_t(m_.parameters.size() - 1);
   }

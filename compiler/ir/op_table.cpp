@@ -8,6 +8,7 @@
 #include <map>
 #include <numbers>
 
+#include "ir/matrix_ops.h"
 #include "ir/noise.h"
 
 namespace fenyx::ir {
@@ -559,6 +560,41 @@ constexpr OpInfo kOps[] = {
      .hlsl = call("fenyx_cellular_noise"),
      .evaluate = evaluateCellularNoise},
     {.op = Op::Fbm, .name = "fbm", .primitive = "fbm", .kind = OpKind::Pure, .evaluate = evaluateFbm},
+    // Matrices: the same matrices in both languages (HLSL's constructor takes rows, so the printer
+    // transposes it; mul is the dialect's transform: GLSL a * b, HLSL mul(a, b), which takes a
+    // vector b as a column). HLSL has no inverse: a helper function.
+    {.op = Op::MatrixFromColumns,
+     .name = "matrix_from_columns",
+     .primitive = "matrix_from_columns",
+     .kind = OpKind::Pure,
+     .evaluate = evaluateMatrixFromColumns},
+    {.op = Op::MatrixColumn,
+     .name = "matrix_column",
+     .primitive = "matrix_column",
+     .kind = OpKind::Pure,
+     .evaluate = evaluateMatrixColumn},
+    {.op = Op::Mul, .name = "mul", .primitive = "mul", .kind = OpKind::Pure, .evaluate = evaluateMul},
+    {.op = Op::Transpose,
+     .name = "transpose",
+     .primitive = "transpose",
+     .kind = OpKind::Pure,
+     .glsl = call("transpose"),
+     .hlsl = call("transpose"),
+     .evaluate = evaluateTranspose},
+    {.op = Op::Inverse,
+     .name = "inverse",
+     .primitive = "inverse",
+     .kind = OpKind::Pure,
+     .glsl = call("inverse"),
+     .hlsl = call("fenyx_inverse"),
+     .evaluate = evaluateInverse},
+    {.op = Op::Determinant,
+     .name = "determinant",
+     .primitive = "determinant",
+     .kind = OpKind::Pure,
+     .glsl = call("determinant"),
+     .hlsl = call("determinant"),
+     .evaluate = evaluateDeterminant},
 };
 
 #pragma GCC diagnostic pop

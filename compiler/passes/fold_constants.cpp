@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 
@@ -20,6 +21,44 @@ bool isSplatOf(const ir::Module& m, ir::ValueId v, double x) {
   for (int i = 0; i < std::max(1, componentCount(c.type)); ++i)
     if (c.value[i] != x) return false;
   return true;
+}
+
+// The value of a constant, or of a constant matrix: one built from constant columns (an IR constant
+// holds a vector, so a matrix constant is matrix_from_columns of its columns).
+bool constantValue(const ir::Module& m, ir::ValueId v, ir::Value& out) {
+  const ir::Inst& inst = m.insts[v];
+  if (inst.op == ir::Op::Constant) {
+    std::copy(inst.value.begin(), inst.value.end(), out.v.begin());
+    out.b = inst.value[0] != 0.0;
+    return true;
+  }
+  const int n = matrixSize(inst.type);
+  if (inst.op != ir::Op::MatrixFromColumns || inst.argc != n) return false;
+  for (int c = 0; c < n; ++c) {
+    const ir::Inst& column = m.insts[inst.args[c]];
+    if (column.op != ir::Op::Constant) return false;
+    std::copy_n(column.value.begin(), n, out.v.begin() + c * n);
+  }
+  return true;
+}
+
+// A folded matrix: its constant columns and the matrix of them.
+ir::ValueId emitMatrix(Rewrite& r, const ir::Inst& inst, const ir::Value& value, uint32_t block) {
+  const int n = matrixSize(inst.type);
+  ir::Inst m;
+  m.op = ir::Op::MatrixFromColumns;
+  m.type = inst.type;
+  m.argc = uint8_t(n);
+  m.origin = inst.origin;
+  for (int c = 0; c < n; ++c) {
+    ir::Inst column;
+    column.op = ir::Op::Constant;
+    column.type = numericType(n);
+    std::copy_n(value.v.begin() + c * n, n, column.value.begin());
+    column.origin = inst.origin;
+    m.args[size_t(c)] = r.emit(column, block);
+  }
+  return r.emit(m, block);
 }
 
 }  // namespace
@@ -57,23 +96,23 @@ ir::Module foldConstants(const ir::Module& m) {
       default:
         break;
     }
-    if (!ir::isPure(inst.op)) return r.emit(inst, block);
+    if (!ir::isPure(inst.op) || inst.op == ir::Op::MatrixFromColumns) return r.emit(inst, block);
     ir::Value args[4];
-    for (int a = 0; a < inst.argc; ++a) {
-      const ir::Inst& arg = out.insts[inst.args[a]];
-      if (arg.op != ir::Op::Constant) return r.emit(inst, block);
-      args[a].v = arg.value;
-      args[a].b = arg.value[0] != 0.0;
-    }
+    for (int a = 0; a < inst.argc; ++a)
+      if (!constantValue(out, inst.args[a], args[a])) return r.emit(inst, block);
     ir::Value result;
     if (!ir::evaluate(inst, args, out, result)) return r.emit(inst, block);
-    for (int i = 0; i < std::max(1, componentCount(inst.type)); ++i)
+    for (int i = 0; i < std::max(1, valueComponents(inst.type)); ++i)
       // Leave NaN, inf and values beyond float's range to the GPU's rules: they have no literal.
       if (!std::isfinite(result.v[i]) || std::abs(result.v[i]) > double(FLT_MAX)) return r.emit(inst, block);
+    if (isMatrix(inst.type)) return emitMatrix(r, inst, result, block);
     ir::Inst c;
     c.op = ir::Op::Constant;
     c.type = inst.type;
-    c.value = inst.type == Type::Bool ? std::array<double, 4>{result.b ? 1.0 : 0.0, 0, 0, 0} : result.v;
+    if (inst.type == Type::Bool)
+      c.value = {result.b ? 1.0 : 0.0, 0, 0, 0};
+    else
+      std::copy_n(result.v.begin(), c.value.size(), c.value.begin());
     c.origin = inst.origin;
     return r.emit(c, block);
   });

@@ -64,7 +64,7 @@ enum class Status { Ok = 0, InputError = 1, InternalError = 3 };
 // ---------------------------------------------------------------------------------------------
 // Loading
 
-enum class ParameterType { Float, Float2, Float3, Float4, Texture2D };
+enum class ParameterType { Float, Float2, Float3, Float4, Texture2D, Float3x3, Float4x4 };
 
 // A texture parameter's sampler state and colour space (docs/formats.md, "Texture sampling").
 enum class TextureFilter { Linear, Nearest };      // Vulkan VK_FILTER_*, D3D MIN_MAG_MIP_POINT/LINEAR
@@ -75,8 +75,9 @@ enum class ColorSpace { Linear, Srgb };            // Srgb: an _SRGB format view
 struct Parameter {
   std::string name;
   ParameterType type = ParameterType::Float;
-  std::vector<double> defaultValue;  // numeric: one value per component (broadcast applied)
-  std::string defaultTexture;        // texture2d: the PNG path resolved against the graph's folder
+  std::vector<double>
+      defaultValue;            // numeric: one value per component (broadcast applied); matrices by column
+  std::string defaultTexture;  // texture2d: the PNG path resolved against the graph's folder
 };
 
 // A loaded, checked material graph. Cheap to copy (it shares its immutable contents).
@@ -153,18 +154,18 @@ struct CompileOptions {
 // ---------------------------------------------------------------------------------------------
 // The binding layout (NAME.layout.json, formats-v1 section 3). The same for both targets.
 
-enum class ValueType { Float, Float2, Float3, Float4, Float4x4, Uint };
+enum class ValueType { Float, Float2, Float3, Float4, Float4x4, Uint, Float3x3 };
 
 struct BlockMember {
   std::string name;    // what an engine or a scene calls it (a parameter's name)
   std::string symbol;  // the identifier in the generated code
   ValueType type = ValueType::Float;
-  std::string typeName;      // "float", "float2", "float3", "float4", "float4x4", "uint"
+  std::string typeName;      // "float", "float2", "float3", "float4", "float4x4", "uint", "float3x3"
   uint32_t offset = 0;       // bytes from the start of the block
   uint32_t size = 0;         // bytes (arrays: arraySize * arrayStride)
   uint32_t arraySize = 0;    // 0: not an array
   uint32_t arrayStride = 0;  // arrays: bytes from one element to the next (16 for float4)
-  bool rowMajor = false;     // float4x4: true (row r, column c at offset + 16 r + 4 c)
+  bool rowMajor = false;     // float3x3, float4x4: true (row r, column c at offset + 16 r + 4 c)
 };
 
 struct UniformBlock {

@@ -11,10 +11,11 @@
 //         m.diffuseColor = {0.8f, 0.1f, 0.1f, 1.0f};
 //         std::memcpy(mappedBuffer, &m, sizeof m);
 //     Member types: float -> float, float2/3/4 -> std::array<float, 2/3/4>, float4x4 ->
-//     std::array<float, 16> (row-major: element 4 * row + column), uint -> uint32_t; arrays ->
-//     std::array of elements 16 bytes apart (fenyx::embed::Padded where a type is smaller); gaps
-//     are explicit `_pad_OFFSET` members. Each struct also has static constexpr kName, kSet,
-//     kBinding, kSize and kBlock (a fenyx::embed::Block describing it).
+//     std::array<float, 16> (row-major: element 4 * row + column), float3x3 -> std::array<float, 12>
+//     (row-major, each row 16 bytes: element 4 * row + column, 4 * row + 3 unused), uint -> uint32_t; arrays
+//     -> std::array of elements 16 bytes apart (fenyx::embed::Padded where a type is smaller); gaps are
+//     explicit `_pad_OFFSET` members. Each struct also has static constexpr kName, kSet, kBinding, kSize and
+//     kBlock (a fenyx::embed::Block describing it).
 //   - the SPIR-V of the four stages as uint32_t arrays (glslVertexSpirv, glslFragmentSpirv,
 //     hlslVertexSpirv, hlslFragmentSpirv; std::size() gives the word count; only the languages
 //     compiled: with fenyx_add_materials(SHADER_TARGETS glsl) there are no hlsl arrays, and
@@ -35,9 +36,9 @@
 
 namespace fenyx::embed {
 
-enum class Type : std::uint8_t { Float, Float2, Float3, Float4, Float4x4, Uint };
+enum class Type : std::uint8_t { Float, Float2, Float3, Float4, Float4x4, Uint, Float3x3 };
 
-// Values of one element: 1, 2, 3, 4, 16 or 1.
+// Values of one element: 1, 2, 3, 4, 16, 1 or 9.
 constexpr std::uint32_t componentCount(Type t) {
   switch (t) {
     case Type::Float:
@@ -52,6 +53,8 @@ constexpr std::uint32_t componentCount(Type t) {
       return 16;
     case Type::Uint:
       return 1;
+    case Type::Float3x3:
+      return 9;
   }
   return 1;
 }
@@ -78,7 +81,7 @@ struct Member {
   Type type;
   std::uint32_t offset, size;
   std::uint32_t arraySize, arrayStride;  // 0, 0: not an array
-  bool rowMajor;                         // float4x4
+  bool rowMajor;                         // float3x3, float4x4
 };
 
 struct Block {
@@ -166,10 +169,12 @@ inline std::map<std::string, std::vector<double>> uniformValues(const Block& blo
     for (std::uint32_t e = 0; e < elements; ++e) {
       for (std::uint32_t k = 0; k < n; ++k) {
         std::uint32_t at = m.offset + e * m.arrayStride;
-        if (m.type == Type::Float4x4)
-          at += m.rowMajor ? 16 * (k / 4) + 4 * (k % 4) : 16 * (k % 4) + 4 * (k / 4);
-        else
+        if (m.type == Type::Float4x4 || m.type == Type::Float3x3) {  // values row by row
+          const std::uint32_t side = m.type == Type::Float4x4 ? 4 : 3;
+          at += m.rowMajor ? 16 * (k / side) + 4 * (k % side) : 16 * (k % side) + 4 * (k / side);
+        } else {
           at += 4 * k;
+        }
         if (std::size_t(at) + 4 > size) return out;
         if (m.type == Type::Uint) {
           std::uint32_t u;

@@ -11,11 +11,13 @@ namespace fenyx {
 
 namespace {
 
-bool readNumbers(const JsonValue& v, int width, std::array<double, 4>& out, std::string& problem) {
+// A number (broadcast) or `width` numbers; a matrix (`matrix`) takes all of its numbers, no broadcast.
+bool readNumbers(const JsonValue& v, int width, bool matrix, std::array<double, kMaxValueComponents>& out,
+                 std::string& problem) {
   auto finite = [](const JsonValue& x) {
     return x.isNumber() && std::isfinite(x.number) && std::abs(x.number) <= double(FLT_MAX);
   };
-  if (finite(v)) {
+  if (finite(v) && !matrix) {
     out.fill(v.number);
     return true;
   }
@@ -29,7 +31,8 @@ bool readNumbers(const JsonValue& v, int width, std::array<double, 4>& out, std:
     }
     return true;
   }
-  problem = "expected a number or " + std::to_string(width) + " numbers";
+  problem = matrix ? "expected " + std::to_string(width) + " numbers, its columns one after another"
+                   : "expected a number or " + std::to_string(width) + " numbers";
   return false;
 }
 
@@ -111,7 +114,7 @@ std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, co
       continue;
     }
     std::string problem;
-    if (!readNumbers(o.value, componentCount(p.type), inputs.numbers[index], problem))
+    if (!readNumbers(o.value, valueComponents(p.type), isMatrix(p.type), inputs.numbers[index], problem))
       diags.error(scene.path, o.pointer,
                   "'" + o.name + "' is a " + std::string(typeName(p.type)) + " parameter: " + problem);
   }

@@ -14,8 +14,9 @@
 namespace fenyx {
 
 struct MaterialInputs {
-  std::vector<std::array<double, 4>> numbers;  // by parameter index (numeric parameters)
-  std::vector<Image> textures;                 // by parameter index (texture parameters; others empty)
+  // By parameter index (numeric parameters); a matrix's columns one after another.
+  std::vector<std::array<double, kMaxValueComponents>> numbers;
+  std::vector<Image> textures;  // by parameter index (texture parameters; others empty)
 };
 
 // Reports an unknown parameter name, a value of the wrong shape, a texture parameter without a

@@ -8,6 +8,17 @@ std::vector<double> matrix(const math::Mat4& m) {
   return std::vector<double>(m.m.begin(), m.m.end());
 }
 
+// A parameter's value as the uniform filler takes it: a vector's components; a matrix row by row
+// (the documents hold its columns one after another).
+std::vector<double> uniformValues(Type type, const std::array<double, kMaxValueComponents>& v) {
+  const int n = matrixSize(type);
+  if (n == 0) return std::vector<double>(v.begin(), v.begin() + componentCount(type));
+  std::vector<double> rows;
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) rows.push_back(v[size_t(c * n + r)]);
+  return rows;
+}
+
 }  // namespace
 
 std::map<std::string, std::vector<double>> sceneUniforms(const Layout& layout, const Scene& scene,
@@ -66,9 +77,8 @@ std::map<std::string, std::vector<double>> materialUniforms(const Layout& layout
     for (const BlockMember& m : block->members)
       for (size_t i = 0; i < parameters.size(); ++i)
         if (parameters[i].name == m.name) {
-          const auto& v = inputs.numbers[i];
           u[std::string(kMaterialBlock) + "." + m.name] =
-              std::vector<double>(v.begin(), v.begin() + componentCount(parameters[i].type));
+              uniformValues(parameters[i].type, inputs.numbers[i]);
         }
   }
   return u;

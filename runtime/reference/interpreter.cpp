@@ -1,5 +1,6 @@
 #include "reference/interpreter.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ir/op_table.h"
@@ -16,7 +17,14 @@ ir::Value vec3(const math::Vec3& v) {
 
 ir::Value vec4(const math::Vec4& v) {
   ir::Value r;
-  r.v = v;
+  std::copy(v.begin(), v.end(), r.v.begin());
+  return r;
+}
+
+ir::Value vec2(double x, double y) {
+  ir::Value r;
+  r.v[0] = x;
+  r.v[1] = y;
   return r;
 }
 
@@ -24,6 +32,11 @@ ir::Value scalar(double x) {
   ir::Value r;
   r.v[0] = x;
   return r;
+}
+
+// The output's four components (a Value has room for a matrix).
+std::array<double, 4> rgba(const ir::Value& v) {
+  return {v.v[0], v.v[1], v.v[2], v.v[3]};
 }
 
 }  // namespace
@@ -53,7 +66,7 @@ ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const
   switch (inst.op) {
     case ir::Op::Constant: {
       ir::Value r;
-      r.v = inst.value;
+      std::copy(inst.value.begin(), inst.value.end(), r.v.begin());
       r.b = inst.value[0] != 0.0;
       return r;
     }
@@ -65,7 +78,7 @@ ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const
     case ir::Op::Texture:
       return {};
     case ir::Op::Uv:
-      return ir::Value{{f.uv[0], f.uv[1], 0, 0}, false};
+      return vec2(f.uv[0], f.uv[1]);
     case ir::Op::WorldPosition:
       return vec3(f.worldPosition);
     case ir::Op::InterpolatedNormal:
@@ -79,21 +92,21 @@ ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const
     case ir::Op::VertexColor:
       return vec4(f.color);
     case ir::Op::Uv1:
-      return ir::Value{{f.uv1[0], f.uv1[1], 0, 0}, false};
+      return vec2(f.uv1[0], f.uv1[1]);
     case ir::Op::PixelCoord:
-      return ir::Value{{f.pixelX + 0.5, f.pixelY + 0.5, 0, 0}, false};
+      return vec2(f.pixelX + 0.5, f.pixelY + 0.5);
     case ir::Op::ImageSize:
-      return ir::Value{{double(in_.sourceImage->width), double(in_.sourceImage->height), 0, 0}, false};
+      return vec2(double(in_.sourceImage->width), double(in_.sourceImage->height));
     case ir::Op::EyePosition:
       return vec3(in_.eyePosition);
     case ir::Op::AmbientLight:
       return vec4(in_.ambientLight);
     case ir::Op::FragCoord:
-      return ir::Value{{f.pixelX + 0.5, f.pixelY + 0.5, 0, 0}, false};
+      return vec2(f.pixelX + 0.5, f.pixelY + 0.5);
     case ir::Op::FrontFacing:
       return scalar(f.frontFacing ? 1.0 : 0.0);
     case ir::Op::ViewportSize:
-      return ir::Value{{in_.viewportSize[0], in_.viewportSize[1], 0, 0}, false};
+      return vec2(in_.viewportSize[0], in_.viewportSize[1]);
     case ir::Op::CameraForward:
       return vec3(in_.cameraForward);
     case ir::Op::Time:
@@ -138,7 +151,8 @@ void Interpreter::sample(const ir::Inst& inst, ir::ValueId id) {
   for (size_t l = 0; l < laneCount_; ++l) {
     const ir::Value& at = uv[l][inst.args[1]];
     ir::Value r;
-    r.v = sampler.sample(at.v[0], at.v[1], d);
+    const std::array<double, 4> texel = sampler.sample(at.v[0], at.v[1], d);
+    std::copy(texel.begin(), texel.end(), r.v.begin());
     values_[l][id] = r;
   }
 }
@@ -231,7 +245,7 @@ std::array<double, 4> Interpreter::shade(const FragmentInputs& fragment) {
   laneCount_ = 1;
   lanes_ = &fragment;
   runBlock(0, nullptr);
-  return values_[0][in_.module->output].v;
+  return rgba(values_[0][in_.module->output]);
 }
 
 QuadColors Interpreter::shadeQuad(const std::array<FragmentInputs, kQuadLanes>& lanes) {
@@ -239,7 +253,7 @@ QuadColors Interpreter::shadeQuad(const std::array<FragmentInputs, kQuadLanes>& 
   lanes_ = lanes.data();
   runBlock(0, nullptr);
   QuadColors out;
-  for (size_t l = 0; l < kQuadLanes; ++l) out[l] = values_[l][in_.module->output].v;
+  for (size_t l = 0; l < kQuadLanes; ++l) out[l] = rgba(values_[l][in_.module->output]);
   return out;
 }
 

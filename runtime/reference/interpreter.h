@@ -25,8 +25,8 @@ struct LightValues {
 
 struct ShadingInputs {
   const ir::Module* module = nullptr;
-  std::vector<std::array<double, 4>> parameters;  // by parameter index (numeric ones)
-  std::vector<const Image*> textures;             // by parameter index (texture ones)
+  std::vector<std::array<double, kMaxValueComponents>> parameters;  // by parameter index (numeric ones)
+  std::vector<const Image*> textures;                               // by parameter index (texture ones)
   std::vector<LightValues> lights;
   math::Vec3 eyePosition{};
   math::Vec4 ambientLight{0, 0, 0, 1};

@@ -8,7 +8,7 @@
 namespace fenyx::reference {
 
 Image postProcessCpu(const Image& rendered, const Material& post,
-                     const std::vector<std::array<double, 4>>& parameters) {
+                     const std::vector<std::array<double, kMaxValueComponents>>& parameters) {
   ShadingInputs shading;
   shading.module = &post.module;
   shading.parameters = parameters;

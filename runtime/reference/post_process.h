@@ -14,6 +14,6 @@ namespace fenyx::reference {
 
 // `parameters` by parameter index (numeric parameters), as MaterialInputs::numbers.
 Image postProcessCpu(const Image& rendered, const Material& post,
-                     const std::vector<std::array<double, 4>>& parameters);
+                     const std::vector<std::array<double, kMaxValueComponents>>& parameters);
 
 }  // namespace fenyx::reference

@@ -59,7 +59,8 @@ std::optional<std::string> readPath(const Json& v, const std::string& pointer, j
   return s;
 }
 
-// A parameter value: a number, an array of 2 to 4 numbers, or a texture's PNG path. Whether the
+// A parameter value: a number, an array of 2 to 4 numbers (9 or 16: a float3x3 or float4x4, by
+// columns), or a texture's PNG path. Whether the
 // graph has the parameter, and of which type, is for whoever loads the graph to check.
 void readParameters(const Json& v, const std::string& at, const PathResolver& resolve,
                     std::vector<ParameterOverride>& out, json::Reporter& r) {
@@ -79,11 +80,11 @@ void readParameters(const Json& v, const std::string& at, const PathResolver& re
       ok = json::readNumber(value, pointer, r).has_value();
     } else if (value.isArray()) {
       const size_t n = value.items.size();
-      ok = n >= 2 && n <= 4;
+      ok = (n >= 2 && n <= 4) || n == 9 || n == 16;
       if (ok)
         ok = json::readNumbers(value, pointer, n, r).has_value();
       else
-        r.error(pointer, "expected an array of 2 to 4 numbers, got " + std::to_string(n) +
+        r.error(pointer, "expected an array of 2 to 4, 9 or 16 numbers, got " + std::to_string(n) +
                              (n == 1 ? " element" : " elements"));
     } else if (value.isString()) {
       auto path = readPath(value, pointer, r);
@@ -91,7 +92,7 @@ void readParameters(const Json& v, const std::string& at, const PathResolver& re
       ok = path.has_value();
       if (path) p.resolvedPath = *path;
     } else {
-      r.error(pointer, "expected a number, an array of 2 to 4 numbers or a png path, got " +
+      r.error(pointer, "expected a number, an array of 2 to 4, 9 or 16 numbers or a png path, got " +
                            std::string(jsonKindName(value.kind)));
       ok = false;
     }

@@ -32,7 +32,7 @@ struct Light {
 
 struct ParameterOverride {
   std::string name;
-  JsonValue value;           // a number, an array of 2 to 4 numbers, or a string (a PNG path)
+  JsonValue value;           // a number, an array of 2 to 4, 9 or 16 numbers, or a string (a PNG path)
   std::string pointer;       // e.g. /parameters/kd
   std::string resolvedPath;  // for a string value: the path resolved relative to the scene file
 };

@@ -47,7 +47,7 @@ bool planBlocks(const Layout& layout, std::vector<UniformBlock>* out, std::strin
     for (size_t j = 0; j < b.members.size(); ++j) {
       const BlockMember& m = b.members[j];
       block.members.push_back({m.name, at("/uniform_blocks", i) + at("/members", j), m.type, m.offset,
-                               m.arraySize, m.arrayStride, m.type == Type::Float4x4 && m.rowMajor});
+                               m.arraySize, m.arrayStride, isMatrix(m.type) && m.rowMajor});
     }
     out->push_back(std::move(block));
   }

@@ -15,11 +15,13 @@ std::string number(double value) {
   return text;
 }
 
-// Byte position of value k of one element, relative to the element's start. Values of a float4x4
-// come in row-major order (k = 4*row + column) whatever the memory layout.
+// Byte position of value k of one element, relative to the element's start. Values of a matrix
+// come in row-major order (k = n*row + column) whatever the memory layout; each row or column of
+// the layout takes 16 bytes, a float3x3's too.
 uint32_t componentOffset(const UniformMember& member, uint32_t k) {
-  if (member.type != Type::Float4x4) return 4 * k;
-  uint32_t row = k / 4, column = k % 4;
+  const uint32_t n = uint32_t(matrixSize(member.type));
+  if (n == 0) return 4 * k;
+  uint32_t row = k / n, column = k % n;
   return member.rowMajor ? 16 * row + 4 * column : 16 * column + 4 * row;
 }
 

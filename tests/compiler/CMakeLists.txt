@@ -25,6 +25,7 @@ add_executable(compiler_tests
   passes_test.cpp
   dead_code_test.cpp
   math_library_ops_test.cpp
+  matrix_ops_test.cpp
   lighting_models_ops_test.cpp
   noise_ops_test.cpp
   hlsl_portability_test.cpp

@@ -143,16 +143,14 @@ const std::vector<Case>& cases() {
        "bad.json: /nodes/c/inputs/low: error: missing input 'low' of op 'clamp'\n"
        "bad.json: /nodes/c/inputs/high: error: missing input 'high' of op 'clamp'\n"},
       {"ParameterWithoutType", graphWith(R"("p": {"op": "parameter"})", "p"),
-       "bad.json: /nodes/p/type: error: parameter needs a 'type' (float, float2, float3, float4 or "
-       "texture2d)\n"},
+       "bad.json: /nodes/p/type: error: parameter needs a 'type' (float, float2, float3, float4, float3x3, "
+       "float4x4 or texture2d)\n"},
       {"ParameterOfTypeSurface", graphWith(R"("p": {"op": "parameter", "type": "surface"})", "p"),
        "bad.json: /nodes/p/type: error: unknown parameter type 'surface' (expected float, float2, float3, "
-       "float4 or "
-       "texture2d)\n"},
+       "float4, float3x3, float4x4 or texture2d)\n"},
       {"ParameterOfUnknownType", graphWith(R"("p": {"op": "parameter", "type": "vec4"})", "p"),
        "bad.json: /nodes/p/type: error: unknown parameter type 'vec4' (expected float, float2, float3, "
-       "float4 or "
-       "texture2d)\n"},
+       "float4, float3x3, float4x4 or texture2d)\n"},
       {"ParameterDefaultWidth",
        graphWith(R"("p": {"op": "parameter", "type": "float3", "default": [1, 2]})", "p"),
        "bad.json: /nodes/p/default: error: expected 3 numbers for float3, got 2\n"},
@@ -165,7 +163,8 @@ const std::vector<Case>& cases() {
        graphWith(R"("c": {"op": "constant", "type": "float4", "value": [1, 1]})", "c"),
        "bad.json: /nodes/c/value: error: expected 4 numbers for float4, got 2\n"},
       {"ConstantOfTypeTexture", graphWith(R"("c": {"op": "constant", "type": "texture2d", "value": 1})", "c"),
-       "bad.json: /nodes/c/type: error: constant type must be float, float2, float3 or float4\n"},
+       "bad.json: /nodes/c/type: error: constant type must be float, float2, float3, float4, float3x3 or "
+       "float4x4\n"},
       // --- Types (section 1: a scalar broadcasts; every other mismatch names both types).
       {"TypeMismatchSpecExample",
        graphWith(

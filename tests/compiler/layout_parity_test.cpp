@@ -25,6 +25,7 @@ std::string reflectedType(const std::string& layoutType) {
   if (layoutType == "float3") return "vec3";
   if (layoutType == "float4") return "vec4";
   if (layoutType == "float4x4") return "mat4";
+  if (layoutType == "float3x3") return "mat3";
   return layoutType;  // float, uint
 }
 
@@ -130,7 +131,7 @@ void expectMatchesLayout(const Reflection& r, const json& layout, const std::str
       } else {
         EXPECT_FALSE(m.contains("array")) << name << "." << symbol;
       }
-      if (want.at("type") == "float4x4") {
+      if (want.at("type") == "float4x4" || want.at("type") == "float3x3") {
         EXPECT_EQ(m.value("matrix_stride", 0u), 16u) << name << "." << symbol;
       }
       end = std::max(end, want.at("offset").get<uint32_t>() + want.at("size").get<uint32_t>());

@@ -123,7 +123,7 @@ TEST(LayoutRead, AMalformedDocumentIsOneErrorAtItsPointer) {
        "\"tessellation_evaluation\", \"geometry\", \"fragment\""},
       {"seed_phong", [](ordered_json& j) { j["uniform_blocks"][0]["members"][0]["type"] = "double"; },
        "layout /uniform_blocks/0/members/0/type: unsupported member type 'double' (float, float2, float3, "
-       "float4, float4x4, uint)"},
+       "float4, float3x3, float4x4, uint)"},
       {"seed_phong",
        [](ordered_json& j) { j["uniform_blocks"][0]["members"][0]["matrix_layout"] = "transposed"; },
        "layout /uniform_blocks/0/members/0/matrix_layout: expected \"row_major\" or \"column_major\""},

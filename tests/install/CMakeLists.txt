@@ -15,7 +15,8 @@ target_compile_definitions(embed_tests PRIVATE FENYX_SOURCE_DIR="${FENYX_SOURCE_
 fenyx_add_materials(TARGET embed_tests EMBED NAMESPACE fenyx_test_materials
   GRAPHS ${FENYX_SOURCE_DIR}/graphs/seed_phong.json ${FENYX_SOURCE_DIR}/graphs/textured.json
          ${FENYX_SOURCE_DIR}/graphs/toon.json ${FENYX_SOURCE_DIR}/graphs/procedural.json
-         ${FENYX_SOURCE_DIR}/graphs/leaf.json ${CMAKE_CURRENT_SOURCE_DIR}/graphs/sampled.json)
+         ${FENYX_SOURCE_DIR}/graphs/leaf.json ${CMAKE_CURRENT_SOURCE_DIR}/graphs/sampled.json
+         ${CMAKE_CURRENT_SOURCE_DIR}/graphs/matrices.json)
 fenyx_add_materials(TARGET embed_tests EMBED NAMESPACE fenyx_static
   GRAPHS ${FENYX_SOURCE_DIR}/graphs/toon.json SCENE ${FENYX_SOURCE_DIR}/graphs/toon.scene.json
   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fenyx/embed_tests/static_toon)

@@ -3,11 +3,14 @@
 // the generated headers already checked every member offset when this file compiled.)
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstring>
+#include <type_traits>
 #include <vector>
 
 #include "fenyx/compiler.h"
 #include "leaf.h"
+#include "matrices.h"
 #include "procedural.h"
 #include "seed_phong.h"
 #include "static_toon/toon.h"
@@ -69,6 +72,12 @@ TEST(Embed, GeneratedCodeMatchesTheCompiler) {
   expectMatches(m::textured::material, "textured.json", {});
   expectMatches(m::toon::material, "toon.json", {});
   expectMatches(m::procedural::material, "procedural.json", {});
+  {
+    api::CompileResult r =
+        api::compileFile(std::string(FENYX_SOURCE_DIR) + "/tests/install/graphs/matrices.json", {});
+    ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
+    EXPECT_EQ(std::string(m::matrices::material.layoutJson), r.material->layoutJson);
+  }
   api::CompileOptions toonScene;  // graphs/toon.scene.json: a directional and a point light
   toonScene.lights = api::LightOptions::Static({api::LightType::Directional, api::LightType::Point});
   expectMatches(fenyx_static::toon::material, "toon.json", toonScene);
@@ -137,4 +146,26 @@ TEST(Embed, TexturesAreDescribed) {
   EXPECT_EQ(m::textured::textures::albedoMap.defaultPath[0], '/');  // absolute
   EXPECT_EQ(m::textured::material.textureCount, 2u);
   EXPECT_EQ(m::seed_phong::material.textureCount, 0u);
+}
+
+// Matrix parameters (docs/formats.md, "Matrices and spaces"): row-major, each row 16 bytes, so a
+// float3x3 is 12 floats (element 4 * row + column, the fourth of each row unused); uniformValues
+// reads them back row by row, as the runtime's uniforms take them.
+TEST(Embed, MatrixMembersAreRowsOf16Bytes) {
+  using Material = m::matrices::FenyxMaterial;
+  Material mat;
+  static_assert(std::is_same_v<decltype(mat.rotation), std::array<float, 12>>);
+  static_assert(std::is_same_v<decltype(mat.projection), std::array<float, 16>>);
+  static_assert(sizeof(mat.rotation) == 48 && sizeof(Material) == 128);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) mat.rotation[size_t(4 * r + c)] = float(10 * r + c);
+  mat.projection[7] = 2.0f;  // row 1, column 3
+  auto values = fenyx::embed::uniformValues(mat);
+  EXPECT_EQ(values["FenyxMaterial.rotation"], (std::vector<double>{0, 1, 2, 10, 11, 12, 20, 21, 22}));
+  EXPECT_EQ(values["FenyxMaterial.projection"][7], 2.0);
+  const fenyx::embed::Member& rotation = m::matrices::FenyxMaterial_members[0];
+  EXPECT_EQ(rotation.type, fenyx::embed::Type::Float3x3);
+  EXPECT_TRUE(rotation.rowMajor);
+  EXPECT_EQ(rotation.size, 48u);
+  EXPECT_EQ(fenyx::embed::componentCount(fenyx::embed::Type::Float3x3), 9u);
 }

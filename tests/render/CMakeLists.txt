@@ -31,6 +31,7 @@ add_executable(render_tests
   scene_objects_test.cpp
   op_cells.cpp
   math_library_test.cpp
+  matrix_ops_test.cpp
   color_ops_test.cpp
   noise_test.cpp
   lighting_models_test.cpp

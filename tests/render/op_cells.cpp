@@ -32,11 +32,17 @@ Json cellsGraph(const std::vector<OpCell>& cells) {
       nodes[id + in.port] = {{"op", "parameter"}, {"type", in.type}, {"default", numbers(in.value)}};
       inputs[in.port] = id + in.port;
     }
-    nodes[id] = {{"op", c.op}, {"inputs", inputs}};
+    nodes[id] = Json::parse(c.fields);
+    nodes[id]["op"] = c.op;
+    nodes[id]["inputs"] = inputs;
     std::string value = id;
+    if (c.column >= 0) {
+      nodes[id + "c"] = {{"op", "matrix_column"}, {"column", c.column}, {"inputs", {{"a", id}}}};
+      value = id + "c";
+    }
     if (c.width == 2 || c.width == 3) {  // widened with zeros to a float4
       nodes[id + "w"] = {{"op", "combine"},
-                         {"inputs", {{"x", id}, {"y", c.width == 2 ? Json({0, 0}) : Json(0)}}}};
+                         {"inputs", {{"x", value}, {"y", c.width == 2 ? Json({0, 0}) : Json(0)}}}};
       value = id + "w";
     }
     nodes[id + "o"] = {{"op", "add"}, {"inputs", {{"a", value}, {"b", numbers(c.offset)}}}};

@@ -11,7 +11,8 @@
 
 namespace fenyx::rtest {
 
-// One input of a cell's op: a parameter of `type` (float, float2, float3 or float4) with `value`.
+// One input of a cell's op: a parameter of `type` (float, float2, float3, float4, or a float3x3 or
+// float4x4 with its columns one after another) with `value`.
 struct CellInput {
   std::string port;
   std::string type;
@@ -26,6 +27,10 @@ struct OpCell {
   V4 offset{0, 0, 0, 0};
   V4 scale{1, 1, 1, 1};
   std::string what;  // for failure messages
+  // An op whose value is a matrix shows this column of it (matrix_column), of `width` components.
+  int column = -1;
+  // Fields of the op's node besides its inputs (matrix_column's "column"), as JSON text.
+  std::string fields = "{}";
 };
 
 class OpCellTest : public TermTest {

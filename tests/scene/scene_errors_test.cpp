@@ -102,11 +102,11 @@ const Case kMemberCases[] = {
     member("ParametersNotObject", R"("parameters": [1])",
            "s.json: /parameters: error: expected an object of parameter values, got array\n"),
     member("ParameterValues", R"("parameters": {"a": true, "b": [1, 2, 3, 4, 5], "c": [1, "x"], "d": "", "e": [1]})",
-           "s.json: /parameters/a: error: expected a number, an array of 2 to 4 numbers or a png path, got boolean\n"
-           "s.json: /parameters/b: error: expected an array of 2 to 4 numbers, got 5 elements\n"
+           "s.json: /parameters/a: error: expected a number, an array of 2 to 4, 9 or 16 numbers or a png path, got boolean\n"
+           "s.json: /parameters/b: error: expected an array of 2 to 4, 9 or 16 numbers, got 5 elements\n"
            "s.json: /parameters/c/1: error: expected a number, got string\n"
            "s.json: /parameters/d: error: expected a path, got an empty string\n"
-           "s.json: /parameters/e: error: expected an array of 2 to 4 numbers, got 1 element\n"),
+           "s.json: /parameters/e: error: expected an array of 2 to 4, 9 or 16 numbers, got 1 element\n"),
     member("ParameterName", R"("parameters": {"1st": 1, "a/b": 2})",
            "s.json: /parameters/1st: error: parameter name '1st' is not an identifier\n"
            "s.json: /parameters/a~1b: error: parameter name 'a/b' is not an identifier\n"),

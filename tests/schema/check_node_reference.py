@@ -13,7 +13,9 @@ binary:
       written, and on the CPU reference, the GLSL path and the HLSL path (lavapipe) with each
       constant turned into a parameter (a uniform, so the op itself is evaluated); the pixel at
       each cell's centre must equal the value within 1/255 after the affine map that brings the
-      example's values into [0, 1] (identity where they are in it already);
+      example's values into [0, 1] (identity where they are in it already); an op whose value is a
+      matrix is shown by the matrix's column 0, and a matrix constant the example reads is a
+      parameter too where the constants are;
   (d) the page's links into docs/formats.md name headings that exist there.
 
 usage: check_node_reference.py --root SOURCE_DIR --fenyx PATH_TO_FENYX
@@ -106,9 +108,16 @@ def example_graph(name, op, lib, parameters=False):
     """A graph whose output shows the op's example: (value * scale + offset) in the colour channels
     where an example_value is given, else the value's first component broadcast."""
     nodes = {k: dict(v) for k, v in op.get("example_nodes", {}).items()}
+    if parameters:  # a matrix reaches an op from a node: its constant becomes a parameter too
+        for k, v in nodes.items():
+            if v.get("op") == "constant" and v.get("type") in ("float3x3", "float4x4"):
+                nodes[k] = {"op": "parameter", "type": v["type"], "default": v["value"]}
     example = op["example"]
     nodes[EXAMPLE_ID] = as_parameters(example, nodes) if parameters else example
     result = EXAMPLE_ID
+    if op.get("output") in ("matrix", "columns"):  # a matrix is shown by its column 0
+        nodes["column0"] = {"op": "matrix_column", "column": 0, "inputs": {"a": result}}
+        result = "column0"
     if lib.per_light(name):
         nodes["summed"] = {"op": "light_sum", "inputs": {"value": result}}
         result = "summed"

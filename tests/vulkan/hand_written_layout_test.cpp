@@ -120,7 +120,7 @@ TEST(HandWrittenLayout, Members) {
   EXPECT_EQ(
       layoutError(document),
       "layout /uniform_blocks/0/members/4/type: unsupported member type 'float5' (float, float2, float3, "
-      "float4, float4x4, uint)");
+      "float4, float3x3, float4x4, uint)");
   document = test::uniformColorLayout();
   document["uniform_blocks"][0]["members"][4]["offset"] = 52;
   EXPECT_EQ(layoutError(document),

@@ -208,6 +208,8 @@ EmbedSpelling embedSpelling(fenyx::Type type) {
       return {"Float4", "std::array<float, 4>", 16};
     case fenyx::Type::Float4x4:
       return {"Float4x4", "std::array<float, 16>", 64};
+    case fenyx::Type::Float3x3:  // three rows (or columns) of 16 bytes
+      return {"Float3x3", "std::array<float, 12>", 48};
     case fenyx::Type::Uint:
       return {"Uint", "std::uint32_t", 4};
     default:
@@ -270,6 +272,9 @@ void emitBlock(const fenyx::UniformBlock& block, std::string& h) {
     std::string comment = "offset " + std::to_string(offset) + ": " + type;
     if (m.type == fenyx::Type::Float4x4)
       comment += rowMajor ? ", row-major (element 4 * row + column)" : ", column-major";
+    if (m.type == fenyx::Type::Float3x3)
+      comment += rowMajor ? ", row-major (element 4 * row + column; 4 * row + 3 unused)"
+                          : ", column-major (element 4 * column + row; 4 * column + 3 unused)";
     if (arraySize) {
       if (stride < t.size || stride % 4 != 0)
         fail(mwhere + ": array stride " + std::to_string(stride) + " is invalid");
