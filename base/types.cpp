@@ -34,6 +34,7 @@ constexpr std::array kTypes = {
     TypeRow{Type::Bool2, "bool2", Scalar::Bool, 2},
     TypeRow{Type::Bool3, "bool3", Scalar::Bool, 3},
     TypeRow{Type::Bool4, "bool4", Scalar::Bool, 4},
+    TypeRow{Type::Float3x3, "float3x3", Scalar::None, 0},
 };
 
 constexpr bool inTypeOrder() {
@@ -90,13 +91,13 @@ std::string_view scalarName(Scalar s) {
 
 std::optional<Type> parseTypeName(std::string_view name) {
   for (const TypeRow& r : kTypes)
-    if (r.name == name && r.type != Type::Float4x4) return r.type;
+    if (r.name == name) return r.type;
   return std::nullopt;
 }
 
 std::optional<Type> parseMemberTypeName(std::string_view name) {
   for (const TypeRow& r : kTypes)
-    if (r.name == name && (r.width > 0 || r.type == Type::Float4x4)) return r.type;
+    if (r.name == name && (r.width > 0 || isMatrix(r.type))) return r.type;
   return std::nullopt;
 }
 

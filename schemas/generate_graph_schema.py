@@ -20,6 +20,9 @@ WIDTH = {"float": 1, "float2": 2, "float3": 3, "float4": 4}
 INTEGER = [s + w for s in ("int", "uint") for w in ("", "2", "3", "4")]
 BOOLEAN = ["bool" + w for w in ("", "2", "3", "4")]
 VALUE_TYPES = NUMERIC + INTEGER + BOOLEAN
+# Matrices (docs/formats.md, "Matrices and spaces"): their numbers, in column order; a matrix port
+# takes a node reference only (no constant broadcasts into a matrix).
+MATRIX = {"float3x3": 9, "float4x4": 16}
 
 
 def width_of(t):
@@ -69,6 +72,10 @@ def value_schema(port_type):
     if port_type == "color":  # a float3 or float4 colour, or a float that broadcasts
         return {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector3"},
                           {"$ref": "#/definitions/vector4"}, ref]}
+    if port_type in ("matrix", "matrix|vector"):  # a matrix op's operand: a matrix is never a constant
+        if port_type == "matrix":
+            return ref
+        return {"anyOf": [{"$ref": "#/definitions/vector3"}, {"$ref": "#/definitions/vector4"}, ref]}
     if port_type == "float2|float3":  # a noise op's point: 2D or 3D, no scalar broadcast
         return {"anyOf": [{"$ref": "#/definitions/vector2"}, {"$ref": "#/definitions/vector3"}, ref]}
     return {"$ref": "#/definitions/value"}  # T, N, A, B: any scalar or vector
@@ -89,6 +96,10 @@ def op_schema(name, op):
         s = dict(value_schema(ptype))
         if ptype == "color":
             kind = "float3 or float4 colour"
+        elif ptype == "matrix":
+            kind = "float3x3 or float4x4"
+        elif ptype == "matrix|vector":
+            kind = "float3x3, float4x4, float3 or float4"
         else:
             kind = ptype if ptype in WIDTH or ptype in ("texture2d", "float2|float3") else "numeric"
         s["description"] = "%s input '%s'%s" % (kind,
@@ -115,6 +126,10 @@ def op_schema(name, op):
                             "description": "how many octaves of the noise are summed (1 to 8)"}
         props["noise"] = {"enum": ["value", "perlin", "cellular"], "description": "the noise that is summed"}
         schema["required"] = ["op", "inputs", "octaves", "noise"]
+    if name == "matrix_column":
+        props["column"] = {"type": "integer", "minimum": 0, "maximum": 3,
+                           "description": "which column (from 0; below 3 for a float3x3)"}
+        schema["required"] = ["op", "inputs", "column"]
     return schema
 
 
@@ -133,25 +148,35 @@ def typed_value(t):
     return {"anyOf": [item, {"type": "array", "items": item, "minItems": w, "maxItems": w}]}
 
 
+def matrix_value(t):
+    n = MATRIX[t]
+    return {"type": "array", "items": {"type": "number"}, "minItems": n, "maxItems": n,
+            "description": "%d numbers: the columns one after another" % n}
+
+
 def parameter_schema():
     defaults = []
     for t in VALUE_TYPES:
         defaults.append({"if": {"properties": {"type": {"const": t}}},
                          "then": {"properties": {"default": typed_value(t)}}})
+    for t in MATRIX:
+        defaults.append({"if": {"properties": {"type": {"const": t}}},
+                         "then": {"properties": {"default": matrix_value(t)}}})
     defaults.append({"if": {"properties": {"type": {"const": "texture2d"}}},
                      "then": {"properties": {"default": {"type": "string", "minLength": 1,
                                                          "description": "a PNG path, relative to the graph file"}}}})
     # "sampler" and "color_space" belong to texture2d parameters only (docs/formats.md, "Texture sampling").
-    defaults.append({"if": {"properties": {"type": {"enum": VALUE_TYPES}}},
+    defaults.append({"if": {"properties": {"type": {"enum": VALUE_TYPES + list(MATRIX)}}},
                      "then": {"not": {"anyOf": [{"required": ["sampler"]}, {"required": ["color_space"]}]}}})
     wrap = {"enum": ["repeat", "clamp", "mirror"]}
     return {
         "type": "object",
         "properties": {
             "op": {"const": "parameter"},
-            "type": {"enum": VALUE_TYPES + ["texture2d"], "description": "the parameter's type"},
+            "type": {"enum": VALUE_TYPES + list(MATRIX) + ["texture2d"], "description": "the parameter's type"},
             "default": {"description": "the default value: numbers for a numeric type (whole ones for int and "
-                                       "uint), true or false for bool, a PNG path for texture2d"},
+                                       "uint; a matrix's columns one after another, the identity when left out), "
+                                       "true or false for bool, a PNG path for texture2d"},
             "sampler": {
                 "type": "object",
                 "description": "texture2d only: how it is sampled (default: linear, no mipmaps, repeat)",
@@ -184,13 +209,19 @@ def constant_schema():
         "properties": {
             "op": {"const": "constant"},
             "value": {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector"}, {"type": "boolean"},
-                                {"$ref": "#/definitions/booleans"}]},
-            "type": {"enum": VALUE_TYPES, "description": "optional: the constant's type (a scalar value broadcasts)"},
+                                {"$ref": "#/definitions/booleans"}, matrix_value("float3x3"),
+                                matrix_value("float4x4")]},
+            "type": {"enum": VALUE_TYPES + list(MATRIX),
+                     "description": "optional: the constant's type (a scalar value broadcasts to a vector); "
+                                    "required for a matrix"},
             "comment": {}, "description": {},
         },
         "required": ["op", "value"],
         "additionalProperties": False,
-        "allOf": typed,
+        "allOf": typed + [{"if": {"properties": {"type": {"const": t}}, "required": ["type"]},
+                              "then": {"properties": {"value": matrix_value(t)}}} for t in MATRIX] +
+                 [{"if": {"properties": {"value": {"type": "array", "minItems": 5}}, "required": ["value"]},
+                   "then": {"required": ["type"]}}],
     }
 
 

@@ -3,6 +3,7 @@
 #include "dialect.h"
 #include "expression_printer.h"
 #include "integer_helpers.h"
+#include "matrix_helpers.h"
 #include "noise_helpers.h"
 
 namespace fenyx {
@@ -22,6 +23,7 @@ PrintedSource printComputeStage(const ir::Module& m, const Layout& layout, Langu
     }
   declareNoiseHelpers(w, m, d);
   declareIntegerHelpers(w, m);
+  declareMatrixHelpers(w, m, d);
   d.beginEntryPoint(w, EntryPoint::Compute);
   d.declarePixelAndSize(w, "sourceImage");
   const std::string n = std::to_string(kPostLocalSize);

@@ -11,6 +11,7 @@ const Dialect& Dialect::of(Language language) {
 
 std::string Dialect::typeName(Type t) const {
   if (t == Type::Float4x4) return matrix4();
+  if (t == Type::Float3x3) return matrix3();
   if (isValue(t)) return vectorName(scalarOf(t), widthOf(t));
   return vector(4);
 }

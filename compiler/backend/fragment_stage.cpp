@@ -3,6 +3,7 @@
 #include "dialect.h"
 #include "expression_printer.h"
 #include "integer_helpers.h"
+#include "matrix_helpers.h"
 #include "noise_helpers.h"
 #include "varyings.h"
 
@@ -28,6 +29,7 @@ PrintedSource printFragmentStage(const ir::Module& m, const Layout& layout, Lang
   d.declareFragmentOutput(w);
   declareNoiseHelpers(w, m, d);
   declareIntegerHelpers(w, m);
+  declareMatrixHelpers(w, m, d);
   d.beginEntryPoint(w, EntryPoint::Fragment);
   const std::string color = printStatements(m, layout, d, w);
   if (state.blend == BlendMode::Masked) {

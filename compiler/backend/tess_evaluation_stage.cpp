@@ -3,6 +3,7 @@
 #include "dialect.h"
 #include "expression_printer.h"
 #include "integer_helpers.h"
+#include "matrix_helpers.h"
 #include "noise_helpers.h"
 #include "tessellation_resources.h"
 #include "varyings.h"
@@ -25,6 +26,7 @@ PrintedSource printTessEvaluationStage(const ir::Module* displacement, const Lay
   if (displacement) {
     declareNoiseHelpers(w, *displacement, d);
     declareIntegerHelpers(w, *displacement);
+    declareMatrixHelpers(w, *displacement, d);
     w.line("// The displacement graph: a distance along the normal at a point of the undisplaced surface.");
     w.line("float displacementAt(" + f3 + " worldPosition, " + f3 + " worldNormal, " + f2 + " uv) {");
     w.indent();

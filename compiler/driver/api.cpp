@@ -68,6 +68,8 @@ Result guarded(const std::string& file, F&& f) noexcept {
 ParameterType parameterType(::fenyx::Type t) {
   using ::fenyx::Scalar;
   if (t == ::fenyx::Type::Texture2D) return ParameterType::Texture2D;
+  if (t == ::fenyx::Type::Float3x3) return ParameterType::Float3x3;
+  if (t == ::fenyx::Type::Float4x4) return ParameterType::Float4x4;
   const int n = std::max(1, ::fenyx::widthOf(t));
   switch (::fenyx::scalarOf(t)) {
     case Scalar::Int:
@@ -99,8 +101,8 @@ LoadResult makeLoadResult(std::optional<::fenyx::GraphDoc> doc, ::fenyx::Diagnos
     if (p.type == ::fenyx::Type::Texture2D) {
       out.defaultTexture = p.textureDefault;
     } else {
-      const int n = ::fenyx::widthOf(p.type);
-      for (int i = 0; i < n; ++i) out.defaultValue.push_back(p.defaultValue.v[i]);
+      const int n = ::fenyx::valueComponents(p.type);
+      for (int i = 0; i < n; ++i) out.defaultValue.push_back(p.defaultValue.v[size_t(i)]);
     }
     impl->parameters.push_back(std::move(out));
   }
@@ -109,9 +111,11 @@ LoadResult makeLoadResult(std::optional<::fenyx::GraphDoc> doc, ::fenyx::Diagnos
   return result;
 }
 
-// The public API's member type of a layout's (the enumerators are in the same order: checked below).
+// The public API's member type of a layout's (the enumerators up to Uint are in the same order:
+// checked below; the others are mapped).
 ValueType valueType(::fenyx::Type t) {
   if (int(t) <= int(::fenyx::Type::Uint)) return ValueType(int(t));  // Float..Uint in the same order
+  if (t == ::fenyx::Type::Float3x3) return ValueType::Float3x3;
   const int n = std::max(1, ::fenyx::widthOf(t));
   switch (::fenyx::scalarOf(t)) {
     case ::fenyx::Scalar::Int:
@@ -185,7 +189,7 @@ MaterialLayout publicLayout(const ::fenyx::Layout& layout) {
       member.size = m.size;
       member.arraySize = m.arraySize;
       member.arrayStride = m.arrayStride;
-      member.rowMajor = m.type == ::fenyx::Type::Float4x4 && m.rowMajor;
+      member.rowMajor = isMatrix(m.type) && m.rowMajor;
       block.members.push_back(std::move(member));
     }
     out.uniformBlocks.push_back(std::move(block));

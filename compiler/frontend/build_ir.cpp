@@ -89,10 +89,29 @@ class Builder {
 
   // `as`: the element a number literal takes (an int or uint T), else the constant's own.
   ValueId constant(const ConstValue& c, uint32_t block, uint32_t org, Scalar as = Scalar::None) {
+    const Type type = as == Scalar::None ? constantType(c) : vectorType(as, c.width);
+    if (isMatrix(type)) return matrixConstant(c, type, block, org);
     Inst inst;
     inst.op = Op::Constant;
-    inst.type = vectorType(as == Scalar::None ? c.scalar : as, c.width);
-    inst.value = c.v;
+    inst.type = type;
+    std::copy_n(c.v.begin(), inst.value.size(), inst.value.begin());
+    inst.origin = org;
+    return m_.emit(inst, block);
+  }
+
+  // An IR constant holds a vector: a matrix constant is built from its constant columns.
+  ValueId matrixConstant(const ConstValue& c, Type type, uint32_t block, uint32_t org) {
+    const int n = matrixSize(type);
+    Inst inst;
+    inst.op = Op::MatrixFromColumns;
+    inst.type = type;
+    inst.argc = uint8_t(n);
+    for (int k = 0; k < n; ++k) {
+      ConstValue column;
+      column.width = n;
+      std::copy_n(c.v.begin() + k * n, n, column.v.begin());
+      inst.args[size_t(k)] = constant(column, block, org);
+    }
     inst.origin = org;
     return m_.emit(inst, block);
   }
@@ -138,8 +157,8 @@ class Builder {
       p.name = node.id;
       p.type = *node.parameterType;
       if (node.numberDefault) p.defaultValue = *node.numberDefault;
-      p.defaultValue.width = std::max(1, widthOf(p.type));
-      p.defaultValue.scalar = scalarOf(p.type);
+      p.defaultValue.width = std::max(1, valueComponents(p.type));
+      p.defaultValue.scalar = isMatrix(p.type) ? Scalar::Float : scalarOf(p.type);
       p.textureDefault = node.textureDefault;
       p.textureDefaultAsWritten = node.textureDefaultAsWritten;
       p.sampling = node.sampling;
@@ -236,6 +255,8 @@ class Builder {
     } else if (inst.op == Op::Fbm) {
       inst.index = uint32_t(node.octaves);
       inst.field = uint32_t(node.noise);
+    } else if (inst.op == Op::MatrixColumn) {
+      inst.index = uint32_t(node.column);
     }
     return m_.emit(inst, block);
   }

@@ -16,6 +16,7 @@
 #include "base/names.h"
 #include "base/path_policy.h"
 #include "frontend/fbm_fields.h"
+#include "frontend/matrix_fields.h"
 #include "frontend/render_state_doc.h"
 #include "frontend/sampler_fields.h"
 #include "frontend/type_check.h"
@@ -116,7 +117,7 @@ bool readConstant(const JsonValue& v, const std::string& pointer, const std::str
 }
 
 // The scalar and vector types a parameter or constant may have, for diagnostics.
-constexpr const char* kValueTypes = "float, float2-4, int, int2-4, uint, uint2-4, bool, bool2-4";
+constexpr const char* kValueTypes = "float, float2-4, int, int2-4, uint, uint2-4, bool, bool2-4, float3x3, float4x4";
 
 // Gives constant c (as read by readConstant) the type t, broadcasting a scalar: an int or uint
 // takes whole numbers within its range, a bool takes true and false, a float takes numbers.
@@ -172,6 +173,7 @@ std::vector<std::string> allowedFields(const std::string& op) {
   if (op == "swizzle") return {"components"};
   if (op == "light_field") return {"field"};
   if (op == "fbm") return {"octaves", "noise"};
+  if (op == "matrix_column") return {"column"};
   return {};
 }
 
@@ -216,6 +218,12 @@ bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file,
   doc.parameterType = t;
   ok &= readSamplerFields(node, doc.pointer, *t == Type::Texture2D, file, doc.sampling, diags);
   const JsonValue* def = node.find("default");
+  if (isMatrix(*t)) {
+    ConstValue m = identityMatrix(*t);
+    if (def && !readMatrixValue(*def, *t, doc.pointer + "/default", file, m, diags)) return false;
+    doc.numberDefault = m;
+    return ok;
+  }
   if (!def) return ok;
   const std::string defPointer = doc.pointer + "/default";
   if (*t == Type::Texture2D) {
@@ -418,8 +426,14 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
         ok = false;
       } else {
         ConstValue c;
-        if (readConstant(*value, doc.pointer + "/value", file, c, diags)) {
-          if (const JsonValue* type = node.find("type")) {
+        const JsonValue* type = node.find("type");
+        const std::optional<Type> matrix =
+            type && type->isString() ? parseTypeName(type->string) : std::optional<Type>();
+        if (matrix && isMatrix(*matrix)) {
+          ok &= readMatrixValue(*value, *matrix, doc.pointer + "/value", file, c, diags);
+          doc.constant = c;
+        } else if (readConstant(*value, doc.pointer + "/value", file, c, diags)) {
+          if (type) {
             std::string typeText;
             std::optional<Type> t;
             if (readString(*type, doc.pointer + "/type", file, typeText, diags)) t = parseTypeName(typeText);
@@ -462,6 +476,8 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
       }
     } else if (doc.op == "fbm") {
       ok &= readFbmFields(node, doc, file, diags);
+    } else if (doc.op == "matrix_column") {
+      ok &= readMatrixColumnField(node, doc, file, diags);
     }
     if (!ok) continue;
     graph.index.emplace(doc.id, int(graph.nodes.size()));

@@ -48,6 +48,14 @@ bool parsePortSpec(const std::string& spec, PortDef& port) {
     port.kind = PortKind::Point;
     return true;
   }
+  if (s == "matrix") {
+    port.kind = PortKind::Matrix;
+    return true;
+  }
+  if (s == "matrix|vector") {
+    port.kind = PortKind::MatrixOperand;
+    return true;
+  }
   std::optional<Type> t = parseTypeName(s);
   if (!t) return false;
   port.kind = PortKind::Concrete;
@@ -71,7 +79,15 @@ bool parseOutputSpec(const std::string& spec, OpDef& op) {
   else if (spec == "float_A" || spec == "int_A" || spec == "uint_A") {
     op.outputRule = OutputRule::Convert;
     op.outputScalar = spec[0] == 'f' ? Scalar::Float : spec[0] == 'i' ? Scalar::Int : Scalar::Uint;
-  } else if (std::optional<Type> t = parseTypeName(spec))
+  } else if (spec == "mul")
+    op.outputRule = OutputRule::MatrixProduct;
+  else if (spec == "matrix")
+    op.outputRule = OutputRule::SameMatrix;
+  else if (spec == "columns")
+    op.outputRule = OutputRule::MatrixColumns;
+  else if (spec == "column")
+    op.outputRule = OutputRule::MatrixColumn;
+  else if (std::optional<Type> t = parseTypeName(spec))
     op.outputType = *t;
   else
     return false;

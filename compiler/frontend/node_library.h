@@ -28,16 +28,24 @@ enum class PortKind {
   // "color": a float3 or a float4 colour (a float broadcasts to a float4). The compound's body sees
   // a float4: a float3 is given alpha 1 on the way in and loses it again on the way out.
   Color,
-  Point,  // "float2|float3": a 2D or a 3D point, independent of the other ports (noise)
+  Point,          // "float2|float3": a 2D or a 3D point, independent of the other ports (noise)
+  Matrix,         // "matrix": a float3x3 or a float4x4, independent of the other ports
+  MatrixOperand,  // "matrix|vector": a matrix, a float3 or a float4 (mul's right-hand side)
 };
 
 struct ConstValue {
-  int width = 1;  // 1..4 components
-  std::array<double, 4> v{};
-  // Float for numbers (an integral one may still become an int or uint where T is one), Bool for
-  // true and false, Int or Uint for a constant node or parameter default of that type.
+  int width = 1;  // 1..4 components; 9 or 16 for a float3x3 or float4x4, its columns one after another
+  std::array<double, kMaxValueComponents> v{};
+  // Float for numbers (an integral one may still become an int or uint where T is one) and for
+  // matrices, Bool for true and false, Int or Uint for a constant node or parameter default of that
+  // type.
   Scalar scalar = Scalar::Float;
 };
+
+// A constant's type: 9 and 16 values are the matrices, else its element and width.
+inline Type constantType(const ConstValue& c) {
+  return c.width == 9 ? Type::Float3x3 : c.width == 16 ? Type::Float4x4 : vectorType(c.scalar, c.width);
+}
 
 struct PortDef {
   std::string name;
@@ -57,6 +65,11 @@ enum class OutputRule {
   Color,          // "color": the width of the op's colour port (float3 or float4)
   BoolOfGeneric,  // "bool_T": a bool vector as wide as T (comparisons)
   Convert,        // "float_A", "int_A", "uint_A": the A port's width, of outputScalar
+  // Matrices (matrix_rules.cpp checks them):
+  MatrixProduct,  // "mul": a matrix times a matrix of its type, or times a vector of its width
+  SameMatrix,     // "matrix": the type of the op's first (matrix) port
+  MatrixColumns,  // "columns": three float3 or four float4 columns make a float3x3 or float4x4
+  MatrixColumn,   // "column": a column of the matrix, the one the `column` field names
 };
 
 // Where an op can be evaluated: anywhere, only on a surface (a material's fragment: interpolated

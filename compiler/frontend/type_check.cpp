@@ -5,6 +5,7 @@
 #include <queue>
 
 #include "frontend/generic_type.h"
+#include "frontend/matrix_rules.h"
 
 namespace fenyx {
 
@@ -103,7 +104,7 @@ class Checker {
     }
     if (node.op == "constant") {
       t.ok = true;
-      t.result = vectorType(node.constant->scalar, node.constant->width);
+      t.result = constantType(*node.constant);
       return t;
     }
     const OpDef& op = *node.def;
@@ -207,6 +208,10 @@ class Checker {
           }
           pt.target = pt.actual == Type::Float3 ? Type::Float3 : Type::Float4;
           break;
+        case PortKind::Matrix:
+        case PortKind::MatrixOperand:
+          ok &= checkMatrixPort(graph_, pt, where, from, diags_);
+          break;
         case PortKind::Concrete:
           if (pt.actual != pt.port->type && !(pt.actual == Type::Float && isNumeric(pt.port->type))) {
             diags_.error(graph_.file, where,
@@ -293,6 +298,15 @@ class Checker {
         }
         for (PortTyping& pt : t.ports) pt.target = vectorType(element, widthOf(pt.actual));
         t.result = vectorType(element, width);
+        break;
+      }
+      case OutputRule::MatrixProduct:
+      case OutputRule::SameMatrix:
+      case OutputRule::MatrixColumns:
+      case OutputRule::MatrixColumn: {
+        std::optional<Type> result = matrixResult(graph_, node, op.outputRule, t.ports, diags_);
+        if (!result) return t;
+        t.result = *result;
         break;
       }
     }

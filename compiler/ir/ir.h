@@ -123,6 +123,13 @@ enum class Op : uint8_t {
   AsFloat,  // bit casts
   AsInt,
   AsUint,
+  // Matrices (ir/matrix_ops.h): a matrix value holds its columns one after another.
+  MatrixFromColumns,  // args: the 3 or 4 columns
+  MatrixColumn,       // index: which column
+  Mul,                // matrix * matrix, or matrix * column vector
+  Transpose,
+  Inverse,  // GLSL's inverse(); HLSL a helper (backend/matrix_helpers.cpp)
+  Determinant,
   Count_
 };
 

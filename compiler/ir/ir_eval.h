@@ -11,7 +11,7 @@ namespace fenyx::ir {
 // A value of any scalar or vector type: floats in double precision, an int or uint as its exact
 // value (-2^31..2^31-1, 0..2^32-1), a bool as 1 or 0.
 struct Value {
-  std::array<double, 4> v{};
+  std::array<double, kMaxValueComponents> v{};  // a matrix's columns one after another
 };
 
 // Evaluates a pure op (everything but leaves, Sample and LightSum) whose operands are `args`

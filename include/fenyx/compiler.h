@@ -64,7 +64,8 @@ enum class Status { Ok = 0, InputError = 1, InternalError = 3 };
 // ---------------------------------------------------------------------------------------------
 // Loading
 
-// Int..Bool4: docs/formats.md "Integer and boolean types" (a bool's default is 1 or 0).
+// Int..Bool4: docs/formats.md "Integer and boolean types" (a bool's default is 1 or 0); the
+// matrices: "Matrices and spaces" (a default lists the columns one after another).
 enum class ParameterType {
   Float,
   Float2,
@@ -82,7 +83,9 @@ enum class ParameterType {
   Bool,
   Bool2,
   Bool3,
-  Bool4
+  Bool4,
+  Float3x3,
+  Float4x4
 };
 
 // A texture parameter's sampler state and colour space (docs/formats.md, "Texture sampling").
@@ -94,8 +97,9 @@ enum class ColorSpace { Linear, Srgb };            // Srgb: an _SRGB format view
 struct Parameter {
   std::string name;
   ParameterType type = ParameterType::Float;
-  std::vector<double> defaultValue;  // numeric: one value per component (broadcast applied)
-  std::string defaultTexture;        // texture2d: the PNG path resolved against the graph's folder
+  std::vector<double>
+      defaultValue;            // numeric: one value per component (broadcast applied); matrices by column
+  std::string defaultTexture;  // texture2d: the PNG path resolved against the graph's folder
 };
 
 // A loaded, checked material graph. Cheap to copy (it shares its immutable contents).
@@ -190,19 +194,20 @@ enum class ValueType {
   Bool,
   Bool2,
   Bool3,
-  Bool4
+  Bool4,
+  Float3x3
 };
 
 struct BlockMember {
   std::string name;    // what an engine or a scene calls it (a parameter's name)
   std::string symbol;  // the identifier in the generated code
   ValueType type = ValueType::Float;
-  std::string typeName;      // "float", "float2", "float3", "float4", "float4x4", "int3", "uint", "bool2"...
+  std::string typeName;      // "float", "float2", "float3", "float4", "float4x4", "float3x3", "int3", "uint", "bool2"...
   uint32_t offset = 0;       // bytes from the start of the block
   uint32_t size = 0;         // bytes (arrays: arraySize * arrayStride)
   uint32_t arraySize = 0;    // 0: not an array
   uint32_t arrayStride = 0;  // arrays: bytes from one element to the next (16 for float4)
-  bool rowMajor = false;     // float4x4: true (row r, column c at offset + 16 r + 4 c)
+  bool rowMajor = false;     // float3x3, float4x4: true (row r, column c at offset + 16 r + 4 c)
 };
 
 struct UniformBlock {

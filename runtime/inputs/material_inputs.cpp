@@ -12,10 +12,12 @@ namespace fenyx {
 namespace {
 
 // A scene's value for a parameter of type t: a number or t's width of them (true or false for a
-// bool; a whole number within range for an int or uint), a scalar broadcasting.
-bool readNumbers(const JsonValue& v, Type t, std::array<double, 4>& out, std::string& problem) {
-  const int width = widthOf(t);
-  const Scalar scalar = scalarOf(t);
+// bool; a whole number within range for an int or uint), a scalar broadcasting; a matrix takes all
+// of its numbers, its columns one after another, and no scalar.
+bool readNumbers(const JsonValue& v, Type t, std::array<double, kMaxValueComponents>& out, std::string& problem) {
+  const bool matrix = isMatrix(t);
+  const int width = valueComponents(t);
+  const Scalar scalar = matrix ? Scalar::Float : scalarOf(t);
   auto element = [&](const JsonValue& x, double& value) {
     if (scalar == Scalar::Bool) {
       if (x.kind != JsonValue::Kind::Bool) return false;
@@ -35,6 +37,10 @@ bool readNumbers(const JsonValue& v, Type t, std::array<double, 4>& out, std::st
                      : scalar == Scalar::Int  ? "a whole number from -2147483648 to 2147483647"
                      : scalar == Scalar::Uint ? "a whole number from 0 to 4294967295"
                                               : "a finite number";
+  if (matrix && !(v.isArray() && int(v.items.size()) == width)) {
+    problem = "expected " + std::to_string(width) + " numbers, its columns one after another";
+    return false;
+  }
   if (!v.isArray()) {
     if (!element(v, out[0])) {
       problem =

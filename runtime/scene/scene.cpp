@@ -59,9 +59,10 @@ std::optional<std::string> readPath(const Json& v, const std::string& pointer, j
   return s;
 }
 
-// A parameter value: a number, an array of 2 to 4 numbers, true or false (or an array of 2 to 4 of
-// them), or a texture's PNG path. Whether the graph has the parameter, and of which type (whole
-// numbers for an int, booleans for a bool), is for whoever loads the graph to check.
+// A parameter value: a number, an array of 2 to 4 numbers (9 or 16: a float3x3 or float4x4, by
+// columns), true or false (or an array of 2 to 4 of them), or a texture's PNG path. Whether the
+// graph has the parameter, and of which type (whole numbers for an int, booleans for a bool), is
+// for whoever loads the graph to check.
 void readParameters(const Json& v, const std::string& at, const PathResolver& resolve,
                     std::vector<ParameterOverride>& out, json::Reporter& r) {
   if (!v.isObject()) {
@@ -93,11 +94,11 @@ void readParameters(const Json& v, const std::string& at, const PathResolver& re
         }
     } else if (value.isArray()) {
       const size_t n = value.items.size();
-      ok = n >= 2 && n <= 4;
+      ok = (n >= 2 && n <= 4) || n == 9 || n == 16;
       if (ok)
         ok = json::readNumbers(value, pointer, n, r).has_value();
       else
-        r.error(pointer, "expected an array of 2 to 4 numbers, got " + std::to_string(n) +
+        r.error(pointer, "expected an array of 2 to 4, 9 or 16 numbers, got " + std::to_string(n) +
                              (n == 1 ? " element" : " elements"));
     } else if (value.isString()) {
       auto path = readPath(value, pointer, r);
@@ -105,7 +106,7 @@ void readParameters(const Json& v, const std::string& at, const PathResolver& re
       ok = path.has_value();
       if (path) p.resolvedPath = *path;
     } else {
-      r.error(pointer, "expected a number, an array of 2 to 4 numbers, a boolean or a png path, got " +
+      r.error(pointer, "expected a number, an array of 2 to 4, 9 or 16 numbers, a boolean or a png path, got " +
                            std::string(jsonKindName(value.kind)));
       ok = false;
     }

@@ -47,8 +47,14 @@ Json cellsGraph(const std::vector<OpCell>& cells) {
       nodes[id + in.port] = parameter(in);
       inputs[in.port] = id + in.port;
     }
-    nodes[id] = {{"op", c.op}, {"inputs", inputs}};
+    nodes[id] = Json::parse(c.fields);
+    nodes[id]["op"] = c.op;
+    nodes[id]["inputs"] = inputs;
     std::string value = id;
+    if (c.column >= 0) {
+      nodes[id + "c"] = {{"op", "matrix_column"}, {"column", c.column}, {"inputs", {{"a", id}}}};
+      value = id + "c";
+    }
     if (c.equals) {
       nodes[id + "expected"] = parameter(*c.equals);
       nodes[id + "eq"] = {{"op", "equal"}, {"inputs", {{"a", id}, {"b", id + "expected"}}}};

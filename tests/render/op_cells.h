@@ -13,7 +13,8 @@
 namespace fenyx::rtest {
 
 // One input of a cell's op: a parameter of `type` (float..float4, int.., uint.., bool..: a bool's
-// value 1 or 0) with `value`; an empty type writes the value into the graph as a literal.
+// value 1 or 0; or a float3x3 or float4x4 with its columns one after another) with `value`; an empty
+// type writes the value into the graph as a literal.
 struct CellInput {
   std::string port;
   std::string type;
@@ -27,7 +28,11 @@ struct OpCell {
   int width = 4;                  // of the op's output: a float broadcasts; float2 and float3 get zeros
   V4 offset{0, 0, 0, 0};
   V4 scale{1, 1, 1, 1};
-  std::string what;      // for failure messages
+  std::string what;  // for failure messages
+  // An op whose value is a matrix shows this column of it (matrix_column), of `width` components.
+  int column = -1;
+  // Fields of the op's node besides its inputs (matrix_column's "column"), as JSON text.
+  std::string fields = "{}";
   bool toFloat = false;  // the op gives an int, uint or bool: the cell shows to_float of it
   // Exact: the cell shows to_float(all(equal(op, equals))), which `expected` should say is 1.
   std::optional<CellInput> equals = std::nullopt;
