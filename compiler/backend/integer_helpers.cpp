@@ -6,7 +6,8 @@ namespace fenyx {
 
 namespace {
 
-constexpr const char* kDivideInt = R"(// int a / b, truncated towards zero; a / 0 = a and -2147483648 / -1 = -2147483648 (as WGSL).
+constexpr const char* kDivideInt =
+    R"(// int a / b, truncated towards zero; a / 0 = a and -2147483648 / -1 = -2147483648 (as WGSL).
 int fenyx_div(int a, int b) {
   return (b == 0 || (b == -1 && a == (-2147483647 - 1))) ? a : a / b;
 }
@@ -16,7 +17,8 @@ uint fenyx_div(uint a, uint b) {
   return b == 0u ? a : a / b;
 }
 )";
-constexpr const char* kModInt = R"(// int x - y * floor(x / y): the floored remainder, with the sign of y; mod(x, 0) = x.
+constexpr const char* kModInt =
+    R"(// int x - y * floor(x / y): the floored remainder, with the sign of y; mod(x, 0) = x.
 int fenyx_mod(int a, int b) {
   int r = a - fenyx_div(a, b) * b;
   return (r != 0 && ((r < 0) != (b < 0))) ? r + b : r;

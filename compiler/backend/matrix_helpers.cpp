@@ -50,11 +50,11 @@ void declareMatrixHelpers(Writer& w, const ir::Module& m, const Dialect& dialect
   if (dialect.hasInverse()) return;
   bool inverts[2] = {false, false};  // float3x3, float4x4
   for (const ir::Inst& inst : m.insts)
-  if (inst.op == ir::Op::Inverse) inverts[inst.type == Type::Float4x4] = true;
+    if (inst.op == ir::Op::Inverse) inverts[inst.type == Type::Float4x4] = true;
   for (int k = 0; k < 2; ++k) {
-  if (!inverts[k]) continue;
-  w.line(k ? kInverse4 : kInverse3);
-  w.line();
+    if (!inverts[k]) continue;
+    w.line(k ? kInverse4 : kInverse3);
+    w.line();
   }
 }
 

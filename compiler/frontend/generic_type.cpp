@@ -42,7 +42,8 @@ std::string literalProblem(const PortTyping& pt, Type as) {
   const ConstValue& c = *literalOf(pt);
   const Scalar s = scalarOf(as);
   const std::string from = pt.value ? " (constant)" : " (default)";
-  if (s == Scalar::Bool) return "expected " + std::string(typeName(as)) + ", got a number" + from + ": write true or false";
+  if (s == Scalar::Bool)
+    return "expected " + std::string(typeName(as)) + ", got a number" + from + ": write true or false";
   if (s != Scalar::Int && s != Scalar::Uint) return {};
   const double low = s == Scalar::Int ? -2147483648.0 : 0.0;
   const double high = s == Scalar::Int ? 2147483647.0 : 4294967295.0;
@@ -52,8 +53,9 @@ std::string literalProblem(const PortTyping& pt, Type as) {
       const bool whole = c.v[i] == std::floor(c.v[i]) && std::abs(c.v[i]) < 1e15;
       std::snprintf(number, sizeof number, whole ? "%.0f" : "%.9g", c.v[i]);
       return "expected " + std::string(typeName(vectorType(s, c.width))) + ", got " + number + from +
-             (s == Scalar::Int ? ": a number is an int only when it is whole and within -2147483648 to 2147483647"
-                                : ": a number is a uint only when it is whole and within 0 to 4294967295");
+             (s == Scalar::Int
+                  ? ": a number is an int only when it is whole and within -2147483648 to 2147483647"
+                  : ": a number is a uint only when it is whole and within 0 to 4294967295");
     }
   return {};
 }

@@ -117,7 +117,8 @@ bool readConstant(const JsonValue& v, const std::string& pointer, const std::str
 }
 
 // The scalar and vector types a parameter or constant may have, for diagnostics.
-constexpr const char* kValueTypes = "float, float2-4, int, int2-4, uint, uint2-4, bool, bool2-4, float3x3, float4x4";
+constexpr const char* kValueTypes =
+    "float, float2-4, int, int2-4, uint, uint2-4, bool, bool2-4, float3x3, float4x4";
 
 // Gives constant c (as read by readConstant) the type t, broadcasting a scalar: an int or uint
 // takes whole numbers within its range, a bool takes true and false, a float takes numbers.
@@ -438,7 +439,8 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
             std::optional<Type> t;
             if (readString(*type, doc.pointer + "/type", file, typeText, diags)) t = parseTypeName(typeText);
             if (!t || !isValue(*t)) {
-              diags.error(file, doc.pointer + "/type", "constant type must be " + std::string(kValueTypes));
+              diags.error(file, doc.pointer + "/type",
+                          "constant type must be one of " + std::string(kValueTypes));
               ok = false;
             } else if (!giveType(c, *t, doc.pointer + "/value", file, diags)) {
               ok = false;

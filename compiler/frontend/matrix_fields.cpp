@@ -39,7 +39,8 @@ ConstValue identityMatrix(Type type) {
   return c;
 }
 
-bool readMatrixColumnField(const JsonValue& node, NodeDoc& doc, const std::string& file, DiagnosticList& diags) {
+bool readMatrixColumnField(const JsonValue& node, NodeDoc& doc, const std::string& file,
+                           DiagnosticList& diags) {
   const JsonValue* column = node.find("column");
   const std::string pointer = doc.pointer + "/column";
   if (!column) {

@@ -21,6 +21,7 @@ ConstValue identityMatrix(Type type);
 
 // matrix_column's "column": an integer from 0 to 3 (whether it is in range for the matrix's size is
 // the type checker's: the size is known only there).
-bool readMatrixColumnField(const JsonValue& node, NodeDoc& doc, const std::string& file, DiagnosticList& diags);
+bool readMatrixColumnField(const JsonValue& node, NodeDoc& doc, const std::string& file,
+                           DiagnosticList& diags);
 
 }  // namespace fenyx

@@ -19,8 +19,9 @@ bool checkMatrixPort(const GraphDoc& graph, PortTyping& pt, const std::string& w
   pt.target = pt.actual;
   const bool vector = pt.actual == Type::Float3 || pt.actual == Type::Float4;
   if (isMatrix(pt.actual) || (pt.port->kind == PortKind::MatrixOperand && vector)) return true;
-  const char* expected = pt.port->kind == PortKind::Matrix ? "expected a float3x3 or a float4x4"
-                                                           : "expected a float3x3, a float4x4, a float3 or a float4";
+  const char* expected = pt.port->kind == PortKind::Matrix
+                             ? "expected a float3x3 or a float4x4"
+                             : "expected a float3x3, a float4x4, a float3 or a float4";
   diags.error(graph.file, where, std::string(expected) + ", got " + text(pt.actual) + from);
   return false;
 }
@@ -66,8 +67,8 @@ std::optional<Type> matrixResult(const GraphDoc& graph, const NodeDoc& node, Out
       const int n = matrixSize(ports[0].actual);
       if (node.column >= n) {
         diags.error(graph.file, node.pointer + "/column",
-                    "column " + std::to_string(node.column) + " is out of range for a " + text(ports[0].actual) +
-                        " (0 to " + std::to_string(n - 1) + ")");
+                    "column " + std::to_string(node.column) + " is out of range for a " +
+                        text(ports[0].actual) + " (0 to " + std::to_string(n - 1) + ")");
         return std::nullopt;
       }
       return numericType(n);

@@ -91,7 +91,7 @@ bool integerOp(Op op, Scalar scalar, double a, double b, double& out) {
 
 double convertScalar(double x, Scalar from, Scalar to) {
   if (from == Scalar::Bool || from == to) return x;  // a bool is already 1 or 0
-  if (to == Scalar::Float) return double(float(x));   // rounded to the nearest float, as the GPU does
+  if (to == Scalar::Float) return double(float(x));  // rounded to the nearest float, as the GPU does
   if (from == Scalar::Float) {
     // Undefined outside the target's range on the GPU; here the truncation wraps like the bits do.
     const double t = std::trunc(x);
@@ -105,7 +105,8 @@ double reinterpretBits(double x, Scalar from, Scalar to) {
   uint32_t u = 0;
   if (from == Scalar::Float) {
     // Converting a double beyond float's range is undefined behaviour: it rounds to infinity.
-    const float f = std::abs(x) > double(FLT_MAX) && std::isfinite(x) ? (x > 0 ? HUGE_VALF : -HUGE_VALF) : float(x);
+    const float f =
+        std::abs(x) > double(FLT_MAX) && std::isfinite(x) ? (x > 0 ? HUGE_VALF : -HUGE_VALF) : float(x);
     std::memcpy(&u, &f, 4);
   } else {
     u = bits(x);

@@ -22,7 +22,8 @@ double minor(const Value& a, int n, int skipRow, int skipColumn) {
   }
   auto e = [&](int r, int c) { return at(a, n, rows[r], columns[c]); };
   if (n == 3) return e(0, 0) * e(1, 1) - e(0, 1) * e(1, 0);
-  return e(0, 0) * (e(1, 1) * e(2, 2) - e(1, 2) * e(2, 1)) - e(0, 1) * (e(1, 0) * e(2, 2) - e(1, 2) * e(2, 0)) +
+  return e(0, 0) * (e(1, 1) * e(2, 2) - e(1, 2) * e(2, 1)) -
+         e(0, 1) * (e(1, 0) * e(2, 2) - e(1, 2) * e(2, 0)) +
          e(0, 2) * (e(1, 0) * e(2, 1) - e(1, 1) * e(2, 0));
 }
 

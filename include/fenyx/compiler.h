@@ -202,7 +202,8 @@ struct BlockMember {
   std::string name;    // what an engine or a scene calls it (a parameter's name)
   std::string symbol;  // the identifier in the generated code
   ValueType type = ValueType::Float;
-  std::string typeName;      // "float", "float2", "float3", "float4", "float4x4", "float3x3", "int3", "uint", "bool2"...
+  std::string
+      typeName;  // "float", "float2", "float3", "float4", "float4x4", "float3x3", "int3", "uint", "bool2"...
   uint32_t offset = 0;       // bytes from the start of the block
   uint32_t size = 0;         // bytes (arrays: arraySize * arrayStride)
   uint32_t arraySize = 0;    // 0: not an array

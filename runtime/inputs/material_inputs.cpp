@@ -14,7 +14,8 @@ namespace {
 // A scene's value for a parameter of type t: a number or t's width of them (true or false for a
 // bool; a whole number within range for an int or uint), a scalar broadcasting; a matrix takes all
 // of its numbers, its columns one after another, and no scalar.
-bool readNumbers(const JsonValue& v, Type t, std::array<double, kMaxValueComponents>& out, std::string& problem) {
+bool readNumbers(const JsonValue& v, Type t, std::array<double, kMaxValueComponents>& out,
+                 std::string& problem) {
   const bool matrix = isMatrix(t);
   const int width = valueComponents(t);
   const Scalar scalar = matrix ? Scalar::Float : scalarOf(t);

@@ -106,8 +106,9 @@ void readParameters(const Json& v, const std::string& at, const PathResolver& re
       ok = path.has_value();
       if (path) p.resolvedPath = *path;
     } else {
-      r.error(pointer, "expected a number, an array of 2 to 4, 9 or 16 numbers, a boolean or a png path, got " +
-                           std::string(jsonKindName(value.kind)));
+      r.error(pointer,
+              "expected a number, an array of 2 to 4, 9 or 16 numbers, a boolean or a png path, got " +
+                  std::string(jsonKindName(value.kind)));
       ok = false;
     }
     if (ok) out.push_back(std::move(p));

@@ -143,16 +143,13 @@ const std::vector<Case>& cases() {
        "bad.json: /nodes/c/inputs/high: error: missing input 'high' of op 'clamp'\n"},
       {"ParameterWithoutType", graphWith(R"("p": {"op": "parameter"})", "p"),
        "bad.json: /nodes/p/type: error: parameter needs a 'type' (float, float2-4, int, int2-4, uint, "
-       "uint2-4, "
-       "bool, bool2-4 or texture2d)\n"},
+       "uint2-4, bool, bool2-4, float3x3, float4x4 or texture2d)\n"},
       {"ParameterOfTypeSurface", graphWith(R"("p": {"op": "parameter", "type": "surface"})", "p"),
        "bad.json: /nodes/p/type: error: unknown parameter type 'surface' (expected float, float2-4, int, "
-       "int2-4, "
-       "uint, uint2-4, bool, bool2-4 or texture2d)\n"},
+       "int2-4, uint, uint2-4, bool, bool2-4, float3x3, float4x4 or texture2d)\n"},
       {"ParameterOfUnknownType", graphWith(R"("p": {"op": "parameter", "type": "vec4"})", "p"),
        "bad.json: /nodes/p/type: error: unknown parameter type 'vec4' (expected float, float2-4, int, "
-       "int2-4, "
-       "uint, uint2-4, bool, bool2-4 or texture2d)\n"},
+       "int2-4, uint, uint2-4, bool, bool2-4, float3x3, float4x4 or texture2d)\n"},
       {"ParameterDefaultWidth",
        graphWith(R"("p": {"op": "parameter", "type": "float3", "default": [1, 2]})", "p"),
        "bad.json: /nodes/p/default: error: expected 3 numbers for float3, got 2\n"},
@@ -165,9 +162,8 @@ const std::vector<Case>& cases() {
        graphWith(R"("c": {"op": "constant", "type": "float4", "value": [1, 1]})", "c"),
        "bad.json: /nodes/c/value: error: expected 4 numbers for float4, got 2\n"},
       {"ConstantOfTypeTexture", graphWith(R"("c": {"op": "constant", "type": "texture2d", "value": 1})", "c"),
-       "bad.json: /nodes/c/type: error: constant type must be float, float2-4, int, int2-4, uint, uint2-4, "
-       "bool, "
-       "bool2-4\n"},
+       "bad.json: /nodes/c/type: error: constant type must be one of float, float2-4, int, int2-4, uint, "
+       "uint2-4, bool, bool2-4, float3x3, float4x4\n"},
       // --- Types (section 1: a scalar broadcasts; every other mismatch names both types).
       {"TypeMismatchSpecExample",
        graphWith(

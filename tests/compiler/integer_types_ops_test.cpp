@@ -96,34 +96,43 @@ TEST(IntegerTypeChecks, NothingConvertsImplicitlyAndEveryErrorIsAtItsPointer) {
   };
   const std::vector<Case> cases = {
       {intParam + R"("s": {"op": "add", "inputs": {"a": "i", "b": [0.5, 1, 2]}})",
-       "g.json: /nodes/s/inputs/b: error: expected int3, got 0.5 (constant): a number is an int only when it is "
+       "g.json: /nodes/s/inputs/b: error: expected int3, got 0.5 (constant): a number is an int only when it "
+       "is "
        "whole and within -2147483648 to 2147483647\n"},
       {intParam + R"("s": {"op": "add", "inputs": {"a": "i", "b": 1.5}})",
-       "g.json: /nodes/s/inputs/b: error: expected int, got 1.5 (constant): a number is an int only when it is "
+       "g.json: /nodes/s/inputs/b: error: expected int, got 1.5 (constant): a number is an int only when it "
+       "is "
        "whole and within -2147483648 to 2147483647\n"},
       {intParam + R"("s": {"op": "add", "inputs": {"a": "i", "b": 2147483648}})",
-       "g.json: /nodes/s/inputs/b: error: expected int, got 2147483648 (constant): a number is an int only when "
+       "g.json: /nodes/s/inputs/b: error: expected int, got 2147483648 (constant): a number is an int only "
+       "when "
        "it is whole and within -2147483648 to 2147483647\n"},
       {R"("u": {"op": "parameter", "type": "uint"}, "s": {"op": "subtract", "inputs": {"a": "u", "b": -1}})",
-       "g.json: /nodes/s/inputs/b: error: expected uint, got -1 (constant): a number is a uint only when it is "
+       "g.json: /nodes/s/inputs/b: error: expected uint, got -1 (constant): a number is a uint only when it "
+       "is "
        "whole and within 0 to 4294967295\n"},
       {intParam + R"("s": {"op": "sin", "inputs": {"a": "i"}})",
        "g.json: /nodes/s/inputs/a: error: 'sin' takes float values, got int3 from node 'i'\n"},
       {R"("p": {"op": "parameter", "type": "float2"}, "s": {"op": "bit_and", "inputs": {"a": "p", "b": 1}})",
        "g.json: /nodes/s/inputs/a: error: 'bit_and' takes int or uint values, got float2 from node 'p'\n"},
-      {intParam + R"("u": {"op": "parameter", "type": "uint3"}, "s": {"op": "add", "inputs": {"a": "i", "b": "u"}})",
+      {intParam +
+           R"("u": {"op": "parameter", "type": "uint3"}, "s": {"op": "add", "inputs": {"a": "i", "b": "u"}})",
        "g.json: /nodes/s/inputs/b: error: expected int3, got uint3 from node 'u'\n"},
       {R"("b": {"op": "parameter", "type": "bool"}, "s": {"op": "add", "inputs": {"a": "b", "b": true}})",
        "g.json: /nodes/s/inputs/a: error: 'add' takes float, int or uint values, got bool from node 'b'\n"},
       {R"("s": {"op": "and", "inputs": {"a": true, "b": 1}})",
        "g.json: /nodes/s/inputs/b: error: expected bool, got a number (constant): write true or false\n"},
-      {intParam + R"("c": {"op": "parameter", "type": "bool2"}, "s": {"op": "select", "inputs": {"condition": "c", "a": "i", "b": 0}})",
+      {intParam +
+           R"("c": {"op": "parameter", "type": "bool2"}, "s": {"op": "select", "inputs": {"condition": "c", "a": "i", "b": 0}})",
        "g.json: /nodes/s/inputs/condition: error: expected bool or bool3, got bool2 from node 'c'\n"},
-      {intParam + R"("f": {"op": "parameter", "type": "float"}, "s": {"op": "combine", "inputs": {"x": "i", "y": "f"}})",
-       "g.json: /nodes/s/inputs/y: error: combine's inputs share one element type: expected int components, got "
+      {intParam +
+           R"("f": {"op": "parameter", "type": "float"}, "s": {"op": "combine", "inputs": {"x": "i", "y": "f"}})",
+       "g.json: /nodes/s/inputs/y: error: combine's inputs share one element type: expected int components, "
+       "got "
        "float from node 'f'\n"},
       {R"("p": {"op": "parameter", "type": "int2", "default": [1, 1.5]})",
-       "g.json: /nodes/p/default/1: error: expected a whole number from -2147483648 to 2147483647 for int2, got "
+       "g.json: /nodes/p/default/1: error: expected a whole number from -2147483648 to 2147483647 for int2, "
+       "got "
        "1.5\n"},
       {R"("p": {"op": "parameter", "type": "uint", "default": -1})",
        "g.json: /nodes/p/default: error: expected a whole number from 0 to 4294967295 for uint, got -1\n"},
@@ -134,7 +143,8 @@ TEST(IntegerTypeChecks, NothingConvertsImplicitlyAndEveryErrorIsAtItsPointer) {
       {R"("c": {"op": "constant", "type": "uint3", "value": [1, 2]})",
        "g.json: /nodes/c/value: error: expected 3 numbers for uint3, got 2\n"},
       {R"("c": {"op": "constant", "value": [true, 1]})",
-       "g.json: /nodes/c/value/1: error: expected true or false (the array's first element is a boolean), got "
+       "g.json: /nodes/c/value/1: error: expected true or false (the array's first element is a boolean), "
+       "got "
        "number\n"},
   };
   for (const Case& c : cases) EXPECT_EQ(errorsOf(c.nodes + tail), c.expected) << c.nodes;

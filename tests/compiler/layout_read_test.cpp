@@ -123,7 +123,7 @@ TEST(LayoutRead, AMalformedDocumentIsOneErrorAtItsPointer) {
        "\"tessellation_evaluation\", \"geometry\", \"fragment\""},
       {"seed_phong", [](ordered_json& j) { j["uniform_blocks"][0]["members"][0]["type"] = "double"; },
        "layout /uniform_blocks/0/members/0/type: unsupported member type 'double' (float, int, uint or bool "
-       "scalars and 2-4 vectors, or float4x4)"},
+       "scalars and 2-4 vectors, float3x3 or float4x4)"},
       {"seed_phong",
        [](ordered_json& j) { j["uniform_blocks"][0]["members"][0]["matrix_layout"] = "transposed"; },
        "layout /uniform_blocks/0/members/0/matrix_layout: expected \"row_major\" or \"column_major\""},

@@ -161,27 +161,28 @@ TEST(MatrixOps, BadMatrixInputIsDiagnosedAtItsPointer) {
     "pastTheEnd": {"op": "matrix_column", "column": 3, "inputs": {"a": "m"}},
     "out": {"op": "constant", "value": [0, 0, 0, 1]})";
   bool ok = true;
-  EXPECT_EQ(checkText(graphWith(nodes, "out"), "bad.json", &ok),
-            "bad.json: /nodes/floatIntoMatrix/inputs/a: error: expected a float3x3 or a float4x4, got float "
-            "(constant)\n"
-            "bad.json: /nodes/vectorIntoMatrix/inputs/a: error: expected a float3x3 or a float4x4, got float4 "
-            "from node 'v'\n"
-            "bad.json: /nodes/matrixIntoNumeric/inputs/a: error: expected a numeric value, got float3x3 from "
-            "node 'm'\n"
-            "bad.json: /nodes/matrixIntoNumeric/inputs/b: error: expected a numeric value, got float3x3 from "
-            "node 'm'\n"
-            "bad.json: /nodes/wrongWidth/inputs/b: error: mul of a float3x3 takes a float3 or a float3x3, got "
-            "float4\n"
-            "bad.json: /nodes/wrongSize/inputs/b: error: mul of a float3x3 takes a float3 or a float3x3, got "
-            "float4x4\n"
-            "bad.json: /nodes/floatTimes/inputs/b: error: expected a float3x3, a float4x4, a float3 or a float4, "
-            "got float (constant)\n"
-            "bad.json: /nodes/mixedColumns/inputs/z: error: a column of a float3x3 is a float3, got float4\n"
-            "bad.json: /nodes/fourFloat3/inputs/x: error: a column of a float4x4 is a float4, got float3\n"
-            "bad.json: /nodes/fourFloat3/inputs/y: error: a column of a float4x4 is a float4, got float3\n"
-            "bad.json: /nodes/fourFloat3/inputs/z: error: a column of a float4x4 is a float4, got float3\n"
-            "bad.json: /nodes/fourFloat3/inputs/w: error: a column of a float4x4 is a float4, got float3\n"
-            "bad.json: /nodes/pastTheEnd/column: error: column 3 is out of range for a float3x3 (0 to 2)\n");
+  EXPECT_EQ(
+      checkText(graphWith(nodes, "out"), "bad.json", &ok),
+      "bad.json: /nodes/floatIntoMatrix/inputs/a: error: expected a float3x3 or a float4x4, got float "
+      "(constant)\n"
+      "bad.json: /nodes/vectorIntoMatrix/inputs/a: error: expected a float3x3 or a float4x4, got float4 "
+      "from node 'v'\n"
+      "bad.json: /nodes/matrixIntoNumeric/inputs/a: error: expected a numeric value, got float3x3 from "
+      "node 'm'\n"
+      "bad.json: /nodes/matrixIntoNumeric/inputs/b: error: expected a numeric value, got float3x3 from "
+      "node 'm'\n"
+      "bad.json: /nodes/wrongWidth/inputs/b: error: mul of a float3x3 takes a float3 or a float3x3, got "
+      "float4\n"
+      "bad.json: /nodes/wrongSize/inputs/b: error: mul of a float3x3 takes a float3 or a float3x3, got "
+      "float4x4\n"
+      "bad.json: /nodes/floatTimes/inputs/b: error: expected a float3x3, a float4x4, a float3 or a float4, "
+      "got float (constant)\n"
+      "bad.json: /nodes/mixedColumns/inputs/z: error: a column of a float3x3 is a float3, got float4\n"
+      "bad.json: /nodes/fourFloat3/inputs/x: error: a column of a float4x4 is a float4, got float3\n"
+      "bad.json: /nodes/fourFloat3/inputs/y: error: a column of a float4x4 is a float4, got float3\n"
+      "bad.json: /nodes/fourFloat3/inputs/z: error: a column of a float4x4 is a float4, got float3\n"
+      "bad.json: /nodes/fourFloat3/inputs/w: error: a column of a float4x4 is a float4, got float3\n"
+      "bad.json: /nodes/pastTheEnd/column: error: column 3 is out of range for a float3x3 (0 to 2)\n");
   EXPECT_FALSE(ok);
 }
 
@@ -196,19 +197,20 @@ TEST(MatrixOps, BadMatrixFieldsAndValuesAreDiagnosedAtTheirPointers) {
     "textColumn": {"op": "matrix_column", "column": "x", "inputs": {"a": "short"}},
     "bigColumn": {"op": "matrix_column", "column": 4, "inputs": {"a": "short"}},
     "m": {"op": "parameter", "type": "float4x4"})";
-  EXPECT_EQ(checkText(graphWith(nodes, "m"), "bad.json"),
-            "bad.json: /nodes/short/default: error: expected 9 numbers for a float3x3 (its columns one after "
-            "another; no scalar broadcast into a matrix), got 4 numbers\n"
-            "bad.json: /nodes/scalar/default: error: expected 16 numbers for a float4x4 (its columns one after "
-            "another; no scalar broadcast into a matrix), got number\n"
-            "bad.json: /nodes/badElement/default/8: error: expected a finite float\n"
-            "bad.json: /nodes/wrongCount/value: error: expected 16 numbers for a float4x4 (its columns one "
-            "after another; no scalar broadcast into a matrix), got 9 numbers\n"
-            "bad.json: /nodes/noType/value: error: expected an array of 2 to 4 numbers, got 9 elements\n"
-            "bad.json: /nodes/noColumn/column: error: matrix_column needs 'column' (an integer from 0 to 3)\n"
-            "bad.json: /nodes/textColumn/column: error: column must be an integer from 0 to 3, got string\n"
-            "bad.json: /nodes/bigColumn/column: error: column must be an integer from 0 to 3, got 4\n"
-            "bad.json: /output: error: expected a surface or a float4, got float4x4 from node 'm'\n");
+  EXPECT_EQ(
+      checkText(graphWith(nodes, "m"), "bad.json"),
+      "bad.json: /nodes/short/default: error: expected 9 numbers for a float3x3 (its columns one after "
+      "another; no scalar broadcast into a matrix), got 4 numbers\n"
+      "bad.json: /nodes/scalar/default: error: expected 16 numbers for a float4x4 (its columns one after "
+      "another; no scalar broadcast into a matrix), got number\n"
+      "bad.json: /nodes/badElement/default/8: error: expected a finite float\n"
+      "bad.json: /nodes/wrongCount/value: error: expected 16 numbers for a float4x4 (its columns one "
+      "after another; no scalar broadcast into a matrix), got 9 numbers\n"
+      "bad.json: /nodes/noType/value: error: expected an array of 2 to 4 numbers, got 9 elements\n"
+      "bad.json: /nodes/noColumn/column: error: matrix_column needs 'column' (an integer from 0 to 3)\n"
+      "bad.json: /nodes/textColumn/column: error: column must be an integer from 0 to 3, got string\n"
+      "bad.json: /nodes/bigColumn/column: error: column must be an integer from 0 to 3, got 4\n"
+      "bad.json: /output: error: expected a surface or a float4, got float4x4 from node 'm'\n");
 }
 
 // The CLI: exit 1, one line per problem, nothing written.

@@ -118,8 +118,10 @@ TEST_F(MatrixOpsTest, ProductsTransposesAndColumnsOfFloat3x3AndFloat4x4) {
   OpCell pick = cell("matrix_column", {matrixIn("a", kC)}, column(kC, 2), -1, "column 2 of a float4x4");
   pick.fields = R"({"column": 2})";
   checkCells({
-      cell("mul", {matrixIn("a", kA), vectorIn("b", v3)}, times(kA, v3), -1, "float3x3 times a float3 column"),
-      cell("mul", {matrixIn("a", kC), vectorIn("b", v4)}, times(kC, v4), -1, "float4x4 times a float4 column"),
+      cell("mul", {matrixIn("a", kA), vectorIn("b", v3)}, times(kA, v3), -1,
+           "float3x3 times a float3 column"),
+      cell("mul", {matrixIn("a", kC), vectorIn("b", v4)}, times(kC, v4), -1,
+           "float4x4 times a float4 column"),
       cell("mul", {matrixIn("a", kA), matrixIn("b", kB)}, column(product(kA, kB), 0), 0, "A B, column 0"),
       cell("mul", {matrixIn("a", kA), matrixIn("b", kB)}, column(product(kA, kB), 2), 2, "A B, column 2"),
       cell("mul", {matrixIn("a", kC), matrixIn("b", kD)}, column(product(kC, kD), 1), 1, "C D, column 1"),
@@ -127,8 +129,9 @@ TEST_F(MatrixOpsTest, ProductsTransposesAndColumnsOfFloat3x3AndFloat4x4) {
            "D C, column 1: not C D"),
       cell("transpose", {matrixIn("a", kA)}, column(transposed(kA), 0), 0, "column 0 is row 0"),
       cell("transpose", {matrixIn("a", kC)}, column(transposed(kC), 3), 3, "column 3 is row 3"),
-      cell("matrix_from_columns", {vectorIn("x", v3), vectorIn("y", column(kA, 1)), vectorIn("z", column(kB, 2))},
-           column(kA, 1), 1, "three float3: column 1 is y"),
+      cell("matrix_from_columns",
+           {vectorIn("x", v3), vectorIn("y", column(kA, 1)), vectorIn("z", column(kB, 2))}, column(kA, 1), 1,
+           "three float3: column 1 is y"),
       cell("matrix_from_columns",
            {vectorIn("x", v4), vectorIn("y", column(kC, 1)), vectorIn("z", column(kC, 2)),
             vectorIn("w", column(kD, 3))},
@@ -151,9 +154,11 @@ TEST_F(MatrixOpsTest, InversesAndDeterminants) {
   const auto [invD, detD] = invertedAndDeterminant(kD);
   std::vector<OpCell> cells;
   for (int c = 0; c < 3; ++c)
-    cells.push_back(cell("inverse", {matrixIn("a", kA)}, column(invA, c), c, "float3x3, column " + std::to_string(c)));
+    cells.push_back(
+        cell("inverse", {matrixIn("a", kA)}, column(invA, c), c, "float3x3, column " + std::to_string(c)));
   for (int c = 0; c < 4; ++c)
-    cells.push_back(cell("inverse", {matrixIn("a", kC)}, column(invC, c), c, "float4x4, column " + std::to_string(c)));
+    cells.push_back(
+        cell("inverse", {matrixIn("a", kC)}, column(invC, c), c, "float4x4, column " + std::to_string(c)));
   cells.push_back(cell("inverse", {matrixIn("a", kD)}, column(invD, 0), 0, "another float4x4, column 0"));
   // A determinant is a float: the harness broadcasts it to the four channels.
   auto det = [&](const Matrix& m, double d, const std::string& what) {
@@ -165,7 +170,6 @@ TEST_F(MatrixOpsTest, InversesAndDeterminants) {
   cells.push_back(det(kD, detD, "another float4x4"));
   checkCells(cells);
 }
-
 
 // A scene sets a matrix parameter by its columns, as a graph does; the uniform gets it row-major.
 // Shown: (M v) / 4 + 0.5, alpha 1.
@@ -186,7 +190,8 @@ TEST_F(MatrixOpsTest, ASceneSetsAMatrixParameterByItsColumns) {
   const std::string path = dir.write("scene.json", scene);
   const std::vector<double> mv = times(kA, {0.3, -0.6, 0.9});
   const V4 expected{mv[0] / 4 + 0.5, mv[1] / 4 + 0.5, mv[2] / 4 + 0.5, 1};
-  const std::vector<Image> images = renderAndCheck(path, s.width, s.height, {{4, 4, expected, "M v"}}, allPaths());
+  const std::vector<Image> images =
+      renderAndCheck(path, s.width, s.height, {{4, 4, expected, "M v"}}, allPaths());
   for (size_t i = 0; i < images.size(); ++i)
     checkEveryPixel(images[i], allPaths()[i].name, [&](uint32_t, uint32_t) { return expected; });
 
@@ -199,8 +204,9 @@ TEST_F(MatrixOpsTest, ASceneSetsAMatrixParameterByItsColumns) {
   const int status = std::system(command.c_str());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << status;
   EXPECT_EQ(testcommon::readFile(err),
-            bad + ": /parameters/M: error: 'M' is a float3x3 parameter: expected 9 numbers, its columns one "
-                  "after another\n");
+            bad +
+                ": /parameters/M: error: 'M' is a float3x3 parameter: expected 9 numbers, its columns one "
+                "after another\n");
   EXPECT_FALSE(std::filesystem::exists(dir.file("bad.png")));
 }
 

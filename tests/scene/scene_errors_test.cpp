@@ -102,11 +102,11 @@ const Case kMemberCases[] = {
     member("ParametersNotObject", R"("parameters": [1])",
            "s.json: /parameters: error: expected an object of parameter values, got array\n"),
     member("ParameterValues", R"("parameters": {"a": null, "b": [1, 2, 3, 4, 5], "c": [1, "x"], "d": "", "e": [1], "f": [true, 1]})",
-           "s.json: /parameters/a: error: expected a number, an array of 2 to 4 numbers, a boolean or a png path, got null\n"
-           "s.json: /parameters/b: error: expected an array of 2 to 4 numbers, got 5 elements\n"
+           "s.json: /parameters/a: error: expected a number, an array of 2 to 4, 9 or 16 numbers, a boolean or a png path, got null\n"
+           "s.json: /parameters/b: error: expected an array of 2 to 4, 9 or 16 numbers, got 5 elements\n"
            "s.json: /parameters/c/1: error: expected a number, got string\n"
            "s.json: /parameters/d: error: expected a path, got an empty string\n"
-           "s.json: /parameters/e: error: expected an array of 2 to 4 numbers, got 1 element\n"
+           "s.json: /parameters/e: error: expected an array of 2 to 4, 9 or 16 numbers, got 1 element\n"
            "s.json: /parameters/f/1: error: expected true or false (the array's first element is a boolean), got number\n"),
     member("ParameterName", R"("parameters": {"1st": 1, "a/b": 2})",
            "s.json: /parameters/1st: error: parameter name '1st' is not an identifier\n"

@@ -79,8 +79,8 @@ TEST(SceneObjects, ErrorsNameTheirObject) {
       "scenes/s.json: /objects/1/material: error: missing required key 'material'\n"
       "scenes/s.json: /objects/2/parameters/bad name: error: parameter name 'bad name' is not an "
       "identifier\n"
-      "scenes/s.json: /objects/2/parameters/ks: error: expected a number, an array of 2 to 4 numbers, a "
-      "boolean or a png path, got null\n"
+      "scenes/s.json: /objects/2/parameters/ks: error: expected a number, an array of 2 to 4, 9 or 16 "
+      "numbers, a boolean or a png path, got null\n"
       "scenes/s.json: /objects/3: error: expected an object, got string\n");
 }
 

@@ -120,7 +120,7 @@ TEST(HandWrittenLayout, Members) {
   EXPECT_EQ(
       layoutError(document),
       "layout /uniform_blocks/0/members/4/type: unsupported member type 'float5' (float, int, uint or bool "
-      "scalars and 2-4 vectors, or float4x4)");
+      "scalars and 2-4 vectors, float3x3 or float4x4)");
   document = test::uniformColorLayout();
   document["uniform_blocks"][0]["members"][4]["offset"] = 52;
   EXPECT_EQ(layoutError(document),
