@@ -13,6 +13,7 @@ add_library(fenyx_compiler STATIC
   frontend/sampler_fields.cpp
   frontend/fbm_fields.cpp
   frontend/matrix_fields.cpp
+  frontend/transform_fields.cpp
   frontend/matrix_rules.cpp
   frontend/node_library.cpp
   frontend/type_check.cpp

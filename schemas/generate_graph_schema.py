@@ -130,6 +130,14 @@ def op_schema(name, op):
         props["column"] = {"type": "integer", "minimum": 0, "maximum": 3,
                            "description": "which column (from 0; below 3 for a float3x3)"}
         schema["required"] = ["op", "inputs", "column"]
+    if name == "transform":
+        spaces = {"enum": ["object", "world", "view", "tangent"]}
+        props["from"] = dict(spaces, description="the space `in` is in")
+        props["to"] = dict(spaces, description="the space of the result")
+        props["kind"] = {"enum": ["point", "vector", "normal"],
+                         "description": "what `in` is: a point, a vector (keeps its length), or a normal "
+                                        "(by the inverse transpose, renormalized)"}
+        schema["required"] = ["op", "inputs", "from", "to", "kind"]
     return schema
 
 

@@ -73,12 +73,16 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
     }
   // The frame values only some materials read, each a member only where one of them does.
   bool readsViewportSize = false, readsCameraForward = false, readsTime = false;
+  bool readsWorldInverse = false, readsView = false, readsViewInverse = false;  // transform's steps
   for (const ir::Module* module : {&m, displacement})
     if (module)
       for (const ir::Inst& inst : module->insts) {
         readsViewportSize |= inst.op == ir::Op::ViewportSize;
         readsCameraForward |= inst.op == ir::Op::CameraForward;
         readsTime |= inst.op == ir::Op::Time;
+        readsWorldInverse |= inst.op == ir::Op::FrameWorldInverse;
+        readsView |= inst.op == ir::Op::FrameView;
+        readsViewInverse |= inst.op == ir::Op::FrameViewInverse;
       }
   bool usesFrame = false, usesLights = false;
   std::vector<bool> parameterUsed(m.parameters.size(), false);
@@ -147,6 +151,9 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
   if (readsViewportSize) fb.add("viewportSize", "viewportSize", Type::Float2);
   if (readsCameraForward) fb.add("cameraForward", "cameraForward", Type::Float3);
   if (readsTime) fb.add("time", "time", Type::Float);
+  if (readsWorldInverse) fb.add("worldInverse", "worldInverse", Type::Float4x4);
+  if (readsView) fb.add("view", "view", Type::Float4x4);
+  if (readsViewInverse) fb.add("viewInverse", "viewInverse", Type::Float4x4);
   layout.blocks.push_back(frame);
   // binding 1: the lights, as parallel float4 arrays (one stride for every field in both languages).
   const uint32_t count = lights.arraySize();

@@ -158,6 +158,16 @@ class ExpressionPrinter {
         return "cameraForward";
       case ir::Op::Time:
         return "time";
+      case ir::Op::FrameWorld:  // the frame block's members (decide_layout.cpp declares those read)
+        return "world";
+      case ir::Op::FrameWorldInverse:
+        return "worldInverse";
+      case ir::Op::FrameNormalMatrix:
+        return "normalMatrix";
+      case ir::Op::FrameView:
+        return "view";
+      case ir::Op::FrameViewInverse:
+        return "viewInverse";
       case ir::Op::LightField: {
         const LightFieldSlot s = lightFieldSlot(inst.index);
         return std::string(s.member) + "[" + (lightIndex ? lightIndex : "0") + "]" + s.swizzle;

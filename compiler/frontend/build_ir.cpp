@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "frontend/generic_type.h"
+#include "frontend/transform_fields.h"
 #include "ir/op_table.h"
 
 namespace fenyx {
@@ -238,6 +239,13 @@ class Builder {
       const ValueId sum = m_.emit(inst, block);
       m_.blocks[body].owner = sum;
       return sum;
+    }
+    if (op.expanded) {  // transform: its steps through world space (frontend/transform_fields.h)
+      ValueId v = argFor(t.ports[0], lookup, block);
+      for (const std::string& step : transformSteps(node.transform))
+        v = expand(*NodeLibrary::builtin().find(step), {v}, block, owner,
+                   here.empty() ? step : here + "." + step);
+      return v;
     }
     for (const PortTyping& pt : t.ports) args.push_back(argFor(pt, lookup, block));
     if (!op.primitive) return expand(op, args, block, owner, here);

@@ -19,6 +19,7 @@
 #include "frontend/matrix_fields.h"
 #include "frontend/render_state_doc.h"
 #include "frontend/sampler_fields.h"
+#include "frontend/transform_fields.h"
 #include "frontend/type_check.h"
 
 namespace fenyx {
@@ -175,6 +176,7 @@ std::vector<std::string> allowedFields(const std::string& op) {
   if (op == "light_field") return {"field"};
   if (op == "fbm") return {"octaves", "noise"};
   if (op == "matrix_column") return {"column"};
+  if (op == "transform") return {"from", "to", "kind"};
   return {};
 }
 
@@ -480,6 +482,8 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
       ok &= readFbmFields(node, doc, file, diags);
     } else if (doc.op == "matrix_column") {
       ok &= readMatrixColumnField(node, doc, file, diags);
+    } else if (doc.op == "transform") {
+      ok &= readTransformFields(node, doc, file, diags);
     }
     if (!ok) continue;
     graph.index.emplace(doc.id, int(graph.nodes.size()));

@@ -27,6 +27,14 @@ struct InputValue {
   std::string pointer;  // where the value is written
 };
 
+// transform's fields: the spaces a point, vector or normal goes between.
+enum class Space : uint8_t { Object, World, View, Tangent };
+enum class TransformKind : uint8_t { Point, Vector, Normal };
+struct TransformFields {
+  Space from = Space::World, to = Space::World;
+  TransformKind kind = TransformKind::Vector;
+};
+
 struct NodeDoc {
   std::string id;
   std::string op;
@@ -45,6 +53,7 @@ struct NodeDoc {
   int octaves = 0;                          // fbm: 1 to 8 (frontend/fbm_fields.h)
   int noise = 0;                            // fbm: the ir::NoiseKind it sums
   int column = -1;                          // matrix_column: 0 to 3
+  TransformFields transform;                // transform: from, to, kind (frontend/transform_fields.h)
 
   const InputValue* input(const std::string& port) const;
 };

@@ -139,7 +139,7 @@ std::vector<std::string> NodeLibrary::publicOpNames() const {
 std::vector<std::string> NodeLibrary::primitiveNames() const {
   std::vector<std::string> names;
   for (const auto& [name, op] : ops_)
-    if (op->primitive) names.push_back(name);
+    if (op->primitive && !op->expanded) names.push_back(name);
   return names;
 }
 
@@ -161,6 +161,8 @@ std::unique_ptr<NodeLibrary> NodeLibrary::fromJson(const std::string& text, std:
     op->name = name;
     const JsonValue* primitive = def.find("primitive");
     op->primitive = primitive && primitive->boolean;
+    const JsonValue* expanded = def.find("expanded");
+    op->expanded = expanded && expanded->boolean;
     const JsonValue* internal = def.find("internal");
     op->internal = internal && internal->boolean;
     const JsonValue* perLight = def.find("per_light");

@@ -84,8 +84,9 @@ struct OpDef {
   std::string name;
   OpDomain domain = OpDomain::Any;  // compounds: the domain of the ops their body uses
   bool primitive = false;
-  bool internal = false;               // only the stdlib may use it
-  bool perLight = false;               // its value differs per light (it must end up inside a light_sum)
+  bool internal = false;  // only the stdlib may use it
+  bool expanded = false;  // a primitive the IR builder expands into other ops (transform): no IR op
+  bool perLight = false;  // its value differs per light (it must end up inside a light_sum)
   MeshData meshData = MeshData::None;  // compounds: the first their body reads
   bool fragmentOnly = false;           // a fragment-stage builtin (compounds: their body uses one)
   std::vector<PortDef> inputs;
@@ -107,7 +108,8 @@ class NodeLibrary {
   const OpDef* find(const std::string& name) const;
   // The ops a user graph may name, sorted by name.
   std::vector<std::string> publicOpNames() const;
-  // The primitives (public and internal), sorted by name: each has a row in the IR's op table.
+  // The primitives (public and internal) but the expanded ones, sorted by name: each has a row in
+  // the IR's op table.
   std::vector<std::string> primitiveNames() const;
 
   // Builds a library from a document (tests use this on variations of nodes.json).

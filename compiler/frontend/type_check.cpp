@@ -6,6 +6,7 @@
 
 #include "frontend/generic_type.h"
 #include "frontend/matrix_rules.h"
+#include "frontend/transform_fields.h"
 
 namespace fenyx {
 
@@ -362,6 +363,12 @@ void checkDomain(const GraphDoc& graph, const NodeDoc& n, const NodeTyping& type
         "'" + n.op + "' reads a surface (its varyings or lights), which a post-process graph does not have");
 }
 
+// A transform to or from tangent space reads the mesh's tangents, as the mesh_data "attributes"
+// ops do (its def cannot say so: the spaces are fields).
+bool readsTangentFrame(const NodeDoc& n) {
+  return n.op == "transform" && readsTangentFrame(n.transform);
+}
+
 // The nodes `from` reads, itself included.
 std::vector<char> reachableFrom(const GraphDoc& graph, int from) {
   std::vector<char> seen(graph.nodes.size(), 0);
@@ -403,7 +410,7 @@ void checkDisplacement(const GraphDoc& graph, const GraphTyping& typing, Diagnos
                   "'" + n.op +
                       "' cannot feed the displacement: it is evaluated per vertex of the tessellated "
                       "surface, before the lights and the geometry stage");
-    else if (n.def->meshData == MeshData::Attributes)
+    else if (n.def->meshData == MeshData::Attributes || readsTangentFrame(n))
       diags.error(graph.file, n.pointer,
                   "'" + n.op +
                       "' cannot feed the displacement: it reads a mesh attribute (tangent, color or uv1) "
@@ -499,7 +506,7 @@ std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diag
       if (n.def->meshData == MeshData::Triangles)
         diags.error(graph.file, n.pointer,
                     "'" + n.op + "' reads the mesh's triangles, and a sprite material draws points");
-      else if (n.def->meshData == MeshData::Attributes)
+      else if (n.def->meshData == MeshData::Attributes || readsTangentFrame(n))
         diags.error(graph.file, n.pointer,
                     "'" + n.op +
                         "' reads a mesh attribute (tangent, color or uv1), and a sprite material's "

@@ -130,6 +130,12 @@ enum class Op : uint8_t {
   Transpose,
   Inverse,  // GLSL's inverse(); HLSL a helper (backend/matrix_helpers.cpp)
   Determinant,
+  // The frame's matrices (leaves; the steps of `transform` read them; layout/model.h: FenyxFrame).
+  FrameWorld,
+  FrameWorldInverse,
+  FrameNormalMatrix,
+  FrameView,
+  FrameViewInverse,
   Count_
 };
 

@@ -45,6 +45,9 @@ std::map<std::string, std::vector<double>> sceneUniforms(const Layout& layout, c
         u[frame + m.name] = {-scene.view.at(2, 0), -scene.view.at(2, 1), -scene.view.at(2, 2)};
       }
       if (m.name == "time") u[frame + m.name] = {scene.time};
+      if (m.name == "worldInverse") u[frame + m.name] = matrix(math::affineInverse(object.world));
+      if (m.name == "view") u[frame + m.name] = matrix(scene.view);
+      if (m.name == "viewInverse") u[frame + m.name] = matrix(math::affineInverse(scene.view));
     }
   }
   if (layout.block(kLightsBlock)) {

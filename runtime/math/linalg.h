@@ -100,4 +100,18 @@ inline Mat4 normalMatrix(const Mat4& a) {
   return r;
 }
 
+// The inverse of an affine matrix (an upper 3x3 and a translation, bottom row 0 0 0 1): the 3x3's
+// inverse (the normal matrix transposed) and the translation taken back through it. The caller
+// checks that the 3x3's determinant is not zero.
+inline Mat4 affineInverse(const Mat4& a) {
+  const Mat4 n = normalMatrix(a);
+  Mat4 r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.at(i, j) = n.at(j, i);
+  for (int i = 0; i < 3; ++i)
+    r.at(i, 3) = -(r.at(i, 0) * a.at(0, 3) + r.at(i, 1) * a.at(1, 3) + r.at(i, 2) * a.at(2, 3));
+  r.at(3, 3) = 1.0;
+  return r;
+}
+
 }  // namespace fenyx::math

@@ -130,6 +130,9 @@ void drawObject(const Scene& scene, const CpuObject& draw, bool srgb, Image& ima
   shading.ambientLight = scene.ambient;
   shading.viewportSize = {double(scene.width), double(scene.height)};
   shading.cameraForward = {-scene.view.at(2, 0), -scene.view.at(2, 1), -scene.view.at(2, 2)};
+  shading.world = object.world;
+  shading.normalMatrix = object.normalMatrix;
+  shading.view = scene.view;
   shading.time = scene.time;
   const RenderState state = material.graph.renderState.value_or(RenderState{});
   shading.doubleSided = state.doubleSided;

@@ -28,6 +28,14 @@ ir::Value vec2(double x, double y) {
   return r;
 }
 
+// A matrix as ir::Value holds it: its columns one after another.
+ir::Value matrix(const math::Mat4& m) {
+  ir::Value r;
+  for (int c = 0; c < 4; ++c)
+    for (int row = 0; row < 4; ++row) r.v[size_t(c * 4 + row)] = m.at(row, c);
+  return r;
+}
+
 ir::Value scalar(double x) {
   ir::Value r;
   r.v[0] = x;
@@ -110,6 +118,16 @@ ir::Value Interpreter::leaf(const ir::Inst& inst, const FragmentInputs& f, const
       return vec3(in_.cameraForward);
     case ir::Op::Time:
       return scalar(in_.time);
+    case ir::Op::FrameWorld:
+      return matrix(in_.world);
+    case ir::Op::FrameWorldInverse:
+      return matrix(math::affineInverse(in_.world));
+    case ir::Op::FrameNormalMatrix:
+      return matrix(in_.normalMatrix);
+    case ir::Op::FrameView:
+      return matrix(in_.view);
+    case ir::Op::FrameViewInverse:
+      return matrix(math::affineInverse(in_.view));
     case ir::Op::LightField:
     case ir::Op::LightUniform: {
       const LightValues& l = inst.op == ir::Op::LightField ? *light : in_.lights[inst.index];

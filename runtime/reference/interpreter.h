@@ -33,6 +33,10 @@ struct ShadingInputs {
   std::array<double, 2> viewportSize{};
   math::Vec3 cameraForward{0, 0, -1};
   double time = 0;
+  // The frame's matrices (transform's steps read them): the object's world and normal matrices
+  // and the camera's view matrix.
+  math::Mat4 world = math::Mat4::identity(), normalMatrix = math::Mat4::identity(),
+             view = math::Mat4::identity();
   // A double-sided material: on back faces the normal and the tangent frame turn around.
   bool doubleSided = false;
   const Image* sourceImage = nullptr;  // post-process: the rendered image

@@ -26,6 +26,7 @@ add_executable(compiler_tests
   dead_code_test.cpp
   math_library_ops_test.cpp
   integer_types_ops_test.cpp
+  transform_ops_test.cpp
   matrix_ops_test.cpp
   lighting_models_ops_test.cpp
   noise_ops_test.cpp

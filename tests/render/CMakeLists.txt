@@ -32,6 +32,7 @@ add_executable(render_tests
   op_cells.cpp
   math_library_test.cpp
   integer_types_test.cpp
+  transform_test.cpp
   matrix_ops_test.cpp
   color_ops_test.cpp
   noise_test.cpp

@@ -99,6 +99,7 @@ void OpCellTest::checkCells(const std::vector<OpCell>& cells) {
   s.width = kCellPixels * uint32_t(cells.size());
   s.height = kCellPixels;
   s.halfHeight = 1.0 / double(cells.size());  // the plane's x from -1 to 1 across the row
+  s.world = world_;
   const std::string scene = dir.write("scene.json", planeSceneJson(s));
   std::vector<PixelCheck> checks;
   for (size_t i = 0; i < cells.size(); ++i) {

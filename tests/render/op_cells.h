@@ -4,6 +4,7 @@
 // expected value, computed from the op's formula, and every pixel of the cell is checked against it.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +44,10 @@ class OpCellTest : public TermTest {
   // Renders the cells (8 pixels square each) on GLSL, HLSL and the CPU reference and checks every
   // pixel of each against its cell's (expected + offset) * scale.
   void checkCells(const std::vector<OpCell>& cells);
+
+  // The plane's world matrix, row by row (none: the identity). It must keep each point's x and y
+  // (the cells are told apart by the world x): a transform may move z, as a shear into z does.
+  std::optional<std::array<double, 16>> world_;
 };
 
 }  // namespace fenyx::rtest
