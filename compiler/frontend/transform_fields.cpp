@@ -12,8 +12,9 @@ constexpr std::array<const char*, 3> kKinds = {"point", "vector", "normal"};
 
 // The index of field `name`'s string among `names`; a diagnostic naming them when it is not one.
 template <size_t N>
-std::optional<size_t> readChoice(const JsonValue& node, const char* name, const std::array<const char*, N>& names,
-                                 const NodeDoc& doc, const std::string& file, DiagnosticList& diags) {
+std::optional<size_t> readChoice(const JsonValue& node, const char* name,
+                                 const std::array<const char*, N>& names, const NodeDoc& doc,
+                                 const std::string& file, DiagnosticList& diags) {
   std::string list;
   for (size_t i = 0; i < N; ++i) list += std::string(i ? (i + 1 == N ? " or " : ", ") : "") + names[i];
   const std::string pointer = doc.pointer + "/" + name;
@@ -33,7 +34,8 @@ std::optional<size_t> readChoice(const JsonValue& node, const char* name, const 
 
 }  // namespace
 
-bool readTransformFields(const JsonValue& node, NodeDoc& doc, const std::string& file, DiagnosticList& diags) {
+bool readTransformFields(const JsonValue& node, NodeDoc& doc, const std::string& file,
+                         DiagnosticList& diags) {
   const std::optional<size_t> from = readChoice(node, "from", kSpaces, doc, file, diags);
   const std::optional<size_t> to = readChoice(node, "to", kSpaces, doc, file, diags);
   const std::optional<size_t> kind = readChoice(node, "kind", kKinds, doc, file, diags);

@@ -24,8 +24,9 @@ TEST(TransformOps, BadFieldsAreDiagnosedAtTheirPointers) {
   EXPECT_EQ(checkText(graph(R"("from": "view", "to": 3, "kind": "direction")"), "g.json"),
             "g.json: /nodes/t/to: error: 'to' must be object, world, view or tangent, got number\n"
             "g.json: /nodes/t/kind: error: 'kind' must be point, vector or normal, got 'direction'\n");
-  EXPECT_EQ(checkText(graph(R"("from": "view", "to": "world", "kind": "point", "space": "x")"), "g.json"),
-            "g.json: /nodes/t/space: error: unknown field 'space' for op 'transform' (fields: from, to, kind)\n");
+  EXPECT_EQ(
+      checkText(graph(R"("from": "view", "to": "world", "kind": "point", "space": "x")"), "g.json"),
+      "g.json: /nodes/t/space: error: unknown field 'space' for op 'transform' (fields: from, to, kind)\n");
 }
 
 // The frame block gains worldInverse, view and viewInverse only for the transforms that read them.
@@ -44,7 +45,8 @@ TEST(TransformOps, TheFrameGainsOnlyTheMatricesATransformReads) {
     return std::find(names.begin(), names.end(), name) != names.end();
   };
   const auto objectToWorld = frameMembers(R"("from": "object", "to": "world", "kind": "point")");
-  EXPECT_FALSE(has(objectToWorld, "worldInverse") || has(objectToWorld, "view") || has(objectToWorld, "viewInverse"));
+  EXPECT_FALSE(has(objectToWorld, "worldInverse") || has(objectToWorld, "view") ||
+               has(objectToWorld, "viewInverse"));
   const auto worldToObject = frameMembers(R"("from": "world", "to": "object", "kind": "point")");
   EXPECT_TRUE(has(worldToObject, "worldInverse"));
   EXPECT_FALSE(has(worldToObject, "view"));
@@ -57,20 +59,22 @@ TEST(TransformOps, TheFrameGainsOnlyTheMatricesATransformReads) {
 
 TEST(TransformOps, TangentSpaceNeedsTheMeshTangents) {
   const std::string tangent = R"("from": "tangent", "to": "world", "kind": "vector")";
-  EXPECT_EQ(checkText(graph(tangent, R"("sprites": {"size": 0.1}, )"), "g.json"),
-            "g.json: /nodes/t: error: 'transform' reads a mesh attribute (tangent, color or uv1), and a sprite "
-            "material's points have none\n");
+  EXPECT_EQ(
+      checkText(graph(tangent, R"("sprites": {"size": 0.1}, )"), "g.json"),
+      "g.json: /nodes/t: error: 'transform' reads a mesh attribute (tangent, color or uv1), and a sprite "
+      "material's points have none\n");
   // Object and world need no tangents: a sprite material may use them.
   bool ok = false;
   checkText(graph(R"("from": "object", "to": "world", "kind": "vector")", R"("sprites": {"size": 0.1}, )"),
             "g.json", &ok);
   EXPECT_TRUE(ok);
-  EXPECT_EQ(checkText(R"({"fenyx": 1, "kind": "post_process", "nodes": {
+  EXPECT_EQ(
+      checkText(R"({"fenyx": 1, "kind": "post_process", "nodes": {
       "t": {"op": "transform", "from": "object", "to": "world", "kind": "point", "inputs": {"in": [0, 0, 0]}},
       "out": {"op": "combine", "inputs": {"x": "t", "w": 1}}}, "output": "out"})",
-                      "g.json"),
-            "g.json: /nodes/t: error: 'transform' reads a surface (its varyings or lights), which a post-process "
-            "graph does not have\n");
+                "g.json"),
+      "g.json: /nodes/t: error: 'transform' reads a surface (its varyings or lights), which a post-process "
+      "graph does not have\n");
 }
 
 }  // namespace

@@ -82,8 +82,12 @@ class TransformTest : public OpCellTest {
   // A cell whose expected value shows as 0.5 in each channel: offset = 0.125 - expected, scale 4,
   // so a difference d from the formula shows as 4 d (the 2/255 tolerance is 0.002 of the value).
   OpCell cell(const char* from, const char* to, const char* kind, const V3& in, const V3& expected) {
-    OpCell c{"transform", {float3In(in)}, {expected[0], expected[1], expected[2], 0}, 3,
-             {0.125 - expected[0], 0.125 - expected[1], 0.125 - expected[2], 0.125}, {4, 4, 4, 4},
+    OpCell c{"transform",
+             {float3In(in)},
+             {expected[0], expected[1], expected[2], 0},
+             3,
+             {0.125 - expected[0], 0.125 - expected[1], 0.125 - expected[2], 0.125},
+             {4, 4, 4, 4},
              std::string(kind) + " " + from + " to " + to};
     c.fields = R"({"from": ")" + std::string(from) + R"(", "to": ")" + to + R"(", "kind": ")" + kind + "\"}";
     return c;
@@ -149,7 +153,8 @@ TEST_F(TransformTest, TangentSpacePointsAreOffsetsFromTheSurfacePoint) {
         {"shown", {{"op", "multiply"}, {"inputs", {{"a", "shifted"}, {"b", 0.25}}}}},
         {"out", {{"op", "combine"}, {"inputs", {{"x", "shown"}, {"w", 1}}}}},
     };
-    dir.write("material.json", Json{{"fenyx", 1}, {"name", "tangent_points"}, {"nodes", nodes}, {"output", "out"}});
+    dir.write("material.json",
+              Json{{"fenyx", 1}, {"name", "tangent_points"}, {"nodes", nodes}, {"output", "out"}});
     const std::string scene = dir.write("scene.json", planeSceneJson(s));
     auto expected = [&](uint32_t x, uint32_t y) {
       const V3 q = planePoint(s, x, y);  // on z = 0; the world matrix keeps x and y
