@@ -7,8 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include "fenyx/compiler.h"
-#include "ir/ir_text.h"
-#include "passes/passes.h"
 #include "test_support.h"
 
 namespace fenyx::test {
@@ -151,8 +149,8 @@ TEST(IntegerTypeChecks, NothingConvertsImplicitlyAndEveryErrorIsAtItsPointer) {
 }
 
 TEST(IntegerTypeChecks, ConstantsFoldOnThe32Bits) {
-  std::string error;
-  std::optional<ir::Module> m = ir::parseIr(R"(%0: int4 = constant [2147483647, -2147483648, 7, -7]
+  const std::optional<std::array<double, 4>> out =
+      foldedOutput(R"(%0: int4 = constant [2147483647, -2147483648, 7, -7]
 %1: int4 = constant [1, -1, 0, 2]
 %2: int4 = add %0, %1
 %3: int4 = divide %0, %1
@@ -160,16 +158,12 @@ TEST(IntegerTypeChecks, ConstantsFoldOnThe32Bits) {
 %5: int4 = add %2, %3
 %6: int4 = add %5, %4
 output %6
-)",
-                                            error);
-  ASSERT_TRUE(m) << error;
-  const ir::Module folded = passes::runPipeline(*m, {});
-  const ir::Inst& out = folded.at(folded.output);
-  ASSERT_EQ(out.op, ir::Op::Constant) << ir::dump(folded);
+)");
+  ASSERT_TRUE(out);
   // add: (-2147483648, 2147483647, 7, -5); divide: (2147483647, -2147483648, 7, -3);
   // mod: (0, 0, 7, 1). Their sum, wrapped: (-1 + 0, -1 + 0, 21, -7).
   const double expected[4] = {-1, -1, 21, -7};
-  for (int k = 0; k < 4; ++k) EXPECT_EQ(out.value[k], expected[k]) << k;
+  for (int k = 0; k < 4; ++k) EXPECT_EQ((*out)[k], expected[k]) << k;
 }
 
 }  // namespace

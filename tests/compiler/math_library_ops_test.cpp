@@ -10,8 +10,6 @@
 #include "fenyx/compiler.h"
 #include "frontend/node_library.h"
 #include "frontend/type_check.h"
-#include "ir/ir_text.h"
-#include "passes/passes.h"
 #include "test_support.h"
 
 namespace fenyx::test {
@@ -192,8 +190,7 @@ TEST(MathLibraryOps, RoundIsHalfToEvenAndModIsWrittenOutInBothLanguages) {
 
 // The CPU evaluators of the new primitives, through constant folding.
 TEST(MathLibraryOps, NewPrimitivesFoldToTheirFormulas) {
-  std::string error;
-  std::optional<ir::Module> m = ir::parseIr(R"(%0: float4 = constant [0.5, -0.5, 1.5, 2.5]
+  const std::optional<std::array<double, 4>> out = foldedOutput(R"(%0: float4 = constant [0.5, -0.5, 1.5, 2.5]
 %1: float4 = round %0
 %2: float4 = constant [-1.5, -0.5, 1.2, -2.7]
 %3: float4 = ceil %2
@@ -201,18 +198,14 @@ TEST(MathLibraryOps, NewPrimitivesFoldToTheirFormulas) {
 %5: float4 = add %1, %3
 %6: float4 = add %5, %4
 output %6
-)",
-                                            error);
-  ASSERT_TRUE(m) << error;
-  const ir::Module folded = passes::runPipeline(*m, {});
-  const ir::Inst& out = folded.at(folded.output);
-  ASSERT_EQ(out.op, ir::Op::Constant) << ir::dump(folded);
+)");
+  ASSERT_TRUE(out);
   // round (0, -0, 2, 2) + ceil (-1, -0, 2, -2) + trunc (-1, -0, 1, -2).
-  EXPECT_DOUBLE_EQ(out.value[0], 0 - 1 - 1);
-  EXPECT_DOUBLE_EQ(out.value[1], 0);
-  EXPECT_DOUBLE_EQ(out.value[2], 2 + 2 + 1);
-  EXPECT_DOUBLE_EQ(out.value[3], 2 - 2 - 2);
-  std::optional<ir::Module> trig = ir::parseIr(R"(%0: float4 = constant [0.5, 1, 0.25, 0.75]
+  EXPECT_DOUBLE_EQ((*out)[0], 0 - 1 - 1);
+  EXPECT_DOUBLE_EQ((*out)[1], 0);
+  EXPECT_DOUBLE_EQ((*out)[2], 2 + 2 + 1);
+  EXPECT_DOUBLE_EQ((*out)[3], 2 - 2 - 2);
+  const std::optional<std::array<double, 4>> t = foldedOutput(R"(%0: float4 = constant [0.5, 1, 0.25, 0.75]
 %1: float4 = asin %0
 %2: float4 = log2 %0
 %3: float4 = exp2 %0
@@ -221,15 +214,11 @@ output %6
 %6: float4 = add %5, %3
 %7: float4 = add %6, %4
 output %7
-)",
-                                               error);
-  ASSERT_TRUE(trig) << error;
-  const ir::Module foldedTrig = passes::runPipeline(*trig, {});
-  const ir::Inst& t = foldedTrig.at(foldedTrig.output);
-  ASSERT_EQ(t.op, ir::Op::Constant) << ir::dump(foldedTrig);
+)");
+  ASSERT_TRUE(t);
   const double in[4] = {0.5, 1, 0.25, 0.75};
   for (int k = 0; k < 4; ++k)
-    EXPECT_NEAR(t.value[k], std::asin(in[k]) + std::log2(in[k]) + std::exp2(in[k]) + std::atan(in[k]), 1e-12)
+    EXPECT_NEAR((*t)[k], std::asin(in[k]) + std::log2(in[k]) + std::exp2(in[k]) + std::atan(in[k]), 1e-12)
         << k;
 }
 

@@ -10,8 +10,7 @@
 #include <set>
 
 #include "frontend/node_library.h"
-#include "ir/ir_text.h"
-#include "passes/passes.h"
+#include "test_support.h"
 
 namespace fenyx::test {
 namespace {
@@ -59,8 +58,7 @@ TEST(OpTable, RowsAreCompleteForTheirKind) {
 
 // Constant folding evaluates the new ops from their rows: the values of the formulas.
 TEST(OpTable, NewOpsFoldToTheirFormulas) {
-  std::string error;
-  std::optional<ir::Module> m = ir::parseIr(R"(%0: float = constant [1]
+  const std::optional<std::array<double, 4>> out = foldedOutput(R"(%0: float = constant [1]
 %1: float = constant [-1]
 %2: float = atan2 %0, %1
 %3: float = exp %0
@@ -72,16 +70,12 @@ TEST(OpTable, NewOpsFoldToTheirFormulas) {
 %9: float3 = add %8, %7
 %10: float4 = combine %9, %0
 output %10
-)",
-                                            error);
-  ASSERT_TRUE(m) << error;
-  const ir::Module folded = passes::runPipeline(*m, {});
-  const ir::Inst& out = folded.at(folded.output);
-  ASSERT_EQ(out.op, ir::Op::Constant) << ir::dump(folded);
-  EXPECT_DOUBLE_EQ(out.value[0], 3 * std::numbers::pi / 4 - 1);  // atan2(1, -1) + sign(-2)
-  EXPECT_DOUBLE_EQ(out.value[1], std::numbers::e + 0);           // exp(1) + sign(0)
-  EXPECT_DOUBLE_EQ(out.value[2], std::log(0.5) + 1);             // log(0.5) + sign(5)
-  EXPECT_DOUBLE_EQ(out.value[3], 1);
+)");
+  ASSERT_TRUE(out);
+  EXPECT_DOUBLE_EQ((*out)[0], 3 * std::numbers::pi / 4 - 1);  // atan2(1, -1) + sign(-2)
+  EXPECT_DOUBLE_EQ((*out)[1], std::numbers::e + 0);           // exp(1) + sign(0)
+  EXPECT_DOUBLE_EQ((*out)[2], std::log(0.5) + 1);             // log(0.5) + sign(5)
+  EXPECT_DOUBLE_EQ((*out)[3], 1);
 }
 
 }  // namespace

@@ -133,7 +133,12 @@ TEST_F(RemoteCache, TheSecondRunCompilesNothingAndWritesTheSameBytes) {
   EXPECT_EQ(std::distance(fs::directory_iterator(server.root() / "farm/ac"), fs::directory_iterator()), 8);
   const CompileRun second = compileWith(dir_.path() / "second", {"--cache", server.url("farm")});
   ASSERT_EQ(second.result.exitCode, 0) << second.result.err;
-  EXPECT_EQ(statsLine(second.result.err, "fenyx: stages:"), "fenyx: stages: 8 requested, 0 compiled");
+  // Whether HLSL runs in a helper process depends on the threads alive when the pool starts (curl's
+  // may be): the line may end in " (HLSL in a helper process)", which says nothing about the cache.
+  const std::string stages = statsLine(second.result.err, "fenyx: stages:");
+  EXPECT_TRUE(stages == "fenyx: stages: 8 requested, 0 compiled" ||
+              stages == "fenyx: stages: 8 requested, 0 compiled (HLSL in a helper process)")
+      << stages;
   EXPECT_EQ(statsLine(second.result.err, "fenyx: cache:"),
             "fenyx: cache: 8 hits, 0 misses, 0 corrupt, 0 stored, 0 not stored");
   EXPECT_EQ(first.outputs, reference_.outputs);

@@ -1,5 +1,7 @@
 #include "test_support.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
@@ -7,6 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+
+#include "ir/ir_text.h"
+#include "passes/passes.h"
 
 namespace fenyx::test {
 
@@ -119,6 +124,22 @@ LightConfig staticLights(const std::vector<int>& codes) {
   c.dynamic = false;
   for (int code : codes) c.staticTypes.push_back(LightType(code));
   return c;
+}
+
+std::optional<std::array<double, 4>> foldedOutput(const std::string& irText) {
+  std::string error;
+  const std::optional<ir::Module> m = ir::parseIr(irText, error);
+  if (!m) {
+    ADD_FAILURE() << "the IR does not parse: " << error;
+    return std::nullopt;
+  }
+  const ir::Module folded = passes::runPipeline(*m, {});
+  const ir::Inst& out = folded.at(folded.output);
+  if (out.op != ir::Op::Constant) {
+    ADD_FAILURE() << "the output does not fold to a constant:\n" << ir::dump(folded);
+    return std::nullopt;
+  }
+  return out.value;
 }
 
 }  // namespace fenyx::test

@@ -2,8 +2,10 @@
 // temporary directories, files and child processes.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +54,10 @@ using testcommon::writeFile;
 
 // Runs argv[0] with the arguments (no shell) in cwd, stdout and stderr captured separately.
 ProcessResult run(const std::vector<std::string>& argv, const fs::path& cwd = {});
+
+// The value that IR text (ir/ir_text.h) folds to through the pass pipeline: its output must become
+// a constant; a test failure and nullopt when the text does not parse or does not fold.
+std::optional<std::array<double, 4>> foldedOutput(const std::string& irText);
 
 // The fenyx CLI.
 ProcessResult fenyx(const std::vector<std::string>& args, const fs::path& cwd = {});
