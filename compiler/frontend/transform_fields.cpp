@@ -28,7 +28,7 @@ std::optional<size_t> readChoice(const JsonValue& node, const char* name,
       if (v->string == names[i]) return i;
   diags.error(file, pointer,
               std::string("'") + name + "' must be " + list + ", got " +
-                  (v->isString() ? "'" + v->string + "'" : std::string(jsonKindName(v->kind))));
+                  (v->isString() ? quoteJsonText(v->string) : std::string(jsonKindName(v->kind))));
   return std::nullopt;
 }
 

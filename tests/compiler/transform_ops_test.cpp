@@ -24,6 +24,12 @@ TEST(TransformOps, BadFieldsAreDiagnosedAtTheirPointers) {
   EXPECT_EQ(checkText(graph(R"("from": "view", "to": 3, "kind": "direction")"), "g.json"),
             "g.json: /nodes/t/to: error: 'to' must be object, world, view or tangent, got number\n"
             "g.json: /nodes/t/kind: error: 'kind' must be point, vector or normal, got 'direction'\n");
+  // A long value is quoted cut at 64 bytes, as every quoted document text is (base/json.h).
+  EXPECT_EQ(
+      checkText(graph(R"("from": ")" + std::string(100000, 'x') + R"(", "to": "world", "kind": "point")"),
+                "g.json"),
+      "g.json: /nodes/t/from: error: 'from' must be object, world, view or tangent, got '" +
+          std::string(64, 'x') + "...'\n");
   EXPECT_EQ(
       checkText(graph(R"("from": "view", "to": "world", "kind": "point", "space": "x")"), "g.json"),
       "g.json: /nodes/t/space: error: unknown field 'space' for op 'transform' (fields: from, to, kind)\n");
