@@ -15,6 +15,7 @@ struct StageInfo {
   const char* hlslSource;
   const char* glslSpirv;
   const char* hlslSpirv;
+  const char* mslSource;  // nullptr: Metal has no such stage here (docs/formats.md, "Metal (MSL)")
 };
 const StageInfo& stageInfo(Stage stage);
 

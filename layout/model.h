@@ -36,6 +36,7 @@ struct UniformBlock {
   uint32_t set = 0;
   uint32_t binding = 0;
   uint32_t hlslRegister = 0;  // b<N>
+  uint32_t mslBuffer = 0;     // [[buffer(N)]] (docs/formats.md, "Metal (MSL)")
   uint32_t size = 0;
   std::vector<BlockMember> members;
   bool vertex = false, fragment = false;             // the stages that declare it
@@ -51,6 +52,7 @@ struct StorageImage {
   uint32_t hlslRegister = 0;  // u<N>
   bool write = false;         // false: read only ("source"); true: "target", the result
   bool compute = true;        // the compute stage declares it (its "stages")
+  uint32_t mslTexture = 0;    // [[texture(N)]]
 };
 
 // The compute stage's workgroup: 8 x 8 pixels.
@@ -60,9 +62,10 @@ struct TextureBinding {
   std::string name;  // the parameter's name
   std::string symbol, samplerSymbol;
   uint32_t set = 0, textureBinding = 0, samplerBinding = 0;
-  uint32_t hlslRegister = 0;         // t<N>
-  uint32_t samplerHlslRegister = 0;  // s<N>
-  uint32_t parameter = 0;            // index into Module::parameters (the compiler's; not in layout.json)
+  uint32_t hlslRegister = 0;                // t<N>
+  uint32_t samplerHlslRegister = 0;         // s<N>
+  uint32_t mslTexture = 0, mslSampler = 0;  // [[texture(N)]], [[sampler(N)]]
+  uint32_t parameter = 0;  // index into Module::parameters (the compiler's; not in layout.json)
   std::string defaultPath;
   bool fragment = false;
   bool tessEvaluation = false;  // the displacement samples it
@@ -108,10 +111,15 @@ struct VertexInput {
 };
 
 // The languages a compile writes (`fenyx compile --target`): each one's sources and SPIR-V, and
-// the layout's stages list the files of those only.
+// the layout's stages list the files of those only. msl: Metal source converted by SPIRV-Cross
+// from the GLSL path's SPIR-V (compiler/spirv/msl.h), and the layout's msl_* indices.
 struct LanguageTargets {
-  bool glsl = true, hlsl = true;
+  bool glsl = true, hlsl = true, msl = false;
 };
+
+// The Metal buffer index of the engine's vertex buffer (the MTLVertexDescriptor's layout that
+// feeds [[stage_in]]): far above the uniform blocks' 0-2, so the two can never collide.
+inline constexpr uint32_t kMslVertexBuffer = 30;
 
 struct Layout {
   std::string material;
@@ -120,7 +128,8 @@ struct Layout {
   std::string entryPoints[kStageCount] = {kEntryPoint, kEntryPoint, kEntryPoint,
                                           kEntryPoint, kEntryPoint, kEntryPoint};
   const std::string& entryPoint(Stage s) const { return entryPoints[size_t(s)]; }
-  std::vector<VertexInput> vertexInputs;  // none for a post-process
+  std::vector<VertexInput> vertexInputs;        // none for a post-process
+  uint32_t mslVertexBuffer = kMslVertexBuffer;  // the msl target's [[stage_in]] buffer
   LightConfig lights;
   std::vector<UniformBlock> blocks;  // frame, lights, material (those that exist)
   // The varyings the fragment stage reads, by location: world position, world normal, uv (written

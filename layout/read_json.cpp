@@ -222,7 +222,8 @@ void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
   const std::pair<const char*, const char*> firstFiles[] = {{"glsl", first.glslSource},
                                                             {"hlsl", first.hlslSource},
                                                             {"spirv_glsl", first.glslSpirv},
-                                                            {"spirv_hlsl", first.hlslSpirv}};
+                                                            {"spirv_hlsl", first.hlslSpirv},
+                                                            {"msl", first.mslSource}};
   const char* nameKey = nullptr;
   const char* nameSuffix = nullptr;
   for (const auto& [key, suffix] : firstFiles)
@@ -231,6 +232,7 @@ void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
   if (named) {  // the targets whose files are listed (so that layoutJson writes the same bytes again)
     layout.targets.glsl = has(list.items[0], "glsl") || has(list.items[0], "spirv_glsl");
     layout.targets.hlsl = has(list.items[0], "hlsl") || has(list.items[0], "spirv_hlsl");
+    layout.targets.msl = has(list.items[0], "msl");
   }
   for (size_t i = 0; i < expected.size(); ++i) {
     const std::string p = at("/stages", i);
@@ -261,6 +263,12 @@ void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
                                                          {"spirv_hlsl", info.hlslSpirv}};
     for (const auto& [key, suffix] : files)
       if (named && has(list.items[i], key)) expectString(list.items[i], key, p, fileBase + suffix);
+    if (named && has(list.items[i], "msl")) {
+      if (!info.mslSource)
+        fail(at(p, "msl"),
+             std::string("Metal has no ") + info.name + " stage (docs/formats.md, \"Metal (MSL)\")");
+      expectString(list.items[i], "msl", p, fileBase + info.mslSource);
+    }
   }
 }
 
@@ -405,6 +413,7 @@ void readBlocks(const Json& doc, Layout& layout) {
     b.set = optionalInteger(list.items[i], "set", p, 0);
     b.binding = integer(list.items[i], "binding", p);
     b.hlslRegister = hlslRegister(list.items[i], p, 'b');
+    b.mslBuffer = optionalInteger(list.items[i], "msl_buffer", p, b.binding);
     b.size = integer(list.items[i], "size", p);
     if (b.size == 0) fail(at(p, "size"), "a uniform block cannot be empty");
     // A post-process's blocks are its compute stage's; a material's are its graphics stages'.
@@ -448,6 +457,7 @@ void readStorageImages(const Json& doc, Layout& layout) {
     s.set = optionalInteger(list.items[i], "set", p, 0);
     s.binding = integer(list.items[i], "binding", p);
     s.hlslRegister = hlslRegister(list.items[i], p, 'u');
+    s.mslTexture = optionalInteger(list.items[i], "msl_texture", p, s.binding);
     expectString(list.items[i], "format", p, "rgba8");
     const std::string access = string(list.items[i], "access", p), expected = s.write ? "write" : "read";
     if (access != expected)
@@ -490,6 +500,29 @@ void checkBindings(const Layout& layout) {
   }
 }
 
+// Metal's argument tables: no two buffers (the blocks and the vertex buffer), textures (the
+// textures and storage images) or samplers share an index. The fields are optional (fenyx writes
+// them for the msl target only); absent, they take fenyx's rule. Checked when the stages name
+// Metal files.
+void checkMslIndices(const Layout& layout) {
+  std::map<std::pair<char, uint32_t>, std::string> used;
+  auto claim = [&](char table, uint32_t index, const std::string& pointer, const char* key) {
+    auto [it, inserted] = used.emplace(std::make_pair(table, index), pointer);
+    if (!inserted)
+      fail(at(pointer, key), std::string(key) + " " + std::to_string(index) + " is already used by " +
+                                 (it->second.empty() ? "/msl_vertex_buffer" : it->second));
+  };
+  if (!layout.postProcess) claim('b', layout.mslVertexBuffer, "", "msl_vertex_buffer");
+  for (size_t i = 0; i < layout.blocks.size(); ++i)
+    claim('b', layout.blocks[i].mslBuffer, at("/uniform_blocks", i), "msl_buffer");
+  for (size_t i = 0; i < layout.storageImages.size(); ++i)
+    claim('t', layout.storageImages[i].mslTexture, at("/storage_images", i), "msl_texture");
+  for (size_t i = 0; i < layout.textures.size(); ++i)
+    claim('t', layout.textures[i].mslTexture, at("/textures", i), "msl_texture");
+  for (size_t i = 0; i < layout.textures.size(); ++i)
+    claim('s', layout.textures[i].mslSampler, at("/samplers", i), "msl_sampler");
+}
+
 // A sampler's filter, address_mode (one mode, or a pair [u, v]) and mipmaps; absent ones take
 // formats-v1's defaults (linear, repeat, no mipmaps), as a layout written before them says.
 void readSamplerState(const Json& s, const std::string& p, TextureSampling& out) {
@@ -528,6 +561,7 @@ void readTextures(const Json& doc, Layout& layout) {
     t.set = optionalInteger(list.items[i], "set", p, 0);
     t.textureBinding = integer(list.items[i], "binding", p);
     t.hlslRegister = hlslRegister(list.items[i], p, 't');
+    t.mslTexture = optionalInteger(list.items[i], "msl_texture", p, uint32_t(i));
     const StageFlags s = stages(list.items[i], p, {Stage::TessEvaluation, Stage::Fragment});
     t.fragment = s.fragment, t.tessEvaluation = s.tessEvaluation;
     if (has(list.items[i], "default")) t.defaultPath = string(list.items[i], "default", p);
@@ -553,6 +587,7 @@ void readTextures(const Json& doc, Layout& layout) {
       fail(at(p, "set"), "expected its texture's set");
     t.samplerBinding = integer(samplers.items[i], "binding", p);
     t.samplerHlslRegister = hlslRegister(samplers.items[i], p, 's');
+    t.mslSampler = optionalInteger(samplers.items[i], "msl_sampler", p, uint32_t(i));
     readSamplerState(samplers.items[i], p, t.sampling);
   }
 }
@@ -582,12 +617,15 @@ Layout readDocument(const Json& doc, std::string& fileBase) {
   }
   if (layout.tessellation.enabled) readTessellation(doc, layout);
   readRenderState(doc, layout);
+  if (!layout.postProcess)
+    layout.mslVertexBuffer = optionalInteger(doc, "msl_vertex_buffer", "", kMslVertexBuffer);
   readVertexInputs(doc, layout);
   readVaryings(doc, layout);
   readBlocks(doc, layout);
   if (layout.postProcess) readStorageImages(doc, layout);
   readTextures(doc, layout);
   checkBindings(layout);
+  if (layout.targets.msl) checkMslIndices(layout);  // a layout for Vulkan alone may use any bindings
   return layout;
 }
 

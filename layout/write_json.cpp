@@ -41,6 +41,7 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
     if (layout.targets.hlsl) s["hlsl"] = name + info.hlslSource;
     if (layout.targets.glsl) s["spirv_glsl"] = name + info.glslSpirv;
     if (layout.targets.hlsl) s["spirv_hlsl"] = name + info.hlslSpirv;
+    if (layout.targets.msl && info.mslSource) s["msl"] = name + info.mslSource;
     stageList.push_back(s);
   }
   j["stages"] = stageList;
@@ -79,6 +80,9 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
     if (!v.semantic.empty()) vj["semantic"] = v.semantic;
     vertexInputs.push_back(vj);
   }
+  // The msl_* fields are written only for the msl target, so no other layout changes a byte.
+  const bool msl = layout.targets.msl;
+  if (msl && !layout.postProcess) j["msl_vertex_buffer"] = layout.mslVertexBuffer;
   j["vertex_inputs"] = vertexInputs;
   ordered_json varyings = ordered_json::array();
   for (int i = 0; i < kVaryingCount; ++i)
@@ -112,27 +116,31 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
       }
       members.push_back(mj);
     }
-    blocks.push_back(
-        {{"name", b.name},
-         {"set", b.set},
-         {"binding", b.binding},
-         {"hlsl_register", "b" + std::to_string(b.hlslRegister)},
-         {"size", b.size},
-         {"stages", stages(b.vertex, b.fragment, b.compute, b.tessControl, b.tessEvaluation, b.geometry)},
-         {"members", members}});
+    ordered_json bj = {{"name", b.name},
+                       {"set", b.set},
+                       {"binding", b.binding},
+                       {"hlsl_register", "b" + std::to_string(b.hlslRegister)}};
+    if (msl) bj["msl_buffer"] = b.mslBuffer;
+    bj["size"] = b.size;
+    bj["stages"] = stages(b.vertex, b.fragment, b.compute, b.tessControl, b.tessEvaluation, b.geometry);
+    bj["members"] = members;
+    blocks.push_back(bj);
   }
   j["uniform_blocks"] = blocks;
   if (layout.postProcess) {
     ordered_json images = ordered_json::array();
-    for (const StorageImage& s : layout.storageImages)
-      images.push_back({{"name", s.name},
-                        {"symbol", s.symbol},
-                        {"set", s.set},
-                        {"binding", s.binding},
-                        {"hlsl_register", "u" + std::to_string(s.hlslRegister)},
-                        {"format", "rgba8"},
-                        {"access", s.write ? "write" : "read"},
-                        {"stages", stages(false, false, true)}});
+    for (const StorageImage& s : layout.storageImages) {
+      ordered_json ij = {{"name", s.name},
+                         {"symbol", s.symbol},
+                         {"set", s.set},
+                         {"binding", s.binding},
+                         {"hlsl_register", "u" + std::to_string(s.hlslRegister)}};
+      if (msl) ij["msl_texture"] = s.mslTexture;
+      ij["format"] = "rgba8";
+      ij["access"] = s.write ? "write" : "read";
+      ij["stages"] = stages(false, false, true);
+      images.push_back(ij);
+    }
     j["storage_images"] = images;
   }
   ordered_json textures = ordered_json::array(), samplers = ordered_json::array();
@@ -141,22 +149,22 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
                        {"symbol", t.symbol},
                        {"set", t.set},
                        {"binding", t.textureBinding},
-                       {"hlsl_register", "t" + std::to_string(t.hlslRegister)},
-                       {"stages", stages(false, t.fragment, false, false, t.tessEvaluation)}};
+                       {"hlsl_register", "t" + std::to_string(t.hlslRegister)}};
+    if (msl) tj["msl_texture"] = t.mslTexture;
+    tj["stages"] = stages(false, t.fragment, false, false, t.tessEvaluation);
     if (!t.defaultPath.empty()) tj["default"] = t.defaultPath;
     // The sampling fields beyond formats-v1's are written only when they differ from its defaults,
     // so a layout without them keeps its bytes (docs/formats.md, "Texture sampling").
     const TextureSampling& ts = t.sampling;
     if (ts.colorSpace != ColorSpace::Linear) tj["color_space"] = colorSpaceName(ts.colorSpace);
     textures.push_back(tj);
-    ordered_json sampler = {{"name", t.name + "_sampler"},
-                            {"symbol", t.samplerSymbol},
-                            {"texture", t.name},
-                            {"set", t.set},
-                            {"binding", t.samplerBinding},
-                            {"hlsl_register", "s" + std::to_string(t.samplerHlslRegister)},
-                            {"stages", stages(false, t.fragment, false, false, t.tessEvaluation)},
-                            {"filter", textureFilterName(ts.filter)}};
+    ordered_json sampler = {
+        {"name", t.name + "_sampler"}, {"symbol", t.samplerSymbol},
+        {"texture", t.name},           {"set", t.set},
+        {"binding", t.samplerBinding}, {"hlsl_register", "s" + std::to_string(t.samplerHlslRegister)}};
+    if (msl) sampler["msl_sampler"] = t.mslSampler;
+    sampler["stages"] = stages(false, t.fragment, false, false, t.tessEvaluation);
+    sampler["filter"] = textureFilterName(ts.filter);
     if (ts.wrapU == ts.wrapV)
       sampler["address_mode"] = textureWrapName(ts.wrapU);
     else

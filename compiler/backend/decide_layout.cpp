@@ -110,12 +110,14 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
   if (m.postProcess) {
     // set 0, bindings 0 and 1: the rendered image and the image written; binding 2: the parameters.
     layout.postProcess = true;
-    layout.storageImages = {{"source", "sourceImage", 0, 0, 0, false},
-                            {"target", "targetImage", 0, 1, 1, true}};
+    // Metal: the images at texture(0) and texture(1), the block at buffer(2) (its binding).
+    layout.storageImages = {{"source", "sourceImage", 0, 0, 0, false, true, 0},
+                            {"target", "targetImage", 0, 1, 1, true, true, 1}};
     UniformBlock material;
     material.name = kMaterialBlock;
     material.binding = 2;
     material.hlslRegister = 2;
+    material.mslBuffer = 2;
     BlockBuilder mb(material);
     for (size_t i = 0; i < m.parameters.size(); ++i) {
       mb.add(m.parameters[i].name, parameterSymbol(m.parameters[i].name), m.parameters[i].type);
@@ -129,6 +131,7 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
   frame.name = kFrameBlock;
   frame.binding = 0;
   frame.hlslRegister = 0;
+  frame.mslBuffer = 0;
   frame.vertex = true;
   frame.fragment = usesFrame;
   // Tessellated: the control stage reads eyePosition (LOD), the evaluation stage projects the
@@ -162,6 +165,7 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
     lb.name = kLightsBlock;
     lb.binding = 1;
     lb.hlslRegister = 1;
+    lb.mslBuffer = 1;
     lb.fragment = true;
     BlockBuilder b(lb);
     b.add("lightCount", "lightCount", Type::Uint);
@@ -176,6 +180,7 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
   material.name = kMaterialBlock;
   material.binding = 2;
   material.hlslRegister = 2;
+  material.mslBuffer = 2;
   BlockBuilder mb(material);
   uint32_t textureIndex = 0;
   for (size_t i = 0; i < m.parameters.size(); ++i) {
@@ -190,6 +195,9 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
       // Registers are the bindings (glslang's default HLSL mapping): no attribute needed.
       t.hlslRegister = t.textureBinding;
       t.samplerHlslRegister = t.samplerBinding;
+      // Metal numbers textures and samplers in argument tables of their own: texture parameter k
+      // at texture(k) and its sampler at sampler(k).
+      t.mslTexture = t.mslSampler = textureIndex;
       t.parameter = uint32_t(i);
       t.defaultPath = p.textureDefaultAsWritten;  // relative to the graph: the same from any directory
       t.sampling = p.sampling;
