@@ -30,6 +30,8 @@ find_package(Threads REQUIRED)
 find_package(glslang CONFIG REQUIRED)
 find_package(SPIRV-Tools CONFIG REQUIRED)
 find_package(SPIRV-Tools-opt CONFIG REQUIRED)
+# SPIRV-Cross's C API (Debian libspirv-cross-c-shared-dev): the msl target (compiler/spirv/msl.h).
+find_package(spirv_cross_c_shared CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Vulkan REQUIRED)

@@ -44,6 +44,7 @@ std::vector<OutputFile> outputsOf(const CompiledMaterial& m, const std::string& 
     files.push_back(
         {base + (s.language == Language::Glsl ? info.glslSpirv : info.hlslSpirv), spirvBytes(s.spirv)});
   }
+  for (const MetalStage& s : m.metal) files.push_back({base + stageInfo(s.stage).mslSource, s.source});
   files.push_back({base + ".layout.json", m.layoutJson});
   return files;
 }
@@ -79,6 +80,7 @@ void finish(const std::string& graph, CompileResult& r, Stages& s) {
     reportRejection(m, m.stages[k], s.results[k], graph, r.diags);
     r.status = Status::InternalError;
   }
+  if (r.status == Status::Ok && !convertToMsl(m, graph, r.diags)) r.status = Status::InternalError;
   if (r.status != Status::Ok) r.output.reset();
 }
 
@@ -135,14 +137,18 @@ std::string choosePasses(const std::string& list, CompileOptions& options) {
 
 // Sets options.targets from --target's comma-separated list; returns why the list is wrong, or "".
 std::string chooseTargets(const std::string& list, LanguageTargets& targets) {
-  targets = {false, false};
+  targets = {false, false, false};
+  const char* kNames = "(targets: glsl, hlsl, msl)";
   for (size_t start = 0; start <= list.size();) {
     const size_t comma = std::min(list.find(',', start), list.size());
     const std::string name = list.substr(start, comma - start);
     start = comma + 1;
-    bool* chosen = name == "glsl" ? &targets.glsl : name == "hlsl" ? &targets.hlsl : nullptr;
-    if (name.empty()) return "an empty target in '" + escapeDiagnosticText(list) + "' (targets: glsl, hlsl)";
-    if (!chosen) return "unknown target '" + escapeDiagnosticText(name) + "' (targets: glsl, hlsl)";
+    bool* chosen = name == "glsl"   ? &targets.glsl
+                   : name == "hlsl" ? &targets.hlsl
+                   : name == "msl"  ? &targets.msl
+                                    : nullptr;
+    if (name.empty()) return "an empty target in '" + escapeDiagnosticText(list) + "' " + kNames;
+    if (!chosen) return "unknown target '" + escapeDiagnosticText(name) + "' " + kNames;
     if (*chosen) return "'" + name + "' is named twice";
     *chosen = true;
   }

@@ -112,8 +112,9 @@ int main(int argc, char** argv) {
   compileCmd
       ->add_option("--target", compile.targets,
                    "the languages to write, comma-separated: glsl (NAME.*.glsl and NAME.glsl.*.spv), hlsl "
-                   "(NAME.*.hlsl and NAME.hlsl.*.spv) or glsl,hlsl (default: both); the layout lists "
-                   "the files of these only")
+                   "(NAME.*.hlsl and NAME.hlsl.*.spv), msl (NAME.*.metal, Metal from the GLSL path's "
+                   "SPIR-V through SPIRV-Cross; no geometry or tessellation), or a list such as glsl,msl "
+                   "(default: glsl,hlsl); the layout lists the files of these only")
       ->type_name("LIST");
   compileCmd->add_flag("--dump-ir", compile.dumpIr,
                        "print each graph's IR to standard output, as built and after each pass");

@@ -111,7 +111,7 @@ install(FILES
   ${CMAKE_CURRENT_LIST_DIR}/FenyxMaterials.cmake
   DESTINATION ${FENYX_INSTALL_CMAKEDIR})
 
-# --- pkg-config (fenyx.pc): the static libraries in link order; glslang, SPIRV-Tools, Vulkan,
+# --- pkg-config (fenyx.pc): the static libraries in link order; glslang, SPIRV-Tools, SPIRV-Cross, Vulkan,
 # tinyobjloader and tinygltf come from their own .pc files (Requires).
 # The prefix is found relative to the .pc file, so the install stays relocatable
 # (cmake --install --prefix P decides the prefix after configuring).

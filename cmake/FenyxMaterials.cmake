@@ -7,7 +7,7 @@
 #                       [NO_OPTIMIZE]               # skip the IR passes and spirv-opt
 #                       [CACHE <dir-or-url>]        # fenyx compile --cache: a folder, or an http:// cache
 #                                                   # server a build farm shares (docs/embedding.md)
-#                       [SHADER_TARGETS <lang>...]  # glsl and/or hlsl (default both): `fenyx compile --target`
+#                       [SHADER_TARGETS <lang>...]  # glsl, hlsl, msl (default glsl hlsl): `fenyx compile --target`
 #                       [ALLOW_PATHS <dir>...]      # folders graphs and the scene may name files in
 #                       [EMBED]                     # generate C++: SPIR-V arrays, entry points, block structs
 #                       [NAMESPACE <ns>]            # of the generated code (default fenyx::materials)
@@ -22,7 +22,9 @@
 # works. The step depends on the graph, the scene, every texture the graph names (read from a
 # depfile the step writes) and the tools, so editing one graph or texture reruns that material's
 # step only, and a build with nothing changed runs nothing. SHADER_TARGETS glsl (or hlsl) writes that
-# language's sources and SPIR-V only (the layout lists those; EMBED embeds those only). Generated C++ is rewritten only when
+# language's sources and SPIR-V only (the layout lists those; EMBED embeds those only); msl adds the
+# Metal sources NAME.vert.metal and NAME.frag.metal (NAME.comp.metal for a post-process), which
+# EMBED does not embed; a graph with a geometry or tessellation stage fails its step with msl. Generated C++ is rewritten only when
 # its contents change, so touching a graph recompiles no C++.
 #
 # Every path a document names (a graph's texture defaults; the scene's material, mesh, textures,
@@ -44,10 +46,11 @@ function(_fenyx_material_stages graph out_var)
   file(READ "${graph}" _text)
   string(JSON _kind ERROR_VARIABLE _error GET "${_text}" kind)
   if(NOT _error AND _kind STREQUAL "post_process")
-    set(${out_var} comp.glsl cs.hlsl glsl.comp.spv hlsl.comp.spv PARENT_SCOPE)
+    set(${out_var} comp.glsl cs.hlsl glsl.comp.spv hlsl.comp.spv comp.metal PARENT_SCOPE)
     return()
   endif()
-  set(_stages vert.glsl frag.glsl vs.hlsl ps.hlsl glsl.vert.spv glsl.frag.spv hlsl.vert.spv hlsl.frag.spv)
+  set(_stages vert.glsl frag.glsl vs.hlsl ps.hlsl glsl.vert.spv glsl.frag.spv hlsl.vert.spv hlsl.frag.spv
+      vert.metal frag.metal)
   string(JSON _tessellation ERROR_VARIABLE _error GET "${_text}" tessellation)
   if(NOT _error)
     list(APPEND _stages tesc.glsl hs.hlsl tese.glsl ds.hlsl glsl.tesc.spv hlsl.tesc.spv glsl.tese.spv
@@ -101,12 +104,12 @@ function(fenyx_add_materials)
   if(DEFINED ARG_SHADER_TARGETS OR "SHADER_TARGETS" IN_LIST ARG_KEYWORDS_MISSING_VALUES)
     set(_shader_targets ${ARG_SHADER_TARGETS})
     if(NOT _shader_targets)
-      message(FATAL_ERROR "fenyx_add_materials: SHADER_TARGETS needs glsl, hlsl or both")
+      message(FATAL_ERROR "fenyx_add_materials: SHADER_TARGETS needs glsl, hlsl, msl or a list of them")
     endif()
     set(_seen)
     foreach(_t IN LISTS _shader_targets)
-      if(NOT _t MATCHES "^(glsl|hlsl)$")
-        message(FATAL_ERROR "fenyx_add_materials: unknown SHADER_TARGETS '${_t}' (glsl, hlsl)")
+      if(NOT _t MATCHES "^(glsl|hlsl|msl)$")
+        message(FATAL_ERROR "fenyx_add_materials: unknown SHADER_TARGETS '${_t}' (glsl, hlsl, msl)")
       endif()
       if(_t IN_LIST _seen)
         message(FATAL_ERROR "fenyx_add_materials: SHADER_TARGETS names '${_t}' twice")
@@ -199,10 +202,12 @@ function(fenyx_add_materials)
     list(LENGTH _stages _stage_count)
     set(_outputs "${_base}.layout.json")
     foreach(_stage IN LISTS _stages)
-      # A language's files: NAME.*.glsl and NAME.glsl.*.spv (hlsl alike).
+      # A language's files: NAME.*.glsl and NAME.glsl.*.spv (hlsl alike); msl's NAME.*.metal.
       string(REGEX MATCH "(^glsl[.]|[.]glsl$)" _is_glsl "${_stage}")
       if(_is_glsl)
         set(_language glsl)
+      elseif(_stage MATCHES "[.]metal$")
+        set(_language msl)
       else()
         set(_language hlsl)
       endif()
@@ -210,7 +215,7 @@ function(fenyx_add_materials)
         list(APPEND _outputs "${_base}.${_stage}")
       endif()
     endforeach()
-    if(ARG_EMBED AND NOT _stage_count EQUAL 8)  # counted over both languages
+    if(ARG_EMBED AND NOT _stage_count EQUAL 10)  # counted over the three languages
       message(FATAL_ERROR "fenyx_add_materials: EMBED cannot embed '${_graph_arg}' yet: it has stages other "
                           "than vertex and fragment (bind the .spv files its layout lists)")
     endif()

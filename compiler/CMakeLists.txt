@@ -3,7 +3,7 @@
 #   ir/        the IR, its op table (one row per op), its constant evaluator and its text form
 #   passes/    the named optimization pipeline over the IR
 #   backend/   the binding layout decided from the IR, and the GLSL and HLSL printers
-#   spirv/     glslang and SPIRV-Tools, and the cache of their output
+#   spirv/     glslang and SPIRV-Tools, the cache of their output, and SPIRV-Cross for Metal
 #   driver/    one compile of a material (compile.h), the budgets it is held to, and the public API
 # Headers are included by their folder: "ir/ir.h", "driver/compile.h".
 add_library(fenyx_compiler STATIC
@@ -47,6 +47,7 @@ add_library(fenyx_compiler STATIC
   backend/matrix_helpers.cpp
   spirv/cache.cpp
   spirv/spirv.cpp
+  spirv/msl.cpp
   driver/api.cpp
   driver/budgets.cpp
   driver/compile.cpp
@@ -56,4 +57,4 @@ target_include_directories(fenyx_compiler PUBLIC $<BUILD_INTERFACE:${PROJECT_SOU
 target_link_libraries(fenyx_compiler
   PUBLIC fenyx_base fenyx_layout nlohmann_json::nlohmann_json
   PRIVATE fenyx_stdlib glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
-          SPIRV-Tools-opt SPIRV-Tools-static Threads::Threads)
+          SPIRV-Tools-opt SPIRV-Tools-static spirv-cross-c-shared Threads::Threads)

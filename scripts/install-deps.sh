@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake git pkg-config ninja-build
-  glslang-dev glslang-tools spirv-tools spirv-cross
+  glslang-dev glslang-tools spirv-tools spirv-cross libspirv-cross-c-shared-dev
   nlohmann-json3-dev libcli11-dev libstb-dev libtinyobjloader-dev libtinygltf-dev
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -10,6 +10,7 @@
 #include "fenyx/compiler.h"
 #include "frontend/build_ir.h"
 #include "layout/read_json.h"
+#include "spirv/msl.h"
 #include "spirv/spirv.h"
 
 namespace fenyx::api {
@@ -155,6 +156,7 @@ MaterialLayout publicLayout(const ::fenyx::Layout& layout) {
                                                : out.fragmentEntryPoint) = layout.entryPoint(stage);
   for (const ::fenyx::VertexInput& v : layout.vertexInputs)
     out.vertexInputs.push_back({v.name, v.location, valueType(v.type), v.semantic});
+  out.mslVertexBuffer = layout.mslVertexBuffer;
   const ::fenyx::RenderState state = layout.state();
   RenderState& rs = out.renderState;
   rs.blend = std::string(blendModeName(state.blend));
@@ -174,6 +176,7 @@ MaterialLayout publicLayout(const ::fenyx::Layout& layout) {
     block.set = b.set;
     block.binding = b.binding;
     block.hlslRegister = "b" + std::to_string(b.hlslRegister);
+    block.mslBuffer = b.mslBuffer;
     block.size = b.size;
     // Displaced and sprite materials' other stages: MaterialLayout does not list them per block.
     block.vertex = b.vertex;
@@ -204,6 +207,8 @@ MaterialLayout publicLayout(const ::fenyx::Layout& layout) {
     tex.samplerName = t.name + "_sampler";
     tex.samplerBinding = t.samplerBinding;
     tex.samplerHlslRegister = "s" + std::to_string(t.samplerHlslRegister);
+    tex.mslTexture = t.mslTexture;
+    tex.mslSampler = t.mslSampler;
     tex.fragment = t.fragment;
     tex.defaultPath = t.defaultPath;
     tex.filter =
@@ -236,8 +241,10 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
     result.diagnostics.push_back({Severity::Error, file, "", message});
     return result;
   };
-  if (!options.targets.glsl && !options.targets.hlsl)
-    return inputError("no target selected (glsl, hlsl or both)");
+  if (!options.targets.glsl && !options.targets.hlsl && !options.targets.msl)
+    return inputError("no target selected (glsl, hlsl, msl or a list of them)");
+  if (options.targets.msl && !options.spirv)  // the Metal is converted from the SPIR-V
+    return inputError("the msl target needs SPIR-V (CompileOptions::spirv)");
   if (options.lights.dynamic && (options.lights.maxLights < 1 || options.lights.maxLights > kMaxLights))
     return inputError("the dynamic light array takes 1 to " + std::to_string(kMaxLights) + " lights, not " +
                       std::to_string(options.lights.maxLights));
@@ -254,6 +261,7 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
   // Only the targets' stages are printed and compiled, and the layout lists only their files.
   internal.targets.glsl = options.targets.glsl;
   internal.targets.hlsl = options.targets.hlsl;
+  internal.targets.msl = options.targets.msl;
   internal.spirv = options.spirv;
   ::fenyx::CompileResult compiled = ::fenyx::compileMaterial(material, internal);
   result.diagnostics = convert(compiled.diags);
@@ -293,6 +301,14 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
                                                                    : out.layout.fragmentEntryPoint;
     stage.sourceFile = m.name + (glsl ? info.glslSource : info.hlslSource);
     stage.spirvFile = m.name + (glsl ? info.glslSpirv : info.hlslSpirv);
+  }
+  for (::fenyx::MetalStage& s : m.metal) {
+    ShaderStage& stage = s.stage == ::fenyx::Stage::Compute  ? out.msl.compute
+                         : s.stage == ::fenyx::Stage::Vertex ? out.msl.vertex
+                                                             : out.msl.fragment;
+    stage.source = std::move(s.source);
+    stage.entryPoint = ::fenyx::kMslEntryPoint;
+    stage.sourceFile = m.name + ::fenyx::stageInfo(s.stage).mslSource;
   }
   result.material = std::move(out);
   return result;
@@ -401,6 +417,8 @@ std::vector<OutputFile> CompiledMaterial::files() const {
                                  &pair->fragment, &pair->compute})
       if (!s->spirvFile.empty() && !s->spirv.empty()) out.push_back({s->spirvFile, spirvBytes(s->spirv)});
   }
+  for (const ShaderStage* s : {&msl.vertex, &msl.fragment, &msl.compute})
+    if (!s->sourceFile.empty()) out.push_back({s->sourceFile, s->source});
   out.push_back({name + ".layout.json", layoutJson});
   return out;
 }

@@ -6,7 +6,9 @@
 #include "backend/printer.h"
 #include "driver/budgets.h"
 #include "frontend/build_ir.h"
+#include "ir/op_table.h"
 #include "passes/passes.h"
+#include "spirv/msl.h"
 #include "spirv/spirv.h"
 
 namespace fenyx {
@@ -111,6 +113,66 @@ bool compileStagesToSpirv(CompiledMaterial& m, std::optional<Language> language,
   return ok;
 }
 
+bool checkMslStages(const CompiledMaterial& m, const std::string& file, const GraphDoc& graph,
+                    DiagnosticList& diags) {
+  const char* kWhy = " (docs/formats.md, \"Metal (MSL)\")";
+  bool ok = true;
+  if (m.layout.sprites) {
+    diags.error(file, "/sprites",
+                std::string("the msl target cannot compile sprites: they are drawn by a geometry stage, and "
+                            "Metal has no geometry stage") +
+                    kWhy);
+    ok = false;
+  } else if (m.layout.geometry) {
+    // The first node whose per-triangle value asked for the geometry stage.
+    std::string pointer, op = "a per-triangle value";
+    for (const ir::Inst& inst : m.optimized.insts) {
+      const ir::OpInfo& info = ir::opInfo(inst.op);
+      if (info.reads != ir::Reads::Varying || !ir::fromGeometryStage(info.varying)) continue;
+      if (inst.origin < m.optimized.origins.size()) {
+        pointer = m.optimized.origins[inst.origin].pointer;
+        op = "'" + m.optimized.origins[inst.origin].op + "'";
+      }
+      break;
+    }
+    diags.error(file, pointer,
+                "the msl target cannot compile this material: " + op +
+                    " is computed per triangle by a geometry stage, and Metal has no geometry stage" + kWhy);
+    ok = false;
+  }
+  if (m.layout.tessellation.enabled) {
+    diags.error(file, graph.tessellation ? graph.tessellation->pointer : "/tessellation",
+                std::string("the msl target cannot compile a tessellated material: Metal tessellates from a "
+                            "compute kernel that writes the factors and a post-tessellation vertex function, "
+                            "which fenyx's tessellation control and evaluation stages are not") +
+                    kWhy);
+    ok = false;
+  }
+  return ok;
+}
+
+bool convertToMsl(CompiledMaterial& m, const std::string& file, DiagnosticList& diags) {
+  if (!m.layout.targets.msl) return true;
+  bool ok = true;
+  for (const StageOutput& s : m.stages) {
+    if (s.language != Language::Glsl) continue;
+    const MslResult r = spirvToMsl(s.spirv, s.stage, m.layout);
+    if (!r.ok) {
+      // As reportRejection: a compiler bug, at the graph's root (SPIRV-Cross names no source line).
+      diags.error(file, "",
+                  std::string("internal compiler error: SPIRV-Cross cannot convert the GLSL ") +
+                      stageInfo(s.stage).name + " stage of '" + m.name +
+                      "' to MSL: " + r.error.substr(0, r.error.find('\n')));
+      ok = false;
+      continue;
+    }
+    m.metal.push_back({s.stage, r.source});
+  }
+  if (!m.layout.targets.glsl)
+    std::erase_if(m.stages, [](const StageOutput& s) { return s.language == Language::Glsl; });
+  return ok;
+}
+
 TessellationConfig tessellationOf(const GraphDoc& graph) {
   TessellationConfig c;
   if (!graph.tessellation) return c;
@@ -197,9 +259,15 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
   out.layout.renderState = material.graph.renderState;
   out.layout.targets = options.targets;
   out.layoutJson = layoutJson(out.layout, out.name);
+  if (options.targets.msl && !checkMslStages(out, material.graph.file, material.graph, result.diags)) {
+    result.status = Status::InputError;
+    return result;
+  }
+  // The msl target converts the GLSL stages' SPIR-V: they are printed for it even without glsl.
+  const bool printGlsl = options.targets.glsl || options.targets.msl;
   for (Language language : {Language::Glsl, Language::Hlsl})
     for (Stage stage : out.layout.stages()) {
-      if (!(language == Language::Glsl ? options.targets.glsl : options.targets.hlsl)) continue;
+      if (!(language == Language::Glsl ? printGlsl : options.targets.hlsl)) continue;
       PrintedSource printed = printStage(out, stage, language);
       out.stages.push_back({stage,
                             language,
@@ -210,6 +278,10 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
     }
   if (options.spirv &&
       !compileStagesToSpirv(out, std::nullopt, options.optimize, material.graph.file, result.diags)) {
+    result.status = Status::InternalError;
+    return result;
+  }
+  if (options.spirv && !convertToMsl(out, material.graph.file, result.diags)) {
     result.status = Status::InternalError;
     return result;
   }

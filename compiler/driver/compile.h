@@ -23,9 +23,11 @@ struct CompileOptions {
   // The IR passes to run (passes::allPasses() names) instead of passes::defaultPassNames; the
   // list must suit the lights (passes::checkPassList).
   std::optional<std::vector<std::string>> passes;
-  bool dumpIr = false;      // CompileResult::irDump: the IR as built and after each pass
-  PathPolicy paths;         // compileFile: where the graph's texture defaults may lie (path_policy.h)
-  LanguageTargets targets;  // the languages printed and compiled (at least one)
+  bool dumpIr = false;  // CompileResult::irDump: the IR as built and after each pass
+  PathPolicy paths;     // compileFile: where the graph's texture defaults may lie (path_policy.h)
+  // The languages printed and compiled (at least one). msl needs `spirv`: its source is converted
+  // from the GLSL stages' SPIR-V, which are printed and compiled for it even without glsl.
+  LanguageTargets targets;
 };
 
 // A loaded, typed material and its unoptimized IR (the CPU reference interprets that one).
@@ -57,12 +59,20 @@ struct StageOutput {
   bool printsDisplacement = false;  // its origins are the displacement module's
 };
 
+// One stage of the msl target: Metal source converted from the GLSL stage's SPIR-V.
+struct MetalStage {
+  Stage stage = Stage::Vertex;
+  std::string source;
+};
+
 struct CompiledMaterial {
   std::string name;
   Layout layout;
   std::string layoutJson;
-  // The stages the layout lists (Layout::stages(), pipeline order), GLSL first, then HLSL.
+  // The stages the layout lists (Layout::stages(), pipeline order), GLSL first, then HLSL. With the
+  // msl target and without glsl, the GLSL stages are here until convertToMsl has used them.
   std::vector<StageOutput> stages;
+  std::vector<MetalStage> metal;  // the msl target's, in pipeline order (convertToMsl)
   ir::Module optimized;
   std::optional<ir::Module> optimizedDisplacement;
 
@@ -83,6 +93,18 @@ void reportRejection(const CompiledMaterial& m, const StageOutput& stage, const 
 // with reportRejection. Returns whether every one compiled.
 bool compileStagesToSpirv(CompiledMaterial& m, std::optional<Language> language, bool optimize,
                           const std::string& file, DiagnosticList& diags);
+
+// Refuses the msl target for a material with a stage Metal has no equivalent for here (geometry,
+// tessellation): an input error at the graph place that asked for the stage. Returns whether the
+// material may be compiled for Metal.
+bool checkMslStages(const CompiledMaterial& m, const std::string& file, const GraphDoc& graph,
+                    DiagnosticList& diags);
+
+// The msl target, once the GLSL stages have their SPIR-V: converts each through SPIRV-Cross into
+// m.metal, then drops the GLSL stages when glsl is not a target. A module SPIRV-Cross refuses is a
+// compiler bug, reported as reportRejection reports glslang's. Returns whether every one converted.
+// Does nothing without the msl target.
+bool convertToMsl(CompiledMaterial& m, const std::string& file, DiagnosticList& diags);
 
 struct CompileResult {
   Status status = Status::Ok;

@@ -162,6 +162,10 @@ struct LightOptions {
 struct Targets {
   bool glsl = true;  // GLSL 450 sources and their SPIR-V (glslang's GLSL front end)
   bool hlsl = true;  // HLSL sources and their SPIR-V (glslang's HLSL front end)
+  // Metal Shading Language 2.1 converted by SPIRV-Cross from the GLSL path's SPIR-V (compiled for it
+  // even without glsl); CompiledMaterial::msl. Needs CompileOptions::spirv (else an input error). A material
+  // with a geometry or tessellation stage is an input error (docs/formats.md, "Metal (MSL)").
+  bool msl = false;
 };
 
 struct CompileOptions {
@@ -216,6 +220,7 @@ struct UniformBlock {
   uint32_t set = 0;
   uint32_t binding = 0;
   std::string hlslRegister;               // "b0"...
+  uint32_t mslBuffer = 0;                 // [[buffer(N)]]: the binding (docs/formats.md, "Metal (MSL)")
   uint32_t size = 0;                      // bytes; a multiple of 16
   bool vertex = false, fragment = false;  // the stages that declare it
   bool compute = false;                   // post-process graphs
@@ -232,12 +237,13 @@ struct TextureBinding {
   std::string hlslRegister;  // "t3"...: the binding (docs/formats.md, "HLSL for D3D compilers")
   std::string samplerName;   // NAME_sampler
   uint32_t samplerBinding = 0;
-  std::string samplerHlslRegister;  // "s4"...: the sampler's binding
-  bool fragment = false;            // false when the optimizer removed every use
-  std::string defaultPath;          // the graph's default PNG as the layout gives it: relative to the
-                                    // graph file (as written there), or ""
-  std::string resolvedDefaultPath;  // compile results only: that path joined to the graph's
-                                    // folder, so it opens from the current directory
+  std::string samplerHlslRegister;          // "s4"...: the sampler's binding
+  uint32_t mslTexture = 0, mslSampler = 0;  // [[texture(k)]], [[sampler(k)]]: the k-th texture
+  bool fragment = false;                    // false when the optimizer removed every use
+  std::string defaultPath;                  // the graph's default PNG as the layout gives it: relative to the
+                                            // graph file (as written there), or ""
+  std::string resolvedDefaultPath;          // compile results only: that path joined to the graph's
+                                            // folder, so it opens from the current directory
   // The sampler an engine creates for it and how its texels are read (docs/formats.md, "Texture
   // sampling"); the defaults are formats-v1's: linear, repeat, no mipmaps, linear colour space.
   TextureFilter filter = TextureFilter::Linear;
@@ -278,6 +284,7 @@ struct MaterialLayout {
   std::string tessControlEntryPoint, tessEvaluationEntryPoint;  // tessellated materials only
   bool postProcess = false;  // "kind": "post_process": one compute stage, no lights
   std::vector<VertexInput> vertexInputs;
+  uint32_t mslVertexBuffer = 30;  // Metal: the buffer index of the vertex buffer behind [[stage_in]]
   std::vector<UniformBlock> uniformBlocks;
   std::vector<TextureBinding> textures;
 
@@ -293,11 +300,11 @@ std::optional<MaterialLayout> parseLayout(std::string_view json, std::string* er
 // Compiling
 
 struct ShaderStage {
-  std::string source;           // the GLSL or HLSL text (standalone)
+  std::string source;           // the GLSL, HLSL or Metal text (standalone)
   std::vector<uint32_t> spirv;  // its SPIR-V words (validated; optimized unless !optimize)
-  std::string entryPoint;       // "main"
-  std::string sourceFile;       // what `fenyx compile` names it: NAME.vert.glsl, NAME.ps.hlsl...
-  std::string spirvFile;        // NAME.glsl.vert.spv...
+  std::string entryPoint;       // "main"; Metal: "main0" (SPIRV-Cross renames main)
+  std::string sourceFile;  // what `fenyx compile` names it: NAME.vert.glsl, NAME.ps.hlsl, NAME.frag.metal...
+  std::string spirvFile;   // NAME.glsl.vert.spv... ("" for Metal)
 };
 
 // The stages of one language. `geometry` is empty (no source, no file names) unless the material
@@ -325,8 +332,10 @@ struct CompiledMaterial {
   std::string layoutJson;  // NAME.layout.json, byte-identical to what `fenyx compile --target` (the same
                            // targets) writes
   ShaderPair glsl, hlsl;
+  // Targets::msl: vertex and fragment (a post-process: compute); no SPIR-V of their own.
+  ShaderPair msl;
 
-  // The files `fenyx compile` would write for the targets compiled, layout last.
+  // The files `fenyx compile` would write for the targets compiled: sources, SPIR-V, Metal, layout.
   std::vector<OutputFile> files() const;
 };
 
