@@ -31,8 +31,10 @@ add_executable(compiler_tests
   lighting_models_ops_test.cpp
   noise_ops_test.cpp
   hlsl_portability_test.cpp
+  msl_target_test.cpp
 )
-target_link_libraries(compiler_tests PRIVATE fenyx_compiler fenyx_test_support GTest::gtest_main)
+# msl_target_test.cpp reflects the modules with SPIRV-Cross's C API itself.
+target_link_libraries(compiler_tests PRIVATE fenyx_compiler fenyx_test_support spirv-cross-c-shared GTest::gtest_main)
 target_compile_definitions(compiler_tests PRIVATE
   FENYX_SOURCE_DIR="${FENYX_SOURCE_DIR}"
   FENYX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

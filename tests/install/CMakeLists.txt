@@ -33,6 +33,12 @@ target_compile_definitions(compile_targets_tests PRIVATE FENYX_SOURCE_DIR="${FEN
 add_dependencies(compile_targets_tests fenyx)
 fenyx_add_materials(TARGET compile_targets_tests SHADER_TARGETS hlsl
   GRAPHS ${FENYX_SOURCE_DIR}/graphs/seed_phong.json OUTPUT_DIRECTORY ${FENYX_HLSL_ONLY_DIR})
+# And one for Metal alone: the .metal files and the layout.
+set(FENYX_MSL_ONLY_DIR ${CMAKE_CURRENT_BINARY_DIR}/fenyx/compile_targets_tests/msl_only)
+target_compile_definitions(compile_targets_tests PRIVATE FENYX_MSL_ONLY_DIR="${FENYX_MSL_ONLY_DIR}")
+fenyx_add_materials(TARGET compile_targets_tests SHADER_TARGETS msl
+  GRAPHS ${FENYX_SOURCE_DIR}/graphs/seed_phong.json ${FENYX_SOURCE_DIR}/graphs/tonemap.json
+  OUTPUT_DIRECTORY ${FENYX_MSL_ONLY_DIR})
 # And the generated C++ of a GLSL-only material (EMBED): the GLSL arrays only.
 set(FENYX_GLSL_EMBED_DIR ${CMAKE_CURRENT_BINARY_DIR}/fenyx/compile_targets_tests/glsl_embed)
 target_compile_definitions(compile_targets_tests PRIVATE FENYX_GLSL_EMBED_DIR="${FENYX_GLSL_EMBED_DIR}")

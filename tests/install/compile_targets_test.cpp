@@ -104,11 +104,11 @@ TEST(CompileTargets, EachTargetWritesItsFilesOnlyAndTheLayoutListsThem) {
 
 TEST(CompileTargets, ABadListIsAUsageErrorAndWritesNothing) {
   for (const auto& [list, message] : std::vector<std::pair<std::string, std::string>>{
-           {"", "fenyx: --target: an empty target in '' (targets: glsl, hlsl)"},
-           {"metal", "fenyx: --target: unknown target 'metal' (targets: glsl, hlsl)"},
-           {"GLSL", "fenyx: --target: unknown target 'GLSL' (targets: glsl, hlsl)"},
-           {"glsl,", "fenyx: --target: an empty target in 'glsl,' (targets: glsl, hlsl)"},
-           {"glsl,,hlsl", "fenyx: --target: an empty target in 'glsl,,hlsl' (targets: glsl, hlsl)"},
+           {"", "fenyx: --target: an empty target in '' (targets: glsl, hlsl, msl)"},
+           {"metal", "fenyx: --target: unknown target 'metal' (targets: glsl, hlsl, msl)"},
+           {"GLSL", "fenyx: --target: unknown target 'GLSL' (targets: glsl, hlsl, msl)"},
+           {"glsl,", "fenyx: --target: an empty target in 'glsl,' (targets: glsl, hlsl, msl)"},
+           {"glsl,,hlsl", "fenyx: --target: an empty target in 'glsl,,hlsl' (targets: glsl, hlsl, msl)"},
            {"hlsl,hlsl", "fenyx: --target: 'hlsl' is named twice"}}) {
     SCOPED_TRACE(list);
     TempDir out;
@@ -183,6 +183,72 @@ TEST(CompileTargets, FenyxAddMaterialsWritesTheChosenTargetOnly) {
   std::set<std::string> written;
   for (const auto& [name, bytes] : files) written.insert(name);
   EXPECT_EQ(written, expected);
+}
+
+// fenyx_add_materials(SHADER_TARGETS msl ...): the Metal files the layouts list, the layouts and
+// their depfiles, nothing else (the step declared exactly these outputs, or the build would fail).
+TEST(CompileTargets, FenyxAddMaterialsWritesTheMetalFiles) {
+  const std::map<std::string, std::string> files = filesIn(FENYX_MSL_ONLY_DIR);
+  std::set<std::string> expected, written;
+  for (const char* name : {"seed_phong", "tonemap"}) {
+    const std::string layout = std::string(name) + ".layout.json";
+    ASSERT_TRUE(files.count(layout)) << layout;
+    const json doc = json::parse(files.at(layout));
+    for (const json& s : doc.at("stages")) {
+      EXPECT_FALSE(s.contains("glsl") || s.contains("hlsl")) << s.dump();
+      expected.insert(s.at("msl").get<std::string>());
+    }
+    expected.insert(layout);
+    expected.insert(std::string(name) + ".d");
+  }
+  EXPECT_EQ(expected.size(), 7u);  // seed_phong: vert, frag; tonemap: comp
+  for (const auto& [name, bytes] : files) written.insert(name);
+  EXPECT_EQ(written, expected);
+}
+
+// The API with the msl target gives what the CLI writes with it, and the Metal sources by stage.
+TEST(CompileTargets, TheApiGivesTheMetalTheCliWrites) {
+  for (const char* list : {"msl", "hlsl,msl"}) {
+    SCOPED_TRACE(list);
+    TempDir out;
+    ASSERT_EQ(fenyx({"compile", graphPath("brick_wall.json"), "--target", list, "-o", out.path().string()})
+                  .exitCode,
+              0);
+    api::CompileOptions options;
+    options.targets = {false, std::string(list) == "hlsl,msl", true};
+    const api::CompileResult r = api::compileFile(graphPath("brick_wall.json"), options);
+    ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
+    std::map<std::string, std::string> files;
+    for (const api::OutputFile& f : r.material->files()) files[f.name] = f.contents;
+    EXPECT_EQ(files, filesIn(out.path()));
+    EXPECT_TRUE(r.material->glsl.vertex.source.empty());
+    EXPECT_EQ(r.material->msl.vertex.sourceFile, "brick_wall.vert.metal");
+    EXPECT_EQ(r.material->msl.fragment.sourceFile, "brick_wall.frag.metal");
+    EXPECT_EQ(r.material->msl.fragment.entryPoint, "main0");
+    EXPECT_NE(r.material->msl.fragment.source.find("fragment main0_out main0("), std::string::npos);
+    const api::MaterialLayout& layout = r.material->layout;
+    ASSERT_TRUE(layout.block("FenyxMaterial"));
+    EXPECT_EQ(layout.block("FenyxMaterial")->mslBuffer, 2u);
+    ASSERT_EQ(layout.textures.size(), 3u);
+    for (uint32_t k = 0; k < 3; ++k) {
+      EXPECT_EQ(layout.textures[k].mslTexture, k);
+      EXPECT_EQ(layout.textures[k].mslSampler, k);
+    }
+    EXPECT_EQ(layout.mslVertexBuffer, 30u);
+  }
+  // Without SPIR-V there is nothing to convert: an input error.
+  api::CompileOptions noSpirv;
+  noSpirv.targets = {false, false, true};
+  noSpirv.spirv = false;
+  EXPECT_EQ(api::compileFile(graphPath("brick_wall.json"), noSpirv).status, api::Status::InputError);
+  // A geometry stage: an input error, no material.
+  api::CompileOptions options;
+  options.targets = {true, true, true};
+  const api::CompileResult r = api::compileFile(graphPath("flat_shaded.json"), options);
+  EXPECT_EQ(r.status, api::Status::InputError);
+  EXPECT_FALSE(r.material);
+  EXPECT_NE(r.formattedDiagnostics().find("/nodes/faceNormal: error: the msl target"), std::string::npos)
+      << r.formattedDiagnostics();
 }
 
 // The generated C++ of a GLSL-only material holds the GLSL SPIR-V the step wrote, and no HLSL.
