@@ -14,8 +14,8 @@
 namespace fenyx {
 
 // MSL 2.1 (macOS 10.14 and iOS 12 and later), fixed here rather than left to SPIRV-Cross's default
-// (1.2), so that a newer SPIRV-Cross cannot change the output by changing its default; 2.1 is old
-// enough for every Mac and iOS device current Xcode still targets (docs/formats.md, "Metal (MSL)").
+// (1.2), so that another SPIRV-Cross cannot change the output by changing its default; every example
+// converts at it (docs/formats.md, "Metal (MSL)").
 inline constexpr uint32_t kMslVersionMajor = 2, kMslVersionMinor = 1;
 
 // SPIRV-Cross renames `main` (a reserved name in Metal's C++) to this; it is the function an engine
