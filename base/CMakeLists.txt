@@ -10,6 +10,7 @@ add_library(fenyx_base STATIC
   diagnostics.cpp
   input_file.cpp
   json.cpp
+  language.cpp
   names.cpp
   path_policy.cpp
   stage.cpp

@@ -35,15 +35,12 @@ std::string spirvBytes(const std::vector<uint32_t>& words) {
 std::vector<OutputFile> outputsOf(const CompiledMaterial& m, const std::string& dir) {
   const std::string base = (std::filesystem::path(dir) / m.name).string();
   std::vector<OutputFile> files;
-  for (const StageOutput& s : m.stages) {
-    const StageInfo& info = stageInfo(s.stage);
-    files.push_back({base + (s.language == Language::Glsl ? info.glslSource : info.hlslSource), s.source});
-  }
-  for (const StageOutput& s : m.stages) {
-    const StageInfo& info = stageInfo(s.stage);
-    files.push_back(
-        {base + (s.language == Language::Glsl ? info.glslSpirv : info.hlslSpirv), spirvBytes(s.spirv)});
-  }
+  const std::string folder = (std::filesystem::path(dir) / "").string();
+  for (const StageOutput& s : m.stages)
+    files.push_back({folder + sourceFileName(m.name, s.language, s.stage), s.source});
+  for (const StageOutput& s : m.stages)
+    if (languageInfo(s.language).spirv)
+      files.push_back({folder + spirvFileName(m.name, s.language, s.stage), spirvBytes(s.spirv)});
   files.push_back({base + ".layout.json", m.layoutJson});
   return files;
 }
@@ -135,16 +132,17 @@ std::string choosePasses(const std::string& list, CompileOptions& options) {
 
 // Sets options.targets from --target's comma-separated list; returns why the list is wrong, or "".
 std::string chooseTargets(const std::string& list, LanguageTargets& targets) {
-  targets = {false, false};
+  targets = {false, false, false, false, false};
+  const std::string all = " (targets: " + languageTargetList() + ")";
   for (size_t start = 0; start <= list.size();) {
     const size_t comma = std::min(list.find(',', start), list.size());
     const std::string name = list.substr(start, comma - start);
     start = comma + 1;
-    bool* chosen = name == "glsl" ? &targets.glsl : name == "hlsl" ? &targets.hlsl : nullptr;
-    if (name.empty()) return "an empty target in '" + escapeDiagnosticText(list) + "' (targets: glsl, hlsl)";
-    if (!chosen) return "unknown target '" + escapeDiagnosticText(name) + "' (targets: glsl, hlsl)";
-    if (*chosen) return "'" + name + "' is named twice";
-    *chosen = true;
+    if (name.empty()) return "an empty target in '" + escapeDiagnosticText(list) + "'" + all;
+    const std::optional<Language> language = languageNamed(name);
+    if (!language) return "unknown target '" + escapeDiagnosticText(name) + "'" + all;
+    if (targets[*language]) return "'" + name + "' is named twice";
+    targets[*language] = true;
   }
   return "";
 }

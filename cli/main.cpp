@@ -111,9 +111,10 @@ int main(int argc, char** argv) {
                          "(fold-constants,cse,fold-constants,dce; with --scene, unroll-lights first)");
   compileCmd
       ->add_option("--target", compile.targets,
-                   "the languages to write, comma-separated: glsl (NAME.*.glsl and NAME.glsl.*.spv), hlsl "
-                   "(NAME.*.hlsl and NAME.hlsl.*.spv) or glsl,hlsl (default: both); the layout lists "
-                   "the files of these only")
+                   "the languages to write, comma-separated (default: glsl,hlsl): glsl (GLSL 450 for "
+                   "Vulkan, NAME.*.glsl and NAME.glsl.*.spv), hlsl (NAME.*.hlsl and NAME.hlsl.*.spv), "
+                   "glsl410, glsl330 (OpenGL 4.1 and 3.3 core) and essl300 (OpenGL ES 3.0, WebGL 2): "
+                   "NAME.TARGET.*.glsl, no SPIR-V; the layout lists the files of these only")
       ->type_name("LIST");
   compileCmd->add_flag("--dump-ir", compile.dumpIr,
                        "print each graph's IR to standard output, as built and after each pass");

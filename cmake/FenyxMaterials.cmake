@@ -7,7 +7,8 @@
 #                       [NO_OPTIMIZE]               # skip the IR passes and spirv-opt
 #                       [CACHE <dir-or-url>]        # fenyx compile --cache: a folder, or an http:// cache
 #                                                   # server a build farm shares (docs/embedding.md)
-#                       [SHADER_TARGETS <lang>...]  # glsl and/or hlsl (default both): `fenyx compile --target`
+#                       [SHADER_TARGETS <lang>...]  # glsl hlsl glsl410 glsl330 essl300 (default glsl hlsl):
+#                                                   # `fenyx compile --target`
 #                       [ALLOW_PATHS <dir>...]      # folders graphs and the scene may name files in
 #                       [EMBED]                     # generate C++: SPIR-V arrays, entry points, block structs
 #                       [NAMESPACE <ns>]            # of the generated code (default fenyx::materials)
@@ -22,7 +23,8 @@
 # works. The step depends on the graph, the scene, every texture the graph names (read from a
 # depfile the step writes) and the tools, so editing one graph or texture reruns that material's
 # step only, and a build with nothing changed runs nothing. SHADER_TARGETS glsl (or hlsl) writes that
-# language's sources and SPIR-V only (the layout lists those; EMBED embeds those only). Generated C++ is rewritten only when
+# language's sources and SPIR-V only (the layout lists those; EMBED embeds those only); glsl410, glsl330 and
+# essl300 add NAME.TARGET.vert.glsl... (OpenGL sources, no SPIR-V; EMBED needs glsl or hlsl beside them). Generated C++ is rewritten only when
 # its contents change, so touching a graph recompiles no C++.
 #
 # Every path a document names (a graph's texture defaults; the scene's material, mesh, textures,
@@ -101,18 +103,21 @@ function(fenyx_add_materials)
   if(DEFINED ARG_SHADER_TARGETS OR "SHADER_TARGETS" IN_LIST ARG_KEYWORDS_MISSING_VALUES)
     set(_shader_targets ${ARG_SHADER_TARGETS})
     if(NOT _shader_targets)
-      message(FATAL_ERROR "fenyx_add_materials: SHADER_TARGETS needs glsl, hlsl or both")
+      message(FATAL_ERROR "fenyx_add_materials: SHADER_TARGETS needs one or more of glsl, hlsl, glsl410, glsl330, essl300")
     endif()
     set(_seen)
     foreach(_t IN LISTS _shader_targets)
-      if(NOT _t MATCHES "^(glsl|hlsl)$")
-        message(FATAL_ERROR "fenyx_add_materials: unknown SHADER_TARGETS '${_t}' (glsl, hlsl)")
+      if(NOT _t MATCHES "^(glsl|hlsl|glsl410|glsl330|essl300)$")
+        message(FATAL_ERROR "fenyx_add_materials: unknown SHADER_TARGETS '${_t}' (glsl, hlsl, glsl410, glsl330, essl300)")
       endif()
       if(_t IN_LIST _seen)
         message(FATAL_ERROR "fenyx_add_materials: SHADER_TARGETS names '${_t}' twice")
       endif()
       list(APPEND _seen "${_t}")
     endforeach()
+    if(ARG_EMBED AND NOT "glsl" IN_LIST _shader_targets AND NOT "hlsl" IN_LIST _shader_targets)
+      message(FATAL_ERROR "fenyx_add_materials: EMBED embeds SPIR-V: SHADER_TARGETS needs glsl or hlsl with it")
+    endif()
   endif()
 
   set(_compiler_tool fenyx::fenyx)
@@ -208,6 +213,14 @@ function(fenyx_add_materials)
       endif()
       if(_language IN_LIST _shader_targets)
         list(APPEND _outputs "${_base}.${_stage}")
+      endif()
+      # The OpenGL dialects' sources: NAME.glsl410.vert.glsl beside NAME.vert.glsl (no SPIR-V).
+      if(_stage MATCHES "^[a-z]+[.]glsl$")
+        foreach(_gl IN ITEMS glsl410 glsl330 essl300)
+          if(_gl IN_LIST _shader_targets)
+            list(APPEND _outputs "${_base}.${_gl}.${_stage}")
+          endif()
+        endforeach()
       endif()
     endforeach()
     if(ARG_EMBED AND NOT _stage_count EQUAL 8)  # counted over both languages

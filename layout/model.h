@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "base/language.h"
 #include "base/lights.h"
 #include "base/stage.h"
 #include "base/texture_sampling.h"
@@ -36,6 +37,7 @@ struct UniformBlock {
   uint32_t set = 0;
   uint32_t binding = 0;
   uint32_t hlslRegister = 0;  // b<N>
+  uint32_t glBinding = 0;     // the OpenGL uniform block binding point (the binding: 0, 1, 2)
   uint32_t size = 0;
   std::vector<BlockMember> members;
   bool vertex = false, fragment = false;             // the stages that declare it
@@ -62,6 +64,7 @@ struct TextureBinding {
   uint32_t set = 0, textureBinding = 0, samplerBinding = 0;
   uint32_t hlslRegister = 0;         // t<N>
   uint32_t samplerHlslRegister = 0;  // s<N>
+  uint32_t glUnit = 0;               // the OpenGL texture unit: the texture's index in the list
   uint32_t parameter = 0;            // index into Module::parameters (the compiler's; not in layout.json)
   std::string defaultPath;
   bool fragment = false;
@@ -107,10 +110,23 @@ struct VertexInput {
   std::string semantic;  // HLSL; "" when the layout gives none
 };
 
-// The languages a compile writes (`fenyx compile --target`): each one's sources and SPIR-V, and
-// the layout's stages list the files of those only.
+// The languages a compile writes (`fenyx compile --target`): each one's sources (and SPIR-V for
+// the Vulkan languages), and the layout's stages list the files of those only.
 struct LanguageTargets {
   bool glsl = true, hlsl = true;
+  bool glsl410 = false, glsl330 = false, essl300 = false;  // OpenGL and OpenGL ES sources
+
+  bool& operator[](Language l) {
+    bool* slots[kLanguageCount] = {&glsl, &hlsl, &glsl410, &glsl330, &essl300};
+    return *slots[int(l)];
+  }
+  bool operator[](Language l) const {
+    const bool chosen[kLanguageCount] = {glsl, hlsl, glsl410, glsl330, essl300};
+    return chosen[int(l)];
+  }
+  bool any() const { return glsl || hlsl || glsl410 || glsl330 || essl300; }
+  // Whether an OpenGL or OpenGL ES dialect is chosen (the layout's gl_ fields).
+  bool anyGl() const { return glsl410 || glsl330 || essl300; }
 };
 
 struct Layout {
@@ -147,6 +163,9 @@ struct Layout {
   // The material's blending, culling and depth state; absent (not in layout.json): the defaults.
   std::optional<RenderState> renderState;
   RenderState state() const { return renderState.value_or(RenderState{}); }
+  // The fragment stage reads frag_coord: GLSL ES needs the render target's height to flip it
+  // (the layout's gl_uniforms when essl300 is a target).
+  bool readsFragCoord = false;
   // A post-process graph: one compute stage, no varyings, no frame or light blocks.
   bool postProcess = false;
   std::vector<StorageImage> storageImages;

@@ -218,19 +218,24 @@ void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
   if (list.items.size() != expected.size()) fail("/stages", "expected the stages " + names);
   // NAME is known from the first file name the first stage gives (a layout of one target lists
   // that target's files only).
-  const StageInfo& first = stageInfo(expected[0]);
-  const std::pair<const char*, const char*> firstFiles[] = {{"glsl", first.glslSource},
-                                                            {"hlsl", first.hlslSource},
-                                                            {"spirv_glsl", first.glslSpirv},
-                                                            {"spirv_hlsl", first.hlslSpirv}};
-  const char* nameKey = nullptr;
-  const char* nameSuffix = nullptr;
-  for (const auto& [key, suffix] : firstFiles)
-    if (!nameKey && has(list.items[0], key)) nameKey = key, nameSuffix = suffix;
-  const bool named = nameKey != nullptr;
+  // Each stage's file keys and the suffix after NAME each one has: the languages' sources, then
+  // the SPIR-V of the Vulkan ones.
+  auto filesOf = [](Stage stage) {
+    std::vector<std::pair<std::string, std::string>> files;
+    for (Language l : kLanguages) files.push_back({languageInfo(l).target, sourceFileName("", l, stage)});
+    for (Language l : {Language::Glsl, Language::Hlsl})
+      files.push_back({std::string("spirv_") + languageInfo(l).target, spirvFileName("", l, stage)});
+    return files;
+  };
+  std::string nameKey, nameSuffix;
+  for (const auto& [key, suffix] : filesOf(expected[0]))
+    if (nameKey.empty() && has(list.items[0], key.c_str())) nameKey = key, nameSuffix = suffix;
+  const bool named = !nameKey.empty();
   if (named) {  // the targets whose files are listed (so that layoutJson writes the same bytes again)
     layout.targets.glsl = has(list.items[0], "glsl") || has(list.items[0], "spirv_glsl");
     layout.targets.hlsl = has(list.items[0], "hlsl") || has(list.items[0], "spirv_hlsl");
+    for (Language l : {Language::Glsl410, Language::Glsl330, Language::Essl300})
+      layout.targets[l] = has(list.items[0], languageInfo(l).target);
   }
   for (size_t i = 0; i < expected.size(); ++i) {
     const std::string p = at("/stages", i);
@@ -239,7 +244,7 @@ void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
       fail(at(p, "stage"), "expected the stages " + names + ", in that order");
     layout.entryPoints[size_t(expected[i])] = string(list.items[i], "entry_point", p);
     if (i == 0 && named) {
-      const std::string file = string(list.items[i], nameKey, p), suffix = nameSuffix;
+      const std::string file = string(list.items[i], nameKey.c_str(), p), suffix = nameSuffix;
       if (file.size() <= suffix.size() ||
           file.compare(file.size() - suffix.size(), suffix.size(), suffix) != 0)
         fail(at(p, nameKey), "expected NAME" + suffix);
@@ -255,12 +260,9 @@ void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
       }
     }
     // Each file name is optional; given, it is NAME and the stage's suffix.
-    const std::pair<const char*, const char*> files[] = {{"glsl", info.glslSource},
-                                                         {"hlsl", info.hlslSource},
-                                                         {"spirv_glsl", info.glslSpirv},
-                                                         {"spirv_hlsl", info.hlslSpirv}};
-    for (const auto& [key, suffix] : files)
-      if (named && has(list.items[i], key)) expectString(list.items[i], key, p, fileBase + suffix);
+    for (const auto& [key, suffix] : filesOf(expected[i]))
+      if (named && has(list.items[i], key.c_str()))
+        expectString(list.items[i], key.c_str(), p, fileBase + suffix);
   }
 }
 
@@ -405,6 +407,7 @@ void readBlocks(const Json& doc, Layout& layout) {
     b.set = optionalInteger(list.items[i], "set", p, 0);
     b.binding = integer(list.items[i], "binding", p);
     b.hlslRegister = hlslRegister(list.items[i], p, 'b');
+    b.glBinding = optionalInteger(list.items[i], "gl_binding", p, b.binding);
     b.size = integer(list.items[i], "size", p);
     if (b.size == 0) fail(at(p, "size"), "a uniform block cannot be empty");
     // A post-process's blocks are its compute stage's; a material's are its graphics stages'.
@@ -514,6 +517,21 @@ void readSamplerState(const Json& s, const std::string& p, TextureSampling& out)
   if (has(s, "mipmaps")) out.mipmaps = boolean(s, "mipmaps", p);
 }
 
+// The uniforms outside blocks that the OpenGL ES dialect declares: only fenyxViewportHeight, the
+// render target's height that flips frag_coord (docs/formats.md, "OpenGL and OpenGL ES").
+void readGlUniforms(const Json& doc, Layout& layout) {
+  if (!has(doc, "gl_uniforms")) return;
+  const Json& list = array(doc, "gl_uniforms", "");
+  if (list.items.size() != 1) fail("/gl_uniforms", "expected one uniform, fenyxViewportHeight");
+  const std::string p = at("/gl_uniforms", size_t(0));
+  requireObject(list.items[0], p);
+  expectString(list.items[0], "name", p, "fenyxViewportHeight");
+  expectString(list.items[0], "type", p, "float");
+  expectString(list.items[0], "value", p, "viewport_height");
+  stages(list.items[0], p, {Stage::Fragment});
+  layout.readsFragCoord = true;
+}
+
 // Each texture has its sampler (NAME_sampler) in "samplers"; the model holds the pair as one.
 void readTextures(const Json& doc, Layout& layout) {
   const Json& list = array(doc, "textures", "");
@@ -528,6 +546,7 @@ void readTextures(const Json& doc, Layout& layout) {
     t.set = optionalInteger(list.items[i], "set", p, 0);
     t.textureBinding = integer(list.items[i], "binding", p);
     t.hlslRegister = hlslRegister(list.items[i], p, 't');
+    t.glUnit = optionalInteger(list.items[i], "gl_unit", p, uint32_t(i));
     const StageFlags s = stages(list.items[i], p, {Stage::TessEvaluation, Stage::Fragment});
     t.fragment = s.fragment, t.tessEvaluation = s.tessEvaluation;
     if (has(list.items[i], "default")) t.defaultPath = string(list.items[i], "default", p);
@@ -587,6 +606,7 @@ Layout readDocument(const Json& doc, std::string& fileBase) {
   readBlocks(doc, layout);
   if (layout.postProcess) readStorageImages(doc, layout);
   readTextures(doc, layout);
+  readGlUniforms(doc, layout);
   checkBindings(layout);
   return layout;
 }

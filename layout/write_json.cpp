@@ -41,6 +41,8 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
     if (layout.targets.hlsl) s["hlsl"] = name + info.hlslSource;
     if (layout.targets.glsl) s["spirv_glsl"] = name + info.glslSpirv;
     if (layout.targets.hlsl) s["spirv_hlsl"] = name + info.hlslSpirv;
+    for (Language l : {Language::Glsl410, Language::Glsl330, Language::Essl300})
+      if (layout.targets[l]) s[languageInfo(l).target] = sourceFileName(name, l, stage);
     stageList.push_back(s);
   }
   j["stages"] = stageList;
@@ -112,14 +114,15 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
       }
       members.push_back(mj);
     }
-    blocks.push_back(
-        {{"name", b.name},
-         {"set", b.set},
-         {"binding", b.binding},
-         {"hlsl_register", "b" + std::to_string(b.hlslRegister)},
-         {"size", b.size},
-         {"stages", stages(b.vertex, b.fragment, b.compute, b.tessControl, b.tessEvaluation, b.geometry)},
-         {"members", members}});
+    ordered_json bj = {{"name", b.name},
+                       {"set", b.set},
+                       {"binding", b.binding},
+                       {"hlsl_register", "b" + std::to_string(b.hlslRegister)}};
+    if (layout.targets.anyGl()) bj["gl_binding"] = b.glBinding;  // only with an OpenGL target
+    bj["size"] = b.size;
+    bj["stages"] = stages(b.vertex, b.fragment, b.compute, b.tessControl, b.tessEvaluation, b.geometry);
+    bj["members"] = members;
+    blocks.push_back(bj);
   }
   j["uniform_blocks"] = blocks;
   if (layout.postProcess) {
@@ -141,8 +144,9 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
                        {"symbol", t.symbol},
                        {"set", t.set},
                        {"binding", t.textureBinding},
-                       {"hlsl_register", "t" + std::to_string(t.hlslRegister)},
-                       {"stages", stages(false, t.fragment, false, false, t.tessEvaluation)}};
+                       {"hlsl_register", "t" + std::to_string(t.hlslRegister)}};
+    if (layout.targets.anyGl()) tj["gl_unit"] = t.glUnit;
+    tj["stages"] = stages(false, t.fragment, false, false, t.tessEvaluation);
     if (!t.defaultPath.empty()) tj["default"] = t.defaultPath;
     // The sampling fields beyond formats-v1's are written only when they differ from its defaults,
     // so a layout without them keeps its bytes (docs/formats.md, "Texture sampling").
@@ -166,6 +170,11 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
   }
   j["textures"] = textures;
   j["samplers"] = samplers;
+  if (layout.targets.essl300 && layout.readsFragCoord)  // GLSL ES flips frag_coord with it
+    j["gl_uniforms"] = ordered_json::array({{{"name", "fenyxViewportHeight"},
+                                             {"type", "float"},
+                                             {"value", "viewport_height"},
+                                             {"stages", stages(false, true)}}});
   return j.dump(2) + "\n";
 }
 

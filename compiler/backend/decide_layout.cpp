@@ -190,6 +190,7 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
       // Registers are the bindings (glslang's default HLSL mapping): no attribute needed.
       t.hlslRegister = t.textureBinding;
       t.samplerHlslRegister = t.samplerBinding;
+      t.glUnit = textureIndex;  // OpenGL numbers texture units on their own
       t.parameter = uint32_t(i);
       t.defaultPath = p.textureDefaultAsWritten;  // relative to the graph: the same from any directory
       t.sampling = p.sampling;
@@ -204,6 +205,8 @@ Layout decideLayout(const ir::Module& m, const LightConfig& lights, const ir::Mo
     material.tessEvaluation |= displacementUses[i];
   }
   if (!material.members.empty()) layout.blocks.push_back(material);
+  for (UniformBlock& b : layout.blocks) b.glBinding = b.binding;  // OpenGL's block binding points
+  for (const ir::Inst& inst : m.insts) layout.readsFragCoord |= inst.op == ir::Op::FragCoord;
   return layout;
 }
 

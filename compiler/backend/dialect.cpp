@@ -2,11 +2,11 @@
 
 namespace fenyx {
 
-const Dialect& glslDialect();
+const Dialect& glslDialect(Language language);  // GLSL 450 and the OpenGL dialects
 const Dialect& hlslDialect();
 
 const Dialect& Dialect::of(Language language) {
-  return language == Language::Glsl ? glslDialect() : hlslDialect();
+  return language == Language::Hlsl ? hlslDialect() : glslDialect(language);
 }
 
 std::string Dialect::typeName(Type t) const {

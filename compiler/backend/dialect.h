@@ -74,8 +74,10 @@ class Dialect {
   virtual std::string fragCoord() const = 0;
   virtual std::string frontFacing() const = 0;
   virtual std::string frontFacingBool() const = 0;  // a bool expression
-  // The fragment stage's inputs: the varyings of mask and, where it reads it, the front-facing flag.
-  virtual void declarePixelInputs(Writer& w, const VaryingMask& mask, bool frontFacing) const = 0;
+  // The fragment stage's inputs: the varyings of mask and, where it reads them, the front-facing
+  // flag and the pixel's coordinates.
+  virtual void declarePixelInputs(Writer& w, const VaryingMask& mask, bool frontFacing,
+                                  bool fragCoord) const = 0;
   // The upper-left 3x3 of a float4x4 (a primary expression).
   virtual std::string upper3x3(const std::string& matrix) const = 0;
   virtual std::string sample(const std::string& texture, const std::string& sampler,

@@ -23,9 +23,12 @@ PrintedSource printFragmentStage(const ir::Module& m, const Layout& layout, Lang
     if (t.fragment) d.declareTexture(w, t);
   if (!layout.textures.empty()) w.line();
   const RenderState state = layout.state();
-  bool frontFacing = state.doubleSided;
-  for (const ir::Inst& inst : m.insts) frontFacing |= inst.op == ir::Op::FrontFacing;
-  d.declarePixelInputs(w, fragmentReads(layout), frontFacing);
+  bool frontFacing = state.doubleSided, fragCoord = false;
+  for (const ir::Inst& inst : m.insts) {
+    frontFacing |= inst.op == ir::Op::FrontFacing;
+    fragCoord |= inst.op == ir::Op::FragCoord;
+  }
+  d.declarePixelInputs(w, fragmentReads(layout), frontFacing, fragCoord);
   d.declareFragmentOutput(w);
   declareNoiseHelpers(w, m, d);
   declareIntegerHelpers(w, m);

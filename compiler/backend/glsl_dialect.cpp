@@ -1,10 +1,29 @@
-// GLSL 450 for Vulkan: resources in descriptor sets by layout qualifiers, varyings and builtins
-// (gl_Position, gl_TessLevelOuter...) as globals, `void main()` for every stage.
+// GLSL in its four profiles: 450 for Vulkan (resources in descriptor sets by layout qualifiers),
+// and the OpenGL dialects 4.10 core, 3.30 core and ES 3.00 (docs/formats.md, "OpenGL and OpenGL
+// ES"), which cannot state bindings or offsets: blocks are std140 with padding members where the
+// layout leaves a gap, textures are combined sampler2Ds, and the layout's gl_binding and gl_unit
+// say where the engine binds them. Varyings and builtins (gl_Position, gl_TessLevelOuter...) are
+// globals and every stage is `void main()` in all four.
 #include "dialect.h"
 
 namespace fenyx {
 
 namespace {
+
+// What a GLSL profile can state, and how it differs from GLSL 450 for Vulkan.
+struct GlslProfile {
+  Language language;        // its #version line is languageInfo's
+  const char* description;  // in the header comment
+  bool vulkan;              // set, binding and offset qualifiers; separate texture2D and sampler
+  bool varyingLocations;    // location qualifiers on varyings (450, 410; 330 and ES 3.00 match by name)
+  bool es;                  // precision statements; gl_FragCoord has its origin at the bottom left
+};
+
+constexpr GlslProfile kVulkan450{Language::Glsl, "GLSL 450 for Vulkan", true, true, false};
+constexpr GlslProfile kGl410{Language::Glsl410, "GLSL 4.10 core for OpenGL 4.1", false, true, false};
+constexpr GlslProfile kGl330{Language::Glsl330, "GLSL 3.30 core for OpenGL 3.3", false, false, false};
+constexpr GlslProfile kEs300{Language::Essl300, "GLSL ES 3.00 for OpenGL ES 3.0 and WebGL 2", false, false,
+                             true};
 
 std::string memberType(const std::string& t) {
   if (t == "float2") return "vec2";
@@ -18,8 +37,18 @@ std::string arrayedName(int varying) {
   return "in" + std::string(kVaryings[varying].glslName).substr(1);
 }
 
+// std140 alignment of a block member (arrays and matrices: 16), for the padding the OpenGL
+// dialects declare in place of offset qualifiers.
+uint32_t std140Alignment(const BlockMember& m) {
+  if (m.arraySize || isMatrix(m.type)) return 16;
+  const int n = widthOf(m.type);
+  return n == 1 ? 4 : n == 2 ? 8 : 16;
+}
+
 class GlslDialect final : public Dialect {
  public:
+  explicit constexpr GlslDialect(const GlslProfile& profile) : profile_(profile) {}
+
   std::string vector(int components) const override { return "vec" + std::to_string(components); }
   std::string matrix4() const override { return "mat4"; }
   std::string matrix3() const override { return "mat3"; }
@@ -77,7 +106,12 @@ class GlslDialect final : public Dialect {
     for (size_t i = 0; i < items.size(); ++i) s += (i ? ", " : "") + items[i];
     return s + ")";
   }
-  const ir::Spelling& spelling(const ir::OpInfo& info) const override { return info.glsl; }
+  const ir::Spelling& spelling(const ir::OpInfo& info) const override {
+    // OpenGL's window y grows upwards, Vulkan's (and fenyx's screen space) downwards.
+    static constexpr ir::Spelling kDdyDown{ir::Form::Call, "-dFdy"};
+    if (!profile_.vulkan && info.op == ir::Op::Ddy) return kDdyDown;
+    return info.glsl;
+  }
   std::string splat(Type t, const std::string& x) const override { return typeName(t) + "(" + x + ")"; }
   std::string saturate(const std::string& x) const override { return "clamp(" + x + ", 0.0, 1.0)"; }
   std::string lerp() const override { return "mix"; }
@@ -99,19 +133,26 @@ class GlslDialect final : public Dialect {
     return matrix + "[" + std::to_string(column) + "]";
   }
   bool hasInverse() const override { return true; }
-  std::string fragCoord() const override { return "gl_FragCoord.xy"; }
+  // Desktop GL moves gl_FragCoord's origin to the top left (declarePixelInputs); ES cannot, so it
+  // flips y with the render target's height, a uniform the layout lists (gl_uniforms).
+  std::string fragCoord() const override {
+    return profile_.es ? "vec2(gl_FragCoord.x, fenyxViewportHeight - gl_FragCoord.y)" : "gl_FragCoord.xy";
+  }
   std::string frontFacing() const override { return "(gl_FrontFacing ? 1.0 : 0.0)"; }
   std::string frontFacingBool() const override { return "gl_FrontFacing"; }
-  void declarePixelInputs(Writer& w, const VaryingMask& mask, bool) const override {
+  void declarePixelInputs(Writer& w, const VaryingMask& mask, bool, bool fragCoord) const override {
     declareVaryings(w, mask, "in", false);
+    if (fragCoord && !profile_.vulkan)
+      w.line(profile_.es ? "uniform float fenyxViewportHeight;  // the render target's height in pixels"
+                         : "layout(origin_upper_left) in vec4 gl_FragCoord;");
   }
   std::string sample(const std::string& texture, const std::string& sampler,
                      const std::string& uv) const override {
-    return "texture(sampler2D(" + texture + ", " + sampler + "), " + uv + ")";
+    return "texture(" + combined(texture, sampler) + ", " + uv + ")";
   }
   std::string sampleLevelZero(const std::string& texture, const std::string& sampler,
                               const std::string& uv) const override {
-    return "textureLod(sampler2D(" + texture + ", " + sampler + "), " + uv + ", 0.0)";
+    return "textureLod(" + combined(texture, sampler) + ", " + uv + ", 0.0)";
   }
   std::string imageLoad(const std::string& image, const std::string& at) const override {
     return "imageLoad(" + image + ", " + at + ")";
@@ -147,19 +188,23 @@ class GlslDialect final : public Dialect {
   std::string tessLevelInnerIn() const override { return tessLevelInner(); }
 
   void declareBlock(Writer& w, const UniformBlock& b) const override {
+    if (!profile_.vulkan) return declareGlBlock(w, b);
     w.line("layout(std140, set = " + std::to_string(b.set) + ", binding = " + std::to_string(b.binding) +
            ") uniform " + b.name + " {");
     w.indent();
     for (const BlockMember& m : b.members) {
       const bool rowMajor = isMatrix(m.type) && m.rowMajor;
       std::string q = "layout(offset = " + std::to_string(m.offset) + (rowMajor ? ", row_major" : "") + ") ";
-      w.line(q + typeName(m.type) + " " + m.symbol +
-             (m.arraySize ? "[" + std::to_string(m.arraySize) + "]" : "") + ";");
+      w.line(q + memberDeclaration(m));
     }
     w.dedent();
     w.line("};");
   }
   void declareTexture(Writer& w, const TextureBinding& t) const override {
+    if (!profile_.vulkan) {
+      w.line("uniform sampler2D " + t.symbol + ";  // texture unit " + std::to_string(t.glUnit));
+      return;
+    }
     const std::string set = std::to_string(t.set);
     w.line("layout(set = " + set + ", binding = " + std::to_string(t.textureBinding) +
            ") uniform texture2D " + t.symbol + ";");
@@ -245,26 +290,75 @@ class GlslDialect final : public Dialect {
   }
 
  protected:
-  const char* versionDirective() const override { return "#version 450"; }
-  const char* description() const override { return "GLSL 450 for Vulkan"; }
+  const char* versionDirective() const override { return languageInfo(profile_.language).version; }
+  const char* description() const override { return profile_.description; }
+  void prelude(Writer& w) const override {
+    if (!profile_.es) return;
+    // ES has no default float precision in the fragment stage, and samplers default to lowp.
+    w.line("precision highp float;");
+    w.line("precision highp int;");
+    w.line("precision highp sampler2D;");
+    w.line();
+  }
 
  private:
+  const GlslProfile& profile_;
+
+  // In GLSL 450 a sampler2D is made where it is sampled from the texture and the sampler; the
+  // OpenGL dialects declare one sampler2D named after the texture.
+  std::string combined(const std::string& texture, const std::string& sampler) const {
+    return profile_.vulkan ? "sampler2D(" + texture + ", " + sampler + ")" : texture;
+  }
+  std::string memberDeclaration(const BlockMember& m) const {
+    return typeName(m.type) + " " + m.symbol + (m.arraySize ? "[" + std::to_string(m.arraySize) + "]" : "") +
+           ";";
+  }
+  // std140 places each member at the next offset its alignment allows; where the layout's offset
+  // is further on, scalar padding members fill the gap (their names say where they are).
+  void declareGlBlock(Writer& w, const UniformBlock& b) const {
+    w.line("layout(std140) uniform " + b.name + " {  // binding point " + std::to_string(b.glBinding));
+    w.indent();
+    std::string pad = b.name;  // FenyxMaterial -> fenyxMaterialPad8
+    pad[0] = char(pad[0] - 'A' + 'a');
+    uint32_t next = 0;
+    for (const BlockMember& m : b.members) {
+      const uint32_t align = std140Alignment(m);
+      for (; (next + align - 1) / align * align < m.offset; next += 4)
+        w.line("float " + pad + "Pad" + std::to_string(next) + ";");
+      const bool rowMajor = isMatrix(m.type) && m.rowMajor;
+      w.line(std::string(rowMajor ? "layout(row_major) " : "") + memberDeclaration(m));
+      next = m.offset + m.size;
+    }
+    w.dedent();
+    w.line("};");
+  }
   // `layout(location = i) [flat] in|out TYPE NAME[[]];` for each varying of mask.
-  static void declareVaryings(Writer& w, const VaryingMask& mask, const char* direction, bool arrayed) {
+  void declareVaryings(Writer& w, const VaryingMask& mask, const char* direction, bool arrayed) const {
     for (int i = 0; i < kVaryingCount; ++i) {
       if (!mask[size_t(i)]) continue;
       const std::string name = arrayed ? arrayedName(i) + "[]" : std::string(kVaryings[i].glslName);
-      w.line("layout(location = " + std::to_string(i) + ") " + (kVaryings[i].flat ? "flat " : "") +
-             direction + " " + memberType(kVaryings[i].type) + " " + name + ";");
+      const std::string location =
+          profile_.varyingLocations ? "layout(location = " + std::to_string(i) + ") " : "";
+      w.line(location + (kVaryings[i].flat ? "flat " : "") + direction + " " + memberType(kVaryings[i].type) +
+             " " + name + ";");
     }
   }
 };
 
 }  // namespace
 
-const Dialect& glslDialect() {
-  static const GlslDialect dialect;
-  return dialect;
+const Dialect& glslDialect(Language language) {
+  static const GlslDialect vulkan(kVulkan450), gl410(kGl410), gl330(kGl330), es300(kEs300);
+  switch (language) {
+    case Language::Glsl410:
+      return gl410;
+    case Language::Glsl330:
+      return gl330;
+    case Language::Essl300:
+      return es300;
+    default:
+      return vulkan;
+  }
 }
 
 }  // namespace fenyx

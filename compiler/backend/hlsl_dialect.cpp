@@ -135,7 +135,7 @@ class HlslDialect final : public Dialect {
   std::string fragCoord() const override { return "input.clipPosition.xy"; }
   std::string frontFacing() const override { return "(input.frontFacing ? 1.0 : 0.0)"; }
   std::string frontFacingBool() const override { return "input.frontFacing"; }
-  void declarePixelInputs(Writer& w, const VaryingMask& mask, bool frontFacing) const override {
+  void declarePixelInputs(Writer& w, const VaryingMask& mask, bool frontFacing, bool) const override {
     declareVaryingStruct(w, "PixelInput", mask, frontFacing);
     w.line();
   }

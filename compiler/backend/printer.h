@@ -10,11 +10,10 @@
 #include <vector>
 
 #include "backend/decide_layout.h"
+#include "base/language.h"
 #include "ir/ir.h"
 
 namespace fenyx {
-
-enum class Language { Glsl, Hlsl };
 
 struct PrintedSource {
   std::string text;

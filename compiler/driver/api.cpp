@@ -236,8 +236,9 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
     result.diagnostics.push_back({Severity::Error, file, "", message});
     return result;
   };
-  if (!options.targets.glsl && !options.targets.hlsl)
-    return inputError("no target selected (glsl, hlsl or both)");
+  const Targets& t = options.targets;
+  if (!t.glsl && !t.hlsl && !t.glsl410 && !t.glsl330 && !t.essl300)
+    return inputError("no target selected (" + ::fenyx::languageTargetList() + ")");
   if (options.lights.dynamic && (options.lights.maxLights < 1 || options.lights.maxLights > kMaxLights))
     return inputError("the dynamic light array takes 1 to " + std::to_string(kMaxLights) + " lights, not " +
                       std::to_string(options.lights.maxLights));
@@ -252,8 +253,7 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
   for (LightType t : options.lights.staticTypes)
     internal.lights.staticTypes.push_back(::fenyx::LightType(int(t)));  // codes agree (below)
   // Only the targets' stages are printed and compiled, and the layout lists only their files.
-  internal.targets.glsl = options.targets.glsl;
-  internal.targets.hlsl = options.targets.hlsl;
+  internal.targets = {t.glsl, t.hlsl, t.glsl410, t.glsl330, t.essl300};
   internal.spirv = options.spirv;
   ::fenyx::CompileResult compiled = ::fenyx::compileMaterial(material, internal);
   result.diagnostics = convert(compiled.diags);
@@ -273,10 +273,9 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
     for (const ::fenyx::ir::Parameter& p : material.module.parameters)
       if (p.name == t.name) t.resolvedDefaultPath = p.textureDefault;
   for (::fenyx::StageOutput& c : m.stages) {
-    const bool glsl = c.language == ::fenyx::Language::Glsl;
-    if (glsl ? !options.targets.glsl : !options.targets.hlsl) continue;
-    const ::fenyx::StageInfo& info = ::fenyx::stageInfo(c.stage);
-    ShaderPair& pair = glsl ? out.glsl : out.hlsl;
+    ShaderPair* pairs[::fenyx::kLanguageCount] = {&out.glsl, &out.hlsl, &out.glsl410, &out.glsl330,
+                                                  &out.essl300};
+    ShaderPair& pair = *pairs[int(c.language)];
     ShaderStage& stage = c.stage == ::fenyx::Stage::Vertex           ? pair.vertex
                          : c.stage == ::fenyx::Stage::Geometry       ? pair.geometry
                          : c.stage == ::fenyx::Stage::Compute        ? pair.compute
@@ -291,8 +290,8 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
                        : c.stage == ::fenyx::Stage::TessControl    ? out.layout.tessControlEntryPoint
                        : c.stage == ::fenyx::Stage::TessEvaluation ? out.layout.tessEvaluationEntryPoint
                                                                    : out.layout.fragmentEntryPoint;
-    stage.sourceFile = m.name + (glsl ? info.glslSource : info.hlslSource);
-    stage.spirvFile = m.name + (glsl ? info.glslSpirv : info.hlslSpirv);
+    stage.sourceFile = ::fenyx::sourceFileName(m.name, c.language, c.stage);
+    stage.spirvFile = ::fenyx::spirvFileName(m.name, c.language, c.stage);
   }
   result.material = std::move(out);
   return result;
@@ -391,7 +390,7 @@ std::optional<MaterialLayout> parseLayout(std::string_view json, std::string* er
 
 std::vector<OutputFile> CompiledMaterial::files() const {
   std::vector<OutputFile> out;
-  for (const ShaderPair* pair : {&glsl, &hlsl}) {
+  for (const ShaderPair* pair : {&glsl, &hlsl, &glsl410, &glsl330, &essl300}) {
     for (const ShaderStage* s : {&pair->vertex, &pair->tessControl, &pair->tessEvaluation, &pair->geometry,
                                  &pair->fragment, &pair->compute})
       if (!s->sourceFile.empty()) out.push_back({s->sourceFile, s->source});

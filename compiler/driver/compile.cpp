@@ -6,6 +6,7 @@
 #include "backend/printer.h"
 #include "driver/budgets.h"
 #include "frontend/build_ir.h"
+#include "ir/op_table.h"
 #include "passes/passes.h"
 #include "spirv/spirv.h"
 
@@ -29,8 +30,43 @@ const SpirvResult& cachedVertexSpirv(const std::string& source, Language languag
   return *entry;
 }
 
-const char* languageName(Language l) {
-  return l == Language::Glsl ? "GLSL" : "HLSL";
+// Where the material asks for a stage `language` lacks, as a diagnostic at the graph place that
+// asked for it; false when it has none (docs/formats.md, "OpenGL and OpenGL ES").
+bool reportMissingStages(const Material& material, const CompiledMaterial& out, Language language,
+                         DiagnosticList& diags) {
+  const LanguageInfo& info = languageInfo(language);
+  const std::string& file = material.graph.file;
+  const std::string target = std::string("target '") + info.target + "': ";
+  if (out.layout.postProcess && !info.compute) {
+    diags.error(file, "/kind",
+                target + "a post-process is a compute stage, which " + info.title +
+                    " does not have (compute shaders need GLSL 4.30 or ES 3.10)");
+    return true;
+  }
+  if (out.layout.tessellation.enabled && !info.tessellation) {
+    diags.error(file, "/tessellation",
+                target + info.title + " has no tessellation stages (they need GLSL 4.00; use glsl410)");
+    return true;
+  }
+  if (out.layout.geometry && !info.geometry) {
+    // The place that asked for the stage: sprites, or the first node reading a per-triangle value.
+    std::string pointer = out.layout.sprites ? "/sprites" : "";
+    for (const ir::Inst& inst : out.optimized.insts) {
+      const ir::OpInfo& op = ir::opInfo(inst.op);
+      if (pointer.empty() && op.reads == ir::Reads::Varying && ir::fromGeometryStage(op.varying) &&
+          inst.origin < out.optimized.origins.size())
+        pointer = out.optimized.origins[inst.origin].pointer;
+    }
+    const std::string needs = out.layout.sprites ? "sprites need" : "a per-triangle value needs";
+    diags.error(file, pointer,
+                target + needs +
+                    (language == Language::Glsl330
+                         ? " a geometry stage, which fenyx writes for GLSL 4.10 only (GLSL 3.30 cannot "
+                           "give varyings the locations that link it to the other stages; use glsl410)"
+                         : std::string(" a geometry stage, which ") + info.title + " does not have"));
+    return true;
+  }
+  return false;
 }
 
 PrintedSource printStage(const CompiledMaterial& out, Stage stage, Language language) {
@@ -90,8 +126,9 @@ void reportRejection(const CompiledMaterial& m, const StageOutput& stage, const 
   }
   const std::string first = rejected.log.substr(0, rejected.log.find('\n'));
   diags.error(file, pointer,
-              std::string("internal compiler error: the generated ") + languageName(stage.language) + " " +
-                  stageInfo(stage.stage).name + " stage of '" + m.name + "' does not compile: " + first);
+              std::string("internal compiler error: the generated ") + languageInfo(stage.language).title +
+                  " " + stageInfo(stage.stage).name + " stage of '" + m.name +
+                  "' does not compile: " + first);
 }
 
 bool compileStagesToSpirv(CompiledMaterial& m, std::optional<Language> language, bool optimize,
@@ -197,9 +234,16 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
   out.layout.renderState = material.graph.renderState;
   out.layout.targets = options.targets;
   out.layoutJson = layoutJson(out.layout, out.name);
-  for (Language language : {Language::Glsl, Language::Hlsl})
+  bool missing = false;
+  for (Language language : kLanguages)
+    if (options.targets[language]) missing |= reportMissingStages(material, out, language, result.diags);
+  if (missing) {
+    result.status = Status::InputError;
+    return result;
+  }
+  for (Language language : kLanguages)
     for (Stage stage : out.layout.stages()) {
-      if (!(language == Language::Glsl ? options.targets.glsl : options.targets.hlsl)) continue;
+      if (!options.targets[language]) continue;
       PrintedSource printed = printStage(out, stage, language);
       out.stages.push_back({stage,
                             language,

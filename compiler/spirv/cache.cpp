@@ -212,11 +212,11 @@ SpirvCache::~SpirvCache() = default;
 
 std::string SpirvCache::keyOf(const StageJob& job) {
   Sha256 h;
-  const std::string head =
-      std::string("fenyx stage cache 1\nfenyx ") + FENYX_VERSION_STRING + "\nglslang " + glslangVersion() +
-      "\nSPIRV-Tools " + spirvToolsVersion() + "\npipeline " + kSpirvPipelineRevision + "\nstage " +
-      stageInfo(job.stage).name + "\nlanguage " + (job.language == Language::Glsl ? "glsl" : "hlsl") +
-      "\noptimize " + (job.optimize ? "1" : "0") + "\nsource " + std::to_string(job.source.size()) + "\n";
+  const std::string head = std::string("fenyx stage cache 1\nfenyx ") + FENYX_VERSION_STRING + "\nglslang " +
+                           glslangVersion() + "\nSPIRV-Tools " + spirvToolsVersion() + "\npipeline " +
+                           kSpirvPipelineRevision + "\nstage " + stageInfo(job.stage).name + "\nlanguage " +
+                           languageInfo(job.language).target + "\noptimize " + (job.optimize ? "1" : "0") +
+                           "\nsource " + std::to_string(job.source.size()) + "\n";
   h.update(head.data(), head.size());
   h.update(job.source.data(), job.source.size());
   const auto digest = h.finish();

@@ -72,18 +72,20 @@ namespace {
 
 // Held shared by every parse, exclusively while a table is built.
 std::shared_mutex gGlslangUse;
-std::atomic<bool> gTableReady[2] = {false, false};  // by language: GLSL, HLSL
+std::atomic<bool> gTableReady[kLanguageCount] = {};  // by language
 std::atomic<bool> gGlslangPoisoned{false};
 bool gGlslangInitialized = false;  // under gGlslangUse, exclusively
 
-int languageIndex(Language language) {
-  return language == Language::Hlsl ? 1 : 0;
-}
-
-constexpr const char* kGlslVersionLine = "#version 450\n";
-constexpr const char* kPrepareGlsl =
-    "#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(0.0); }\n";
 constexpr const char* kPrepareHlsl = "float4 main() : SV_Target0 { return float4(0, 0, 0, 0); }\n";
+
+// A fragment stage that makes glslang build the language's tables (those of every stage of its
+// version and profile).
+std::string prepareSource(Language language) {
+  if (language == Language::Hlsl) return kPrepareHlsl;
+  return std::string(languageInfo(language).version) + "\n" +
+         (language == Language::Essl300 ? "precision highp float;\n" : "") +
+         "layout(location = 0) out vec4 c;\nvoid main() { c = vec4(0.0); }\n";
+}
 
 SpirvResult runGlslang(const std::string& source, Stage stage, Language language);
 
@@ -105,8 +107,7 @@ bool buildGlslangTable(Language language) noexcept {
         if (!gGlslangPoisoned.load()) glslang::FinalizeProcess();
       });
     });
-    return language == Language::Hlsl ? runGlslang(kPrepareHlsl, Stage::Fragment, Language::Hlsl).ok
-                                      : runGlslang(kPrepareGlsl, Stage::Fragment, Language::Glsl).ok;
+    return runGlslang(prepareSource(language), Stage::Fragment, language).ok;
   } catch (...) {
     return false;
   }
@@ -115,7 +116,7 @@ bool buildGlslangTable(Language language) noexcept {
 }  // namespace
 
 bool prepareGlslang(Language language) {
-  std::atomic<bool>& ready = gTableReady[languageIndex(language)];
+  std::atomic<bool>& ready = gTableReady[int(language)];
   if (gGlslangPoisoned.load(std::memory_order_acquire)) return false;
   if (ready.load(std::memory_order_acquire)) return true;
   const std::unique_lock<std::shared_mutex> lock(gGlslangUse);  // no parse runs meanwhile
@@ -127,7 +128,7 @@ bool prepareGlslang(Language language) {
 }
 
 bool prepareGlslang() {
-  return prepareGlslang(Language::Glsl) && prepareGlslang(Language::Hlsl);
+  return prepareGlslang(Language::Glsl) && prepareGlslang(Language::Hlsl);  // the OpenGL ones on demand
 }
 
 bool glslangPoisoned() {
@@ -158,9 +159,11 @@ bool validateSpirv(const std::vector<uint32_t>& words, std::string& log) {
 
 SpirvResult glslangToSpirv(const std::string& source, Stage stage, Language language) {
   if (!prepareGlslang(language)) throw std::bad_alloc();  // poisoned: glslang must not be called again
-  if (language == Language::Glsl && source.compare(0, std::strlen(kGlslVersionLine), kGlslVersionLine) != 0) {
+  const std::string version = std::string(languageInfo(language).version) + "\n";
+  if (language != Language::Hlsl && source.compare(0, version.size(), version) != 0) {
     SpirvResult refused;
-    refused.log = "fenyx compiles GLSL '#version 450' only (the version glslang's tables were built for)";
+    refused.log = std::string("fenyx compiles ") + languageInfo(language).title + " '" +
+                  languageInfo(language).version + "' only (the version glslang's tables were built for)";
     return refused;
   }
   const std::shared_lock<std::shared_mutex> use(gGlslangUse);
@@ -169,6 +172,26 @@ SpirvResult glslangToSpirv(const std::string& source, Stage stage, Language lang
 }
 
 namespace {
+
+// An OpenGL or OpenGL ES source (its #version line says which): parsed and linked with OpenGL's
+// rules, no SPIR-V. `ok` with no words when glslang takes it.
+SpirvResult checkOpenGl(glslang::TShader& shader, EShLanguage lang) {
+  SpirvResult result;
+  shader.setEnvInput(glslang::EShSourceGlsl, lang, glslang::EShClientNone, 0);
+  if (!shader.parse(GetDefaultResources(), 100, false, EShMsgDefault)) {
+    result.log = shader.getInfoLog();
+    result.errorLine = firstErrorLine(result.log);
+    return result;
+  }
+  glslang::TProgram program;
+  program.addShader(&shader);
+  if (!program.link(EShMsgDefault)) {
+    result.log = program.getInfoLog();
+    return result;
+  }
+  result.ok = true;
+  return result;
+}
 
 SpirvResult runGlslang(const std::string& source, Stage stage, Language language) {
   SpirvResult result;
@@ -184,6 +207,7 @@ SpirvResult runGlslang(const std::string& source, Stage stage, Language language
   shader.setEntryPoint("main");
   shader.setSourceEntryPoint("main");
   const bool hlsl = language == Language::Hlsl;
+  if (!languageInfo(language).spirv) return checkOpenGl(shader, lang);
   // fenyx's HLSL guards what only SPIR-V needs (locations after a gap, the storage image's format)
   // with __spirv__, as DXC defines it when it targets SPIR-V. Bindings come from the registers by
   // glslang's default mapping (no auto-mapping, no shifts: binding = register number, set = space).
@@ -267,7 +291,7 @@ bool optimizeSpirv(std::vector<uint32_t>& words, Language language, Stage stage,
 
 SpirvResult compileToSpirv(const std::string& source, Stage stage, Language language, bool optimize) {
   SpirvResult result = glslangToSpirv(source, stage, language);
-  if (!result.ok) return result;
+  if (!result.ok || !languageInfo(language).spirv) return result;  // OpenGL: checked, no SPIR-V
   result.ok = false;
   std::string validation;
   if (!optimize) {

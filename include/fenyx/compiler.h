@@ -162,6 +162,9 @@ struct LightOptions {
 struct Targets {
   bool glsl = true;  // GLSL 450 sources and their SPIR-V (glslang's GLSL front end)
   bool hlsl = true;  // HLSL sources and their SPIR-V (glslang's HLSL front end)
+  // OpenGL 4.1 core, OpenGL 3.3 core and OpenGL ES 3.0 / WebGL 2 sources (checked by glslang with
+  // OpenGL's rules; no SPIR-V). docs/formats.md, "OpenGL and OpenGL ES".
+  bool glsl410 = false, glsl330 = false, essl300 = false;
 };
 
 struct CompileOptions {
@@ -293,7 +296,7 @@ std::optional<MaterialLayout> parseLayout(std::string_view json, std::string* er
 // Compiling
 
 struct ShaderStage {
-  std::string source;           // the GLSL or HLSL text (standalone)
+  std::string source;           // the GLSL, HLSL or OpenGL GLSL text (standalone)
   std::vector<uint32_t> spirv;  // its SPIR-V words (validated; optimized unless !optimize)
   std::string entryPoint;       // "main"
   std::string sourceFile;       // what `fenyx compile` names it: NAME.vert.glsl, NAME.ps.hlsl...
@@ -325,6 +328,7 @@ struct CompiledMaterial {
   std::string layoutJson;  // NAME.layout.json, byte-identical to what `fenyx compile --target` (the same
                            // targets) writes
   ShaderPair glsl, hlsl;
+  ShaderPair glsl410, glsl330, essl300;  // sources only: their `spirv` and `spirvFile` stay empty
 
   // The files `fenyx compile` would write for the targets compiled, layout last.
   std::vector<OutputFile> files() const;

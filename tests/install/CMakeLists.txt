@@ -38,4 +38,9 @@ set(FENYX_GLSL_EMBED_DIR ${CMAKE_CURRENT_BINARY_DIR}/fenyx/compile_targets_tests
 target_compile_definitions(compile_targets_tests PRIVATE FENYX_GLSL_EMBED_DIR="${FENYX_GLSL_EMBED_DIR}")
 fenyx_add_materials(TARGET compile_targets_tests EMBED SHADER_TARGETS glsl NAMESPACE fenyx_glsl_only
   GRAPHS ${FENYX_SOURCE_DIR}/graphs/seed_phong.json OUTPUT_DIRECTORY ${FENYX_GLSL_EMBED_DIR})
+# And the OpenGL dialects alone (sources, no SPIR-V), of a textured material.
+set(FENYX_GL_ONLY_DIR ${CMAKE_CURRENT_BINARY_DIR}/fenyx/compile_targets_tests/gl_only)
+target_compile_definitions(compile_targets_tests PRIVATE FENYX_GL_ONLY_DIR="${FENYX_GL_ONLY_DIR}")
+fenyx_add_materials(TARGET compile_targets_tests SHADER_TARGETS glsl410 glsl330 essl300
+  GRAPHS ${FENYX_SOURCE_DIR}/graphs/textured.json OUTPUT_DIRECTORY ${FENYX_GL_ONLY_DIR})
 gtest_discover_tests(compile_targets_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)

@@ -104,11 +104,11 @@ TEST(CompileTargets, EachTargetWritesItsFilesOnlyAndTheLayoutListsThem) {
 
 TEST(CompileTargets, ABadListIsAUsageErrorAndWritesNothing) {
   for (const auto& [list, message] : std::vector<std::pair<std::string, std::string>>{
-           {"", "fenyx: --target: an empty target in '' (targets: glsl, hlsl)"},
-           {"metal", "fenyx: --target: unknown target 'metal' (targets: glsl, hlsl)"},
-           {"GLSL", "fenyx: --target: unknown target 'GLSL' (targets: glsl, hlsl)"},
-           {"glsl,", "fenyx: --target: an empty target in 'glsl,' (targets: glsl, hlsl)"},
-           {"glsl,,hlsl", "fenyx: --target: an empty target in 'glsl,,hlsl' (targets: glsl, hlsl)"},
+           {"", "fenyx: --target: an empty target in '' (targets: glsl, hlsl, glsl410, glsl330, essl300)"},
+           {"metal", "fenyx: --target: unknown target 'metal' (targets: glsl, hlsl, glsl410, glsl330, essl300)"},
+           {"GLSL", "fenyx: --target: unknown target 'GLSL' (targets: glsl, hlsl, glsl410, glsl330, essl300)"},
+           {"glsl,", "fenyx: --target: an empty target in 'glsl,' (targets: glsl, hlsl, glsl410, glsl330, essl300)"},
+           {"glsl,,hlsl", "fenyx: --target: an empty target in 'glsl,,hlsl' (targets: glsl, hlsl, glsl410, glsl330, essl300)"},
            {"hlsl,hlsl", "fenyx: --target: 'hlsl' is named twice"}}) {
     SCOPED_TRACE(list);
     TempDir out;
@@ -183,6 +183,29 @@ TEST(CompileTargets, FenyxAddMaterialsWritesTheChosenTargetOnly) {
   std::set<std::string> written;
   for (const auto& [name, bytes] : files) written.insert(name);
   EXPECT_EQ(written, expected);
+}
+
+// fenyx_add_materials(SHADER_TARGETS glsl410 glsl330 essl300 ...): each stage's three OpenGL sources,
+// as the layout lists them under the targets' keys, the layout and its depfile; no SPIR-V.
+TEST(CompileTargets, FenyxAddMaterialsWritesTheOpenGlDialects) {
+  const fs::path dir = FENYX_GL_ONLY_DIR;
+  const std::map<std::string, std::string> files = filesIn(dir);
+  ASSERT_TRUE(files.count("textured.layout.json"));
+  const json layout = json::parse(files.at("textured.layout.json"));
+  std::set<std::string> expected = listedFiles(layout, false, false);
+  EXPECT_TRUE(expected.empty());
+  for (const json& s : layout.at("stages"))
+    for (const char* target : {"glsl410", "glsl330", "essl300"}) {
+      const std::string file = s.at(target);
+      EXPECT_NE(file.find(std::string(".") + target + "."), std::string::npos) << file;
+      expected.insert(file);
+    }
+  EXPECT_EQ(expected.size(), 6u);  // vertex and fragment, three dialects
+  expected.insert({"textured.layout.json", "textured.d"});
+  std::set<std::string> written;
+  for (const auto& [name, bytes] : files) written.insert(name);
+  EXPECT_EQ(written, expected);
+  EXPECT_TRUE(files.at("textured.essl300.frag.glsl").starts_with("#version 300 es\n"));
 }
 
 // The generated C++ of a GLSL-only material holds the GLSL SPIR-V the step wrote, and no HLSL.
