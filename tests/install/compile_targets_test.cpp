@@ -105,10 +105,15 @@ TEST(CompileTargets, EachTargetWritesItsFilesOnlyAndTheLayoutListsThem) {
 TEST(CompileTargets, ABadListIsAUsageErrorAndWritesNothing) {
   for (const auto& [list, message] : std::vector<std::pair<std::string, std::string>>{
            {"", "fenyx: --target: an empty target in '' (targets: glsl, hlsl, glsl410, glsl330, essl300)"},
-           {"metal", "fenyx: --target: unknown target 'metal' (targets: glsl, hlsl, glsl410, glsl330, essl300)"},
-           {"GLSL", "fenyx: --target: unknown target 'GLSL' (targets: glsl, hlsl, glsl410, glsl330, essl300)"},
-           {"glsl,", "fenyx: --target: an empty target in 'glsl,' (targets: glsl, hlsl, glsl410, glsl330, essl300)"},
-           {"glsl,,hlsl", "fenyx: --target: an empty target in 'glsl,,hlsl' (targets: glsl, hlsl, glsl410, glsl330, essl300)"},
+           {"metal",
+            "fenyx: --target: unknown target 'metal' (targets: glsl, hlsl, glsl410, glsl330, essl300)"},
+           {"GLSL",
+            "fenyx: --target: unknown target 'GLSL' (targets: glsl, hlsl, glsl410, glsl330, essl300)"},
+           {"glsl,",
+            "fenyx: --target: an empty target in 'glsl,' (targets: glsl, hlsl, glsl410, glsl330, essl300)"},
+           {"glsl,,hlsl",
+            "fenyx: --target: an empty target in 'glsl,,hlsl' (targets: glsl, hlsl, glsl410, glsl330, "
+            "essl300)"},
            {"hlsl,hlsl", "fenyx: --target: 'hlsl' is named twice"}}) {
     SCOPED_TRACE(list);
     TempDir out;
