@@ -21,3 +21,24 @@ if ((${#missing[@]})); then
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+
+# The browser tests (tests/web/driver.js, WebGL 2 on Chromium's SwiftShader): Debian's Chromium and
+# puppeteer-core from npm, installed into tests/web/node_modules from its lock file. Node.js and npm
+# from Debian where the machine has none.
+browser=(chromium)
+command -v node >/dev/null 2>&1 || browser+=(nodejs)
+command -v npm >/dev/null 2>&1 || browser+=(npm)
+missing=()
+for p in "${browser[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+web="$(dirname "$0")/../tests/web"
+if ! cmp -s "$web/package-lock.json" "$web/node_modules/.fenyx-installed-lock" 2>/dev/null; then
+  npm ci --prefix "$web" --no-audit --no-fund --loglevel=error
+  cp "$web/package-lock.json" "$web/node_modules/.fenyx-installed-lock"
+fi

@@ -87,4 +87,16 @@ std::map<std::string, std::vector<double>> materialUniforms(const Layout& layout
   return u;
 }
 
+void toOpenGlClipSpace(std::map<std::string, std::vector<double>>& uniforms) {
+  for (const char* member : {"worldViewProjection", "viewProjection"}) {
+    auto it = uniforms.find(std::string(kFrameBlock) + "." + member);
+    if (it == uniforms.end() || it->second.size() != 16) continue;
+    std::vector<double>& m = it->second;  // row by row
+    for (int c = 0; c < 4; ++c) {
+      m[size_t(4 + c)] = -m[size_t(4 + c)];                         // y' = -y
+      m[size_t(8 + c)] = 2 * m[size_t(8 + c)] - m[size_t(12 + c)];  // z' = 2z - w
+    }
+  }
+}
+
 }  // namespace fenyx

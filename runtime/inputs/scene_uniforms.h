@@ -21,4 +21,10 @@ std::map<std::string, std::vector<double>> sceneUniforms(const Layout& layout, c
                                                          const SceneObject& object, const Material& material,
                                                          const MaterialInputs& inputs);
 
+// sceneUniforms for OpenGL and WebGL: the frame block's clip-space matrices (worldViewProjection,
+// viewProjection) premultiplied by the map from Vulkan's clip space (y down, depth 0..1) to
+// OpenGL's (y up, depth -1..1), so that an OpenGL renderer, drawing the OpenGL way, shows the same
+// picture (read back bottom row first). docs/formats.md, "OpenGL and OpenGL ES".
+void toOpenGlClipSpace(std::map<std::string, std::vector<double>>& uniforms);
+
 }  // namespace fenyx

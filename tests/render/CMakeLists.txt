@@ -39,9 +39,16 @@ add_executable(render_tests
   lighting_models_test.cpp
   path_parity.cpp
   gltf_import_test.cpp
+  webgl_render_test.cpp
 )
 target_link_libraries(render_tests PRIVATE fenyx_runtime fenyx_test_support GTest::gtest_main Vulkan::Vulkan ${CMAKE_DL_LIBS})
+# The browser tests' driver runs on Node.js (tests/web/driver.js); without it they skip.
+find_program(FENYX_NODE node)
+if(NOT FENYX_NODE)
+  set(FENYX_NODE node)
+endif()
 target_compile_definitions(render_tests PRIVATE
+  FENYX_NODE="${FENYX_NODE}"
   FENYX_SOURCE_DIR="${FENYX_SOURCE_DIR}"
   FENYX_RENDER_FAILURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/failures"
   FENYX_CLI="$<TARGET_FILE:fenyx>")

@@ -1,0 +1,35 @@
+// What every renderer of a scene loads first: each distinct material the objects name, checked
+// against its object (a sprite material on a points mesh, tessellation within budget), and the
+// scene's post-process graph. The Vulkan, OpenGL and CPU paths (render.cpp) and the WebGL export
+// (web/webgl_scene.cpp) share it.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "base/diagnostics.h"
+#include "base/path_policy.h"
+#include "driver/compile.h"
+#include "scene/scene.h"
+
+namespace fenyx {
+
+// A material the scene names, loaded once however many objects draw with it.
+struct SceneMaterial {
+  std::string path;
+  Material material;
+  std::optional<CompileResult> compiled;  // the GPU paths': compiled once as well
+};
+
+// Loads the material of every object (each distinct one once) and checks that it suits its object.
+// materialOf[i] is object i's index into the result; nullopt after reporting an error.
+std::optional<std::vector<SceneMaterial>> loadSceneMaterials(const Scene& scene, const PathPolicy& paths,
+                                                             std::vector<size_t>& materialOf,
+                                                             DiagnosticList& diags);
+
+// The scene's post-process graph (nullopt without one, or with `failed` set after reporting why).
+std::optional<Material> loadPostProcess(const Scene& scene, const PathPolicy& paths, DiagnosticList& diags,
+                                        bool& failed);
+
+}  // namespace fenyx
