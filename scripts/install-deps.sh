@@ -37,8 +37,10 @@ if ((${#missing[@]})); then
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-web="$(dirname "$0")/../tests/web"
-if ! cmp -s "$web/package-lock.json" "$web/node_modules/.fenyx-installed-lock" 2>/dev/null; then
-  npm ci --prefix "$web" --no-audit --no-fund --loglevel=error
-  cp "$web/package-lock.json" "$web/node_modules/.fenyx-installed-lock"
-fi
+# tests/web: the driver's puppeteer-core; examples/web: three.js for the three.js example.
+for web in "$(dirname "$0")/../tests/web" "$(dirname "$0")/../examples/web"; do
+  if ! cmp -s "$web/package-lock.json" "$web/node_modules/.fenyx-installed-lock" 2>/dev/null; then
+    npm ci --prefix "$web" --no-audit --no-fund --loglevel=error
+    cp "$web/package-lock.json" "$web/node_modules/.fenyx-installed-lock"
+  fi
+done

@@ -3,8 +3,13 @@
 //   node driver.js render SCRIPT OUT SCENE.json...
 // loads SCRIPT (runtime/web/fenyx_webgl.js) into one page, draws each fenyx WebGL scene
 // (runtime/web/webgl_scene.h) and writes OUT/<scene file name>.rgba (RGBA bytes, top row first),
-// or OUT/<scene file name>.error with the one-line reason. Exit 0 when the browser ran, 2 without
-// one (the tests then skip, saying so), 1 on anything else.
+// or OUT/<scene file name>.error with the one-line reason.
+//   node driver.js page ROOT PATH OUT
+// serves the folder ROOT over HTTP on a free localhost port (as a web engine's page is served),
+// opens PATH there, waits for the page to set window.fenyxExample, and writes the pixels of its
+// first canvas (a WebGL 2 canvas drawn with preserveDrawingBuffer) as OUT.rgba and a screenshot of
+// the page as OUT.png, or OUT.error with the reason.
+// Exit 0 when the browser ran, 2 without one (the tests then skip, saying so), 1 on anything else.
 "use strict";
 const fs = require("fs");
 const path = require("path");
@@ -50,10 +55,55 @@ async function render(script, out, scenes) {
   }
 }
 
+const kTypes = {".html": "text/html", ".js": "text/javascript", ".json": "application/json", ".png": "image/png"};
+
+function serve(root) {
+  const http = require("http");
+  const server = http.createServer((request, response) => {
+    const file = path.join(root, decodeURIComponent(new URL(request.url, "http://x").pathname));
+    if (!file.startsWith(path.resolve(root)) || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
+      response.writeHead(404);
+      return response.end();
+    }
+    response.writeHead(200, {"Content-Type": kTypes[path.extname(file)] || "text/plain"});
+    fs.createReadStream(file).pipe(response);
+  });
+  return new Promise((resolve) => server.listen(0, "127.0.0.1", () => resolve(server)));
+}
+
+async function page(root, urlPath, out) {
+  const server = await serve(path.resolve(root));
+  const browser = await launch();
+  try {
+    const tab = await browser.newPage();
+    await tab.goto(`http://127.0.0.1:${server.address().port}/${urlPath}`);
+    await tab.waitForFunction(() => window.fenyxExample, {timeout: 30000});
+    const result = await tab.evaluate(() => {
+      if (window.fenyxExample.error) return {error: window.fenyxExample.error};
+      const canvas = document.querySelector("canvas");
+      const gl = canvas.getContext("webgl2");
+      const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+      const pixels = new Uint8Array(w * h * 4);
+      gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+      const rows = new Uint8Array(pixels.length);
+      for (let y = 0; y < h; ++y) rows.set(pixels.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
+      let binary = "";
+      for (let i = 0; i < rows.length; i += 0x8000) binary += String.fromCharCode.apply(null, rows.subarray(i, i + 0x8000));
+      return {rgba: btoa(binary), width: w, height: h};
+    });
+    if (result.error) fs.writeFileSync(out + ".error", result.error + "\n");
+    else fs.writeFileSync(out + ".rgba", Buffer.from(result.rgba, "base64"));
+    await tab.screenshot({path: out + ".png"});
+  } finally {
+    await browser.close();
+    server.close();
+  }
+}
+
 async function main() {
-  const [command, script, out, ...scenes] = process.argv.slice(2);
-  if (command !== "render" || !script || !out) {
-    console.error("usage: node driver.js render SCRIPT OUT SCENE.json...");
+  const [command, ...args] = process.argv.slice(2);
+  if (!(command === "render" && args.length >= 2) && !(command === "page" && args.length === 3)) {
+    console.error("usage: node driver.js render SCRIPT OUT SCENE.json... | page ROOT PATH OUT");
     process.exit(1);
   }
   if (!fs.existsSync(kChromium)) {
@@ -66,7 +116,8 @@ async function main() {
     console.error("no puppeteer-core: run npm ci in tests/web (scripts/install-deps.sh does)");
     process.exit(2);
   }
-  await render(script, out, scenes);
+  if (command === "render") await render(args[0], args[1], args.slice(2));
+  else await page(args[0], args[1], args[2]);
 }
 
 main().catch((e) => {
