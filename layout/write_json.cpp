@@ -42,6 +42,8 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
     if (layout.targets.glsl) s["spirv_glsl"] = name + info.glslSpirv;
     if (layout.targets.hlsl) s["spirv_hlsl"] = name + info.hlslSpirv;
     if (layout.targets.msl && info.mslSource) s["msl"] = name + info.mslSource;
+    for (Language l : {Language::Glsl410, Language::Glsl330, Language::Essl300})
+      if (layout.targets[l]) s[languageInfo(l).target] = sourceFileName(name, l, stage);
     stageList.push_back(s);
   }
   j["stages"] = stageList;
@@ -121,6 +123,7 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
                        {"binding", b.binding},
                        {"hlsl_register", "b" + std::to_string(b.hlslRegister)}};
     if (msl) bj["msl_buffer"] = b.mslBuffer;
+    if (layout.targets.anyGl()) bj["gl_binding"] = b.glBinding;  // only with an OpenGL target
     bj["size"] = b.size;
     bj["stages"] = stages(b.vertex, b.fragment, b.compute, b.tessControl, b.tessEvaluation, b.geometry);
     bj["members"] = members;
@@ -151,6 +154,7 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
                        {"binding", t.textureBinding},
                        {"hlsl_register", "t" + std::to_string(t.hlslRegister)}};
     if (msl) tj["msl_texture"] = t.mslTexture;
+    if (layout.targets.anyGl()) tj["gl_unit"] = t.glUnit;
     tj["stages"] = stages(false, t.fragment, false, false, t.tessEvaluation);
     if (!t.defaultPath.empty()) tj["default"] = t.defaultPath;
     // The sampling fields beyond formats-v1's are written only when they differ from its defaults,
@@ -174,6 +178,11 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
   }
   j["textures"] = textures;
   j["samplers"] = samplers;
+  if (layout.targets.essl300 && layout.readsFragCoord)  // GLSL ES flips frag_coord with it
+    j["gl_uniforms"] = ordered_json::array({{{"name", "fenyxViewportHeight"},
+                                             {"type", "float"},
+                                             {"value", "viewport_height"},
+                                             {"stages", stages(false, true)}}});
   return j.dump(2) + "\n";
 }
 

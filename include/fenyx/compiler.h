@@ -166,6 +166,9 @@ struct Targets {
   // even without glsl); CompiledMaterial::msl. Needs CompileOptions::spirv (else an input error). A material
   // with a geometry or tessellation stage is an input error (docs/formats.md, "Metal (MSL)").
   bool msl = false;
+  // OpenGL 4.1 core, OpenGL 3.3 core and OpenGL ES 3.0 / WebGL 2 sources (checked by glslang with
+  // OpenGL's rules; no SPIR-V). docs/formats.md, "OpenGL and OpenGL ES".
+  bool glsl410 = false, glsl330 = false, essl300 = false;
 };
 
 struct CompileOptions {
@@ -300,7 +303,7 @@ std::optional<MaterialLayout> parseLayout(std::string_view json, std::string* er
 // Compiling
 
 struct ShaderStage {
-  std::string source;           // the GLSL, HLSL or Metal text (standalone)
+  std::string source;           // the GLSL, HLSL, OpenGL GLSL or Metal text (standalone)
   std::vector<uint32_t> spirv;  // its SPIR-V words (validated; optimized unless !optimize)
   std::string entryPoint;       // "main"; Metal: "main0" (SPIRV-Cross renames main)
   std::string sourceFile;  // what `fenyx compile` names it: NAME.vert.glsl, NAME.ps.hlsl, NAME.frag.metal...
@@ -334,6 +337,7 @@ struct CompiledMaterial {
   ShaderPair glsl, hlsl;
   // Targets::msl: vertex and fragment (a post-process: compute); no SPIR-V of their own.
   ShaderPair msl;
+  ShaderPair glsl410, glsl330, essl300;  // sources only: their `spirv` and `spirvFile` stay empty
 
   // The files `fenyx compile` would write for the targets compiled: sources, SPIR-V, Metal, layout.
   std::vector<OutputFile> files() const;
