@@ -57,9 +57,9 @@ class Dialect {
   virtual std::string logical(const char* infix, const std::string& a, const std::string& b,
                               int components) const = 0;
   virtual std::string logicalNot(const std::string& a, int components) const = 0;
-  // a where condition, else b, per component of a bool vector condition.
-  virtual std::string selectEach(const std::string& condition, const std::string& a,
-                                 const std::string& b) const = 0;
+  // a where condition, else b, per component of a bool vector condition; `t` is a's type.
+  virtual std::string selectEach(const std::string& condition, const std::string& a, const std::string& b,
+                                 Type t) const = 0;
   // The bits of a (of element `from`) read as `to` (as_float, as_int, as_uint).
   virtual std::string bitcast(Scalar from, Type to, const std::string& a) const = 0;
   // matrix * vector; `primary`: the result is followed by a swizzle, so it needs to be one term.

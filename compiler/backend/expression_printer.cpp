@@ -355,7 +355,7 @@ class ExpressionPrinter {
         return dialect_.reflect(expr(inst.args[0]), expr(inst.args[1]), componentCount(inst.type));
       case Op::Select:
         if (m_.insts[inst.args[0]].type != Type::Bool)  // a bool vector picks per component
-          return dialect_.selectEach(expr(inst.args[0]), expr(inst.args[1]), expr(inst.args[2]));
+          return dialect_.selectEach(expr(inst.args[0]), expr(inst.args[1]), expr(inst.args[2]), inst.type);
         return expr(inst.args[0]) + " ? " + expr(inst.args[1]) + " : " + expr(inst.args[2]);
       case Op::Swizzle: {
         const ir::Inst& a = m_.insts[inst.args[0]];

@@ -4,6 +4,9 @@
 // layout leaves a gap, textures are combined sampler2Ds, and the layout's gl_binding and gl_unit
 // say where the engine binds them. Varyings and builtins (gl_Position, gl_TessLevelOuter...) are
 // globals and every stage is `void main()` in all four.
+#include <algorithm>
+#include <cctype>
+
 #include "dialect.h"
 
 namespace fenyx {
@@ -79,9 +82,21 @@ class GlslDialect final : public Dialect {
   std::string logicalNot(const std::string& a, int n) const override {
     return n <= 1 ? "!" + a : "not(" + a + ")";
   }
-  std::string selectEach(const std::string& condition, const std::string& a,
-                         const std::string& b) const override {
-    return "mix(" + b + ", " + a + ", " + condition + ")";  // mix picks its second argument where true
+  // GLSL 4.50 and ES 3.10 have mix(x, y, bvec) for every element; before them it takes floats only,
+  // so the OpenGL dialects pick integer and bool components one by one.
+  std::string selectEach(const std::string& condition, const std::string& a, const std::string& b,
+                         Type t) const override {
+    if (profile_.vulkan || scalarOf(t) == Scalar::Float)
+      return "mix(" + b + ", " + a + ", " + condition + ")";  // mix picks its second argument where true
+    auto component = [](const std::string& e, int i) {        // e.x, or (e).x for more than a name
+      const bool name =
+          std::all_of(e.begin(), e.end(), [](char ch) { return std::isalnum(ch) || ch == '_'; });
+      return (name ? e : "(" + e + ")") + "." + "xyzw"[i];
+    };
+    std::string s = typeName(t) + "(";
+    for (int i = 0; i < widthOf(t); ++i)
+      s += (i ? ", " : "") + component(condition, i) + " ? " + component(a, i) + " : " + component(b, i);
+    return s + ")";
   }
   std::string bitcast(Scalar from, Type to, const std::string& a) const override {
     const Scalar s = scalarOf(to);

@@ -88,8 +88,8 @@ class HlslDialect final : public Dialect {
     return a + " " + infix + " " + b;
   }
   std::string logicalNot(const std::string& a, int) const override { return "!" + a; }
-  std::string selectEach(const std::string& condition, const std::string& a,
-                         const std::string& b) const override {
+  std::string selectEach(const std::string& condition, const std::string& a, const std::string& b,
+                         Type) const override {
     return condition + " ? " + a + " : " + b;
   }
   std::string bitcast(Scalar, Type to, const std::string& a) const override {

@@ -246,6 +246,39 @@ TEST(OpenGlDialectsScreenSpace, FragCoordAndDdyAreFlippedToVulkansConvention) {
   EXPECT_FALSE(json::parse(readFile(desktopOnly.path() / "screen.layout.json")).contains("gl_uniforms"));
 }
 
+// mix(x, y, bvec) takes float vectors only before GLSL 4.50 and ES 3.10: a per-component select of
+// int or bool vectors is written component by component, and glslang takes it in every dialect.
+TEST(OpenGlDialectsSelect, IntegerAndBoolVectorsArePickedPerComponent) {
+  TempDir dir;
+  writeFile(dir.path() / "select.json", R"({
+  "fenyx": 1, "name": "select",
+  "nodes": {
+    "a": { "op": "parameter", "type": "int3", "default": [1, 2, 3] },
+    "b": { "op": "parameter", "type": "int3", "default": [4, 5, 6] },
+    "c": { "op": "parameter", "type": "bool3", "default": [true, false, true] },
+    "s": { "op": "select", "inputs": { "condition": "c", "a": "a", "b": "b" } },
+    "f": { "op": "to_float", "inputs": { "a": "s" } },
+    "bs": { "op": "select", "inputs": { "condition": "c", "a": "c", "b": [false, true, false] } },
+    "bf": { "op": "to_float", "inputs": { "a": "bs" } },
+    "sum": { "op": "add", "inputs": { "a": "f", "b": "bf" } },
+    "out": { "op": "combine", "inputs": { "x": "sum", "w": 1 } }
+  },
+  "output": "out"
+})");
+  TempDir out;
+  const ProcessResult c = fenyx({"compile", (dir.path() / "select.json").string(), "-o", out.path().string(),
+                                 "--target", "glsl,glsl410,glsl330,essl300"});
+  ASSERT_EQ(c.exitCode, 0) << c.err;
+  EXPECT_NE(readFile(out.path() / "select.frag.glsl").find("mix(p_b, p_a, p_c)"), std::string::npos);
+  for (const char* target : {"glsl410", "glsl330", "essl300"}) {
+    const std::string text = readFile(out.path() / (std::string("select.") + target + ".frag.glsl"));
+    EXPECT_NE(text.find("ivec3(p_c.x ? p_a.x : p_b.x, p_c.y ? p_a.y : p_b.y, p_c.z ? p_a.z : p_b.z)"),
+              std::string::npos)
+        << target;
+    EXPECT_EQ(text.find("mix("), std::string::npos) << target;
+  }
+}
+
 // The default targets write what they wrote before the dialects existed: no gl_ field, no file.
 TEST(OpenGlDialectsDefault, TheDefaultLayoutHasNoOpenGlFields) {
   TempDir out;

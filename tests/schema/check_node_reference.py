@@ -16,7 +16,9 @@ binary:
       example's values into [0, 1] (identity where they are in it already); an op whose value is a
       matrix is shown by the matrix's column 0, and a matrix constant the example reads is a
       parameter too where the constants are;
-  (d) the page's links into docs/formats.md name headings that exist there.
+  (d) the page's links into docs/formats.md name headings that exist there;
+  (e) every example, its constants as parameters, compiles for glsl410, glsl330 and essl300 (or is
+      refused for a stage the dialect lacks).
 
 usage: check_node_reference.py --root SOURCE_DIR --fenyx PATH_TO_FENYX
 """
@@ -248,6 +250,23 @@ def main():
             check(not lines, "the example of '%s' passes fenyx check: %s" % (name, "; ".join(lines)))
         check(checked.returncode == 0, "fenyx check of the examples exits 0 (got %d: %s)" %
               (checked.returncode, checked.stderr.strip()[:2000]))
+
+        # (c) every example, its constants as parameters (so the op is printed, not folded), through
+        # the OpenGL dialects: glslang takes each (fenyx checks them with OpenGL's rules), or the
+        # dialect refuses the stage the example needs (a post-process, a geometry stage) with its
+        # `target '...'` error, never an internal compiler error.
+        gl_paths = {}
+        for name, op in sorted(ops.items()):
+            gl_paths[name] = os.path.join(tmp, "gl_%s.json" % name)
+            with open(gl_paths[name], "w") as f:
+                json.dump(example_graph(name, op, lib, True), f)
+        for target in ("glsl410", "glsl330", "essl300"):
+            gl = run([args.fenyx, "compile", "--target", target, "-o", os.path.join(tmp, "gl_" + target)] +
+                     list(gl_paths.values()))
+            for name, path in gl_paths.items():
+                lines = [l for l in gl.stderr.splitlines() if l.startswith(path + ":")]
+                bad = [l for l in lines if ("error: target '%s': " % target) not in l]
+                check(not bad, "the example of '%s' compiles for %s: %s" % (name, target, "; ".join(bad)))
 
         valued = sorted(n for n, op in ops.items() if "example_value" in op)
         check(len(valued) >= 50, "found the examples with a value (%d)" % len(valued))
