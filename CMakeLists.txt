@@ -33,6 +33,8 @@ find_package(SPIRV-Tools-opt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Vulkan REQUIRED)
+# The OpenGL renderer (runtime/gl) needs EGL's and OpenGL's headers only: it opens libEGL at run time.
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(tinyobjloader CONFIG REQUIRED)
 # Debian ships tinygltf as a shared library with a CMake package (README.Debian).
 find_package(TinyGLTF CONFIG REQUIRED)

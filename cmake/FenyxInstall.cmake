@@ -48,7 +48,7 @@ endfunction()
 _fenyx_export_includes(fenyx_compiler "")
 _fenyx_export_includes(fenyx_base "")
 _fenyx_export_includes(fenyx_layout "")
-foreach(t fenyx_scene fenyx_inputs fenyx_vulkan fenyx_reference fenyx_runtime fenyx_texels)
+foreach(t fenyx_scene fenyx_inputs fenyx_vulkan fenyx_gl fenyx_reference fenyx_runtime fenyx_texels)
   _fenyx_export_includes(${t} "${FENYX_RUNTIME_INCLUDEDIR}")
 endforeach()
 
@@ -58,6 +58,7 @@ set_target_properties(fenyx_layout PROPERTIES EXPORT_NAME layout)
 set_target_properties(fenyx_stdlib PROPERTIES EXPORT_NAME stdlib)
 set_target_properties(fenyx_scene PROPERTIES EXPORT_NAME scene)
 set_target_properties(fenyx_vulkan PROPERTIES EXPORT_NAME vulkan)
+set_target_properties(fenyx_gl PROPERTIES EXPORT_NAME gl)
 set_target_properties(fenyx_inputs PROPERTIES EXPORT_NAME inputs)
 set_target_properties(fenyx_reference PROPERTIES EXPORT_NAME reference)
 set_target_properties(fenyx_runtime PROPERTIES EXPORT_NAME runtime)
@@ -72,7 +73,7 @@ add_executable(fenyx::fenyx ALIAS fenyx)
 add_executable(fenyx::embed ALIAS fenyx-embed)
 
 install(TARGETS fenyx fenyx-embed fenyx_headers fenyx_base fenyx_layout fenyx_compiler fenyx_stdlib fenyx_scene fenyx_vulkan
-                fenyx_inputs fenyx_reference fenyx_runtime fenyx_texels
+                fenyx_gl fenyx_inputs fenyx_reference fenyx_runtime fenyx_texels
   EXPORT fenyxTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

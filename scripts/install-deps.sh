@@ -6,6 +6,7 @@ packages=(
   glslang-dev glslang-tools spirv-tools spirv-cross
   nlohmann-json3-dev libcli11-dev libstb-dev libtinyobjloader-dev libtinygltf-dev
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
+  libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri
   libgtest-dev libgmock-dev libbenchmark-dev
   clang clang-format libclang-rt-14-dev
   python3 python3-jsonschema
