@@ -163,8 +163,10 @@ int main(int argc, char** argv) {
           "output PNG (default: the scene's name, x.scene.json -> x.png); its folder must exist, checked "
           "before rendering")
       ->check(notEmpty);
-  renderCmd->add_option("--via", render.via, "glsl (default), hlsl or cpu")
-      ->check(CLI::IsMember({"glsl", "hlsl", "cpu"}));
+  renderCmd
+      ->add_option("--via", render.via,
+                   "glsl (default) or hlsl (Vulkan), gl410 or gl330 (OpenGL through EGL), or cpu")
+      ->check(CLI::IsMember({"glsl", "hlsl", "gl410", "gl330", "cpu"}));
   renderCmd->add_option("--lights", render.lights, "static (default) or dynamic")
       ->check(CLI::IsMember({"static", "dynamic"}));
   renderCmd->add_flag("--validation", render.validation, "enable the Vulkan validation layer when installed");

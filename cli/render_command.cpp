@@ -54,9 +54,11 @@ namespace {
 
 int renderAndWrite(const RenderArgs& args) {
   RenderOptions options;
-  options.via = args.via == "hlsl"  ? RenderPath::Hlsl
-                : args.via == "cpu" ? RenderPath::Cpu
-                                    : RenderPath::Glsl;
+  options.via = args.via == "hlsl"    ? RenderPath::Hlsl
+                : args.via == "gl410" ? RenderPath::Gl410
+                : args.via == "gl330" ? RenderPath::Gl330
+                : args.via == "cpu"   ? RenderPath::Cpu
+                                      : RenderPath::Glsl;
   options.staticLights = args.lights != "dynamic";
   options.validation = args.validation;
   options.paths.allowedDirs = args.allowPaths;

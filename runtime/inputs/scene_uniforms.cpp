@@ -19,20 +19,31 @@ std::vector<double> uniformValues(Type type, const std::array<double, kMaxValueC
   return rows;
 }
 
+// Vulkan clip space to OpenGL's (scene_uniforms.h): x and w kept, y negated, z -> 2z - w.
+math::Mat4 clipSpaceMatrix(ClipSpace clip) {
+  math::Mat4 m = math::Mat4::identity();
+  if (clip == ClipSpace::OpenGl) {
+    m.at(1, 1) = -1;
+    m.at(2, 2) = 2;
+    m.at(2, 3) = -1;
+  }
+  return m;
+}
+
 }  // namespace
 
 std::map<std::string, std::vector<double>> sceneUniforms(const Layout& layout, const Scene& scene,
                                                          const SceneObject& object, const Material& material,
-                                                         const MaterialInputs& inputs) {
+                                                         const MaterialInputs& inputs, ClipSpace clip) {
   std::map<std::string, std::vector<double>> u;
   const std::string frame = std::string(kFrameBlock) + ".";
   u[frame + "world"] = matrix(object.world);
-  u[frame + "worldViewProjection"] = matrix(scene.viewProjection * object.world);
+  const math::Mat4 viewProjection = clipSpaceMatrix(clip) * scene.viewProjection;
+  u[frame + "worldViewProjection"] = matrix(viewProjection * object.world);
   u[frame + "normalMatrix"] = matrix(object.normalMatrix);
   u[frame + "eyePosition"] = {scene.camera.eye[0], scene.camera.eye[1], scene.camera.eye[2]};
   u[frame + "ambientLight"] = {scene.ambient[0], scene.ambient[1], scene.ambient[2], scene.ambient[3]};
-  if (layout.tessellation.enabled || layout.sprites)
-    u[frame + "viewProjection"] = matrix(scene.viewProjection);
+  if (layout.tessellation.enabled || layout.sprites) u[frame + "viewProjection"] = matrix(viewProjection);
   if (layout.sprites) {  // rows 0 and 1 of the view matrix: the camera's right and up in world space
     u[frame + "cameraRight"] = {scene.view.at(0, 0), scene.view.at(0, 1), scene.view.at(0, 2)};
     u[frame + "cameraUp"] = {scene.view.at(1, 0), scene.view.at(1, 1), scene.view.at(1, 2)};

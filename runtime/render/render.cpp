@@ -5,6 +5,7 @@
 
 #include "driver/budgets.h"
 #include "driver/compile.h"
+#include "gl/renderer.h"
 #include "image/mip_chain.h"
 #include "inputs/material_inputs.h"
 #include "inputs/scene_uniforms.h"
@@ -33,6 +34,17 @@ vk::Context* Renderer::context(bool validation, std::string& error) {
   }
   error = contextError_;
   return context_.get();
+}
+
+gl::Context* Renderer::glContext(RenderPath via, std::string& error) {
+  GlSlot& slot = via == RenderPath::Gl410 ? gl410_ : gl330_;
+  if (!slot.tried) {
+    slot.tried = true;
+    slot.context =
+        gl::Context::create(via == RenderPath::Gl410 ? gl::Version::Gl410 : gl::Version::Gl330, &slot.error);
+  }
+  error = slot.error;
+  return slot.context.get();
 }
 
 std::vector<std::string> Renderer::validationMessages() const {
@@ -165,6 +177,70 @@ std::optional<std::string> cpuOverBudget(const Scene& scene, const std::vector<S
   return budgets::cpuRenderOverBudget(work);
 }
 
+bool isGlPath(RenderPath via) {
+  return via == RenderPath::Gl410 || via == RenderPath::Gl330;
+}
+
+// The OpenGL dialect a GL path draws with.
+Language glLanguage(RenderPath via) {
+  return via == RenderPath::Gl410 ? Language::Glsl410 : Language::Glsl330;
+}
+
+// A GL path compiles its dialect only (GLSL 3.30 refuses the stages it lacks at their place).
+LanguageTargets glTargets(RenderPath via) {
+  LanguageTargets targets;
+  targets.glsl = targets.hlsl = false;
+  targets[glLanguage(via)] = true;
+  return targets;
+}
+
+// OpenGL 4.1 and 3.3 have no compute stage: a post-process scene is refused with the compiler's
+// own diagnostic for the post-process graph (at its /kind) and, at the scene's /post, what to use.
+void refuseGlPostProcess(const Scene& scene, const Material& post, RenderPath via, DiagnosticList& diags) {
+  CompileOptions options;
+  options.targets = glTargets(via);
+  const CompileResult refused = compileMaterial(post, options);
+  diags.append(refused.diags);
+  diags.error(scene.path, "/post",
+              std::string("the OpenGL path (--via ") + (via == RenderPath::Gl410 ? "gl410" : "gl330") +
+                  ") cannot run a post-process, a compute stage: render this scene with glsl, hlsl or cpu");
+}
+
+// A GL path's frame: the dialect's sources of every stage, the same layout, uniforms and textures
+// as the Vulkan request, the clip-space matrices in OpenGL's clip space.
+bool drawGl(gl::Context& ctx, RenderPath via, const Scene& scene, const std::vector<SceneMaterial>& materials,
+            const std::vector<size_t>& materialOf, const std::vector<MaterialInputs>& inputs,
+            const std::vector<size_t>& order, RenderResult& result) {
+  const Language language = glLanguage(via);
+  gl::DrawRequest request;
+  for (size_t k = 0; k < order.size(); ++k) {
+    const size_t i = order[k];
+    const SceneMaterial& m = materials[materialOf[i]];
+    const CompiledMaterial& out = *m.compiled->output;
+    gl::ObjectDraw& draw = k == 0 ? request : request.moreObjects.emplace_back();
+    for (Stage s : out.layout.stages()) draw.sources[size_t(s)] = &out.source(s, language);
+    draw.layout = &out.layout;
+    draw.uniforms =
+        sceneUniforms(out.layout, scene, scene.objects[i], m.material, inputs[i], ClipSpace::OpenGl);
+    for (const TextureBinding& t : out.layout.textures)
+      draw.textures[t.name] = &inputs[i].textures[t.parameter];
+    draw.mesh = scene.objects[i].mesh.get();
+  }
+  request.width = scene.width;
+  request.height = scene.height;
+  for (int c = 0; c < 4; ++c) request.background[size_t(c)] = float(scene.background[size_t(c)]);
+  request.srgbTarget = scene.srgbOutput;
+  Image image;
+  gl::Timings timings;
+  if (!ctx.draw(request, &image, &result.deviceError, &timings)) return false;
+  result.timings.instanceMs = timings.contextMs;
+  result.timings.pipelineMs = timings.programMs;
+  result.timings.frameMs = timings.frameMs;
+  result.timings.readbackMs = timings.readbackMs;
+  result.image = std::move(image);
+  return true;
+}
+
 }  // namespace
 
 RenderResult Renderer::render(const std::string& scenePath, const RenderOptions& options) {
@@ -174,8 +250,13 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
     return std::move(result);
   };
   vk::Context* ctx = nullptr;
+  gl::Context* glCtx = nullptr;
   uint32_t maxDimension = kCpuMaxImageDimension;
-  if (options.via != RenderPath::Cpu) {
+  if (isGlPath(options.via)) {
+    glCtx = glContext(options.via, result.deviceError);
+    if (!glCtx) return fail(Status::InternalError);
+    maxDimension = glCtx->maxTextureSize();
+  } else if (options.via != RenderPath::Cpu) {
     ctx = context(options.validation, result.deviceError);
     if (!ctx) return fail(Status::InternalError);
     maxDimension = ctx->maxImageDimension2D();
@@ -192,6 +273,10 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   bool postFailed = false;
   std::optional<Material> post = loadPostProcess(*scene, options, result.diags, postFailed);
   if (postFailed) return fail(Status::InputError);
+  if (post && isGlPath(options.via)) {
+    refuseGlPostProcess(*scene, *post, options.via, result.diags);
+    return fail(Status::InputError);
+  }
   // Every object's inputs (its parameters and textures), each object's errors reported.
   std::vector<MaterialInputs> inputs;
   bool inputsOk = true;
@@ -231,12 +316,18 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
   } else {
     compile.lights.maxLights = std::max<uint32_t>(kDefaultMaxLights, uint32_t(scene->lights.size()));
   }
+  if (isGlPath(options.via)) compile.targets = glTargets(options.via);
   for (SceneMaterial& m : *materials) {
     m.compiled = compileMaterial(m.material, compile);
     result.diags.append(m.compiled->diags);
     if (!m.compiled->output)  // a budget refused it (input), or a compiler bug
       return fail(m.compiled->status == Status::InputError ? Status::InputError : Status::InternalError);
     ++result.compiledMaterials;
+  }
+  if (glCtx) {
+    if (!drawGl(*glCtx, options.via, *scene, *materials, materialOf, inputs, order, result))
+      return fail(Status::InternalError);
+    return result;
   }
   const Language language = options.via == RenderPath::Glsl ? Language::Glsl : Language::Hlsl;
   vk::DrawRequest request;

@@ -1,5 +1,6 @@
 // `fenyx render` as a library: a scene file to an image through the GLSL path, the HLSL path
-// (both on Vulkan/lavapipe with the compiler's SPIR-V and layout) or the CPU reference. A scene's
+// (both on Vulkan/lavapipe with the compiler's SPIR-V and layout), the OpenGL paths (OpenGL 4.1 or
+// 3.3 core on llvmpipe through EGL, with the glsl410 or glsl330 sources) or the CPU reference. A scene's
 // objects are drawn in one frame in the order of render/draw_order.h, each distinct material
 // loaded and compiled once.
 #pragma once
@@ -17,7 +18,11 @@
 
 namespace fenyx {
 
-enum class RenderPath { Glsl, Hlsl, Cpu };
+enum class RenderPath { Glsl, Hlsl, Cpu, Gl410, Gl330 };
+
+namespace gl {
+class Context;
+}
 
 struct RenderOptions {
   RenderPath via = RenderPath::Glsl;
@@ -36,7 +41,8 @@ struct RenderResult {
   size_t compiledMaterials = 0;  // GPU paths: materials compiled, one per distinct material of the scene
 };
 
-// Keeps one Vulkan context for all the scenes it renders (created on first GPU use).
+// Keeps one Vulkan context and one OpenGL context per version for all the scenes it renders (each
+// created on its first use).
 class Renderer {
  public:
   Renderer();
@@ -48,9 +54,16 @@ class Renderer {
 
  private:
   vk::Context* context(bool validation, std::string& error);
+  gl::Context* glContext(RenderPath via, std::string& error);
   std::unique_ptr<vk::Context> context_;
   std::string contextError_;
   bool contextTried_ = false;
+  struct GlSlot {
+    std::unique_ptr<gl::Context> context;
+    std::string error;
+    bool tried = false;
+  };
+  GlSlot gl410_, gl330_;
 };
 
 }  // namespace fenyx
