@@ -1,6 +1,7 @@
 # render_tests: fenyx_runtime's Renderer end to end. Parity of the GLSL path, the HLSL path (both on
 # Vulkan/lavapipe) and the CPU reference over graphs/*.scene.json; per-term tests of the seed's
-# lighting model against values computed from its formulas; normals under shear and non-uniform
+# lighting model against values computed from its formulas; the OpenGL paths (gl410, gl330 through
+# EGL) against the CPU reference and formulas (opengl_render_test.cpp); normals under shear and non-uniform
 # scale; static versus dynamic lights; bad scenes through the library and the CLI. Every Vulkan
 # render runs under VK_LAYER_KHRONOS_validation when it is installed, and a test fails on any
 # validation message it caused.
@@ -39,8 +40,9 @@ add_executable(render_tests
   lighting_models_test.cpp
   path_parity.cpp
   gltf_import_test.cpp
+  opengl_render_test.cpp
 )
-target_link_libraries(render_tests PRIVATE fenyx_runtime fenyx_test_support GTest::gtest_main Vulkan::Vulkan ${CMAKE_DL_LIBS})
+target_link_libraries(render_tests PRIVATE fenyx_runtime fenyx_gl fenyx_test_support GTest::gtest_main Vulkan::Vulkan ${CMAKE_DL_LIBS})
 target_compile_definitions(render_tests PRIVATE
   FENYX_SOURCE_DIR="${FENYX_SOURCE_DIR}"
   FENYX_RENDER_FAILURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/failures"

@@ -44,9 +44,9 @@ const std::string& glUnavailable() {
   return reason;
 }
 
-#define SKIP_WITHOUT_GL() \
-  do {                                                                      \
-    if (!glUnavailable().empty()) GTEST_SKIP() << glUnavailable();          \
+#define SKIP_WITHOUT_GL()                                          \
+  do {                                                             \
+    if (!glUnavailable().empty()) GTEST_SKIP() << glUnavailable(); \
   } while (0)
 
 std::vector<std::string> exampleScenes() {
@@ -104,7 +104,8 @@ TEST_P(OpenGlParity, AgreesWithTheCpuReferenceOrRefusesTheScene) {
       EXPECT_EQ(r.status, Status::InputError) << p.name << ": " << diags << r.deviceError;
       EXPECT_FALSE(r.image.has_value()) << p.name;
       // The compiler's refusal of the post-process graph, and the scene's place that named it.
-      EXPECT_NE(diags.find(std::string("target '") + (gl330 ? "glsl330" : "glsl410") + "'"), std::string::npos)
+      EXPECT_NE(diags.find(std::string("target '") + (gl330 ? "glsl330" : "glsl410") + "'"),
+                std::string::npos)
           << diags;
       EXPECT_NE(diags.find("/post: error: the OpenGL path"), std::string::npos) << diags;
       continue;
@@ -171,8 +172,8 @@ TEST_F(OpenGlTerms, PointLightPhongAtEveryPixel) {
   };
   // The brightest pixel is under the light, right of and below the centre.
   const std::vector<Image> images = renderAndCheck(
-      scene, s.width, s.height, {{48, 36, expected(48, 36), "under the light"}, {5, 5, expected(5, 5), "far corner"}},
-      glPaths());
+      scene, s.width, s.height,
+      {{48, 36, expected(48, 36), "under the light"}, {5, 5, expected(5, 5), "far corner"}}, glPaths());
   for (size_t i = 0; i < images.size(); ++i) checkEveryPixel(images[i], glPaths()[i].name, expected);
 }
 
@@ -209,14 +210,15 @@ TEST_F(OpenGlTerms, FrontFacingAndCullingSeeTheSameFaces) {
     V4 expected;  // front: red, back: green, culled: the black background
   };
   const V4 red = {1, 0, 0, 1}, green = {0, 1, 0, 1}, black = {0, 0, 0, 1};
-  const Case cases[] = {{"none", 5, red},   {"none", -5, green}, {"back", 5, red},
+  const Case cases[] = {{"none", 5, red},    {"none", -5, green}, {"back", 5, red},
                         {"back", -5, black}, {"front", 5, black}, {"front", -5, green}};
   for (const Case& c : cases) {
     SCOPED_TRACE(std::string(c.cull) + (c.eyeZ > 0 ? " from the front" : " from behind"));
     dir.write("material.json", std::string(R"({ "fenyx": 1, "name": "facing",
       "nodes": { "f": { "op": "front_facing" }, "b": { "op": "subtract", "inputs": { "a": 1, "b": "f" } },
                  "c": { "op": "combine", "inputs": { "x": "f", "y": "b", "z": 0, "w": 1 } } }, "output": "c",
-      "render_state": { "cull": ")") + c.cull + R"(" } })");
+      "render_state": { "cull": ")") +
+                                   c.cull + R"(" } })");
     PlaneScene s;
     s.eyeZ = c.eyeZ;
     s.halfHeight = 0.5;

@@ -23,7 +23,7 @@ std::vector<uint8_t> silhouette(const std::vector<uint8_t>& coverage, uint32_t w
 
 // One path's image against the reference, outside the silhouette.
 void expectImageAgrees(const Image& reference, const Image& img, const std::vector<uint8_t>& edge,
-                       size_t compared, const std::string& name, const char* path) {
+                       size_t compared, const std::string& name, const std::string& ref, const char* path) {
   const uint32_t w = reference.width, h = reference.height;
   ASSERT_EQ(img.width, w) << path;
   ASSERT_EQ(img.height, h) << path;
@@ -38,7 +38,7 @@ void expectImageAgrees(const Image& reference, const Image& img, const std::vect
         d = std::max(d, std::abs(int(reference.pixel(x, y)[k]) - int(img.pixel(x, y)[k])));
       if (d > 0) ++differing;
       if (d > kParityChannelTolerance && ++failing <= 5)
-        overTolerance += " (" + std::to_string(x) + ", " + std::to_string(y) + "): glsl " +
+        overTolerance += " (" + std::to_string(x) + ", " + std::to_string(y) + "): " + ref + " " +
                          describe(px(reference, x, y)) + " " + path + " " + describe(px(img, x, y)) + ";";
       if (d > maxDiff) {
         maxDiff = d;
@@ -47,18 +47,18 @@ void expectImageAgrees(const Image& reference, const Image& img, const std::vect
       }
     }
   std::printf(
-      "[parity] %-24s glsl vs %-13s max %3d/255 at (%d, %d); %zu differing, %zu over %d/255 of %zu "
+      "[parity] %-24s %s vs %-13s max %3d/255 at (%d, %d); %zu differing, %zu over %d/255 of %zu "
       "compared (%zu silhouette pixels excluded)\n",
-      name.c_str(), path, maxDiff, maxDiffX, maxDiffY, differing, failing, kParityChannelTolerance, compared,
-      size_t(w) * h - compared);
+      name.c_str(), ref.c_str(), path, maxDiff, maxDiffX, maxDiffY, differing, failing,
+      kParityChannelTolerance, compared, size_t(w) * h - compared);
   if (!overTolerance.empty())
     std::printf("[parity]   over %d/255:%s\n", kParityChannelTolerance, overTolerance.c_str());
   if (double(failing) > kParityFailingFraction * double(compared)) {
-    const std::string diff = writeFailureImages(name + "_glsl_vs_" + path, reference, img, edge);
-    ADD_FAILURE() << name << ": glsl vs " << path << ": " << failing << " of " << compared
+    const std::string diff = writeFailureImages(name + "_" + ref + "_vs_" + path, reference, img, edge);
+    ADD_FAILURE() << name << ": " << ref << " vs " << path << ": " << failing << " of " << compared
                   << " pixels differ by more than " << kParityChannelTolerance << "/255 (allowed "
                   << size_t(kParityFailingFraction * double(compared)) << "); max " << maxDiff << "/255 at ("
-                  << maxDiffX << ", " << maxDiffY << "): glsl "
+                  << maxDiffX << ", " << maxDiffY << "): " << ref << " "
                   << describe(px(reference, uint32_t(maxDiffX), uint32_t(maxDiffY))) << ", " << path << " "
                   << describe(px(img, uint32_t(maxDiffX), uint32_t(maxDiffY))) << "; images: " << diff
                   << " (and _reference.png, _actual.png beside it)";
@@ -78,7 +78,7 @@ void expectPathsAgree(const std::vector<RenderResult>& results, const std::vecto
   const RenderResult* cpu = cpuResult(results, paths);
   ASSERT_NE(cpu, nullptr);
   ASSERT_TRUE(results[0].image.has_value()) << paths[0].name;
-  const Image& reference = *results[0].image;  // GLSL
+  const Image& reference = *results[0].image;  // GLSL (or whichever path comes first)
   const uint32_t w = reference.width, h = reference.height;
   ASSERT_GT(w, 0u);
   ASSERT_EQ(cpu->coverage.size(), size_t(w) * h) << "the CPU path gives no coverage mask";
@@ -86,7 +86,7 @@ void expectPathsAgree(const std::vector<RenderResult>& results, const std::vecto
   const size_t compared = size_t(std::count(edge.begin(), edge.end(), uint8_t(0)));
   for (size_t i = 1; i < results.size(); ++i) {
     ASSERT_TRUE(results[i].image.has_value()) << paths[i].name;
-    expectImageAgrees(reference, *results[i].image, edge, compared, name, paths[i].name);
+    expectImageAgrees(reference, *results[i].image, edge, compared, name, paths[0].name, paths[i].name);
   }
 }
 

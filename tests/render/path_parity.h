@@ -18,10 +18,11 @@ inline constexpr double kParityFailingFraction = 0.001;
 // The CPU reference's result among results (results[i] rendered by paths[i]), or nullptr.
 const RenderResult* cpuResult(const std::vector<RenderResult>& results, const std::vector<PathCase>& paths);
 
-// results[i] rendered by paths[i]; results[0] is the GLSL path's and one of them the CPU
+// results[i] rendered by paths[i]; results[0] is the reference the others are compared with (the
+// GLSL path's for the Vulkan paths, the CPU reference's for the OpenGL ones) and one of them the CPU
 // reference's (its coverage gives the silhouette). Adds a failure per path that disagrees, with
-// the images written for review as NAME_glsl_vs_PATH; prints each comparison's figures and the
-// first pixels over the tolerance.
+// the images written for review as NAME_REF_vs_PATH (NAME_glsl_vs_hlsl); prints each comparison's figures and
+// the first pixels over the tolerance.
 void expectPathsAgree(const std::vector<RenderResult>& results, const std::vector<PathCase>& paths,
                       const std::string& name);
 
