@@ -47,6 +47,11 @@ gl::Context* Renderer::glContext(RenderPath via, std::string& error) {
   return slot.context.get();
 }
 
+std::string Renderer::glUnavailable(RenderPath via) {
+  std::string error;
+  return glContext(via, error) ? std::string() : error;
+}
+
 std::vector<std::string> Renderer::validationMessages() const {
   return context_ ? context_->validationMessages() : std::vector<std::string>{};
 }

@@ -48,6 +48,9 @@ class Renderer {
   Renderer();
   ~Renderer();
   RenderResult render(const std::string& scenePath, const RenderOptions& options);
+  // Why an OpenGL path (Gl410, Gl330) cannot render here (EGL's reason), or "" when it can; creates
+  // that path's context if it was not yet.
+  std::string glUnavailable(RenderPath via);
   // The context's validation messages so far (empty without validation).
   std::vector<std::string> validationMessages() const;
   bool validationEnabled() const;

@@ -42,7 +42,7 @@ add_executable(render_tests
   gltf_import_test.cpp
   opengl_render_test.cpp
 )
-target_link_libraries(render_tests PRIVATE fenyx_runtime fenyx_gl fenyx_test_support GTest::gtest_main Vulkan::Vulkan ${CMAKE_DL_LIBS})
+target_link_libraries(render_tests PRIVATE fenyx_runtime fenyx_test_support GTest::gtest_main Vulkan::Vulkan ${CMAKE_DL_LIBS})
 target_compile_definitions(render_tests PRIVATE
   FENYX_SOURCE_DIR="${FENYX_SOURCE_DIR}"
   FENYX_RENDER_FAILURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/failures"

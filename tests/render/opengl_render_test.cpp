@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <set>
 
-#include "gl/renderer.h"
 #include "path_parity.h"
 #include "term_support.h"
 
@@ -31,22 +30,18 @@ const std::vector<PathCase>& glPaths() {
   return paths;
 }
 
-// Why OpenGL 4.1 or 3.3 cannot be used here, or "" when both can (asked once per process).
-const std::string& glUnavailable() {
-  static const std::string reason = [] {
-    for (const gl::Version v : {gl::Version::Gl410, gl::Version::Gl330}) {
-      std::string error;
-      if (!gl::Context::create(v, &error))
-        return std::string(v == gl::Version::Gl410 ? "OpenGL 4.1: " : "OpenGL 3.3: ") + error;
-    }
-    return std::string();
-  }();
-  return reason;
+// Why OpenGL 4.1 or 3.3 cannot be used here, or "" when both can (the process's Renderer keeps the
+// contexts it creates for the renders).
+std::string glUnavailable() {
+  for (const PathCase& p : glPaths())
+    if (const std::string why = renderer().glUnavailable(p.options.via); !why.empty())
+      return std::string(p.name) + ": " + why;
+  return {};
 }
 
-#define SKIP_WITHOUT_GL()                                          \
-  do {                                                             \
-    if (!glUnavailable().empty()) GTEST_SKIP() << glUnavailable(); \
+#define SKIP_WITHOUT_GL()                                                           \
+  do {                                                                              \
+    if (const std::string why = glUnavailable(); !why.empty()) GTEST_SKIP() << why; \
   } while (0)
 
 std::vector<std::string> exampleScenes() {
