@@ -225,6 +225,32 @@ TEST_F(OpenGlTerms, FrontFacingAndCullingSeeTheSameFaces) {
   }
 }
 
+// "output_encoding": "srgb": the shaded colour and the clear colour are encoded with the sRGB OETF
+// (GL_SRGB8_ALPHA8 with GL_FRAMEBUFFER_SRGB), alpha as it is.
+TEST_F(OpenGlTerms, SrgbOutputEncodesTheShadedAndTheClearColour) {
+  SKIP_WITHOUT_GL();
+  TempDir dir;
+  const V4 colour = {0.2, 0.5, 0.8, 0.6}, background = {0.01, 0.25, 1, 1};
+  dir.write(
+      "material.json",
+      Json{{"fenyx", 1},
+           {"name", "flat"},
+           {"nodes", {{"c", {{"op", "constant"}, {"value", {colour[0], colour[1], colour[2], colour[3]}}}}}},
+           {"output", "c"}}
+          .dump());
+  PlaneScene s;
+  s.halfHeight = 2;  // the plane covers the middle half of the image; the background the rest
+  s.background = background;
+  Json doc = planeSceneJson(s);
+  doc["output_encoding"] = "srgb";
+  const std::string scene = dir.write("scene.json", doc);
+  auto oetf = [](double l) { return l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1 / 2.4) - 0.055; };
+  auto encoded = [&](const V4& c) { return V4{oetf(c[0]), oetf(c[1]), oetf(c[2]), c[3]}; };
+  renderAndCheck(scene, s.width, s.height,
+                 {{32, 32, encoded(colour), "the plane"}, {2, 2, encoded(background), "the background"}},
+                 glPaths());
+}
+
 // The CLI: `--via gl410` and `--via gl330` write the PNG the library renders; a scene the dialect
 // cannot draw is exit 1 with the compiler's diagnostic, nothing written.
 TEST(OpenGlCli, RendersOrRefusesThroughTheChosenVersion) {
