@@ -92,7 +92,7 @@ foreach(h vulkan/renderer.h image/image.h image/png.h scene/mesh.h scene/meshes.
   get_filename_component(sub ${h} DIRECTORY)
   install(FILES ${PROJECT_SOURCE_DIR}/runtime/${h} DESTINATION ${FENYX_RUNTIME_INCLUDEDIR}/${sub})
 endforeach()
-foreach(h base/lights.h base/stage.h base/texture_sampling.h base/types.h layout/model.h layout/read_json.h
+foreach(h base/language.h base/lights.h base/stage.h base/texture_sampling.h base/types.h layout/model.h layout/read_json.h
     layout/render_state.h)
   get_filename_component(sub ${h} DIRECTORY)
   install(FILES ${PROJECT_SOURCE_DIR}/${h} DESTINATION ${FENYX_RUNTIME_INCLUDEDIR}/${sub})
