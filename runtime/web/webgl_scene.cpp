@@ -145,9 +145,8 @@ WebGlScene webglScene(const std::string& scenePath, const PathPolicy& paths) {
     const SceneMaterial& m = (*materials)[materialOf[i]];
     const CompiledMaterial& out = *m.compiled->output;
     const SceneObject& object = scene->objects[i];
-    std::map<std::string, std::vector<double>> values =
-        sceneUniforms(out.layout, *scene, object, m.material, inputs[i]);
-    toOpenGlClipSpace(values);
+    const std::map<std::string, std::vector<double>> values =
+        sceneUniforms(out.layout, *scene, object, m.material, inputs[i], ClipSpace::OpenGl);
     std::vector<std::vector<uint8_t>> bytes;
     std::string error;
     vk::MaterialPlan plan;  // the layout's blocks as the uniform filler reads them
