@@ -78,23 +78,38 @@ std::string formatDiagnostic(const Diagnostic& d) {
   appendEscaped(line, d.file);
   line += ": ";
   appendEscaped(line, d.pointer.empty() ? std::string("/") : d.pointer);
+  if (!d.trace.empty()) {
+    line += ": ";
+    appendEscaped(line, d.trace);
+  }
   line += d.severity == Severity::Error ? ": error: " : ": warning: ";
   appendEscaped(line, d.message);
   return line;
 }
 
-void DiagnosticList::error(std::string file, std::string pointer, std::string message) {
-  items_.push_back({Severity::Error, std::move(file), std::move(pointer), std::move(message)});
+void DiagnosticList::error(std::string file, std::string pointer, std::string message, std::string trace) {
+  items_.push_back(
+      {Severity::Error, std::move(file), std::move(pointer), std::move(message), std::move(trace)});
   ++errorCount_;
 }
 
 void DiagnosticList::warning(std::string file, std::string pointer, std::string message) {
-  items_.push_back({Severity::Warning, std::move(file), std::move(pointer), std::move(message)});
+  items_.push_back({Severity::Warning, std::move(file), std::move(pointer), std::move(message), {}});
 }
 
 void DiagnosticList::append(const DiagnosticList& other) {
   items_.insert(items_.end(), other.items_.begin(), other.items_.end());
   errorCount_ += other.errorCount_;
+}
+
+void DiagnosticList::appendThrough(const DiagnosticList& inner, const std::string& file,
+                                   const std::string& pointer, const std::string& step) {
+  for (const Diagnostic& d : inner.items_) {
+    std::string trace = step + ": " + d.file + ": " + (d.pointer.empty() ? std::string("/") : d.pointer);
+    if (!d.trace.empty()) trace += ": " + d.trace;
+    items_.push_back({d.severity, file, pointer, d.message, std::move(trace)});
+  }
+  errorCount_ += inner.errorCount_;
 }
 
 void DiagnosticList::stableSortFrom(size_t first, const std::function<size_t(const Diagnostic&)>& rank) {

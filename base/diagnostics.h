@@ -17,6 +17,11 @@ struct Diagnostic {
   std::string file;     // the document the pointer refers to, as the user named it
   std::string pointer;  // RFC 6901 JSON pointer into that document ("" = the whole document)
   std::string message;  // lower-case, no trailing period
+  // An error inside a node definition, reached through a use: `file` and `pointer` are the use's
+  // (the outermost document's), and the trace names each step down to the error's own place:
+  // "in node 'bricks' (op mylib.brick): lib/brick.json: /nodes/m/inputs/a". Printed between the
+  // pointer and the severity; "" for every other diagnostic.
+  std::string trace;
 };
 
 // Formats one diagnostic as the single line the spec prescribes.
@@ -27,9 +32,13 @@ std::string escapeDiagnosticText(const std::string& text);
 
 class DiagnosticList {
  public:
-  void error(std::string file, std::string pointer, std::string message);
+  void error(std::string file, std::string pointer, std::string message, std::string trace = {});
   void warning(std::string file, std::string pointer, std::string message);
   void append(const DiagnosticList& other);
+  // Appends `inner` (diagnostics about a definition's document) as reached through `step` at
+  // `file`'s `pointer` ("in node 'n' (op lib.x)", "in import"): each keeps its own place in its trace.
+  void appendThrough(const DiagnosticList& inner, const std::string& file, const std::string& pointer,
+                     const std::string& step);
   // Reorders the diagnostics from index `first` on by rank, keeping the order of equal ranks (so
   // that errors found by different passes over one document come out in document order).
   void stableSortFrom(size_t first, const std::function<size_t(const Diagnostic&)>& rank);

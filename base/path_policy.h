@@ -13,6 +13,9 @@ namespace fenyx {
 
 struct PathPolicy {
   std::vector<std::string> allowedDirs;  // folder trees allowed besides the document's own
+  // Library folders (`-L DIR`, in order): where an import that is not found beside the importing
+  // document is looked up (frontend/node_definitions.h); their trees are allowed to imports too.
+  std::vector<std::string> libraryDirs;
 };
 
 // "" when `path` (as the document's reader resolved it: relative paths joined to the document's

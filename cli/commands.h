@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "base/lights.h"
+#include "base/path_policy.h"
 #include "base/status.h"
 
 namespace fenyx::cli {
@@ -20,12 +21,14 @@ struct CompileArgs {
   std::string cacheDir;               // empty: no compile cache
   std::optional<std::string> passes;  // comma-separated IR pass names; none: the default pipeline
   bool dumpIr = false;
-  std::vector<std::string> allowPaths;  // --allow-path: folders documents may name files in
-  std::optional<std::string> targets;   // --target: comma-separated glsl, hlsl; none: both
+  std::vector<std::string> allowPaths;   // --allow-path: folders documents may name files in
+  std::vector<std::string> libraryDirs;  // -L: folders imports are looked up in, in order
+  std::optional<std::string> targets;    // --target: comma-separated glsl, hlsl; none: both
 };
 int runCompile(const CompileArgs& args);
 
-int runCheck(const std::vector<std::string>& graphs, const std::vector<std::string>& allowPaths);
+// `paths`: --allow-path and -L.
+int runCheck(const std::vector<std::string>& graphs, const PathPolicy& paths);
 
 struct RenderArgs {
   std::string scene;
@@ -34,7 +37,8 @@ struct RenderArgs {
   std::string lights = "static";
   bool validation = false;
   bool timings = false;
-  std::vector<std::string> allowPaths;  // --allow-path
+  std::vector<std::string> allowPaths;   // --allow-path
+  std::vector<std::string> libraryDirs;  // -L
 };
 int runRender(const RenderArgs& args);
 

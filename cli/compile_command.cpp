@@ -17,6 +17,7 @@
 #include "base/diagnostics.h"
 #include "commands.h"
 #include "driver/compile.h"
+#include "frontend/node_definitions.h"
 #include "http_cache_store.h"
 #include "output_files.h"
 #include "passes/passes.h"
@@ -156,6 +157,7 @@ int runCompile(const CompileArgs& args) {
   options.optimize = !args.noOptimize;
   options.lights.maxLights = args.maxLights;
   options.paths.allowedDirs = args.allowPaths;
+  options.paths.libraryDirs = args.libraryDirs;
   if (!args.scene.empty()) {
     DiagnosticList diags;
     SceneLimits limits;
@@ -339,14 +341,18 @@ int runCompile(const CompileArgs& args) {
   return worst;
 }
 
-int runCheck(const std::vector<std::string>& graphs, const std::vector<std::string>& allowPaths) {
+int runCheck(const std::vector<std::string>& graphs, const PathPolicy& paths) {
   int worst = kExitOk;
   for (const std::string& g : graphs) {
     try {
       DiagnosticList diags;
-      std::optional<Material> m = loadMaterial(g, diags, PathPolicy{allowPaths});
+      GraphLimits limits;
+      limits.paths = paths;
+      // A node definition is checked alone (its body typed at float where an input is "T").
+      const bool ok = isNodeDefinitionFile(g, limits) ? checkNodeDefinitionFile(g, diags, limits)
+                                                      : loadMaterial(g, diags, paths).has_value();
       std::fputs(diags.format().c_str(), stderr);
-      worst = std::max(worst, m ? kExitOk : kExitInput);
+      worst = std::max(worst, ok ? kExitOk : kExitInput);
     } catch (const std::bad_alloc&) {
       reportOutOfMemory(g);
       worst = kExitInternal;

@@ -140,12 +140,24 @@ int main(int argc, char** argv) {
       ->type_name("DIR")
       ->check(existingFolder)
       ->allow_extra_args(false);
+  const char* libraryHelp =
+      "a library folder (repeatable, searched in order): an import a graph or node definition lists "
+      "(\"imports\") that is not found beside that document is looked up in each; its tree is allowed to "
+      "imports; DIR must be an existing folder";
+  compileCmd->add_option("-L,--library", compile.libraryDirs, libraryHelp)
+      ->type_name("DIR")
+      ->check(existingFolder)
+      ->allow_extra_args(false);
 
   std::vector<std::string> checkGraphs;
   CLI::App* checkCmd = app.add_subcommand("check", "validate graphs: print every diagnostic, write nothing");
   checkCmd->add_option("graphs", checkGraphs, "material graph files (JSON)")->required();
-  std::vector<std::string> checkAllowPaths;
-  checkCmd->add_option("--allow-path", checkAllowPaths, allowPathHelp)
+  fenyx::PathPolicy checkPaths;
+  checkCmd->add_option("--allow-path", checkPaths.allowedDirs, allowPathHelp)
+      ->type_name("DIR")
+      ->check(existingFolder)
+      ->allow_extra_args(false);
+  checkCmd->add_option("-L,--library", checkPaths.libraryDirs, libraryHelp)
       ->type_name("DIR")
       ->check(existingFolder)
       ->allow_extra_args(false);
@@ -169,6 +181,10 @@ int main(int argc, char** argv) {
   renderCmd->add_flag("--validation", render.validation, "enable the Vulkan validation layer when installed");
   renderCmd->add_flag("--timings", render.timings, "print instance, pipeline, frame and readback times");
   renderCmd->add_option("--allow-path", render.allowPaths, allowPathHelp)
+      ->type_name("DIR")
+      ->check(existingFolder)
+      ->allow_extra_args(false);
+  renderCmd->add_option("-L,--library", render.libraryDirs, libraryHelp)
       ->type_name("DIR")
       ->check(existingFolder)
       ->allow_extra_args(false);
@@ -207,7 +223,7 @@ int main(int argc, char** argv) {
       if (compile.cacheDir.empty()) reserveHeap();
       return runCompile(compile);
     }
-    if (*checkCmd) return runCheck(checkGraphs, checkAllowPaths);
+    if (*checkCmd) return runCheck(checkGraphs, checkPaths);
     if (*renderCmd) return runRender(render);
     if (*importCmd) return runImport(importArgs);
   } catch (const std::bad_alloc&) {

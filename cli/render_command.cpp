@@ -60,6 +60,7 @@ int renderAndWrite(const RenderArgs& args) {
   options.staticLights = args.lights != "dynamic";
   options.validation = args.validation;
   options.paths.allowedDirs = args.allowPaths;
+  options.paths.libraryDirs = args.libraryDirs;
   std::string output = args.output;
   if (output.empty()) {
     std::string stem = std::filesystem::path(args.scene).filename().string();

@@ -15,6 +15,7 @@ add_library(fenyx_compiler STATIC
   frontend/matrix_fields.cpp
   frontend/transform_fields.cpp
   frontend/matrix_rules.cpp
+  frontend/node_definitions.cpp
   frontend/node_library.cpp
   frontend/type_check.cpp
   frontend/generic_type.cpp

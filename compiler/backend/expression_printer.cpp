@@ -109,6 +109,7 @@ class ExpressionPrinter {
 
   std::string hint(const ir::Inst& inst) const {
     const ir::Origin& o = m_.origins[inst.origin];
+    if (!o.nameHint.empty()) return o.nameHint;
     if (!o.detail.empty()) {
       const size_t dot = o.detail.rfind('.');
       return dot == std::string::npos ? o.detail : o.detail.substr(dot + 1);

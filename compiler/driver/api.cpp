@@ -34,12 +34,12 @@ std::vector<Diagnostic> convert(const ::fenyx::DiagnosticList& list) {
   out.reserve(list.all().size());
   for (const ::fenyx::Diagnostic& d : list.all())
     out.push_back({d.severity == ::fenyx::Severity::Error ? Severity::Error : Severity::Warning, d.file,
-                   d.pointer, d.message});
+                   d.pointer, d.message, d.trace});
   return out;
 }
 
 Diagnostic internalError(const std::string& file, const std::string& message) {
-  return {Severity::Error, file, "", "internal compiler error: " + message};
+  return {Severity::Error, file, "", "internal compiler error: " + message, {}};
 }
 
 // Runs f, turning anything it throws into an InternalError result.
@@ -50,7 +50,7 @@ Result guarded(const std::string& file, F&& f) noexcept {
   } catch (const std::bad_alloc&) {
     Result r;
     r.status = Status::InternalError;
-    r.diagnostics.push_back({Severity::Error, file, "", "out of memory"});
+    r.diagnostics.push_back({Severity::Error, file, "", "out of memory", {}});
     return r;
   } catch (const std::exception& e) {
     Result r;
@@ -233,7 +233,7 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
   CompileResult result;
   auto inputError = [&](const std::string& message) {
     result.status = Status::InputError;
-    result.diagnostics.push_back({Severity::Error, file, "", message});
+    result.diagnostics.push_back({Severity::Error, file, "", message, {}});
     return result;
   };
   if (!options.targets.glsl && !options.targets.hlsl)
@@ -308,6 +308,7 @@ std::string formatDiagnostic(const Diagnostic& d) {
   internal.file = d.file;
   internal.pointer = d.pointer;
   internal.message = d.message;
+  internal.trace = d.trace;
   return ::fenyx::formatDiagnostic(internal);
 }
 
@@ -337,6 +338,7 @@ LoadResult loadGraph(const std::string& path, const LoadOptions& options) noexce
     ::fenyx::DiagnosticList diags;
     ::fenyx::GraphLimits limits;
     limits.paths.allowedDirs = options.allowedPaths;
+    limits.paths.libraryDirs = options.libraryPaths;
     std::optional<::fenyx::GraphDoc> doc =
         ::fenyx::loadGraphFile(path, diags, ::fenyx::NodeLibrary::builtin(), limits);
     return makeLoadResult(std::move(doc), diags);
@@ -352,6 +354,7 @@ LoadResult parseGraph(std::string_view json, const std::string& path, const Load
     ::fenyx::DiagnosticList diags;
     ::fenyx::GraphLimits limits;
     limits.paths.allowedDirs = options.allowedPaths;
+    limits.paths.libraryDirs = options.libraryPaths;
     std::optional<::fenyx::GraphDoc> doc =
         ::fenyx::parseGraph(std::string(json), path, diags, ::fenyx::NodeLibrary::builtin(), limits);
     return makeLoadResult(std::move(doc), diags);
@@ -432,14 +435,16 @@ CompileResult compileLoaded(LoadResult loaded, const CompileOptions& options) {
 }  // namespace
 
 CompileResult compileFile(const std::string& path, const CompileOptions& options) noexcept {
-  return guarded<CompileResult>(
-      path, [&] { return compileLoaded(loadGraph(path, LoadOptions{options.allowedPaths}), options); });
+  return guarded<CompileResult>(path, [&] {
+    return compileLoaded(loadGraph(path, LoadOptions{options.allowedPaths, options.libraryPaths}), options);
+  });
 }
 
 CompileResult compileString(std::string_view json, const std::string& path,
                             const CompileOptions& options) noexcept {
   return guarded<CompileResult>(path, [&] {
-    return compileLoaded(parseGraph(json, path, LoadOptions{options.allowedPaths}), options);
+    return compileLoaded(parseGraph(json, path, LoadOptions{options.allowedPaths, options.libraryPaths}),
+                         options);
   });
 }
 

@@ -82,16 +82,19 @@ void reportRejection(const CompiledMaterial& m, const StageOutput& stage, const 
                      const std::string& file, DiagnosticList& diags) {
   const ir::Module& printed =
       stage.printsDisplacement && m.optimizedDisplacement ? *m.optimizedDisplacement : m.optimized;
-  std::string pointer;
+  std::string pointer, trace;
   if (rejected.errorLine >= 1 && size_t(rejected.errorLine) <= stage.lineOrigins.size()) {
     const int origin = stage.lineOrigins[size_t(rejected.errorLine) - 1];
-    if (origin >= 0 && size_t(origin) < printed.origins.size())
+    if (origin >= 0 && size_t(origin) < printed.origins.size()) {
       pointer = printed.origins[size_t(origin)].pointer;
+      trace = printed.origins[size_t(origin)].trace;  // inside a node definition: its file and node too
+    }
   }
   const std::string first = rejected.log.substr(0, rejected.log.find('\n'));
   diags.error(file, pointer,
               std::string("internal compiler error: the generated ") + languageName(stage.language) + " " +
-                  stageInfo(stage.stage).name + " stage of '" + m.name + "' does not compile: " + first);
+                  stageInfo(stage.stage).name + " stage of '" + m.name + "' does not compile: " + first,
+              trace);
 }
 
 bool compileStagesToSpirv(CompiledMaterial& m, std::optional<Language> language, bool optimize,

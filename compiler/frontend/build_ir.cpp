@@ -21,6 +21,12 @@ const GraphTyping& compoundTyping(const OpDef& op, Type generic) {
   static std::mutex mutex;
   static std::map<std::pair<const OpDef*, Type>, GraphTyping> cache;
   std::lock_guard<std::mutex> lock(mutex);
+  if (op.isDefinition()) {  // a user node definition: typed (and its errors reported) by type_check
+    if (const GraphTyping* typing = definitionTyping(op, generic)) return *typing;
+    std::fprintf(stderr, "fenyx: internal error: node definition '%s' inlined with errors\n",
+                 op.name.c_str());
+    std::abort();
+  }
   auto it = cache.find({&op, generic});
   if (it != cache.end()) return it->second;
   DiagnosticList diags;
@@ -44,34 +50,62 @@ Op primitiveOp(const std::string& name) {
   return info->op;
 }
 
+// A node's values, one per output (a node definition's use may have several).
+using Outputs = std::vector<ValueId>;
+using Lookup = std::function<ValueId(const InputValue&)>;
+
+// Where the nodes being instantiated lie, for their origins' traces (ir::Origin::trace). A node
+// definition's body node has the trace `prefix` + its pointer; a stdlib compound's body nodes all
+// have the trace of the node it expands (`fixed`); a graph's own nodes have none.
+struct TraceScope {
+  std::string prefix;
+  std::string fixed;
+};
+
+// The value of a compound's or definition's "$port".
+ValueId portValue(const OpDef& compound, const std::vector<ValueId>& iface, const std::string& port) {
+  for (size_t p = 0; p < compound.inputs.size(); ++p)
+    if (compound.inputs[p].name == port) return iface[p];
+  return ir::kNone;
+}
+
 class Builder {
  public:
   Builder(const GraphDoc& user, ir::Module& m) : user_(user), m_(m) {}
 
-  // Instantiates `graph` into `block`. `iface` holds the values of a compound's ports (by port
-  // index); `context` names the user node being expanded (-1 at the top level).
-  ValueId instantiate(const GraphDoc& graph, const GraphTyping& typing, const OpDef* compound,
+  // Instantiates `graph` into `block`; returns its outputs' values (the graph's output, or the
+  // compound's results). `iface` holds the values of a compound's ports (by port index); `userNode`
+  // is the user node being expanded (-1 at the top level).
+  Outputs instantiate(const GraphDoc& graph, const GraphTyping& typing, const OpDef* compound,
                       const std::vector<ValueId>& iface, uint32_t block, int userNode,
-                      const std::string& path) {
+                      const std::string& path, const TraceScope& scope) {
     const bool inBody = block != 0;
-    std::vector<ValueId> values(graph.nodes.size(), ir::kNone);
-    auto lookup = [&](int i) { return values[i]; };
+    std::vector<Outputs> values(graph.nodes.size());
+    const Lookup lookup = [&](const InputValue& v) {
+      const Outputs& o = values[size_t(v.node)];
+      return o.empty() ? ir::kNone : o[size_t(v.output)];
+    };
     for (int i : typing.order) {
       // Per-light nodes are built inside the block of each light_sum that reads them.
       if (!inBody && typing.nodes[i].perLight) continue;
-      values[i] = buildNode(graph, typing, compound, iface, i, lookup, block, userNode, path);
+      values[i] = buildNode(graph, typing, compound, iface, i, lookup, block, userNode, path, scope);
     }
-    if (!compound) return values[graph.output.node];
+    if (!compound) return {lookup(graph.output)};
+    if (compound->isDefinition()) {
+      Outputs results;
+      for (const OutputDef& o : compound->outputs)
+        results.push_back(o.node >= 0 ? values[size_t(o.node)][size_t(o.output)]
+                                      : portValue(*compound, iface, o.result.substr(1)));
+      return results;
+    }
     const std::string& result = compound->result;
-    if (result[0] == '$') {
-      for (size_t p = 0; p < compound->inputs.size(); ++p)
-        if (compound->inputs[p].name == result.substr(1)) return iface[p];
-    }
-    return values[graph.index.at(result)];
+    if (result[0] == '$') return {portValue(*compound, iface, result.substr(1))};
+    return {values[size_t(graph.index.at(result))][0]};
   }
 
  private:
-  uint32_t origin(int userNode, const std::string& path) {
+  uint32_t origin(int userNode, const std::string& path, const std::string& trace = {},
+                  const std::string& nameHint = {}) {
     const std::string key = std::to_string(userNode) + "|" + path;
     auto it = originIds_.find(key);
     if (it != originIds_.end()) return it->second;
@@ -82,6 +116,8 @@ class Builder {
       o.pointer = user_.nodes[userNode].pointer;
     }
     o.detail = path;
+    o.trace = trace;
+    o.nameHint = nameHint;
     m_.origins.push_back(o);
     const uint32_t id = uint32_t(m_.origins.size() - 1);
     originIds_.emplace(key, id);
@@ -130,29 +166,34 @@ class Builder {
 
   // The value of an input as written, before conversion.
   ValueId inputValue(const InputValue& v, const std::vector<ValueId>& iface, const OpDef* compound,
-                     const std::function<ValueId(int)>& lookup, uint32_t block, uint32_t org) {
+                     const Lookup& lookup, uint32_t block, uint32_t org) {
     switch (v.kind) {
       case InputValue::Kind::Constant:
         return constant(v.constant, block, org);
       case InputValue::Kind::Node:
-        return lookup(v.node);
+        return lookup(v);
       case InputValue::Kind::Port:
-        for (size_t p = 0; p < compound->inputs.size(); ++p)
-          if (compound->inputs[p].name == v.port) return iface[p];
+        return portValue(*compound, iface, v.port);
     }
     return ir::kNone;
   }
 
-  ValueId buildNode(const GraphDoc& graph, const GraphTyping& typing, const OpDef* compound,
-                    const std::vector<ValueId>& iface, int i, const std::function<ValueId(int)>& lookup,
-                    uint32_t block, int userNode, const std::string& path) {
+  Outputs buildNode(const GraphDoc& graph, const GraphTyping& typing, const OpDef* compound,
+                    const std::vector<ValueId>& iface, int i, const Lookup& lookup, uint32_t block,
+                    int userNode, const std::string& path, const TraceScope& scope) {
     const NodeDoc& node = graph.nodes[i];
     const NodeTyping& t = typing.nodes[i];
     // At the top level each user node is its own origin; inside a compound the user node being
     // expanded stays the origin and the path grows.
     const int owner = compound ? userNode : i;
     const std::string here = compound ? (path.empty() ? node.id : path + "." + node.id) : std::string();
-    const uint32_t org = origin(owner, here);
+    const std::string trace = !scope.fixed.empty()   ? scope.fixed
+                              : scope.prefix.empty() ? std::string()
+                                                     : scope.prefix + node.pointer;
+    // A definition's body node is named as the same node in a graph would be: after its op.
+    const bool definitionBody = compound && compound->isDefinition();
+    const uint32_t org = origin(owner, here, trace, definitionBody ? node.op : std::string());
+    const TraceScope inner{"", trace};  // what a stdlib compound or step this node expands to inherits
     if (node.op == "parameter") {
       ir::Parameter p;
       p.name = node.id;
@@ -170,13 +211,13 @@ class Builder {
       inst.type = p.type;
       inst.index = uint32_t(m_.parameters.size() - 1);
       inst.origin = org;
-      return m_.emit(inst, block);
+      return {m_.emit(inst, block)};
     }
-    if (node.op == "constant") return constant(*node.constant, block, org);
+    if (node.op == "constant") return {constant(*node.constant, block, org)};
     const OpDef& op = *node.def;
     // Argument values, converted to what the op reads.
     std::vector<ValueId> args;
-    auto argFor = [&](const PortTyping& pt, const std::function<ValueId(int)>& look, uint32_t where) {
+    auto argFor = [&](const PortTyping& pt, const Lookup& look, uint32_t where) {
       ValueId v;
       const Scalar literalAs =
           isNumberLiteral(pt) && isInteger(pt.target) ? scalarOf(pt.target) : Scalar::None;
@@ -196,7 +237,8 @@ class Builder {
           input.origin = org;
           v = m_.emit(input, where);
         } else {
-          v = expand(*def, {}, where, owner, here.empty() ? pt.port->name : here + "." + pt.port->name);
+          v = expand(*def, {}, where, owner, here.empty() ? pt.port->name : here + "." + pt.port->name,
+                     inner)[0];
         }
       }
       return convert(v, pt.target, where, org);
@@ -205,7 +247,7 @@ class Builder {
       // Build the per-light part of the value, and only that, into a new block.
       const uint32_t body = uint32_t(m_.blocks.size());
       m_.blocks.push_back({});
-      std::vector<ValueId> bodyValues(graph.nodes.size(), ir::kNone);
+      std::vector<Outputs> bodyValues(graph.nodes.size());
       std::vector<int> subset;
       std::vector<char> seen(graph.nodes.size(), 0);
       std::vector<int> stack;
@@ -225,9 +267,12 @@ class Builder {
       std::vector<int> position(graph.nodes.size(), 0);
       for (size_t k = 0; k < typing.order.size(); ++k) position[typing.order[k]] = int(k);
       std::sort(subset.begin(), subset.end(), [&](int a, int b) { return position[a] < position[b]; });
-      auto bodyLookup = [&](int j) { return bodyValues[j] != ir::kNone ? bodyValues[j] : lookup(j); };
+      const Lookup bodyLookup = [&](const InputValue& v) {
+        const Outputs& o = bodyValues[size_t(v.node)];
+        return o.empty() ? lookup(v) : o[size_t(v.output)];
+      };
       for (int j : subset)
-        bodyValues[j] = buildNode(graph, typing, compound, iface, j, bodyLookup, body, userNode, path);
+        bodyValues[j] = buildNode(graph, typing, compound, iface, j, bodyLookup, body, userNode, path, scope);
       const ValueId perLight = argFor(t.ports[0], bodyLookup, body);
       Inst inst;
       inst.op = Op::LightSum;
@@ -238,17 +283,24 @@ class Builder {
       inst.origin = org;
       const ValueId sum = m_.emit(inst, block);
       m_.blocks[body].owner = sum;
-      return sum;
+      return {sum};
     }
     if (op.expanded) {  // transform: its steps through world space (frontend/transform_fields.h)
       ValueId v = argFor(t.ports[0], lookup, block);
       for (const std::string& step : transformSteps(node.transform))
         v = expand(*NodeLibrary::builtin().find(step), {v}, block, owner,
-                   here.empty() ? step : here + "." + step);
-      return v;
+                   here.empty() ? step : here + "." + step, inner)[0];
+      return {v};
     }
     for (const PortTyping& pt : t.ports) args.push_back(argFor(pt, lookup, block));
-    if (!op.primitive) return expand(op, args, block, owner, here);
+    if (op.isDefinition()) {
+      // Its body's nodes trace back to this node: "in node 'n' (op lib.x): lib/x.json: /nodes/m".
+      const TraceScope body{(trace.empty() ? "" : trace + ": ") + "in node '" + node.id + "' (op " + op.name +
+                                "): " + op.file + ": ",
+                            ""};
+      return expand(op, args, block, owner, here, body);
+    }
+    if (!op.primitive) return expand(op, args, block, owner, here, inner);
     Inst inst;
     inst.op = primitiveOp(op.name);
     inst.type = t.result;
@@ -266,13 +318,13 @@ class Builder {
     } else if (inst.op == Op::MatrixColumn) {
       inst.index = uint32_t(node.column);
     }
-    return m_.emit(inst, block);
+    return {m_.emit(inst, block)};
   }
 
   // Inlines a compound. `args` holds a value for every port, in port order (the type checker
   // materializes defaults); a default op instance has no ports at all.
-  ValueId expand(const OpDef& op, const std::vector<ValueId>& args, uint32_t block, int userNode,
-                 const std::string& path) {
+  Outputs expand(const OpDef& op, const std::vector<ValueId>& args, uint32_t block, int userNode,
+                 const std::string& path, const TraceScope& scope) {
     if (args.size() != op.inputs.size()) {
       std::fprintf(stderr, "fenyx: internal error: '%s' expanded with %zu of %zu ports\n", op.name.c_str(),
                    args.size(), op.inputs.size());
@@ -303,9 +355,10 @@ class Builder {
         ports[p] = m_.emit(widen, block);
         narrow = true;
       }
-    const ValueId result =
-        instantiate(*op.body, compoundTyping(op, generic), &op, ports, block, userNode, path);
-    if (!narrow || op.outputRule != OutputRule::Color) return result;
+    Outputs results =
+        instantiate(*op.body, compoundTyping(op, generic), &op, ports, block, userNode, path, scope);
+    if (!narrow || op.outputRule != OutputRule::Color) return results;
+    const ValueId result = results[0];
     Inst rgb;
     rgb.op = Op::Swizzle;
     rgb.type = Type::Float3;
@@ -314,7 +367,7 @@ class Builder {
     rgb.index = ir::packSwizzle("xyz");
     rgb.field = 3;
     rgb.origin = org;
-    return m_.emit(rgb, block);
+    return {m_.emit(rgb, block)};
   }
 
   const GraphDoc& user_;
@@ -330,7 +383,7 @@ ir::Module buildIr(const GraphDoc& graph, const GraphTyping& typing) {
   m.file = graph.file;
   m.blocks.push_back({});
   Builder builder(graph, m);
-  m.output = builder.instantiate(graph, typing, nullptr, {}, 0, -1, "");
+  m.output = builder.instantiate(graph, typing, nullptr, {}, 0, -1, "", {})[0];
   m.outputIsSurface = typing.outputType == Type::Surface;
   m.postProcess = graph.kind == GraphKind::PostProcess;
   return m;

@@ -17,6 +17,7 @@
 #include "base/path_policy.h"
 #include "frontend/fbm_fields.h"
 #include "frontend/matrix_fields.h"
+#include "frontend/node_definitions.h"
 #include "frontend/render_state_doc.h"
 #include "frontend/sampler_fields.h"
 #include "frontend/transform_fields.h"
@@ -299,10 +300,16 @@ bool resolveReference(GraphDoc& graph, InputValue& value, DiagnosticList& diags)
       diags.error(graph.file, value.pointer, "unknown node '" + id + "'");
     return false;
   }
-  if (output != "out") {
-    diags.error(graph.file, value.pointer, "node '" + id + "' has no output '" + output + "' (outputs: out)");
+  const OpDef* def = graph.nodes[size_t(it->second)].def;
+  const int index = dot == std::string::npos ? 0 : outputIndex(def, output);  // plain: the first output
+  if (index < 0) {
+    std::string names;
+    for (const std::string& n : outputNames(def)) names += (names.empty() ? "" : ", ") + n;
+    diags.error(graph.file, value.pointer,
+                "node '" + id + "' has no output '" + output + "' (outputs: " + names + ")");
     return false;
   }
+  value.output = index;
   value.node = it->second;
   value.nodeId = id;
   return true;
@@ -349,8 +356,9 @@ size_t documentRank(const JsonValue& root, const JsonValue* nodes, const std::st
 
 }  // namespace
 
-bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::string& file, bool libraryMode,
+bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::string& file, NodeTable table,
                const NodeLibrary* library, GraphDoc& graph, DiagnosticList& diags) {
+  const bool libraryMode = table != NodeTable::Graph;
   const size_t errorsBefore = diags.errorCount();
   if (!nodes.isObject()) {
     diags.error(file, pointer, "expected an object of nodes, got " + std::string(jsonKindName(nodes.kind)));
@@ -376,10 +384,22 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
     }
     if (!readString(*op, doc.pointer + "/op", file, doc.op, diags)) continue;
     const bool special = doc.op == "parameter" || doc.op == "constant";
+    if (doc.op == "parameter" && table == NodeTable::Definition) {
+      diags.error(file, doc.pointer + "/op",
+                  "a node definition takes its values through its 'inputs': parameters belong to the "
+                  "material that uses it");
+      continue;
+    }
     if (!special) {
       doc.def = library ? library->find(doc.op) : nullptr;
-      if (!doc.def || (doc.def->internal && !libraryMode)) {
-        diags.error(file, doc.pointer + "/op", "unknown op '" + doc.op + "'");
+      if (!doc.def || (doc.def->internal && table != NodeTable::Stdlib)) {
+        const bool qualified = doc.op.find('.') != std::string::npos;
+        // An import that failed has been reported; the names it would have defined are not again.
+        if (qualified && library && library->incomplete()) continue;
+        diags.error(
+            file, doc.pointer + "/op",
+            "unknown op '" + doc.op + "'" +
+                (qualified ? " (no import of this document defines it: add its file to \"imports\")" : ""));
         continue;
       }
     }
@@ -525,11 +545,11 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
     (void)value;
     if (key != "fenyx" && key != "name" && key != "kind" && key != "nodes" && key != "output" &&
         key != "displacement" && key != "tessellation" && key != "sprites" && key != "render_state" &&
-        !isReservedField(key))
+        key != "imports" && !isReservedField(key))
       diags.error(path, jsonPointerAppend("", key),
                   "unknown field '" + key +
-                      "' (fields: fenyx, name, kind, nodes, output, displacement, tessellation, sprites, "
-                      "render_state, comment, description)");
+                      "' (fields: fenyx, name, kind, imports, nodes, output, displacement, tessellation, "
+                      "sprites, render_state, comment, description)");
   }
   const JsonValue* version = root.find("fenyx");
   if (!version) {
@@ -542,6 +562,10 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
     if (readString(*kind, "/kind", path, k, diags)) {
       if (k == "post_process")
         graph.kind = GraphKind::PostProcess;
+      else if (k == "node")
+        diags.error(path, "/kind",
+                    "this is a node definition (\"kind\": \"node\"), not a material: a graph uses it by "
+                    "listing it in its \"imports\" (`fenyx check` checks it alone)");
       else if (k != "material")
         diags.error(path, "/kind", "unknown kind '" + k + "' (kinds: material, post_process)");
     }
@@ -566,6 +590,13 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
                       "NAME.glsl.tese.spv, must fit in 255 bytes); give the graph a shorter \"name\"");
     graph.name = stem;
   }
+  // Imports first: the node table may name the definitions they bring (node_definitions.h).
+  if (const JsonValue* imports = root.find("imports")) {
+    auto scope = NodeLibrary::scopeOver(library);
+    ImportSession session(path, limits);
+    session.readImports(imports, path, *scope, diags);
+    graph.scope = scope;
+  }
   const JsonValue* nodes = root.find("nodes");
   // Ids the document declares, loaded or not: a reference to a node that has errors of its own is
   // not reported again as "unknown node"; nor is any reference when there is no node table at all.
@@ -585,7 +616,8 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
         diags.error(path, jsonPointerAppend("/nodes", id),
                     "node id is longer than " + std::to_string(limits.maxIdentifierLength) + " characters");
     }
-    readNodes(*nodes, "/nodes", path, /*libraryMode=*/false, &library, graph, diags);
+    readNodes(*nodes, "/nodes", path, NodeTable::Graph, graph.scope ? graph.scope.get() : &library, graph,
+              diags);
     // A texture default names a file: it must stay inside the graph's folder tree (path_policy.h).
     for (const NodeDoc& node : graph.nodes)
       if (!node.textureDefault.empty())
@@ -593,6 +625,17 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
                 checkNamedPath(node.textureDefault, path, limits.paths, node.textureDefaultAsWritten);
             !outside.empty())
           diags.error(path, node.pointer + "/default", outside);
+    // A use of a definition becomes its body's nodes: what definitions using definitions multiply
+    // is bounded before anything is inlined.
+    uint64_t inlined = 0;
+    for (const NodeDoc& node : graph.nodes) {
+      const uint64_t size = node.def ? node.def->inlinedNodes : 1;
+      inlined = size > UINT64_MAX - inlined ? UINT64_MAX : inlined + size;
+    }
+    if (inlined > limits.maxInlinedNodes)
+      diags.error(path, "/nodes",
+                  "with its node definitions inlined, the graph has more than " +
+                      std::to_string(limits.maxInlinedNodes) + " nodes (the limit of a graph's nodes)");
     if (nodes->isObject()) {
       nodeTable = true;
       for (const auto& [id, node] : nodes->members) declared.insert(id);

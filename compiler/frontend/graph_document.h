@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@ struct InputValue {
   int node = -1;        // Node: index into GraphDoc::nodes
   std::string nodeId;   // Node: as written
   std::string port;     // Port ("$name" inside a compound body)
+  int output = 0;       // Node: which of the node's outputs ("node.output"; a node definition's)
   std::string pointer;  // where the value is written
 };
 
@@ -90,6 +92,9 @@ struct GraphDoc {
   std::vector<NodeDoc> nodes;  // in document order
   std::map<std::string, int> index;
   InputValue output;
+  // The ops its nodes may name: the stdlib and the definitions it imports (node_definitions.h);
+  // null without imports. Node definitions' OpDefs live as long as this does.
+  std::shared_ptr<const NodeLibrary> scope;
 };
 
 struct GraphLimits {
@@ -98,6 +103,11 @@ struct GraphLimits {
   size_t maxIdentifierLength = 256;
   size_t maxMaterialNameLength = kMaxMaterialNameLength;  // base/names.h says why
   PathPolicy paths;  // where texture defaults may lie (path_policy.h); not a size limit, but checked as one
+  // Imports (node_definitions.h): the files one graph may load, how deep imports may nest, and the
+  // nodes a use of a definition may become once inlined (definitions using definitions multiply).
+  size_t maxImportedFiles = 256;
+  size_t maxImportDepth = 32;
+  uint64_t maxInlinedNodes = 200000;
   // False for a graph that another document named (a scene's material or post): the file may be
   // anything (a secret, a PNG), so an invalid-JSON message quotes none of its bytes.
   bool quoteInvalidText = true;
@@ -112,9 +122,12 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
                                    const GraphLimits& limits = {});
 
 struct JsonValue;
-// The shared node-table reader, also used for compound bodies in the library (library mode allows
-// internal ops and "$port" references).
-bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::string& file, bool libraryMode,
+// Whose node table readNodes reads: a graph's, a stdlib compound's body (internal ops and "$port"
+// references) or a node definition's body ("$port" references; no parameters: a definition takes
+// its values through its inputs, and parameters belong to the material).
+enum class NodeTable { Graph, Stdlib, Definition };
+// The shared node-table reader, also used for compound and definition bodies.
+bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::string& file, NodeTable table,
                const NodeLibrary* library, GraphDoc& graph, DiagnosticList& diags);
 bool readValue(const JsonValue& v, const std::string& pointer, const std::string& file, bool libraryMode,
                InputValue& out, DiagnosticList& diags);

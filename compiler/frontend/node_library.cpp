@@ -124,8 +124,34 @@ std::optional<int> findLightField(const std::string& name) {
 }
 
 const OpDef* NodeLibrary::find(const std::string& name) const {
-  auto it = ops_.find(name);
-  return it == ops_.end() ? nullptr : it->second.get();
+  if (auto it = ops_.find(name); it != ops_.end()) return it->second.get();
+  if (auto it = definitions_.find(name); it != definitions_.end()) return it->second.get();
+  return parent_ ? parent_->find(name) : nullptr;
+}
+
+std::shared_ptr<NodeLibrary> NodeLibrary::scopeOver(const NodeLibrary& parent) {
+  auto scope = std::shared_ptr<NodeLibrary>(new NodeLibrary);
+  scope->parent_ = &parent;
+  return scope;
+}
+
+void NodeLibrary::addDefinition(std::shared_ptr<const OpDef> op) {
+  const std::string name = op->name;
+  definitions_.emplace(name, std::move(op));
+}
+
+int outputIndex(const OpDef* def, const std::string& name) {
+  if (!def || def->outputs.empty()) return name == "out" ? 0 : -1;
+  for (size_t i = 0; i < def->outputs.size(); ++i)
+    if (def->outputs[i].name == name) return int(i);
+  return -1;
+}
+
+std::vector<std::string> outputNames(const OpDef* def) {
+  if (!def || def->outputs.empty()) return {"out"};
+  std::vector<std::string> names;
+  for (const OutputDef& o : def->outputs) names.push_back(o.name);
+  return names;
 }
 
 std::vector<std::string> NodeLibrary::publicOpNames() const {
@@ -253,7 +279,7 @@ std::unique_ptr<NodeLibrary> NodeLibrary::fromJson(const std::string& text, std:
     body->file = kLibraryFile;
     body->name = name;
     DiagnosticList diags;
-    readNodes(*nodes, "/ops/" + name + "/nodes", kLibraryFile, true, lib.get(), *body, diags);
+    readNodes(*nodes, "/ops/" + name + "/nodes", kLibraryFile, NodeTable::Stdlib, lib.get(), *body, diags);
     for (NodeDoc& node : body->nodes)
       for (auto& [port, value] : node.inputs) {
         if (value.kind == InputValue::Kind::Port && !op.port(value.port))

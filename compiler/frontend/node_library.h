@@ -15,6 +15,7 @@
 namespace fenyx {
 
 struct GraphDoc;
+struct DefinitionTypings;  // type_check.cpp: a definition's body typed at each T it is used at
 
 // How a port's type is constrained.
 enum class PortKind {
@@ -72,6 +73,18 @@ enum class OutputRule {
   MatrixColumn,   // "column": a column of the matrix, the one the `column` field names
 };
 
+// A named output of a node definition (node_definitions.h): its declared type ("T": the
+// definition's generic type) and the body node (or "$input") it takes its value from.
+struct OutputDef {
+  std::string name;
+  bool generic = false;
+  Type type = Type::Float;  // when not generic
+  std::string result;       // as written: "node", "node.output" or "$input"
+  std::string pointer;      // /outputs/<name> in the definition's file
+  int node = -1;            // the result resolved: a body node and its output, or -1 for "$input"
+  int output = 0;
+};
+
 // Where an op can be evaluated: anywhere, only on a surface (a material's fragment: interpolated
 // varyings, lights), or only in a post-process (a pixel of the rendered image).
 enum class OpDomain { Any, Surface, PostProcess };
@@ -96,9 +109,24 @@ struct OpDef {
   std::vector<Scalar> genericScalars{Scalar::Float};  // what T's element may be ("types")
   std::shared_ptr<const GraphDoc> body;               // compounds only
   std::string result;                                 // compounds: a node id of body, or "$port"
+  // A user node definition (a "kind": "node" document, node_definitions.h): its qualified name
+  // ("mylib.brick") is `name`, `file` the document as the importer found it, and `outputs` its
+  // named outputs (a plain reference reads the first). The stdlib's ops have one output, "out",
+  // and no file.
+  std::string file;
+  std::vector<OutputDef> outputs;
+  std::shared_ptr<DefinitionTypings> typings;  // filled as uses type-check the body
+  uint64_t inlinedNodes = 1;                   // definitions: body nodes once fully inlined (saturating)
+
+  bool isDefinition() const { return !file.empty(); }
 
   const PortDef* port(const std::string& portName) const;
 };
+
+// The index of an op's output called `name` ("out" for an op with one output; `def` null for
+// parameter and constant), or -1; and the names, for a diagnostic.
+int outputIndex(const OpDef* def, const std::string& name);
+std::vector<std::string> outputNames(const OpDef* def);
 
 class NodeLibrary {
  public:
@@ -115,8 +143,20 @@ class NodeLibrary {
   // Builds a library from a document (tests use this on variations of nodes.json).
   static std::unique_ptr<NodeLibrary> fromJson(const std::string& text, std::string& error);
 
+  // What one document (a graph or a definition) may name: `parent`'s ops plus the definitions it
+  // imports (node_definitions.h). `parent` must outlive the scope.
+  static std::shared_ptr<NodeLibrary> scopeOver(const NodeLibrary& parent);
+  void addDefinition(std::shared_ptr<const OpDef> op);
+  // An import of the document failed (and was reported): an unknown qualified op is not reported
+  // again, as the file that failed may have defined it.
+  void markIncomplete() { incomplete_ = true; }
+  bool incomplete() const { return incomplete_ || (parent_ && parent_->incomplete()); }
+
  private:
   std::map<std::string, std::unique_ptr<OpDef>> ops_;
+  const NodeLibrary* parent_ = nullptr;
+  std::map<std::string, std::shared_ptr<const OpDef>> definitions_;
+  bool incomplete_ = false;
 };
 
 // The light fields that light_field reads, in the order of lightFields() (an IR LightField's index).

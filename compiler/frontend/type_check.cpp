@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <functional>
+#include <map>
+#include <mutex>
 #include <queue>
+#include <set>
 
 #include "frontend/generic_type.h"
 #include "frontend/matrix_rules.h"
@@ -19,8 +22,11 @@ std::string typeText(Type t) {
 // "from node 'n'" or "(constant)": where a mismatching value comes from.
 std::string source(const GraphDoc& graph, const InputValue& v) {
   switch (v.kind) {
-    case InputValue::Kind::Node:
-      return " from node '" + graph.nodes[v.node].id + "'";
+    case InputValue::Kind::Node: {
+      const NodeDoc& n = graph.nodes[size_t(v.node)];
+      return " from node '" + n.id +
+             (v.output > 0 && n.def ? "." + n.def->outputs[size_t(v.output)].name : std::string()) + "'";
+    }
     case InputValue::Kind::Port:
       return " from input '$" + v.port + "'";
     case InputValue::Kind::Constant:
@@ -93,8 +99,10 @@ bool topologicalOrder(const GraphDoc& graph, std::vector<int>& order, Diagnostic
 
 class Checker {
  public:
-  Checker(const GraphDoc& graph, DiagnosticList& diags, const OpDef* compound, Type generic)
-      : graph_(graph), diags_(diags), compound_(compound), generic_(generic) {}
+  // `reported`: the definitions whose body errors this graph has reported (once, at the first use).
+  Checker(const GraphDoc& graph, DiagnosticList& diags, const OpDef* compound, Type generic,
+          std::set<const OpDef*>& reported)
+      : graph_(graph), diags_(diags), compound_(compound), generic_(generic), reported_(reported) {}
 
   NodeTyping check(const NodeDoc& node, const std::vector<NodeTyping>& typed) {
     NodeTyping t;
@@ -224,6 +232,7 @@ class Checker {
       }
     }
     if (!ok || partial) return t;
+    if (op.isDefinition()) return checkDefinitionUse(node, op, generic, t);
     switch (op.outputRule) {
       case OutputRule::Generic:
         t.result = generic;
@@ -316,6 +325,24 @@ class Checker {
   }
 
  private:
+  // A use of a node definition: its outputs have the types its body gives them at this T; the
+  // body's errors are reported through the first use only.
+  NodeTyping checkDefinitionUse(const NodeDoc& node, const OpDef& op, Type generic, NodeTyping t) {
+    const DiagnosticList* errors = nullptr;
+    const GraphTyping* body = definitionTyping(op, generic, &errors);
+    if (!body) {
+      if (reported_.insert(&op).second)
+        diags_.appendThrough(*errors, graph_.file, node.pointer,
+                             "in node '" + node.id + "' (op " + op.name + ")");
+      return t;
+    }
+    for (const OutputDef& o : op.outputs)
+      t.outputs.push_back(o.generic ? generic : o.type);  // definitionTyping checked the body gives these
+    t.result = t.outputs[0];
+    t.ok = true;
+    return t;
+  }
+
   std::optional<Type> valueType(const InputValue& v, const std::vector<NodeTyping>& typed) {
     switch (v.kind) {
       case InputValue::Kind::Constant:
@@ -323,7 +350,7 @@ class Checker {
       case InputValue::Kind::Node:
         // An unresolved reference (already reported by the loader) has no type, like an erroneous node.
         if (v.node < 0 || !typed[v.node].ok) return std::nullopt;
-        return typed[v.node].result;
+        return outputType(typed[v.node], v.output);
       case InputValue::Kind::Port: {
         const PortDef* p = compound_ ? compound_->port(v.port) : nullptr;
         if (!p) return std::nullopt;
@@ -337,6 +364,7 @@ class Checker {
   DiagnosticList& diags_;
   const OpDef* compound_;
   Type generic_;  // the type of the compound's generic ports in this instance
+  std::set<const OpDef*>& reported_;
 };
 
 // An op of the wrong domain for the graph's kind (formats: post-process graphs): a material has no
@@ -397,10 +425,9 @@ void checkDisplacement(const GraphDoc& graph, const GraphTyping& typing, Diagnos
   }
   if (d.node < 0) return;  // an unknown node: reported by the loader
   const NodeTyping& t = typing.nodes[size_t(d.node)];
-  if (t.ok && t.result != Type::Float)
+  if (t.ok && outputType(t, d.output) != Type::Float)
     diags.error(graph.file, d.pointer,
-                "expected a float, got " + typeText(t.result) + " from node '" +
-                    graph.nodes[size_t(d.node)].id + "'");
+                "expected a float, got " + typeText(outputType(t, d.output)) + source(graph, d));
   const std::vector<char> feeds = reachableFrom(graph, d.node);
   for (size_t i = 0; i < graph.nodes.size(); ++i) {
     const NodeDoc& n = graph.nodes[i];
@@ -450,8 +477,9 @@ std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diag
   result.nodes.resize(graph.nodes.size());
   // Type in topological order, but report in document order.
   std::vector<DiagnosticList> perNode(graph.nodes.size());
+  std::set<const OpDef*> reported;
   for (int i : result.order) {
-    Checker checker(graph, perNode[i], compound, generic);
+    Checker checker(graph, perNode[i], compound, generic, reported);
     result.nodes[i] = checker.check(graph.nodes[i], result.nodes);
     if (!compound) checkDomain(graph, graph.nodes[i], result.nodes[i], perNode[i]);
   }
@@ -489,15 +517,15 @@ std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diag
                     "'" + n.op + "' is a per-light op: it can only be used inside a light_sum");
     }
     const NodeTyping& out = result.nodes[graph.output.node];
-    if (graph.kind == GraphKind::PostProcess && out.ok && out.result != Type::Float4)
+    const Type outType = outputType(out, graph.output.output);
+    if (graph.kind == GraphKind::PostProcess && out.ok && outType != Type::Float4)
       diags.error(graph.file, graph.output.pointer,
-                  "a post-process graph's output is a float4 colour, got " + typeText(out.result) +
-                      " from node '" + graph.nodes[graph.output.node].id + "'");
-    else if (out.ok && out.result != Type::Surface && out.result != Type::Float4)
+                  "a post-process graph's output is a float4 colour, got " + typeText(outType) +
+                      source(graph, graph.output));
+    else if (out.ok && outType != Type::Surface && outType != Type::Float4)
       diags.error(graph.file, graph.output.pointer,
-                  "expected a surface or a float4, got " + typeText(out.result) + " from node '" +
-                      graph.nodes[graph.output.node].id + "'");
-    result.outputType = out.result;
+                  "expected a surface or a float4, got " + typeText(outType) + source(graph, graph.output));
+    result.outputType = outType;
   }
   if (!compound && graph.displacement) checkDisplacement(graph, result, diags);
   if (!compound && graph.spriteSize)  // the sprite geometry stage makes squares, not the mesh's triangles
@@ -514,6 +542,51 @@ std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diag
     }
   if (diags.errorCount() != errorsBefore) return std::nullopt;
   return result;
+}
+
+// One definition's body typings, by the type of its "T" inputs.
+struct DefinitionTypings {
+  struct Entry {
+    std::optional<GraphTyping> typing;
+    DiagnosticList errors;
+  };
+  std::mutex mutex;
+  std::map<Type, Entry> byGeneric;
+};
+
+std::shared_ptr<DefinitionTypings> makeDefinitionTypings() {
+  return std::make_shared<DefinitionTypings>();
+}
+
+const GraphTyping* definitionTyping(const OpDef& def, Type generic, const DiagnosticList** errors) {
+  DefinitionTypings& cache = *def.typings;
+  std::lock_guard<std::mutex> lock(cache.mutex);
+  auto it = cache.byGeneric.find(generic);
+  if (it == cache.byGeneric.end()) {
+    DefinitionTypings::Entry entry;
+    entry.typing = typeCheck(*def.body, entry.errors, &def, generic);
+    // The results have the declared types (at this T).
+    for (const OutputDef& o : def.outputs) {
+      if (!entry.typing) break;
+      Type actual = generic;
+      if (o.node >= 0) {
+        const NodeTyping& n = entry.typing->nodes[size_t(o.node)];
+        actual = outputType(n, o.output);
+      } else if (const PortDef* p = def.port(o.result.substr(1)); p && p->kind != PortKind::Generic) {
+        actual = p->type;
+      }
+      const Type declared = o.generic ? generic : o.type;
+      if (actual != declared)
+        entry.errors.error(def.file, o.pointer,
+                           "output '" + o.name + "' is declared " +
+                               (o.generic ? "T (" + typeText(generic) + " here)" : typeText(declared)) +
+                               ", but its result '" + o.result + "' is " + typeText(actual));
+    }
+    if (entry.errors.hasErrors()) entry.typing.reset();
+    it = cache.byGeneric.emplace(generic, std::move(entry)).first;
+  }
+  if (errors) *errors = &it->second.errors;
+  return it->second.typing ? &*it->second.typing : nullptr;
 }
 
 }  // namespace fenyx

@@ -176,6 +176,11 @@ struct Origin {
   std::string op;       // the user node's op
   std::string detail;   // the stdlib-internal node path, e.g. "lightFactor.attenuation"
   std::string pointer;  // the user node's JSON pointer
+  // Inside an inlined node definition: the steps from the user node down to the definition's node
+  // ("in node 'b' (op mylib.brick): lib/brick.json: /nodes/m"), as a diagnostic's trace; and that
+  // node's op, which names its temporary as the same node written in a graph would be named.
+  std::string trace;
+  std::string nameHint;
 };
 
 struct Block {

@@ -51,6 +51,10 @@ struct Diagnostic {
   std::string file;     // the document, as the caller named it ("<string>" by default for text)
   std::string pointer;  // RFC 6901 JSON pointer into it ("" = the whole document)
   std::string message;  // lower case, no trailing period
+  // An error inside an imported node definition: file and pointer are the use's (or the import's),
+  // trace the steps to the error's own place, "in node 'n' (op lib.x): lib/x.json: /nodes/m";
+  // "" for every other diagnostic. formatDiagnostic prints it before the severity.
+  std::string trace;
 };
 
 // "FILE: /json/pointer: error: message" (formats-v1 section 5; the pointer "" prints as "/").
@@ -132,6 +136,10 @@ struct LoadResult {
 // allows its tree too (`fenyx compile --allow-path DIR`).
 struct LoadOptions {
   std::vector<std::string> allowedPaths;
+  // Library folders, searched in order for an import ("imports": node definitions) that is not
+  // found beside the document that lists it (`fenyx compile -L DIR`); their trees are allowed to
+  // imports.
+  std::vector<std::string> libraryPaths;
 };
 
 // Reads and checks a graph file (structure, references, types, cycles, per-light rules).
@@ -169,8 +177,9 @@ struct CompileOptions {
   LightOptions lights;   // default: dynamic, 8 lights (as `fenyx compile` without --scene)
   bool optimize = true;  // IR passes and spirv-opt (`--no-optimize` turns both off)
   bool spirv = true;     // false: sources and layout only (no glslang, much faster)
-  // compileFile and compileString: LoadOptions::allowedPaths for the graph they load.
+  // compileFile and compileString: LoadOptions::allowedPaths and libraryPaths for the graph they load.
   std::vector<std::string> allowedPaths;
+  std::vector<std::string> libraryPaths;
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -31,6 +31,7 @@ add_executable(compiler_tests
   lighting_models_ops_test.cpp
   noise_ops_test.cpp
   hlsl_portability_test.cpp
+  node_definitions_test.cpp
 )
 target_link_libraries(compiler_tests PRIVATE fenyx_compiler fenyx_test_support GTest::gtest_main)
 target_compile_definitions(compiler_tests PRIVATE

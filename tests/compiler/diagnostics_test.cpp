@@ -82,8 +82,8 @@ const std::vector<Case>& cases() {
        "bad.json: /name: error: expected a string, got number\n"},
       {"UnknownTopLevelField",
        R"({"fenyx": 1, "extra": 3, "nodes": {"c": {"op": "constant", "value": [1, 1, 1, 1]}}, "output": "c"})",
-       "bad.json: /extra: error: unknown field 'extra' (fields: fenyx, name, kind, nodes, output, "
-       "displacement, tessellation, sprites, render_state, comment, "
+       "bad.json: /extra: error: unknown field 'extra' (fields: fenyx, name, kind, imports, nodes, "
+       "output, displacement, tessellation, sprites, render_state, comment, "
        "description)\n"},
       // A missing node table is one error: the output's reference is not reported on top of it.
       {"MissingNodes", R"({"fenyx": 1, "output": "c"})", "bad.json: /nodes: error: missing 'nodes'\n"},
@@ -457,8 +457,8 @@ const std::vector<Case>& cases() {
        R"({"fenyx": 2, "name": "a b", "extra": 1, "nodes": {"c": {"op": "nope"}}, "output": "c"})",
        "bad.json: /fenyx: error: unsupported format version (expected the integer 1)\n"
        "bad.json: /name: error: name 'a b' is not an identifier ([A-Za-z_][A-Za-z0-9_]*)\n"
-       "bad.json: /extra: error: unknown field 'extra' (fields: fenyx, name, kind, nodes, output, "
-       "displacement, tessellation, sprites, render_state, comment, "
+       "bad.json: /extra: error: unknown field 'extra' (fields: fenyx, name, kind, imports, nodes, "
+       "output, displacement, tessellation, sprites, render_state, comment, "
        "description)\n"
        "bad.json: /nodes/c/op: error: unknown op 'nope'\n"},
       // Load errors and type errors of one document come in one run, in document order; what reads
@@ -488,8 +488,8 @@ const std::vector<Case>& cases() {
        "bad.json: /nodes/u/inputs/uv: error: expected float2, got float3 (constant)\n"},
       {"LoadErrorsAndACycle",
        R"({"fenyx": 1, "extra": true, "nodes": {"p": {"op": "add", "inputs": {"a": "q", "b": 1}}, "q": {"op": "add", "inputs": {"a": "p", "b": 1}}}, "output": "p"})",
-       "bad.json: /extra: error: unknown field 'extra' (fields: fenyx, name, kind, nodes, output, "
-       "displacement, tessellation, sprites, render_state, comment, "
+       "bad.json: /extra: error: unknown field 'extra' (fields: fenyx, name, kind, imports, nodes, "
+       "output, displacement, tessellation, sprites, render_state, comment, "
        "description)\n"
        "bad.json: /nodes/p: error: cycle: 'p' -> 'q' -> 'p'\n"},
   };

@@ -145,9 +145,9 @@ bool validUtf8(const std::string& s) {
 }
 
 TEST(HostileInput, BytesThatAreNotUtf8AreEscapedInDiagnostics) {
-  EXPECT_EQ(
-      formatDiagnostic({Severity::Error, "a\xff.json", "/x", "bad \xfe\xff and \xc3\xa9 and \xed\xa0\x80"}),
-      "a\\xff.json: /x: error: bad \\xfe\\xff and \xc3\xa9 and \\xed\\xa0\\x80");
+  EXPECT_EQ(formatDiagnostic(
+                {Severity::Error, "a\xff.json", "/x", "bad \xfe\xff and \xc3\xa9 and \xed\xa0\x80", {}}),
+            "a\\xff.json: /x: error: bad \\xfe\\xff and \xc3\xa9 and \\xed\\xa0\\x80");
   EXPECT_EQ(escapeDiagnosticText("\xe2\x82"), "\\xe2\\x82") << "a truncated sequence";
   EXPECT_EQ(escapeDiagnosticText("\xc0\xaf"), "\\xc0\\xaf") << "an overlong '/'";
   // A UTF-16 file (with its byte order mark) and a Latin-1 file, as a graph and as a scene.

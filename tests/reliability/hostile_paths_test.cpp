@@ -154,9 +154,9 @@ TEST(HostilePaths, GraphTextureDefaultsStayInTheGraphsFolder) {
   EXPECT_EQ(r.exitCode, 0) << r.err;
   // The public API: refused by default, accepted with allowedPaths.
   EXPECT_FALSE(api::loadGraph(g).ok());
-  EXPECT_TRUE(api::loadGraph(g, api::LoadOptions{{(root / "textures").string()}}).ok());
+  EXPECT_TRUE(api::loadGraph(g, api::LoadOptions{{(root / "textures").string()}, {}}).ok());
   EXPECT_FALSE(api::parseGraph(graph, g).ok());
-  EXPECT_TRUE(api::parseGraph(graph, g, api::LoadOptions{{root.path().string()}}).ok());
+  EXPECT_TRUE(api::parseGraph(graph, g, api::LoadOptions{{root.path().string()}, {}}).ok());
   api::CompileOptions options;
   options.spirv = false;
   EXPECT_FALSE(api::compileFile(g, options).ok());
