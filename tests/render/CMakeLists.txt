@@ -33,6 +33,7 @@ add_executable(render_tests
   math_library_test.cpp
   integer_types_test.cpp
   transform_test.cpp
+  node_definitions_test.cpp
   matrix_ops_test.cpp
   color_ops_test.cpp
   noise_test.cpp

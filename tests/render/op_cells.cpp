@@ -30,7 +30,7 @@ Json parameter(const CellInput& in) {
 
 // Cell i shows its value where the world x lies in [-1 + 2i/N, -1 + 2(i+1)/N): a chain of lerps
 // whose weights are steps of x, each exactly 0 or 1 (no internal op such as select is needed).
-Json cellsGraph(const std::vector<OpCell>& cells) {
+Json cellsGraph(const std::vector<OpCell>& cells, const std::vector<std::string>& imports) {
   Json nodes = Json::object();
   nodes["p"] = {{"op", "world_position"}};
   nodes["x"] = {{"op", "swizzle"}, {"components", "x"}, {"inputs", {{"a", "p"}}}};
@@ -50,7 +50,7 @@ Json cellsGraph(const std::vector<OpCell>& cells) {
     nodes[id] = Json::parse(c.fields);
     nodes[id]["op"] = c.op;
     nodes[id]["inputs"] = inputs;
-    std::string value = id;
+    std::string value = c.output.empty() ? id : id + "." + c.output;
     if (c.column >= 0) {
       nodes[id + "c"] = {{"op", "matrix_column"}, {"column", c.column}, {"inputs", {{"a", id}}}};
       value = id + "c";
@@ -80,7 +80,9 @@ Json cellsGraph(const std::vector<OpCell>& cells) {
     nodes["m" + k] = {{"op", "lerp"}, {"inputs", {{"a", shown}, {"b", "c" + k + "s"}, {"t", "t" + k}}}};
     shown = "m" + k;
   }
-  return {{"fenyx", 1}, {"name", "op_cells"}, {"nodes", nodes}, {"output", shown}};
+  Json graph = {{"fenyx", 1}, {"name", "op_cells"}, {"nodes", nodes}, {"output", shown}};
+  if (!imports.empty()) graph["imports"] = imports;
+  return graph;
 }
 
 V4 shownValue(const OpCell& c) {
@@ -94,7 +96,12 @@ V4 shownValue(const OpCell& c) {
 void OpCellTest::checkCells(const std::vector<OpCell>& cells) {
   ASSERT_FALSE(cells.empty());
   TempDir dir;
-  dir.write("material.json", cellsGraph(cells));
+  std::vector<std::string> imports;
+  for (const auto& [name, text] : imports_) {
+    dir.write(name, text);
+    imports.push_back(name);
+  }
+  dir.write("material.json", cellsGraph(cells, imports));
   PlaneScene s;
   s.width = kCellPixels * uint32_t(cells.size());
   s.height = kCellPixels;

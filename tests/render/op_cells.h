@@ -37,6 +37,8 @@ struct OpCell {
   bool toFloat = false;  // the op gives an int, uint or bool: the cell shows to_float of it
   // Exact: the cell shows to_float(all(equal(op, equals))), which `expected` should say is 1.
   std::optional<CellInput> equals = std::nullopt;
+  // A named output of the op (a node definition's): the cell shows "cN.output"; "" the first.
+  std::string output = "";
 };
 
 class OpCellTest : public TermTest {
@@ -48,6 +50,9 @@ class OpCellTest : public TermTest {
   // The plane's world matrix, row by row (none: the identity). It must keep each point's x and y
   // (the cells are told apart by the world x): a transform may move z, as a shear into z does.
   std::optional<std::array<double, 16>> world_;
+  // Node definition files written beside the cells' graph (name -> JSON text) and listed in its
+  // "imports", for cells whose op is a definition.
+  std::vector<std::pair<std::string, std::string>> imports_;
 };
 
 }  // namespace fenyx::rtest
