@@ -24,6 +24,7 @@ struct CompileArgs {
   std::vector<std::string> allowPaths;   // --allow-path: folders documents may name files in
   std::vector<std::string> libraryDirs;  // -L: folders imports are looked up in, in order
   std::optional<std::string> targets;    // --target: comma-separated glsl, hlsl; none: both
+  std::string depfile;                   // --depfile: a Makefile depfile of the one graph's layout
 };
 int runCompile(const CompileArgs& args);
 

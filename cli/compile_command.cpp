@@ -150,6 +150,33 @@ std::string chooseTargets(const std::string& list, LanguageTargets& targets) {
   return "";
 }
 
+// A path as a Makefile-syntax depfile (what Ninja and CMake read) holds it.
+std::string depfileEscape(const std::string& p) {
+  std::string out;
+  for (char ch : p) {
+    if (ch == ' ' || ch == '#' || ch == '\\') out += '\\';
+    if (ch == '$') out += '$';
+    out += ch;
+  }
+  return out;
+}
+
+// --depfile: the layout (written last of a material's files) depends on the graph, the scene, the
+// node definitions the graph imports and its texture defaults; absolute paths.
+OutputFile depfileOf(const CompiledMaterial& m, const CompileArgs& args) {
+  auto absolute = [](const std::string& p) {
+    return std::filesystem::absolute(p).lexically_normal().string();
+  };
+  std::vector<std::string> deps = {args.graphs[0]};
+  if (!args.scene.empty()) deps.push_back(args.scene);
+  deps.insert(deps.end(), m.inputFiles.begin(), m.inputFiles.end());
+  std::string text =
+      depfileEscape(absolute((std::filesystem::path(args.outputDir) / (m.name + ".layout.json")).string())) +
+      ":";
+  for (const std::string& d : deps) text += " \\\n  " + depfileEscape(absolute(d));
+  return {args.depfile, text + "\n"};
+}
+
 }  // namespace
 
 int runCompile(const CompileArgs& args) {
@@ -181,6 +208,11 @@ int runCompile(const CompileArgs& args) {
     }
   }
   options.dumpIr = args.dumpIr;
+  if (!args.depfile.empty() && args.graphs.size() != 1) {
+    std::fprintf(stderr, "fenyx: --depfile: names the dependencies of one graph, and %zu are given\n",
+                 args.graphs.size());
+    return kExitUsage;
+  }
   // A missing output directory is created with its parents (mkdir -p), as glslc, matc and cmake
   // create what they are told to write into, but only when there is something to write: a run
   // whose every graph has errors leaves nothing behind. A component that is a file is bad input
@@ -312,6 +344,7 @@ int runCompile(const CompileArgs& args) {
           std::string error;
           std::vector<OutputFile> files = outputsOf(*r.output, args.outputDir);
           if (cache) files = changedOnly(std::move(files));
+          if (!args.depfile.empty()) files.push_back(depfileOf(*r.output, args));
           if (!files.empty() && !outputDirReady) outputDirReady = createOutputDir(args.outputDir, error);
           if (!files.empty() && (!outputDirReady || !writeFilesAtomically(files, error))) {
             std::fprintf(stderr, "%s: error: %s\n", escapeDiagnosticText(args.graphs[i]).c_str(),

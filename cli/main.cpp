@@ -115,6 +115,12 @@ int main(int argc, char** argv) {
                    "(NAME.*.hlsl and NAME.hlsl.*.spv) or glsl,hlsl (default: both); the layout lists "
                    "the files of these only")
       ->type_name("LIST");
+  compileCmd
+      ->add_option("--depfile", compile.depfile,
+                   "write a Makefile depfile here: the graph's NAME.layout.json depends on the graph, the "
+                   "node definition files it imports, its texture defaults and the --scene (one graph only)")
+      ->type_name("FILE")
+      ->check(notEmpty);
   compileCmd->add_flag("--dump-ir", compile.dumpIr,
                        "print each graph's IR to standard output, as built and after each pass");
   // --allow-path names a folder tree that must exist: "" (which would allow the cwd by accident),

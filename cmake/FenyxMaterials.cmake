@@ -9,6 +9,7 @@
 #                                                   # server a build farm shares (docs/embedding.md)
 #                       [SHADER_TARGETS <lang>...]  # glsl and/or hlsl (default both): `fenyx compile --target`
 #                       [ALLOW_PATHS <dir>...]      # folders graphs and the scene may name files in
+#                       [LIBRARY_DIRS <dir>...]     # folders imports are looked up in: `fenyx compile -L`
 #                       [EMBED]                     # generate C++: SPIR-V arrays, entry points, block structs
 #                       [NAMESPACE <ns>]            # of the generated code (default fenyx::materials)
 #                       [OUTPUT_DIRECTORY <dir>])   # default ${CMAKE_CURRENT_BINARY_DIR}/fenyx/<target>
@@ -19,15 +20,18 @@
 # graph has them, see docs/formats.md; EMBED accepts vertex + fragment materials only) and, with EMBED, `fenyx-embed` writes NAME.h and NAME.cpp there;
 # the .cpp files are added to <target>'s sources, the output directory to its include path, so
 #   #include "NAME.h"
-# works. The step depends on the graph, the scene, every texture the graph names (read from a
-# depfile the step writes) and the tools, so editing one graph or texture reruns that material's
-# step only, and a build with nothing changed runs nothing. SHADER_TARGETS glsl (or hlsl) writes that
+# works. The step depends on the graph, the scene, every node definition file the graph imports and
+# every texture it names (read from the depfile `fenyx compile --depfile` writes) and the tools, so
+# editing one graph, library file or texture reruns the steps of the materials that read it only,
+# and a build with nothing changed runs nothing. SHADER_TARGETS glsl (or hlsl) writes that
 # language's sources and SPIR-V only (the layout lists those; EMBED embeds those only). Generated C++ is rewritten only when
 # its contents change, so touching a graph recompiles no C++.
 #
 # Every path a document names (a graph's texture defaults; the scene's material, mesh, textures,
 # post) must stay inside that document's folder tree, symlinks resolved; ALLOW_PATHS passes each
 # folder (relative ones against CMAKE_CURRENT_SOURCE_DIR) to `fenyx compile --allow-path`.
+# LIBRARY_DIRS passes each folder (relative ones likewise) to `fenyx compile -L`, in order: where an
+# import that is not beside the graph is looked up (docs/formats.md, "Node definitions and imports").
 #
 # After the call, <target> has the properties FENYX_MATERIAL_DIRECTORY (the output directory) and
 # FENYX_MATERIALS (the material names), and <target>_FENYX_MATERIAL_DIRECTORY is set in the caller.
@@ -77,7 +81,7 @@ endfunction()
 
 function(fenyx_add_materials)
   cmake_parse_arguments(PARSE_ARGV 0 ARG "EMBED;NO_OPTIMIZE" "TARGET;SCENE;MAX_LIGHTS;NAMESPACE;OUTPUT_DIRECTORY;CACHE"
-                        "GRAPHS;ALLOW_PATHS;SHADER_TARGETS")
+                        "GRAPHS;ALLOW_PATHS;LIBRARY_DIRS;SHADER_TARGETS")
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "fenyx_add_materials: unknown arguments: ${ARG_UNPARSED_ARGUMENTS}")
   endif()
@@ -157,6 +161,13 @@ function(fenyx_add_materials)
     get_filename_component(_allowed "${_allowed}" ABSOLUTE)
     list(APPEND _options --allow-path "${_allowed}")
   endforeach()
+  foreach(_library IN LISTS ARG_LIBRARY_DIRS)
+    get_filename_component(_library "${_library}" ABSOLUTE)
+    if(NOT IS_DIRECTORY "${_library}")
+      message(FATAL_ERROR "fenyx_add_materials: LIBRARY_DIRS '${_library}' is not a folder")
+    endif()
+    list(APPEND _options -L "${_library}")
+  endforeach()
   if(ARG_NO_OPTIMIZE)
     list(APPEND _options --no-optimize)
   endif()
@@ -219,15 +230,15 @@ function(fenyx_add_materials)
       list(APPEND _outputs "${_base}.h" "${_base}.cpp")
       set(_embed_args --header "${_base}.h" --source "${_base}.cpp" --namespace "${_namespace}")
     endif()
-    # The depfile names the graph, the scene and the graph's textures (from the layout), so a
-    # texture edit reruns this step; the graph's name is checked first, since the outputs carry it.
+    # The depfile (fenyx compile --depfile) names the graph, the scene, the node definition files
+    # the graph imports and its textures, so editing one reruns this step; the graph's name is
+    # checked first, since the outputs carry it.
     set(_depfile "${_out}/${_name}.d")
     add_custom_command(
       OUTPUT ${_outputs}
       COMMAND "${_embed_tool}" --check-name "${_name}" --graph "${_graph}"
-      COMMAND "${_compiler_tool}" compile "${_graph}" -o "${_out}" ${_options}
-      COMMAND "${_embed_tool}" --layout "${_base}.layout.json" --graph "${_graph}" ${_scene_args}
-              --depfile "${_depfile}" --depfile-target "${_base}.layout.json" ${_embed_args}
+      COMMAND "${_compiler_tool}" compile "${_graph}" -o "${_out}" ${_options} --depfile "${_depfile}"
+      COMMAND "${_embed_tool}" --layout "${_base}.layout.json" --graph "${_graph}" ${_scene_args} ${_embed_args}
       DEPENDS "${_graph}" ${_scene_deps} "${_compiler_tool}" "${_embed_tool}"
       DEPFILE "${_depfile}"
       COMMENT "fenyx: compiling material ${_name} (${_graph_arg})"

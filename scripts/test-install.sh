@@ -6,7 +6,8 @@
 #      with fenyx::runtime, pixels checked;
 #   2. the rebuild test: a second build does nothing; touching one graph reruns only that
 #      material's step (and compiles no C++, as the generated code is unchanged); touching a
-#      texture reruns only the material that names it; editing a graph recompiles only its C++;
+#      texture, or a node definition file a graph imports, reruns only the material that names it;
+#      editing a graph recompiles only its C++;
 #   3. builds examples/api with pkg-config (fenyx.pc) alone and runs it.
 # Usage: bash scripts/test-install.sh    (KEEP=1 keeps the temporary folder)
 set -euo pipefail
@@ -104,6 +105,12 @@ sleep 1
 touch "$tmp/engine/materials/textures/quadrants.png"
 expect_only "touching the texture decal.json names" decal lit no-c++
 expect_no_work "after touching the texture"
+sleep 1
+# A node definition file (docs/formats.md, "Node definitions and imports"): the depfile `fenyx
+# compile --depfile` writes lists it, so touching it reruns the one material that imports it.
+touch "$tmp/engine/materials/lib/tinted_texture.json"
+expect_only "touching the node definition decal.json imports" decal lit no-c++
+expect_no_work "after touching the node definition"
 sleep 1
 # A new parameter: FenyxMaterial grows a member, so lit.h and lit.cpp change (and main.cpp, which
 # includes lit.h, recompiles); decal's step and decal.cpp stay as they are.

@@ -169,6 +169,9 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
   }
   CompiledMaterial out;
   out.name = material.graph.name;
+  out.inputFiles = material.graph.importedFiles;
+  for (const ir::Parameter& p : material.module.parameters)
+    if (!p.textureDefault.empty()) out.inputFiles.push_back(p.textureDefault);
   passes::PipelineOptions pipeline;
   pipeline.optimize = options.optimize;
   pipeline.staticLights = !options.lights.dynamic;

@@ -59,6 +59,9 @@ struct StageOutput {
 
 struct CompiledMaterial {
   std::string name;
+  // What the outputs depend on besides the graph file: the node definition files it imports
+  // (GraphDoc::importedFiles) and its texture defaults, as paths (`fenyx compile --depfile`).
+  std::vector<std::string> inputFiles;
   Layout layout;
   std::string layoutJson;
   // The stages the layout lists (Layout::stages(), pipeline order), GLSL first, then HLSL.

@@ -18,15 +18,15 @@ using ir::Op;
 using ir::ValueId;
 
 const GraphTyping& compoundTyping(const OpDef& op, Type generic) {
-  static std::mutex mutex;
-  static std::map<std::pair<const OpDef*, Type>, GraphTyping> cache;
-  std::lock_guard<std::mutex> lock(mutex);
   if (op.isDefinition()) {  // a user node definition: typed (and its errors reported) by type_check
     if (const GraphTyping* typing = definitionTyping(op, generic)) return *typing;
     std::fprintf(stderr, "fenyx: internal error: node definition '%s' inlined with errors\n",
                  op.name.c_str());
     std::abort();
   }
+  static std::mutex mutex;
+  static std::map<std::pair<const OpDef*, Type>, GraphTyping> cache;
+  std::lock_guard<std::mutex> lock(mutex);
   auto it = cache.find({&op, generic});
   if (it != cache.end()) return it->second;
   DiagnosticList diags;

@@ -596,6 +596,7 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
     ImportSession session(path, limits);
     session.readImports(imports, path, *scope, diags);
     graph.scope = scope;
+    graph.importedFiles = session.files();
   }
   const JsonValue* nodes = root.find("nodes");
   // Ids the document declares, loaded or not: a reference to a node that has errors of its own is

@@ -95,6 +95,9 @@ struct GraphDoc {
   // The ops its nodes may name: the stdlib and the definitions it imports (node_definitions.h);
   // null without imports. Node definitions' OpDefs live as long as this does.
   std::shared_ptr<const NodeLibrary> scope;
+  // Every node definition file its imports loaded (theirs included), as found, each after the files
+  // it imports: what a build step depends on besides the graph (`fenyx compile --depfile`).
+  std::vector<std::string> importedFiles;
 };
 
 struct GraphLimits {

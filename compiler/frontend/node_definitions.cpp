@@ -346,6 +346,7 @@ void ImportSession::readImports(const JsonValue* imports, const std::string& fil
       std::shared_ptr<const OpDef> def = load(found, key, inner, notDefinition);
       chain_.pop_back();
       known = files_.emplace(key, Loaded{def, found}).first;
+      loadOrder_.push_back(found);
       if (!notDefinition.empty()) {
         fail(notDefinition);
         continue;
@@ -381,6 +382,10 @@ std::shared_ptr<const OpDef> ImportSession::loadAlone(const std::string& path, D
   chain_.pop_back();
   if (!notDefinition.empty()) diags.error(path, "/kind", notDefinition);
   return def;
+}
+
+std::vector<std::string> ImportSession::files() const {
+  return loadOrder_;
 }
 
 bool isNodeDefinitionFile(const std::string& path, const GraphLimits& limits) {

@@ -31,6 +31,9 @@ class ImportSession {
   void readImports(const JsonValue* imports, const std::string& file, NodeLibrary& scope,
                    DiagnosticList& diags);
 
+  // Every file loaded (or tried) so far, as found, in load order.
+  std::vector<std::string> files() const;
+
   // Loads the definition file at `path` as an import of it would (`fenyx check` on a definition).
   std::shared_ptr<const OpDef> loadAlone(const std::string& path, DiagnosticList& diags);
 
@@ -47,6 +50,7 @@ class ImportSession {
   std::string graphFile_;
   GraphLimits limits_;
   std::map<std::string, Loaded> files_;                     // canonical path -> its definition
+  std::vector<std::string> loadOrder_;                      // the files as found, in load order
   std::map<std::string, std::string> definedBy_;            // qualified name -> canonical path
   std::vector<std::pair<std::string, std::string>> chain_;  // (canonical, shown) being loaded
 };

@@ -300,5 +300,53 @@ TEST(NodeDefinitions, DefinitionsThatMultiplyWhenInlinedAreRefusedBeforeInlining
       << diags;
 }
 
+TEST(NodeDefinitions, DepfileListsTheGraphItsImportsTheirImportsAndTextures) {
+  TempDir dir;
+  const fs::path root = fs::canonical(dir.path());
+  writeFile(root / "lib" / "inner" / "k.json", constantDefinition("base", "k", 0.25));
+  writeFile(root / "lib" / "outer.json", constantDefinition("outer", "d", 1, R"(["inner/k.json"])"));
+  writeFile(root / "m.json", R"({"fenyx": 1, "imports": ["lib/outer.json"], "nodes": {
+    "t": {"op": "parameter", "type": "texture2d", "default": "tex/a.png"},
+    "d": {"op": "outer.d"},
+    "uv": {"op": "texcoord"},
+    "s": {"op": "sample", "inputs": {"texture": "t", "uv": "uv"}},
+    "out": {"op": "multiply", "inputs": {"a": "s", "b": "d"}}}, "output": "out"})");
+  const ProcessResult r = fenyx({"compile", (root / "m.json").string(), "-o", (root / "out").string(),
+                                 "--target", "glsl", "--depfile", (root / "out" / "m.d").string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string d = root.string();
+  EXPECT_EQ(readFile(root / "out" / "m.d"), d + "/out/m.layout.json: \\\n  " + d + "/m.json \\\n  " + d +
+                                                "/lib/inner/k.json \\\n  " + d + "/lib/outer.json \\\n  " +
+                                                d + "/tex/a.png\n");
+  // (A file comes after the files it imports.) It names one graph's dependencies.
+  EXPECT_EQ(fenyx({"compile", (root / "m.json").string(), (root / "m.json").string(), "-o",
+                   (root / "o2").string(), "--depfile", (root / "o2.d").string()})
+                .exitCode,
+            2);
+}
+
+TEST(NodeDefinitions, CheckTakesADefinitionAlone) {
+  TempDir dir;
+  writeFile(dir / "tint.json", kTint);
+  writeFile(dir / "bad.json", R"({"fenyx": 1, "kind": "node", "library": "mylib", "name": "bad",
+    "inputs": {"x": "T"}, "outputs": {"v": "float"},
+    "nodes": {"n": {"op": "negate", "inputs": {"a": "$y"}}}, "results": {"v": "n"}})");
+  const ProcessResult good = fenyx({"check", (dir / "tint.json").string()});
+  EXPECT_EQ(good.exitCode, 0) << good.err;
+  EXPECT_EQ(good.err, "");
+  const ProcessResult bad = fenyx({"check", (dir / "bad.json").string()});
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_EQ(bad.err,
+            (dir / "bad.json").string() + ": /nodes/n/inputs/a: error: unknown input '$y' (inputs: $x)\n");
+}
+
+TEST(NodeDefinitions, LibraryDirMustBeAnExistingFolder) {
+  TempDir dir;
+  writeFile(dir / "m.json", kWallInline);
+  const ProcessResult r = fenyx({"compile", (dir / "m.json").string(), "-L", (dir / "absent").string()});
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("does not exist (it must name a folder)"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace fenyx::test
