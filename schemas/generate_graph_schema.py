@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 """Writes schemas/graph.schema.json from the node library (stdlib/nodes.json), so that the schema an
 editor validates and completes graphs with lists exactly the ops, ports and fields the compiler
-accepts. tests/schema checks that the checked-in schema is what this script writes.
+accepts, and schemas/node.schema.json, the schema of node definitions ("kind": "node"), whose
+bodies are node tables of the same ops. tests/schema checks that the checked-in schemas are what
+this script writes.
 
-usage: python3 schemas/generate_graph_schema.py [--check] [NODES_JSON] [OUT]
+usage: python3 schemas/generate_graph_schema.py [--check] [NODES_JSON] [OUT [NODE_OUT]]
 """
+import copy
 import json
 import os
 import sys
@@ -13,6 +16,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 
 IDENTIFIER = "^[A-Za-z_][A-Za-z0-9_]*$"
+# A node definition's op: LIBRARY.NAME (docs/formats.md, "Node definitions and imports").
+QUALIFIED = "^[A-Za-z_][A-Za-z0-9_]*\\.[A-Za-z_][A-Za-z0-9_]*$"
 NUMERIC = ["float", "float2", "float3", "float4"]
 WIDTH = {"float": 1, "float2": 2, "float3": 3, "float4": 4}
 # The integer and boolean types (docs/formats.md "Integer and boolean types"): parameters and
@@ -238,13 +243,17 @@ def build(nodes):
     names = ["parameter", "constant"] + sorted(ops)
     definitions = {
         "identifier": {"type": "string", "pattern": IDENTIFIER},
-        "reference": {"type": "string", "pattern": "^[A-Za-z_][A-Za-z0-9_]*(\\.out)?$",
-                      "description": "a node id ('id') or a node's named output ('id.out')"},
+        "reference": {"type": "string", "pattern": "^[A-Za-z_][A-Za-z0-9_]*(\\.[A-Za-z_][A-Za-z0-9_]*)?$",
+                      "description": "a node id ('id') or a node's named output ('id.out'; a node definition's "
+                                     "use: 'id.OUTPUT')"},
         "vector": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 4},
         "vector2": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2},
         "vector3": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
         "vector4": {"type": "array", "items": {"type": "number"}, "minItems": 4, "maxItems": 4},
         "booleans": {"type": "array", "items": {"type": "boolean"}, "minItems": 2, "maxItems": 4},
+        "imports": {"type": "array", "items": {"type": "string", "minLength": 1},
+                    "description": "node definition files used by this document, relative to it (else to each "
+                                   "library folder, -L, in order)"},
         "value": {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector"}, {"type": "boolean"},
                             {"$ref": "#/definitions/booleans"}, {"$ref": "#/definitions/reference"}],
                   "description": "a number, an array of 2 to 4 numbers, true or false (or 2 to 4 of them), or a "
@@ -268,9 +277,22 @@ def build(nodes):
             definitions["op." + name]["description"] = help_text
         branches.append({"if": {"properties": {"op": {"const": name}}, "required": ["op"]},
                          "then": {"$ref": "#/definitions/op." + name}})
+    definitions["op.definition"] = {
+        "type": "object",
+        "description": "a use of a node definition the document imports (LIBRARY.NAME): its inputs by name",
+        "properties": {"op": {"type": "string"},
+                       "inputs": {"type": "object", "propertyNames": {"pattern": IDENTIFIER},
+                                  "additionalProperties": {"$ref": "#/definitions/value"}},
+                       "comment": {}, "description": {}},
+        "additionalProperties": False,
+    }
+    branches.append({"if": {"properties": {"op": {"type": "string", "pattern": QUALIFIED}}, "required": ["op"]},
+                     "then": {"$ref": "#/definitions/op.definition"}})
     definitions["node"] = {
         "type": "object",
-        "properties": {"op": {"enum": names, "description": "the node's operation"}},
+        "properties": {"op": {"anyOf": [{"enum": names}, {"type": "string", "pattern": QUALIFIED}],
+                              "description": "the node's operation: a stdlib op, or LIBRARY.NAME of an imported "
+                                             "node definition"}},
         "required": ["op"],
         "allOf": branches,
     }
@@ -288,6 +310,7 @@ def build(nodes):
             "kind": {"enum": ["material", "post_process"],
                      "description": "material (default): shades a surface; post_process: shades each pixel of "
                                     "the rendered image in a compute stage"},
+            "imports": {"$ref": "#/definitions/imports"},
             "nodes": {"type": "object", "propertyNames": {"pattern": IDENTIFIER},
                       "additionalProperties": {"$ref": "#/definitions/node"},
                       "description": "node id -> node"},
@@ -337,22 +360,80 @@ def build(nodes):
     }
 
 
+# A type of a node definition's input or output: a type name, or "T" (its generic type).
+PORT_TYPES = ["T"] + VALUE_TYPES + list(MATRIX) + ["texture2d", "surface"]
+
+
+def build_node_schema(graph_schema):
+    """The node definition schema: the graph schema's definitions (a body is a node table of the
+    same ops), with references that may also name an input ("$x")."""
+    definitions = copy.deepcopy(graph_schema["definitions"])
+    definitions["reference"] = {
+        "type": "string", "pattern": "^([A-Za-z_][A-Za-z0-9_]*(\\.[A-Za-z_][A-Za-z0-9_]*)?|\\$[A-Za-z_][A-Za-z0-9_]*)$",
+        "description": "a body node ('id'), its named output ('id.OUTPUT') or an input of the definition ('$x')"}
+    port = {"anyOf": [
+        {"enum": PORT_TYPES},
+        {"type": "object", "properties": {
+            "type": {"enum": PORT_TYPES},
+            "default": {"anyOf": [{"type": "number"}, {"$ref": "#/definitions/vector"}, {"type": "boolean"},
+                                  {"$ref": "#/definitions/booleans"},
+                                  {"type": "object", "properties": {"op": {"type": "string"}}, "required": ["op"],
+                                   "additionalProperties": False}],
+                        "description": "a constant, or {\"op\": NAME}: a stdlib op without inputs"},
+            "comment": {}, "description": {}},
+         "required": ["type"], "additionalProperties": False}]}
+    return {
+        "$schema": "http://json-schema.org/draft-07/schema#",
+        "$id": "urn:fenyx:schema:node:1",
+        "title": "fenyx node definition",
+        "description": "A node definition (docs/formats.md, \"Node definitions and imports\"): typed inputs, named "
+                       "typed outputs and a body of nodes, used by a graph that imports it as \"op\": "
+                       "\"LIBRARY.NAME\". Generated by schemas/generate_graph_schema.py: do not edit.",
+        "type": "object",
+        "properties": {
+            "fenyx": {"const": 1, "description": "the format version: the integer 1"},
+            "kind": {"const": "node"},
+            "library": {"type": "string", "pattern": IDENTIFIER, "description": "the namespace: LIBRARY of LIBRARY.NAME"},
+            "name": {"type": "string", "pattern": IDENTIFIER, "description": "NAME of LIBRARY.NAME"},
+            "imports": {"$ref": "#/definitions/imports"},
+            "inputs": {"type": "object", "propertyNames": {"pattern": IDENTIFIER}, "additionalProperties": port,
+                       "description": "input name -> type, or {\"type\", \"default\"}; the body reads it as \"$name\""},
+            "outputs": {"type": "object", "propertyNames": {"pattern": IDENTIFIER},
+                        "additionalProperties": {"enum": PORT_TYPES}, "minProperties": 1,
+                        "description": "output name -> type; a plain reference to a use reads the first"},
+            "nodes": {"type": "object", "propertyNames": {"pattern": IDENTIFIER},
+                      "additionalProperties": {"$ref": "#/definitions/node"}, "description": "the body"},
+            "results": {"type": "object", "propertyNames": {"pattern": IDENTIFIER},
+                        "additionalProperties": {"$ref": "#/definitions/reference"},
+                        "description": "output name -> its value: a body node or an input"},
+            "comment": {}, "description": {},
+        },
+        "required": ["fenyx", "kind", "library", "name", "outputs", "nodes", "results"],
+        "additionalProperties": False,
+        "definitions": definitions,
+    }
+
+
 def main(argv):
     check = "--check" in argv
     args = [a for a in argv if a != "--check"]
     nodes_path = args[0] if args else os.path.join(ROOT, "stdlib", "nodes.json")
     out_path = args[1] if len(args) > 1 else os.path.join(HERE, "graph.schema.json")
+    node_out_path = args[2] if len(args) > 2 else os.path.join(HERE, "node.schema.json")
     with open(nodes_path) as f:
         nodes = json.load(f)
-    text = json.dumps(build(nodes), indent=2) + "\n"
-    if check:
-        with open(out_path) as f:
-            if f.read() != text:
-                print("%s is out of date: run python3 schemas/generate_graph_schema.py" % out_path, file=sys.stderr)
-                return 1
-        return 0
-    with open(out_path, "w") as f:
-        f.write(text)
+    graph = build(nodes)
+    outputs = [(out_path, json.dumps(graph, indent=2) + "\n"),
+               (node_out_path, json.dumps(build_node_schema(graph), indent=2) + "\n")]
+    for path, text in outputs:
+        if check:
+            with open(path) as f:
+                if f.read() != text:
+                    print("%s is out of date: run python3 schemas/generate_graph_schema.py" % path, file=sys.stderr)
+                    return 1
+        else:
+            with open(path, "w") as f:
+                f.write(text)
     return 0
 
 

@@ -42,7 +42,8 @@ def main():
 
     graph_schema = load(os.path.join(root, "schemas", "graph.schema.json"))
     scene_schema = load(os.path.join(root, "schemas", "scene.schema.json"))
-    for name, schema in (("graph", graph_schema), ("scene", scene_schema)):
+    node_schema = load(os.path.join(root, "schemas", "node.schema.json"))
+    for name, schema in (("graph", graph_schema), ("scene", scene_schema), ("node", node_schema)):
         try:
             jsonschema.Draft7Validator.check_schema(schema)
             check(True, name)
@@ -50,12 +51,13 @@ def main():
             check(False, "%s.schema.json is not a valid draft-07 schema: %s" % (name, e.message))
     graph_validator = jsonschema.Draft7Validator(graph_schema)
     scene_validator = jsonschema.Draft7Validator(scene_schema)
+    node_validator = jsonschema.Draft7Validator(node_schema)
 
     gen = subprocess.run([sys.executable, os.path.join(root, "schemas", "generate_graph_schema.py"), "--check"],
                          capture_output=True, text=True)
     check(gen.returncode == 0, "schemas/graph.schema.json matches stdlib/nodes.json: " + gen.stderr.strip())
 
-    graphs, scenes = [], []
+    graphs, scenes, definitions = [], [], []
     for pattern in ("graphs/*.json", "examples/**/*.json"):
         for path in sorted(glob.glob(os.path.join(root, pattern), recursive=True)):
             if os.sep + "build" in path[len(root):]:
@@ -64,10 +66,14 @@ def main():
                 scenes.append(path)
             else:
                 doc = load(path)
-                if isinstance(doc, dict) and "nodes" in doc:
+                if isinstance(doc, dict) and doc.get("kind") == "node":
+                    definitions.append(path)
+                elif isinstance(doc, dict) and "nodes" in doc:
                     graphs.append(path)
     check(len(graphs) >= 4 and len(scenes) >= 4, "found the example graphs and scenes")
-    for path, validator in [(g, graph_validator) for g in graphs] + [(s, scene_validator) for s in scenes]:
+    check(len(definitions) >= 1, "found the example node definitions")
+    for path, validator in ([(g, graph_validator) for g in graphs] + [(s, scene_validator) for s in scenes] +
+                            [(d, node_validator) for d in definitions]):
         errors = sorted(validator.iter_errors(load(path)), key=lambda e: list(e.path))
         check(not errors, "%s validates%s" % (os.path.relpath(path, root),
                                              "" if not errors else ": " + "; ".join(e.message for e in errors[:3])))
@@ -76,9 +82,10 @@ def main():
     check(len(invalid) >= 20, "found the malformed documents")
     for path in invalid:
         name = os.path.basename(path)
-        validator = graph_validator if name.startswith("graph-") else scene_validator
+        validator = (graph_validator if name.startswith("graph-") else
+                     node_validator if name.startswith("node-") else scene_validator)
         check(not validator.is_valid(load(path)), "%s is rejected by the schema" % name)
-        if args.fenyx and name.startswith("graph-"):
+        if args.fenyx and (name.startswith("graph-") or name.startswith("node-")):
             r = subprocess.run([args.fenyx, "check", path], capture_output=True, text=True)
             check(r.returncode == 1, "%s is rejected by fenyx check (exit %d)" % (name, r.returncode))
 
