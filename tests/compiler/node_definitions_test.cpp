@@ -348,5 +348,33 @@ TEST(NodeDefinitions, LibraryDirMustBeAnExistingFolder) {
   EXPECT_NE(r.err.find("does not exist (it must name a folder)"), std::string::npos) << r.err;
 }
 
+// A glslang rejection of a statement inlined from a definition names the use and the definition's
+// node (reportRejection, the one place such errors are mapped): fed the line of that statement.
+TEST(NodeDefinitions, RejectionOfInlinedCodeNamesTheUseAndTheDefinitionsNode) {
+  TempDir dir;
+  writeFile(dir / "lib" / "tint.json", kTint);
+  writeFile(dir / "wall.json", kWall);
+  CompileOptions options;
+  options.spirv = false;
+  const CompileResult r = compileFile((dir / "wall.json").string(), options);
+  ASSERT_TRUE(r.output) << r.diags.format();
+  const StageOutput* frag = r.output->find(Stage::Fragment, Language::Glsl);
+  ASSERT_NE(frag, nullptr);
+  const std::vector<std::string> lines = testcommon::lines(frag->source);
+  size_t line = 0;
+  while (line < lines.size() && lines[line].find(" t1_dot = ") == std::string::npos) ++line;
+  ASSERT_LT(line, lines.size()) << frag->source;
+  SpirvResult rejected;
+  rejected.errorLine = int(line) + 1;
+  rejected.log = "ERROR: 0:" + std::to_string(line + 1) + ": 'dot' : no matching overloaded function found";
+  DiagnosticList diags;
+  reportRejection(*r.output, *frag, rejected, "wall.json", diags);
+  ASSERT_EQ(diags.all().size(), 1u);
+  const Diagnostic& d = diags.all()[0];
+  EXPECT_EQ(d.pointer, "/nodes/t");
+  EXPECT_EQ(d.trace,
+            "in node 't' (op mylib.tint): " + (dir / "lib" / "tint.json").string() + ": /nodes/luma");
+}
+
 }  // namespace
 }  // namespace fenyx::test
