@@ -88,8 +88,8 @@ class HlslDialect final : public Dialect {
     return a + " " + infix + " " + b;
   }
   std::string logicalNot(const std::string& a, int) const override { return "!" + a; }
-  std::string selectEach(const std::string& condition, const std::string& a,
-                         const std::string& b) const override {
+  std::string selectEach(const std::string& condition, const std::string& a, const std::string& b,
+                         Type) const override {
     return condition + " ? " + a + " : " + b;
   }
   std::string bitcast(Scalar, Type to, const std::string& a) const override {
@@ -135,7 +135,7 @@ class HlslDialect final : public Dialect {
   std::string fragCoord() const override { return "input.clipPosition.xy"; }
   std::string frontFacing() const override { return "(input.frontFacing ? 1.0 : 0.0)"; }
   std::string frontFacingBool() const override { return "input.frontFacing"; }
-  void declarePixelInputs(Writer& w, const VaryingMask& mask, bool frontFacing) const override {
+  void declarePixelInputs(Writer& w, const VaryingMask& mask, bool frontFacing, bool) const override {
     declareVaryingStruct(w, "PixelInput", mask, frontFacing);
     w.line();
   }
