@@ -118,6 +118,12 @@ int main(int argc, char** argv) {
                    "through SPIRV-Cross; no geometry or tessellation); the layout lists the files of "
                    "these only")
       ->type_name("LIST");
+  compileCmd
+      ->add_option("--depfile", compile.depfile,
+                   "write a Makefile depfile here: the graph's NAME.layout.json depends on the graph, the "
+                   "node definition files it imports, its texture defaults and the --scene (one graph only)")
+      ->type_name("FILE")
+      ->check(notEmpty);
   compileCmd->add_flag("--dump-ir", compile.dumpIr,
                        "print each graph's IR to standard output, as built and after each pass");
   // --allow-path names a folder tree that must exist: "" (which would allow the cwd by accident),
@@ -143,12 +149,24 @@ int main(int argc, char** argv) {
       ->type_name("DIR")
       ->check(existingFolder)
       ->allow_extra_args(false);
+  const char* libraryHelp =
+      "a library folder (repeatable, searched in order): an import a graph or node definition lists "
+      "(\"imports\") that is not found beside that document is looked up in each; its tree is allowed to "
+      "imports; DIR must be an existing folder";
+  compileCmd->add_option("-L,--library", compile.libraryDirs, libraryHelp)
+      ->type_name("DIR")
+      ->check(existingFolder)
+      ->allow_extra_args(false);
 
   std::vector<std::string> checkGraphs;
   CLI::App* checkCmd = app.add_subcommand("check", "validate graphs: print every diagnostic, write nothing");
   checkCmd->add_option("graphs", checkGraphs, "material graph files (JSON)")->required();
-  std::vector<std::string> checkAllowPaths;
-  checkCmd->add_option("--allow-path", checkAllowPaths, allowPathHelp)
+  fenyx::PathPolicy checkPaths;
+  checkCmd->add_option("--allow-path", checkPaths.allowedDirs, allowPathHelp)
+      ->type_name("DIR")
+      ->check(existingFolder)
+      ->allow_extra_args(false);
+  checkCmd->add_option("-L,--library", checkPaths.libraryDirs, libraryHelp)
       ->type_name("DIR")
       ->check(existingFolder)
       ->allow_extra_args(false);
@@ -174,6 +192,10 @@ int main(int argc, char** argv) {
   renderCmd->add_flag("--validation", render.validation, "enable the Vulkan validation layer when installed");
   renderCmd->add_flag("--timings", render.timings, "print instance, pipeline, frame and readback times");
   renderCmd->add_option("--allow-path", render.allowPaths, allowPathHelp)
+      ->type_name("DIR")
+      ->check(existingFolder)
+      ->allow_extra_args(false);
+  renderCmd->add_option("-L,--library", render.libraryDirs, libraryHelp)
       ->type_name("DIR")
       ->check(existingFolder)
       ->allow_extra_args(false);
@@ -212,7 +234,7 @@ int main(int argc, char** argv) {
       if (compile.cacheDir.empty()) reserveHeap();
       return runCompile(compile);
     }
-    if (*checkCmd) return runCheck(checkGraphs, checkAllowPaths);
+    if (*checkCmd) return runCheck(checkGraphs, checkPaths);
     if (*renderCmd) return runRender(render);
     if (*importCmd) return runImport(importArgs);
   } catch (const std::bad_alloc&) {
