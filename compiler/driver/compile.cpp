@@ -300,7 +300,8 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
   out.layout.renderState = material.graph.renderState;
   out.layout.targets = options.targets;
   out.layoutJson = layoutJson(out.layout, out.name);
-  bool missing = options.targets.msl && !checkMslStages(out, material.graph.file, material.graph, result.diags);
+  bool missing =
+      options.targets.msl && !checkMslStages(out, material.graph.file, material.graph, result.diags);
   for (Language language : kLanguages)
     if (options.targets[language]) missing |= reportMissingStages(material, out, language, result.diags);
   if (missing) {

@@ -104,11 +104,18 @@ TEST(CompileTargets, EachTargetWritesItsFilesOnlyAndTheLayoutListsThem) {
 
 TEST(CompileTargets, ABadListIsAUsageErrorAndWritesNothing) {
   for (const auto& [list, message] : std::vector<std::pair<std::string, std::string>>{
-           {"", "fenyx: --target: an empty target in '' (targets: glsl, hlsl, glsl410, glsl330, essl300, msl)"},
-           {"metal", "fenyx: --target: unknown target 'metal' (targets: glsl, hlsl, glsl410, glsl330, essl300, msl)"},
-           {"GLSL", "fenyx: --target: unknown target 'GLSL' (targets: glsl, hlsl, glsl410, glsl330, essl300, msl)"},
-           {"glsl,", "fenyx: --target: an empty target in 'glsl,' (targets: glsl, hlsl, glsl410, glsl330, essl300, msl)"},
-           {"glsl,,hlsl", "fenyx: --target: an empty target in 'glsl,,hlsl' (targets: glsl, hlsl, glsl410, glsl330, essl300, msl)"},
+           {"",
+            "fenyx: --target: an empty target in '' (targets: glsl, hlsl, glsl410, glsl330, essl300, msl)"},
+           {"metal",
+            "fenyx: --target: unknown target 'metal' (targets: glsl, hlsl, glsl410, glsl330, essl300, msl)"},
+           {"GLSL",
+            "fenyx: --target: unknown target 'GLSL' (targets: glsl, hlsl, glsl410, glsl330, essl300, msl)"},
+           {"glsl,",
+            "fenyx: --target: an empty target in 'glsl,' (targets: glsl, hlsl, glsl410, glsl330, essl300, "
+            "msl)"},
+           {"glsl,,hlsl",
+            "fenyx: --target: an empty target in 'glsl,,hlsl' (targets: glsl, hlsl, glsl410, glsl330, "
+            "essl300, msl)"},
            {"hlsl,hlsl", "fenyx: --target: 'hlsl' is named twice"}}) {
     SCOPED_TRACE(list);
     TempDir out;
@@ -249,47 +256,47 @@ TEST(CompileTargets, TheApiGivesTheMetalTheCliWrites) {
   EXPECT_FALSE(r.material);
   EXPECT_NE(r.formattedDiagnostics().find("/nodes/faceNormal: error: the msl target"), std::string::npos)
       << r.formattedDiagnostics();
-// fenyx_add_materials(SHADER_TARGETS glsl410 glsl330 essl300 ...): each stage's three OpenGL sources,
-// as the layout lists them under the targets' keys, the layout and its depfile; no SPIR-V.
-TEST(CompileTargets, FenyxAddMaterialsWritesTheOpenGlDialects) {
-  const fs::path dir = FENYX_GL_ONLY_DIR;
-  const std::map<std::string, std::string> files = filesIn(dir);
-  ASSERT_TRUE(files.count("textured.layout.json"));
-  const json layout = json::parse(files.at("textured.layout.json"));
-  std::set<std::string> expected = listedFiles(layout, false, false);
-  EXPECT_TRUE(expected.empty());
-  for (const json& s : layout.at("stages"))
-    for (const char* target : {"glsl410", "glsl330", "essl300"}) {
-      const std::string file = s.at(target);
-      EXPECT_NE(file.find(std::string(".") + target + "."), std::string::npos) << file;
-      expected.insert(file);
-    }
-  EXPECT_EQ(expected.size(), 6u);  // vertex and fragment, three dialects
-  expected.insert({"textured.layout.json", "textured.d"});
-  std::set<std::string> written;
-  for (const auto& [name, bytes] : files) written.insert(name);
-  EXPECT_EQ(written, expected);
-  EXPECT_TRUE(files.at("textured.essl300.frag.glsl").starts_with("#version 300 es\n"));
-}
+  // fenyx_add_materials(SHADER_TARGETS glsl410 glsl330 essl300 ...): each stage's three OpenGL sources,
+  // as the layout lists them under the targets' keys, the layout and its depfile; no SPIR-V.
+  TEST(CompileTargets, FenyxAddMaterialsWritesTheOpenGlDialects) {
+    const fs::path dir = FENYX_GL_ONLY_DIR;
+    const std::map<std::string, std::string> files = filesIn(dir);
+    ASSERT_TRUE(files.count("textured.layout.json"));
+    const json layout = json::parse(files.at("textured.layout.json"));
+    std::set<std::string> expected = listedFiles(layout, false, false);
+    EXPECT_TRUE(expected.empty());
+    for (const json& s : layout.at("stages"))
+      for (const char* target : {"glsl410", "glsl330", "essl300"}) {
+        const std::string file = s.at(target);
+        EXPECT_NE(file.find(std::string(".") + target + "."), std::string::npos) << file;
+        expected.insert(file);
+      }
+    EXPECT_EQ(expected.size(), 6u);  // vertex and fragment, three dialects
+    expected.insert({"textured.layout.json", "textured.d"});
+    std::set<std::string> written;
+    for (const auto& [name, bytes] : files) written.insert(name);
+    EXPECT_EQ(written, expected);
+    EXPECT_TRUE(files.at("textured.essl300.frag.glsl").starts_with("#version 300 es\n"));
+  }
 
-// The generated C++ of a GLSL-only material holds the GLSL SPIR-V the step wrote, and no HLSL.
-TEST(CompileTargets, EmbeddingOneTargetHoldsThatLanguagesSpirvOnly) {
-  namespace m = fenyx_glsl_only::seed_phong;
-  const fs::path dir = FENYX_GLSL_EMBED_DIR;
-  for (const auto& [spirv, file] : {std::pair{m::material.glslVertex, "seed_phong.glsl.vert.spv"},
-                                    std::pair{m::material.glslFragment, "seed_phong.glsl.frag.spv"}}) {
-    const std::string bytes = readFile(dir / file);
-    ASSERT_EQ(spirv.wordCount * 4, bytes.size()) << file;
-    EXPECT_EQ(std::memcmp(spirv.words, bytes.data(), bytes.size()), 0) << file;
-    EXPECT_STREQ(spirv.entryPoint, "main");
+  // The generated C++ of a GLSL-only material holds the GLSL SPIR-V the step wrote, and no HLSL.
+  TEST(CompileTargets, EmbeddingOneTargetHoldsThatLanguagesSpirvOnly) {
+    namespace m = fenyx_glsl_only::seed_phong;
+    const fs::path dir = FENYX_GLSL_EMBED_DIR;
+    for (const auto& [spirv, file] : {std::pair{m::material.glslVertex, "seed_phong.glsl.vert.spv"},
+                                      std::pair{m::material.glslFragment, "seed_phong.glsl.frag.spv"}}) {
+      const std::string bytes = readFile(dir / file);
+      ASSERT_EQ(spirv.wordCount * 4, bytes.size()) << file;
+      EXPECT_EQ(std::memcmp(spirv.words, bytes.data(), bytes.size()), 0) << file;
+      EXPECT_STREQ(spirv.entryPoint, "main");
+    }
+    EXPECT_EQ(std::size(m::glslVertexSpirv), m::material.glslVertex.wordCount);
+    for (const fenyx::embed::Spirv& absent : {m::material.hlslVertex, m::material.hlslFragment}) {
+      EXPECT_EQ(absent.words, nullptr);
+      EXPECT_EQ(absent.wordCount, 0u);
+    }
+    EXPECT_FALSE(fs::exists(dir / "seed_phong.hlsl.vert.spv"));
+    EXPECT_EQ(std::string(m::layoutJson), readFile(dir / "seed_phong.layout.json"));
   }
-  EXPECT_EQ(std::size(m::glslVertexSpirv), m::material.glslVertex.wordCount);
-  for (const fenyx::embed::Spirv& absent : {m::material.hlslVertex, m::material.hlslFragment}) {
-    EXPECT_EQ(absent.words, nullptr);
-    EXPECT_EQ(absent.wordCount, 0u);
-  }
-  EXPECT_FALSE(fs::exists(dir / "seed_phong.hlsl.vert.spv"));
-  EXPECT_EQ(std::string(m::layoutJson), readFile(dir / "seed_phong.layout.json"));
-}
 
 }  // namespace
