@@ -36,9 +36,16 @@ std::vector<fs::path> mslExamples() {
   return out;
 }
 
+// glsl and hlsl as given, and msl.
+LanguageTargets withMsl(bool glsl, bool hlsl) {
+  LanguageTargets t{glsl, hlsl};
+  t.msl = true;
+  return t;
+}
+
 CompileOptions mslOptions(bool glsl, bool hlsl, const LightConfig& lights) {
   CompileOptions options;
-  options.targets = {glsl, hlsl, true};
+  options.targets = withMsl(glsl, hlsl);
   options.lights = lights;
   return options;
 }
@@ -353,7 +360,7 @@ TEST(MslTarget, StagesMetalHasNoneOfAreInputErrors) {
 TEST(MslTarget, TheLayoutRoundTripsWithTheMslFields) {
   for (const char* graph : {"textured.json", "tonemap.json", "seed_phong.json"})
     for (const LanguageTargets targets :
-         {LanguageTargets{false, false, true}, LanguageTargets{true, true, true}}) {
+         {withMsl(false, false), withMsl(true, true)}) {
       SCOPED_TRACE(graph);
       CompileOptions options;
       options.targets = targets;
@@ -368,7 +375,7 @@ TEST(MslTarget, TheLayoutRoundTripsWithTheMslFields) {
       EXPECT_EQ(layoutJson(*back.layout, back.fileBase), r.output->layoutJson);
     }
   CompileOptions options;
-  options.targets = {false, false, true};
+  options.targets = withMsl(false, false);
   options.spirv = false;
   const CompileResult r = compileFile((graphsDir() / "textured.json").string(), options);
   ASSERT_TRUE(r.output);

@@ -249,6 +249,8 @@ TEST(CompileTargets, TheApiGivesTheMetalTheCliWrites) {
   EXPECT_FALSE(r.material);
   EXPECT_NE(r.formattedDiagnostics().find("/nodes/faceNormal: error: the msl target"), std::string::npos)
       << r.formattedDiagnostics();
+}
+
 // fenyx_add_materials(SHADER_TARGETS glsl410 glsl330 essl300 ...): each stage's three OpenGL sources,
 // as the layout lists them under the targets' keys, the layout and its depfile; no SPIR-V.
 TEST(CompileTargets, FenyxAddMaterialsWritesTheOpenGlDialects) {
