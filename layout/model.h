@@ -67,16 +67,8 @@ struct TextureBinding {
   uint32_t hlslRegister = 0;                // t<N>
   uint32_t samplerHlslRegister = 0;         // s<N>
   uint32_t mslTexture = 0, mslSampler = 0;  // [[texture(N)]], [[sampler(N)]]
-<<<<<<< HEAD
-  uint32_t parameter = 0;            // index into Module::parameters (the compiler's; not in layout.json)
-  uint32_t hlslRegister = 0;         // t<N>
-  uint32_t samplerHlslRegister = 0;  // s<N>
-  uint32_t glUnit = 0;               // the OpenGL texture unit: the texture's index in the list
-  uint32_t parameter = 0;            // index into Module::parameters (the compiler's; not in layout.json)
-=======
-  uint32_t glUnit = 0;     // the OpenGL texture unit: the texture's index in the list
+  uint32_t glUnit = 0;                      // the OpenGL texture unit: the texture's index in the list
   uint32_t parameter = 0;  // index into Module::parameters (the compiler's; not in layout.json)
->>>>>>> metal
   std::string defaultPath;
   bool fragment = false;
   bool tessEvaluation = false;  // the displacement samples it
