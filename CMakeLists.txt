@@ -43,6 +43,7 @@ add_subdirectory(stdlib)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
 add_subdirectory(tools/import)
+add_subdirectory(tools/gallery)
 add_subdirectory(cli)
 
 if(FENYX_BUILD_TESTS)

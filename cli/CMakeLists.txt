@@ -1,8 +1,8 @@
-add_executable(fenyx main.cpp compile_command.cpp render_command.cpp import_command.cpp output_files.cpp http_cache_store.cpp)
+add_executable(fenyx main.cpp compile_command.cpp render_command.cpp import_command.cpp gallery_command.cpp output_files.cpp http_cache_store.cpp)
 target_compile_definitions(fenyx PRIVATE FENYX_VERSION="${PROJECT_VERSION}")
 target_include_directories(fenyx PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/runtime)
 # libcurl only here: the remote compile cache is the CLI's (http_cache_store.h).
 find_package(CURL REQUIRED)
-target_link_libraries(fenyx PRIVATE fenyx_compiler fenyx_runtime fenyx_import CLI11::CLI11 CURL::libcurl)
+target_link_libraries(fenyx PRIVATE fenyx_compiler fenyx_runtime fenyx_import fenyx_gallery CLI11::CLI11 CURL::libcurl)
 # The CLI lives at build/fenyx (formats-v1 section 3).
 set_target_properties(fenyx PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

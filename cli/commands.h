@@ -45,6 +45,13 @@ struct ImportArgs {
 };
 int runImport(const ImportArgs& args);
 
+struct GalleryArgs {
+  std::vector<std::string> graphs;
+  std::string outputDir;                // required
+  std::vector<std::string> allowPaths;  // --allow-path
+};
+int runGallery(const GalleryArgs& args);
+
 // Exit codes: a Status's (base/status.h), and 2 for a bad command line.
 inline constexpr int kExitOk = exitCode(Status::Ok), kExitInput = exitCode(Status::InputError),
                      kExitUsage = 2, kExitInternal = exitCode(Status::InternalError);

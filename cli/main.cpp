@@ -187,6 +187,21 @@ int main(int argc, char** argv) {
       ->check(existingFolder)
       ->allow_extra_args(false);
 
+  GalleryArgs galleryArgs;
+  CLI::App* galleryCmd = app.add_subcommand(
+      "gallery",
+      "write a static web gallery of graphs: per material its graph with a thumbnail per node, a live WebGL "
+      "2 "
+      "view with its parameters, and its GLSL and HLSL (docs/formats.md, \"Gallery\"); needs Graphviz's dot");
+  galleryCmd->add_option("graphs", galleryArgs.graphs, "material graph files (JSON)")->required();
+  galleryCmd->add_option("-o,--output", galleryArgs.outputDir, "the gallery's folder, created when missing")
+      ->required()
+      ->check(notEmpty);
+  galleryCmd->add_option("--allow-path", galleryArgs.allowPaths, allowPathHelp)
+      ->type_name("DIR")
+      ->check(existingFolder)
+      ->allow_extra_args(false);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -211,6 +226,7 @@ int main(int argc, char** argv) {
     if (*checkCmd) return runCheck(checkGraphs, checkAllowPaths);
     if (*renderCmd) return runRender(render);
     if (*importCmd) return runImport(importArgs);
+    if (*galleryCmd) return runGallery(galleryArgs);
   } catch (const std::bad_alloc&) {
     std::fputs("fenyx: error: out of memory\n", stderr);
     return kExitInternal;

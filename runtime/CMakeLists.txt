@@ -21,6 +21,7 @@ add_library(fenyx_runtime STATIC
   render/draw_order.cpp
   render/scene_materials.cpp
   web/webgl_scene.cpp
+  web/base64.cpp
 )
 target_include_directories(fenyx_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fenyx_runtime PUBLIC fenyx_compiler fenyx_scene fenyx_inputs fenyx_vulkan fenyx_reference

@@ -11,6 +11,7 @@ packages=(
   python3 python3-jsonschema
   assimp-testmodels
   libcurl4-openssl-dev nginx-light
+  graphviz
 )
 missing=()
 for p in "${packages[@]}"; do

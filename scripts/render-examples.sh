@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Renders every example scene of graphs/ through the GLSL path into docs/images/ (the pictures in
-# the README). Run after a build: bash scripts/render-examples.sh [BUILD_DIR]
+# the README), and writes the gallery of graphs/ (`fenyx gallery`) to out/gallery/ (open
+# out/gallery/index.html). Run after a build: bash scripts/render-examples.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fenyx=${1:-build}/fenyx
@@ -19,3 +20,10 @@ if [ -f "$model" ]; then
   rm -rf "$imported"
   echo "docs/images/imported_box.png"
 fi
+# The gallery of every graph (needs Graphviz's dot); its pages work from file://.
+graphs=()
+for graph in graphs/*.json; do
+  case "$graph" in *.scene.json) ;; *) graphs+=("$graph") ;; esac
+done
+"$fenyx" gallery "${graphs[@]}" -o out/gallery >/dev/null
+echo "out/gallery/index.html"

@@ -10,6 +10,7 @@ add_subdirectory(scene)
 add_subdirectory(vulkan)
 add_subdirectory(reference)
 add_subdirectory(render)
+add_subdirectory(gallery)
 
 add_subdirectory(install)
 add_subdirectory(schema)

@@ -169,7 +169,7 @@ bool readPng(const std::string& path, Image& out, std::string& error, uint32_t m
   return true;
 }
 
-bool writePng(const std::string& path, const Image& img, std::string& error) {
+bool encodePng(const Image& img, std::string& out, std::string& error) {
   if (img.width == 0 || img.height == 0) {
     error = "cannot write an image of zero size";
     return false;
@@ -190,7 +190,13 @@ bool writePng(const std::string& path, const Image& img, std::string& error) {
     error = "png encoding failed";
     return false;
   }
-  return writeFileAtomic(path, encoded.data(), encoded.size(), error);
+  out.assign(encoded.begin(), encoded.end());
+  return true;
+}
+
+bool writePng(const std::string& path, const Image& img, std::string& error) {
+  std::string encoded;
+  return encodePng(img, encoded, error) && writeFileAtomic(path, encoded.data(), encoded.size(), error);
 }
 
 }  // namespace fenyx

@@ -22,6 +22,9 @@ bool readPng(const std::string& path, Image& out, std::string& error, uint32_t m
 bool readPngSize(const std::string& path, uint32_t& width, uint32_t& height, std::string& error,
                  uint32_t maxDimension = 16384);
 
+// The PNG file's bytes of an RGBA image (for pages that embed their images).
+bool encodePng(const Image& img, std::string& out, std::string& error);
+
 // Writes an RGBA PNG atomically: a temporary file in the same directory, then a rename, so a
 // failure leaves neither a partial file nor a stale one under a temporary name.
 bool writePng(const std::string& path, const Image& img, std::string& error);

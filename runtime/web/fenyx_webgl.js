@@ -55,6 +55,7 @@ const fenyxWebGl = (() => {
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, kWrap(gl, t.wrap[1]));
     const location = gl.getUniformLocation(p, t.symbol);
     if (location) gl.uniform1i(location, t.unit);
+    return tex;
   }
 
   function renderState(gl, r) {
@@ -80,20 +81,26 @@ const fenyxWebGl = (() => {
     }
   }
 
-  function drawObject(gl, scene, object) {
+  // What an object needs drawn, made once per object and context: a page that redraws the scene as
+  // its parameters change (the gallery) does not compile or upload anything again.
+  const prepared = new WeakMap();
+
+  function prepare(gl, object) {
+    const known = prepared.get(object);
+    if (known && known.gl === gl) return known;
     const p = program(gl, object);
     gl.useProgram(p);
+    const blocks = [];
     for (const b of object.blocks) {
       const index = gl.getUniformBlockIndex(p, b.name);
       if (index === gl.INVALID_INDEX) continue;  // neither stage reads it
       gl.uniformBlockBinding(p, index, b.binding);
-      const buffer = gl.createBuffer();
-      gl.bindBuffer(gl.UNIFORM_BUFFER, buffer);
-      gl.bufferData(gl.UNIFORM_BUFFER, bytesOf(b.bytes), gl.STATIC_DRAW);
-      gl.bindBufferBase(gl.UNIFORM_BUFFER, b.binding, buffer);
+      blocks.push({block: b, buffer: gl.createBuffer()});
     }
-    for (const t of object.textures) texture(gl, p, t);
-    if (object.viewport_height) gl.uniform1f(gl.getUniformLocation(p, "fenyxViewportHeight"), scene.height);
+    const textures = object.textures.map((t) => {
+      const tex = texture(gl, p, t);
+      return {unit: t.unit, tex};
+    });
     const vao = gl.createVertexArray();
     gl.bindVertexArray(vao);
     for (const a of object.attributes) {
@@ -106,9 +113,47 @@ const fenyxWebGl = (() => {
     const indices = gl.createBuffer();
     gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, indices);
     gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, new Uint32Array(bytesOf(object.indices).buffer), gl.STATIC_DRAW);
+    gl.bindVertexArray(null);
+    const entry = {gl, program: p, blocks, textures, vao};
+    prepared.set(object, entry);
+    return entry;
+  }
+
+  // A block's bytes are its `data` (a Uint8Array a page may rewrite between draws) or its base64 `bytes`.
+  function drawObject(gl, scene, object) {
+    const o = prepare(gl, object);
+    gl.useProgram(o.program);
+    for (const {block, buffer} of o.blocks) {
+      gl.bindBuffer(gl.UNIFORM_BUFFER, buffer);
+      gl.bufferData(gl.UNIFORM_BUFFER, block.data || bytesOf(block.bytes), gl.DYNAMIC_DRAW);
+      gl.bindBufferBase(gl.UNIFORM_BUFFER, block.binding, buffer);
+    }
+    for (const t of o.textures) {
+      gl.activeTexture(gl.TEXTURE0 + t.unit);
+      gl.bindTexture(gl.TEXTURE_2D, t.tex);
+    }
+    if (object.viewport_height) gl.uniform1f(gl.getUniformLocation(o.program, "fenyxViewportHeight"), scene.height);
+    gl.bindVertexArray(o.vao);
     renderState(gl, object.render_state);
     gl.drawElements(gl.TRIANGLES, object.index_count, gl.UNSIGNED_INT, 0);
     gl.bindVertexArray(null);
+  }
+
+  function clearAndDraw(gl, scene) {
+    gl.viewport(0, 0, scene.width, scene.height);
+    gl.clearColor(...scene.background);
+    gl.depthMask(true);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    for (const object of scene.objects) drawObject(gl, scene, object);
+  }
+
+  // Draws the scene on the context's own canvas (sized scene.width x scene.height by the page; a
+  // linear scene: the canvas is not an sRGB target). Call it again after changing a block's `data`.
+  function drawSceneToCanvas(gl, scene) {
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    clearAndDraw(gl, scene);
+    const error = gl.getError();
+    if (error !== gl.NO_ERROR) throw new Error("WebGL error " + error);
   }
 
   // Draws the scene into an offscreen framebuffer (RGBA8, or SRGB8_ALPHA8 for an sRGB output, and a
@@ -127,11 +172,7 @@ const fenyxWebGl = (() => {
     gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
     if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
       throw new Error("the framebuffer is incomplete");
-    gl.viewport(0, 0, scene.width, scene.height);
-    gl.clearColor(...scene.background);
-    gl.depthMask(true);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    for (const object of scene.objects) drawObject(gl, scene, object);
+    clearAndDraw(gl, scene);
     const pixels = new Uint8Array(scene.width * scene.height * 4);
     gl.readPixels(0, 0, scene.width, scene.height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
     const error = gl.getError();
@@ -143,7 +184,7 @@ const fenyxWebGl = (() => {
     return rows;
   }
 
-  return {drawScene, bytesOf};
+  return {drawScene, drawSceneToCanvas, bytesOf};
 })();
 
 if (typeof module !== "undefined") module.exports = fenyxWebGl;

@@ -11,28 +11,13 @@
 #include "scene/scene.h"
 #include "vulkan/binding_plan.h"
 #include "vulkan/uniforms.h"
+#include "web/base64.h"
 
 namespace fenyx {
 
 namespace {
 
 using nlohmann::ordered_json;
-
-std::string base64(const void* data, size_t size) {
-  static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  const auto* p = static_cast<const uint8_t*>(data);
-  std::string out;
-  out.reserve((size + 2) / 3 * 4);
-  for (size_t i = 0; i < size; i += 3) {
-    const uint32_t n = uint32_t(p[i]) << 16 | (i + 1 < size ? uint32_t(p[i + 1]) << 8 : 0) |
-                       (i + 2 < size ? uint32_t(p[i + 2]) : 0);
-    out += kDigits[n >> 18 & 63];
-    out += kDigits[n >> 12 & 63];
-    out += i + 1 < size ? kDigits[n >> 6 & 63] : '=';
-    out += i + 2 < size ? kDigits[n & 63] : '=';
-  }
-  return out;
-}
 
 // The fields of fenyx::Vertex a vertex input reads (scene/mesh.h), as floats.
 std::vector<float> attribute(const Mesh& mesh, const std::string& name, int components) {
@@ -96,7 +81,10 @@ ordered_json textureJson(const TextureBinding& t, const Image& image) {
 
 }  // namespace
 
-WebGlScene webglScene(const std::string& scenePath, const PathPolicy& paths) {
+namespace {
+
+// `text`: the scene document, or nullptr to read it from scenePath.
+WebGlScene webglSceneOf(const std::string* text, const std::string& scenePath, const PathPolicy& paths) {
   WebGlScene result;
   auto fail = [&](Status s) {
     result.status = s;
@@ -105,7 +93,8 @@ WebGlScene webglScene(const std::string& scenePath, const PathPolicy& paths) {
   SceneLimits limits;
   limits.maxImageDimension = kWebGlMaxTextureSize;
   limits.paths = paths;
-  std::optional<Scene> scene = loadScene(scenePath, result.diags, limits);
+  std::optional<Scene> scene =
+      text ? parseScene(*text, scenePath, result.diags, limits) : loadScene(scenePath, result.diags, limits);
   if (!scene) return fail(Status::InputError);
   std::vector<size_t> materialOf;
   std::optional<std::vector<SceneMaterial>> materials =
@@ -195,6 +184,17 @@ WebGlScene webglScene(const std::string& scenePath, const PathPolicy& paths) {
       {"objects", objects}};
   result.json = j.dump();
   return result;
+}
+
+}  // namespace
+
+WebGlScene webglScene(const std::string& scenePath, const PathPolicy& paths) {
+  return webglSceneOf(nullptr, scenePath, paths);
+}
+
+WebGlScene webglSceneFromText(const std::string& text, const std::string& scenePath,
+                              const PathPolicy& paths) {
+  return webglSceneOf(&text, scenePath, paths);
 }
 
 }  // namespace fenyx

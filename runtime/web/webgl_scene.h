@@ -26,5 +26,9 @@ struct WebGlScene {
 inline constexpr uint32_t kWebGlMaxTextureSize = 2048;
 
 WebGlScene webglScene(const std::string& scenePath, const PathPolicy& paths = {});
+// The scene document `text`, as if read from scenePath (which anchors its relative paths and names
+// it in diagnostics): for a scene made in memory, such as the gallery's.
+WebGlScene webglSceneFromText(const std::string& text, const std::string& scenePath,
+                              const PathPolicy& paths = {});
 
 }  // namespace fenyx

@@ -9,6 +9,12 @@
 // opens PATH there, waits for the page to set window.fenyxExample, and writes the pixels of its
 // first canvas (a WebGL 2 canvas drawn with preserveDrawingBuffer) as OUT.rgba and a screenshot of
 // the page as OUT.png, or OUT.error with the reason.
+//   node driver.js gallery OUT PAGE.html...
+// opens each fenyx gallery page (tools/gallery) from file:// as a reader would, waits for
+// window.fenyxGallery, and writes OUT/<page name>.json, what the page shows and does: every node
+// (its thumbnail, its errors), every source's lines, the lines highlighted while each node is
+// hovered, the live canvas's pixels changed by moving the first slider and back; and
+// OUT/<page name>.png, a screenshot of the page.
 // Exit 0 when the browser ran, 2 without one (the tests then skip, saying so), 1 on anything else.
 "use strict";
 const fs = require("fs");
@@ -100,10 +106,100 @@ async function page(root, urlPath, out) {
   }
 }
 
+async function galleryPage(browser, file, out) {
+  const tab = await browser.newPage();
+  await tab.setViewport({width: 1600, height: 1000});
+  const errors = [];
+  tab.on("pageerror", (e) => errors.push(String(e.message || e)));
+  await tab.goto("file://" + path.resolve(file));
+  await tab.waitForFunction(() => window.fenyxGallery && window.fenyxGallery.ready, {timeout: 30000});
+  const report = await tab.evaluate(() => ({
+    liveError: window.fenyxGallery.error,
+    nodes: Array.from(document.querySelectorAll("g.node")).map((g) => ({
+      id: g.dataset.node,
+      thumbnail: !!g.querySelector("image.thumbnail[href^='data:image/png;base64,']"),
+      note: (g.querySelector(".no-preview title") || {}).textContent || "",
+      errors: Array.from(g.querySelectorAll(".node-error")).map((e) => e.dataset.message),
+    })),
+    sources: Array.from(document.querySelectorAll(".source pre")).map((pre) =>
+      Array.from(pre.querySelectorAll(".line")).map((l) => l.textContent)),
+    sliders: document.querySelectorAll("input.param[type=range]").length,
+  }));
+  report.pageErrors = errors;
+  // Hovering: the mouse on each node in turn, the highlighted lines read as (source, line) pairs.
+  report.hovered = {};
+  const handles = await tab.$$("g.node");
+  for (const handle of handles) {
+    const id = await handle.evaluate((g) => g.dataset.node);
+    await handle.hover();
+    report.hovered[id] = await tab.evaluate((node) => {
+      const marked = [];
+      document.querySelectorAll(".source pre").forEach((pre, s) => {
+        pre.querySelectorAll(".line").forEach((l, i) => {
+          if (l.classList.contains("hl")) marked.push([s, i]);
+        });
+      });
+      const g = Array.from(document.querySelectorAll("g.node")).find((n) => n.dataset.node === node);
+      return {lines: marked, nodeMarked: !!(g && g.classList.contains("hover"))};
+    }, id);
+  }
+  await tab.mouse.move(0, 0);
+  // The first slider moved to the far end of its range, then back to where it was.
+  report.slider = await tab.evaluate(() => {
+    const slider = document.querySelector("input.param[type=range]");
+    if (!slider) return null;
+    // The live canvas's pixels (a WebGL 2 canvas with preserveDrawingBuffer).
+    const canvasPixels = () => {
+      const gl = document.querySelector("canvas#live").getContext("webgl2");
+      const pixels = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);
+      gl.readPixels(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+      return pixels;
+    };
+    const differing = (a, b) => {
+      let n = 0;
+      for (let i = 0; i < a.length; i += 4)
+        if (a[i] !== b[i] || a[i + 1] !== b[i + 1] || a[i + 2] !== b[i + 2]) ++n;
+      return n;
+    };
+    const set = (v) => {
+      slider.value = String(v);
+      slider.dispatchEvent(new Event("input", {bubbles: true}));
+    };
+    const original = slider.value;
+    const before = window.fenyxGallery.draws;
+    const first = canvasPixels();
+    const far = Math.abs(Number(slider.max) - Number(original)) > Math.abs(Number(slider.min) - Number(original))
+                    ? slider.max : slider.min;
+    set(far);
+    const moved = canvasPixels();
+    set(original);
+    const back = canvasPixels();
+    return {param: slider.dataset.param, from: original, to: far, draws: window.fenyxGallery.draws - before,
+            changed: differing(first, moved), restored: differing(first, back)};
+  });
+  // The screenshot with the output node hovered (the graph scrolled to it), its lines highlighted.
+  const output = await tab.$("g.node.output");
+  if (output) await output.hover();
+  await tab.evaluate(() => window.scrollTo(0, 0));
+  await tab.screenshot({path: out + ".png", fullPage: true});
+  fs.writeFileSync(out + ".json", JSON.stringify(report));
+  await tab.close();
+}
+
+async function gallery(out, pages) {
+  const browser = await launch();
+  try {
+    for (const file of pages) await galleryPage(browser, file, path.join(out, path.basename(file, ".html")));
+  } finally {
+    await browser.close();
+  }
+}
+
 async function main() {
   const [command, ...args] = process.argv.slice(2);
-  if (!(command === "render" && args.length >= 2) && !(command === "page" && args.length === 3)) {
-    console.error("usage: node driver.js render SCRIPT OUT SCENE.json... | page ROOT PATH OUT");
+  if (!(command === "render" && args.length >= 2) && !(command === "page" && args.length === 3) &&
+      !(command === "gallery" && args.length >= 2)) {
+    console.error("usage: node driver.js render SCRIPT OUT SCENE.json... | page ROOT PATH OUT | gallery OUT PAGE.html...");
     process.exit(1);
   }
   if (!fs.existsSync(kChromium)) {
@@ -117,6 +213,7 @@ async function main() {
     process.exit(2);
   }
   if (command === "render") await render(args[0], args[1], args.slice(2));
+  else if (command === "gallery") await gallery(args[0], args.slice(1));
   else await page(args[0], args[1], args[2]);
 }
 
