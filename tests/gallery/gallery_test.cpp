@@ -59,6 +59,7 @@ bool haveDot() {
 std::string missingTool() {
   const fs::path web = fs::path(FENYX_SOURCE_DIR) / "tests" / "web";
   if (!fs::exists("/usr/bin/chromium")) return "no Chromium (/usr/bin/chromium, Debian package chromium)";
+  if (!fs::path(FENYX_NODE).is_absolute()) return "no Node.js (node, Debian package nodejs)";
   if (!fs::exists(web / "node_modules" / "puppeteer-core"))
     return "no puppeteer-core in tests/web/node_modules (npm ci in tests/web)";
   if (!haveDot()) return "no Graphviz dot (Debian package graphviz)";

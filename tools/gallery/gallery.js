@@ -23,7 +23,8 @@
       const pre = l.parentElement;
       if (on && !first.has(pre)) first.set(pre, l);
     }
-    for (const [pre, l] of first) pre.scrollTop = Math.max(0, l.offsetTop - pre.offsetTop - pre.clientHeight / 3);
+    // The lines' offsetParent is their <pre> (position: relative).
+    for (const [pre, l] of first) pre.scrollTop = Math.max(0, l.offsetTop - pre.clientHeight / 3);
   }
   for (const n of nodes) {
     n.addEventListener("mouseenter", () => highlight(n.dataset.node, true));
