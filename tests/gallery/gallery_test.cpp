@@ -187,11 +187,13 @@ void hoveringANodeHighlightsItsLines(const std::string& graph, const json& repor
   }
 }
 
-// Moving the first slider to the end of its range redraws the live canvas with other pixels;
-// moving it back gives the first picture again.
+// Moving the first slider to the end of its range (a page without sliders: setting the first colour
+// picker to the complement of its colour) redraws the live canvas with other pixels; moving it back
+// gives the first picture again.
 void aSliderChangesTheLiveRender(const json& report) {
   if (report["slider"].is_null()) {  // no numeric parameter, or no live view (its reason)
     EXPECT_EQ(report["sliders"], 0);
+    EXPECT_EQ(report["colours"], 0);
     return;
   }
   EXPECT_TRUE(report["liveError"].is_null()) << report["liveError"];

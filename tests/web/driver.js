@@ -13,7 +13,7 @@
 // opens each fenyx gallery page (tools/gallery) from file:// as a reader would, waits for
 // window.fenyxGallery, and writes OUT/<page name>.json, what the page shows and does: every node
 // (its thumbnail, its errors), every source's lines, the lines highlighted while each node is
-// hovered, the live canvas's pixels changed by moving the first slider and back; and
+// hovered, the live canvas's pixels changed by moving the first slider (or colour picker) and back;
 // OUT/<page name>.png, a screenshot of the page.
 // Exit 0 when the browser ran, 2 without one (the tests then skip, saying so), 1 on anything else.
 "use strict";
@@ -144,10 +144,11 @@ async function galleryPage(browser, file, out) {
     }, id);
   }
   await tab.mouse.move(0, 0);
-  // The first slider moved to the far end of its range, then back to where it was.
+  // The first slider moved to the far end of its range (or, without one, the first colour picker
+  // set to the complement of its colour), then back to where it was.
   report.slider = await tab.evaluate(() => {
-    const slider = document.querySelector("input.param[type=range]");
-    if (!slider) return null;
+    const control = document.querySelector("input.param[type=range]") || document.querySelector("input.param[type=color]");
+    if (!control) return null;
     // The live canvas's pixels (a WebGL 2 canvas with preserveDrawingBuffer).
     const canvasPixels = () => {
       const gl = document.querySelector("canvas#live").getContext("webgl2");
@@ -162,21 +163,28 @@ async function galleryPage(browser, file, out) {
       return n;
     };
     const set = (v) => {
-      slider.value = String(v);
-      slider.dispatchEvent(new Event("input", {bubbles: true}));
+      control.value = String(v);
+      control.dispatchEvent(new Event("input", {bubbles: true}));
     };
-    const original = slider.value;
+    const original = control.value;
+    let far;
+    if (control.type === "color") {
+      far = "#" + (0xffffff - parseInt(original.substr(1), 16)).toString(16).padStart(6, "0");
+    } else {
+      const v = Number(original), low = Number(control.min), high = Number(control.max);
+      far = Math.abs(high - v) > Math.abs(low - v) ? control.max : control.min;
+    }
     const before = window.fenyxGallery.draws;
     const first = canvasPixels();
-    const far = Math.abs(Number(slider.max) - Number(original)) > Math.abs(Number(slider.min) - Number(original))
-                    ? slider.max : slider.min;
     set(far);
     const moved = canvasPixels();
     set(original);
     const back = canvasPixels();
-    return {param: slider.dataset.param, from: original, to: far, draws: window.fenyxGallery.draws - before,
-            changed: differing(first, moved), restored: differing(first, back)};
+    return {param: control.dataset.param, kind: control.type, from: original, to: far,
+            draws: window.fenyxGallery.draws - before, changed: differing(first, moved),
+            restored: differing(first, back)};
   });
+  report.colours = await tab.evaluate(() => document.querySelectorAll("input.param[type=color]").length);
   // The screenshot with the output node hovered (the graph scrolled to it), its lines highlighted.
   const output = await tab.$("g.node.output");
   if (output) await output.hover();
