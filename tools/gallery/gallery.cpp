@@ -24,6 +24,7 @@ struct PageResult {
   std::string name;
   std::string html;
   size_t errors = 0;
+  std::string thumbnail;  // the output node's
 };
 
 bool buildPage(const std::string& path, const GalleryOptions& options, DiagnosticList& allDiags,
@@ -65,6 +66,8 @@ bool buildPage(const std::string& path, const GalleryOptions& options, Diagnosti
     parts.live.note = "the graph has errors";
     for (const SketchNode& n : sketch.nodes) marks.previews[n.id].note = "no preview: the graph has errors";
   }
+  if (const auto output = marks.previews.find(sketch.output); output != marks.previews.end())
+    out.thumbnail = output->second.png;
   const std::optional<std::string> svg = graphSvg(sketch, marks, error);
   if (!svg) return false;
   parts.graphSvg = *svg;
@@ -94,7 +97,7 @@ Gallery buildGallery(const std::vector<std::string>& graphs, const GalleryOption
       gallery.error = path + ": the material name '" + page.name + "' is another graph's of this gallery";
       return gallery;
     }
-    entries.push_back({page.name, page.name + ".html", path, page.errors});
+    entries.push_back({page.name, page.name + ".html", path, page.errors, page.thumbnail});
     pages.push_back({page.name + ".html", std::move(page.html)});
   }
   gallery.files.push_back({"index.html", indexHtml(entries)});

@@ -6,6 +6,7 @@
 #include "assets.h"
 #include "graph_sketch.h"
 #include "html.h"
+#include "web/base64.h"
 
 namespace fenyx::gallery {
 
@@ -95,8 +96,12 @@ std::string indexHtml(const std::vector<IndexEntry>& entries) {
   out << head("fenyx gallery")
       << "<body class=\"index\">\n<header><h1>fenyx gallery</h1></header>\n<ul class=\"materials\">\n";
   for (const IndexEntry& e : entries)
-    out << "<li><a href=\"" << escapeHtml(e.page) << "\">" << escapeHtml(e.name)
-        << "</a> <span class=\"file\">" << escapeHtml(e.file) << "</span>"
+    out << "<li><a href=\"" << escapeHtml(e.page) << "\">"
+        << (e.thumbnail.empty() ? std::string()
+                                : "<img class=\"thumbnail\" width=\"64\" height=\"64\" alt=\"\" "
+                                  "src=\"data:image/png;base64," +
+                                      base64(e.thumbnail.data(), e.thumbnail.size()) + "\">")
+        << escapeHtml(e.name) << "</a> <span class=\"file\">" << escapeHtml(e.file) << "</span>"
         << (e.errors ? " <span class=\"errors\">" + std::to_string(e.errors) +
                            (e.errors == 1 ? " error" : " errors") + "</span>"
                      : "")

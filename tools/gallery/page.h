@@ -24,6 +24,7 @@ std::string materialPageHtml(const MaterialPageParts& page);
 struct IndexEntry {
   std::string name, page, file;
   size_t errors = 0;
+  std::string thumbnail;  // the output node's, a PNG; "" for none
 };
 
 std::string indexHtml(const std::vector<IndexEntry>& entries);
