@@ -14,6 +14,11 @@ packages=(
   libcurl4-openssl-dev nginx-light
   graphviz
 )
+# The browser tests (tests/web/driver.js, WebGL 2 on Chromium's SwiftShader): Debian's Chromium,
+# and Node.js and npm from Debian where the machine has none (npm installs the drivers below).
+packages+=(chromium)
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -24,21 +29,6 @@ if ((${#missing[@]})); then
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# The browser tests (tests/web/driver.js, WebGL 2 on Chromium's SwiftShader): Debian's Chromium and
-# puppeteer-core from npm, installed into tests/web/node_modules from its lock file. Node.js and npm
-# from Debian where the machine has none.
-browser=(chromium)
-command -v node >/dev/null 2>&1 || browser+=(nodejs)
-command -v npm >/dev/null 2>&1 || browser+=(npm)
-missing=()
-for p in "${browser[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
 # tests/web: the driver's puppeteer-core; examples/web: three.js for the three.js example.
 for web in "$(dirname "$0")/../tests/web" "$(dirname "$0")/../examples/web"; do
   if ! cmp -s "$web/package-lock.json" "$web/node_modules/.fenyx-installed-lock" 2>/dev/null; then
