@@ -69,6 +69,17 @@ bool nameTempFile(TempFile& file, const std::filesystem::path& dir) {
   return false;
 }
 
+std::string unreplaceableTarget(const std::string& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0 || S_ISREG(st.st_mode) || S_ISLNK(st.st_mode) || S_ISDIR(st.st_mode))
+    return "";
+  const char* what = S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "a device"
+                     : S_ISFIFO(st.st_mode)                     ? "a FIFO"
+                     : S_ISSOCK(st.st_mode)                     ? "a socket"
+                                                                : "not a regular file";
+  return std::string("it is ") + what + ", which an output never replaces (name a file instead)";
+}
+
 namespace {
 
 // The first steps of writeFileAtomic: the target's folder and a new file on its way in it.
@@ -76,6 +87,10 @@ bool openTempFor(const std::string& path, std::filesystem::path& dir, TempFile& 
   const std::filesystem::path target(path);
   if (target.filename().empty()) {
     error = "the output path names a directory";
+    return false;
+  }
+  if (std::string why = unreplaceableTarget(path); !why.empty()) {
+    error = "cannot write file: " + why;
     return false;
   }
   dir = target.has_parent_path() ? target.parent_path() : ".";

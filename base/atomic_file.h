@@ -40,6 +40,14 @@ struct AtomicWriteOptions {
   bool sync = true;
 };
 
+// Why `path` may not be replaced by a new file: it exists and is neither a file, a symbolic link
+// nor a directory: a device such as /dev/full or /dev/null, a FIFO, a socket. Renaming a new file
+// over such a target would replace the node itself, which as root silently breaks the device for
+// every process. "" otherwise: a link is replaced (its target left alone), and a directory is left
+// to the rename, which refuses it (EISDIR) after nothing else has changed. A lower-case phrase
+// without the path.
+std::string unreplaceableTarget(const std::string& path);
+
 // Writes `size` bytes to `path` atomically: a reader sees the old file or the new one, never a
 // part, and neither a failure nor a kill while writing leaves a file behind (formats-v1 section
 // 4). The file gets mode 0644. False with a lower-case phrase without the path in `error`.

@@ -2,6 +2,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cerrno>
@@ -14,6 +15,7 @@
 #include <mutex>
 #include <thread>
 
+#include "base/atomic_file.h"
 #include "base/diagnostics.h"
 #include "commands.h"
 #include "driver/compile.h"
@@ -350,7 +352,12 @@ int runCompile(const CompileArgs& args) {
           if (!files.empty() && (!outputDirReady || !writeFilesAtomically(files, error))) {
             std::fprintf(stderr, "%s: error: %s\n", escapeDiagnosticText(args.graphs[i]).c_str(),
                          escapeDiagnosticText(error).c_str());
-            r.status = Status::InternalError;
+            // An output path naming a device or a FIFO is the user's to fix (exit 1); a write the
+            // system refused is a resource failure (exit 3).
+            r.status = std::any_of(files.begin(), files.end(),
+                                   [](const OutputFile& f) { return !unreplaceableTarget(f.path).empty(); })
+                           ? Status::InputError
+                           : Status::InternalError;
           }
         }
       } catch (const std::bad_alloc&) {  // writeFilesAtomically leaves nothing behind when it throws

@@ -106,6 +106,12 @@ bool writeFilesAtomically(const std::vector<OutputFile>& files, std::string& err
   std::vector<Pending> pending(files.size());
   RollBackUnlessCommitted guard(files, pending);
   for (size_t i = 0; i < files.size(); ++i) {
+    if (const std::string why = unreplaceableTarget(files[i].path); !why.empty()) {
+      error = "cannot replace '" + files[i].path + "': " + why;
+      return false;
+    }
+  }
+  for (size_t i = 0; i < files.size(); ++i) {
     const std::filesystem::path dir = directoryOf(files[i].path);
     Pending& p = pending[i];
     if (!openTempFile(dir, p.file)) {

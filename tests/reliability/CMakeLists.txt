@@ -30,6 +30,7 @@ add_executable(reliability_tests
   round3_inputs_test.cpp
   sampler_input_test.cpp
   derivative_input_test.cpp
+  special_targets_test.cpp
   ${_fuzz_dir}/graph_target.cpp
   ${_fuzz_dir}/scene_target.cpp
   ${_fuzz_dir}/mesh_image_target.cpp
