@@ -43,6 +43,14 @@ struct RenderArgs {
 };
 int runRender(const RenderArgs& args);
 
+struct ExportWebArgs {
+  std::string scene;
+  std::string output;                    // required
+  std::vector<std::string> allowPaths;   // --allow-path
+  std::vector<std::string> libraryDirs;  // -L
+};
+int runExportWeb(const ExportWebArgs& args);
+
 struct ImportArgs {
   std::string file;  // a .gltf or .glb
   std::string outputDir = ".";

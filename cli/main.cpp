@@ -200,6 +200,24 @@ int main(int argc, char** argv) {
       ->check(existingFolder)
       ->allow_extra_args(false);
 
+  ExportWebArgs exportWeb;
+  CLI::App* exportWebCmd = app.add_subcommand(
+      "export-web",
+      "write a scene as WebGL 2 draws it: one JSON document (GLSL ES 3.00 sources, uniform bytes, textures, "
+      "mesh, render state) that runtime/web/fenyx_webgl.js draws (docs/formats.md, \"WebGL 2 scenes\")");
+  exportWebCmd->add_option("scene", exportWeb.scene, "scene file (JSON)")->required();
+  exportWebCmd->add_option("-o,--output", exportWeb.output, "the JSON file to write; its folder must exist")
+      ->required()
+      ->check(notEmpty);
+  exportWebCmd->add_option("--allow-path", exportWeb.allowPaths, allowPathHelp)
+      ->type_name("DIR")
+      ->check(existingFolder)
+      ->allow_extra_args(false);
+  exportWebCmd->add_option("-L,--library", exportWeb.libraryDirs, libraryHelp)
+      ->type_name("DIR")
+      ->check(existingFolder)
+      ->allow_extra_args(false);
+
   ImportArgs importArgs;
   CLI::App* importCmd = app.add_subcommand(
       "import", "import a glTF 2.0 file's materials as graphs and its scenes as scenes (docs/formats.md)");
@@ -251,6 +269,7 @@ int main(int argc, char** argv) {
     }
     if (*checkCmd) return runCheck(checkGraphs, checkPaths);
     if (*renderCmd) return runRender(render);
+    if (*exportWebCmd) return runExportWeb(exportWeb);
     if (*importCmd) return runImport(importArgs);
     if (*galleryCmd) return runGallery(galleryArgs);
   } catch (const std::bad_alloc&) {

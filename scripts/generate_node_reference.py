@@ -244,7 +244,7 @@ def render(nodes):
         "float3 or a float4 (alpha passes through unless said otherwise). Ops are componentwise over T "
         "unless said otherwise. An example's value is what the node gives with its constant inputs "
         "(tests/schema/check_node_reference.py checks every example with `fenyx check` and draws every "
-        "value on the CPU reference and on the GLSL and HLSL paths).",
+        "value on the CPU reference, on the GLSL and HLSL paths, through OpenGL 4.1 and 3.3 and in WebGL 2).",
         "",
         "%d ops in %d groups:" % (len(ops), len(categories)),
         "",

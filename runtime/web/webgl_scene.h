@@ -4,7 +4,8 @@
 // block's bytes (the layout's std140 offsets, clip space made OpenGL's), each texture's levels
 // (the mip chain both other GPU paths upload) with its sampler state and texture unit, the mesh's
 // attributes by location, the render state. `fenyx render --via webgl` does not exist (fenyx runs
-// no browser); the tests and `fenyx export-web` hand this to Chromium.
+// no browser); `fenyx export-web SCENE -o OUT.json` writes this document, and the tests hand it to
+// Chromium.
 #pragma once
 
 #include <string>

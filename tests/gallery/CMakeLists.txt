@@ -15,4 +15,7 @@ target_compile_definitions(gallery_tests PRIVATE
   FENYX_GALLERY_SHOTS="${CMAKE_CURRENT_BINARY_DIR}/gallery"
   FENYX_CLI="$<TARGET_FILE:fenyx>")
 add_dependencies(gallery_tests fenyx)
-gtest_discover_tests(gallery_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# One ctest test: every case reads the one browser run over the gallery (the driver opens all pages
+# in one Chromium), which a process per case would repeat 18 times (174 s summed in CI).
+add_test(NAME gallery_tests COMMAND gallery_tests)
+set_tests_properties(gallery_tests PROPERTIES TIMEOUT 300)

@@ -66,45 +66,60 @@ std::string missingTool() {
   return "";
 }
 
-// One graph's gallery written and its page driven in the browser (ctest runs each test in a
-// process of its own, so each test makes only the page it checks).
-struct PageRun {
+// The gallery of every example graph and of the broken one, written once and driven in one
+// browser: every page's report, or why there is none. The tests share it (they run in one process:
+// tests/gallery/CMakeLists.txt), so Chromium starts once, not once per page.
+struct GalleryRun {
   std::string skipped;
-  std::string failure;  // the CLI or the driver failed
-  json report;
+  std::string failure;                  // the CLI or the driver failed
+  std::map<std::string, json> reports;  // by page (the graph's stem)
 };
 
-PageRun drivePage(const std::string& graph) {
-  PageRun r;
-  r.skipped = missingTool();
-  if (!r.skipped.empty()) return r;
-  testcommon::TempDir site;
-  const testcommon::ProcessResult cli =
-      testcommon::run({FENYX_CLI, "gallery", graph, "-o", (site / "out").string()});
-  if (cli.exitCode != 0) {
-    r.failure = "fenyx gallery exited with " + std::to_string(cli.exitCode) + ": " + cli.err;
+const GalleryRun& galleryRun() {
+  static const GalleryRun run = [] {
+    GalleryRun r;
+    r.skipped = missingTool();
+    if (!r.skipped.empty()) return r;
+    static testcommon::TempDir site;
+    const std::string broken = (site / "broken.json").string();
+    testcommon::writeFile(broken, kBroken);
+    std::vector<std::string> graphs = exampleGraphs();
+    graphs.push_back(broken);
+    std::vector<std::string> cli{FENYX_CLI, "gallery"};
+    cli.insert(cli.end(), graphs.begin(), graphs.end());
+    cli.insert(cli.end(), {"-o", (site / "out").string()});
+    const testcommon::ProcessResult made = testcommon::run(cli);
+    if (made.exitCode != 0) {
+      r.failure = "fenyx gallery exited with " + std::to_string(made.exitCode) + ": " + made.err;
+      return r;
+    }
+    fs::create_directories(FENYX_GALLERY_SHOTS);
+    std::vector<std::string> driver{FENYX_NODE,
+                                    (fs::path(FENYX_SOURCE_DIR) / "tests" / "web" / "driver.js").string(),
+                                    "gallery", FENYX_GALLERY_SHOTS};
+    for (const std::string& g : graphs) driver.push_back((site / "out" / (stemOf(g) + ".html")).string());
+    const testcommon::ProcessResult p = testcommon::run(driver);
+    if (p.exitCode == 2) {
+      r.skipped = "the driver found no browser: " + p.err;
+    } else if (p.exitCode != 0) {
+      r.failure = "the driver failed: " + p.out + p.err;
+    } else {
+      for (const std::string& g : graphs)
+        r.reports[stemOf(g)] =
+            json::parse(testcommon::readFile(fs::path(FENYX_GALLERY_SHOTS) / (stemOf(g) + ".json")));
+    }
     return r;
-  }
-  fs::create_directories(FENYX_GALLERY_SHOTS);
-  const std::string page = stemOf(graph);
-  const testcommon::ProcessResult p =
-      testcommon::run({FENYX_NODE, (fs::path(FENYX_SOURCE_DIR) / "tests" / "web" / "driver.js").string(),
-                       "gallery", FENYX_GALLERY_SHOTS, (site / "out" / (page + ".html")).string()});
-  if (p.exitCode == 2)
-    r.skipped = "the driver found no browser: " + p.err;
-  else if (p.exitCode != 0)
-    r.failure = "the driver failed: " + p.out + p.err;
-  else
-    r.report = json::parse(testcommon::readFile(fs::path(FENYX_GALLERY_SHOTS) / (page + ".json")));
-  return r;
+  }();
+  return run;
 }
 
 // The report of one graph's page, or a skip or failure.
-#define FENYX_GALLERY_REPORT(report, graph)              \
-  const PageRun run = drivePage(graph);                  \
-  if (!run.skipped.empty()) GTEST_SKIP() << run.skipped; \
-  ASSERT_TRUE(run.failure.empty()) << run.failure;       \
-  const json& report = run.report;                       \
+#define FENYX_GALLERY_REPORT(report, graph)                 \
+  const GalleryRun& run = galleryRun();                     \
+  if (!run.skipped.empty()) GTEST_SKIP() << run.skipped;    \
+  ASSERT_TRUE(run.failure.empty()) << run.failure;          \
+  ASSERT_TRUE(run.reports.count(stemOf(graph))) << (graph); \
+  const json& report = run.reports.at(stemOf(graph));       \
   ASSERT_TRUE(report["pageErrors"].empty()) << report["pageErrors"].dump();
 
 // In document order: a node's place is what the generated code's comments number.
@@ -204,7 +219,7 @@ void aSliderChangesTheLiveRender(const json& report) {
 }
 
 // Every example graph's page: every node has a thumbnail; hovering a node highlights its lines;
-// moving a slider changes the live render. One test per page, so the page is made once.
+// moving a slider changes the live render.
 class GalleryPage : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GalleryPage, ThumbnailsHoverAndSliders) {
@@ -232,7 +247,7 @@ INSTANTIATE_TEST_SUITE_P(Examples, GalleryPage, ::testing::ValuesIn(exampleGraph
 TEST(GalleryErrors, EachErrorIsShownOnItsNode) {
   testcommon::TempDir dir;
   const std::string broken = (dir / "broken.json").string();
-  testcommon::writeFile(broken, kBroken);
+  testcommon::writeFile(broken, kBroken);  // the graph the gallery run was given
   FENYX_GALLERY_REPORT(report, broken);
   const testcommon::ProcessResult check = testcommon::run({FENYX_CLI, "check", broken});
   ASSERT_EQ(check.exitCode, 1);

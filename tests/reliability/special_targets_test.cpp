@@ -48,8 +48,9 @@ TEST(SpecialTargets, RenderRefusesBeforeItRenders) {
   const ChildResult r = run({kFenyx, "render", (kSourceDir / "graphs" / "seed_phong.scene.json").string(),
                              "--via", "cpu", "-o", fifo.string()});
   EXPECT_EQ(r.exitCode, 1) << r.err;
-  EXPECT_EQ(lines(r.err), std::vector<std::string>{fifo.string() + ": error: cannot write file: it is a FIFO, " +
-                                                   kRefused + " (name a file instead)"})
+  EXPECT_EQ(lines(r.err),
+            std::vector<std::string>{fifo.string() + ": error: cannot write file: it is a FIFO, " + kRefused +
+                                     " (name a file instead)"})
       << r.err;
   EXPECT_TRUE(isFifo(fifo));
 }
@@ -57,8 +58,8 @@ TEST(SpecialTargets, RenderRefusesBeforeItRenders) {
 TEST(SpecialTargets, CompileWritesNoneOfItsFiles) {
   TempDir dir;
   ASSERT_EQ(::mkfifo((dir / "seed_phong.layout.json").c_str(), 0644), 0);
-  const ChildResult r =
-      run({kFenyx, "compile", (kSourceDir / "graphs" / "seed_phong.json").string(), "-o", dir.path().string()});
+  const ChildResult r = run(
+      {kFenyx, "compile", (kSourceDir / "graphs" / "seed_phong.json").string(), "-o", dir.path().string()});
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_NE(r.err.find("seed_phong.layout.json': it is a FIFO, " + std::string(kRefused)), std::string::npos)
       << r.err;

@@ -68,6 +68,12 @@ set(render_test_env "")
 if(FENYX_SANITIZE)
   set(render_test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endif()
+# Every case is its own ctest test, except the WebGL 2 scenes: they share one Chromium (one run of
+# tests/web/driver.js draws every scene), which a process per case would start 19 times over (163 s
+# summed in CI). They are one ctest test, whose log still names each case.
 gtest_discover_tests(render_tests
+  TEST_FILTER "-Examples/WebGlRender.*"
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 120 ENVIRONMENT "${render_test_env}")
+add_test(NAME Examples/WebGlRender COMMAND render_tests --gtest_filter=Examples/WebGlRender.*)
+set_tests_properties(Examples/WebGlRender PROPERTIES TIMEOUT 300 ENVIRONMENT "${render_test_env}")

@@ -156,6 +156,30 @@ TEST_P(WebGlRender, AgreesWithTheCpuReference) {
   expectPathsAgree(results, {cpu, webglCase}, "webgl_" + stemOf(scene));
 }
 
+// `fenyx export-web` writes exactly the document webglScene makes; a scene WebGL cannot draw is
+// its one diagnostic, exit 1, nothing written.
+TEST(ExportWebCli, WritesTheWebGlSceneOrNothing) {
+  TempDir dir;
+  const std::string scene = (fs::path(sourceDir()) / "graphs" / "seed_spot.scene.json").string();
+  const std::string out = dir.file("seed_spot.json");
+  testcommon::ProcessResult p = testcommon::run({FENYX_CLI, "export-web", scene, "-o", out});
+  ASSERT_EQ(p.exitCode, 0) << p.err;
+  const WebGlScene w = webglScene(scene);
+  ASSERT_EQ(w.status, Status::Ok) << w.diags.format();
+  EXPECT_EQ(testcommon::readFile(out), w.json);
+  const Json doc = Json::parse(w.json);
+  EXPECT_EQ(doc["objects"].size(), 1u);
+  EXPECT_NE(doc["objects"][0]["fragment"].get<std::string>().find("#version 300 es"), std::string::npos);
+
+  const std::string post = (fs::path(sourceDir()) / "graphs" / "tonemap.scene.json").string();
+  const std::string refused = dir.file("tonemap.json");
+  p = testcommon::run({FENYX_CLI, "export-web", post, "-o", refused});
+  EXPECT_EQ(p.exitCode, 1) << p.err;
+  EXPECT_EQ(testcommon::lines(p.err).size(), 1u) << p.err;
+  EXPECT_NE(p.err.find(post + ": /post: error: "), std::string::npos) << p.err;
+  EXPECT_FALSE(fs::exists(refused));
+}
+
 INSTANTIATE_TEST_SUITE_P(Examples, WebGlRender, ::testing::ValuesIn(exampleScenes()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            return stemOf(info.param);

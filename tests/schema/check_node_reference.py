@@ -10,8 +10,10 @@ binary:
       its example folds to (`fenyx compile --dump-ir`: the compiler evaluates constants in double
       precision), to float precision; and it is what fenyx draws: all valued examples are planes
       of one scene, one cell each, drawn on the CPU reference with the example's constants as
-      written, and on the CPU reference, the GLSL path and the HLSL path (lavapipe) with each
-      constant turned into a parameter (a uniform, so the op itself is evaluated); the pixel at
+      written, and on the CPU reference, the GLSL path and the HLSL path (lavapipe), OpenGL 4.1
+      and 3.3 (llvmpipe through EGL) and WebGL 2 (`fenyx export-web`, drawn by headless Chromium
+      through tests/web/driver.js) with each constant turned into a parameter (a uniform, so the
+      op itself is evaluated); the pixel at
       each cell's centre must equal the value within 1/255 after the affine map that brings the
       example's values into [0, 1] (identity where they are in it already); an op whose value is a
       matrix is shown by the matrix's column 0, and a matrix constant the example reads is a
@@ -23,11 +25,13 @@ binary:
 usage: check_node_reference.py --root SOURCE_DIR --fenyx PATH_TO_FENYX
 """
 import argparse
+import ctypes.util
 import importlib.util
 import json
 import os
 import re
 import struct
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -201,6 +205,52 @@ def run(cmd, gpu=False):
     return subprocess.run(cmd, capture_output=True, text=True, env=env)
 
 
+def why_no_gl():
+    """Why the OpenGL paths cannot run here ("" when they can): fenyx loads libEGL at run time."""
+    return "" if ctypes.util.find_library("EGL") else "no libEGL (Debian libegl1)"
+
+
+def why_no_webgl(root):
+    """Why WebGL 2 cannot run here ("" when it can): Chromium, Node.js and the driver's npm package."""
+    if not os.path.exists(os.environ.get("FENYX_CHROMIUM", "/usr/bin/chromium")):
+        return "no Chromium (Debian chromium)"
+    if not shutil.which("node"):
+        return "no Node.js"
+    if not os.path.isdir(os.path.join(root, "tests", "web", "node_modules", "puppeteer-core")):
+        return "no puppeteer-core in tests/web/node_modules (npm ci in tests/web)"
+    return ""
+
+
+def draw(args, root, tmp, scene_path, via, png):
+    """The scene drawn by `via`: (None, rows of RGBA bytes) or (the failure, None)."""
+    if via != "webgl":
+        drawn = run([args.fenyx, "render", scene_path, "--via", via, "-o", png], gpu=via != "cpu")
+        if drawn.returncode != 0:
+            return drawn.stderr.strip()[:2000], None
+        width, height, pixels = read_png_rgba(png)
+        return None, (width, height, pixels)
+    exported = scene_path[:-len(".scene.json")] + ".webgl.json"
+    done = run([args.fenyx, "export-web", scene_path, "-o", exported])
+    if done.returncode != 0:
+        return "fenyx export-web: " + done.stderr.strip()[:2000], None
+    out = os.path.join(tmp, "webgl_out")
+    os.makedirs(out, exist_ok=True)
+    driver = run(["node", os.path.join(root, "tests", "web", "driver.js"), "render",
+                  os.path.join(root, "runtime", "web", "fenyx_webgl.js"), out, exported])
+    name = os.path.join(out, os.path.basename(exported))
+    if driver.returncode != 0 or not os.path.exists(name + ".rgba"):
+        reason = open(name + ".error").read() if os.path.exists(name + ".error") else driver.stderr
+        return "the browser: " + reason.strip()[:2000], None
+    with open(exported) as f:
+        doc = json.load(f)
+    width, height = doc["width"], doc["height"]
+    with open(name + ".rgba", "rb") as f:
+        data = f.read()
+    if len(data) != width * height * 4:
+        return "the browser gave %d bytes for %dx%d" % (len(data), width, height), None
+    return None, (width, height, [data[y * width * 4:(y + 1) * width * 4] for y in range(height)])
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--root", required=True)
@@ -296,7 +346,15 @@ def main():
         # (c) example_value as drawn: one scene, a plane per valued example, one cell each.
         cols = 8
         rows = (len(valued) + cols - 1) // cols
-        for parameters, via in ((False, "cpu"), (True, "cpu"), (True, "glsl"), (True, "hlsl")):
+        paths = [(False, "cpu"), (True, "cpu"), (True, "glsl"), (True, "hlsl")]
+        drawn_by = ["cpu folded", "cpu", "glsl", "hlsl"]
+        for vias, why in ((("gl410", "gl330"), why_no_gl()), (("webgl",), why_no_webgl(root))):
+            if why:
+                print("node reference: not drawn through %s: %s" % (", ".join(vias), why))
+                continue
+            paths += [(True, v) for v in vias]
+            drawn_by += vias
+        for parameters, via in paths:
             objects = []
             for i, name in enumerate(valued):
                 material = os.path.join(tmp, "valued_%s_%d.json" % (name, parameters))
@@ -314,12 +372,12 @@ def main():
             with open(scene_path, "w") as f:
                 json.dump(scene, f)
             png = os.path.join(tmp, "valued_%d_%s.png" % (parameters, via))
-            drawn = run([args.fenyx, "render", scene_path, "--via", via, "-o", png], gpu=via != "cpu")
+            failure, image = draw(args, root, tmp, scene_path, via, png)
             how = "%s, %s" % (via, "as parameters" if parameters else "as constants")
-            check(drawn.returncode == 0, "the valued examples render (%s): %s" % (how, drawn.stderr.strip()[:2000]))
-            if drawn.returncode != 0:
+            check(failure is None, "the valued examples render (%s): %s" % (how, failure))
+            if failure is not None:
                 continue
-            width, height, pixels = read_png_rgba(png)
+            width, height, pixels = image
             check((width, height) == (cols * CELL, rows * CELL), "the image has the scene's size")
             for i, name in enumerate(valued):
                 value = ops[name]["example_value"]
@@ -338,8 +396,8 @@ def main():
     if failed:
         print("%d failures" % len(failed), file=sys.stderr)
         return 1
-    print("node reference: %d ops, %d examples checked, %d values folded and drawn 4 times (cpu folded, cpu, glsl, hlsl)" %
-          (len(gen.reference_ops(nodes)), len(ops), len(valued)))
+    print("node reference: %d ops, %d examples checked, %d values folded and drawn %d times (%s)" %
+          (len(gen.reference_ops(nodes)), len(ops), len(valued), len(drawn_by), ", ".join(drawn_by)))
     return 0
 
 
