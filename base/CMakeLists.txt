@@ -7,6 +7,7 @@
 # used privately, for its SAX lexer. Headers are included as "base/NAME.h".
 add_library(fenyx_base STATIC
   atomic_file.cpp
+  depfile.cpp
   diagnostics.cpp
   input_file.cpp
   json.cpp

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "base/atomic_file.h"
+#include "base/depfile.h"
 #include "base/diagnostics.h"
 #include "commands.h"
 #include "driver/compile.h"
@@ -153,17 +154,6 @@ std::string chooseTargets(const std::string& list, LanguageTargets& targets) {
   return "";
 }
 
-// A path as a Makefile-syntax depfile (what Ninja and CMake read) holds it.
-std::string depfileEscape(const std::string& p) {
-  std::string out;
-  for (char ch : p) {
-    if (ch == ' ' || ch == '#' || ch == '\\') out += '\\';
-    if (ch == '$') out += '$';
-    out += ch;
-  }
-  return out;
-}
-
 // --depfile: the layout (written last of a material's files) depends on the graph, the scene, the
 // node definitions the graph imports and its texture defaults; absolute paths.
 OutputFile depfileOf(const CompiledMaterial& m, const CompileArgs& args) {
@@ -173,11 +163,10 @@ OutputFile depfileOf(const CompiledMaterial& m, const CompileArgs& args) {
   std::vector<std::string> deps = {args.graphs[0]};
   if (!args.scene.empty()) deps.push_back(args.scene);
   deps.insert(deps.end(), m.inputFiles.begin(), m.inputFiles.end());
-  std::string text =
-      depfileEscape(absolute((std::filesystem::path(args.outputDir) / (m.name + ".layout.json")).string())) +
-      ":";
-  for (const std::string& d : deps) text += " \\\n  " + depfileEscape(absolute(d));
-  return {args.depfile, text + "\n"};
+  for (std::string& d : deps) d = absolute(d);
+  return {args.depfile,
+          depfileText(absolute((std::filesystem::path(args.outputDir) / (m.name + ".layout.json")).string()),
+                      deps)};
 }
 
 }  // namespace

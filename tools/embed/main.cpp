@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "base/atomic_file.h"
+#include "base/depfile.h"
 #include "base/diagnostics.h"
 #include "base/input_file.h"
 #include "base/names.h"
@@ -521,17 +522,6 @@ Generated generate(const fenyx::Layout& layout, const std::string& fileBase, con
   return {h, c};
 }
 
-// Escapes a path for a Makefile-syntax depfile (what Ninja and CMake read).
-std::string depfileEscape(const std::string& p) {
-  std::string out;
-  for (char ch : p) {
-    if (ch == ' ' || ch == '#' || ch == '\\') out += '\\';
-    if (ch == '$') out += '$';
-    out += ch;
-  }
-  return out;
-}
-
 struct Args {
   std::string layout, header, source, ns = "fenyx::materials", depfile, depfileTarget, graph, scene,
                                       checkName;
@@ -616,9 +606,8 @@ int main(int argc, char** argv) {
       if (!a.scene.empty()) deps.push_back(fs::absolute(a.scene).lexically_normal().string());
       for (const fenyx::TextureBinding& t : layout.textures)
         if (!t.defaultPath.empty()) deps.push_back(texturePath(t.defaultPath, graphDir));
-      std::string text = depfileEscape(fs::absolute(a.depfileTarget).lexically_normal().string()) + ":";
-      for (const std::string& d : deps) text += " \\\n  " + depfileEscape(d);
-      writeIfChanged(a.depfile, text + "\n");
+      writeIfChanged(a.depfile,
+                     fenyx::depfileText(fs::absolute(a.depfileTarget).lexically_normal().string(), deps));
     }
   } catch (const Failure& f) {
     std::fprintf(stderr, "fenyx-embed: %s: error: %s\n",
