@@ -138,7 +138,7 @@ std::string choosePasses(const std::string& list, CompileOptions& options) {
 
 // Sets options.targets from --target's comma-separated list; returns why the list is wrong, or "".
 std::string chooseTargets(const std::string& list, LanguageTargets& targets) {
-  targets = {false, false, false, false, false, false};
+  targets = {.glsl = false, .hlsl = false};
   const std::string all = " (targets: " + languageTargetList() + ")";
   for (size_t start = 0; start <= list.size();) {
     const size_t comma = std::min(list.find(',', start), list.size());

@@ -117,10 +117,12 @@ struct VertexInput {
 // the Vulkan languages), and the layout's stages list the files of those only. msl: Metal source
 // converted by SPIRV-Cross from the GLSL path's SPIR-V (compiler/spirv/msl.h), and the layout's
 // msl_* indices; it is no printed language, so it has no Language of its own.
+// The fields are in the order of the API's fenyx::Targets (include/fenyx/compiler.h); set them by
+// name (`{.glsl = false, .essl300 = true}`), never by position.
 struct LanguageTargets {
   bool glsl = true, hlsl = true;
-  bool glsl410 = false, glsl330 = false, essl300 = false;  // OpenGL and OpenGL ES sources
   bool msl = false;
+  bool glsl410 = false, glsl330 = false, essl300 = false;  // OpenGL and OpenGL ES sources
 
   bool& operator[](Language l) {
     bool* slots[kLanguageCount] = {&glsl, &hlsl, &glsl410, &glsl330, &essl300};

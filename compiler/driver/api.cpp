@@ -260,7 +260,12 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
   for (LightType t : options.lights.staticTypes)
     internal.lights.staticTypes.push_back(::fenyx::LightType(int(t)));  // codes agree (below)
   // Only the targets' stages are printed and compiled, and the layout lists only their files.
-  internal.targets = {t.glsl, t.hlsl, t.glsl410, t.glsl330, t.essl300, t.msl};
+  internal.targets = {.glsl = t.glsl,
+                      .hlsl = t.hlsl,
+                      .msl = t.msl,
+                      .glsl410 = t.glsl410,
+                      .glsl330 = t.glsl330,
+                      .essl300 = t.essl300};
   internal.spirv = options.spirv;
   ::fenyx::CompileResult compiled = ::fenyx::compileMaterial(material, internal);
   result.diagnostics = convert(compiled.diags);

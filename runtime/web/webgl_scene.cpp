@@ -119,7 +119,7 @@ WebGlScene webglSceneOf(const std::string* text, const std::string& scenePath, c
   CompileOptions compile;
   compile.lights.dynamic = false;
   for (const Light& l : scene->lights) compile.lights.staticTypes.push_back(l.type);
-  compile.targets = {false, false, false, false, true};  // essl300 alone
+  compile.targets = {.glsl = false, .hlsl = false, .essl300 = true};
   for (SceneMaterial& m : *materials) {
     m.compiled = compileMaterial(m.material, compile);
     result.diags.append(m.compiled->diags);

@@ -38,7 +38,7 @@ std::vector<fs::path> mslExamples() {
 
 // glsl and hlsl as given, and msl.
 LanguageTargets withMsl(bool glsl, bool hlsl) {
-  LanguageTargets t{glsl, hlsl};
+  LanguageTargets t{.glsl = glsl, .hlsl = hlsl};
   t.msl = true;
   return t;
 }
