@@ -162,11 +162,12 @@ TEST_P(RenamedIds, GiveIdenticalOutput) {
   const std::string text = renameNodes(readFile(graph), "renamed_", &renamed);
   ASSERT_GT(renamed, 0u);
   ASSERT_NE(text.find("\"renamed_"), std::string::npos);
-  // Same file name (the default material name) and the same relative texture paths.
+  // Same file name (the default material name) and the same relative texture and import paths.
   const fs::path copy = copyDir / graph.filename().string();
   writeFile(copy, text);
-  if (fs::exists(graphsDir() / "textures"))
-    fs::copy(graphsDir() / "textures", copyDir / "textures", fs::copy_options::recursive);
+  for (const char* folder : {"textures", "lib"})  // texture defaults and imported node definitions
+    if (fs::exists(graphsDir() / folder))
+      fs::copy(graphsDir() / folder, copyDir / folder, fs::copy_options::recursive);
   // Dynamic lights, and static lights for each scene of this material.
   std::vector<std::pair<std::string, LightConfig>> configs{{"dynamic", dynamicLights()}};
   for (const fs::path& scene : exampleScenes()) {
