@@ -19,6 +19,9 @@ std::vector<fs::path> exampleGraphs() {
 
 std::vector<std::string> writeGraphCopies(const fs::path& dir, int copies) {
   std::vector<std::string> paths;
+  // The node definitions the examples import ("imports": ["lib/..."]), beside the copies.
+  if (fs::exists(kSourceDir / "graphs" / "lib"))
+    fs::copy(kSourceDir / "graphs" / "lib", dir / "lib", fs::copy_options::recursive);
   for (int k = 0; k < copies; ++k)
     for (const fs::path& g : exampleGraphs()) {
       std::string text = readFile(g);

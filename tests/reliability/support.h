@@ -37,7 +37,8 @@ using ChildResult = testcommon::ProcessResult;
 // The example graphs (graphs/*.json, not scenes), sorted.
 std::vector<fs::path> exampleGraphs();
 // Writes `copies` renamed copies of every example graph into `dir` ("NAME_k.json" with name
-// "NAME_k"), and returns their paths in a fixed order.
+// "NAME_k") and graphs/lib (the node definitions they import), and returns the copies' paths in a
+// fixed order.
 std::vector<std::string> writeGraphCopies(const fs::path& dir, int copies);
 
 // True when this test binary (and so the fenyx next to it) is built with a sanitizer that cannot
