@@ -6,6 +6,7 @@ add_library(fenyx_layout STATIC
   render_state.cpp
   read_json.cpp
   write_json.cpp
+  uniform_bytes.cpp
 )
 target_include_directories(fenyx_layout PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(fenyx_layout PUBLIC fenyx_base PRIVATE nlohmann_json::nlohmann_json)

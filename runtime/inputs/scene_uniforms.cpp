@@ -1,22 +1,13 @@
 #include "inputs/scene_uniforms.h"
 
+#include "layout/uniform_bytes.h"
+
 namespace fenyx {
 
 namespace {
 
 std::vector<double> matrix(const math::Mat4& m) {
   return std::vector<double>(m.m.begin(), m.m.end());
-}
-
-// A parameter's value as the uniform filler takes it: a vector's components; a matrix row by row
-// (the documents hold its columns one after another).
-std::vector<double> uniformValues(Type type, const std::array<double, kMaxValueComponents>& v) {
-  const int n = matrixSize(type);
-  if (n == 0) return std::vector<double>(v.begin(), v.begin() + widthOf(type));
-  std::vector<double> rows;
-  for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c) rows.push_back(v[size_t(c * n + r)]);
-  return rows;
 }
 
 // Vulkan clip space to OpenGL's (scene_uniforms.h): x and w kept, y negated, z -> 2z - w.
@@ -92,7 +83,7 @@ std::map<std::string, std::vector<double>> materialUniforms(const Layout& layout
       for (size_t i = 0; i < parameters.size(); ++i)
         if (parameters[i].name == m.name) {
           u[std::string(kMaterialBlock) + "." + m.name] =
-              uniformValues(parameters[i].type, inputs.numbers[i]);
+              parameterUniformValues(parameters[i].type, inputs.numbers[i]);
         }
   }
   return u;

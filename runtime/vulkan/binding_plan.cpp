@@ -39,16 +39,10 @@ bool planBlocks(const Layout& layout, std::vector<UniformBlock>* out, std::strin
   for (size_t i = 0; i < layout.blocks.size(); ++i) {
     const fenyx::UniformBlock& b = layout.blocks[i];
     UniformBlock block;
-    block.name = b.name;
+    static_cast<PackedBlock&>(block) = packedBlock(b, i);  // the packer's view (uniform_bytes.h)
     block.binding = b.binding;
-    block.size = b.size;
     block.stages = stageFlags(b.vertex, b.fragment, b.compute, b.tessControl, b.tessEvaluation, b.geometry);
     if (!setZero(b.set, block.stages, at("/uniform_blocks", i), error)) return false;
-    for (size_t j = 0; j < b.members.size(); ++j) {
-      const BlockMember& m = b.members[j];
-      block.members.push_back({m.name, at("/uniform_blocks", i) + at("/members", j), m.type, m.offset,
-                               m.arraySize, m.arrayStride, isMatrix(m.type) && m.rowMajor});
-    }
     out->push_back(std::move(block));
   }
   return true;

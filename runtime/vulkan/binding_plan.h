@@ -11,26 +11,16 @@
 
 #include "base/types.h"
 #include "layout/model.h"
+#include "layout/uniform_bytes.h"
 
 namespace fenyx::vk {
 
-struct UniformMember {
-  std::string name;
-  std::string pointer;  // JSON pointer of the member in layout.json, for error messages
-  Type type = Type::Float;
-  uint32_t offset = 0;
-  uint32_t arraySize = 0;  // 0: not an array
-  uint32_t arrayStride = 0;
-  bool rowMajor = false;  // Float4x4 only: row r at offset + 16*r (else column c at offset + 16*c)
-  uint32_t elements() const { return arraySize ? arraySize : 1; }
-};
+using UniformMember = PackedMember;  // layout/uniform_bytes.h: where the packer writes a member
 
-struct UniformBlock {
-  std::string name;
+// A block as the packer takes it, with what Vulkan binds it to.
+struct UniformBlock : PackedBlock {
   uint32_t binding = 0;
-  uint32_t size = 0;
   uint32_t stages = 0;  // VkShaderStageFlags; 0 means the block is not bound
-  std::vector<UniformMember> members;
 };
 
 struct TextureBinding {
