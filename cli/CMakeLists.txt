@@ -1,4 +1,4 @@
-add_executable(fenyx main.cpp compile_command.cpp render_command.cpp import_command.cpp gallery_command.cpp output_files.cpp http_cache_store.cpp)
+add_executable(fenyx main.cpp compile_command.cpp render_command.cpp import_command.cpp gallery_command.cpp compile_instances.cpp output_files.cpp http_cache_store.cpp)
 target_compile_definitions(fenyx PRIVATE FENYX_VERSION="${PROJECT_VERSION}")
 target_include_directories(fenyx PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/runtime)
 # libcurl only here: the remote compile cache is the CLI's (http_cache_store.h).

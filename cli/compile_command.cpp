@@ -16,6 +16,7 @@
 
 #include "base/diagnostics.h"
 #include "commands.h"
+#include "compile_instances.h"
 #include "driver/compile.h"
 #include "frontend/node_definitions.h"
 #include "http_cache_store.h"
@@ -178,6 +179,57 @@ OutputFile depfileOf(const CompiledMaterial& m, const CompileArgs& args) {
   return {args.depfile, text + "\n"};
 }
 
+// What the writing loop keeps of a compiled graph for the instances of it.
+struct BuiltMaterial {
+  std::string name;
+  Layout layout;
+  std::vector<std::string> inputFiles;
+};
+
+// Writes NAME.instance.json of one instance argument once its base is written (with --depfile, its
+// depfile: the instance file, the base and what the base depends on). Returns the exit code.
+int writeInstance(InstanceJob& job, const std::vector<std::optional<BuiltMaterial>>& built,
+                  std::map<std::string, std::string>& producedBy, const CompileArgs& args, bool cached,
+                  bool& outputDirReady) {
+  const BuiltMaterial* base = job.instance ? (built[job.unit] ? &*built[job.unit] : nullptr) : nullptr;
+  if (job.instance && !base)
+    job.diags.error(job.file, "/base", "the base material was not compiled (its errors are above)");
+  if (base) {
+    auto [it, fresh] = producedBy.emplace(job.instance->name, job.file);
+    if (!fresh)
+      job.diags.error(job.file, "/name",
+                      "material name '" + job.instance->name + "' is also produced by '" + it->second +
+                          "' in the same output directory");
+  }
+  std::fputs(job.diags.format().c_str(), stderr);
+  if (!base || job.diags.errorCount() != 0) return kExitInput;
+  const std::string path =
+      (std::filesystem::path(args.outputDir) / (job.instance->name + ".instance.json")).string();
+  std::vector<OutputFile> files = {
+      {path, instanceValuesJson(*job.instance, base->layout, base->name, args.outputDir)}};
+  if (cached) files = changedOnly(std::move(files));
+  if (!args.depfile.empty()) {
+    std::vector<std::string> deps = {job.file, job.instance->basePath};
+    deps.insert(deps.end(), base->inputFiles.begin(), base->inputFiles.end());
+    for (const ir::Parameter& p : job.instance->material.module.parameters)
+      if (!p.textureDefault.empty()) deps.push_back(p.textureDefault);
+    auto absolute = [](const std::string& p) {
+      return std::filesystem::absolute(p).lexically_normal().string();
+    };
+    std::string text = depfileEscape(absolute(path)) + ":";
+    for (const std::string& d : deps) text += " \\\n  " + depfileEscape(absolute(d));
+    files.push_back({args.depfile, text + "\n"});
+  }
+  std::string error;
+  if (!files.empty() && !outputDirReady) outputDirReady = createOutputDir(args.outputDir, error);
+  if (!files.empty() && (!outputDirReady || !writeFilesAtomically(files, error))) {
+    std::fprintf(stderr, "%s: error: %s\n", escapeDiagnosticText(job.file).c_str(),
+                 escapeDiagnosticText(error).c_str());
+    return kExitInternal;
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int runCompile(const CompileArgs& args) {
@@ -224,6 +276,10 @@ int runCompile(const CompileArgs& args) {
     return kExitInput;
   }
   bool outputDirReady = false;
+  // Material instances compile their bases (each once) and write their values after them.
+  CompileUnits units = planCompileUnits(args.graphs, options.paths);
+  const std::vector<std::string>& graphs = units.graphs;
+  std::vector<std::optional<BuiltMaterial>> built(graphs.size());
   std::unique_ptr<SpirvCache> cache;
   if (isCacheUrl(args.cacheDir)) {
     long timeoutMs = 5000;
@@ -242,9 +298,9 @@ int runCompile(const CompileArgs& args) {
   // same for every material), in a helper process for HLSL when one helps (spirv.h). The
   // outputs of graph i are written as soon as it and the graphs before it are done.
   const unsigned jobs = args.jobs ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
-  const unsigned threads = std::max(1u, std::min<unsigned>(jobs, unsigned(4 * args.graphs.size())));
-  std::vector<CompileResult> results(args.graphs.size());
-  std::vector<Stages> stages(args.graphs.size());
+  const unsigned threads = std::max(1u, std::min<unsigned>(jobs, unsigned(4 * graphs.size())));
+  std::vector<CompileResult> results(graphs.size());
+  std::vector<Stages> stages(graphs.size());
   int worst = kExitOk;
   size_t stagesRequested = 0, stagesCompiled = 0;
   bool helper = false;
@@ -262,11 +318,11 @@ int runCompile(const CompileArgs& args) {
     // Memory running out is a failure of one graph (exit 3 for it), never of the batch: every
     // std::bad_alloc of a graph's work is caught at the boundary of that work (here, in the
     // stages' threads: compileToSpirvNoThrow, and in the writing loop below).
-    for (size_t i = 0; i < args.graphs.size(); ++i)
+    for (size_t i = 0; i < graphs.size(); ++i)
       pool.run([&, i] {
         std::vector<StageJob> jobs;
         try {
-          results[i] = compileFile(args.graphs[i], frontEnd);
+          results[i] = compileFile(graphs[i], frontEnd);
           if (results[i].output) {
             for (const StageOutput& c : results[i].output->stages)
               jobs.push_back({c.source, c.stage, c.language, options.optimize});
@@ -305,7 +361,7 @@ int runCompile(const CompileArgs& args) {
       CompileResult& r = results[i];
       try {
         if (stages[i].outOfMemory) throw std::bad_alloc();
-        finish(args.graphs[i], r, stages[i]);
+        finish(graphs[i], r, stages[i]);
       } catch (const std::bad_alloc&) {
         // Perhaps only because the graphs compiled beside it took the memory: once they are done,
         // compile it again alone, on this thread (with one thread there is nothing to wait for).
@@ -315,23 +371,23 @@ int runCompile(const CompileArgs& args) {
         if (threads >= 2 && results.size() >= 2) {
           for (size_t j = i + 1; j < results.size(); ++j) ready[j].wait();
           try {
-            r = compileFile(args.graphs[i], options);
+            r = compileFile(graphs[i], options);
             retried = true;
           } catch (const std::bad_alloc&) {
             r = CompileResult{};
           }
         }
         if (!retried) {
-          reportOutOfMemory(args.graphs[i]);
+          reportOutOfMemory(graphs[i]);
           r.status = Status::InternalError;
           worst = std::max(worst, kExitInternal);
           continue;
         }
       }
       if (r.output) {
-        auto [it, fresh] = producedBy.emplace(r.output->name, args.graphs[i]);
+        auto [it, fresh] = producedBy.emplace(r.output->name, graphs[i]);
         if (!fresh) {
-          r.diags.error(args.graphs[i], "/name",
+          r.diags.error(graphs[i], "/name",
                         "material name '" + r.output->name + "' is also produced by '" + it->second +
                             "' in the same output directory");
           r.status = Status::InputError;
@@ -345,21 +401,25 @@ int runCompile(const CompileArgs& args) {
           std::string error;
           std::vector<OutputFile> files = outputsOf(*r.output, args.outputDir);
           if (cache) files = changedOnly(std::move(files));
-          if (!args.depfile.empty()) files.push_back(depfileOf(*r.output, args));
+          if (!args.depfile.empty() && units.instances.empty()) files.push_back(depfileOf(*r.output, args));
           if (!files.empty() && !outputDirReady) outputDirReady = createOutputDir(args.outputDir, error);
           if (!files.empty() && (!outputDirReady || !writeFilesAtomically(files, error))) {
-            std::fprintf(stderr, "%s: error: %s\n", escapeDiagnosticText(args.graphs[i]).c_str(),
+            std::fprintf(stderr, "%s: error: %s\n", escapeDiagnosticText(graphs[i]).c_str(),
                          escapeDiagnosticText(error).c_str());
             r.status = Status::InternalError;
           }
         }
       } catch (const std::bad_alloc&) {  // writeFilesAtomically leaves nothing behind when it throws
-        reportOutOfMemory(args.graphs[i]);
+        reportOutOfMemory(graphs[i]);
         r.status = Status::InternalError;
       }
+      if (r.output && r.status == Status::Ok)
+        built[i] = BuiltMaterial{r.output->name, r.output->layout, r.output->inputFiles};
       worst = std::max(worst, exitCode(r.status));
       r = CompileResult{};  // written: free it
     }
+    for (InstanceJob& job : units.instances)
+      worst = std::max(worst, writeInstance(job, built, producedBy, args, cache != nullptr, outputDirReady));
     stagesRequested = compiler.requested();
     stagesCompiled = compiler.compiled();
   }
@@ -384,6 +444,7 @@ int runCheck(const std::vector<std::string>& graphs, const PathPolicy& paths) {
       limits.paths = paths;
       // A node definition is checked alone (its body typed at float where an input is "T").
       const bool ok = isNodeDefinitionFile(g, limits) ? checkNodeDefinitionFile(g, diags, limits)
+                      : isMaterialInstanceFile(g)     ? loadMaterialInstance(g, diags, paths).has_value()
                                                       : loadMaterial(g, diags, paths).has_value();
       std::fputs(diags.format().c_str(), stderr);
       worst = std::max(worst, ok ? kExitOk : kExitInput);

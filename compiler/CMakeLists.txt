@@ -52,6 +52,7 @@ add_library(fenyx_compiler STATIC
   driver/api.cpp
   driver/budgets.cpp
   driver/compile.cpp
+  driver/instance.cpp
 )
 target_include_directories(fenyx_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(fenyx_compiler PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

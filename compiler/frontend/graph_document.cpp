@@ -224,7 +224,7 @@ bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file,
   const JsonValue* def = node.find("default");
   if (isMatrix(*t)) {
     ConstValue m = identityMatrix(*t);
-    if (def && !readMatrixValue(*def, *t, doc.pointer + "/default", file, m, diags)) return false;
+    if (def && !readParameterValue(*def, *t, doc.pointer + "/default", file, m, diags)) return false;
     doc.numberDefault = m;
     return ok;
   }
@@ -244,13 +244,21 @@ bool readParameter(const JsonValue& node, NodeDoc& doc, const std::string& file,
     return ok;
   }
   ConstValue c;
-  if (!readConstant(*def, defPointer, file, c, diags)) return false;
-  if (!giveType(c, *t, defPointer, file, diags)) return false;
+  if (!readParameterValue(*def, *t, defPointer, file, c, diags)) return false;
   doc.numberDefault = c;
   return ok;
 }
 
 }  // namespace
+
+bool readParameterValue(const JsonValue& v, Type t, const std::string& pointer, const std::string& file,
+                        ConstValue& out, DiagnosticList& diags) {
+  if (isMatrix(t)) {
+    out = identityMatrix(t);
+    return readMatrixValue(v, t, pointer, file, out, diags);
+  }
+  return readConstant(v, pointer, file, out, diags) && giveType(out, t, pointer, file, diags);
+}
 
 const InputValue* NodeDoc::input(const std::string& port) const {
   for (const auto& [name, value] : inputs)

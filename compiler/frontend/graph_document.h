@@ -135,5 +135,10 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
 bool readValue(const JsonValue& v, const std::string& pointer, const std::string& file, bool libraryMode,
                InputValue& out, DiagnosticList& diags);
 bool resolveReference(GraphDoc& graph, InputValue& value, DiagnosticList& diags);
+// A numeric parameter's value of type t (a `default`, a material instance's override): the same
+// spellings and type rules everywhere (a scalar broadcasts to a vector; a matrix takes all its
+// numbers, columns one after another).
+bool readParameterValue(const JsonValue& v, Type t, const std::string& pointer, const std::string& file,
+                        ConstValue& out, DiagnosticList& diags);
 
 }  // namespace fenyx

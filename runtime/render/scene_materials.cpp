@@ -1,6 +1,7 @@
 #include "render/scene_materials.h"
 
 #include "driver/budgets.h"
+#include "driver/instance.h"
 
 namespace fenyx {
 
@@ -16,7 +17,7 @@ std::optional<std::vector<SceneMaterial>> loadSceneMaterials(const Scene& scene,
     if (index < materials.size()) continue;
     DiagnosticList materialDiags;
     std::optional<Material> loaded =
-        loadMaterial(object.materialPath, materialDiags, paths, /*namedByDocument=*/true);
+        loadMaterialOrInstance(object.materialPath, materialDiags, paths, /*namedByDocument=*/true);
     diags.append(materialDiags);
     if (!loaded) {
       diags.error(scene.path, object.pointer + "/material",
