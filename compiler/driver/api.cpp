@@ -7,6 +7,7 @@
 
 #include "base/diagnostics.h"
 #include "driver/compile.h"
+#include "driver/instance.h"
 #include "fenyx/compiler.h"
 #include "frontend/build_ir.h"
 #include "layout/read_json.h"
@@ -24,8 +25,9 @@ static_assert(int(LightType::Directional) == lightTypeCode(::fenyx::LightType::D
               int(LightType::Spot) == lightTypeCode(::fenyx::LightType::Spot));
 
 struct Graph::Impl {
-  ::fenyx::Material material;
+  ::fenyx::Material material;  // an instance's: its base, the instance's values as the defaults
   std::vector<Parameter> parameters;
+  std::optional<::fenyx::MaterialInstance> instance;  // a material instance (its material moved out)
 };
 
 namespace {
@@ -84,18 +86,18 @@ ParameterType parameterType(::fenyx::Type t) {
   }
 }
 
-LoadResult makeLoadResult(std::optional<::fenyx::GraphDoc> doc, ::fenyx::DiagnosticList& diags) {
+LoadResult failedLoad(::fenyx::DiagnosticList& diags) {
   LoadResult result;
-  std::optional<::fenyx::GraphTyping> typing;
-  if (doc) typing = ::fenyx::typeCheck(*doc, diags);
-  if (!doc || !typing) {
-    result.status = Status::InputError;
-    result.diagnostics = convert(diags);
-    return result;
-  }
-  auto impl = std::make_shared<Graph::Impl>();
-  impl->material = ::fenyx::makeMaterial(std::move(*doc), std::move(*typing));
-  for (const ::fenyx::ir::Parameter& p : impl->material.module.parameters) {
+  result.status = Status::InputError;
+  result.diagnostics = convert(diags);
+  return result;
+}
+
+// The public graph of a loaded material (an instance's: its base with the instance's values).
+LoadResult publicGraph(std::shared_ptr<Graph::Impl> impl, ::fenyx::DiagnosticList& diags) {
+  LoadResult result;
+  const ::fenyx::Material& described = impl->instance ? impl->instance->material : impl->material;
+  for (const ::fenyx::ir::Parameter& p : described.module.parameters) {
     Parameter out;
     out.name = p.name;
     out.type = parameterType(p.type);
@@ -110,6 +112,26 @@ LoadResult makeLoadResult(std::optional<::fenyx::GraphDoc> doc, ::fenyx::Diagnos
   result.graph.emplace(std::shared_ptr<const Graph::Impl>(std::move(impl)));
   result.diagnostics = convert(diags);
   return result;
+}
+
+LoadResult makeLoadResult(std::optional<::fenyx::GraphDoc> doc, ::fenyx::DiagnosticList& diags) {
+  std::optional<::fenyx::GraphTyping> typing;
+  if (doc) typing = ::fenyx::typeCheck(*doc, diags);
+  if (!doc || !typing) return failedLoad(diags);
+  auto impl = std::make_shared<Graph::Impl>();
+  impl->material = ::fenyx::makeMaterial(std::move(*doc), std::move(*typing));
+  return publicGraph(std::move(impl), diags);
+}
+
+LoadResult loadInstance(const std::string& path, const ::fenyx::PathPolicy& paths) {
+  ::fenyx::DiagnosticList diags;
+  std::optional<::fenyx::MaterialInstance> instance = ::fenyx::loadMaterialInstance(path, diags, paths);
+  if (!instance) return failedLoad(diags);
+  auto impl = std::make_shared<Graph::Impl>();
+  impl->material = std::move(instance->base);  // compiled as it is: the base's own files
+  instance->base = {};
+  impl->instance = std::move(instance);
+  return publicGraph(std::move(impl), diags);
 }
 
 // The public API's member type of a layout's (the enumerators up to Uint are in the same order:
@@ -308,6 +330,11 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
     stage.entryPoint = ::fenyx::kMslEntryPoint;
     stage.sourceFile = m.name + ::fenyx::stageInfo(s.stage).mslSource;
   }
+  if (const std::optional<::fenyx::MaterialInstance>& instance = graph.impl().instance) {
+    // Texture files relative to the current directory: the caller decides where the file goes.
+    out.instance = InstanceValues{instance->name, ::fenyx::instanceMaterialBlock(*instance, m.layout),
+                                  ::fenyx::instanceValuesJson(*instance, m.layout, m.name, ".")};
+  }
   result.material = std::move(out);
   return result;
 }
@@ -353,6 +380,7 @@ LoadResult loadGraph(const std::string& path, const LoadOptions& options) noexce
     ::fenyx::GraphLimits limits;
     limits.paths.allowedDirs = options.allowedPaths;
     limits.paths.libraryDirs = options.libraryPaths;
+    if (::fenyx::isMaterialInstanceFile(path)) return loadInstance(path, limits.paths);
     std::optional<::fenyx::GraphDoc> doc =
         ::fenyx::loadGraphFile(path, diags, ::fenyx::NodeLibrary::builtin(), limits);
     return makeLoadResult(std::move(doc), diags);
@@ -421,6 +449,7 @@ std::vector<OutputFile> CompiledMaterial::files() const {
   for (const ShaderStage* s : {&msl.vertex, &msl.fragment, &msl.compute})
     if (!s->sourceFile.empty()) out.push_back({s->sourceFile, s->source});
   out.push_back({name + ".layout.json", layoutJson});
+  if (instance) out.push_back({instance->name + ".instance.json", instance->json});
   return out;
 }
 

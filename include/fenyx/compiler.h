@@ -142,7 +142,9 @@ struct LoadOptions {
   std::vector<std::string> libraryPaths;
 };
 
-// Reads and checks a graph file (structure, references, types, cycles, per-light rules).
+// Reads and checks a graph file (structure, references, types, cycles, per-light rules). A material
+// instance file ("kind": "material_instance") loads as its base with the instance's values as the
+// parameters' defaults; compiling it gives the base's files and CompiledMaterial::instance.
 LoadResult loadGraph(const std::string& path) noexcept;
 LoadResult loadGraph(const std::string& path, const LoadOptions& options) noexcept;
 
@@ -338,6 +340,15 @@ struct OutputFile {
   std::string contents;  // bytes (SPIR-V little-endian words)
 };
 
+// A material instance's values (docs/formats.md, "Material instances"): its FenyxMaterial block's
+// bytes at the base layout's offsets, and NAME.instance.json (texture files relative to the current
+// directory).
+struct InstanceValues {
+  std::string name;                    // the instance's: NAME of NAME.instance.json
+  std::vector<uint8_t> materialBlock;  // the whole block; empty when the base has no numeric parameter
+  std::string json;                    // NAME.instance.json
+};
+
 struct CompiledMaterial {
   std::string name;
   MaterialLayout layout;
@@ -348,7 +359,11 @@ struct CompiledMaterial {
   ShaderPair msl;
   ShaderPair glsl410, glsl330, essl300;  // sources only: their `spirv` and `spirvFile` stay empty
 
-  // The files `fenyx compile` would write for the targets compiled: sources, SPIR-V, Metal, layout.
+  // compileFile of a material instance: the base's files above (name is the base's), and these.
+  std::optional<InstanceValues> instance;
+
+  // The files `fenyx compile` would write for the targets compiled: sources, SPIR-V, Metal, layout
+  // (and an instance's NAME.instance.json).
   std::vector<OutputFile> files() const;
 };
 

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -263,3 +264,52 @@ TEST(Api, Version) {
   EXPECT_EQ(FENYX_VERSION, FENYX_VERSION_MAJOR * 10000 + FENYX_VERSION_MINOR * 100 + FENYX_VERSION_PATCH);
   EXPECT_FALSE(api::glslangVersion().empty());
 }
+
+namespace {
+
+// A material instance through the API: the base's files, as compileFile of the base gives them, plus
+// the instance's values (docs/formats.md, "Material instances").
+TEST(Api, CompileFileOfAnInstanceGivesTheBaseAndTheInstanceValues) {
+  const fs::path dir = fs::temp_directory_path() / ("fenyx_api_instance_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string instance = (dir / "shiny.json").string();
+  std::ofstream(instance) << R"({"fenyx": 1, "kind": "material_instance", "base": ")" +
+                                 graphPath("seed_phong.json") + R"(", "parameters": {"specularPower": 48}})";
+  api::CompileOptions options;
+  options.allowedPaths = {std::string(FENYX_SOURCE_DIR) + "/graphs"};
+  const api::LoadResult loaded = api::loadGraph(instance, api::LoadOptions{options.allowedPaths, {}});
+  ASSERT_TRUE(loaded.ok()) << loaded.formattedDiagnostics();
+  EXPECT_EQ(loaded.graph->name(), "seed_phong");
+  for (const api::Parameter& p : loaded.graph->parameters()) {
+    if (p.name == "specularPower") {
+      EXPECT_EQ(p.defaultValue, std::vector<double>{48});
+    }
+  }
+  const api::CompileResult r = api::compileFile(instance, options);
+  const api::CompileResult base = api::compileFile(graphPath("seed_phong.json"));
+  fs::remove_all(dir);
+  ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
+  ASSERT_TRUE(base.ok()) << base.formattedDiagnostics();
+  ASSERT_TRUE(r.material->instance.has_value());
+  EXPECT_FALSE(base.material->instance.has_value());
+  const api::InstanceValues& values = *r.material->instance;
+  EXPECT_EQ(values.name, "shiny");
+  std::vector<api::OutputFile> expected = base.material->files();
+  expected.push_back({"shiny.instance.json", values.json});
+  const std::vector<api::OutputFile> files = r.material->files();
+  ASSERT_EQ(files.size(), expected.size());
+  for (size_t i = 0; i < files.size(); ++i) {
+    EXPECT_EQ(files[i].name, expected[i].name);
+    EXPECT_EQ(files[i].contents, expected[i].contents) << files[i].name;
+  }
+  const api::UniformBlock* block = r.material->layout.block("FenyxMaterial");
+  ASSERT_NE(block, nullptr);
+  ASSERT_EQ(values.materialBlock.size(), block->size);
+  const api::BlockMember* power = block->member("specularPower");
+  ASSERT_NE(power, nullptr);
+  float f = 0;
+  std::memcpy(&f, values.materialBlock.data() + power->offset, 4);
+  EXPECT_EQ(f, 48.0f);
+}
+
+}  // namespace
