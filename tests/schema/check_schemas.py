@@ -12,6 +12,7 @@ import json
 import os
 import subprocess
 import sys
+import tempfile
 
 try:
     import jsonschema
@@ -43,7 +44,10 @@ def main():
     graph_schema = load(os.path.join(root, "schemas", "graph.schema.json"))
     scene_schema = load(os.path.join(root, "schemas", "scene.schema.json"))
     node_schema = load(os.path.join(root, "schemas", "node.schema.json"))
-    for name, schema in (("graph", graph_schema), ("scene", scene_schema), ("node", node_schema)):
+    instance_schema = load(os.path.join(root, "schemas", "material_instance.schema.json"))
+    values_schema = load(os.path.join(root, "schemas", "instance_values.schema.json"))
+    for name, schema in (("graph", graph_schema), ("scene", scene_schema), ("node", node_schema),
+                         ("material_instance", instance_schema), ("instance_values", values_schema)):
         try:
             jsonschema.Draft7Validator.check_schema(schema)
             check(True, name)
@@ -52,6 +56,8 @@ def main():
     graph_validator = jsonschema.Draft7Validator(graph_schema)
     scene_validator = jsonschema.Draft7Validator(scene_schema)
     node_validator = jsonschema.Draft7Validator(node_schema)
+    instance_validator = jsonschema.Draft7Validator(instance_schema)
+    values_validator = jsonschema.Draft7Validator(values_schema)
 
     gen = subprocess.run([sys.executable, os.path.join(root, "schemas", "generate_graph_schema.py"), "--check"],
                          capture_output=True, text=True)
@@ -78,14 +84,33 @@ def main():
         check(not errors, "%s validates%s" % (os.path.relpath(path, root),
                                              "" if not errors else ": " + "; ".join(e.message for e in errors[:3])))
 
+    # Material instances: each in tests/schema/instances/ validates, and what `fenyx compile` writes
+    # for it validates against the values schema.
+    instances = sorted(glob.glob(os.path.join(root, "tests", "schema", "instances", "*.json")))
+    check(len(instances) >= 1, "found the material instances")
+    for path in instances:
+        errors = list(instance_validator.iter_errors(load(path)))
+        check(not errors, "%s validates%s" % (os.path.relpath(path, root),
+                                             "" if not errors else ": " + "; ".join(e.message for e in errors[:3])))
+        if args.fenyx:
+            with tempfile.TemporaryDirectory() as out:
+                r = subprocess.run([args.fenyx, "compile", path, "-o", out, "--target", "glsl",
+                                    "--allow-path", os.path.join(root, "graphs")], capture_output=True, text=True)
+                check(r.returncode == 0, "%s compiles: %s" % (os.path.basename(path), r.stderr.strip()))
+                for written in glob.glob(os.path.join(out, "*.instance.json")):
+                    errors = list(values_validator.iter_errors(load(written)))
+                    check(not errors, "%s validates%s" % (os.path.basename(written),
+                                                         "" if not errors else ": " + errors[0].message))
+
     invalid = sorted(glob.glob(os.path.join(root, "tests", "schema", "invalid", "*.json")))
     check(len(invalid) >= 20, "found the malformed documents")
     for path in invalid:
         name = os.path.basename(path)
         validator = (graph_validator if name.startswith("graph-") else
-                     node_validator if name.startswith("node-") else scene_validator)
+                     node_validator if name.startswith("node-") else
+                     instance_validator if name.startswith("instance-") else scene_validator)
         check(not validator.is_valid(load(path)), "%s is rejected by the schema" % name)
-        if args.fenyx and (name.startswith("graph-") or name.startswith("node-")):
+        if args.fenyx and name.startswith(("graph-", "node-", "instance-")):
             r = subprocess.run([args.fenyx, "check", path], capture_output=True, text=True)
             check(r.returncode == 1, "%s is rejected by fenyx check (exit %d)" % (name, r.returncode))
 
