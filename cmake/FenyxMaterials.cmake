@@ -15,6 +15,11 @@
 #                       [NAMESPACE <ns>]            # of the generated code (default fenyx::materials)
 #                       [OUTPUT_DIRECTORY <dir>])   # default ${CMAKE_CURRENT_BINARY_DIR}/fenyx/<target>
 #
+# GRAPHS may list material instances ("kind": "material_instance"): each one's step writes
+# NAME.instance/ (its base's files and NAME.instance.json) in the output directory and, with EMBED,
+# NAME.h / NAME.cpp holding the instance's material block bytes (ns::NAME::materialBlock); list the
+# base too for the base's own header (its SPIR-V and block structs).
+#
 # For each graph, one build step runs `fenyx compile` into the output directory (NAME.vert.glsl,
 # NAME.frag.glsl, NAME.vs.hlsl, NAME.ps.hlsl, four NAME.*.spv and NAME.layout.json, NAME being the
 # graph's "name" or its file stem; the geometry, tessellation or compute stages' files too where the
@@ -211,6 +216,35 @@ function(fenyx_add_materials)
     list(APPEND _names "${_name}")
 
     set(_base "${_out}/${_name}")
+    file(READ "${_graph}" _document)
+    string(JSON _document_kind ERROR_VARIABLE _no_kind GET "${_document}" kind)
+    if(NOT _no_kind AND _document_kind STREQUAL "material_instance")
+      # A material instance (docs/formats.md, "Material instances"): its step compiles the base into a
+      # folder of its own, NAME.instance/ (the base's files and NAME.instance.json, whose "layout" is
+      # beside it), so it never writes the files of a base that GRAPHS lists too; with EMBED,
+      # fenyx-embed --instance writes NAME.h with the material block's bytes. The depfile lists the
+      # instance, the base, the base's imports and the textures.
+      set(_instance_dir "${_base}.instance")
+      set(_outputs "${_instance_dir}/${_name}.instance.json")
+      set(_embed_command)
+      if(ARG_EMBED)
+        list(APPEND _outputs "${_base}.h" "${_base}.cpp")
+        set(_embed_command COMMAND "${_embed_tool}" --instance "${_instance_dir}/${_name}.instance.json"
+            --header "${_base}.h" --source "${_base}.cpp" --namespace "${_namespace}")
+      endif()
+      set(_depfile "${_out}/${_name}.d")
+      add_custom_command(
+        OUTPUT ${_outputs}
+        COMMAND "${_embed_tool}" --check-name "${_name}" --graph "${_graph}"
+        COMMAND "${_compiler_tool}" compile "${_graph}" -o "${_instance_dir}" ${_options} --depfile "${_depfile}"
+        ${_embed_command}
+        DEPENDS "${_graph}" ${_scene_deps} "${_compiler_tool}" "${_embed_tool}"
+        DEPFILE "${_depfile}"
+        COMMENT "fenyx: compiling material instance ${_name} (${_graph_arg})"
+        VERBATIM)
+      list(APPEND _sources ${_outputs})
+      continue()
+    endif()
     # The stages `fenyx compile` writes files for (docs/formats.md): a post-process graph has a
     # compute stage only; a material vertex and fragment, tessellation control and evaluation with
     # "tessellation", a geometry stage where a node is face_normal or barycentric.

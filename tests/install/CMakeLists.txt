@@ -17,6 +17,9 @@ fenyx_add_materials(TARGET embed_tests EMBED NAMESPACE fenyx_test_materials
          ${FENYX_SOURCE_DIR}/graphs/toon.json ${FENYX_SOURCE_DIR}/graphs/procedural.json
          ${FENYX_SOURCE_DIR}/graphs/leaf.json ${CMAKE_CURRENT_SOURCE_DIR}/graphs/sampled.json
          ${CMAKE_CURRENT_SOURCE_DIR}/graphs/matrices.json)
+# A material instance of seed_phong (listed above): its block bytes as constants (embed_test.cpp).
+fenyx_add_materials(TARGET embed_tests EMBED NAMESPACE fenyx_test_materials
+  GRAPHS ${CMAKE_CURRENT_SOURCE_DIR}/graphs/shiny_seed.json ALLOW_PATHS ${FENYX_SOURCE_DIR}/graphs)
 fenyx_add_materials(TARGET embed_tests EMBED NAMESPACE fenyx_static
   GRAPHS ${FENYX_SOURCE_DIR}/graphs/toon.json SCENE ${FENYX_SOURCE_DIR}/graphs/toon.scene.json
   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fenyx/embed_tests/static_toon)

@@ -13,6 +13,7 @@
 #include "matrices.h"
 #include "procedural.h"
 #include "seed_phong.h"
+#include "shiny_seed.h"
 #include "static_toon/toon.h"
 #include "textured.h"
 #include "toon.h"
@@ -168,4 +169,23 @@ TEST(Embed, MatrixMembersAreRowsOf16Bytes) {
   EXPECT_TRUE(rotation.rowMajor);
   EXPECT_EQ(rotation.size, 48u);
   EXPECT_EQ(fenyx::embed::componentCount(fenyx::embed::Type::Float3x3), 9u);
+}
+
+// A material instance in fenyx_add_materials (graphs/shiny_seed.json, an instance of seed_phong):
+// its generated block bytes are the base's block struct filled with the instance's values and the
+// base's defaults for the rest.
+TEST(Embed, AnInstanceGivesItsMaterialBlockBytes) {
+  static_assert(m::shiny_seed::hasMaterialBlock);
+  EXPECT_STREQ(m::shiny_seed::base, "seed_phong");
+  EXPECT_EQ(m::shiny_seed::materialBlockBinding, m::seed_phong::FenyxMaterial::kBinding);
+  m::seed_phong::FenyxMaterial expected{};
+  expected.ambientColor = {0.2f, 0.05f, 0.05f, 1.0f};  // seed_phong.json's defaults
+  expected.diffuseColor = {0.1f, 0.7f, 0.2f, 1.0f};    // the instance's
+  expected.specularColor = {1.0f, 1.0f, 1.0f, 1.0f};
+  expected.specularPower = 96.0f;  // the instance's
+  ASSERT_EQ(sizeof m::shiny_seed::materialBlock, sizeof expected);
+  unsigned char bytes[sizeof expected];
+  std::memcpy(bytes, &expected, sizeof expected);
+  for (size_t i = 0; i < sizeof bytes; ++i)
+    EXPECT_EQ(m::shiny_seed::materialBlock[i], bytes[i]) << "byte " << i;
 }

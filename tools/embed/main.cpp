@@ -31,6 +31,7 @@
 #include "base/diagnostics.h"
 #include "base/input_file.h"
 #include "base/names.h"
+#include "instance_code.h"
 #include "layout/read_json.h"
 
 namespace {
@@ -534,7 +535,7 @@ std::string depfileEscape(const std::string& p) {
 
 struct Args {
   std::string layout, header, source, ns = "fenyx::materials", depfile, depfileTarget, graph, scene,
-                                      checkName;
+                                      checkName, instance;
 };
 
 int usage(const std::string& message) {
@@ -543,7 +544,8 @@ int usage(const std::string& message) {
       "fenyx-embed: %s\n"
       "usage: fenyx-embed --check-name NAME --graph GRAPH\n"
       "       fenyx-embed --layout NAME.layout.json [--graph GRAPH] [--header OUT.h --source OUT.cpp\n"
-      "                   [--namespace NS]] [--depfile FILE --depfile-target OUTPUT [--scene SCENE]]\n",
+      "                   [--namespace NS]] [--depfile FILE --depfile-target OUTPUT [--scene SCENE]]\n"
+      "       fenyx-embed --instance NAME.instance.json --header OUT.h --source OUT.cpp [--namespace NS]\n",
       message.c_str());
   return 2;
 }
@@ -553,9 +555,10 @@ int usage(const std::string& message) {
 int main(int argc, char** argv) {
   Args a;
   std::map<std::string, std::string*> options = {
-      {"--layout", &a.layout}, {"--header", &a.header},   {"--source", &a.source},
-      {"--namespace", &a.ns},  {"--depfile", &a.depfile}, {"--depfile-target", &a.depfileTarget},
-      {"--graph", &a.graph},   {"--scene", &a.scene},     {"--check-name", &a.checkName}};
+      {"--layout", &a.layout},    {"--header", &a.header},   {"--source", &a.source},
+      {"--namespace", &a.ns},     {"--depfile", &a.depfile}, {"--depfile-target", &a.depfileTarget},
+      {"--graph", &a.graph},      {"--scene", &a.scene},     {"--check-name", &a.checkName},
+      {"--instance", &a.instance}};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--version") {
@@ -584,7 +587,7 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-    if (a.layout.empty()) return usage("--layout is required");
+    if (a.layout.empty() && a.instance.empty()) return usage("--layout or --instance is required");
     if (a.header.empty() != a.source.empty()) return usage("--header and --source go together");
     if (a.depfile.empty() != a.depfileTarget.empty())
       return usage("--depfile and --depfile-target go together");
@@ -594,6 +597,18 @@ int main(int argc, char** argv) {
         return usage("--namespace '" + a.ns + "' is not a C++ namespace name");
       if (end == std::string::npos) break;
       start = end + 2;
+    }
+    if (!a.instance.empty()) {  // a material instance's constants (instance_code.h)
+      if (a.header.empty() || a.source.empty()) return usage("--instance needs --header and --source");
+      try {
+        const fenyx::embed::InstanceCode code =
+            fenyx::embed::instanceCode(readFile(a.instance), a.ns, fs::path(a.header).filename().string());
+        writeIfChanged(a.header, code.header);
+        writeIfChanged(a.source, code.source);
+      } catch (const std::runtime_error& e) {
+        fail(e.what());
+      }
+      return 0;
     }
     const fs::path layoutPath = a.layout;
     const std::string layoutText = readFile(layoutPath);
@@ -622,7 +637,10 @@ int main(int argc, char** argv) {
     }
   } catch (const Failure& f) {
     std::fprintf(stderr, "fenyx-embed: %s: error: %s\n",
-                 fenyx::escapeDiagnosticText(a.layout.empty() ? a.graph : a.layout).c_str(),
+                 fenyx::escapeDiagnosticText(!a.instance.empty() ? a.instance
+                                             : a.layout.empty()  ? a.graph
+                                                                 : a.layout)
+                     .c_str(),
                  fenyx::escapeDiagnosticText(f.message).c_str());
     return 1;
   } catch (const std::exception& e) {
