@@ -1,10 +1,11 @@
 // Material instances ("kind": "material_instance", docs/formats.md "Material instances") through the
 // CLI: the instance's bytes fill the base's layout at its offsets, an instance renders as its base
-// with the same parameters in a scene (CPU reference, GLSL and HLSL paths), a batch compiles each
-// base once, an edited instance recompiles nothing (the cache and FENYX_STATS), and every bad
-// instance is one diagnostic at its place, exit 1, nothing written.
+// with the same parameters in a scene (CPU reference, GLSL, HLSL and, where OpenGL runs, the GL
+// paths), a batch compiles each base once, an edited instance recompiles nothing (the cache and
+// FENYX_STATS), and every bad instance is one diagnostic at its place, exit 1, nothing written.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -188,14 +189,20 @@ TEST_F(MaterialInstance, RendersAsItsBaseWithTheSameParameters) {
   write("instance.scene.json", viaInstance);
   write("base.scene.json", viaBase);
   write("plain.scene.json", plainBase);
-  for (const char* via : {"cpu", "glsl", "hlsl"}) {
+  for (const std::string via : {"cpu", "glsl", "hlsl", "gl410", "gl330"}) {
+    const bool gl = via.starts_with("gl4") || via.starts_with("gl3");
     std::map<std::string, std::string> png;
-    for (const char* s : {"instance", "base", "plain"}) {
-      const fs::path out = dir_ / (std::string(s) + "." + via + ".png");
-      const ProcessResult r = fenyx(
-          {"render", (dir_ / (std::string(s) + ".scene.json")).string(), "-o", out.string(), "--via", via});
+    for (const std::string s : {"base", "instance", "plain"}) {
+      const fs::path out = dir_ / (s + "." + via + ".png");
+      const ProcessResult r =
+          fenyx({"render", (dir_ / (s + ".scene.json")).string(), "-o", out.string(), "--via", via});
+      if (gl && s == "base" && r.exitCode == 3) break;  // no OpenGL here (opengl_render_test skips too)
       ASSERT_EQ(r.exitCode, 0) << via << " " << s << ": " << r.err;
       png[s] = readFile(out);
+    }
+    if (png.empty()) {
+      std::printf("--via %s: OpenGL is unavailable, not compared\n", via.c_str());
+      continue;
     }
     EXPECT_EQ(png["instance"], png["base"]) << "--via " << via;
     EXPECT_NE(png["instance"], png["plain"]) << "--via " << via << ": the instance's values changed nothing";
