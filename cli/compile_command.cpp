@@ -155,6 +155,15 @@ std::string chooseTargets(const std::string& list, LanguageTargets& targets) {
   return "";
 }
 
+// What a failed write of `files` is: an output path naming a device or a FIFO is the user's to fix
+// (exit 1); a write the system refused is a resource failure (exit 3).
+Status writeFailure(const std::vector<OutputFile>& files) {
+  return std::any_of(files.begin(), files.end(),
+                     [](const OutputFile& f) { return !unreplaceableTarget(f.path).empty(); })
+             ? Status::InputError
+             : Status::InternalError;
+}
+
 // --depfile: the layout (written last of a material's files) depends on the graph, the scene, the
 // node definitions the graph imports and its texture defaults; absolute paths.
 OutputFile depfileOf(const CompiledMaterial& m, const CompileArgs& args) {
@@ -207,16 +216,15 @@ int writeInstance(InstanceJob& job, const std::vector<std::optional<BuiltMateria
     auto absolute = [](const std::string& p) {
       return std::filesystem::absolute(p).lexically_normal().string();
     };
-    std::string text = depfileEscape(absolute(path)) + ":";
-    for (const std::string& d : deps) text += " \\\n  " + depfileEscape(absolute(d));
-    files.push_back({args.depfile, text + "\n"});
+    for (std::string& d : deps) d = absolute(d);
+    files.push_back({args.depfile, depfileText(absolute(path), deps)});
   }
   std::string error;
   if (!files.empty() && !outputDirReady) outputDirReady = createOutputDir(args.outputDir, error);
   if (!files.empty() && (!outputDirReady || !writeFilesAtomically(files, error))) {
     std::fprintf(stderr, "%s: error: %s\n", escapeDiagnosticText(job.file).c_str(),
                  escapeDiagnosticText(error).c_str());
-    return kExitInternal;
+    return exitCode(writeFailure(files));
   }
   return kExitOk;
 }
@@ -397,12 +405,7 @@ int runCompile(const CompileArgs& args) {
           if (!files.empty() && (!outputDirReady || !writeFilesAtomically(files, error))) {
             std::fprintf(stderr, "%s: error: %s\n", escapeDiagnosticText(graphs[i]).c_str(),
                          escapeDiagnosticText(error).c_str());
-            // An output path naming a device or a FIFO is the user's to fix (exit 1); a write the
-            // system refused is a resource failure (exit 3).
-            r.status = std::any_of(files.begin(), files.end(),
-                                   [](const OutputFile& f) { return !unreplaceableTarget(f.path).empty(); })
-                           ? Status::InputError
-                           : Status::InternalError;
+            r.status = writeFailure(files);
           }
         }
       } catch (const std::bad_alloc&) {  // writeFilesAtomically leaves nothing behind when it throws
