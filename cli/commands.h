@@ -25,6 +25,7 @@ struct CompileArgs {
   std::vector<std::string> libraryDirs;  // -L: folders imports are looked up in, in order
   std::optional<std::string> targets;    // --target: comma-separated glsl, hlsl; none: both
   std::string depfile;                   // --depfile: a Makefile depfile of the one graph's layout
+  std::vector<std::string> variants;     // --variant NAME=VALUE: pins a static parameter (checked)
 };
 int runCompile(const CompileArgs& args);
 

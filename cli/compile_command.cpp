@@ -12,11 +12,13 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "base/diagnostics.h"
 #include "commands.h"
 #include "driver/compile.h"
+#include "driver/variants.h"
 #include "frontend/node_definitions.h"
 #include "http_cache_store.h"
 #include "output_files.h"
@@ -29,26 +31,25 @@ namespace fenyx::cli {
 
 namespace {
 
-std::string spirvBytes(const std::vector<uint32_t>& words) {
-  return std::string(reinterpret_cast<const char*>(words.data()), words.size() * sizeof(uint32_t));
-}
-
-std::vector<OutputFile> outputsOf(const CompiledMaterial& m, const std::string& dir) {
-  const std::string base = (std::filesystem::path(dir) / m.name).string();
-  std::vector<OutputFile> files;
+// A graph's files: each variant's (a file identical to an earlier variant's written once), and with
+// static parameters NAME.variants.json last, so that its presence says every variant is complete.
+std::vector<OutputFile> outputsOf(VariantsResult& r, const std::string& dir) {
   const std::string folder = (std::filesystem::path(dir) / "").string();
-  for (const StageOutput& s : m.stages)
-    files.push_back({folder + sourceFileName(m.name, s.language, s.stage), s.source});
-  for (const StageOutput& s : m.stages)
-    if (languageInfo(s.language).spirv)
-      files.push_back({folder + spirvFileName(m.name, s.language, s.stage), spirvBytes(s.spirv)});
-  for (const MetalStage& s : m.metal) files.push_back({base + stageInfo(s.stage).mslSource, s.source});
-  files.push_back({base + ".layout.json", m.layoutJson});
+  std::vector<OutputFile> files;
+  std::set<std::string> named;
+  const std::vector<std::vector<VariantFile>> variants = variantFiles(r.outputs);
+  for (const std::vector<VariantFile>& variant : variants)
+    for (const VariantFile& f : variant)
+      if (named.insert(f.name).second) files.push_back({folder + f.name, f.contents});
+  if (!r.axes.empty()) {
+    const std::string& name = r.outputs.front().name;
+    files.push_back({folder + name + ".variants.json", variantsIndexJson(name, r.axes, r.outputs, variants)});
+  }
   return files;
 }
 
-// The SPIR-V of one graph's stages (CompiledMaterial::stages order), filled in by whichever threads
-// compile them.
+// The SPIR-V of one graph's stages (each variant's CompiledMaterial::stages, in variant order),
+// filled in by whichever threads compile them.
 struct Stages {
   std::vector<SpirvResult> results;
   std::atomic<int> remaining{0};
@@ -65,21 +66,23 @@ void reportOutOfMemory(const std::string& graph) {
 
 // Joins a graph's front end and its stages. A stage that failed is a compiler bug, reported at the
 // graph node whose statement glslang rejected.
-void finish(const std::string& graph, CompileResult& r, Stages& s) {
-  if (!r.output) return;
+void finish(const std::string& graph, VariantsResult& r, Stages& s) {
+  if (r.outputs.empty()) return;
   for (const SpirvResult& stage : s.results)
     if (stage.outOfMemory) throw std::bad_alloc();  // reported (or retried) by the caller
-  CompiledMaterial& m = *r.output;
-  for (size_t k = 0; k < m.stages.size(); ++k) {
-    if (s.results[k].ok) {
-      m.stages[k].spirv = std::move(s.results[k].words);
-      continue;
+  size_t k = 0;
+  for (CompiledMaterial& m : r.outputs)
+    for (StageOutput& stage : m.stages) {
+      if (s.results[k].ok) {
+        stage.spirv = std::move(s.results[k++].words);
+        continue;
+      }
+      reportRejection(m, stage, s.results[k++], graph, r.diags);
+      r.status = Status::InternalError;
     }
-    reportRejection(m, m.stages[k], s.results[k], graph, r.diags);
-    r.status = Status::InternalError;
-  }
-  if (r.status == Status::Ok && !convertToMsl(m, graph, r.diags)) r.status = Status::InternalError;
-  if (r.status != Status::Ok) r.output.reset();
+  for (CompiledMaterial& m : r.outputs)
+    if (r.status == Status::Ok && !convertToMsl(m, graph, r.diags)) r.status = Status::InternalError;
+  if (r.status != Status::Ok) r.outputs.clear();
 }
 
 // The helper process of StagePool (spirv.h) pays off only where a core is idle: its start and its
@@ -162,18 +165,21 @@ std::string depfileEscape(const std::string& p) {
   return out;
 }
 
-// --depfile: the layout (written last of a material's files) depends on the graph, the scene, the
-// node definitions the graph imports and its texture defaults; absolute paths.
-OutputFile depfileOf(const CompiledMaterial& m, const CompileArgs& args) {
+// --depfile: the layout (written last of a material's files; with static parameters the variants
+// index) depends on the graph, the scene, the node definitions the graph imports and its texture
+// defaults (every variant's); absolute paths.
+OutputFile depfileOf(const VariantsResult& r, const CompileArgs& args) {
+  const CompiledMaterial& m = r.outputs.front();
   auto absolute = [](const std::string& p) {
     return std::filesystem::absolute(p).lexically_normal().string();
   };
   std::vector<std::string> deps = {args.graphs[0]};
   if (!args.scene.empty()) deps.push_back(args.scene);
-  deps.insert(deps.end(), m.inputFiles.begin(), m.inputFiles.end());
-  std::string text =
-      depfileEscape(absolute((std::filesystem::path(args.outputDir) / (m.name + ".layout.json")).string())) +
-      ":";
+  for (const CompiledMaterial& variant : r.outputs)
+    for (const std::string& f : variant.inputFiles)
+      if (std::find(deps.begin(), deps.end(), f) == deps.end()) deps.push_back(f);
+  const std::string last = m.name + (r.axes.empty() ? ".layout.json" : ".variants.json");
+  std::string text = depfileEscape(absolute((std::filesystem::path(args.outputDir) / last).string())) + ":";
   for (const std::string& d : deps) text += " \\\n  " + depfileEscape(absolute(d));
   return {args.depfile, text + "\n"};
 }
@@ -209,6 +215,9 @@ int runCompile(const CompileArgs& args) {
     }
   }
   options.dumpIr = args.dumpIr;
+  std::vector<StaticPin> pins;  // main checked that each is NAME=VALUE
+  for (const std::string& v : args.variants)
+    pins.push_back({v.substr(0, v.find('=')), v.substr(v.find('=') + 1)});
   if (!args.depfile.empty() && args.graphs.size() != 1) {
     std::fprintf(stderr, "fenyx: --depfile: names the dependencies of one graph, and %zu are given\n",
                  args.graphs.size());
@@ -243,7 +252,7 @@ int runCompile(const CompileArgs& args) {
   // outputs of graph i are written as soon as it and the graphs before it are done.
   const unsigned jobs = args.jobs ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
   const unsigned threads = std::max(1u, std::min<unsigned>(jobs, unsigned(4 * args.graphs.size())));
-  std::vector<CompileResult> results(args.graphs.size());
+  std::vector<VariantsResult> results(args.graphs.size());
   std::vector<Stages> stages(args.graphs.size());
   int worst = kExitOk;
   size_t stagesRequested = 0, stagesCompiled = 0;
@@ -266,14 +275,13 @@ int runCompile(const CompileArgs& args) {
       pool.run([&, i] {
         std::vector<StageJob> jobs;
         try {
-          results[i] = compileFile(args.graphs[i], frontEnd);
-          if (results[i].output) {
-            for (const StageOutput& c : results[i].output->stages)
+          results[i] = compileVariants(args.graphs[i], frontEnd, pins);
+          for (const CompiledMaterial& m : results[i].outputs)
+            for (const StageOutput& c : m.stages)
               jobs.push_back({c.source, c.stage, c.language, options.optimize});
-            stages[i].results.resize(jobs.size());
-          }
+          stages[i].results.resize(jobs.size());
         } catch (const std::bad_alloc&) {
-          results[i] = CompileResult{};
+          results[i] = VariantsResult{};
           stages[i].outOfMemory = true;
           jobs.clear();
         }
@@ -302,23 +310,23 @@ int runCompile(const CompileArgs& args) {
     std::map<std::string, std::string> producedBy;  // output name -> graph
     for (size_t i = 0; i < results.size(); ++i) {
       ready[i].wait();
-      CompileResult& r = results[i];
+      VariantsResult& r = results[i];
       try {
         if (stages[i].outOfMemory) throw std::bad_alloc();
         finish(args.graphs[i], r, stages[i]);
       } catch (const std::bad_alloc&) {
         // Perhaps only because the graphs compiled beside it took the memory: once they are done,
         // compile it again alone, on this thread (with one thread there is nothing to wait for).
-        r = CompileResult{};
+        r = VariantsResult{};
         stages[i].results.clear();
         bool retried = false;
         if (threads >= 2 && results.size() >= 2) {
           for (size_t j = i + 1; j < results.size(); ++j) ready[j].wait();
           try {
-            r = compileFile(args.graphs[i], options);
+            r = compileVariants(args.graphs[i], options, pins);
             retried = true;
           } catch (const std::bad_alloc&) {
-            r = CompileResult{};
+            r = VariantsResult{};
           }
         }
         if (!retried) {
@@ -328,24 +336,25 @@ int runCompile(const CompileArgs& args) {
           continue;
         }
       }
-      if (r.output) {
-        auto [it, fresh] = producedBy.emplace(r.output->name, args.graphs[i]);
+      if (!r.outputs.empty()) {
+        const std::string& name = r.outputs.front().name;
+        auto [it, fresh] = producedBy.emplace(name, args.graphs[i]);
         if (!fresh) {
           r.diags.error(args.graphs[i], "/name",
-                        "material name '" + r.output->name + "' is also produced by '" + it->second +
+                        "material name '" + name + "' is also produced by '" + it->second +
                             "' in the same output directory");
           r.status = Status::InputError;
-          r.output.reset();
+          r.outputs.clear();
         }
       }
       try {
         std::fputs(r.irDump.c_str(), stdout);
         std::fputs(r.diags.format().c_str(), stderr);
-        if (r.output) {
+        if (!r.outputs.empty()) {
           std::string error;
-          std::vector<OutputFile> files = outputsOf(*r.output, args.outputDir);
+          std::vector<OutputFile> files = outputsOf(r, args.outputDir);
           if (cache) files = changedOnly(std::move(files));
-          if (!args.depfile.empty()) files.push_back(depfileOf(*r.output, args));
+          if (!args.depfile.empty()) files.push_back(depfileOf(r, args));
           if (!files.empty() && !outputDirReady) outputDirReady = createOutputDir(args.outputDir, error);
           if (!files.empty() && (!outputDirReady || !writeFilesAtomically(files, error))) {
             std::fprintf(stderr, "%s: error: %s\n", escapeDiagnosticText(args.graphs[i]).c_str(),
@@ -358,7 +367,7 @@ int runCompile(const CompileArgs& args) {
         r.status = Status::InternalError;
       }
       worst = std::max(worst, exitCode(r.status));
-      r = CompileResult{};  // written: free it
+      r = VariantsResult{};  // written: free it
     }
     stagesRequested = compiler.requested();
     stagesCompiled = compiler.compiled();

@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "base/diagnostics.h"
+#include "base/names.h"
 #include "commands.h"
 #include "spirv/spirv.h"
 
@@ -124,6 +125,24 @@ int main(int argc, char** argv) {
                    "node definition files it imports, its texture defaults and the --scene (one graph only)")
       ->type_name("FILE")
       ->check(notEmpty);
+  // NAME=VALUE, both names: anything else is a usage error (exit 2); a name or value the graph does
+  // not declare is that graph's input error (exit 1), as --scene's lights are.
+  const CLI::Validator variantPin(
+      [](std::string& s) -> std::string {
+        const size_t eq = s.find('=');
+        if (eq == std::string::npos || !fenyx::isIdentifier(s.substr(0, eq)) ||
+            !fenyx::isIdentifier(s.substr(eq + 1)))
+          return "expected NAME=VALUE (a static parameter and one of its values, both names), got '" +
+                 fenyx::escapeDiagnosticText(s) + "'";
+        return std::string();
+      },
+      "NAME=VALUE");
+  compileCmd
+      ->add_option("--variant", compile.variants,
+                   "build only the variants with this static parameter at this value (repeatable, one per "
+                   "parameter); without it every combination the graph declares is built")
+      ->type_name("NAME=VALUE")
+      ->check(variantPin);
   compileCmd->add_flag("--dump-ir", compile.dumpIr,
                        "print each graph's IR to standard output, as built and after each pass");
   // --allow-path names a folder tree that must exist: "" (which would allow the cwd by accident),

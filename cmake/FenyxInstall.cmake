@@ -126,5 +126,6 @@ install(FILES ${PROJECT_BINARY_DIR}/cmake/fenyx.pc DESTINATION ${CMAKE_INSTALL_L
 
 # --- Schemas and the embedding guide.
 install(FILES ${PROJECT_SOURCE_DIR}/schemas/graph.schema.json ${PROJECT_SOURCE_DIR}/schemas/scene.schema.json
-  ${PROJECT_SOURCE_DIR}/schemas/node.schema.json DESTINATION ${FENYX_INSTALL_SCHEMADIR})
+  ${PROJECT_SOURCE_DIR}/schemas/node.schema.json ${PROJECT_SOURCE_DIR}/schemas/variants.schema.json
+  DESTINATION ${FENYX_INSTALL_SCHEMADIR})
 install(FILES ${PROJECT_SOURCE_DIR}/docs/embedding.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -201,6 +201,13 @@ function(fenyx_add_materials)
       message(FATAL_ERROR "fenyx_add_materials: graph '${_graph_arg}' does not exist")
     endif()
     _fenyx_material_name("${_graph}" _name)
+    # A graph with static parameters compiles to a set of variants and NAME.variants.json
+    # (docs/formats.md, "Static switches and variants"), whose files this step does not list yet.
+    file(READ "${_graph}" _graph_text)
+    if(_graph_text MATCHES "\"static\"[ \t\r\n]*:[ \t\r\n]*true")
+      message(FATAL_ERROR "fenyx_add_materials: '${_graph_arg}' has static parameters: its variants are not "
+                          "supported here yet (compile it with `fenyx compile`, which writes NAME.variants.json)")
+    endif()
     # Two steps must not write the same files: one name per output directory, across all calls.
     get_property(_claimed GLOBAL PROPERTY _FENYX_MATERIAL_OUTPUTS)
     if("${_out}/${_name}" IN_LIST _claimed)

@@ -12,6 +12,8 @@ add_library(fenyx_compiler STATIC
   frontend/render_state_doc.cpp
   frontend/sampler_fields.cpp
   frontend/fbm_fields.cpp
+  frontend/static_fields.cpp
+  frontend/static_variants.cpp
   frontend/matrix_fields.cpp
   frontend/transform_fields.cpp
   frontend/matrix_rules.cpp
@@ -52,6 +54,7 @@ add_library(fenyx_compiler STATIC
   driver/api.cpp
   driver/budgets.cpp
   driver/compile.cpp
+  driver/variants.cpp
 )
 target_include_directories(fenyx_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(fenyx_compiler PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

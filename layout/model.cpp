@@ -72,4 +72,9 @@ const char* varyingType(int varying) {
   return kTypes[varying];
 }
 
+std::string Layout::fileName(const std::string& own) const {
+  const auto it = sharedFiles.find(own);
+  return it == sharedFiles.end() ? own : it->second;
+}
+
 }  // namespace fenyx

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -182,6 +183,19 @@ struct Layout {
   std::vector<StorageImage> storageImages;
   // Its workgroup: kPostLocalSize x kPostLocalSize x 1 in what fenyx writes, each at least 1.
   uint32_t localSize[3] = {kPostLocalSize, kPostLocalSize, 1};
+
+  // A variant of a material with static parameters (docs/formats.md, "Static switches and
+  // variants"): its key and each static parameter's value ("static" in layout.json; none without).
+  struct StaticValue {
+    std::string name, value;
+    bool isBool = false;  // written as true or false, an enum's value as its name
+  };
+  std::string variantKey;
+  std::vector<StaticValue> staticValues;
+  // The stage files this variant shares with an earlier variant whose module is the same bytes: by
+  // the name the file would have had, the name of the one written (the stages list that one).
+  std::map<std::string, std::string> sharedFiles;
+  std::string fileName(const std::string& own) const;
 
   const UniformBlock* block(const std::string& name) const;
 };

@@ -23,6 +23,13 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
   j["fenyx_layout"] = 1;
   j["kind"] = layout.postProcess ? "post_process" : "material";
   j["material"] = layout.material;
+  if (!layout.staticValues.empty()) {  // a variant: nothing else is written for a material without
+    j["variant"] = layout.variantKey;
+    ordered_json values = ordered_json::object();
+    for (const Layout::StaticValue& v : layout.staticValues)
+      values[v.name] = v.isBool ? ordered_json(v.value == "true") : ordered_json(v.value);
+    j["static"] = values;
+  }
   if (layout.postProcess) {
     // no lights
   } else if (layout.lights.dynamic) {
@@ -37,13 +44,14 @@ std::string layoutJson(const Layout& layout, const std::string& name) {
     const StageInfo& info = stageInfo(stage);
     ordered_json s = {{"stage", info.name}, {"entry_point", layout.entryPoint(stage)}};
     if (stage == Stage::Compute) s["local_size"] = {kPostLocalSize, kPostLocalSize, 1};
-    if (layout.targets.glsl) s["glsl"] = name + info.glslSource;
-    if (layout.targets.hlsl) s["hlsl"] = name + info.hlslSource;
-    if (layout.targets.glsl) s["spirv_glsl"] = name + info.glslSpirv;
-    if (layout.targets.hlsl) s["spirv_hlsl"] = name + info.hlslSpirv;
-    if (layout.targets.msl && info.mslSource) s["msl"] = name + info.mslSource;
+    const auto file = [&](const std::string& own) { return layout.fileName(own); };
+    if (layout.targets.glsl) s["glsl"] = file(name + info.glslSource);
+    if (layout.targets.hlsl) s["hlsl"] = file(name + info.hlslSource);
+    if (layout.targets.glsl) s["spirv_glsl"] = file(name + info.glslSpirv);
+    if (layout.targets.hlsl) s["spirv_hlsl"] = file(name + info.hlslSpirv);
+    if (layout.targets.msl && info.mslSource) s["msl"] = file(name + info.mslSource);
     for (Language l : {Language::Glsl410, Language::Glsl330, Language::Essl300})
-      if (layout.targets[l]) s[languageInfo(l).target] = sourceFileName(name, l, stage);
+      if (layout.targets[l]) s[languageInfo(l).target] = file(sourceFileName(name, l, stage));
     stageList.push_back(s);
   }
   j["stages"] = stageList;

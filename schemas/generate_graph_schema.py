@@ -37,6 +37,9 @@ def width_of(t):
 HELP = {
     "parameter": "a material uniform named by its id (a texture2d takes a PNG path, relative to the graph file)",
     "constant": "a constant value",
+    "static_switch": "the input named after the value of its 'switch', a static parameter, chosen at compile "
+                     "time: the other branches are left out of that variant (docs/formats.md, \"Static switches and "
+                     "variants\")",
     "texcoord": "the mesh's uv0 (float2)",
     "world_position": "the world-space position (float3)",
     "world_normal": "the interpolated world-space normal, normalized (float3)",
@@ -179,14 +182,29 @@ def parameter_schema():
                      "then": {"properties": {"default": {"type": "string", "minLength": 1,
                                                          "description": "a PNG path, relative to the graph file"}}}})
     # "sampler" and "color_space" belong to texture2d parameters only (docs/formats.md, "Texture sampling").
-    defaults.append({"if": {"properties": {"type": {"enum": VALUE_TYPES + list(MATRIX)}}},
+    defaults.append({"if": {"properties": {"type": {"enum": VALUE_TYPES + list(MATRIX) + ["enum"]}}},
                      "then": {"not": {"anyOf": [{"required": ["sampler"]}, {"required": ["color_space"]}]}}})
+    # Static parameters (docs/formats.md, "Static switches and variants"): a bool, or an enum of its
+    # "values"; "values" belongs to the enum only.
+    defaults.append({"if": {"properties": {"type": {"const": "enum"}}, "required": ["type"]},
+                     "then": {"properties": {"static": {"const": True},
+                                             "default": {"type": "string", "pattern": IDENTIFIER}},
+                              "required": ["static", "values"]},
+                     "else": {"not": {"required": ["values"]}}})
+    defaults.append({"if": {"properties": {"static": {"const": True}}, "required": ["static"]},
+                     "then": {"properties": {"type": {"enum": ["bool", "enum"]}}}})
     wrap = {"enum": ["repeat", "clamp", "mirror"]}
     return {
         "type": "object",
         "properties": {
             "op": {"const": "parameter"},
-            "type": {"enum": VALUE_TYPES + list(MATRIX) + ["texture2d"], "description": "the parameter's type"},
+            "type": {"enum": VALUE_TYPES + list(MATRIX) + ["texture2d", "enum"],
+                     "description": "the parameter's type (enum: a static parameter's named values)"},
+            "static": {"type": "boolean",
+                       "description": "fixed at compile time (a bool or an enum): each value is a variant, chosen "
+                                      "between by static_switch nodes"},
+            "values": {"type": "array", "items": {"type": "string", "pattern": IDENTIFIER}, "minItems": 1,
+                       "uniqueItems": True, "description": "a static enum's values, in order"},
             "default": {"description": "the default value: numbers for a numeric type (whole ones for int and "
                                        "uint; a matrix's columns one after another, the identity when left out), "
                                        "true or false for bool, a PNG path for texture2d"},
@@ -238,9 +256,26 @@ def constant_schema():
     }
 
 
+def static_switch_schema():
+    return {
+        "type": "object",
+        "properties": {
+            "op": {"const": "static_switch"},
+            "inputs": {"type": "object", "propertyNames": {"pattern": IDENTIFIER},
+                       "properties": {"switch": {"$ref": "#/definitions/reference"}},
+                       "additionalProperties": {"$ref": "#/definitions/value"}, "required": ["switch"],
+                       "description": "switch: a static parameter; then one branch per value of it, named after "
+                                      "the value (a bool's true and false), all of one type"},
+            "comment": {}, "description": {},
+        },
+        "required": ["op", "inputs"],
+        "additionalProperties": False,
+    }
+
+
 def build(nodes):
     ops = {name: op for name, op in nodes["ops"].items() if not op.get("internal")}
-    names = ["parameter", "constant"] + sorted(ops)
+    names = ["parameter", "constant", "static_switch"] + sorted(ops)
     definitions = {
         "identifier": {"type": "string", "pattern": IDENTIFIER},
         "reference": {"type": "string", "pattern": "^[A-Za-z_][A-Za-z0-9_]*(\\.[A-Za-z_][A-Za-z0-9_]*)?$",
@@ -260,6 +295,7 @@ def build(nodes):
                                  "node reference"},
         "op.parameter": parameter_schema(),
         "op.constant": constant_schema(),
+        "op.static_switch": static_switch_schema(),
     }
     branches = []
     for name in names:
@@ -368,6 +404,11 @@ def build_node_schema(graph_schema):
     """The node definition schema: the graph schema's definitions (a body is a node table of the
     same ops), with references that may also name an input ("$x")."""
     definitions = copy.deepcopy(graph_schema["definitions"])
+    # Static parameters and their switches belong to the material, as parameters do.
+    del definitions["op.static_switch"]
+    node = definitions["node"]
+    node["properties"]["op"]["anyOf"][0]["enum"].remove("static_switch")
+    node["allOf"] = [b for b in node["allOf"] if b["if"]["properties"]["op"].get("const") != "static_switch"]
     definitions["reference"] = {
         "type": "string", "pattern": "^([A-Za-z_][A-Za-z0-9_]*(\\.[A-Za-z_][A-Za-z0-9_]*)?|\\$[A-Za-z_][A-Za-z0-9_]*)$",
         "description": "a body node ('id'), its named output ('id.OUTPUT') or an input of the definition ('$x')"}

@@ -2,6 +2,7 @@
 // Everything here converts: internal diagnostics to public ones, the layout model to public structs,
 // and every exception an internal part might throw into a Status::InternalError value.
 #include <algorithm>
+#include <cstdint>
 #include <exception>
 #include <new>
 
@@ -24,8 +25,12 @@ static_assert(int(LightType::Directional) == lightTypeCode(::fenyx::LightType::D
               int(LightType::Spot) == lightTypeCode(::fenyx::LightType::Spot));
 
 struct Graph::Impl {
-  ::fenyx::Material material;
+  ::fenyx::Material material;  // at the static parameters' defaults
   std::vector<Parameter> parameters;
+  // With static parameters: the graph before it was specialized, for the other variants.
+  std::optional<::fenyx::GraphDoc> unspecialized;
+  std::optional<::fenyx::GraphTyping> typing;
+  std::vector<StaticParameter> staticParameters;
 };
 
 namespace {
@@ -94,6 +99,12 @@ LoadResult makeLoadResult(std::optional<::fenyx::GraphDoc> doc, ::fenyx::Diagnos
     return result;
   }
   auto impl = std::make_shared<Graph::Impl>();
+  for (const ::fenyx::StaticAxis& a : ::fenyx::staticAxes(*doc))
+    impl->staticParameters.push_back({a.name, a.isBool, a.values, a.values[size_t(a.defaultIndex)]});
+  if (!impl->staticParameters.empty()) {
+    impl->unspecialized = *doc;
+    impl->typing = *typing;
+  }
   impl->material = ::fenyx::makeMaterial(std::move(*doc), std::move(*typing));
   for (const ::fenyx::ir::Parameter& p : impl->material.module.parameters) {
     Parameter out;
@@ -233,14 +244,33 @@ std::string spirvBytes(const std::vector<uint32_t>& words) {
 }
 
 CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
-  const ::fenyx::Material& material = graph.impl().material;
-  const std::string& file = material.graph.file;
+  const Graph::Impl& impl = graph.impl();
+  const std::string& file = impl.material.graph.file;
   CompileResult result;
   auto inputError = [&](const std::string& message) {
     result.status = Status::InputError;
     result.diagnostics.push_back({Severity::Error, file, "", message, {}});
     return result;
   };
+  // Another variant than the defaults: the graph specialized to it.
+  std::optional<::fenyx::Material> variant;
+  if (!options.variant.empty()) {
+    std::vector<::fenyx::StaticPin> pins;
+    for (const auto& [name, value] : options.variant) pins.push_back({name, value});
+    ::fenyx::DiagnosticList diags;
+    const ::fenyx::GraphDoc& unspecialized = impl.unspecialized ? *impl.unspecialized : impl.material.graph;
+    if (!::fenyx::enumerateVariants(unspecialized, pins, UINT64_MAX, diags, "CompileOptions::variant")) {
+      result.status = Status::InputError;
+      result.diagnostics = convert(diags);
+      return result;
+    }
+    ::fenyx::StaticChoice choice = impl.material.variant;
+    for (auto& [name, value] : choice)
+      for (const auto& [pinned, to] : options.variant)
+        if (pinned == name) value = to;
+    variant = ::fenyx::makeMaterial(*impl.unspecialized, *impl.typing, choice);
+  }
+  const ::fenyx::Material& material = variant ? *variant : impl.material;
   const Targets& t = options.targets;
   if (!t.glsl && !t.hlsl && !t.glsl410 && !t.glsl330 && !t.essl300 && !t.msl)
     return inputError("no target selected (" + ::fenyx::languageTargetList() + ")");
@@ -274,6 +304,8 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
 
   CompiledMaterial out;
   out.name = m.name;
+  out.variantKey = m.layout.variantKey;
+  out.fileStem = m.fileStem;
   out.layoutJson = m.layoutJson;
   out.layout = publicLayout(m.layout);
   for (TextureBinding& t : out.layout.textures)
@@ -297,8 +329,8 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
                        : c.stage == ::fenyx::Stage::TessControl    ? out.layout.tessControlEntryPoint
                        : c.stage == ::fenyx::Stage::TessEvaluation ? out.layout.tessEvaluationEntryPoint
                                                                    : out.layout.fragmentEntryPoint;
-    stage.sourceFile = ::fenyx::sourceFileName(m.name, c.language, c.stage);
-    stage.spirvFile = ::fenyx::spirvFileName(m.name, c.language, c.stage);
+    stage.sourceFile = ::fenyx::sourceFileName(m.fileStem, c.language, c.stage);
+    stage.spirvFile = ::fenyx::spirvFileName(m.fileStem, c.language, c.stage);
   }
   for (::fenyx::MetalStage& s : m.metal) {
     ShaderStage& stage = s.stage == ::fenyx::Stage::Compute  ? out.msl.compute
@@ -306,7 +338,7 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
                                                              : out.msl.fragment;
     stage.source = std::move(s.source);
     stage.entryPoint = ::fenyx::kMslEntryPoint;
-    stage.sourceFile = m.name + ::fenyx::stageInfo(s.stage).mslSource;
+    stage.sourceFile = m.fileStem + ::fenyx::stageInfo(s.stage).mslSource;
   }
   result.material = std::move(out);
   return result;
@@ -341,6 +373,10 @@ const std::string& Graph::file() const {
 }
 const std::vector<Parameter>& Graph::parameters() const {
   return impl_->parameters;
+}
+
+const std::vector<StaticParameter>& Graph::staticParameters() const {
+  return impl_->staticParameters;
 }
 
 LoadResult loadGraph(const std::string& path) noexcept {
@@ -420,7 +456,7 @@ std::vector<OutputFile> CompiledMaterial::files() const {
   }
   for (const ShaderStage* s : {&msl.vertex, &msl.fragment, &msl.compute})
     if (!s->sourceFile.empty()) out.push_back({s->sourceFile, s->source});
-  out.push_back({name + ".layout.json", layoutJson});
+  out.push_back({fileStem + ".layout.json", layoutJson});
   return out;
 }
 

@@ -43,6 +43,11 @@ inline constexpr uint64_t kCpuRenderBytesPerPixel = 17;
 // the seed material and one light, about 24 billion).
 inline constexpr uint64_t kMaxCpuRenderWork = uint64_t(1) << 36;
 
+// Variants of one material (docs/formats.md, "Static switches and variants"): the combinations of
+// its static parameters' values that one compile builds, each a full compile of the material. The
+// count is a product, so a few enums go far: checked from the declarations before any is built.
+inline constexpr uint64_t kMaxVariants = 256;
+
 // a + b, or UINT64_MAX where that overflows: how work figures add up.
 uint64_t saturatingAdd(uint64_t a, uint64_t b);
 

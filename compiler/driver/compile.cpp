@@ -1,5 +1,8 @@
 #include "driver/compile.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <mutex>
 
@@ -226,7 +229,7 @@ TessellationConfig tessellationOf(const GraphDoc& graph) {
 }
 
 std::optional<Material> loadMaterial(const std::string& path, DiagnosticList& diags, const PathPolicy& paths,
-                                     bool namedByDocument) {
+                                     bool namedByDocument, const std::optional<StaticChoice>& variant) {
   GraphLimits limits;
   limits.paths = paths;
   limits.quoteInvalidText = !namedByDocument;
@@ -234,7 +237,7 @@ std::optional<Material> loadMaterial(const std::string& path, DiagnosticList& di
   if (!graph) return std::nullopt;
   std::optional<GraphTyping> typing = typeCheck(*graph, diags);
   if (!typing) return std::nullopt;
-  Material material = makeMaterial(std::move(*graph), std::move(*typing));
+  Material material = makeMaterial(std::move(*graph), std::move(*typing), variant);
   std::optional<std::string> over = budgets::irOverBudget(material.module);
   if (!over && material.displacement) over = budgets::irOverBudget(*material.displacement);
   if (over) {
@@ -244,8 +247,26 @@ std::optional<Material> loadMaterial(const std::string& path, DiagnosticList& di
   return material;
 }
 
-Material makeMaterial(GraphDoc graph, GraphTyping typing) {
-  Material m{std::move(graph), std::move(typing), {}, std::nullopt};
+Material makeMaterial(GraphDoc graph, GraphTyping typing, const std::optional<StaticChoice>& variant) {
+  std::vector<StaticAxis> axes = staticAxes(graph);
+  StaticChoice choice;
+  if (!axes.empty()) {
+    choice = variant ? *variant : defaultChoice(graph);
+    std::vector<char> kept;
+    graph = specializeGraph(graph, choice, kept);
+    // The specialized graph is part of one that type-checked, every switch replaced by a branch of
+    // the switch's own type: an error now is a compiler bug.
+    DiagnosticList diags;
+    std::optional<GraphTyping> specialized = typeCheck(graph, diags);
+    if (!specialized) {
+      std::fprintf(stderr, "fenyx: internal error: variant '%s' of '%s' does not type-check:\n%s",
+                   variantKey(choice).c_str(), graph.file.c_str(), diags.format().c_str());
+      std::abort();
+    }
+    typing = std::move(*specialized);
+    std::erase_if(typing.order, [&](int i) { return !kept[size_t(i)]; });  // not built: no IR, no uniform
+  }
+  Material m{std::move(graph), std::move(typing), {}, std::nullopt, std::move(choice), std::move(axes)};
   m.module = buildIr(m.graph, m.typing);
   if (m.graph.displacement) {
     // The same nodes with the displacement as the output: its own module, evaluated per vertex of
@@ -266,6 +287,7 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
   }
   CompiledMaterial out;
   out.name = material.graph.name;
+  out.fileStem = variantStem(out.name, material.variant);
   out.inputFiles = material.graph.importedFiles;
   for (const ir::Parameter& p : material.module.parameters)
     if (!p.textureDefault.empty()) out.inputFiles.push_back(p.textureDefault);
@@ -299,7 +321,13 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
                             tessellationOf(material.graph), material.graph.spriteSize.value_or(0));
   out.layout.renderState = material.graph.renderState;
   out.layout.targets = options.targets;
-  out.layoutJson = layoutJson(out.layout, out.name);
+  out.layout.variantKey = variantKey(material.variant);
+  for (const auto& [axis, value] : material.variant) {
+    const auto a = std::find_if(material.axes.begin(), material.axes.end(),
+                                [&](const StaticAxis& x) { return x.name == axis; });
+    out.layout.staticValues.push_back({axis, value, a != material.axes.end() && a->isBool});
+  }
+  out.layoutJson = layoutJson(out.layout, out.fileStem);
   bool missing =
       options.targets.msl && !checkMslStages(out, material.graph.file, material.graph, result.diags);
   for (Language language : kLanguages)
@@ -335,7 +363,7 @@ CompileResult compileMaterial(const Material& material, const CompileOptions& op
 
 CompileResult compileFile(const std::string& path, const CompileOptions& options) {
   CompileResult result;
-  std::optional<Material> material = loadMaterial(path, result.diags, options.paths);
+  std::optional<Material> material = loadMaterial(path, result.diags, options.paths, false, options.variant);
   if (!material) {
     result.status = Status::InputError;
     return result;

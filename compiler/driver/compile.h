@@ -10,6 +10,7 @@
 #include "base/diagnostics.h"
 #include "base/status.h"
 #include "frontend/graph_document.h"
+#include "frontend/static_variants.h"
 #include "frontend/type_check.h"
 #include "ir/ir.h"
 #include "spirv/spirv.h"
@@ -28,6 +29,8 @@ struct CompileOptions {
   // The languages printed and compiled (at least one). msl needs `spirv`: its source is converted
   // from the GLSL stages' SPIR-V, which are printed and compiled for it even without glsl.
   LanguageTargets targets;
+  // compileFile: the variant to build (a value for each static parameter); none: the defaults.
+  std::optional<StaticChoice> variant;
 };
 
 // A loaded, typed material and its unoptimized IR (the CPU reference interprets that one).
@@ -36,18 +39,24 @@ struct Material {
   GraphTyping typing;
   ir::Module module;
   std::optional<ir::Module> displacement;  // a displaced material: the displacement graph's IR
+  // The variant built (static_variants.h): `graph` is the graph specialized to it. Empty without
+  // static parameters.
+  StaticChoice variant;
+  std::vector<StaticAxis> axes;  // the graph's static parameters
 };
 
 // The graph's tessellation setting as the layout takes it (disabled without one).
 TessellationConfig tessellationOf(const GraphDoc& graph);
 
-// A loaded, typed graph with its IR built (and its displacement's).
-Material makeMaterial(GraphDoc graph, GraphTyping typing);
+// A loaded, typed graph with its IR built (and its displacement's). A graph with static parameters
+// is specialized to `variant` (its defaults when nullopt) and typed again first.
+Material makeMaterial(GraphDoc graph, GraphTyping typing, const std::optional<StaticChoice>& variant = {});
 
 // `paths`: where the graph's texture defaults may lie besides its own folder (path_policy.h).
 // `namedByDocument`: another document (a scene) named the file, so no diagnostic quotes its bytes.
 std::optional<Material> loadMaterial(const std::string& path, DiagnosticList& diags,
-                                     const PathPolicy& paths = {}, bool namedByDocument = false);
+                                     const PathPolicy& paths = {}, bool namedByDocument = false,
+                                     const std::optional<StaticChoice>& variant = {});
 
 // One stage of one language of a compiled material.
 struct StageOutput {
@@ -67,6 +76,8 @@ struct MetalStage {
 
 struct CompiledMaterial {
   std::string name;
+  // What its files are called after: the name, and for a variant its values (variantStem).
+  std::string fileStem;
   // What the outputs depend on besides the graph file: the node definition files it imports
   // (GraphDoc::importedFiles) and its texture defaults, as paths (`fenyx compile --depfile`).
   std::vector<std::string> inputFiles;

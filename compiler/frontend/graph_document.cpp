@@ -20,6 +20,7 @@
 #include "frontend/node_definitions.h"
 #include "frontend/render_state_doc.h"
 #include "frontend/sampler_fields.h"
+#include "frontend/static_fields.h"
 #include "frontend/transform_fields.h"
 #include "frontend/type_check.h"
 
@@ -171,7 +172,7 @@ bool readString(const JsonValue& v, const std::string& pointer, const std::strin
 
 // The fields an op allows besides op, inputs, comment and description.
 std::vector<std::string> allowedFields(const std::string& op) {
-  if (op == "parameter") return {"type", "default", "sampler", "color_space"};
+  if (op == "parameter") return {"type", "default", "sampler", "color_space", "static", "values"};
   if (op == "constant") return {"value", "type"};
   if (op == "swizzle") return {"components"};
   if (op == "light_field") return {"field"};
@@ -383,7 +384,9 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
       continue;
     }
     if (!readString(*op, doc.pointer + "/op", file, doc.op, diags)) continue;
-    const bool special = doc.op == "parameter" || doc.op == "constant";
+    // static_switch's inputs are the values of its switch (frontend/static_variants.h): no OpDef.
+    const bool switches = doc.op == "static_switch" && table == NodeTable::Graph;
+    const bool special = doc.op == "parameter" || doc.op == "constant" || switches;
     if (doc.op == "parameter" && table == NodeTable::Definition) {
       diags.error(file, doc.pointer + "/op",
                   "a node definition takes its values through its 'inputs': parameters belong to the "
@@ -422,7 +425,7 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
       } else {
         for (const auto& [port, value] : inputs->members) {
           const std::string portPointer = jsonPointerAppend(inputsPointer, port);
-          if (!doc.def || !doc.def->port(port)) {
+          if (!switches && (!doc.def || !doc.def->port(port))) {
             std::vector<std::string> names;
             if (doc.def)
               for (const PortDef& p : doc.def->inputs) names.push_back(p.name);
@@ -440,8 +443,11 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
         }
       }
     }
-    if (doc.op == "parameter") {
-      ok &= readParameter(node, doc, file, graph.directory, diags);
+    if (doc.op == "parameter" && declaresStatic(node)) {
+      ok &= readStaticParameter(node, doc, file, diags);
+    } else if (doc.op == "parameter") {
+      ok &= checkNotStaticFields(node, doc, file, diags) &&
+            readParameter(node, doc, file, graph.directory, diags);
     } else if (doc.op == "constant") {
       const JsonValue* value = node.find("value");
       if (!value) {

@@ -56,6 +56,12 @@ struct NodeDoc {
   int noise = 0;                            // fbm: the ir::NoiseKind it sums
   int column = -1;                          // matrix_column: 0 to 3
   TransformFields transform;                // transform: from, to, kind (frontend/transform_fields.h)
+  // A static parameter ("static": true; frontend/static_fields.h): fixed at compile time, one of
+  // `staticValues` ("false", "true" for a bool; an enum's names), `staticDefault` its index;
+  // parameterType is bool for a bool, uint for an enum.
+  bool isStatic = false;
+  std::vector<std::string> staticValues;
+  int staticDefault = 0;
 
   const InputValue* input(const std::string& port) const;
 };

@@ -116,6 +116,7 @@ class Checker {
       t.result = constantType(*node.constant);
       return t;
     }
+    if (node.op == "static_switch") return checkStaticSwitch(node, typed);
     const OpDef& op = *node.def;
     bool ok = true, upstreamOk = true;
     // Connected types, port by port.
@@ -343,6 +344,67 @@ class Checker {
     return t;
   }
 
+  // A static_switch (static_variants.h): its switch a static parameter, one branch per value of
+  // it, all of one type (no broadcast: the branch chosen replaces the switch as it is).
+  NodeTyping checkStaticSwitch(const NodeDoc& node, const std::vector<NodeTyping>& typed) {
+    NodeTyping t;
+    const std::string inputs = node.pointer + "/inputs";
+    const InputValue* sw = node.input("switch");
+    if (!sw) {
+      diags_.error(graph_.file, jsonPointerAppend(inputs, "switch"),
+                   "missing input 'switch' of op 'static_switch' (a static parameter)");
+      return t;
+    }
+    if (sw->kind == InputValue::Kind::Node && sw->node < 0) return t;  // unknown: reported by the loader
+    const NodeDoc* param = sw->kind == InputValue::Kind::Node ? &graph_.nodes[size_t(sw->node)] : nullptr;
+    if (!param || !param->isStatic) {
+      diags_.error(
+          graph_.file, sw->pointer,
+          "a static_switch's 'switch' is a static parameter (\"static\": true), got " +
+              (param ? "node '" + param->id + "' (op " + param->op + ")" : std::string("a constant")));
+      return t;
+    }
+    std::string values;
+    for (const std::string& v : param->staticValues) values += (values.empty() ? "" : ", ") + v;
+    bool ok = true, upstreamOk = true;
+    std::optional<Type> type;
+    std::string first;
+    for (const auto& [port, v] : node.inputs) {
+      if (port == "switch") continue;
+      if (std::find(param->staticValues.begin(), param->staticValues.end(), port) ==
+          param->staticValues.end()) {
+        diags_.error(
+            graph_.file, v.pointer,
+            "'" + port + "' is not a value of static parameter '" + param->id + "' (values: " + values + ")");
+        ok = false;
+        continue;
+      }
+      const std::optional<Type> actual = valueType(v, typed);
+      if (!actual) {
+        upstreamOk = false;
+      } else if (!type) {
+        type = actual;
+        first = port;
+      } else if (*actual != *type) {
+        diags_.error(graph_.file, v.pointer,
+                     "expected " + typeText(*type) + " (the type of branch '" + first + "'), got " +
+                         typeText(*actual) + source(graph_, v) +
+                         ": every branch of a static_switch has one type");
+        ok = false;
+      }
+    }
+    for (const std::string& value : param->staticValues)
+      if (!node.input(value)) {
+        diags_.error(graph_.file, jsonPointerAppend(inputs, value),
+                     "missing branch '" + value + "' of static parameter '" + param->id +
+                         "' (values: " + values + ")");
+        ok = false;
+      }
+    t.ok = ok && upstreamOk && type.has_value();
+    t.result = type.value_or(Type::Float);
+    return t;
+  }
+
   std::optional<Type> valueType(const InputValue& v, const std::vector<NodeTyping>& typed) {
     switch (v.kind) {
       case InputValue::Kind::Constant:
@@ -467,6 +529,47 @@ void checkDisplacement(const GraphDoc& graph, const GraphTyping& typing, Diagnos
   }
 }
 
+// A static parameter is fixed at compile time: only a static_switch's 'switch' reads it. The
+// output and the displacement, read through static switches, end at nodes (a constant branch there
+// would leave the graph's output a constant, which a graph cannot name).
+void checkStaticReads(const GraphDoc& graph, DiagnosticList& diags) {
+  auto isStatic = [&](const InputValue& v) {
+    return v.kind == InputValue::Kind::Node && v.node >= 0 && graph.nodes[size_t(v.node)].isStatic;
+  };
+  for (const NodeDoc& n : graph.nodes)
+    for (const auto& [port, v] : n.inputs)
+      if (isStatic(v) && !(n.op == "static_switch" && port == "switch"))
+        diags.error(graph.file, v.pointer,
+                    "static parameter '" + graph.nodes[size_t(v.node)].id +
+                        "' is fixed at compile time: only a static_switch's 'switch' reads it");
+  std::vector<const InputValue*> ends;  // the values the output and the displacement may become
+  if (graph.output.kind == InputValue::Kind::Node) ends.push_back(&graph.output);
+  if (graph.displacement && graph.displacement->kind == InputValue::Kind::Node)
+    ends.push_back(&*graph.displacement);
+  std::set<int> seen;
+  while (!ends.empty()) {
+    const InputValue& v = *ends.back();
+    ends.pop_back();
+    if (v.kind == InputValue::Kind::Constant) {
+      diags.error(graph.file, v.pointer,
+                  "this branch becomes the graph's output (or displacement), which is a node: make the "
+                  "constant a node (\"op\": \"constant\")");
+      continue;
+    }
+    if (isStatic(v)) {
+      diags.error(graph.file, v.pointer,
+                  "static parameter '" + graph.nodes[size_t(v.node)].id +
+                      "' is fixed at compile time: it cannot be the output");
+      continue;
+    }
+    if (v.kind != InputValue::Kind::Node || v.node < 0 || !seen.insert(v.node).second) continue;
+    const NodeDoc& n = graph.nodes[size_t(v.node)];
+    if (n.op == "static_switch")
+      for (const auto& [port, branch] : n.inputs)
+        if (port != "switch") ends.push_back(&branch);
+  }
+}
+
 }  // namespace
 
 std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diags, const OpDef* compound,
@@ -484,6 +587,7 @@ std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diag
     if (!compound) checkDomain(graph, graph.nodes[i], result.nodes[i], perNode[i]);
   }
   for (const DiagnosticList& d : perNode) diags.append(d);
+  if (!compound) checkStaticReads(graph, diags);
   // Per-light values: light_sum ends them.
   for (int i : result.order) {
     const NodeDoc& n = graph.nodes[i];

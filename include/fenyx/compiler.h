@@ -35,6 +35,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "fenyx/version.h"
@@ -107,11 +108,22 @@ struct Parameter {
 };
 
 // A loaded, checked material graph. Cheap to copy (it shares its immutable contents).
+// A static parameter ("static": true; docs/formats.md, "Static switches and variants"): fixed at
+// compile time, so not among parameters(); each value is a variant (CompileOptions::variant).
+struct StaticParameter {
+  std::string name;
+  bool isBool = false;              // values "false", "true"; else an enum's value names
+  std::vector<std::string> values;  // in order
+  std::string defaultValue;
+};
+
 class Graph {
  public:
   const std::string& name() const;                   // the material's name: NAME of the output files
   const std::string& file() const;                   // as the caller named it
   const std::vector<Parameter>& parameters() const;  // in document order
+  // In document order; none for a graph without static parameters. The variants are their product.
+  const std::vector<StaticParameter>& staticParameters() const;
 
   struct Impl;  // internal
   explicit Graph(std::shared_ptr<const Impl> impl);
@@ -187,6 +199,9 @@ struct CompileOptions {
   // compileFile and compileString: LoadOptions::allowedPaths and libraryPaths for the graph they load.
   std::vector<std::string> allowedPaths;
   std::vector<std::string> libraryPaths;
+  // The variant to build: a value for static parameters by name ("true"/"false" for a bool), the
+  // others at their defaults. A name or value the graph does not have is an input error.
+  std::vector<std::pair<std::string, std::string>> variant;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -340,6 +355,10 @@ struct OutputFile {
 
 struct CompiledMaterial {
   std::string name;
+  // A graph with static parameters: the variant built ("quality=high,use_normal_map=true"), whose
+  // files are named after NAME.quality-high.use_normal_map-true; "" without.
+  std::string variantKey;
+  std::string fileStem;  // what its files are called after: NAME, or NAME.quality-high... for a variant
   MaterialLayout layout;
   std::string layoutJson;  // NAME.layout.json, byte-identical to what `fenyx compile --target` (the same
                            // targets) writes

@@ -34,6 +34,7 @@ add_executable(compiler_tests
   msl_target_test.cpp
   node_definitions_test.cpp
   opengl_dialects_test.cpp
+  static_variants_test.cpp
 )
 # msl_target_test.cpp reflects the modules with SPIRV-Cross's C API itself.
 target_link_libraries(compiler_tests PRIVATE fenyx_compiler fenyx_test_support spirv-cross-c-shared GTest::gtest_main)

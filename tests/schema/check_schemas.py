@@ -89,6 +89,24 @@ def main():
             r = subprocess.run([args.fenyx, "check", path], capture_output=True, text=True)
             check(r.returncode == 1, "%s is rejected by fenyx check (exit %d)" % (name, r.returncode))
 
+    # Static parameters: a graph with them validates, and the NAME.variants.json fenyx writes for it
+    # validates against schemas/variants.schema.json.
+    variants_schema = load(os.path.join(root, "schemas", "variants.schema.json"))
+    jsonschema.Draft7Validator.check_schema(variants_schema)
+    switched = os.path.join(root, "tests", "schema", "variants", "switched.json")
+    errors = list(graph_validator.iter_errors(load(switched)))
+    check(not errors, "tests/schema/variants/switched.json validates" + "".join("; " + e.message for e in errors[:3]))
+    if args.fenyx:
+        import tempfile
+        with tempfile.TemporaryDirectory() as out:
+            r = subprocess.run([args.fenyx, "compile", switched, "-o", out, "--target", "glsl"],
+                               capture_output=True, text=True)
+            check(r.returncode == 0, "fenyx compile switched.json: " + r.stderr.strip())
+            if r.returncode == 0:
+                index = load(os.path.join(out, "switched.variants.json"))
+                errors = list(jsonschema.Draft7Validator(variants_schema).iter_errors(index))
+                check(not errors and len(index["variants"]) == 4,
+                      "switched.variants.json validates" + "".join("; " + e.message for e in errors[:3]))
     print("%d passed, %d failed" % (passed, len(failed)))
     return 1 if failed else 0
 
