@@ -118,6 +118,10 @@ std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, co
     textureSource[i] = {material.graph.file, params[i].pointer + "/default"};
   }
   for (const ParameterOverride& o : object.parameters) {
+    // A static parameter's value chose the variant (objectVariant, render/scene_materials.h).
+    if (std::any_of(material.axes.begin(), material.axes.end(),
+                    [&](const StaticAxis& a) { return a.name == o.name; }))
+      continue;
     size_t index = params.size();
     for (size_t i = 0; i < params.size(); ++i)
       if (params[i].name == o.name) index = i;

@@ -1,29 +1,84 @@
 #include "render/scene_materials.h"
 
+#include <algorithm>
+#include <map>
+
 #include "driver/budgets.h"
 
 namespace fenyx {
+
+std::optional<StaticChoice> objectVariant(const Scene& scene, const SceneObject& object,
+                                          const Material& material, DiagnosticList& diags) {
+  StaticChoice choice = material.variant;
+  bool ok = true;
+  for (const ParameterOverride& o : object.parameters)
+    for (const StaticAxis& axis : material.axes) {
+      if (axis.name != o.name) continue;
+      std::string value;
+      if (axis.isBool && o.value.kind == JsonValue::Kind::Bool) value = o.value.boolean ? "true" : "false";
+      if (!axis.isBool && o.value.isString()) value = o.value.string;
+      std::string values;
+      for (const std::string& v : axis.values) values += (values.empty() ? "" : ", ") + v;
+      if (std::find(axis.values.begin(), axis.values.end(), value) == axis.values.end()) {
+        diags.error(scene.path, o.pointer,
+                    "'" + o.name + "' is a static parameter of the material: expected " +
+                        (axis.isBool ? std::string("true or false") : "one of its values (" + values + ")"));
+        ok = false;
+        continue;
+      }
+      for (auto& [name, chosen] : choice)
+        if (name == o.name) chosen = value;
+    }
+  if (!ok) return std::nullopt;
+  return choice;
+}
 
 std::optional<std::vector<SceneMaterial>> loadSceneMaterials(const Scene& scene, const PathPolicy& paths,
                                                              std::vector<size_t>& materialOf,
                                                              DiagnosticList& diags) {
   std::vector<SceneMaterial> materials;
   bool ok = true;
+  // Each material as its defaults make it, loaded once: its static parameters say which variants
+  // the objects choose, and the default one is kept for the objects that choose it.
+  std::map<std::string, Material> defaults;
   for (const SceneObject& object : scene.objects) {
-    size_t index = 0;
-    while (index < materials.size() && materials[index].path != object.materialPath) ++index;
-    materialOf.push_back(index);
-    if (index < materials.size()) continue;
-    DiagnosticList materialDiags;
-    std::optional<Material> loaded =
-        loadMaterial(object.materialPath, materialDiags, paths, /*namedByDocument=*/true);
-    diags.append(materialDiags);
-    if (!loaded) {
-      diags.error(scene.path, object.pointer + "/material",
-                  "the material '" + object.materialPath + "' has errors");
-      return std::nullopt;
+    auto first = defaults.find(object.materialPath);
+    if (first == defaults.end()) {
+      DiagnosticList materialDiags;
+      std::optional<Material> loaded =
+          loadMaterial(object.materialPath, materialDiags, paths, /*namedByDocument=*/true);
+      diags.append(materialDiags);
+      if (!loaded) {
+        diags.error(scene.path, object.pointer + "/material",
+                    "the material '" + object.materialPath + "' has errors");
+        return std::nullopt;
+      }
+      first = defaults.emplace(object.materialPath, std::move(*loaded)).first;
     }
-    materials.push_back(SceneMaterial{object.materialPath, std::move(*loaded), std::nullopt});
+    std::optional<StaticChoice> choice = objectVariant(scene, object, first->second, diags);
+    if (!choice) return std::nullopt;
+    const std::string key = variantKey(*choice);
+    size_t index = 0;
+    while (index < materials.size() &&
+           (materials[index].path != object.materialPath || materials[index].variantKey != key))
+      ++index;
+    if (index == materials.size()) {
+      std::optional<Material> loaded;
+      if (key == variantKey(first->second.variant)) {
+        loaded = first->second;
+      } else {
+        DiagnosticList materialDiags;
+        loaded = loadMaterial(object.materialPath, materialDiags, paths, /*namedByDocument=*/true, *choice);
+        diags.append(materialDiags);
+      }
+      if (!loaded) {
+        diags.error(scene.path, object.pointer + "/material",
+                    "the material '" + object.materialPath + "' has errors");
+        return std::nullopt;
+      }
+      materials.push_back(SceneMaterial{object.materialPath, key, std::move(*loaded), std::nullopt});
+    }
+    materialOf.push_back(index);
   }
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& object = scene.objects[i];

@@ -16,8 +16,12 @@
 namespace fenyx {
 
 // A material the scene names, loaded once however many objects draw with it.
+// A material with static parameters is loaded once per variant its objects choose (their
+// "parameters" naming a static parameter pick its value: docs/formats.md, "Static switches and
+// variants").
 struct SceneMaterial {
   std::string path;
+  std::string variantKey;  // "" without static parameters
   Material material;
   std::optional<CompileResult> compiled;  // the GPU paths': compiled once as well
 };
@@ -27,6 +31,12 @@ struct SceneMaterial {
 std::optional<std::vector<SceneMaterial>> loadSceneMaterials(const Scene& scene, const PathPolicy& paths,
                                                              std::vector<size_t>& materialOf,
                                                              DiagnosticList& diags);
+
+// The variant `object` draws `material` in: the material's (its defaults), with each static
+// parameter the object's "parameters" name at the value given (a bool true or false, an enum's
+// value by name). nullopt after reporting a value the parameter does not have.
+std::optional<StaticChoice> objectVariant(const Scene& scene, const SceneObject& object,
+                                          const Material& material, DiagnosticList& diags);
 
 // The scene's post-process graph (nullopt without one, or with `failed` set after reporting why).
 std::optional<Material> loadPostProcess(const Scene& scene, const PathPolicy& paths, DiagnosticList& diags,

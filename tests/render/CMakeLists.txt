@@ -44,6 +44,7 @@ add_executable(render_tests
   opengl_render_test.cpp
   webgl_render_test.cpp
   three_example_test.cpp
+  static_switch_test.cpp
 )
 target_link_libraries(render_tests PRIVATE fenyx_runtime fenyx_test_support GTest::gtest_main Vulkan::Vulkan ${CMAKE_DL_LIBS})
 # The browser tests' driver runs on Node.js (tests/web/driver.js); without it they skip.
