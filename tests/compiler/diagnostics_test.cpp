@@ -134,7 +134,7 @@ const std::vector<Case>& cases() {
        "bad.json: /nodes/c/value: error: unknown field 'value' for op 'add'\n"},
       {"UnknownFieldOfParameter", graphWith(R"("p": {"op": "parameter", "type": "float4", "value": 1})", "p"),
        "bad.json: /nodes/p/value: error: unknown field 'value' for op 'parameter' (fields: type, default, "
-       "sampler, color_space)\n"},
+       "sampler, color_space, static, values)\n"},
       {"MissingRequiredInput", graphWith(R"("c": {"op": "add", "inputs": {"a": [1, 1, 1, 1]}})", "c"),
        "bad.json: /nodes/c/inputs/b: error: missing input 'b' of op 'add'\n"},
       {"MissingEveryInput", graphWith(R"("c": {"op": "clamp"})", "c"),
