@@ -184,7 +184,8 @@ bool isMaterialInstanceFile(const std::string& path) {
 }
 
 std::optional<MaterialInstance> loadMaterialInstance(const std::string& path, DiagnosticList& diags,
-                                                     const PathPolicy& paths, bool namedByDocument) {
+                                                     const PathPolicy& paths, bool namedByDocument,
+                                                     const std::optional<StaticChoice>& variant) {
   std::string text;
   if (const InputFileResult read = readInputFile(path, kMaxInstanceBytes, text); !read) {
     diags.error(path, "", read.message);
@@ -231,7 +232,8 @@ std::optional<MaterialInstance> loadMaterialInstance(const std::string& path, Di
       diags.errorCount() != errorsBefore)
     return std::nullopt;
   DiagnosticList baseDiags;
-  std::optional<Material> base = loadMaterial(inst.basePath, baseDiags, paths, /*namedByDocument=*/true);
+  std::optional<Material> base =
+      loadMaterial(inst.basePath, baseDiags, paths, /*namedByDocument=*/true, variant);
   if (!base) {
     diags.appendThrough(baseDiags, path, "/base", "in base " + inQuotes(written));
     return std::nullopt;
@@ -251,9 +253,10 @@ std::optional<MaterialInstance> loadMaterialInstance(const std::string& path, Di
 }
 
 std::optional<Material> loadMaterialOrInstance(const std::string& path, DiagnosticList& diags,
-                                               const PathPolicy& paths, bool namedByDocument) {
-  if (!isMaterialInstanceFile(path)) return loadMaterial(path, diags, paths, namedByDocument);
-  std::optional<MaterialInstance> inst = loadMaterialInstance(path, diags, paths, namedByDocument);
+                                               const PathPolicy& paths, bool namedByDocument,
+                                               const std::optional<StaticChoice>& variant) {
+  if (!isMaterialInstanceFile(path)) return loadMaterial(path, diags, paths, namedByDocument, variant);
+  std::optional<MaterialInstance> inst = loadMaterialInstance(path, diags, paths, namedByDocument, variant);
   if (!inst) return std::nullopt;
   return std::move(inst->material);
 }

@@ -32,13 +32,16 @@ bool isMaterialInstanceFile(const std::string& path);
 // Loads the instance and its base. Every problem is reported at its place in the instance
 // (/base, /parameters/NAME, /textures/NAME), a base with errors with its own diagnostics traced
 // "in base 'FILE'". `namedByDocument`: another document (a scene) named the instance.
+// `variant`: the base's static parameters' values (static_variants.h); none: the base's defaults.
 std::optional<MaterialInstance> loadMaterialInstance(const std::string& path, DiagnosticList& diags,
                                                      const PathPolicy& paths = {},
-                                                     bool namedByDocument = false);
+                                                     bool namedByDocument = false,
+                                                     const std::optional<StaticChoice>& variant = {});
 
 // A scene's or the API's material file: a graph, or an instance (its material, values applied).
 std::optional<Material> loadMaterialOrInstance(const std::string& path, DiagnosticList& diags,
-                                               const PathPolicy& paths = {}, bool namedByDocument = false);
+                                               const PathPolicy& paths = {}, bool namedByDocument = false,
+                                               const std::optional<StaticChoice>& variant = {});
 
 // The bytes of the base layout's FenyxMaterial block with the instance's values at their offsets.
 // Empty when the base has no numeric parameter (and so no such block).
