@@ -122,7 +122,6 @@ def main():
     errors = list(graph_validator.iter_errors(load(switched)))
     check(not errors, "tests/schema/variants/switched.json validates" + "".join("; " + e.message for e in errors[:3]))
     if args.fenyx:
-        import tempfile
         with tempfile.TemporaryDirectory() as out:
             r = subprocess.run([args.fenyx, "compile", switched, "-o", out, "--target", "glsl"],
                                capture_output=True, text=True)
