@@ -14,9 +14,11 @@
 namespace fenyx::budgets {
 
 // IR instructions of one module: after the standard library's ops are expanded (build_ir), and
-// after static lights are unrolled (each light_sum block once per light). The same figure as the
-// node limit: the passes, the printers, glslang and spirv-opt take time and memory in proportion.
-inline constexpr uint64_t kMaxIrInstructions = 200000;
+// after static lights are unrolled (each light_sum block once per light). Two per node at the node
+// limit (200,000), so that a 100,000-node graph of ops that expand to two instructions compiles
+// (issue 17 target 4: bench/README.md, "Scale"); the passes, the printers, glslang and spirv-opt
+// take time and memory in proportion (docs/reliability.md section 3 measures both).
+inline constexpr uint64_t kMaxIrInstructions = 400000;
 
 // Triangles the tessellation stages make: the mesh's triangles x N^2, N the largest factor the
 // graph allows (its factor, or its LOD max), rounded up. 2^22 is the built-in sphere (4,096

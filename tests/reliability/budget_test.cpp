@@ -19,6 +19,8 @@ bool mentions(const std::string& err, const std::string& text) {
   return err.find(text) != std::string::npos;
 }
 
+const std::string kOverBudget = "over the budget of " + std::to_string(budgets::kMaxIrInstructions);
+
 // `count` sin nodes inside a light_sum: each is repeated once per static light when unrolled.
 std::string perLightChain(size_t count) {
   std::string s = R"({"fenyx":1,"name":"lit","nodes":{"d":{"op":"light_diffuse"})";
@@ -41,7 +43,7 @@ std::string sceneWithLights(const std::string& material, int lights, const std::
 
 TEST(Round2Budgets, StaticLightUnrollingIsRefusedBeforeItStarts) {
   TempDir dir;
-  writeFile(dir / "lit.json", perLightChain(4000));  // 4,000 x 64 lights: over 200,000
+  writeFile(dir / "lit.json", perLightChain(8000));  // 8,000 x 64 lights: over 400,000
   const std::string scene = (dir / "s.scene.json").string();
   writeFile(scene, sceneWithLights("lit.json", 64));
   ChildResult r =
@@ -49,14 +51,14 @@ TEST(Round2Budgets, StaticLightUnrollingIsRefusedBeforeItStarts) {
   EXPECT_EQ(r.exitCode, 1) << r.err;
   ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
   EXPECT_TRUE(mentions(r.err, "with 64 static lights")) << r.err;
-  EXPECT_TRUE(mentions(r.err, "over the budget of 200000")) << r.err;
+  EXPECT_TRUE(mentions(r.err, kOverBudget)) << r.err;
   EXPECT_FALSE(fs::exists(dir / "lit.layout.json"));
   // render --lights static compiles the same unrolled shader; the CPU reference does that work
   // per pixel (each light_sum block once per light), so the same budget bounds it.
   for (const char* via : {"glsl", "cpu"}) {
     ChildResult render = run({kFenyx, "render", scene, "--via", via, "-o", (dir / "s.png").string()});
     EXPECT_EQ(render.exitCode, 1) << via << ": " << render.err;
-    EXPECT_TRUE(mentions(render.err, "over the budget of 200000")) << render.err;
+    EXPECT_TRUE(mentions(render.err, kOverBudget)) << render.err;
     EXPECT_FALSE(fs::exists(dir / "s.png"));
   }
 
@@ -67,7 +69,7 @@ TEST(Round2Budgets, StaticLightUnrollingIsRefusedBeforeItStarts) {
   const uint64_t one = budgets::unrolledInstructionCount(m->module, 1);
   const uint64_t two = budgets::unrolledInstructionCount(m->module, 2);
   EXPECT_EQ(one, m->module.insts.size());
-  EXPECT_GE(two - one, 4000u);
+  EXPECT_GE(two - one, 8000u);
   EXPECT_EQ(budgets::unrolledInstructionCount(m->module, 64), one + 63 * (two - one));
 }
 
@@ -99,10 +101,9 @@ TEST(Round2Budgets, CpuWorkIsSummedOverTheObjects) {
   EXPECT_FALSE(fs::exists(dir / "s.png"));
 }
 
-TEST(Round2Budgets, ExpandedIrIsBounded) {
-  // Nodes within the node limit whose standard-library expansion is not: each `view_direction`
-  // term is several instructions (world position, eye, subtract, normalize), added up in a chain.
-  const size_t terms = 42000;  // 84,000 nodes; about 210,000 instructions
+// `terms` view_direction nodes added up in a chain (2 x terms nodes): each term is several
+// instructions once expanded (world position, eye, subtract, normalize), about 5 with its add.
+std::string viewDirectionSum(size_t terms) {
   std::string s = R"({"fenyx":1,"name":"wide","nodes":{"a0":{"op":"view_direction"})";
   for (size_t i = 1; i < terms; ++i)
     s += ",\"v" + std::to_string(i) + "\":{\"op\":\"view_direction\"},\"a" + std::to_string(i) +
@@ -110,12 +111,29 @@ TEST(Round2Budgets, ExpandedIrIsBounded) {
          std::to_string(i) + "\"}}";
   s += ",\"c\":{\"op\":\"combine\",\"inputs\":{\"x\":\"a" + std::to_string(terms - 1) +
        "\",\"y\":1}},\"u\":{\"op\":\"unlit\",\"inputs\":{\"color\":\"c\"}}},\"output\":\"u\"}";
+  return s;
+}
+
+TEST(Round2Budgets, ExpandedIrIsBounded) {
+  // Nodes within the node limit whose standard-library expansion is not.
   TempDir dir;
-  writeFile(dir / "wide.json", s);
+  writeFile(dir / "wide.json", viewDirectionSum(90000));  // 180,000 nodes; about 450,000 instructions
   ChildResult r = run({kFenyx, "check", (dir / "wide.json").string()});
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_TRUE(mentions(r.err, "IR instructions")) << r.err;
-  EXPECT_TRUE(mentions(r.err, "over the budget of 200000")) << r.err;
+  EXPECT_TRUE(mentions(r.err, kOverBudget)) << r.err;
+}
+
+// Issue 17 target 4: a 100,000-node graph whose ops expand to more than two instructions a node
+// on average fits the budget (bench/README.md, "Scale", times its compile).
+TEST(Round2Budgets, HundredThousandNodesFitTheBudget) {
+  TempDir dir;
+  writeFile(dir / "wide.json", viewDirectionSum(50000));  // 100,001 nodes
+  DiagnosticList diags;
+  std::optional<Material> m = loadMaterial((dir / "wide.json").string(), diags);
+  ASSERT_TRUE(m) << diags.format();
+  EXPECT_GT(m->module.insts.size(), 2 * 100000u) << "the graph should expand past two instructions a node";
+  EXPECT_LE(m->module.insts.size(), budgets::kMaxIrInstructions);
 }
 
 TEST(Round2Budgets, TessellationIsRefusedBeforeItStarts) {
