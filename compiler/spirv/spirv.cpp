@@ -650,8 +650,12 @@ void StagePool::run(std::function<void()> task) {
 
 void StagePool::compileHere(std::shared_ptr<const StageJob> job, std::function<void(SpirvResult)> done) {
   // Counted as outstanding by the caller.
-  std::function<void()> task = [job = std::move(job), done = std::move(done)] {
-    done(compileToSpirvNoThrow(job->source, job->stage, job->language, job->optimize));
+  std::function<void()> task = [this, job = std::move(job), done = std::move(done)] {
+    std::unique_lock<std::mutex> oneLargeAtATime(largeStage_, std::defer_lock);
+    if (job->source.size() > kLargeStageSourceBytes) oneLargeAtATime.lock();
+    SpirvResult result = compileToSpirvNoThrow(job->source, job->stage, job->language, job->optimize);
+    if (oneLargeAtATime.owns_lock()) oneLargeAtATime.unlock();
+    done(std::move(result));
   };
   if (threads_.empty()) {  // no worker threads: here and now
     runGuarded(task);
@@ -673,7 +677,8 @@ void StagePool::compile(StageJob stage, std::function<void(SpirvResult)> done) {
     if (!lock.owns_lock()) lock.lock();
     if (--outstanding_ == 0) idle_.notify_all();
   };
-  if (job->language != Language::Hlsl || !helperAlive_) {
+  // A large stage stays here, where it waits for the one before it (no helper beside it).
+  if (job->language != Language::Hlsl || !helperAlive_ || job->source.size() > kLargeStageSourceBytes) {
     lock.unlock();
     try {
       compileHere(std::move(job), std::move(done));

@@ -95,6 +95,14 @@ struct StageJob {
 // compiles what it had sent. Tasks and `done` callbacks must not throw: they run on threads that
 // have no caller, and whoever waits for them would wait forever; one that throws anyway ends the
 // process with one line and exit 3 rather than a hang or an abort.
+//
+// A large stage (source over kLargeStageSourceBytes: a graph of some 3,000 nodes or more) compiles
+// in this process, one at a time: glslang's tree and SPIRV-Tools' IR of a long module take tens of
+// megabytes per thousand nodes, so two at once (a large graph's GLSL and HLSL fragment stages)
+// nearly double the peak memory (issue 17 target 5, bench/README.md "Peak memory"), while the
+// small stages of a batch keep every thread.
+inline constexpr size_t kLargeStageSourceBytes = size_t(256) << 10;
+
 class StagePool {
  public:
   StagePool(unsigned threads, bool helperProcess);
@@ -138,6 +146,7 @@ class StagePool {
   bool helperAlive_ = false;              // guarded by mutex_
   std::thread receiver_;
   std::thread warmer_;
+  std::mutex largeStage_;  // held while a large stage compiles
 };
 
 }  // namespace fenyx
