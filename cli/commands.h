@@ -28,6 +28,11 @@ struct CompileArgs {
 };
 int runCompile(const CompileArgs& args);
 
+// With FENYX_STATS, for checks of documented memory figures: this process's peak resident memory
+// (VmHWM of /proc/self/status: counted from exec, unlike getrusage's, which includes the parent's
+// at fork), as "fenyx: peak memory: N kB" on standard error. `render` and `compile` print it.
+void printPeakMemory();
+
 // `paths`: --allow-path and -L.
 int runCheck(const std::vector<std::string>& graphs, const PathPolicy& paths);
 

@@ -366,6 +366,7 @@ int runCompile(const CompileArgs& args) {
   if (std::getenv("FENYX_STATS")) {  // for benchmarks and checks: how much work the run did
     std::fprintf(stderr, "fenyx: stages: %zu requested, %zu compiled%s\n", stagesRequested, stagesCompiled,
                  helper ? " (HLSL in a helper process)" : "");
+    printPeakMemory();
     if (cache) {
       const SpirvCache::Stats st = cache->stats();
       std::fprintf(stderr, "fenyx: cache: %zu hits, %zu misses, %zu corrupt, %zu stored, %zu not stored\n",

@@ -24,8 +24,8 @@ void reportOutOfMemory(const std::string& scene) {
 
 int renderAndWrite(const RenderArgs& args);
 
-// For checks of the documented memory per pixel: this process's peak resident memory (VmHWM of
-// /proc/self/status: counted from exec, unlike getrusage's, which includes the parent's at fork).
+}  // namespace
+
 void printPeakMemory() {
   std::FILE* f = std::fopen("/proc/self/status", "r");
   if (!f) return;
@@ -34,8 +34,6 @@ void printPeakMemory() {
     if (std::strncmp(line, "VmHWM:", 6) == 0) std::fprintf(stderr, "fenyx: peak memory:%s", line + 6);
   std::fclose(f);
 }
-
-}  // namespace
 
 // Running out of memory (a std::bad_alloc anywhere in loading, compiling, rendering or encoding)
 // is a resource failure of this scene: one line naming it, exit 3, no image written.

@@ -8,6 +8,7 @@
 
 #include "driver/budgets.h"
 #include "driver/compile.h"
+#include "spirv/spirv.h"
 #include "support.h"
 
 namespace fenyx::reliability {
@@ -205,6 +206,38 @@ TEST(Round2Budgets, CpuRenderPeakMemoryPerPixel) {
   // Within a quarter of the documented figure, either way.
   EXPECT_LT(perPixel, double(budgets::kCpuRenderBytesPerPixel) * 1.25) << perPixel << " bytes per pixel";
   EXPECT_GT(perPixel, double(budgets::kCpuRenderBytesPerPixel) * 0.75) << perPixel << " bytes per pixel";
+}
+
+// Issue 17 target 5 (bench/README.md, "Peak memory"): a large graph's GLSL and HLSL fragment
+// stages (sources over kLargeStageSourceBytes) compile one after the other, so two threads in one
+// process peak no higher than one thread does; compiled at once, they peaked some 30% higher.
+TEST(Round2Budgets, LargeStagesCompileOneAtATime) {
+  if (builtWithSanitizer()) GTEST_SKIP() << "a sanitizer's allocator changes the figures";
+  std::string s =
+      R"({"fenyx":1,"name":"chain","nodes":{"p":{"op":"world_position"},"s0":{"op":"sin","inputs":{"a":"p"}})";
+  const int links = 4000;  // 8,001 nodes: each stage's source is about 1 MiB
+  for (int i = 1; i <= links; ++i) {
+    const std::string id = std::to_string(i), prev = "s" + std::to_string(i - 1);
+    s += ",\"a" + id + "\":{\"op\":\"add\",\"inputs\":{\"a\":\"" + prev + "\",\"b\":\"p\"}}";
+    s += ",\"s" + id + "\":{\"op\":\"sin\",\"inputs\":{\"a\":\"a" + id + "\"}}";
+  }
+  s += ",\"c\":{\"op\":\"combine\",\"inputs\":{\"x\":\"s" + std::to_string(links) +
+       "\",\"w\":1}},\"u\":{\"op\":\"unlit\",\"inputs\":{\"color\":\"c\"}}},\"output\":\"u\"}";
+  TempDir dir;
+  writeFile(dir / "chain.json", s);
+  auto peakWith = [&](const char* jobs) {
+    ChildOptions o;
+    o.env = {{"FENYX_STATS", "1"}, {"FENYX_HELPER", "0"}};  // both languages in this one process
+    const ChildResult r =
+        run({kFenyx, "compile", (dir / "chain.json").string(), "-j", jobs, "-o", dir.path().string()}, o);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_GT(peakBytes(r), 0) << r.err;
+    return peakBytes(r);
+  };
+  const double one = peakWith("1"), two = peakWith("2");
+  ASSERT_GT(fs::file_size(dir / "chain.frag.glsl"), kLargeStageSourceBytes);
+  ASSERT_GT(fs::file_size(dir / "chain.ps.hlsl"), kLargeStageSourceBytes);
+  EXPECT_LT(two, one * 1.1) << "-j 1: " << one << " bytes, -j 2: " << two << " bytes";
 }
 
 }  // namespace
