@@ -372,12 +372,17 @@ void registerAll() {
   for (const std::string& g : graphs)
     RegisterBenchmark(("BM_CompileMaterial/" + g).c_str(), BM_CompileMaterial, g)->Unit(us);
 
+  // Issue 17 target 4 (each doubling at most 2.1x the time): a ladder of doublings from 1,000
+  // nodes, and 100,000, the size the target names (its step from 64,000 is 1.56x).
   benchmark::RegisterBenchmark("BM_Scale", BM_Scale)
       ->Arg(1000)
-      ->Arg(2500)
-      ->Arg(5000)
-      ->Arg(10000)
-      ->Arg(20000)
+      ->Arg(2000)
+      ->Arg(4000)
+      ->Arg(8000)
+      ->Arg(16000)
+      ->Arg(32000)
+      ->Arg(64000)
+      ->Arg(100000)
       ->Unit(benchmark::kMillisecond)
       ->MinTime(1.0);
   const std::pair<const char*, ScaleStage> stages[] = {{"load", ScaleStage::Load},
