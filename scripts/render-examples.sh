@@ -12,6 +12,13 @@ for scene in graphs/*.scene.json; do
   echo "docs/images/$name.png"
 done
 # A glTF model imported (fenyx import) and rendered, when Debian's assimp-testmodels is installed.
+# The instance and variant examples name files one folder up (bases, imports, textures): the
+# graphs folder is allowed.
+for scene in graphs/instances/*.scene.json graphs/variants/*.scene.json; do
+  name=$(basename "$scene" .scene.json)
+  "$fenyx" render "$scene" --allow-path graphs -o "docs/images/$name.png" --via glsl
+  echo "docs/images/$name.png"
+done
 model=/usr/share/assimp/models/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb
 if [ -f "$model" ]; then
   imported=$(mktemp -d)

@@ -43,6 +43,7 @@ add_executable(render_tests
   gltf_import_test.cpp
   opengl_render_test.cpp
   webgl_render_test.cpp
+  studio_examples_test.cpp
   three_example_test.cpp
   static_switch_test.cpp
 )

@@ -63,8 +63,8 @@ def main():
                          capture_output=True, text=True)
     check(gen.returncode == 0, "schemas/graph.schema.json matches stdlib/nodes.json: " + gen.stderr.strip())
 
-    graphs, scenes, definitions = [], [], []
-    for pattern in ("graphs/*.json", "examples/**/*.json"):
+    graphs, scenes, definitions, example_instances = [], [], [], []
+    for pattern in ("graphs/*.json", "graphs/*/*.json", "examples/**/*.json"):
         for path in sorted(glob.glob(os.path.join(root, pattern), recursive=True)):
             if os.sep + "build" in path[len(root):]:
                 continue
@@ -74,12 +74,16 @@ def main():
                 doc = load(path)
                 if isinstance(doc, dict) and doc.get("kind") == "node":
                     definitions.append(path)
+                elif isinstance(doc, dict) and doc.get("kind") == "material_instance":
+                    example_instances.append(path)
                 elif isinstance(doc, dict) and "nodes" in doc:
                     graphs.append(path)
     check(len(graphs) >= 4 and len(scenes) >= 4, "found the example graphs and scenes")
     check(len(definitions) >= 1, "found the example node definitions")
+    check(len(example_instances) >= 1, "found the example material instances (graphs/instances/)")
     for path, validator in ([(g, graph_validator) for g in graphs] + [(s, scene_validator) for s in scenes] +
-                            [(d, node_validator) for d in definitions]):
+                            [(d, node_validator) for d in definitions] +
+                            [(i, instance_validator) for i in example_instances]):
         errors = sorted(validator.iter_errors(load(path)), key=lambda e: list(e.path))
         check(not errors, "%s validates%s" % (os.path.relpath(path, root),
                                              "" if not errors else ": " + "; ".join(e.message for e in errors[:3])))
