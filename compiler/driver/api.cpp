@@ -291,6 +291,10 @@ CompileResult compileGraph(const Graph& graph, const CompileOptions& options) {
     for (auto& [name, value] : choice)
       for (const auto& [pinned, to] : options.variant)
         if (pinned == name) value = to;
+    // The pins passed, yet there is no unspecialized graph: a material instance, whose base is
+    // kept at its defaults (the instance fills one layout).
+    if (!impl.unspecialized || !impl.typing)
+      return inputError("CompileOptions::variant: a material instance is compiled at its base's defaults");
     variant = ::fenyx::makeMaterial(*impl.unspecialized, *impl.typing, choice);
   }
   const ::fenyx::Material& material = variant ? *variant : impl.material;

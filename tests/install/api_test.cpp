@@ -312,4 +312,26 @@ TEST(Api, CompileFileOfAnInstanceGivesTheBaseAndTheInstanceValues) {
   EXPECT_EQ(f, 48.0f);
 }
 
+// An instance's base is compiled at its defaults: a variant asked of an instance whose base has
+// static parameters is an input error, never a crash (there is no unspecialized graph to build it).
+TEST(Api, AnInstanceOfAVariantMaterialTakesNoVariant) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("fenyx_api_instance_variant_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string instance = (dir / "plain.json").string();
+  std::ofstream(instance) << R"({"fenyx": 1, "kind": "material_instance", "base": ")" +
+                                 graphPath("variants/brick_variants.json") + R"(", "parameters": {}})";
+  api::CompileOptions options;
+  options.allowedPaths = {std::string(FENYX_SOURCE_DIR) + "/graphs"};
+  options.variant = {{"quality", "low"}};
+  const api::CompileResult r = api::compileFile(instance, options);
+  options.variant.clear();
+  const api::CompileResult defaults = api::compileFile(instance, options);
+  fs::remove_all(dir);
+  EXPECT_EQ(r.status, api::Status::InputError) << r.formattedDiagnostics();
+  EXPECT_FALSE(r.material.has_value());
+  ASSERT_TRUE(defaults.ok()) << defaults.formattedDiagnostics();
+  EXPECT_TRUE(defaults.material->instance.has_value());
+}
+
 }  // namespace
