@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -46,6 +47,19 @@ class MaterialInstance : public ::testing::Test {
   }
   TempDir dir_;
 };
+
+// `fenyx render`. Under ASan, lavapipe's and llvmpipe's JIT code shows up as leaks of unknown
+// modules (as in render_tests and reliability's failure_test.cpp): leak detection is off for the
+// renders on a GPU driver, so their exit status is fenyx's own; the CPU reference keeps it.
+ProcessResult renderScene(const fs::path& scene, const fs::path& png, const std::string& via) {
+  testcommon::ProcessOptions options;
+  if (via != "cpu") {
+    const char* current = std::getenv("ASAN_OPTIONS");
+    options.env = {{"ASAN_OPTIONS",
+                    std::string(current && *current ? std::string(current) + ":" : "") + "detect_leaks=0"}};
+  }
+  return testcommon::run({kFenyx, "render", scene.string(), "-o", png.string(), "--via", via}, options);
+}
 
 std::vector<uint8_t> fromHex(const std::string& hex) {
   std::vector<uint8_t> bytes;
@@ -194,8 +208,7 @@ TEST_F(MaterialInstance, RendersAsItsBaseWithTheSameParameters) {
     std::map<std::string, std::string> png;
     for (const std::string s : {"base", "instance", "plain"}) {
       const fs::path out = dir_ / (s + "." + via + ".png");
-      const ProcessResult r =
-          fenyx({"render", (dir_ / (s + ".scene.json")).string(), "-o", out.string(), "--via", via});
+      const ProcessResult r = renderScene(dir_ / (s + ".scene.json"), out, via);
       if (gl && s == "base" && r.exitCode == 3) break;  // no OpenGL here (opengl_render_test skips too)
       ASSERT_EQ(r.exitCode, 0) << via << " " << s << ": " << r.err;
       png[s] = readFile(out);

@@ -35,7 +35,9 @@ double meanDifference(const Image& image, uint32_t x0, uint32_t x1, uint32_t y0,
   return sum / double(n);
 }
 
-TEST(InstanceExamples, RenderAlikeOnEveryPathAndDifferFromTheirBases) {
+class InstanceExamples : public RenderFixture {};
+
+TEST_F(InstanceExamples, RenderAlikeOnEveryPathAndDifferFromTheirBases) {
   const fs::path graphs = fs::path(sourceDir()) / "graphs";
   const std::string scene = (graphs / "instances" / "studio_instances.scene.json").string();
   std::vector<RenderResult> results;
@@ -65,7 +67,9 @@ TEST(InstanceExamples, RenderAlikeOnEveryPathAndDifferFromTheirBases) {
       << refused.diags.format();
 }
 
-TEST(VariantExample, CompilesSixVariantsSharingStagesAndRendersAlikeOnEveryPath) {
+class VariantExample : public RenderFixture {};
+
+TEST_F(VariantExample, CompilesSixVariantsSharingStagesAndRendersAlikeOnEveryPath) {
   const fs::path graphs = fs::path(sourceDir()) / "graphs";
   TempDir out;
   testcommon::ProcessOptions stats;
