@@ -5,6 +5,7 @@
 #include <set>
 
 #include "base/json.h"
+#include "base/names.h"
 
 namespace fenyx {
 
@@ -191,6 +192,39 @@ void readTessellation(const Json& doc, Layout& layout) {
   config.displaced = boolean(t, "displaced", p);
 }
 
+// A variant of a material with static parameters (docs/formats.md, "Static switches and
+// variants"): "variant" is the key its "static" values make, in their order, so the two cannot
+// disagree; a value is true or false, or an enum value's name.
+void readVariant(const Json& doc, Layout& layout) {
+  if (!has(doc, "variant") && !has(doc, "static")) return;
+  const std::string key = string(doc, "variant", "");
+  const Json& values = object(doc, "static", "");
+  if (values.members.empty()) fail("/static", "expected one value per static parameter");
+  std::string expected;
+  for (const auto& [name, value] : values.members) {
+    const std::string p = at("/static", name);
+    if (!isIdentifier(name)) fail(p, "expected a parameter name ([A-Za-z_][A-Za-z0-9_]*)");
+    Layout::StaticValue v{name, "", value.kind == Json::Kind::Bool};
+    if (v.isBool)
+      v.value = value.boolean ? "true" : "false";
+    else if (value.isString() && isIdentifier(value.string))
+      v.value = value.string;
+    else
+      fail(p, "expected true, false or an enum value's name");
+    expected += (expected.empty() ? "" : ",") + name + "=" + v.value;
+    layout.staticValues.push_back(std::move(v));
+  }
+  if (key != expected) fail("/variant", "expected \"" + expected + "\", the key of \"static\"");
+  layout.variantKey = key;
+}
+
+// The stem a variant's own files have: "NAME.quality-high.use_normal_map-true".
+std::string variantStem(const Layout& layout) {
+  std::string stem = layout.material;
+  for (const Layout::StaticValue& v : layout.staticValues) stem += "." + v.name + "-" + v.value;
+  return stem;
+}
+
 // The stage list decides which stages run, in pipeline order. Each stage names its entry point; the
 // file names are optional (a layout written by hand for SPIR-V of its own); where the first stage
 // names its GLSL file NAME.suffix, those given are checked to be named after NAME.
@@ -245,7 +279,9 @@ void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
     if (string(list.items[i], "stage", p) != info.name)
       fail(at(p, "stage"), "expected the stages " + names + ", in that order");
     layout.entryPoints[size_t(expected[i])] = string(list.items[i], "entry_point", p);
-    if (i == 0 && named) {
+    if (i == 0 && named && !layout.staticValues.empty()) {
+      fileBase = variantStem(layout);  // its first file may be another variant's (shared)
+    } else if (i == 0 && named) {
       const std::string file = string(list.items[i], nameKey.c_str(), p), suffix = nameSuffix;
       if (file.size() <= suffix.size() ||
           file.compare(file.size() - suffix.size(), suffix.size(), suffix) != 0)
@@ -265,9 +301,21 @@ void readStages(const Json& doc, Layout& layout, std::string& fileBase) {
     if (named && has(list.items[i], kMslTarget) && !info.mslSource)
       fail(at(p, kMslTarget),
            std::string("Metal has no ") + info.name + " stage (docs/formats.md, \"Metal (MSL)\")");
-    for (const auto& [key, suffix] : filesOf(expected[i]))
-      if (named && has(list.items[i], key.c_str()))
+    for (const auto& [key, suffix] : filesOf(expected[i])) {
+      if (!named || !has(list.items[i], key.c_str())) continue;
+      if (layout.staticValues.empty()) {
         expectString(list.items[i], key.c_str(), p, fileBase + suffix);
+        continue;
+      }
+      // A variant's file is its own, or an earlier variant's of the same bytes (Layout::sharedFiles).
+      const std::string file = string(list.items[i], key.c_str(), p), own = fileBase + suffix;
+      const std::string sibling = layout.material + ".";
+      if (file == own) continue;
+      if (file.size() <= sibling.size() + suffix.size() || !file.starts_with(sibling) ||
+          !file.ends_with(suffix))
+        fail(at(p, key), "expected \"" + own + "\" or another variant's " + layout.material + ".*" + suffix);
+      layout.sharedFiles[own] = file;
+    }
   }
 }
 
@@ -619,6 +667,7 @@ Layout readDocument(const Json& doc, std::string& fileBase) {
   if (kind != "material" && kind != "post_process")
     fail("/kind", "expected \"material\" or \"post_process\"");
   layout.material = string(doc, "material", "");
+  readVariant(doc, layout);
   readStages(doc, layout, fileBase);
   if (layout.postProcess != (kind == "post_process"))
     fail("/stages", layout.postProcess ? "a compute stage in a material's layout"

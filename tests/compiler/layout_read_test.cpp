@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "driver/variants.h"
 #include "layout/read_json.h"
 #include "test_support.h"
 
@@ -68,6 +69,43 @@ TEST(LayoutRead, WhatAHandWrittenLayoutSaysIsWrittenBack) {
   EXPECT_EQ(read.layout->vertexInputs[0].name, "uv");
   EXPECT_EQ(read.layout->vertexInputs[0].location, 5u);
   EXPECT_EQ(ordered_json::parse(layoutJson(*read.layout, read.fileBase)), doc);
+}
+
+// A variant's layout (docs/formats.md, "Static switches and variants") names its variant and the
+// files it shares with an earlier variant: each one reads back to the model that wrote it, with its
+// own stem as fileBase, so that an engine reading NAME.variants.json's layouts (fenyx-embed, the
+// runtime) can load every variant.
+TEST(LayoutRead, EveryVariantsLayoutReadsBackWithItsSharedFiles) {
+  CompileOptions options;
+  options.spirv = false;
+  options.paths.allowedDirs = {graphsDir().string()};
+  VariantsResult r =
+      compileVariants((graphsDir() / "variants" / "brick_variants.json").string(), options, {});
+  ASSERT_EQ(r.outputs.size(), 6u) << r.diags.format();
+  variantFiles(r.outputs);  // rewrites the layouts of the variants that share files
+  size_t sharing = 0;
+  for (const CompiledMaterial& m : r.outputs) {
+    SCOPED_TRACE(m.layout.variantKey);
+    const LayoutReadResult read = readLayoutJson(m.layoutJson);
+    ASSERT_TRUE(read.layout) << read.error;
+    EXPECT_EQ(read.fileBase, m.fileStem);
+    EXPECT_EQ(read.layout->variantKey, m.layout.variantKey);
+    EXPECT_EQ(read.layout->sharedFiles, m.layout.sharedFiles);
+    EXPECT_EQ(layoutJson(*read.layout, read.fileBase), m.layoutJson);
+    sharing += !m.layout.sharedFiles.empty();
+  }
+  EXPECT_GE(sharing, 4u);  // every variant but the first of each use_normal_map shares its vertex stage
+  // A key that disagrees with the values, and a file of another material, are one error each.
+  ordered_json doc = ordered_json::parse(r.outputs[1].layoutJson);
+  doc["variant"] = "use_normal_map=true,quality=medium";
+  EXPECT_EQ(readLayoutJson(doc.dump()).error,
+            "layout /variant: expected \"use_normal_map=false,quality=medium\", the key of \"static\"");
+  doc = ordered_json::parse(r.outputs[1].layoutJson);
+  doc["stages"][0]["spirv_glsl"] = "other.glsl.vert.spv";
+  EXPECT_EQ(readLayoutJson(doc.dump()).error,
+            "layout /stages/0/spirv_glsl: expected "
+            "\"brick_variants.use_normal_map-false.quality-medium.glsl.vert.spv\" "
+            "or another variant's brick_variants.*.glsl.vert.spv");
 }
 
 // A compiled layout with one change, and the one error it must give.
