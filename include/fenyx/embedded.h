@@ -24,6 +24,13 @@
 //     (namespace textures: one fenyx::embed::Texture per texture parameter) and `material`, a
 //     fenyx::embed::Material that ties it all together for generic code.
 //
+// A material with static parameters (docs/formats.md, "Static switches and variants") has all of
+// that once per variant, in ns::NAME::VALUES (ns::NAME::use_normal_map_true_quality_high, with
+// `variantKey` beside `name`), and in ns::NAME the table `variants` (fenyx::embed::Variant, in
+// NAME.variants.json's order), `variantCount`, `defaultVariantKey` and findVariant(key):
+//     const fenyx::embed::Material* m =
+//     fenyx::materials::brick::findVariant("use_normal_map=true,quality=high");
+//
 // Generated code needs only this header and the C++17 standard library; link nothing.
 #pragma once
 
@@ -32,6 +39,7 @@
 #include <cstring>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fenyx::embed {
@@ -188,6 +196,22 @@ struct Material {
   std::size_t vertexInputCount;
   const char* layoutJson;  // NAME.layout.json as fenyx compile wrote it
 };
+
+// One variant of a material with static parameters (fenyx_add_materials of a graph with
+// `"static": true`: NAME.h then has ns::NAME::variants and ns::NAME::findVariant, and each variant's
+// constants in a namespace of their own). `key` names its values, NAME=VALUE for each static
+// parameter in the graph's order, joined by commas: "use_normal_map=true,quality=high".
+struct Variant {
+  const char* key;
+  const Material* material;
+};
+
+// The material of the variant whose key is `key`, or nullptr when none is.
+inline const Material* findVariant(const Variant* variants, std::size_t count, std::string_view key) {
+  for (std::size_t i = 0; i < count; ++i)
+    if (key == variants[i].key) return variants[i].material;
+  return nullptr;
+}
 
 // Reads the members of a block back out of its bytes, keyed "Block.member": the form that
 // fenyx::vk::DrawRequest::uniforms takes, so a struct filled by assignment feeds fenyx's own

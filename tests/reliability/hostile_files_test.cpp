@@ -195,5 +195,36 @@ TEST(HostileFiles, EmbedRefusesWhatIsNotARegularFile) {
   }
 }
 
+// fenyx-embed --variants (a material's NAME.variants.json): an index that is not one, a variant
+// whose layout is not beside the index or is missing, and a FIFO are each one error, exit 1, and
+// nothing written.
+TEST(HostileFiles, EmbedVariantsRefusesABrokenIndex) {
+  TempDir dir;
+  makeFifo(dir / "fifo.variants.json");
+  const std::string variant = R"({"key": "q=a", "values": {"q": "a"}, "layout": ")";
+  const std::string head = R"({"fenyx": 1, "kind": "variants", "material": "m", "parameters":
+      [{"name": "q", "type": "enum", "values": ["a"], "default": "a"}], "variants": [)";
+  writeFile(dir / "layout.variants.json", R"({"fenyx_layout": 1, "material": "m", "stages": []})");
+  writeFile(dir / "outside.variants.json", head + variant + R"(../m.q-a.layout.json"}]})");
+  writeFile(dir / "missing.variants.json", head + variant + R"(m.q-a.layout.json"}]})");
+  const std::pair<std::string, std::string> cases[] = {
+      {"layout.variants.json", "error: /kind: not a variants index"},
+      {"outside.variants.json",
+       "error: /variants/0/layout: '../m.q-a.layout.json' is not a file beside the index"},
+      {"missing.variants.json", "error: cannot read '"},
+      {"fifo.variants.json", "not a regular file"}};
+  for (const auto& [index, message] : cases) {
+    SCOPED_TRACE(index);
+    const ChildResult r = run({"/usr/bin/timeout", "60", kFenyxEmbed, "--variants", (dir / index).string(),
+                               "--header", (dir / "m.h").string(), "--source", (dir / "m.cpp").string()});
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "m.h"));
+    EXPECT_FALSE(fs::exists(dir / "m.cpp"));
+  }
+  // --variants writes code only: without --header and --source it is a usage error.
+  EXPECT_EQ(run({kFenyxEmbed, "--variants", (dir / "missing.variants.json").string()}).exitCode, 2);
+}
+
 }  // namespace
 }  // namespace fenyx::reliability
