@@ -13,12 +13,18 @@
 #                       [LIBRARY_DIRS <dir>...]     # folders imports are looked up in: `fenyx compile -L`
 #                       [EMBED]                     # generate C++: SPIR-V arrays, entry points, block structs
 #                       [NAMESPACE <ns>]            # of the generated code (default fenyx::materials)
+#                       [VARIANTS <name=value>...]  # pin static parameters: `fenyx compile --variant`
 #                       [OUTPUT_DIRECTORY <dir>])   # default ${CMAKE_CURRENT_BINARY_DIR}/fenyx/<target>
 #
 # GRAPHS may list material instances ("kind": "material_instance"): each one's step writes
 # NAME.instance/ (its base's files and NAME.instance.json) in the output directory and, with EMBED,
 # NAME.h / NAME.cpp holding the instance's material block bytes (ns::NAME::materialBlock); list the
 # base too for the base's own header (its SPIR-V and block structs).
+#
+# GRAPHS may list materials with static parameters ("static": true): each one's step compiles every
+# variant (or those VARIANTS pins) and declares NAME.variants.json, written last, as its output (the
+# index lists the variants' files); with EMBED, NAME.h / NAME.cpp hold each variant's constants in
+# ns::NAME::<values> and the table ns::NAME::variants with findVariant(key) (docs/embedding.md).
 #
 # For each graph, one build step runs `fenyx compile` into the output directory (NAME.vert.glsl,
 # NAME.frag.glsl, NAME.vs.hlsl, NAME.ps.hlsl, four NAME.*.spv and NAME.layout.json, NAME being the
@@ -74,6 +80,29 @@ function(_fenyx_material_stages graph out_var)
   set(${out_var} ${_stages} PARENT_SCOPE)
 endfunction()
 
+# Whether a graph has a parameter with "static": true (its variants: docs/formats.md, "Static
+# switches and variants"). The text is searched first, so that only such graphs' nodes are walked.
+function(_fenyx_has_static_parameters graph out_var)
+  set(${out_var} FALSE PARENT_SCOPE)
+  file(READ "${graph}" _text)
+  if(NOT _text MATCHES "\"static\"[ \t\r\n]*:[ \t\r\n]*true")
+    return()
+  endif()
+  string(JSON _count ERROR_VARIABLE _error LENGTH "${_text}" nodes)
+  if(_error OR _count EQUAL 0)
+    return()
+  endif()
+  math(EXPR _last "${_count} - 1")
+  foreach(_i RANGE ${_last})
+    string(JSON _id MEMBER "${_text}" nodes ${_i})
+    string(JSON _static ERROR_VARIABLE _error GET "${_text}" nodes "${_id}" static)
+    if(NOT _error AND _static)
+      set(${out_var} TRUE PARENT_SCOPE)
+      return()
+    endif()
+  endforeach()
+endfunction()
+
 # The name `fenyx compile` gives a graph's outputs: its "name", else its stem made an identifier.
 function(_fenyx_material_name graph out_var)
   file(READ "${graph}" _text)
@@ -91,7 +120,7 @@ endfunction()
 
 function(fenyx_add_materials)
   cmake_parse_arguments(PARSE_ARGV 0 ARG "EMBED;NO_OPTIMIZE" "TARGET;SCENE;MAX_LIGHTS;NAMESPACE;OUTPUT_DIRECTORY;CACHE"
-                        "GRAPHS;ALLOW_PATHS;LIBRARY_DIRS;SHADER_TARGETS")
+                        "GRAPHS;ALLOW_PATHS;LIBRARY_DIRS;SHADER_TARGETS;VARIANTS")
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "fenyx_add_materials: unknown arguments: ${ARG_UNPARSED_ARGUMENTS}")
   endif()
@@ -192,6 +221,13 @@ function(fenyx_add_materials)
     endif()
     list(APPEND _options --cache "${_cache}")
   endif()
+  set(_variant_options)
+  foreach(_pin IN LISTS ARG_VARIANTS)
+    if(NOT _pin MATCHES "^[A-Za-z_][A-Za-z0-9_]*=[A-Za-z_][A-Za-z0-9_]*$")
+      message(FATAL_ERROR "fenyx_add_materials: VARIANTS '${_pin}' is not NAME=VALUE")
+    endif()
+    list(APPEND _variant_options --variant "${_pin}")
+  endforeach()
   list(JOIN _shader_targets "," _target_list)
   list(APPEND _options --target "${_target_list}")
 
@@ -206,13 +242,7 @@ function(fenyx_add_materials)
       message(FATAL_ERROR "fenyx_add_materials: graph '${_graph_arg}' does not exist")
     endif()
     _fenyx_material_name("${_graph}" _name)
-    # A graph with static parameters compiles to a set of variants and NAME.variants.json
-    # (docs/formats.md, "Static switches and variants"), whose files this step does not list yet.
-    file(READ "${_graph}" _graph_text)
-    if(_graph_text MATCHES "\"static\"[ \t\r\n]*:[ \t\r\n]*true")
-      message(FATAL_ERROR "fenyx_add_materials: '${_graph_arg}' has static parameters: its variants are not "
-                          "supported here yet (compile it with `fenyx compile`, which writes NAME.variants.json)")
-    endif()
+    _fenyx_has_static_parameters("${_graph}" _has_variants)
     # Two steps must not write the same files: one name per output directory, across all calls.
     get_property(_claimed GLOBAL PROPERTY _FENYX_MATERIAL_OUTPUTS)
     if("${_out}/${_name}" IN_LIST _claimed)
@@ -283,6 +313,33 @@ function(fenyx_add_materials)
     if(ARG_EMBED AND NOT _stage_count EQUAL 10)  # counted over the three languages
       message(FATAL_ERROR "fenyx_add_materials: EMBED cannot embed '${_graph_arg}' yet: it has stages other "
                           "than vertex and fragment (bind the .spv files its layout lists)")
+    endif()
+    if(_has_variants)
+      # Static parameters (docs/formats.md, "Static switches and variants"): the step writes every
+      # variant's files and, last, NAME.variants.json, its one declared output (the depfile's target;
+      # which files the variants share is known only once they are compiled, so the index lists
+      # them). `fenyx compile` builds the variants in parallel (-j: one thread per CPU); with EMBED,
+      # fenyx-embed --variants writes NAME.h with one namespace per variant and findVariant(key).
+      set(_outputs "${_base}.variants.json")
+      set(_embed_command)
+      if(ARG_EMBED)
+        list(APPEND _outputs "${_base}.h" "${_base}.cpp")
+        set(_embed_command COMMAND "${_embed_tool}" --variants "${_base}.variants.json" --graph "${_graph}"
+            --header "${_base}.h" --source "${_base}.cpp" --namespace "${_namespace}")
+      endif()
+      set(_depfile "${_out}/${_name}.d")
+      add_custom_command(
+        OUTPUT ${_outputs}
+        COMMAND "${_embed_tool}" --check-name "${_name}" --graph "${_graph}"
+        COMMAND "${_compiler_tool}" compile "${_graph}" -o "${_out}" ${_options} ${_variant_options}
+                --depfile "${_depfile}"
+        ${_embed_command}
+        DEPENDS "${_graph}" ${_scene_deps} "${_compiler_tool}" "${_embed_tool}"
+        DEPFILE "${_depfile}"
+        COMMENT "fenyx: compiling material ${_name} (${_graph_arg}, every variant)"
+        VERBATIM)
+      list(APPEND _sources ${_outputs})
+      continue()
     endif()
     set(_embed_args)
     if(ARG_EMBED)

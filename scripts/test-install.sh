@@ -5,9 +5,10 @@
 #      reach back into it) with -Werror: two materials compiled at build time with EMBED, rendered
 #      with fenyx::runtime, pixels checked;
 #   2. the rebuild test: a second build does nothing; touching one graph reruns only that
-#      material's step (and compiles no C++, as the generated code is unchanged); touching a
-#      texture, or a node definition file a graph imports, reruns only the material that names it;
-#      editing a graph recompiles only its C++;
+#      material's step (and compiles no C++, as the generated code is unchanged), a material with
+#      variants too; touching a texture, or a node definition file graphs import, reruns only the
+#      materials that name it; editing a graph recompiles only its C++, and a new static value
+#      adds its variants;
 #   3. builds examples/api with pkg-config (fenyx.pc) alone and runs it.
 # Usage: bash scripts/test-install.sh    (KEEP=1 keeps the temporary folder)
 set -euo pipefail
@@ -78,19 +79,24 @@ expect_no_work() {
   grep -q "ninja: no work to do." <<<"$out" || { echo "$out"; fail "$1: a build with nothing changed still has work"; }
   echo "ok: $1: nothing to rebuild"
 }
-# Runs a build and checks which materials' steps ran: $1 what changed, $2 the one expected, $3 the other.
+# Runs a build and checks which materials' steps ran: $1 what changed, $2 the materials expected
+# to rebuild, $3 the others (space-separated), $4 c++ / no-c++: whether their C++ recompiles.
 expect_only() {
-  local what=$1 expected=$2 other=$3 cxx=$4 out
+  local what=$1 expected=$2 others=$3 cxx=$4 out m
   out=$(ninja_out)
   echo "$out" | sed 's/^/    /'
-  grep -q "fenyx: compiling material $expected " <<<"$out" || fail "$what: material $expected was not recompiled"
-  if grep -q "fenyx: compiling material $other " <<<"$out"; then fail "$what: material $other was recompiled too"; fi
+  for m in $expected; do
+    grep -q "fenyx: compiling material $m " <<<"$out" || fail "$what: material $m was not recompiled"
+    if [[ "$cxx" == "c++" ]]; then
+      grep -q "Building CXX object .*$m.cpp.o" <<<"$out" || fail "$what: $m.cpp was not recompiled"
+    fi
+  done
+  for m in $others; do
+    if grep -q "fenyx: compiling material $m " <<<"$out"; then fail "$what: material $m was recompiled too"; fi
+    if grep -q "Building CXX object .*$m.cpp.o" <<<"$out"; then fail "$what: $m.cpp was recompiled"; fi
+  done
   if [[ "$cxx" == "no-c++" ]] && grep -q "Building CXX" <<<"$out"; then fail "$what: C++ was recompiled"; fi
-  if [[ "$cxx" == "c++" ]]; then
-    grep -q "Building CXX object .*$expected.cpp.o" <<<"$out" || fail "$what: $expected.cpp was not recompiled"
-    if grep -q "Building CXX object .*$other.cpp.o" <<<"$out"; then fail "$what: $other.cpp was recompiled"; fi
-  fi
-  echo "ok: $what: only material $expected was rebuilt"
+  echo "ok: $what: only $expected rebuilt"
 }
 
 step "rebuild test"
@@ -99,25 +105,46 @@ sleep 1
 touch "$tmp/engine/materials/decal.json"
 echo "   ninja -n -d explain after touching decal.json:"
 ninja_out -n -d explain | grep -v "^ninja: Entering" | sed 's/^/    /' | head -20
-expect_only "touching decal.json" decal lit no-c++
+expect_only "touching decal.json" decal "lit badge" no-c++
 expect_no_work "after touching decal.json"
 sleep 1
+# A material with variants (badge.json): one step for all four, rerun alone.
+touch "$tmp/engine/materials/badge.json"
+expect_only "touching badge.json, a material with variants" badge "lit decal" no-c++
+expect_no_work "after touching badge.json"
+sleep 1
 touch "$tmp/engine/materials/textures/quadrants.png"
-expect_only "touching the texture decal.json names" decal lit no-c++
+expect_only "touching the texture decal.json and badge.json name" "decal badge" lit no-c++
 expect_no_work "after touching the texture"
 sleep 1
 # A node definition file (docs/formats.md, "Node definitions and imports"): the depfile `fenyx
-# compile --depfile` writes lists it, so touching it reruns the one material that imports it.
+# compile --depfile` writes lists it, so touching it reruns the materials that import it (decal,
+# and badge, whose depfile lists every variant's imports) and not lit, which imports nothing.
 touch "$tmp/engine/materials/lib/tinted_texture.json"
-expect_only "touching the node definition decal.json imports" decal lit no-c++
+expect_only "touching the node definition decal.json and badge.json import" "decal badge" lit no-c++
 expect_no_work "after touching the node definition"
+sleep 1
+# A new static value: badge gets a third tone, so its step writes two more variants and badge.h
+# gains their namespaces (badge.cpp recompiles); decal and lit stay as they are.
+sed -i 's/"values": \["cool", "warm"\]/"values": ["cool", "warm", "neutral"]/; s/"warm": \[1, 0.75, 0.5, 1\] }/"warm": [1, 0.75, 0.5, 1], "neutral": [1, 1, 1, 1] }/' \
+  "$tmp/engine/materials/badge.json"
+grep -q '"neutral": \[1, 1, 1, 1\]' "$tmp/engine/materials/badge.json" || fail "could not edit badge.json"
+expect_only "adding a value to badge.json's tone" badge "lit decal" c++
+[[ -f "$eb/fenyx/engine_example/badge.textured-true.tone-neutral.glsl.frag.spv" ]] || fail "the new variant's files are missing"
+grep -q "textured=true,tone=neutral" "$eb/fenyx/engine_example/badge.variants.json" || fail "badge.variants.json lacks the new variant"
+expect_no_work "after editing badge.json"
+sleep 1
+# And back: the four variants engine_example checks.
+cp examples/engine/materials/badge.json "$tmp/engine/materials/badge.json"
+expect_only "restoring badge.json" badge "lit decal" c++
+! grep -q "tone=neutral" "$eb/fenyx/engine_example/badge.variants.json" || fail "badge.variants.json still lists the removed variants"
 sleep 1
 # A new parameter: FenyxMaterial grows a member, so lit.h and lit.cpp change (and main.cpp, which
 # includes lit.h, recompiles); decal's step and decal.cpp stay as they are.
 sed -i 's/"specularPower": { "op": "parameter", "type": "float", "default": 32 },/&\n    "gloss": { "op": "parameter", "type": "float", "default": 1 },/' \
   "$tmp/engine/materials/lit.json"
 grep -q '"gloss"' "$tmp/engine/materials/lit.json" || fail "could not edit lit.json"
-expect_only "adding a parameter to lit.json" lit decal c++
+expect_only "adding a parameter to lit.json" lit "decal badge" c++
 expect_no_work "after editing lit.json"
 step "running examples/engine after the rebuilds"
 ctest --test-dir "$eb" --output-on-failure

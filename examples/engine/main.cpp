@@ -1,9 +1,10 @@
-// An engine's view of fenyx: two materials compiled at build time (fenyx_add_materials ... EMBED in
+// An engine's view of fenyx: three materials compiled at build time (fenyx_add_materials ... EMBED in
 // CMakeLists.txt), their SPIR-V, entry points and layout linked into this program, their uniform
 // blocks filled through the generated structs with plain assignments, and drawn with fenyx::runtime's
-// Vulkan renderer (Mesa lavapipe). The pixels are checked; the exit code says whether they match.
+// Vulkan renderer (Mesa lavapipe). One of them, badge, has static parameters: two of its four
+// variants are picked at run time by key. The pixels are checked; the exit code says whether they match.
 //
-//   engine_example [OUT_DIR]   writes lit.png and decal.png into OUT_DIR when given
+//   engine_example [OUT_DIR]   writes lit.png, decal.png and badge.png into OUT_DIR when given
 #include <fenyx/compiler.h>  // fenyx::compiler: compile graphs at run time (here: a cross-check)
 
 #include <array>
@@ -18,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "badge.h"      // generated from materials/badge.json: every variant
 #include "decal.h"      // generated from materials/decal.json
 #include "image/png.h"  // fenyx::runtime
 #include "layout/read_json.h"
@@ -28,6 +30,7 @@
 
 namespace lit = fenyx::materials::lit;
 namespace decal = fenyx::materials::decal;
+namespace badge = fenyx::materials::badge;
 
 namespace {
 
@@ -193,6 +196,54 @@ int main(int argc, char** argv) {
                                                std::to_string(p.b) + ")");
       }
       if (!outDir.empty()) fenyx::writePng(outDir + "/decal.png", image, error);
+    }
+  }
+
+  // --- badge: a variant picked by its key, the material its table gives drawn as any other.
+  {
+    check(badge::variantCount == 4, "badge: 4 variants (textured x tone)");
+    // Untextured and warm: the tint times the warm filter (1, 0.75, 0.5).
+    const fenyx::embed::Material* warm = badge::findVariant("textured=false,tone=warm");
+    check(warm == &badge::textured_false_tone_warm::material,
+          "badge: findVariant(\"textured=false,tone=warm\")");
+    check(warm && warm->textureCount == 0, "badge: the untextured variant binds no texture");
+    badge::textured_false_tone_warm::FenyxMaterial flat;
+    flat.tint = {0.4f, 0.8f, 1.0f, 1.0f};
+    fenyx::vk::DrawRequest request;
+    request.uniforms =
+        uniforms(makeFrame<badge::textured_false_tone_warm::FenyxFrame>(1.0, {0, 0, 0, 1}), flat);
+    request.width = request.height = 64;
+    fenyx::Image image;
+    if (warm && draw(*context, *warm, request, plane, image)) {
+      const uint8_t* px = image.pixel(32, 32);
+      check(near(px, 102, 153, 128, 1), "badge warm: pixel " + rgb(px) + " is ~(102, 153, 128)");
+    }
+    // Textured and cool (the default variant): the quadrants times the cool filter (0.5, 0.75, 1).
+    const fenyx::embed::Material* cool = badge::findVariant(badge::defaultVariantKey);
+    check(cool == &badge::textured_true_tone_cool::material, "badge: the default variant is textured, cool");
+    check(badge::findVariant("tone=cool,textured=true") == nullptr,
+          "badge: a key lists the parameters in order");
+    badge::textured_true_tone_cool::FenyxMaterial tinted;
+    tinted.tint = {1.0f, 1.0f, 1.0f, 1.0f};
+    fenyx::Image texture;
+    check(fenyx::readPng(badge::textured_true_tone_cool::textures::albedo.defaultPath, texture, error),
+          "badge: read the albedo texture " + error);
+    request.uniforms =
+        uniforms(makeFrame<badge::textured_true_tone_cool::FenyxFrame>(1.0, {0, 0, 0, 1}), tinted);
+    request.textures[badge::textured_true_tone_cool::textures::albedo.name] = &texture;
+    if (cool && texture.width == 2 && draw(*context, *cool, request, plane, image)) {
+      struct Probe {
+        uint32_t x, y;
+        int r, g, b;
+      } probes[] = {{16, 16, 128, 0, 0}, {48, 16, 0, 191, 0}, {16, 48, 0, 0, 255}, {48, 48, 128, 191, 255}};
+      for (const Probe& p : probes) {
+        const uint8_t* px = image.pixel(p.x, p.y);
+        check(near(px, p.r, p.g, p.b, 10), "badge cool: pixel (" + std::to_string(p.x) + ", " +
+                                               std::to_string(p.y) + ") " + rgb(px) + " is ~(" +
+                                               std::to_string(p.r) + ", " + std::to_string(p.g) + ", " +
+                                               std::to_string(p.b) + ")");
+      }
+      if (!outDir.empty()) fenyx::writePng(outDir + "/badge.png", image, error);
     }
   }
 

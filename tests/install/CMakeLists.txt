@@ -20,6 +20,13 @@ fenyx_add_materials(TARGET embed_tests EMBED NAMESPACE fenyx_test_materials
 # A material instance of seed_phong (listed above): its block bytes as constants (embed_test.cpp).
 fenyx_add_materials(TARGET embed_tests EMBED NAMESPACE fenyx_test_materials
   GRAPHS ${CMAKE_CURRENT_SOURCE_DIR}/graphs/shiny_seed.json ALLOW_PATHS ${FENYX_SOURCE_DIR}/graphs)
+# A material with static parameters: every variant's code and the table to pick one (embed_test.cpp).
+set(FENYX_VARIANTS_DIR ${CMAKE_CURRENT_BINARY_DIR}/fenyx/embed_tests/variants)
+fenyx_add_materials(TARGET embed_tests EMBED NAMESPACE fenyx_test_variants
+  GRAPHS ${FENYX_SOURCE_DIR}/graphs/variants/brick_variants.json ALLOW_PATHS ${FENYX_SOURCE_DIR}/graphs
+  OUTPUT_DIRECTORY ${FENYX_VARIANTS_DIR})
+target_compile_definitions(embed_tests PRIVATE FENYX_VARIANTS_DIR="${FENYX_VARIANTS_DIR}")
+target_link_libraries(embed_tests PRIVATE nlohmann_json::nlohmann_json)
 fenyx_add_materials(TARGET embed_tests EMBED NAMESPACE fenyx_static
   GRAPHS ${FENYX_SOURCE_DIR}/graphs/toon.json SCENE ${FENYX_SOURCE_DIR}/graphs/toon.scene.json
   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fenyx/embed_tests/static_toon)

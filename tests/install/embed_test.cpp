@@ -5,6 +5,10 @@
 
 #include <array>
 #include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -17,6 +21,7 @@
 #include "static_toon/toon.h"
 #include "textured.h"
 #include "toon.h"
+#include "variants/brick_variants.h"
 
 namespace api = fenyx::api;
 namespace m = fenyx_test_materials;
@@ -188,4 +193,92 @@ TEST(Embed, AnInstanceGivesItsMaterialBlockBytes) {
   std::memcpy(bytes, &expected, sizeof expected);
   for (size_t i = 0; i < sizeof bytes; ++i)
     EXPECT_EQ(m::shiny_seed::materialBlock[i], bytes[i]) << "byte " << i;
+}
+
+namespace {
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<uint32_t> wordsOf(const fenyx::embed::Spirv& s) {
+  return std::vector<uint32_t>(s.words, s.words + s.wordCount);
+}
+
+}  // namespace
+
+// A material with static parameters in fenyx_add_materials (graphs/variants/brick_variants.json,
+// docs/formats.md "Static switches and variants"): one namespace per variant and a table in the
+// graph's order (the product of the static parameters' values, the first slowest), each variant's
+// SPIR-V what the API compiles for it, and a module two variants share embedded once.
+TEST(Embed, AVariantMaterialHasEveryVariantAndATableToPickOne) {
+  namespace v = fenyx_test_variants::brick_variants;
+  const std::string graph = graphPath("variants/brick_variants.json");
+  // The keys from the graph: each static parameter's values in document order.
+  const nlohmann::ordered_json doc = nlohmann::ordered_json::parse(fileText(graph));
+  std::vector<std::vector<std::pair<std::string, std::string>>> choices = {{}};
+  std::string defaultKey;
+  for (const auto& [id, node] : doc["nodes"].items()) {
+    if (!node.value("static", false)) continue;
+    const bool isBool = node["type"] == "bool";
+    const std::vector<std::string> values =
+        isBool ? std::vector<std::string>{"false", "true"} : node["values"].get<std::vector<std::string>>();
+    const std::string def =
+        isBool ? (node["default"].get<bool>() ? "true" : "false") : node["default"].get<std::string>();
+    defaultKey += (defaultKey.empty() ? "" : ",") + id + "=" + def;
+    std::vector<std::vector<std::pair<std::string, std::string>>> next;
+    for (const auto& c : choices)
+      for (const std::string& value : values) {
+        next.push_back(c);
+        next.back().emplace_back(id, value);
+      }
+    choices = next;
+  }
+  ASSERT_EQ(v::variantCount, choices.size());
+  EXPECT_EQ(v::variantCount, 6u);
+  EXPECT_EQ(std::string(v::defaultVariantKey), defaultKey);
+  EXPECT_STREQ(v::parameters[0], "use_normal_map");
+
+  api::CompileOptions options;
+  options.allowedPaths = {std::string(FENYX_SOURCE_DIR) + "/graphs"};
+  const nlohmann::json index =
+      nlohmann::json::parse(fileText(FENYX_VARIANTS_DIR "/brick_variants.variants.json"));
+  std::vector<std::vector<uint32_t>> vertexWords;
+  for (size_t i = 0; i < choices.size(); ++i) {
+    std::string key;
+    for (const auto& [name, value] : choices[i]) key += (key.empty() ? "" : ",") + name + "=" + value;
+    SCOPED_TRACE(key);
+    EXPECT_EQ(std::string(v::variants[i].key), key);
+    EXPECT_EQ(v::findVariant(key), v::variants[i].material);
+    const fenyx::embed::Material& embedded = *v::variants[i].material;
+    // The SPIR-V is what the API compiles for the variant; the layout is the one the index names.
+    options.variant = choices[i];
+    const api::CompileResult r = api::compileFile(graph, options);
+    ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
+    EXPECT_EQ(r.material->variantKey, key);
+    EXPECT_EQ(wordsOf(embedded.glslVertex), r.material->glsl.vertex.spirv);
+    EXPECT_EQ(wordsOf(embedded.glslFragment), r.material->glsl.fragment.spirv);
+    EXPECT_EQ(wordsOf(embedded.hlslVertex), r.material->hlsl.vertex.spirv);
+    EXPECT_EQ(wordsOf(embedded.hlslFragment), r.material->hlsl.fragment.spirv);
+    EXPECT_EQ(std::string(embedded.layoutJson),
+              fileText(FENYX_VARIANTS_DIR "/" + index["variants"][i]["layout"].get<std::string>()));
+    EXPECT_EQ(embedded.textureCount, r.material->layout.textures.size());
+    // Variants whose vertex modules are the same bytes share one array.
+    for (size_t j = 0; j < i; ++j)
+      EXPECT_EQ(vertexWords[j] == r.material->glsl.vertex.spirv,
+                v::variants[j].material->glslVertex.words == embedded.glslVertex.words)
+          << "against " << v::variants[j].key;
+    vertexWords.push_back(r.material->glsl.vertex.spirv);
+  }
+  EXPECT_EQ(v::findVariant("use_normal_map=true"), nullptr);
+  EXPECT_EQ(v::findVariant("quality=high,use_normal_map=true"), nullptr);  // the order is the graph's
+  // Each variant's constants are its own: the normal map exists where use_normal_map is true only.
+  static_assert(std::string_view(v::use_normal_map_true_quality_low::textures::normalMap.name) ==
+                "normalMap");
+  EXPECT_EQ(v::use_normal_map_true_quality_low::material.textureCount, 1u);
+  EXPECT_EQ(v::use_normal_map_false_quality_low::material.textureCount, 0u);
+  EXPECT_STREQ(v::use_normal_map_false_quality_high::variantKey, "use_normal_map=false,quality=high");
 }
