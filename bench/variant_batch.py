@@ -5,7 +5,11 @@ one `fenyx compile` (every variant), against the same 8 combinations written as 
 static parameters, compiled by one `fenyx compile` of all 8. Both write the same 8 x 4 modules;
 prints the median wall and CPU time of ROUNDS runs of each, and the parallelism probe.
 
-usage: python3 bench/variant_batch.py [--fenyx build/fenyx] [--rounds 5] [--jobs 2]
+With --many N (issue 17, target 6), instead: one graph with N static bools, each adding a tint of
+its own to the diffuse colour (so every one of the 2^N variants is a distinct fragment module, with a
+layout of its own), compiled whole against the same graph pinned to one variant (--variant each=false).
+
+usage: python3 bench/variant_batch.py [--fenyx build/fenyx] [--rounds 5] [--jobs 2] [--many N]
 """
 import argparse
 import itertools
@@ -48,6 +52,21 @@ def graph(choice):
     return {"fenyx": 1, "nodes": nodes, "output": "surface"}
 
 
+def many_graph(n):
+    """N static bools; bool k multiplies the diffuse colour so far by a tint parameter of its own."""
+    nodes = {"c0": {"op": "parameter", "type": "float4", "default": [0.8, 0.8, 0.8, 1]}}
+    for k in range(1, n + 1):
+        nodes["b%d" % k] = {"op": "parameter", "type": "bool", "static": True, "default": False}
+        nodes["tint%d" % k] = {"op": "parameter", "type": "float4", "default": [1 - 0.05 * k, 1, 1 - 0.03 * k, 1]}
+        nodes["on%d" % k] = {"op": "multiply", "inputs": {"a": "c%d" % (k - 1), "b": "tint%d" % k}}
+        nodes["c%d" % k] = {"op": "static_switch",
+                            "inputs": {"switch": "b%d" % k, "false": "c%d" % (k - 1), "true": "on%d" % k}}
+    nodes["surface"] = {"op": "phong", "inputs": {
+        "ambientColor": [0.05, 0.05, 0.05, 1], "diffuseColor": "c%d" % n,
+        "specularColor": [0.5, 0.5, 0.5, 1], "specularPower": 32}}
+    return {"fenyx": 1, "nodes": nodes, "output": "surface"}
+
+
 def timed(cmd):
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
@@ -76,6 +95,7 @@ def main():
     ap.add_argument("--fenyx", default="build/fenyx")
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--many", type=int, default=0, help="static bools of the one graph (target 6: 6)")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         variant = os.path.join(tmp, "variant.json")
@@ -90,7 +110,17 @@ def main():
             separate.append(path)
         runs = {"one material, 8 variants": [args.fenyx, "compile", variant, "-j", str(args.jobs)],
                 "8 separate materials": [args.fenyx, "compile", "-j", str(args.jobs)] + separate}
+        if args.many:
+            many = os.path.join(tmp, "many.json")
+            with open(many, "w") as f:
+                json.dump(many_graph(args.many), f)
+            pins = []
+            for k in range(1, args.many + 1):
+                pins += ["--variant", "b%d=false" % k]
+            runs = {"one variant": [args.fenyx, "compile", many, "-j", str(args.jobs)] + pins,
+                    "%d variants" % 2 ** args.many: [args.fenyx, "compile", many, "-j", str(args.jobs)]}
         print("parallelism probe: %.2f, load average %.2f" % (probe(), os.getloadavg()[0]))
+        medians = []
         for k, (what, cmd) in enumerate(runs.items()):
             walls, cpus = [], []
             for r in range(args.rounds):
@@ -101,6 +131,8 @@ def main():
                 modules = len([n for n in os.listdir(out) if n.endswith(".spv")])
             print("%-26s wall %.3f s, CPU %.3f s (median of %d), %d .spv files" %
                   (what, statistics.median(walls), statistics.median(cpus), args.rounds, modules))
+            medians.append((statistics.median(walls), statistics.median(cpus)))
+        print("second / first: %.2fx wall, %.2fx CPU" % (medians[1][0] / medians[0][0], medians[1][1] / medians[0][1]))
 
 
 if __name__ == "__main__":
