@@ -92,6 +92,7 @@ OUTPUT_TYPES = {
     "matrix": "the type of the matrix a",
     "columns": "float3x3 (three float3 columns) or float4x4 (four float4 columns)",
     "column": "float3 of a float3x3, float4 of a float4x4",
+    "components": "one output per component of its input, that input's element type",
     "surface": "surface (a graph's output)",
     "value": "the type of its value (or its field type)",
     "parameter": "its field type",
@@ -205,6 +206,8 @@ def notes(lib, name):
         out.append("reads a mesh attribute")
     if name in GRAPH_OPS:
         out.append("the graph format's own (formats-v1 section 1)")
+    elif lib.ops[name].get("expanded"):
+        out.append("built in: the IR builder expands it into other ops")
     elif lib.ops[name].get("primitive"):
         out.append("primitive (each backend implements it)")
     else:
@@ -271,6 +274,9 @@ def render(nodes):
                 lines.append("- Types: T's element is " + ", ".join(op["types"]) + " (scalars and 2 to 4 vectors)")
             output = op.get("output", "")
             lines.append("- Output: " + OUTPUT_TYPES.get(output, output))
+            if "outputs" in op:  # named outputs: "n.NAME" reads one, a plain "n" the first
+                lines.append("- Outputs: " + ", ".join("`%s`" % o for o in op["outputs"]) +
+                             " (`\"n.%s\"` reads one; `\"n\"` the first; the example's value is the first)" % op["outputs"][-1])
             lines.append("- Formula: " + op["formula"])
             comment = op.get("comment")
             if comment and comment != op["formula"]:

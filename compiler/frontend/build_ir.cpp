@@ -285,6 +285,23 @@ class Builder {
       m_.blocks[body].owner = sum;
       return {sum};
     }
+    if (op.outputRule == OutputRule::Components) {  // separate: a swizzle per component, each an output
+      const ValueId v = argFor(t.ports[0], lookup, block);
+      if (t.outputs.size() == 1) return {v};  // a scalar is its own x
+      Outputs parts;
+      for (size_t k = 0; k < t.outputs.size(); ++k) {
+        Inst inst;
+        inst.op = Op::Swizzle;
+        inst.type = t.outputs[k];
+        inst.argc = 1;
+        inst.args[0] = v;
+        inst.index = ir::packSwizzle(std::string(1, "xyzw"[k]));
+        inst.field = 1;
+        inst.origin = org;
+        parts.push_back(m_.emit(inst, block));
+      }
+      return parts;
+    }
     if (op.expanded) {  // transform: its steps through world space (frontend/transform_fields.h)
       ValueId v = argFor(t.ports[0], lookup, block);
       for (const std::string& step : transformSteps(node.transform))

@@ -79,7 +79,9 @@ bool parseOutputSpec(const std::string& spec, OpDef& op) {
   else if (spec == "float_A" || spec == "int_A" || spec == "uint_A") {
     op.outputRule = OutputRule::Convert;
     op.outputScalar = spec[0] == 'f' ? Scalar::Float : spec[0] == 'i' ? Scalar::Int : Scalar::Uint;
-  } else if (spec == "mul")
+  } else if (spec == "components")
+    op.outputRule = OutputRule::Components;
+  else if (spec == "mul")
     op.outputRule = OutputRule::MatrixProduct;
   else if (spec == "matrix")
     op.outputRule = OutputRule::SameMatrix;
@@ -191,6 +193,22 @@ std::unique_ptr<NodeLibrary> NodeLibrary::fromJson(const std::string& text, std:
     op->expanded = expanded && expanded->boolean;
     const JsonValue* internal = def.find("internal");
     op->internal = internal && internal->boolean;
+    // Named outputs of a stdlib op ("n.y" reads the second): their types come from the output rule.
+    if (const JsonValue* outputs = def.find("outputs")) {
+      for (const JsonValue& o : outputs->isArray() ? outputs->items : std::vector<JsonValue>{}) {
+        if (!o.isString() || o.string.empty()) {
+          error = "op '" + name + "': 'outputs' lists output names";
+          return nullptr;
+        }
+        OutputDef out;
+        out.name = o.string;
+        op->outputs.push_back(std::move(out));
+      }
+      if (op->outputs.empty()) {
+        error = "op '" + name + "': 'outputs' must be a non-empty array";
+        return nullptr;
+      }
+    }
     const JsonValue* perLight = def.find("per_light");
     op->perLight = perLight && perLight->boolean;
     const JsonValue* fragmentOnly = def.find("fragment_only");

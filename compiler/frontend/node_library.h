@@ -66,6 +66,7 @@ enum class OutputRule {
   Color,          // "color": the width of the op's colour port (float3 or float4)
   BoolOfGeneric,  // "bool_T": a bool vector as wide as T (comparisons)
   Convert,        // "float_A", "int_A", "uint_A": the A port's width, of outputScalar
+  Components,     // "components": one output per component of the A port, its element (separate)
   // Matrices (matrix_rules.cpp checks them):
   MatrixProduct,  // "mul": a matrix times a matrix of its type, or times a vector of its width
   SameMatrix,     // "matrix": the type of the op's first (matrix) port
@@ -112,7 +113,7 @@ struct OpDef {
   // A user node definition (a "kind": "node" document, node_definitions.h): its qualified name
   // ("mylib.brick") is `name`, `file` the document as the importer found it, and `outputs` its
   // named outputs (a plain reference reads the first). The stdlib's ops have one output, "out",
-  // and no file.
+  // and no file, but for those with "outputs" (separate: x, y, z, w), whose names alone are used.
   std::string file;
   std::vector<OutputDef> outputs;
   std::shared_ptr<DefinitionTypings> typings;  // filled as uses type-check the body

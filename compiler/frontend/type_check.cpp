@@ -258,6 +258,13 @@ class Checker {
             break;
           }
         break;
+      case OutputRule::Components: {  // separate: x, y, z, w as far as the input is wide
+        const Type in = t.ports[0].actual;
+        t.outputs.assign(size_t(widthOf(in)), vectorType(scalarOf(in), 1));
+        t.result = t.outputs[0];
+        if (!componentsRead(node, in)) return t;
+        break;
+      }
       case OutputRule::Swizzle: {
         const int width = widthOf(t.ports[0].actual);
         for (char c : node.components) {
@@ -403,6 +410,33 @@ class Checker {
     t.ok = ok && upstreamOk && type.has_value();
     t.result = type.value_or(Type::Float);
     return t;
+  }
+
+  // Every reference to a component output of `node` (a separate) names a component its input
+  // has: "n.z" of a float2 is one error at the reference.
+  bool componentsRead(const NodeDoc& node, Type in) {
+    const int self = graph_.index.at(node.id);
+    bool ok = true;
+    auto check = [&](const InputValue& v) {
+      if (v.kind != InputValue::Kind::Node || v.node != self || v.output < widthOf(in)) return;
+      diags_.error(graph_.file, v.pointer,
+                   "node '" + node.id + "' separates a " + typeText(in) + ": it has no output '" +
+                       node.def->outputs[size_t(v.output)].name + "'");
+      ok = false;
+    };
+    for (const NodeDoc& n : graph_.nodes)
+      for (const auto& [port, v] : n.inputs) check(v);
+    check(graph_.output);
+    if (graph_.displacement) check(*graph_.displacement);
+    if (compound_)
+      for (const OutputDef& o : compound_->outputs)
+        if (o.node == self && o.output >= widthOf(in)) {
+          diags_.error(compound_->file, o.pointer,
+                       "output '" + o.name + "' reads '" + o.result + "', but node '" + node.id +
+                           "' separates a " + typeText(in));
+          ok = false;
+        }
+    return ok;
   }
 
   std::optional<Type> valueType(const InputValue& v, const std::vector<NodeTyping>& typed) {

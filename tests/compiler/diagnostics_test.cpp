@@ -239,6 +239,19 @@ const std::vector<Case>& cases() {
            "s"),
        "bad.json: /nodes/s/components: error: invalid components 'xg' (1 to 4 letters, all of xyzw or all of "
        "rgba)\n"},
+      // separate's outputs are the input's components: one past its width is an error at the
+      // reference (each one), a name it has not at the reference too.
+      {"SeparateComponentPastTheInput",
+       graphWith(
+           R"("uv": {"op": "texcoord"}, "s": {"op": "separate", "inputs": {"in": "uv"}}, "c": {"op": "combine", "inputs": {"x": "s.z", "y": "s.y", "z": "s.w", "w": 1}})",
+           "c"),
+       "bad.json: /nodes/c/inputs/x: error: node 's' separates a float2: it has no output 'z'\n"
+       "bad.json: /nodes/c/inputs/z: error: node 's' separates a float2: it has no output 'w'\n"},
+      {"SeparateUnknownOutput",
+       graphWith(
+           R"("uv": {"op": "texcoord"}, "s": {"op": "separate", "inputs": {"in": "uv"}}, "c": {"op": "combine", "inputs": {"x": "s.r", "w": 1}})",
+           "c"),
+       "bad.json: /nodes/c/inputs/x: error: node 's' has no output 'r' (outputs: x, y, z, w)\n"},
       {"SwizzleTooLong",
        graphWith(
            R"("uv": {"op": "texcoord"}, "s": {"op": "swizzle", "components": "xyzwx", "inputs": {"a": "uv"}})",

@@ -35,6 +35,7 @@ add_executable(render_tests
   integer_types_test.cpp
   transform_test.cpp
   node_definitions_test.cpp
+  separate_test.cpp
   matrix_ops_test.cpp
   color_ops_test.cpp
   noise_test.cpp
