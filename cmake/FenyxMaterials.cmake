@@ -269,95 +269,83 @@ function(fenyx_add_materials)
         set(_embed_command COMMAND "${_embed_tool}" --instance "${_instance_dir}/${_name}.instance.json"
             --header "${_base}.h" --source "${_base}.cpp" --namespace "${_namespace}")
       endif()
-      set(_depfile "${_out}/${_name}.d")
-      add_custom_command(
-        OUTPUT ${_outputs}
-        COMMAND "${_embed_tool}" --check-name "${_name}" --graph "${_graph}"
-        COMMAND "${_compiler_tool}" compile "${_graph}" -o "${_instance_dir}" ${_options} --depfile "${_depfile}"
-        ${_embed_command}
-        DEPENDS "${_graph}" ${_scene_deps} "${_compiler_tool}" "${_embed_tool}"
-        DEPFILE "${_depfile}"
-        COMMENT "fenyx: compiling material instance ${_name} (${_graph_arg})"
-        VERBATIM)
-      list(APPEND _sources ${_outputs})
-      continue()
-    endif()
-    # The stages `fenyx compile` writes files for (docs/formats.md): a post-process graph has a
-    # compute stage only; a material vertex and fragment, tessellation control and evaluation with
-    # "tessellation", a geometry stage where a node is face_normal or barycentric.
-    _fenyx_material_stages("${_graph}" _stages)
-    list(LENGTH _stages _stage_count)
-    set(_outputs "${_base}.layout.json")
-    foreach(_stage IN LISTS _stages)
-      # A language's files: NAME.*.glsl and NAME.glsl.*.spv (hlsl alike); msl's NAME.*.metal.
-      string(REGEX MATCH "(^glsl[.]|[.]glsl$)" _is_glsl "${_stage}")
-      if(_is_glsl)
-        set(_language glsl)
-      elseif(_stage MATCHES "[.]metal$")
-        set(_language msl)
+      set(_compile_dir "${_instance_dir}")
+      set(_compile_extra)
+      set(_comment "material instance ${_name} (${_graph_arg})")
+    else()
+      # The stages `fenyx compile` writes files for (docs/formats.md): a post-process graph has a
+      # compute stage only; a material vertex and fragment, tessellation control and evaluation with
+      # "tessellation", a geometry stage where a node is face_normal or barycentric.
+      _fenyx_material_stages("${_graph}" _stages)
+      list(LENGTH _stages _stage_count)
+      set(_outputs "${_base}.layout.json")
+      foreach(_stage IN LISTS _stages)
+        # A language's files: NAME.*.glsl and NAME.glsl.*.spv (hlsl alike); msl's NAME.*.metal.
+        string(REGEX MATCH "(^glsl[.]|[.]glsl$)" _is_glsl "${_stage}")
+        if(_is_glsl)
+          set(_language glsl)
+        elseif(_stage MATCHES "[.]metal$")
+          set(_language msl)
+        else()
+          set(_language hlsl)
+        endif()
+        if(_language IN_LIST _shader_targets)
+          list(APPEND _outputs "${_base}.${_stage}")
+        endif()
+        # The OpenGL dialects' sources: NAME.glsl410.vert.glsl beside NAME.vert.glsl (no SPIR-V).
+        if(_stage MATCHES "^[a-z]+[.]glsl$")
+          foreach(_gl IN ITEMS glsl410 glsl330 essl300)
+            if(_gl IN_LIST _shader_targets)
+              list(APPEND _outputs "${_base}.${_gl}.${_stage}")
+            endif()
+          endforeach()
+        endif()
+      endforeach()
+      if(ARG_EMBED AND NOT _stage_count EQUAL 10)  # counted over the three languages
+        message(FATAL_ERROR "fenyx_add_materials: EMBED cannot embed '${_graph_arg}' yet: it has stages other "
+                            "than vertex and fragment (bind the .spv files its layout lists)")
+      endif()
+      if(_has_variants)
+        # Static parameters (docs/formats.md, "Static switches and variants"): the step writes every
+        # variant's files and, last, NAME.variants.json, its one declared output (the depfile's target;
+        # which files the variants share is known only once they are compiled, so the index lists
+        # them). `fenyx compile` builds the variants in parallel (-j: one thread per CPU); with EMBED,
+        # fenyx-embed --variants writes NAME.h with one namespace per variant and findVariant(key).
+        set(_outputs "${_base}.variants.json")
+        set(_embed_command)
+        if(ARG_EMBED)
+          list(APPEND _outputs "${_base}.h" "${_base}.cpp")
+          set(_embed_command COMMAND "${_embed_tool}" --variants "${_base}.variants.json" --graph "${_graph}"
+              --header "${_base}.h" --source "${_base}.cpp" --namespace "${_namespace}")
+        endif()
+        set(_compile_extra ${_variant_options})
+        set(_comment "material ${_name} (${_graph_arg}, every variant)")
       else()
-        set(_language hlsl)
+        set(_embed_args)
+        if(ARG_EMBED)
+          list(APPEND _outputs "${_base}.h" "${_base}.cpp")
+          set(_embed_args --header "${_base}.h" --source "${_base}.cpp" --namespace "${_namespace}")
+        endif()
+        set(_embed_command COMMAND "${_embed_tool}" --layout "${_base}.layout.json" --graph "${_graph}"
+            ${_scene_args} ${_embed_args})
+        set(_compile_extra)
+        set(_comment "material ${_name} (${_graph_arg})")
       endif()
-      if(_language IN_LIST _shader_targets)
-        list(APPEND _outputs "${_base}.${_stage}")
-      endif()
-      # The OpenGL dialects' sources: NAME.glsl410.vert.glsl beside NAME.vert.glsl (no SPIR-V).
-      if(_stage MATCHES "^[a-z]+[.]glsl$")
-        foreach(_gl IN ITEMS glsl410 glsl330 essl300)
-          if(_gl IN_LIST _shader_targets)
-            list(APPEND _outputs "${_base}.${_gl}.${_stage}")
-          endif()
-        endforeach()
-      endif()
-    endforeach()
-    if(ARG_EMBED AND NOT _stage_count EQUAL 10)  # counted over the three languages
-      message(FATAL_ERROR "fenyx_add_materials: EMBED cannot embed '${_graph_arg}' yet: it has stages other "
-                          "than vertex and fragment (bind the .spv files its layout lists)")
+      set(_compile_dir "${_out}")
     endif()
-    if(_has_variants)
-      # Static parameters (docs/formats.md, "Static switches and variants"): the step writes every
-      # variant's files and, last, NAME.variants.json, its one declared output (the depfile's target;
-      # which files the variants share is known only once they are compiled, so the index lists
-      # them). `fenyx compile` builds the variants in parallel (-j: one thread per CPU); with EMBED,
-      # fenyx-embed --variants writes NAME.h with one namespace per variant and findVariant(key).
-      set(_outputs "${_base}.variants.json")
-      set(_embed_command)
-      if(ARG_EMBED)
-        list(APPEND _outputs "${_base}.h" "${_base}.cpp")
-        set(_embed_command COMMAND "${_embed_tool}" --variants "${_base}.variants.json" --graph "${_graph}"
-            --header "${_base}.h" --source "${_base}.cpp" --namespace "${_namespace}")
-      endif()
-      set(_depfile "${_out}/${_name}.d")
-      add_custom_command(
-        OUTPUT ${_outputs}
-        COMMAND "${_embed_tool}" --check-name "${_name}" --graph "${_graph}"
-        COMMAND "${_compiler_tool}" compile "${_graph}" -o "${_out}" ${_options} ${_variant_options}
-                --depfile "${_depfile}"
-        ${_embed_command}
-        DEPENDS "${_graph}" ${_scene_deps} "${_compiler_tool}" "${_embed_tool}"
-        DEPFILE "${_depfile}"
-        COMMENT "fenyx: compiling material ${_name} (${_graph_arg}, every variant)"
-        VERBATIM)
-      list(APPEND _sources ${_outputs})
-      continue()
-    endif()
-    set(_embed_args)
-    if(ARG_EMBED)
-      list(APPEND _outputs "${_base}.h" "${_base}.cpp")
-      set(_embed_args --header "${_base}.h" --source "${_base}.cpp" --namespace "${_namespace}")
-    endif()
-    # The depfile (fenyx compile --depfile) names the graph, the scene, the node definition files
-    # the graph imports and its textures, so editing one reruns this step; the graph's name is
-    # checked first, since the outputs carry it.
+    # The one step of every kind: the depfile (fenyx compile --depfile) names the graph, the scene,
+    # the node definition files the graph imports and its textures, so editing one reruns it; the
+    # graph's name is checked first, since the outputs carry it.
     set(_depfile "${_out}/${_name}.d")
     add_custom_command(
       OUTPUT ${_outputs}
       COMMAND "${_embed_tool}" --check-name "${_name}" --graph "${_graph}"
-      COMMAND "${_compiler_tool}" compile "${_graph}" -o "${_out}" ${_options} --depfile "${_depfile}"
-      COMMAND "${_embed_tool}" --layout "${_base}.layout.json" --graph "${_graph}" ${_scene_args} ${_embed_args}
+      COMMAND "${_compiler_tool}" compile "${_graph}" -o "${_compile_dir}" ${_options} ${_compile_extra}
+              --depfile "${_depfile}"
+      ${_embed_command}
       DEPENDS "${_graph}" ${_scene_deps} "${_compiler_tool}" "${_embed_tool}"
       DEPFILE "${_depfile}"
-      COMMENT "fenyx: compiling material ${_name} (${_graph_arg})"
+      COMMENT "fenyx: compiling ${_comment}"
       VERBATIM)
     list(APPEND _sources ${_outputs})
   endforeach()

@@ -82,6 +82,20 @@ std::string rgb(const uint8_t* px) {
   return "(" + std::to_string(px[0]) + ", " + std::to_string(px[1]) + ", " + std::to_string(px[2]) + ")";
 }
 
+// The centres of a 64x64 image's quadrants (top left, top right, bottom left, bottom right), each
+// within 10 of its colour: the 2x2 texture's texels, filtered, times what the material applies.
+void checkQuadrants(const fenyx::Image& image, const std::string& what, const int (&rgbs)[4][3]) {
+  const uint32_t centres[4][2] = {{16, 16}, {48, 16}, {16, 48}, {48, 48}};
+  for (size_t q = 0; q < 4; ++q) {
+    const uint8_t* px = image.pixel(centres[q][0], centres[q][1]);
+    const int* c = rgbs[q];
+    check(near(px, c[0], c[1], c[2], 10), what + ": pixel (" + std::to_string(centres[q][0]) + ", " +
+                                              std::to_string(centres[q][1]) + ") " + rgb(px) + " is ~(" +
+                                              std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " +
+                                              std::to_string(c[2]) + ")");
+  }
+}
+
 bool draw(fenyx::vk::Context& context, const fenyx::embed::Material& m, fenyx::vk::DrawRequest request,
           const fenyx::Mesh& mesh, fenyx::Image& image) {
   const std::vector<uint32_t> vertex(m.glslVertex.words, m.glslVertex.words + m.glslVertex.wordCount);
@@ -184,17 +198,7 @@ int main(int argc, char** argv) {
     fenyx::Image image;
     if (texture.width == 2 && draw(*context, decal::material, request, plane, image)) {
       // The 2x2 texture's quadrants (red, green / blue, white), times the tint (blue halved).
-      struct Probe {
-        uint32_t x, y;
-        int r, g, b;
-      } probes[] = {{16, 16, 255, 0, 0}, {48, 16, 0, 255, 0}, {16, 48, 0, 0, 128}, {48, 48, 255, 255, 128}};
-      for (const Probe& p : probes) {
-        const uint8_t* px = image.pixel(p.x, p.y);
-        check(near(px, p.r, p.g, p.b, 10), "decal: pixel (" + std::to_string(p.x) + ", " +
-                                               std::to_string(p.y) + ") " + rgb(px) + " is ~(" +
-                                               std::to_string(p.r) + ", " + std::to_string(p.g) + ", " +
-                                               std::to_string(p.b) + ")");
-      }
+      checkQuadrants(image, "decal", {{255, 0, 0}, {0, 255, 0}, {0, 0, 128}, {255, 255, 128}});
       if (!outDir.empty()) fenyx::writePng(outDir + "/decal.png", image, error);
     }
   }
@@ -232,17 +236,7 @@ int main(int argc, char** argv) {
         uniforms(makeFrame<badge::textured_true_tone_cool::FenyxFrame>(1.0, {0, 0, 0, 1}), tinted);
     request.textures[badge::textured_true_tone_cool::textures::albedo.name] = &texture;
     if (cool && texture.width == 2 && draw(*context, *cool, request, plane, image)) {
-      struct Probe {
-        uint32_t x, y;
-        int r, g, b;
-      } probes[] = {{16, 16, 128, 0, 0}, {48, 16, 0, 191, 0}, {16, 48, 0, 0, 255}, {48, 48, 128, 191, 255}};
-      for (const Probe& p : probes) {
-        const uint8_t* px = image.pixel(p.x, p.y);
-        check(near(px, p.r, p.g, p.b, 10), "badge cool: pixel (" + std::to_string(p.x) + ", " +
-                                               std::to_string(p.y) + ") " + rgb(px) + " is ~(" +
-                                               std::to_string(p.r) + ", " + std::to_string(p.g) + ", " +
-                                               std::to_string(p.b) + ")");
-      }
+      checkQuadrants(image, "badge cool", {{128, 0, 0}, {0, 191, 0}, {0, 0, 255}, {128, 191, 255}});
       if (!outDir.empty()) fenyx::writePng(outDir + "/badge.png", image, error);
     }
   }

@@ -11,8 +11,8 @@ class SeparateTest : public OpCellTest {};
 // through to_float).
 OpCell part(const std::string& type, std::vector<double> in, const std::string& component, double value,
             bool integer = false) {
-  OpCell c{"separate", {{"in", type, std::move(in)}}, {value, value, value, value}, 1, {0, 0, 0, 0}, {1, 1, 1, 1},
-           type + " ." + component};
+  OpCell c{"separate",   {{"in", type, std::move(in)}}, {value, value, value, value}, 1, {0, 0, 0, 0},
+           {1, 1, 1, 1}, type + " ." + component};
   c.output = component;
   c.toFloat = integer;
   return c;
