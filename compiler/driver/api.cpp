@@ -7,6 +7,7 @@
 #include <new>
 
 #include "base/diagnostics.h"
+#include "driver/budgets.h"
 #include "driver/compile.h"
 #include "driver/instance.h"
 #include "fenyx/compiler.h"
@@ -536,6 +537,42 @@ CompileResult compileString(std::string_view json, const std::string& path,
   return guarded<CompileResult>(path, [&] {
     return compileLoaded(parseGraph(json, path, LoadOptions{options.allowedPaths, options.libraryPaths}),
                          options);
+  });
+}
+
+VariantsResult compileVariants(const Graph& graph, const CompileOptions& options) noexcept {
+  std::string file;
+  try {
+    file = graph.file();
+  } catch (...) {
+  }
+  return guarded<VariantsResult>(file, [&] {
+    VariantsResult result;
+    const Graph::Impl& impl = graph.impl();
+    const ::fenyx::GraphDoc& unspecialized = impl.unspecialized ? *impl.unspecialized : impl.material.graph;
+    std::vector<::fenyx::StaticPin> pins;
+    for (const auto& [name, value] : options.variant) pins.push_back({name, value});
+    ::fenyx::DiagnosticList diags;
+    const std::optional<std::vector<::fenyx::StaticChoice>> choices = ::fenyx::enumerateVariants(
+        unspecialized, pins, ::fenyx::budgets::kMaxVariants, diags, "CompileOptions::variant");
+    if (!choices) {
+      result.status = Status::InputError;
+      result.diagnostics = convert(diags);
+      return result;
+    }
+    for (const ::fenyx::StaticChoice& choice : *choices) {
+      CompileOptions one = options;
+      one.variant = choice;
+      CompileResult r = compileGraph(graph, one);
+      result.diagnostics.insert(result.diagnostics.end(), r.diagnostics.begin(), r.diagnostics.end());
+      if (!r.ok()) {
+        result.status = r.status;
+        result.variants.clear();
+        return result;
+      }
+      result.variants.push_back(std::move(*r.material));
+    }
+    return result;
   });
 }
 

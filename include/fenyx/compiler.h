@@ -402,6 +402,22 @@ CompileResult compileFile(const std::string& path, const CompileOptions& options
 CompileResult compileString(std::string_view json, const std::string& path = "<string>",
                             const CompileOptions& options = {}) noexcept;
 
+// Every variant of a graph with static parameters (docs/formats.md, "Static switches and
+// variants"), as `fenyx compile` builds them: the product of the static parameters' values, in
+// order (the first slowest), those CompileOptions::variant names pinned to its value. At most 256
+// (the limit `fenyx compile` has), counted before any is built: beyond it, one input error. A graph
+// without static parameters gives its one material. Each variant's files() are its own (the CLI
+// shares identical ones between variants).
+struct VariantsResult {
+  Status status = Status::Ok;
+  std::vector<Diagnostic> diagnostics;
+  std::vector<CompiledMaterial> variants;  // in that order, each with its variantKey; empty on errors
+
+  bool ok() const { return status == Status::Ok && !variants.empty(); }
+  std::string formattedDiagnostics() const { return formatDiagnostics(diagnostics); }
+};
+VariantsResult compileVariants(const Graph& graph, const CompileOptions& options = {}) noexcept;
+
 // "0.1.0": the library's version (FENYX_VERSION_STRING of the headers it was built with).
 const char* version() noexcept;
 // glslang's version, as `fenyx --version` prints it.

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
@@ -332,6 +333,67 @@ TEST(Api, AnInstanceOfAVariantMaterialTakesNoVariant) {
   EXPECT_FALSE(r.material.has_value());
   ASSERT_TRUE(defaults.ok()) << defaults.formattedDiagnostics();
   EXPECT_TRUE(defaults.material->instance.has_value());
+}
+
+// compileVariants builds what `fenyx compile` builds for a graph with static parameters: the same
+// variants in the same order, each with the bytes of the files NAME.variants.json names; pins
+// narrow the set, and a set past the limit is one input error before anything is built.
+TEST(Api, CompileVariantsGivesTheCliVariants) {
+  const fs::path dir = fs::temp_directory_path() / ("fenyx_api_variants_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string graphs = std::string(FENYX_SOURCE_DIR) + "/graphs";
+  const std::string graph = graphPath("variants/brick_variants.json");
+  const std::string cmd =
+      std::string(FENYX_BINARY) + " compile " + graph + " --allow-path " + graphs + " -o " + dir.string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const nlohmann::json index = nlohmann::json::parse(readFile(dir / "brick_variants.variants.json"));
+
+  api::LoadResult loaded = api::loadGraph(graph, api::LoadOptions{{graphs}, {}});
+  ASSERT_TRUE(loaded.ok()) << formatDiagnostics(loaded.diagnostics);
+  api::CompileOptions options;
+  const api::VariantsResult all = api::compileVariants(*loaded.graph, options);
+  ASSERT_TRUE(all.ok()) << all.formattedDiagnostics();
+  ASSERT_EQ(all.variants.size(), 6u);  // use_normal_map (2) x quality (3)
+  const char* keys[] = {"use_normal_map=false,quality=low",   "use_normal_map=false,quality=medium",
+                        "use_normal_map=false,quality=high",  "use_normal_map=true,quality=low",
+                        "use_normal_map=true,quality=medium", "use_normal_map=true,quality=high"};
+  ASSERT_EQ(index["variants"].size(), 6u);
+  for (size_t i = 0; i < 6; ++i) {
+    const api::CompiledMaterial& v = all.variants[i];
+    EXPECT_EQ(v.variantKey, keys[i]);
+    // The index lists the variants in the same order, and names the file holding each module.
+    EXPECT_EQ(index["variants"][i]["key"], keys[i]);
+    const std::string name = index["variants"][i]["files"]["glsl.frag.spv"];
+    const std::string bytes = readFile(dir / name);
+    ASSERT_EQ(bytes.size(), v.glsl.fragment.spirv.size() * 4) << name;
+    EXPECT_EQ(std::memcmp(bytes.data(), v.glsl.fragment.spirv.data(), bytes.size()), 0) << name;
+  }
+  options.variant = {{"quality", "high"}};
+  const api::VariantsResult pinned = api::compileVariants(*loaded.graph, options);
+  ASSERT_TRUE(pinned.ok()) << pinned.formattedDiagnostics();
+  ASSERT_EQ(pinned.variants.size(), 2u);
+  EXPECT_EQ(pinned.variants[1].variantKey, keys[5]);
+  fs::remove_all(dir);
+
+  // Nine static bools make 512 variants: refused, nothing compiled.
+  std::string nodes;
+  for (int b = 0; b < 9; ++b)
+    nodes +=
+        "\"b" + std::to_string(b) + "\": {\"op\": \"parameter\", \"type\": \"bool\", \"static\": true}, ";
+  api::LoadResult many =
+      api::parseGraph(R"({"fenyx": 1, "nodes": {)" + nodes +
+                      R"("c": {"op": "constant", "value": [1, 0, 0, 1]}}, "output": "c"})");
+  ASSERT_TRUE(many.ok()) << formatDiagnostics(many.diagnostics);
+  const api::VariantsResult refused = api::compileVariants(*many.graph);
+  EXPECT_EQ(refused.status, api::Status::InputError);
+  EXPECT_TRUE(refused.variants.empty());
+  EXPECT_NE(refused.formattedDiagnostics().find("512 variants"), std::string::npos)
+      << refused.formattedDiagnostics();
+  // A graph without static parameters is its one material.
+  const api::VariantsResult one = api::compileVariants(*api::parseGraph(kRedGraph).graph);
+  ASSERT_TRUE(one.ok()) << one.formattedDiagnostics();
+  EXPECT_EQ(one.variants.size(), 1u);
+  EXPECT_EQ(one.variants[0].variantKey, "");
 }
 
 }  // namespace
