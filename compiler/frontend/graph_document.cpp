@@ -395,6 +395,13 @@ bool readNodes(const JsonValue& nodes, const std::string& pointer, const std::st
     // static_switch's inputs are the values of its switch (frontend/static_variants.h): no OpDef.
     const bool switches = doc.op == "static_switch" && table == NodeTable::Graph;
     const bool special = doc.op == "parameter" || doc.op == "constant" || switches;
+    if (doc.op == "static_switch" && table == NodeTable::Definition) {
+      diags.error(file, doc.pointer + "/op",
+                  "a static_switch selects by a static parameter, and a node definition has none (its "
+                  "parameters belong to the material that uses it): switch in the material, between uses "
+                  "of definitions");
+      continue;
+    }
     if (doc.op == "parameter" && table == NodeTable::Definition) {
       diags.error(file, doc.pointer + "/op",
                   "a node definition takes its values through its 'inputs': parameters belong to the "
@@ -555,6 +562,14 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
     diags.error(path, "", "expected a graph object, got " + std::string(jsonKindName(root.kind)));
     return std::nullopt;
   }
+  // A node definition named where a material belongs (a compile argument, an instance's base, a
+  // scene's material) is one error: its fields are a definition's, not a graph's to list as unknown.
+  if (const JsonValue* kind = root.find("kind"); kind && kind->isString() && kind->string == "node") {
+    diags.error(path, "/kind",
+                "this is a node definition (\"kind\": \"node\"), not a material: a graph uses it by "
+                "listing it in its \"imports\" (`fenyx check` checks it alone)");
+    return std::nullopt;
+  }
   for (const auto& [key, value] : root.members) {
     (void)value;
     if (key != "fenyx" && key != "name" && key != "kind" && key != "nodes" && key != "output" &&
@@ -576,10 +591,6 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
     if (readString(*kind, "/kind", path, k, diags)) {
       if (k == "post_process")
         graph.kind = GraphKind::PostProcess;
-      else if (k == "node")
-        diags.error(path, "/kind",
-                    "this is a node definition (\"kind\": \"node\"), not a material: a graph uses it by "
-                    "listing it in its \"imports\" (`fenyx check` checks it alone)");
       else if (k != "material")
         diags.error(path, "/kind", "unknown kind '" + k + "' (kinds: material, post_process)");
     }

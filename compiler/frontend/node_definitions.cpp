@@ -486,6 +486,11 @@ std::shared_ptr<const OpDef> ImportSession::load(const std::string& found, const
                       return names.empty() ? std::vector<std::string>{"none"} : names;
                     }()) +
                         ")");
+      // A body node with an error of its own was reported and left out: what reads it is not.
+      if (value.kind == InputValue::Kind::Node) {
+        const std::string id = value.nodeId.substr(0, value.nodeId.find('.'));
+        if (!body->index.count(id) && nodes->find(id)) continue;
+      }
       resolveReference(*body, value, diags);
     }
   if (diags.hasErrors()) return nullptr;

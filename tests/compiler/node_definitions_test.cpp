@@ -198,6 +198,31 @@ const std::vector<BadCase>& badCases() {
        {},
        "@/g/m.json: /imports/0: in import: @/g/lib/bad.json: /nodes/p/op: error: a node definition takes "
        "its values through its 'inputs': parameters belong to the material that uses it\n"},
+      // The parameter is the error; the node that reads it is not reported as reading an unknown node.
+      {"ParameterInABodyReadByAnotherNode",
+       {{"g/lib/bad.json", R"({"fenyx": 1, "kind": "node", "library": "mylib", "name": "bad",
+           "outputs": {"v": "float"}, "nodes": {"p": {"op": "parameter", "type": "float"},
+             "twice": {"op": "multiply", "inputs": {"a": "p", "b": 2}}}, "results": {"v": "twice"}})"},
+        {"g/m.json", materialUsing(R"(["lib/bad.json"])", "mylib.bad")}},
+       {},
+       "@/g/m.json: /imports/0: in import: @/g/lib/bad.json: /nodes/p/op: error: a node definition takes "
+       "its values through its 'inputs': parameters belong to the material that uses it\n"},
+      {"StaticSwitchInADefinition",
+       {{"g/lib/bad.json", R"({"fenyx": 1, "kind": "node", "library": "mylib", "name": "bad",
+           "inputs": {"on": "bool"}, "outputs": {"v": "float"},
+           "nodes": {"s": {"op": "static_switch", "inputs": {"switch": "$on", "true": 1, "false": 0}}},
+           "results": {"v": "s"}})"},
+        {"g/m.json", materialUsing(R"(["lib/bad.json"])", "mylib.bad")}},
+       {},
+       "@/g/m.json: /imports/0: in import: @/g/lib/bad.json: /nodes/s/op: error: a static_switch selects by "
+       "a static parameter, and a node definition has none (its parameters belong to the material that "
+       "uses it): switch in the material, between uses of definitions\n"},
+      // A definition compiled as if it were a material: one error, not one per field of a definition.
+      {"DefinitionCompiledAsAMaterial",
+       {{"g/m.json", constantDefinition("mylib", "d", 1)}},
+       {},
+       "@/g/m.json: /kind: error: this is a node definition (\"kind\": \"node\"), not a material: a graph "
+       "uses it by listing it in its \"imports\" (`fenyx check` checks it alone)\n"},
       {"OutputOfTheWrongDeclaredType",
        {{"g/lib/bad.json", R"({"fenyx": 1, "kind": "node", "library": "mylib", "name": "bad",
            "outputs": {"v": "float3"}, "nodes": {"k": {"op": "constant", "value": 2}}, "results": {"v": "k"}})"},
