@@ -21,9 +21,11 @@
 #include "base/diagnostics.h"
 #include "commands.h"
 #include "compile_instances.h"
+#include "driver/budgets.h"
 #include "driver/compile.h"
 #include "driver/variants.h"
 #include "frontend/node_definitions.h"
+#include "frontend/static_variants.h"
 #include "http_cache_store.h"
 #include "output_files.h"
 #include "passes/passes.h"
@@ -190,7 +192,6 @@ struct BuiltMaterial {
   std::string name;
   Layout layout;
   std::vector<std::string> inputFiles;
-  bool variants = false;  // it has static parameters: no one NAME.layout.json for an instance to fill
 };
 
 // Writes NAME.instance.json of one instance argument once its base is written (with --depfile, its
@@ -201,12 +202,6 @@ int writeInstance(InstanceJob& job, const std::vector<std::optional<BuiltMateria
   const BuiltMaterial* base = job.instance ? (built[job.unit] ? &*built[job.unit] : nullptr) : nullptr;
   if (job.instance && !base)
     job.diags.error(job.file, "/base", "the base material was not compiled (its errors are above)");
-  if (base && base->variants) {
-    job.diags.error(job.file, "/base",
-                    "the base material has static parameters (variants): an instance names one layout to "
-                    "fill, so its base may have none");
-    base = nullptr;
-  }
   if (base) {
     auto [it, fresh] = producedBy.emplace(job.instance->name, job.file);
     if (!fresh)
@@ -429,8 +424,8 @@ int runCompile(const CompileArgs& args) {
         r.status = Status::InternalError;
       }
       if (!r.outputs.empty() && r.status == Status::Ok)
-        built[i] = BuiltMaterial{r.outputs.front().name, r.outputs.front().layout,
-                                 r.outputs.front().inputFiles, !r.axes.empty()};
+        built[i] =
+            BuiltMaterial{r.outputs.front().name, r.outputs.front().layout, r.outputs.front().inputFiles};
       worst = std::max(worst, exitCode(r.status));
       r = VariantsResult{};  // written: free it
     }
@@ -452,6 +447,17 @@ int runCompile(const CompileArgs& args) {
   return worst;
 }
 
+namespace {
+
+// A material, and the number of variants its static parameters make held to the limit that
+// `fenyx compile` applies (budgets::kMaxVariants), so that check passes what compile takes.
+bool checkMaterial(const std::string& path, DiagnosticList& diags, const PathPolicy& paths) {
+  const std::optional<Material> m = loadMaterial(path, diags, paths);
+  return m && enumerateVariants(m->graph, {}, budgets::kMaxVariants, diags).has_value();
+}
+
+}  // namespace
+
 int runCheck(const std::vector<std::string>& graphs, const PathPolicy& paths) {
   int worst = kExitOk;
   for (const std::string& g : graphs) {
@@ -462,7 +468,7 @@ int runCheck(const std::vector<std::string>& graphs, const PathPolicy& paths) {
       // A node definition is checked alone (its body typed at float where an input is "T").
       const bool ok = isNodeDefinitionFile(g, limits) ? checkNodeDefinitionFile(g, diags, limits)
                       : isMaterialInstanceFile(g)     ? loadMaterialInstance(g, diags, paths).has_value()
-                                                      : loadMaterial(g, diags, paths).has_value();
+                                                      : checkMaterial(g, diags, paths);
       std::fputs(diags.format().c_str(), stderr);
       worst = std::max(worst, ok ? kExitOk : kExitInput);
     } catch (const std::bad_alloc&) {

@@ -29,6 +29,15 @@ CompileUnits planCompileUnits(const std::vector<std::string>& arguments, const P
   for (InstanceJob& job : units.instances) {
     job.instance = loadMaterialInstance(job.file, job.diags, paths);
     if (!job.instance) continue;
+    // Refused here, before anything is compiled, so that nothing of its base is written for it.
+    if (!job.instance->base.axes.empty()) {
+      job.diags.error(job.file, "/base",
+                      "the base material has static parameters (variants): an instance names one layout "
+                      "to fill, so `fenyx compile` takes an instance of a base without them (a scene "
+                      "may pick the base's variant through its parameters)");
+      job.instance.reset();
+      continue;
+    }
     const std::string key = canonical(job.instance->basePath);
     size_t unit = 0;
     while (unit < keys.size() && keys[unit] != key) ++unit;

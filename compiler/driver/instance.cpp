@@ -41,6 +41,11 @@ std::string notAParameter(const Material& m, const std::string& name, bool textu
   const std::string list = std::string(" (") + (textures ? "texture parameters" : "parameters") +
                            " of the base: " + parameterNames(m, textures) + ")";
   if (node == m.graph.index.end()) return "the base material has no parameter " + inQuotes(name) + list;
+  if (m.graph.nodes[size_t(node->second)].isStatic)
+    return inQuotes(name) +
+           " is a static parameter of the base: it is fixed at compile time and selects a variant (its "
+           "code), so an instance cannot set it" +
+           list;
   return "node " + inQuotes(name) + " of the base is a '" + m.graph.nodes[size_t(node->second)].op +
          "', not a parameter: an instance overrides parameter values only, never what changes the code" +
          list;

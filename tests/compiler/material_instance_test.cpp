@@ -237,6 +237,18 @@ TEST_F(MaterialInstance, EveryErrorIsOneDiagnosticAtItsPlaceAndNothingIsWritten)
                                           "specularPower": "power"}}}, "output": "surface"})");
   writeFile(dir_ / "broken.json", R"({"fenyx": 1, "nodes": {"s": {"op": "nope"}}, "output": "s"})");
   write("middle.json", instance("seed_phong.json", json::object()));
+  // A base with a static switch: an instance of it has no one layout to fill (it renders in a scene,
+  // which picks the variant), and its static parameter chooses code, not a value.
+  writeFile(dir_ / "switched.json", R"({"fenyx": 1, "nodes": {
+    "lit": {"op": "parameter", "type": "bool", "static": true},
+    "power": {"op": "parameter", "type": "float", "default": 8},
+    "a": {"op": "constant", "value": [1, 0, 0, 1]},
+    "b": {"op": "constant", "value": [0, 1, 0, 1]},
+    "k": {"op": "static_switch", "inputs": {"switch": "lit", "true": "a", "false": "b"}},
+    "surface": {"op": "phong", "inputs": {"ambientColor": "k", "diffuseColor": "k", "specularColor": "k",
+                                          "specularPower": "power"}}}, "output": "surface"})");
+  writeFile(dir_ / "definition.json", R"({"fenyx": 1, "kind": "node", "library": "mylib", "name": "k",
+    "outputs": {"v": "float4"}, "nodes": {"k": {"op": "constant", "value": [1, 0, 0, 1]}}, "results": {"v": "k"}})");
   const std::vector<BadInstance> cases = {
       {"unknown parameter", instance("seed_phong.json", {{"shine", 1}}), "/parameters/shine",
        "(parameters of the base: ambientColor, diffuseColor, specularColor, specularPower)"},
@@ -256,6 +268,12 @@ TEST_F(MaterialInstance, EveryErrorIsOneDiagnosticAtItsPlaceAndNothingIsWritten)
       {"an instance of an instance", instance("middle.json", json::object()), "/base",
        "itself a material instance"},
       {"a base outside the folder", instance("../elsewhere.json", json::object()), "/base", ""},
+      {"a base with static parameters", instance("switched.json", {{"power", 4}}), "/base",
+       "the base material has static parameters"},
+      {"a static parameter", instance("switched.json", {{"lit", true}}), "/parameters/lit",
+       "'lit' is a static parameter of the base"},
+      {"a node definition as the base", instance("definition.json", json::object()), "/base",
+       "this is a node definition"},
       {"a missing texture", instance("textured.json", json::object(), {{"albedoMap", "textures/none.png"}}),
        "/textures/albedoMap", "file not found"},
   };

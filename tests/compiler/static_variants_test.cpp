@@ -225,6 +225,10 @@ TEST(StaticVariants, MoreVariantsThanTheLimitIsOneErrorAndNothingWritten) {
           std::to_string(budgets::kMaxVariants) +
           " a material may have: pin some with --variant NAME=VALUE, or make a parameter dynamic\n");
   EXPECT_FALSE(fs::exists(dir / "out"));
+  // `fenyx check` applies the same limit, so that what it passes compiles.
+  const ProcessResult check = fenyx({"check", (dir / "many.json").string()});
+  EXPECT_EQ(check.exitCode, 1) << check.err;
+  EXPECT_EQ(check.err, firstLine(r.err));
   // Pinned down to 256, it compiles.
   const ProcessResult pinned =
       compile(dir / "many.json", dir / "out", {"--variant", "b0=true", "--no-optimize"});
