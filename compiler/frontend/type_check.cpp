@@ -586,7 +586,23 @@ std::optional<GraphTyping> typeCheck(const GraphDoc& graph, DiagnosticList& diag
     result.nodes[i] = checker.check(graph.nodes[i], result.nodes);
     if (!compound) checkDomain(graph, graph.nodes[i], result.nodes[i], perNode[i]);
   }
-  for (const DiagnosticList& d : perNode) diags.append(d);
+  // An input that reads a static parameter is reported once, by checkStaticReads: its type (a
+  // bool, or an enum's index) is no value to check against the port.
+  std::set<std::string> staticReads;
+  if (!compound)
+    for (const NodeDoc& n : graph.nodes)
+      for (const auto& [port, v] : n.inputs)
+        if (v.kind == InputValue::Kind::Node && v.node >= 0 && graph.nodes[size_t(v.node)].isStatic &&
+            !(n.op == "static_switch" && port == "switch"))
+          staticReads.insert(v.pointer);
+  for (const DiagnosticList& d : perNode)
+    for (const Diagnostic& item : d.all()) {
+      if (staticReads.count(item.pointer)) continue;
+      if (item.severity == Severity::Error)
+        diags.error(item.file, item.pointer, item.message, item.trace);
+      else
+        diags.warning(item.file, item.pointer, item.message);
+    }
   if (!compound) checkStaticReads(graph, diags);
   // Per-light values: light_sum ends them.
   for (int i : result.order) {

@@ -309,6 +309,13 @@ TEST(StaticVariants, EachMistakeIsOneErrorAtItsPointer) {
           "s": {"op": "select", "inputs": {"condition": "t", "a": "a", "b": "b"}})",
        "bad.json: /nodes/s/inputs/condition: error: static parameter 't' is fixed at compile time: only a "
        "static_switch's 'switch' reads it\n"},
+      // Read by a port of a float type, it is still the one error: its bool is no value to type.
+      {"StaticReadAsAFloat",
+       R"("t": {"op": "parameter", "type": "bool", "static": true},
+          "a": {"op": "constant", "value": [1, 0, 0, 1]},
+          "s": {"op": "multiply", "inputs": {"a": "a", "b": "t"}})",
+       "bad.json: /nodes/s/inputs/b: error: static parameter 't' is fixed at compile time: only a "
+       "static_switch's 'switch' reads it\n"},
       {"EnumWithoutValues", R"("q": {"op": "parameter", "type": "enum", "static": true},
                                "s": {"op": "constant", "value": [1, 0, 0, 1]})",
        "bad.json: /nodes/q/values: error: a static enum needs \"values\": an array of one or more names\n"},
