@@ -285,5 +285,23 @@ TEST(GalleryCli, WithoutDotItSaysSoAndWritesNothing) {
   EXPECT_EQ(usage.exitCode, 2) << usage.err;
 }
 
+// An instance has no graph of its own: its page says so in one error (not its loader's about the
+// graph fields an instance lacks), and the gallery is still written (exit 0), as for a broken graph.
+TEST(GalleryCli, AnInstanceIsOneErrorOnItsPage) {
+  testcommon::TempDir dir;
+  fs::copy_file(fs::path(FENYX_SOURCE_DIR) / "graphs" / "seed_phong.json", dir / "seed_phong.json");
+  const std::string instance = (dir / "shiny.json").string();
+  testcommon::writeFile(instance, R"({"fenyx": 1, "kind": "material_instance", "base": "seed_phong.json",
+    "parameters": {"specularPower": 64}})");
+  const testcommon::ProcessResult r =
+      testcommon::run({FENYX_CLI, "gallery", instance, "-o", (dir / "out").string()});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err,
+            instance +
+                ": /kind: error: a material instance has no graph of its own to draw: give the gallery "
+                "its base (the instance's values are not shown)\n");
+  EXPECT_TRUE(fs::exists(dir / "out" / "shiny.html"));
+}
+
 }  // namespace
 }  // namespace fenyx::gallerytest

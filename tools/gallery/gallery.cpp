@@ -8,6 +8,7 @@
 #include "code_view.h"
 #include "dot_layout.h"
 #include "driver/compile.h"
+#include "driver/instance.h"
 #include "graph_sketch.h"
 #include "graph_svg.h"
 #include "live_view.h"
@@ -34,7 +35,16 @@ bool buildPage(const std::string& path, const GalleryOptions& options, Diagnosti
   CompileOptions compile;
   compile.spirv = false;  // the page shows sources; `fenyx compile` checks the SPIR-V
   compile.paths = options.paths;
-  const CompileResult compiled = compileFile(path, compile);
+  CompileResult compiled;
+  if (isMaterialInstanceFile(path)) {
+    // The pages draw a graph's nodes, thumbnails and code; an instance has none of its own (its base's
+    // with other values), and its loader's errors about "nodes" and "output" would all be beside the point.
+    compiled.diags.error(path, "/kind",
+                         "a material instance has no graph of its own to draw: give the gallery its base "
+                         "(the instance's values are not shown)");
+  } else {
+    compiled = compileFile(path, compile);
+  }
   allDiags.append(compiled.diags);
   MaterialPageParts parts;
   parts.file = path;
