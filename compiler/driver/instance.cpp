@@ -83,6 +83,10 @@ bool readBase(const JsonValue& root, const std::string& path, const std::string&
     return false;
   }
   std::error_code ec;
+  if (std::filesystem::is_directory(resolved, ec)) {
+    diags.error(path, "/base", "base material " + inQuotes(written) + " is a directory, not a graph file");
+    return false;
+  }
   if (!std::filesystem::is_regular_file(resolved, ec)) {
     diags.error(path, "/base", "base material " + inQuotes(written) + " not found");
     return false;

@@ -264,6 +264,8 @@ TEST_F(MaterialInstance, EveryErrorIsOneDiagnosticAtItsPlaceAndNothingIsWritten)
       {"a constant", instance("constant.json", {{"k", {0, 1, 0, 1}}}), "/parameters/k",
        "never what changes the code"},
       {"a missing base", instance("nowhere.json", json::object()), "/base", "not found"},
+      {"a folder as the base", instance("textures", json::object()), "/base",
+       "base material 'textures' is a directory, not a graph file"},
       {"a base with errors", instance("broken.json", json::object()), "/base", "in base 'broken.json': "},
       {"an instance of an instance", instance("middle.json", json::object()), "/base",
        "itself a material instance"},
