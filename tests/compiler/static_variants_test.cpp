@@ -225,6 +225,10 @@ TEST(StaticVariants, MoreVariantsThanTheLimitIsOneErrorAndNothingWritten) {
           std::to_string(budgets::kMaxVariants) +
           " a material may have: pin some with --variant NAME=VALUE, or make a parameter dynamic\n");
   EXPECT_FALSE(fs::exists(dir / "out"));
+  // `fenyx check` applies the same limit, so that what it passes compiles.
+  const ProcessResult check = fenyx({"check", (dir / "many.json").string()});
+  EXPECT_EQ(check.exitCode, 1) << check.err;
+  EXPECT_EQ(check.err, firstLine(r.err));
   // Pinned down to 256, it compiles.
   const ProcessResult pinned =
       compile(dir / "many.json", dir / "out", {"--variant", "b0=true", "--no-optimize"});
@@ -304,6 +308,13 @@ TEST(StaticVariants, EachMistakeIsOneErrorAtItsPointer) {
           "a": {"op": "constant", "value": [1, 0, 0, 1]}, "b": {"op": "constant", "value": [0, 1, 0, 1]},
           "s": {"op": "select", "inputs": {"condition": "t", "a": "a", "b": "b"}})",
        "bad.json: /nodes/s/inputs/condition: error: static parameter 't' is fixed at compile time: only a "
+       "static_switch's 'switch' reads it\n"},
+      // Read by a port of a float type, it is still the one error: its bool is no value to type.
+      {"StaticReadAsAFloat",
+       R"("t": {"op": "parameter", "type": "bool", "static": true},
+          "a": {"op": "constant", "value": [1, 0, 0, 1]},
+          "s": {"op": "multiply", "inputs": {"a": "a", "b": "t"}})",
+       "bad.json: /nodes/s/inputs/b: error: static parameter 't' is fixed at compile time: only a "
        "static_switch's 'switch' reads it\n"},
       {"EnumWithoutValues", R"("q": {"op": "parameter", "type": "enum", "static": true},
                                "s": {"op": "constant", "value": [1, 0, 0, 1]})",
