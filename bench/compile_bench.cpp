@@ -23,6 +23,7 @@
 #include "frontend/build_ir.h"
 #include "passes/passes.h"
 #include "spirv/spirv.h"
+#include "spirv/stage_memo.h"
 
 namespace fs = std::filesystem;
 using namespace fenyx;
@@ -226,9 +227,25 @@ void BM_SpirvValidate(benchmark::State& state, std::string graph, Language l) {
   }
 }
 
-// compileMaterial as the CLI runs it per graph (the vertex stages hit the per-process memo).
+// compileMaterial as the CLI runs it per graph, a new material in a batch: the vertex stages hit
+// the process's StageMemo (every material shares them), the fragment stages are compiled: each
+// iteration drops them from the memo first.
 void BM_CompileMaterial(benchmark::State& state, std::string graph) {
   const Prepared& p = prepared(graph);
+  for (auto _ : state) {
+    state.PauseTiming();
+    StageMemo::process().forget(Stage::Fragment);
+    state.ResumeTiming();
+    CompileResult r = compileMaterial(p.material, CompileOptions{});
+    if (!r.output) state.SkipWithError("compile failed");
+  }
+}
+
+// The same material compiled again in the same process (an editor recompiling after a parameter
+// edit, a variant whose stages another variant has): every stage is a StageMemo hit.
+void BM_CompileMaterialAgain(benchmark::State& state, std::string graph) {
+  const Prepared& p = prepared(graph);
+  compileMaterial(p.material, CompileOptions{});
   for (auto _ : state) {
     CompileResult r = compileMaterial(p.material, CompileOptions{});
     if (!r.output) state.SkipWithError("compile failed");
@@ -250,6 +267,9 @@ void BM_Scale(benchmark::State& state) {
   const std::string path = scaleFile(nodes).string();
   compileFile(path, CompileOptions{});  // warm: tables and the vertex memo
   for (auto _ : state) {
+    state.PauseTiming();
+    StageMemo::process().forget(Stage::Fragment);  // compiled each time, as a new graph would be
+    state.ResumeTiming();
     CompileResult r = compileFile(path, CompileOptions{});
     if (!r.output) state.SkipWithError("compile failed");
   }
@@ -371,6 +391,8 @@ void registerAll() {
     }
   for (const std::string& g : graphs)
     RegisterBenchmark(("BM_CompileMaterial/" + g).c_str(), BM_CompileMaterial, g)->Unit(us);
+  for (const std::string& g : graphs)
+    RegisterBenchmark(("BM_CompileMaterialAgain/" + g).c_str(), BM_CompileMaterialAgain, g)->Unit(us);
 
   // Issue 17 target 4 (each doubling at most 2.1x the time): a ladder of doublings from 1,000
   // nodes, and 100,000, the size the target names (its step from 64,000 is 1.56x).

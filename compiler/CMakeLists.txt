@@ -50,6 +50,7 @@ add_library(fenyx_compiler STATIC
   backend/matrix_helpers.cpp
   spirv/cache.cpp
   spirv/spirv.cpp
+  spirv/stage_memo.cpp
   spirv/msl.cpp
   driver/api.cpp
   driver/budgets.cpp

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <map>
-#include <mutex>
 
 #include "backend/printer.h"
 #include "driver/budgets.h"
@@ -17,22 +15,6 @@
 namespace fenyx {
 
 namespace {
-
-// The vertex stage is the same for every material: compile each (source, language) once per
-// process, however many materials a batch has.
-const SpirvResult& cachedVertexSpirv(const std::string& source, Language language, bool optimize) {
-  static std::mutex mutex;
-  static std::map<std::tuple<std::string, int, bool>, std::shared_ptr<SpirvResult>> cache;
-  std::shared_ptr<SpirvResult> entry;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    auto& slot = cache[{source, int(language), optimize}];
-    if (!slot)
-      slot = std::make_shared<SpirvResult>(compileToSpirv(source, Stage::Vertex, language, optimize));
-    entry = slot;
-  }
-  return *entry;
-}
 
 // Where the material asks for a stage `language` lacks, as a diagnostic at the graph place that
 // asked for it; false when it has none (docs/formats.md, "OpenGL and OpenGL ES").
@@ -142,8 +124,8 @@ bool compileStagesToSpirv(CompiledMaterial& m, std::optional<Language> language,
   bool ok = true;
   for (StageOutput& s : m.stages) {
     if (language && s.language != *language) continue;
-    const SpirvResult r = s.stage == Stage::Vertex ? cachedVertexSpirv(s.source, s.language, optimize)
-                                                   : compileToSpirv(s.source, s.stage, s.language, optimize);
+    // The vertex stage, the same for every material, is compiled once per process (StageMemo).
+    const SpirvResult r = compileToSpirv(s.source, s.stage, s.language, optimize);
     if (!r.ok) {
       reportRejection(m, s, r, file, diags);
       ok = false;

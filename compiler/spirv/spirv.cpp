@@ -21,6 +21,8 @@
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
+#include "spirv/stage_memo.h"
+
 namespace fenyx {
 
 namespace {
@@ -289,7 +291,9 @@ bool optimizeSpirv(std::vector<uint32_t>& words, Language language, Stage stage,
   return true;
 }
 
-SpirvResult compileToSpirv(const std::string& source, Stage stage, Language language, bool optimize) {
+namespace {
+
+SpirvResult compileUnmemoized(const std::string& source, Stage stage, Language language, bool optimize) {
   SpirvResult result = glslangToSpirv(source, stage, language);
   if (!result.ok || !languageInfo(language).spirv) return result;  // OpenGL: checked, no SPIR-V
   result.ok = false;
@@ -319,6 +323,21 @@ SpirvResult compileToSpirv(const std::string& source, Stage stage, Language lang
   }
   result.words = std::move(optimized);
   result.ok = true;
+  return result;
+}
+
+}  // namespace
+
+SpirvResult compileToSpirv(const std::string& source, Stage stage, Language language, bool optimize) {
+  StageMemo& memo = StageMemo::process();
+  if (std::optional<std::vector<uint32_t>> words = memo.find(source, stage, language, optimize)) {
+    SpirvResult hit;
+    hit.ok = true;
+    hit.words = std::move(*words);
+    return hit;
+  }
+  SpirvResult result = compileUnmemoized(source, stage, language, optimize);
+  if (result.ok) memo.store(source, stage, language, optimize, result.words);
   return result;
 }
 

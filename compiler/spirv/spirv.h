@@ -45,7 +45,9 @@ void initializeGlslang();
 
 // The whole path for one stage: glslangToSpirv, then (optimize) optimizeSpirv, then validateSpirv
 // of the module it returns. The module glslang produced is validated on its own only when the
-// optimized one fails, to say which tool is at fault.
+// optimized one fails, to say which tool is at fault. A stage this process compiled successfully
+// before is not compiled again: its words come from the process's StageMemo (stage_memo.h), the
+// same words as a new compile would give.
 SpirvResult compileToSpirv(const std::string& source, Stage stage, Language language, bool optimize);
 // compileToSpirv for threads that have no caller to throw to (StagePool's workers and helper): an
 // exhausted memory is a result with outOfMemory set instead of a std::bad_alloc.
