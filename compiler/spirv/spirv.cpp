@@ -151,12 +151,24 @@ std::string spirvToolsVersion() {
 }
 
 bool validateSpirv(const std::vector<uint32_t>& words, std::string& log) {
-  spvtools::SpirvTools tools(kTargetEnv);
-  tools.SetMessageConsumer(
-      [&](spv_message_level_t, const char*, const spv_position_t& p, const char* message) {
-        log += "spirv-val: " + std::string(message) + " (word " + std::to_string(p.index) + ")\n";
-      });
-  return tools.Validate(words);
+  // spirv-val names ids after their OpName in its messages ("friendly names"), from a map of every
+  // id it builds before validating: about a third of the validator's time on fenyx's modules, for
+  // messages a valid module never has. So a first run goes without the names, and only a module it
+  // rejects is validated again, with them, for the message (the verdict is the same either way).
+  auto validate = [&words](bool friendlyNames, std::string* messages) {
+    spvtools::SpirvTools tools(kTargetEnv);
+    tools.SetMessageConsumer(
+        [messages](spv_message_level_t, const char*, const spv_position_t& p, const char* message) {
+          if (messages)
+            *messages += "spirv-val: " + std::string(message) + " (word " + std::to_string(p.index) + ")\n";
+        });
+    spvtools::ValidatorOptions options;
+    options.SetFriendlyNames(friendlyNames);
+    return tools.Validate(words.data(), words.size(), options);
+  };
+  if (validate(false, nullptr)) return true;
+  validate(true, &log);
+  return false;
 }
 
 SpirvResult glslangToSpirv(const std::string& source, Stage stage, Language language) {

@@ -1,7 +1,8 @@
 // The in-process memo of compiled stages (compiler/spirv/stage_memo.h): a stage compiled again
 // returns the words of the first compile, which are the words the steps give on their own; any
 // other stage, language or optimize setting misses; failures are not kept; the memo stays within
-// its budget, dropping the least recently used entries; threads compiling one stage agree.
+// its budget, dropping the least recently used entries; threads compiling one stage agree. And the
+// validator's message for a module it rejects.
 #include "spirv/stage_memo.h"
 
 #include <gtest/gtest.h>
@@ -114,6 +115,29 @@ TEST_F(StageMemoTest, ThreadsCompilingOneStageAgree) {
     EXPECT_EQ(r.words, results[0].words);
   }
   EXPECT_EQ(StageMemo::process().entries(), 1u);
+}
+
+// validateSpirv runs spirv-val without friendly names first (stage_memo.h's neighbour in
+// spirv.cpp says why); a module it rejects still gets the message with the names.
+TEST(ValidateSpirv, ARejectedModuleIsNamedInTheMessage) {
+  const SpirvResult r = glslangToSpirv(kFragment, Stage::Fragment, Language::Glsl);
+  ASSERT_TRUE(r.ok) << r.log;
+  std::vector<uint32_t> words = r.words;
+  std::string log;
+  ASSERT_TRUE(validateSpirv(words, log)) << log;
+  // Point the entry point at the void type: no longer a function.
+  uint32_t voidId = 0;
+  size_t entry = 0;
+  for (size_t i = 5; i < words.size(); i += words[i] >> 16) {
+    if ((words[i] & 0xffff) == 19) voidId = words[i + 1];  // OpTypeVoid
+    if ((words[i] & 0xffff) == 15) entry = i;              // OpEntryPoint
+  }
+  ASSERT_NE(voidId, 0u);
+  ASSERT_NE(entry, 0u);
+  words[entry + 2] = voidId;
+  EXPECT_FALSE(validateSpirv(words, log));
+  EXPECT_NE(log.find("spirv-val: "), std::string::npos) << log;
+  EXPECT_NE(log.find("[%void]"), std::string::npos) << log;  // the friendly name of the id
 }
 
 }  // namespace
