@@ -254,29 +254,40 @@ SpirvResult runGlslang(const std::string& source, Stage stage, Language language
 
 }  // namespace
 
-// The passes, in order. fenyx's generated code is straight-line SSA-like statements (plus the one
-// light loop of dynamic lights) that the IR passes have already folded and deduplicated, so most of
-// `spirv-opt -O`'s 44 passes find nothing to do and only cost time. This list came from removing
-// passes from -O one at a time while every fragment stage of the example graphs, the example
-// scenes' static lights, the bench batch shapes and a scale graph kept exactly -O's instruction
-// count (38 modules): it is about a fifth faster. Local load/store elimination comes first because
-// the SSA rewrite is slow on thousands of variables that are stored once; for HLSL it also shrinks
-// glslang's @main before it is inlined into the entry point wrapper. bench/code_quality.py checks
-// that -O finds nothing more to remove in the result.
-constexpr const char* kPasses[] = {"--eliminate-local-single-block",
-                                   "--eliminate-local-single-store",
-                                   "--inline-entry-points-exhaustive",
-                                   "--redundancy-elimination",
-                                   "--convert-local-access-chains",
-                                   "--eliminate-dead-code-aggressive",
-                                   "--ssa-rewrite",
-                                   "--eliminate-dead-code-aggressive",
-                                   "--simplify-instructions",
-                                   "--eliminate-dead-code-aggressive",
-                                   "--redundancy-elimination",
-                                   "--merge-blocks"};
-constexpr const char* kHlslFirst[] = {"--eliminate-local-single-block", "--eliminate-local-single-store",
-                                      "--eliminate-dead-code-aggressive"};
+// The passes, in order, per language. fenyx's generated code is straight-line SSA-like statements
+// (plus the one light loop of dynamic lights) that the IR passes have already folded and
+// deduplicated, so most of `spirv-opt -O`'s 44 passes find nothing to do and only cost time. The
+// list came from removing passes from -O one at a time while every fragment stage of the example
+// graphs, the example scenes' static lights, the bench batch shapes and a scale graph kept exactly
+// -O's instruction count (38 modules): it is about a fifth faster. Local load/store elimination
+// comes first because the SSA rewrite is slow on thousands of variables that are stored once; for
+// HLSL it runs before inlining too, where it shrinks glslang's @main before it is inlined into the
+// entry point wrapper. bench/code_quality.py checks that -O finds nothing more to remove in the
+// result.
+//
+// Then passes that changed no byte of any module were dropped (issue 17 target 1): the dead-code
+// elimination between the SSA rewrite and the simplification (the one after the simplification
+// removes what both leave), and, for HLSL, the second local load/store eliminations after inlining
+// (the first already removed what they would). Checked on the raw glslang modules of every example
+// graph with and without its scene, the 200-material bench batch and a 2,000-node scale graph (256
+// modules per language): each pass list gives the same bytes as the one before, which also ran them.
+constexpr const char* kGlslPasses[] = {"--eliminate-local-single-block",
+                                       "--eliminate-local-single-store",
+                                       "--inline-entry-points-exhaustive",
+                                       "--redundancy-elimination",
+                                       "--convert-local-access-chains",
+                                       "--eliminate-dead-code-aggressive",
+                                       "--ssa-rewrite",
+                                       "--simplify-instructions",
+                                       "--eliminate-dead-code-aggressive",
+                                       "--redundancy-elimination",
+                                       "--merge-blocks"};
+constexpr const char* kHlslPasses[] = {"--eliminate-local-single-block",   "--eliminate-local-single-store",
+                                       "--eliminate-dead-code-aggressive", "--inline-entry-points-exhaustive",
+                                       "--redundancy-elimination",         "--convert-local-access-chains",
+                                       "--eliminate-dead-code-aggressive", "--ssa-rewrite",
+                                       "--simplify-instructions",          "--eliminate-dead-code-aggressive",
+                                       "--redundancy-elimination",         "--merge-blocks"};
 
 // spirv-opt 2022.4's --simplify-instructions folds glslang's copy of an HLSL geometry stage's input
 // array into an OpCompositeInsert of the wrong struct type (spirv-val rejects it): geometry stages,
@@ -288,8 +299,10 @@ bool optimizeSpirv(std::vector<uint32_t>& words, Language language, Stage stage,
         if (level <= SPV_MSG_ERROR) log += std::string(m) + "\n";
       });
   std::vector<std::string> flags;
-  if (language == Language::Hlsl) flags.assign(std::begin(kHlslFirst), std::end(kHlslFirst));
-  flags.insert(flags.end(), std::begin(kPasses), std::end(kPasses));
+  if (language == Language::Hlsl)
+    flags.assign(std::begin(kHlslPasses), std::end(kHlslPasses));
+  else
+    flags.assign(std::begin(kGlslPasses), std::end(kGlslPasses));
   if (stage == Stage::Geometry) std::erase(flags, std::string("--simplify-instructions"));
   if (!optimizer.RegisterPassesFromFlags(flags)) {
     log += "spirv-opt rejected fenyx's pass list\n";

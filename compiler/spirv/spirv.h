@@ -69,7 +69,7 @@ std::string glslangVersion();
 std::string spirvToolsVersion();
 // Changes whenever compileToSpirv's settings (target environment, pass list) change, so that a
 // compile cache never serves a module built differently.
-inline constexpr const char* kSpirvPipelineRevision = "vulkan1.1/spv1.3/fenyx-passes/3/hlsl-spirv-define";
+inline constexpr const char* kSpirvPipelineRevision = "vulkan1.1/spv1.3/fenyx-passes/4/hlsl-spirv-define";
 
 // One stage to compile: what compileToSpirv takes.
 struct StageJob {
