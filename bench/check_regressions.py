@@ -29,7 +29,8 @@ ROWS = {
     'glslang fragment GLSL / HLSL': ['BM_Glslang/{g}/glsl', 'BM_Glslang/{g}/hlsl'],
     'spirv-opt GLSL / HLSL': ['BM_SpirvOptimize/{g}/glsl', 'BM_SpirvOptimize/{g}/hlsl'],
     'spirv-val GLSL / HLSL': ['BM_SpirvValidate/{g}/glsl', 'BM_SpirvValidate/{g}/hlsl'],
-    'whole material (4 stages, tables built)': ['BM_CompileMaterial/{g}'],
+    'whole material, a new one (vertex stages memoized)': ['BM_CompileMaterial/{g}'],
+    'whole material recompiled (every stage memoized)': ['BM_CompileMaterialAgain/{g}'],
 }
 UNITS = {'us': 1.0, 'ms': 1000.0}
 
