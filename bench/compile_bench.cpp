@@ -228,13 +228,15 @@ void BM_SpirvValidate(benchmark::State& state, std::string graph, Language l) {
 }
 
 // compileMaterial as the CLI runs it per graph, a new material in a batch: the vertex stages hit
-// the process's StageMemo (every material shares them), the fragment stages are compiled: each
-// iteration drops them from the memo first.
+// the process's StageMemo (every material shares them), the others are compiled: each iteration
+// drops them from the memo first.
 void BM_CompileMaterial(benchmark::State& state, std::string graph) {
   const Prepared& p = prepared(graph);
   for (auto _ : state) {
     state.PauseTiming();
-    StageMemo::process().forget(Stage::Fragment);
+    for (Stage stage :
+         {Stage::Fragment, Stage::Geometry, Stage::Compute, Stage::TessControl, Stage::TessEvaluation})
+      StageMemo::process().forget(stage);
     state.ResumeTiming();
     CompileResult r = compileMaterial(p.material, CompileOptions{});
     if (!r.output) state.SkipWithError("compile failed");
