@@ -362,10 +362,15 @@ void registerAll() {
         ->Unit(benchmark::kMillisecond)
         ->Iterations(7);
 
+  // The example materials: a post-process graph (tonemap) has one compute stage and no vertex or
+  // fragment stage for these benchmarks to print (printing a vertex stage for it crashed the run).
   std::vector<std::string> graphs;
-  for (const auto& e : fs::directory_iterator(graphsDir()))
-    if (e.path().extension() == ".json" && e.path().stem().extension() != ".scene")
-      graphs.push_back(e.path().stem().string());
+  for (const auto& e : fs::directory_iterator(graphsDir())) {
+    if (e.path().extension() != ".json" || e.path().stem().extension() == ".scene") continue;
+    DiagnosticList diags;
+    const std::optional<Material> m = loadMaterial(e.path().string(), diags);
+    if (m && m->graph.kind != GraphKind::PostProcess) graphs.push_back(e.path().stem().string());
+  }
   std::sort(graphs.begin(), graphs.end());
   const auto us = benchmark::kMicrosecond;
   for (const std::string& g : graphs) {
