@@ -75,8 +75,21 @@ endif()
 # tests/web/driver.js draws every scene), which a process per case would start 19 times over (163 s
 # summed in CI). They are one ctest test, whose log still names each case.
 gtest_discover_tests(render_tests
-  TEST_FILTER "-Examples/WebGlRender.*"
+  TEST_FILTER "-Examples/WebGlRender.*:*OpenGl*"
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 120 ENVIRONMENT "${render_test_env}")
+# The OpenGL tests (opengl_render_test.cpp) load EGL and llvmpipe into the test process. Under
+# ASan, LeakSanitizer's exit scan then crashes in its own tracer on a dynamic-TLS entry of those
+# libraries ("Tracer caught signal 11 ... DTLS 10 at 0x2061-0x1800003163", run under ctest, every
+# time for vertex_colors: CI 2026-12-24), before it checks anything. So these tests run without
+# leak detection; ASan and UBSan still check them, and the Vulkan and CPU paths keep LSan.
+set(gl_test_env "${render_test_env}")
+if(FENYX_SANITIZE)
+  set(gl_test_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
+gtest_discover_tests(render_tests
+  TEST_FILTER "*OpenGl*"
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 120 ENVIRONMENT "${gl_test_env}")
 add_test(NAME Examples/WebGlRender COMMAND render_tests --gtest_filter=Examples/WebGlRender.*)
 set_tests_properties(Examples/WebGlRender PROPERTIES TIMEOUT 300 ENVIRONMENT "${render_test_env}")
