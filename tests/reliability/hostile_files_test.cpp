@@ -207,11 +207,13 @@ TEST(HostileFiles, EmbedVariantsRefusesABrokenIndex) {
   writeFile(dir / "layout.variants.json", R"({"fenyx_layout": 1, "material": "m", "stages": []})");
   writeFile(dir / "outside.variants.json", head + variant + R"(../m.q-a.layout.json"}]})");
   writeFile(dir / "missing.variants.json", head + variant + R"(m.q-a.layout.json"}]})");
+  writeFile(dir / "truncated.variants.json", head + variant);
   const std::pair<std::string, std::string> cases[] = {
       {"layout.variants.json", "error: /kind: not a variants index"},
       {"outside.variants.json",
        "error: /variants/0/layout: '../m.q-a.layout.json' is not a file beside the index"},
       {"missing.variants.json", "error: cannot read '"},
+      {"truncated.variants.json", "error: not JSON (a truncated or corrupt NAME.variants.json?)"},
       {"fifo.variants.json", "not a regular file"}};
   for (const auto& [index, message] : cases) {
     SCOPED_TRACE(index);

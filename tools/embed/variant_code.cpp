@@ -50,6 +50,7 @@ VariantCode variantCode(const std::string& indexText, const std::filesystem::pat
                         const std::string& headerName,
                         const std::function<std::string(const std::filesystem::path&)>& read) {
   const Json index = Json::parse(indexText, nullptr, /*allow_exceptions=*/false);
+  if (index.is_discarded()) fail("not JSON (a truncated or corrupt NAME.variants.json?)");
   if (!index.is_object() || index.value("kind", "") != "variants")
     fail("/kind: not a variants index (\"kind\": \"variants\")");
   const std::string name = member(index, "", "material", &Json::is_string).get<std::string>();
