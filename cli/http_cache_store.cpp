@@ -1,11 +1,10 @@
 #include "http_cache_store.h"
 
-#include <curl/curl.h>
-
 #include <cstdio>
 #include <memory>
 
 #include "base/diagnostics.h"
+#include "curl_library.h"
 
 namespace fenyx::cli {
 namespace {
@@ -44,15 +43,15 @@ size_t send(char* buffer, size_t size, size_t count, void* user) {
 
 using Handle = std::unique_ptr<CURL, void (*)(CURL*)>;
 
-Handle handleFor(const std::string& url, long timeoutMs) {
-  Handle h(curl_easy_init(), curl_easy_cleanup);
+Handle handleFor(const CurlLibrary& curl, const std::string& url, long timeoutMs) {
+  Handle h(curl.easyInit(), curl.easyCleanup);
   if (!h) return h;
-  curl_easy_setopt(h.get(), CURLOPT_URL, url.c_str());
-  curl_easy_setopt(h.get(), CURLOPT_TIMEOUT_MS, timeoutMs);
-  curl_easy_setopt(h.get(), CURLOPT_CONNECTTIMEOUT_MS, timeoutMs);
-  curl_easy_setopt(h.get(), CURLOPT_NOSIGNAL, 1L);  // threads: no SIGALRM for timeouts
-  curl_easy_setopt(h.get(), CURLOPT_PROTOCOLS_STR, "http,https");
-  curl_easy_setopt(h.get(), CURLOPT_FOLLOWLOCATION, 0L);
+  curl.easySetopt(h.get(), CURLOPT_URL, url.c_str());
+  curl.easySetopt(h.get(), CURLOPT_TIMEOUT_MS, timeoutMs);
+  curl.easySetopt(h.get(), CURLOPT_CONNECTTIMEOUT_MS, timeoutMs);
+  curl.easySetopt(h.get(), CURLOPT_NOSIGNAL, 1L);  // threads: no SIGALRM for timeouts
+  curl.easySetopt(h.get(), CURLOPT_PROTOCOLS_STR, "http,https");
+  curl.easySetopt(h.get(), CURLOPT_FOLLOWLOCATION, 0L);
   return h;
 }
 
@@ -65,12 +64,11 @@ bool isCacheUrl(const std::string& arg) {
 HttpCacheStore::HttpCacheStore(std::string baseUrl, long timeoutMs)
     : url_(std::move(baseUrl)), base_(url_), timeoutMs_(timeoutMs) {
   while (!base_.empty() && base_.back() == '/') base_.pop_back();
-  // Once, before any thread asks (the CLI builds the store before compiling).
-  curl_global_init(CURL_GLOBAL_DEFAULT);
-}
-
-HttpCacheStore::~HttpCacheStore() {
-  curl_global_cleanup();
+  // Before any thread asks (the CLI builds the store before compiling). Without libcurl the store
+  // is off: one warning, as for a server that is down.
+  std::string why;
+  curl_ = loadCurl(why);
+  if (!curl_) fail("libcurl cannot be loaded (" + why + ")");
 }
 
 std::string HttpCacheStore::urlOf(const std::string& key) const {
@@ -86,40 +84,42 @@ void HttpCacheStore::fail(const std::string& what) {
 
 std::optional<std::string> HttpCacheStore::get(const std::string& key) {
   if (off_) return std::nullopt;
-  Handle h = handleFor(urlOf(key), timeoutMs_);
+  const CurlLibrary& curl = *curl_;
+  Handle h = handleFor(curl, urlOf(key), timeoutMs_);
   if (!h) return std::nullopt;
   Body body;
-  curl_easy_setopt(h.get(), CURLOPT_WRITEFUNCTION, &receive);
-  curl_easy_setopt(h.get(), CURLOPT_WRITEDATA, &body);
-  curl_easy_setopt(h.get(), CURLOPT_MAXFILESIZE_LARGE, kMaxEntryBytes);
-  const CURLcode rc = curl_easy_perform(h.get());
+  curl.easySetopt(h.get(), CURLOPT_WRITEFUNCTION, &receive);
+  curl.easySetopt(h.get(), CURLOPT_WRITEDATA, &body);
+  curl.easySetopt(h.get(), CURLOPT_MAXFILESIZE_LARGE, kMaxEntryBytes);
+  const CURLcode rc = curl.easyPerform(h.get());
   long status = 0;
-  curl_easy_getinfo(h.get(), CURLINFO_RESPONSE_CODE, &status);
+  curl.easyGetinfo(h.get(), CURLINFO_RESPONSE_CODE, &status);
   if (rc == CURLE_OK && status == 200) return std::move(body.bytes);
   if (rc == CURLE_OK && status == 404) return std::nullopt;                 // a miss
   if (body.tooLarge || rc == CURLE_FILESIZE_EXCEEDED) return std::nullopt;  // not an entry: a miss
-  fail(rc != CURLE_OK ? std::string("GET failed: ") + curl_easy_strerror(rc)
+  fail(rc != CURLE_OK ? std::string("GET failed: ") + curl.easyStrerror(rc)
                       : "GET answered HTTP " + std::to_string(status));
   return std::nullopt;
 }
 
 bool HttpCacheStore::put(const std::string& key, const std::string& bytes) {
   if (off_) return false;
-  Handle h = handleFor(urlOf(key), timeoutMs_);
+  const CurlLibrary& curl = *curl_;
+  Handle h = handleFor(curl, urlOf(key), timeoutMs_);
   if (!h) return false;
   Upload upload{bytes};
   Body ignored;
-  curl_easy_setopt(h.get(), CURLOPT_UPLOAD, 1L);
-  curl_easy_setopt(h.get(), CURLOPT_READFUNCTION, &send);
-  curl_easy_setopt(h.get(), CURLOPT_READDATA, &upload);
-  curl_easy_setopt(h.get(), CURLOPT_INFILESIZE_LARGE, curl_off_t(bytes.size()));
-  curl_easy_setopt(h.get(), CURLOPT_WRITEFUNCTION, &receive);
-  curl_easy_setopt(h.get(), CURLOPT_WRITEDATA, &ignored);
-  const CURLcode rc = curl_easy_perform(h.get());
+  curl.easySetopt(h.get(), CURLOPT_UPLOAD, 1L);
+  curl.easySetopt(h.get(), CURLOPT_READFUNCTION, &send);
+  curl.easySetopt(h.get(), CURLOPT_READDATA, &upload);
+  curl.easySetopt(h.get(), CURLOPT_INFILESIZE_LARGE, curl_off_t(bytes.size()));
+  curl.easySetopt(h.get(), CURLOPT_WRITEFUNCTION, &receive);
+  curl.easySetopt(h.get(), CURLOPT_WRITEDATA, &ignored);
+  const CURLcode rc = curl.easyPerform(h.get());
   long status = 0;
-  curl_easy_getinfo(h.get(), CURLINFO_RESPONSE_CODE, &status);
+  curl.easyGetinfo(h.get(), CURLINFO_RESPONSE_CODE, &status);
   if (rc == CURLE_OK && status >= 200 && status < 300) return true;
-  fail(rc != CURLE_OK ? std::string("PUT failed: ") + curl_easy_strerror(rc)
+  fail(rc != CURLE_OK ? std::string("PUT failed: ") + curl.easyStrerror(rc)
                       : "PUT answered HTTP " + std::to_string(status));
   return false;
 }

@@ -15,6 +15,8 @@
 
 namespace fenyx::cli {
 
+struct CurlLibrary;
+
 // Whether a --cache argument names a server rather than a folder.
 bool isCacheUrl(const std::string& arg);
 
@@ -23,7 +25,6 @@ class HttpCacheStore : public CacheStore {
   // timeoutMs bounds each request (connection included); FENYX_REMOTE_CACHE_TIMEOUT_MS overrides
   // the CLI's default of 5000.
   HttpCacheStore(std::string baseUrl, long timeoutMs);
-  ~HttpCacheStore() override;
 
   std::optional<std::string> get(const std::string& key) override;
   bool put(const std::string& key, const std::string& bytes) override;
@@ -37,6 +38,7 @@ class HttpCacheStore : public CacheStore {
   std::string base_;  // url_ less its trailing slashes, for the entries' URLs
   long timeoutMs_;
   std::atomic<bool> off_{false};
+  const CurlLibrary* curl_ = nullptr;  // set unless off_
   std::mutex warnMutex_;
 };
 

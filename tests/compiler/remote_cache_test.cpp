@@ -217,5 +217,28 @@ TEST(RemoteCacheWarning, NamesTheUrlAsGiven) {
   }
 }
 
+// libcurl is loaded by a run that names a server, not by every start of fenyx (cli/curl_library.h:
+// linked, it and the libraries it needs cost each run about 10 ms of CPU and 6.7 MB). The dynamic
+// loader's own log (LD_DEBUG=files) says which shared libraries a run maps.
+TEST(RemoteCacheLibrary, OnlyARunWithAServerLoadsLibcurl) {
+  TempDir dir;
+  auto run = [&](const std::string& name, const std::vector<std::string>& extra) {
+    std::vector<std::string> argv{kFenyx, "compile", (kSourceDir / "graphs/seed_phong.json").string(), "-o",
+                                  (dir.path() / name).string()};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    testcommon::ProcessOptions options;
+    options.env = {{"LD_DEBUG", "files"}, {"FENYX_REMOTE_CACHE_TIMEOUT_MS", "2000"}};
+    return testcommon::run(argv, options);
+  };
+  const ProcessResult local = run("local", {"--cache", (dir.path() / "cache").string()});
+  EXPECT_EQ(local.exitCode, 0) << local.err;
+  EXPECT_NE(local.err.find("file=libc.so.6"), std::string::npos) << "LD_DEBUG gave no log: " << local.err;
+  EXPECT_EQ(local.err.find("file=libcurl"), std::string::npos) << local.err;
+  const ProcessResult remote = run("remote", {"--cache", "http://127.0.0.1:" + std::to_string(freePort())});
+  EXPECT_EQ(remote.exitCode, 0) << remote.err;
+  EXPECT_NE(remote.err.find("file=libcurl.so.4"), std::string::npos) << remote.err;
+  EXPECT_EQ(lines(remote.err, "warning: remote cache"), 1u) << remote.err;
+}
+
 }  // namespace
 }  // namespace fenyx::test
