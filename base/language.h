@@ -11,7 +11,7 @@
 
 namespace fenyx {
 
-// Glsl: GLSL 450 for Vulkan. Hlsl: shader model 5 style HLSL. Glsl410, Glsl330: desktop OpenGL 4.1
+// Glsl: GLSL 440 for Vulkan. Hlsl: shader model 5 style HLSL. Glsl410, Glsl330: desktop OpenGL 4.1
 // and 3.3 core. Essl300: OpenGL ES 3.0 and WebGL 2.
 enum class Language { Glsl, Hlsl, Glsl410, Glsl330, Essl300 };
 inline constexpr int kLanguageCount = 5;
@@ -22,7 +22,7 @@ struct LanguageInfo {
   const char* target;   // the --target name and the layout's key for a stage's file: "glsl", "glsl410"
   const char* title;    // in messages: "GLSL", "HLSL", "GLSL 4.10", "GLSL ES 3.00"
   const char* version;  // the #version line every file of it starts with ("" for HLSL)
-  bool spirv;           // fenyx compiles it to SPIR-V (GLSL 450 and HLSL)
+  bool spirv;           // fenyx compiles it to SPIR-V (GLSL 440 and HLSL)
   bool hlsl;            // HLSL (its file names are NAME.vs.hlsl...)
   // For the OpenGL dialects: the stages the language has that fenyx prints (GLSL 3.30 and ES 3.00
   // lack tessellation; ES 3.00 lacks geometry; none of them has compute before 4.30 / ES 3.10).

@@ -33,7 +33,7 @@ namespace {
 bool gCompiledInProcess = false;  // glslang has built its tables in this process
 
 const char* kGlslFragment =
-    "#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(1.0); }\n";
+    "#version 440\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(1.0); }\n";
 const char* kHlslFragment = "float4 main() : SV_Target0 { return float4(1, 1, 1, 1); }\n";
 
 fs::path graphsDir() {

@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
                          "(fold-constants,cse,fold-constants,dce; with --scene, unroll-lights first)");
   compileCmd
       ->add_option("--target", compile.targets,
-                   "the languages to write, comma-separated (default: glsl,hlsl): glsl (GLSL 450 for "
+                   "the languages to write, comma-separated (default: glsl,hlsl): glsl (GLSL 440 for "
                    "Vulkan, NAME.*.glsl and NAME.glsl.*.spv), hlsl (NAME.*.hlsl and NAME.hlsl.*.spv), "
                    "glsl410, glsl330 (OpenGL 4.1 and 3.3 core) and essl300 (OpenGL ES 3.0, WebGL 2): "
                    "NAME.TARGET.*.glsl, no SPIR-V; msl (NAME.*.metal, Metal from the GLSL path's SPIR-V "

@@ -2,7 +2,7 @@
 
 namespace fenyx {
 
-const Dialect& glslDialect(Language language);  // GLSL 450 and the OpenGL dialects
+const Dialect& glslDialect(Language language);  // GLSL 440 and the OpenGL dialects
 const Dialect& hlslDialect();
 
 const Dialect& Dialect::of(Language language) {

@@ -1,4 +1,4 @@
-// What GLSL 450 and HLSL spell differently, behind one interface (MaterialX's Syntax classes, Tint's
+// What GLSL 440 and HLSL spell differently, behind one interface (MaterialX's Syntax classes, Tint's
 // per-backend printers): type names, literals and builtins, resource and varying declarations,
 // entry point signatures. The stage templates and the expression printer ask the dialect and never
 // branch on the language. Where the languages differ in structure, not just in spelling (HLSL

@@ -1,4 +1,4 @@
-// GLSL in its four profiles: 450 for Vulkan (resources in descriptor sets by layout qualifiers),
+// GLSL in its four profiles: 440 for Vulkan (resources in descriptor sets by layout qualifiers),
 // and the OpenGL dialects 4.10 core, 3.30 core and ES 3.00 (docs/formats.md, "OpenGL and OpenGL
 // ES"), which cannot state bindings or offsets: blocks are std140 with padding members where the
 // layout leaves a gap, textures are combined sampler2Ds, and the layout's gl_binding and gl_unit
@@ -13,16 +13,16 @@ namespace fenyx {
 
 namespace {
 
-// What a GLSL profile can state, and how it differs from GLSL 450 for Vulkan.
+// What a GLSL profile can state, and how it differs from GLSL 440 for Vulkan.
 struct GlslProfile {
   Language language;        // its #version line is languageInfo's
   const char* description;  // in the header comment
   bool vulkan;              // set, binding and offset qualifiers; separate texture2D and sampler
-  bool varyingLocations;    // location qualifiers on varyings (450, 410; 330 and ES 3.00 match by name)
+  bool varyingLocations;    // location qualifiers on varyings (440, 410; 330 and ES 3.00 match by name)
   bool es;                  // precision statements; gl_FragCoord has its origin at the bottom left
 };
 
-constexpr GlslProfile kVulkan450{Language::Glsl, "GLSL 450 for Vulkan", true, true, false};
+constexpr GlslProfile kVulkan440{Language::Glsl, "GLSL 440 for Vulkan", true, true, false};
 constexpr GlslProfile kGl410{Language::Glsl410, "GLSL 4.10 core for OpenGL 4.1", false, true, false};
 constexpr GlslProfile kGl330{Language::Glsl330, "GLSL 3.30 core for OpenGL 3.3", false, false, false};
 constexpr GlslProfile kEs300{Language::Essl300, "GLSL ES 3.00 for OpenGL ES 3.0 and WebGL 2", false, false,
@@ -83,10 +83,10 @@ class GlslDialect final : public Dialect {
     return n <= 1 ? "!" + a : "not(" + a + ")";
   }
   // GLSL 4.50 and ES 3.10 have mix(x, y, bvec) for every element; before them it takes floats only,
-  // so the OpenGL dialects pick integer and bool components one by one.
+  // so every dialect (440 for Vulkan too) picks integer and bool components one by one.
   std::string selectEach(const std::string& condition, const std::string& a, const std::string& b,
                          Type t) const override {
-    if (profile_.vulkan || scalarOf(t) == Scalar::Float)
+    if (scalarOf(t) == Scalar::Float)
       return "mix(" + b + ", " + a + ", " + condition + ")";  // mix picks its second argument where true
     auto component = [](const std::string& e, int i) {        // e.x, or (e).x for more than a name
       const bool name =
@@ -319,7 +319,7 @@ class GlslDialect final : public Dialect {
  private:
   const GlslProfile& profile_;
 
-  // In GLSL 450 a sampler2D is made where it is sampled from the texture and the sampler; the
+  // In GLSL 440 a sampler2D is made where it is sampled from the texture and the sampler; the
   // OpenGL dialects declare one sampler2D named after the texture.
   std::string combined(const std::string& texture, const std::string& sampler) const {
     return profile_.vulkan ? "sampler2D(" + texture + ", " + sampler + ")" : texture;
@@ -363,7 +363,7 @@ class GlslDialect final : public Dialect {
 }  // namespace
 
 const Dialect& glslDialect(Language language) {
-  static const GlslDialect vulkan(kVulkan450), gl410(kGl410), gl330(kGl330), es300(kEs300);
+  static const GlslDialect vulkan(kVulkan440), gl410(kGl410), gl330(kGl330), es300(kEs300);
   switch (language) {
     case Language::Glsl410:
       return gl410;

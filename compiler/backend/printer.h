@@ -1,4 +1,4 @@
-// The GLSL 450 (Vulkan) and HLSL (shader model 5 style) printers, one function per stage. They live
+// The GLSL 440 (Vulkan) and HLSL (shader model 5 style) printers, one function per stage. They live
 // in backend/: one statement walk over the IR (expression_printer), one template per stage
 // (*_stage.cpp) and a dialect per language (glsl_dialect, hlsl_dialect) with every spelling and
 // declaration form. Output is deterministic and independent of node ids: temporaries are numbered

@@ -52,7 +52,7 @@ int firstErrorLine(const std::string& log) {
 // So fenyx never lets glslang build anything while another thread may be inside it, and never
 // calls it again once a build has failed:
 //  - prepareGlslang(language) initializes glslang and builds the table of one language fenyx uses
-//    (GLSL `#version 450` or HLSL 500, with the fixed environment of runGlslang) by parsing a
+//    (GLSL `#version 440` or HLSL 500, with the fixed environment of runGlslang) by parsing a
 //    minimal shader of it, once per process and language, when it is first needed (a process whose
 //    HLSL stages go to a helper process never builds the HLSL table): it holds gGlslangUse
 //    exclusively meanwhile, so it waits for every parse in progress to end and no parse starts
@@ -62,7 +62,7 @@ int firstErrorLine(const std::string& log) {
 //    allocates nothing while it holds the lock: a bad_alloc in a later compile cannot leave the
 //    lock held;
 //  - a GLSL source with another #version line (which would make glslang build a table under the
-//    lock during that compile) is refused before glslang sees it; fenyx prints only 450;
+//    lock during that compile) is refused before glslang sees it; fenyx prints only 440;
 //  - if the preparation throws (out of memory, or anything else), glslang is poisoned for the
 //    rest of the process: glslangToSpirv throws std::bad_alloc without calling it (the callers
 //    report every stage still to come as out of memory, exit 3), and FinalizeProcess is not
@@ -232,7 +232,7 @@ SpirvResult runGlslang(const std::string& source, Stage stage, Language language
   shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_3);
   EShMessages messages =
       EShMessages(int(EShMsgSpvRules) | int(EShMsgVulkanRules) | (hlsl ? int(EShMsgReadHlsl) : 0));
-  if (!shader.parse(GetDefaultResources(), hlsl ? 500 : 450, false, messages)) {
+  if (!shader.parse(GetDefaultResources(), hlsl ? 500 : 440, false, messages)) {
     result.log = shader.getInfoLog();
     result.errorLine = firstErrorLine(result.log);
     return result;

@@ -182,7 +182,7 @@ struct LightOptions {
 };
 
 struct Targets {
-  bool glsl = true;  // GLSL 450 sources and their SPIR-V (glslang's GLSL front end)
+  bool glsl = true;  // GLSL 440 sources and their SPIR-V (glslang's GLSL front end)
   bool hlsl = true;  // HLSL sources and their SPIR-V (glslang's HLSL front end)
   // Metal Shading Language 2.1 converted by SPIRV-Cross from the GLSL path's SPIR-V (compiled for it
   // even without glsl); CompiledMaterial::msl. Needs CompileOptions::spirv (else an input error). A material

@@ -247,7 +247,8 @@ TEST(OpenGlDialectsScreenSpace, FragCoordAndDdyAreFlippedToVulkansConvention) {
 }
 
 // mix(x, y, bvec) takes float vectors only before GLSL 4.50 and ES 3.10: a per-component select of
-// int or bool vectors is written component by component, and glslang takes it in every dialect.
+// int or bool vectors is written component by component in every dialect (440 for Vulkan too), and
+// glslang takes it.
 TEST(OpenGlDialectsSelect, IntegerAndBoolVectorsArePickedPerComponent) {
   TempDir dir;
   writeFile(dir.path() / "select.json", R"({
@@ -269,9 +270,10 @@ TEST(OpenGlDialectsSelect, IntegerAndBoolVectorsArePickedPerComponent) {
   const ProcessResult c = fenyx({"compile", (dir.path() / "select.json").string(), "-o", out.path().string(),
                                  "--target", "glsl,glsl410,glsl330,essl300"});
   ASSERT_EQ(c.exitCode, 0) << c.err;
-  EXPECT_NE(readFile(out.path() / "select.frag.glsl").find("mix(p_b, p_a, p_c)"), std::string::npos);
-  for (const char* target : {"glsl410", "glsl330", "essl300"}) {
-    const std::string text = readFile(out.path() / (std::string("select.") + target + ".frag.glsl"));
+  for (const char* target : {"glsl", "glsl410", "glsl330", "essl300"}) {
+    const std::string text = readFile(
+        out.path() / (std::string("select.") +
+                      (target == std::string("glsl") ? "" : std::string(target) + ".") + "frag.glsl"));
     EXPECT_NE(text.find("ivec3(p_c.x ? p_a.x : p_b.x, p_c.y ? p_a.y : p_b.y, p_c.z ? p_a.z : p_b.z)"),
               std::string::npos)
         << target;

@@ -15,7 +15,7 @@ namespace fenyx {
 namespace {
 
 const std::string kFragment =
-    "#version 450\nlayout(location = 0) in vec3 n;\nlayout(location = 0) out vec4 c;\n"
+    "#version 440\nlayout(location = 0) in vec3 n;\nlayout(location = 0) out vec4 c;\n"
     "void main() { vec3 m = normalize(n); c = vec4(m * 0.5 + 0.5, 1.0); }\n";
 
 class StageMemoTest : public ::testing::Test {
@@ -59,7 +59,7 @@ TEST_F(StageMemoTest, AnotherSettingMisses) {
 }
 
 TEST_F(StageMemoTest, AFailureIsNotKept) {
-  const std::string broken = "#version 450\nvoid main() { undeclared = 1.0; }\n";
+  const std::string broken = "#version 440\nvoid main() { undeclared = 1.0; }\n";
   for (int i = 0; i < 2; ++i) {
     const SpirvResult r = compileToSpirv(broken, Stage::Fragment, Language::Glsl, true);
     EXPECT_FALSE(r.ok);

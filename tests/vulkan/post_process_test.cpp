@@ -24,7 +24,7 @@ std::vector<uint32_t> compileCompute(const std::string& source, Language languag
 
 // The declarations the compiler emits, with a work group of localX x localY.
 std::string glslHeader(int localX = 8, int localY = 8) {
-  return "#version 450\n"
+  return "#version 440\n"
          "layout(local_size_x = " +
          std::to_string(localX) + ", local_size_y = " + std::to_string(localY) +
          ", local_size_z = 1) in;\n"

@@ -1,4 +1,4 @@
-// The generated sources as the gallery shows them: every stage of GLSL 450 and HLSL but the vertex
+// The generated sources as the gallery shows them: every stage of GLSL 440 and HLSL but the vertex
 // stage (the same for every material), each line tagged with the graph node whose statement it
 // holds (StageOutput::lineOrigins -> the optimized module's origin -> its /nodes/ID pointer).
 #pragma once

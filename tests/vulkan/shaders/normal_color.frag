@@ -1,4 +1,4 @@
-#version 450
+#version 440
 // The interpolated normal as the colour: lets one mesh carry a colour per quad.
 layout(location = 0) in vec2 inUv;
 layout(location = 1) in vec3 inNormal;

@@ -1,4 +1,4 @@
-#version 450
+#version 440
 // Reads only the position: the layout's normal and uv inputs must then be left out of the pipeline.
 layout(location = 2) in vec3 inPosition;
 

@@ -1,4 +1,4 @@
-#version 450
+#version 440
 // Reads one kind of member, chosen by a uint, so that each test checks exactly one layout rule.
 layout(location = 0) in vec2 inUv;
 layout(location = 1) in vec3 inNormal;

@@ -1,4 +1,4 @@
-#version 450
+#version 440
 // Positions are already in clip space (w = 1). The locations are deliberately not in Vertex field
 // order, so a renderer that maps attributes by position instead of by layout name fails.
 layout(location = 2) in vec3 inPosition;

@@ -1,4 +1,4 @@
-#version 450
+#version 440
 // A separate texture and sampler, as the compiler's HLSL-shaped layout declares them.
 layout(location = 0) in vec2 inUv;
 layout(location = 1) in vec3 inNormal;

@@ -1,4 +1,4 @@
-#version 450
+#version 440
 // Outputs one colour that sits at offset 48 of its block, after members of every size.
 layout(location = 0) in vec2 inUv;
 layout(location = 1) in vec3 inNormal;
