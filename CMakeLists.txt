@@ -12,6 +12,7 @@ endif()
 option(FENYX_WERROR "Treat compiler warnings as errors" OFF)
 option(FENYX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FENYX_BUILD_TESTS "Build the test suite" ON)
+option(FENYX_TCMALLOC "Link the fenyx CLI and the compile benchmark with tcmalloc (cmake/FenyxAllocator.cmake)" ON)
 
 add_compile_options(-Wall -Wextra)
 if(FENYX_WERROR)
@@ -40,6 +41,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(tinyobjloader CONFIG REQUIRED)
 # Debian ships tinygltf as a shared library with a CMake package (README.Debian).
 find_package(TinyGLTF CONFIG REQUIRED)
+include(cmake/FenyxAllocator.cmake)
 
 add_subdirectory(base)
 add_subdirectory(layout)

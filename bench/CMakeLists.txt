@@ -10,6 +10,7 @@ find_package(benchmark REQUIRED)
 add_executable(fenyx_compile_bench compile_bench.cpp bench_graphs.cpp)
 target_include_directories(fenyx_compile_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fenyx_compile_bench PRIVATE fenyx_compiler benchmark::benchmark)
+fenyx_link_allocator(fenyx_compile_bench)
 target_compile_definitions(fenyx_compile_bench PRIVATE FENYX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The renderer: instance, pipeline, frame and readback of fenyx's runtime, against a minimal

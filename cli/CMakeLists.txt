@@ -9,3 +9,4 @@ target_include_directories(fenyx PRIVATE ${CURL_INCLUDE_DIRS})
 target_link_libraries(fenyx PRIVATE fenyx_compiler fenyx_runtime fenyx_import fenyx_gallery CLI11::CLI11 ${CMAKE_DL_LIBS})
 # The CLI lives at build/fenyx (formats-v1 section 3).
 set_target_properties(fenyx PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+fenyx_link_allocator(fenyx)

@@ -91,16 +91,25 @@ void finish(const std::string& graph, VariantsResult& r, Stages& s) {
   if (r.status != Status::Ok) r.outputs.clear();
 }
 
-// The helper process of StagePool (spirv.h) pays off only where a core is idle: its start and its
-// first touches of memory cost about as much CPU time as the HLSL tables it builds in parallel, so
-// on a machine that other work keeps busy, threads in this process finish sooner (the kernel's
-// autogroup scheduling gives a session one share whatever its thread count). make -l and ninja -l
-// reason the same way. FENYX_HELPER=1 or 0 decides instead (for benchmarks).
+// The helper process of StagePool (spirv.h) takes the HLSL stages so that each process builds one
+// language's tables, and, with glibc's malloc, so that two threads do not wait on its one arena
+// (cli/main.cpp reserves it). With tcmalloc (cmake/FenyxAllocator.cmake) threads do not contend:
+// this process's threads finish a batch of 200 materials in 0.74 s against 0.98 s with the helper,
+// and 64 variants in 0.29 s against 0.33 s (bench/README.md), so only FENYX_HELPER=1 asks for it.
+// Without tcmalloc the helper pays off only where a core is idle: its start and its first touches
+// of memory cost about as much CPU time as the HLSL tables it builds in parallel, so on a machine
+// that other work keeps busy, threads in this process finish sooner (the kernel's autogroup
+// scheduling gives a session one share whatever its thread count). make -l and ninja -l reason the
+// same way. FENYX_HELPER=1 or 0 decides instead (for benchmarks).
 bool wantHelperProcess(unsigned threads) {
   if (threads < 2) return false;
   if (const char* v = std::getenv("FENYX_HELPER")) return std::string(v) != "0";
+#ifdef FENYX_TCMALLOC
+  return false;
+#else
   double load = 0;
   return ::getloadavg(&load, 1) == 1 && load < double(std::thread::hardware_concurrency()) - 0.5;
+#endif
 }
 
 // True when path holds exactly these bytes (a regular file of the same size and contents).

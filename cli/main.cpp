@@ -32,10 +32,13 @@ namespace {
 // kind of virtual machine those faults cost about as much as the compile itself (7,000 of them
 // for one material). So the heap is reserved up front, in one piece that the kernel may back with
 // 2 MiB transparent huge pages (MADV_HUGEPAGE, honoured where THP is "madvise" or "always"): the
-// same work then takes a few hundred faults. Memory use does not change (pages are still only
-// backed when touched, in 2 MiB steps); nothing is ever returned to the system before exit.
-// All threads allocate from this heap (one malloc arena). Done for `compile` without --cache;
-// FENYX_HEAP=0 turns it off.
+// same work then takes a few hundred faults. Memory use does not change much (pages are still only
+// backed when touched, in 2 MiB steps); the piece is not returned to the system before exit.
+// With tcmalloc (cmake/FenyxAllocator.cmake) the piece goes back to its page heap, from which
+// every thread's cache is refilled; with glibc's malloc the tunables keep it in the main arena and
+// make every thread allocate there (one arena, one lock: where threads contend on it, the stage
+// pool's helper process takes the HLSL stages, compile_command.cpp). Done for `compile` without
+// --cache; FENYX_HEAP=0 turns it off.
 #ifndef FENYX_SANITIZED  // the sanitizers bring their own allocator
 bool addressSpaceToSpare() {
   constexpr rlim_t kEnough = rlim_t(4) << 30;
@@ -50,10 +53,12 @@ void reserveHeap() {
   if (const char* v = std::getenv("FENYX_HEAP"); v && std::string(v) == "0") return;
   if (!addressSpaceToSpare()) return;  // under a memory limit, reserve nothing
   constexpr size_t kPiece = size_t(16) << 20, kPieces = 16, kHuge = size_t(2) << 20;  // 256 MiB
+#ifndef FENYX_TCMALLOC
   mallopt(M_ARENA_MAX, 1);
   mallopt(M_MMAP_THRESHOLD, int(2 * kPiece));            // pieces come from the heap, not mmap
   mallopt(M_TRIM_THRESHOLD, int(2 * kPiece * kPieces));  // and it is not given back when freed
   mallopt(M_TOP_PAD, int(kHuge));
+#endif
   void* pieces[kPieces] = {};
   for (void*& p : pieces) p = std::malloc(kPiece);
   const uintptr_t first = uintptr_t(pieces[0]), last = uintptr_t(pieces[kPieces - 1]);

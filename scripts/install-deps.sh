@@ -12,6 +12,7 @@ packages=(
   python3 python3-jsonschema
   assimp-testmodels
   libcurl4-openssl-dev nginx-light
+  libgoogle-perftools-dev
   graphviz
 )
 # The browser tests (tests/web/driver.js, WebGL 2 on Chromium's SwiftShader): Debian's Chromium,

@@ -14,7 +14,8 @@ build=${TSAN_BUILD_DIR:-build-tsan}
 filter=${1:-Batch.*}
 if [[ ! -f "$build/build.ninja" ]]; then
   flags="-fsanitize=thread -fno-omit-frame-pointer"
-  cmake -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFENYX_WERROR=ON \
+  # TSan brings its own allocator: no tcmalloc.
+  cmake -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFENYX_WERROR=ON -DFENYX_TCMALLOC=OFF \
     -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
     -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread \
     -DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=thread

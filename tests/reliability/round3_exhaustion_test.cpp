@@ -56,17 +56,22 @@ TEST(Round3Exhaustion, ReplaysTheExhaustionFindings) {
       {"compile-oom-terminate-bad-alloc.json", "102400", "8"},
       {"compile-oom-terminate-bad-alloc.json", "102400", "64"},
       {"compile-oom-thread-start-system-error.json", "102400", "64"},
+      // fenyx needs less memory than when these were found (GLSL 440's tables, no libcurl at
+      // start): under the caps above every run may now finish, so smaller caps are replayed too.
+      {"compile-oom-glslang-lock-deadlock.json", "81920", "8"},
+      {"compile-oom-terminate-bad-alloc.json", "81920", "64"},
+      {"compile-oom-thread-start-system-error.json", "61440", "64"},
   };
   TempDir dir;
-  const std::vector<std::string> complete =
-      referenceOutputs(kFindings / "compile-oom-glslang-lock-deadlock.json", dir / "ref");
-  ASSERT_EQ(complete.size(), 9u);
-  int n = 0;
+  int n = 0, outOfMemory = 0;
   for (const Run& r : runs) {
     SCOPED_TRACE(std::string(r.finding) + " under " + r.cap + " KiB, -j " + r.jobs);
+    const fs::path graph = kFindings / r.finding;
+    // Each finding is a graph of its own name: its complete output, uncapped.
+    const std::vector<std::string> complete = referenceOutputs(graph, dir / ("ref" + std::to_string(n)));
+    ASSERT_EQ(complete.size(), 9u);
     const fs::path out = dir / ("out" + std::to_string(n++));
     fs::create_directory(out);
-    const fs::path graph = kFindings / r.finding;
     const ChildResult c = cappedFenyx(std::string("ulimit -v ") + r.cap,
                                       {"compile", graph.string(), "-j", r.jobs, "-o", out.string()});
     ASSERT_EQ(c.signal, 0) << c.err;
@@ -77,10 +82,12 @@ TEST(Round3Exhaustion, ReplaysTheExhaustionFindings) {
     if (c.exitCode == 0) {
       EXPECT_EQ(written, complete);
     } else {
+      ++outOfMemory;
       EXPECT_TRUE(written.empty()) << c.err;
       EXPECT_TRUE(mentions(c.err, graph.string() + ": error: out of memory")) << c.err;
     }
   }
+  EXPECT_GT(outOfMemory, 0) << "no cap ran out of memory: the replay tests nothing of running out";
 }
 
 // glslang poisoned: its tables failed to build (here injected: FENYX_FAULT=glslang-prepare, as if
