@@ -6,6 +6,7 @@
 
 #include "base/json.h"
 #include "base/names.h"
+#include "base/variant_names.h"
 
 namespace fenyx {
 
@@ -192,6 +193,12 @@ void readTessellation(const Json& doc, Layout& layout) {
   config.displaced = boolean(t, "displaced", p);
 }
 
+StaticValues staticValuesOf(const Layout& layout) {
+  StaticValues values;
+  for (const Layout::StaticValue& v : layout.staticValues) values.emplace_back(v.name, v.value);
+  return values;
+}
+
 // A variant of a material with static parameters (docs/formats.md, "Static switches and
 // variants"): "variant" is the key its "static" values make, in their order, so the two cannot
 // disagree; a value is true or false, or an enum value's name.
@@ -200,7 +207,6 @@ void readVariant(const Json& doc, Layout& layout) {
   const std::string key = string(doc, "variant", "");
   const Json& values = object(doc, "static", "");
   if (values.members.empty()) fail("/static", "expected one value per static parameter");
-  std::string expected;
   for (const auto& [name, value] : values.members) {
     const std::string p = at("/static", name);
     if (!isIdentifier(name)) fail(p, "expected a parameter name ([A-Za-z_][A-Za-z0-9_]*)");
@@ -211,18 +217,16 @@ void readVariant(const Json& doc, Layout& layout) {
       v.value = value.string;
     else
       fail(p, "expected true, false or an enum value's name");
-    expected += (expected.empty() ? "" : ",") + name + "=" + v.value;
     layout.staticValues.push_back(std::move(v));
   }
+  const std::string expected = variantKey(staticValuesOf(layout));
   if (key != expected) fail("/variant", "expected \"" + expected + "\", the key of \"static\"");
   layout.variantKey = key;
 }
 
 // The stem a variant's own files have: "NAME.quality-high.use_normal_map-true".
 std::string variantStem(const Layout& layout) {
-  std::string stem = layout.material;
-  for (const Layout::StaticValue& v : layout.staticValues) stem += "." + v.name + "-" + v.value;
-  return stem;
+  return fenyx::variantStem(layout.material, staticValuesOf(layout));
 }
 
 // The stage list decides which stages run, in pipeline order. Each stage names its entry point; the

@@ -31,18 +31,6 @@ StaticChoice defaultChoice(const GraphDoc& graph) {
   return choice;
 }
 
-std::string variantKey(const StaticChoice& choice) {
-  std::string key;
-  for (const auto& [name, value] : choice) key += (key.empty() ? "" : ",") + name + "=" + value;
-  return key;
-}
-
-std::string variantStem(const std::string& name, const StaticChoice& choice) {
-  std::string stem = name;
-  for (const auto& [axis, value] : choice) stem += "." + axis + "-" + value;
-  return stem;
-}
-
 std::optional<std::vector<StaticChoice>> enumerateVariants(const GraphDoc& graph,
                                                            const std::vector<StaticPin>& pins, uint64_t limit,
                                                            DiagnosticList& diags,

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "base/diagnostics.h"
+#include "base/variant_names.h"
 #include "frontend/graph_document.h"
 
 namespace fenyx {
@@ -25,8 +26,9 @@ struct StaticAxis {
   bool isBool = false;
 };
 
-// A variant: a value for each static parameter, in the graph's (document) order.
-using StaticChoice = std::vector<std::pair<std::string, std::string>>;
+// A variant: a value for each static parameter, in the graph's (document) order. Its key and its
+// files' stem are base/variant_names.h's variantKey and variantStem.
+using StaticChoice = StaticValues;
 
 // A pinned axis from `--variant NAME=VALUE` (or the API).
 struct StaticPin {
@@ -37,11 +39,6 @@ std::vector<StaticAxis> staticAxes(const GraphDoc& graph);
 
 // The graph's defaults: the variant a compile without variants (render, check, the API) takes.
 StaticChoice defaultChoice(const GraphDoc& graph);
-
-// "quality=high,use_normal_map=true"; "" for a graph without static parameters.
-std::string variantKey(const StaticChoice& choice);
-// The files' stem: "NAME.quality-high.use_normal_map-true"; NAME alone without static parameters.
-std::string variantStem(const std::string& name, const StaticChoice& choice);
 
 // Every variant the pins leave, in order (`option`: what the pins' diagnostics call them): the axes in
 // document order, the last varying fastest, each axis's values in their declared order (false before true). A
