@@ -314,7 +314,7 @@ int runCompile(const CompileArgs& args) {
   // Compile in parallel; report and write in command-line order, so output is the same for any -j.
   // Each graph's front end (load, passes, layout, sources) is a pool task; its stages go to a
   // StageCompiler, which compiles each distinct stage of the run once (the vertex stages are the
-  // same for every material), in a helper process for HLSL when one helps (spirv.h). The
+  // same for every material), HLSL in a helper process where wantHelperProcess says so. The
   // outputs of graph i are written as soon as it and the graphs before it are done.
   const unsigned jobs = args.jobs ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
   const unsigned threads = std::max(1u, std::min<unsigned>(jobs, unsigned(4 * graphs.size())));
