@@ -6,7 +6,7 @@ const LanguageInfo& languageInfo(Language language) {
   // GLSL for Vulkan is 440, not 450: fenyx's code needs nothing 4.50 adds, and at 450 glslang's
   // built-in tables also hold the functions of every extension it knows for 4.50 (explicit
   // arithmetic types, ray tracing, mesh shaders...): building them costs each process that compiles
-  // GLSL about 13 MB and 70 ms of CPU, half of a one-material `fenyx compile` (bench/README.md,
+  // GLSL about 13 MB and 80 ms of CPU, half of a one-material `fenyx compile` (bench/README.md,
   // "Peak memory"). The SPIR-V differs only in OpSource and in the vertex-processing stages'
   // gl_PerVertex, which at 440 has no gl_CullDistance.
   static const LanguageInfo kInfo[kLanguageCount] = {

@@ -3,7 +3,7 @@
 # glibc's single heap that the CLI reserves for huge pages (cli/main.cpp) two threads wait on its
 # lock. tcmalloc (Debian libgoogle-perftools-dev, its minimal library: no heap profiler) gives each
 # thread a cache over one page heap: a material costs about 20% less CPU in process, and a batch's
-# threads scale (bench/README.md, "CPU per material"). Only executables link it; the libraries an
+# threads scale (bench/README.md, "A third off a material"). Only executables link it; the libraries an
 # engine embeds use the engine's allocator. The sanitizers bring their own.
 if(FENYX_TCMALLOC AND NOT FENYX_SANITIZE)
   find_package(PkgConfig REQUIRED)

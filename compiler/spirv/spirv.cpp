@@ -232,7 +232,11 @@ SpirvResult runGlslang(const std::string& source, Stage stage, Language language
   shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_3);
   EShMessages messages =
       EShMessages(int(EShMsgSpvRules) | int(EShMsgVulkanRules) | (hlsl ? int(EShMsgReadHlsl) : 0));
-  if (!shader.parse(GetDefaultResources(), hlsl ? 500 : 440, false, messages)) {
+  // The version for a source without a #version line: HLSL has none (glslang's 500, shader model
+  // 5); fenyx's GLSL always starts with languageInfo's line (glslangToSpirv checks), so its number.
+  const int defaultVersion =
+      hlsl ? 500 : std::atoi(languageInfo(language).version + std::strlen("#version "));
+  if (!shader.parse(GetDefaultResources(), defaultVersion, false, messages)) {
     result.log = shader.getInfoLog();
     result.errorLine = firstErrorLine(result.log);
     return result;

@@ -84,9 +84,9 @@ struct StageJob {
 // glslang builds the built-in symbol tables of a language on its first use in a process, under one
 // process-wide lock (tens of milliseconds for each of GLSL 440 and HLSL), so two threads cannot
 // build the GLSL and the HLSL tables at the same time, and no thread can start a parse while either
-// is being built. With `helperProcess` and two or more threads, the pool therefore forks a helper process
-// that compiles every HLSL stage with threads/2 of the threads, while the GLSL stages and the
-// tasks run here: each process builds one language's tables, in parallel. Only a process with a
+// is being built. With `helperProcess` and two or more threads, the pool therefore forks a helper
+// process that compiles every HLSL stage with threads/2 of the threads, while the GLSL stages and
+// the tasks run here: each process builds one language's tables, in parallel. Only a process with a
 // single thread can fork safely; in any other the pool works in-process. If the helper dies, its
 // pending stages are compiled here. Results do not depend on where a stage was compiled.
 //
