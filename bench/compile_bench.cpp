@@ -32,6 +32,9 @@ namespace {
 
 bool gCompiledInProcess = false;  // glslang has built its tables in this process
 
+// The languages a material's SPIR-V comes from (the OpenGL dialects are only checked by glslang).
+constexpr Language kSpirvLanguages[] = {Language::Glsl, Language::Hlsl};
+
 const char* kGlslFragment =
     "#version 440\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(1.0); }\n";
 const char* kHlslFragment = "float4 main() : SV_Target0 { return float4(1, 1, 1, 1); }\n";
@@ -154,7 +157,7 @@ const Prepared& prepared(const std::string& graph) {
   p->material = std::move(*m);
   p->optimized = passes::runPipeline(p->material.module, pipelineOptions());
   p->layout = decideLayout(p->optimized, LightConfig{});
-  for (Language l : {Language::Glsl, Language::Hlsl}) {
+  for (Language l : kSpirvLanguages) {
     const int i = int(l);
     p->vertex[i] = printVertexStage(p->layout, l);
     p->fragment[i] = printFragmentStage(p->optimized, p->layout, l);
@@ -206,6 +209,39 @@ void BM_Glslang(benchmark::State& state, std::string graph, Language l, Stage st
     SpirvResult r = glslangToSpirv(text, stage, l);
     if (!r.ok) state.SkipWithError("glslang rejected the source");
     benchmark::DoNotOptimize(r.words.data());
+  }
+}
+
+// glslang's fixed cost per compile: a trivial fragment stage (the built-in tables already built).
+void BM_GlslangTrivial(benchmark::State& state, Language l) {
+  const char* text = l == Language::Glsl ? kGlslFragment : kHlslFragment;
+  for (auto _ : state) {
+    SpirvResult r = glslangToSpirv(text, Stage::Fragment, l);
+    if (!r.ok) state.SkipWithError("glslang rejected the source");
+    benchmark::DoNotOptimize(r.words.data());
+  }
+}
+
+// A material's two fragment stages through glslang, spirv-opt and spirv-val: each stage in turn,
+// or phase by phase as compileAllToSpirv does (the same work in another order, no StageMemo).
+void BM_FragmentStages(benchmark::State& state, std::string graph, bool phaseByPhase) {
+  const Prepared& p = prepared(graph);
+  for (auto _ : state) {
+    std::string log;
+    SpirvResult r[2];
+    if (phaseByPhase) {
+      for (Language l : kSpirvLanguages)
+        r[int(l)] = glslangToSpirv(p.fragment[int(l)].text, Stage::Fragment, l);
+      for (Language l : kSpirvLanguages) optimizeSpirv(r[int(l)].words, l, Stage::Fragment, log);
+      for (Language l : kSpirvLanguages) validateSpirv(r[int(l)].words, log);
+    } else {
+      for (Language l : kSpirvLanguages) {
+        r[int(l)] = glslangToSpirv(p.fragment[int(l)].text, Stage::Fragment, l);
+        optimizeSpirv(r[int(l)].words, l, Stage::Fragment, log);
+        validateSpirv(r[int(l)].words, log);
+      }
+    }
+    if (!log.empty()) state.SkipWithError("a stage failed");
   }
 }
 
@@ -377,18 +413,18 @@ void registerAll() {
     RegisterBenchmark(("BM_Load/" + g).c_str(), BM_Load, g)->Unit(us);
     RegisterBenchmark(("BM_Passes/" + g).c_str(), BM_Passes, g)->Unit(us);
     RegisterBenchmark(("BM_Layout/" + g).c_str(), BM_Layout, g)->Unit(us);
-    for (Language l : {Language::Glsl, Language::Hlsl})
+    for (Language l : kSpirvLanguages)
       RegisterBenchmark(("BM_PrintFragment/" + g + "/" + langName(l)).c_str(), BM_PrintFragment, g, l)
           ->Unit(us);
   }
-  for (Language l : {Language::Glsl, Language::Hlsl})
+  for (Language l : kSpirvLanguages)
     RegisterBenchmark(("BM_PrintVertex/" + langName(l)).c_str(), BM_PrintVertex, l)->Unit(us);
-  for (Language l : {Language::Glsl, Language::Hlsl})
+  for (Language l : kSpirvLanguages)
     RegisterBenchmark(("BM_Glslang/vertex/" + langName(l)).c_str(), BM_Glslang, std::string("seed_phong"), l,
                       Stage::Vertex)
         ->Unit(us);
   for (const std::string& g : graphs)
-    for (Language l : {Language::Glsl, Language::Hlsl}) {
+    for (Language l : kSpirvLanguages) {
       RegisterBenchmark(("BM_Glslang/" + g + "/" + langName(l)).c_str(), BM_Glslang, g, l, Stage::Fragment)
           ->Unit(us);
       RegisterBenchmark(("BM_SpirvOptimize/" + g + "/" + langName(l)).c_str(), BM_SpirvOptimize, g, l)
@@ -396,6 +432,11 @@ void registerAll() {
       RegisterBenchmark(("BM_SpirvValidate/" + g + "/" + langName(l)).c_str(), BM_SpirvValidate, g, l)
           ->Unit(us);
     }
+  for (Language l : kSpirvLanguages)
+    RegisterBenchmark(("BM_GlslangTrivial/" + langName(l)).c_str(), BM_GlslangTrivial, l)->Unit(us);
+  RegisterBenchmark("BM_FragmentStages/seed_phong/in_turn", BM_FragmentStages, "seed_phong", false)->Unit(us);
+  RegisterBenchmark("BM_FragmentStages/seed_phong/phase_by_phase", BM_FragmentStages, "seed_phong", true)
+      ->Unit(us);
   for (const std::string& g : graphs)
     RegisterBenchmark(("BM_CompileMaterial/" + g).c_str(), BM_CompileMaterial, g)->Unit(us);
   for (const std::string& g : graphs)

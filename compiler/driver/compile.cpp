@@ -121,17 +121,23 @@ void reportRejection(const CompiledMaterial& m, const StageOutput& stage, const 
 
 bool compileStagesToSpirv(CompiledMaterial& m, std::optional<Language> language, bool optimize,
                           const std::string& file, DiagnosticList& diags) {
+  std::vector<StageOutput*> chosen;
+  std::vector<StageRequest> requests;
+  for (StageOutput& s : m.stages)
+    if (!language || s.language == *language) {
+      chosen.push_back(&s);
+      requests.push_back({&s.source, s.stage, s.language});
+    }
+  // The vertex stage, the same for every material, is compiled once per process (StageMemo).
+  std::vector<SpirvResult> results = compileAllToSpirv(requests, optimize);
   bool ok = true;
-  for (StageOutput& s : m.stages) {
-    if (language && s.language != *language) continue;
-    // The vertex stage, the same for every material, is compiled once per process (StageMemo).
-    const SpirvResult r = compileToSpirv(s.source, s.stage, s.language, optimize);
-    if (!r.ok) {
-      reportRejection(m, s, r, file, diags);
+  for (size_t i = 0; i < chosen.size(); ++i) {
+    if (!results[i].ok) {
+      reportRejection(m, *chosen[i], results[i], file, diags);
       ok = false;
       continue;
     }
-    s.spirv = r.words;
+    chosen[i]->spirv = std::move(results[i].words);
   }
   return ok;
 }

@@ -322,37 +322,61 @@ bool optimizeSpirv(std::vector<uint32_t>& words, Language language, Stage stage,
 
 namespace {
 
-SpirvResult compileUnmemoized(const std::string& source, Stage stage, Language language, bool optimize) {
-  SpirvResult result = glslangToSpirv(source, stage, language);
-  if (!result.ok || !languageInfo(language).spirv) return result;  // OpenGL: checked, no SPIR-V
-  result.ok = false;
+// One stage on its way through compileToSpirv's three steps. `done` once it failed, or once
+// glslang was all it needed (an OpenGL dialect: checked, no SPIR-V).
+struct StageCompilation {
+  SpirvResult result;  // glslang's module until validateStep, then what compileToSpirv returns
+  std::vector<uint32_t> optimized;
+  bool done = false;
+};
+
+StageCompilation frontEndStep(const std::string& source, Stage stage, Language language) {
+  StageCompilation c;
+  c.result = glslangToSpirv(source, stage, language);
+  c.done = !c.result.ok || !languageInfo(language).spirv;
+  if (!c.done) c.result.ok = false;  // until validated
+  return c;
+}
+
+// spirv-opt robust to any module glslang emits, so glslang's own output is validated only to
+// assign the blame when a later step fails.
+void optimizeStep(StageCompilation& c, Stage stage, Language language, bool optimize) {
+  if (c.done || !optimize) return;
+  c.optimized = c.result.words;
+  std::string optLog, validation;
+  if (optimizeSpirv(c.optimized, language, stage, optLog)) return;
+  c.result.log = validateSpirv(c.result.words, validation) ? "spirv-opt failed: " + optLog
+                                                           : "glslang produced invalid SPIR-V: " + validation;
+  c.done = true;
+}
+
+// One validation on the success path: of the module returned.
+void validateStep(StageCompilation& c, bool optimize) {
+  if (c.done) return;
+  c.done = true;
   std::string validation;
   if (!optimize) {
-    if (!validateSpirv(result.words, validation))
-      result.log = "glslang produced invalid SPIR-V: " + validation;
-    result.ok = result.log.empty();
-    return result;
+    if (!validateSpirv(c.result.words, validation))
+      c.result.log = "glslang produced invalid SPIR-V: " + validation;
+    c.result.ok = c.result.log.empty();
+    return;
   }
-  // One validation on the success path: of the module we return. glslang's own output is checked
-  // only to assign the blame when that fails (spirv-opt is robust to any module glslang emits).
-  std::vector<uint32_t> optimized = result.words;
-  std::string optLog;
-  if (!optimizeSpirv(optimized, language, stage, optLog)) {
-    if (!validateSpirv(result.words, validation))
-      result.log = "glslang produced invalid SPIR-V: " + validation;
-    else
-      result.log = "spirv-opt failed: " + optLog;
-    return result;
-  }
-  if (!validateSpirv(optimized, validation)) {
+  if (!validateSpirv(c.optimized, validation)) {
     std::string original;
-    result.log = validateSpirv(result.words, original) ? "spirv-opt produced invalid SPIR-V: " + validation
-                                                       : "glslang produced invalid SPIR-V: " + original;
-    return result;
+    c.result.log = validateSpirv(c.result.words, original)
+                       ? "spirv-opt produced invalid SPIR-V: " + validation
+                       : "glslang produced invalid SPIR-V: " + original;
+    return;
   }
-  result.words = std::move(optimized);
-  result.ok = true;
-  return result;
+  c.result.words = std::move(c.optimized);
+  c.result.ok = true;
+}
+
+SpirvResult compileUnmemoized(const std::string& source, Stage stage, Language language, bool optimize) {
+  StageCompilation c = frontEndStep(source, stage, language);
+  optimizeStep(c, stage, language, optimize);
+  validateStep(c, optimize);
+  return std::move(c.result);
 }
 
 }  // namespace
@@ -368,6 +392,36 @@ SpirvResult compileToSpirv(const std::string& source, Stage stage, Language lang
   SpirvResult result = compileUnmemoized(source, stage, language, optimize);
   if (result.ok) memo.store(source, stage, language, optimize, result.words);
   return result;
+}
+
+std::vector<SpirvResult> compileAllToSpirv(const std::vector<StageRequest>& stages, bool optimize) {
+  StageMemo& memo = StageMemo::process();
+  std::vector<StageCompilation> work(stages.size());
+  std::vector<bool> hit(stages.size());
+  for (size_t i = 0; i < stages.size(); ++i) {
+    const StageRequest& s = stages[i];
+    std::optional<std::vector<uint32_t>> words = memo.find(*s.source, s.stage, s.language, optimize);
+    hit[i] = words.has_value();
+    if (hit[i]) {
+      work[i].result.ok = true;
+      work[i].result.words = std::move(*words);
+      work[i].done = true;
+    }
+  }
+  for (size_t i = 0; i < stages.size(); ++i)
+    if (!hit[i]) work[i] = frontEndStep(*stages[i].source, stages[i].stage, stages[i].language);
+  for (size_t i = 0; i < stages.size(); ++i)
+    optimizeStep(work[i], stages[i].stage, stages[i].language, optimize);
+  for (StageCompilation& c : work) validateStep(c, optimize);
+  std::vector<SpirvResult> results;
+  results.reserve(stages.size());
+  for (size_t i = 0; i < stages.size(); ++i) {
+    const StageRequest& s = stages[i];
+    if (!hit[i] && work[i].result.ok)
+      memo.store(*s.source, s.stage, s.language, optimize, work[i].result.words);
+    results.push_back(std::move(work[i].result));
+  }
+  return results;
 }
 
 SpirvResult compileToSpirvNoThrow(const std::string& source, Stage stage, Language language, bool optimize) {

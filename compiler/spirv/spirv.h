@@ -53,6 +53,19 @@ SpirvResult compileToSpirv(const std::string& source, Stage stage, Language lang
 // exhausted memory is a result with outOfMemory set instead of a std::bad_alloc.
 SpirvResult compileToSpirvNoThrow(const std::string& source, Stage stage, Language language, bool optimize);
 
+// One stage for compileAllToSpirv: its source (which outlives the call) and what it is.
+struct StageRequest {
+  const std::string* source;
+  Stage stage;
+  Language language;
+};
+// compileToSpirv on several stages (a material's), the same results in the same order, done phase
+// by phase instead of stage by stage: every stage's glslang, then every spirv-opt, then every
+// spirv-val. Each phase then runs its own code several times in a row while the processor's caches
+// still hold it: about 3% less CPU for a new material than stage by stage (bench/README.md, "Phase
+// by phase"). Throws as compileToSpirv does.
+std::vector<SpirvResult> compileAllToSpirv(const std::vector<StageRequest>& stages, bool optimize);
+
 // The steps of compileToSpirv, for benchmarks and for callers that schedule them.
 // glslang alone: parse, link and SPIR-V generation (neither validated nor optimized). Throws
 // std::bad_alloc when memory runs out, or when glslang is poisoned (prepareGlslang).

@@ -37,6 +37,7 @@ add_executable(compiler_tests
   material_instance_test.cpp
   static_variants_test.cpp
   stage_memo_test.cpp
+  compile_all_test.cpp
 )
 # msl_target_test.cpp reflects the modules with SPIRV-Cross's C API itself.
 target_link_libraries(compiler_tests PRIVATE fenyx_compiler fenyx_test_support spirv-cross-c-shared GTest::gtest_main)
