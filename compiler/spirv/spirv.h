@@ -62,7 +62,7 @@ struct StageRequest {
 // compileToSpirv on several stages (a material's), the same results in the same order, done phase
 // by phase instead of stage by stage: every stage's glslang, then every spirv-opt, then every
 // spirv-val. Each phase then runs its own code several times in a row while the processor's caches
-// still hold it: about 3% less CPU for a new material than stage by stage (bench/README.md, "Phase
+// still hold it: about 4% less CPU for a new material than stage by stage (bench/README.md, "Phase
 // by phase"). Throws as compileToSpirv does.
 std::vector<SpirvResult> compileAllToSpirv(const std::vector<StageRequest>& stages, bool optimize);
 
