@@ -338,8 +338,9 @@ StageCompilation frontEndStep(const std::string& source, Stage stage, Language l
   return c;
 }
 
-// spirv-opt robust to any module glslang emits, so glslang's own output is validated only to
-// assign the blame when a later step fails.
+// spirv-opt is robust to any module glslang emits, so glslang's own output is validated only to
+// assign the blame when a later step fails (it is kept until then: the module a stage's
+// diagnostic is about).
 void optimizeStep(StageCompilation& c, Stage stage, Language language, bool optimize) {
   if (c.done || !optimize) return;
   c.optimized = c.result.words;
