@@ -30,7 +30,8 @@ TEST_F(CompileAllTest, GivesWhatEachStageInTurnGives) {
                                             {&kHlslFragment, Stage::Fragment, Language::Hlsl}};
   for (bool optimize : {true, false}) {
     std::vector<SpirvResult> inTurn;
-    for (const StageRequest& s : stages) inTurn.push_back(compileToSpirv(*s.source, s.stage, s.language, optimize));
+    for (const StageRequest& s : stages)
+      inTurn.push_back(compileToSpirv(*s.source, s.stage, s.language, optimize));
     StageMemo::process().clear();
     const std::vector<SpirvResult> all = compileAllToSpirv(stages, optimize);
     ASSERT_EQ(all.size(), stages.size());
@@ -49,7 +50,8 @@ TEST_F(CompileAllTest, AMemoHitBesideNewStagesKeepsItsPlace) {
   ASSERT_TRUE(vertex.ok) << vertex.log;
   ASSERT_EQ(StageMemo::process().entries(), 1u);
   const std::vector<SpirvResult> all = compileAllToSpirv(
-      {{&kGlslFragment, Stage::Fragment, Language::Glsl}, {&kGlslVertex, Stage::Vertex, Language::Glsl}}, true);
+      {{&kGlslFragment, Stage::Fragment, Language::Glsl}, {&kGlslVertex, Stage::Vertex, Language::Glsl}},
+      true);
   ASSERT_EQ(all.size(), 2u);
   ASSERT_TRUE(all[0].ok && all[1].ok);
   EXPECT_EQ(all[1].words, vertex.words);
