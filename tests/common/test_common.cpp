@@ -7,6 +7,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
@@ -38,6 +40,29 @@ std::map<std::string, std::string> readTree(const fs::path& dir) {
   for (const auto& e : fs::recursive_directory_iterator(dir))
     if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = readFile(e.path());
   return files;
+}
+
+std::vector<fs::path> exampleFiles(const fs::path& sourceDir, Examples which) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(sourceDir / "graphs")) {
+    const std::string name = e.path().filename().string();
+    if (!e.is_regular_file() || !name.ends_with(".json")) continue;
+    if (name.ends_with(".scene.json") == (which == Examples::Scenes)) out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string exampleName(const fs::path& file) {
+  std::string name = file.filename().string();
+  for (const std::string suffix : {".scene.json", ".json"})
+    if (name.ends_with(suffix)) {
+      name.resize(name.size() - suffix.size());
+      break;
+    }
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
 }
 
 std::vector<std::string> lines(const std::string& text) {

@@ -1,5 +1,6 @@
-// Helpers shared by the test suites (compiler_tests, reliability_tests): temporary folders, files,
-// and child processes. Nothing here knows about fenyx; each suite adds its own paths and wrappers.
+// Helpers shared by the test suites: temporary folders, files, child processes, and the example
+// graphs of the source tree. Nothing here knows about fenyx's code; each suite adds its own paths
+// and wrappers.
 #pragma once
 
 #include <sys/types.h>
@@ -24,6 +25,14 @@ std::map<std::string, std::string> readDir(const fs::path& dir);
 std::map<std::string, std::string> readTree(const fs::path& dir);
 // `text` split into lines (without the newlines).
 std::vector<std::string> lines(const std::string& text);
+
+// The example graphs in `sourceDir`/graphs (not its subfolders), sorted by file name: the scenes
+// (*.scene.json), or every other graph, materials and post-processes (*.json).
+enum class Examples { Scenes, Graphs };
+std::vector<fs::path> exampleFiles(const fs::path& sourceDir, Examples which);
+// An example's name for a test: its file name without ".scene.json" or ".json", each character but
+// a letter or a digit as '_' ("seed_spot" for graphs/seed_spot.scene.json).
+std::string exampleName(const fs::path& file);
 
 // How many files `fenyx compile` writes for these (valid) graph files: four per stage (the GLSL and
 // HLSL sources and their SPIR-V) and the layout. Every material has a vertex and a fragment stage,

@@ -17,10 +17,6 @@ namespace fenyx::test {
 
 namespace {
 
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 bool isPostProcess(const fs::path& graph) {
   return readFile(graph).find("\"kind\": \"post_process\"") != std::string::npos;
 }
@@ -29,17 +25,9 @@ bool isPostProcess(const fs::path& graph) {
 enum class Listing { Scenes, Materials, PostProcesses };
 
 std::vector<fs::path> listGraphs(Listing what) {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(graphsDir())) {
-    if (!e.is_regular_file()) continue;
-    const std::string name = e.path().filename().string();
-    if (!endsWith(name, ".json")) continue;
-    const Listing kind = endsWith(name, ".scene.json") ? Listing::Scenes
-                         : isPostProcess(e.path())     ? Listing::PostProcesses
-                                                       : Listing::Materials;
-    if (kind == what) out.push_back(e.path());
-  }
-  std::sort(out.begin(), out.end());
+  if (what == Listing::Scenes) return testcommon::exampleFiles(kSourceDir, testcommon::Examples::Scenes);
+  std::vector<fs::path> out = testcommon::exampleFiles(kSourceDir, testcommon::Examples::Graphs);
+  std::erase_if(out, [&](const fs::path& g) { return isPostProcess(g) != (what == Listing::PostProcesses); });
   return out;
 }
 
@@ -56,10 +44,7 @@ std::vector<fs::path> exampleScenes() {
 }
 
 std::string exampleStem(const fs::path& p) {
-  std::string name = p.filename().string();
-  for (const char* suffix : {".scene.json", ".json"})
-    if (endsWith(name, suffix)) return name.substr(0, name.size() - std::string(suffix).size());
-  return name;
+  return testcommon::exampleName(p);
 }
 
 SceneLights readSceneLights(const fs::path& scene) {

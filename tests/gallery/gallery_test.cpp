@@ -38,10 +38,8 @@ constexpr const char kBroken[] = R"({
 
 std::vector<std::string> exampleGraphs() {
   std::vector<std::string> graphs;
-  for (const auto& e : fs::directory_iterator(fs::path(FENYX_SOURCE_DIR) / "graphs"))
-    if (e.path().extension() == ".json" && !e.path().filename().string().ends_with(".scene.json"))
-      graphs.push_back(e.path().string());
-  std::sort(graphs.begin(), graphs.end());
+  for (const fs::path& p : testcommon::exampleFiles(FENYX_SOURCE_DIR, testcommon::Examples::Graphs))
+    graphs.push_back(p.string());
   return graphs;
 }
 

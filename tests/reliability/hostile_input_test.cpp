@@ -245,11 +245,9 @@ TEST(HostileInput, ScenesBeyondFloatPrecisionAreRefused) {
 // The ranges (and the path policy) leave every example scene as it was.
 TEST(HostileInput, ExampleScenesStillLoad) {
   size_t count = 0;
-  for (const auto& e : fs::directory_iterator(kSourceDir / "graphs")) {
-    const std::string name = e.path().filename().string();
-    if (name.size() < 11 || name.substr(name.size() - 11) != ".scene.json") continue;
+  for (const fs::path& scene : testcommon::exampleFiles(kSourceDir, testcommon::Examples::Scenes)) {
     DiagnosticList d;
-    EXPECT_TRUE(loadScene(e.path().string(), d)) << name << "\n" << d.format();
+    EXPECT_TRUE(loadScene(scene.string(), d)) << scene << "\n" << d.format();
     ++count;
   }
   EXPECT_GE(count, 11u);

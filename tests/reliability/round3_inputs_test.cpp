@@ -142,11 +142,10 @@ TEST(Round3CpuBudget, BigImageTimesBigShaderIsRefusedBeforeItStarts) {
 // Item 3: generous: every example scene needs less than a thousandth of it.
 TEST(Round3CpuBudget, ExampleScenesAreFarBelowIt) {
   int scenes = 0;
-  for (const auto& e : fs::directory_iterator(kSourceDir / "graphs")) {
-    if (!e.path().string().ends_with(".scene.json")) continue;
-    SCOPED_TRACE(e.path().string());
+  for (const fs::path& scene : testcommon::exampleFiles(kSourceDir, testcommon::Examples::Scenes)) {
+    SCOPED_TRACE(scene.string());
     DiagnosticList diags;
-    const std::optional<Scene> s = loadScene(e.path().string(), diags);
+    const std::optional<Scene> s = loadScene(scene.string(), diags);
     ASSERT_TRUE(s) << diags.format();
     const std::optional<Material> m = loadMaterial(s->objects[0].materialPath, diags);
     ASSERT_TRUE(m) << diags.format();

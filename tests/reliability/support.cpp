@@ -8,13 +8,7 @@
 namespace fenyx::reliability {
 
 std::vector<fs::path> exampleGraphs() {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(kSourceDir / "graphs")) {
-    const std::string name = e.path().filename().string();
-    if (e.path().extension() == ".json" && name.find(".scene.") == std::string::npos) out.push_back(e.path());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
+  return testcommon::exampleFiles(kSourceDir, testcommon::Examples::Graphs);
 }
 
 std::vector<std::string> writeGraphCopies(const fs::path& dir, int copies) {

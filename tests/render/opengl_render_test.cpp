@@ -44,25 +44,6 @@ std::string glUnavailable() {
     if (const std::string why = glUnavailable(); !why.empty()) GTEST_SKIP() << why; \
   } while (0)
 
-std::vector<std::string> exampleScenes() {
-  std::vector<std::string> scenes;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(fs::path(sourceDir()) / "graphs", ec)) {
-    const std::string name = e.path().filename().string();
-    if (e.is_regular_file() && name.ends_with(".scene.json")) scenes.push_back(e.path().string());
-  }
-  std::sort(scenes.begin(), scenes.end());
-  return scenes;
-}
-
-std::string sceneStem(const std::string& path) {
-  std::string stem = fs::path(path).filename().string();
-  stem.resize(stem.size() - std::string(".scene.json").size());
-  for (char& c : stem)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return stem;
-}
-
 // The example scenes each dialect cannot draw, from what the languages lack (docs/formats.md,
 // "OpenGL and OpenGL ES"): a post-process is a compute stage, which neither has; GLSL 3.30 gets no
 // geometry stage (face_normal, barycentric, sprites) and has no tessellation (displacement).
@@ -78,7 +59,7 @@ double millisecondsSince(std::chrono::steady_clock::time_point t0) {
 TEST_P(OpenGlParity, AgreesWithTheCpuReferenceOrRefusesTheScene) {
   SKIP_WITHOUT_GL();
   const std::string scene = GetParam();
-  const std::string stem = sceneStem(scene);
+  const std::string stem = testcommon::exampleName(scene);
   const PathCase cpu = pathCase("cpu", RenderPath::Cpu);
   std::vector<RenderResult> results;
   std::vector<PathCase> paths;
@@ -124,7 +105,7 @@ TEST_P(OpenGlParity, AgreesWithTheCpuReferenceOrRefusesTheScene) {
 }
 
 std::string paramName(const ::testing::TestParamInfo<std::string>& info) {
-  return sceneStem(info.param);
+  return testcommon::exampleName(info.param);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, OpenGlParity, ::testing::ValuesIn(exampleScenes()), paramName);
@@ -132,7 +113,7 @@ INSTANTIATE_TEST_SUITE_P(Examples, OpenGlParity, ::testing::ValuesIn(exampleScen
 TEST(OpenGlScenes, TheRefusedScenesExist) {
   // The refusal lists name example scenes, so a renamed scene cannot make its check vacuous.
   std::set<std::string> stems;
-  for (const std::string& s : exampleScenes()) stems.insert(sceneStem(s));
+  for (const std::string& s : exampleScenes()) stems.insert(testcommon::exampleName(s));
   for (const auto* list : {&kRefusedByBoth, &kRefusedByGl330})
     for (const std::string& name : *list) EXPECT_TRUE(stems.count(name)) << name;
 }

@@ -19,26 +19,6 @@ namespace fs = std::filesystem;
 
 constexpr size_t kMinDistinctColors = 32;
 
-std::vector<std::string> exampleScenes() {
-  std::vector<std::string> scenes;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(fs::path(sourceDir()) / "graphs", ec)) {
-    const std::string name = e.path().filename().string();
-    if (e.is_regular_file() && name.size() > 11 && name.ends_with(".scene.json"))
-      scenes.push_back(e.path().string());
-  }
-  std::sort(scenes.begin(), scenes.end());
-  return scenes;
-}
-
-std::string sceneStem(const std::string& path) {
-  std::string stem = fs::path(path).filename().string();
-  stem = stem.substr(0, stem.size() - std::string(".scene.json").size());
-  for (char& c : stem)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return stem;
-}
-
 class ParityTest : public RenderFixture, public ::testing::WithParamInterface<std::string> {};
 
 TEST(ParityScenes, ExamplesExist) {
@@ -50,7 +30,7 @@ TEST(ParityScenes, ExamplesExist) {
 
 TEST_P(ParityTest, AllPathsAgreeWithGlsl) {
   const std::string scene = GetParam();
-  const std::string stem = sceneStem(scene);
+  const std::string stem = testcommon::exampleName(scene);
 
   std::vector<RenderResult> results;
   for (const PathCase& p : allPathsDynamic()) {
@@ -105,7 +85,7 @@ TEST(ParityHelpers, FailureImagesAreWritten) {
 }
 
 std::string paramName(const ::testing::TestParamInfo<std::string>& info) {
-  return sceneStem(info.param);
+  return testcommon::exampleName(info.param);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, ParityTest, ::testing::ValuesIn(exampleScenes()), paramName);

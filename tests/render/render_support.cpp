@@ -146,6 +146,12 @@ RenderResult RenderFixture::renderOk(const std::string& scenePath, const PathCas
 std::string sourceDir() {
   return FENYX_SOURCE_DIR;
 }
+std::vector<std::string> exampleScenes() {
+  std::vector<std::string> scenes;
+  for (const fs::path& p : testcommon::exampleFiles(sourceDir(), testcommon::Examples::Scenes))
+    scenes.push_back(p.string());
+  return scenes;
+}
 std::string failureDir() {
   return FENYX_RENDER_FAILURE_DIR;
 }

@@ -74,7 +74,10 @@ class TempDir : public testcommon::TempDir {
   std::string write(const std::string& name, const Json& doc) const { return write(name, doc.dump(2)); }
 };
 
-std::string sourceDir();   // the repository root
+std::string sourceDir();  // the repository root
+// graphs/*.scene.json, sorted (testcommon::exampleFiles), as the suites' parameters; a scene's
+// name for a test or a file is testcommon::exampleName.
+std::vector<std::string> exampleScenes();
 std::string failureDir();  // where parity failures leave their images
 std::string fenyxCli();    // the built `fenyx` executable
 

@@ -23,22 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> exampleScenes() {
-  std::vector<std::string> scenes;
-  for (const auto& e : fs::directory_iterator(fs::path(sourceDir()) / "graphs"))
-    if (e.path().filename().string().ends_with(".scene.json")) scenes.push_back(e.path().string());
-  std::sort(scenes.begin(), scenes.end());
-  return scenes;
-}
-
-std::string stemOf(const std::string& scene) {
-  std::string s = fs::path(scene).filename().string();
-  s = s.substr(0, s.size() - std::string(".scene.json").size());
-  for (char& c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return s;
-}
-
 // Why WebGL 2 cannot draw the scene, found from the scene's and its materials' own declarations
 // (not from webglScene): a post-process, or a material whose stages GLSL ES 3.00 lacks. "" if it can.
 std::string whyNotDrawable(const std::string& scene) {
@@ -89,7 +73,7 @@ const BrowserRun& browserRun() {
         r.errors[scene] = "webglScene: " + w.diags.format();
         continue;
       }
-      const std::string file = dir.file(stemOf(scene) + ".json");
+      const std::string file = dir.file(testcommon::exampleName(scene) + ".json");
       testcommon::writeFile(file, w.json);
       fileOf[scene] = file;
       argv.push_back(file);
@@ -153,7 +137,7 @@ TEST_P(WebGlRender, AgreesWithTheCpuReference) {
   std::vector<RenderResult> results;
   results.push_back(std::move(reference));
   results.push_back(std::move(webgl));
-  expectPathsAgree(results, {cpu, webglCase}, "webgl_" + stemOf(scene));
+  expectPathsAgree(results, {cpu, webglCase}, "webgl_" + testcommon::exampleName(scene));
 }
 
 // `fenyx export-web` writes exactly the document webglScene makes; a scene WebGL cannot draw is
@@ -182,7 +166,7 @@ TEST(ExportWebCli, WritesTheWebGlSceneOrNothing) {
 
 INSTANTIATE_TEST_SUITE_P(Examples, WebGlRender, ::testing::ValuesIn(exampleScenes()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
-                           return stemOf(info.param);
+                           return testcommon::exampleName(info.param);
                          });
 
 }  // namespace
