@@ -222,26 +222,23 @@ void BM_GlslangTrivial(benchmark::State& state, Language l) {
   }
 }
 
-// A material's two fragment stages through glslang, spirv-opt and spirv-val: each stage in turn,
-// or phase by phase as compileAllToSpirv does (the same work in another order, no StageMemo).
+// A material's two fragment stages through glslang, spirv-opt and spirv-val, neither in the memo:
+// each stage in turn (compileToSpirv), or phase by phase (compileAllToSpirv, as compileMaterial).
 void BM_FragmentStages(benchmark::State& state, std::string graph, bool phaseByPhase) {
   const Prepared& p = prepared(graph);
+  std::vector<StageRequest> requests;
+  for (Language l : kSpirvLanguages) requests.push_back({&p.fragment[int(l)].text, Stage::Fragment, l});
   for (auto _ : state) {
-    std::string log;
-    SpirvResult r[2];
+    state.PauseTiming();
+    StageMemo::process().forget(Stage::Fragment);
+    state.ResumeTiming();
+    bool ok = true;
     if (phaseByPhase) {
-      for (Language l : kSpirvLanguages)
-        r[int(l)] = glslangToSpirv(p.fragment[int(l)].text, Stage::Fragment, l);
-      for (Language l : kSpirvLanguages) optimizeSpirv(r[int(l)].words, l, Stage::Fragment, log);
-      for (Language l : kSpirvLanguages) validateSpirv(r[int(l)].words, log);
+      for (const SpirvResult& r : compileAllToSpirv(requests, true)) ok &= r.ok;
     } else {
-      for (Language l : kSpirvLanguages) {
-        r[int(l)] = glslangToSpirv(p.fragment[int(l)].text, Stage::Fragment, l);
-        optimizeSpirv(r[int(l)].words, l, Stage::Fragment, log);
-        validateSpirv(r[int(l)].words, log);
-      }
+      for (const StageRequest& r : requests) ok &= compileToSpirv(*r.source, r.stage, r.language, true).ok;
     }
-    if (!log.empty()) state.SkipWithError("a stage failed");
+    if (!ok) state.SkipWithError("a stage failed");
   }
 }
 

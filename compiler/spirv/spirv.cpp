@@ -373,26 +373,10 @@ void validateStep(StageCompilation& c, bool optimize) {
   c.result.ok = true;
 }
 
-SpirvResult compileUnmemoized(const std::string& source, Stage stage, Language language, bool optimize) {
-  StageCompilation c = frontEndStep(source, stage, language);
-  optimizeStep(c, stage, language, optimize);
-  validateStep(c, optimize);
-  return std::move(c.result);
-}
-
 }  // namespace
 
 SpirvResult compileToSpirv(const std::string& source, Stage stage, Language language, bool optimize) {
-  StageMemo& memo = StageMemo::process();
-  if (std::optional<std::vector<uint32_t>> words = memo.find(source, stage, language, optimize)) {
-    SpirvResult hit;
-    hit.ok = true;
-    hit.words = std::move(*words);
-    return hit;
-  }
-  SpirvResult result = compileUnmemoized(source, stage, language, optimize);
-  if (result.ok) memo.store(source, stage, language, optimize, result.words);
-  return result;
+  return std::move(compileAllToSpirv({{&source, stage, language}}, optimize).front());
 }
 
 std::vector<SpirvResult> compileAllToSpirv(const std::vector<StageRequest>& stages, bool optimize) {

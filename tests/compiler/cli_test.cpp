@@ -164,7 +164,7 @@ TEST(Cli, BatchOfGoodGraphsExitsWith0) {
   std::set<std::string> want;
   for (const fs::path& g : exampleMaterials()) {
     for (const std::string& suffix : testcommon::compileOutputSuffixes(g.string()))
-      want.insert(exampleStem(g) + suffix);
+      want.insert(exampleName(g) + suffix);
   }
   EXPECT_EQ(filesIn(dir.path()), want);
 }

@@ -35,7 +35,7 @@ TEST_P(NoDeadStatement, EveryTemporaryIsRead) {
 }
 
 std::string nameOf(const ::testing::TestParamInfo<fs::path>& info) {
-  return exampleStem(info.param);
+  return exampleName(info.param);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, NoDeadStatement, ::testing::ValuesIn(exampleMaterials()), nameOf);

@@ -183,7 +183,7 @@ TEST_P(RenamedIds, GiveIdenticalOutput) {
 
 INSTANTIATE_TEST_SUITE_P(Examples, RenamedIds, ::testing::ValuesIn(exampleMaterials()),
                          [](const ::testing::TestParamInfo<fs::path>& info) {
-                           return exampleStem(info.param);
+                           return exampleName(info.param);
                          });
 
 // --- Keywords as ids and as parameter names.

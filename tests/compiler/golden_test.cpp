@@ -36,7 +36,7 @@ std::map<std::string, std::string> expectedForScene(const fs::path& scene) {
   CompileResult r = compileFile(lights.material.string(), options);
   if (!r.output)
     throw std::runtime_error(lights.material.string() + " does not compile:\n" + r.diags.format());
-  const std::string stem = exampleStem(scene);
+  const std::string stem = exampleName(scene);
   return {{stem + ".static.frag.glsl", r.output->source(Stage::Fragment, Language::Glsl)},
           {stem + ".static.ps.hlsl", r.output->source(Stage::Fragment, Language::Hlsl)}};
 }
@@ -89,7 +89,7 @@ TEST_P(GoldenScene, StaticFragmentSourcesMatch) {
 }
 
 std::string nameOf(const ::testing::TestParamInfo<fs::path>& info) {
-  std::string s = exampleStem(info.param);
+  std::string s = exampleName(info.param);
   for (char& c : s)
     if (!isalnum(static_cast<unsigned char>(c))) c = '_';
   return s;
@@ -105,7 +105,7 @@ TEST(Golden, StaticSourcesAreSpecialized) {
   ASSERT_FALSE(scenes.empty());
   for (const fs::path& scene : scenes) {
     const auto files = expectedForScene(scene);
-    const std::string& glsl = files.at(exampleStem(scene) + ".static.frag.glsl");
+    const std::string& glsl = files.at(exampleName(scene) + ".static.frag.glsl");
     EXPECT_EQ(glsl.find("for (uint li"), std::string::npos) << scene;
     EXPECT_EQ(glsl.find("[li]"), std::string::npos) << scene;
     // The light arrays have one entry per light of the scene (an unlit material has none).

@@ -122,7 +122,7 @@ class HlslPortability : public ::testing::TestWithParam<fs::path> {};
 
 TEST_P(HlslPortability, CompilesForD3DAndForSpirv) {
   TempDir out, without;
-  const std::string stem = exampleStem(GetParam());
+  const std::string stem = exampleName(GetParam());
   const ProcessResult c = fenyx({"compile", GetParam().string(), "-o", out.path().string()});
   ASSERT_EQ(c.exitCode, 0) << c.err;
   const json layout = json::parse(readFile(out.path() / (stem + ".layout.json")));
@@ -234,7 +234,7 @@ std::vector<fs::path> allExamples() {
 }
 
 std::string nameOf(const ::testing::TestParamInfo<fs::path>& info) {
-  return exampleStem(info.param);
+  return exampleName(info.param);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, HlslPortability, ::testing::ValuesIn(allExamples()), nameOf);

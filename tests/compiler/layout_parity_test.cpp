@@ -252,7 +252,7 @@ void checkLayoutParity(const fs::path& dir, const std::string& material) {
 namespace {
 
 std::string nameOf(const ::testing::TestParamInfo<fs::path>& info) {
-  return exampleStem(info.param);
+  return exampleName(info.param);
 }
 
 class LayoutParityMaterial : public ::testing::TestWithParam<fs::path> {};
@@ -262,7 +262,7 @@ TEST_P(LayoutParityMaterial, DynamicLights) {
   TempDir out;
   const ProcessResult c = fenyx({"compile", GetParam().string(), "-o", out.path().string()});
   ASSERT_EQ(c.exitCode, 0) << c.err;
-  checkLayoutParity(out.path(), exampleStem(GetParam()));
+  checkLayoutParity(out.path(), exampleName(GetParam()));
 }
 
 TEST_P(LayoutParityScene, StaticLights) {
@@ -271,7 +271,7 @@ TEST_P(LayoutParityScene, StaticLights) {
   const ProcessResult c =
       fenyx({"compile", lights.material.string(), "--scene", GetParam().string(), "-o", out.path().string()});
   ASSERT_EQ(c.exitCode, 0) << c.err;
-  const std::string material = exampleStem(lights.material);
+  const std::string material = exampleName(lights.material);
   checkLayoutParity(out.path(), material);
   // The light arrays have one entry per light of the scene.
   const json layout = json::parse(readFile(out / (material + ".layout.json")));
@@ -367,7 +367,7 @@ TEST(LayoutParity, Unoptimized) {
   const ProcessResult c = fenyx(args);
   ASSERT_EQ(c.exitCode, 0) << c.err;
   for (const fs::path& g : exampleMaterials()) {
-    const std::string name = exampleStem(g);
+    const std::string name = exampleName(g);
     SCOPED_TRACE(name);
     checkLayoutParity(out.path(), name);
     for (const char* suffix : {".glsl.vert.spv", ".glsl.frag.spv", ".hlsl.vert.spv", ".hlsl.frag.spv"}) {

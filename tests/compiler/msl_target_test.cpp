@@ -225,7 +225,7 @@ TEST_P(MslExample, TheSpirvCrossToolTakesEveryModule) {
   const ProcessResult r =
       fenyx({"compile", GetParam().string(), "--target", "glsl,msl", "-o", out.path().string()});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const std::string name = exampleStem(GetParam());
+  const std::string name = exampleName(GetParam());
   const json layout = json::parse(readFile(out.path() / (name + ".layout.json")));
   for (const json& stage : layout.at("stages")) {
     const std::string spv = (out.path() / stage.at("spirv_glsl").get<std::string>()).string();
@@ -237,7 +237,7 @@ TEST_P(MslExample, TheSpirvCrossToolTakesEveryModule) {
 }
 
 std::string nameOf(const ::testing::TestParamInfo<fs::path>& info) {
-  return exampleStem(info.param);
+  return exampleName(info.param);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, MslExample, ::testing::ValuesIn(mslExamples()), nameOf);

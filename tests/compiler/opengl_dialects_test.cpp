@@ -70,7 +70,7 @@ class OpenGlDialects : public ::testing::TestWithParam<std::tuple<fs::path, int>
 TEST_P(OpenGlDialects, LinkInGlslangAtTheLayoutsOffsets) {
   const auto& [graph, dialectIndex] = GetParam();
   const Dialect& d = kDialects[dialectIndex];
-  const std::string stem = exampleStem(graph);
+  const std::string stem = exampleName(graph);
   TempDir out;
   const ProcessResult c = fenyx({"compile", graph.string(), "-o", out.path().string(), "--target", d.target});
   if (!fits(graph, d)) {
@@ -130,7 +130,7 @@ TEST_P(OpenGlDialects, LinkInGlslangAtTheLayoutsOffsets) {
 }
 
 std::string paramName(const ::testing::TestParamInfo<std::tuple<fs::path, int>>& info) {
-  return exampleStem(std::get<0>(info.param)) + "_" + kDialects[std::get<1>(info.param)].target;
+  return exampleName(std::get<0>(info.param)) + "_" + kDialects[std::get<1>(info.param)].target;
 }
 
 std::vector<fs::path> allExamples() {

@@ -73,7 +73,7 @@ void expectOtherStages(const fs::path& dir, const std::string& stem, const fs::p
 }
 
 std::string nameOf(const ::testing::TestParamInfo<fs::path>& info) {
-  return exampleStem(info.param);
+  return exampleName(info.param);
 }
 
 // The sources the library gives for one configuration.
@@ -134,7 +134,7 @@ TEST_P(StandaloneMaterial, DynamicSourcesAndSpirv) {
   const ProcessResult c = fenyx({"compile", GetParam().string(), "-o", out.path().string()});
   ASSERT_EQ(c.exitCode, 0) << c.err;
   EXPECT_EQ(c.err, "");
-  const std::string stem = exampleStem(GetParam());
+  const std::string stem = exampleName(GetParam());
   for (const char* suffix : kSourceSuffixes) {
     const fs::path source = out / (stem + "." + suffix);
     ASSERT_TRUE(fs::exists(source)) << source;
@@ -158,7 +158,7 @@ TEST_P(StandaloneScene, StaticSourcesAndSpirv) {
       fenyx({"compile", lights.material.string(), "--scene", GetParam().string(), "-o", out.path().string()});
   ASSERT_EQ(c.exitCode, 0) << c.err;
   EXPECT_EQ(c.err, "");
-  const std::string material = exampleStem(lights.material), scene = exampleStem(GetParam());
+  const std::string material = exampleName(lights.material), scene = exampleName(GetParam());
   for (const char* suffix : kSourceSuffixes)
     ASSERT_TRUE(fs::exists(out / (material + "." + suffix))) << suffix;
   expectVertexSources(out.path(), material, sourcesFor(lights.material, staticLights(lights.types)));
@@ -188,7 +188,7 @@ TEST_P(StandalonePost, ComputeSourcesAndSpirv) {
   const ProcessResult c = fenyx({"compile", GetParam().string(), "-o", out.path().string()});
   ASSERT_EQ(c.exitCode, 0) << c.err;
   EXPECT_EQ(c.err, "");
-  const std::string stem = exampleStem(GetParam());
+  const std::string stem = exampleName(GetParam());
   for (const char* suffix : kSourceSuffixes) EXPECT_FALSE(fs::exists(out / (stem + "." + suffix))) << suffix;
   ASSERT_EQ(otherStageFiles(out.path(), stem).size(), 4u);
   expectOtherStages(out.path(), stem, scratch.path());

@@ -43,10 +43,6 @@ std::vector<fs::path> exampleScenes() {
   return listGraphs(Listing::Scenes);
 }
 
-std::string exampleStem(const fs::path& p) {
-  return testcommon::exampleName(p);
-}
-
 SceneLights readSceneLights(const fs::path& scene) {
   const nlohmann::json j = nlohmann::json::parse(readFile(scene));
   SceneLights out;

@@ -33,8 +33,6 @@ std::vector<fs::path> exampleMaterials();      // graphs/*.json but scenes and p
 std::vector<fs::path> examplePostProcesses();  // graphs/*.json with "kind": "post_process"
 // graphs/*.scene.json, sorted by file name.
 std::vector<fs::path> exampleScenes();
-// "seed_phong" for graphs/seed_phong.json, "seed_spot" for graphs/seed_spot.scene.json.
-std::string exampleStem(const fs::path& p);
 
 // A scene's material (resolved against the scene's folder; a scene of several objects: the first
 // object's, the others have scenes or dynamic goldens of their own) and its lights' type codes
@@ -46,6 +44,7 @@ struct SceneLights {
 SceneLights readSceneLights(const fs::path& scene);
 
 // Files, temporary folders and child processes: tests/common.
+using testcommon::exampleName;  // "seed_spot" for graphs/seed_spot.scene.json
 using testcommon::ProcessResult;
 using testcommon::readFile;
 using testcommon::readTree;
