@@ -242,6 +242,77 @@ void BM_FragmentStages(benchmark::State& state, std::string graph, bool phaseByP
   }
 }
 
+// The least CPU that glslang and SPIRV-Tools themselves need for a set of fragment stages (issue
+// 17, targets 1 and 2): the sources, printed before timing, through glslangToSpirv, then
+// optimizeSpirv, then validateSpirv, each phase over the whole set (the order that keeps each
+// library's code and tables warmest). No fenyx stage, no memo, no vertex stage, no file, no process
+// start: compiling these stages with these libraries costs at least this.
+using StageSources = std::vector<std::pair<std::string, Language>>;
+
+// Counters: the whole per material, and each library's share of it (ms a material), to set beside
+// the same calls timed alone with warm caches (BM_Glslang, BM_SpirvOptimize, BM_SpirvValidate).
+void timeLibraryCalls(benchmark::State& state, const StageSources& sources, int materials) {
+  using Clock = std::chrono::steady_clock;
+  std::vector<SpirvResult> modules(sources.size());
+  Clock::duration glslang{}, optimize{}, validate{};
+  for (auto _ : state) {
+    bool ok = true;
+    std::string log;
+    const Clock::time_point start = Clock::now();
+    for (size_t i = 0; i < sources.size(); ++i)
+      modules[i] = glslangToSpirv(sources[i].first, Stage::Fragment, sources[i].second);
+    const Clock::time_point parsed = Clock::now();
+    for (size_t i = 0; i < sources.size(); ++i)
+      ok &= optimizeSpirv(modules[i].words, sources[i].second, Stage::Fragment, log);
+    const Clock::time_point optimized = Clock::now();
+    for (const SpirvResult& m : modules) ok &= validateSpirv(m.words, log);
+    glslang += parsed - start;
+    optimize += optimized - parsed;
+    validate += Clock::now() - optimized;
+    if (!ok) state.SkipWithError("a stage failed");
+  }
+  state.counters["per_material"] = benchmark::Counter(
+      double(materials), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  const double runs = double(state.iterations()) * materials;
+  auto ms = [runs](Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count() / runs; };
+  state.counters["glslang_ms"] = ms(glslang);
+  state.counters["spirv_opt_ms"] = ms(optimize);
+  state.counters["spirv_val_ms"] = ms(validate);
+}
+
+// An example graph's two fragment stages (GLSL and HLSL).
+void BM_LibraryFloor(benchmark::State& state, std::string graph) {
+  const Prepared& p = prepared(graph);
+  StageSources sources;
+  for (Language l : kSpirvLanguages) sources.emplace_back(p.fragment[int(l)].text, l);
+  timeLibraryCalls(state, sources, 1);
+}
+
+// cli_bench.py's batch: the fragment stages of its 200 distinct materials.
+void BM_LibraryFloorBatch(benchmark::State& state) {
+  gCompiledInProcess = true;
+  constexpr int kBatch = 200;  // cli_bench.py's default --batch
+  const fs::path dir = fs::temp_directory_path() / ("fenyx_bench_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path textures = graphsDir() / "textures";
+  const PathPolicy allowTextures{{textures.string()}, {}};  // cli_bench.py passes --allow-path alike
+  StageSources sources;
+  for (int i = 0; i < kBatch; ++i) {
+    const fs::path path = dir / ("batch_" + std::to_string(i) + ".json");
+    std::ofstream(path, std::ios::binary) << bench::batchMaterial(i, textures.string());
+    DiagnosticList diags;
+    std::optional<Material> m = loadMaterial(path.string(), diags, allowTextures);
+    if (!m) {
+      state.SkipWithError(("batch material " + std::to_string(i) + ": " + diags.format()).c_str());
+      return;
+    }
+    const ir::Module optimized = passes::runPipeline(m->module, pipelineOptions());
+    const Layout layout = decideLayout(optimized, LightConfig{});
+    for (Language l : kSpirvLanguages) sources.emplace_back(printFragmentStage(optimized, layout, l).text, l);
+  }
+  timeLibraryCalls(state, sources, kBatch);
+}
+
 void BM_SpirvOptimize(benchmark::State& state, std::string graph, Language l) {
   const Prepared& p = prepared(graph);
   for (auto _ : state) {
@@ -313,7 +384,7 @@ void BM_Scale(benchmark::State& state) {
       double(nodes), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-// One stage of the 10,000-node graph at a time, to show which part grows how.
+// One stage of a 10,000- to 40,000-node graph at a time, to show which part grows how.
 enum class ScaleStage {
   Load,
   Passes,
@@ -434,6 +505,8 @@ void registerAll() {
   RegisterBenchmark("BM_FragmentStages/seed_phong/in_turn", BM_FragmentStages, "seed_phong", false)->Unit(us);
   RegisterBenchmark("BM_FragmentStages/seed_phong/phase_by_phase", BM_FragmentStages, "seed_phong", true)
       ->Unit(us);
+  RegisterBenchmark("BM_LibraryFloor/seed_phong", BM_LibraryFloor, "seed_phong")->Unit(us);
+  RegisterBenchmark("BM_LibraryFloor/batch200", BM_LibraryFloorBatch)->Unit(benchmark::kMillisecond);
   for (const std::string& g : graphs)
     RegisterBenchmark(("BM_CompileMaterial/" + g).c_str(), BM_CompileMaterial, g)->Unit(us);
   for (const std::string& g : graphs)
@@ -465,6 +538,7 @@ void registerAll() {
     RegisterBenchmark((std::string("BM_ScaleStage/") + name).c_str(), BM_ScaleStage, what)
         ->Arg(10000)
         ->Arg(20000)
+        ->Arg(40000)
         ->Unit(benchmark::kMillisecond);
 }
 
