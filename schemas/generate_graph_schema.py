@@ -203,8 +203,10 @@ def parameter_schema():
             "static": {"type": "boolean",
                        "description": "fixed at compile time (a bool or an enum): each value is a variant, chosen "
                                       "between by static_switch nodes"},
-            "values": {"type": "array", "items": {"type": "string", "pattern": IDENTIFIER}, "minItems": 1,
-                       "uniqueItems": True, "description": "a static enum's values, in order"},
+            "values": {"type": "array", "items": {"type": "string", "pattern": IDENTIFIER, "not": {"const": "switch"}},
+                       "minItems": 1, "maxItems": 256, "uniqueItems": True,
+                       "description": "a static enum's values, in order (at most 256, the variant limit; "
+                                      "not 'switch', a static_switch's selector input)"},
             "default": {"description": "the default value: numbers for a numeric type (whole ones for int and "
                                        "uint; a matrix's columns one after another, the identity when left out), "
                                        "true or false for bool, a PNG path for texture2d"},

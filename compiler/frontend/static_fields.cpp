@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "base/names.h"
+#include "driver/budgets.h"
 
 namespace fenyx {
 
@@ -57,12 +58,27 @@ bool readStaticParameter(const JsonValue& node, NodeDoc& doc, const std::string&
     diags.error(file, valuesPointer, "a static enum needs \"values\": an array of one or more names");
     return false;
   }
+  // Each value is a variant of the material, so more values than a material may have variants is
+  // refused here, before anything is done per value (a static_switch's missing-branch errors each
+  // list the values).
+  if (values->items.size() > budgets::kMaxVariants) {
+    diags.error(file, valuesPointer,
+                "a static enum has at most " + std::to_string(budgets::kMaxVariants) +
+                    " values (each value is a variant, and a material has at most that many), got " +
+                    std::to_string(values->items.size()));
+    return false;
+  }
   bool ok = true;
   for (size_t i = 0; i < values->items.size(); ++i) {
     const JsonValue& v = values->items[i];
     const std::string at = jsonPointerAppend(valuesPointer, i);
     if (!v.isString() || !isIdentifier(v.string)) {
       diags.error(file, at, "expected a name ([A-Za-z_][A-Za-z0-9_]*)");
+      ok = false;
+    } else if (v.string == "switch") {
+      // A static_switch names its branches after the values, beside its own 'switch' input.
+      diags.error(file, at,
+                  "'switch' cannot be a value: a static_switch's branch would be its 'switch' input");
       ok = false;
     } else if (std::find(doc.staticValues.begin(), doc.staticValues.end(), v.string) !=
                doc.staticValues.end()) {

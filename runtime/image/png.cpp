@@ -3,11 +3,13 @@
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
+#include <algorithm>
 #include <climits>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <new>
+#include <optional>
 #include <vector>
 
 #include "base/input_file.h"
@@ -61,6 +63,62 @@ std::string failureReason(const unsigned char* bytes, size_t size) {
   if (!sawEnd) return " (the file ends without an IEND chunk; a truncated file?)";
   const std::string stb = stbReason();
   return stb.empty() ? " (the image data cannot be decoded)" : stb;
+}
+
+// A palette image's pixels are indices into its PLTE chunk, which may hold fewer entries than the
+// bit depth can index. stb_image looks an index past the last entry up in the uninitialized rest of
+// its 256-entry table, so such a file decodes to different colours from run to run. The file is
+// therefore decoded twice, its PLTE padded to the full table once with black and once with white:
+// an index past the palette shows as a texel that differs between the two, and the file is refused
+// (the PNG specification calls such an index an error). A file whose palette is full, or any other
+// colour type, is decoded once, as it is.
+struct PaletteShortfall {
+  uint32_t entries = 0;      // in its (first) PLTE chunk
+  uint32_t addressable = 0;  // 2^bit depth: what an index can name
+};
+
+// The palette's entries against what its indices can name, when it is a palette image with fewer
+// entries than that; nullopt otherwise, and when the chunks are not what stb_image accepts (no
+// PLTE, a tRNS longer than the palette, a truncated chunk), which it then refuses on its own.
+std::optional<PaletteShortfall> paletteShortfall(const unsigned char* bytes, size_t size) {
+  if (size < 33 || bytes[25] != 3) return std::nullopt;  // IHDR's colour type: 3 is a palette
+  const uint32_t bitDepth = bytes[24];
+  if (bitDepth != 1 && bitDepth != 2 && bitDepth != 4 && bitDepth != 8) return std::nullopt;
+  std::optional<uint32_t> entries;
+  uint64_t transparency = 0;  // tRNS's length: one alpha per palette entry, at most
+  for (size_t at = sizeof kPngSignature; at + 12 <= size;) {
+    const uint64_t length = bigEndian32(bytes + at);
+    if (at + 12 + length > size) return std::nullopt;
+    if (std::memcmp(bytes + at + 4, "PLTE", 4) == 0 && !entries) entries = uint32_t(length / 3);
+    if (std::memcmp(bytes + at + 4, "tRNS", 4) == 0) transparency = std::max(transparency, length);
+    at += 12 + length;
+  }
+  const uint32_t addressable = uint32_t(1) << bitDepth;
+  if (!entries || *entries >= addressable || transparency > *entries) return std::nullopt;
+  return PaletteShortfall{*entries, addressable};
+}
+
+// The file with every PLTE chunk padded to `entries` entries of the grey `fill`. stb_image does not
+// check chunk CRCs, so the padded chunks keep the old ones; the copy is never given to anything else.
+std::string padPalette(const unsigned char* bytes, size_t size, uint32_t entries, unsigned char fill) {
+  std::string out(reinterpret_cast<const char*>(bytes), sizeof kPngSignature);
+  for (size_t at = sizeof kPngSignature; at + 12 <= size;) {
+    const uint64_t length = bigEndian32(bytes + at);
+    if (at + 12 + length > size) break;
+    const char* chunk = reinterpret_cast<const char*>(bytes + at);
+    if (std::memcmp(chunk + 4, "PLTE", 4) == 0 && length < uint64_t(entries) * 3 && length % 3 == 0) {
+      const uint32_t padded = entries * 3;
+      const unsigned char lengthBytes[4] = {0, 0, uint8_t(padded >> 8), uint8_t(padded)};
+      out.append(reinterpret_cast<const char*>(lengthBytes), 4);
+      out.append(chunk + 4, 4 + length);
+      out.append(padded - length, char(fill));
+      out.append(chunk + 8 + length, 4);  // the CRC
+    } else {
+      out.append(chunk, 12 + length);
+    }
+    at += 12 + length;
+  }
+  return out;
 }
 
 void appendBytes(void* context, void* data, int size) {
@@ -149,7 +207,33 @@ bool readPng(const std::string& path, Image& out, std::string& error, uint32_t m
     error = "corrupt png header" + failureReason(bytes, file.size());
     return false;
   }
-  std::unique_ptr<unsigned char, StbiFree> pixels(stbi_load_from_memory(bytes, length, &w, &h, &channels, 4));
+  const std::optional<PaletteShortfall> shortPalette = paletteShortfall(bytes, file.size());
+  std::string padded;  // the file as decoded: with its palette padded to the full table
+  const unsigned char* decoded = bytes;
+  int decodedLength = length;
+  if (shortPalette) {
+    padded = padPalette(bytes, file.size(), shortPalette->addressable, 0x00);
+    decoded = reinterpret_cast<const unsigned char*>(padded.data());
+    decodedLength = int(padded.size());
+  }
+  std::unique_ptr<unsigned char, StbiFree> pixels(
+      stbi_load_from_memory(decoded, decodedLength, &w, &h, &channels, 4));
+  if (pixels && shortPalette) {
+    const std::string white = padPalette(bytes, file.size(), shortPalette->addressable, 0xff);
+    int w2 = 0, h2 = 0, channels2 = 0;
+    std::unique_ptr<unsigned char, StbiFree> check(stbi_load_from_memory(
+        reinterpret_cast<const unsigned char*>(white.data()), int(white.size()), &w2, &h2, &channels2, 4));
+    if (!check) throw std::bad_alloc();  // the same file decoded a moment ago: only memory can fail
+    const size_t texels = size_t(w) * size_t(h);
+    for (size_t i = 0; i < texels; ++i)
+      if (std::memcmp(pixels.get() + 4 * i, check.get() + 4 * i, 3) != 0) {
+        error = "corrupt png (the texel at " + std::to_string(i % size_t(w)) + ", " +
+                std::to_string(i / size_t(w)) + " indexes past the palette's " +
+                std::to_string(shortPalette->entries) +
+                (shortPalette->entries == 1 ? " entry)" : " entries)");
+        return false;
+      }
+  }
   if (!pixels) {
     // Out of memory is not the file's fault. stb_image says so for most of its allocations, but
     // not for the first (the inflated data's guessed size, which returns without a reason): when

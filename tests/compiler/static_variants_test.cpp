@@ -274,6 +274,13 @@ TEST(StaticVariants, TheApiListsStaticParametersAndBuildsAVariant) {
             "is not a value of static parameter 'quality' (values: low, medium, high)\n");
 }
 
+// `count` distinct enum value names, JSON-quoted and comma-separated: "v0", "v1", ...
+std::string enumValues(int count) {
+  std::string list;
+  for (int i = 0; i < count; ++i) list += (i ? ", \"v" : "\"v") + std::to_string(i) + "\"";
+  return list;
+}
+
 struct BadCase {
   const char* name;
   std::string nodes;
@@ -323,6 +330,19 @@ TEST(StaticVariants, EachMistakeIsOneErrorAtItsPointer) {
        R"("q": {"op": "parameter", "type": "enum", "values": ["low"], "default": "high", "static": true},
           "s": {"op": "constant", "value": [1, 0, 0, 1]})",
        "bad.json: /nodes/q/default: error: expected one of the values (low)\n"},
+      // The branch named after it would be the static_switch's selector (it used to abort).
+      {"ValueNamedSwitch",
+       R"("q": {"op": "parameter", "type": "enum", "values": ["switch", "b"], "static": true},
+          "c": {"op": "constant", "value": [1, 0, 0, 1]},
+          "s": {"op": "static_switch", "inputs": {"switch": "q", "b": "c"}})",
+       "bad.json: /nodes/q/values/0: error: 'switch' cannot be a value: a static_switch's branch would be "
+       "its 'switch' input\n"},
+      // Refused from the count, before any per-value work (missing-branch errors list every value).
+      {"MoreValuesThanVariants",
+       R"("q": {"op": "parameter", "type": "enum", "static": true, "values": [)" + enumValues(257) + R"(]},
+          "s": {"op": "constant", "value": [1, 0, 0, 1]})",
+       "bad.json: /nodes/q/values: error: a static enum has at most 256 values (each value is a variant, "
+       "and a material has at most that many), got 257\n"},
       {"StaticFloat", R"("q": {"op": "parameter", "type": "float", "static": true},
                          "s": {"op": "constant", "value": [1, 0, 0, 1]})",
        "bad.json: /nodes/q/type: error: a static parameter has type bool or enum (with its \"values\"), got "
