@@ -251,6 +251,15 @@ std::optional<MaterialInstance> loadMaterialInstance(const std::string& path, Di
     diags.error(path, "/base", "base " + inQuotes(written) + " is a post-process graph, not a material");
     return std::nullopt;
   }
+  if (base->graph.name == inst.name) {
+    // Compiling the instance writes its base's files too, and one output directory holds one
+    // material of a name: the instance would always lose the name to its own base.
+    diags.error(
+        path, "/name",
+        "the instance's name is its base's (" + inQuotes(inst.name) +
+            "): compiling it writes the base's files under that name; give the instance another \"name\"");
+    return std::nullopt;
+  }
   inst.base = *base;
   inst.material = std::move(*base);
   inst.overridden.assign(inst.material.module.parameters.size(), false);

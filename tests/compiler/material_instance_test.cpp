@@ -278,6 +278,15 @@ TEST_F(MaterialInstance, EveryErrorIsOneDiagnosticAtItsPlaceAndNothingIsWritten)
        "this is a node definition"},
       {"a missing texture", instance("textured.json", json::object(), {{"albedoMap", "textures/none.png"}}),
        "/textures/albedoMap", "file not found"},
+      // The base's files are written under that name too: `check` used to pass it, and `compile`
+      // wrote the base's nine files before refusing the instance.
+      {"its base's name",
+       [] {
+         json doc = instance("seed_phong.json", json::object());
+         doc["name"] = "seed_phong";
+         return doc;
+       }(),
+       "/name", "the instance's name is its base's ('seed_phong')"},
   };
   for (const BadInstance& c : cases) {
     const fs::path file = write("bad.json", c.document);
