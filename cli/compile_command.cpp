@@ -285,6 +285,12 @@ int runCompile(const CompileArgs& args) {
                  args.graphs.size());
     return kExitUsage;
   }
+  if (!args.depfile.empty())
+    if (const std::string bad = depfileProblem(args.depfile); !bad.empty()) {
+      std::fprintf(stderr, "fenyx: --depfile '%s' %s\n", escapeDiagnosticText(args.depfile).c_str(),
+                   bad.c_str());
+      return kExitInput;
+    }
   // A missing output directory is created with its parents (mkdir -p), as glslc, matc and cmake
   // create what they are told to write into, but only when there is something to write: a run
   // whose every graph has errors leaves nothing behind. A component that is a file is bad input

@@ -169,6 +169,18 @@ std::string outputDirProblem(const std::string& dir) {
   return "";
 }
 
+std::string depfileProblem(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return "is a directory";
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  const std::filesystem::path folder = parent.empty() ? std::filesystem::path(".") : parent;
+  const std::filesystem::file_status status = std::filesystem::status(folder, ec);
+  if (!std::filesystem::exists(status)) return "is in '" + folder.string() + "', which does not exist";
+  if (!std::filesystem::is_directory(status))
+    return "is in '" + folder.string() + "', which is not a directory";
+  return "";
+}
+
 // Creates the output directory with its parents when it is missing; false with *error when it
 // cannot be made (a permission, a file put in the way since the run began).
 bool createOutputDir(const std::string& dir, std::string& error) {

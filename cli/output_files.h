@@ -24,6 +24,11 @@ bool writeFilesAtomically(const std::vector<OutputFile>& files, std::string& err
 // when it is a directory or its nearest existing ancestor is one.
 std::string outputDirProblem(const std::string& dir);
 
+// What is wrong with --depfile's path before anything is compiled ("" when nothing is): a folder
+// there, or a folder to hold it that does not exist or is a file. Unlike the output directory, the
+// depfile's folder is not created: a build tool names a file in a folder it has made.
+std::string depfileProblem(const std::string& path);
+
 // Creates the output directory with its parents when it is missing; false with *error when it
 // cannot be made (a permission, a file put in the way since the run began).
 bool createOutputDir(const std::string& dir, std::string& error);

@@ -48,6 +48,27 @@ TEST(Round2Cli, EmptyOutputNameIsAUsageError) {
   EXPECT_EQ(entries(dir.path()), std::vector<std::string>{});  // no default-named PNG, no outputs
 }
 
+// A depfile in a folder that is missing or a file, or a folder named as the depfile: one line and
+// exit 1 before anything is compiled, and no output directory made (it used to be exit 3 after
+// compiling, with the output directory left behind, empty).
+TEST(Round2Cli, BadDepfilePathIsRefusedBeforeCompiling) {
+  TempDir dir;
+  writeFile(dir / "file", "x");
+  fs::create_directories(dir / "folder");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {(dir / "missing" / "m.d").string(), "which does not exist"},
+      {(dir / "file" / "m.d").string(), "which is not a directory"},
+      {(dir / "folder").string(), "is a directory"},
+  };
+  for (const auto& [depfile, says] : cases) {
+    ChildResult r = run({kFenyx, "compile", kGraph, "-o", (dir / "out").string(), "--depfile", depfile});
+    EXPECT_EQ(r.exitCode, 1) << depfile << ": " << r.err;
+    EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out")) << depfile;
+  }
+}
+
 TEST(Round2Cli, CompileCreatesTheOutputDirectory) {
   TempDir dir;
   const fs::path nested = dir / "a" / "b" / "c";
