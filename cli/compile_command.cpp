@@ -420,11 +420,26 @@ int runCompile(const CompileArgs& args) {
         }
       }
       try {
+        std::vector<OutputFile> files;
+        if (!r.outputs.empty()) {
+          files = outputsOf(r, args.outputDir);
+          // The name limit (241) leaves room for the default targets' longest suffix; the OpenGL
+          // targets' (".glsl410.tese.glsl") are longer, so a long name is checked once more here,
+          // against the files this run would write.
+          if (const std::string tooLong = overlongFileName(files); !tooLong.empty()) {
+            r.diags.error(graphs[i], "/name",
+                          "the output file '" + tooLong + "' would be " + std::to_string(tooLong.size()) +
+                              " bytes long, more than a file name may be (" +
+                              std::to_string(kMaxFileNameBytes) + "): give a shorter \"name\"");
+            r.status = Status::InputError;
+            r.outputs.clear();
+            files.clear();
+          }
+        }
         std::fputs(r.irDump.c_str(), stdout);
         std::fputs(r.diags.format().c_str(), stderr);
         if (!r.outputs.empty()) {
           std::string error;
-          std::vector<OutputFile> files = outputsOf(r, args.outputDir);
           if (cache) files = changedOnly(std::move(files));
           if (!args.depfile.empty() && units.instances.empty()) files.push_back(depfileOf(r, args));
           if (!files.empty() && !outputDirReady) outputDirReady = createOutputDir(args.outputDir, error);

@@ -169,6 +169,14 @@ std::string outputDirProblem(const std::string& dir) {
   return "";
 }
 
+std::string overlongFileName(const std::vector<OutputFile>& files) {
+  for (const OutputFile& f : files) {
+    const std::string name = std::filesystem::path(f.path).filename().string();
+    if (name.size() > kMaxFileNameBytes) return name;
+  }
+  return "";
+}
+
 std::string depfileProblem(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) return "is a directory";

@@ -24,6 +24,13 @@ bool writeFilesAtomically(const std::vector<OutputFile>& files, std::string& err
 // when it is a directory or its nearest existing ancestor is one.
 std::string outputDirProblem(const std::string& dir);
 
+// The longest name a file may have in a folder (NAME_MAX on Linux).
+inline constexpr size_t kMaxFileNameBytes = 255;
+
+// The first of the files whose name (its last path component) is longer than kMaxFileNameBytes;
+// "" when none is.
+std::string overlongFileName(const std::vector<OutputFile>& files);
+
 // What is wrong with --depfile's path before anything is compiled ("" when nothing is): a folder
 // there, or a folder to hold it that does not exist or is a file. Unlike the output directory, the
 // depfile's folder is not created: a build tool names a file in a folder it has made.

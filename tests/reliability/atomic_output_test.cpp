@@ -70,6 +70,27 @@ TEST(Round2Outputs, MaterialNameLimit) {
   EXPECT_EQ(entries(dir.path()), std::vector<std::string>{stem + ".json"});
 }
 
+// The OpenGL targets' suffixes are longer than the default targets' (".essl300.tese.glsl", 18 bytes):
+// a name within the limit whose files would not fit is one error at /name and nothing written (it
+// used to be exit 3, "File name too long", after the output directory was made).
+TEST(Round2Outputs, LongNameWithALongerTargetSuffix) {
+  TempDir dir;
+  const fs::path out = dir / "out";
+  ChildResult tooLong = run({kFenyx, "compile", seedNamed(dir.path(), std::string(241, 'm')), "-o",
+                             out.string(), "--target", "essl300"});
+  EXPECT_EQ(tooLong.exitCode, 1) << tooLong.err;
+  EXPECT_NE(tooLong.err.find("/name: error: the output file '" + std::string(241, 'm') +
+                             ".essl300.vert.glsl' would be 259 bytes long"),
+            std::string::npos)
+      << tooLong.err;
+  EXPECT_FALSE(fs::exists(out));
+  // 237 bytes and the 18 of the suffix make the longest file name there may be.
+  ChildResult fits = run({kFenyx, "compile", seedNamed(dir.path(), std::string(237, 'm')), "-o", out.string(),
+                          "--target", "essl300"});
+  EXPECT_EQ(fits.exitCode, 0) << fits.err;
+  EXPECT_TRUE(fs::exists(out / (std::string(237, 'm') + ".essl300.frag.glsl")));
+}
+
 // One rename fails (NAME.layout.json, the last, is a directory): the eight files renamed before it
 // get their previous contents back, and nothing else is left in the folder.
 TEST(Round2Outputs, FailedRenameRestoresThePreviousFiles) {
