@@ -31,6 +31,13 @@ bool inside(const fs::path& path, const fs::path& root) {
 
 std::string checkNamedPath(const std::string& path, const std::string& documentPath, const PathPolicy& policy,
                            const std::string& written) {
+  // The system's calls end a path at its first NUL: "a.png\u0000.jpg" would open a.png.
+  if (path.find('\0') != std::string::npos || written.find('\0') != std::string::npos) {
+    std::string shown = written.empty() ? path : written;
+    for (size_t at = shown.find('\0'); at != std::string::npos; at = shown.find('\0', at))
+      shown.replace(at, 1, "\\u0000");
+    return "the path '" + shown + "' holds a NUL character (\\u0000), which no file name can";
+  }
   const fs::path target = resolved(path);
   if (target.empty()) return {};
   const fs::path documentDir = fs::path(documentPath).parent_path();

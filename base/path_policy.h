@@ -21,7 +21,8 @@ struct PathPolicy {
 // "" when `path` (as the document's reader resolved it: relative paths joined to the document's
 // folder) lies inside the folder of `documentPath` or of one of policy.allowedDirs, each resolved
 // with realpath (symlinks included; the part of `path` that does not exist yet is taken as
-// written). Otherwise a message for the diagnostic at the path's JSON pointer. A path that cannot
+// written). Otherwise, and for a path holding a NUL character (which the system would cut there),
+// a message for the diagnostic at the path's JSON pointer. A path that cannot
 // be resolved (a symlink loop, a folder that cannot be searched) passes here: opening it fails.
 // The message quotes the path as the document wrote it (`written`; `path` when empty), and what
 // it resolves to when that differs.

@@ -133,6 +133,35 @@ TEST(HostilePaths, SymlinkOutOfTheFolderIsOutside) {
 }
 
 // A graph's texture default, through check, compile, compile --scene and the public API.
+// "\u0000" in a path: the system would open the part before it ("textures/checker.png"), so such a
+// path is an error at its pointer, for a graph's texture default, an import and a scene's material.
+TEST(HostilePaths, APathWithANulCharacterIsRefused) {
+  TempDir root;
+  fs::copy(kGraphs / "textures", root / "textures");
+  std::string graph = readFile(kGraphs / "textured.json");
+  const std::string png = "textures/checker.png";
+  graph.replace(graph.find(png), png.size(), png + "\\u0000.jpg");
+  writeFile(root / "t.json", graph);
+  ChildResult r = run({kFenyx, "compile", (root / "t.json").string(), "-o", (root / "out").string()});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("t.json: /nodes/albedoMap/default: error: the path 'textures/checker.png\\u0000.jpg' "
+                       "holds a NUL character"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(root / "out"));
+  writeFile(root / "lib.json", R"({"fenyx": 1, "imports": ["t.json\u0000x"], "nodes": {
+    "c": {"op": "constant", "value": [1, 0, 0, 1]}}, "output": "c"})");
+  r = run({kFenyx, "check", (root / "lib.json").string()});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("/imports/0: error: the path"), std::string::npos) << r.err;
+  writeScene(root / "s.json", R"("material": "t.json\u0000")");
+  r = render(root / "s.json");
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("s.json: /material: error: the path 't.json\\u0000' holds a NUL character"),
+            std::string::npos)
+      << r.err;
+}
+
 TEST(HostilePaths, GraphTextureDefaultsStayInTheGraphsFolder) {
   TempDir root;
   fs::create_directories(root / "g");
