@@ -10,6 +10,8 @@
 #include <locale>
 #include <set>
 #include <sstream>
+#include <string_view>
+#include <unordered_map>
 
 #include "base/input_file.h"
 #include "base/json.h"
@@ -341,25 +343,39 @@ std::pair<std::string, std::string> firstToken(const std::string& pointer) {
   return {token, end == std::string::npos ? std::string() : pointer.substr(end)};
 }
 
-size_t memberIndex(const JsonValue& object, const std::string& key) {
-  for (size_t i = 0; i < object.members.size(); ++i)
-    if (object.members[i].first == key) return i;
-  return object.members.size();
-}
+// An object's member names to their positions (the first, for a name written twice), so that
+// ranking one diagnostic per member of a large document stays linear in the document.
+class MemberPositions {
+ public:
+  explicit MemberPositions(const JsonValue* object) {
+    if (!object || !object->isObject()) return;
+    size_ = object->members.size();
+    positions_.reserve(size_);
+    for (size_t i = 0; i < size_; ++i) positions_.emplace(object->members[i].first, i);
+  }
+  size_t size() const { return size_; }
+  // The member's position, or size() when there is none of that name.
+  size_t of(const std::string& key) const {
+    const auto it = positions_.find(key);
+    return it == positions_.end() ? size_ : it->second;
+  }
+
+ private:
+  std::unordered_map<std::string_view, size_t> positions_;
+  size_t size_ = 0;
+};
 
 // Where a diagnostic's pointer falls in the document: the top-level member, then (under "nodes")
 // the node, in the order they are written. The whole document and members that are missing rank
 // first; what is inside one node keeps the order it was reported in.
-size_t documentRank(const JsonValue& root, const JsonValue* nodes, const std::string& pointer) {
+size_t documentRank(const MemberPositions& root, const MemberPositions& nodes, const std::string& pointer) {
   const auto [key, rest] = firstToken(pointer);
   if (key.empty()) return 0;
-  const size_t top = memberIndex(root, key);
-  if (top == root.members.size()) return 0;
+  const size_t top = root.of(key);
+  if (top == root.size()) return 0;
   size_t node = 0;
-  if (key == "nodes" && nodes && nodes->isObject() && !rest.empty())
-    node = 1 + memberIndex(*nodes, firstToken(rest).first);
-  const size_t stride =
-      (nodes && nodes->isObject() ? nodes->members.size() : 0) + 2;  // node ranks fit between
+  if (key == "nodes" && !rest.empty()) node = 1 + nodes.of(firstToken(rest).first);
+  const size_t stride = nodes.size() + 2;  // node ranks fit between
   return (top + 1) * stride + node;
 }
 
@@ -733,8 +749,9 @@ std::optional<GraphDoc> parseGraph(const std::string& text, const std::string& p
   // too. Nodes with errors are not in `graph`, and references to them are left unresolved: the
   // checker gives those no type, so nothing that reads them is reported a second time.
   if (nodeTable) typeCheck(graph, diags);
+  const MemberPositions topLevel(&root), nodeIds(nodes);
   diags.stableSortFrom(firstDiagnostic,
-                       [&](const Diagnostic& d) { return documentRank(root, nodes, d.pointer); });
+                       [&](const Diagnostic& d) { return documentRank(topLevel, nodeIds, d.pointer); });
   return std::nullopt;
 }
 
