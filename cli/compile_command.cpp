@@ -196,6 +196,14 @@ OutputFile depfileOf(const VariantsResult& r, const CompileArgs& args) {
   return {args.depfile, depfileText(absolute((std::filesystem::path(args.outputDir) / last).string()), deps)};
 }
 
+// The output directory and --depfile's folder, each created with its parents when missing, once
+// there is something to write.
+bool createOutputFolders(const CompileArgs& args, std::string& error) {
+  if (!createOutputDir(args.outputDir, error)) return false;
+  const std::string depfileFolder = std::filesystem::path(args.depfile).parent_path().string();
+  return depfileFolder.empty() || createOutputDir(depfileFolder, error);
+}
+
 // What the writing loop keeps of a compiled graph for the instances of it.
 struct BuiltMaterial {
   std::string name;
@@ -237,7 +245,7 @@ int writeInstance(InstanceJob& job, const std::vector<std::optional<BuiltMateria
     files.push_back({args.depfile, depfileText(absolute(path), deps)});
   }
   std::string error;
-  if (!files.empty() && !outputDirReady) outputDirReady = createOutputDir(args.outputDir, error);
+  if (!files.empty() && !outputDirReady) outputDirReady = createOutputFolders(args, error);
   if (!files.empty() && (!outputDirReady || !writeFilesAtomically(files, error))) {
     std::fprintf(stderr, "%s: error: %s\n", escapeDiagnosticText(job.file).c_str(),
                  escapeDiagnosticText(error).c_str());
@@ -442,7 +450,7 @@ int runCompile(const CompileArgs& args) {
           std::string error;
           if (cache) files = changedOnly(std::move(files));
           if (!args.depfile.empty() && units.instances.empty()) files.push_back(depfileOf(r, args));
-          if (!files.empty() && !outputDirReady) outputDirReady = createOutputDir(args.outputDir, error);
+          if (!files.empty() && !outputDirReady) outputDirReady = createOutputFolders(args, error);
           if (!files.empty() && (!outputDirReady || !writeFilesAtomically(files, error))) {
             std::fprintf(stderr, "%s: error: %s\n", escapeDiagnosticText(graphs[i]).c_str(),
                          escapeDiagnosticText(error).c_str());

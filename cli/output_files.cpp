@@ -180,12 +180,10 @@ std::string overlongFileName(const std::vector<OutputFile>& files) {
 std::string depfileProblem(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) return "is a directory";
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  const std::filesystem::path folder = parent.empty() ? std::filesystem::path(".") : parent;
-  const std::filesystem::file_status status = std::filesystem::status(folder, ec);
-  if (!std::filesystem::exists(status)) return "is in '" + folder.string() + "', which does not exist";
-  if (!std::filesystem::is_directory(status))
-    return "is in '" + folder.string() + "', which is not a directory";
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (folder.empty()) return "";
+  if (const std::string bad = outputDirProblem(folder.string()); !bad.empty())
+    return "is in '" + folder.string() + "', which " + bad;
   return "";
 }
 

@@ -32,8 +32,8 @@ inline constexpr size_t kMaxFileNameBytes = 255;
 std::string overlongFileName(const std::vector<OutputFile>& files);
 
 // What is wrong with --depfile's path before anything is compiled ("" when nothing is): a folder
-// there, or a folder to hold it that does not exist or is a file. Unlike the output directory, the
-// depfile's folder is not created: a build tool names a file in a folder it has made.
+// there, or a folder to hold it that cannot be made (outputDirProblem). Its folder is created when
+// missing, as the output directory is (it is often inside it).
 std::string depfileProblem(const std::string& path);
 
 // Creates the output directory with its parents when it is missing; false with *error when it

@@ -48,16 +48,20 @@ TEST(Round2Cli, EmptyOutputNameIsAUsageError) {
   EXPECT_EQ(entries(dir.path()), std::vector<std::string>{});  // no default-named PNG, no outputs
 }
 
-// A depfile in a folder that is missing or a file, or a folder named as the depfile: one line and
-// exit 1 before anything is compiled, and no output directory made (it used to be exit 3 after
-// compiling, with the output directory left behind, empty).
+// A depfile under a file, or a folder named as the depfile: one line and exit 1 before anything is
+// compiled, and no output directory made (it used to be exit 3 after compiling, with the output
+// directory left behind, empty). A missing folder is created, as the output directory is.
 TEST(Round2Cli, BadDepfilePathIsRefusedBeforeCompiling) {
   TempDir dir;
   writeFile(dir / "file", "x");
   fs::create_directories(dir / "folder");
+  ChildResult made = run({kFenyx, "compile", kGraph, "-o", (dir / "o").string(), "--depfile",
+                          (dir / "deps" / "sub" / "m.d").string()});
+  EXPECT_EQ(made.exitCode, 0) << made.err;
+  EXPECT_NE(readFile(dir / "deps" / "sub" / "m.d").find(".layout.json:"), std::string::npos);
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {(dir / "missing" / "m.d").string(), "which does not exist"},
       {(dir / "file" / "m.d").string(), "which is not a directory"},
+      {(dir / "file" / "sub" / "m.d").string(), "which is not a directory"},
       {(dir / "folder").string(), "is a directory"},
   };
   for (const auto& [depfile, says] : cases) {
