@@ -81,7 +81,7 @@ struct TextureSize {
 
 // The textures at fault when all of them together are over the scene's texel budget: the largest
 // ones (ties: in parameter order), as few as leave the rest within the budget. Empty when they fit.
-std::vector<size_t> texturesOverBudget(const std::vector<TextureSize>& textures) {
+std::vector<size_t> texturesOverBudget(const std::vector<TextureSize>& textures, uint64_t budget) {
   uint64_t total = 0;
   for (const TextureSize& t : textures) total += t.texels;  // each at most 16384^2: no overflow
   std::vector<size_t> order(textures.size());
@@ -90,7 +90,7 @@ std::vector<size_t> texturesOverBudget(const std::vector<TextureSize>& textures)
                    [&](size_t a, size_t b) { return textures[a].texels > textures[b].texels; });
   std::vector<size_t> blamed;
   for (size_t k : order) {
-    if (total <= budgets::kMaxSceneTexels) break;
+    if (total <= budget) break;
     blamed.push_back(k);
     total -= textures[k].texels;
   }
@@ -102,7 +102,8 @@ std::vector<size_t> texturesOverBudget(const std::vector<TextureSize>& textures)
 
 std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, const Scene& scene,
                                                     const SceneObject& object, uint32_t maxTextureDimension,
-                                                    DiagnosticList& diags) {
+                                                    DiagnosticList& diags, uint64_t texelsBefore) {
+  const uint64_t budget = budgets::kMaxSceneTexels - std::min(texelsBefore, budgets::kMaxSceneTexels);
   const size_t errorsBefore = diags.errorCount();
   const auto& params = material.module.parameters;
   MaterialInputs inputs;
@@ -170,13 +171,17 @@ std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, co
     textures.push_back({i, width, height, uint64_t(width) * height});
   }
   if (diags.errorCount() != errorsBefore) return std::nullopt;
-  if (const std::vector<size_t> blamed = texturesOverBudget(textures); !blamed.empty()) {
+  if (const std::vector<size_t> blamed = texturesOverBudget(textures, budget); !blamed.empty()) {
     uint64_t total = 0;
     for (const TextureSize& t : textures) total += t.texels;
     for (size_t k : blamed) {
       const TextureSize& t = textures[k];
-      const std::string budget = "the texture budget (" + std::to_string(budgets::kMaxSceneTexels) +
-                                 " texels for all of a scene's textures)";
+      const std::string budget =
+          "the texture budget (" + std::to_string(budgets::kMaxSceneTexels) +
+          " texels for all of a scene's textures" +
+          (texelsBefore ? ", of which the objects before this one decoded " + std::to_string(texelsBefore)
+                        : "") +
+          ")";
       std::string message = "texture " + inQuotes(textureWritten[t.param]) + ": png is " +
                             std::to_string(t.width) + "x" + std::to_string(t.height) + " (" +
                             std::to_string(t.texels) + " texels), ";
@@ -197,12 +202,30 @@ std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, co
     const size_t i = t.param;
     std::string error;
     if (!readPng(texturePaths[i], inputs.textures[i], error, maxTextureDimension,
-                 budgets::kMaxSceneTexels - texels))  // a file that changed since its header was read
+                 budget - texels))  // a file that changed since its header was read
       diags.error(textureSource[i].first, textureSource[i].second, cannotLoad(textureWritten[i], error));
     else
       texels += uint64_t(inputs.textures[i].width) * inputs.textures[i].height;
   }
   if (diags.errorCount() != errorsBefore) return std::nullopt;
+  return inputs;
+}
+
+std::optional<std::vector<MaterialInputs>> resolveSceneInputs(
+    const Scene& scene, const std::vector<const Material*>& objectMaterials, uint32_t maxTextureDimension,
+    DiagnosticList& diags) {
+  std::vector<MaterialInputs> inputs;
+  bool ok = true;
+  uint64_t texels = 0;  // decoded for the objects so far: one budget for the whole scene
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    std::optional<MaterialInputs> in = resolveMaterialInputs(*objectMaterials[i], scene, scene.objects[i],
+                                                             maxTextureDimension, diags, texels);
+    ok = ok && in.has_value();
+    if (in)
+      for (const Image& t : in->textures) texels += uint64_t(t.width) * t.height;
+    inputs.push_back(in ? std::move(*in) : MaterialInputs{});
+  }
+  if (!ok) return std::nullopt;
   return inputs;
 }
 

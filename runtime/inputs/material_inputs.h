@@ -25,8 +25,17 @@ struct MaterialInputs {
 MaterialInputs defaultInputs(const Material& material);
 
 // `object` (one of scene's) gives the overrides; the scene names the document in diagnostics.
+// `texelsBefore`: what the scene's other objects decoded already, out of the one texture budget of
+// the scene (budgets::kMaxSceneTexels).
 std::optional<MaterialInputs> resolveMaterialInputs(const Material& material, const Scene& scene,
                                                     const SceneObject& object, uint32_t maxTextureDimension,
-                                                    DiagnosticList& diags);
+                                                    DiagnosticList& diags, uint64_t texelsBefore = 0);
+
+// Every object's inputs, in scene.objects' order (objectMaterials[i] is object i's material), within
+// one texel budget for the whole scene: each object decodes its own textures, so a PNG that three
+// objects use counts three times. nullopt when any object has an error; every object's are reported.
+std::optional<std::vector<MaterialInputs>> resolveSceneInputs(
+    const Scene& scene, const std::vector<const Material*>& objectMaterials, uint32_t maxTextureDimension,
+    DiagnosticList& diags);
 
 }  // namespace fenyx

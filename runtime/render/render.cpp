@@ -201,15 +201,12 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
     return fail(Status::InputError);
   }
   // Every object's inputs (its parameters and textures), each object's errors reported.
-  std::vector<MaterialInputs> inputs;
-  bool inputsOk = true;
-  for (size_t i = 0; i < scene->objects.size(); ++i) {
-    std::optional<MaterialInputs> in = resolveMaterialInputs((*materials)[materialOf[i]].material, *scene,
-                                                             scene->objects[i], maxDimension, result.diags);
-    inputsOk = inputsOk && in.has_value();
-    inputs.push_back(in ? std::move(*in) : MaterialInputs{});
-  }
-  if (!inputsOk) return fail(Status::InputError);
+  std::vector<const Material*> objectMaterials;
+  for (size_t m : materialOf) objectMaterials.push_back(&(*materials)[m].material);
+  std::optional<std::vector<MaterialInputs>> resolved =
+      resolveSceneInputs(*scene, objectMaterials, maxDimension, result.diags);
+  if (!resolved) return fail(Status::InputError);
+  std::vector<MaterialInputs> inputs = std::move(*resolved);
   std::vector<bool> blends;
   for (size_t m : materialOf)
     blends.push_back((*materials)[m].material.graph.renderState.value_or(RenderState{}).blends());

@@ -107,15 +107,12 @@ WebGlScene webglSceneOf(const std::string* text, const std::string& scenePath, c
         "has none; render the scene with --via glsl, hlsl or cpu)");
     return fail(Status::InputError);
   }
-  std::vector<MaterialInputs> inputs;
-  bool inputsOk = true;
-  for (size_t i = 0; i < scene->objects.size(); ++i) {
-    std::optional<MaterialInputs> in = resolveMaterialInputs(
-        (*materials)[materialOf[i]].material, *scene, scene->objects[i], kWebGlMaxTextureSize, result.diags);
-    inputsOk = inputsOk && in.has_value();
-    inputs.push_back(in ? std::move(*in) : MaterialInputs{});
-  }
-  if (!inputsOk) return fail(Status::InputError);
+  std::vector<const Material*> objectMaterials;
+  for (size_t m : materialOf) objectMaterials.push_back(&(*materials)[m].material);
+  std::optional<std::vector<MaterialInputs>> resolved =
+      resolveSceneInputs(*scene, objectMaterials, kWebGlMaxTextureSize, result.diags);
+  if (!resolved) return fail(Status::InputError);
+  std::vector<MaterialInputs> inputs = std::move(*resolved);
   CompileOptions compile;
   compile.lights.dynamic = false;
   for (const Light& l : scene->lights) compile.lights.staticTypes.push_back(l.type);

@@ -6,6 +6,7 @@
 
 #include "driver/budgets.h"
 #include "driver/compile.h"
+#include "image/png.h"
 #include "scene/file_io.h"
 #include "scene/scene.h"
 #include "support.h"
@@ -88,6 +89,39 @@ TEST(Round3Textures, TexelBudgetBlamesTheTexturesAtFault) {
   EXPECT_TRUE(r.err.starts_with((dir / "m.json").string() +
                                 ": /nodes/a/default: error: texture 'a.png': png is 8192x8192"))
       << r.err;
+}
+
+// The budget is the whole scene's: every object decodes its own textures, so 32 objects naming one
+// 8192 x 8192 PNG took 8.7 GB. The second object's texture alone fits, but not beside the texels
+// the first object decoded: it is refused at its place, and the message says how many those were.
+TEST(Round3Textures, TheBudgetIsSharedByTheScenesObjects) {
+  TempDir dir;
+  writeFile(dir / "t.json", R"({"fenyx": 1, "name": "t", "nodes": {
+    "map": {"op": "parameter", "type": "texture2d", "default": "small.png"},
+    "uv": {"op": "texcoord"},
+    "s": {"op": "sample", "inputs": {"texture": "map", "uv": "uv"}},
+    "u": {"op": "unlit", "inputs": {"color": "s"}}}, "output": "u"})");
+  Image big;  // 4096 x 4096, all one colour: it compresses to a few kilobytes
+  big.width = big.height = 4096;
+  big.rgba.assign(size_t(4096) * 4096 * 4, 200);
+  std::string error;
+  ASSERT_TRUE(writePng((dir / "big.png").string(), big, error)) << error;
+  writeFile(dir / "small.png", headerOnlyPng(16, 16));
+  writeFile(dir / "wide.png", headerOnlyPng(8192, 7000));  // 57,344,000 texels: alone within it
+  const std::string s = (dir / "s.scene.json").string();
+  writeFile(
+      s,
+      R"({"fenyx": 1, "width": 16, "height": 16, "camera": {"eye": [0, 0, 4], "perspective": {"fov_y_deg": 45}},
+    "objects": [{"material": "t.json", "mesh": "plane", "parameters": {"map": "big.png"}},
+                {"material": "t.json", "mesh": "plane", "parameters": {"map": "wide.png"}}]})");
+  const ChildResult r = run({kFenyx, "render", s, "--via", "cpu", "-o", (dir / "o.png").string()});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_EQ(lines(r.err),
+            (std::vector<std::string>{
+                s + ": /objects/1/parameters/map: error: texture 'wide.png': png is 8192x7000 (57344000 "
+                    "texels), over the texture budget (67108864 texels for all of a scene's textures, of "
+                    "which the objects before this one decoded 16777216)"}));
+  EXPECT_FALSE(fs::exists(dir / "o.png"));
 }
 
 // Item 2: a texture that alone is over the budget is named as such, and the scene's other texture
