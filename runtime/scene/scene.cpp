@@ -146,9 +146,18 @@ std::shared_ptr<const Mesh> readPoints(const Json& v, const std::string& at, jso
   return mesh;
 }
 
-// The meshes a scene has loaded, by resolved name: objects that name the same mesh share it, so a
-// scene's memory grows with its distinct meshes, not with its objects.
-using MeshCache = std::map<std::string, std::shared_ptr<const Mesh>>;
+// The meshes a scene has loaded, by resolved name and selection: objects that name the same mesh
+// share it, so a scene's memory grows with its distinct meshes, not with its objects. Together they
+// hold at most kMaxGltfVertices vertices and as many triangle corners, the bound of one mesh, so
+// that distinct selections of one file (each of a glTF's materials, its scenes) cannot multiply it.
+struct MeshCache {
+  size_t limit = kMaxGltfVertices;  // SceneLimits::maxMeshVertices
+  std::map<std::string, std::shared_ptr<const Mesh>> byKey;
+  size_t vertices = 0, corners = 0;  // of every mesh in byKey
+
+  // What a mesh loaded next may hold of each.
+  size_t left() const { return limit - std::min(std::max(vertices, corners), limit); }
+};
 
 // An object's "mesh" member (`object` holds it; `at` is the object's place, "" or "/objects/N").
 // An integer from `min` to 1,000,000 (a glTF index: -1 only where "none" is meant).
@@ -216,7 +225,7 @@ void readMesh(const Json& object, const std::string& at, const PathResolver& res
   if (selection.scene >= 0) key += "#scene=" + std::to_string(selection.scene);
   if (selection.material) key += "#material=" + std::to_string(*selection.material);
   out.meshName = key;
-  if (auto cached = cache.find(key); cached != cache.end()) {
+  if (auto cached = cache.byKey.find(key); cached != cache.byKey.end()) {
     out.mesh = cached->second;
     return;
   }
@@ -232,7 +241,13 @@ void readMesh(const Json& object, const std::string& at, const PathResolver& res
     // A glTF's buffers are held to the scene's path policy, as the scene's own paths are.
     selection.documentPath = resolve.scenePath;
     selection.paths = resolve.policy;
+    selection.maxVertices = std::min(selection.maxVertices, cache.left());
     const bool loaded = gltf ? loadGltf(file, selection, *mesh, error) : loadObj(file, *mesh, error);
+    if (!loaded && selection.maxVertices < kMaxGltfVertices)  // the limit left by the other meshes
+      if (const size_t at = error.find(" (the limit)"); at != std::string::npos)
+        error.replace(at, std::string(" (the limit)").size(),
+                      " (what the scene's meshes before it leave of the " + std::to_string(cache.limit) +
+                          " they may hold together)");
     if (!loaded) {
       // The OBJ reader names the file it was given (FILE:LINE: ...): name it as the scene wrote it.
       if (error.starts_with(file + ":")) error.replace(0, file.size(), *name);
@@ -240,8 +255,18 @@ void readMesh(const Json& object, const std::string& at, const PathResolver& res
       return;
     }
   }
+  if (std::max(mesh->vertices.size(), mesh->indices.size()) > cache.left()) {
+    r.error(pointer,
+            "mesh " + json::quote(*name) + " has " + std::to_string(mesh->vertices.size()) +
+                " vertices and " + std::to_string(mesh->indices.size()) +
+                " triangle corners, more than the scene's meshes may hold beside the ones before it (" +
+                std::to_string(cache.limit) + " of each together)");
+    return;
+  }
+  cache.vertices += mesh->vertices.size();
+  cache.corners += mesh->indices.size();
   out.mesh = mesh;
-  cache.emplace(key, std::move(mesh));
+  cache.byKey.emplace(key, std::move(mesh));
 }
 
 // The members of one object, at `at` in `v` (the document's root for the single-object form).
@@ -268,8 +293,10 @@ std::optional<SceneObject> readObject(const Json& v, const std::string& at, cons
 // The members an object holds, which the objects form gives per object and never at the top level.
 const std::initializer_list<std::string_view> kObjectMembers = {"material", "parameters", "mesh", "world"};
 
-void readObjects(const Json& root, const PathResolver& resolve, Scene& scene, json::Reporter& r) {
+void readObjects(const Json& root, const PathResolver& resolve, size_t maxMeshVertices, Scene& scene,
+                 json::Reporter& r) {
   MeshCache meshes;
+  meshes.limit = maxMeshVertices;
   const Json* list = json::member(root, "objects");
   if (!list) {  // the single-object form of formats-v1
     if (auto object = readObject(root, "", resolve, meshes, r)) scene.objects.push_back(std::move(*object));
@@ -314,7 +341,7 @@ std::optional<Scene> parse(const std::string& text, const std::string& path, Dia
                          "lights", "width", "height", "background", "post", "time", "output_encoding"},
                         r)) {
     if (const Json* v = json::required(root, "", "fenyx", r)) readVersion(*v, r);
-    readObjects(root, resolve, scene, r);
+    readObjects(root, resolve, limits.maxMeshVertices, scene, r);
     if (const Json* v = json::member(root, "post"))
       if (auto post = readPath(*v, "/post", r))
         if (auto resolved = resolve(*post, "/post", r)) scene.postPath = *resolved;

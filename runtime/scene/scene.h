@@ -17,6 +17,7 @@
 #include "math/linalg.h"
 #include "scene/camera.h"
 #include "scene/mesh.h"
+#include "scene/meshes.h"
 
 namespace fenyx {
 
@@ -43,6 +44,9 @@ struct SceneLimits {
   // Where the files the scene names (material, mesh, textures, post) may lie: inside the scene's
   // folder tree, or one of these (base/path_policy.h; the CLI's --allow-path).
   PathPolicy paths;
+  // Vertices, and as many triangle corners, that all the meshes the scene loads hold together (the
+  // bound of one mesh, kMaxGltfVertices; tests lower it).
+  size_t maxMeshVertices = kMaxObjVertices;
 };
 
 // One thing a scene draws: a material on a mesh under a world transform. The single-object form of

@@ -60,6 +60,30 @@ TEST(GltfSelection, EachSelectionDrawsOnlyItsPrimitives) {
   EXPECT_NE(s->objects[0].meshName, s->objects[1].meshName);
 }
 
+// The scene's meshes share one bound: distinct selections of one file each stayed within a mesh's
+// bound, so 256 of them multiplied it (200 GB for a 10 MB glTF). Material 0 (4 vertices, 6 corners)
+// fits a bound of 8, as does material 1 (3 and 3) alone, but not beside it; the whole scene again
+// is the cached mesh, free. Every mesh is counted once, however many objects name it.
+TEST(GltfSelection, TheScenesMeshesShareOneBound) {
+  test::TempDir dir;
+  const std::string path = writeModel(dir.path());
+  SceneLimits limits;
+  limits.maxMeshVertices = 8;
+  DiagnosticList diags;
+  EXPECT_TRUE(parseScene(sceneText(R"({"material": "m.json", "mesh": {"gltf": "model.gltf", "material": 0}},
+      {"material": "m.json", "mesh": {"gltf": "model.gltf", "material": 0}})"),
+                         path, diags, limits))
+      << diags.format();
+  EXPECT_FALSE(parseScene(sceneText(R"({"material": "m.json", "mesh": {"gltf": "model.gltf", "material": 0}},
+      {"material": "m.json", "mesh": {"gltf": "model.gltf", "material": 1}})"),
+                          path, diags, limits));
+  EXPECT_EQ(diags.format(),
+            path +
+                ": /objects/1/mesh: error: cannot load mesh 'model.gltf': the mesh has more than 2 vertices "
+                "or triangle corners (what the scene's meshes before it leave of the 8 they may hold "
+                "together)\n");
+}
+
 TEST(GltfSelection, BadMembersAreErrorsAtTheirPointers) {
   test::TempDir dir;
   const std::string path = writeModel(dir.path());
