@@ -7,6 +7,10 @@
 
 namespace fenyx {
 
+// The nearest a scene's camera may see (its "near"): nearer, float depth loses the precision the
+// paths need to draw alike (docs/formats.md).
+inline constexpr double kMinCameraNear = 1e-6;
+
 struct Camera {
   math::Vec3 eye{0, 0, 0}, target{0, 0, 0}, up{0, 1, 0};
   bool perspective = false;

@@ -17,7 +17,7 @@ using json::Json;
 // reference and the GPU paths, which round differently, drew images up to 255/255 apart.
 constexpr double kMinFovYDeg = 0.01, kMaxFovYDeg = 179;
 constexpr double kMinHalfHeight = 1e-6, kMaxHalfHeight = 1e6;
-constexpr double kMinNear = 1e-6, kMaxFarOverNear = 1e6;
+constexpr double kMinNear = kMinCameraNear, kMaxFarOverNear = 1e6;
 
 // The projection block, {"half_height": h} or {"fov_y_deg": f}; absent members keep Camera's
 // defaults (1 and 60 degrees), an extension of the spec.

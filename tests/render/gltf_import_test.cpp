@@ -273,6 +273,46 @@ TEST(GltfImportCli, CameraAndLightsTheSceneReaderWouldRefuseAreAdjustedWithWarni
   EXPECT_TRUE(loadScene((out / "model.scene.json").string(), diags)) << diags.format();
 }
 
+// More that the scene reader refuses, each written into the scene as it was before (exit 0, a
+// scene that then did not load): a near plane under 1e-6, a spot cone of angle 0 (inner and outer
+// both 0) and a light whose colour times intensity is beyond 1e9.
+TEST(GltfImportCli, NearPlaneSpotConeAndLightRangeAreAdjustedWithWarnings) {
+  test::GltfWriter w;
+  const int pos = w.floats({-1, -1, 0, 1, -1, 0, 0, 1, 0}, "VEC3");
+  const int tri = w.node({{"attributes", {{"POSITION", pos}}}});
+  w.doc["cameras"] = Json::array(
+      {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 1e-9}, {"zfar", 100}}}}});
+  w.doc["nodes"].push_back({{"translation", {0, 0, 3}}, {"camera", 0}});
+  w.doc["extensionsUsed"] = {"KHR_lights_punctual"};
+  w.doc["extensions"] = {{"KHR_lights_punctual",
+                          {{"lights",
+                            {{{"type", "spot"}, {"spot", {{"innerConeAngle", 0}, {"outerConeAngle", 0}}}},
+                             {{"type", "point"}, {"intensity", 1e30}}}}}}};
+  w.doc["nodes"].push_back(
+      {{"translation", {0, 0, 2}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  w.doc["nodes"].push_back(
+      {{"translation", {0, 1, 2}}, {"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}});
+  w.scene({tri, 1, 2, 3});
+  TempDir dir;
+  dir.write("model.gltf", w.dataUriGltf());
+  const fs::path out = dir.path() / "imported";
+  const testcommon::ProcessResult r = importGltf(dir.path() / "model.gltf", out);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* warning : {"model.gltf: /cameras/0/perspective/znear: warning: znear is below 1e-06",
+                              "model.gltf: /extensions/KHR_lights_punctual/lights/0/spot: warning: the "
+                              "cone's inner angle is not below",
+                              "model.gltf: /extensions/KHR_lights_punctual/lights/1/intensity: warning: the "
+                              "light's colour times its "
+                              "intensity is out of the range a scene takes"})
+    EXPECT_NE(r.err.find(warning), std::string::npos) << warning << "\n" << r.err;
+  const Json scene = readJson(out / "model.scene.json");
+  EXPECT_EQ(scene["camera"]["near"].get<double>(), 1e-6);
+  ASSERT_EQ(scene["lights"].size(), 1u) << "the spot light; the point light is left out";
+  EXPECT_LT(scene["lights"][0]["cos_outer"].get<double>(), scene["lights"][0]["cos_inner"].get<double>());
+  DiagnosticList diags;
+  EXPECT_TRUE(loadScene((out / "model.scene.json").string(), diags)) << diags.format();
+}
+
 // A warning quotes the glTF's names as fenyx's diagnostics do: control characters escaped (one line
 // that cannot drive the terminal), and a name in the pointer escaped as RFC 6901 says ('/' as ~1,
 // '~' as ~0).

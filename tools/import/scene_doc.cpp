@@ -4,7 +4,9 @@
 #include <cmath>
 
 #include "base/lights.h"
+#include "scene/camera.h"
 #include "scene/gltf_files.h"
+#include "scene/json_read.h"
 
 namespace fenyx::import {
 namespace {
@@ -100,14 +102,22 @@ Json sceneDocument(const SceneSource& source, int scene, const SceneContents& co
       camera["perspective"] = {{"fov_y_deg", std::clamp(c.perspective.yfov * 180 / kPi, 0.01, 179.0)}};
       if (c.perspective.aspectRatio > 0)
         width = uint32_t(std::clamp(std::lround(height * c.perspective.aspectRatio), 1L, 4096L));
-      if (c.perspective.znear > 0) camera["near"] = c.perspective.znear;
-      if (c.perspective.zfar > c.perspective.znear) camera["far"] = c.perspective.zfar;
-      if (c.perspective.znear > 0 && c.perspective.zfar > c.perspective.znear * kMaxDepthRatio) {
+      // The scene's near plane is at least kMinCameraNear away (its reader's rule).
+      double near = c.perspective.znear;
+      if (near > 0 && near < kMinCameraNear) {
+        warn("/cameras/" + std::to_string(contents.camera) + "/perspective/znear",
+             "znear is below " + json::formatNumber(kMinCameraNear) +
+                 ", the nearest a scene's camera sees; it is " + "moved out to that");
+        near = kMinCameraNear;
+      }
+      if (near > 0) camera["near"] = near;
+      if (c.perspective.zfar > near) camera["far"] = c.perspective.zfar;
+      if (near > 0 && c.perspective.zfar > near * kMaxDepthRatio) {
         // fenyx keeps the depth buffer's precision: far at most 1e6 times near (the scene's rule).
-        camera["far"] = c.perspective.znear * kMaxDepthRatio;
+        camera["far"] = near * kMaxDepthRatio;
         warn("/cameras/" + std::to_string(contents.camera) + "/perspective/zfar",
              "zfar is more than 1e6 times znear; it is brought in to " +
-                 std::to_string(c.perspective.znear * kMaxDepthRatio));
+                 std::to_string(near * kMaxDepthRatio));
       }
     }
     doc["camera"] = std::move(camera);
@@ -140,12 +150,19 @@ Json sceneDocument(const SceneSource& source, int scene, const SceneContents& co
     const math::Vec3 position = math::transformPoint(placed.world, {0, 0, 0});
     const math::Vec3 axis = math::transformDirection(placed.world, {0, 0, -1});
     bool finite = math::length(axis) > 0 && std::isfinite(l.intensity);
-    for (double c : l.color) finite &= std::isfinite(c * l.intensity);
-    for (double c : position) finite &= std::isfinite(c);
+    for (double c : position) finite &= std::isfinite(c) && std::abs(c) <= json::kMaxMagnitude;
     if (!finite) {
       warn("/nodes/" + std::to_string(placed.node),
-           "the light's node scales it to nothing or its colour times "
-           "intensity is not finite; the light is left out");
+           "the light's node scales it to nothing or puts it out of range; the light is left out");
+      continue;
+    }
+    bool inRange = true;  // a scene's numbers are at most 1e9 in magnitude
+    for (const Json& c : color)
+      inRange &= std::isfinite(c.get<double>()) && std::abs(c.get<double>()) <= json::kMaxMagnitude;
+    if (!inRange) {
+      warn(at + "/intensity",
+           "the light's colour times its intensity is out of the range a scene takes (1e9 in "
+           "magnitude); the light is left out");
       continue;
     }
     const math::Vec3 direction = math::normalize(axis);
@@ -164,7 +181,8 @@ Json sceneDocument(const SceneSource& source, int scene, const SceneContents& co
       if (!(outer < inner)) {
         warn(at + "/spot",
              "the cone's inner angle is not below its outer angle: the inner one is moved inside it");
-        inner = std::min(1.0, outer + 1e-3);
+        outer = std::min(outer, 1.0 - 2e-3);  // a cone of angle 0 has no inside to move it into
+        inner = outer + 1e-3;
       }
       light["cos_inner"] = inner;
       light["cos_outer"] = outer;
