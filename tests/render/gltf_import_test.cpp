@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "../scene/gltf_writer.h"
+#include "driver/compile.h"
 #include "path_parity.h"
 #include "pbr_reference.h"
 #include "scene/scene.h"
@@ -310,6 +311,38 @@ TEST(GltfImportCli, NearPlaneSpotConeAndLightRangeAreAdjustedWithWarnings) {
   ASSERT_EQ(scene["lights"].size(), 1u) << "the spot light; the point light is left out";
   EXPECT_LT(scene["lights"][0]["cos_outer"].get<double>(), scene["lights"][0]["cos_inner"].get<double>());
   DiagnosticList diags;
+  EXPECT_TRUE(loadScene((out / "model.scene.json").string(), diags)) << diags.format();
+}
+
+// An image whose header is larger than a scene loads is left out with a warning (it was copied, and
+// the scene then failed to load it), and a factor beyond float's range is filled in as a missing
+// one is (it was written, and the graph reader refused it).
+TEST(GltfImportCli, OversizedImagesAndFactorsBeyondFloatAreLeftOut) {
+  test::GltfWriter w;
+  const int pos = w.floats({-1, -1, 0, 1, -1, 0, 0, 1, 0}, "VEC3");
+  const int uv = w.floats({0, 0, 1, 0, 0, 1}, "VEC2");
+  const int tri = w.node({{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv}}}, {"material", 0}});
+  w.doc["images"] = Json::array({{{"uri", "huge.png"}}});
+  w.doc["textures"] = Json::array({{{"source", 0}}});
+  w.doc["materials"] =
+      Json::array({{{"name", "big"},
+                    {"pbrMetallicRoughness",
+                     {{"baseColorFactor", {1e308, 1e308, 1, 1}}, {"baseColorTexture", {{"index", 0}}}}}}});
+  w.scene({tri});
+  TempDir dir;
+  auto be32 = [](uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; };
+  dir.write("huge.png", "\x89PNG\r\n\x1a\n" + be32(13) + "IHDR" + be32(100000) + be32(100000) +
+                            std::string("\x08\x06\x00\x00\x00", 5) + be32(0));
+  dir.write("model.gltf", w.dataUriGltf());
+  const fs::path out = dir.path() / "imported";
+  const testcommon::ProcessResult r = importGltf(dir.path() / "model.gltf", out);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("model.gltf: /images/0: warning: the image is larger than 16384 texels a side"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out / "model_textures"));
+  DiagnosticList diags;
+  EXPECT_TRUE(loadMaterial((out / "model_big.json").string(), diags)) << diags.format();
   EXPECT_TRUE(loadScene((out / "model.scene.json").string(), diags)) << diags.format();
 }
 

@@ -59,12 +59,28 @@ void appendBytes(void* context, void* data, int size) {
   out->append(static_cast<const char*>(data), size_t(size));
 }
 
+// The largest texture a scene loads (scene/scene.h's SceneLimits::maxImageDimension).
+constexpr int kMaxImageDimension = 16384;
+
 // An image's PNG bytes: as they are when PNG, else decoded (JPEG and the other formats stb_image
-// reads) and encoded as an RGBA PNG. "" when the bytes cannot be decoded.
-std::string pngBytes(const std::vector<unsigned char>& bytes) {
-  if (isPng(bytes)) return std::string(bytes.begin(), bytes.end());
+// reads) and encoded as an RGBA PNG. "" when the bytes cannot be decoded, or when the image is
+// larger than a scene takes (`tooLarge` then says so): a PNG is copied as it is, so its header is
+// what is checked.
+std::string pngBytes(const std::vector<unsigned char>& bytes, bool& tooLarge) {
+  tooLarge = false;
   if (bytes.empty() || bytes.size() > size_t(INT32_MAX)) return "";
   int w = 0, h = 0, channels = 0;
+  if (isPng(bytes) && bytes.size() >= 24) {  // IHDR's width and height (stb_image refuses huge ones)
+    auto be32 = [&](size_t at) {
+      return uint32_t(bytes[at]) << 24 | uint32_t(bytes[at + 1]) << 16 | uint32_t(bytes[at + 2]) << 8 |
+             uint32_t(bytes[at + 3]);
+    };
+    tooLarge = be32(16) > uint32_t(kMaxImageDimension) || be32(20) > uint32_t(kMaxImageDimension);
+  } else if (stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels)) {
+    tooLarge = w > kMaxImageDimension || h > kMaxImageDimension;
+  }
+  if (tooLarge) return "";
+  if (isPng(bytes)) return std::string(bytes.begin(), bytes.end());
   std::unique_ptr<unsigned char, void (*)(void*)> pixels(
       stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels, 4), stbi_image_free);
   if (!pixels || w <= 0 || h <= 0) return "";
@@ -182,11 +198,15 @@ std::string import(const std::string& path, const PathPolicy& policy, ImportResu
     if (auto it = imageFiles.find(image); it != imageFiles.end()) return it->second;
     const tinygltf::Image& img = model.images[size_t(image)];
     const std::string at = "/images/" + std::to_string(image);
-    std::string png = pngBytes(img.image);
+    bool tooLarge = false;
+    std::string png = pngBytes(img.image, tooLarge);
     if (png.empty()) {
       out.warnings.warning(
           gltfName, at,
-          std::string(img.image.empty() ? "the image could not be read" : "the image could not be decoded") +
+          std::string(img.image.empty() ? "the image could not be read"
+                      : tooLarge        ? "the image is larger than " + std::to_string(kMaxImageDimension) +
+                                       " texels a side, the largest a scene loads"
+                                 : "the image could not be decoded") +
               "; the textures using it are left out and their factors kept");
       return imageFiles[image] = "";
     }

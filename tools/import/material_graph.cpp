@@ -1,5 +1,6 @@
 #include "material_graph.h"
 
+#include <cfloat>
 #include <cmath>
 #include <set>
 
@@ -151,9 +152,12 @@ class GraphBuilder {
   std::string pointer_;
 };
 
+// A factor's numbers, `fill` for a missing one and for one that is not a float (not finite, or
+// beyond float's range: the graph reader refuses those).
 Json numbers(const std::vector<double>& v, size_t n, double fill) {
   Json a = Json::array();
-  for (size_t i = 0; i < n; ++i) a.push_back(i < v.size() && std::isfinite(v[i]) ? v[i] : fill);
+  for (size_t i = 0; i < n; ++i)
+    a.push_back(i < v.size() && std::isfinite(v[i]) && std::abs(v[i]) <= double(FLT_MAX) ? v[i] : fill);
   return a;
 }
 
