@@ -7,8 +7,9 @@ find_program(FENYX_NODE node)
 if(NOT FENYX_NODE)
   set(FENYX_NODE node)
 endif()
-add_executable(gallery_tests gallery_test.cpp)
-target_link_libraries(gallery_tests PRIVATE fenyx_test_support nlohmann_json::nlohmann_json GTest::gtest_main)
+add_executable(gallery_tests gallery_test.cpp preview_budget_test.cpp)
+target_link_libraries(gallery_tests PRIVATE fenyx_gallery fenyx_test_support nlohmann_json::nlohmann_json
+  GTest::gtest_main)
 target_compile_definitions(gallery_tests PRIVATE
   FENYX_NODE="${FENYX_NODE}"
   FENYX_SOURCE_DIR="${FENYX_SOURCE_DIR}"

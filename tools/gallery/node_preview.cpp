@@ -94,6 +94,12 @@ std::string previewSceneJson(const std::string& material, uint32_t size) {
 
 std::map<std::string, NodePreview> previewNodes(const Material& material, const std::string& graphText,
                                                 uint32_t size, const PathPolicy& paths) {
+  // Each thumbnail parses and types the whole graph again and renders its node's subgraph on every
+  // pixel, so the thumbnails of a long chain cost the square of its length. Their work (the graph's
+  // nodes and the subgraph's IR instructions, times the pixels) is held to kMaxPreviewWork: the nodes
+  // past it, in document order, get a note instead.
+  const uint64_t pixels = uint64_t(size) * size;
+  uint64_t work = 0;
   std::map<std::string, NodePreview> previews;
   const GraphDoc& graph = material.graph;
   const std::filesystem::path file(graph.file);
@@ -115,6 +121,12 @@ std::map<std::string, NodePreview> previewNodes(const Material& material, const 
       preview.note = "no preview: " + (scene ? std::string("the graph cannot be read") : sceneDiags.format());
       continue;
     }
+    if (work + uint64_t(graph.nodes.size()) * pixels > kMaxPreviewWork) {
+      preview.note = "no preview: the graph's thumbnails are over the gallery's budget of work (" +
+                     std::to_string(kMaxPreviewWork) + " node-pixels); the nodes before this one have theirs";
+      continue;
+    }
+    work += uint64_t(graph.nodes.size()) * pixels;
     ordered_json g = doc;
     for (const char* field : {"displacement", "tessellation", "sprites", "render_state"}) g.erase(field);
     const std::string output =
@@ -133,6 +145,13 @@ std::map<std::string, NodePreview> previewNodes(const Material& material, const 
       continue;
     }
     const Material m = makeMaterial(std::move(*previewGraph), std::move(*previewTyping));
+    if (work + uint64_t(m.module.insts.size()) * pixels > kMaxPreviewWork) {
+      preview.note = "no preview: the graph's thumbnails are over the gallery's budget of work (" +
+                     std::to_string(kMaxPreviewWork) + " node-pixels); the nodes before this one have theirs";
+      work = kMaxPreviewWork;  // and none after it
+      continue;
+    }
+    work += uint64_t(m.module.insts.size()) * pixels;
     const std::optional<MaterialInputs> inputs =
         resolveMaterialInputs(m, *scene, scene->objects.front(), 16384, diags);
     if (!inputs) {

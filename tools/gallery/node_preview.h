@@ -18,6 +18,12 @@ struct NodePreview {
   std::string note;  // why it has none ("a matrix"), or "" when it has one
 };
 
+// The thumbnails' work in a graph: the nodes parsed and the IR instructions rendered for each, times
+// its pixels, summed. The 64x64 thumbnails of every node of a 200-node chain fit (20 s of CPU on
+// the development machine); a longer one's later nodes get a note instead of a thumbnail (a
+// 1,000-node chain: the first 123, 52 s, where drawing all of them took 487 s).
+inline constexpr uint64_t kMaxPreviewWork = uint64_t(1600) * 1000 * 1000;
+
 // `graphText` is the file `material` was loaded from (a material graph, not a post-process).
 std::map<std::string, NodePreview> previewNodes(const Material& material, const std::string& graphText,
                                                 uint32_t size, const PathPolicy& paths);
