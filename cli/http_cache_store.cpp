@@ -9,17 +9,21 @@
 namespace fenyx::cli {
 namespace {
 
-// An entry is one stage's SPIR-V: a response larger than this is not one (as the folder's bound).
-constexpr curl_off_t kMaxEntryBytes = curl_off_t(256) << 20;
+// An entry is one stage's SPIR-V: a response larger than this is not one (spirv/cache.h).
+constexpr curl_off_t kMaxEntryBytes = curl_off_t(kMaxCacheEntryBytes);
 
 struct Body {
   std::string bytes;
   bool tooLarge = false;
+  // The store's "off": once one request has turned the cache off, the others still receiving stop,
+  // so that requests in flight (one per -j thread) hold no more than they already have.
+  const std::atomic<bool>* off = nullptr;
 };
 
 size_t receive(char* data, size_t size, size_t count, void* user) {
   auto* body = static_cast<Body*>(user);
   const size_t n = size * count;
+  if (body->off && body->off->load()) return 0;  // aborts the transfer
   if (curl_off_t(body->bytes.size() + n) > kMaxEntryBytes) {
     body->tooLarge = true;
     return 0;  // aborts the transfer
@@ -88,6 +92,7 @@ std::optional<std::string> HttpCacheStore::get(const std::string& key) {
   Handle h = handleFor(curl, urlOf(key), timeoutMs_);
   if (!h) return std::nullopt;
   Body body;
+  body.off = &off_;
   curl.easySetopt(h.get(), CURLOPT_WRITEFUNCTION, &receive);
   curl.easySetopt(h.get(), CURLOPT_WRITEDATA, &body);
   curl.easySetopt(h.get(), CURLOPT_MAXFILESIZE_LARGE, kMaxEntryBytes);
@@ -95,8 +100,14 @@ std::optional<std::string> HttpCacheStore::get(const std::string& key) {
   long status = 0;
   curl.easyGetinfo(h.get(), CURLINFO_RESPONSE_CODE, &status);
   if (rc == CURLE_OK && status == 200) return std::move(body.bytes);
-  if (rc == CURLE_OK && status == 404) return std::nullopt;                 // a miss
-  if (body.tooLarge || rc == CURLE_FILESIZE_EXCEEDED) return std::nullopt;  // not an entry: a miss
+  if (rc == CURLE_OK && status == 404) return std::nullopt;  // a miss
+  if (off_) return std::nullopt;                             // another request turned the cache off meanwhile
+  if (body.tooLarge || rc == CURLE_FILESIZE_EXCEEDED) {
+    // Not an entry, and no cache sends one: a server streaming without end, or not a cache.
+    fail("GET answered with more than " + std::to_string(kMaxEntryBytes >> 20) +
+         " MiB, more than a stage's SPIR-V can be");
+    return std::nullopt;
+  }
   fail(rc != CURLE_OK ? std::string("GET failed: ") + curl.easyStrerror(rc)
                       : "GET answered HTTP " + std::to_string(status));
   return std::nullopt;

@@ -134,10 +134,9 @@ uint64_t headerChecksum(const EntryHeader& h) {
 }
 
 // Through the one reader of input files (input_file.h): a FIFO or device planted in the cache folder
-// is a miss, not a hang. An entry is one stage's SPIR-V, far below the bound.
+// is a miss, not a hang; so is a file over kMaxCacheEntryBytes.
 bool readFile(const std::string& path, std::string& out) {
-  constexpr uint64_t kMaxEntryBytes = uint64_t(256) << 20;
-  return bool(readInputFile(path, kMaxEntryBytes, out));
+  return bool(readInputFile(path, kMaxCacheEntryBytes, out));
 }
 
 }  // namespace

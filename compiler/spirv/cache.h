@@ -31,6 +31,11 @@ namespace fenyx {
 // SHA-256 of data, as 64 lowercase hex digits.
 std::string sha256Hex(std::string_view data);
 
+// The most an entry may hold, in a folder or on a server: one stage's SPIR-V, which at the IR
+// budget (budgets::kMaxIrInstructions) and without spirv-opt is some 40 MB. Anything larger is not
+// an entry; a server that answers with more is taken for a broken one (cli/http_cache_store.h).
+inline constexpr uint64_t kMaxCacheEntryBytes = uint64_t(64) << 20;
+
 // Where a cache's entries live: a folder (SpirvCache(dir)), or a store the caller provides (the
 // CLI's HTTP store for `--cache http://...`, cli/http_cache_store.h). Entries are opaque bytes to a
 // store; SpirvCache writes and checks them. Both calls may come from any thread at once.

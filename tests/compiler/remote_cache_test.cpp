@@ -14,6 +14,7 @@
 #include <chrono>
 #include <thread>
 
+#include "spirv/cache.h"
 #include "test_support.h"
 
 namespace fenyx::test {
@@ -161,6 +162,26 @@ TEST_F(RemoteCache, AnEntryCorruptedOnTheServerIsCompiledAgainAndReplaced) {
             "fenyx: cache: 7 hits, 0 misses, 1 corrupt, 1 stored, 0 not stored");
   EXPECT_EQ(second.outputs, reference_.outputs);
   EXPECT_NE(readFile(victim), bytes) << "replaced by a good entry";
+}
+
+// An answer longer than any entry (kMaxCacheEntryBytes) is a broken server, not a miss: one warning,
+// the cache off for the rest of the run, the outputs of a run without it. It used to be a silent
+// miss after holding up to 256 MiB per request in flight (3.2 GB at -j 16 from a server that
+// streams without end).
+TEST_F(RemoteCache, AnAnswerLongerThanAnyEntryTurnsTheCacheOffWithAWarning) {
+  Nginx server(dir_.path() / "server");
+  ASSERT_TRUE(server.up());
+  ASSERT_EQ(compileWith(dir_.path() / "first", {"--cache", server.url("farm")}).result.exitCode, 0);
+  writeFile(fs::directory_iterator(server.root() / "farm/ac")->path(),
+            std::string(size_t(kMaxCacheEntryBytes) + 1, 'x'));
+  const CompileRun second = compileWith(dir_.path() / "second", {"--cache", server.url("farm")});
+  ASSERT_EQ(second.result.exitCode, 0) << second.result.err;
+  EXPECT_EQ(lines(second.result.err, "warning: remote cache"), 1u) << second.result.err;
+  EXPECT_NE(second.result.err.find("GET answered with more than 64 MiB, more than a stage's SPIR-V can be; "
+                                   "compiling without it"),
+            std::string::npos)
+      << second.result.err;
+  EXPECT_EQ(second.outputs, reference_.outputs);
 }
 
 // Down (nothing listens), silent (accepts but never answers), refusing writes (HTTP 403): one warning

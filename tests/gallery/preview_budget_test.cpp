@@ -34,8 +34,9 @@ TEST(GalleryPreviewBudget, ThumbnailsPastTheBudgetGetANoteInstead) {
   // subgraph's instructions times the pixels do not; no thumbnail is drawn, each node says why.
   for (const auto& [id, preview] : gallery::previewNodes(*seed, text, 16384, {})) {
     EXPECT_TRUE(preview.png.empty()) << id;
-    EXPECT_NE(preview.note.find("over the gallery's budget of work (" + std::to_string(gallery::kMaxPreviewWork)),
-              std::string::npos)
+    EXPECT_NE(
+        preview.note.find("over the gallery's budget of work (" + std::to_string(gallery::kMaxPreviewWork)),
+        std::string::npos)
         << id << ": " << preview.note;
   }
 }
