@@ -201,10 +201,8 @@ RenderResult Renderer::render(const std::string& scenePath, const RenderOptions&
     return fail(Status::InputError);
   }
   // Every object's inputs (its parameters and textures), each object's errors reported.
-  std::vector<const Material*> objectMaterials;
-  for (size_t m : materialOf) objectMaterials.push_back(&(*materials)[m].material);
   std::optional<std::vector<MaterialInputs>> resolved =
-      resolveSceneInputs(*scene, objectMaterials, maxDimension, result.diags);
+      resolveObjectInputs(*scene, *materials, materialOf, maxDimension, result.diags);
   if (!resolved) return fail(Status::InputError);
   std::vector<MaterialInputs> inputs = std::move(*resolved);
   std::vector<bool> blends;

@@ -134,4 +134,14 @@ std::optional<Material> loadPostProcess(const Scene& scene, const PathPolicy& pa
   return failed ? std::nullopt : post;
 }
 
+std::optional<std::vector<MaterialInputs>> resolveObjectInputs(const Scene& scene,
+                                                               const std::vector<SceneMaterial>& materials,
+                                                               const std::vector<size_t>& materialOf,
+                                                               uint32_t maxTextureDimension,
+                                                               DiagnosticList& diags) {
+  std::vector<const Material*> objectMaterials;
+  for (size_t m : materialOf) objectMaterials.push_back(&materials[m].material);
+  return resolveSceneInputs(scene, objectMaterials, maxTextureDimension, diags);
+}
+
 }  // namespace fenyx

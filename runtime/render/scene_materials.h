@@ -11,6 +11,7 @@
 #include "base/diagnostics.h"
 #include "base/path_policy.h"
 #include "driver/compile.h"
+#include "inputs/material_inputs.h"
 #include "scene/scene.h"
 
 namespace fenyx {
@@ -31,6 +32,15 @@ struct SceneMaterial {
 std::optional<std::vector<SceneMaterial>> loadSceneMaterials(const Scene& scene, const PathPolicy& paths,
                                                              std::vector<size_t>& materialOf,
                                                              DiagnosticList& diags);
+
+// Every object's inputs (its parameters and textures) within the scene's one texture budget
+// (inputs/material_inputs.h, resolveSceneInputs), object i drawn with materials[materialOf[i]];
+// nullopt when any object has an error, each reported.
+std::optional<std::vector<MaterialInputs>> resolveObjectInputs(const Scene& scene,
+                                                               const std::vector<SceneMaterial>& materials,
+                                                               const std::vector<size_t>& materialOf,
+                                                               uint32_t maxTextureDimension,
+                                                               DiagnosticList& diags);
 
 // The variant `object` draws `material` in: the material's (its defaults), with each static
 // parameter the object's "parameters" name at the value given (a bool true or false, an enum's

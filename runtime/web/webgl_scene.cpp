@@ -107,10 +107,8 @@ WebGlScene webglSceneOf(const std::string* text, const std::string& scenePath, c
         "has none; render the scene with --via glsl, hlsl or cpu)");
     return fail(Status::InputError);
   }
-  std::vector<const Material*> objectMaterials;
-  for (size_t m : materialOf) objectMaterials.push_back(&(*materials)[m].material);
   std::optional<std::vector<MaterialInputs>> resolved =
-      resolveSceneInputs(*scene, objectMaterials, kWebGlMaxTextureSize, result.diags);
+      resolveObjectInputs(*scene, *materials, materialOf, kWebGlMaxTextureSize, result.diags);
   if (!resolved) return fail(Status::InputError);
   std::vector<MaterialInputs> inputs = std::move(*resolved);
   CompileOptions compile;
