@@ -183,6 +183,11 @@ bool readPngSize(const std::string& path, uint32_t& width, uint32_t& height, std
                      height, error);
 }
 
+bool readPngSize(const unsigned char* bytes, size_t size, uint32_t& width, uint32_t& height,
+                 std::string& error, uint32_t maxDimension) {
+  return checkHeader(bytes, size, maxDimension, width, height, error);
+}
+
 bool readPng(const std::string& path, Image& out, std::string& error, uint32_t maxDimension,
              uint64_t maxTexels) {
   std::string file;

@@ -22,6 +22,10 @@ bool readPng(const std::string& path, Image& out, std::string& error, uint32_t m
 bool readPngSize(const std::string& path, uint32_t& width, uint32_t& height, std::string& error,
                  uint32_t maxDimension = 16384);
 
+// readPngSize on a PNG's bytes held in memory (at least its first 24).
+bool readPngSize(const unsigned char* bytes, size_t size, uint32_t& width, uint32_t& height,
+                 std::string& error, uint32_t maxDimension = 16384);
+
 // The PNG file's bytes of an RGBA image (for pages that embed their images).
 bool encodePng(const Image& img, std::string& out, std::string& error);
 

@@ -100,6 +100,9 @@ std::map<std::string, NodePreview> previewNodes(const Material& material, const 
   // past it, in document order, get a note instead.
   const uint64_t pixels = uint64_t(size) * size;
   uint64_t work = 0;
+  const std::string overBudget =
+      "no preview: the graph's thumbnails are over the gallery's budget of work (" +
+      std::to_string(kMaxPreviewWork) + " node-pixels); the nodes before this one have theirs";
   std::map<std::string, NodePreview> previews;
   const GraphDoc& graph = material.graph;
   const std::filesystem::path file(graph.file);
@@ -122,8 +125,7 @@ std::map<std::string, NodePreview> previewNodes(const Material& material, const 
       continue;
     }
     if (work + uint64_t(graph.nodes.size()) * pixels > kMaxPreviewWork) {
-      preview.note = "no preview: the graph's thumbnails are over the gallery's budget of work (" +
-                     std::to_string(kMaxPreviewWork) + " node-pixels); the nodes before this one have theirs";
+      preview.note = overBudget;
       continue;
     }
     work += uint64_t(graph.nodes.size()) * pixels;
@@ -146,8 +148,7 @@ std::map<std::string, NodePreview> previewNodes(const Material& material, const 
     }
     const Material m = makeMaterial(std::move(*previewGraph), std::move(*previewTyping));
     if (work + uint64_t(m.module.insts.size()) * pixels > kMaxPreviewWork) {
-      preview.note = "no preview: the graph's thumbnails are over the gallery's budget of work (" +
-                     std::to_string(kMaxPreviewWork) + " node-pixels); the nodes before this one have theirs";
+      preview.note = overBudget;
       work = kMaxPreviewWork;  // and none after it
       continue;
     }

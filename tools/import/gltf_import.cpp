@@ -12,10 +12,12 @@
 #include <set>
 
 #include "base/input_file.h"
+#include "image/png.h"
 #include "json_text.h"
 #include "material_graph.h"
 #include "scene/gltf.h"
 #include "scene/gltf_files.h"
+#include "scene/scene.h"
 #include "scene_doc.h"
 
 namespace fenyx::import {
@@ -59,8 +61,8 @@ void appendBytes(void* context, void* data, int size) {
   out->append(static_cast<const char*>(data), size_t(size));
 }
 
-// The largest texture a scene loads (scene/scene.h's SceneLimits::maxImageDimension).
-constexpr int kMaxImageDimension = 16384;
+// The largest texture a scene loads.
+const uint32_t kMaxImageDimension = SceneLimits{}.maxImageDimension;
 
 // An image's PNG bytes: as they are when PNG, else decoded (JPEG and the other formats stb_image
 // reads) and encoded as an RGBA PNG. "" when the bytes cannot be decoded, or when the image is
@@ -69,16 +71,16 @@ constexpr int kMaxImageDimension = 16384;
 std::string pngBytes(const std::vector<unsigned char>& bytes, bool& tooLarge) {
   tooLarge = false;
   if (bytes.empty() || bytes.size() > size_t(INT32_MAX)) return "";
+  uint32_t width = 0, height = 0;
   int w = 0, h = 0, channels = 0;
-  if (isPng(bytes) && bytes.size() >= 24) {  // IHDR's width and height (stb_image refuses huge ones)
-    auto be32 = [&](size_t at) {
-      return uint32_t(bytes[at]) << 24 | uint32_t(bytes[at + 1]) << 16 | uint32_t(bytes[at + 2]) << 8 |
-             uint32_t(bytes[at + 3]);
-    };
-    tooLarge = be32(16) > uint32_t(kMaxImageDimension) || be32(20) > uint32_t(kMaxImageDimension);
+  std::string ignored;
+  if (isPng(bytes)) {  // its IHDR as the scene reads it (stb_image refuses huge ones)
+    readPngSize(bytes.data(), bytes.size(), width, height, ignored, UINT32_MAX);
   } else if (stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels)) {
-    tooLarge = w > kMaxImageDimension || h > kMaxImageDimension;
+    width = uint32_t(w);
+    height = uint32_t(h);
   }
+  tooLarge = width > kMaxImageDimension || height > kMaxImageDimension;
   if (tooLarge) return "";
   if (isPng(bytes)) return std::string(bytes.begin(), bytes.end());
   std::unique_ptr<unsigned char, void (*)(void*)> pixels(
